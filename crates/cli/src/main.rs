@@ -1,0 +1,32 @@
+//! `cornerfold` — the core from the shell, for batch runs, tests and benchmarks.
+
+use std::process::ExitCode;
+
+const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            eprintln!("cornerfold: {message}");
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        Some("--version") | Some("-V") => {
+            println!("cornerfold {}", cornerfold::VERSION);
+            Ok(())
+        }
+        Some("solve") => {
+            let path = args.get(1).ok_or(USAGE)?;
+            let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
+            let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+            Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
+        }
+        _ => Err(USAGE.to_string()),
+    }
+}

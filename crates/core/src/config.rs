@@ -1,0 +1,162 @@
+//! The corner configuration `cornerfold-corner/1` (docs/formats.md): what a shared link
+//! carries. Key names are fixed: outside checks generate configurations with them.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::ErrorKind;
+
+pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
+
+/// Score fields of §7.1.2 (x from the face's medial axis, y from the base line).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+pub enum ScoreField {
+    #[serde(rename = "x2+y2")]
+    SumOfSquares,
+    #[serde(rename = "xy2")]
+    XTimesYSquared,
+    /// The thesis' default (§9.3).
+    #[serde(rename = "x+y2")]
+    #[default]
+    XPlusYSquared,
+    #[serde(rename = "x")]
+    X,
+}
+
+/// How the corner is closed after the last contraction (Fig. 9.28).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum CapStyle {
+    /// The higher joint-adjacent feature is extended to close the corner (thesis).
+    #[default]
+    Extend,
+    /// A fan of planar triangles from the centroid of the remaining opening.
+    Fan,
+}
+
+/// Parameters; every key optional (defaults in docs/formats.md).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Params {
+    /// Minimal buildable segment length T in metres.
+    #[serde(rename = "T", default = "default_t")]
+    pub t: f64,
+    /// Minimal buildable angle α in degrees.
+    #[serde(default = "default_alpha")]
+    pub alpha_deg: f64,
+    #[serde(default)]
+    pub score_field: ScoreField,
+    /// Distance of the edge composition from the top; `None` = the diameter of the
+    /// largest circle enclosing all details used (§4).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub d: Option<f64>,
+    #[serde(default)]
+    pub cap: CapStyle,
+}
+
+pub fn default_t() -> f64 {
+    0.01
+}
+pub fn default_alpha() -> f64 {
+    20.0
+}
+
+impl Default for Params {
+    fn default() -> Self {
+        Params { t: default_t(), alpha_deg: default_alpha(), score_field: ScoreField::default(), d: None, cap: CapStyle::default() }
+    }
+}
+
+/// The corner skeleton as written in a configuration.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SkeletonSpec {
+    pub top: [f64; 3],
+    pub edges: Vec<[f64; 3]>,
+}
+
+/// A detail: embedded `cornerfold-detail/1` object, or `"library:NAME"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum DetailSource {
+    Library(String),
+    Embedded(serde_json::Value),
+}
+
+/// Which detail an edge gets: an index into `details`, or a detail's name / `library:NAME`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum AssignRef {
+    Index(u32),
+    Name(String),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CornerConfig {
+    pub format: String,
+    pub skeleton: SkeletonSpec,
+    pub details: Vec<DetailSource>,
+    /// One entry per edge, in edge order.
+    pub assign: Vec<AssignRef>,
+    #[serde(default)]
+    pub params: Params,
+    /// Current step shown in the UI (a shared link restores it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub step: Option<u32>,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ConfigError {
+    #[error("{file}: {place}: {message}")]
+    Invalid { file: String, place: String, message: String },
+}
+
+impl ConfigError {
+    pub fn kind(&self) -> ErrorKind {
+        ErrorKind::BadInput
+    }
+}
+
+/// Parse a configuration from bytes; `file` names it in errors.
+pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, ConfigError> {
+    let config: CornerConfig = serde_json::from_slice(bytes).map_err(|e| ConfigError::Invalid {
+        file: file.to_string(),
+        place: format!("line {}, column {}", e.line(), e.column()),
+        message: e.to_string(),
+    })?;
+    if config.format != CORNER_FORMAT {
+        return Err(ConfigError::Invalid {
+            file: file.to_string(),
+            place: "format".into(),
+            message: format!("expected \"{CORNER_FORMAT}\", found \"{}\"", config.format),
+        });
+    }
+    Ok(config)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn minimal_config_parses_with_defaults() {
+        let c = parse_corner_config(
+            br#"{"format":"cornerfold-corner/1","skeleton":{"top":[0,0,0],"edges":[[-1,0,0],[0,-1,0],[0,0,-1]]},
+                "details":["library:parapet"],"assign":[0,0,0]}"#,
+            "c.json",
+        )
+        .unwrap();
+        assert_eq!(c.params.t, 0.01);
+        assert_eq!(c.params.score_field, ScoreField::XPlusYSquared);
+        assert_eq!(c.details[0], DetailSource::Library("library:parapet".into()));
+    }
+
+    #[test]
+    fn wrong_format_version_is_named() {
+        let e = parse_corner_config(
+            br#"{"format":"cornerfold-corner/9","skeleton":{"top":[0,0,0],"edges":[]},"details":[],"assign":[]}"#,
+            "x.json",
+        )
+        .unwrap_err();
+        assert!(e.to_string().contains("x.json: format"), "{e}");
+    }
+}

@@ -1,0 +1,60 @@
+//! Small geometric helpers shared by every stage.
+//!
+//! Tolerances: `EPS_LEN` for "same point" in metres, `EPS_ANGLE` for "parallel" in
+//! radians. User thresholds (T, α) live in `config::Params`, never here.
+
+use glam::{DVec2, DVec3};
+
+/// Two points closer than this (metres) are the same point.
+pub const EPS_LEN: f64 = 1e-9;
+/// Two directions closer than this (radians) are parallel.
+pub const EPS_ANGLE: f64 = 1e-9;
+
+/// z-component of the 2d cross product.
+#[inline]
+pub fn cross2(a: DVec2, b: DVec2) -> f64 {
+    a.x * b.y - a.y * b.x
+}
+
+/// Intersection of the lines `p + t·u` and `q + r·v`; `None` when parallel.
+pub fn line_intersection(p: DVec2, u: DVec2, q: DVec2, v: DVec2) -> Option<DVec2> {
+    let den = cross2(u, v);
+    if den.abs() <= EPS_ANGLE * u.length() * v.length() {
+        return None;
+    }
+    let t = cross2(q - p, v) / den;
+    Some(p + u * t)
+}
+
+/// Unsigned angle between two vectors in radians, in [0, π].
+pub fn angle_between(a: DVec3, b: DVec3) -> f64 {
+    a.cross(b).length().atan2(a.dot(b))
+}
+
+/// Unsigned angle between two 2d vectors in radians, in [0, π].
+pub fn angle_between2(a: DVec2, b: DVec2) -> f64 {
+    cross2(a, b).abs().atan2(a.dot(b))
+}
+
+/// True when every component is finite (no NaN, no infinity).
+pub fn finite3(v: DVec3) -> bool {
+    v.is_finite()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn intersection_of_axes() {
+        let p = line_intersection(DVec2::new(0.0, 1.0), DVec2::X, DVec2::new(2.0, 0.0), DVec2::Y).unwrap();
+        assert!((p - DVec2::new(2.0, 1.0)).length() < 1e-12);
+        assert!(line_intersection(DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::X).is_none());
+    }
+
+    #[test]
+    fn angles() {
+        assert!((angle_between(DVec3::X, DVec3::Y) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((angle_between2(DVec2::X, -DVec2::X) - std::f64::consts::PI).abs() < 1e-12);
+    }
+}

@@ -1,0 +1,2 @@
+//! Readers and writers of bytes the caller hands in: OBJ, DXF, glTF binary.
+//! No file system access: paths only appear in error messages.

@@ -1,0 +1,141 @@
+//! The corner skeleton (§6.1): a top and n ≥ 3 unit edge directions in cyclic order.
+//!
+//! Convention: face `i` lies between edge `i` (its *left* joint) and edge `i+1 mod n`
+//! (its *right* joint); its outward normal is `normalize(e_i × e_{i+1})` for a convex
+//! face. Edge `i` is shared by face `i−1` (where its detail's axis 2 lies) and face `i`
+//! (axis 1). See docs/ALGORITHM.md, "Frames".
+
+use glam::{DVec2, DVec3};
+use serde::{Deserialize, Serialize};
+
+use crate::error::ErrorKind;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CornerSkeleton {
+    pub top: DVec3,
+    /// Unit directions from the top along each edge, in cyclic order.
+    pub edges: Vec<DVec3>,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SkeletonError {
+    #[error("{place}: {message}")]
+    Invalid { place: String, message: String },
+    #[error("{0}")]
+    NoCorner(String),
+    #[error("internal error in skeleton (please file an issue): {0}")]
+    Internal(String),
+}
+
+impl SkeletonError {
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            SkeletonError::Invalid { .. } | SkeletonError::NoCorner(_) => ErrorKind::BadInput,
+            SkeletonError::Internal(_) => ErrorKind::Internal,
+        }
+    }
+}
+
+/// The frame of one face's segment planes (Def. 7.1): a point with 2d coordinates
+/// `(x, y)` in the segment plane at parameter `s` (the plane normal to the face through
+/// `top + s·e_left` and `top + s·e_right`) is
+/// `top + s·(e_left + e_right)/2 + x·x_axis + y·normal`.
+/// x runs along the base line from the left joint to the right joint, y is outward.
+/// `s < 0` continues the same family of planes beyond the top (Fig. 7.9).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FaceFrame {
+    pub top: DVec3,
+    pub left: DVec3,
+    pub right: DVec3,
+    pub x_axis: DVec3,
+    pub normal: DVec3,
+    /// λ/2, half the face angle at the top.
+    pub half_angle: f64,
+}
+
+impl FaceFrame {
+    pub fn new(top: DVec3, left: DVec3, right: DVec3) -> Self {
+        let x_axis = (right - left).normalize();
+        let normal = left.cross(right).normalize();
+        let half_angle = 0.5 * crate::geom::angle_between(left, right);
+        FaceFrame { top, left, right, x_axis, normal, half_angle }
+    }
+
+    /// 3d position of the 2d point `p` in the segment plane at `s`.
+    pub fn point(&self, s: f64, p: DVec2) -> DVec3 {
+        self.top + (self.left + self.right) * (0.5 * s) + self.x_axis * p.x + self.normal * p.y
+    }
+
+    /// Half the base line length at `s` (negative beyond the top).
+    pub fn half_base(&self, s: f64) -> f64 {
+        s * self.half_angle.sin()
+    }
+
+    /// Change of `s` when the base line shortens by `delta_a` (§7.3: ∂h = h/a·∂a).
+    pub fn delta_s(&self, delta_a: f64) -> f64 {
+        delta_a / (2.0 * self.half_angle.sin())
+    }
+}
+
+impl CornerSkeleton {
+    pub fn n(&self) -> usize {
+        self.edges.len()
+    }
+
+    /// Frame of face `i` (between edge i and edge i+1).
+    pub fn face_frame(&self, i: usize) -> FaceFrame {
+        let n = self.n();
+        FaceFrame::new(self.top, self.edges[i % n], self.edges[(i + 1) % n])
+    }
+
+    /// Unit normal of the bisector plane of edge `i` (the plane through the edge that
+    /// halves the dihedral angle between face i−1 and face i; it contains the joint).
+    pub fn bisector_normal(&self, i: usize) -> DVec3 {
+        let n = self.n();
+        let before = self.face_frame((i + n - 1) % n).normal;
+        let after = self.face_frame(i).normal;
+        (after - before).normalize()
+    }
+
+    /// Unit 2d direction, in face `face`'s segment plane, of the joint line on edge
+    /// `edge` (which must be the face's left or right edge), pointing outward (y > 0).
+    pub fn joint_direction(&self, face: usize, edge: usize) -> DVec2 {
+        let frame = self.face_frame(face);
+        let m = self.bisector_normal(edge);
+        let d = DVec2::new(m.dot(frame.normal), -m.dot(frame.x_axis));
+        let d = d.normalize();
+        if d.y < 0.0 { -d } else { d }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cube() -> CornerSkeleton {
+        CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] }
+    }
+
+    #[test]
+    fn cube_face_normals_point_outward() {
+        let k = cube();
+        assert!((k.face_frame(0).normal - DVec3::Z).length() < 1e-12);
+        assert!((k.face_frame(1).normal - DVec3::X).length() < 1e-12);
+        assert!((k.face_frame(2).normal - DVec3::Y).length() < 1e-12);
+    }
+
+    #[test]
+    fn cube_segment_plane_and_joint_match_spec_example() {
+        // SPEC worked example: F1's segment plane at s = d is x + y = −d and meets the
+        // offset edge of e1 (y = z = t) in (−d−t, t, t).
+        let (d, t) = (2.0, 0.3);
+        let k = cube();
+        let f = k.face_frame(0);
+        let a = f.half_base(d);
+        let dir = k.joint_direction(0, 0);
+        // left joint line: (−a, 0) + r·dir, at height t
+        let p = DVec2::new(-a, 0.0) + dir * (t / dir.y);
+        let q = f.point(d, p);
+        assert!((q - DVec3::new(-d - t, t, t)).length() < 1e-12, "{q}");
+    }
+}
