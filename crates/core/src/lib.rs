@@ -21,8 +21,10 @@ pub mod solution;
 pub mod validate;
 pub mod config;
 pub mod io;
+pub mod pipeline;
 
-pub use error::SolveError;
+pub use error::{ErrorKind, SolveError};
+pub use pipeline::{compose_config, solve_config, Solved};
 
 /// Version of the core, shown by the CLI and the page.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -117,3 +117,12 @@ impl ContractError {
         }
     }
 }
+
+/// Contract every face's collection until the corner can be capped (§8, §9.3).
+pub fn contract(
+    _skeleton: &crate::skeleton::CornerSkeleton,
+    _collections: &[FeatureCollection],
+    _params: &crate::config::Params,
+) -> Result<StepLog, ContractError> {
+    Err(ContractError::NotImplemented("contraction engine"))
+}

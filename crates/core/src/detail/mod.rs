@@ -85,3 +85,41 @@ impl DetailError {
 pub fn axis2_direction(theta: f64) -> DVec2 {
     DVec2::new(theta.cos(), -theta.sin())
 }
+
+/// Buildability thresholds of §5.3 (Fig. 5.6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Buildability {
+    /// Minimal segment length T (metres).
+    pub t: f64,
+    /// Minimal angle α (degrees).
+    pub alpha_deg: f64,
+}
+
+/// Parse a `cornerfold-detail/1` JSON document; `file` names it in errors.
+pub fn parse_detail_json(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
+    let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
+        file: file.into(),
+        place: format!("line {}, column {}", e.line(), e.column()),
+        message: e.to_string(),
+    })?;
+    detail_from_json_value(&value, file)
+}
+
+/// Interpret an already parsed `cornerfold-detail/1` object (embedded in a configuration).
+pub fn detail_from_json_value(_value: &serde_json::Value, file: &str) -> Result<Detail, DetailError> {
+    Err(DetailError::Invalid { file: file.into(), place: "document".into(), message: "not implemented yet: detail reader".into() })
+}
+
+/// A built-in library detail by name (`public/library/NAME.detail.json`, compiled in).
+pub fn library_detail(name: &str) -> Result<Detail, DetailError> {
+    Err(DetailError::Invalid { file: format!("library:{name}"), place: "name".into(), message: "not implemented yet: library".into() })
+}
+
+/// The template instance of `detail` for the axes angle `theta_deg` (§5.3, Fig. 5.5/5.8),
+/// repaired for buildability.
+pub fn instance(detail: &Detail, theta_deg: f64, _b: &Buildability) -> Result<Detail, DetailError> {
+    if (detail.theta_deg - theta_deg).abs() < 1e-12 {
+        return Ok(detail.clone());
+    }
+    Err(DetailError::Internal("not implemented yet: template instances".into()))
+}

@@ -50,3 +50,12 @@ impl SolutionError {
         }
     }
 }
+
+/// Build the corner solution from the step log (§7.3): sweep, stitch, cap.
+pub fn build(
+    _skeleton: &crate::skeleton::CornerSkeleton,
+    _log: &crate::contract::StepLog,
+    _params: &crate::config::Params,
+) -> Result<Mesh, SolutionError> {
+    Err(SolutionError::NotImplemented("corner solution"))
+}
