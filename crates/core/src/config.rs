@@ -82,10 +82,29 @@ pub enum DetailSource {
     Embedded(serde_json::Value),
 }
 
-/// Which detail an edge gets: an index into `details`, or a detail's name / `library:NAME`.
+/// Which detail an edge gets: an index into `details`, or a detail's name / `library:NAME`,
+/// or an object that also mirrors the detail (its axis 1 then lies in the face *before*
+/// the edge; docs/formats.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(untagged)]
 pub enum AssignRef {
+    Index(u32),
+    Name(String),
+    Mirrored(MirroredAssign),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MirroredAssign {
+    pub detail: DetailKey,
+    #[serde(default)]
+    pub mirror: bool,
+}
+
+/// An index into `details` or a name / `library:NAME`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum DetailKey {
     Index(u32),
     Name(String),
 }
