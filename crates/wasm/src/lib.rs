@@ -1,24 +1,33 @@
-//! Thin wasm-bindgen layer: JSON in, JSON (or typed arrays for meshes) out. Every core
-//! error becomes a JS exception carrying the core's message and its kind.
+//! Thin wasm-bindgen layer over the cornerfold core: JSON in, JSON (or typed arrays for
+//! meshes) out. Every core error becomes a JS exception whose message is the core's
+//! message prefixed by its kind (`bad_input: …`, `unsolvable: …`, `not_implemented: …`,
+//! `internal: …`); `web/src/core/` turns that prefix back into a typed error.
+//!
+//! The TypeScript contract of the JSON strings is owned here (`types.d.ts`, emitted
+//! into the generated `.d.ts` by `typescript_custom_section`).
+
+mod corner;
+mod error;
+mod library;
+mod panic;
 
 use wasm_bindgen::prelude::*;
 
-/// Installed once so that a bug shows a readable message instead of "unreachable".
+pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
+pub use library::{library_detail, library_names, parse_detail};
+pub use panic::{panic_for_test, take_panic_message};
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS_TYPES: &'static str = include_str!("types.d.ts");
+
+/// Runs when the module is instantiated: installs the panic hook (see `panic.rs`).
 #[wasm_bindgen(start)]
 pub fn start() {
-    console_error_panic_hook::set_once();
+    panic::install_hook();
 }
 
 /// Version of the core.
 #[wasm_bindgen]
 pub fn version() -> String {
     cornerfold::VERSION.to_string()
-}
-
-/// Parse a corner configuration and return it normalised as JSON.
-#[wasm_bindgen(js_name = parseCornerConfig)]
-pub fn parse_corner_config(json: &str, file: &str) -> Result<String, JsError> {
-    let config = cornerfold::config::parse_corner_config(json.as_bytes(), file)
-        .map_err(|e| JsError::new(&e.to_string()))?;
-    serde_json::to_string(&config).map_err(|e| JsError::new(&e.to_string()))
 }

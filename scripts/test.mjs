@@ -1,0 +1,110 @@
+// `npm test`: set up what is missing, then run every check in order, each runner
+// printing its own summary: cargo test, clippy, the wasm build (the core must build for
+// wasm32), tsc (strict), vitest, vite build, the browser tests. Ends with one line
+// "total: N passed, M failed" over all runners' tests; exits non-zero on any failure.
+import { readdirSync } from 'node:fs';
+import { join } from 'node:path';
+import { buildWasm } from './build-wasm.mjs';
+import { ROOT, bin, log, runCaptured } from './lib.mjs';
+import { setup } from './setup.mjs';
+
+// eslint-disable-next-line no-control-regex
+const stripAnsi = (text) => text.replace(/\x1b\[[0-9;]*m/g, '');
+
+/** Counting a runner's own summary lines: returns { passed, failed } or null. */
+const counters = {
+  cargo(output) {
+    let passed = 0;
+    let failed = 0;
+    for (const m of output.matchAll(/test result: \w+\. (\d+) passed; (\d+) failed/g)) {
+      passed += Number(m[1]);
+      failed += Number(m[2]);
+    }
+    return { passed, failed };
+  },
+  vitest(output) {
+    const line = /^\s*Tests\s+(.*)$/m.exec(output)?.[1] ?? '';
+    return { passed: Number(/(\d+) passed/.exec(line)?.[1] ?? 0), failed: Number(/(\d+) failed/.exec(line)?.[1] ?? 0) };
+  },
+  node(output) {
+    return { passed: Number(/^# pass (\d+)/m.exec(output)?.[1] ?? 0), failed: Number(/^# fail (\d+)/m.exec(output)?.[1] ?? 0) };
+  },
+};
+
+const e2eFiles = () =>
+  readdirSync(join(ROOT, 'tests', 'e2e'))
+    .filter((f) => f.endsWith('.test.mjs'))
+    .sort()
+    .map((f) => join('tests', 'e2e', f));
+
+const steps = [
+  { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace'], count: counters.cargo },
+  { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
+  { name: 'wasm build', fn: () => buildWasm() },
+  { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
+  { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build'], count: counters.vitest },
+  { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
+  { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build'], count: counters.node },
+];
+
+async function main() {
+  const started = Date.now();
+  try {
+    setup({ browser: true });
+  } catch (e) {
+    console.error(`[cornerfold] set-up failed: ${e.message}`);
+    process.exit(1);
+  }
+  const results = new Map();
+  for (const step of steps) {
+    const t0 = Date.now();
+    const blocked = (step.needs ?? []).filter((n) => results.get(n)?.ok !== true);
+    if (blocked.length > 0) {
+      results.set(step.name, { ok: false, skipped: true, seconds: 0, note: `skipped: ${blocked.join(', ')} failed` });
+      continue;
+    }
+    log(`── ${step.name}`);
+    let ok;
+    let counts = null;
+    if (step.fn) {
+      try {
+        step.fn();
+        ok = true;
+      } catch (e) {
+        console.error(`[cornerfold] ${e.message}`);
+        ok = false;
+      }
+    } else {
+      const args = typeof step.args === 'function' ? step.args() : step.args;
+      const { code, output } = await runCaptured(step.cmd, args, { env: { ...process.env, CI: process.env.CI ?? 'true' } });
+      ok = code === 0;
+      if (step.count) counts = step.count(stripAnsi(output));
+      // A runner that exits 0 having run nothing has not tested anything.
+      if (ok && counts && counts.passed === 0) {
+        console.error(`[cornerfold] ${step.name} ran no test`);
+        ok = false;
+      }
+    }
+    results.set(step.name, { ok, seconds: (Date.now() - t0) / 1000, counts });
+  }
+
+  let passed = 0;
+  let failed = 0;
+  console.log('\n[cornerfold] summary');
+  for (const [name, r] of results) {
+    const tests = r.counts ? `  ${r.counts.passed} passed, ${r.counts.failed} failed` : '';
+    const status = r.skipped ? 'SKIP' : r.ok ? ' ok ' : 'FAIL';
+    console.log(`  [${status}] ${name.padEnd(14)} ${r.seconds.toFixed(1).padStart(6)} s${tests}${r.note ? `  (${r.note})` : ''}`);
+    if (r.counts) {
+      passed += r.counts.passed;
+      failed += r.counts.failed;
+    }
+    if (!r.ok && !(r.counts?.failed > 0)) failed += 1; // a failed step without test counts counts once
+  }
+  const allOk = [...results.values()].every((r) => r.ok);
+  console.log(`  total time ${((Date.now() - started) / 1000).toFixed(1)} s`);
+  console.log(`total: ${passed} passed, ${failed} failed`);
+  process.exit(allOk ? 0 : 1);
+}
+
+main();

@@ -1,0 +1,38 @@
+// The built app in headless chromium: it loads, the WASM core answers from its worker,
+// both canvases show something, and nothing is logged as an error.
+import assert from 'node:assert/strict';
+import { after, before, test } from 'node:test';
+import { canvasStats, cargoVersion, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
+
+let server;
+let browser;
+
+before(async () => {
+  ensureBuilt();
+  server = await serveStatic();
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+test('the page loads, the core answers its version, both canvases are drawn', async () => {
+  const page = await browser.context.newPage();
+  const errors = collectErrors(page);
+  await page.goto(server.url);
+  const label = page.locator('#core-version');
+  await label.and(page.locator('[data-state="ready"], [data-state="error"]')).waitFor({ timeout: 15_000 });
+  assert.equal(await label.getAttribute('data-state'), 'ready', await label.textContent());
+  assert.match(await label.textContent(), new RegExp(`\\b${cargoVersion().replaceAll('.', '\\.')}\\b`));
+
+  for (const canvas of ['#view3d', '#view2d']) {
+    const stats = await canvasStats(page, canvas);
+    assert.ok(stats.width > 0 && stats.height > 0, `${canvas} has no size`);
+    assert.ok(stats.differing > 100 && stats.colours > 2, `${canvas} looks blank: ${JSON.stringify(stats)}`);
+  }
+  await screenshot(page, 'first-load');
+  assert.deepEqual(errors, []);
+  await page.close();
+});

@@ -1,0 +1,49 @@
+// What the worker does with one request: call the core, shape the reply. Pure over a
+// `Core`, so vitest runs it against the real core in Node.
+
+import type { Core } from '../core/core.js';
+import { CoreError, toCoreError } from '../core/errors.js';
+import type { Reply, Request } from './protocol.js';
+
+function call(core: Core, request: Request): unknown {
+  switch (request.type) {
+    case 'version':
+      return core.version();
+    case 'parseConfig':
+      return core.parseCornerConfig(request.config, request.file);
+    case 'compose':
+      return core.composeCorner(request.config, request.file);
+    case 'solve':
+      return core.solveCorner(request.config, request.file);
+    case 'libraryNames':
+      return core.libraryNames();
+    case 'library':
+      return core.libraryDetail(request.name);
+    case 'parseDetail':
+      return core.parseDetail(request.text, request.file);
+    case 'extract':
+      throw new CoreError('not_implemented', 'not implemented yet: skeleton extraction is not bound in the worker');
+    case 'panicForTest':
+      core.panicForTest(request.message);
+      return null;
+  }
+}
+
+/** Answer one request; never throws. */
+export function handle(core: Core, request: Request): Reply {
+  try {
+    return { id: request.id, type: request.type, ok: true, result: call(core, request) } as Reply;
+  } catch (thrown) {
+    const error = toCoreError(thrown, () => undefined);
+    return { id: request.id, type: request.type, ok: false, error: error.toData() };
+  }
+}
+
+/** Buffers of a reply that can be moved instead of copied (the mesh arrays). */
+export function transferables(reply: Reply): Transferable[] {
+  if (reply.ok && reply.type === 'solve') {
+    const { positions, triangles, trianglePiece } = reply.result;
+    return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+  }
+  return [];
+}
