@@ -66,12 +66,57 @@ impl Default for Params {
     }
 }
 
-/// The corner skeleton as written in a configuration.
+/// The corner skeleton as written in a configuration: either explicit
+/// (`{"top": [x,y,z], "edges": [[..], ..]}`, unchanged JSON), or a corner of a conceptual
+/// model (`{"model": "house.obj", "corner": 3}`, optional `"scale"` and `"tolerance"`)
+/// that the caller resolves (the core never reads files): the CLI and the page extract
+/// the building skeleton (`skeleton::extract`) and replace it by its explicit form.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum SkeletonSpec {
+    Explicit(ExplicitSkeleton),
+    Model(ModelCorner),
+}
+
+/// A corner skeleton given by its top and its edge directions (cyclic order, §6.1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct SkeletonSpec {
+pub struct ExplicitSkeleton {
     pub top: [f64; 3],
     pub edges: Vec<[f64; 3]>,
+}
+
+/// A corner of a conceptual model file: `corner` indexes the building skeleton's corners
+/// (their deterministic order, docs/formats.md). `scale` is the model's unit ("m", "cm",
+/// "mm"; metres by default); `tolerance` overrides the weld tolerance in metres.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ModelCorner {
+    pub model: String,
+    pub corner: u32,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tolerance: Option<f64>,
+}
+
+impl SkeletonSpec {
+    /// The explicit form; the model form is an error: its model must be resolved first
+    /// by the caller (the core never reads files). `file` names the configuration.
+    pub fn explicit(&self, file: &str) -> Result<&ExplicitSkeleton, ConfigError> {
+        match self {
+            SkeletonSpec::Explicit(e) => Ok(e),
+            SkeletonSpec::Model(m) => Err(ConfigError::Invalid {
+                file: file.to_string(),
+                place: "skeleton".into(),
+                message: format!(
+                    "the skeleton names the model \"{}\" (corner {}): resolve the model first \
+                     (the CLI and the page extract its building skeleton)",
+                    m.model, m.corner
+                ),
+            }),
+        }
+    }
 }
 
 /// A detail: embedded `cornerfold-detail/1` object, or `"library:NAME"`.
@@ -167,6 +212,42 @@ mod tests {
         assert_eq!(c.params.t, 0.01);
         assert_eq!(c.params.score_field, ScoreField::XPlusYSquared);
         assert_eq!(c.details[0], DetailSource::Library("library:parapet".into()));
+    }
+
+    #[test]
+    fn skeleton_may_name_a_model_corner() {
+        let c = parse_corner_config(
+            br#"{"format":"cornerfold-corner/1","skeleton":{"model":"box.obj","corner":2},
+                "details":["library:parapet"],"assign":[0,0,0]}"#,
+            "c.json",
+        )
+        .unwrap();
+        assert_eq!(
+            c.skeleton,
+            SkeletonSpec::Model(ModelCorner { model: "box.obj".into(), corner: 2, scale: None, tolerance: None })
+        );
+        let e = c.skeleton.explicit("c.json").unwrap_err();
+        assert!(e.to_string().contains("resolve the model first"), "{e}");
+    }
+
+    #[test]
+    fn explicit_skeleton_json_is_unchanged() {
+        let c = parse_corner_config(
+            br#"{"format":"cornerfold-corner/1","skeleton":{"top":[0,0,1],"edges":[[-1,0,0],[0,-1,0],[0,0,-1]]},
+                "details":[],"assign":[]}"#,
+            "c.json",
+        )
+        .unwrap();
+        let e = c.skeleton.explicit("c.json").unwrap();
+        assert_eq!(e.top, [0.0, 0.0, 1.0]);
+        let back = serde_json::to_value(&c.skeleton).unwrap();
+        assert_eq!(back, serde_json::json!({"top":[0.0,0.0,1.0],"edges":[[-1.0,0.0,0.0],[0.0,-1.0,0.0],[0.0,0.0,-1.0]]}));
+        // a typo in either form is not silently accepted
+        assert!(parse_corner_config(
+            br#"{"format":"cornerfold-corner/1","skeleton":{"top":[0,0,1],"edge":[]},"details":[],"assign":[]}"#,
+            "c.json"
+        )
+        .is_err());
     }
 
     #[test]
