@@ -27,13 +27,15 @@ async function start() {
     cwd: ROOT,
     detached: true, // its own process group, so vite goes down with it
     stdio: ['ignore', 'pipe', 'pipe'],
+    env: { ...process.env, NO_COLOR: '1' },
   });
   let output = '';
   const url = `http://127.0.0.1:${port}/`;
   return new Promise((resolve, reject) => {
     const timer = setTimeout(() => reject(new Error(`npm start did not serve within 120 s:\n${output}`)), 120_000);
     const onData = (chunk) => {
-      output += chunk;
+      // eslint-disable-next-line no-control-regex
+      output += String(chunk).replace(/\x1b\[[0-9;]*m/g, ''); // CI=true turns colours on
       if (output.includes(`127.0.0.1:${port}`)) {
         clearTimeout(timer);
         resolve(url);

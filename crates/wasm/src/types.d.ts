@@ -20,9 +20,21 @@ export interface Params {
   cap: CapStyle;
 }
 
-export interface SkeletonSpec {
+/** Explicit (top + edge directions in cyclic order, §6.1) or a corner of a model file
+ *  that the page resolves by skeleton extraction before solving. */
+export type SkeletonSpec = ExplicitSkeleton | ModelCorner;
+
+export interface ExplicitSkeleton {
   top: Vec3;
   edges: Vec3[];
+}
+
+export interface ModelCorner {
+  model: string;
+  corner: number;
+  /** "m" (default), "cm" or "mm". */
+  scale?: string;
+  tolerance?: number;
 }
 
 export type DetailKey = number | string;
