@@ -1,2 +1,3 @@
 //! Readers and writers of bytes the caller hands in: OBJ, DXF, glTF binary.
 //! No file system access: paths only appear in error messages.
+pub mod obj;
