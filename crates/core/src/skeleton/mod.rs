@@ -5,6 +5,8 @@
 //! face. Edge `i` is shared by face `i−1` (where its detail's axis 2 lies) and face `i`
 //! (axis 1). See docs/ALGORITHM.md, "Frames".
 
+pub mod extract;
+
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 

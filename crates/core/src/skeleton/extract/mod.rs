@@ -1,0 +1,260 @@
+//! From a polygon soup to the building skeleton (§9.1, with §3.1–3.4, §4, §6.1).
+//!
+//! Steps, each in its own file: `weld` (near-coincident vertex pairs across meshes,
+//! degenerate and duplicated faces, T-junctions), `neighbours` (consistent outward
+//! orientation, dihedral angles, sharp edges, face regions), `chains` (edge chains and
+//! their straight pieces with PCA axis and pivot, merged within 25°), `corners` (nodes of
+//! three or more sharp edges, least-squares point, cyclic order), `fit` (pyramid model,
+//! polar decomposition), `faces` (face polygons of corner indices).
+//!
+//! Tolerance policy: one length tolerance, by default `DEFAULT_TOLERANCE_FACTOR` × the
+//! model's bounding-box diagonal; vertices closer than it are one vertex and a vertex
+//! closer than it to an open edge splits that edge. Angles are the user's thresholds.
+//! Output order is deterministic: corners by position, edges by their corners.
+
+mod chains;
+mod corners;
+mod faces;
+pub mod fit;
+mod neighbours;
+pub mod pca;
+mod weld;
+
+use glam::DVec3;
+use serde::Serialize;
+
+use super::{CornerSkeleton, SkeletonError};
+use crate::io::obj::PolygonSoup;
+pub use fit::PyramidFit;
+pub use weld::RepairStats;
+
+/// Default weld tolerance relative to the bounding-box diagonal.
+pub const DEFAULT_TOLERANCE_FACTOR: f64 = 1e-4;
+/// Default dihedral threshold: faces whose normals turn more than this meet at a sharp edge.
+pub const DEFAULT_SHARP_ANGLE_DEG: f64 = 30.0;
+/// Default merge angle of §9.1 ("the angle between any 2 vectors is less than 25°").
+pub const DEFAULT_MERGE_ANGLE_DEG: f64 = 25.0;
+/// Default snap angle of the pyramid fit (below building tolerances).
+pub const DEFAULT_SNAP_ANGLE_DEG: f64 = 0.25;
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ExtractOptions {
+    /// Weld tolerance in metres; `None` = `DEFAULT_TOLERANCE_FACTOR` × model diagonal.
+    pub tolerance: Option<f64>,
+    pub sharp_angle_deg: f64,
+    pub merge_angle_deg: f64,
+    pub snap_angle_deg: f64,
+}
+
+impl Default for ExtractOptions {
+    fn default() -> Self {
+        ExtractOptions {
+            tolerance: None,
+            sharp_angle_deg: DEFAULT_SHARP_ANGLE_DEG,
+            merge_angle_deg: DEFAULT_MERGE_ANGLE_DEG,
+            snap_angle_deg: DEFAULT_SNAP_ANGLE_DEG,
+        }
+    }
+}
+
+/// The building skeleton (§3, §4): corners, the edges between them, and the faces.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildingSkeleton {
+    /// Weld tolerance used, metres.
+    pub tolerance: f64,
+    /// Bounding-box diagonal of the model, metres.
+    pub size: f64,
+    pub corners: Vec<BuildingCorner>,
+    pub edges: Vec<BuildingEdge>,
+    pub faces: Vec<BuildingFace>,
+    pub repair: RepairStats,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildingCorner {
+    /// Top and edge directions in the skeleton's cyclic convention (§6.1).
+    pub skeleton: CornerSkeleton,
+    /// Per skeleton edge: the building edge (index into `BuildingSkeleton::edges`).
+    pub edges: Vec<u32>,
+    /// Per skeleton edge: convex (true) or re-entrant (false).
+    pub convex: Vec<bool>,
+    /// Per skeleton face i (between e_i and e_{i+1}): the building face, when known.
+    pub faces: Vec<Option<u32>>,
+    /// True when any edge is re-entrant.
+    pub re_entrant: bool,
+    pub fit: PyramidFit,
+    /// False when the mesh round the corner is open or non-manifold and the cyclic order
+    /// came from the directions round the mean outward normal instead of the face fan.
+    pub ordered_by_fan: bool,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildingEdge {
+    /// The corners at its start and end (an end that is no corner is `None`).
+    pub corners: [Option<u32>; 2],
+    pub start: DVec3,
+    pub end: DVec3,
+    /// Length along the chain.
+    pub length: f64,
+    /// Interior angle of the building across the edge, degrees (90 for a box).
+    pub dihedral_deg: f64,
+    pub convex: bool,
+    /// The two building faces it separates.
+    pub faces: [u32; 2],
+    /// The straight pieces (one for a straight edge) with PCA pivot and axis.
+    pub pieces: Vec<EdgePiece>,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EdgePiece {
+    pub pivot: DVec3,
+    pub axis: DVec3,
+    pub length: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BuildingFace {
+    /// Area-weighted outward normal.
+    pub normal: DVec3,
+    pub area: f64,
+    /// True when every triangle is within the sharp angle's tenth of the mean normal.
+    pub planar: bool,
+    /// Its corners in boundary order (counter-clockwise seen from outside), when the face
+    /// has one boundary loop through three or more corners.
+    pub corners: Option<Vec<u32>>,
+}
+
+fn invalid(place: &str, message: String) -> SkeletonError {
+    SkeletonError::Invalid { place: place.into(), message }
+}
+
+/// Extract the building skeleton of a polygon soup (§9.1).
+pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingSkeleton, SkeletonError> {
+    for (name, v) in [("sharp_angle_deg", options.sharp_angle_deg), ("merge_angle_deg", options.merge_angle_deg)] {
+        if !(v.is_finite() && v > 0.0 && v < 180.0) {
+            return Err(invalid(name, format!("{v} is not an angle in (0°, 180°)")));
+        }
+    }
+    if !(options.snap_angle_deg.is_finite() && options.snap_angle_deg >= 0.0) {
+        return Err(invalid("snap_angle_deg", format!("{} is not a non-negative angle", options.snap_angle_deg)));
+    }
+    if let Some(bad) = soup.positions.iter().position(|p| !p.is_finite()) {
+        return Err(invalid(&format!("vertex {}", bad + 1), "coordinate is not finite".into()));
+    }
+    if let Some(t) = soup.triangles.iter().position(|t| t.iter().any(|&v| v as usize >= soup.positions.len())) {
+        return Err(invalid(&format!("triangle {t}"), "vertex index out of range".into()));
+    }
+    if soup.triangles.is_empty() {
+        return Err(invalid("model", "no faces".into()));
+    }
+    let (lo, hi) = neighbours::bounds(&soup.positions);
+    let size = (hi - lo).length();
+    let tolerance = match options.tolerance {
+        Some(t) if t.is_finite() && t > 0.0 => t,
+        Some(t) => return Err(invalid("tolerance", format!("{t} is not a positive length"))),
+        None => DEFAULT_TOLERANCE_FACTOR * size,
+    };
+    if !(tolerance > 0.0) {
+        return Err(SkeletonError::NoCorner("no corner: the model has no extent (all vertices coincide)".into()));
+    }
+    let mut mesh = weld::repair(&soup.positions, &soup.triangles, tolerance);
+    if mesh.triangles.is_empty() {
+        return Err(SkeletonError::NoCorner("no corner: every face is degenerate at the weld tolerance".into()));
+    }
+    neighbours::orient(&mut mesh);
+    let nb = neighbours::neighbours(&mesh, options.sharp_angle_deg.to_radians());
+    let graph = chains::SharpGraph::new(mesh.positions.len(), &nb.edges);
+    let chain_list = chains::chains(&graph, nb.edges.len(), &mesh.positions, options.merge_angle_deg.to_radians());
+    let fan = corners::VertexFan::new(&mesh);
+    let raw = corners::find_corners(&mesh, &nb, &graph, &chain_list, &fan);
+    if raw.is_empty() {
+        let sharp = nb.edges.iter().filter(|e| e.sharp).count();
+        return Err(SkeletonError::NoCorner(format!(
+            "no corner: a corner is a point where three or more sharp edges meet (faces turning by more than {}°); \
+             this model has {sharp} sharp mesh edges in {} chains and no such point",
+            options.sharp_angle_deg,
+            chain_list.len()
+        )));
+    }
+    Ok(assemble(&mesh, &nb, &chain_list, raw, tolerance, size, options))
+}
+
+fn assemble(
+    mesh: &weld::Welded,
+    nb: &neighbours::Neighbours,
+    chain_list: &[chains::Chain],
+    mut raw: Vec<corners::RawCorner>,
+    tolerance: f64,
+    size: f64,
+    options: &ExtractOptions,
+) -> BuildingSkeleton {
+    // Corners sorted by position (quantised by the tolerance, so noise does not reorder ties).
+    let key = |p: DVec3| (p / tolerance).round().to_array().map(|x| x as i64);
+    raw.sort_by(|a, b| key(a.top).cmp(&key(b.top)).then(a.vertex.cmp(&b.vertex)));
+    let mut corner_at_vertex: Vec<(u32, u32)> = raw.iter().enumerate().map(|(i, c)| (c.vertex, i as u32)).collect();
+    corner_at_vertex.sort_unstable();
+    let corner_of = |v: u32| corner_at_vertex.binary_search_by_key(&v, |x| x.0).ok().map(|k| corner_at_vertex[k].1);
+
+    let mut edges: Vec<(BuildingEdge, u32)> = chain_list
+        .iter()
+        .enumerate()
+        .map(|(ci, c)| {
+            let (first, last) = (c.vertices[0], c.vertices[c.vertices.len() - 1]);
+            let mut length = 0.0;
+            let mut angle = 0.0;
+            let mut convex_len = 0.0;
+            for (k, &e) in c.edges.iter().enumerate() {
+                let l = mesh.positions[c.vertices[k] as usize].distance(mesh.positions[c.vertices[k + 1] as usize]);
+                let me = &nb.edges[e as usize];
+                length += l;
+                angle += l * corners::interior_angle(me);
+                if me.convex {
+                    convex_len += l;
+                }
+            }
+            let e0 = &nb.edges[c.edges[0] as usize];
+            let mut faces = [nb.region_of[e0.tris[0] as usize], nb.region_of[e0.tris[1] as usize]];
+            faces.sort_unstable();
+            let pieces = c.pieces.iter().map(|p| EdgePiece { pivot: p.line.pivot, axis: p.line.axis, length: p.line.length }).collect();
+            let edge = BuildingEdge {
+                corners: [corner_of(first), corner_of(last)],
+                start: mesh.positions[first as usize],
+                end: mesh.positions[last as usize],
+                length,
+                dihedral_deg: if length > 0.0 { (angle / length).to_degrees() } else { f64::NAN },
+                convex: convex_len * 2.0 >= length,
+                faces,
+                pieces,
+            };
+            (edge, ci as u32)
+        })
+        .collect();
+    // Edges by their corners (none last), then by their start point.
+    let ek = |e: &BuildingEdge| (e.corners.map(|c| c.unwrap_or(u32::MAX)), key(e.start));
+    edges.sort_by(|a, b| ek(&a.0).cmp(&ek(&b.0)).then(a.1.cmp(&b.1)));
+    let mut edge_of_chain = vec![0u32; chain_list.len()];
+    for (i, (_, ci)) in edges.iter().enumerate() {
+        edge_of_chain[*ci as usize] = i as u32;
+    }
+    let snap = options.snap_angle_deg.to_radians();
+    let corners = raw
+        .iter()
+        .map(|c| {
+            let measured: Vec<DVec3> = c.incidences.iter().map(|x| x.direction.normalize()).collect();
+            let (directions, fit) = fit::fit_pyramid(&measured, snap);
+            let convex: Vec<bool> = c.incidences.iter().map(|x| x.convex).collect();
+            BuildingCorner {
+                skeleton: CornerSkeleton { top: c.top, edges: directions },
+                edges: c.incidences.iter().map(|x| edge_of_chain[x.chain as usize]).collect(),
+                re_entrant: convex.iter().any(|c| !c),
+                convex,
+                faces: c.faces.clone(),
+                fit,
+                ordered_by_fan: c.fan_ordered,
+            }
+        })
+        .collect();
+    let faces = faces::faces(mesh, nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
+    BuildingSkeleton { tolerance, size, corners, edges: edges.into_iter().map(|e| e.0).collect(), faces, repair: mesh.stats.clone() }
+}

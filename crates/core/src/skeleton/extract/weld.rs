@@ -1,0 +1,324 @@
+//! Repair of the soup before any topology (§3.1, §9.1 Fig. 9.2–9.3): vertices of
+//! different meshes within the tolerance become one vertex (this closes cracks), then
+//! degenerate and duplicated triangles go, then T-junctions (a vertex lying on another
+//! triangle's open edge) split that edge, so that neighbouring faces share edges.
+
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
+use glam::DVec3;
+
+/// A small multiplicative hasher for integer grid keys (lookups only; nothing is ever
+/// iterated in hash order, so output stays deterministic).
+#[derive(Default)]
+pub struct GridHasher(u64);
+
+impl Hasher for GridHasher {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(b as u64);
+        }
+    }
+    fn write_i64(&mut self, i: i64) {
+        self.write_u64(i as u64);
+    }
+    fn write_u64(&mut self, i: u64) {
+        self.0 = (self.0.rotate_left(5) ^ i).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+}
+
+pub type GridMap<V> = HashMap<[i64; 3], V, BuildHasherDefault<GridHasher>>;
+
+pub fn cell_of(p: DVec3, size: f64) -> [i64; 3] {
+    [(p.x / size).floor() as i64, (p.y / size).floor() as i64, (p.z / size).floor() as i64]
+}
+
+/// The mesh after repair: welded vertices and triangles that share edges.
+#[derive(Debug, Clone, Default)]
+pub struct Welded {
+    pub positions: Vec<DVec3>,
+    pub triangles: Vec<[u32; 3]>,
+    /// Per triangle, the soup triangle it comes from.
+    pub source: Vec<u32>,
+    pub stats: RepairStats,
+}
+
+#[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+pub struct RepairStats {
+    /// Soup vertices merged into another within the tolerance (§9.1 Fig. 9.2).
+    pub vertices_welded: usize,
+    pub degenerate_triangles: usize,
+    pub duplicate_triangles: usize,
+    /// Open edges split at a vertex of another triangle lying on them.
+    pub t_junctions: usize,
+    /// Triangles flipped to make the orientation consistent (§3.1).
+    pub triangles_flipped: usize,
+    pub pieces: usize,
+    pub closed_pieces: usize,
+    /// Edges with more than two triangles (not used for orientation or sharp edges).
+    pub non_manifold_edges: usize,
+}
+
+fn find(parent: &mut [u32], mut i: u32) -> u32 {
+    while parent[i as usize] != i {
+        let p = parent[parent[i as usize] as usize];
+        parent[i as usize] = p;
+        i = p;
+    }
+    i
+}
+
+/// Weld, clean and split the soup (`positions`, `triangles`) with tolerance `tol` (metres).
+pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], tol: f64) -> Welded {
+    let mut stats = RepairStats::default();
+    // 1. Weld: union of vertex pairs closer than tol (grid of cell size tol; each pair is
+    //    found from the cell of its lower-index vertex's neighbourhood).
+    let n = positions.len();
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    let mut grid: GridMap<Vec<u32>> = GridMap::default();
+    for (i, &p) in positions.iter().enumerate() {
+        let c = cell_of(p, tol);
+        for dx in -1..=1 {
+            for dy in -1..=1 {
+                for dz in -1..=1 {
+                    if let Some(list) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
+                        for &j in list {
+                            if positions[j as usize].distance_squared(p) <= tol * tol {
+                                let (ri, rj) = (find(&mut parent, i as u32), find(&mut parent, j));
+                                if ri != rj {
+                                    let (lo, hi) = (ri.min(rj), ri.max(rj));
+                                    parent[hi as usize] = lo;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        grid.entry(c).or_default().push(i as u32);
+    }
+    drop(grid);
+    // New vertex ids in order of first use by a triangle; position = mean of the cluster.
+    let mut new_id = vec![u32::MAX; n];
+    let mut sum: Vec<DVec3> = Vec::new();
+    let mut count: Vec<u32> = Vec::new();
+    let mut used = vec![false; n];
+    for t in triangles {
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    for v in 0..n {
+        if !used[v] {
+            continue;
+        }
+        let r = find(&mut parent, v as u32) as usize;
+        if new_id[r] == u32::MAX {
+            new_id[r] = sum.len() as u32;
+            sum.push(DVec3::ZERO);
+            count.push(0);
+        }
+        let id = new_id[r] as usize;
+        if v != r {
+            new_id[v] = new_id[r];
+        }
+        sum[id] += positions[v];
+        count[id] += 1;
+    }
+    let welded_positions: Vec<DVec3> = sum.iter().zip(&count).map(|(s, &c)| *s / c as f64).collect();
+    stats.vertices_welded = count.iter().map(|&c| c as usize - 1).sum();
+
+    // 2. Degenerate (a repeated vertex, or no height above its longest edge) and duplicate
+    //    (the same three vertices, in either winding) triangles go; the first one stays.
+    let mut tris: Vec<([u32; 3], u32)> = Vec::with_capacity(triangles.len());
+    for (k, t) in triangles.iter().enumerate() {
+        let t = t.map(|v| new_id[find(&mut parent, v) as usize]);
+        if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] || too_thin(&welded_positions, t, tol) {
+            stats.degenerate_triangles += 1;
+            continue;
+        }
+        tris.push((t, k as u32));
+    }
+    let mut keyed: Vec<([u32; 3], u32)> = tris
+        .iter()
+        .enumerate()
+        .map(|(i, (t, _))| {
+            let mut s = *t;
+            s.sort_unstable();
+            (s, i as u32)
+        })
+        .collect();
+    keyed.sort_unstable();
+    let mut keep = vec![true; tris.len()];
+    for w in keyed.windows(2) {
+        if w[0].0 == w[1].0 {
+            keep[w[1].1 as usize] = false;
+            stats.duplicate_triangles += 1;
+        }
+    }
+    let mut out = Welded { positions: welded_positions, ..Welded::default() };
+    for (i, (t, k)) in tris.into_iter().enumerate() {
+        if keep[i] {
+            out.triangles.push(t);
+            out.source.push(k);
+        }
+    }
+    // 3. T-junctions, a few passes (a triangle with vertices on two edges needs two).
+    for _pass in 0..3 {
+        let split = split_t_junctions(&mut out, tol);
+        stats.t_junctions += split;
+        if split == 0 {
+            break;
+        }
+    }
+    out.stats = stats;
+    out
+}
+
+fn too_thin(p: &[DVec3], t: [u32; 3], tol: f64) -> bool {
+    let [a, b, c] = t.map(|i| p[i as usize]);
+    let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+    let twice_area = (b - a).cross(c - a).length();
+    twice_area <= 1e-3 * tol * longest
+}
+
+/// Open edges (used by one triangle) sorted: (min, max, triangle, position in triangle).
+pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
+    let mut edges: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(triangles.len() * 3);
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            edges.push((a.min(b), a.max(b), t as u32, k as u8));
+        }
+    }
+    edges.sort_unstable();
+    let mut open = Vec::new();
+    let mut i = 0;
+    while i < edges.len() {
+        let mut j = i + 1;
+        while j < edges.len() && edges[j].0 == edges[i].0 && edges[j].1 == edges[i].1 {
+            j += 1;
+        }
+        if j - i == 1 {
+            open.push(edges[i]);
+        }
+        i = j;
+    }
+    open
+}
+
+/// Split every open edge at the open-edge vertices that lie on it (within tol, strictly
+/// inside). Returns the number of vertices inserted.
+fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
+    let open = open_edges(&mesh.triangles);
+    if open.is_empty() {
+        return 0;
+    }
+    let p = &mesh.positions;
+    let mut vertices: Vec<u32> = open.iter().flat_map(|e| [e.0, e.1]).collect();
+    vertices.sort_unstable();
+    vertices.dedup();
+    let mean_len = open.iter().map(|e| p[e.0 as usize].distance(p[e.1 as usize])).sum::<f64>() / open.len() as f64;
+    let cell = mean_len.max(tol * 4.0);
+    let mut grid: GridMap<Vec<u32>> = GridMap::default();
+    for &v in &vertices {
+        grid.entry(cell_of(p[v as usize], cell)).or_default().push(v);
+    }
+    // Per triangle: the edge (position k) to split and its inner vertices by parameter.
+    let mut splits: Vec<(u32, u8, Vec<(f64, u32)>)> = Vec::new();
+    for &(a, b, t, k) in &open {
+        let (pa, pb) = (p[a as usize], p[b as usize]);
+        let d = pb - pa;
+        let len2 = d.length_squared();
+        let lo = cell_of(pa.min(pb) - DVec3::splat(tol), cell);
+        let hi = cell_of(pa.max(pb) + DVec3::splat(tol), cell);
+        let cells = (hi[0] - lo[0] + 1) * (hi[1] - lo[1] + 1) * (hi[2] - lo[2] + 1);
+        if cells > 1_000_000 {
+            continue; // an absurdly long edge against a fine grid: leave it open
+        }
+        let mut inner: Vec<(f64, u32)> = Vec::new();
+        for x in lo[0]..=hi[0] {
+            for y in lo[1]..=hi[1] {
+                for z in lo[2]..=hi[2] {
+                    let Some(list) = grid.get(&[x, y, z]) else { continue };
+                    for &v in list {
+                        if v == a || v == b {
+                            continue;
+                        }
+                        let q = p[v as usize];
+                        let s = (q - pa).dot(d) / len2;
+                        if s * len2.sqrt() <= tol || (1.0 - s) * len2.sqrt() <= tol {
+                            continue;
+                        }
+                        if (pa + d * s).distance_squared(q) <= tol * tol {
+                            inner.push((s, v));
+                        }
+                    }
+                }
+            }
+        }
+        if !inner.is_empty() {
+            inner.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+            splits.push((t, k, inner));
+        }
+    }
+    // One edge per triangle and pass; the others wait for the next pass.
+    splits.sort_by_key(|s| (s.0, s.1));
+    splits.dedup_by_key(|s| s.0);
+    let mut inserted = 0;
+    for (t, k, inner) in splits {
+        let tri = mesh.triangles[t as usize];
+        let (k, src) = (k as usize, mesh.source[t as usize]);
+        let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        // Walk a → b in the triangle's winding; the inner vertices are sorted from min to max.
+        let mut chain: Vec<u32> = inner.iter().map(|x| x.1).collect();
+        if a > b {
+            chain.reverse();
+        }
+        inserted += chain.len();
+        let mut prev = a;
+        let mut first = true;
+        for &m in chain.iter().chain(std::iter::once(&b)) {
+            let new = [prev, m, c];
+            if first {
+                mesh.triangles[t as usize] = new;
+                first = false;
+            } else {
+                mesh.triangles.push(new);
+                mesh.source.push(src);
+            }
+            prev = m;
+        }
+    }
+    inserted
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cracked_pair_is_welded_and_duplicates_removed() {
+        let p = [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1e-5, 0.0, 0.0), DVec3::new(1.0, 1e-5, 0.0), DVec3::new(1.0, 1.0, 0.0)];
+        let t = [[0, 1, 2], [3, 5, 4], [2, 1, 0]];
+        let w = repair(&p, &t, 1e-4);
+        assert_eq!(w.positions.len(), 4);
+        assert_eq!(w.stats.vertices_welded, 2);
+        assert_eq!(w.stats.duplicate_triangles, 1);
+        assert_eq!(w.triangles.len(), 2);
+    }
+
+    #[test]
+    fn t_junction_splits_the_long_edge() {
+        // Big triangle below y = 0 edge (0,0)-(2,0); two small ones above meeting at (1,0).
+        let p = [DVec3::ZERO, DVec3::X * 2.0, DVec3::new(1.0, -1.0, 0.0), DVec3::X, DVec3::new(1.0, 1.0, 0.0)];
+        let t = [[0, 2, 1], [0, 3, 4], [3, 1, 4]];
+        let w = repair(&p, &t, 1e-6);
+        assert_eq!(w.stats.t_junctions, 1);
+        assert_eq!(w.triangles.len(), 4);
+        assert!(open_edges(&w.triangles).iter().all(|e| !(e.0 == 0 && e.1 == 3) && !(e.0 == 1 && e.1 == 3)));
+    }
+}
