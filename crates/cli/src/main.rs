@@ -2,7 +2,9 @@
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
+mod cmd_skeleton;
+
+const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -25,8 +27,10 @@ fn run(args: &[String]) -> Result<(), String> {
             let path = args.get(1).ok_or(USAGE)?;
             let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
             let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+            let _config = cmd_skeleton::resolve_config(_config, path)?;
             Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
         }
+        Some("skeleton") => cmd_skeleton::run(&args[1..]),
         _ => Err(USAGE.to_string()),
     }
 }

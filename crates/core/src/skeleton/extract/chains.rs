@@ -65,7 +65,8 @@ impl SharpGraph {
     }
 }
 
-pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_angle: f64) -> Vec<Chain> {
+/// `collinear`: the largest distance of a piece's vertices from its chord (metres).
+pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_angle: f64, collinear: f64) -> Vec<Chain> {
     let mut used = vec![false; edge_count];
     let mut out = Vec::new();
     let n = positions.len() as u32;
@@ -111,12 +112,12 @@ pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_
         }
     }
     for c in &mut out {
-        c.pieces = pieces(&c.vertices, positions, merge_angle);
+        c.pieces = pieces(&c.vertices, positions, merge_angle, collinear);
     }
     out
 }
 
-fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64) -> Vec<Piece> {
+fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64, collinear: f64) -> Vec<Piece> {
     let p: Vec<DVec3> = vertices.iter().map(|&v| positions[v as usize]).collect();
     let dirs: Vec<DVec3> = p.windows(2).map(|w| (w[1] - w[0]).normalize_or_zero()).collect();
     let cos_merge = merge_angle.cos();
@@ -124,7 +125,10 @@ fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64) -> Vec<Piece>
     let mut first = 0;
     while first < dirs.len() {
         let mut last = first + 1; // vertex index of the piece's end
-        while last < dirs.len() && dirs[first..last].iter().all(|d| d.dot(dirs[last]) >= cos_merge) {
+        while last < dirs.len()
+            && dirs[first..last].iter().all(|d| d.dot(dirs[last]) >= cos_merge)
+            && within_chord(&p[first..=last + 1], collinear)
+        {
             last += 1;
         }
         if let Some(mut line) = fit_line(&p[first..=last]) {
@@ -136,6 +140,16 @@ fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64) -> Vec<Piece>
         first = last;
     }
     out
+}
+
+/// True when every point lies within `collinear` of the chord from the first to the last.
+fn within_chord(p: &[DVec3], collinear: f64) -> bool {
+    let (a, b) = (p[0], p[p.len() - 1]);
+    let d = (b - a).normalize_or_zero();
+    p.iter().all(|&x| {
+        let r = x - a;
+        (r - d * r.dot(d)).length() <= collinear
+    })
 }
 
 #[cfg(test)]
@@ -150,12 +164,22 @@ mod tests {
             DVec3::new(a.cos(), a.sin(), 0.0)
         }).collect();
         let verts: Vec<u32> = (0..=12).collect();
-        let ps = pieces(&verts, &pos, 25f64.to_radians());
+        let ps = pieces(&verts, &pos, 25f64.to_radians(), 1.0);
         assert_eq!(ps.iter().map(|p| (p.first, p.last)).collect::<Vec<_>>(), vec![(0, 4), (4, 8), (8, 12)]);
         // A straight line with uneven vertices is one piece.
         let pos: Vec<DVec3> = [0.0, 0.1, 0.5, 3.0].iter().map(|&x| DVec3::new(x, 0.0, 0.0)).collect();
-        let ps = pieces(&[0, 1, 2, 3], &pos, 25f64.to_radians());
+        let ps = pieces(&[0, 1, 2, 3], &pos, 25f64.to_radians(), 1e-9);
         assert_eq!(ps.len(), 1);
         assert!((ps[0].line.axis - DVec3::X).length() < 1e-12);
+        // A long straight run continued by an arc: the arc does not bend the straight piece.
+        let mut pos: Vec<DVec3> = vec![DVec3::new(0.0, 0.0, -4.0)];
+        pos.extend((0..=6).map(|k| {
+            let a = (k as f64) * 7.5f64.to_radians();
+            DVec3::new(1.0 - a.cos(), 0.0, a.sin())
+        }));
+        let verts: Vec<u32> = (0..pos.len() as u32).collect();
+        let ps = pieces(&verts, &pos, 25f64.to_radians(), 1e-3);
+        assert_eq!((ps[0].first, ps[0].last), (0, 1));
+        assert!((ps[0].line.axis - DVec3::Z).length() < 1e-12);
     }
 }

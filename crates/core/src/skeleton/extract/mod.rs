@@ -34,6 +34,8 @@ pub const DEFAULT_TOLERANCE_FACTOR: f64 = 1e-4;
 pub const DEFAULT_SHARP_ANGLE_DEG: f64 = 30.0;
 /// Default merge angle of §9.1 ("the angle between any 2 vectors is less than 25°").
 pub const DEFAULT_MERGE_ANGLE_DEG: f64 = 25.0;
+/// Default collinearity tolerance of a piece relative to the weld tolerance.
+pub const DEFAULT_COLLINEAR_FACTOR: f64 = 10.0;
 /// Default snap angle of the pyramid fit (below building tolerances).
 pub const DEFAULT_SNAP_ANGLE_DEG: f64 = 0.25;
 
@@ -44,6 +46,9 @@ pub struct ExtractOptions {
     pub tolerance: Option<f64>,
     pub sharp_angle_deg: f64,
     pub merge_angle_deg: f64,
+    /// Largest distance of a straight piece's vertices from its chord, metres;
+    /// `None` = `DEFAULT_COLLINEAR_FACTOR` × the weld tolerance.
+    pub collinear_tolerance: Option<f64>,
     pub snap_angle_deg: f64,
 }
 
@@ -53,6 +58,7 @@ impl Default for ExtractOptions {
             tolerance: None,
             sharp_angle_deg: DEFAULT_SHARP_ANGLE_DEG,
             merge_angle_deg: DEFAULT_MERGE_ANGLE_DEG,
+            collinear_tolerance: None,
             snap_angle_deg: DEFAULT_SNAP_ANGLE_DEG,
         }
     }
@@ -111,6 +117,8 @@ pub struct EdgePiece {
     pub pivot: DVec3,
     pub axis: DVec3,
     pub length: f64,
+    /// Mesh edges in the piece.
+    pub segments: u32,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -165,7 +173,12 @@ pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingS
     neighbours::orient(&mut mesh);
     let nb = neighbours::neighbours(&mesh, options.sharp_angle_deg.to_radians());
     let graph = chains::SharpGraph::new(mesh.positions.len(), &nb.edges);
-    let chain_list = chains::chains(&graph, nb.edges.len(), &mesh.positions, options.merge_angle_deg.to_radians());
+    let collinear = match options.collinear_tolerance {
+        Some(c) if c.is_finite() && c > 0.0 => c,
+        Some(c) => return Err(invalid("collinear_tolerance", format!("{c} is not a positive length"))),
+        None => DEFAULT_COLLINEAR_FACTOR * tolerance,
+    };
+    let chain_list = chains::chains(&graph, nb.edges.len(), &mesh.positions, options.merge_angle_deg.to_radians(), collinear);
     let fan = corners::VertexFan::new(&mesh);
     let raw = corners::find_corners(&mesh, &nb, &graph, &chain_list, &fan);
     if raw.is_empty() {
@@ -216,7 +229,7 @@ fn assemble(
             let e0 = &nb.edges[c.edges[0] as usize];
             let mut faces = [nb.region_of[e0.tris[0] as usize], nb.region_of[e0.tris[1] as usize]];
             faces.sort_unstable();
-            let pieces = c.pieces.iter().map(|p| EdgePiece { pivot: p.line.pivot, axis: p.line.axis, length: p.line.length }).collect();
+            let pieces = c.pieces.iter().map(|p| EdgePiece { pivot: p.line.pivot, axis: p.line.axis, length: p.line.length, segments: (p.last - p.first) as u32 }).collect();
             let edge = BuildingEdge {
                 corners: [corner_of(first), corner_of(last)],
                 start: mesh.positions[first as usize],
