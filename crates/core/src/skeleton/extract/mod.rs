@@ -163,10 +163,10 @@ pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingS
         Some(t) => return Err(invalid("tolerance", format!("{t} is not a positive length"))),
         None => DEFAULT_TOLERANCE_FACTOR * size,
     };
-    if !(tolerance > 0.0) {
+    if tolerance.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err(SkeletonError::NoCorner("no corner: the model has no extent (all vertices coincide)".into()));
     }
-    let mut mesh = weld::repair(&soup.positions, &soup.triangles, tolerance);
+    let mut mesh = weld::repair(&soup.positions, &soup.triangles, &soup.triangle_polygon, tolerance);
     if mesh.triangles.is_empty() {
         return Err(SkeletonError::NoCorner("no corner: every face is degenerate at the weld tolerance".into()));
     }

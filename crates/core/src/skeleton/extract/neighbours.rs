@@ -219,7 +219,7 @@ mod tests {
         if flip_one {
             t[2] = [1, 3, 2];
         }
-        repair(&p, &t, 1e-6)
+        repair(&p, &t, &[0, 1, 2, 3], 1e-6)
     }
 
     #[test]

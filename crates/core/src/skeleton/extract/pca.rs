@@ -25,15 +25,15 @@ pub fn symmetric_eigen(m: DMat3) -> ([f64; 3], DMat3) {
             let c = 1.0 / (t * t + 1.0).sqrt();
             let s = t * c;
             // A ← Jᵀ A J with the rotation J in the (p, q) plane.
-            for k in 0..3 {
-                let (akp, akq) = (a[k][p], a[k][q]);
-                a[k][p] = c * akp - s * akq;
-                a[k][q] = s * akp + c * akq;
+            for col in a.iter_mut() {
+                let (akp, akq) = (col[p], col[q]);
+                col[p] = c * akp - s * akq;
+                col[q] = s * akp + c * akq;
             }
+            let (cp, cq) = (a[p], a[q]);
             for k in 0..3 {
-                let (apk, aqk) = (a[p][k], a[q][k]);
-                a[p][k] = c * apk - s * aqk;
-                a[q][k] = s * apk + c * aqk;
+                a[p][k] = c * cp[k] - s * cq[k];
+                a[q][k] = s * cp[k] + c * cq[k];
             }
             for row in v.iter_mut() {
                 let (vp, vq) = (row[p], row[q]);

@@ -71,8 +71,9 @@ fn find(parent: &mut [u32], mut i: u32) -> u32 {
     i
 }
 
-/// Weld, clean and split the soup (`positions`, `triangles`) with tolerance `tol` (metres).
-pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], tol: f64) -> Welded {
+/// Weld, clean and split the soup (`positions`, `triangles`, and per triangle its source
+/// polygon `polygon_of`) with tolerance `tol` (metres).
+pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], tol: f64) -> Welded {
     let mut stats = RepairStats::default();
     // 1. Weld: union of vertex pairs closer than tol (grid of cell size tol; each pair is
     //    found from the cell of its lower-index vertex's neighbourhood).
@@ -142,6 +143,35 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], tol: f64) -> Welded {
         }
         tris.push((t, k as u32));
     }
+    // A polygon with the same welded vertices as an earlier one is a duplicate even when
+    // it was triangulated differently (e.g. written in the opposite winding).
+    let mut polygon_vertices: Vec<(u32, u32)> = tris
+        .iter()
+        .flat_map(|(t, k)| {
+            let p = polygon_of.get(*k as usize).copied().unwrap_or(*k);
+            t.map(|v| (p, v))
+        })
+        .collect();
+    polygon_vertices.sort_unstable();
+    polygon_vertices.dedup();
+    let mut polygons: Vec<(Vec<u32>, u32)> = Vec::new();
+    for &(p, v) in &polygon_vertices {
+        match polygons.last_mut() {
+            Some((vs, q)) if *q == p => vs.push(v),
+            _ => polygons.push((vec![v], p)),
+        }
+    }
+    polygons.sort_unstable();
+    let mut duplicate_polygon: Vec<u32> = polygons.windows(2).filter(|w| w[0].0 == w[1].0).map(|w| w[1].1).collect();
+    duplicate_polygon.sort_unstable();
+    if !duplicate_polygon.is_empty() {
+        let before = tris.len();
+        tris.retain(|(_, k)| {
+            let p = polygon_of.get(*k as usize).copied().unwrap_or(*k);
+            duplicate_polygon.binary_search(&p).is_err()
+        });
+        stats.duplicate_triangles += before - tris.len();
+    }
     let mut keyed: Vec<([u32; 3], u32)> = tris
         .iter()
         .enumerate()
@@ -210,6 +240,9 @@ pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
     open
 }
 
+/// A triangle, the position of its edge to split, and the inner vertices by parameter.
+type EdgeSplit = (u32, u8, Vec<(f64, u32)>);
+
 /// Split every open edge at the open-edge vertices that lie on it (within tol, strictly
 /// inside). Returns the number of vertices inserted.
 fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
@@ -228,7 +261,7 @@ fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
         grid.entry(cell_of(p[v as usize], cell)).or_default().push(v);
     }
     // Per triangle: the edge (position k) to split and its inner vertices by parameter.
-    let mut splits: Vec<(u32, u8, Vec<(f64, u32)>)> = Vec::new();
+    let mut splits: Vec<EdgeSplit> = Vec::new();
     for &(a, b, t, k) in &open {
         let (pa, pb) = (p[a as usize], p[b as usize]);
         let d = pb - pa;
@@ -304,7 +337,7 @@ mod tests {
     fn cracked_pair_is_welded_and_duplicates_removed() {
         let p = [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1e-5, 0.0, 0.0), DVec3::new(1.0, 1e-5, 0.0), DVec3::new(1.0, 1.0, 0.0)];
         let t = [[0, 1, 2], [3, 5, 4], [2, 1, 0]];
-        let w = repair(&p, &t, 1e-4);
+        let w = repair(&p, &t, &[0, 1, 2], 1e-4);
         assert_eq!(w.positions.len(), 4);
         assert_eq!(w.stats.vertices_welded, 2);
         assert_eq!(w.stats.duplicate_triangles, 1);
@@ -316,9 +349,9 @@ mod tests {
         // Big triangle below y = 0 edge (0,0)-(2,0); two small ones above meeting at (1,0).
         let p = [DVec3::ZERO, DVec3::X * 2.0, DVec3::new(1.0, -1.0, 0.0), DVec3::X, DVec3::new(1.0, 1.0, 0.0)];
         let t = [[0, 2, 1], [0, 3, 4], [3, 1, 4]];
-        let w = repair(&p, &t, 1e-6);
+        let w = repair(&p, &t, &[0, 1, 2], 1e-6);
         assert_eq!(w.stats.t_junctions, 1);
         assert_eq!(w.triangles.len(), 4);
-        assert!(open_edges(&w.triangles).iter().all(|e| !(e.0 == 0 && e.1 == 3) && !(e.0 == 1 && e.1 == 3)));
+        assert!(!open_edges(&w.triangles).iter().any(|e| e.1 == 3 && e.0 <= 1));
     }
 }
