@@ -6,12 +6,13 @@ use cornerfold::config::{ExplicitSkeleton, ModelCorner};
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
 
-pub const USAGE: &str = "skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
+pub const USAGE: &str = "skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] [--timing]";
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut path: Option<&str> = None;
     let mut unit = Unit::M;
     let mut options = ExtractOptions::default();
+    let mut timing = false;
     let mut i = 0;
     while i < args.len() {
         match args[i].as_str() {
@@ -26,6 +27,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
                 options.tolerance = Some(t);
                 i += 2;
             }
+            "--timing" => {
+                timing = true;
+                i += 1;
+            }
             a if a.starts_with("--") => return Err(format!("unknown option {a}; usage: cornerfold {USAGE}")),
             a => {
                 if path.replace(a).is_some() {
@@ -36,20 +41,33 @@ pub fn run(args: &[String]) -> Result<(), String> {
         }
     }
     let path = path.ok_or(format!("usage: cornerfold {USAGE}"))?;
-    let skeleton = load(path, unit, &options)?;
+    let skeleton = load(path, unit, &options, timing)?;
     let json = serde_json::to_string_pretty(&skeleton).map_err(|e| format!("internal error: {e}"))?;
     println!("{json}");
     Ok(())
 }
 
-/// Read and extract a model file; errors name the file.
-pub fn load(path: &str, unit: Unit, options: &ExtractOptions) -> Result<BuildingSkeleton, String> {
+/// Read and extract a model file; errors name the file. `timing` prints the time of
+/// reading the OBJ and of the extraction to stderr (benchmarks).
+pub fn load(path: &str, unit: Unit, options: &ExtractOptions, timing: bool) -> Result<BuildingSkeleton, String> {
     let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
+    let clock = std::time::Instant::now();
     let soup = read_obj(&bytes, path, unit).map_err(|e| e.to_string())?;
+    let read = clock.elapsed();
     for w in &soup.warnings {
         eprintln!("cornerfold: {path}: line {}: warning: {}", w.line, w.message);
     }
-    extract(&soup, options).map_err(|e| format!("{path}: {e}"))
+    let clock = std::time::Instant::now();
+    let result = extract(&soup, options).map_err(|e| format!("{path}: {e}"));
+    if timing {
+        eprintln!(
+            "cornerfold: {path}: {} triangles; read {:.1} ms, extract {:.1} ms",
+            soup.triangles.len(),
+            read.as_secs_f64() * 1e3,
+            clock.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    result
 }
 
 /// The explicit skeleton of a configuration's model corner; `base` is the directory the
@@ -62,7 +80,7 @@ pub fn resolve(corner: &ModelCorner, base: &std::path::Path, config_file: &str) 
     let options = ExtractOptions { tolerance: corner.tolerance, ..ExtractOptions::default() };
     let path = base.join(&corner.model);
     let path = path.to_string_lossy();
-    let building = load(&path, unit, &options)?;
+    let building = load(&path, unit, &options, false)?;
     let found = building.corners.get(corner.corner as usize).ok_or_else(|| {
         format!("{config_file}: skeleton.corner: {} does not exist ({path} has {} corners)", corner.corner, building.corners.len())
     })?;

@@ -4,10 +4,9 @@
 use glam::DVec3;
 
 use super::neighbours::Neighbours;
-use super::weld::Welded;
 use super::BuildingFace;
 
-pub fn faces(mesh: &Welded, nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_angle: f64) -> Vec<BuildingFace> {
+pub fn faces(nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_angle: f64) -> Vec<BuildingFace> {
     let r = nb.region_count;
     let mut normal = vec![DVec3::ZERO; r];
     let mut area = vec![0.0; r];
@@ -23,19 +22,9 @@ pub fn faces(mesh: &Welded, nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u
             planar[reg as usize] = false;
         }
     }
-    // Directed half-edges (x, y, region); a boundary half-edge has no (y, x) in its region.
-    let mut half: Vec<(u32, u32, u32)> = Vec::with_capacity(mesh.triangles.len() * 3);
-    for (t, tri) in mesh.triangles.iter().enumerate() {
-        for k in 0..3 {
-            half.push((tri[k], tri[(k + 1) % 3], nb.region_of[t]));
-        }
-    }
-    half.sort_unstable();
     let mut boundary: Vec<Vec<(u32, u32)>> = vec![Vec::new(); r];
-    for &(x, y, reg) in &half {
-        if half.binary_search(&(y, x, reg)).is_err() {
-            boundary[reg as usize].push((x, y));
-        }
+    for &(reg, x, y) in &nb.boundary {
+        boundary[reg as usize].push((x, y));
     }
     (0..r)
         .map(|reg| BuildingFace {

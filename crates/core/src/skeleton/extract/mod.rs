@@ -35,7 +35,7 @@ pub const DEFAULT_SHARP_ANGLE_DEG: f64 = 30.0;
 /// Default merge angle of §9.1 ("the angle between any 2 vectors is less than 25°").
 pub const DEFAULT_MERGE_ANGLE_DEG: f64 = 25.0;
 /// Default collinearity tolerance of a piece relative to the weld tolerance.
-pub const DEFAULT_COLLINEAR_FACTOR: f64 = 10.0;
+pub const DEFAULT_COLLINEAR_FACTOR: f64 = 3.0;
 /// Default snap angle of the pyramid fit (below building tolerances).
 pub const DEFAULT_SNAP_ANGLE_DEG: f64 = 0.25;
 
@@ -268,6 +268,6 @@ fn assemble(
             }
         })
         .collect();
-    let faces = faces::faces(mesh, nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
+    let faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
     BuildingSkeleton { tolerance, size, corners, edges: edges.into_iter().map(|e| e.0).collect(), faces, repair: mesh.stats.clone() }
 }

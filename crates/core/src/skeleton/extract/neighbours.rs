@@ -35,6 +35,9 @@ pub struct Neighbours {
     /// open and non-manifold edges, ordered by their lowest triangle.
     pub region_of: Vec<u32>,
     pub region_count: usize,
+    /// Half-edges on a region's boundary (sharp, open or non-manifold edges), as
+    /// (region, from, to) in the winding of their triangle, sorted.
+    pub boundary: Vec<(u32, u32, u32)>,
 }
 
 struct HalfEdge {
@@ -166,9 +169,13 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
     let mut edges = Vec::new();
     let nt = mesh.triangles.len();
     let mut parent: Vec<u32> = (0..nt as u32).collect();
+    let mut boundary_tri: Vec<(u32, u32, u32)> = Vec::new(); // (triangle, from, to)
+    let directed = |e: &HalfEdge| if e.forward { (e.tri, e.lo, e.hi) } else { (e.tri, e.hi, e.lo) };
     for (i, j) in groups(&h) {
         if j - i != 2 || h[i].forward == h[i + 1].forward {
-            continue; // open, non-manifold, or (Möbius-like) inconsistent
+            // open, non-manifold, or (Möbius-like) inconsistent
+            boundary_tri.extend(h[i..j].iter().map(directed));
+            continue;
         }
         let (x, y) = (&h[i], &h[i + 1]);
         let (t_ab, t_ba) = if x.forward { (x.tri, y.tri) } else { (y.tri, x.tri) };
@@ -177,7 +184,10 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
         let other = mesh.triangles[t_ba as usize].iter().copied().find(|&v| v != x.lo && v != x.hi).unwrap_or(x.lo);
         let convex = (p[other as usize] - p[x.lo as usize]).dot(n1) < 0.0;
         let sharp = turn > sharp_angle;
-        if !sharp {
+        if sharp {
+            boundary_tri.push(directed(x));
+            boundary_tri.push(directed(y));
+        } else {
             let (ra, rb) = (find(&mut parent, t_ab), find(&mut parent, t_ba));
             if ra != rb {
                 parent[ra.max(rb) as usize] = ra.min(rb);
@@ -195,7 +205,9 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
         }
         region_of[t] = region_of[r];
     }
-    Neighbours { normals, areas, edges, region_of, region_count }
+    let mut boundary: Vec<(u32, u32, u32)> = boundary_tri.iter().map(|&(t, a, b)| (region_of[t as usize], a, b)).collect();
+    boundary.sort_unstable();
+    Neighbours { normals, areas, edges, region_of, region_count, boundary }
 }
 
 fn find(parent: &mut [u32], mut i: u32) -> u32 {

@@ -18,7 +18,14 @@ impl Hasher for GridHasher {
         self.0
     }
     fn write(&mut self, bytes: &[u8]) {
-        for &b in bytes {
+        // An `[i64; 3]` key arrives as its 24 bytes: mix 8 at a time.
+        let mut chunks = bytes.chunks_exact(8);
+        for c in &mut chunks {
+            let mut word = [0u8; 8];
+            word.copy_from_slice(c);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+        for &b in chunks.remainder() {
             self.write_u64(b as u64);
         }
     }
@@ -75,33 +82,41 @@ fn find(parent: &mut [u32], mut i: u32) -> u32 {
 /// polygon `polygon_of`) with tolerance `tol` (metres).
 pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], tol: f64) -> Welded {
     let mut stats = RepairStats::default();
-    // 1. Weld: union of vertex pairs closer than tol (grid of cell size tol; each pair is
-    //    found from the cell of its lower-index vertex's neighbourhood).
+    // 1. Weld: union of vertex pairs closer than tol. Grid of cell size 2·tol: a point's
+    //    partners lie in the 2×2×2 cells on its side of its own cell. Cells hold linked
+    //    lists (`head` per cell, `next` per vertex) so that no cell allocates.
     let n = positions.len();
     let mut parent: Vec<u32> = (0..n as u32).collect();
-    let mut grid: GridMap<Vec<u32>> = GridMap::default();
+    let cell = 2.0 * tol;
+    let mut head: GridMap<u32> = GridMap::default();
+    head.reserve(n);
+    let mut next = vec![u32::MAX; n];
     for (i, &p) in positions.iter().enumerate() {
-        let c = cell_of(p, tol);
-        for dx in -1..=1 {
-            for dy in -1..=1 {
-                for dz in -1..=1 {
-                    if let Some(list) = grid.get(&[c[0] + dx, c[1] + dy, c[2] + dz]) {
-                        for &j in list {
-                            if positions[j as usize].distance_squared(p) <= tol * tol {
-                                let (ri, rj) = (find(&mut parent, i as u32), find(&mut parent, j));
-                                if ri != rj {
-                                    let (lo, hi) = (ri.min(rj), ri.max(rj));
-                                    parent[hi as usize] = lo;
-                                }
+        let c = cell_of(p, cell);
+        let side = |k: usize, x: f64| if x - c[k] as f64 * cell < tol { -1 } else { 1 };
+        let s = [side(0, p.x), side(1, p.y), side(2, p.z)];
+        for dx in [0, s[0]] {
+            for dy in [0, s[1]] {
+                for dz in [0, s[2]] {
+                    let mut j = head.get(&[c[0] + dx, c[1] + dy, c[2] + dz]).copied().unwrap_or(u32::MAX);
+                    while j != u32::MAX {
+                        if positions[j as usize].distance_squared(p) <= tol * tol {
+                            let (ri, rj) = (find(&mut parent, i as u32), find(&mut parent, j));
+                            if ri != rj {
+                                let (lo, hi) = (ri.min(rj), ri.max(rj));
+                                parent[hi as usize] = lo;
                             }
                         }
+                        j = next[j as usize];
                     }
                 }
             }
         }
-        grid.entry(c).or_default().push(i as u32);
+        let h = head.entry(c).or_insert(u32::MAX);
+        next[i] = *h;
+        *h = i as u32;
     }
-    drop(grid);
+    drop(head);
     // New vertex ids in order of first use by a triangle; position = mean of the cluster.
     let mut new_id = vec![u32::MAX; n];
     let mut sum: Vec<DVec3> = Vec::new();
@@ -217,11 +232,12 @@ fn too_thin(p: &[DVec3], t: [u32; 3], tol: f64) -> bool {
 
 /// Open edges (used by one triangle) sorted: (min, max, triangle, position in triangle).
 pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
-    let mut edges: Vec<(u32, u32, u32, u8)> = Vec::with_capacity(triangles.len() * 3);
+    // One u64 key per half-edge (min << 32 | max) and its place (triangle × 3 + k).
+    let mut edges: Vec<(u64, u32)> = Vec::with_capacity(triangles.len() * 3);
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            edges.push((a.min(b), a.max(b), t as u32, k as u8));
+            edges.push((((a.min(b) as u64) << 32) | a.max(b) as u64, (t * 3 + k) as u32));
         }
     }
     edges.sort_unstable();
@@ -229,11 +245,12 @@ pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
     let mut i = 0;
     while i < edges.len() {
         let mut j = i + 1;
-        while j < edges.len() && edges[j].0 == edges[i].0 && edges[j].1 == edges[i].1 {
+        while j < edges.len() && edges[j].0 == edges[i].0 {
             j += 1;
         }
         if j - i == 1 {
-            open.push(edges[i]);
+            let (key, place) = edges[i];
+            open.push(((key >> 32) as u32, key as u32, place / 3, (place % 3) as u8));
         }
         i = j;
     }
