@@ -1,7 +1,31 @@
 //! Alignment (§6.2, §6.3, §9.2): edge composition at distance d, segment composition
 //! on the segment planes, and one feature collection per face.
+//!
+//! Frames: docs/ALGORITHM.md "Frames" and "Composition". A detail point (x, y) of edge i
+//! sits at `top + d·e_i + x·u1 + y·N_i` (`edge::place`); its envelope is split by the
+//! outward bisector of the axes (`edge::split_envelope`), the axis-1 part projected along
+//! e_i onto face i's segment plane, the axis-2 part onto face i−1's (`segment`); each
+//! face's two polylines are joined at their free ends (`join`) and become features
+//! (`features`).
 
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+use crate::config::Params;
+use crate::detail::Detail;
 use crate::error::ErrorKind;
+use crate::feature::FeatureCollection;
+use crate::skeleton::{Convexity, CornerSkeleton};
+
+mod edge;
+mod features;
+mod join;
+mod polyline;
+mod segment;
+
+pub use edge::{default_d, edge_composition, mirror_detail, outward_bisector, place};
+pub use features::{classify, ORIENTATION_TOLERANCE};
+pub use segment::project_point;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ComposeError {
@@ -9,6 +33,9 @@ pub enum ComposeError {
     Invalid { place: String, message: String },
     #[error("not implemented yet: {0}")]
     NotImplemented(&'static str),
+    /// A case the composition has no rule for yet, with the place it occurs.
+    #[error("{place}: not implemented yet: {what}")]
+    NotImplementedAt { place: String, what: String },
     #[error("internal error in composition (please file an issue): {0}")]
     Internal(String),
 }
@@ -17,19 +44,20 @@ impl ComposeError {
     pub fn kind(&self) -> ErrorKind {
         match self {
             ComposeError::Invalid { .. } => ErrorKind::BadInput,
-            ComposeError::NotImplemented(_) => ErrorKind::NotImplemented,
+            ComposeError::NotImplemented(_) | ComposeError::NotImplementedAt { .. } => ErrorKind::NotImplemented,
             ComposeError::Internal(_) => ErrorKind::Internal,
         }
     }
+
+    /// The same error with `prefix: ` in front of its place (the pipeline adds the file).
+    pub fn in_file(self, prefix: &str) -> ComposeError {
+        match self {
+            ComposeError::Invalid { place, message } => ComposeError::Invalid { place: format!("{prefix}: {place}"), message },
+            ComposeError::NotImplementedAt { place, what } => ComposeError::NotImplementedAt { place: format!("{prefix}: {place}"), what },
+            other => other,
+        }
+    }
 }
-
-use glam::DVec3;
-use serde::{Deserialize, Serialize};
-
-use crate::config::Params;
-use crate::detail::Detail;
-use crate::feature::FeatureCollection;
-use crate::skeleton::CornerSkeleton;
 
 /// The result of alignment: everything the contraction and the views need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -46,7 +74,82 @@ pub struct Composition {
     pub collections: Vec<FeatureCollection>,
 }
 
-/// Align one detail per edge with the corner skeleton (§6.2, §6.3, §9.2).
-pub fn compose(_skeleton: &CornerSkeleton, _details: &[Detail], _params: &Params) -> Result<Composition, ComposeError> {
-    Err(ComposeError::NotImplemented("composition"))
+/// Align one detail per edge with the corner skeleton (§6.2, §6.3, §9.2). `details[i]`
+/// is edge i's detail already instanced for θ_i (and mirrored if assigned so). Errors
+/// name the edge as `edge i (detail "NAME")`.
+pub fn compose(skeleton: &CornerSkeleton, details: &[Detail], params: &Params) -> Result<Composition, ComposeError> {
+    let labels: Vec<String> = details.iter().enumerate().map(|(i, d)| format!("edge {i} (detail \"{}\")", d.name)).collect();
+    compose_labelled(skeleton, details, &labels, params)
 }
+
+/// `compose` with a caller's name for each edge in errors (e.g. `assign[2] (detail "x")`).
+pub fn compose_labelled(skeleton: &CornerSkeleton, details: &[Detail], labels: &[String], params: &Params) -> Result<Composition, ComposeError> {
+    let n = skeleton.n();
+    if details.len() != n || labels.len() != n {
+        return Err(ComposeError::Invalid { place: "details".into(), message: format!("{} details for {n} edges: one per edge", details.len()) });
+    }
+    if !(params.t.is_finite() && params.t > 0.0) {
+        return Err(ComposeError::Invalid { place: "params.T".into(), message: format!("must be a positive length, found {}", params.t) });
+    }
+    let mut theta = Vec::with_capacity(n);
+    for i in 0..n {
+        match skeleton.convexity(i) {
+            Convexity::Convex => {}
+            Convexity::Flat => return Err(ComposeError::NotImplementedAt { place: labels[i].clone(), what: "a flat edge (θ = 180°): its two faces are one plane".into() }),
+            Convexity::Reentrant => {
+                return Err(ComposeError::NotImplementedAt {
+                    place: labels[i].clone(),
+                    what: format!("a re-entrant edge (θ = {:.4}° > 180°)", skeleton.theta(i).to_degrees()),
+                })
+            }
+        }
+        let th = skeleton.theta(i);
+        if (details[i].theta_deg - th.to_degrees()).abs() > 1e-6 {
+            return Err(ComposeError::Invalid {
+                place: labels[i].clone(),
+                message: format!("the detail is drawn for θ = {}°, the edge needs θ = {:.9}° (use its template instance)", details[i].theta_deg, th.to_degrees()),
+            });
+        }
+        theta.push(th);
+    }
+    let d = match params.d {
+        Some(d) if d.is_finite() && d > 0.0 => d,
+        Some(d) => return Err(ComposeError::Invalid { place: "params.d".into(), message: format!("must be a positive distance, found {d}") }),
+        None => {
+            let d = default_d(details);
+            if !(d.is_finite() && d > 0.0) {
+                return Err(ComposeError::Invalid { place: "details".into(), message: "all contour points lie at v0: no default d".into() });
+            }
+            d
+        }
+    };
+    let edge_comp = (0..n).map(|i| edge_composition(skeleton, i, d, &details[i])).collect();
+    let mut splits = Vec::with_capacity(n);
+    for i in 0..n {
+        splits.push(edge::split_envelope(&details[i], theta[i], i as u32, &labels[i])?);
+    }
+    let mut next_id = 0;
+    let mut collections = Vec::with_capacity(n);
+    for f in 0..n {
+        let right_edge = (f + 1) % n;
+        let left = segment::project_part(skeleton, f, f, d, &splits[f].0).reversed();
+        let right = segment::project_part(skeleton, right_edge, f, d, &splits[right_edge].1).reversed();
+        let joined = join::join(&left, &right, params.t).map_err(|why| ComposeError::Invalid {
+            place: format!("face {f} (between {} and {})", labels[f], labels[right_edge]),
+            message: format!("cannot join the free ends of the two details (Fig. 6.7): {why}"),
+        })?;
+        let joined = features::merge_collinear(joined);
+        let joints = (skeleton.joint_direction(f, f), skeleton.joint_direction(f, right_edge));
+        collections.push(features::collection(f as u32, d, joints, joined, &mut next_id));
+    }
+    Ok(Composition {
+        skeleton: skeleton.clone(),
+        d,
+        theta_deg: theta.iter().map(|t| t.to_degrees()).collect(),
+        edge_composition: edge_comp,
+        collections,
+    })
+}
+
+#[cfg(test)]
+mod tests;

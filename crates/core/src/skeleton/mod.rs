@@ -10,6 +10,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::ErrorKind;
 
+mod angles;
+mod corner;
+
+pub use angles::{Convexity, EdgeFrame, FLAT_SIN};
+pub use corner::NormalisedSkeleton;
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CornerSkeleton {
     pub top: DVec3,
@@ -64,6 +70,17 @@ impl FaceFrame {
     /// 3d position of the 2d point `p` in the segment plane at `s`.
     pub fn point(&self, s: f64, p: DVec2) -> DVec3 {
         self.top + (self.left + self.right) * (0.5 * s) + self.x_axis * p.x + self.normal * p.y
+    }
+
+    /// Unit normal of the segment planes: the in-face direction of the face's bisector.
+    pub fn plane_normal(&self) -> DVec3 {
+        (self.left + self.right).normalize()
+    }
+
+    /// 2d coordinates of a 3d point `q` of the segment plane at `s` (inverse of `point`).
+    pub fn coords(&self, s: f64, q: DVec3) -> DVec2 {
+        let r = q - self.top - (self.left + self.right) * (0.5 * s);
+        DVec2::new(r.dot(self.x_axis), r.dot(self.normal))
     }
 
     /// Half the base line length at `s` (negative beyond the top).

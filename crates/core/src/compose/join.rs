@@ -1,0 +1,184 @@
+//! Joining the free ends of a face's two polylines (§6.3, Fig. 6.7, Fig. 9.15).
+//!
+//! `left` runs from the left joint to edge i's free end A, `right` from edge i+1's free
+//! end B to the right joint. The joint points are never moved (they are shared with the
+//! neighbour faces). Candidates, tried in this order, the first valid one wins:
+//! 1. both ends horizontal and |h_A − h_B| ≤ T (Fig. 6.7 a): a uniform height, the
+//!    *higher* one first (so that no construction layer is cut), else the lower one;
+//!    the lower (higher) end segment moves to it, its neighbour vertex sliding along its
+//!    neighbour segment; the two end segments become one feature;
+//! 2. the two end segments' lines intersect (Fig. 9.15, Fig. 6.7 c): both are extended or
+//!    trimmed to the intersection;
+//! 3. a vertical step appended to the higher polyline (Fig. 6.7 b, d), at the higher free
+//!    end's x, else at the lower free end's x; the other end is extended or trimmed to it.
+//! A candidate is valid when every segment it touched is ≥ T and keeps its direction, the
+//! joined vertices lie above the base line (y > 0: Fig. 6.7 c/d's crossing of the base
+//! line is not buildable) and the whole polyline is simple.
+
+use glam::DVec2;
+
+use super::polyline::{first_self_intersection, Polyline, SegmentInfo};
+use crate::feature::FeatureOrientation;
+use crate::geom::{line_intersection, EPS_LEN};
+
+/// |dy|/|d| below which an end segment counts as horizontal when its class does not say.
+const HORIZONTAL_SIN: f64 = 1e-9;
+
+fn is_horizontal(p: &Polyline, k: usize) -> bool {
+    let (a, b) = p.segment(k);
+    p.segments[k].exact == Some(FeatureOrientation::Horizontal) || (b - a).y.abs() <= HORIZONTAL_SIN * (b - a).length()
+}
+
+/// The joined polyline, or the reasons why every candidate failed.
+pub(crate) fn join(left: &Polyline, right: &Polyline, t: f64) -> Result<Polyline, String> {
+    let m = left.segments.len();
+    let a = left.last();
+    let b = right.vertices[0];
+    let mut tried: Vec<(Polyline, Vec<usize>, Vec<usize>)> = Vec::new();
+    let mut reasons: Vec<String> = Vec::new();
+    let both_horizontal = is_horizontal(left, m - 1) && is_horizontal(right, 0);
+    if both_horizontal && (a.y - b.y).abs() <= t {
+        for h in [a.y.max(b.y), a.y.min(b.y)] {
+            match uniform(left, right, h) {
+                Ok(c) => tried.push(c),
+                Err(r) => reasons.push(r),
+            }
+        }
+    }
+    match intersection(left, right) {
+        Ok(c) => tried.push(c),
+        Err(r) => reasons.push(r),
+    }
+    let higher_is_left = a.y >= b.y;
+    for x in if higher_is_left { [a.x, b.x] } else { [b.x, a.x] } {
+        match step(left, right, higher_is_left, x) {
+            Ok(c) => tried.push(c),
+            Err(r) => reasons.push(r),
+        }
+    }
+    for (candidate, touched, moved) in tried {
+        match validate(&candidate, &touched, &moved, t) {
+            Ok(()) => return Ok(candidate),
+            Err(r) => reasons.push(r),
+        }
+    }
+    Err(reasons.join("; "))
+}
+
+/// Point on the line through `p` with direction `dir` at height `h`.
+fn at_height(p: DVec2, dir: DVec2, h: f64) -> Option<DVec2> {
+    if dir.y.abs() <= HORIZONTAL_SIN * dir.length() {
+        return None;
+    }
+    Some(p + dir * ((h - p.y) / dir.y))
+}
+
+fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+    let m = left.segments.len();
+    let mut lv = left.vertices.clone();
+    let mut rv = right.vertices.clone();
+    if (lv[m].y - h).abs() > EPS_LEN {
+        if m < 2 {
+            return Err(format!("height {h:.6}: the left end segment starts at the joint and cannot move"));
+        }
+        let (p, q) = left.segment(m - 2);
+        lv[m - 1] = at_height(p, q - p, h).ok_or("height: the left neighbour segment is horizontal")?;
+        lv[m].y = h;
+    }
+    if (rv[0].y - h).abs() > EPS_LEN {
+        if right.segments.len() < 2 {
+            return Err(format!("height {h:.6}: the right end segment ends at the joint and cannot move"));
+        }
+        let (p, q) = right.segment(1);
+        rv[1] = at_height(p, q - p, h).ok_or("height: the right neighbour segment is horizontal")?;
+        rv[0].y = h;
+    }
+    // One feature from the left polyline's last inner vertex to the right's first: its
+    // descriptor is the longer end segment's (ties: the left one).
+    let left_len = (lv[m] - lv[m - 1]).length();
+    let right_len = (rv[1] - rv[0]).length();
+    let mut merged = if right_len > left_len { right.segments[0].clone() } else { left.segments[m - 1].clone() };
+    merged.exact = Some(FeatureOrientation::Horizontal);
+    if (rv[1] - lv[m - 1]).x <= 0.0 {
+        return Err(format!("height {h:.6}: the free ends overlap beyond their end segments"));
+    }
+    let mut vertices = lv[..m].to_vec();
+    vertices.extend_from_slice(&rv[1..]);
+    let mut segments: Vec<SegmentInfo> = left.segments[..m - 1].to_vec();
+    segments.push(merged);
+    segments.extend_from_slice(&right.segments[1..]);
+    let touched = (m.saturating_sub(2)..=m).filter(|&k| k < segments.len()).collect();
+    Ok((Polyline { vertices, segments }, touched, vec![m - 1, m]))
+}
+
+fn intersection(left: &Polyline, right: &Polyline) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+    let m = left.segments.len();
+    let (l0, l1) = left.segment(m - 1);
+    let (r0, r1) = right.segment(0);
+    let p = line_intersection(l0, l1 - l0, r0, r1 - r0).ok_or("intersection: the end segments are parallel")?;
+    if (p - l0).dot(l1 - l0) <= 0.0 || (r1 - p).dot(r1 - r0) <= 0.0 {
+        return Err("intersection: it lies behind an end segment".into());
+    }
+    let mut vertices = left.vertices[..m].to_vec();
+    vertices.push(p);
+    vertices.extend_from_slice(&right.vertices[1..]);
+    let mut segments = left.segments.clone();
+    segments.extend_from_slice(&right.segments);
+    Ok((Polyline { vertices, segments }, vec![m - 1, m], vec![m]))
+}
+
+fn step(left: &Polyline, right: &Polyline, higher_is_left: bool, x: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+    let m = left.segments.len();
+    let (l0, l1) = left.segment(m - 1);
+    let (r0, r1) = right.segment(0);
+    let at_x = |p: DVec2, dir: DVec2| -> Option<DVec2> {
+        if dir.x.abs() <= HORIZONTAL_SIN * dir.length() {
+            return ((p.x - x).abs() <= EPS_LEN).then_some(p);
+        }
+        Some(p + dir * ((x - p.x) / dir.x))
+    };
+    let new_a = at_x(l0, l1 - l0).ok_or("step: the left end segment is vertical")?;
+    let new_b = at_x(r1, r0 - r1).ok_or("step: the right end segment is vertical")?;
+    if (new_a - l0).dot(l1 - l0) <= 0.0 || (r1 - new_b).dot(r1 - r0) <= 0.0 {
+        return Err(format!("step at x = {x:.6}: an end segment would reverse"));
+    }
+    let (high, low) = if higher_is_left { (new_a, new_b) } else { (new_b, new_a) };
+    if high.y <= low.y {
+        return Err(format!("step at x = {x:.6}: the higher end is not above the lower one there"));
+    }
+    let owner_info = if higher_is_left { &left.segments[m - 1] } else { &right.segments[0] };
+    let step_info = SegmentInfo {
+        owner: owner_info.owner,
+        source: None,
+        fixed_shape: None,
+        parent: None,
+        child: None,
+        significant: false,
+        exact: Some(FeatureOrientation::Vertical),
+        detail_class: None,
+    };
+    let mut vertices = left.vertices[..m].to_vec();
+    vertices.push(new_a);
+    vertices.push(new_b);
+    vertices.extend_from_slice(&right.vertices[1..]);
+    let mut segments = left.segments.clone();
+    segments.push(step_info);
+    segments.extend_from_slice(&right.segments);
+    Ok((Polyline { vertices, segments }, vec![m - 1, m, m + 1], vec![m, m + 1]))
+}
+
+fn validate(p: &Polyline, touched: &[usize], moved: &[usize], t: f64) -> Result<(), String> {
+    for &k in touched {
+        let (a, b) = p.segment(k);
+        if (b - a).length() < t {
+            return Err(format!("a joined segment would be {:.6} long, shorter than T = {t}", (b - a).length()));
+        }
+    }
+    if moved.iter().any(|&k| p.vertices[k].y <= 0.0) {
+        return Err("a joined free end would reach the base line (Fig. 6.7 c/d)".into());
+    }
+    if let Some((a, b)) = first_self_intersection(p, EPS_LEN) {
+        return Err(format!("the joined polyline would cross itself (segments {a} and {b})"));
+    }
+    Ok(())
+}

@@ -1,0 +1,154 @@
+//! Hand-checked compositions on the cube corner (SPEC's worked example and Fig. 6.7).
+
+use glam::{DVec2, DVec3};
+
+use super::*;
+use crate::feature::FeatureOrientation;
+
+/// A uniform layer of thickness `t` outside both axes for the axes angle θ: the line
+/// y = t and the line parallel to axis 2 at distance t outside it, with free ends `len`
+/// along each axis. Built through serde so that added descriptor fields keep defaults.
+pub(crate) fn layer(name: &str, theta_deg: f64, t: f64, len: f64) -> Detail {
+    let th = theta_deg.to_radians();
+    let corner = DVec2::new(-t * (1.0 + th.cos()) / th.sin(), t);
+    let end2 = corner + DVec2::new(th.cos(), -th.sin()) * len;
+    serde_json::from_value(serde_json::json!({
+        "name": name,
+        "theta_deg": theta_deg,
+        "contours": [{
+            "points": [[len, t], [corner.x, corner.y], [end2.x, end2.y]],
+            "segments": [{"orientation": "="}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail")
+}
+
+pub(crate) fn cube() -> CornerSkeleton {
+    CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] }
+}
+
+fn params(d: f64) -> Params {
+    Params { d: Some(d), ..Params::default() }
+}
+
+#[test]
+fn cube_with_uniform_layer_is_one_jc_feature_per_face() {
+    // SPEC worked example: joint points (−d−t, t, t) etc., length √2·(d + 2t).
+    let (d, t) = (2.0, 0.3);
+    let details: Vec<_> = (0..3).map(|_| layer("layer", 90.0, t, 0.5)).collect();
+    let c = compose(&cube(), &details, &params(d)).unwrap();
+    assert_eq!(c.collections.len(), 3);
+    let joints = [DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t)];
+    for (f, col) in c.collections.iter().enumerate() {
+        assert_eq!(col.features.len(), 1, "face {f}: {:?}", col.vertices);
+        let feat = &col.features[0];
+        assert_eq!(feat.descriptor.orientation, FeatureOrientation::Horizontal);
+        assert!(feat.descriptor.joint_continuity);
+        let (a, b) = (col.vertices[0], col.vertices[1]);
+        assert!((a.y - t).abs() < 1e-12 && (b.y - t).abs() < 1e-12);
+        assert!(((b - a).length() - 2f64.sqrt() * (d + 2.0 * t)).abs() < 1e-12);
+        let frame = c.skeleton.face_frame(f);
+        assert!((frame.point(d, a) - joints[f]).length() < 1e-12, "face {f} left joint {}", frame.point(d, a));
+        assert!((frame.point(d, b) - joints[(f + 1) % 3]).length() < 1e-12, "face {f} right joint {}", frame.point(d, b));
+    }
+    let ids: Vec<u32> = c.collections.iter().flat_map(|c| c.features.iter().map(|f| f.id)).collect();
+    assert_eq!(ids, vec![0, 1, 2]);
+    assert_eq!(c.theta_deg, vec![90.0; 3]);
+}
+
+#[test]
+fn default_d_is_the_enclosing_diameter() {
+    let details: Vec<_> = (0..3).map(|_| layer("layer", 90.0, 0.3, 0.4)).collect();
+    // farthest point: (0.4, 0.3) → radius 0.5
+    let c = compose(&cube(), &details, &Params::default()).unwrap();
+    assert!((c.d - 1.0).abs() < 1e-12);
+}
+
+#[test]
+fn edge_composition_places_axis_2_on_u2() {
+    let k = cube();
+    let d = 2.0;
+    // axis 2 of edge 0 at θ = 90° is (0, −1): it must run along −z in face 2 (y = 0).
+    let p = place(&k, 0, d, DVec2::new(0.0, -1.0));
+    assert!((p - DVec3::new(-d, 0.0, -1.0)).length() < 1e-12, "{p}");
+    let q = place(&k, 0, d, DVec2::new(1.0, 0.5));
+    assert!((q - DVec3::new(-d, -1.0, 0.5)).length() < 1e-12, "{q}");
+}
+
+#[test]
+fn different_heights_get_a_step_on_the_higher_polyline() {
+    // Face 0 gets edge 0's layer at 0.3 and edge 1's at 0.1: |Δh| > T, so a vertical
+    // step at the higher (left) free end x = −a/2 + 0.5·√2 (Fig. 6.7 b).
+    let d = 2.0;
+    let details = vec![layer("thick", 90.0, 0.3, 0.5), layer("thin", 90.0, 0.1, 0.5), layer("thick", 90.0, 0.3, 0.5)];
+    let c = compose(&cube(), &details, &params(d)).unwrap();
+    let col = &c.collections[0];
+    let half_a = d * std::f64::consts::FRAC_1_SQRT_2;
+    let s2 = 2f64.sqrt();
+    // joint lines lean outward: x grows by √2 per unit height (tan φ = 1/√2)
+    let expect = [
+        DVec2::new(-half_a - 0.3 * s2, 0.3),
+        DVec2::new(-half_a + 0.5 * s2, 0.3),
+        DVec2::new(-half_a + 0.5 * s2, 0.1),
+        DVec2::new(half_a + 0.1 * s2, 0.1),
+    ];
+    assert_eq!(col.vertices.len(), 4, "{:?}", col.vertices);
+    for (v, e) in col.vertices.iter().zip(expect) {
+        assert!((*v - e).length() < 1e-12, "{v} vs {e}");
+    }
+    let o: Vec<_> = col.features.iter().map(|f| f.descriptor.orientation).collect();
+    assert_eq!(o, vec![FeatureOrientation::Horizontal, FeatureOrientation::Vertical, FeatureOrientation::Horizontal]);
+    let owners: Vec<_> = col.features.iter().map(|f| f.owner_edge).collect();
+    assert_eq!(owners, vec![0, 0, 1]);
+    assert!(col.features[0].descriptor.joint_continuity && col.features[2].descriptor.joint_continuity);
+    assert!(!col.features[1].descriptor.joint_continuity);
+}
+
+#[test]
+fn heights_within_t_adopt_the_higher_one() {
+    // 0.300 and 0.305 differ by less than T = 0.01: one feature at 0.305 … but both end
+    // segments start at their joints, so neither can move: a step of 0.005 < T is not
+    // buildable either, and the join reports it.
+    let d = 2.0;
+    let details = vec![layer("a", 90.0, 0.3, 0.5), layer("b", 90.0, 0.305, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let e = compose(&cube(), &details, &params(d)).unwrap_err();
+    assert!(e.to_string().contains("face 0"), "{e}");
+    assert_eq!(e.kind(), ErrorKind::BadInput);
+}
+
+#[test]
+fn mirroring_swaps_the_axes() {
+    let det = layer("l", 90.0, 0.3, 0.5);
+    let m = mirror_detail(&det);
+    // The reflection across the bisector (1, −1)/√2 maps (x, y) to (−y, −x): the axis-1
+    // free end (0.5, 0.3) becomes (−0.3, −0.5) and goes last; the axis-2 free end
+    // (−0.3, −0.2) becomes (0.2, 0.3) and goes first.
+    let pts = &m.contours[0].points;
+    assert!((pts[2] - DVec2::new(-0.3, -0.5)).length() < 1e-12, "{pts:?}");
+    assert!((pts[0] - DVec2::new(0.2, 0.3)).length() < 1e-12, "{pts:?}");
+    assert_eq!(m.contours[0].segments[0].orientation, crate::detail::Orientation::ParallelAxis1);
+    assert_eq!(m.contours[0].segments[1].orientation, crate::detail::Orientation::ParallelAxis2);
+    let back = mirror_detail(&m);
+    for (p, q) in back.contours[0].points.iter().zip(&det.contours[0].points) {
+        assert!((*p - *q).length() < 1e-12);
+    }
+}
+
+#[test]
+fn a_detail_that_misses_the_bisector_is_named() {
+    let mut det = layer("short", 90.0, 0.3, 0.5);
+    // keep only the axis-1 layer, far from the corner: the bisector ray never meets it
+    det.contours[0].points = vec![DVec2::new(0.5, 0.3), DVec2::new(0.2, 0.3)];
+    det.contours[0].segments.truncate(1);
+    let details = vec![det, layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
+    let s = e.to_string();
+    assert!(s.contains("edge 0 (detail \"short\"): contours[0]") && s.contains("0 times"), "{s}");
+}
+
+#[test]
+fn a_detail_for_another_theta_is_refused() {
+    let details = vec![layer("a", 60.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
+    assert!(e.to_string().contains("edge 0"), "{e}");
+}

@@ -1,0 +1,191 @@
+//! Building a corner skeleton from what a user wrote (§6.1): validation and the
+//! normalisation of the cyclic order.
+//!
+//! Convention (docs/ALGORITHM.md "Frames"): the edges wind counter-clockwise around the
+//! *outward* direction `w = −normalize(Σ e_k)` (right-hand rule), so that for a convex
+//! corner `e_i × e_{i+1}` points out of the building. A list that winds the other way
+//! is the same corner: it is reversed (edge 0 stays first) and the caller gets the
+//! permutation so that per-edge assignments follow their edge.
+
+use glam::DVec3;
+
+use super::{CornerSkeleton, SkeletonError};
+use crate::config::SkeletonSpec;
+
+/// Two unit directions closer than this are the same direction.
+const SAME_DIRECTION: f64 = 1e-9;
+/// A direction vector shorter than this is "zero length".
+const ZERO_LENGTH: f64 = 1e-12;
+/// |sin| below which three directions are taken as coplanar, or a face as flat.
+const COPLANAR: f64 = 1e-9;
+
+fn invalid(place: impl Into<String>, message: impl Into<String>) -> SkeletonError {
+    SkeletonError::Invalid { place: place.into(), message: message.into() }
+}
+
+/// A validated skeleton and, for each of its edges, the index of that edge in the
+/// list as given (`order[i]` = given index of normalised edge `i`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct NormalisedSkeleton {
+    pub skeleton: CornerSkeleton,
+    pub order: Vec<usize>,
+}
+
+impl CornerSkeleton {
+    /// Validate and normalise a skeleton written in a configuration. Places are named
+    /// `skeleton.top`, `skeleton.edges`, `skeleton.edges[k]` (k as given).
+    pub fn from_spec(spec: &SkeletonSpec) -> Result<NormalisedSkeleton, SkeletonError> {
+        let top = DVec3::from_array(spec.top);
+        let edges: Vec<DVec3> = spec.edges.iter().map(|e| DVec3::from_array(*e)).collect();
+        CornerSkeleton::normalised(top, &edges)
+    }
+
+    /// Validate and normalise: any positive lengths, either cyclic direction.
+    pub fn normalised(top: DVec3, edges: &[DVec3]) -> Result<NormalisedSkeleton, SkeletonError> {
+        if !top.is_finite() {
+            return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
+        }
+        let n = edges.len();
+        if n < 3 {
+            return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
+        }
+        let mut unit = Vec::with_capacity(n);
+        for (k, e) in edges.iter().enumerate() {
+            if !e.is_finite() {
+                return Err(invalid(format!("skeleton.edges[{k}]"), "coordinates must be finite numbers (no NaN or infinity)"));
+            }
+            let len = e.length();
+            if !(len > ZERO_LENGTH) || !len.is_finite() {
+                return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction has zero length"));
+            }
+            unit.push(*e / len);
+        }
+        for a in 0..n {
+            for b in a + 1..n {
+                if (unit[a] - unit[b]).length() < SAME_DIRECTION {
+                    return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
+                }
+            }
+        }
+        check_not_coplanar(&unit)?;
+        let order = cyclic_order(&unit)?;
+        let skeleton = CornerSkeleton { top, edges: order.iter().map(|&k| unit[k]).collect() };
+        for i in 0..n {
+            let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % n]);
+            if lambda.sin() < COPLANAR {
+                return Err(invalid(
+                    format!("skeleton.edges[{}], skeleton.edges[{}]", order[i], order[(i + 1) % n]),
+                    format!("the face between these edges is degenerate (face angle {:.6}°)", lambda.to_degrees()),
+                ));
+            }
+        }
+        Ok(NormalisedSkeleton { skeleton, order })
+    }
+}
+
+/// All edges in one plane (or on one line) span no corner.
+fn check_not_coplanar(unit: &[DVec3]) -> Result<(), SkeletonError> {
+    // The pair with the largest cross product defines the candidate plane.
+    let mut best = (0, 1, 0.0);
+    for a in 0..unit.len() {
+        for b in a + 1..unit.len() {
+            let c = unit[a].cross(unit[b]).length();
+            if c > best.2 {
+                best = (a, b, c);
+            }
+        }
+    }
+    if best.2 < COPLANAR {
+        return Err(invalid("skeleton.edges", "all edges lie on one line: they span no corner"));
+    }
+    let normal = unit[best.0].cross(unit[best.1]) / best.2;
+    if unit.iter().all(|e| e.dot(normal).abs() < COPLANAR) {
+        return Err(invalid("skeleton.edges", "all edges lie in one plane: they span no corner"));
+    }
+    Ok(())
+}
+
+/// The permutation that makes the edges wind once counter-clockwise around the outward
+/// direction; an error when they do not wind exactly once in either direction.
+fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
+    let n = unit.len();
+    let sum: DVec3 = unit.iter().copied().sum();
+    if sum.length() < SAME_DIRECTION {
+        return Err(invalid("skeleton.edges", "the edges have no mean direction (they surround the top on all sides)"));
+    }
+    let outward = -sum.normalize();
+    let projected: Vec<_> = unit.iter().map(|e| *e - outward * e.dot(outward)).collect();
+    for (k, p) in projected.iter().enumerate() {
+        if p.length() < COPLANAR {
+            return Err(invalid(format!("skeleton.edges[{k}]"), "points along the corner's mean direction: the cyclic order is undefined"));
+        }
+    }
+    let mut total = 0.0;
+    let mut sign = 0.0;
+    for k in 0..n {
+        let (p, q) = (projected[k], projected[(k + 1) % n]);
+        let step = p.cross(q).dot(outward).atan2(p.dot(q));
+        if step.abs() < COPLANAR || std::f64::consts::PI - step.abs() < COPLANAR || (sign != 0.0 && step.signum() != sign) {
+            return Err(invalid(
+                format!("skeleton.edges[{}]", (k + 1) % n),
+                "edges not in cyclic order: seen from outside, the edges must wind once around the corner's mean direction",
+            ));
+        }
+        sign = step.signum();
+        total += step;
+    }
+    let turns = total / std::f64::consts::TAU;
+    if (turns.abs() - 1.0).abs() > 1e-6 {
+        return Err(invalid(
+            "skeleton.edges",
+            format!("edges not in cyclic order: they wind {:.0} times around the corner's mean direction instead of once", turns.abs()),
+        ));
+    }
+    if total > 0.0 {
+        Ok((0..n).collect())
+    } else {
+        Ok(std::iter::once(0).chain((1..n).rev()).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(edges: &[[f64; 3]]) -> SkeletonSpec {
+        SkeletonSpec { top: [0.0; 3], edges: edges.to_vec() }
+    }
+
+    #[test]
+    fn cube_keeps_its_order_and_reversed_cube_is_normalised() {
+        let k = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -2., 0.], [0., 0., -3.]])).unwrap();
+        assert_eq!(k.order, vec![0, 1, 2]);
+        assert!((k.skeleton.edges[1] + DVec3::Y).length() < 1e-15);
+        let r = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., -1.], [0., -1., 0.]])).unwrap();
+        assert_eq!(r.order, vec![0, 2, 1]);
+        assert_eq!(r.skeleton.edges, k.skeleton.edges);
+    }
+
+    fn place_of(e: SkeletonError) -> String {
+        match e {
+            SkeletonError::Invalid { place, .. } => place,
+            other => panic!("unexpected {other:?}"),
+        }
+    }
+
+    #[test]
+    fn bad_skeletons_name_the_place() {
+        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.]])).unwrap_err()), "skeleton.edges");
+        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., f64::NAN, 0.], [0., 0., -1.]])).unwrap_err()), "skeleton.edges[1]");
+        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., 0.], [0., 0., -1.]])).unwrap_err()), "skeleton.edges[1]");
+        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [-2., 0., 0.]])).unwrap_err()), "skeleton.edges[2]");
+        // coplanar: three directions in the plane z = 0
+        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [1., 1., 0.]])).unwrap_err()), "skeleton.edges");
+        // a square pyramid listed as 0, 2, 1, 3: crosses itself
+        let e = CornerSkeleton::from_spec(&spec(&[[1., 0., -1.], [-1., 0., -1.], [0., 1., -1.], [0., -1., -1.]])).unwrap_err();
+        assert!(e.to_string().contains("cyclic order"), "{e}");
+        let mut s = spec(&[[-1., 0., 0.], [0., -1., 0.], [0., 0., -1.]]);
+        s.top[2] = f64::INFINITY;
+        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.top");
+    }
+}
