@@ -2,7 +2,9 @@
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
+mod cmd_compose;
+
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -21,6 +23,7 @@ fn run(args: &[String]) -> Result<(), String> {
             println!("cornerfold {}", cornerfold::VERSION);
             Ok(())
         }
+        Some("compose") => cmd_compose::run(&args[1..]),
         Some("solve") => {
             let path = args.get(1).ok_or(USAGE)?;
             let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;

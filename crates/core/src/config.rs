@@ -5,6 +5,10 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::ErrorKind;
 
+mod resolve;
+
+pub use resolve::{resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX};
+
 pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
 
 /// Score fields of §7.1.2 (x from the face's medial axis, y from the base line).
@@ -182,6 +186,26 @@ impl ConfigError {
 
 /// Parse a configuration from bytes; `file` names it in errors.
 pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, ConfigError> {
+    // The version first: a document of another version may not even have our shape.
+    if let Ok(serde_json::Value::Object(map)) = serde_json::from_slice::<serde_json::Value>(bytes) {
+        match map.get("format") {
+            Some(serde_json::Value::String(f)) if f == CORNER_FORMAT => {}
+            Some(other) => {
+                return Err(ConfigError::Invalid {
+                    file: file.to_string(),
+                    place: "format".into(),
+                    message: format!("expected \"{CORNER_FORMAT}\", found {other}"),
+                })
+            }
+            None => {
+                return Err(ConfigError::Invalid {
+                    file: file.to_string(),
+                    place: "format".into(),
+                    message: format!("missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""),
+                })
+            }
+        }
+    }
     let config: CornerConfig = serde_json::from_slice(bytes).map_err(|e| ConfigError::Invalid {
         file: file.to_string(),
         place: format!("line {}, column {}", e.line(), e.column()),

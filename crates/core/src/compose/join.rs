@@ -11,6 +11,7 @@
 //!    trimmed to the intersection;
 //! 3. a vertical step appended to the higher polyline (Fig. 6.7 b, d), at the higher free
 //!    end's x, else at the lower free end's x; the other end is extended or trimmed to it.
+//!
 //! A candidate is valid when every segment it touched is ≥ T and keeps its direction, the
 //! joined vertices lie above the base line (y > 0: Fig. 6.7 c/d's crossing of the base
 //! line is not buildable) and the whole polyline is simple.

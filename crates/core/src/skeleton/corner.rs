@@ -10,7 +10,7 @@
 use glam::DVec3;
 
 use super::{CornerSkeleton, SkeletonError};
-use crate::config::SkeletonSpec;
+use crate::config::ExplicitSkeleton;
 
 /// Two unit directions closer than this are the same direction.
 const SAME_DIRECTION: f64 = 1e-9;
@@ -34,7 +34,7 @@ pub struct NormalisedSkeleton {
 impl CornerSkeleton {
     /// Validate and normalise a skeleton written in a configuration. Places are named
     /// `skeleton.top`, `skeleton.edges`, `skeleton.edges[k]` (k as given).
-    pub fn from_spec(spec: &SkeletonSpec) -> Result<NormalisedSkeleton, SkeletonError> {
+    pub fn from_spec(spec: &ExplicitSkeleton) -> Result<NormalisedSkeleton, SkeletonError> {
         let top = DVec3::from_array(spec.top);
         let edges: Vec<DVec3> = spec.edges.iter().map(|e| DVec3::from_array(*e)).collect();
         CornerSkeleton::normalised(top, &edges)
@@ -55,7 +55,7 @@ impl CornerSkeleton {
                 return Err(invalid(format!("skeleton.edges[{k}]"), "coordinates must be finite numbers (no NaN or infinity)"));
             }
             let len = e.length();
-            if !(len > ZERO_LENGTH) || !len.is_finite() {
+            if len.is_nan() || len <= ZERO_LENGTH || !len.is_finite() {
                 return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction has zero length"));
             }
             unit.push(*e / len);
@@ -152,8 +152,8 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
 mod tests {
     use super::*;
 
-    fn spec(edges: &[[f64; 3]]) -> SkeletonSpec {
-        SkeletonSpec { top: [0.0; 3], edges: edges.to_vec() }
+    fn spec(edges: &[[f64; 3]]) -> ExplicitSkeleton {
+        ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec() }
     }
 
     #[test]
