@@ -8,6 +8,11 @@ use serde::{Deserialize, Serialize};
 use crate::error::ErrorKind;
 use crate::feature::FeatureCollection;
 
+pub mod check;
+pub mod close;
+mod engine;
+pub mod select;
+
 /// The procedure a step applied (§8.1, §8.2, §9.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
@@ -119,10 +124,11 @@ impl ContractError {
 }
 
 /// Contract every face's collection until the corner can be capped (§8, §9.3).
+/// See docs/ALGORITHM.md §8 for the rules and where each lives.
 pub fn contract(
-    _skeleton: &crate::skeleton::CornerSkeleton,
-    _collections: &[FeatureCollection],
-    _params: &crate::config::Params,
+    skeleton: &crate::skeleton::CornerSkeleton,
+    collections: &[FeatureCollection],
+    params: &crate::config::Params,
 ) -> Result<StepLog, ContractError> {
-    Err(ContractError::NotImplemented("contraction engine"))
+    engine::contract(skeleton, collections, params)
 }

@@ -81,3 +81,50 @@ pub struct FeatureCollection {
     /// `features[k]` joins `vertices[k]` and `vertices[k+1]`.
     pub features: Vec<Feature>,
 }
+
+pub mod analysis;
+pub mod score;
+
+pub use analysis::{contraction, Contraction, Cut};
+pub use score::{preservation_scores, FieldFrame};
+
+/// Hand-made collections for unit tests (face angle λ = π, so a/2 = s).
+#[cfg(test)]
+pub(crate) mod test_support {
+    use super::*;
+
+    /// A collection at `s` through `points`; joint lines from the base line ends through the
+    /// first and last point; joint-adjacent features get `jC`.
+    pub fn collection(s: f64, points: &[(f64, f64)]) -> FeatureCollection {
+        let vertices: Vec<DVec2> = points.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
+        let m = vertices.len() - 1;
+        let dir = |from: DVec2, to: DVec2| {
+            let d = to - from;
+            if d.length() > 1e-12 && d.y > 0.0 { d.normalize() } else { DVec2::Y }
+        };
+        let features = (0..m)
+            .map(|k| Feature {
+                id: k as u32,
+                descriptor: Descriptor {
+                    orientation: FeatureOrientation::Horizontal,
+                    joint_continuity: k == 0 || k + 1 == m,
+                    fixed_shape: None,
+                    parent: None,
+                    child: None,
+                    generated: false,
+                    active: false,
+                },
+                owner_edge: if k < m / 2 { 0 } else { 1 },
+                source: None,
+            })
+            .collect();
+        FeatureCollection {
+            face: 0,
+            s,
+            left_joint: dir(DVec2::new(-s, 0.0), vertices[0]),
+            right_joint: dir(DVec2::new(s, 0.0), vertices[m]),
+            vertices,
+            features,
+        }
+    }
+}

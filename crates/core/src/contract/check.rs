@@ -1,0 +1,124 @@
+//! The checks a step's result must pass (§8: buildable; the segment polygon stays simple and
+//! inside its joints), and the validation of the collections handed in.
+
+use super::ContractError;
+use crate::feature::analysis::{eps, left_joint_side, length, right_joint_side, self_intersection, vertex_angle};
+use crate::feature::FeatureCollection;
+use crate::skeleton::CornerSkeleton;
+
+/// Why a simulated step was refused.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Refusal {
+    /// An angle between new neighbours below α (§8.1, Fig. 8.3).
+    Angle { at_features: (u32, u32), degrees: f64 },
+    /// A feature in the reach shortened below T but not to zero (§8.1, §9.3.1).
+    Short { feature: u32, length: f64 },
+    /// The polyline would cross itself (what HBP/ILP guard against, §8.2).
+    SelfIntersection { features: (u32, u32) },
+    /// A vertex would leave the face across a joint (what an OFP guards against, §8.2).
+    Overflow { feature: u32 },
+}
+
+impl Refusal {
+    pub fn describe(&self) -> String {
+        match self {
+            Refusal::Angle { at_features, degrees } => {
+                format!("angle {degrees:.2}° < α between features {} and {}", at_features.0, at_features.1)
+            }
+            Refusal::Short { feature, length } => format!("feature {feature} would be {length:.4} < T"),
+            Refusal::SelfIntersection { features } => {
+                format!("features {} and {} would intersect (hole or integrity loss)", features.0, features.1)
+            }
+            Refusal::Overflow { feature } => format!("feature {feature} would cross a joint (overflow)"),
+        }
+    }
+}
+
+/// Check `after` against `before` for the thresholds T and α (radians). Only what the step
+/// changed is judged: an angle between a pair of features that were already neighbours, or
+/// a feature whose length did not change, was accepted before.
+pub fn judge(before: &FeatureCollection, after: &FeatureCollection, half_angle: f64, t: f64, alpha: f64) -> Result<(), Refusal> {
+    let e = eps(before);
+    for k in 0..after.features.len() {
+        let id = after.features[k].id;
+        let l = length(after, k);
+        let old = before.features.iter().position(|f| f.id == id).map(|i| length(before, i));
+        let changed = old.is_none_or(|o| (o - l).abs() > e);
+        if changed && l < t - e {
+            return Err(Refusal::Short { feature: id, length: l });
+        }
+    }
+    for j in 1..after.vertices.len().saturating_sub(1) {
+        let pair = (after.features[j - 1].id, after.features[j].id);
+        let existed = (1..before.vertices.len().saturating_sub(1))
+            .any(|i| (before.features[i - 1].id, before.features[i].id) == pair && (vertex_angle(before, i) - vertex_angle(after, j)).abs() < 1e-9);
+        let angle = vertex_angle(after, j);
+        if !existed && angle < alpha - 1e-9 {
+            return Err(Refusal::Angle { at_features: pair, degrees: angle.to_degrees() });
+        }
+    }
+    if let Some((i, j)) = self_intersection(after) {
+        return Err(Refusal::SelfIntersection { features: (after.features[i].id, after.features[j].id) });
+    }
+    let m = after.vertices.len();
+    for j in 1..m.saturating_sub(1) {
+        let p = after.vertices[j];
+        if left_joint_side(after, half_angle, p) > -e || right_joint_side(after, half_angle, p) < e {
+            return Err(Refusal::Overflow { feature: after.features[j].id });
+        }
+    }
+    Ok(())
+}
+
+fn bad(face: u32, feature: Option<u32>, message: String) -> ContractError {
+    ContractError::Unsolvable { face, feature, rule: "§7 feature collection (input)".into(), message }
+}
+
+/// Validate the collections handed to `contract`: one per face, finite numbers, the first
+/// and last vertex on their joint lines, joint directions those of the skeleton.
+pub fn validate_input(k: &CornerSkeleton, cs: &[FeatureCollection]) -> Result<(), ContractError> {
+    let n = k.n();
+    if cs.len() != n {
+        return Err(bad(0, None, format!("{} collections for {n} faces", cs.len())));
+    }
+    for (i, c) in cs.iter().enumerate() {
+        let f = c.face;
+        if f as usize != i {
+            return Err(bad(f, None, format!("collection {i} names face {f}")));
+        }
+        if c.features.is_empty() || c.vertices.len() != c.features.len() + 1 {
+            return Err(bad(f, None, format!("{} vertices for {} features", c.vertices.len(), c.features.len())));
+        }
+        if !c.s.is_finite() || c.s <= 0.0 {
+            return Err(bad(f, None, format!("s = {} must be finite and positive", c.s)));
+        }
+        if c.vertices.iter().any(|v| !v.is_finite()) || !c.left_joint.is_finite() || !c.right_joint.is_finite() {
+            return Err(bad(f, None, "a coordinate is NaN or infinite".into()));
+        }
+        let frame = k.face_frame(i);
+        let jl = k.joint_direction(i, i);
+        let jr = k.joint_direction(i, (i + 1) % n);
+        if (jl - c.left_joint).length() > 1e-6 || (jr - c.right_joint).length() > 1e-6 {
+            return Err(bad(f, None, format!("joint directions {} / {} differ from the skeleton's {jl} / {jr}", c.left_joint, c.right_joint)));
+        }
+        let tol = 1e-6 * crate::feature::analysis::scale(c);
+        let m = c.features.len();
+        if left_joint_side(c, frame.half_angle, c.vertices[0]).abs() > tol {
+            return Err(bad(f, Some(c.features[0].id), "first vertex is not on the left joint line".into()));
+        }
+        if right_joint_side(c, frame.half_angle, c.vertices[m]).abs() > tol {
+            return Err(bad(f, Some(c.features[m - 1].id), "last vertex is not on the right joint line".into()));
+        }
+        for kk in 0..m {
+            if length(c, kk) <= eps(c) {
+                return Err(bad(f, Some(c.features[kk].id), "feature of length zero".into()));
+            }
+        }
+        let mut ids: Vec<u32> = c.features.iter().map(|x| x.id).collect();
+        ids.sort_unstable();
+        if ids.windows(2).any(|w| w[0] == w[1]) {
+            return Err(bad(f, None, "feature ids repeat".into()));
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,190 @@
+//! The global loop of procedural shape contraction (§8 intro): update every collection,
+//! choose the candidate with the lowest preservation score over all faces (ties: nearest
+//! the base line, or the joints' intersection once the base line is zero), apply it, log it,
+//! repeat; then the cap.
+
+use super::check::{judge, validate_input};
+use super::close::{close, hole_close, merge_neighbours};
+use super::select::{candidates, Plan};
+use super::{ContractError, Procedure, Step, StepLog};
+use crate::config::Params;
+use crate::feature::analysis::joints_intersection;
+use crate::feature::FeatureCollection;
+use crate::skeleton::{CornerSkeleton, FaceFrame};
+
+/// Contract every face's collection until the corner can be capped (§8, §9.3).
+pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &Params) -> Result<StepLog, ContractError> {
+    if !(params.t.is_finite() && params.t > 0.0) {
+        return Err(ContractError::Unsolvable { face: 0, feature: None, rule: "parameters".into(), message: format!("T = {} must be positive", params.t) });
+    }
+    if !(params.alpha_deg.is_finite() && params.alpha_deg > 0.0 && params.alpha_deg < 180.0) {
+        return Err(ContractError::Unsolvable { face: 0, feature: None, rule: "parameters".into(), message: format!("α = {}° must lie in (0°, 180°)", params.alpha_deg) });
+    }
+    validate_input(k, collections)?;
+    let frames: Vec<FaceFrame> = (0..k.n()).map(|i| k.face_frame(i)).collect();
+    let mut faces: Vec<FeatureCollection> = collections.to_vec();
+    let mut steps: Vec<Step> = Vec::new();
+    let mut next_id = faces.iter().flat_map(|c| c.features.iter().map(|f| f.id)).max().map_or(0, |m| m + 1);
+    // Termination (docs/ALGORITHM.md): every step removes a feature or brings a
+    // joint-adjacent feature down to T, so the number of steps is bounded by this.
+    let total: usize = faces.iter().map(|c| c.features.len()).sum();
+    let cap = 8 * total + 8 * k.n() + 16;
+    loop {
+        if steps.len() > cap {
+            return Err(ContractError::StepCap(cap));
+        }
+        let mut best: Option<Plan> = None;
+        for (i, c) in faces.iter().enumerate() {
+            for p in candidates(c, &frames[i], params, &mut next_id)? {
+                if best.as_ref().is_none_or(|b| p.better_than(b)) {
+                    best = Some(p);
+                }
+            }
+        }
+        let Some(plan) = best else { break };
+        apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
+    }
+    let last = faces.clone();
+    let index = steps.len() as u32;
+    let face0 = last.first().cloned().ok_or_else(|| ContractError::Internal("no faces".into()))?;
+    steps.push(Step {
+        index,
+        face: 0,
+        procedure: Procedure::Cap,
+        chosen: Vec::new(),
+        reason: format!("every face has reached its contraction limits: cap the corner ({:?} style, Fig. 9.28)", params.cap),
+        score: 0.0,
+        contraction_length: 0.0,
+        limit: None,
+        delta_a: 0.0,
+        delta_h: 0.0,
+        s_before: face0.s,
+        s_after: face0.s,
+        pieces: Vec::new(),
+        after: face0,
+        allowances: Vec::new(),
+    });
+    Ok(StepLog { initial: collections.to_vec(), steps, last })
+}
+
+/// Apply one plan to its face: the closing step (with its hole-closing piece when there is
+/// one), then a `Merge` step if neighbours became collinear or cancel.
+fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, params: &Params, steps: &mut Vec<Step>, next_id: &mut u32) -> Result<(), ContractError> {
+    let i = plan.face as usize;
+    let frame = &frames[i];
+    let before = plan.start.clone().unwrap_or_else(|| faces[i].clone());
+    let closed = close(&before, frame, plan.cut, plan.delta_a)
+        .ok_or_else(|| ContractError::Internal(format!("face {i}: planned cut {:?} has parallel lines", plan.cut)))?;
+    let mut after = closed.after;
+    let mut pieces = plan.extra_pieces.clone();
+    pieces.extend(closed.pieces);
+    let mut probe = after.clone();
+    while !merge_neighbours(&mut probe).is_empty() {}
+    if let Err(r) = judge(&before, &probe, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
+        return Err(ContractError::Internal(format!("face {i}: a planned step was refused: {}", r.describe())));
+    }
+    let s_before = faces[i].s;
+    let s_after = after.s;
+    let mut procedure = plan.procedure;
+    if matches!(procedure, Procedure::FullHorizontal | Procedure::FullSlanted | Procedure::SideEffect) && s_after < 0.0 {
+        procedure = Procedure::BeyondZero;
+    }
+    let mut reason = plan.reason.clone();
+    if !closed.eliminated.is_empty() {
+        reason.push_str(&format!("; eliminated {:?}", closed.eliminated));
+    }
+    steps.push(Step {
+        index: steps.len() as u32,
+        face: plan.face,
+        procedure,
+        chosen: plan.chosen.clone(),
+        reason,
+        score: plan.score,
+        contraction_length: plan.contraction_length,
+        limit: plan.limit,
+        delta_a: plan.delta_a,
+        delta_h: delta_h(frame, &faces[i], s_before, s_after),
+        s_before,
+        s_after,
+        pieces,
+        after: after.clone(),
+        allowances: plan.allowances.clone(),
+    });
+    if let Some(nid) = plan.hole_close_with {
+        let g_id = *next_id;
+        *next_id += 1;
+        let (closed_hole, piece) = hole_close(&after, frame, nid, g_id).map_err(|message| ContractError::Unsolvable {
+            face: plan.face,
+            feature: Some(nid),
+            rule: "§8.1 hole closing".into(),
+            message,
+        })?;
+        after = closed_hole;
+        steps.push(Step {
+            index: steps.len() as u32,
+            face: plan.face,
+            procedure: Procedure::HoleClosing,
+            chosen: vec![nid],
+            reason: format!("hole closing: the contraction chord of feature {nid} becomes generated feature {g_id} (score 0)"),
+            score: 0.0,
+            contraction_length: 0.0,
+            limit: None,
+            delta_a: 0.0,
+            delta_h: 0.0,
+            s_before: s_after,
+            s_after,
+            pieces: vec![piece],
+            after: after.clone(),
+            allowances: Vec::new(),
+        });
+    }
+    let mut merged = Vec::new();
+    loop {
+        let r = merge_neighbours(&mut after);
+        if r.is_empty() {
+            break;
+        }
+        merged.extend(r);
+    }
+    if !merged.is_empty() {
+        steps.push(Step {
+            index: steps.len() as u32,
+            face: plan.face,
+            procedure: Procedure::Merge,
+            chosen: merged.clone(),
+            reason: format!("neighbours became collinear or antiparallel and overlapping: removed {merged:?}"),
+            score: 0.0,
+            contraction_length: 0.0,
+            limit: None,
+            delta_a: 0.0,
+            delta_h: 0.0,
+            s_before: s_after,
+            s_after,
+            pieces: Vec::new(),
+            after: after.clone(),
+            allowances: Vec::new(),
+        });
+    }
+    faces[i] = after;
+    Ok(())
+}
+
+/// ∂h of §7.3 while the base line is positive (Δs·cos(λ/2): the advance along the face's
+/// bisector), plus ∂h_v beyond zero: the distance the joints' intersection point travels in
+/// 3d along the intersection line of the two bisector planes (Figs. 7.9–7.12).
+fn delta_h(frame: &FaceFrame, c: &FeatureCollection, s_before: f64, s_after: f64) -> f64 {
+    let positive = s_before.max(0.0) - s_after.max(0.0);
+    let mut dh = positive * frame.half_angle.cos();
+    let (nb, na) = (s_before.min(0.0), s_after.min(0.0));
+    if nb > na {
+        let at = |s: f64| {
+            let mut probe = c.clone();
+            probe.s = s;
+            joints_intersection(&probe, frame.half_angle).map(|p| frame.point(s, p))
+        };
+        if let (Some(p), Some(q)) = (at(nb), at(na)) {
+            dh += (p - q).length();
+        }
+    }
+    dh
+}
