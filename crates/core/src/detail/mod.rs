@@ -5,68 +5,45 @@
 //! direction (cos θ, −sin θ) (it lies in the face *before* the edge, F_{i−1}). The building
 //! occupies the wedge between the axes; +y is the outward normal of axis 1's face, so the
 //! construction layers of a roof edge are drawn above y = 0, as on a section drawing.
+//!
+//! Rooms: `model` (the data), `attributes` (Table 5.1), `classify` (default classes and
+//! regularisation, §5.2), `check` (what the later stages rely on), `json`, `obj`, `dxf`
+//! (readers), `template` (Fig. 5.5 rotation, Fig. 5.8 interpolation), `repair` (Fig. 5.6),
+//! `library` (Fig. 5.7, compiled in).
 
-use glam::DVec2;
-use serde::{Deserialize, Serialize};
+mod attributes;
+mod check;
+mod classify;
+mod dxf;
+mod json;
+mod library;
+mod model;
+mod obj;
+mod repair;
+mod template;
+
+pub use attributes::{contour_attributes, segment_attributes, SegmentAttributes};
+pub use check::{bisector_crossings, BisectorCrossing};
+pub use classify::{infer_orientation, CLASSIFY_TOLERANCE_DEG};
+pub use dxf::parse_detail_dxf;
+pub use json::{detail_to_json_value, write_detail_json, DETAIL_FORMAT};
+pub use library::{library_names, LIBRARY_NAMES};
+pub use model::{
+    axis2_direction, axis2_outward_normal, distance_to_axis1, distance_to_axis2, outward_bisector, Contour, Detail, Orientation,
+    SegmentDescriptor, StoredInstance,
+};
+pub use obj::parse_detail_obj;
+pub use template::{interpolate_stored, rotate, InterpolationVariable};
 
 use crate::error::ErrorKind;
-
-/// Orientation class of a segment relative to the structural axes (Table 5.2).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Orientation {
-    /// `=`: parallel to axis 1.
-    #[serde(rename = "=")]
-    ParallelAxis1,
-    /// `|`: parallel to axis 2.
-    #[serde(rename = "|")]
-    ParallelAxis2,
-    /// `<`: at an angle to both axes.
-    #[serde(rename = "<")]
-    Angled,
-}
-
-/// The human-confirmed descriptor of one contour segment (Tables 5.1/5.2).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct SegmentDescriptor {
-    pub orientation: Orientation,
-    /// Fixed-shape group (`f`), fixed in pose to axis 1 and v0 (§5.3).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fixed_shape: Option<u32>,
-    /// Parent of the pair with this id (`p`, §8.2).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub parent: Option<u32>,
-    /// Child (Kind) of the pair with this id (`k`, §8.2).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub child: Option<u32>,
-    /// Significant (`S` in Table 5.1), e.g. `vol` segments.
-    #[serde(default)]
-    pub significant: bool,
-}
-
-/// One directed polyline of a detail.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Contour {
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub name: Option<String>,
-    pub points: Vec<DVec2>,
-    /// `segments[k]` describes `points[k] → points[k+1]`.
-    pub segments: Vec<SegmentDescriptor>,
-}
-
-/// A detail description at one structural-axes angle θ.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-pub struct Detail {
-    pub name: String,
-    /// Angle between the structural axes in degrees for which `contours` are drawn.
-    pub theta_deg: f64,
-    /// The first contour is the envelope that the contraction uses (docs/ALGORITHM.md).
-    pub contours: Vec<Contour>,
-}
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DetailError {
     #[error("{file}: {place}: {message}")]
     Invalid { file: String, place: String, message: String },
+    /// A valid detail for which the template rules (Fig. 5.5, 5.6) find no instance.
+    #[error("detail {detail} at θ = {theta_deg}°: {place}: {message}")]
+    Unbuildable { detail: String, theta_deg: f64, place: String, message: String },
     #[error("internal error in detail template (please file an issue): {0}")]
     Internal(String),
 }
@@ -75,15 +52,10 @@ impl DetailError {
     pub fn kind(&self) -> ErrorKind {
         match self {
             DetailError::Invalid { .. } => ErrorKind::BadInput,
+            DetailError::Unbuildable { .. } => ErrorKind::Unsolvable,
             DetailError::Internal(_) => ErrorKind::Internal,
         }
     }
-}
-
-/// Placeholder so the frame convention is written once in code: the unit direction of
-/// axis 2 for an axes angle θ (radians).
-pub fn axis2_direction(theta: f64) -> DVec2 {
-    DVec2::new(theta.cos(), -theta.sin())
 }
 
 /// Buildability thresholds of §5.3 (Fig. 5.6).
@@ -93,6 +65,13 @@ pub struct Buildability {
     pub t: f64,
     /// Minimal angle α (degrees).
     pub alpha_deg: f64,
+}
+
+impl Default for Buildability {
+    /// The defaults of `config::Params`: T = 0.01 m, α = 20°.
+    fn default() -> Self {
+        Buildability { t: crate::config::default_t(), alpha_deg: crate::config::default_alpha() }
+    }
 }
 
 /// Parse a `cornerfold-detail/1` JSON document; `file` names it in errors.
@@ -106,20 +85,76 @@ pub fn parse_detail_json(bytes: &[u8], file: &str) -> Result<Detail, DetailError
 }
 
 /// Interpret an already parsed `cornerfold-detail/1` object (embedded in a configuration).
-pub fn detail_from_json_value(_value: &serde_json::Value, file: &str) -> Result<Detail, DetailError> {
-    Err(DetailError::Invalid { file: file.into(), place: "document".into(), message: "not implemented yet: detail reader".into() })
+pub fn detail_from_json_value(value: &serde_json::Value, file: &str) -> Result<Detail, DetailError> {
+    finish_detail(json::read_raw(value, file)?, file)
+}
+
+/// Check a detail as read, make it regular (`classify::regularise`) and check what the
+/// later stages rely on. Every reader ends here.
+pub fn finish_detail(raw: Detail, file: &str) -> Result<Detail, DetailError> {
+    check::check_theta(raw.theta_deg, file, "theta_deg")?;
+    if raw.contours.is_empty() {
+        return Err(DetailError::Invalid { file: file.into(), place: "contours".into(), message: "a detail needs at least one contour".into() });
+    }
+    let theta = raw.theta_deg.to_radians();
+    let mut contours = Vec::with_capacity(raw.contours.len());
+    for (c, contour) in raw.contours.iter().enumerate() {
+        check::check_contour_shape(contour, c, file)?;
+        let regular = classify::regularise(contour, theta, c)
+            .map_err(|p| DetailError::Invalid { file: file.into(), place: p.place, message: p.message })?;
+        contours.push(regular);
+    }
+    let detail = Detail { contours, ..raw };
+    check::check_regular_detail(&detail, file)?;
+    for (i, inst) in detail.instances.iter().enumerate() {
+        let counts_match = inst.contours.len() == detail.contours.len()
+            && inst.contours.iter().zip(&detail.contours).all(|(a, b)| a.len() == b.points.len());
+        if !counts_match {
+            return Err(DetailError::Invalid {
+                file: file.into(),
+                place: format!("instances[{i}]"),
+                message: "a stored instance must have the same contours with the same number of points as the detail".into(),
+            });
+        }
+    }
+    Ok(detail)
 }
 
 /// A built-in library detail by name (`public/library/NAME.detail.json`, compiled in).
+/// Accepts `NAME` or `library:NAME`.
 pub fn library_detail(name: &str) -> Result<Detail, DetailError> {
-    Err(DetailError::Invalid { file: format!("library:{name}"), place: "name".into(), message: "not implemented yet: library".into() })
+    library::library_detail(name)
+}
+
+/// How the instance for a requested θ is made.
+fn unrepaired_instance(detail: &Detail, theta_deg: f64) -> Result<Detail, DetailError> {
+    if template::stored_instances_cover(detail, theta_deg) {
+        template::interpolate_stored(detail, theta_deg, InterpolationVariable::default())
+    } else {
+        template::rotate(detail, theta_deg)
+    }
 }
 
 /// The template instance of `detail` for the axes angle `theta_deg` (§5.3, Fig. 5.5/5.8),
-/// repaired for buildability.
-pub fn instance(detail: &Detail, theta_deg: f64, _b: &Buildability) -> Result<Detail, DetailError> {
-    if (detail.theta_deg - theta_deg).abs() < 1e-12 {
-        return Ok(detail.clone());
+/// repaired for buildability (Fig. 5.6). Stored instances are interpolated when the
+/// detail stores instances on both sides of θ; otherwise the rotation algorithm runs.
+/// The result is regular and passes the same checks as a detail read from a file.
+pub fn instance(detail: &Detail, theta_deg: f64, b: &Buildability) -> Result<Detail, DetailError> {
+    check::check_theta(theta_deg, &detail.name, "θ")?;
+    if !(b.t.is_finite() && b.t > 0.0 && b.alpha_deg.is_finite() && b.alpha_deg > 0.0 && b.alpha_deg < 90.0) {
+        return Err(DetailError::Invalid {
+            file: detail.name.clone(),
+            place: "buildability".into(),
+            message: format!("need T > 0 and 0° < α < 90°, found T = {}, α = {}°", b.t, b.alpha_deg),
+        });
     }
-    Err(DetailError::Internal("not implemented yet: template instances".into()))
+    let raw = unrepaired_instance(detail, theta_deg)?;
+    let repaired = repair::repair_detail(&raw, b)?;
+    check::check_regular_detail(&repaired, &repaired.name).map_err(|e| DetailError::Unbuildable {
+        detail: detail.name.clone(),
+        theta_deg,
+        place: "instance".into(),
+        message: format!("the instance no longer satisfies the detail rules: {e}"),
+    })?;
+    Ok(repaired)
 }
