@@ -2,9 +2,10 @@
 
 use std::process::ExitCode;
 
+mod cmd_compose;
 mod cmd_skeleton;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,6 +24,7 @@ fn run(args: &[String]) -> Result<(), String> {
             println!("cornerfold {}", cornerfold::VERSION);
             Ok(())
         }
+        Some("compose") => cmd_compose::run(&args[1..]),
         Some("solve") => {
             let path = args.get(1).ok_or(USAGE)?;
             let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
