@@ -21,8 +21,9 @@ pub const MAX_OBJ_BYTES: usize = 512 * 1024 * 1024;
 pub const MAX_OBJ_VERTICES: usize = 20_000_000;
 /// Most faces (`f` statements) in one file.
 pub const MAX_OBJ_FACES: usize = 20_000_000;
-/// Most corners of one polygon (ear clipping is quadratic in it).
-pub const MAX_POLYGON_CORNERS: usize = 4096;
+/// Most corners of one polygon (ear clipping is quadratic in it for ordinary polygons,
+/// cubic in the worst case).
+pub const MAX_POLYGON_CORNERS: usize = 1024;
 /// Warnings kept (the count of all is kept too).
 pub const MAX_WARNINGS: usize = 100;
 
@@ -273,9 +274,10 @@ pub fn triangulate(positions: &[DVec3], corners: &[u32], out: &mut Vec<[u32; 3]>
     let q: Vec<DVec2> = p.iter().map(|x| DVec2::new(x.dot(u), x.dot(v))).collect();
     let mut remaining: Vec<usize> = (0..corners.len()).collect();
     let mut proper = true;
+    let mut from = 0; // search on from the last ear: O(n²) for ordinary polygons
     while remaining.len() > 3 {
         let m = remaining.len();
-        let ear = (0..m).find(|&i| is_ear(&q, &remaining, i));
+        let ear = (0..m).map(|k| (from + k) % m).find(|&i| is_ear(&q, &remaining, i));
         let i = match ear {
             Some(i) => i,
             None => {
@@ -289,6 +291,7 @@ pub fn triangulate(positions: &[DVec3], corners: &[u32], out: &mut Vec<[u32; 3]>
         let (a, b, c) = (remaining[(i + m - 1) % m], remaining[i], remaining[(i + 1) % m]);
         out.push([corners[a], corners[b], corners[c]]);
         remaining.remove(i);
+        from = if i == 0 { 0 } else { i - 1 };
     }
     out.push([corners[remaining[0]], corners[remaining[1]], corners[remaining[2]]]);
     proper
@@ -368,6 +371,44 @@ mod tests {
         }
         assert!((total - 3.0).abs() < 1e-12);
         assert!(s.warnings.is_empty());
+    }
+
+    #[test]
+    fn a_comb_polygon_is_triangulated_into_its_area() {
+        // A comb of 40 teeth (160 corners, many reflex): areas must add up exactly.
+        let mut pts = Vec::new();
+        for k in 0..40 {
+            let x = k as f64 * 2.0;
+            pts.extend([(x, 0.0), (x + 1.0, 0.0), (x + 1.0, 5.0), (x + 2.0, 5.0)]);
+        }
+        pts.push((80.0, -1.0));
+        pts.push((0.0, -1.0));
+        let mut text = String::new();
+        for (x, y) in &pts {
+            text += &format!("v {x} {y} 0\n");
+        }
+        text += "f";
+        for i in 1..=pts.len() {
+            text += &format!(" {i}");
+        }
+        let s = read_obj(text.as_bytes(), "comb.obj", Unit::M).unwrap();
+        assert_eq!(s.triangles.len(), pts.len() - 2);
+        assert!(s.warnings.is_empty());
+        // The comb runs clockwise (east over the teeth, west along y = −1): every triangle
+        // keeps that winding and the areas add up to the polygon's.
+        let shoelace: f64 = (0..pts.len()).map(|i| {
+            let (p, q) = (pts[i], pts[(i + 1) % pts.len()]);
+            p.0 * q.1 - q.0 * p.1
+        }).sum::<f64>() * 0.5;
+        assert!(shoelace < 0.0);
+        let mut area = 0.0;
+        for t in &s.triangles {
+            let [a, b, c] = t.map(|i| s.positions[i as usize]);
+            let z = (b - a).cross(c - a).z * 0.5;
+            assert!(z < 0.0, "{t:?}");
+            area += z;
+        }
+        assert!((area - shoelace).abs() < 1e-9, "{area} vs {shoelace}");
     }
 
     #[test]

@@ -163,6 +163,10 @@ pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingS
         Some(t) => return Err(invalid("tolerance", format!("{t} is not a positive length"))),
         None => DEFAULT_TOLERANCE_FACTOR * size,
     };
+    if tolerance > 0.1 * size && size > 0.0 {
+        // Welding would merge whole walls (and the weld grid would degenerate).
+        return Err(invalid("tolerance", format!("{tolerance} m is not below a tenth of the model's size ({size} m)")));
+    }
     if tolerance.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
         return Err(SkeletonError::NoCorner("no corner: the model has no extent (all vertices coincide)".into()));
     }
