@@ -1,0 +1,59 @@
+//! Edge topology of an indexed triangle mesh: undirected edge use counts and the boundary
+//! loops (edges used by one triangle, followed in that triangle's direction). BTreeMaps
+//! only, so every list comes out in the same order on every platform.
+
+use std::collections::BTreeMap;
+
+/// Per undirected edge `(min, max)`: the directed uses `(from, to, triangle)`.
+pub fn edge_uses(triangles: &[[u32; 3]]) -> BTreeMap<(u32, u32), Vec<(u32, u32, u32)>> {
+    let mut uses: BTreeMap<(u32, u32), Vec<(u32, u32, u32)>> = BTreeMap::new();
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            uses.entry((a.min(b), a.max(b))).or_default().push((a, b, t as u32));
+        }
+    }
+    uses
+}
+
+/// Boundary loops: closed chains of directed boundary edges, each starting at its
+/// smallest vertex index; chains that do not close are returned as they are.
+pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
+    let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+    for uses in edge_uses(triangles).values() {
+        if let [(a, b, _)] = uses.as_slice() {
+            next.entry(*a).or_default().push(*b);
+        }
+    }
+    let mut loops = Vec::new();
+    loop {
+        let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) else { break };
+        let mut chain = vec![start];
+        let mut at = start;
+        loop {
+            let Some(list) = next.get_mut(&at) else { break };
+            if list.is_empty() {
+                break;
+            }
+            let to = list.remove(0);
+            if to == start {
+                break;
+            }
+            chain.push(to);
+            at = to;
+        }
+        loops.push(chain);
+    }
+    loops
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn square_of_two_triangles_has_one_loop() {
+        let loops = boundary_loops(&[[0, 1, 2], [0, 2, 3]]);
+        assert_eq!(loops, vec![vec![0, 1, 2, 3]]);
+    }
+}
