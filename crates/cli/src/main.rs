@@ -2,7 +2,10 @@
 
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
+mod cmd_check;
+mod cmd_solve;
+
+const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -21,12 +24,8 @@ fn run(args: &[String]) -> Result<(), String> {
             println!("cornerfold {}", cornerfold::VERSION);
             Ok(())
         }
-        Some("solve") => {
-            let path = args.get(1).ok_or(USAGE)?;
-            let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
-            let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
-            Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
-        }
+        Some("solve") => cmd_solve::run(&args[1..]),
+        Some("check") => cmd_check::run(&args[1..]),
         _ => Err(USAGE.to_string()),
     }
 }

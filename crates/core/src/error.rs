@@ -34,6 +34,9 @@ pub enum SolveError {
     Solution(#[from] crate::solution::SolutionError),
     #[error("not implemented yet: {0}")]
     NotImplemented(&'static str),
+    /// The corner solution broke an invariant (the validator's report names which).
+    #[error("the corner solution fails the validator (please file an issue): {}", .0.failures.iter().map(|f| f.to_string()).collect::<Vec<_>>().join("; "))]
+    Invalid(Box<crate::validate::Report>),
 }
 
 impl SolveError {
@@ -46,6 +49,7 @@ impl SolveError {
             SolveError::Contract(e) => e.kind(),
             SolveError::Solution(e) => e.kind(),
             SolveError::NotImplemented(_) => ErrorKind::NotImplemented,
+            SolveError::Invalid(_) => ErrorKind::Internal,
         }
     }
 }

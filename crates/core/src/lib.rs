@@ -24,7 +24,7 @@ pub mod io;
 pub mod pipeline;
 
 pub use error::{ErrorKind, SolveError};
-pub use pipeline::{compose_config, solve_config, Solved};
+pub use pipeline::{compose_config, solve_config, solve_config_unchecked, Solved};
 
 /// Version of the core, shown by the CLI and the page.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

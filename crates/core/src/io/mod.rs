@@ -1,2 +1,6 @@
 //! Readers and writers of bytes the caller hands in: OBJ, DXF, glTF binary.
 //! No file system access: paths only appear in error messages.
+
+pub mod groups;
+pub mod obj_write;
+pub mod glb;

@@ -5,8 +5,11 @@
 use std::collections::BTreeMap;
 
 /// Per undirected edge `(min, max)`: the directed uses `(from, to, triangle)`.
-pub fn edge_uses(triangles: &[[u32; 3]]) -> BTreeMap<(u32, u32), Vec<(u32, u32, u32)>> {
-    let mut uses: BTreeMap<(u32, u32), Vec<(u32, u32, u32)>> = BTreeMap::new();
+pub type EdgeUses = BTreeMap<(u32, u32), Vec<(u32, u32, u32)>>;
+
+/// The directed uses of every undirected edge.
+pub fn edge_uses(triangles: &[[u32; 3]]) -> EdgeUses {
+    let mut uses = EdgeUses::new();
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
@@ -26,12 +29,10 @@ pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
         }
     }
     let mut loops = Vec::new();
-    loop {
-        let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) else { break };
+    while let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) {
         let mut chain = vec![start];
         let mut at = start;
-        loop {
-            let Some(list) = next.get_mut(&at) else { break };
+        while let Some(list) = next.get_mut(&at) {
             if list.is_empty() {
                 break;
             }

@@ -93,8 +93,7 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
 /// step without pieces: the solution must close the opening itself.
 pub fn partial_cube(d: f64, t: f64, s_end: [f64; 3]) -> (CornerSkeleton, StepLog) {
     let (k, mut log) = worked_example(d, t);
-    for face in 0..3usize {
-        let s1 = s_end[face];
+    for (face, &s1) in s_end.iter().enumerate() {
         let (l0, r0) = (joint_point(&k, face, false, d, t), joint_point(&k, face, true, d, t));
         let (l1, r1) = (joint_point(&k, face, false, s1, t), joint_point(&k, face, true, s1, t));
         let step = &mut log.steps[face];
