@@ -26,6 +26,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let path = config_path.ok_or(USAGE)?;
     let bytes = std::fs::read(&path).map_err(|e| format!("{path}: {e}"))?;
     let config = cornerfold::config::parse_corner_config(&bytes, &path).map_err(|e| e.to_string())?;
+    let config = crate::cmd_skeleton::resolve_config(config, &path)?;
     let solved = cornerfold::solve_config(&config, &path).map_err(|e| format!("{path}: {e}"))?;
     let write = |out: &Option<String>, bytes: &[u8]| -> Result<(), String> {
         match out {

@@ -3,9 +3,11 @@
 use std::process::ExitCode;
 
 mod cmd_check;
+mod cmd_compose;
+mod cmd_skeleton;
 mod cmd_solve;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -24,8 +26,10 @@ fn run(args: &[String]) -> Result<(), String> {
             println!("cornerfold {}", cornerfold::VERSION);
             Ok(())
         }
+        Some("compose") => cmd_compose::run(&args[1..]),
         Some("solve") => cmd_solve::run(&args[1..]),
         Some("check") => cmd_check::run(&args[1..]),
+        Some("skeleton") => cmd_skeleton::run(&args[1..]),
         _ => Err(USAGE.to_string()),
     }
 }
