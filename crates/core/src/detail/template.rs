@@ -76,7 +76,7 @@ fn motion_of(s: &SegmentDescriptor, k: usize, crossing: usize) -> Motion {
     }
 }
 
-fn unbuildable(detail: &Detail, theta_deg: f64, place: String, message: impl Into<String>) -> DetailError {
+pub(super) fn unbuildable(detail: &Detail, theta_deg: f64, place: String, message: impl Into<String>) -> DetailError {
     DetailError::Unbuildable { detail: detail.name.clone(), theta_deg, place, message: message.into() }
 }
 
@@ -102,37 +102,53 @@ fn rotate_contour(detail: &Detail, c: usize, theta_deg: f64) -> Result<Contour, 
         (0..n).map(|k| (apply(motions[k], pts[k], delta), apply(motions[k], pts[k + 1] - pts[k], delta))).collect();
     let mut alive: Vec<usize> = (0..n).collect();
     for _ in 0..=n {
-        // Vertices between consecutive alive segments.
-        let mut points = Vec::with_capacity(alive.len() + 1);
-        points.push(DVec2::ZERO);
+        // Vertices between consecutive alive segments; `from[j]` is the original segment
+        // of output segment j, `None` for a connector between parallel lines.
+        let mut points = vec![DVec2::ZERO];
+        let mut from: Vec<Option<usize>> = vec![Some(alive[0])];
         for w in alive.windows(2) {
             let (a, b) = (w[0], w[1]);
-            let v = if b == a + 1 && (motions[a] == motions[b] || delta == 0.0) {
-                apply(motions[a], pts[b], delta)
+            if b == a + 1 && (motions[a] == motions[b] || delta == 0.0) {
+                points.push(apply(motions[a], pts[b], delta));
             } else {
                 let (p, u) = lines[a];
                 let (q, v) = lines[b];
-                crate::geom::line_intersection(p, u, q, v).ok_or_else(|| {
-                    unbuildable(detail, theta_deg, format!("contour {c}, segments {a} and {b}"), "the moved segments are parallel and cannot be re-intersected")
-                })?
-            };
-            points.push(v);
+                match crate::geom::line_intersection(p, u, q, v) {
+                    Some(x) => points.push(x),
+                    None => {
+                        // The moved lines became parallel (the parapet's 45° F05 and its
+                        // wall at θ = 45°): join them by the perpendicular from the end
+                        // of the first at its old vertex; the repair judges its length.
+                        let end = apply(motions[a], pts[a + 1], delta);
+                        let un = v.normalize();
+                        points.push(end);
+                        points.push(q + un * (end - q).dot(un));
+                        from.push(None);
+                    }
+                }
+            }
+            from.push(Some(b));
         }
         // Free ends keep their projected length on their axis (§5.3).
         points[0] = points[1] - lines[0].1;
         let last = lines[n - 1].1;
         points.push(points[points.len() - 1] + last);
         // A segment turned over by its neighbours is eliminated.
-        let turned = (1..alive.len().saturating_sub(1)).find(|&i| {
-            let d = points[i + 1] - points[i];
-            d.dot(lines[alive[i]].1) <= 0.0 || d.length() <= crate::geom::EPS_LEN
+        let turned = (1..from.len().saturating_sub(1)).find_map(|j| {
+            let k = from[j]?;
+            let d = points[j + 1] - points[j];
+            (d.dot(lines[k].1) <= 0.0 || d.length() <= crate::geom::EPS_LEN).then_some(k)
         });
         match turned {
-            Some(i) => {
-                alive.remove(i);
-            }
+            Some(k) => alive.retain(|&x| x != k),
             None => {
-                let segments = alive.iter().map(|&k| instance_descriptor(&contour.segments[k], k, delta)).collect();
+                let segments = from
+                    .iter()
+                    .map(|f| match f {
+                        Some(k) => instance_descriptor(&contour.segments[*k], *k, delta),
+                        None => SegmentDescriptor { generated: true, ..SegmentDescriptor::plain(Orientation::Angled) },
+                    })
+                    .collect();
                 return Ok(Contour { name: contour.name.clone(), points, segments });
             }
         }
@@ -205,15 +221,18 @@ pub fn interpolate_stored(detail: &Detail, theta_deg: f64, variable: Interpolati
     for (c, base) in detail.contours.iter().enumerate() {
         let points: Vec<DVec2> = pa[c].iter().zip(&pb[c]).map(|(a, b)| *a + (*b - *a) * w).collect();
         let segments = base.segments.iter().enumerate().map(|(k, s)| instance_descriptor(s, k, delta)).collect();
-        // Fixed shapes keep their pose exactly, whatever the stored drawings say.
+        // The invariants of Table 5.2 hold exactly, whatever the stored drawings say: fixed
+        // shapes keep their pose, parallel sets their distance to their axis. Only free `<`
+        // segments and the free ends' lengths come from the interpolation.
         let keep: Vec<Option<(DVec2, DVec2)>> = base
             .segments
             .iter()
             .enumerate()
             .map(|(k, s)| {
-                let m = match s.fixed_to_axis()? {
-                    1 => Motion::Stay,
-                    _ => Motion::WithAxis2,
+                let m = match (s.fixed_to_axis(), s.orientation) {
+                    (Some(1), _) | (None, Orientation::ParallelAxis1) => Motion::Stay,
+                    (Some(_), _) | (None, Orientation::ParallelAxis2) => Motion::WithAxis2,
+                    (None, Orientation::Angled) => return None,
                 };
                 Some((apply(m, base.points[k], delta), apply(m, base.points[k + 1] - base.points[k], delta)))
             })
