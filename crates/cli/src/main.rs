@@ -2,10 +2,12 @@
 
 use std::process::ExitCode;
 
+mod cmd_check;
 mod cmd_compose;
 mod cmd_skeleton;
+mod cmd_solve;
 
-const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -25,13 +27,8 @@ fn run(args: &[String]) -> Result<(), String> {
             Ok(())
         }
         Some("compose") => cmd_compose::run(&args[1..]),
-        Some("solve") => {
-            let path = args.get(1).ok_or(USAGE)?;
-            let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
-            let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
-            let _config = cmd_skeleton::resolve_config(_config, path)?;
-            Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
-        }
+        Some("solve") => cmd_solve::run(&args[1..]),
+        Some("check") => cmd_check::run(&args[1..]),
         Some("skeleton") => cmd_skeleton::run(&args[1..]),
         _ => Err(USAGE.to_string()),
     }
