@@ -8,6 +8,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let config = crate::cmd_skeleton::resolve_config(config, path)?;
     let composition = cornerfold::compose_config(&config, path).map_err(|e| e.to_string())?;
     let json = serde_json::to_string_pretty(&composition).map_err(|e| format!("internal error writing JSON: {e}"))?;
-    println!("{json}");
-    Ok(())
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{json}").map_err(|e| format!("writing the composition: {e}"))
 }
