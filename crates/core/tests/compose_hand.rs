@@ -101,9 +101,9 @@ fn irregular_four_edge_corner() {
     // face angles: cos λ0 = 2/√10, cos λ2 = ½/√(2·1.25)
     assert!((k.face_angle(0) - (2.0 / 10f64.sqrt()).acos()).abs() < 1e-12);
     assert!((k.face_angle(2) - (0.5 / 2.5f64.sqrt()).acos()).abs() < 1e-12);
-    for i in 0..4 {
-        assert!((k.theta(i) - expect[i]).abs() < 1e-12, "edge {i}: {}", k.theta(i).to_degrees());
-        assert!((k.theta_eq63(i) - expect[i]).abs() < 1e-12, "edge {i}");
+    for (i, want) in expect.iter().enumerate() {
+        assert!((k.theta(i) - want).abs() < 1e-12, "edge {i}: {}", k.theta(i).to_degrees());
+        assert!((k.theta_eq63(i) - want).abs() < 1e-12, "edge {i}");
     }
     assert!((expect[1].to_degrees() - 131.81031489577862).abs() < 1e-9);
     let details: Vec<_> = (0..4).map(|i| bumped_layer("b", k.theta(i).to_degrees(), 0.1 + 0.1 * (i % 2) as f64, 0.05, 0.4)).collect();
