@@ -35,6 +35,8 @@ pub struct SolvedCorner {
     pieces: String,
     log: String,
     composition: String,
+    report: String,
+    hash: String,
 }
 
 #[wasm_bindgen]
@@ -66,6 +68,16 @@ impl SolvedCorner {
     pub fn composition(&self) -> String {
         self.composition.clone()
     }
+    /// The validator's `Report` as JSON (every invariant held, or solving had failed).
+    #[wasm_bindgen(getter)]
+    pub fn report(&self) -> String {
+        self.report.clone()
+    }
+    /// `Mesh::hash`: equal for bit-identical meshes (native and WASM, SPEC).
+    #[wasm_bindgen(getter)]
+    pub fn hash(&self) -> String {
+        self.hash.clone()
+    }
 }
 
 /// Solve a configuration end to end (`cornerfold::solve_config`).
@@ -81,6 +93,8 @@ pub fn solve_corner(config_json: &str, file: &str) -> Result<SolvedCorner, JsErr
         pieces: to_json(&mesh.pieces, "mesh pieces")?,
         log: to_json(&solved.log, "step log")?,
         composition: to_json(&solved.composition, "composition")?,
+        report: to_json(&solved.report, "report")?,
+        hash: mesh.hash(),
     })
 }
 

@@ -1,27 +1,44 @@
 //! Bindings for detail descriptions (§5): the built-in library and user detail files.
 
+use cornerfold::detail::{self, Detail};
 use cornerfold::ErrorKind;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
 
-/// Names of the built-in library details (`public/library/*.detail.json`).
+/// Names of the built-in library details (`public/library/*.detail.json`, compiled in).
 #[wasm_bindgen(js_name = libraryNames)]
-pub fn library_names() -> Result<Vec<String>, JsError> {
-    // The core has no list of library names yet (the detail reader will add one).
-    Err(to_js(ErrorKind::NotImplemented, &"not implemented yet: library names"))
+pub fn library_names() -> Vec<String> {
+    detail::library_names().into_iter().map(String::from).collect()
 }
 
 /// A built-in library detail by name; returns `Detail` JSON.
 #[wasm_bindgen(js_name = libraryDetail)]
 pub fn library_detail(name: &str) -> Result<String, JsError> {
-    let detail = cornerfold::detail::library_detail(name).map_err(|e| to_js(e.kind(), &e))?;
+    let detail = detail::library_detail(name).map_err(|e| to_js(e.kind(), &e))?;
     to_json(&detail, "detail")
 }
 
-/// Parse a `cornerfold-detail/1` document; `file` names it in errors. Returns `Detail` JSON.
+/// Parse a detail file, by its name's extension: `.obj` (polylines), `.dxf`, else
+/// `cornerfold-detail/1` JSON. `file` names it in errors. Returns `Detail` JSON.
 #[wasm_bindgen(js_name = parseDetail)]
 pub fn parse_detail(text: &str, file: &str) -> Result<String, JsError> {
-    let detail = cornerfold::detail::parse_detail_json(text.as_bytes(), file).map_err(|e| to_js(e.kind(), &e))?;
+    let lower = file.to_ascii_lowercase();
+    let read = if lower.ends_with(".obj") {
+        detail::parse_detail_obj
+    } else if lower.ends_with(".dxf") {
+        detail::parse_detail_dxf
+    } else {
+        detail::parse_detail_json
+    };
+    let detail = read(text.as_bytes(), file).map_err(|e| to_js(e.kind(), &e))?;
     to_json(&detail, "detail")
+}
+
+/// A `Detail` (as `parseDetail` returns it) written as a `cornerfold-detail/1` document.
+#[wasm_bindgen(js_name = writeDetail)]
+pub fn write_detail(detail_json: &str) -> Result<String, JsError> {
+    let detail: Detail = serde_json::from_str(detail_json)
+        .map_err(|e| to_js(ErrorKind::BadInput, &format!("detail: line {}, column {}: {e}", e.line(), e.column())))?;
+    Ok(detail::write_detail_json(&detail))
 }

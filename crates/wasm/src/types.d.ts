@@ -73,7 +73,11 @@ export interface Contour {
 export interface Detail {
   name: string;
   theta_deg: number;
+  /** The first contour is the envelope the contraction uses. */
   contours: Contour[];
+  description?: string;
+  /** Stored instances for other angles (Fig. 5.7): `contours[c][k]` is point k of contour c. */
+  instances?: { theta_deg: number; contours: Vec2[][] }[];
 }
 
 export interface CornerSkeleton {
@@ -162,4 +166,117 @@ export interface MeshPiece {
   feature: number | null;
   normal: Vec3;
   offset: number;
+}
+
+/** The validator's report (crates/core/src/validate): `failures` empty = every invariant holds. */
+export interface Report {
+  vertices: number;
+  edges: number;
+  triangles: number;
+  tolerance: number;
+  manifold: {
+    boundary_edges: number;
+    interior_edges: number;
+    overused_edges: [number, number][];
+    misoriented_edges: [number, number][];
+    duplicate_triangles: number[];
+    non_manifold_vertices: number[];
+  };
+  disc: { euler_characteristic: number; boundary_loops: number; loop_lengths: number[] };
+  boundary: { expected_points: number; max_deviation: number; missing_points: number; tolerance: number } | null;
+  self_intersection: { tested_pairs: number; pairs: [number, number][]; count: number };
+  degenerate_triangles: number[];
+  buildability: {
+    min_feature_length: number | null;
+    min_angle_deg: number | null;
+    violations: {
+      step: number | null;
+      face: number;
+      feature: number;
+      what: "length" | "angle";
+      value: number;
+      /** The §8 rules that allowed it (empty: a failure). */
+      allowed_by: string[];
+    }[];
+    t: number;
+    alpha_deg: number;
+  } | null;
+  faithfulness: {
+    checked: boolean;
+    off_plane_triangles: number[];
+    max_plane_distance: number;
+    wrong_sweep_planes: number[];
+    total_area: number;
+    cap_area_share: number;
+    hole_closing_area_share: number;
+    capping_area_share: number;
+  };
+  /** One entry per failed check, named by `check` (e.g. "self_intersection"), with its counts. */
+  failures: ({ check: string } & Record<string, unknown>)[];
+}
+
+/** Options of skeleton extraction (§9.1); every key optional. */
+export interface ExtractOptions {
+  tolerance?: number | null;
+  sharp_angle_deg?: number;
+  merge_angle_deg?: number;
+  collinear_tolerance?: number | null;
+  snap_angle_deg?: number;
+}
+
+export interface BuildingCorner {
+  /** Top and edge directions in the cyclic convention of §6.1: an explicit skeleton. */
+  skeleton: CornerSkeleton;
+  edges: number[];
+  convex: boolean[];
+  faces: (number | null)[];
+  re_entrant: boolean;
+  fit: { n: number; half_apex_deg: number; residual_deg: number; regular: boolean };
+  ordered_by_fan: boolean;
+}
+
+export interface BuildingEdge {
+  corners: [number | null, number | null];
+  start: Vec3;
+  end: Vec3;
+  length: number;
+  dihedral_deg: number;
+  convex: boolean;
+  faces: [number, number];
+  pieces: { pivot: Vec3; axis: Vec3; length: number; segments: number }[];
+}
+
+export interface BuildingFace {
+  normal: Vec3;
+  area: number;
+  planar: boolean;
+  corners: number[] | null;
+}
+
+/** The building skeleton of a model (§3, §4, §9.1). */
+export interface BuildingSkeleton {
+  tolerance: number;
+  size: number;
+  corners: BuildingCorner[];
+  edges: BuildingEdge[];
+  faces: BuildingFace[];
+  repair: {
+    vertices_welded: number;
+    degenerate_triangles: number;
+    duplicate_triangles: number;
+    t_junctions: number;
+    triangles_flipped: number;
+    pieces: number;
+    closed_pieces: number;
+    non_manifold_edges: number;
+  };
+}
+
+/** What `extractSkeleton` returns. */
+export interface Extraction {
+  skeleton: BuildingSkeleton;
+  /** OBJ statements ignored, by line (at most a few kept; `warning_count` counts all). */
+  warnings: { line: number; message: string }[];
+  warning_count: number;
+  triangles: number;
 }

@@ -3,7 +3,16 @@
 // the worker calls it in the app: the page never runs the core on the main thread.
 
 import type * as Pkg from '../../pkg/cornerfold_wasm.js';
-import type { Composition, CornerConfig, Detail, MeshPiece, StepLog } from '../../pkg/cornerfold_wasm.js';
+import type {
+  Composition,
+  CornerConfig,
+  Detail,
+  ExtractOptions,
+  Extraction,
+  MeshPiece,
+  Report,
+  StepLog,
+} from '../../pkg/cornerfold_wasm.js';
 import { toCoreError } from './errors.js';
 
 export type * from '../../pkg/cornerfold_wasm.js';
@@ -21,6 +30,10 @@ export interface SolvedCorner {
   pieces: MeshPiece[];
   log: StepLog;
   composition: Composition;
+  /** The validator's report: every invariant held (a failing mesh is an error instead). */
+  report: Report;
+  /** `Mesh::hash`, equal to the CLI's for the same configuration. */
+  hash: string;
 }
 
 /** Every function throws a `CoreError` (errors.ts) on failure. */
@@ -32,7 +45,15 @@ export interface Core {
   solveCorner(configJson: string, file: string): SolvedCorner;
   libraryNames(): string[];
   libraryDetail(name: string): Detail;
+  /** A detail file by its extension: `.obj` polylines, `.dxf`, else `cornerfold-detail/1` JSON. */
   parseDetail(text: string, file: string): Detail;
+  /** A `Detail` written as a `cornerfold-detail/1` document. */
+  writeDetail(detail: Detail): string;
+  /** The building skeleton of an OBJ model (§9.1); `scale` "m" (default), "cm" or "mm". */
+  extractSkeleton(bytes: Uint8Array, file: string, scale?: string, options?: ExtractOptions): Extraction;
+  /** The corner solution of a configuration as OBJ text / glTF binary. */
+  exportObj(configJson: string, file: string): string;
+  exportGlb(configJson: string, file: string): Uint8Array;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
 }
@@ -63,6 +84,8 @@ export function wrapCore(pkg: CorePackage): Core {
             pieces: json<MeshPiece[]>(solved.pieces),
             log: json<StepLog>(solved.log),
             composition: json<Composition>(solved.composition),
+            report: json<Report>(solved.report),
+            hash: solved.hash,
           };
         } finally {
           solved.free();
@@ -71,6 +94,11 @@ export function wrapCore(pkg: CorePackage): Core {
     libraryNames: () => guard(() => pkg.libraryNames()),
     libraryDetail: (name) => guard(() => json<Detail>(pkg.libraryDetail(name))),
     parseDetail: (text, file) => guard(() => json<Detail>(pkg.parseDetail(text, file))),
+    writeDetail: (detail) => guard(() => pkg.writeDetail(JSON.stringify(detail))),
+    extractSkeleton: (bytes, file, scale = '', options) =>
+      guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ''))),
+    exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
+    exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
   };
 }

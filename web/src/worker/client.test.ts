@@ -59,11 +59,13 @@ describe('CoreClient', () => {
     expect((b as CoreError).message).toMatch(/^a\.json: line 1/);
   });
 
-  it('answers extraction with a typed not-implemented error until it is bound', async () => {
+  it('answers an extraction request with a typed error naming the line', async () => {
     const client = new CoreClient(() => new InProcessWorker(core));
-    const e = await client.request('extract', { text: 'v 0 0 0', file: 'm.obj' }).catch((x: unknown) => x);
+    const bytes = new TextEncoder().encode('v 0 0 0\nf 1 2 3\n');
+    const e = await client.request('extract', { bytes, file: 'm.obj' }).catch((x: unknown) => x);
     expect(e).toBeInstanceOf(CoreError);
-    expect((e as CoreError).kind).toBe('not_implemented');
+    expect((e as CoreError).kind).toBe('bad_input');
+    expect((e as CoreError).message).toMatch(/m\.obj.*line 2/);
   });
 
   it('rejects pending requests when the worker crashes, tells listeners, and restarts on the next request', async () => {

@@ -16,7 +16,7 @@ export interface WorkerEventLike {
 
 /** The part of `Worker` the client uses (a stand-in one in tests). */
 export interface WorkerLike {
-  postMessage(message: unknown): void;
+  postMessage(message: unknown, transfer: Transferable[]): void;
   terminate(): void;
   addEventListener(type: 'message' | 'error' | 'messageerror', listener: (event: WorkerEventLike) => void): void;
 }
@@ -52,14 +52,15 @@ export class CoreClient {
     return this.readyPromise as Promise<string>;
   }
 
-  /** Send a request; resolves with its result or rejects with a `CoreError`. */
-  request<T extends CallType>(type: T, args: ArgsOf<T>): Promise<Calls[T]['result']> {
+  /** Send a request; resolves with its result or rejects with a `CoreError`. Buffers in
+   *  `transfer` are moved to the worker instead of copied (a large OBJ's bytes). */
+  request<T extends CallType>(type: T, args: ArgsOf<T>, transfer: Transferable[] = []): Promise<Calls[T]['result']> {
     const worker = this.ensureWorker();
     const id = this.nextId++;
     const message = { ...args, id, type } as Request;
     return new Promise<Calls[T]['result']>((resolve, reject) => {
       this.pending.set(id, { resolve: resolve as (value: never) => void, reject });
-      worker.postMessage(message);
+      worker.postMessage(message, transfer);
     });
   }
 

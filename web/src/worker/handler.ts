@@ -2,7 +2,7 @@
 // `Core`, so vitest runs it against the real core in Node.
 
 import type { Core } from '../core/core.js';
-import { CoreError, toCoreError } from '../core/errors.js';
+import { toCoreError } from '../core/errors.js';
 import type { Reply, Request } from './protocol.js';
 
 function call(core: Core, request: Request): unknown {
@@ -21,8 +21,14 @@ function call(core: Core, request: Request): unknown {
       return core.libraryDetail(request.name);
     case 'parseDetail':
       return core.parseDetail(request.text, request.file);
+    case 'writeDetail':
+      return core.writeDetail(request.detail);
     case 'extract':
-      throw new CoreError('not_implemented', 'not implemented yet: skeleton extraction is not bound in the worker');
+      return core.extractSkeleton(request.bytes, request.file, request.scale, request.options);
+    case 'exportObj':
+      return core.exportObj(request.config, request.file);
+    case 'exportGlb':
+      return core.exportGlb(request.config, request.file);
     case 'panicForTest':
       core.panicForTest(request.message);
       return null;
@@ -41,9 +47,15 @@ export function handle(core: Core, request: Request): Reply {
 
 /** Buffers of a reply that can be moved instead of copied (the mesh arrays). */
 export function transferables(reply: Reply): Transferable[] {
-  if (reply.ok && reply.type === 'solve') {
-    const { positions, triangles, trianglePiece } = reply.result;
-    return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+  if (!reply.ok) return [];
+  switch (reply.type) {
+    case 'solve': {
+      const { positions, triangles, trianglePiece } = reply.result;
+      return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+    }
+    case 'exportGlb':
+      return [reply.result.buffer];
+    default:
+      return [];
   }
-  return [];
 }

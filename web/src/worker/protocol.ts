@@ -2,7 +2,7 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { Composition, CornerConfig, Detail, SolvedCorner } from '../core/core.js';
+import type { Composition, CornerConfig, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
 import type { CoreErrorData } from '../core/errors.js';
 
 /** What each request sends (without the id) and what its reply carries. */
@@ -14,8 +14,12 @@ export interface Calls {
   libraryNames: { args: Record<string, never>; result: string[] };
   library: { args: { name: string }; result: Detail };
   parseDetail: { args: { text: string; file: string }; result: Detail };
-  /** Skeleton extraction from an OBJ model (issue 5): not bound yet. */
-  extract: { args: { text: string; file: string }; result: unknown };
+  writeDetail: { args: { detail: Detail }; result: string };
+  /** Skeleton extraction from an OBJ model (§9.1); `bytes` is moved to the worker when
+   *  sent with `request(..., [bytes.buffer])`. */
+  extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };
+  exportObj: { args: { config: string; file: string }; result: string };
+  exportGlb: { args: { config: string; file: string }; result: Uint8Array };
   /** Panics inside the core (tests of the crash path). */
   panicForTest: { args: { message: string }; result: null };
 }
