@@ -125,19 +125,20 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
         let Some((keyword, key_col)) = tokens.next() else { continue };
         match keyword {
             "v" => {
-                let values: Vec<(&str, u32)> = tokens.collect();
-                if values.len() < 3 {
-                    return Err(syntax(line_no, key_col, format!("a vertex needs x y z, found {} numbers", values.len())));
-                }
                 let mut xyz = [0.0; 3];
-                for (k, &(tok, col)) in values.iter().enumerate() {
+                let mut count = 0;
+                for (tok, col) in tokens {
                     let v: f64 = tok.parse().map_err(|_| syntax(line_no, col, format!("'{tok}' is not a number")))?;
                     if !v.is_finite() {
                         return Err(syntax(line_no, col, format!("'{tok}' is not a finite number")));
                     }
-                    if k < 3 {
-                        xyz[k] = v;
+                    if count < 3 {
+                        xyz[count] = v;
                     }
+                    count += 1;
+                }
+                if count < 3 {
+                    return Err(syntax(line_no, key_col, format!("a vertex needs x y z, found {count} numbers")));
                 }
                 if soup.positions.len() >= MAX_OBJ_VERTICES {
                     return Err(ObjError::Limit {
