@@ -5,10 +5,12 @@
 
 use cornerfold::solution::Mesh;
 
-const USAGE: &str = "usage: cornerfold check FILE (a corner configuration .json or a mesh .obj)";
+const USAGE: &str = "usage: cornerfold check FILE [--log LOG.json] [--obj OUT.obj] (FILE: a corner configuration .json or a mesh .obj; --log/--obj write what a configuration gave, also when it fails, for diagnosis)";
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let path = args.first().ok_or(USAGE)?;
+    let option = |name: &str| args.iter().position(|a| a == name).and_then(|k| args.get(k + 1));
+    let (log_out, obj_out) = (option("--log"), option("--obj"));
     let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
     let is_obj = path.to_ascii_lowercase().ends_with(".obj") || bytes.iter().find(|b| !b.is_ascii_whitespace()) != Some(&b'{');
     let report = if is_obj {
@@ -18,7 +20,15 @@ pub fn run(args: &[String]) -> Result<(), String> {
     } else {
         let config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
         let config = crate::cmd_skeleton::resolve_config(config, path)?;
-        cornerfold::solve_config_unchecked(&config, path).map_err(|e| format!("{path}: {e}"))?.report
+        let solved = cornerfold::solve_config_unchecked(&config, path).map_err(|e| format!("{path}: {e}"))?;
+        if let Some(out) = log_out {
+            let text = serde_json::to_string_pretty(&solved.log).map_err(|e| format!("JSON: {e}"))?;
+            std::fs::write(out, text).map_err(|e| format!("{out}: {e}"))?;
+        }
+        if let Some(out) = obj_out {
+            std::fs::write(out, cornerfold::io::obj_write::write_obj(&solved.mesh)).map_err(|e| format!("{out}: {e}"))?;
+        }
+        solved.report
     };
     println!("{}", serde_json::to_string_pretty(&report).map_err(|e| format!("JSON: {e}"))?);
     if report.ok() {

@@ -11,27 +11,96 @@
 //! triangles form one piece.
 //! `fan`: planar triangles from the centroid of the opening.
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use glam::{DMat3, DVec3};
 
 use super::boundary::distance_to_loop;
-use super::topology::{boundary_loops, edge_uses};
+use super::topology::edge_uses;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{weld_tolerance, Mesh, MeshPiece, SolutionError};
 use crate::config::CapStyle;
 use crate::contract::PieceKind;
 use crate::skeleton::CornerSkeleton;
 
-/// Close every boundary loop of `mesh` that is not the outer boundary `outer`.
+/// Close what the contraction left open. The boundary edges of the assembled strips
+/// are either *outer* (between two boundary vertices that follow each other along the
+/// expected boundary `outer`) or *inner* (the last sections and the seam pieces between
+/// mismatched joint ends). Where the outer curve is not covered by a mesh edge (a *gap*:
+/// a seam segment at s = d beyond the strip of the face whose joint point lies nearer
+/// the top), the gap's edge joins the inner chains; the closed loops of inner and gap
+/// edges are the openings, each closed by the cap. The gap edges then become outer
+/// boundary edges of cap triangles.
 pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &CornerSkeleton, style: CapStyle, step: u32) -> Result<(), SolutionError> {
     let tol = weld_tolerance(mesh.size_about(skeleton.top));
     let on_outer = 100.0 * tol;
-    let loops = boundary_loops(&mesh.triangles);
-    for opening in loops {
-        if opening.iter().all(|&i| distance_to_loop(mesh.positions[i as usize], outer) <= on_outer) {
+    let boundary: Vec<(u32, u32)> = boundary_edges(&mesh.triangles);
+    if boundary.is_empty() || outer.len() < 2 {
+        return Ok(());
+    }
+    // the ring: boundary vertices on the outer curve, sorted by arc length along it
+    let mut on_ring: BTreeSet<u32> = BTreeSet::new();
+    for &(a, b) in &boundary {
+        for v in [a, b] {
+            if distance_to_loop(mesh.positions[v as usize], outer) <= on_outer {
+                on_ring.insert(v);
+            }
+        }
+    }
+    // expected points that no boundary edge passes through are added as vertices
+    for &e in outer {
+        let covered = boundary.iter().any(|&(a, b)| segment_distance(e, mesh.positions[a as usize], mesh.positions[b as usize]) <= on_outer);
+        if !covered {
+            mesh.positions.push(e);
+            on_ring.insert((mesh.positions.len() - 1) as u32);
+        }
+    }
+    let mut ring: Vec<(f64, u32)> = on_ring.iter().map(|&v| (arc_parameter(mesh.positions[v as usize], outer), v)).collect();
+    ring.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
+    let directed: BTreeSet<(u32, u32)> = boundary.iter().copied().collect();
+    let r = ring.len();
+    let (mut forward, mut backward) = (0usize, 0usize);
+    let mut outer_edges: BTreeSet<(u32, u32)> = BTreeSet::new();
+    let mut gaps: Vec<(u32, u32)> = Vec::new();
+    for k in 0..r {
+        let (u, v) = (ring[k].1, ring[(k + 1) % r].1);
+        if u == v {
             continue;
         }
+        if directed.contains(&(u, v)) {
+            forward += 1;
+            outer_edges.insert((u, v));
+        } else if directed.contains(&(v, u)) {
+            backward += 1;
+            outer_edges.insert((v, u));
+        } else {
+            gaps.push((u, v));
+        }
+    }
+    // a gap edge runs against the outer boundary's direction (as an opening's edge does)
+    let gap_edges: Vec<(u32, u32)> = gaps.iter().map(|&(u, v)| if forward >= backward { (v, u) } else { (u, v) }).collect();
+    let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+    for &(a, b) in boundary.iter().filter(|e| !outer_edges.contains(e)).chain(gap_edges.iter()) {
+        next.entry(a).or_default().push(b);
+    }
+    let mut openings: Vec<Vec<u32>> = Vec::new();
+    while let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) {
+        let mut chain = vec![start];
+        let mut at = start;
+        while let Some(list) = next.get_mut(&at) {
+            if list.is_empty() {
+                break;
+            }
+            let to = list.remove(0);
+            if to == start {
+                break;
+            }
+            chain.push(to);
+            at = to;
+        }
+        openings.push(chain);
+    }
+    for opening in openings {
         if opening.len() < 3 {
             return Err(SolutionError::Internal(format!("an open chain of {} vertices is left after the contraction", opening.len())));
         }
@@ -39,34 +108,149 @@ pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &Corner
         let polygon: Vec<u32> = opening.iter().rev().copied().collect();
         cap_opening(mesh, &polygon, style, step, tol);
     }
+    super::assemble::compact(mesh);
     Ok(())
 }
 
+/// Directed boundary edges (used by one triangle), in edge order.
+fn boundary_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32)> {
+    edge_uses(triangles).values().filter_map(|u| if let [(a, b, _)] = u.as_slice() { Some((*a, *b)) } else { None }).collect()
+}
+
+fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
+    let ab = b - a;
+    let r = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+    (a + ab * r - p).length()
+}
+
+/// Arc length along the closed polyline to the point of it nearest to `p` (first
+/// nearest segment wins, so a polyline vertex gets its smaller parameter).
+fn arc_parameter(p: DVec3, polyline: &[DVec3]) -> f64 {
+    let m = polyline.len();
+    let (mut best, mut best_d, mut along) = (0.0, f64::INFINITY, 0.0);
+    for k in 0..m {
+        let (a, b) = (polyline[k], polyline[(k + 1) % m]);
+        let ab = b - a;
+        let len = ab.length();
+        let r = if len > 0.0 { ((p - a).dot(ab) / (len * len)).clamp(0.0, 1.0) } else { 0.0 };
+        let d = (a + ab * r - p).length();
+        if d < best_d {
+            best_d = d;
+            best = along + r * len;
+        }
+        along += len;
+    }
+    best
+}
+
+/// The ways of closing one opening, in the order they are tried.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Candidate {
+    /// The opening is planar: one planar polygon.
+    Planar,
+    /// Fan from the meeting point of the bordering pieces' planes (the features extended).
+    Extension,
+    /// Fan from the opening's centroid.
+    Centroid,
+    /// The opening projected on its mean plane and ear-clipped (planar triangles).
+    Projected,
+    /// Fan from the opening's k-th vertex.
+    FromVertex(usize),
+}
+
+/// Close one opening with the first candidate whose triangles cross neither the
+/// corner nor each other; when none is clean, the style's own choice stays (and the
+/// validator names the crossing).
 fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol: f64) {
+    let mut order = match style {
+        CapStyle::Extend => vec![Candidate::Planar, Candidate::Extension, Candidate::Centroid, Candidate::Projected],
+        CapStyle::Fan => vec![Candidate::Centroid, Candidate::Projected],
+    };
+    order.extend((0..polygon.len()).map(Candidate::FromVertex));
+    let snapshot = (mesh.positions.len(), mesh.triangles.len(), mesh.pieces.len());
+    let mut first_applied = None;
+    for &candidate in &order {
+        if !apply(mesh, polygon, candidate, step, tol) {
+            continue;
+        }
+        first_applied.get_or_insert(candidate);
+        if !crosses(mesh, snapshot.1, tol) {
+            return;
+        }
+        restore(mesh, snapshot);
+    }
+    if let Some(candidate) = first_applied {
+        apply(mesh, polygon, candidate, step, tol);
+    }
+}
+
+fn restore(mesh: &mut Mesh, (positions, triangles, pieces): (usize, usize, usize)) {
+    mesh.positions.truncate(positions);
+    mesh.triangles.truncate(triangles);
+    mesh.triangle_piece.truncate(triangles);
+    mesh.pieces.truncate(pieces);
+}
+
+/// Does a triangle from `first_new` on cross another triangle sharing no vertex with it?
+fn crosses(mesh: &Mesh, first_new: usize, tol: f64) -> bool {
+    let tri = |t: usize| mesh.triangles[t].map(|i| mesh.positions[i as usize]);
+    (first_new..mesh.triangles.len()).any(|t| {
+        let a = tri(t);
+        let (lo, hi) = (a[0].min(a[1]).min(a[2]), a[0].max(a[1]).max(a[2]));
+        (0..t).any(|u| {
+            if mesh.triangles[u].iter().any(|i| mesh.triangles[t].contains(i)) {
+                return false;
+            }
+            let b = tri(u);
+            let (blo, bhi) = (b[0].min(b[1]).min(b[2]), b[0].max(b[1]).max(b[2]));
+            if lo.cmpgt(bhi + DVec3::splat(tol)).any() || blo.cmpgt(hi + DVec3::splat(tol)).any() {
+                return false;
+            }
+            crate::validate::triangles_intersect(&a, &b, tol)
+        })
+    })
+}
+
+/// Add the candidate's triangles; false when it does not apply to this opening.
+fn apply(mesh: &mut Mesh, polygon: &[u32], candidate: Candidate, step: u32, tol: f64) -> bool {
+    let before = mesh.triangles.len();
     let pts: Vec<DVec3> = polygon.iter().map(|&i| mesh.positions[i as usize]).collect();
     let centroid = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
     let area_vector = newell_normal(&pts);
-    if style == CapStyle::Extend && area_vector.length() > 0.0 {
-        let normal = area_vector.normalize();
-        let planar = pts.iter().all(|p| (p - centroid).dot(normal).abs() <= tol);
-        if planar {
-            if let Ok(tris) = triangulate_polygon(&pts, normal, tol) {
-                if !tris.is_empty() {
-                    let piece = push_piece(mesh, normal, normal.dot(centroid), step);
-                    for [a, b, c] in tris {
-                        mesh.triangles.push([polygon[a], polygon[b], polygon[c]]);
-                        mesh.triangle_piece.push(piece);
+    match candidate {
+        Candidate::Planar | Candidate::Projected => {
+            if area_vector.length() == 0.0 {
+                return false;
+            }
+            let normal = area_vector.normalize();
+            let planar = pts.iter().all(|p| (p - centroid).dot(normal).abs() <= tol);
+            if candidate == Candidate::Planar && !planar {
+                return false;
+            }
+            let Ok(tris) = triangulate_polygon(&pts, normal, tol) else { return false };
+            let shared = planar.then(|| push_piece(mesh, normal, normal.dot(centroid), step));
+            for [a, b, c] in tris {
+                let tri = [polygon[a], polygon[b], polygon[c]];
+                let piece = match shared {
+                    Some(p) => p,
+                    None => {
+                        let [pa, pb, pc] = tri.map(|i| mesh.positions[i as usize]);
+                        let n = (pb - pa).cross(pc - pa).normalize();
+                        push_piece(mesh, n, n.dot(pa), step)
                     }
-                    return;
-                }
+                };
+                mesh.triangles.push(tri);
+                mesh.triangle_piece.push(piece);
             }
         }
+        Candidate::Extension => {
+            let Some(apex) = extension_point(mesh, polygon, centroid) else { return false };
+            fan(mesh, polygon, apex, step, tol);
+        }
+        Candidate::Centroid => fan(mesh, polygon, centroid, step, tol),
+        Candidate::FromVertex(k) => fan(mesh, polygon, pts[k], step, tol),
     }
-    let apex = match style {
-        CapStyle::Extend => extension_point(mesh, polygon, centroid).unwrap_or(centroid),
-        CapStyle::Fan => centroid,
-    };
-    fan(mesh, polygon, apex, step, tol);
+    mesh.triangles.len() > before
 }
 
 /// Least-squares meeting point of the planes of the pieces that border the opening,
