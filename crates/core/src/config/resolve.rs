@@ -25,8 +25,8 @@ pub fn validate_params(params: &Params, file: &str) -> Result<(), ConfigError> {
     if !(params.t.is_finite() && params.t > 0.0) {
         return Err(invalid(file, "params.T", format!("must be a positive length in metres, found {}", params.t)));
     }
-    if !(params.alpha_deg.is_finite() && params.alpha_deg > 0.0 && params.alpha_deg < 180.0) {
-        return Err(invalid(file, "params.alpha_deg", format!("must be an angle between 0 and 180 degrees, found {}", params.alpha_deg)));
+    if !(params.alpha_deg.is_finite() && params.alpha_deg > 0.0 && params.alpha_deg < 90.0) {
+        return Err(invalid(file, "params.alpha_deg", format!("must be an angle between 0 and 90 degrees, found {}", params.alpha_deg)));
     }
     if let Some(d) = params.d {
         if !(d.is_finite() && d > 0.0) {
