@@ -1,104 +1,236 @@
-// First version of the page (by the "web" helper): a three.js canvas and a 2d canvas side
-// by side, and the version the WASM core answered from its worker. The "ui" helper owns
-// this file from here on (web/src/ui, views, state, io are theirs too).
+// cornerfold's page: one store, the core in a worker, the 3d and 2d views, the panels.
+// Opens on the configuration in the URL hash (a shared link, or the one kept as the user
+// edited), else on the embedded default; solves it in the worker and shows both views.
 //
-// The browser tests (tests/e2e) rely on: canvas#view3d (WebGL), canvas#view2d (2d), and
-// #core-version, whose `data-state` becomes "ready" (text = the version) or "error".
+// The browser tests (tests/e2e) rely on: canvas#view3d (WebGL), canvas#view2d (2d),
+// #core-version (data-state "ready" | "error"), #solve-status (data-state "solving" |
+// "solved" | "composed" | "error"), #mesh-info (data-triangles, data-hash), #step-caption,
+// the step buttons, and `window.cornerfold` (read-only probes).
 
-import * as THREE from 'three';
-import { CoreClient } from './worker/client.js';
-
-const app = document.querySelector<HTMLDivElement>('#app');
-if (!app) throw new Error('index.html has no #app');
-
-const style = document.createElement('style');
-style.textContent = `
-  body { margin: 0; font: 14px system-ui, sans-serif; background: #f4f4f2; color: #222; }
-  header { padding: 8px 12px; border-bottom: 1px solid #ccc; display: flex; gap: 16px; align-items: baseline; }
-  header h1 { font-size: 16px; margin: 0; }
-  main { display: grid; grid-template-columns: 1fr 1fr; gap: 8px; padding: 8px; height: calc(100vh - 60px); }
-  canvas { width: 100%; height: 100%; display: block; background: #fff; border: 1px solid #ccc; }
-`;
-document.head.append(style);
-
-const header = document.createElement('header');
-const title = document.createElement('h1');
-title.textContent = 'cornerfold';
-const versionLabel = document.createElement('span');
-versionLabel.id = 'core-version';
-versionLabel.dataset['state'] = 'loading';
-versionLabel.textContent = 'core: loading…';
-header.append(title, versionLabel);
-
-const view3d = document.createElement('canvas');
-view3d.id = 'view3d';
-const view2d = document.createElement('canvas');
-view2d.id = 'view2d';
-const main = document.createElement('main');
-main.append(view3d, view2d);
-app.append(header, main);
-
-function draw3d(canvas: HTMLCanvasElement): void {
-  const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
-  renderer.setPixelRatio(window.devicePixelRatio);
-  renderer.setSize(canvas.clientWidth, canvas.clientHeight, false);
-  renderer.setClearColor(0xffffff);
-  const scene = new THREE.Scene();
-  const camera = new THREE.PerspectiveCamera(40, canvas.clientWidth / canvas.clientHeight, 0.1, 100);
-  camera.position.set(2.2, 1.6, 2.6);
-  camera.lookAt(-0.4, -0.4, -0.4);
-  // The default corner's skeleton (a cube corner: edges −x, −y, −z from the top).
-  const edges = [new THREE.Vector3(-1, 0, 0), new THREE.Vector3(0, -1, 0), new THREE.Vector3(0, 0, -1)];
-  const colours = [0xd9480f, 0x2f9e44, 0x1c7ed6];
-  edges.forEach((e, i) => {
-    const geometry = new THREE.BufferGeometry().setFromPoints([new THREE.Vector3(), e.clone().multiplyScalar(1.5)]);
-    scene.add(new THREE.Line(geometry, new THREE.LineBasicMaterial({ color: colours[i] })));
-  });
-  const faces = new THREE.Mesh(
-    new THREE.BoxGeometry(1.5, 1.5, 1.5).translate(-0.75, -0.75, -0.75),
-    new THREE.MeshBasicMaterial({ color: 0x868e96, transparent: true, opacity: 0.25 }),
-  );
-  scene.add(faces);
-  renderer.render(scene, camera);
-}
-
-function draw2d(canvas: HTMLCanvasElement): void {
-  const ratio = window.devicePixelRatio;
-  canvas.width = Math.round(canvas.clientWidth * ratio);
-  canvas.height = Math.round(canvas.clientHeight * ratio);
-  const g = canvas.getContext('2d');
-  if (!g) return;
-  g.scale(ratio, ratio);
-  const w = canvas.clientWidth;
-  const h = canvas.clientHeight;
-  g.fillStyle = '#fff';
-  g.fillRect(0, 0, w, h);
-  g.strokeStyle = '#e9ecef';
-  for (let x = 0; x < w; x += 20) g.strokeRect(x, 0, 0, h);
-  for (let y = 0; y < h; y += 20) g.strokeRect(0, y, w, 0);
-  g.setLineDash([8, 6]);
-  g.strokeStyle = '#1c7ed6';
-  g.lineWidth = 2;
-  g.beginPath();
-  g.moveTo(w * 0.15, h * 0.75);
-  g.lineTo(w * 0.85, h * 0.75);
-  g.stroke();
-  g.setLineDash([]);
-  g.fillStyle = '#495057';
-  g.fillText('2d view: a face\u2019s feature collection appears here once the core composes it', 12, 20);
-}
-
-draw3d(view3d);
-draw2d(view2d);
+import "./styles.css";
+import { CoreClient } from "./worker/client.js";
+import { History, LoadConfigCommand } from "./state/commands";
+import { canonicalJson } from "./state/config";
+import { EMBEDDED_DEFAULT, LIBRARY_NAMES } from "./state/defaultConfig";
+import { errorOf, SolveScheduler, type CoreApi, type SolvedCorner } from "./state/solver";
+import { Store } from "./state/store";
+import type { BuildingSkeleton, CornerConfig } from "./state/types";
+import { View2d } from "./views/view2d";
+import { View3d } from "./views/view3d";
+import { meshHash } from "./views/meshLayers";
+import { configForCorner } from "./io/corner";
+import { installDrop, filePicker } from "./io/drop";
+import { canvasPng, download, downloadJson } from "./io/export";
+import { HashSync } from "./io/hash";
+import { importFiles } from "./io/importer";
+import { el } from "./ui/dom";
+import { faceTabs } from "./ui/faceTabs";
+import { messageArea } from "./ui/messages";
+import { cornersPanel, edgesPanel, layersPanel, libraryPanel, paramsPanel } from "./ui/panels";
+import { stepControls } from "./ui/steps";
 
 const client = new CoreClient();
+const api: CoreApi = {
+  solve: (config, file) => client.solve(config, file) as Promise<SolvedCorner>,
+  compose: (config, file) => client.compose(config, file),
+  parseConfig: (text, file) => client.request("parseConfig", { config: text, file }) as Promise<CornerConfig>,
+  libraryNames: () => client.request("libraryNames", {}),
+  library: (name) => client.request("library", { name }),
+  parseDetail: (text, file) => client.request("parseDetail", { text, file }),
+  extract: (text, file) => client.request("extract", { text, file }) as Promise<BuildingSkeleton>,
+};
+
+const store = new Store(EMBEDDED_DEFAULT);
+const history = new History();
+const deps = { store, history, api };
+
+// ---- layout -------------------------------------------------------------------------
+const app = document.querySelector<HTMLDivElement>("#app");
+if (!app) throw new Error("index.html has no #app");
+
+const versionLabel = el("span", { id: "core-version", "data-state": "loading", text: "core: loading…" });
+const status = el("span", { id: "solve-status", "data-state": "idle", text: "" });
+const meshInfo = el("span", { id: "mesh-info", "data-triangles": "", "data-hash": "" });
+const picker = filePicker((files) => void importFiles(files, deps));
+const undoButton = el("button", { id: "undo", text: "Undo", title: "undo (Ctrl+Z)", onclick: () => history.undo() });
+const redoButton = el("button", { id: "redo", text: "Redo", title: "redo (Ctrl+Shift+Z)", onclick: () => history.redo() });
+const shareButton = el("button", { id: "share", class: "primary", text: "Share link", onclick: () => void share() });
+const exportMenu = el("div", { class: "export", role: "group", "aria-label": "export" },
+  el("span", { text: "Export:" }),
+  el("button", { id: "export-obj", text: "OBJ", onclick: () => exportMesh("obj") }),
+  el("button", { id: "export-glb", text: "GLB", onclick: () => exportMesh("glb") }),
+  el("button", { id: "export-config", text: "config", onclick: () => downloadJson(exportName("corner.json"), { ...store.config, step: store.step }) }),
+  el("button", { id: "export-png-3d", text: "PNG 3d", onclick: () => void exportPng("3d") }),
+  el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }));
+
+const header = el("header", {},
+  el("h1", { text: "cornerfold" }),
+  el("label", { class: "button", for: "file-input", tabindex: 0, text: "Open files…", title: "OBJ model, detail (.detail.json, OBJ polylines, DXF) or configuration JSON; or drop them on the page" }),
+  picker, undoButton, redoButton, shareButton, exportMenu,
+  el("span", { class: "spacer" }), status, meshInfo, versionLabel);
+
+const canvas3d = el("canvas", { id: "view3d", "aria-label": "3d view of the corner" });
+const canvas2d = el("canvas", { id: "view2d", "aria-label": "2d view of a face's feature collection" });
+const fitButton = el("button", { class: "overlay-button", id: "fit-3d", text: "Fit", title: "fit to view" });
+const fit2dButton = el("button", { class: "overlay-button", id: "fit-2d", text: "Fit", title: "fit (or double-click)" });
+
+const sidebar = el("aside", { class: "sidebar" },
+  edgesPanel(store, history), libraryPanel(store, history), paramsPanel(store, history), layersPanel(store),
+  cornersPanel(store, (i) => chooseCorner(i)));
+const main = el("main", {},
+  sidebar,
+  el("section", { class: "view view3d" }, canvas3d, fitButton),
+  el("section", { class: "view view2d" }, faceTabs(store), el("div", { class: "canvas-wrap" }, canvas2d, fit2dButton)));
+app.append(header, messageArea(store), main, stepControls(store));
+installDrop(document.body, (files) => void importFiles(files, deps));
+
+const view3d = new View3d(canvas3d, store, {
+  onEdgeClick: (edge) => store.selectEdge(store.selectedEdge === edge ? null : edge),
+  onCornerClick: (corner) => chooseCorner(corner),
+});
+const view2d = new View2d(canvas2d, store);
+fitButton.addEventListener("click", () => view3d.fit());
+fit2dButton.addEventListener("click", () => view2d.fit());
+
+// ---- solving, status ----------------------------------------------------------------
+const scheduler = new SolveScheduler(store, api);
+
+store.signals.solveStarted.add(() => setStatus("solving", "solving…"));
+store.signals.solved.add((s) => {
+  const triangles = s.mesh.triangles.length / 3;
+  setStatus("solved", `solved: ${s.log.steps.length} steps`);
+  meshInfo.textContent = `${triangles} triangles · ${s.mesh.positions.length / 3} vertices`;
+  meshInfo.dataset["triangles"] = String(triangles);
+  meshInfo.dataset["hash"] = meshHash(s.mesh);
+  store.clearMessages("solve");
+});
+store.signals.solveFailed.add((e) => {
+  const composed = store.composition !== null && store.solved === null && store.solvedIsCurrent();
+  setStatus(composed ? "composed" : "error", composed ? "composed only" : "not solved");
+  if (!store.solved) {
+    meshInfo.textContent = "";
+    meshInfo.dataset["triangles"] = "";
+    meshInfo.dataset["hash"] = "";
+  }
+  store.clearMessages("solve");
+  const stale = store.solved && !store.solvedIsCurrent() ? " — the view still shows the last corner that solved" : "";
+  store.report({ level: e.kind === "not_implemented" ? "warning" : "error", source: "solve", text: `${e.kind.replace("_", " ")}: ${e.message}${stale}` });
+});
+
+function setStatus(state: string, text: string): void {
+  status.dataset["state"] = state;
+  status.textContent = text;
+}
+
 client.ready().then(
-  (version) => {
-    versionLabel.dataset['state'] = 'ready';
-    versionLabel.textContent = `core ${version}`;
+  (v) => {
+    versionLabel.dataset["state"] = "ready";
+    versionLabel.textContent = `core ${v}`;
   },
-  (error: unknown) => {
-    versionLabel.dataset['state'] = 'error';
-    versionLabel.textContent = `core failed: ${error instanceof Error ? error.message : String(error)}`;
+  (e: unknown) => {
+    versionLabel.dataset["state"] = "error";
+    versionLabel.textContent = `core failed: ${errorOf(e).message}`;
   },
 );
+client.onCrash((e) => store.report({ level: "error", source: "core", text: `${e.message} — the core was restarted; the last corner stays on screen` }));
+
+// ---- the URL hash, share links --------------------------------------------------------
+const hashSync = new HashSync(store, {
+  onBadLink: (e) => store.report({ level: "error", source: "link", text: `${e.message}. Showing the default corner instead.` }),
+  onLinkConfig: (config) => store.setConfig(config, "history", "shared link"),
+  defaultConfig: EMBEDDED_DEFAULT,
+});
+
+async function share(): Promise<void> {
+  const link = await hashSync.link();
+  try {
+    await navigator.clipboard.writeText(link);
+    store.report({ level: "info", source: "share", text: "link copied: it opens this corner at this step" });
+  } catch {
+    store.report({ level: "info", source: "share", text: "copy this link (the clipboard was not available): " + link });
+  }
+  shareButton.dataset["link"] = link;
+}
+
+// ---- library ------------------------------------------------------------------------
+async function loadLibrary(): Promise<void> {
+  let names = LIBRARY_NAMES;
+  try {
+    names = await api.libraryNames();
+  } catch {
+    // The core's list is not bound yet: use the names the SPEC promises.
+  }
+  const missing: string[] = [];
+  for (const name of names) {
+    let detail = null;
+    try {
+      detail = await api.library(name);
+    } catch {
+      missing.push(name);
+    }
+    store.addLibraryEntry({ source: `library:${name}`, name, detail, origin: "library" });
+  }
+  if (missing.length) store.report({ level: "warning", source: "library", text: `the core could not read ${missing.length} built-in detail(s) (${missing.join(", ")}); they show no thumbnail` });
+}
+
+// ---- model corners ------------------------------------------------------------------
+function chooseCorner(i: number): void {
+  const m = store.model;
+  const corner = m?.skeleton?.corners[i];
+  if (!m || !corner) return;
+  history.execute(new LoadConfigCommand(store, configForCorner(corner, store.config.params), `${m.file} corner ${i}`));
+}
+
+// ---- exports ------------------------------------------------------------------------
+function exportName(ext: string): string {
+  return `cornerfold-${store.configName.replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-")}.${ext}`;
+}
+
+function exportMesh(format: "obj" | "glb"): void {
+  // The core's exporters (groups per owner edge, issue 9) are not bound in the worker yet.
+  store.report({ level: "warning", source: "export", text: `${format.toUpperCase()} export: not implemented yet (the core's exporter is not bound in the worker)` });
+}
+
+async function exportPng(which: "3d" | "2d"): Promise<void> {
+  if (which === "3d") view3d.render();
+  else view2d.render();
+  download(exportName(`${which}.png`), await canvasPng(which === "3d" ? canvas3d : canvas2d));
+}
+
+window.addEventListener("keydown", (e) => {
+  if (!(e.ctrlKey || e.metaKey) || e.key.toLowerCase() !== "z") return;
+  if (e.target instanceof HTMLInputElement && e.target.type !== "checkbox" && e.target.type !== "range") return;
+  e.preventDefault();
+  if (e.shiftKey) history.redo();
+  else history.undo();
+});
+
+// ---- probes for tests and power users (read-only) -------------------------------------
+declare global {
+  interface Window {
+    cornerfold: {
+      config(): string;
+      step(): number;
+      triangleCount(): number | null;
+      meshHash(): string | null;
+      screenPointOfEdge(i: number): [number, number] | null;
+      screenPointOfCorner(i: number): [number, number] | null;
+    };
+  }
+}
+window.cornerfold = {
+  config: () => canonicalJson({ ...store.config, step: store.step }),
+  step: () => store.step,
+  triangleCount: () => (store.solved ? store.solved.mesh.triangles.length / 3 : null),
+  meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
+  screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
+  screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
+};
+
+// ---- start --------------------------------------------------------------------------
+void (async () => {
+  void loadLibrary();
+  const linked = await hashSync.readInitial();
+  if (linked) store.setConfig(linked, "link", "shared link");
+  else void scheduler.run();
+})();

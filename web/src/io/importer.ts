@@ -1,0 +1,103 @@
+// Routing dropped or picked files: configurations are checked by the core before they
+// replace the current corner; details join the library; an OBJ model is shown at once
+// and its building skeleton extracted in the worker. Every failure becomes a message
+// naming the file and the place, and the current corner stays.
+
+import { LoadConfigCommand, type History } from "../state/commands";
+import { normaliseConfig, shapeProblem } from "../state/config";
+import { errorOf, type CoreApi } from "../state/solver";
+import type { Store } from "../state/store";
+import { DETAIL_FORMAT, type Detail, type DetailDoc } from "../state/types";
+import { classify, jsonErrorPlace, readText } from "./files";
+import { objPreview } from "./objPreview";
+
+export interface ImportDeps {
+  store: Store;
+  history: History;
+  api: CoreApi;
+}
+
+/** A detail document to embed in a configuration, for details read from OBJ or DXF. */
+export function detailDoc(d: Detail): DetailDoc {
+  return { format: DETAIL_FORMAT, name: d.name, theta_deg: d.theta_deg, contours: d.contours };
+}
+
+function fail(store: Store, file: string, message: string): void {
+  // The core's messages already start with the file name; do not say it twice.
+  const text = message.startsWith(`${file}: `) ? message.slice(file.length + 2) : message;
+  store.report({ level: "error", source: file, text });
+}
+
+export async function importFiles(files: Iterable<File>, deps: ImportDeps): Promise<void> {
+  for (const f of files) await importFile(f, deps);
+}
+
+export async function importFile(file: File, deps: ImportDeps): Promise<void> {
+  const { store } = deps;
+  let text: string;
+  try {
+    text = await readText(file);
+  } catch (e) {
+    return fail(store, file.name, e instanceof Error ? e.message : String(e));
+  }
+  const kind = classify(file.name, text);
+  store.clearMessages(file.name);
+  switch (kind.kind) {
+    case "config": return importConfig(file.name, text, deps);
+    case "detail": return importDetail(file.name, text, deps);
+    case "model": return importModel(file.name, text, deps);
+    default: return fail(store, file.name, `not a file cornerfold reads: ${kind.reason}`);
+  }
+}
+
+async function importConfig(name: string, text: string, { store, history, api }: ImportDeps): Promise<void> {
+  let raw: unknown;
+  try {
+    raw = JSON.parse(text);
+  } catch (e) {
+    return fail(store, name, `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`);
+  }
+  const problem = shapeProblem(raw);
+  if (problem) return fail(store, name, problem);
+  try {
+    // The core's reading names the line and column of what it rejects.
+    const checked = await api.parseConfig(text, name);
+    const config = normaliseConfig({ ...checked, step: (raw as { step?: number }).step });
+    history.execute(new LoadConfigCommand(store, config, name));
+    store.report({ level: "info", source: name, text: "configuration loaded" });
+  } catch (e) {
+    fail(store, name, errorOf(e).message);
+  }
+}
+
+async function importDetail(name: string, text: string, { store, api }: ImportDeps): Promise<void> {
+  try {
+    const detail = await api.parseDetail(text, name);
+    let doc: DetailDoc;
+    if (name.toLowerCase().endsWith(".json")) doc = JSON.parse(text) as DetailDoc;
+    else doc = detailDoc(detail);
+    store.addLibraryEntry({ source: doc, name: detail.name, detail, origin: "file", file: name });
+    store.report({ level: "info", source: name, text: `detail "${detail.name}" added to the library: select an edge and click it` });
+  } catch (e) {
+    fail(store, name, errorOf(e).message);
+  }
+}
+
+async function importModel(name: string, text: string, { store, api }: ImportDeps): Promise<void> {
+  const previous = store.model;
+  const preview = objPreview(text);
+  store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
+  store.report({ level: "info", source: name, text: `finding the corners of ${preview.triangles.length / 3} triangles…` });
+  try {
+    const skeleton = await api.extract(text, name);
+    if (store.model?.file !== name) return; // another model was dropped meanwhile
+    store.clearMessages(name);
+    store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton });
+    const n = skeleton.corners?.length ?? 0;
+    store.report({ level: n ? "info" : "warning", source: name, text: n ? `${n} corners found: click a marker or pick one in the list to solve it` : "no corners found in this model" });
+  } catch (e) {
+    store.clearMessages(name);
+    fail(store, name, errorOf(e).message);
+    store.setModel(previous);
+  }
+}
