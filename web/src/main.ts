@@ -30,7 +30,13 @@ import { cornersPanel, edgesPanel, layersPanel, libraryPanel, paramsPanel } from
 import { stepControls } from "./ui/steps";
 
 const client = new CoreClient();
-const api: CoreApi = {
+/** Core requests in flight (a probe: tests show the page answers while the worker works). */
+let inFlight = 0;
+const counted = <T>(p: Promise<T>): Promise<T> => {
+  inFlight++;
+  return p.finally(() => inFlight--);
+};
+const rawApi: CoreApi = {
   solve: (config, file) => client.solve(config, file) as Promise<SolvedCorner>,
   compose: (config, file) => client.compose(config, file),
   parseConfig: (text, file) => client.request("parseConfig", { config: text, file }) as Promise<CornerConfig>,
@@ -39,6 +45,9 @@ const api: CoreApi = {
   parseDetail: (text, file) => client.request("parseDetail", { text, file }),
   extract: (text, file) => client.request("extract", { text, file }) as Promise<BuildingSkeleton>,
 };
+const api = Object.fromEntries(
+  Object.entries(rawApi).map(([k, f]) => [k, (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args))]),
+) as unknown as CoreApi;
 
 const store = new Store(EMBEDDED_DEFAULT);
 const history = new History();
@@ -105,7 +114,7 @@ store.signals.solved.add((s) => {
   store.clearMessages("solve");
 });
 store.signals.solveFailed.add((e) => {
-  const composed = store.composition !== null && store.solved === null && store.solvedIsCurrent();
+  const composed = store.solved === null && store.composition !== null && store.solvedKey === store.answeredKey;
   setStatus(composed ? "composed" : "error", composed ? "composed only" : "not solved");
   if (!store.solved) {
     meshInfo.textContent = "";
@@ -211,6 +220,10 @@ declare global {
     cornerfold: {
       config(): string;
       step(): number;
+      /** True once the current configuration's solve has answered and nothing is pending. */
+      idle(): boolean;
+      /** Core requests in flight in the worker. */
+      workerBusy(): number;
       triangleCount(): number | null;
       meshHash(): string | null;
       screenPointOfEdge(i: number): [number, number] | null;
@@ -221,6 +234,8 @@ declare global {
 window.cornerfold = {
   config: () => canonicalJson({ ...store.config, step: store.step }),
   step: () => store.step,
+  idle: () => store.idle() && !scheduler.pending(),
+  workerBusy: () => inFlight,
   triangleCount: () => (store.solved ? store.solved.mesh.triangles.length / 3 : null),
   meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),

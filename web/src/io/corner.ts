@@ -7,10 +7,10 @@ import type { CornerConfig, ExtractedCorner, Params } from "../state/types";
 import { CORNER_FORMAT } from "../state/types";
 
 export function guessDetail(corner: ExtractedCorner, edge: number): string {
-  const e = corner.edges[edge]!;
+  const e = corner.skeleton.edges[edge]!;
   const len = Math.hypot(e[0], e[1], e[2]) || 1;
   const z = e[2] / len;
-  const rises = corner.edges.some((d) => d[2] / (Math.hypot(d[0], d[1], d[2]) || 1) > 0.5);
+  const rises = corner.skeleton.edges.some((d) => d[2] / (Math.hypot(d[0], d[1], d[2]) || 1) > 0.5);
   if (Math.abs(z) > 0.9) return "insulated-wall-corner";
   if (rises) return "plinth";
   if (Math.abs(z) > 0.2) return "ridge";
@@ -18,11 +18,11 @@ export function guessDetail(corner: ExtractedCorner, edge: number): string {
 }
 
 export function configForCorner(corner: ExtractedCorner, params: Params): CornerConfig {
-  const names = corner.edges.map((_, i) => guessDetail(corner, i));
+  const names = corner.skeleton.edges.map((_, i) => guessDetail(corner, i));
   const details = [...new Set(names)].map((n) => `library:${n}`);
   return {
     format: CORNER_FORMAT,
-    skeleton: { top: corner.top, edges: corner.edges },
+    skeleton: { top: corner.skeleton.top, edges: corner.skeleton.edges },
     details,
     assign: names.map((n) => details.indexOf(`library:${n}`)),
     params: { ...params },

@@ -55,7 +55,9 @@ async function importConfig(name: string, text: string, { store, history, api }:
   try {
     raw = JSON.parse(text);
   } catch (e) {
-    return fail(store, name, `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`);
+    // The core's reader names the line and column (the browser's JSON.parse may not).
+    const reason = await api.parseConfig(text, name).then(() => null, (c: unknown) => errorOf(c).message);
+    return fail(store, name, reason ?? `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`);
   }
   const problem = shapeProblem(raw);
   if (problem) return fail(store, name, problem);
@@ -85,11 +87,14 @@ async function importDetail(name: string, text: string, { store, api }: ImportDe
 
 async function importModel(name: string, text: string, { store, api }: ImportDeps): Promise<void> {
   const previous = store.model;
-  const preview = objPreview(text);
+  store.report({ level: "info", source: name, text: "finding the corners of the model…" });
+  // The core extracts in the worker while the page reads a preview in slices.
+  const extraction = api.extract(text, name);
+  extraction.catch(() => undefined);
+  const preview = await objPreview(text);
   store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
-  store.report({ level: "info", source: name, text: `finding the corners of ${preview.triangles.length / 3} triangles…` });
   try {
-    const skeleton = await api.extract(text, name);
+    const skeleton = await extraction;
     if (store.model?.file !== name) return; // another model was dropped meanwhile
     store.clearMessages(name);
     store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton });

@@ -8,11 +8,14 @@ export interface Preview {
   triangles: Uint32Array;
 }
 
-export function objPreview(text: string): Preview {
+/** Read in slices, yielding to the page between them, so a large model never freezes it. */
+export async function objPreview(text: string, sliceLines = 20000): Promise<Preview> {
   const pos: number[] = [];
   const tri: number[] = [];
-  for (const raw of text.split("\n")) {
-    const line = raw.trim();
+  const lines = text.split("\n");
+  for (let i = 0; i < lines.length; i++) {
+    if (i % sliceLines === sliceLines - 1) await new Promise((r) => setTimeout(r, 0));
+    const line = lines[i]!.trim();
     if (line.startsWith("v ")) {
       const p = line.slice(2).trim().split(/\s+/).slice(0, 3).map(Number);
       if (p.length === 3 && p.every(Number.isFinite)) pos.push(...p);

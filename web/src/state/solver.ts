@@ -64,11 +64,16 @@ export class SolveScheduler {
     }, delay);
   }
 
+  /** Is a solve waiting for its debounce? */
+  pending(): boolean {
+    return this.timer !== null;
+  }
+
   /** Solve now (used at start-up). */
   async run(): Promise<void> {
     const store = this.store;
     const key = solveKey(store.config);
-    if (key === store.solvedKey && (store.solved || store.solveError)) {
+    if (key === store.answeredKey) {
       // Only the step changed (back/forward, a link to the same corner): no new solve.
       const wanted = store.config.step;
       if (typeof wanted === "number") store.setStep(wanted);
@@ -86,7 +91,7 @@ export class SolveScheduler {
       if (id !== this.latest) return;
       const error = errorOf(e);
       if (error.kind === "bad_input" || error.kind === "crashed" || error.kind === "panic") {
-        store.setSolveFailed(error);
+        store.setSolveFailed(error, key);
         return;
       }
       try {
@@ -95,7 +100,7 @@ export class SolveScheduler {
         store.setComposedOnly(composition, key, error);
       } catch {
         if (id !== this.latest) return;
-        store.setSolveFailed(error);
+        store.setSolveFailed(error, key);
       }
     }
   }

@@ -50,6 +50,8 @@ export class Store {
   /** Key (`solveKey`) of the configuration `solved` belongs to. */
   solvedKey: string | null = null;
   solving = false;
+  /** Key of the configuration the last answer (solved or failed) was for. */
+  answeredKey: string | null = null;
   solveError: SolveError | null = null;
   /** Number of steps applied (0 = the initial collections). */
   step = 0;
@@ -105,6 +107,7 @@ export class Store {
     this.solved = solved;
     this.composition = solved.composition;
     this.solvedKey = key;
+    this.answeredKey = key;
     this.solving = false;
     this.solveError = null;
     const n = solved.log.steps.length;
@@ -123,14 +126,20 @@ export class Store {
     this.composition = composition;
     this.solvedKey = key;
     this.step = 0;
-    this.setSolveFailed(error);
+    this.setSolveFailed(error, key);
     this.signals.stepChanged.dispatch(0);
   }
 
-  setSolveFailed(error: SolveError): void {
+  setSolveFailed(error: SolveError, key: string): void {
     this.solving = false;
+    this.answeredKey = key;
     this.solveError = error;
     this.signals.solveFailed.dispatch(error);
+  }
+
+  /** Has the current configuration been answered (and nothing is in flight)? */
+  idle(): boolean {
+    return !this.solving && this.answeredKey === solveKey(this.config);
   }
 
   /** Is the shown solution the one of the current configuration? */

@@ -219,13 +219,22 @@ export interface Solved {
 
 // ---- building skeleton from an OBJ (skeleton::extract, issue 5) ---------------------
 
+/** `skeleton::extract::BuildingCorner` (the fields the page uses). */
 export interface ExtractedCorner {
-  top: Vec3;
-  edges: Vec3[];
-  reentrant?: boolean;
+  /** Top and edge directions in the skeleton's cyclic convention (§6.1). */
+  skeleton: CornerSkeleton;
+  /** Per skeleton edge: the building edge. */
+  edges: number[];
+  /** Per skeleton edge: convex (true) or re-entrant (false). */
+  convex: boolean[];
+  re_entrant: boolean;
+  [key: string]: unknown;
 }
 
+/** `skeleton::extract::BuildingSkeleton` (the fields the page uses). */
 export interface BuildingSkeleton {
+  tolerance: number;
+  size: number;
   corners: ExtractedCorner[];
   [key: string]: unknown;
 }

@@ -141,7 +141,7 @@ export function cornersPanel(store: Store, onChoose: (corner: number) => void): 
     corners.forEach((c, i) => {
       list.append(el("li", {}, el("button", {
         class: "corner", "data-corner": i, onclick: () => onChoose(i),
-        text: `corner ${i}: ${c.edges.length} edges${c.reentrant ? " (re-entrant)" : ""} at (${c.top.map((v) => v.toFixed(2)).join(", ")})`,
+        text: `corner ${i}: ${c.skeleton.edges.length} edges${c.re_entrant ? " (re-entrant)" : ""} at (${c.skeleton.top.map((v) => v.toFixed(2)).join(", ")})`,
       })));
     });
   };

@@ -156,8 +156,8 @@ export class View3d {
     geo.computeBoundingSphere();
     const r = (geo.boundingSphere?.radius ?? 1) * 0.025;
     (model.skeleton?.corners ?? []).forEach((c, i) => {
-      const marker = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), new THREE.MeshLambertMaterial({ color: c.reentrant ? 0xd62728 : 0xff7f0e }));
-      marker.position.set(...c.top);
+      const marker = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), new THREE.MeshLambertMaterial({ color: c.re_entrant ? 0xd62728 : 0xff7f0e }));
+      marker.position.set(...c.skeleton.top);
       marker.userData = { corner: i };
       this.groups.markers.add(marker);
     });
