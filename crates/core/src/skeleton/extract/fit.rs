@@ -17,8 +17,10 @@ pub struct PyramidFit {
     pub n: usize,
     /// Half apex angle of the model (angle of each edge to the pyramid's axis), degrees.
     pub half_apex_deg: f64,
-    /// Largest angle between a measured edge and the fitted model's edge, degrees.
-    pub residual_deg: f64,
+    /// Largest angle between a measured edge and the fitted model's edge, degrees;
+    /// `None` when no rigid placement of the model exists (its best affine map is
+    /// singular or a reflection, e.g. for a strongly re-entrant corner).
+    pub residual_deg: Option<f64>,
     /// True when the model was within the snap angle and its directions are used.
     pub regular: bool,
 }
@@ -49,7 +51,7 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     } else {
         edges.iter().map(|e| crate::geom::angle_between(*e, -axis)).sum::<f64>() / n as f64
     };
-    let measured = PyramidFit { n, half_apex_deg: half_apex.to_degrees(), residual_deg: f64::NAN, regular: false };
+    let measured = PyramidFit { n, half_apex_deg: half_apex.to_degrees(), residual_deg: None, regular: false };
     // Model pyramid: apex at the origin, axis +z, edges going down, counter-clockwise
     // seen from above (so e_i × e_{i+1} points outward, as in the skeleton's convention).
     let (s, c) = half_apex.sin_cos();
@@ -71,7 +73,7 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     let Some(r) = polar_rotation(em * mm.inverse()) else { return (edges.to_vec(), measured) };
     let fitted: Vec<DVec3> = model.iter().map(|m| (r * *m).normalize()).collect();
     let residual = edges.iter().zip(&fitted).map(|(e, f)| crate::geom::angle_between(*e, *f)).fold(0.0, f64::max);
-    let fit = PyramidFit { residual_deg: residual.to_degrees(), regular: residual <= snap_angle, ..measured };
+    let fit = PyramidFit { residual_deg: Some(residual.to_degrees()), regular: residual <= snap_angle, ..measured };
     if fit.regular {
         (fitted, fit)
     } else {
