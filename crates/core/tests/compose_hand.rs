@@ -108,6 +108,18 @@ fn irregular_four_edge_corner() {
     assert!((expect[1].to_degrees() - 131.81031489577862).abs() < 1e-9);
     let details: Vec<_> = (0..4).map(|i| bumped_layer("b", k.theta(i).to_degrees(), 0.1 + 0.1 * (i % 2) as f64, 0.05, 0.4)).collect();
     let c = compose(&k, &details, &Params { d: Some(3.0), ..Params::default() }).unwrap();
+    // The seam (docs/ALGORITHM.md): the layer's corner sits on the bisector at r = t/sin(θ/2),
+    // i.e. x = −t·cot(θ/2) along each axis; projected along e_f onto the two segment planes it
+    // moves by −x·tan(λ/2), so face f's left joint point lies t·cot(θ/2)·(tan(λ_f/2) −
+    // tan(λ_{f−1}/2)) further along e_f than face f−1's right joint point.
+    for f in 0..4 {
+        let t = 0.1 + 0.1 * (f % 2) as f64;
+        let here = k.face_frame(f).point(3.0, c.collections[f].vertices[0]);
+        let prev = &c.collections[(f + 3) % 4];
+        let there = k.face_frame((f + 3) % 4).point(3.0, prev.vertices[prev.vertices.len() - 1]);
+        let shift = t / (0.5 * expect[f]).tan() * ((0.5 * k.face_angle(f)).tan() - (0.5 * k.face_angle(f + 3)).tan());
+        assert!((here - there - k.edges[f] * shift).length() < 1e-9, "edge {f}: {} vs {shift}", (here - there).length());
+    }
     // heights 0.1 and 0.2 alternate: every face has a step from the higher to the lower
     for col in &c.collections {
         let steps = col.features.iter().filter(|f| f.source.is_none()).count();
