@@ -112,12 +112,12 @@ fn irregular_four_edge_corner() {
     // i.e. x = −t·cot(θ/2) along each axis; projected along e_f onto the two segment planes it
     // moves by −x·tan(λ/2), so face f's left joint point lies t·cot(θ/2)·(tan(λ_f/2) −
     // tan(λ_{f−1}/2)) further along e_f than face f−1's right joint point.
-    for f in 0..4 {
+    for (f, theta) in expect.iter().enumerate() {
         let t = 0.1 + 0.1 * (f % 2) as f64;
         let here = k.face_frame(f).point(3.0, c.collections[f].vertices[0]);
         let prev = &c.collections[(f + 3) % 4];
         let there = k.face_frame((f + 3) % 4).point(3.0, prev.vertices[prev.vertices.len() - 1]);
-        let shift = t / (0.5 * expect[f]).tan() * ((0.5 * k.face_angle(f)).tan() - (0.5 * k.face_angle(f + 3)).tan());
+        let shift = t / (0.5 * theta).tan() * ((0.5 * k.face_angle(f)).tan() - (0.5 * k.face_angle(f + 3)).tan());
         assert!((here - there - k.edges[f] * shift).length() < 1e-9, "edge {f}: {} vs {shift}", (here - there).length());
     }
     // heights 0.1 and 0.2 alternate: every face has a step from the higher to the lower
