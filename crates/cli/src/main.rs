@@ -2,6 +2,8 @@
 
 use std::process::ExitCode;
 
+mod cmd_corpus;
+
 const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
 
 fn main() -> ExitCode {
@@ -27,6 +29,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
             Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
         }
+        Some("corpus") => cmd_corpus::run(&args[1..]).and_then(|ok| if ok { Ok(()) } else { Err("corpus: some cases failed".into()) }),
         _ => Err(USAGE.to_string()),
     }
 }

@@ -22,6 +22,7 @@ pub mod validate;
 pub mod config;
 pub mod io;
 pub mod pipeline;
+pub mod corpus;
 
 pub use error::{ErrorKind, SolveError};
 pub use pipeline::{compose_config, solve_config, Solved};

@@ -1,0 +1,220 @@
+//! The corner corpus (docs/corpus.md): every case under `tests/cases/` is a
+//! configuration `NAME.corner.json` with an expectation `NAME.expect.json` beside it;
+//! `golden.json` pins what only a regression can (a hash of the mesh and a summary).
+//!
+//! `run_case` solves one case, runs the validator, and checks the expectation and the
+//! golden entry. It is pure (bytes in, verdict out) so that the CLI (`cornerfold
+//! corpus`), `cargo test` and the browser (WASM) run the very same checks.
+
+mod expect;
+mod facts;
+mod golden;
+#[cfg(test)]
+mod tests;
+
+use serde::Serialize;
+
+pub use expect::{parse_expectation, CountRange, Expectation, MeshExpect, Outcome, ProcedureRule, EXPECT_FORMAT};
+pub use facts::{boundary_vertex_count, cap_share, faces_contracted, procedure_name, procedures_used, total_area};
+pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry, GOLDEN_FORMAT};
+
+use crate::error::ErrorKind;
+use crate::pipeline::Solved;
+use crate::SolveError;
+
+/// Everything a solved case is pinned by, plus what the corpus summary reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Summary {
+    pub hash: String,
+    pub vertices: usize,
+    pub triangles: usize,
+    pub steps: usize,
+    pub procedures: Vec<String>,
+    /// Area share of cap and hole-closing pieces.
+    pub cap_share: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(tag = "status", content = "reasons", rename_all = "snake_case")]
+pub enum Status {
+    Pass,
+    Fail(Vec<String>),
+    /// A stage answered "not implemented" where the case expects a result.
+    Pending(String),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CaseOutcome {
+    pub case: String,
+    #[serde(flatten)]
+    pub status: Status,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub summary: Option<Summary>,
+    /// The typed error of the solve, `(kind, message)`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub error: Option<(String, String)>,
+}
+
+impl CaseOutcome {
+    /// The golden entry this outcome would write (`None` while pending).
+    pub fn golden_entry(&self) -> Option<GoldenEntry> {
+        if matches!(self.status, Status::Pending(_)) {
+            return None;
+        }
+        if let Some(s) = &self.summary {
+            return Some(GoldenEntry::solved(s));
+        }
+        self.error.as_ref().map(|(kind, _)| GoldenEntry::error(kind))
+    }
+}
+
+fn kind_name(kind: ErrorKind) -> String {
+    serde_json::to_value(kind).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_else(|| format!("{kind:?}"))
+}
+
+/// The validator's verdict on a solved corner: the failed invariants, by name.
+fn validator_failures(config: &crate::config::CornerConfig, solved: &Solved) -> Result<Vec<String>, SolveError> {
+    let _ = (config, solved);
+    Err(SolveError::NotImplemented("validator"))
+}
+
+/// Solve and check one case. `case` names it (its path relative to the corpus root).
+pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: Option<&GoldenEntry>) -> CaseOutcome {
+    let mut outcome = CaseOutcome { case: case.to_string(), status: Status::Pass, summary: None, error: None };
+    let config = match crate::config::parse_corner_config(config_bytes, case) {
+        Ok(c) => c,
+        Err(e) => {
+            outcome.status = Status::Fail(vec![format!("configuration does not parse: {e}")]);
+            return outcome;
+        }
+    };
+    let solved = crate::pipeline::solve_config(&config, case).and_then(|s| validator_failures(&config, &s).map(|f| (s, f)));
+    let mut reasons = Vec::new();
+    match solved {
+        Err(e) => {
+            let kind = kind_name(e.kind());
+            let message = e.to_string();
+            outcome.error = Some((kind.clone(), message.clone()));
+            let mentioned = expect.error_mentions.is_empty()
+                || expect.error_mentions.iter().any(|m| message.to_lowercase().contains(&m.to_lowercase()));
+            let admissible = expect.outcome == Outcome::Error && expect.error_kinds.contains(&kind) && mentioned;
+            if e.kind() == ErrorKind::NotImplemented && !admissible {
+                outcome.status = Status::Pending(message);
+                return outcome;
+            }
+            match expect.outcome {
+                Outcome::Valid => reasons.push(format!("expected a valid corner solution, got a {kind} error: {message}")),
+                Outcome::Error if !expect.error_kinds.contains(&kind) => {
+                    reasons.push(format!("expected an error of kind {:?}, got {kind}: {message}", expect.error_kinds))
+                }
+                Outcome::Error if !mentioned => {
+                    reasons.push(format!("the error does not name its rule (one of {:?}): {message}", expect.error_mentions))
+                }
+                Outcome::Error => {}
+            }
+        }
+        Ok((solved, failures)) => {
+            let summary = summarise(&solved);
+            match expect.outcome {
+                Outcome::Error => reasons.push(format!("expected a typed error {:?}, got a corner solution", expect.error_kinds)),
+                Outcome::Valid => {
+                    reasons.extend(failures.into_iter().map(|f| format!("validator: {f}")));
+                    reasons.extend(check_solved(expect, &solved, &summary));
+                }
+            }
+            outcome.summary = Some(summary);
+        }
+    }
+    if let Some(g) = golden {
+        if let Some(new) = outcome.golden_entry() {
+            if &new != g {
+                reasons.push(format!(
+                    "golden differs: expected {}, got {} (if intended: cornerfold corpus tests/cases --update-golden)",
+                    g.describe(),
+                    new.describe()
+                ));
+            }
+        }
+    }
+    if !reasons.is_empty() {
+        outcome.status = Status::Fail(reasons);
+    }
+    outcome
+}
+
+fn summarise(solved: &Solved) -> Summary {
+    Summary {
+        hash: facts::mesh_hash(&solved.mesh),
+        vertices: solved.mesh.positions.len(),
+        triangles: solved.mesh.triangles.len(),
+        steps: solved.log.steps.len(),
+        procedures: procedures_used(&solved.log).into_iter().map(procedure_name).collect(),
+        cap_share: cap_share(&solved.mesh),
+    }
+}
+
+/// The expectation's checks on a solved case; each failure in words.
+fn check_solved(expect: &Expectation, solved: &Solved, summary: &Summary) -> Vec<String> {
+    let mut r = Vec::new();
+    let tol = expect.tolerance();
+    if let Some(range) = &expect.steps {
+        if !range.contains(summary.steps) {
+            r.push(format!("steps: {} not in {:?}..={:?}", summary.steps, range.min, range.max));
+        }
+    }
+    if let Some(rule) = &expect.procedures {
+        let used = procedures_used(&solved.log);
+        for p in &rule.required {
+            if !used.contains(p) {
+                r.push(format!("procedure {} required but not in the step log", procedure_name(*p)));
+            }
+        }
+        for p in &used {
+            if rule.forbidden.contains(p) || rule.allowed.as_ref().is_some_and(|a| !a.contains(p)) {
+                r.push(format!("procedure {} must not appear", procedure_name(*p)));
+            }
+        }
+    }
+    if let Some(n) = expect.faces_contracted {
+        let found = faces_contracted(&solved.log);
+        if found != n {
+            r.push(format!("faces contracted: {found}, expected {n}"));
+        }
+    }
+    if let Some(max) = expect.cap_share_max {
+        if summary.cap_share > max + 1e-12 {
+            r.push(format!("cap and hole-closing share {:.6} above {max}", summary.cap_share));
+        }
+    }
+    if let Some(m) = &expect.mesh {
+        let mesh = &solved.mesh;
+        let count = |what: &str, found: usize, want: Option<usize>, r: &mut Vec<String>| {
+            if let Some(w) = want {
+                if w != found {
+                    r.push(format!("{what}: {found}, expected {w}"));
+                }
+            }
+        };
+        count("vertices", summary.vertices, m.vertices, &mut r);
+        count("triangles", summary.triangles, m.triangles, &mut r);
+        count("boundary vertices", boundary_vertex_count(mesh), m.boundary_vertices, &mut r);
+        if let Some(a) = m.area {
+            let found = total_area(mesh);
+            if (found - a).abs() > tol * a.abs().max(1.0) {
+                r.push(format!("area: {found}, expected {a}"));
+            }
+        }
+        for p in &m.vertices_include {
+            if !facts::has_vertex_near(mesh, *p, tol) {
+                r.push(format!("no vertex at {p}"));
+            }
+        }
+        if !m.planes.is_empty() {
+            let off = facts::triangles_off_planes(mesh, &m.planes, tol);
+            if let Some(first) = off.first() {
+                r.push(format!("{} triangles off the expected planes (first {first})", off.len()));
+            }
+        }
+    }
+    r
+}

@@ -1,0 +1,136 @@
+//! The checker against hand-built corner solutions: the SPEC's worked example (offset
+//! cube corner, built here by hand) must satisfy the generator's expectation for it, and
+//! perturbed versions must not.
+
+use glam::{DVec2, DVec3};
+
+use super::*;
+use crate::compose::Composition;
+use crate::contract::{PieceKind, Procedure, Step, StepLog};
+use crate::feature::FeatureCollection;
+use crate::skeleton::CornerSkeleton;
+use crate::solution::{Mesh, MeshPiece};
+
+const EXPECT: &[u8] = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.expect.json");
+
+fn collection(face: u32) -> FeatureCollection {
+    FeatureCollection { face, s: 1.0, left_joint: DVec2::Y, right_joint: DVec2::Y, vertices: vec![], features: vec![] }
+}
+
+fn step(index: u32, face: u32, procedure: Procedure) -> Step {
+    Step {
+        index,
+        face,
+        procedure,
+        chosen: vec![face],
+        reason: String::new(),
+        score: 0.0,
+        contraction_length: 0.0,
+        limit: None,
+        delta_a: 0.0,
+        delta_h: 0.0,
+        s_before: 1.0,
+        s_after: -0.4,
+        pieces: vec![],
+        after: collection(face),
+        allowances: vec![],
+    }
+}
+
+/// SPEC "first worked example": t = 0.2, d = 1; apex (t, t, t), joints (−d−t, t, t)…
+fn offset_cube(t: f64, d: f64) -> Solved {
+    let positions = vec![DVec3::splat(t), DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t)];
+    let normals = [DVec3::Z, DVec3::X, DVec3::Y];
+    let pieces = (0..3)
+        .map(|f| MeshPiece {
+            kind: PieceKind::FeatureSweep,
+            owner_edge: Some(f),
+            face: Some(f),
+            step: f,
+            feature: Some(f),
+            normal: normals[f as usize],
+            offset: t,
+        })
+        .collect();
+    let mesh = Mesh { positions, triangles: vec![[1, 2, 0], [2, 3, 0], [3, 1, 0]], triangle_piece: vec![0, 1, 2], pieces };
+    let skeleton = CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] };
+    let log = StepLog {
+        initial: (0..3).map(collection).collect(),
+        steps: (0..3).map(|f| step(f, f, Procedure::FullHorizontal)).collect(),
+        last: (0..3).map(collection).collect(),
+    };
+    let composition =
+        Composition { skeleton, d, theta_deg: vec![90.0; 3], edge_composition: vec![], collections: log.initial.clone() };
+    Solved { composition, log, mesh }
+}
+
+fn check(solved: &Solved) -> Vec<String> {
+    let e = parse_expectation(EXPECT, "ul-cube-t0.2-d1.expect.json").unwrap();
+    check_solved(&e, solved, &summarise(solved))
+}
+
+#[test]
+fn the_worked_example_meets_the_generated_expectation() {
+    assert_eq!(check(&offset_cube(0.2, 1.0)), Vec::<String>::new());
+}
+
+#[test]
+fn a_moved_apex_is_caught() {
+    let mut s = offset_cube(0.2, 1.0);
+    s.mesh.positions[0] = DVec3::new(0.2, 0.2, 0.25);
+    let r = check(&s);
+    assert!(r.iter().any(|m| m.starts_with("no vertex at")), "{r:?}");
+    assert!(r.iter().any(|m| m.contains("off the expected planes")), "{r:?}");
+    assert!(r.iter().any(|m| m.starts_with("area")), "{r:?}");
+}
+
+#[test]
+fn wrong_thickness_and_extra_steps_are_caught() {
+    let mut s = offset_cube(0.1, 1.0);
+    s.log.steps.push(step(3, 0, Procedure::Cap));
+    let r = check(&s);
+    assert!(r.iter().any(|m| m.starts_with("steps: 4")), "{r:?}");
+    assert!(r.iter().any(|m| m == "procedure cap must not appear"), "{r:?}");
+    assert!(r.iter().any(|m| m.starts_with("no vertex at")), "{r:?}");
+}
+
+#[test]
+fn a_missing_triangle_changes_the_counts() {
+    let mut s = offset_cube(0.2, 1.0);
+    s.mesh.triangles.pop();
+    s.mesh.triangle_piece.pop();
+    let r = check(&s);
+    assert!(r.iter().any(|m| m == "triangles: 2, expected 3"), "{r:?}");
+    assert!(r.iter().any(|m| m.starts_with("area")), "{r:?}");
+}
+
+#[test]
+fn an_unimplemented_stage_is_pending_not_passed() {
+    let config = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.corner.json");
+    let e = parse_expectation(EXPECT, "x").unwrap();
+    let o = run_case("corpus/ul-cube-t0.2-d1.corner.json", config, &e, None);
+    match o.status {
+        Status::Pass => panic!("must not pass: {o:?}"),
+        Status::Pending(_) => assert_eq!(o.error.as_ref().map(|e| e.0.as_str()), Some("not_implemented")),
+        Status::Fail(_) => {} // a landed stage disagreeing is reported, not hidden
+    }
+}
+
+#[test]
+fn a_stub_error_does_not_satisfy_an_expected_rule_error() {
+    // The expectation of a re-entrant corner admits not_implemented only when the error
+    // names its rule; a stage that is simply missing must stay pending.
+    let e = parse_expectation(
+        br#"{"format":"cornerfold-expect/1","outcome":"error","error_kinds":["unsolvable","not_implemented"],
+            "error_mentions":["re-entrant"]}"#,
+        "x",
+    )
+    .unwrap();
+    let config = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.corner.json");
+    let o = run_case("c", config, &e, None);
+    if let Some((kind, message)) = &o.error {
+        if kind == "not_implemented" && !message.contains("re-entrant") {
+            assert!(matches!(o.status, Status::Pending(_)), "{o:?}");
+        }
+    }
+}

@@ -1,0 +1,146 @@
+// Mixed details per corner (realistic building corners and fixed-seed random mixes),
+// parameter variations, and re-entrant corners.
+
+import { LIBRARY, uniformLayer } from './details.mjs';
+import { CUBE, convexAt, faceNormals, jitteredPyramid, randomRotation, reentrantPyramid, thetas, trihedral } from './corners.mjs';
+import { ALL_PROCEDURES, CAPS, SCORE_FIELDS, config, validCase } from './families.mjs';
+import { prng, r12, r12v, uniform, unit } from './vec.mjs';
+
+/** What a face is, from its outward normal (z up). */
+function faceRole(N) {
+  if (N[2] > 0.5) return 'roof';
+  if (N[2] < -0.5) return 'ground';
+  return 'wall';
+}
+
+/**
+ * Details for a real building corner: per edge, by the roles of its two faces
+ * (face i−1 before, face i after). A detail drawn with its axis 1 in the roof (or the
+ * ground) is mirrored where that face is the one *before* the edge (docs/formats.md).
+ */
+function buildingAssign(skeleton, roofDetail) {
+  const N = faceNormals(skeleton.edges);
+  const n = N.length;
+  const names = [];
+  const assign = skeleton.edges.map((_, i) => {
+    const before = faceRole(N[(i + n - 1) % n]);
+    const after = faceRole(N[i]);
+    let name;
+    let mirror = false;
+    if (before === 'wall' && after === 'wall') name = 'insulated-wall-corner';
+    else if (before === 'roof' && after === 'roof') name = 'ridge';
+    else if (before === 'ground' || after === 'ground') {
+      name = 'plinth';
+      mirror = before === 'ground';
+    } else {
+      name = roofDetail;
+      mirror = before === 'roof';
+    }
+    if (!names.includes(name)) names.push(name);
+    const index = names.indexOf(name);
+    return mirror ? { detail: index, mirror: true } : index;
+  });
+  return { details: names.map((nm) => `library:${nm}`), assign };
+}
+
+/** Order three edges so that e_i × e_{i+1} points out of the building. */
+function orient(top, edges) {
+  const sk = { top, edges: edges.map((e) => r12v(unit(e))) };
+  if (convexAt(sk.edges).every((c) => !c)) sk.edges.reverse();
+  return sk;
+}
+
+const BUILDING_CORNERS = [
+  ['box-top', orient([0, 0, 0], [[-1, 0, 0], [0, -1, 0], [0, 0, -1]])],
+  ['box-bottom', orient([0, 0, 0], [[-1, 0, 0], [0, -1, 0], [0, 0, 1]])],
+  ['gable-top', orient([0, 0, 0], [[-1, 0, 0], [0, Math.cos(0.6), -Math.sin(0.6)], [0, -Math.cos(0.6), -Math.sin(0.6)]])],
+  ['eave-corner', orient([0, 0, 0], [[-1, 0, 0], [0, -Math.cos(0.6), Math.sin(0.6)], [0, 0, -1]])],
+  ['hip-end', orient([0, 0, 0], [[-1, 0, 0], [0.45, 0.6, -0.5], [0.45, -0.6, -0.5]])],
+];
+
+export function* mixedFamilies() {
+  for (const [corner, sk] of BUILDING_CORNERS) {
+    for (const roofDetail of ['parapet', 'eave']) {
+      const { details, assign } = buildingAssign(sk, roofDetail);
+      yield validCase(`mix-${corner}-${roofDetail}`, sk, details, assign, {},
+        `a real ${corner} corner (θ = ${thetas(sk.edges).map((t) => t.toFixed(1)).join(', ')}°): details by the roles of the faces, ${roofDetail} at the roof`);
+    }
+  }
+  const rnd = prng(0x5eed02);
+  const pick = () => LIBRARY[Math.floor(rnd() * LIBRARY.length)];
+  const randomAssign = (n) => {
+    const names = [];
+    const assign = [];
+    for (let i = 0; i < n; i++) {
+      const nm = pick();
+      if (!names.includes(nm)) names.push(nm);
+      const idx = names.indexOf(nm);
+      assign.push(rnd() < 0.5 ? idx : { detail: `library:${nm}`, mirror: rnd() < 0.5 });
+    }
+    return { details: names.map((nm) => `library:${nm}`), assign };
+  };
+  for (let k = 0; k < 10; k++) {
+    const { details, assign } = randomAssign(3);
+    yield validCase(`mix-rand-cube-${String(k).padStart(2, '0')}`, CUBE, details, assign, {}, 'fixed-seed random mix of library details on the cube corner');
+  }
+  for (let k = 0; k < 10; k++) {
+    let sk = null;
+    while (!sk) sk = trihedral([uniform(rnd, 45, 140), uniform(rnd, 45, 140), uniform(rnd, 45, 140)], randomRotation(rnd));
+    const { details, assign } = randomAssign(3);
+    yield validCase(`mix-rand-tri-${String(k).padStart(2, '0')}`, sk, details, assign, {},
+      `fixed-seed random mix on an irregular trihedral corner (θ = ${thetas(sk.edges).map((t) => t.toFixed(1)).join(', ')}°)`);
+  }
+  for (const n of [4, 4, 4, 5, 5, 5, 6, 6, 6, 4, 5, 6]) {
+    const sk = jitteredPyramid(rnd, n, 45, 10, randomRotation(rnd));
+    const { details, assign } = randomAssign(n);
+    yield validCase(`mix-rand-n${n}-${rnd().toString(36).slice(2, 6)}`, sk, details, assign, {},
+      `fixed-seed random mix on an irregular convex ${n}-edge corner (θ = ${thetas(sk.edges).map((t) => t.toFixed(1)).join(', ')}°)`);
+  }
+}
+
+export function* paramFamilies() {
+  const [, sk] = BUILDING_CORNERS[0];
+  const { details, assign } = buildingAssign(sk, 'parapet');
+  for (const sf of SCORE_FIELDS) {
+    for (const cap of CAPS) {
+      yield validCase(`param-roof-${sf.replace('+', 'p')}-${cap}`, sk, details, assign, { score_field: sf, cap },
+        `the flat-roof parapet corner with score field ${sf} and cap style ${cap}`);
+    }
+  }
+  for (const [T, a] of [[0.005, 20], [0.02, 20], [0.05, 20], [0.01, 10], [0.01, 30], [0.01, 45]]) {
+    yield validCase(`param-roof-T${T}-a${a}`, sk, details, assign, { T, alpha_deg: a }, `the flat-roof parapet corner with T = ${T}, α = ${a}°`);
+  }
+  for (const d of [0.8, 1.2, 2.0]) {
+    yield validCase(`param-roof-d${d}`, sk, details, assign, { d }, `the flat-roof parapet corner composed at d = ${d}`);
+  }
+}
+
+export function* reentrantFamilies() {
+  const cases = [
+    [5, 50, 0, 5], [5, 50, 2, 0], [6, 45, 0, 10], [6, 45, 3, 5], [6, 60, 1, 15], [4, 45, 0, -20], [4, 60, 1, -30], [5, 65, 4, 10],
+  ];
+  for (const [n, beta, k, inner] of cases) {
+    const sk = reentrantPyramid(n, beta, k, inner);
+    const convex = convexAt(sk.edges);
+    const reentrant = convex.map((c, i) => (c ? null : i)).filter((i) => i !== null);
+    if (reentrant.length === 0) throw new Error(`re-entrant case n=${n} k=${k} is convex`);
+    for (const detail of ['layer', 'lib']) {
+      const details = detail === 'layer' ? [uniformLayer(0.15, 0.2)] : ['library:insulated-wall-corner'];
+      yield {
+        name: `reentrant-n${n}-b${beta}-k${k}-${detail}`,
+        config: config(sk, details, sk.edges.map(() => 0), { d: 1 }),
+        expect: {
+          shows: `a corner with re-entrant edge(s) ${reentrant.join(', ')} (interior dihedral > 180°)`,
+          derivation:
+            'the method of §6–8 assumes a convex corner (θ in (0°, 180°) for the templates, §5.3); a re-entrant ' +
+            'edge must give a typed error naming the rule, not a mesh, until it is supported',
+          outcome: 'error',
+          error_kinds: ['unsolvable', 'not_implemented'],
+          error_mentions: ['re-entrant', 'reentrant', 'convex', 'reflex'],
+        },
+      };
+    }
+  }
+}
+
+export { ALL_PROCEDURES, r12 };
