@@ -7,12 +7,14 @@
 //! into the generated `.d.ts` by `typescript_custom_section`).
 
 mod corner;
+mod corpus;
 mod error;
 mod library;
 mod panic;
 
 use wasm_bindgen::prelude::*;
 
+pub use corpus::corpus_case;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
 pub use library::{library_detail, library_names, parse_detail};
 pub use panic::{panic_for_test, take_panic_message};

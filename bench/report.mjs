@@ -1,0 +1,125 @@
+// docs/BENCHMARKS.md from one `npm run bench` run (scripts/bench.mjs).
+
+const median = (xs) => {
+  const s = xs.filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
+  return s.length ? s[Math.floor(s.length / 2)] : NaN;
+};
+const max = (xs) => Math.max(...xs.filter((x) => Number.isFinite(x)));
+const sum = (xs) => xs.reduce((a, b) => a + (Number.isFinite(b) ? b : 0), 0);
+const ms = (x) => (Number.isFinite(x) ? (x < 1 ? `${(x * 1000).toFixed(0)} µs` : `${x.toFixed(x < 10 ? 2 : 0)} ms`) : '—');
+const ratio = (a, b) => (Number.isFinite(a) && Number.isFinite(b) && b > 0 ? `${(a / b).toFixed(a / b < 10 ? 1 : 0)}×` : '—');
+
+function verdict(value, target, unit = 'ms') {
+  if (!Number.isFinite(value)) return 'not measured';
+  if (value <= target) return `met (${ratio(target, value)} under)`;
+  return `**missed** by ${ratio(value, target)} (${(value - target).toFixed(1)} ${unit} over)`;
+}
+
+const family = (name) => {
+  const base = name.split('/').pop().replace('.corner.json', '');
+  const [a, b] = base.split('-');
+  if (!name.startsWith('corpus/')) return name.split('/')[0];
+  return a === 'ul' || a === 'mix' || a === 'lib' ? `${a}-${b}` : a;
+};
+
+export function writeReport(r) {
+  const L = [];
+  const m = r.machine;
+  L.push('# Benchmarks', '');
+  L.push(`Written by \`npm run bench\` (scripts/bench.mjs) on ${r.date}; do not edit by hand. These machines are shared and noisy: read medians and ratios, not single numbers. Raw data: \`target/bench/bench.json\`.`, '');
+  L.push('## Machine', '', '| | |', '| --- | --- |');
+  L.push(`| CPU | ${m.cpu} |`, `| cores (nproc) | ${m.nproc} |`, `| memory | ${m.memory_gib} GiB |`, `| OS | ${m.os} |`);
+  L.push(`| load average at start | ${m.load} |`, `| toolchain | ${m.rustc}, Node ${m.node} |`, `| browser | ${m.chromium} (headless) |`, '');
+
+  const native = r.native.records;
+  const solvedNative = native.filter((x) => Number.isFinite(x.median_ms));
+  const nativeMedian = median(solvedNative.map((x) => x.median_ms));
+  const wasmCases = r.wasm?.perCase ?? [];
+  const wasmSolved = wasmCases.filter((x) => Number.isFinite(x.median_ms));
+  const wasmMedian = median(wasmSolved.map((x) => x.median_ms));
+  const wasmP95 = median(wasmSolved.map((x) => x.p95_ms));
+  const wasmP95Max = wasmSolved.length ? max(wasmSolved.map((x) => x.p95_ms)) : NaN;
+  const corpusTotal = median(r.wasm?.totals ?? []);
+  const ex = r.extraction ?? {};
+  const fp = r.firstPaint ?? {};
+  const fpMedian = median(fp.samples ?? []);
+
+  L.push('## Targets (SPEC "Numbers to beat")', '');
+  L.push('| what | measured | target | verdict |', '| --- | --- | --- | --- |');
+  L.push(`| native solve, median per corner (median over cases of each case's median of ${r.repeat}) | ${ms(nativeMedian)} | ≤ 2 ms | ${verdict(nativeMedian, 2)} |`);
+  L.push(`| WASM solve in Chromium, median per corner | ${ms(wasmMedian)} | ≤ 5 ms | ${verdict(wasmMedian, 5)} |`);
+  L.push(`| WASM solve, p95 per corner (median over cases; worst case ${ms(wasmP95Max)}) | ${ms(wasmP95)} | — | — |`);
+  L.push(`| whole corpus in the browser (${wasmCases.length} cases, median of ${r.wasm?.totals?.length ?? 0} rounds) | ${ms(corpusTotal)} | < 1 s | ${verdict(corpusTotal, 1000)} |`);
+  L.push(`| skeleton extraction, ${ex.faces ?? '?'}-face OBJ, native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
+  L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
+  L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
+  L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
+
+  L.push('## The corpus in this run', '');
+  L.push(`Native (\`cornerfold corpus tests/cases\`, release build): \`${r.native.closing}\`. ` +
+    `WASM: ${wasmSolved.length} of ${wasmCases.length} cases solved in Chromium` +
+    `${r.wasm?.info ? ` (core ${r.wasm.info.version}, cross-origin isolated: ${r.wasm.info.isolated})` : ''}${r.wasm?.error ? `; error: ${r.wasm.error}` : ''}. ` +
+    'Only solved cases are timed; a case that does not solve yet is not in the medians.', '');
+  const fams = new Map();
+  for (const x of native) {
+    const f = family(x.outcome.case);
+    if (!fams.has(f)) fams.set(f, { n: 0, pass: 0, native: [], wasm: [], p95: [] });
+    const e = fams.get(f);
+    e.n++;
+    if (x.outcome.status === 'pass') e.pass++;
+    if (Number.isFinite(x.median_ms)) e.native.push(x.median_ms);
+    const w = wasmCases.find((c) => c.name === x.outcome.case);
+    if (w && Number.isFinite(w.median_ms)) {
+      e.wasm.push(w.median_ms);
+      e.p95.push(w.p95_ms);
+    }
+  }
+  L.push('| family | cases | passed | native median | WASM median | WASM p95 (median) | WASM / native |', '| --- | --- | --- | --- | --- | --- | --- |');
+  for (const [f, e] of fams) {
+    L.push(`| ${f} | ${e.n} | ${e.pass} | ${ms(median(e.native))} | ${ms(median(e.wasm))} | ${ms(median(e.p95))} | ${ratio(median(e.wasm), median(e.native))} |`);
+  }
+  L.push('');
+  L.push(...baselineSection(r.baseline ?? []));
+  L.push('## How it is measured', '');
+  L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config` alone — compose, contract, solution — N times per case after the checked run; the median per case is reported, and the median over cases above.');
+  L.push('- **WASM**: `bench/wasm.html` loads `web/pkg` (the same build the app uses) in headless Chromium, served cross-origin isolated so `performance.now()` has 5 µs resolution; per case 2 warm-up solves, then N single `solveCorner` calls (the app\'s entry point, including the copy of the mesh and the JSON of the step log and composition). The corpus total is one pass over every case, repeated.');
+  L.push('- **Extraction**: `node scripts/gen-models.mjs --big 100000` writes the model; natively `cornerfold skeleton MODEL --timing` reports read and extract times (median of runs); in WASM the page calls the extraction binding on the OBJ text (read + extract).');
+  L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
+  L.push('- **Baseline**: `bench/baseline.mjs` — every edge\'s envelope contour from the edge composition, closed through v0 into a polygon, extruded along its edge from s = d to past the top, the prisms unioned by manifold-3d (`Manifold.union`), mesh read back. Quality figures by `bench/quality.mjs`, the same code for both meshes.', '');
+  return L.join('\n') + '\n';
+}
+
+function baselineSection(rows) {
+  const L = ['## Baseline side by side: edge prisms unioned with manifold-3d', ''];
+  const both = rows.filter((x) => x.naive && !x.naive.error && Number.isFinite(x.ours_ms));
+  if (rows.length === 0) {
+    L.push('No case solved natively in this run, so there is nothing to compare (the baseline needs the edge composition of a solved case).', '');
+    return L;
+  }
+  const failed = rows.filter((x) => x.naive?.error);
+  const single = both.filter((x) => x.naive.single_manifold).length;
+  const perCaseRatio = median(both.map((x) => x.naive_ms / x.ours_ms));
+  L.push(`${both.length} cases compared${failed.length ? `, ${failed.length} where manifold-3d failed (${failed[0].naive.error})` : ''}. ` +
+    `The naive union is a closed solid (prisms of the detail's envelope polygon); ours is the corner surface, a disc. ` +
+    'Quality is counted the same way on both meshes (definitions in bench/quality.mjs): crease/boundary edges shorter than T, face corners below α, triangles thinner than T.', '');
+  L.push('| | ours (procedural shape contraction) | naive (prism union) | naive / ours |', '| --- | --- | --- | --- |');
+  L.push(`| time per corner, median | ${ms(median(both.map((x) => x.ours_ms)))} | ${ms(median(both.map((x) => x.naive_ms)))} | ${perCaseRatio.toFixed(1)}× (median of per-case ratios) |`);
+  for (const [k, label] of [['short_edges', 'edges shorter than T, total'], ['sharp_angles', 'face corners below α, total'], ['slivers', 'sliver triangles (thinner than T), total']]) {
+    const o = sum(both.map((x) => x.ours[k]));
+    const n = sum(both.map((x) => x.naive[k]));
+    L.push(`| ${label} | ${o} | ${n} | ${o > 0 ? ratio(n, o) : n > 0 ? '∞' : '—'} |`);
+  }
+  const withDefects = (side) => both.filter((x) => x[side].short_edges + x[side].sharp_angles + x[side].slivers > 0).length;
+  L.push(`| corners with any such defect | ${withDefects('ours')} of ${both.length} | ${withDefects('naive')} of ${both.length} | |`);
+  L.push(`| a single valid result | ${both.filter((x) => x.ours.valid).length} of ${both.length} discs accepted by the validator | ${single} of ${both.length} single manifolds (status NoError, one component) | |`);
+  L.push(`| triangles, median | ${median(both.map((x) => x.ours.triangles))} | ${median(both.map((x) => x.naive.triangles))} | |`, '');
+  L.push('<details><summary>Per case</summary>', '');
+  L.push('| case | ours ms | naive ms | ours short/sharp/sliver | naive short/sharp/sliver | naive manifold |', '| --- | --- | --- | --- | --- | --- |');
+  for (const x of rows) {
+    const n = x.naive ?? {};
+    const naiveQ = n.error ? `error: ${n.error}` : `${n.short_edges}/${n.sharp_angles}/${n.slivers}`;
+    L.push(`| ${x.case} | ${ms(x.ours_ms)} | ${ms(x.naive_ms)} | ${x.ours.short_edges}/${x.ours.sharp_angles}/${x.ours.slivers} | ${naiveQ} | ${n.error ? '—' : `${n.status}, ${n.components} part(s), genus ${n.genus}`} |`);
+  }
+  L.push('', '</details>', '');
+  return L;
+}
