@@ -2,9 +2,11 @@
 
 use std::process::ExitCode;
 
+mod cmd_compose;
 mod cmd_corpus;
+mod cmd_skeleton;
 
-const USAGE: &str = "usage: cornerfold --version | solve CONFIG.json";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] | corpus DIR [--update-golden] [--repeat N] [--json OUT]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,12 +25,15 @@ fn run(args: &[String]) -> Result<(), String> {
             println!("cornerfold {}", cornerfold::VERSION);
             Ok(())
         }
+        Some("compose") => cmd_compose::run(&args[1..]),
         Some("solve") => {
             let path = args.get(1).ok_or(USAGE)?;
             let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
             let _config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+            let _config = cmd_skeleton::resolve_config(_config, path)?;
             Err(cornerfold::SolveError::NotImplemented("solve: the contraction engine").to_string())
         }
+        Some("skeleton") => cmd_skeleton::run(&args[1..]),
         Some("corpus") => cmd_corpus::run(&args[1..]).and_then(|ok| if ok { Ok(()) } else { Err("corpus: some cases failed".into()) }),
         _ => Err(USAGE.to_string()),
     }
