@@ -1,0 +1,30 @@
+//! `cornerfold check FILE`: validate a corner configuration (solved first) or an OBJ
+//! mesh, print the validator's report as JSON, fail when an invariant fails.
+//! An OBJ mesh has no step log: boundary, buildability and sweep-plane checks are left
+//! out (the report says `null` / `checked: false`).
+
+use cornerfold::solution::Mesh;
+
+const USAGE: &str = "usage: cornerfold check FILE (a corner configuration .json or a mesh .obj)";
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let path = args.first().ok_or(USAGE)?;
+    let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
+    let is_obj = path.to_ascii_lowercase().ends_with(".obj") || bytes.iter().find(|b| !b.is_ascii_whitespace()) != Some(&b'{');
+    let report = if is_obj {
+        let soup = cornerfold::io::obj::read_obj(&bytes, path, cornerfold::io::obj::Unit::M).map_err(|e| e.to_string())?;
+        let mesh = Mesh { positions: soup.positions, triangles: soup.triangles, ..Mesh::default() };
+        cornerfold::validate::validate(&mesh, None, None, &cornerfold::config::Params::default())
+    } else {
+        let config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+        let config = crate::cmd_skeleton::resolve_config(config, path)?;
+        cornerfold::solve_config_unchecked(&config, path).map_err(|e| format!("{path}: {e}"))?.report
+    };
+    println!("{}", serde_json::to_string_pretty(&report).map_err(|e| format!("JSON: {e}"))?);
+    if report.ok() {
+        Ok(())
+    } else {
+        let names: Vec<&str> = report.failures.iter().map(|f| f.check()).collect();
+        Err(format!("{path}: invariants fail: {}", names.join(", ")))
+    }
+}
