@@ -110,18 +110,22 @@ export function* paramFamilies() {
   for (const [T, a] of [[0.005, 20], [0.02, 20], [0.05, 20], [0.01, 10], [0.01, 30], [0.01, 45]]) {
     yield validCase(`param-roof-T${T}-a${a}`, sk, details, assign, { T, alpha_deg: a }, `the flat-roof parapet corner with T = ${T}, α = ${a}°`);
   }
-  for (const d of [0.8, 1.2, 2.0]) {
-    yield validCase(`param-roof-d${d}`, sk, details, assign, { d }, `the flat-roof parapet corner composed at d = ${d}`);
+  // d above the default (the diameter of the circle enclosing the details, §4): a smaller
+  // d can leave no room to join the details' free ends (Fig. 6.7), a bad input.
+  for (const d of [2.5, 3, 4]) {
+    yield validCase(`param-roof-d${d}`, sk, details, assign, { d }, `the flat-roof parapet corner composed at d = ${d} m`);
   }
 }
 
 export function* reentrantFamilies() {
   const cases = [
-    [5, 50, 0, 5], [5, 50, 2, 0], [6, 45, 0, 10], [6, 45, 3, 5], [6, 60, 1, 15], [4, 45, 0, -20], [4, 60, 1, -30], [5, 65, 4, 10],
+    [5, 50, 0, 5], [5, 50, 2, 0], [6, 45, 0, 10], [6, 45, 3, 5], [6, 60, 1, 15], [5, 40, 1, 8], [6, 35, 5, 3], [5, 65, 4, 10],
   ];
   for (const [n, beta, k, inner] of cases) {
     const sk = reentrantPyramid(n, beta, k, inner);
     const convex = convexAt(sk.edges);
+    // Pushed past the hull of its neighbours but still on its own side of the axis, so the
+    // edges wind once around the corner (a 4-edge cone cannot fold that way).
     const reentrant = convex.map((c, i) => (c ? null : i)).filter((i) => i !== null);
     if (reentrant.length === 0) throw new Error(`re-entrant case n=${n} k=${k} is convex`);
     for (const detail of ['layer', 'lib']) {

@@ -96,27 +96,3 @@ pub fn procedure_name(p: Procedure) -> String {
     serde_json::to_value(p).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_else(|| format!("{p:?}"))
 }
 
-/// FNV-1a 64 over the little-endian bits of every position coordinate, then every
-/// triangle index (the same definition as `Mesh::hash` of the solution stage).
-pub fn mesh_hash(mesh: &Mesh) -> String {
-    const OFFSET: u64 = 0xcbf2_9ce4_8422_2325;
-    const PRIME: u64 = 0x0000_0100_0000_01b3;
-    let mut h = OFFSET;
-    let mut eat = |bytes: &[u8]| {
-        for &b in bytes {
-            h ^= u64::from(b);
-            h = h.wrapping_mul(PRIME);
-        }
-    };
-    for p in &mesh.positions {
-        for c in [p.x, p.y, p.z] {
-            eat(&c.to_bits().to_le_bytes());
-        }
-    }
-    for t in &mesh.triangles {
-        for i in t {
-            eat(&i.to_le_bytes());
-        }
-    }
-    format!("{h:016x}")
-}

@@ -18,9 +18,9 @@ pub use expect::{parse_expectation, CountRange, Expectation, MeshExpect, Outcome
 pub use facts::{boundary_vertex_count, cap_share, faces_contracted, procedure_name, procedures_used, total_area};
 pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry, GOLDEN_FORMAT};
 
+use crate::contract::StepLog;
 use crate::error::ErrorKind;
-use crate::pipeline::Solved;
-use crate::SolveError;
+use crate::solution::Mesh;
 
 /// Everything a solved case is pinned by, plus what the corpus summary reports.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -72,12 +72,6 @@ fn kind_name(kind: ErrorKind) -> String {
     serde_json::to_value(kind).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_else(|| format!("{kind:?}"))
 }
 
-/// The validator's verdict on a solved corner: the failed invariants, by name.
-fn validator_failures(config: &crate::config::CornerConfig, solved: &Solved) -> Result<Vec<String>, SolveError> {
-    let _ = (config, solved);
-    Err(SolveError::NotImplemented("validator"))
-}
-
 /// Solve and check one case. `case` names it (its path relative to the corpus root).
 pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: Option<&GoldenEntry>) -> CaseOutcome {
     let mut outcome = CaseOutcome { case: case.to_string(), status: Status::Pass, summary: None, error: None };
@@ -88,7 +82,9 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
             return outcome;
         }
     };
-    let solved = crate::pipeline::solve_config(&config, case).and_then(|s| validator_failures(&config, &s).map(|f| (s, f)));
+    // Unchecked: a mesh that fails an invariant is still summarised, and every failed
+    // check is named (the validator's report is part of `Solved`).
+    let solved = crate::pipeline::solve_config_unchecked(&config, case);
     let mut reasons = Vec::new();
     match solved {
         Err(e) => {
@@ -113,13 +109,13 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
                 Outcome::Error => {}
             }
         }
-        Ok((solved, failures)) => {
-            let summary = summarise(&solved);
+        Ok(solved) => {
+            let summary = summarise(&solved.log, &solved.mesh);
             match expect.outcome {
                 Outcome::Error => reasons.push(format!("expected a typed error {:?}, got a corner solution", expect.error_kinds)),
                 Outcome::Valid => {
-                    reasons.extend(failures.into_iter().map(|f| format!("validator: {f}")));
-                    reasons.extend(check_solved(expect, &solved, &summary));
+                    reasons.extend(solved.report.failures.iter().map(|f| format!("validator: {} ({f})", f.check())));
+                    reasons.extend(check_solved(expect, &solved.log, &solved.mesh, &summary));
                 }
             }
             outcome.summary = Some(summary);
@@ -142,19 +138,19 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
     outcome
 }
 
-fn summarise(solved: &Solved) -> Summary {
+fn summarise(log: &StepLog, mesh: &Mesh) -> Summary {
     Summary {
-        hash: facts::mesh_hash(&solved.mesh),
-        vertices: solved.mesh.positions.len(),
-        triangles: solved.mesh.triangles.len(),
-        steps: solved.log.steps.len(),
-        procedures: procedures_used(&solved.log).into_iter().map(procedure_name).collect(),
-        cap_share: cap_share(&solved.mesh),
+        hash: mesh.hash(),
+        vertices: mesh.positions.len(),
+        triangles: mesh.triangles.len(),
+        steps: log.steps.len(),
+        procedures: procedures_used(log).into_iter().map(procedure_name).collect(),
+        cap_share: cap_share(mesh),
     }
 }
 
 /// The expectation's checks on a solved case; each failure in words.
-fn check_solved(expect: &Expectation, solved: &Solved, summary: &Summary) -> Vec<String> {
+fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summary) -> Vec<String> {
     let mut r = Vec::new();
     let tol = expect.tolerance();
     if let Some(range) = &expect.steps {
@@ -163,7 +159,7 @@ fn check_solved(expect: &Expectation, solved: &Solved, summary: &Summary) -> Vec
         }
     }
     if let Some(rule) = &expect.procedures {
-        let used = procedures_used(&solved.log);
+        let used = procedures_used(log);
         for p in &rule.required {
             if !used.contains(p) {
                 r.push(format!("procedure {} required but not in the step log", procedure_name(*p)));
@@ -176,7 +172,7 @@ fn check_solved(expect: &Expectation, solved: &Solved, summary: &Summary) -> Vec
         }
     }
     if let Some(n) = expect.faces_contracted {
-        let found = faces_contracted(&solved.log);
+        let found = faces_contracted(log);
         if found != n {
             r.push(format!("faces contracted: {found}, expected {n}"));
         }
@@ -187,7 +183,6 @@ fn check_solved(expect: &Expectation, solved: &Solved, summary: &Summary) -> Vec
         }
     }
     if let Some(m) = &expect.mesh {
-        let mesh = &solved.mesh;
         let count = |what: &str, found: usize, want: Option<usize>, r: &mut Vec<String>| {
             if let Some(w) = want {
                 if w != found {

@@ -5,10 +5,8 @@
 use glam::{DVec2, DVec3};
 
 use super::*;
-use crate::compose::Composition;
 use crate::contract::{PieceKind, Procedure, Step, StepLog};
 use crate::feature::FeatureCollection;
-use crate::skeleton::CornerSkeleton;
 use crate::solution::{Mesh, MeshPiece};
 
 const EXPECT: &[u8] = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.expect.json");
@@ -38,6 +36,11 @@ fn step(index: u32, face: u32, procedure: Procedure) -> Step {
 }
 
 /// SPEC "first worked example": t = 0.2, d = 1; apex (t, t, t), joints (−d−t, t, t)…
+struct Solved {
+    log: StepLog,
+    mesh: Mesh,
+}
+
 fn offset_cube(t: f64, d: f64) -> Solved {
     let positions = vec![DVec3::splat(t), DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t)];
     let normals = [DVec3::Z, DVec3::X, DVec3::Y];
@@ -53,20 +56,17 @@ fn offset_cube(t: f64, d: f64) -> Solved {
         })
         .collect();
     let mesh = Mesh { positions, triangles: vec![[1, 2, 0], [2, 3, 0], [3, 1, 0]], triangle_piece: vec![0, 1, 2], pieces };
-    let skeleton = CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] };
     let log = StepLog {
         initial: (0..3).map(collection).collect(),
         steps: (0..3).map(|f| step(f, f, Procedure::FullHorizontal)).collect(),
         last: (0..3).map(collection).collect(),
     };
-    let composition =
-        Composition { skeleton, d, theta_deg: vec![90.0; 3], edge_composition: vec![], collections: log.initial.clone() };
-    Solved { composition, log, mesh }
+    Solved { log, mesh }
 }
 
 fn check(solved: &Solved) -> Vec<String> {
     let e = parse_expectation(EXPECT, "ul-cube-t0.2-d1.expect.json").unwrap();
-    check_solved(&e, solved, &summarise(solved))
+    check_solved(&e, &solved.log, &solved.mesh, &summarise(&solved.log, &solved.mesh))
 }
 
 #[test]
