@@ -1,0 +1,92 @@
+//! The corner corpus through the library API (docs/corpus.md): every case under
+//! `tests/cases/` is solved, validated and checked against its expectation and its golden
+//! entry — the same `corpus::run_case` that `cornerfold corpus` and the browser run.
+//!
+//! Ratchet while the method is being completed: a case that fails today is listed, with
+//! its reason, in `tests/cases/known-failures.txt` (written by `cornerfold corpus
+//! tests/cases --update-golden`, reviewed like the golden diff). Any failure of a case
+//! that is not listed fails this test; a listed case that passes is reported so the list
+//! shrinks. `cornerfold corpus tests/cases` is the strict form: every listed case counts
+//! as failed there.
+
+use std::path::{Path, PathBuf};
+
+use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status};
+
+fn cases_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/cases")
+}
+
+fn find_cases(dir: &Path, out: &mut Vec<PathBuf>) {
+    let mut entries: Vec<PathBuf> =
+        std::fs::read_dir(dir).expect("tests/cases is readable").filter_map(|e| e.ok().map(|e| e.path())).collect();
+    entries.sort();
+    for p in entries {
+        if p.is_dir() {
+            find_cases(&p, out);
+        } else if p.to_string_lossy().ends_with(".corner.json") {
+            out.push(p);
+        }
+    }
+}
+
+fn golden(root: &Path) -> Golden {
+    let path = root.join("golden.json");
+    match std::fs::read(&path) {
+        Ok(bytes) => parse_golden(&bytes, "tests/cases/golden.json").expect("golden.json parses"),
+        Err(_) => Golden::empty(),
+    }
+}
+
+/// Case paths listed in known-failures.txt (first column).
+fn known_failures(root: &Path) -> Vec<String> {
+    let text = std::fs::read_to_string(root.join("known-failures.txt")).unwrap_or_default();
+    text.lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
+        .filter_map(|l| l.split('\t').next().map(str::to_string))
+        .collect()
+}
+
+#[test]
+fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
+    let root = cases_root();
+    let mut cases = Vec::new();
+    find_cases(&root, &mut cases);
+    assert!(cases.len() >= 170, "the corpus has {} cases, the issue asks for 170 or more", cases.len());
+    let golden = golden(&root);
+    let known = known_failures(&root);
+    let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
+    for path in &cases {
+        let case = path.strip_prefix(&root).unwrap_or(path).to_string_lossy().replace('\\', "/");
+        let expect_path = PathBuf::from(path.to_string_lossy().replace(".corner.json", ".expect.json"));
+        let expect_bytes = std::fs::read(&expect_path).unwrap_or_else(|_| panic!("{case}: no expectation file"));
+        let expect = parse_expectation(&expect_bytes, &case).unwrap_or_else(|e| panic!("{e}"));
+        let config = std::fs::read(path).unwrap_or_else(|e| panic!("{case}: {e}"));
+        let entry = golden.cases.get(&case);
+        let outcome = run_case(&case, &config, &expect, entry);
+        let listed = known.iter().any(|k| k == &case);
+        match outcome.status {
+            Status::Pass => {
+                passed += 1;
+                if listed {
+                    fixed.push(case);
+                }
+            }
+            _ if listed => tolerated += 1,
+            Status::Pending(message) => failures.push(format!("{case}: not implemented: {message}")),
+            Status::Fail(reasons) => failures.push(format!("{case}: {}", reasons.join("; "))),
+        }
+    }
+    println!(
+        "corpus: {passed} passed, {tolerated} known failures (tests/cases/known-failures.txt), {} new failures",
+        failures.len()
+    );
+    if !fixed.is_empty() {
+        println!("  now passing, remove from known-failures.txt (cornerfold corpus tests/cases --update-golden): {fixed:?}");
+    }
+    assert!(failures.is_empty(), "{} corpus cases failed:\n{}", failures.len(), failures.join("\n"));
+    // Every pinned case must be in the corpus (a deleted case is a golden change too).
+    for case in golden.cases.keys() {
+        assert!(root.join(case).is_file(), "golden.json pins {case}, which is not in tests/cases");
+    }
+}
