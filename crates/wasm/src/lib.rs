@@ -7,6 +7,7 @@
 //! into the generated `.d.ts` by `typescript_custom_section`).
 
 mod corner;
+mod corpus;
 mod error;
 mod export;
 mod library;
@@ -15,6 +16,7 @@ mod panic;
 
 use wasm_bindgen::prelude::*;
 
+pub use corpus::corpus_case;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
 pub use export::{export_glb, export_obj};
 pub use library::{library_detail, library_names, parse_detail, write_detail};
