@@ -5,8 +5,10 @@
 //! neighbour faces). Candidates, tried in this order, the first valid one wins:
 //! 1. both ends horizontal and |h_A − h_B| ≤ T (Fig. 6.7 a): a uniform height, the
 //!    *higher* one first (so that no construction layer is cut), else the lower one;
-//!    the lower (higher) end segment moves to it, its neighbour vertex sliding along its
-//!    neighbour segment; the two end segments become one feature;
+//!    the lower (higher) end segment moves to it, its inner vertex sliding along its
+//!    neighbour segment, and the two end segments become one feature; an end segment that
+//!    starts at its joint cannot slide (the joint point is shared): it tilts instead (only
+//!    its free end moves, by at most T) and the other end meets it at its free end's x;
 //! 2. the two end segments' lines intersect (Fig. 9.15, Fig. 6.7 c): both are extended or
 //!    trimmed to the intersection;
 //! 3. a vertical step appended to the higher polyline (Fig. 6.7 b, d), at the higher free
@@ -78,24 +80,55 @@ fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<u
     let m = left.segments.len();
     let mut lv = left.vertices.clone();
     let mut rv = right.vertices.clone();
+    // An end segment moves to the height h by sliding its inner vertex along its neighbour
+    // segment; one that starts at its joint (or whose neighbour is horizontal) cannot slide:
+    // only its free end moves (it *tilts* by at most T over its length).
+    let mut tilt_left = false;
+    let mut tilt_right = false;
     if (lv[m].y - h).abs() > EPS_LEN {
-        if m < 2 {
-            return Err(format!("height {h:.6}: the left end segment starts at the joint and cannot move"));
+        let slid = if m >= 2 {
+            let (p, q) = left.segment(m - 2);
+            at_height(p, q - p, h)
+        } else {
+            None
+        };
+        match slid {
+            Some(v) => lv[m - 1] = v,
+            None => tilt_left = true,
         }
-        let (p, q) = left.segment(m - 2);
-        lv[m - 1] = at_height(p, q - p, h).ok_or("height: the left neighbour segment is horizontal")?;
         lv[m].y = h;
     }
     if (rv[0].y - h).abs() > EPS_LEN {
-        if right.segments.len() < 2 {
-            return Err(format!("height {h:.6}: the right end segment ends at the joint and cannot move"));
+        let slid = if right.segments.len() >= 2 {
+            let (p, q) = right.segment(1);
+            at_height(p, q - p, h)
+        } else {
+            None
+        };
+        match slid {
+            Some(v) => rv[1] = v,
+            None => tilt_right = true,
         }
-        let (p, q) = right.segment(1);
-        rv[1] = at_height(p, q - p, h).ok_or("height: the right neighbour segment is horizontal")?;
         rv[0].y = h;
     }
-    // One feature from the left polyline's last inner vertex to the right's first: its
-    // descriptor is the longer end segment's (ties: the left one).
+    if tilt_left || tilt_right {
+        // The tilted end keeps its free end's x; the other (horizontal) end meets it there.
+        let junction = if tilt_left { lv[m] } else { rv[0] };
+        if (junction - lv[m - 1]).dot(left.last() - lv[m - 1]) <= 0.0 || (rv[1] - junction).dot(rv[1] - right.vertices[0]) <= 0.0 {
+            return Err(format!("height {h:.6}: an end segment would reverse"));
+        }
+        let mut vertices = lv[..m].to_vec();
+        vertices.push(junction);
+        vertices.extend_from_slice(&rv[1..]);
+        let mut segments = left.segments.clone();
+        segments[m - 1].exact = if tilt_left { None } else { segments[m - 1].exact };
+        segments.extend_from_slice(&right.segments);
+        segments[m].exact = if tilt_right { None } else { segments[m].exact };
+        let touched = (m.saturating_sub(2)..=m + 1).filter(|&k| k < segments.len()).collect();
+        return Ok((Polyline { vertices, segments }, touched, vec![m]));
+    }
+    // Both ends horizontal at h: one feature from the left polyline's last inner vertex to
+    // the right's first; its descriptor is the longer end segment's (ties: the left one).
     let left_len = (lv[m] - lv[m - 1]).length();
     let right_len = (rv[1] - rv[0]).length();
     let mut merged = if right_len > left_len { right.segments[0].clone() } else { left.segments[m - 1].clone() };

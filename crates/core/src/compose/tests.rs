@@ -106,14 +106,26 @@ fn different_heights_get_a_step_on_the_higher_polyline() {
 
 #[test]
 fn heights_within_t_adopt_the_higher_one() {
-    // 0.300 and 0.305 differ by less than T = 0.01: one feature at 0.305 … but both end
-    // segments start at their joints, so neither can move: a step of 0.005 < T is not
-    // buildable either, and the join reports it.
+    // 0.300 and 0.305 differ by less than T = 0.01: the free ends adopt 0.305 (the higher).
+    // Edge 0's end segment starts at its joint, so it cannot slide: its free end tilts up
+    // to 0.305 and edge 1's horizontal meets it at x = −a/2 + 0.5·√2.
     let d = 2.0;
     let details = vec![layer("a", 90.0, 0.3, 0.5), layer("b", 90.0, 0.305, 0.5), layer("a", 90.0, 0.3, 0.5)];
-    let e = compose(&cube(), &details, &params(d)).unwrap_err();
-    assert!(e.to_string().contains("face 0"), "{e}");
-    assert_eq!(e.kind(), ErrorKind::BadInput);
+    let c = compose(&cube(), &details, &params(d)).unwrap();
+    let col = &c.collections[0];
+    let half_a = d * std::f64::consts::FRAC_1_SQRT_2;
+    let s2 = 2f64.sqrt();
+    let expect = [DVec2::new(-half_a - 0.3 * s2, 0.3), DVec2::new(-half_a + 0.5 * s2, 0.305), DVec2::new(half_a + 0.305 * s2, 0.305)];
+    assert_eq!(col.vertices.len(), 3, "{:?}", col.vertices);
+    for (v, e) in col.vertices.iter().zip(expect) {
+        assert!((*v - e).length() < 1e-12, "{v} vs {e}");
+    }
+    let o: Vec<_> = col.features.iter().map(|f| f.descriptor.orientation).collect();
+    assert_eq!(o, vec![FeatureOrientation::Slanted, FeatureOrientation::Horizontal]);
+    // 0.300 and 0.315 differ by more than T: a step instead
+    let details = vec![layer("a", 90.0, 0.3, 0.5), layer("b", 90.0, 0.315, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let c = compose(&cube(), &details, &params(d)).unwrap();
+    assert_eq!(c.collections[0].features[1].descriptor.orientation, FeatureOrientation::Vertical);
 }
 
 #[test]
