@@ -2,7 +2,8 @@
 // Sample conceptual models (polygon soups) for cornerfold: `node scripts/gen-models.mjs`
 // writes public/models/*.obj; `node scripts/gen-models.mjs --big 100000 --out big.obj`
 // writes a finely tessellated hall of about that many triangles (benchmark input, not
-// committed). Deterministic: a fixed-seed PRNG, no dependencies.
+// committed); `--check` fails when the committed models differ from what it would write.
+// Deterministic: a fixed-seed PRNG, no dependencies.
 //
 // Models (metres; the geometry is restated independently in crates/core/tests/extract_*.rs):
 //   box        10 × 8 × 6, min corner at the origin
@@ -16,7 +17,7 @@
 // -noise (every vertex moved by up to NOISE per axis).
 // No-corner models: sphere, plane, two-edges (a point with only two sharp edges).
 
-import { writeFileSync, mkdirSync } from 'node:fs';
+import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -276,6 +277,18 @@ function main() {
   const files = {};
   for (const m of [boxModel(), lShape(), pentagon(), hipped(), hall()]) Object.assign(files, variants(m));
   for (const m of [sphere(), plane(), twoEdges()]) files[`${m.name}.obj`] = toObj(m, { objects: true });
+  if (args.includes('--check')) {
+    // The committed models must be what this script writes (golden files).
+    const stale = Object.entries(files).filter(([name, text]) => {
+      try { return readFileSync(join(dir, name), 'utf8') !== text; } catch { return true; }
+    }).map(([name]) => name);
+    if (stale.length > 0) {
+      console.error(`public/models out of date: ${stale.join(', ')} (run node scripts/gen-models.mjs)`);
+      process.exit(1);
+    }
+    console.log(`${Object.keys(files).length} models up to date`);
+    return;
+  }
   for (const [name, text] of Object.entries(files)) writeFileSync(join(dir, name), text);
   console.log(`wrote ${Object.keys(files).length} models to ${dir}`);
 }

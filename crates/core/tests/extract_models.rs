@@ -240,3 +240,15 @@ fn l_shape_re_entrant_edge_is_270_degrees_and_roof_is_a_hexagon() {
     let hexagons = b.faces.iter().filter(|f| f.corners.as_ref().is_some_and(|c| c.len() == 6)).count();
     assert_eq!(hexagons, 2, "floor and roof");
 }
+
+#[test]
+fn committed_models_are_what_the_generator_writes() {
+    // Golden files: regenerate with `node scripts/gen-models.mjs` and review the diff.
+    let root = format!("{}/../..", env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new("node")
+        .args(["scripts/gen-models.mjs", "--check"])
+        .current_dir(&root)
+        .output()
+        .expect("node (Node 20) runs the model generator");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+}
