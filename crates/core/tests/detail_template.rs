@@ -247,3 +247,21 @@ fn interpolation_on_the_tangent_beats_interpolation_on_the_angle_at_138_19() {
         check_instance(&d, &via_instance, theta, &Buildability::default(), &format!("{name} interpolated"));
     }
 }
+
+/// The `<` chamfer on the bisector (ridge, insulated wall corner) is symmetric to the
+/// bisector at 90°; it must stay so at every θ: its ends swap their distances to the axes.
+#[test]
+fn chamfer_on_the_bisector_stays_symmetric() {
+    for name in ["ridge", "insulated-wall-corner"] {
+        let d = library_detail(name).unwrap();
+        for theta in THETAS {
+            let t = theta.to_radians();
+            let i = instance(&d, theta, &Buildability::default()).unwrap();
+            let c = &i.contours[0];
+            let k = c.segments.iter().position(|s| s.origin == Some(3)).unwrap_or_else(|| panic!("{name} at {theta}°: chamfer lost"));
+            let (p, q) = (c.points[k], c.points[k + 1]);
+            assert!((distance_to_axis1(p) - distance_to_axis2(q, t)).abs() < 1e-12, "{name} {theta}");
+            assert!((distance_to_axis2(p, t) - distance_to_axis1(q)).abs() < 1e-12, "{name} {theta}");
+        }
+    }
+}

@@ -9,8 +9,9 @@
 //! - parallel set 2 (`|`) rotates with axis 2 about v0 (same distance to axis 2);
 //! - a free `<` segment goes with the side of the bisector it lies on (before the
 //!   crossing: axis 1; after it: axis 2); the `<` segment that crosses the bisector turns
-//!   by Δ/2, so a chamfer symmetric to the bisector stays symmetric (our decision, the
-//!   thesis is silent).
+//!   by Δ/2 and its crossing point keeps its distances to both axes, so a chamfer symmetric
+//!   to the bisector stays symmetric and keeps cutting the corner of its neighbours (our
+//!   decision, the thesis is silent).
 //!
 //! Neighbours are re-intersected; free ends keep their projected length on their axis.
 //! A segment that the re-intersection turns over (its neighbours cross before its ends,
@@ -29,7 +30,7 @@ enum Motion {
     Stay,
     /// Rotate about v0 by −Δ (clockwise by Δ), as axis 2 does.
     WithAxis2,
-    /// Rotate about v0 by −Δ/2.
+    /// Turn by −Δ/2 about the crossing point, which moves to keep its distances to both axes.
     Half,
 }
 
@@ -82,9 +83,17 @@ pub(super) fn unbuildable(detail: &Detail, theta_deg: f64, place: String, messag
 
 /// Index of the segment where contour `c` crosses the bisector (outward half for the
 /// envelope), as `check` requires of every detail.
-fn crossing_segment(contour: &Contour, c: usize, theta: f64) -> Option<usize> {
+fn crossing_segment(contour: &Contour, c: usize, theta: f64) -> Option<(usize, DVec2)> {
     let xs = bisector_crossings(&contour.points, theta);
-    xs.iter().find(|x| c != 0 || x.outward).map(|x| x.segment)
+    xs.iter().find(|x| c != 0 || x.outward).map(|x| (x.segment, x.point))
+}
+
+/// The point with the same signed distances to both axes as `p` (at θ0) for the axes angle
+/// θ (radians): y = d1 and p · (−sin θ, −cos θ) = d2.
+fn same_axis_distances(p: DVec2, theta0: f64, theta: f64) -> DVec2 {
+    let d1 = super::model::distance_to_axis1(p);
+    let d2 = super::model::distance_to_axis2(p, theta0);
+    DVec2::new(-(d2 + d1 * theta.cos()) / theta.sin(), d1)
 }
 
 /// One contour by the rotation algorithm.
@@ -92,14 +101,21 @@ fn rotate_contour(detail: &Detail, c: usize, theta_deg: f64) -> Result<Contour, 
     let contour = &detail.contours[c];
     let theta0 = detail.theta_deg.to_radians();
     let delta = (theta_deg - detail.theta_deg).to_radians();
-    let crossing = crossing_segment(contour, c, theta0)
+    let (crossing, crossing_point) = crossing_segment(contour, c, theta0)
         .ok_or_else(|| DetailError::Internal(format!("contour {c} of {} does not cross its bisector", detail.name)))?;
     let pts = &contour.points;
     let n = contour.segments.len();
     let motions: Vec<Motion> = contour.segments.iter().enumerate().map(|(k, s)| motion_of(s, k, crossing)).collect();
     // Moved line of every segment: (point, direction).
-    let lines: Vec<(DVec2, DVec2)> =
-        (0..n).map(|k| (apply(motions[k], pts[k], delta), apply(motions[k], pts[k + 1] - pts[k], delta))).collect();
+    let lines: Vec<(DVec2, DVec2)> = (0..n)
+        .map(|k| {
+            let dir = apply(motions[k], pts[k + 1] - pts[k], delta);
+            match motions[k] {
+                Motion::Half => (same_axis_distances(crossing_point, theta0, theta_deg.to_radians()), dir),
+                m => (apply(m, pts[k], delta), dir),
+            }
+        })
+        .collect();
     let mut alive: Vec<usize> = (0..n).collect();
     for _ in 0..=n {
         // Vertices between consecutive alive segments; `from[j]` is the original segment
@@ -119,7 +135,9 @@ fn rotate_contour(detail: &Detail, c: usize, theta_deg: f64) -> Result<Contour, 
                         // The moved lines became parallel (the parapet's 45° F05 and its
                         // wall at θ = 45°): join them by the perpendicular from the end
                         // of the first at its old vertex; the repair judges its length.
-                        let end = apply(motions[a], pts[a + 1], delta);
+                        let guess = apply(motions[a], pts[a + 1], delta);
+                        let ua = u.normalize();
+                        let end = p + ua * (guess - p).dot(ua);
                         let un = v.normalize();
                         points.push(end);
                         points.push(q + un * (end - q).dot(un));
