@@ -112,7 +112,9 @@ pub fn merge_neighbours(c: &mut FeatureCollection) -> Vec<u32> {
         let b = c.vertices[j + 1] - c.vertices[j];
         let (la, lb) = (a.length(), b.length());
         let parallel = cross2(a, b).abs() <= EPS_ANGLE * la * lb;
-        if !parallel || la <= e || lb <= e {
+        // an active generated feature (`a`, §6.3) is contracted next: it is not merged away
+        let active = c.features[j - 1].descriptor.active || c.features[j].descriptor.active;
+        if !parallel || la <= e || lb <= e || (active && a.dot(b) > 0.0) {
             j += 1;
             continue;
         }
@@ -156,47 +158,86 @@ pub fn same_point(c: &FeatureCollection, p: DVec2, q: DVec2) -> bool {
 }
 
 /// The hole closing procedure (§8.1, Fig. 8.3, §9.3.1): feature `nid` (just brought down
-/// to T) is cut at its lower end `P`; its contraction chord — the horizontal line from its
-/// upper end `U` to the line of its neighbour `M` at `P` — becomes a new generated feature
-/// `g` (score 0, contracted next); `M` is clipped at the chord's end `Q`. The triangle
-/// `U, P, Q` (in the polyline's order) is the hole-closing polygon, flat in the segment
-/// plane at the current `s`. Only a chord that ends on `M` itself is handled.
+/// to T) has a contraction chord — the horizontal line from its upper end `U` towards its
+/// lower end's side, up to the first feature that reaches `U`'s height again. The chord
+/// becomes a new generated feature `g` (score 0, contracted next); the features it spans are
+/// eliminated and the one it ends on is clipped at the chord's end `Q`. The polygon between
+/// the chord and the eliminated features (in the polyline's order, from the left) is the
+/// hole-closing piece, flat in the segment plane at the current `s`.
 pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32) -> Result<(FeatureCollection, SweptPiece), String> {
     let n = c.features.iter().position(|f| f.id == nid).ok_or(format!("feature {nid} vanished before hole closing"))?;
     let m = c.features.len();
-    let (p_idx, u_idx) = if c.vertices[n].y < c.vertices[n + 1].y { (n, n + 1) } else { (n + 1, n) };
-    if p_idx == 0 || p_idx == m {
-        return Err(format!("feature {nid}: lower end on a joint, no chord"));
-    }
-    let mi = if p_idx == n { n - 1 } else { n + 1 };
-    let (pv, uv) = (c.vertices[p_idx], c.vertices[u_idx]);
-    let (ma, mb) = (c.vertices[mi], c.vertices[mi + 1]);
-    let q = crate::geom::line_intersection(uv, DVec2::X, ma, mb - ma).ok_or(format!("feature {nid}: its neighbour is horizontal, no chord"))?;
-    let t = (q - ma).dot(mb - ma) / (mb - ma).length_squared();
     let e = eps(c);
-    let tol = e / (mb - ma).length().max(e);
-    if !(-tol..=1.0 + tol).contains(&t) {
-        return Err(format!("feature {nid}: the chord leaves its neighbour {} (hole closing across several features is not implemented)", c.features[mi].id));
+    let (a, b) = (c.vertices[n], c.vertices[n + 1]);
+    if (a.y - b.y).abs() <= e {
+        return Err(format!("feature {nid} is horizontal: it has no chord"));
     }
+    let walk_right = a.y > b.y; // lower end on the right: the chord runs to the right
+    let y = a.y.max(b.y);
     let mut out = c.clone();
-    out.vertices[p_idx] = q;
-    let g = &mut out.features[n];
+    let g_owner = c.features[n].owner_edge;
+    let (ring, q, g_index);
+    if walk_right {
+        let mut i = n + 1;
+        loop {
+            if i >= m {
+                return Err(format!("feature {nid}: its chord meets only the right joint"));
+            }
+            if c.vertices[i + 1].y >= y - e {
+                break;
+            }
+            i += 1;
+        }
+        let (p0, p1) = (c.vertices[i], c.vertices[i + 1]);
+        q = p0 + (p1 - p0) * ((y - p0.y) / (p1.y - p0.y));
+        let mut r: Vec<DVec2> = c.vertices[n..=i].to_vec();
+        r.push(q);
+        ring = r;
+        // vertices n+1..=i → Q; features n..i−1 → g
+        out.vertices.splice(n + 1..=i, [q]);
+        out.features.splice(n..i, [c.features[n].clone()]);
+        g_index = n;
+    } else {
+        let mut i = n as isize - 1;
+        loop {
+            if i < 0 {
+                return Err(format!("feature {nid}: its chord meets only the left joint"));
+            }
+            if c.vertices[i as usize].y >= y - e {
+                break;
+            }
+            i -= 1;
+        }
+        let i = i as usize;
+        let (p0, p1) = (c.vertices[i + 1], c.vertices[i]);
+        q = p0 + (p1 - p0) * ((y - p0.y) / (p1.y - p0.y));
+        let mut r = vec![q];
+        r.extend_from_slice(&c.vertices[i + 1..=n + 1]);
+        ring = r;
+        // vertices i+1..=n → Q; features i+1..=n → g
+        out.vertices.splice(i + 1..=n, [q]);
+        out.features.splice(i + 1..=n, [c.features[n].clone()]);
+        g_index = i + 1;
+    }
+    let gv = out.vertices[g_index + 1] - out.vertices[g_index];
+    if gv.x <= e {
+        return Err(format!("feature {nid}: its chord would run right to left"));
+    }
+    let g = &mut out.features[g_index];
     g.id = g_id;
+    g.owner_edge = g_owner;
     g.descriptor.generated = true;
     g.descriptor.joint_continuity = false;
     g.descriptor.orientation = crate::feature::FeatureOrientation::Horizontal;
     g.descriptor.fixed_shape = None;
     g.descriptor.parent = None;
     g.descriptor.child = None;
+    g.descriptor.active = true;
     g.source = None;
-    let ring: Vec<FacePoint> = if p_idx == n { [q, pv, uv] } else { [uv, pv, q] }
-        .iter()
-        .map(|&p| FacePoint { s: c.s, p })
-        .collect();
+    out.vertices[g_index].y = y;
+    out.vertices[g_index + 1].y = y;
+    let ring: Vec<FacePoint> = ring.iter().map(|&p| FacePoint { s: c.s, p }).collect();
     let piece = SweptPiece { kind: PieceKind::HoleClosing, face: c.face, feature: Some(g_id), owner_edge: None, polygon: drop_coincident(frame, &ring, e) };
-    let removed = eliminate_points(&mut out);
-    if !removed.is_empty() {
-        return Err(format!("hole closing of {nid} left a zero-length feature {removed:?}"));
-    }
+    eliminate_points(&mut out);
     Ok((out, piece))
 }

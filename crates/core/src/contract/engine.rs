@@ -34,14 +34,22 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
             return Err(ContractError::StepCap(cap));
         }
         let mut best: Option<Plan> = None;
+        let mut skipped: Vec<(f64, String)> = Vec::new();
         for (i, c) in faces.iter().enumerate() {
-            for p in candidates(c, &frames[i], params, &mut next_id)? {
+            let (plans, skips) = candidates(c, &frames[i], params)?;
+            skipped.extend(skips);
+            for p in plans {
                 if best.as_ref().is_none_or(|b| p.better_than(b)) {
                     best = Some(p);
                 }
             }
         }
-        let Some(plan) = best else { break };
+        let Some(mut plan) = best else { break };
+        // §9.3.1: name the lower-scored features that were skipped for this one
+        let lower: Vec<&String> = skipped.iter().filter(|(sc, _)| *sc < plan.score).map(|(_, w)| w).collect();
+        if !lower.is_empty() {
+            plan.reason.push_str(&format!("; skipped lower scores: {}", lower.iter().map(|w| w.as_str()).collect::<Vec<_>>().join("; ")));
+        }
         apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
     }
     let last = faces.clone();
@@ -63,6 +71,7 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
         pieces: Vec::new(),
         after: face0,
         allowances: Vec::new(),
+        beyond_zero: false,
     });
     Ok(StepLog { initial: collections.to_vec(), steps, last })
 }
@@ -78,10 +87,18 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     let mut after = closed.after;
     let mut pieces = plan.extra_pieces.clone();
     pieces.extend(closed.pieces);
-    let mut probe = after.clone();
-    while !merge_neighbours(&mut probe).is_empty() {}
-    if let Err(r) = judge(&before, &probe, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
-        return Err(ContractError::Internal(format!("face {i}: a planned step was refused: {}", r.describe())));
+    if plan.hole_close_with.is_none() {
+        let mut probe = after.clone();
+        while !merge_neighbours(&mut probe).is_empty() {}
+        if let Err(r) = judge(&before, &probe, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
+            return Err(ContractError::Internal(format!("face {i}: a planned step was refused: {}", r.describe())));
+        }
+    }
+    let mut allowances = plan.allowances.clone();
+    if plan.hole_close_with.is_none() {
+        if let Err(r @ super::check::Refusal::Angle { .. }) = judge(&before, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
+            allowances.push(format!("cancelling neighbours (issue 4): {}; removed by the Merge step that follows", r.describe()));
+        }
     }
     let s_before = faces[i].s;
     let s_after = after.s;
@@ -108,7 +125,8 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         s_after,
         pieces,
         after: after.clone(),
-        allowances: plan.allowances.clone(),
+        allowances,
+        beyond_zero: s_after < 0.0,
     });
     if let Some(nid) = plan.hole_close_with {
         let g_id = *next_id;
@@ -136,6 +154,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             pieces: vec![piece],
             after: after.clone(),
             allowances: Vec::new(),
+            beyond_zero: s_after < 0.0,
         });
     }
     let mut merged = Vec::new();
@@ -163,6 +182,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             pieces: Vec::new(),
             after: after.clone(),
             allowances: Vec::new(),
+            beyond_zero: s_after < 0.0,
         });
     }
     faces[i] = after;

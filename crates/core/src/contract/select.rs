@@ -2,12 +2,15 @@
 //! contraction lengths and the procedure that would apply.
 
 use super::check::{judge, Refusal};
-use super::close::close;
+use super::close::{close, hole_close};
 use super::{ContractError, Procedure, SweptPiece};
 use crate::config::Params;
 use crate::feature::analysis::{contraction, eps, joints_intersection, length, length_rate, Cut};
 use crate::feature::{preservation_scores, FeatureCollection};
 use crate::skeleton::FaceFrame;
+
+/// A candidate that was skipped: its score and why, in words (§9.3.1).
+pub type Skipped = (f64, String);
 
 /// One possible step.
 #[derive(Debug, Clone)]
@@ -62,10 +65,11 @@ fn tie_distance(c: &FeatureCollection, half_angle: f64, k: usize) -> f64 {
 /// with hole closing; when there are none, the final partial contractions of the
 /// joint-adjacent features to T (§8.1 end).
 #[allow(clippy::needless_range_loop)] // k indexes vertices, features and scores alike
-pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, _next_id: &mut u32) -> Result<Vec<Plan>, ContractError> {
+pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
     let m = c.features.len();
+    let mut skipped = Vec::new();
     if m == 0 {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), skipped));
     }
     let alpha = params.alpha_deg.to_radians();
     let t = params.t;
@@ -118,10 +122,11 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, _ne
             if let Some(rate) = length_rate(c, other, con.cut) {
                 let lo = length(c, other);
                 let at_end = lo + rate * con.length;
-                if at_end < t - e && rate < 0.0 {
+                // vanishing together with the chosen one is a side effect, not a limit
+                if rate < 0.0 && at_end < t - e && at_end.abs() > e {
                     let d = (lo - t) / -rate;
-                    if d > e {
-                        let oid = c.features[other].id;
+                    let oid = c.features[other].id;
+                    if d > e && partial_then_hole_close(c, frame, con.cut, d, oid, params).is_ok() {
                         plans.push(Plan {
                             delta_a: d,
                             procedure: Procedure::PartialToT,
@@ -133,8 +138,12 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, _ne
                             ),
                             ..base.clone()
                         });
-                        continue;
                     }
+                    else {
+                        // a reach that cannot be closed: skipped (§9.3.1)
+                        skipped.push((scores[k], format!("face {} feature {id}: feature {oid} in its reach reaches T first and its hole cannot be closed", c.face)));
+                    }
+                    continue;
                 }
             }
         }
@@ -146,18 +155,67 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, _ne
                 let side = cl.eliminated.iter().any(|x| *x != id);
                 plans.push(Plan {
                     procedure: if side { Procedure::SideEffect } else { base.procedure },
-                    reason: format!("feature {id}: lowest score {:.4}, contraction length {:.4}: full contraction", scores[k], con.length),
+                    reason: format!("feature {id}: score {:.4}, contraction length {:.4}: full contraction", scores[k], con.length),
                     ..base.clone()
                 });
             }
-            // §9.3.1 (test 21C): skipped for the next feature; the refusal is logged there.
-            Err(Refusal::Angle { .. }) | Err(Refusal::Short { .. }) => {}
-            Err(_) => {}
+            // §8.1, Fig. 8.3: an angle below α between the new neighbours: contract to T and
+            // close the hole with the neighbour whose chord reaches across; when that is not
+            // possible the feature is skipped for the next (§9.3.1, test 21C).
+            Err(Refusal::Angle { at_features, degrees }) => {
+                let d = (length(c, k) - t) / -con.rate;
+                let why = format!("face {} feature {id}: full contraction leaves {degrees:.2}° < α between {} and {}", c.face, at_features.0, at_features.1);
+                if d <= e {
+                    skipped.push((scores[k], format!("{why}, and it is already at T")));
+                    continue;
+                }
+                let before = plans.len();
+                let mut nbrs: Vec<usize> = [k.wrapping_sub(1), k + 1].into_iter().filter(|&i| i < m).collect();
+                // the neighbour with the lower upper end first: its chord reaches the other side
+                nbrs.sort_by(|&x, &y| {
+                    let top = |i: usize| c.vertices[i].y.max(c.vertices[i + 1].y);
+                    top(x).total_cmp(&top(y))
+                });
+                for nb in nbrs {
+                    let oid = c.features[nb].id;
+                    if partial_then_hole_close(c, frame, con.cut, d, oid, params).is_ok() {
+                        plans.push(Plan {
+                            delta_a: d,
+                            procedure: Procedure::PartialToT,
+                            limit: Some(d),
+                            hole_close_with: Some(oid),
+                            reason: format!(
+                                "feature {id} (score {:.4}, contraction length {:.4}): full contraction would leave {degrees:.2}° < α between {} and {}: partial contraction to T, then hole closing with feature {oid}",
+                                scores[k], con.length, at_features.0, at_features.1
+                            ),
+                            ..base.clone()
+                        });
+                        break;
+                    }
+                }
+                if plans.len() == before {
+                    skipped.push((scores[k], format!("{why}, and no hole closing applies")));
+                }
+            }
+            Err(r) => skipped.push((scores[k], format!("face {} feature {id}: {}", c.face, r.describe()))),
         }
     }
     if plans.is_empty() {
-        Ok(finals)
+        Ok((finals, skipped))
     } else {
-        Ok(plans)
+        Ok((plans, skipped))
     }
+}
+
+/// Simulate a partial contraction followed by the hole closing procedure with `oid`, and
+/// judge the result (merges included). The id of the generated feature does not matter here.
+pub fn partial_then_hole_close(c: &FeatureCollection, frame: &FaceFrame, cut: Cut, d: f64, oid: u32, params: &Params) -> Result<FeatureCollection, String> {
+    let cl = close(c, frame, cut, d).ok_or("parallel lines at the cut")?;
+    if !cl.eliminated.is_empty() {
+        return Err(format!("partial contraction eliminated {:?}", cl.eliminated));
+    }
+    let (mut after, _) = hole_close(&cl.after, frame, oid, u32::MAX)?;
+    while !super::close::merge_neighbours(&mut after).is_empty() {}
+    judge(c, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()).map_err(|r| r.describe())?;
+    Ok(after)
 }

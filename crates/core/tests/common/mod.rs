@@ -134,3 +134,66 @@ pub fn check_log(k: &CornerSkeleton, log: &StepLog, p: &Params) {
     assert_eq!(log.steps.last().map(|s| s.procedure), Some(Procedure::Cap));
     assert_eq!(current, log.last);
 }
+
+/// A named contraction case (`tests/cases/contract/*.json`, format
+/// `cornerfold-contract-case/1`): a bare skeleton and one compact collection per face —
+/// `half_base` (a/2 at the start), `left_height`, `inner` vertices, `right_height`, optional
+/// `marks` (per feature index: `generated`, `fixed_shape`, `parent`, `child`). Ids are
+/// `10·face + index`.
+pub struct Case {
+    pub name: String,
+    pub skeleton: CornerSkeleton,
+    pub params: Params,
+    pub collections: Vec<FeatureCollection>,
+}
+
+pub fn load_case(name: &str) -> Case {
+    let path = format!("{}/../../tests/cases/contract/{name}.json", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap_or_else(|e| panic!("{path}: {e}"));
+    assert_eq!(v["format"], "cornerfold-contract-case/1", "{path}");
+    let vec3 = |a: &serde_json::Value| DVec3::new(a[0].as_f64().unwrap(), a[1].as_f64().unwrap(), a[2].as_f64().unwrap());
+    let skeleton = CornerSkeleton {
+        top: vec3(&v["skeleton"]["top"]),
+        edges: v["skeleton"]["edges"].as_array().unwrap().iter().map(|e| vec3(e).normalize()).collect(),
+    };
+    let params: Params = serde_json::from_value(v["params"].clone()).unwrap();
+    let collections = v["faces"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .enumerate()
+        .map(|(i, f)| {
+            let h = f["half_base"].as_f64().unwrap();
+            let s = h / skeleton.face_frame(i).half_angle.sin();
+            let inner: Vec<(f64, f64)> = f["inner"].as_array().map_or(vec![], |a| {
+                a.iter().map(|p| (p[0].as_f64().unwrap(), p[1].as_f64().unwrap())).collect()
+            });
+            let mut c = collection(&skeleton, i, s, f["left_height"].as_f64().unwrap(), &inner, f["right_height"].as_f64().unwrap(), 10 * i as u32);
+            if let Some(marks) = f["marks"].as_object() {
+                for (k, m) in marks {
+                    let d = &mut c.features[k.parse::<usize>().unwrap()].descriptor;
+                    d.generated = m["generated"].as_bool().unwrap_or(false);
+                    d.fixed_shape = m["fixed_shape"].as_u64().map(|x| x as u32);
+                    d.parent = m["parent"].as_u64().map(|x| x as u32);
+                    d.child = m["child"].as_u64().map(|x| x as u32);
+                }
+            }
+            c
+        })
+        .collect();
+    Case { name: name.to_string(), skeleton, params, collections }
+}
+
+/// Run a case, check the invariants, return the log.
+pub fn run_case(name: &str) -> StepLog {
+    let c = load_case(name);
+    let log = cornerfold::contract::contract(&c.skeleton, &c.collections, &c.params).unwrap_or_else(|e| panic!("{}: {e}", c.name));
+    check_log(&c.skeleton, &log, &c.params);
+    log
+}
+
+/// The steps of one face.
+pub fn face_steps(log: &StepLog, face: u32) -> Vec<&cornerfold::contract::Step> {
+    log.steps.iter().filter(|s| s.face == face && s.procedure != Procedure::Cap).collect()
+}

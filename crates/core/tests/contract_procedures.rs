@@ -1,0 +1,279 @@
+//! The named cases of `tests/cases/contract/`: for each procedure the step log must show it
+//! happening. Every expected number is a hand calculation written next to it (cube corner:
+//! λ = 90°, so Δs = δa/√2; joint lines at height y lie at x = ∓(a/2 + √2·y)).
+
+mod common;
+
+use common::{face_steps, run_case};
+use cornerfold::contract::{PieceKind, Procedure, StepLog};
+
+const SQRT2: f64 = std::f64::consts::SQRT_2;
+
+fn close_to(a: f64, b: f64) -> bool {
+    (a - b).abs() < 1e-9
+}
+
+fn first(log: &StepLog) -> &cornerfold::contract::Step {
+    &log.steps[0]
+}
+
+fn ids(c: &cornerfold::feature::FeatureCollection) -> Vec<u32> {
+    c.features.iter().map(|f| f.id).collect()
+}
+
+fn len(c: &cornerfold::feature::FeatureCollection, id: u32) -> f64 {
+    let k = c.features.iter().position(|f| f.id == id).unwrap();
+    (c.vertices[k + 1] - c.vertices[k]).length()
+}
+
+// ---- full contraction of a horizontal feature (§8.1, Fig. 8.1) ----
+
+#[test]
+fn horizontal_dip() {
+    let log = run_case("horizontal_dip");
+    let s0 = first(&log);
+    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullHorizontal, vec![2]));
+    assert!(close_to(s0.delta_a, 0.8));
+    // s = 2/sin 45° = 2√2, Δs = 0.8/√2
+    assert!(close_to(s0.s_after, 2.0 * SQRT2 - 0.8 / SQRT2));
+    // the verticals (1, 3) cancel, the plateaus (0, 4) merge: one feature 4 + 2√2 − 0.8 long
+    let m = &log.steps[1];
+    assert_eq!((m.procedure, m.chosen.clone()), (Procedure::Merge, vec![1, 3, 4]));
+    assert_eq!(ids(&m.after), vec![0]);
+    assert!(close_to(len(&m.after, 0), 4.0 + 2.0 * SQRT2 - 0.8));
+}
+
+#[test]
+fn horizontal_trough() {
+    let log = run_case("horizontal_trough");
+    let s0 = first(&log);
+    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullHorizontal, vec![2]));
+    assert!(close_to(s0.delta_a, 0.6));
+    assert_eq!(ids(&s0.after), vec![0, 1, 3, 4]);
+    // the walls meet on the medial axis at the bottom's height
+    assert!(close_to(s0.after.vertices[2].x, 0.0) && close_to(s0.after.vertices[2].y, 0.4));
+    assert_ne!(log.steps[1].procedure, Procedure::Merge);
+}
+
+#[test]
+fn horizontal_terrace() {
+    let log = run_case("horizontal_terrace");
+    let s0 = first(&log);
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullHorizontal, vec![2]));
+    assert!(close_to(s0.delta_a, 0.7));
+    // the short vertical (0.3) cancels against the tall one (0.7), which keeps 0.4
+    let m = &log.steps[1];
+    assert_eq!((m.procedure, m.chosen.clone()), (Procedure::Merge, vec![3]));
+    assert_eq!(ids(&m.after), vec![0, 1, 4]);
+    assert!(close_to(len(&m.after, 1), 0.4));
+}
+
+// ---- full contraction of a slanted feature (§8.1, Fig. 8.2) ----
+
+#[test]
+fn slanted_v_left() {
+    let log = run_case("slanted_v_left");
+    let s0 = first(&log);
+    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullSlanted, vec![1]));
+    // chord from (−0.5, 1) to the right side's line y = 0.5 + x at y = 1: x = 0.5
+    assert!(close_to(s0.contraction_length, 1.0) && close_to(s0.delta_a, 1.0));
+    // the right side is clipped: from (0, 1) to (0.2, 1.2)
+    assert_eq!(ids(&s0.after), vec![0, 2, 3]);
+    assert!(close_to(len(&s0.after, 2), 0.2 * SQRT2));
+    // the clipped side's piece is a quad, the eliminated side's a triangle
+    let tri = s0.pieces.iter().find(|p| p.feature == Some(1)).unwrap();
+    assert_eq!(tri.polygon.len(), 3);
+}
+
+#[test]
+fn slanted_v_right() {
+    let log = run_case("slanted_v_right");
+    let s0 = first(&log);
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullSlanted, vec![2]));
+    assert!(close_to(s0.delta_a, 1.0));
+    assert_eq!(ids(&s0.after), vec![0, 1, 3]);
+    assert!(close_to(len(&s0.after, 1), 0.2 * SQRT2));
+}
+
+#[test]
+fn slanted_v_steep() {
+    let log = run_case("slanted_v_steep");
+    let s0 = first(&log);
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullSlanted, vec![1]));
+    // chord from (−0.4, 1) to y = 0.6 + x at y = 1: x = 0.4
+    assert!(close_to(s0.delta_a, 0.8));
+    assert!(close_to(len(&s0.after, 2), 0.5 * SQRT2));
+}
+
+// ---- side effect: a neighbour (vertical or slanted) eliminated with the chosen one ----
+
+#[test]
+fn side_effect_symmetric_v() {
+    let log = run_case("side_effect_symmetric_v");
+    let s0 = first(&log);
+    // equal scores and heights: the left side by position
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![1]));
+    assert!(close_to(s0.delta_a, 1.0));
+    assert!(s0.reason.contains("eliminated [1, 2]"), "{}", s0.reason);
+    assert_eq!(log.steps[1].procedure, Procedure::Merge);
+    assert_eq!(ids(&log.steps[1].after), vec![0]);
+}
+
+#[test]
+fn side_effect_vertical_right() {
+    let log = run_case("side_effect_vertical_right");
+    let s0 = first(&log);
+    // the vertical (x̂ = 0) scores lower: ∫ŷ² = 0.5·(0.25 + 0.5 + 1)/3 ≈ 0.29 < 0.50
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![2]));
+    // chord from the vertical's top (0, 1) to the slanted side's line at y = 1: x = −0.5
+    assert!(close_to(s0.delta_a, 0.5));
+    assert!(s0.reason.contains("eliminated [1, 2]") || s0.reason.contains("eliminated [2, 1]"), "{}", s0.reason);
+}
+
+#[test]
+fn side_effect_vertical_left() {
+    let log = run_case("side_effect_vertical_left");
+    let s0 = first(&log);
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![1]));
+    assert!(close_to(s0.delta_a, 0.5));
+}
+
+// ---- partial contraction and hole closing (§8.1, Fig. 8.3, §9.3.1) ----
+
+/// hole_reach by hand: F = (−0.1, 0.9)→(0.1, 0.3), N = (0.1, 0.3)→(0.9, 0.7). N's chord at
+/// y = 0.7 to F's line (x = −0.1 + (0.9 − y)/3) is 0.9 + 1/30 = 14/15 < F's 1.4, so N reaches
+/// T first: δa = (√0.8 − T)·(14/15)/√0.8; the chord left is T·(14/15)/√0.8 = the g feature.
+fn check_hole_reach(log: &StepLog, f: u32, n: u32, t: f64) {
+    let st = face_steps(log, 0);
+    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::PartialToT, vec![f]));
+    let chord = 14.0 / 15.0;
+    let l = 0.8_f64.sqrt();
+    assert!(close_to(st[0].delta_a, (l - t) * chord / l), "{}", st[0].delta_a);
+    assert!(close_to(len(&st[0].after, n), t));
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![n]));
+    assert_eq!(st[1].pieces.len(), 1);
+    assert_eq!(st[1].pieces[0].kind, PieceKind::HoleClosing);
+    assert_eq!(st[1].pieces[0].polygon.len(), 3);
+    let g = st[1].after.features.iter().find(|x| x.descriptor.generated).unwrap().id;
+    // the generated feature (score 0) is contracted in the very next step, fully
+    let next = &log.steps[log.steps.iter().position(|s| std::ptr::eq(s, st[1])).unwrap() + 1];
+    assert_eq!((next.face, next.procedure, next.chosen.clone()), (0, Procedure::FullHorizontal, vec![g]));
+    assert!(close_to(next.delta_a, t * chord / l), "{}", next.delta_a);
+    assert_eq!(next.score, 0.0);
+    // then only the joint-adjacent features are brought down to T
+    assert!(st[3..].iter().all(|s| s.procedure == Procedure::FinalPartial), "{:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
+}
+
+#[test]
+fn hole_reach() {
+    check_hole_reach(&run_case("hole_reach"), 1, 2, 0.01);
+}
+
+#[test]
+fn hole_reach_mirror() {
+    check_hole_reach(&run_case("hole_reach_mirror"), 2, 1, 0.01);
+}
+
+#[test]
+fn hole_alpha() {
+    let log = run_case("hole_alpha");
+    let st = face_steps(&log, 0);
+    // the bottom (0.1 long) would leave atan(0.1) + atan(1/12) = 10.47° between the walls
+    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::PartialToT, vec![2]));
+    assert!(close_to(st[0].delta_a, 0.1 - 0.01));
+    assert!(st[0].reason.contains("10.47"), "{}", st[0].reason);
+    // the lower wall (1, top at y = 1) closes the hole across to the right wall at y = 1
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![1]));
+    assert_eq!(st[1].pieces[0].polygon.len(), 4);
+    // the chord ends on the right wall at x = 0.005 + 0.05·0.5/0.6; the wall keeps
+    // (0.1 − 0.1·0.5/0.6·... ) i.e. the part from y = 1 to y = 1.1: √(0.1² + (0.05/6)²)
+    let g = &st[1].after;
+    let right_wall = len(g, 3);
+    assert!(close_to(right_wall, (0.01_f64 + (0.05_f64 / 6.0).powi(2)).sqrt()), "{right_wall}");
+    // the generated feature is flush with the plateau but active: not merged, contracted next
+    // by its length: from U.x = −0.1 + 0.045 to Q.x = 0.005 + 0.05·0.5/0.6
+    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]));
+    assert!(close_to(st[2].delta_a, 0.055 + 0.005 + 0.05 * 0.5 / 0.6), "{}", st[2].delta_a);
+    assert_eq!(ids(&st[2].after), vec![0, 3, 4]);
+}
+
+// ---- beyond base line length zero (Figs. 7.9–7.12) and the cap ----
+
+/// The plain layers of faces 1 and 2 (a/2 = 2, y = 1): one feature 4 + 2√2 long collapses to
+/// the joints' intersection at s = −2y = −2.
+fn check_layers_beyond_zero(log: &StepLog) {
+    for face in [1, 2] {
+        let st = face_steps(log, face);
+        assert_eq!(st.len(), 1);
+        assert_eq!(st[0].procedure, Procedure::BeyondZero);
+        assert!(st[0].beyond_zero);
+        assert!(close_to(st[0].delta_a, 4.0 + 2.0 * SQRT2));
+        assert!(close_to(st[0].s_after, -2.0));
+        assert_eq!(st[0].after.vertices.len(), 1);
+    }
+    let cap = log.steps.last().unwrap();
+    assert_eq!(cap.procedure, Procedure::Cap);
+}
+
+#[test]
+fn beyond_zero_and_cap_in_three_cases() {
+    for name in ["horizontal_dip", "slanted_v_left", "side_effect_symmetric_v"] {
+        check_layers_beyond_zero(&run_case(name));
+    }
+}
+
+#[test]
+fn final_partial_brings_joint_adjacent_features_to_t() {
+    for name in ["slanted_v_left", "slanted_v_right", "slanted_v_steep"] {
+        let log = run_case(name);
+        let st = face_steps(&log, 0);
+        let finals: Vec<_> = st.iter().filter(|s| s.procedure == Procedure::FinalPartial).collect();
+        assert!(!finals.is_empty(), "{name}");
+        for f in &finals {
+            let c = &f.after;
+            let id = f.chosen[0];
+            let k = c.features.iter().position(|x| x.id == id).unwrap();
+            assert!(k == 0 || k + 1 == c.features.len(), "{name}: joint-adjacent");
+            assert!(close_to(len(c, id), 0.01), "{name}");
+        }
+    }
+    // slanted_v_left by hand: after the first step a/2 = 2 − 1/2, so the left plateau runs
+    // from x = −(1.5 + √2) to 0 at y = 1: it is brought to T by δa = 1.5 + √2 − T. The right
+    // plateau (y = 1.2) cannot follow: past zero the joints meet above y = 1 and the vertex
+    // at y = 1 would leave the face (overflow), so it keeps its length.
+    let log = run_case("slanted_v_left");
+    let st = face_steps(&log, 0);
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::FinalPartial, vec![0]));
+    assert!(close_to(st[1].delta_a, 1.5 + SQRT2 - 0.01));
+    assert_eq!(st.len(), 2);
+}
+
+// ---- like test 21C (§9.3.1) ----
+
+#[test]
+fn like_21c() {
+    let log = run_case("like_21c");
+    let t = 0.05;
+    // the slot bottom of face 1 (id 12, 0.05 = T long, walls 5.7° apart) scores lowest but is
+    // blocked by α and cannot be partially contracted: skipped for face 0's feature 1
+    let s0 = first(&log);
+    assert_eq!(s0.face, 0);
+    assert!(s0.reason.contains("skipped lower scores: face 1 feature 12"), "{}", s0.reason);
+    check_hole_reach(&log, 1, 2, t);
+    // face 0's base line (a/2 = 0.5) goes past zero during the final partial contractions
+    assert!(face_steps(&log, 0).iter().any(|s| s.procedure == Procedure::FinalPartial && s.beyond_zero));
+    // face 1: its slot stays; only its joint-adjacent features move
+    assert!(face_steps(&log, 1).iter().all(|s| s.procedure == Procedure::FinalPartial));
+    assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);
+}
+
+#[test]
+#[ignore]
+fn dump() {
+    let name = std::env::var("CASE").unwrap();
+    let log = run_case(&name);
+    for s in &log.steps {
+        println!("{} f{} {:?} {:?} δa={:.5} s={:.4}->{:.4} | {}", s.index, s.face, s.procedure, s.chosen, s.delta_a, s.s_before, s.s_after, s.reason);
+        println!("    {:?}", s.after.vertices.iter().map(|v| (format!("{:.3}", v.x), format!("{:.3}", v.y))).collect::<Vec<_>>());
+    }
+}
