@@ -206,7 +206,7 @@ fn check_layers_beyond_zero(log: &StepLog) {
         let st = face_steps(log, face);
         assert_eq!(st.len(), 1);
         assert_eq!(st[0].procedure, Procedure::BeyondZero);
-        assert!(st[0].beyond_zero);
+        assert!(st[0].s_after < 0.0);
         assert!(close_to(st[0].delta_a, 4.0 + 2.0 * SQRT2));
         assert!(close_to(st[0].s_after, -2.0));
         assert_eq!(st[0].after.vertices.len(), 1);
@@ -261,7 +261,7 @@ fn like_21c() {
     assert!(s0.reason.contains("skipped lower scores: face 1 feature 12"), "{}", s0.reason);
     check_hole_reach(&log, 1, 2, t);
     // face 0's base line (a/2 = 0.5) goes past zero during the final partial contractions
-    assert!(face_steps(&log, 0).iter().any(|s| s.procedure == Procedure::FinalPartial && s.beyond_zero));
+    assert!(face_steps(&log, 0).iter().any(|s| s.procedure == Procedure::FinalPartial && s.s_after < 0.0 && s.s_before > 0.0));
     // face 1: its slot stays; only its joint-adjacent features move
     assert!(face_steps(&log, 1).iter().all(|s| s.procedure == Procedure::FinalPartial));
     assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);

@@ -71,7 +71,6 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
         pieces: Vec::new(),
         after: face0,
         allowances: Vec::new(),
-        beyond_zero: false,
     });
     Ok(StepLog { initial: collections.to_vec(), steps, last })
 }
@@ -126,7 +125,6 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         pieces,
         after: after.clone(),
         allowances,
-        beyond_zero: s_after < 0.0,
     });
     if let Some(nid) = plan.hole_close_with {
         let g_id = *next_id;
@@ -154,8 +152,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             pieces: vec![piece],
             after: after.clone(),
             allowances: Vec::new(),
-            beyond_zero: s_after < 0.0,
-        });
+            });
     }
     let mut merged = Vec::new();
     loop {
@@ -182,8 +179,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             pieces: Vec::new(),
             after: after.clone(),
             allowances: Vec::new(),
-            beyond_zero: s_after < 0.0,
-        });
+            });
     }
     faces[i] = after;
     Ok(())

@@ -90,10 +90,6 @@ pub struct Step {
     /// §8 rules that knowingly allowed a feature < T or an angle < α in this step.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub allowances: Vec<String>,
-    /// The base line ends this step at length below zero (Figs. 7.9–7.12): `delta_h`
-    /// includes ∂h_v, the travel of the joints' intersection point.
-    #[serde(default)]
-    pub beyond_zero: bool,
 }
 
 /// The whole step log: the collections before the first step and every step.
