@@ -35,6 +35,25 @@ fn theta_by_eq_6_3_agrees_with_the_direct_construction() {
 }
 
 #[test]
+fn axis_2_lands_on_u2_in_the_face_before_the_edge() {
+    let mut rng = Rng::new(0xA2);
+    for case in 0..CASES {
+        let k = random_corner(&mut rng, true);
+        let n = k.n();
+        let d = rng.range(0.5, 3.0);
+        for i in 0..n {
+            // axis 2 at the θ of eq. 6.3, placed by the edge composition
+            let a2 = cornerfold::detail::axis2_direction(k.theta_eq63(i));
+            let v = cornerfold::compose::place(&k, i, d, a2) - (k.top + k.edges[i] * d);
+            // …is the unit vector in face i−1 normal to e_i, pointing into the face
+            let before = k.edges[(i + n - 1) % n];
+            let u2 = (before - k.edges[i] * before.dot(k.edges[i])).normalize();
+            assert!((v - u2).length() < 1e-9, "case {case} edge {i}: {v} vs {u2}");
+        }
+    }
+}
+
+#[test]
 fn phi_by_eq_6_4_agrees_with_the_projected_bisector() {
     let mut rng = Rng::new(0x6_4);
     for case in 0..CASES {

@@ -164,3 +164,20 @@ fn a_detail_for_another_theta_is_refused() {
     let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
     assert!(e.to_string().contains("edge 0"), "{e}");
 }
+
+#[test]
+fn a_free_end_below_the_base_line_cannot_be_joined() {
+    // Fig. 6.7 c/d: edge 0's roof part ends in a segment that dives below the base line
+    // (free end at y = −0.05). Its line meets edge 1's layer (y = 0.3) only behind it, and
+    // every step would keep a vertex below the base line: a typed error naming face 0.
+    let mut det = layer("diving", 90.0, 0.3, 0.5);
+    det.contours[0].points = vec![DVec2::new(0.5, -0.05), DVec2::new(0.2, 0.3), DVec2::new(-0.3, 0.3), DVec2::new(-0.3, -0.5)];
+    let mut angled = det.contours[0].segments[0].clone();
+    angled.orientation = crate::detail::Orientation::Angled;
+    det.contours[0].segments.insert(0, angled);
+    let details = vec![det, layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
+    let s = e.to_string();
+    assert!(s.starts_with("face 0 (between edge 0 (detail \"diving\")") && s.contains("base line"), "{s}");
+    assert_eq!(e.kind(), ErrorKind::BadInput);
+}
