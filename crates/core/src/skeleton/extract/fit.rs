@@ -74,7 +74,9 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     let fitted: Vec<DVec3> = model.iter().map(|m| (r * *m).normalize()).collect();
     let residual = edges.iter().zip(&fitted).map(|(e, f)| crate::geom::angle_between(*e, *f)).fold(0.0, f64::max);
     let fit = PyramidFit { residual_deg: Some(residual.to_degrees()), regular: residual <= snap_angle, ..measured };
-    if fit.regular {
+    // Edges that already are the model (to rounding) stay as measured: exact input keeps
+    // its exact directions instead of the rotation's rounding.
+    if fit.regular && residual > 1e-9 {
         (fitted, fit)
     } else {
         (edges.to_vec(), fit)
@@ -98,6 +100,14 @@ mod tests {
             // the shear of 0.001 (0.06°) is spread over the three edges
             assert!(d.dot(r * *e) > (0.05f64.to_radians()).cos(), "{d} vs {}", r * *e);
         }
+    }
+
+    #[test]
+    fn an_exact_cube_corner_keeps_its_exact_edges() {
+        let cube = vec![-DVec3::X, -DVec3::Y, -DVec3::Z];
+        let (dirs, fit) = fit_pyramid(&cube, 0.25f64.to_radians());
+        assert!(fit.regular);
+        assert_eq!(dirs, cube);
     }
 
     #[test]
