@@ -174,7 +174,7 @@ fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol
             continue;
         }
         first_applied.get_or_insert(candidate);
-        if !crosses(mesh, snapshot.1, tol) {
+        if !crosses(mesh, snapshot.1, tol) && !overuses_edges(mesh, snapshot.1) {
             return;
         }
         restore(mesh, snapshot);
@@ -189,6 +189,19 @@ fn restore(mesh: &mut Mesh, (positions, triangles, pieces): (usize, usize, usize
     mesh.triangles.truncate(triangles);
     mesh.triangle_piece.truncate(triangles);
     mesh.pieces.truncate(pieces);
+}
+
+/// Does a triangle from `first_new` on use an edge a third time, or in the direction a
+/// neighbour already uses it (a cap folded back onto a strip)?
+fn overuses_edges(mesh: &Mesh, first_new: usize) -> bool {
+    let uses = edge_uses(&mesh.triangles);
+    mesh.triangles[first_new..].iter().any(|tri| {
+        (0..3).any(|k| {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            let list = &uses[&(a.min(b), a.max(b))];
+            list.len() > 2 || (list.len() == 2 && list[0].0 == list[1].0)
+        })
+    })
 }
 
 /// Does a triangle from `first_new` on cross another triangle sharing no vertex with it?
