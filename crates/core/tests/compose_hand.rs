@@ -128,3 +128,36 @@ fn irregular_four_edge_corner() {
         assert_eq!(col.features.last().unwrap().owner_edge as usize, (col.face as usize + 1) % 4);
     }
 }
+
+#[test]
+fn overlapping_details_are_cut_at_the_step() {
+    // d = 0.3 is small for 0.4 m long arms: in face 0 edge 0's arm (at 0.3, bump 0.35)
+    // reaches x = d/√2 − … = +0.354 and edge 1's arm (at 0.1) reaches −0.354, across the
+    // whole face. A step at edge 0's free end cannot meet edge 1's arm (it starts at its
+    // joint there), so the step goes at edge 1's free end x = d/√2 − 0.4·√2; edge 0's arm is
+    // cut there, counted from its joint, and edge 1's arm is kept whole.
+    let d = 0.3;
+    let k = cube();
+    let details = vec![bumped_layer("t3", 90.0, 0.3, 0.05, 0.4), bumped_layer("t1", 90.0, 0.1, 0.05, 0.4), bumped_layer("t3", 90.0, 0.3, 0.05, 0.4)];
+    let c = compose(&k, &details, &Params { d: Some(d), ..Params::default() }).unwrap();
+    let col = &c.collections[0];
+    let (h, s2) = (d / 2f64.sqrt(), 2f64.sqrt());
+    let expect = [
+        (-h - 0.3 * s2, 0.3),
+        (h - 0.4 * s2, 0.3),
+        (h - 0.4 * s2, 0.1),
+        (h - 0.28 * s2, 0.1),
+        (h - 0.28 * s2, 0.15),
+        (h - 0.16 * s2, 0.15),
+        (h - 0.16 * s2, 0.1),
+        (h + 0.1 * s2, 0.1),
+    ];
+    assert_eq!(col.vertices.len(), expect.len(), "{:?}", col.vertices);
+    for (v, (x, y)) in col.vertices.iter().zip(expect) {
+        assert!((*v - DVec2::new(x, y)).length() < 1e-12, "{v} vs ({x}, {y})");
+    }
+    let owners: Vec<u32> = col.features.iter().map(|f| f.owner_edge).collect();
+    assert_eq!(owners, vec![0, 0, 1, 1, 1, 1, 1]);
+    assert_eq!(col.features[1].descriptor.orientation, FeatureOrientation::Vertical);
+    assert!(col.features[1].source.is_none());
+}

@@ -12,7 +12,10 @@
 //! 2. the two end segments' lines intersect (Fig. 9.15, Fig. 6.7 c): both are extended or
 //!    trimmed to the intersection;
 //! 3. a vertical step appended to the higher polyline (Fig. 6.7 b, d), at the higher free
-//!    end's x, else at the lower free end's x; the other end is extended or trimmed to it.
+//!    end's x, else at the lower free end's x; the other polyline is extended (its end
+//!    segment) or cut at its first crossing with that vertical, counted from its joint
+//!    (overlapping details are trimmed as deep as needed); details that overlap across
+//!    the whole face get the step midway between the free ends, else at the face's middle.
 //!
 //! A candidate is valid when every segment it touched is ≥ T and keeps its direction, the
 //! joined vertices lie above the base line (y > 0: Fig. 6.7 c/d's crossing of the base
@@ -52,9 +55,11 @@ pub(crate) fn join(left: &Polyline, right: &Polyline, t: f64) -> Result<Polyline
         Ok(c) => tried.push(c),
         Err(r) => reasons.push(r),
     }
-    let higher_is_left = a.y >= b.y;
-    for x in if higher_is_left { [a.x, b.x] } else { [b.x, a.x] } {
-        match step(left, right, higher_is_left, x) {
+    // the step goes at the higher free end's x first (Fig. 6.7: appended to the higher one);
+    // details that overlap across the whole face need it in between
+    let ends = if a.y >= b.y { [a.x, b.x] } else { [b.x, a.x] };
+    for x in [ends[0], ends[1], 0.5 * (a.x + b.x), 0.0] {
+        match step(left, right, x) {
             Ok(c) => tried.push(c),
             Err(r) => reasons.push(r),
         }
@@ -161,28 +166,55 @@ fn intersection(left: &Polyline, right: &Polyline) -> Result<(Polyline, Vec<usiz
     Ok((Polyline { vertices, segments }, vec![m - 1, m], vec![m]))
 }
 
-fn step(left: &Polyline, right: &Polyline, higher_is_left: bool, x: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+/// The part of `left` (joint first) up to its first crossing with the vertical line at
+/// `x`, counted from the joint; past the free end, the end segment extended to it.
+fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
     let m = left.segments.len();
-    let (l0, l1) = left.segment(m - 1);
-    let (r0, r1) = right.segment(0);
-    let at_x = |p: DVec2, dir: DVec2| -> Option<DVec2> {
-        if dir.x.abs() <= HORIZONTAL_SIN * dir.length() {
-            return ((p.x - x).abs() <= EPS_LEN).then_some(p);
+    let param = |k: usize| {
+        let (a, b) = left.segment(k);
+        let dx = b.x - a.x;
+        if dx.abs() <= HORIZONTAL_SIN * (b - a).length() {
+            None
+        } else {
+            Some(((x - a.x) / dx, a + (b - a) * ((x - a.x) / dx)))
         }
-        Some(p + dir * ((x - p.x) / dir.x))
     };
-    let new_a = at_x(l0, l1 - l0).ok_or("step: the left end segment is vertical")?;
-    let new_b = at_x(r1, r0 - r1).ok_or("step: the right end segment is vertical")?;
-    if (new_a - l0).dot(l1 - l0) <= 0.0 || (r1 - new_b).dot(r1 - r0) <= 0.0 {
-        return Err(format!("step at x = {x:.6}: an end segment would reverse"));
+    let keep = |k: usize, point: DVec2| {
+        let mut vertices = left.vertices[..=k].to_vec();
+        vertices.push(point);
+        Polyline { vertices, segments: left.segments[..=k].to_vec() }
+    };
+    for k in 0..m {
+        if let Some((tau, point)) = param(k) {
+            if tau > 1e-12 && tau <= 1.0 {
+                return Some(keep(k, point));
+            }
+        }
     }
-    let (high, low) = if higher_is_left { (new_a, new_b) } else { (new_b, new_a) };
-    if high.y <= low.y {
-        return Err(format!("step at x = {x:.6}: the higher end is not above the lower one there"));
+    match param(m - 1) {
+        Some((tau, point)) if tau > 1.0 => Some(keep(m - 1, point)),
+        _ => None,
     }
-    let owner_info = if higher_is_left { &left.segments[m - 1] } else { &right.segments[0] };
-    let step_info = SegmentInfo {
-        owner: owner_info.owner,
+}
+
+/// A vertical step at `x` (Fig. 6.7 b/d): both polylines cut (or their end segments
+/// extended) at x, counted from their joints, and joined by a `|` feature owned by the
+/// higher one. Cutting deeper than the end segment is what overlapping details need.
+fn step(left: &Polyline, right: &Polyline, x: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+    let l = cut_at_x(left, x).ok_or_else(|| format!("step at x = {x:.6}: the left polyline does not reach it"))?;
+    let r = cut_at_x(&right.clone().reversed(), x).ok_or_else(|| format!("step at x = {x:.6}: the right polyline does not reach it"))?.reversed();
+    let (pl, pr) = (l.last(), r.vertices[0]);
+    let ml = l.segments.len();
+    let mut vertices = l.vertices.clone();
+    let mut segments = l.segments.clone();
+    if (pl - pr).length() <= EPS_LEN {
+        vertices.extend_from_slice(&r.vertices[1..]);
+        segments.extend_from_slice(&r.segments);
+        return Ok((Polyline { vertices, segments }, vec![ml - 1, ml], vec![ml]));
+    }
+    let higher = if pl.y > pr.y { &l.segments[ml - 1] } else { &r.segments[0] };
+    segments.push(SegmentInfo {
+        owner: higher.owner,
         source: None,
         fixed_shape: None,
         parent: None,
@@ -190,15 +222,10 @@ fn step(left: &Polyline, right: &Polyline, higher_is_left: bool, x: f64) -> Resu
         significant: false,
         exact: Some(FeatureOrientation::Vertical),
         detail_class: None,
-    };
-    let mut vertices = left.vertices[..m].to_vec();
-    vertices.push(new_a);
-    vertices.push(new_b);
-    vertices.extend_from_slice(&right.vertices[1..]);
-    let mut segments = left.segments.clone();
-    segments.push(step_info);
-    segments.extend_from_slice(&right.segments);
-    Ok((Polyline { vertices, segments }, vec![m - 1, m, m + 1], vec![m, m + 1]))
+    });
+    vertices.extend_from_slice(&r.vertices);
+    segments.extend_from_slice(&r.segments);
+    Ok((Polyline { vertices, segments }, vec![ml - 1, ml, ml + 1], vec![ml, ml + 1]))
 }
 
 fn validate(p: &Polyline, touched: &[usize], moved: &[usize], t: f64) -> Result<(), String> {
