@@ -26,6 +26,7 @@ fn json_round_trip_is_exact() {
     for name in library_names() {
         let d = library_detail(name).unwrap();
         let text = write_detail_json(&d);
+        assert!(text.starts_with("{\n  \"format\": \"cornerfold-detail/1\",\n  \"name\""), "{name}");
         let back = parse_detail_json(text.as_bytes(), "back.json").unwrap();
         // Regularising again moves points by rounding only (cos 90° is 6e-17 in f64).
         assert_eq!(back.contours.len(), d.contours.len());

@@ -223,7 +223,50 @@ pub fn detail_to_json_value(detail: &Detail) -> Value {
     Value::Object(o)
 }
 
-/// Pretty-printed `cornerfold-detail/1` text.
+/// Pretty-printed `cornerfold-detail/1` text: `format` first, points `[x, y]` on one line.
 pub fn write_detail_json(detail: &Detail) -> String {
-    serde_json::to_string_pretty(&detail_to_json_value(detail)).unwrap_or_default()
+    let mut out = String::new();
+    write_value(&detail_to_json_value(detail), 0, &mut out);
+    out.push('\n');
+    out
+}
+
+fn write_value(v: &Value, indent: usize, out: &mut String) {
+    let pad = |n: usize| "  ".repeat(n);
+    match v {
+        Value::Array(items) if items.iter().all(|x| x.is_number()) => {
+            let parts: Vec<String> = items.iter().map(Value::to_string).collect();
+            out.push('[');
+            out.push_str(&parts.join(", "));
+            out.push(']');
+        }
+        Value::Array(items) if items.is_empty() => out.push_str("[]"),
+        Value::Array(items) => {
+            out.push_str("[\n");
+            for (k, x) in items.iter().enumerate() {
+                out.push_str(&pad(indent + 1));
+                write_value(x, indent + 1, out);
+                out.push_str(if k + 1 < items.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(indent));
+            out.push(']');
+        }
+        Value::Object(map) if map.is_empty() => out.push_str("{}"),
+        Value::Object(map) => {
+            // `format` leads so a reader sees the version first; the rest in key order.
+            let mut keys: Vec<&String> = map.keys().collect();
+            keys.sort_by_key(|k| (k.as_str() != "format", k.as_str() != "name", *k));
+            out.push_str("{\n");
+            for (k, key) in keys.iter().enumerate() {
+                out.push_str(&pad(indent + 1));
+                out.push_str(&Value::String((*key).clone()).to_string());
+                out.push_str(": ");
+                write_value(&map[key.as_str()], indent + 1, out);
+                out.push_str(if k + 1 < keys.len() { ",\n" } else { "\n" });
+            }
+            out.push_str(&pad(indent));
+            out.push('}');
+        }
+        other => out.push_str(&other.to_string()),
+    }
 }
