@@ -99,6 +99,15 @@ fn every_library_detail_at_every_required_angle() {
             let inst = instance(&d, theta, &b).unwrap_or_else(|e| panic!("{what}: {e}"));
             assert_eq!(inst.theta_deg, theta);
             check_instance(&d, &inst, theta, &b, &what);
+            // At these angles and thresholds no fixed-shape member is lost (at extreme
+            // angles the rotation or the repair may eliminate one: docs/ALGORITHM.md).
+            for (c, (ic, bc)) in inst.contours.iter().zip(&d.contours).enumerate() {
+                for (k, s) in bc.segments.iter().enumerate() {
+                    if s.fixed_shape.is_some() {
+                        assert!(ic.segments.iter().any(|x| x.origin == Some(k as u32)), "{what} contour {c}: fixed segment {k} lost");
+                    }
+                }
+            }
         }
     }
 }
