@@ -6,7 +6,7 @@
 use glam::DVec2;
 
 use super::{FacePoint, PieceKind, SweptPiece};
-use crate::feature::analysis::{close_vertices, eps, Cut};
+use crate::feature::analysis::{close_vertices_at, eps, Cut};
 use crate::feature::FeatureCollection;
 use crate::geom::{cross2, EPS_ANGLE};
 use crate::skeleton::FaceFrame;
@@ -25,7 +25,13 @@ pub struct Closed {
 /// sliding vertex to the intersection of its features' shifted lines; `s` decreases by
 /// `δa / (2 sin(λ/2))`.
 pub fn close(c: &FeatureCollection, frame: &FaceFrame, cut: Cut, delta_a: f64) -> Option<Closed> {
-    let moved = close_vertices(c, cut, delta_a)?;
+    close_at(c, frame, &[(cut, delta_a)])
+}
+
+/// Close at several cuts at once (parent–child, §8.2).
+pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -> Option<Closed> {
+    let moved = close_vertices_at(c, cuts)?;
+    let delta_a: f64 = cuts.iter().map(|x| x.1).sum();
     let s_after = c.s - frame.delta_s(delta_a);
     let e = eps(c);
     let pieces = (0..c.features.len())
@@ -238,6 +244,60 @@ pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32)
     out.vertices[g_index + 1].y = y;
     let ring: Vec<FacePoint> = ring.iter().map(|&p| FacePoint { s: c.s, p }).collect();
     let piece = SweptPiece { kind: PieceKind::HoleClosing, face: c.face, feature: Some(g_id), owner_edge: None, polygon: drop_coincident(frame, &ring, e) };
+    eliminate_points(&mut out);
+    Ok((out, piece))
+}
+
+/// Turn a potential vector into a generated feature (§8.2): the horizontal chord from vertex
+/// `j` to the line of feature `sid` replaces the polyline between them; `sid` is clipped at
+/// the chord's end `Q`. HBP contraction closes the hole this way (`HoleClosing` piece); ILP
+/// shape extraction splits off the features within the vector's reach and caps them
+/// (`Capping` piece). The piece is the polygon between the chord and the replaced polyline.
+pub fn chord_replace(c: &FeatureCollection, frame: &FaceFrame, j: usize, sid: u32, g_id: u32, kind: PieceKind) -> Result<(FeatureCollection, SweptPiece), String> {
+    let m = c.features.len();
+    let si = c.features.iter().position(|f| f.id == sid).ok_or(format!("feature {sid} vanished"))?;
+    if j == 0 || j >= m || si + 1 == j || si == j {
+        return Err(format!("vertex {j} and feature {sid} do not span a chord"));
+    }
+    let e = eps(c);
+    let v = c.vertices[j];
+    let (a, b) = (c.vertices[si], c.vertices[si + 1]);
+    if (a.y - b.y).abs() <= e {
+        return Err(format!("feature {sid} is horizontal"));
+    }
+    let q = a + (b - a) * ((v.y - a.y) / (b.y - a.y));
+    let mut out = c.clone();
+    let template = c.features[if si > j { j } else { j - 1 }].clone();
+    let (ring, g_index): (Vec<DVec2>, usize) = if si > j {
+        let mut r: Vec<DVec2> = c.vertices[j..=si].to_vec();
+        r.push(q);
+        out.vertices.splice(j + 1..=si, [q]);
+        out.features.splice(j..si, [template]);
+        (r, j)
+    } else {
+        let mut r = vec![q];
+        r.extend_from_slice(&c.vertices[si + 1..=j]);
+        out.vertices.splice(si + 1..j, [q]);
+        out.features.splice(si + 1..j, [template]);
+        (r, si + 1)
+    };
+    if out.vertices[g_index + 1].x - out.vertices[g_index].x <= e {
+        return Err(format!("the chord from vertex {j} to feature {sid} would run right to left"));
+    }
+    let g = &mut out.features[g_index];
+    g.id = g_id;
+    g.descriptor = crate::feature::Descriptor {
+        orientation: crate::feature::FeatureOrientation::Horizontal,
+        joint_continuity: false,
+        fixed_shape: None,
+        parent: None,
+        child: None,
+        generated: true,
+        active: true,
+    };
+    g.source = None;
+    let ring: Vec<FacePoint> = ring.iter().map(|&p| FacePoint { s: c.s, p }).collect();
+    let piece = SweptPiece { kind, face: c.face, feature: Some(g_id), owner_edge: None, polygon: drop_coincident(frame, &ring, e) };
     eliminate_points(&mut out);
     Ok((out, piece))
 }

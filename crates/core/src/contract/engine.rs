@@ -4,7 +4,7 @@
 //! repeat; then the cap.
 
 use super::check::{judge, validate_input};
-use super::close::{close, hole_close, merge_neighbours};
+use super::close::{chord_replace, close_at, hole_close, merge_neighbours};
 use super::select::{candidates, Plan};
 use super::{ContractError, Procedure, Step, StepLog};
 use crate::config::Params;
@@ -81,12 +81,15 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     let i = plan.face as usize;
     let frame = &frames[i];
     let before = plan.start.clone().unwrap_or_else(|| faces[i].clone());
-    let closed = close(&before, frame, plan.cut, plan.delta_a)
+    let mut cuts = vec![(plan.cut, plan.delta_a)];
+    cuts.extend(plan.second_cut);
+    let closed = close_at(&before, frame, &cuts)
         .ok_or_else(|| ContractError::Internal(format!("face {i}: planned cut {:?} has parallel lines", plan.cut)))?;
+    let delta_a: f64 = cuts.iter().map(|x| x.1).sum();
     let mut after = closed.after;
     let mut pieces = plan.extra_pieces.clone();
     pieces.extend(closed.pieces);
-    if plan.hole_close_with.is_none() {
+    if plan.hole_close_with.is_none() && plan.chord.is_none() {
         let mut probe = after.clone();
         while !merge_neighbours(&mut probe).is_empty() {}
         if let Err(r) = judge(&before, &probe, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
@@ -94,7 +97,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         }
     }
     let mut allowances = plan.allowances.clone();
-    if plan.hole_close_with.is_none() {
+    if plan.hole_close_with.is_none() && plan.chord.is_none() {
         if let Err(r @ super::check::Refusal::Angle { .. }) = judge(&before, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
             allowances.push(format!("cancelling neighbours (issue 4): {}; removed by the Merge step that follows", r.describe()));
         }
@@ -118,7 +121,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         score: plan.score,
         contraction_length: plan.contraction_length,
         limit: plan.limit,
-        delta_a: plan.delta_a,
+        delta_a,
         delta_h: delta_h(frame, &faces[i], s_before, s_after),
         s_before,
         s_after,
@@ -153,6 +156,35 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             after: after.clone(),
             allowances: Vec::new(),
             });
+    }
+    if let Some((j, sid, kind)) = plan.chord {
+        let g_id = *next_id;
+        *next_id += 1;
+        let (pk, procedure, rule) = if kind == crate::feature::PotentialKind::Hbp {
+            (super::PieceKind::HoleClosing, Procedure::HoleClosing, "§8.2 HBP contraction")
+        } else {
+            (super::PieceKind::Capping, Procedure::IlpShapeExtraction, "§8.2 ILP shape extraction")
+        };
+        let (replaced, piece) = chord_replace(&after, frame, j, sid, g_id, pk)
+            .map_err(|message| ContractError::Unsolvable { face: plan.face, feature: Some(sid), rule: rule.into(), message })?;
+        after = replaced;
+        steps.push(Step {
+            index: steps.len() as u32,
+            face: plan.face,
+            procedure,
+            chosen: vec![sid],
+            reason: format!("{rule}: the potential vector at T becomes generated feature {g_id} (score 0), ending on feature {sid}"),
+            score: 0.0,
+            contraction_length: 0.0,
+            limit: None,
+            delta_a: 0.0,
+            delta_h: 0.0,
+            s_before: s_after,
+            s_after,
+            pieces: vec![piece],
+            after: after.clone(),
+            allowances: Vec::new(),
+        });
     }
     let mut merged = Vec::new();
     loop {

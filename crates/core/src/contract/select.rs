@@ -2,11 +2,11 @@
 //! contraction lengths and the procedure that would apply.
 
 use super::check::{judge, Refusal};
-use super::close::{close, hole_close};
-use super::{ContractError, Procedure, SweptPiece};
+use super::close::{chord_replace, close, close_at, hole_close};
+use super::{ContractError, PieceKind, Procedure, SweptPiece};
 use crate::config::Params;
-use crate::feature::analysis::{contraction, eps, joints_intersection, length, length_rate, Cut};
-use crate::feature::{preservation_scores, FeatureCollection};
+use crate::feature::analysis::{close_vertices_at, contraction, eps, joints_intersection, length, length_rate, reach, Cut};
+use crate::feature::{potentials, preservation_scores, FeatureCollection, FieldFrame, Potential, PotentialEnd, PotentialKind};
 use crate::skeleton::FaceFrame;
 
 /// A candidate that was skipped: its score and why, in words (§9.3.1).
@@ -35,6 +35,11 @@ pub struct Plan {
     /// Collection the cut applies to, when not the face's current one.
     pub start: Option<FeatureCollection>,
     pub extra_pieces: Vec<SweptPiece>,
+    /// After the closing: turn this potential vector (its vertex index and the feature it
+    /// ends on) into a generated feature (HBP contraction, ILP shape extraction, §8.2).
+    pub chord: Option<(usize, u32, PotentialKind)>,
+    /// A second cut closed at the same time (the parent–child procedure, §8.2).
+    pub second_cut: Option<(Cut, f64)>,
 }
 
 impl Plan {
@@ -97,6 +102,8 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
             hole_close_with: None,
             start: None,
             extra_pieces: Vec::new(),
+            chord: None,
+            second_cut: None,
         };
         if joint_adjacent {
             // §8.1 end: a joint-adjacent feature is only brought down to T.
@@ -200,11 +207,168 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
             Err(r) => skipped.push((scores[k], format!("face {} feature {id}: {}", c.face, r.describe()))),
         }
     }
-    if plans.is_empty() {
-        Ok((finals, skipped))
-    } else {
-        Ok((plans, skipped))
+    let mut limited = Vec::new();
+    for p in plans {
+        limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
     }
+    if limited.is_empty() {
+        limited = parent_child(c, frame, params, &scores);
+    }
+    if limited.is_empty() {
+        for p in finals {
+            limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
+        }
+    }
+    Ok((limited, skipped))
+}
+
+/// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the
+/// line it ends on; both move with their groups, so the length is linear in δa).
+fn potential_length_after(c: &FeatureCollection, frame: &FaceFrame, p: &Potential, cut: Cut, d: f64) -> Option<f64> {
+    let v = close_vertices_at(c, &[(cut, d)])?;
+    let s = c.s - frame.delta_s(d);
+    let at = v[p.vertex];
+    let dir = (p.to.x - p.from.x).signum();
+    let x_end = match p.end {
+        PotentialEnd::Feature(id) => {
+            let k = c.features.iter().position(|f| f.id == id)?;
+            let (a, b) = (v[k], v[k + 1]);
+            if (a.y - b.y).abs() < 1e-15 {
+                return None;
+            }
+            a.x + (b.x - a.x) * (at.y - a.y) / (b.y - a.y)
+        }
+        PotentialEnd::LeftJoint | PotentialEnd::RightJoint => {
+            let h = s * frame.half_angle.sin();
+            let (o, jd) = if p.end == PotentialEnd::LeftJoint { (-h, c.left_joint) } else { (h, c.right_joint) };
+            o + jd.x * at.y / jd.y
+        }
+    };
+    Some((x_end - at.x) * dir)
+}
+
+/// §8.2: no feature in the reach of a potential may be contracted so far that the potential
+/// drops below T. The plan is kept, limited (OFP: partial contraction; HBP: partial, then the
+/// vector becomes `g` closing the hole; ILP: partial, then shape extraction), or skipped.
+fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: Plan, out: &mut Vec<Plan>, skipped: &mut Vec<Skipped>) {
+    let t = params.t;
+    let e = eps(c);
+    if plan.second_cut.is_some() {
+        out.push(plan);
+        return;
+    }
+    let field = FieldFrame::new(c, frame.half_angle, params.score_field);
+    let mut best: Option<(f64, Potential)> = None;
+    for p in potentials(c, frame.half_angle, &field) {
+        let (Some(l0), Some(l1)) = (potential_length_after(c, frame, &p, plan.cut, 0.0), potential_length_after(c, frame, &p, plan.cut, 1.0)) else { continue };
+        let rate = l1 - l0;
+        if rate >= -1e-12 {
+            continue;
+        }
+        let d = ((l0 - t) / -rate).max(0.0);
+        if d < plan.delta_a - e && best.as_ref().is_none_or(|b| d < b.0 - e || ((d - b.0).abs() <= e && p.score < b.1.score)) {
+            best = Some((d, p));
+        }
+    }
+    let Some((d, p)) = best else {
+        out.push(plan);
+        return;
+    };
+    let id = plan.chosen[0];
+    let name = match p.kind {
+        PotentialKind::Hbp => "HBP",
+        PotentialKind::Ofp => "OFP",
+        PotentialKind::Ilp => "ILP",
+    };
+    let what = format!("{name} from ({:.3}, {:.3}) of length {:.4}", p.from.x, p.from.y, p.length);
+    let mut lim = Plan { delta_a: d, limit: Some(d), hole_close_with: None, ..plan.clone() };
+    match (p.kind, p.end) {
+        (PotentialKind::Ofp, _) => {
+            if d <= e {
+                skipped.push((plan.score, format!("face {} feature {id}: in the reach of the {what}, already at T", c.face)));
+                return;
+            }
+            lim.procedure = Procedure::OfpLimited;
+            lim.reason = format!("{}; limited by the {what}: contracted by {d:.4} until it is T", plan.reason);
+        }
+        (kind, PotentialEnd::Feature(sid)) => {
+            lim.procedure = if kind == PotentialKind::Hbp { Procedure::HbpContraction } else { Procedure::IlpShapeExtraction };
+            lim.chord = Some((p.vertex, sid, kind));
+            lim.reason = format!("{}; limited by the {what}: contracted by {d:.4} until it is T, then the vector becomes a generated feature", plan.reason);
+        }
+        _ => return,
+    }
+    match simulate(c, frame, params, &lim) {
+        Ok(_) => out.push(lim),
+        Err(w) => skipped.push((plan.score, format!("face {} feature {id}: limited by the {what}, and then: {w}", c.face))),
+    }
+}
+
+/// Apply a plan to a copy and judge the result (merges included).
+pub fn simulate(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: &Plan) -> Result<FeatureCollection, String> {
+    let mut cuts = vec![(plan.cut, plan.delta_a)];
+    cuts.extend(plan.second_cut);
+    let cl = close_at(c, frame, &cuts).ok_or("parallel lines at the cut")?;
+    let mut after = cl.after;
+    if let Some(oid) = plan.hole_close_with {
+        after = hole_close(&after, frame, oid, u32::MAX)?.0;
+    }
+    if let Some((j, sid, kind)) = plan.chord {
+        if !cl.eliminated.is_empty() {
+            return Err(format!("the partial contraction eliminated {:?}", cl.eliminated));
+        }
+        let pk = if kind == PotentialKind::Hbp { PieceKind::HoleClosing } else { PieceKind::Capping };
+        after = chord_replace(&after, frame, j, sid, u32::MAX, pk)?.0;
+    }
+    while !super::close::merge_neighbours(&mut after).is_empty() {}
+    judge(c, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()).map_err(|r| r.describe())?;
+    Ok(after)
+}
+
+/// The parent–child procedure (§8.2, Fig. 8.6): when nothing else in the face can advance,
+/// a child (`k`) with contraction length ≤ its parent's (`p`, same id) is contracted fully and
+/// the parent by the same δa, both at once: the features between them keep their place in the
+/// face while both joints close in.
+#[allow(clippy::needless_range_loop)] // k indexes features and scores alike
+fn parent_child(c: &FeatureCollection, frame: &FaceFrame, params: &Params, scores: &[f64]) -> Vec<Plan> {
+    let m = c.features.len();
+    let mut out = Vec::new();
+    for k in 0..m {
+        let Some(pair) = c.features[k].descriptor.child else { continue };
+        let Some(p) = (0..m).find(|&i| c.features[i].descriptor.parent == Some(pair)) else { continue };
+        let (Some(ck), Some(cp)) = (contraction(c, k), contraction(c, p)) else { continue };
+        if ck.length > cp.length + eps(c) {
+            continue;
+        }
+        let reach_k = reach(ck.cut);
+        if reach(cp.cut).iter().any(|x| reach_k.contains(x)) {
+            continue;
+        }
+        let (kid, pid) = (c.features[k].id, c.features[p].id);
+        let plan = Plan {
+            face: c.face,
+            chosen: vec![kid, pid],
+            cut: ck.cut,
+            delta_a: ck.length,
+            procedure: Procedure::ParentChild,
+            score: scores[k],
+            contraction_length: ck.length,
+            limit: None,
+            reason: format!("parent–child pair {pair}: child {kid} contracted fully by {:.4}, parent {pid} by the same (its contraction length {:.4})", ck.length, cp.length),
+            allowances: Vec::new(),
+            tie_distance: tie_distance(c, frame.half_angle, k),
+            index: k,
+            hole_close_with: None,
+            start: None,
+            extra_pieces: Vec::new(),
+            chord: None,
+            second_cut: Some((cp.cut, ck.length)),
+        };
+        if simulate(c, frame, params, &plan).is_ok() {
+            out.push(plan);
+        }
+    }
+    out
 }
 
 /// Simulate a partial contraction followed by the hole closing procedure with `oid`, and

@@ -79,29 +79,34 @@ pub fn right_joint_side(c: &FeatureCollection, half_angle: f64, p: DVec2) -> f64
 /// the left group shifts by +δa/2, the right group by −δa/2, a sliding vertex goes to the
 /// intersection of its two features' shifted lines. `None` when those lines are parallel.
 pub fn close_vertices(c: &FeatureCollection, cut: Cut, delta_a: f64) -> Option<Vec<DVec2>> {
-    let h = DVec2::new(0.5 * delta_a, 0.0);
-    let mut out = c.vertices.clone();
+    close_vertices_at(c, &[(cut, delta_a)])
+}
+
+fn cut_position(cut: Cut) -> f64 {
     match cut {
-        Cut::Inside(k) => {
-            for (i, v) in out.iter_mut().enumerate() {
-                *v += if i <= k { h } else { -h };
-            }
-        }
-        Cut::Vertex(j) => {
+        Cut::Inside(k) => k as f64 + 0.5,
+        Cut::Vertex(j) => j as f64,
+    }
+}
+
+/// Several cuts at once (the parent–child procedure, §8.2): the base line shortens by the
+/// sum; a vertex shifts by half the sum minus every δa of the cuts on its left, so each group
+/// between two cuts translates rigidly (planar sweeps).
+pub fn close_vertices_at(c: &FeatureCollection, cuts: &[(Cut, f64)]) -> Option<Vec<DVec2>> {
+    let total: f64 = cuts.iter().map(|x| x.1).sum();
+    let shift = |i: usize| {
+        let left: f64 = cuts.iter().filter(|(cut, _)| cut_position(*cut) < i as f64).map(|x| x.1).sum();
+        DVec2::new(0.5 * total - left, 0.0)
+    };
+    let mut out: Vec<DVec2> = c.vertices.iter().enumerate().map(|(i, v)| *v + shift(i)).collect();
+    for (cut, _) in cuts {
+        if let Cut::Vertex(j) = *cut {
             if j == 0 || j + 1 >= c.vertices.len() {
                 return None;
             }
             let da = direction(c, j - 1);
             let db = direction(c, j);
-            let q = line_intersection(c.vertices[j - 1] + h, da, c.vertices[j + 1] - h, db)?;
-            for (i, v) in out.iter_mut().enumerate() {
-                if i < j {
-                    *v += h;
-                } else if i > j {
-                    *v -= h;
-                }
-            }
-            out[j] = q;
+            out[j] = line_intersection(c.vertices[j - 1] + shift(j - 1), da, c.vertices[j + 1] + shift(j + 1), db)?;
         }
     }
     Some(out)

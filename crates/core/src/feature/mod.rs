@@ -83,9 +83,11 @@ pub struct FeatureCollection {
 }
 
 pub mod analysis;
+pub mod potential;
 pub mod score;
 
 pub use analysis::{contraction, Contraction, Cut};
+pub use potential::{potentials, Potential, PotentialEnd, PotentialKind};
 pub use score::{preservation_scores, FieldFrame};
 
 /// Hand-made collections for unit tests (face angle λ = π, so a/2 = s).

@@ -54,6 +54,11 @@ pub fn inside(c: &FeatureCollection, half_angle: f64, p: DVec2) -> bool {
         return false;
     }
     // crossings of the upward vertical ray: even = in the open air above the polyline
+    crossings_above(c, p).is_multiple_of(2)
+}
+
+/// How often the vertical ray up from `p` crosses the polyline.
+pub fn crossings_above(c: &FeatureCollection, p: DVec2) -> usize {
     let mut crossings = 0;
     for k in 0..c.features.len() {
         let (a, b) = (c.vertices[k], c.vertices[k + 1]);
@@ -64,7 +69,7 @@ pub fn inside(c: &FeatureCollection, half_angle: f64, p: DVec2) -> bool {
             }
         }
     }
-    crossings % 2 == 0
+    crossings
 }
 
 /// Every potential of `c` (Def. 7.6), in vertex order, left ray first.
@@ -89,7 +94,9 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
                     continue;
                 }
                 let (a, b) = (c.vertices[k], c.vertices[k + 1]);
-                if (a.y - v.y) * (b.y - v.y) > 0.0 || (a.y - b.y).abs() <= e {
+                // only a proper crossing: a ray grazing the end of a side at the rim of a
+                // notch is the notch's mouth (its contraction chord), not a potential
+                if a.y.min(b.y) >= v.y - e || a.y.max(b.y) <= v.y + e {
                     continue;
                 }
                 let x = a.x + (b.x - a.x) * (v.y - a.y) / (b.y - a.y);
@@ -112,8 +119,16 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
             let Some((t, end, s_dir)) = best else { continue };
             let probe = v + d * (t * 1e-3).min(1e-6 * crate::feature::analysis::scale(c)).max(e);
             let starts_inside = inside(c, half_angle, probe);
+            // an ILP needs a neck at a covered pocket (air with construction above it next to
+            // the vertex: the volume recedes, §8.2); the rim of an open notch only sees the
+            // notch's mouth, which is its contraction chord (Def. 7.3)
+            let step = 1e-6 * crate::feature::analysis::scale(c);
+            let covered = [-1.0, 1.0].iter().any(|sx| {
+                let n = crossings_above(c, v + DVec2::new(sx * step, -step));
+                n >= 2 && n.is_multiple_of(2)
+            });
             let kind = match (starts_inside, end) {
-                (true, PotentialEnd::Feature(_)) => PotentialKind::Ilp,
+                (true, PotentialEnd::Feature(_)) if covered => PotentialKind::Ilp,
                 (true, _) => continue,
                 (false, PotentialEnd::Feature(_)) => PotentialKind::Hbp,
                 (false, _) => PotentialKind::Ofp,
@@ -159,7 +174,7 @@ mod tests {
 
     #[test]
     fn overhang_tip_has_an_ilp_and_a_slot_bottom_ofps() {
-        // an overhang: up at x = 0 to 1, left to −0.5 (underside), up to 1.2, right to the joint
+        // a step down at x = −1 and a deeper one at x = 0
         let c = collection(2.0, &[(-2.0, 0.5), (-1.0, 0.5), (-1.0, 0.9), (0.0, 0.9), (0.0, 0.3), (2.0, 0.3)]);
         let p = pots(&c);
         // vertex 4 (0, 0.3) looks left through the material under the plateau to the wall at
@@ -167,5 +182,22 @@ mod tests {
         // the left joint: an external nose, OFP of length 2.
         let ofp: Vec<_> = p.iter().filter(|x| x.kind == PotentialKind::Ofp).collect();
         assert!(ofp.iter().any(|x| x.vertex == 4 && (x.length - 2.0).abs() < 1e-12), "{p:?}");
+    }
+
+    #[test]
+    fn covered_pocket_has_an_ilp_and_an_open_notch_none() {
+        // a pocket under an overhang: wall at x = −1 from 1.2 down to 0.3, bottom to x = 0, up
+        // to 1.0, the underside back to x = −0.5, up to 1.2: the tip (−0.5, 1.0) looks left
+        // through the covered pocket to the wall, 0.5 away
+        let c = collection(2.0, &[(-2.0, 1.2), (-1.0, 1.2), (-1.0, 0.3), (0.0, 0.3), (0.0, 1.0), (-0.5, 1.0), (-0.5, 1.2), (2.0, 1.2)]);
+        let p = pots(&c);
+        let ilp: Vec<_> = p.iter().filter(|x| x.kind == PotentialKind::Ilp).collect();
+        assert_eq!(ilp.len(), 1, "{p:?}");
+        assert_eq!(ilp[0].vertex, 5);
+        assert!((ilp[0].length - 0.5).abs() < 1e-12);
+        assert_eq!(ilp[0].end, PotentialEnd::Feature(1));
+        // an open notch: no potential at its rims
+        let n = collection(2.0, &[(-2.0, 1.0), (-0.5, 1.0), (-0.5, 0.3), (0.2, 0.3), (0.2, 0.6), (2.0, 0.6)]);
+        assert!(pots(&n).iter().all(|x| x.kind != PotentialKind::Ilp), "{:?}", pots(&n));
     }
 }
