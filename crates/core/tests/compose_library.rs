@@ -61,8 +61,14 @@ fn check(c: &Composition, t: f64, what: &str) {
         if (k.face_angle(f) - k.face_angle(f + n - 1)).abs() < 1e-12 {
             assert!((here - there).length() < 1e-9, "{what} face {f}: joint points differ by {}", (here - there).length());
         }
-        assert_eq!(col.features[0].owner_edge as usize, f, "{what} face {f}");
-        assert_eq!(col.features[col.features.len() - 1].owner_edge as usize, (f + 1) % n, "{what} face {f}");
+        // the joint-adjacent features belong to their joint's edge (one feature from joint
+        // to joint belongs to either)
+        let (first, last) = (col.features[0].owner_edge as usize, col.features[col.features.len() - 1].owner_edge as usize);
+        if col.features.len() == 1 {
+            assert!(first == f || first == (f + 1) % n, "{what} face {f}");
+        } else {
+            assert_eq!((first, last), (f, (f + 1) % n), "{what} face {f}");
+        }
         for (j, feat) in col.features.iter().enumerate() {
             ids.push(feat.id);
             let len = (v[j + 1] - v[j]).length();
@@ -114,4 +120,42 @@ fn mixed_and_mirrored_details_on_every_corner() {
             check(&c, 0.01, &format!("{name}/shift {shift}"));
         }
     }
+}
+
+#[path = "compose_common/mod.rs"]
+mod compose_common;
+
+#[test]
+fn random_convex_corners_with_library_details() {
+    // Every composition keeps the invariants; a corner that cannot be joined answers a typed
+    // bad-input error naming the face (Fig. 6.7), never anything else.
+    let mut rng = compose_common::Rng::new(0x11B);
+    let details: Vec<String> = LIBRARY.iter().map(|d| format!("library:{d}")).collect();
+    let mut composed = 0;
+    let cases = 100;
+    for case in 0..cases {
+        let k = compose_common::random_corner(&mut rng, true);
+        let edges: Vec<[f64; 3]> = k.edges.iter().map(|e| e.to_array()).collect();
+        let assign: Vec<String> = (0..edges.len())
+            .map(|_| format!(r#"{{"detail":{},"mirror":{}}}"#, rng.pick(5), rng.pick(2) == 1))
+            .collect();
+        let json = format!(
+            r#"{{"format":"cornerfold-corner/1","skeleton":{{"top":[0,0,0],"edges":{}}},"details":{},"assign":[{}]}}"#,
+            serde_json::to_string(&edges).unwrap(),
+            serde_json::to_string(&details).unwrap(),
+            assign.join(",")
+        );
+        let c = parse_corner_config(json.as_bytes(), "r.json").unwrap();
+        match compose_config(&c, "r.json") {
+            Ok(comp) => {
+                check(&comp, 0.01, &format!("random case {case}"));
+                composed += 1;
+            }
+            Err(e) => {
+                let s = e.to_string();
+                assert!(e.kind() == cornerfold::ErrorKind::BadInput && s.contains(": face ") && s.contains("Fig. 6.7"), "case {case}: {s}");
+            }
+        }
+    }
+    assert!(composed >= cases * 9 / 10, "only {composed} of {cases} random corners composed");
 }

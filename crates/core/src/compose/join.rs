@@ -133,10 +133,12 @@ fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<u
         return Ok((Polyline { vertices, segments }, touched, vec![m]));
     }
     // Both ends horizontal at h: one feature from the left polyline's last inner vertex to
-    // the right's first; its descriptor is the longer end segment's (ties: the left one).
+    // the right's first. It belongs to the edge of the joint it starts or ends at, if any
+    // (left first), else to the longer end segment's (ties: the left one).
     let left_len = (lv[m] - lv[m - 1]).length();
     let right_len = (rv[1] - rv[0]).length();
-    let mut merged = if right_len > left_len { right.segments[0].clone() } else { left.segments[m - 1].clone() };
+    let take_right = m > 1 && (right.segments.len() == 1 || right_len > left_len);
+    let mut merged = if take_right { right.segments[0].clone() } else { left.segments[m - 1].clone() };
     merged.exact = Some(FeatureOrientation::Horizontal);
     if (rv[1] - lv[m - 1]).x <= 0.0 {
         return Err(format!("height {h:.6}: the free ends overlap beyond their end segments"));
