@@ -1,0 +1,102 @@
+// The corner corpus solved by the WASM core in Chromium (docs/corpus.md): the same
+// `corpus::run_case` as `cornerfold corpus` and cargo test, through the `corpusCase`
+// binding. Every case must give the very hash (or error kind) that the native run pinned
+// in tests/cases/golden.json — bit-identical meshes natively and in WASM — and every case
+// not listed in tests/cases/known-failures.txt must pass.
+import assert from 'node:assert/strict';
+import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
+import { join, relative } from 'node:path';
+import { after, before, test } from 'node:test';
+
+import { ROOT, collectErrors, launchBrowser, serveStatic } from './harness.mjs';
+
+const CASES = join(ROOT, 'tests', 'cases');
+
+function findCases(dir, out = []) {
+  for (const entry of readdirSync(dir).sort()) {
+    const path = join(dir, entry);
+    if (statSync(path).isDirectory()) findCases(path, out);
+    else if (entry.endsWith('.corner.json')) out.push(path);
+  }
+  return out;
+}
+
+const golden = JSON.parse(readFileSync(join(CASES, 'golden.json'), 'utf8')).cases;
+const knownPath = join(CASES, 'known-failures.txt');
+const known = new Set(
+  existsSync(knownPath)
+    ? readFileSync(knownPath, 'utf8')
+        .split('\n')
+        .filter((l) => l.trim() && !l.startsWith('#'))
+        .map((l) => l.split('\t')[0])
+    : [],
+);
+
+let server;
+let browser;
+
+before(async () => {
+  if (!existsSync(join(ROOT, 'web', 'pkg', 'cornerfold_wasm.js'))) throw new Error('web/pkg is missing: node scripts/build-wasm.mjs');
+  server = await serveStatic(ROOT);
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  await browser?.close();
+  await server?.close();
+});
+
+let outcomes = null;
+
+/** Every case through `corpusCase` in the page, without golden entries (compared here). */
+async function solveAllInWasm() {
+  if (outcomes) return outcomes;
+  const cases = findCases(CASES).map((path) => {
+    const name = relative(CASES, path).replaceAll('\\', '/');
+    const expectPath = path.replace(/\.corner\.json$/, '.expect.json');
+    return { name, config: readFileSync(path, 'utf8'), expect: existsSync(expectPath) ? readFileSync(expectPath, 'utf8') : '' };
+  });
+  assert.ok(cases.length >= 170, `only ${cases.length} cases`);
+  const page = await browser.context.newPage();
+  const errors = collectErrors(page);
+  await page.goto(`${server.url}bench/wasm.html`);
+  await page.evaluate(() => window.__bench.ready);
+  outcomes = await page.evaluate(async (cs) => {
+    const core = await import('/web/pkg/cornerfold_wasm.js');
+    return cs.map((c) => {
+      try {
+        return JSON.parse(core.corpusCase(c.name, c.config, c.expect, ''));
+      } catch (e) {
+        return { case: c.name, status: 'fail', reasons: [`corpusCase threw: ${e?.message ?? e}`] };
+      }
+    });
+  }, cases);
+  await page.close();
+  assert.deepEqual(errors, []);
+  return outcomes;
+}
+
+test('the corpus in WASM: every case that is not a known failure passes', async () => {
+  const all = await solveAllInWasm();
+  const passed = all.filter((o) => o.status === 'pass').length;
+  console.log(`# corpus in WASM: ${passed} passed, ${all.length - passed} failed (${known.size} known failures)`);
+  const unexpected = all.filter((o) => o.status !== 'pass' && !known.has(o.case)).map((o) => `${o.case}: ${o.status} ${JSON.stringify(o.reasons)}`);
+  assert.deepEqual(unexpected, []);
+});
+
+// Marked todo while the core's transcendental functions differ between targets (natively
+// glibc's libm, in wasm32 Rust's port of musl's): the test runs and prints every case
+// whose hash differs, without failing `npm test`. Remove `todo` once it passes.
+test('the corpus in WASM: the same hashes (or error kinds) as the native golden.json', { todo: 'native ↔ WASM determinism of sin/cos/atan2/acos (issue 9)' }, async () => {
+  const all = await solveAllInWasm();
+  const mismatched = [];
+  for (const o of all) {
+    const g = golden[o.case];
+    const got = o.summary ? o.summary.hash : o.error ? o.error[0] : null;
+    const want = g ? (g.hash ?? g.error) : null;
+    if (!g) mismatched.push(`${o.case}: no golden entry (cornerfold corpus tests/cases --update-golden)`);
+    else if (got !== want) mismatched.push(`${o.case}: WASM ${got}, native ${want}`);
+  }
+  console.log(`# corpus in WASM: ${all.length - mismatched.length} of ${all.length} hashes equal the native ones`);
+  assert.deepEqual(mismatched, [], 'WASM and native disagree');
+});
