@@ -31,7 +31,8 @@ export async function wasmCorpus(root, cases, { repeat, warmup, rounds }) {
 /**
  * First paint of the default corner: from navigation start to the UI's marker
  * (`performance.mark('cornerfold:first-solved-frame')` or `window.__cornerfoldFirstPaint`,
- * whichever the UI sets), else until both canvases are non-blank (polled every frame).
+ * whichever the UI sets), else until #solve-status says "solved" and both canvases are
+ * non-blank (polled every animation frame).
  */
 export async function firstPaint(dist, runs) {
   const server = await serve(dist, { isolated: false });
@@ -70,7 +71,11 @@ export async function firstPaint(dist, runs) {
               if (typeof window.__cornerfoldFirstPaint === 'number') {
                 return resolve({ ms: window.__cornerfoldFirstPaint, method: 'window.__cornerfoldFirstPaint' });
               }
-              if (!blank('#view3d') && !blank('#view2d')) return resolve({ ms: performance.now(), method: 'both canvases non-blank (polled)' });
+              const state = document.querySelector('#solve-status')?.getAttribute('data-state');
+              if (state === 'error') return resolve({ ms: null, method: `#solve-status error: ${document.querySelector('#solve-status')?.textContent}` });
+              if (state === 'solved' && !blank('#view3d') && !blank('#view2d')) {
+                return resolve({ ms: performance.now(), method: '#solve-status "solved" and both canvases non-blank (polled each frame)' });
+              }
               if (performance.now() - started > 20000) return resolve({ ms: null, method: 'timeout after 20 s' });
               requestAnimationFrame(tick);
             };

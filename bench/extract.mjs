@@ -30,14 +30,16 @@ export async function extraction(root, { quick }) {
   const native = { read: [], extract: [] };
   for (let k = 0; k < (quick ? 2 : 5); k++) {
     const r = spawnSync(exe, ['skeleton', model, '--timing'], { cwd: root, encoding: 'utf8', maxBuffer: 1 << 28 });
-    const m = /read ([\d.]+) ms, extract ([\d.]+) ms/.exec(r.stderr);
+    const m = /(\d+) triangles; read ([\d.]+) ms, extract ([\d.]+) ms/.exec(r.stderr);
     if (r.status !== 0 || !m) return { error: `cornerfold skeleton --timing: ${r.stderr.trim().slice(0, 300)}` };
-    native.read.push(Number(m[1]));
-    native.extract.push(Number(m[2]));
+    native.triangles = Number(m[1]);
+    native.read.push(Number(m[2]));
+    native.extract.push(Number(m[3]));
   }
   const out = {
     model: 'target/bench/big-100k.obj (node scripts/gen-models.mjs --big 100000)',
     faces: triangles,
+    triangles: native.triangles,
     native_read_ms: median(native.read),
     native_extract_ms: median(native.extract),
   };

@@ -35,7 +35,9 @@ export function writeReport(r) {
   const solvedNative = native.filter((x) => Number.isFinite(x.median_ms));
   const nativeMedian = median(solvedNative.map((x) => x.median_ms));
   const wasmCases = r.wasm?.perCase ?? [];
-  const wasmSolved = wasmCases.filter((x) => Number.isFinite(x.median_ms));
+  // Like with like: the cases that gave a mesh natively (their times include the validator).
+  const meshed = new Set(solvedNative.map((x) => x.outcome.case));
+  const wasmSolved = wasmCases.filter((x) => Number.isFinite(x.median_ms) && meshed.has(x.name));
   const wasmMedian = median(wasmSolved.map((x) => x.median_ms));
   const wasmP95 = median(wasmSolved.map((x) => x.p95_ms));
   const wasmP95Max = wasmSolved.length ? max(wasmSolved.map((x) => x.p95_ms)) : NaN;
@@ -50,16 +52,17 @@ export function writeReport(r) {
   L.push(`| WASM solve in Chromium, median per corner | ${ms(wasmMedian)} | ≤ 5 ms | ${verdict(wasmMedian, 5)} |`);
   L.push(`| WASM solve, p95 per corner (median over cases; worst case ${ms(wasmP95Max)}) | ${ms(wasmP95)} | — | — |`);
   L.push(`| whole corpus in the browser (${wasmCases.length} cases, median of ${r.wasm?.totals?.length ?? 0} rounds) | ${ms(corpusTotal)} | < 1 s | ${verdict(corpusTotal, 1000)} |`);
-  L.push(`| skeleton extraction, ${ex.faces ?? '?'}-face OBJ, native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
+  L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
 
   L.push('## The corpus in this run', '');
   L.push(`Native (\`cornerfold corpus tests/cases\`, release build): \`${r.native.closing}\`. ` +
-    `WASM: ${wasmSolved.length} of ${wasmCases.length} cases solved in Chromium` +
+    `${solvedNative.length} cases gave a mesh natively (timed; the rest end in a typed error before a mesh); ` +
+    `WASM: the same ${wasmSolved.length} cases timed in Chromium, ${wasmCases.filter((x) => !x.error).length} of ${wasmCases.length} accepted by \`solveCorner\` (it rejects a mesh the validator fails)` +
     `${r.wasm?.info ? ` (core ${r.wasm.info.version}, cross-origin isolated: ${r.wasm.info.isolated})` : ''}${r.wasm?.error ? `; error: ${r.wasm.error}` : ''}. ` +
-    'Only solved cases are timed; a case that does not solve yet is not in the medians.', '');
+    'Times are of the whole solve — compose, contract, corner solution and the validator — whether or not the validator accepts the mesh.', '');
   const fams = new Map();
   for (const x of native) {
     const f = family(x.outcome.case);
@@ -69,7 +72,7 @@ export function writeReport(r) {
     if (x.outcome.status === 'pass') e.pass++;
     if (Number.isFinite(x.median_ms)) e.native.push(x.median_ms);
     const w = wasmCases.find((c) => c.name === x.outcome.case);
-    if (w && Number.isFinite(w.median_ms)) {
+    if (w && Number.isFinite(w.median_ms) && meshed.has(w.name)) {
       e.wasm.push(w.median_ms);
       e.p95.push(w.p95_ms);
     }
@@ -81,7 +84,7 @@ export function writeReport(r) {
   L.push('');
   L.push(...baselineSection(r.baseline ?? []));
   L.push('## How it is measured', '');
-  L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config` alone — compose, contract, solution — N times per case after the checked run; the median per case is reported, and the median over cases above.');
+  L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config_unchecked` — compose, contract, corner solution, validator — N times per case after the checked run; the median per case is reported, and the median over cases above.');
   L.push('- **WASM**: `bench/wasm.html` loads `web/pkg` (the same build the app uses) in headless Chromium, served cross-origin isolated so `performance.now()` has 5 µs resolution; per case 2 warm-up solves, then N single `solveCorner` calls (the app\'s entry point, including the copy of the mesh and the JSON of the step log and composition). The corpus total is one pass over every case, repeated.');
   L.push('- **Extraction**: `node scripts/gen-models.mjs --big 100000` writes the model; natively `cornerfold skeleton MODEL --timing` reports read and extract times (median of runs); in WASM the page calls the extraction binding on the OBJ text (read + extract).');
   L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
@@ -111,7 +114,7 @@ function baselineSection(rows) {
   }
   const withDefects = (side) => both.filter((x) => x[side].short_edges + x[side].sharp_angles + x[side].slivers > 0).length;
   L.push(`| corners with any such defect | ${withDefects('ours')} of ${both.length} | ${withDefects('naive')} of ${both.length} | |`);
-  L.push(`| a single valid result | ${both.filter((x) => x.ours.valid).length} of ${both.length} discs accepted by the validator | ${single} of ${both.length} single manifolds (status NoError, one component) | |`);
+  L.push(`| a single valid result | ${both.filter((x) => x.ours.valid).length} of ${both.length} accepted by the validator (one disc, manifold, no self-intersection, buildable, faithful) | ${single} of ${both.length} single manifolds (status NoError, one component) | |`);
   L.push(`| triangles, median | ${median(both.map((x) => x.ours.triangles))} | ${median(both.map((x) => x.naive.triangles))} | |`, '');
   L.push('<details><summary>Per case</summary>', '');
   L.push('| case | ours ms | naive ms | ours short/sharp/sliver | naive short/sharp/sliver | naive manifold |', '| --- | --- | --- | --- | --- | --- |');

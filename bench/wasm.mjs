@@ -10,29 +10,29 @@ const quantile = (sorted, q) => sorted[Math.min(sorted.length - 1, Math.floor(q 
 window.__bench = {
   ready: init().then(() => ({ version: core.version(), isolated: self.crossOriginIsolated })),
 
-  /** Per case: median and p95 of `repeat` single solves after `warmup` solves. */
+  /**
+   * Per case: median and p95 of `repeat` single solves after `warmup` solves. A solve
+   * that throws (a corner the validator rejects, or one that does not solve) is timed
+   * all the same and its message kept: the report compares like with like by name.
+   */
   solveEach(cases, repeat, warmup) {
     const out = [];
     for (const { name, text } of cases) {
       let error = null;
-      try {
-        for (let k = 0; k < warmup; k++) core.solveCorner(text, name).free();
-      } catch (e) {
-        error = String(e?.message ?? e);
-      }
-      if (error) {
-        out.push({ name, error });
-        continue;
-      }
-      const samples = [];
-      for (let k = 0; k < repeat; k++) {
+      const once = () => {
         const t0 = performance.now();
-        const solved = core.solveCorner(text, name);
-        samples.push(performance.now() - t0);
-        solved.free();
-      }
+        try {
+          core.solveCorner(text, name).free();
+        } catch (e) {
+          error = String(e?.message ?? e).slice(0, 200);
+        }
+        return performance.now() - t0;
+      };
+      for (let k = 0; k < warmup; k++) once();
+      const samples = [];
+      for (let k = 0; k < repeat; k++) samples.push(once());
       samples.sort((a, b) => a - b);
-      out.push({ name, median_ms: quantile(samples, 0.5), p95_ms: quantile(samples, 0.95), samples });
+      out.push({ name, median_ms: quantile(samples, 0.5), p95_ms: quantile(samples, 0.95), error, samples });
     }
     return out;
   },

@@ -61,7 +61,8 @@ async function baseline(records) {
       runs.push(last.ms);
     }
     const ours = quality(b.positions.flat(), b.triangles.flat(), b.T, b.alpha_deg);
-    ours.valid = rec.outcome.status === 'pass';
+    // Accepted by the validator (whatever the case's other expectations say).
+    ours.valid = !(rec.outcome.reasons ?? []).some((x) => String(x).startsWith('validator:'));
     rows.push({ case: rec.outcome.case, ours_ms: rec.median_ms, ours, naive: last, naive_ms: runs.sort((x, y) => x - y)[Math.floor(runs.length / 2)] });
   }
   return rows;

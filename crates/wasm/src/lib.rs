@@ -11,12 +11,14 @@ mod corpus;
 mod error;
 mod library;
 mod panic;
+mod skeleton;
 
 use wasm_bindgen::prelude::*;
 
 pub use corpus::corpus_case;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
 pub use library::{library_detail, library_names, parse_detail};
+pub use skeleton::extract_skeleton;
 pub use panic::{panic_for_test, take_panic_message};
 
 #[wasm_bindgen(typescript_custom_section)]
