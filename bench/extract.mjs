@@ -13,8 +13,8 @@ const median = (xs) => {
   return s[Math.floor(s.length / 2)];
 };
 
-/** Names of WASM bindings that extract a building skeleton from OBJ text (first found is used). */
-export const EXTRACT_BINDINGS = ['extractSkeleton', 'buildingSkeleton', 'skeletonFromObj', 'extractBuildingSkeleton'];
+/** The WASM binding (crates/wasm/src/model.rs): (bytes, file, scale, options JSON) → JSON. */
+export const EXTRACT_BINDINGS = ['extractSkeleton'];
 
 export async function extraction(root, { quick }) {
   const model = join(root, 'target', 'bench', 'big-100k.obj');
@@ -54,16 +54,18 @@ export async function extraction(root, { quick }) {
         const core = await import('/web/pkg/cornerfold_wasm.js');
         const name = names.find((n) => typeof core[n] === 'function');
         if (!name) return { error: `no extraction binding in web/pkg (looked for ${names.join(', ')})` };
-        const text = await (await fetch('/target/bench/big-100k.obj')).text();
+        // The bytes as a dropped file gives them: read + extract inside the call.
+        const bytes = new Uint8Array(await (await fetch('/target/bench/big-100k.obj')).arrayBuffer());
         const samples = [];
+        let triangles = null;
         for (let k = 0; k < runs; k++) {
           const t0 = performance.now();
-          const result = core[name](text, 'big-100k.obj');
+          const result = core[name](bytes, 'big-100k.obj', 'm', '');
           samples.push(performance.now() - t0);
-          if (result && typeof result.free === 'function') result.free();
+          triangles = JSON.parse(result).triangles ?? triangles;
         }
         samples.sort((a, b) => a - b);
-        return { binding: name, median_ms: samples[Math.floor(samples.length / 2)], samples };
+        return { binding: name, triangles, median_ms: samples[Math.floor(samples.length / 2)], samples };
       },
       [EXTRACT_BINDINGS, quick ? 2 : 5],
     );
