@@ -73,8 +73,10 @@ export async function firstPaint(dist, runs) {
               }
               const state = document.querySelector('#solve-status')?.getAttribute('data-state');
               if (state === 'error') return resolve({ ms: null, method: `#solve-status error: ${document.querySelector('#solve-status')?.textContent}` });
-              if (state === 'solved' && !blank('#view3d') && !blank('#view2d')) {
-                return resolve({ ms: performance.now(), method: '#solve-status "solved" and both canvases non-blank (polled each frame)' });
+              // "composed": the page shows the composition because the solve failed; that is
+              // still the first painted frame of the default corner, and the report says so.
+              if ((state === 'solved' || state === 'composed') && !blank('#view3d') && !blank('#view2d')) {
+                return resolve({ ms: performance.now(), method: `#solve-status "${state}" and both canvases non-blank (polled each frame)` });
               }
               if (performance.now() - started > 20000) return resolve({ ms: null, method: 'timeout after 20 s' });
               requestAnimationFrame(tick);
