@@ -3,7 +3,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { canvasStats, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
-import { canvasFingerprint, cliSolve, frames, messages, openApp, probe } from './app_helpers.mjs';
+import { canvasFingerprint, cliSolve, cubeWith, frames, hashFor, messages, openApp, probe } from './app_helpers.mjs';
 
 let server;
 let browser;
@@ -48,12 +48,21 @@ test('the default corner opens in both views, and its mesh is the CLI\'s', async
 test('step controls change the 2d view and the caption; the last step is the cap', async (t) => {
   const page = await browser.context.newPage();
   const errors = collectErrors(page);
-  const state = await openApp(page, server.url);
+  let state = await openApp(page, server.url);
   if (state !== 'solved') {
     assert.equal(await page.locator('#step-next').isDisabled(), true, 'step buttons must be off without a step log');
-    t.skip('no step log yet (the contraction has not landed)');
-    await page.close();
-    return;
+    // Play the steps of a corner the core does solve: the cube with a parapet on every edge.
+    const config = cubeWith('parapet');
+    const cli = cliSolve(JSON.stringify(config));
+    if (!cli.ok) {
+      t.skip(`neither the default nor the parapet cube solves yet: ${cli.output.trim()}`);
+      await page.close();
+      return;
+    }
+    t.diagnostic('the default corner does not solve yet: playing the parapet cube instead');
+    state = await openApp(page, server.url + (await hashFor(page, config)));
+    assert.equal(state, 'solved');
+    assert.equal(await probe.triangles(page), cli.triangles, 'page vs CLI');
   }
   const n = Number((await page.locator('#step-slider').getAttribute('max')) ?? 0);
   assert.ok(n >= 1, 'a solved corner has at least one step');

@@ -90,3 +90,24 @@ export function cliSolve(configJson) {
   }
   return { ok: r.status === 0, triangles, output };
 }
+
+/** The `#c=` hash of a configuration, packed in the page as a share link is. */
+export function hashFor(page, config) {
+  return page.evaluate(async (json) => {
+    const packed = await new Response(new Blob([json]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer();
+    let bin = '';
+    for (const b of new Uint8Array(packed)) bin += String.fromCharCode(b);
+    return '#c=' + btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+  }, JSON.stringify(config));
+}
+
+/** A cube corner with one library detail on every edge. */
+export function cubeWith(detail) {
+  return {
+    format: 'cornerfold-corner/1',
+    skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
+    details: [`library:${detail}`],
+    assign: [0, 0, 0],
+    params: { T: 0.01, alpha_deg: 20, score_field: 'x+y2', cap: 'extend' },
+  };
+}

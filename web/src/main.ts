@@ -43,7 +43,11 @@ const rawApi: CoreApi = {
   libraryNames: () => client.request("libraryNames", {}),
   library: (name) => client.request("library", { name }),
   parseDetail: (text, file) => client.request("parseDetail", { text, file }),
-  extract: (text, file) => client.request("extract", { text, file }) as Promise<BuildingSkeleton>,
+  extract: async (text, file) => {
+    const m = await client.request("extract", { text, file });
+    return { positions: m.positions, triangles: m.triangles, skeleton: m.skeleton as BuildingSkeleton };
+  },
+  exportMesh: (config, file, format) => client.request("export", { config, file, format }),
 };
 const api = Object.fromEntries(
   Object.entries(rawApi).map(([k, f]) => [k, (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args))]),
@@ -66,8 +70,8 @@ const redoButton = el("button", { id: "redo", text: "Redo", title: "redo (Ctrl+S
 const shareButton = el("button", { id: "share", class: "primary", text: "Share link", onclick: () => void share() });
 const exportMenu = el("div", { class: "export", role: "group", "aria-label": "export" },
   el("span", { text: "Export:" }),
-  el("button", { id: "export-obj", text: "OBJ", onclick: () => exportMesh("obj") }),
-  el("button", { id: "export-glb", text: "GLB", onclick: () => exportMesh("glb") }),
+  el("button", { id: "export-obj", text: "OBJ", onclick: () => void exportMesh("obj") }),
+  el("button", { id: "export-glb", text: "GLB", onclick: () => void exportMesh("glb") }),
   el("button", { id: "export-config", text: "config", onclick: () => downloadJson(exportName("corner.json"), { ...store.config, step: store.step }) }),
   el("button", { id: "export-png-3d", text: "PNG 3d", onclick: () => void exportPng("3d") }),
   el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }));
@@ -195,9 +199,16 @@ function exportName(ext: string): string {
   return `cornerfold-${store.configName.replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-")}.${ext}`;
 }
 
-function exportMesh(format: "obj" | "glb"): void {
-  // The core's exporters (groups per owner edge, issue 9) are not bound in the worker yet.
-  store.report({ level: "warning", source: "export", text: `${format.toUpperCase()} export: not implemented yet (the core's exporter is not bound in the worker)` });
+async function exportMesh(format: "obj" | "glb"): Promise<void> {
+  // Written by the core's exporters (a group per owner edge, issue 9) in the worker.
+  try {
+    const bytes = await api.exportMesh(JSON.stringify(store.config), store.configName, format);
+    const type = format === "obj" ? "text/plain" : "model/gltf-binary";
+    download(exportName(format), new Blob([bytes as BlobPart], { type }));
+  } catch (e) {
+    const err = errorOf(e);
+    store.report({ level: "error", source: "export", text: `${format.toUpperCase()}: ${err.kind.replace("_", " ")}: ${err.message}` });
+  }
 }
 
 async function exportPng(which: "3d" | "2d"): Promise<void> {

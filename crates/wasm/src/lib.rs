@@ -8,13 +8,17 @@
 
 mod corner;
 mod error;
+mod export;
 mod library;
+mod model;
 mod panic;
 
 use wasm_bindgen::prelude::*;
 
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
+pub use export::export_corner;
 pub use library::{library_detail, library_names, parse_detail};
+pub use model::{extract_model, ExtractedModel};
 pub use panic::{panic_for_test, take_panic_message};
 
 #[wasm_bindgen(typescript_custom_section)]

@@ -23,6 +23,14 @@ export interface SolvedCorner {
   composition: Composition;
 }
 
+/** An OBJ model read by the core: its triangles (for display) and its building skeleton. */
+export interface ExtractedModelData {
+  positions: Float64Array;
+  triangles: Uint32Array;
+  /** `skeleton::extract::BuildingSkeleton` (web/src/state/types.ts). */
+  skeleton: unknown;
+}
+
 /** Every function throws a `CoreError` (errors.ts) on failure. */
 export interface Core {
   version(): string;
@@ -33,6 +41,10 @@ export interface Core {
   libraryNames(): string[];
   libraryDetail(name: string): Detail;
   parseDetail(text: string, file: string): Detail;
+  /** Read an OBJ model and extract its building skeleton (§9.1). */
+  extractModel(text: string, file: string): ExtractedModelData;
+  /** Solve a configuration and write its mesh as OBJ or GLB bytes (issue 9's exporters). */
+  exportCorner(configJson: string, file: string, format: 'obj' | 'glb'): Uint8Array;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
 }
@@ -71,6 +83,16 @@ export function wrapCore(pkg: CorePackage): Core {
     libraryNames: () => guard(() => pkg.libraryNames()),
     libraryDetail: (name) => guard(() => json<Detail>(pkg.libraryDetail(name))),
     parseDetail: (text, file) => guard(() => json<Detail>(pkg.parseDetail(text, file))),
+    extractModel: (text, file) =>
+      guard(() => {
+        const model = pkg.extractModel(text, file);
+        try {
+          return { positions: model.positions, triangles: model.triangles, skeleton: json<unknown>(model.skeleton) };
+        } finally {
+          model.free();
+        }
+      }),
+    exportCorner: (text, file, format) => guard(() => pkg.exportCorner(text, file, format)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
   };
 }

@@ -88,16 +88,19 @@ async function importDetail(name: string, text: string, { store, api }: ImportDe
 async function importModel(name: string, text: string, { store, api }: ImportDeps): Promise<void> {
   const previous = store.model;
   store.report({ level: "info", source: name, text: "finding the corners of the model…" });
-  // The core extracts in the worker while the page reads a preview in slices.
+  // The core reads and extracts in the worker while the page reads a preview in slices
+  // (shown until the core's own triangles arrive).
   const extraction = api.extract(text, name);
-  extraction.catch(() => undefined);
+  let answered = false;
+  extraction.then(() => (answered = true), () => (answered = true));
   const preview = await objPreview(text);
-  store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
+  if (!answered) store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
   try {
-    const skeleton = await extraction;
-    if (store.model?.file !== name) return; // another model was dropped meanwhile
+    const model = await extraction;
+    if (store.model && store.model.file !== name && store.model !== previous) return; // another model was dropped meanwhile
+    const skeleton = model.skeleton;
     store.clearMessages(name);
-    store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton });
+    store.setModel({ file: name, positions: new Float32Array(model.positions), triangles: model.triangles, skeleton });
     const n = skeleton.corners?.length ?? 0;
     store.report({ level: n ? "info" : "warning", source: name, text: n ? `${n} corners found: click a marker or pick one in the list to solve it` : "no corners found in this model" });
   } catch (e) {

@@ -33,7 +33,7 @@ function deferred<T>() {
 
 function api(overrides: Partial<CoreApi>): CoreApi {
   const missing = () => Promise.reject(new Error("not in this test"));
-  return { solve: missing, compose: missing, parseConfig: missing, libraryNames: missing, library: missing, parseDetail: missing, extract: missing, ...overrides };
+  return { solve: missing, compose: missing, parseConfig: missing, libraryNames: missing, library: missing, parseDetail: missing, extract: missing, exportMesh: missing, ...overrides };
 }
 
 describe("SolveScheduler", () => {

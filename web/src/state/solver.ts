@@ -26,7 +26,16 @@ export interface CoreApi {
   libraryNames(): Promise<string[]>;
   library(name: string): Promise<Detail>;
   parseDetail(text: string, file: string): Promise<Detail>;
-  extract(text: string, file: string): Promise<BuildingSkeleton>;
+  extract(text: string, file: string): Promise<ExtractedModel>;
+  /** The solution of a configuration as OBJ or GLB bytes, written by the core. */
+  exportMesh(config: string, file: string, format: "obj" | "glb"): Promise<Uint8Array>;
+}
+
+/** An OBJ model as the core read it: its triangles and its building skeleton. */
+export interface ExtractedModel {
+  positions: Float64Array;
+  triangles: Uint32Array;
+  skeleton: BuildingSkeleton;
 }
 
 export function toSolved(s: SolvedCorner): Solved {

@@ -67,8 +67,9 @@ export function collectionBounds(c: FeatureCollection, half: number): Bounds {
   const xs = [-half, half, ...c.vertices.map((v) => v[0])];
   const ys = [0, ...c.vertices.map((v) => v[1])];
   const b = { minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) };
-  const pad = 0.08 * Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-3);
-  return { minX: b.minX - pad, maxX: b.maxX + pad, minY: b.minY - pad, maxY: b.maxY + pad };
+  // Room for the annotations beside the features: more at the sides than above.
+  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-3);
+  return { minX: b.minX - 0.22 * size, maxX: b.maxX + 0.22 * size, minY: b.minY - 0.1 * size, maxY: b.maxY + 0.15 * size };
 }
 
 /** World (x right, y up, metres) ↔ screen (CSS pixels, y down). */

@@ -291,8 +291,9 @@ export class View2d {
     const pots = c.potentials;
     for (const [k, s] of Object.entries(POTENTIAL_STYLE)) item(s.colour, k.toUpperCase(), [10, 6], s.width);
     ctx.fillStyle = "#555";
-    const note = pots === undefined ? "potentials and scores: not reported by this core yet (—)" : `${pots.length} potential(s)`;
-    ctx.fillText(`face F${c.face}  s = ${c.s.toFixed(3)}  · ${note} · annotation: id: descriptor  score  max contraction`, 8, h - 28);
+    const note = pots === undefined ? "scores, potentials: not reported by the core yet (—)" : `${pots.length} potential(s)`;
+    ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, h - 28);
+    ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
     ctx.restore();
   }
 }

@@ -1,5 +1,6 @@
 // The worker protocol end to end in Node: the client talks to a stand-in worker that
 // runs the real request handler over the real core (only the thread is missing).
+import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Core } from '../core/core.js';
 import { CoreError } from '../core/errors.js';
@@ -59,11 +60,37 @@ describe('CoreClient', () => {
     expect((b as CoreError).message).toMatch(/^a\.json: line 1/);
   });
 
-  it('answers extraction with a typed not-implemented error until it is bound', async () => {
+  it('extracts the building skeleton of a model: a box has 8 corners of 3 edges', async () => {
     const client = new CoreClient(() => new InProcessWorker(core));
-    const e = await client.request('extract', { text: 'v 0 0 0', file: 'm.obj' }).catch((x: unknown) => x);
+    const text = readFileSync(new URL('../../../public/models/box.obj', import.meta.url), 'utf8');
+    const model = await client.request('extract', { text, file: 'box.obj' });
+    const corners = (model.skeleton as { corners: { skeleton: { edges: unknown[] } }[] }).corners;
+    expect(corners).toHaveLength(8);
+    for (const c of corners) expect(c.skeleton.edges).toHaveLength(3);
+    expect(model.triangles.length % 3).toBe(0);
+    expect(Math.max(...model.triangles)).toBeLessThan(model.positions.length / 3);
+  });
+
+  it('names the line of a broken model', async () => {
+    const client = new CoreClient(() => new InProcessWorker(core));
+    const e = await client.request('extract', { text: 'v 0 0 0\nv 1 0 0\nv 0 1 x\nf 1 2 3\n', file: 'bad.obj' }).catch((x: unknown) => x);
     expect(e).toBeInstanceOf(CoreError);
-    expect((e as CoreError).kind).toBe('not_implemented');
+    expect((e as CoreError).kind).toBe('bad_input');
+    expect((e as CoreError).message).toMatch(/^bad\.obj: line 3/);
+  });
+
+  it('exports a solved corner as OBJ with a group per owner edge, and as GLB', async () => {
+    const client = new CoreClient(() => new InProcessWorker(core));
+    const config = JSON.stringify({
+      format: 'cornerfold-corner/1', skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
+      details: ['library:uniform-layer'], assign: [0, 0, 0],
+    });
+    const solved = await client.solve(config, 'c.json');
+    const obj = new TextDecoder().decode(await client.request('export', { config, file: 'c.json', format: 'obj' }));
+    expect(obj.split('\n').filter((l) => l.startsWith('f ')).length).toBe(solved.triangles.length / 3);
+    expect(obj).toMatch(/^g /m);
+    const glb = await client.request('export', { config, file: 'c.json', format: 'glb' });
+    expect(new TextDecoder().decode(glb.slice(0, 4))).toBe('glTF');
   });
 
   it('rejects pending requests when the worker crashes, tells listeners, and restarts on the next request', async () => {

@@ -2,7 +2,7 @@
 // `Core`, so vitest runs it against the real core in Node.
 
 import type { Core } from '../core/core.js';
-import { CoreError, toCoreError } from '../core/errors.js';
+import { toCoreError } from '../core/errors.js';
 import type { Reply, Request } from './protocol.js';
 
 function call(core: Core, request: Request): unknown {
@@ -22,7 +22,9 @@ function call(core: Core, request: Request): unknown {
     case 'parseDetail':
       return core.parseDetail(request.text, request.file);
     case 'extract':
-      throw new CoreError('not_implemented', 'not implemented yet: skeleton extraction is not bound in the worker');
+      return core.extractModel(request.text, request.file);
+    case 'export':
+      return core.exportCorner(request.config, request.file, request.format);
     case 'panicForTest':
       core.panicForTest(request.message);
       return null;
@@ -45,5 +47,7 @@ export function transferables(reply: Reply): Transferable[] {
     const { positions, triangles, trianglePiece } = reply.result;
     return [positions.buffer, triangles.buffer, trianglePiece.buffer];
   }
+  if (reply.ok && reply.type === 'extract') return [reply.result.positions.buffer, reply.result.triangles.buffer];
+  if (reply.ok && reply.type === 'export') return [reply.result.buffer];
   return [];
 }

@@ -2,7 +2,7 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { Composition, CornerConfig, Detail, SolvedCorner } from '../core/core.js';
+import type { Composition, CornerConfig, Detail, ExtractedModelData, SolvedCorner } from '../core/core.js';
 import type { CoreErrorData } from '../core/errors.js';
 
 /** What each request sends (without the id) and what its reply carries. */
@@ -14,8 +14,10 @@ export interface Calls {
   libraryNames: { args: Record<string, never>; result: string[] };
   library: { args: { name: string }; result: Detail };
   parseDetail: { args: { text: string; file: string }; result: Detail };
-  /** Skeleton extraction from an OBJ model (issue 5): not bound yet. */
-  extract: { args: { text: string; file: string }; result: unknown };
+  /** Skeleton extraction from an OBJ model (issue 5), with the model's triangles. */
+  extract: { args: { text: string; file: string }; result: ExtractedModelData };
+  /** The solution of a configuration as OBJ or GLB bytes (issue 9). */
+  export: { args: { config: string; file: string; format: 'obj' | 'glb' }; result: Uint8Array };
   /** Panics inside the core (tests of the crash path). */
   panicForTest: { args: { message: string }; result: null };
 }
