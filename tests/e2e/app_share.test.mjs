@@ -4,7 +4,7 @@
 import assert from 'node:assert/strict';
 import { after, before, test } from 'node:test';
 import { collectErrors, ensureBuilt, launchBrowser, serveStatic } from './harness.mjs';
-import { messages, openApp, probe, settled } from './app_helpers.mjs';
+import { cubeWith, hashFor, messages, openApp, probe, settled } from './app_helpers.mjs';
 
 let server;
 let browser;
@@ -27,10 +27,14 @@ async function editT(page, value) {
   await page.waitForFunction((v) => JSON.parse(window.cornerfold.config()).params.T === v, value);
 }
 
-test('a shared link restores the configuration, the step and the mesh', async () => {
+test('a shared link restores the configuration, the step and the mesh', async (t) => {
   const page = await browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  if ((await openApp(page, server.url)) !== 'solved') {
+    // Share a corner the core solves, so the mesh is compared too.
+    t.diagnostic('the default corner does not solve yet: sharing the parapet cube instead');
+    await openApp(page, server.url + (await hashFor(page, cubeWith('parapet'))));
+  }
   await editT(page, 0.02);
   const n = Number((await page.locator('#step-slider').getAttribute('max')) ?? 0);
   if (n > 1) await page.locator('#step-slider').fill(String(Math.floor(n / 2)));
@@ -40,6 +44,7 @@ test('a shared link restores the configuration, the step and the mesh', async ()
   const config = await probe.config(page);
   const step = await probe.step(page);
   const hash = await probe.hash(page);
+  if (hash === null) t.diagnostic('no mesh to compare: the shared corner did not solve');
 
   const other = await browser.context.newPage();
   const otherErrors = collectErrors(other);

@@ -36,5 +36,9 @@ export function stepCaption(log: StepLog, k: number): string {
   const numbers = `δa = ${figure(s.delta_a)}, score ${figure(s.score)}, contraction length ${figure(s.contraction_length)}, limit ${figure(s.limit, true)}`;
   const why = s.reason ? ` — ${s.reason}` : "";
   const allowed = s.allowances?.length ? ` Allowed by: ${s.allowances.join("; ")}.` : "";
-  return `Step ${k}/${n}, face F${s.face}: ${procedureWords(s.procedure)}${ids}${why} (${numbers}).${allowed}`;
+  const following = log.steps[k];
+  const next = following
+    ? ` Next: face F${following.face}, ${procedureWords(following.procedure)}${following.chosen.length ? ` of ${following.chosen.map((i) => `#${i}`).join(", ")}` : ""} (framed orange in the 2d view).`
+    : "";
+  return `Step ${k}/${n}, face F${s.face}: ${procedureWords(s.procedure)}${ids}${why} (${numbers}).${allowed}${next}`;
 }

@@ -130,11 +130,11 @@ export function annotation(f: Feature): string {
   return `${descriptorText(f)}  ${figure(f.preservation_score)}  ${figure(f.max_contraction, true)}`;
 }
 
-/** Colour by descriptor: generated, fixed shape, then orientation class. */
+/** Colour by descriptor: generated features grey, else by orientation class (a fixed
+ *  shape is drawn as a brown band under its features, view2d). */
 export function featureColour(f: Feature): string {
   const d = f.descriptor;
   if (d.generated) return "#7f7f7f";
-  if (d.fixed_shape !== undefined) return "#8c564b";
   switch (d.orientation) {
     case "=": return "#1f5fa8";
     case "|": return "#6a3d9a";

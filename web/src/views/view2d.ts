@@ -21,6 +21,8 @@ export class View2d {
   private fitKey = "";
   private drag: { x: number; y: number } | null = null;
   private frame = 0;
+  /** The user zoomed or panned: keep their view while stepping. */
+  private userView = false;
 
   constructor(readonly canvas: HTMLCanvasElement, private store: Store) {
     const ctx = canvas.getContext("2d");
@@ -41,8 +43,9 @@ export class View2d {
     canvas.addEventListener("dblclick", () => this.fit());
   }
 
+  /** Fit the collection shown now (the button, double-click). */
   fit(): void {
-    this.fitKey = "";
+    this.userView = false;
     this.requestRender();
   }
 
@@ -59,12 +62,14 @@ export class View2d {
     e.preventDefault();
     const r = this.canvas.getBoundingClientRect();
     this.transform = zoomAt(this.transform, [e.clientX - r.left, e.clientY - r.top], Math.exp(-e.deltaY * 0.0015));
+    this.userView = true;
     this.requestRender();
   }
 
   private onDrag(e: PointerEvent): void {
     if (!this.drag || !this.transform) return;
     this.transform = { ...this.transform, ox: this.transform.ox + e.clientX - this.drag.x, oy: this.transform.oy + e.clientY - this.drag.y };
+    this.userView = true;
     this.drag = { x: e.clientX, y: e.clientY };
     this.requestRender();
   }
@@ -104,9 +109,12 @@ export class View2d {
     const { c, next } = cur;
     const sk = this.store.composition?.skeleton ?? null;
     const half = halfBase(c, sk);
+    // Until the user zooms or pans, every step is framed to fit its collection (the
+    // collections shrink as they contract); a face or corner change resets the user's view.
     const key = `${this.store.face}|${this.store.solvedKey ?? ""}|${w}x${h}`;
-    if (!this.transform || key !== this.fitKey) {
-      this.transform = fitTransform(collectionBounds(c, Math.abs(half)), w, h - 40);
+    if (key !== this.fitKey) this.userView = false;
+    if (!this.transform || !this.userView) {
+      this.transform = fitTransform(collectionBounds(c, Math.abs(half)), w, h - 60);
       this.fitKey = key;
     }
     const t = this.transform;
@@ -162,6 +170,11 @@ export class View2d {
       if (!a || !b) return;
       const pa = toScreen(t, a);
       const pb = toScreen(t, b);
+      if (f.descriptor.fixed_shape !== undefined) {
+        ctx.strokeStyle = "rgba(140, 86, 75, 0.35)";
+        ctx.lineWidth = 9;
+        line(ctx, pa, pb);
+      }
       ctx.strokeStyle = featureColour(f);
       ctx.lineWidth = f.descriptor.joint_continuity ? 4 : 3;
       ctx.setLineDash(f.descriptor.generated ? [6, 4] : []);
@@ -176,8 +189,11 @@ export class View2d {
       const l = Math.hypot(dx, dy) || 1;
       const nx = dy / l;
       const ny = -dx / l;
-      ctx.fillStyle = chosen.has(f.id) ? "#b35900" : "#333";
-      ctx.fillText(`${f.id}: ${annotation(f)}`, mx + nx * 12 + 4, my + ny * 12 + 4);
+      // Annotate features long enough on screen to carry a label, and always the active one.
+      if (chosen.has(f.id) || Math.hypot(pb[0] - pa[0], pb[1] - pa[1]) >= 28) {
+        ctx.fillStyle = chosen.has(f.id) ? "#b35900" : "#333";
+        ctx.fillText(`${f.id}: ${annotation(f)}`, mx + nx * 12 + 4, my + ny * 12 + 4);
+      }
     });
     // Vertices as small dots: where the features meet.
     ctx.fillStyle = "#222";
@@ -270,7 +286,7 @@ export class View2d {
     ctx.save();
     ctx.font = "11px system-ui, sans-serif";
     let x = 8;
-    const y = h - 12;
+    let y = h - 12;
     const item = (colour: string, label: string, dash: number[] = [], width = 3) => {
       ctx.strokeStyle = colour;
       ctx.lineWidth = width;
@@ -286,13 +302,15 @@ export class View2d {
     item("#1f5fa8", "=");
     item("#6a3d9a", "|");
     item("#2a9d3a", "<");
-    item("#8c564b", "f");
+    item("rgba(140, 86, 75, 0.35)", "f", [], 9);
     item("#7f7f7f", "g", [6, 4]);
     const pots = c.potentials;
+    x = 8;
+    y = h - 30;
     for (const [k, s] of Object.entries(POTENTIAL_STYLE)) item(s.colour, k.toUpperCase(), [10, 6], s.width);
     ctx.fillStyle = "#555";
-    const note = pots === undefined ? "scores, potentials: not reported by the core yet (—)" : `${pots.length} potential(s)`;
-    ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, h - 28);
+    const note = pots === undefined ? "scores, potentials: not in the core's output yet (—)" : `${pots.length} potential(s)`;
+    ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, 30);
     ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
     ctx.restore();
   }
