@@ -44,10 +44,15 @@ const rawApi: CoreApi = {
   library: (name) => client.request("library", { name }),
   parseDetail: (text, file) => client.request("parseDetail", { text, file }),
   extract: async (text, file) => {
-    const m = await client.request("extract", { text, file });
-    return { positions: m.positions, triangles: m.triangles, skeleton: m.skeleton as BuildingSkeleton };
+    const bytes = new TextEncoder().encode(text);
+    const m = await client.request("extract", { bytes, file }, [bytes.buffer]);
+    return m as unknown as { skeleton: BuildingSkeleton; warnings?: { line: number; message: string }[] };
   },
-  exportMesh: (config, file, format) => client.request("export", { config, file, format }),
+  exportMesh: async (config, file, format) =>
+    format === "obj"
+      ? new TextEncoder().encode(await client.request("exportObj", { config, file }))
+      : client.request("exportGlb", { config, file }),
+  writeDetail: (detail) => client.request("writeDetail", { detail: detail as never }),
 };
 const api = Object.fromEntries(
   Object.entries(rawApi).map(([k, f]) => [k, (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args))]),

@@ -3,7 +3,16 @@
 // the worker calls it in the app: the page never runs the core on the main thread.
 
 import type * as Pkg from '../../pkg/cornerfold_wasm.js';
-import type { Composition, CornerConfig, Detail, MeshPiece, StepLog } from '../../pkg/cornerfold_wasm.js';
+import type {
+  Composition,
+  CornerConfig,
+  Detail,
+  ExtractOptions,
+  Extraction,
+  MeshPiece,
+  Report,
+  StepLog,
+} from '../../pkg/cornerfold_wasm.js';
 import { toCoreError } from './errors.js';
 
 export type * from '../../pkg/cornerfold_wasm.js';
@@ -21,14 +30,10 @@ export interface SolvedCorner {
   pieces: MeshPiece[];
   log: StepLog;
   composition: Composition;
-}
-
-/** An OBJ model read by the core: its triangles (for display) and its building skeleton. */
-export interface ExtractedModelData {
-  positions: Float64Array;
-  triangles: Uint32Array;
-  /** `skeleton::extract::BuildingSkeleton` (web/src/state/types.ts). */
-  skeleton: unknown;
+  /** The validator's report: every invariant held (a failing mesh is an error instead). */
+  report: Report;
+  /** `Mesh::hash`, equal to the CLI's for the same configuration. */
+  hash: string;
 }
 
 /** Every function throws a `CoreError` (errors.ts) on failure. */
@@ -40,11 +45,15 @@ export interface Core {
   solveCorner(configJson: string, file: string): SolvedCorner;
   libraryNames(): string[];
   libraryDetail(name: string): Detail;
+  /** A detail file by its extension: `.obj` polylines, `.dxf`, else `cornerfold-detail/1` JSON. */
   parseDetail(text: string, file: string): Detail;
-  /** Read an OBJ model and extract its building skeleton (§9.1). */
-  extractModel(text: string, file: string): ExtractedModelData;
-  /** Solve a configuration and write its mesh as OBJ or GLB bytes (issue 9's exporters). */
-  exportCorner(configJson: string, file: string, format: 'obj' | 'glb'): Uint8Array;
+  /** A `Detail` written as a `cornerfold-detail/1` document. */
+  writeDetail(detail: Detail): string;
+  /** The building skeleton of an OBJ model (§9.1); `scale` "m" (default), "cm" or "mm". */
+  extractSkeleton(bytes: Uint8Array, file: string, scale?: string, options?: ExtractOptions): Extraction;
+  /** The corner solution of a configuration as OBJ text / glTF binary. */
+  exportObj(configJson: string, file: string): string;
+  exportGlb(configJson: string, file: string): Uint8Array;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
 }
@@ -75,6 +84,8 @@ export function wrapCore(pkg: CorePackage): Core {
             pieces: json<MeshPiece[]>(solved.pieces),
             log: json<StepLog>(solved.log),
             composition: json<Composition>(solved.composition),
+            report: json<Report>(solved.report),
+            hash: solved.hash,
           };
         } finally {
           solved.free();
@@ -83,16 +94,11 @@ export function wrapCore(pkg: CorePackage): Core {
     libraryNames: () => guard(() => pkg.libraryNames()),
     libraryDetail: (name) => guard(() => json<Detail>(pkg.libraryDetail(name))),
     parseDetail: (text, file) => guard(() => json<Detail>(pkg.parseDetail(text, file))),
-    extractModel: (text, file) =>
-      guard(() => {
-        const model = pkg.extractModel(text, file);
-        try {
-          return { positions: model.positions, triangles: model.triangles, skeleton: json<unknown>(model.skeleton) };
-        } finally {
-          model.free();
-        }
-      }),
-    exportCorner: (text, file, format) => guard(() => pkg.exportCorner(text, file, format)),
+    writeDetail: (detail) => guard(() => pkg.writeDetail(JSON.stringify(detail))),
+    extractSkeleton: (bytes, file, scale = '', options) =>
+      guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ''))),
+    exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
+    exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
   };
 }

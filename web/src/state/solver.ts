@@ -29,13 +29,14 @@ export interface CoreApi {
   extract(text: string, file: string): Promise<ExtractedModel>;
   /** The solution of a configuration as OBJ or GLB bytes, written by the core. */
   exportMesh(config: string, file: string, format: "obj" | "glb"): Promise<Uint8Array>;
+  /** A detail as a `cornerfold-detail/1` document (to embed one read from OBJ or DXF). */
+  writeDetail(detail: Detail): Promise<string>;
 }
 
-/** An OBJ model as the core read it: its triangles and its building skeleton. */
+/** An OBJ model as the core read it: its building skeleton and the reader's warnings. */
 export interface ExtractedModel {
-  positions: Float64Array;
-  triangles: Uint32Array;
   skeleton: BuildingSkeleton;
+  warnings?: { line: number; message: string }[];
 }
 
 export function toSolved(s: SolvedCorner): Solved {

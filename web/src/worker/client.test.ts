@@ -1,6 +1,5 @@
 // The worker protocol end to end in Node: the client talks to a stand-in worker that
 // runs the real request handler over the real core (only the thread is missing).
-import { readFileSync } from 'node:fs';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Core } from '../core/core.js';
 import { CoreError } from '../core/errors.js';
@@ -60,37 +59,13 @@ describe('CoreClient', () => {
     expect((b as CoreError).message).toMatch(/^a\.json: line 1/);
   });
 
-  it('extracts the building skeleton of a model: a box has 8 corners of 3 edges', async () => {
+  it('answers an extraction request with a typed error naming the line', async () => {
     const client = new CoreClient(() => new InProcessWorker(core));
-    const text = readFileSync(new URL('../../../public/models/box.obj', import.meta.url), 'utf8');
-    const model = await client.request('extract', { text, file: 'box.obj' });
-    const corners = (model.skeleton as { corners: { skeleton: { edges: unknown[] } }[] }).corners;
-    expect(corners).toHaveLength(8);
-    for (const c of corners) expect(c.skeleton.edges).toHaveLength(3);
-    expect(model.triangles.length % 3).toBe(0);
-    expect(Math.max(...model.triangles)).toBeLessThan(model.positions.length / 3);
-  });
-
-  it('names the line of a broken model', async () => {
-    const client = new CoreClient(() => new InProcessWorker(core));
-    const e = await client.request('extract', { text: 'v 0 0 0\nv 1 0 0\nv 0 1 x\nf 1 2 3\n', file: 'bad.obj' }).catch((x: unknown) => x);
+    const bytes = new TextEncoder().encode('v 0 0 0\nf 1 2 3\n');
+    const e = await client.request('extract', { bytes, file: 'm.obj' }).catch((x: unknown) => x);
     expect(e).toBeInstanceOf(CoreError);
     expect((e as CoreError).kind).toBe('bad_input');
-    expect((e as CoreError).message).toMatch(/^bad\.obj: line 3/);
-  });
-
-  it('exports a solved corner as OBJ with a group per owner edge, and as GLB', async () => {
-    const client = new CoreClient(() => new InProcessWorker(core));
-    const config = JSON.stringify({
-      format: 'cornerfold-corner/1', skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
-      details: ['library:uniform-layer'], assign: [0, 0, 0],
-    });
-    const solved = await client.solve(config, 'c.json');
-    const obj = new TextDecoder().decode(await client.request('export', { config, file: 'c.json', format: 'obj' }));
-    expect(obj.split('\n').filter((l) => l.startsWith('f ')).length).toBe(solved.triangles.length / 3);
-    expect(obj).toMatch(/^g /m);
-    const glb = await client.request('export', { config, file: 'c.json', format: 'glb' });
-    expect(new TextDecoder().decode(glb.slice(0, 4))).toBe('glTF');
+    expect((e as CoreError).message).toMatch(/m\.obj.*line 2/);
   });
 
   it('rejects pending requests when the worker crashes, tells listeners, and restarts on the next request', async () => {

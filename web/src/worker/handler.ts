@@ -21,10 +21,14 @@ function call(core: Core, request: Request): unknown {
       return core.libraryDetail(request.name);
     case 'parseDetail':
       return core.parseDetail(request.text, request.file);
+    case 'writeDetail':
+      return core.writeDetail(request.detail);
     case 'extract':
-      return core.extractModel(request.text, request.file);
-    case 'export':
-      return core.exportCorner(request.config, request.file, request.format);
+      return core.extractSkeleton(request.bytes, request.file, request.scale, request.options);
+    case 'exportObj':
+      return core.exportObj(request.config, request.file);
+    case 'exportGlb':
+      return core.exportGlb(request.config, request.file);
     case 'panicForTest':
       core.panicForTest(request.message);
       return null;
@@ -43,11 +47,15 @@ export function handle(core: Core, request: Request): Reply {
 
 /** Buffers of a reply that can be moved instead of copied (the mesh arrays). */
 export function transferables(reply: Reply): Transferable[] {
-  if (reply.ok && reply.type === 'solve') {
-    const { positions, triangles, trianglePiece } = reply.result;
-    return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+  if (!reply.ok) return [];
+  switch (reply.type) {
+    case 'solve': {
+      const { positions, triangles, trianglePiece } = reply.result;
+      return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+    }
+    case 'exportGlb':
+      return [reply.result.buffer];
+    default:
+      return [];
   }
-  if (reply.ok && reply.type === 'extract') return [reply.result.positions.buffer, reply.result.triangles.buffer];
-  if (reply.ok && reply.type === 'export') return [reply.result.buffer];
-  return [];
 }
