@@ -67,8 +67,9 @@ export function collectionBounds(c: FeatureCollection, half: number): Bounds {
   const xs = [-half, half, ...c.vertices.map((v) => v[0])];
   const ys = [0, ...c.vertices.map((v) => v[1])];
   const b = { minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) };
-  const pad = 0.08 * Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-3);
-  return { minX: b.minX - pad, maxX: b.maxX + pad, minY: b.minY - pad, maxY: b.maxY + pad };
+  // Room for the annotations beside the features: more at the sides than above.
+  const size = Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-3);
+  return { minX: b.minX - 0.22 * size, maxX: b.maxX + 0.22 * size, minY: b.minY - 0.1 * size, maxY: b.maxY + 0.15 * size };
 }
 
 /** World (x right, y up, metres) ↔ screen (CSS pixels, y down). */
@@ -129,11 +130,11 @@ export function annotation(f: Feature): string {
   return `${descriptorText(f)}  ${figure(f.preservation_score)}  ${figure(f.max_contraction, true)}`;
 }
 
-/** Colour by descriptor: generated, fixed shape, then orientation class. */
+/** Colour by descriptor: generated features grey, else by orientation class (a fixed
+ *  shape is drawn as a brown band under its features, view2d). */
 export function featureColour(f: Feature): string {
   const d = f.descriptor;
   if (d.generated) return "#7f7f7f";
-  if (d.fixed_shape !== undefined) return "#8c564b";
   switch (d.orientation) {
     case "=": return "#1f5fa8";
     case "|": return "#6a3d9a";
