@@ -26,7 +26,17 @@ export interface CoreApi {
   libraryNames(): Promise<string[]>;
   library(name: string): Promise<Detail>;
   parseDetail(text: string, file: string): Promise<Detail>;
-  extract(text: string, file: string): Promise<BuildingSkeleton>;
+  extract(text: string, file: string): Promise<ExtractedModel>;
+  /** The solution of a configuration as OBJ or GLB bytes, written by the core. */
+  exportMesh(config: string, file: string, format: "obj" | "glb"): Promise<Uint8Array>;
+  /** A detail as a `cornerfold-detail/1` document (to embed one read from OBJ or DXF). */
+  writeDetail(detail: Detail): Promise<string>;
+}
+
+/** An OBJ model as the core read it: its building skeleton and the reader's warnings. */
+export interface ExtractedModel {
+  skeleton: BuildingSkeleton;
+  warnings?: { line: number; message: string }[];
 }
 
 export function toSolved(s: SolvedCorner): Solved {
