@@ -161,7 +161,7 @@ fn check_hole_reach(log: &StepLog, f: u32, n: u32, t: f64) {
     assert!(close_to(next.delta_a, t * chord / l), "{}", next.delta_a);
     assert_eq!(next.score, 0.0);
     // then only the joint-adjacent features are brought down to T
-    assert!(st[3..].iter().all(|s| s.procedure == Procedure::FinalPartial), "{:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
+    assert!(st[3..].iter().all(|s| matches!(s.procedure, Procedure::FinalPartial | Procedure::OfpLimited)), "{:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
 }
 
 #[test]
@@ -239,13 +239,18 @@ fn final_partial_brings_joint_adjacent_features_to_t() {
     }
     // slanted_v_left by hand: after the first step a/2 = 2 − 1/2, so the left plateau runs
     // from x = −(1.5 + √2) to 0 at y = 1: it is brought to T by δa = 1.5 + √2 − T. The right
-    // plateau (y = 1.2) cannot follow: past zero the joints meet above y = 1 and the vertex
-    // at y = 1 would leave the face (overflow), so it keeps its length.
+    // plateau (y = 1.2) cannot reach T: the vertex at y = 1 looks right under it to the right
+    // joint (an OFP); the plateau is contracted until that OFP is T: then the right joint at
+    // y = 1, x = a/2 + √2 (a/2 = s·sin 45°), is T to the right of the vertex.
     let log = run_case("slanted_v_left");
     let st = face_steps(&log, 0);
     assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::FinalPartial, vec![0]));
     assert!(close_to(st[1].delta_a, 1.5 + SQRT2 - 0.01));
-    assert_eq!(st.len(), 2);
+    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::OfpLimited, vec![3]));
+    let a = &st[2].after;
+    let joint_x = a.s * std::f64::consts::FRAC_1_SQRT_2 + SQRT2 * 1.0;
+    assert!(close_to(joint_x - a.vertices[1].x, 0.01), "{}", joint_x - a.vertices[1].x);
+    assert_eq!(st.len(), 3);
 }
 
 // ---- like test 21C (§9.3.1) ----
@@ -262,8 +267,161 @@ fn like_21c() {
     check_hole_reach(&log, 1, 2, t);
     // face 0's base line (a/2 = 0.5) goes past zero during the final partial contractions
     assert!(face_steps(&log, 0).iter().any(|s| s.procedure == Procedure::FinalPartial && s.s_after < 0.0 && s.s_before > 0.0));
-    // face 1: its slot stays; only its joint-adjacent features move
-    assert!(face_steps(&log, 1).iter().all(|s| s.procedure == Procedure::FinalPartial));
+    // face 1: its slot stays; only its joint-adjacent features move, as far as the OFPs from
+    // the slot's bottom corners allow
+    assert!(face_steps(&log, 1).iter().all(|s| s.procedure == Procedure::OfpLimited));
+    assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);
+}
+
+// ---- OFP-limited contraction (§8.2) ----
+
+/// A slot of width T: the plateaus are final-partial candidates, limited by the OFPs from the
+/// slot's bottom corners to the joints: at height b the left joint is at x = −(a/2 + √2·b),
+/// so the left OFP from x_l is x_l + a/2 + √2·b long and may shrink to T.
+fn check_ofp_slot(name: &str, half: f64, b: f64, x_l: f64, x_r: f64) {
+    let log = run_case(name);
+    let t = 0.05;
+    let st = face_steps(&log, 0);
+    let ofp: Vec<_> = st.iter().filter(|s| s.procedure == Procedure::OfpLimited).collect();
+    assert_eq!(ofp.len(), 2, "{name}: {:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
+    let left = ofp.iter().find(|s| s.chosen == vec![0]).unwrap();
+    let right = ofp.iter().find(|s| s.chosen == vec![4]).unwrap();
+    assert!(close_to(left.delta_a, x_l + half + SQRT2 * b - t), "{name}: {}", left.delta_a);
+    assert!(close_to(right.delta_a, half + SQRT2 * b - x_r - t), "{name}: {}", right.delta_a);
+    assert!(left.reason.contains("OFP") && right.reason.contains("OFP"));
+    // the slot itself (bottom id 2, already T) is never contracted
+    assert!(st.iter().all(|s| !s.chosen.contains(&2)));
+}
+
+#[test]
+fn ofp_slot() {
+    check_ofp_slot("ofp_slot", 2.0, 0.5, -0.04, 0.01);
+}
+
+#[test]
+fn ofp_slot_deep() {
+    check_ofp_slot("ofp_slot_deep", 1.5, 0.2, -0.04, 0.01);
+}
+
+#[test]
+fn ofp_slot_off_axis() {
+    check_ofp_slot("ofp_slot_off_axis", 2.0, 0.6, 0.32, 0.37);
+}
+
+// ---- HBP contraction (§8.2, Fig. 8.4) ----
+
+/// An upstand of thickness w: its top (id 2) is the only contractible feature; the HBP through
+/// the body (length w) limits it to δa = w − T; the vector becomes g (the section of the thin
+/// fin is the hole-closing polygon, 4 corners), g is contracted next by T.
+fn check_hbp(name: &str, w: f64, inner_face: u32) {
+    let log = run_case(name);
+    let st = face_steps(&log, 0);
+    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::HbpContraction, vec![2]), "{name}");
+    assert!(close_to(st[0].delta_a, w - 0.01), "{name}: {}", st[0].delta_a);
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![inner_face]), "{name}");
+    assert_eq!(st[1].pieces[0].kind, PieceKind::HoleClosing);
+    assert_eq!(st[1].pieces[0].polygon.len(), 4);
+    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]), "{name}");
+    assert!(close_to(st[2].delta_a, 0.01));
+}
+
+#[test]
+fn hbp_upstand() {
+    check_hbp("hbp_upstand", 0.3, 1);
+}
+
+#[test]
+fn hbp_upstand_thick() {
+    check_hbp("hbp_upstand_thick", 0.5, 1);
+}
+
+#[test]
+fn hbp_upstand_mirror() {
+    check_hbp("hbp_upstand_mirror", 0.3, 3);
+}
+
+// ---- ILP contraction with shape extraction (§8.2, Fig. 8.5) ----
+
+/// A pocket under an overhang: the bottom is the only contractible feature; the ILP from the
+/// overhang's tip across the pocket's mouth (width w) limits it to δa = w − T; the vector
+/// becomes g and the pocket is capped (5 corners); g is contracted next.
+fn check_ilp(name: &str, w: f64, bottom: u32, wall: u32) {
+    let log = run_case(name);
+    let st = face_steps(&log, 0);
+    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::IlpShapeExtraction, vec![bottom]), "{name}");
+    assert!(close_to(st[0].delta_a, w - 0.01), "{name}: {}", st[0].delta_a);
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::IlpShapeExtraction, vec![wall]), "{name}");
+    assert_eq!(st[1].pieces[0].kind, PieceKind::Capping);
+    assert_eq!(st[1].pieces[0].polygon.len(), 5);
+    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]), "{name}");
+    assert!(close_to(st[2].delta_a, 0.01));
+}
+
+#[test]
+fn ilp_pocket() {
+    check_ilp("ilp_pocket", 0.5, 2, 1);
+}
+
+#[test]
+fn ilp_pocket_narrow() {
+    check_ilp("ilp_pocket_narrow", 0.3, 2, 1);
+}
+
+#[test]
+fn ilp_pocket_mirror() {
+    check_ilp("ilp_pocket_mirror", 0.5, 4, 5);
+}
+
+// ---- the parent–child procedure (§8.2, Fig. 8.6) ----
+
+#[test]
+fn pc_two_notches() {
+    let log = run_case("pc_two_notches");
+    let s0 = first(&log);
+    // each notch's chord is 0.4: both cuts close by 0.4, the plateau between stays in place
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![2, 4]));
+    assert!(close_to(s0.delta_a, 0.8));
+    assert!(close_to(s0.s_after, 2.0 * SQRT2 - 0.8 / SQRT2));
+    assert_eq!(ids(&s0.after), vec![0, 3, 6]);
+    let mid = s0.after.features.iter().position(|f| f.id == 3).unwrap();
+    assert!(close_to(s0.after.vertices[mid].x, -0.8) && close_to(s0.after.vertices[mid + 1].x, 0.8));
+    assert_eq!(log.steps[1].procedure, Procedure::Merge);
+}
+
+#[test]
+fn pc_smaller_child() {
+    let log = run_case("pc_smaller_child");
+    let s0 = first(&log);
+    // the child's chord is 0.2, the parent's 0.4: the parent's notch closes halfway
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![2, 4]));
+    assert!(close_to(s0.delta_a, 0.4));
+    assert_eq!(ids(&s0.after), vec![0, 3, 4, 5, 6]);
+    assert!(close_to(len(&s0.after, 4), 0.2_f64.sqrt() / 2.0));
+}
+
+#[test]
+fn pc_child_right() {
+    let log = run_case("pc_child_right");
+    let s0 = first(&log);
+    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![4, 2]));
+    assert!(close_to(s0.delta_a, 0.8));
+}
+
+// ---- like test 31H (§9.3.2) ----
+
+#[test]
+fn like_31h() {
+    let log = run_case("like_31h");
+    let t = 0.05;
+    check_hole_reach(&log, 1, 2, t);
+    let f1 = face_steps(&log, 1);
+    // the ILP (mouth 0.5) limits the pocket's bottom to 0.5 − T, then shape extraction
+    assert_eq!((f1[0].procedure, f1[0].chosen.clone()), (Procedure::IlpShapeExtraction, vec![12]));
+    assert!(close_to(f1[0].delta_a, 0.5 - t));
+    assert_eq!(f1[1].procedure, Procedure::IlpShapeExtraction);
+    assert_eq!(f1[1].pieces[0].kind, PieceKind::Capping);
+    // the OFPs of face 2's slot limit its plateaus
+    assert!(face_steps(&log, 2).iter().any(|s| s.procedure == Procedure::OfpLimited));
     assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);
 }
 

@@ -82,9 +82,21 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
     let scores = preservation_scores(c, frame.half_angle, params.score_field);
     let mut plans = Vec::new();
     let mut finals = Vec::new();
+    // §6.3: a parent–child pair is activated together; a single contraction whose reach
+    // holds a member of a complete pair is replaced by the pair's (`parent_child`)
+    let paired: Vec<usize> = (0..m)
+        .filter(|&i| {
+            let d = &c.features[i].descriptor;
+            let partner = |f: &dyn Fn(&crate::feature::Descriptor) -> Option<u32>, id: Option<u32>| id.is_some() && c.features.iter().any(|x| f(&x.descriptor) == id);
+            partner(&|x| x.parent, d.child) || partner(&|x| x.child, d.parent)
+        })
+        .collect();
     for k in 0..m {
         let Some(con) = contraction(c, k) else { continue };
         let id = c.features[k].id;
+        if reach(con.cut).iter().any(|x| paired.contains(x)) && !(m > 1 && (k == 0 || k + 1 == m)) {
+            continue;
+        }
         let joint_adjacent = m > 1 && (k == 0 || k + 1 == m);
         let base = Plan {
             face: c.face,
@@ -110,16 +122,13 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
             let l = length(c, k);
             if l > t + e {
                 let d = (l - t) / -con.rate;
-                if let Some(cl) = close(c, frame, con.cut, d) {
-                    if judge(c, &cl.after, frame.half_angle, t, alpha).is_ok() {
-                        finals.push(Plan {
-                            delta_a: d,
-                            procedure: Procedure::FinalPartial,
-                            reason: format!("final partial contraction of joint-adjacent feature {id} to T (score {:.4}, contraction length {:.4})", scores[k], con.length),
-                            ..base.clone()
-                        });
-                    }
-                }
+                // judged after the potentials' limits (`limit_by_potentials`)
+                finals.push(Plan {
+                    delta_a: d,
+                    procedure: Procedure::FinalPartial,
+                    reason: format!("final partial contraction of joint-adjacent feature {id} to T (score {:.4}, contraction length {:.4})", scores[k], con.length),
+                    ..base.clone()
+                });
             }
             continue;
         }
@@ -204,15 +213,18 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
                     skipped.push((scores[k], format!("{why}, and no hole closing applies")));
                 }
             }
-            Err(r) => skipped.push((scores[k], format!("face {} feature {id}: {}", c.face, r.describe()))),
+            // crossing itself or a joint: a potential may limit it (judged there)
+            Err(_) => plans.push(Plan {
+                procedure: base.procedure,
+                reason: format!("feature {id}: score {:.4}, contraction length {:.4}", scores[k], con.length),
+                ..base.clone()
+            }),
         }
     }
     let mut limited = Vec::new();
+    plans.extend(parent_child(c, frame, params, &scores));
     for p in plans {
         limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
-    }
-    if limited.is_empty() {
-        limited = parent_child(c, frame, params, &scores);
     }
     if limited.is_empty() {
         for p in finals {
@@ -254,7 +266,11 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
     let t = params.t;
     let e = eps(c);
     if plan.second_cut.is_some() {
-        out.push(plan);
+        // parent–child: judged as a whole (the potentials' limits are not applied to two
+        // simultaneous cuts; the checks still refuse any crossing)
+        if simulate(c, frame, params, &plan).is_ok() {
+            out.push(plan);
+        }
         return;
     }
     let field = FieldFrame::new(c, frame.half_angle, params.score_field);
@@ -271,7 +287,10 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         }
     }
     let Some((d, p)) = best else {
-        out.push(plan);
+        match simulate(c, frame, params, &plan) {
+            Ok(_) => out.push(plan),
+            Err(w) => skipped.push((plan.score, format!("face {} feature {}: {w}", c.face, plan.chosen[0]))),
+        }
         return;
     };
     let id = plan.chosen[0];
