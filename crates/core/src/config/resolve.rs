@@ -110,3 +110,48 @@ pub fn resolve_assign(config: &CornerConfig, details: &mut Vec<Detail>, edges: u
     }
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config::parse_corner_config;
+
+    fn config(details: &str, assign: &str) -> CornerConfig {
+        let json = format!(r#"{{"format":"cornerfold-corner/1","skeleton":{{"top":[0,0,0],"edges":[[-1,0,0],[0,-1,0],[0,0,-1]]}},"details":{details},"assign":{assign}}}"#);
+        parse_corner_config(json.as_bytes(), "c.json").unwrap()
+    }
+
+    #[test]
+    fn names_indices_library_references_and_mirrors_resolve() {
+        let c = config(r#"["library:parapet","library:eave"]"#, r#"["eave",{"detail":0,"mirror":true},"library:plinth"]"#);
+        let mut details = resolve_details(&c, "c.json").unwrap();
+        let a = resolve_assign(&c, &mut details, 3, "c.json").unwrap();
+        assert_eq!(a, vec![ResolvedAssign { detail: 1, mirror: false }, ResolvedAssign { detail: 0, mirror: true }, ResolvedAssign { detail: 2, mirror: false }]);
+        assert_eq!(details.len(), 3);
+        assert_eq!(details[2].name, "plinth");
+        // a library reference listed in details is that entry, not a second copy
+        let c = config(r#"["library:parapet"]"#, r#"["library:parapet",0,0]"#);
+        let mut details = resolve_details(&c, "c.json").unwrap();
+        assert_eq!(resolve_assign(&c, &mut details, 3, "c.json").unwrap()[0].detail, 0);
+        assert_eq!(details.len(), 1);
+    }
+
+    #[test]
+    fn ambiguous_names_and_bad_params_are_named() {
+        let c = config(r#"["library:parapet","library:parapet"]"#, r#"["parapet",0,0]"#);
+        let mut details = resolve_details(&c, "c.json").unwrap();
+        let e = resolve_assign(&c, &mut details, 3, "c.json").unwrap_err().to_string();
+        assert!(e.starts_with("c.json: assign[0]") && e.contains("several"), "{e}");
+        let mut p = Params { alpha_deg: 95.0, ..Params::default() };
+        assert!(validate_params(&p, "c.json").unwrap_err().to_string().starts_with("c.json: params.alpha_deg"));
+        p.alpha_deg = 20.0;
+        p.d = Some(-1.0);
+        assert!(validate_params(&p, "c.json").unwrap_err().to_string().starts_with("c.json: params.d"));
+    }
+
+    #[test]
+    fn a_missing_format_is_named() {
+        let e = parse_corner_config(br#"{"skeleton":{"top":[0,0,0],"edges":[]},"details":[],"assign":[]}"#, "m.json").unwrap_err();
+        assert!(e.to_string().starts_with("m.json: format: missing"), "{e}");
+    }
+}
