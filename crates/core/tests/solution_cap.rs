@@ -34,6 +34,17 @@ fn extend_cap_completes_the_offset_cube_corner() {
     assert!((report.faithfulness.cap_area_share - capped / total).abs() < 1e-9);
     // seams: the other face's event point is inserted, so the mesh is conforming
     assert!(mesh.pieces.iter().any(|p| p.kind == PieceKind::Cap));
+    // the extended cap lies in the strips' planes: exactly the three planar faces of the
+    // offset cube corner, each one loop (a triangle's outline with seam points on it)
+    let faces = mesh.planar_faces();
+    assert_eq!(faces.len(), 3, "{faces:#?}");
+    for e in [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z] {
+        assert!(faces.iter().any(|f| (f.normal - e).length() < 1e-9), "no face with normal {e}");
+    }
+    for f in &faces {
+        assert!((f.offset - t).abs() < 1e-9);
+        assert_eq!(f.loops.len(), 1);
+    }
 }
 
 #[test]

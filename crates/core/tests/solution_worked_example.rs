@@ -42,6 +42,9 @@ fn offset_cube_corner_is_three_triangles_meeting_at_t_t_t() {
     assert_eq!(report.edges, 6);
     assert_eq!(report.faithfulness.cap_area_share, 0.0);
     assert!(report.faithfulness.checked);
+    let faces = mesh.planar_faces();
+    assert_eq!(faces.len(), 3);
+    assert!(faces.iter().all(|f| f.loops.len() == 1 && f.loops[0].len() == 3));
 }
 
 #[test]

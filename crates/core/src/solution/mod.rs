@@ -17,10 +17,12 @@ use crate::error::ErrorKind;
 mod assemble;
 mod boundary;
 mod cap;
+mod faces;
 pub mod topology;
 mod triangulate;
 
 pub use assemble::weld_tolerance;
+pub use faces::PlanarFace;
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
 pub use triangulate::triangulate_polygon;
 
