@@ -21,10 +21,17 @@ fn cross2(a: DVec2, b: DVec2) -> f64 {
     a.x * b.y - a.y * b.x
 }
 
-/// Smallest angle of the triangle (radians), for choosing well-shaped ears.
+/// sin² of the triangle's smallest angle, for choosing well-shaped ears. The smallest
+/// angle has the smallest sine (the others lie in [A, π − A]), and sin² = cross² / (|u|²|v|²)
+/// needs no trigonometry: the choice is bit-identical natively and in WASM (whose libm
+/// may round `atan2` differently).
 fn min_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
-    let ang = |p: DVec2, q: DVec2, r: DVec2| crate::geom::angle_between2(q - p, r - p);
-    ang(a, b, c).min(ang(b, c, a)).min(ang(c, a, b))
+    let sin2 = |p: DVec2, q: DVec2, r: DVec2| {
+        let (u, v) = (q - p, r - p);
+        let den = u.length_squared() * v.length_squared();
+        if den > 0.0 { cross2(u, v).powi(2) / den } else { 0.0 }
+    };
+    sin2(a, b, c).min(sin2(b, c, a)).min(sin2(c, a, b))
 }
 
 /// Triangulate a simple polygon (counter-clockwise around `normal`) lying in a plane.
