@@ -85,3 +85,26 @@ test('the page answers a click within 200 ms while the worker reads a large mode
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('clicking an edge in the 3d view and a library detail assigns it and re-solves', async () => {
+  const page = await browser.context.newPage();
+  const errors = collectErrors(page);
+  await openApp(page, server.url);
+  await page.locator('#library .detail-card[data-name="eave"]').waitFor();
+  const point = await page.evaluate(() => window.cornerfold.screenPointOfEdge(2));
+  const box = await page.locator('#view3d').boundingBox();
+  await page.mouse.click(box.x + point[0], box.y + point[1]);
+  await page.locator('#edge-list li.edge.selected[data-edge="2"]').waitFor({ timeout: 5_000 });
+  await page.click('#library .detail-card[data-name="eave"]');
+  await page.waitForFunction(() => {
+    const c = JSON.parse(window.cornerfold.config());
+    return c.details[c.assign[2]] === 'library:eave';
+  });
+  await settled(page);
+  assert.equal(await page.locator('#edge-list li[data-edge="2"] .detail-name').textContent(), 'eave');
+  // Undo restores the insulated wall corner.
+  await page.click('#undo');
+  await page.waitForFunction(() => JSON.parse(window.cornerfold.config()).details.includes('library:insulated-wall-corner'));
+  assert.deepEqual(errors, []);
+  await page.close();
+});

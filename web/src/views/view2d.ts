@@ -114,13 +114,23 @@ export class View2d {
     const key = `${this.store.face}|${this.store.solvedKey ?? ""}|${w}x${h}`;
     if (key !== this.fitKey) this.userView = false;
     if (!this.transform || !this.userView) {
-      this.transform = fitTransform(collectionBounds(c, Math.abs(half)), w, h - 60);
+      // Frame the current collection; once it has shrunk to (almost) a point, frame the
+      // face as composed too, so the faint original stays in view as context.
+      let b = collectionBounds(c, Math.abs(half));
+      const first = this.store.solved?.log.initial.find((x) => x.face === c.face);
+      const tiny = first !== undefined && spanOf(c) < 0.05 * spanOf(first);
+      if (first && tiny) {
+        const a = collectionBounds(first, Math.abs(halfBase(first, sk)));
+        b = { minX: Math.min(a.minX, b.minX), maxX: Math.max(a.maxX, b.maxX), minY: Math.min(a.minY, b.minY), maxY: Math.max(a.maxY, b.maxY) };
+      }
+      this.transform = fitTransform(b, w, h - 60);
       this.fitKey = key;
     }
     const t = this.transform;
 
     if (this.store.layers.heatmap) this.drawHeatmap(c, half, t, w, h);
     this.drawBaseAndJoints(c, half, t, h);
+    this.drawInitialGhost(c, t);
     this.drawPotentials(c, t);
     this.drawFeatures(c, next, t);
     this.drawKey(c, h);
@@ -243,6 +253,25 @@ export class View2d {
     ctx.restore();
   }
 
+  /** The face's collection as composed, faint, behind the current one: what was contracted. */
+  private drawInitialGhost(c: FeatureCollection, t: ViewTransform): void {
+    const first = this.store.solved?.log.initial.find((x) => x.face === c.face);
+    if (!first || first === c || first.vertices.length < 2) return;
+    const { ctx } = this;
+    ctx.save();
+    ctx.strokeStyle = "rgba(90, 90, 90, 0.28)";
+    ctx.lineWidth = 1.5;
+    ctx.setLineDash([4, 3]);
+    ctx.beginPath();
+    first.vertices.forEach((v, i) => {
+      const p = toScreen(t, v);
+      if (i) ctx.lineTo(p[0], p[1]);
+      else ctx.moveTo(p[0], p[1]);
+    });
+    ctx.stroke();
+    ctx.restore();
+  }
+
   private drawPotentials(c: FeatureCollection, t: ViewTransform): void {
     const { ctx } = this;
     for (const p of c.potentials ?? []) {
@@ -314,6 +343,13 @@ export class View2d {
     ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
     ctx.restore();
   }
+}
+
+/** Extent of a collection's polyline. */
+function spanOf(c: FeatureCollection): number {
+  const xs = c.vertices.map((v) => v[0]);
+  const ys = c.vertices.map((v) => v[1]);
+  return Math.max(Math.max(...xs) - Math.min(...xs), Math.max(...ys) - Math.min(...ys), 1e-9);
 }
 
 function line(ctx: CanvasRenderingContext2D, a: Vec2, b: Vec2): void {
