@@ -58,3 +58,37 @@ fn bad_collections_are_named() {
     let (k, cs) = common::cube_layer(2.0, 0.3);
     assert!(contract(&k, &cs[..2], &Params::default()).is_err());
 }
+
+#[test]
+fn unsolvable_errors_name_face_feature_and_rule() {
+    use cornerfold::contract::ContractError;
+    let (k, mut cs) = common::cube_layer(2.0, 0.3);
+    cs[1].vertices[0].x += 0.5;
+    match contract(&k, &cs, &Params::default()) {
+        Err(ContractError::Unsolvable { face, feature, rule, message }) => {
+            assert_eq!((face, feature), (1, Some(10)));
+            assert!(rule.contains("§7"), "{rule}");
+            assert!(message.contains("left joint"), "{message}");
+        }
+        other => panic!("{other:?}"),
+    }
+    // joint directions that are not the skeleton's
+    let (k, mut cs) = common::cube_layer(2.0, 0.3);
+    cs[2].right_joint = glam::DVec2::Y;
+    assert!(matches!(contract(&k, &cs, &Params::default()), Err(ContractError::Unsolvable { face: 2, .. })));
+    // thresholds out of range
+    let (k, cs) = common::cube_layer(2.0, 0.3);
+    let p = Params { t: 0.0, ..Params::default() };
+    assert!(matches!(contract(&k, &cs, &p), Err(ContractError::Unsolvable { ref rule, .. }) if rule == "parameters"));
+    let p = Params { alpha_deg: f64::NAN, ..Params::default() };
+    assert!(contract(&k, &cs, &p).is_err());
+}
+
+#[test]
+fn step_log_round_trips_through_json() {
+    let (k, cs) = common::cube_layer(2.0, 0.3);
+    let log = contract(&k, &cs, &Params::default()).unwrap();
+    let text = serde_json::to_string(&log).unwrap();
+    let back: cornerfold::contract::StepLog = serde_json::from_str(&text).unwrap();
+    assert_eq!(back, log);
+}

@@ -40,11 +40,20 @@ pub struct Plan {
     pub chord: Option<(usize, u32, PotentialKind)>,
     /// A second cut closed at the same time (the parent–child procedure, §8.2).
     pub second_cut: Option<(Cut, f64)>,
+    /// Score of the HBP that limits this contraction: HBPs are chosen first (§8 intro).
+    pub hbp_score: Option<f64>,
 }
 
 impl Plan {
     /// Lower score first; equal scores: nearer the base line; then by face and position.
     pub fn better_than(&self, other: &Plan) -> bool {
+        // §8 intro: the HBP with the lowest score first, else the lowest-scored feature
+        match (self.hbp_score, other.hbp_score) {
+            (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0) => return a < b,
+            (Some(_), None) => return true,
+            (None, Some(_)) => return false,
+            _ => {}
+        }
         let tol = 1e-9 * self.score.abs().max(other.score.abs()).max(1.0);
         if (self.score - other.score).abs() > tol {
             return self.score < other.score;
@@ -116,6 +125,7 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
             extra_pieces: Vec::new(),
             chord: None,
             second_cut: None,
+            hbp_score: None,
         };
         if joint_adjacent {
             // §8.1 end: a joint-adjacent feature is only brought down to T.
@@ -313,6 +323,9 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         (kind, PotentialEnd::Feature(sid)) => {
             lim.procedure = if kind == PotentialKind::Hbp { Procedure::HbpContraction } else { Procedure::IlpShapeExtraction };
             lim.chord = Some((p.vertex, sid, kind));
+            if kind == PotentialKind::Hbp {
+                lim.hbp_score = Some(p.score);
+            }
             lim.reason = format!("{}; limited by the {what}: contracted by {d:.4} until it is T, then the vector becomes a generated feature", plan.reason);
         }
         _ => return,
@@ -382,6 +395,7 @@ fn parent_child(c: &FeatureCollection, frame: &FaceFrame, params: &Params, score
             extra_pieces: Vec::new(),
             chord: None,
             second_cut: Some((cp.cut, ck.length)),
+            hbp_score: None,
         };
         if simulate(c, frame, params, &plan).is_ok() {
             out.push(plan);

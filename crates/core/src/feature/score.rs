@@ -144,4 +144,23 @@ mod tests {
         // feature 0 is jC (joint-adjacent in the helper): 2·∫_{−1}^{0}|x| = 1
         assert!((s[0] - 1.0).abs() < 1e-12, "{}", s[0]);
     }
+
+    #[test]
+    fn fixed_shape_scores_are_summed() {
+        // a bump (−0.5,0.5)→(0,1)→(0.5,0.5), both sides of fixed shape 7, field x:
+        // each side ∫|x| = √0.5 · 0.25, the shape's score is their sum for both
+        let mut c = collection(1.0, &[(-1.0, 0.5), (-0.5, 0.5), (0.0, 1.0), (0.5, 0.5), (1.0, 0.5)]);
+        c.features[1].descriptor.fixed_shape = Some(7);
+        c.features[2].descriptor.fixed_shape = Some(7);
+        // make the sides contractible is not needed: a bump's sides have infinite
+        // contraction length, so check the raw sum through a V instead
+        let mut v = collection(1.0, &[(-1.0, 1.0), (-0.5, 1.0), (0.0, 0.5), (0.5, 1.0), (1.0, 1.0)]);
+        v.features[1].descriptor.fixed_shape = Some(7);
+        v.features[2].descriptor.fixed_shape = Some(7);
+        let s = preservation_scores(&v, std::f64::consts::FRAC_PI_2, ScoreField::X);
+        let side = 0.5_f64.sqrt() * 0.25;
+        assert!((s[1] - 2.0 * side).abs() < 1e-12 && (s[2] - 2.0 * side).abs() < 1e-12, "{s:?}");
+        let b = preservation_scores(&c, std::f64::consts::FRAC_PI_2, ScoreField::X);
+        assert!(b[1].is_infinite() && b[2].is_infinite());
+    }
 }
