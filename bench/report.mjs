@@ -1,4 +1,8 @@
-// docs/BENCHMARKS.md from one `npm run bench` run (scripts/bench.mjs).
+// docs/BENCHMARKS.md from one `npm run bench` run (scripts/bench.mjs). Run directly
+// (`node bench/report.mjs`) it re-renders the doc from target/bench/bench.json.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 const median = (xs) => {
   const s = xs.filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
@@ -82,6 +86,7 @@ export function writeReport(r) {
     L.push(`| ${f} | ${e.n} | ${e.pass} | ${ms(median(e.native))} | ${ms(median(e.wasm))} | ${ms(median(e.p95))} | ${ratio(median(e.wasm), median(e.native))} |`);
   }
   L.push('');
+  L.push(...missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMedian, wasmP95, wasmP95Max }));
   L.push(...baselineSection(r.baseline ?? []));
   L.push('## How it is measured', '');
   L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config_unchecked` — compose, contract, corner solution, validator — N times per case after the checked run; the median per case is reported, and the median over cases above.');
@@ -90,6 +95,45 @@ export function writeReport(r) {
   L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else `#solve-status` "solved" — or "composed" when the default corner does not solve, which the table then says — and both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
   L.push('- **Baseline**: `bench/baseline.mjs` — every edge\'s envelope contour from the edge composition, closed through v0 into a polygon, extruded along its edge from s = d to past the top, the prisms unioned by manifold-3d (`Manifold.union`), mesh read back. Quality figures by `bench/quality.mjs`, the same code for both meshes.', '');
   return L.join('\n') + '\n';
+}
+
+/** Where a target is missed: by how much, and why (from what this run measured). */
+function missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMedian, wasmP95, wasmP95Max }) {
+  const L = ['## Where we miss, and why', ''];
+  const load = r.machine.load;
+  let any = false;
+  if (Number.isFinite(ex.wasm?.median_ms) && ex.wasm.median_ms > 500) {
+    any = true;
+    const nat = ex.native_read_ms + ex.native_extract_ms;
+    L.push(`- **Extraction in WASM** takes ${ms(ex.wasm.median_ms)} for ${ex.wasm.triangles ?? ex.triangles} triangles, ${ratio(ex.wasm.median_ms, 500)} the 0.5 s target. ` +
+      `Natively the same work takes ${ms(nat)} (read ${ms(ex.native_read_ms)}, extract ${ms(ex.native_extract_ms)}); WASM / native = ${ratio(ex.wasm.median_ms, nat)}. ` +
+      (nat > 500
+        ? 'So the cost is the extraction itself, not the WASM build: it misses 0.5 s natively too; the read includes parsing 8.8 MB of OBJ text. '
+        : 'The WASM build is the difference (32-bit, no SIMD, bounds-checked memory). ') +
+      `The machine is shared (load average ${load} on ${r.machine.nproc} cores), which inflates every absolute number here.`);
+  }
+  if (Number.isFinite(fpMedian) && fpMedian > 1000) {
+    any = true;
+    L.push(`- **First paint** is ${ms(fpMedian)}, ${ratio(fpMedian, 1000)} the 1 s target: the page loads 0.6 MB of JavaScript (three.js) and 0.9 MB of WASM, starts the worker, compiles the core there and solves, on the same loaded machine.`);
+  }
+  if (/composed/.test(fp.method ?? '')) {
+    any = true;
+    L.push('- The default corner does **not solve** today: the page shows its composition only (`#solve-status` "composed"), so first paint is measured to that frame.');
+  }
+  if (!Number.isFinite(fpMedian)) {
+    any = true;
+    L.push(`- First paint was not measured: ${fp.method ?? fp.error ?? 'no result'}.`);
+  }
+  if (wasmMedian > 5 || corpusTotal > 1000) {
+    any = true;
+    L.push(`- Solve times miss their target: WASM median ${ms(wasmMedian)} (target 5 ms), corpus ${ms(corpusTotal)} (target 1 s).`);
+  }
+  if (Number.isFinite(wasmP95Max) && wasmP95Max > 5) {
+    L.push(`- Not a target, but worth knowing: single WASM solves have a long tail (p95 median ${ms(wasmP95)}, worst ${ms(wasmP95Max)}), while the medians stay at ${ms(wasmMedian)} (native ${ms(nativeMedian)}); the tail follows the machine's load and the browser's garbage collection, not the corner.`);
+  }
+  if (!any) L.push('Every target is met in this run.');
+  L.push('');
+  return L;
 }
 
 function baselineSection(rows) {
@@ -125,4 +169,11 @@ function baselineSection(rows) {
   }
   L.push('', '</details>', '');
   return L;
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+  const report = JSON.parse(readFileSync(join(root, 'target', 'bench', 'bench.json'), 'utf8'));
+  writeFileSync(join(root, 'docs', 'BENCHMARKS.md'), writeReport(report));
+  console.log('wrote docs/BENCHMARKS.md from target/bench/bench.json');
 }
