@@ -6,6 +6,7 @@
 import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
+import { spawnSync } from 'node:child_process';
 import { after, before, test } from 'node:test';
 
 import { ROOT, collectErrors, launchBrowser, serveStatic } from './harness.mjs';
@@ -99,4 +100,9 @@ test('the corpus in WASM: the same hashes (or error kinds) as the native golden.
   }
   console.log(`# corpus in WASM: ${all.length - mismatched.length} of ${all.length} hashes equal the native ones`);
   assert.deepEqual(mismatched, [], 'WASM and native disagree');
+});
+
+test('the committed corpus is exactly what scripts/gen-corpus.mjs generates (deterministic)', () => {
+  const r = spawnSync(process.execPath, [join(ROOT, 'scripts', 'gen-corpus.mjs'), '--check'], { cwd: ROOT, encoding: 'utf8' });
+  assert.equal(r.status, 0, `${r.stdout}${r.stderr}`);
 });
