@@ -38,6 +38,7 @@ export async function firstPaint(dist, runs) {
   const server = await serve(dist, { isolated: false });
   const browser = await launchBrowser();
   const samples = [];
+  const phasesSeen = [];
   let method = null;
   try {
     for (let r = 0; r < runs; r++) {
@@ -65,7 +66,13 @@ export async function firstPaint(dist, runs) {
               }
               return true;
             };
+            let coreReady = null;
+            const phases = (ms) => {
+              const nav = performance.getEntriesByType('navigation')[0];
+              return { dom_content_loaded_ms: nav?.domContentLoadedEventEnd ?? null, core_ready_ms: coreReady, ms };
+            };
             const tick = () => {
+              if (coreReady === null && document.querySelector('#core-version')?.getAttribute('data-state') === 'ready') coreReady = performance.now();
               const mark = performance.getEntriesByName('cornerfold:first-solved-frame')[0];
               if (mark) return resolve({ ms: mark.startTime, method: 'performance.mark cornerfold:first-solved-frame' });
               if (typeof window.__cornerfoldFirstPaint === 'number') {
@@ -76,7 +83,7 @@ export async function firstPaint(dist, runs) {
               // "composed": the page shows the composition because the solve failed; that is
               // still the first painted frame of the default corner, and the report says so.
               if ((state === 'solved' || state === 'composed') && !blank('#view3d') && !blank('#view2d')) {
-                return resolve({ ms: performance.now(), method: `#solve-status "${state}" and both canvases non-blank (polled each frame)` });
+                return resolve({ ...phases(performance.now()), method: `#solve-status "${state}" and both canvases non-blank (polled each frame)` });
               }
               if (performance.now() - started > 20000) return resolve({ ms: null, method: 'timeout after 20 s' });
               requestAnimationFrame(tick);
@@ -85,6 +92,7 @@ export async function firstPaint(dist, runs) {
           }),
       );
       samples.push(result.ms);
+      phasesSeen.push(result);
       method = result.method;
       await page.close();
     }
@@ -92,7 +100,11 @@ export async function firstPaint(dist, runs) {
     await browser.close();
     await server.close();
   }
-  return { samples, method };
+  const med = (k) => {
+    const xs = phasesSeen.map((p) => p[k]).filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
+    return xs.length ? xs[Math.floor(xs.length / 2)] : null;
+  };
+  return { samples, method, dom_content_loaded_ms: med('dom_content_loaded_ms'), core_ready_ms: med('core_ready_ms') };
 }
 
 export const distDir = (root) => join(root, 'web', 'dist');

@@ -90,7 +90,8 @@ async function main() {
   }
 
   try {
-    if (!existsSync(join(distDir(ROOT), 'index.html'))) run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
+    // Always rebuilt (2–3 s): web/dist embeds the wasm of the moment it was built.
+    run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
     report.firstPaint = await firstPaint(distDir(ROOT), quick ? 3 : 7);
   } catch (e) {
     report.firstPaint = { error: e.message };
