@@ -116,7 +116,7 @@ function missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMed
     any = true;
     const phases = Number.isFinite(fp.core_ready_ms)
       ? ` Of that, the DOM is ready at ${ms(fp.dom_content_loaded_ms)} and the core answers from its worker at ${ms(fp.core_ready_ms)} (medians; loading the 0.6 MB of JavaScript and compiling the 0.9 MB WASM). ` +
-        `The remaining ${ms(fpMedian - fp.core_ready_ms)} is the page's work after the core is ready — solving the default corner (well under a millisecond of it, see the solve times above) and the first renders of both views. ` +
+        `The remaining ${ms(fpMedian - fp.core_ready_ms)} is the page's work after the core is ready — solving the default corner (the corpus' median solve is under a millisecond, see above) and the first renders of both views. ` +
         'Headless Chromium here runs with --disable-gpu, so three.js renders through software WebGL (SwiftShader); that first render, not the core, is where to look first.'
       : ' The page loads 0.6 MB of JavaScript (three.js) and 0.9 MB of WASM, starts the worker, compiles the core there and solves.';
     L.push(`- **First paint** is ${ms(fpMedian)}, ${ratio(fpMedian, 1000)} the 1 s target, on this loaded machine (load average ${r.machine.load}).${phases}`);
