@@ -40,11 +40,20 @@ pub struct Plan {
     pub chord: Option<(usize, u32, PotentialKind)>,
     /// A second cut closed at the same time (the parent–child procedure, §8.2).
     pub second_cut: Option<(Cut, f64)>,
+    /// Score of the HBP that limits this contraction: HBPs are chosen first (§8 intro).
+    pub hbp_score: Option<f64>,
 }
 
 impl Plan {
     /// Lower score first; equal scores: nearer the base line; then by face and position.
     pub fn better_than(&self, other: &Plan) -> bool {
+        // §8 intro: the HBP with the lowest score first, else the lowest-scored feature
+        match (self.hbp_score, other.hbp_score) {
+            (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0) => return a < b,
+            (Some(_), None) => return true,
+            (None, Some(_)) => return false,
+            _ => {}
+        }
         let tol = 1e-9 * self.score.abs().max(other.score.abs()).max(1.0);
         if (self.score - other.score).abs() > tol {
             return self.score < other.score;
@@ -82,9 +91,21 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
     let scores = preservation_scores(c, frame.half_angle, params.score_field);
     let mut plans = Vec::new();
     let mut finals = Vec::new();
+    // §6.3: a parent–child pair is activated together; a single contraction whose reach
+    // holds a member of a complete pair is replaced by the pair's (`parent_child`)
+    let paired: Vec<usize> = (0..m)
+        .filter(|&i| {
+            let d = &c.features[i].descriptor;
+            let partner = |f: &dyn Fn(&crate::feature::Descriptor) -> Option<u32>, id: Option<u32>| id.is_some() && c.features.iter().any(|x| f(&x.descriptor) == id);
+            partner(&|x| x.parent, d.child) || partner(&|x| x.child, d.parent)
+        })
+        .collect();
     for k in 0..m {
         let Some(con) = contraction(c, k) else { continue };
         let id = c.features[k].id;
+        if reach(con.cut).iter().any(|x| paired.contains(x)) && !(m > 1 && (k == 0 || k + 1 == m)) {
+            continue;
+        }
         let joint_adjacent = m > 1 && (k == 0 || k + 1 == m);
         let base = Plan {
             face: c.face,
@@ -104,22 +125,20 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
             extra_pieces: Vec::new(),
             chord: None,
             second_cut: None,
+            hbp_score: None,
         };
         if joint_adjacent {
             // §8.1 end: a joint-adjacent feature is only brought down to T.
             let l = length(c, k);
             if l > t + e {
                 let d = (l - t) / -con.rate;
-                if let Some(cl) = close(c, frame, con.cut, d) {
-                    if judge(c, &cl.after, frame.half_angle, t, alpha).is_ok() {
-                        finals.push(Plan {
-                            delta_a: d,
-                            procedure: Procedure::FinalPartial,
-                            reason: format!("final partial contraction of joint-adjacent feature {id} to T (score {:.4}, contraction length {:.4})", scores[k], con.length),
-                            ..base.clone()
-                        });
-                    }
-                }
+                // judged after the potentials' limits (`limit_by_potentials`)
+                finals.push(Plan {
+                    delta_a: d,
+                    procedure: Procedure::FinalPartial,
+                    reason: format!("final partial contraction of joint-adjacent feature {id} to T (score {:.4}, contraction length {:.4})", scores[k], con.length),
+                    ..base.clone()
+                });
             }
             continue;
         }
@@ -204,15 +223,18 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
                     skipped.push((scores[k], format!("{why}, and no hole closing applies")));
                 }
             }
-            Err(r) => skipped.push((scores[k], format!("face {} feature {id}: {}", c.face, r.describe()))),
+            // crossing itself or a joint: a potential may limit it (judged there)
+            Err(_) => plans.push(Plan {
+                procedure: base.procedure,
+                reason: format!("feature {id}: score {:.4}, contraction length {:.4}", scores[k], con.length),
+                ..base.clone()
+            }),
         }
     }
     let mut limited = Vec::new();
+    plans.extend(parent_child(c, frame, params, &scores));
     for p in plans {
         limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
-    }
-    if limited.is_empty() {
-        limited = parent_child(c, frame, params, &scores);
     }
     if limited.is_empty() {
         for p in finals {
@@ -254,7 +276,11 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
     let t = params.t;
     let e = eps(c);
     if plan.second_cut.is_some() {
-        out.push(plan);
+        // parent–child: judged as a whole (the potentials' limits are not applied to two
+        // simultaneous cuts; the checks still refuse any crossing)
+        if simulate(c, frame, params, &plan).is_ok() {
+            out.push(plan);
+        }
         return;
     }
     let field = FieldFrame::new(c, frame.half_angle, params.score_field);
@@ -271,7 +297,10 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         }
     }
     let Some((d, p)) = best else {
-        out.push(plan);
+        match simulate(c, frame, params, &plan) {
+            Ok(_) => out.push(plan),
+            Err(w) => skipped.push((plan.score, format!("face {} feature {}: {w}", c.face, plan.chosen[0]))),
+        }
         return;
     };
     let id = plan.chosen[0];
@@ -294,6 +323,9 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         (kind, PotentialEnd::Feature(sid)) => {
             lim.procedure = if kind == PotentialKind::Hbp { Procedure::HbpContraction } else { Procedure::IlpShapeExtraction };
             lim.chord = Some((p.vertex, sid, kind));
+            if kind == PotentialKind::Hbp {
+                lim.hbp_score = Some(p.score);
+            }
             lim.reason = format!("{}; limited by the {what}: contracted by {d:.4} until it is T, then the vector becomes a generated feature", plan.reason);
         }
         _ => return,
@@ -363,6 +395,7 @@ fn parent_child(c: &FeatureCollection, frame: &FaceFrame, params: &Params, score
             extra_pieces: Vec::new(),
             chord: None,
             second_cut: Some((cp.cut, ck.length)),
+            hbp_score: None,
         };
         if simulate(c, frame, params, &plan).is_ok() {
             out.push(plan);
