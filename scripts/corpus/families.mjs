@@ -39,10 +39,13 @@ function uniformLayerCase(name, skeleton, t, d, extraParams = {}, shows = '', mi
       derivation:
         'offset corner (SPEC first worked example, generalised in scripts/corpus/offset.mjs): one full ' +
         'contraction per face down to the point at distance t from every face plane; each face a planar ' +
-        'triangle in its offset plane; joint points = offset lines ∩ segment planes at s = d; no cap',
+        'triangle in its offset plane; joint points = offset lines ∩ segment planes at s = d; nothing left ' +
+        'to cap (the terminal cap marker of the step log may appear, with no cap piece and no cap area)',
       outcome: 'valid',
-      steps: { min: n, max: n },
-      procedures: { allowed: ['full_horizontal', 'beyond_zero'], forbidden: ['cap', 'hole_closing'] },
+      contraction_steps: { min: n, max: n },
+      steps: { min: n, max: n + 1 },
+      cap_pieces_max: 0,
+      procedures: { allowed: ['full_horizontal', 'beyond_zero', 'cap'], forbidden: ['hole_closing'] },
       faces_contracted: n,
       cap_share_max: 0,
       mesh: {

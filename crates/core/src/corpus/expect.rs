@@ -87,6 +87,13 @@ pub struct Expectation {
     pub error_mentions: Vec<String>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub steps: Option<CountRange>,
+    /// Steps other than the terminal cap marker (the engine records the cap as a last step
+    /// even when it adds nothing; `cap_pieces_max` says whether it may add geometry).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contraction_steps: Option<CountRange>,
+    /// Upper bound of the number of mesh pieces of kind `cap`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cap_pieces_max: Option<usize>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub procedures: Option<ProcedureRule>,
     /// Number of distinct faces that the step log contracts (steps other than the cap).

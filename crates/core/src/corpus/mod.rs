@@ -158,6 +158,18 @@ fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summ
             r.push(format!("steps: {} not in {:?}..={:?}", summary.steps, range.min, range.max));
         }
     }
+    if let Some(range) = &expect.contraction_steps {
+        let n = log.steps.iter().filter(|s| s.procedure != crate::contract::Procedure::Cap).count();
+        if !range.contains(n) {
+            r.push(format!("contraction steps: {n} not in {:?}..={:?}", range.min, range.max));
+        }
+    }
+    if let Some(max) = expect.cap_pieces_max {
+        let n = mesh.pieces.iter().filter(|p| p.kind == crate::contract::PieceKind::Cap).count();
+        if n > max {
+            r.push(format!("cap pieces: {n}, at most {max}"));
+        }
+    }
     if let Some(rule) = &expect.procedures {
         let used = procedures_used(log);
         for p in &rule.required {

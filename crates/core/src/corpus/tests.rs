@@ -85,12 +85,22 @@ fn a_moved_apex_is_caught() {
 }
 
 #[test]
-fn wrong_thickness_and_extra_steps_are_caught() {
-    let mut s = offset_cube(0.1, 1.0);
+fn a_terminal_cap_marker_without_cap_geometry_is_accepted() {
+    let mut s = offset_cube(0.2, 1.0);
     s.log.steps.push(step(3, 0, Procedure::Cap));
+    assert_eq!(check(&s), Vec::<String>::new());
+}
+
+#[test]
+fn wrong_thickness_an_extra_contraction_and_cap_geometry_are_caught() {
+    let mut s = offset_cube(0.1, 1.0);
+    s.log.steps.push(step(3, 0, Procedure::HoleClosing));
+    s.mesh.pieces[2].kind = PieceKind::Cap;
     let r = check(&s);
-    assert!(r.iter().any(|m| m.starts_with("steps: 4")), "{r:?}");
-    assert!(r.iter().any(|m| m == "procedure cap must not appear"), "{r:?}");
+    assert!(r.iter().any(|m| m.starts_with("contraction steps: 4")), "{r:?}");
+    assert!(r.iter().any(|m| m == "procedure hole_closing must not appear"), "{r:?}");
+    assert!(r.iter().any(|m| m == "cap pieces: 1, at most 0"), "{r:?}");
+    assert!(r.iter().any(|m| m.starts_with("cap and hole-closing share")), "{r:?}");
     assert!(r.iter().any(|m| m.starts_with("no vertex at")), "{r:?}");
 }
 
@@ -105,32 +115,9 @@ fn a_missing_triangle_changes_the_counts() {
 }
 
 #[test]
-fn an_unimplemented_stage_is_pending_not_passed() {
+fn the_pipeline_solves_the_worked_example_to_the_analytic_offset_corner() {
     let config = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.corner.json");
     let e = parse_expectation(EXPECT, "x").unwrap();
     let o = run_case("corpus/ul-cube-t0.2-d1.corner.json", config, &e, None);
-    match o.status {
-        Status::Pass => panic!("must not pass: {o:?}"),
-        Status::Pending(_) => assert_eq!(o.error.as_ref().map(|e| e.0.as_str()), Some("not_implemented")),
-        Status::Fail(_) => {} // a landed stage disagreeing is reported, not hidden
-    }
-}
-
-#[test]
-fn a_stub_error_does_not_satisfy_an_expected_rule_error() {
-    // The expectation of a re-entrant corner admits not_implemented only when the error
-    // names its rule; a stage that is simply missing must stay pending.
-    let e = parse_expectation(
-        br#"{"format":"cornerfold-expect/1","outcome":"error","error_kinds":["unsolvable","not_implemented"],
-            "error_mentions":["re-entrant"]}"#,
-        "x",
-    )
-    .unwrap();
-    let config = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.corner.json");
-    let o = run_case("c", config, &e, None);
-    if let Some((kind, message)) = &o.error {
-        if kind == "not_implemented" && !message.contains("re-entrant") {
-            assert!(matches!(o.status, Status::Pending(_)), "{o:?}");
-        }
-    }
+    assert_eq!(o.status, Status::Pass, "{o:?}");
 }
