@@ -92,3 +92,16 @@ fn step_log_round_trips_through_json() {
     let back: cornerfold::contract::StepLog = serde_json::from_str(&text).unwrap();
     assert_eq!(back, log);
 }
+
+#[test]
+fn analysis_of_the_cube_layer() {
+    // one feature from joint to joint: contraction length √2·(d + 2t), its own reach, no potential
+    let (d, t) = (2.0, 0.3);
+    let (k, cs) = common::cube_layer(d, t);
+    let a = cornerfold::feature::analyse(&k, &cs[0], cornerfold::config::ScoreField::XPlusYSquared);
+    assert_eq!(a.features.len(), 1);
+    let l = a.features[0].contraction_length.unwrap();
+    assert!((l - 2.0_f64.sqrt() * (d + 2.0 * t)).abs() < 1e-12);
+    assert_eq!(a.features[0].reach, vec![0]);
+    assert!(a.potentials.is_empty());
+}

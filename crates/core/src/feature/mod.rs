@@ -130,3 +130,42 @@ pub(crate) mod test_support {
         }
     }
 }
+
+/// What the 2d view annotates per feature (SPEC "The app"): descriptor comes from the
+/// feature, this adds its contraction length, preservation score and reach.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FeatureInfo {
+    pub id: u32,
+    /// `None` = infinite (§7.1.1).
+    pub contraction_length: Option<f64>,
+    pub score: f64,
+    /// Ids of the features whose length changes when this one is contracted (§9.3.1).
+    pub reach: Vec<u32>,
+}
+
+/// The analysis of one collection: per feature info and the potentials (Def. 7.6).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CollectionAnalysis {
+    pub face: u32,
+    pub features: Vec<FeatureInfo>,
+    pub potentials: Vec<Potential>,
+}
+
+/// Analyse a collection of face `face` of `skeleton` as the contraction sees it before a step.
+pub fn analyse(skeleton: &crate::skeleton::CornerSkeleton, c: &FeatureCollection, field: crate::config::ScoreField) -> CollectionAnalysis {
+    let half = skeleton.face_frame(c.face as usize).half_angle;
+    let scores = preservation_scores(c, half, field);
+    let features = (0..c.features.len())
+        .map(|k| {
+            let con = contraction(c, k);
+            FeatureInfo {
+                id: c.features[k].id,
+                contraction_length: con.map(|x| x.length),
+                score: scores[k],
+                reach: con.map_or(Vec::new(), |x| analysis::reach(x.cut).into_iter().map(|i| c.features[i].id).collect()),
+            }
+        })
+        .collect();
+    let frame = FieldFrame::new(c, half, field);
+    CollectionAnalysis { face: c.face, features, potentials: potentials(c, half, &frame) }
+}
