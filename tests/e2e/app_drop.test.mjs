@@ -36,6 +36,21 @@ test('a broken configuration file is named with its line; the corner stays', asy
   await page.close();
 });
 
+test('a broken OBJ model is named with its line; the corner stays', async () => {
+  const page = await browser.context.newPage();
+  const errors = collectErrors(page);
+  await openApp(page, server.url);
+  const before = await probe.config(page);
+  await dropFiles(page, { 'bad.obj': 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' });
+  await page.locator('#messages .message.error[data-source="bad.obj"]').waitFor({ timeout: 10_000 });
+  const shown = (await messages(page)).join('\n');
+  assert.match(shown, /bad\.obj: .*line 3/, shown);
+  assert.equal(await probe.config(page), before);
+  assert.equal(await page.locator('#corner-list button.corner').count(), 0);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test('a detail name from a file is shown as text, never as HTML', async () => {
   const page = await browser.context.newPage();
   const errors = collectErrors(page);
