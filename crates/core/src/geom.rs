@@ -28,17 +28,69 @@ pub fn line_intersection(p: DVec2, u: DVec2, q: DVec2, v: DVec2) -> Option<DVec2
 
 /// Unsigned angle between two vectors in radians, in [0, π].
 pub fn angle_between(a: DVec3, b: DVec3) -> f64 {
-    a.cross(b).length().atan2(a.dot(b))
+    a.cross(b).length().datan2(a.dot(b))
 }
 
 /// Unsigned angle between two 2d vectors in radians, in [0, π].
 pub fn angle_between2(a: DVec2, b: DVec2) -> f64 {
-    cross2(a, b).abs().atan2(a.dot(b))
+    cross2(a, b).abs().datan2(a.dot(b))
 }
 
 /// True when every component is finite (no NaN, no infinity).
 pub fn finite3(v: DVec3) -> bool {
     v.is_finite()
+}
+
+/// Elementary functions that give the same bits natively and in WASM (SPEC invariant
+/// "Deterministic"). `f64::sin` and friends call the platform's libm — glibc natively, a
+/// port of musl's in wasm32 — whose last bits differ, and those bits reach the mesh hash.
+/// Everything in the core goes through this trait; `crates/core/clippy.toml` disallows the
+/// std methods so a new call site cannot slip back.
+pub trait DetMath: Sized {
+    fn dsin(self) -> f64;
+    fn dcos(self) -> f64;
+    fn dtan(self) -> f64;
+    fn dacos(self) -> f64;
+    fn dasin(self) -> f64;
+    fn datan(self) -> f64;
+    fn datan2(self, x: f64) -> f64;
+    fn dsin_cos(self) -> (f64, f64);
+    /// Integer power by repeated multiplication (no platform `powi`).
+    fn dpowi(self, n: i32) -> f64;
+}
+
+impl DetMath for f64 {
+    fn dsin(self) -> f64 {
+        libm::sin(self)
+    }
+    fn dcos(self) -> f64 {
+        libm::cos(self)
+    }
+    fn dtan(self) -> f64 {
+        libm::tan(self)
+    }
+    fn dacos(self) -> f64 {
+        libm::acos(self)
+    }
+    fn dasin(self) -> f64 {
+        libm::asin(self)
+    }
+    fn datan(self) -> f64 {
+        libm::atan(self)
+    }
+    fn datan2(self, x: f64) -> f64 {
+        libm::atan2(self, x)
+    }
+    fn dsin_cos(self) -> (f64, f64) {
+        (libm::sin(self), libm::cos(self))
+    }
+    fn dpowi(self, n: i32) -> f64 {
+        let mut r = 1.0;
+        for _ in 0..n.unsigned_abs() {
+            r *= self;
+        }
+        if n < 0 { 1.0 / r } else { r }
+    }
 }
 
 #[cfg(test)]

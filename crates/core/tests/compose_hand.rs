@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Hand-checked corners: the cube (SPEC's worked example), the regular pentagon pyramid
 //! of Fig. 5.8 (the icosahedron's vertex), and one irregular 4-edge corner.
 

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The built-in library composed on the hand-checked corners through the whole
 //! configuration path: the invariants every feature collection must keep.
 

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Property tests over random corners (3–6 edges, face angles 20°–160°, fixed seed):
 //! eq. 6.3 and 6.4 against direct constructions, the §6.2 scaling, and the composition
 //! projected back onto the edge normal planes against the edge composition.

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The named cases of `tests/cases/contract/`: for each procedure the step log must show it
 //! happening. Every expected number is a hand calculation written next to it (cube corner:
 //! λ = 90°, so Δs = δa/√2; joint lines at height y lie at x = ∓(a/2 + √2·y)).

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The built-in library (Fig. 5.7): every detail reads, is regular, and meets the rules
 //! the later stages rely on; the parapet reproduces Tables 5.1 and 5.2.
 

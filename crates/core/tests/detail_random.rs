@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Random bare contours (fixed seed): reading and instancing either succeed with a
 //! buildable, regular result or fail with a typed error — never a panic, never an
 //! internal error.

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Template instances (§5.3): the rotation algorithm of Fig. 5.5, the buildability repair
 //! of Fig. 5.6 and the interpolation of Fig. 5.8, on every library detail.
 

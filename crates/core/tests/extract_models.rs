@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Building skeletons of the sample models (public/models, `node scripts/gen-models.mjs`)
 //! and every defect variant. The expected corners and edges are restated here from the
 //! models' definitions (dimensions in scripts/gen-models.mjs' header), not taken from the

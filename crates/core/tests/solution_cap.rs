@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The cap closes what the contraction leaves open (Fig. 9.28), from hand-made logs.
 
 mod solution_support;

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The validator on a large mesh: a wavy height-field disc of 2·N² triangles is accepted
 //! (no false crossing between neighbours of the grid), and one folded-over triangle in
 //! its middle is found among them.

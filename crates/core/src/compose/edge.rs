@@ -1,6 +1,7 @@
 //! Edge composition (§6.2, §9.2 Fig. 9.14): a detail placed in the plane normal to its
 //! edge at distance d from the top, and its split by the outward bisector of its axes.
 
+use crate::geom::DetMath;
 use glam::{DVec2, DVec3};
 
 use super::polyline::{Polyline, SegmentInfo};
@@ -29,7 +30,7 @@ pub fn default_d(details: &[Detail]) -> f64 {
 /// (new) axis-1 free end to the (new) axis-2 free end. `=` and `|` swap.
 pub fn mirror_detail(detail: &Detail) -> Detail {
     let half = 0.5 * detail.theta_deg.to_radians();
-    let c = DVec2::new(half.cos(), -half.sin());
+    let c = DVec2::new(half.dcos(), -half.dsin());
     let reflect = |v: DVec2| c * (2.0 * v.dot(c)) - v;
     let mut out = detail.clone();
     for contour in &mut out.contours {
@@ -61,7 +62,7 @@ pub fn edge_composition(skeleton: &CornerSkeleton, i: usize, d: f64, detail: &De
 /// The outward bisector of the structural axes for the angle θ (radians): the ray from
 /// v0 away from the building, halfway between axis 1 (+x) and axis 2 (cos θ, −sin θ).
 pub fn outward_bisector(theta: f64) -> DVec2 {
-    DVec2::new(-(0.5 * theta).cos(), (0.5 * theta).sin())
+    DVec2::new(-(0.5 * theta).dcos(), (0.5 * theta).dsin())
 }
 
 /// The envelope (first contour) split at its single crossing with the outward

@@ -2,6 +2,7 @@
 //! collinear consecutive segments of the same owner and descriptor merged, every segment
 //! a feature with its rich descriptor, the joint-adjacent ones `jC`.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 
 use super::polyline::{Polyline, SegmentInfo};
@@ -54,7 +55,7 @@ pub(crate) fn merge_collinear(p: Polyline) -> Polyline {
 /// Orientation relative to the base line (§6.3): `=`, `|` or `<`.
 pub fn classify(a: DVec2, b: DVec2) -> FeatureOrientation {
     let d = b - a;
-    let angle = d.y.abs().atan2(d.x.abs());
+    let angle = d.y.abs().datan2(d.x.abs());
     if angle <= ORIENTATION_TOLERANCE {
         FeatureOrientation::Horizontal
     } else if std::f64::consts::FRAC_PI_2 - angle <= ORIENTATION_TOLERANCE {

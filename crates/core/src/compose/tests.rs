@@ -1,5 +1,6 @@
 //! Hand-checked compositions on the cube corner (SPEC's worked example and Fig. 6.7).
 
+use crate::geom::DetMath;
 use glam::{DVec2, DVec3};
 
 use super::*;
@@ -10,8 +11,8 @@ use crate::feature::FeatureOrientation;
 /// along each axis. Built through serde so that added descriptor fields keep defaults.
 pub(crate) fn layer(name: &str, theta_deg: f64, t: f64, len: f64) -> Detail {
     let th = theta_deg.to_radians();
-    let corner = DVec2::new(-t * (1.0 + th.cos()) / th.sin(), t);
-    let end2 = corner + DVec2::new(th.cos(), -th.sin()) * len;
+    let corner = DVec2::new(-t * (1.0 + th.dcos()) / th.dsin(), t);
+    let end2 = corner + DVec2::new(th.dcos(), -th.dsin()) * len;
     serde_json::from_value(serde_json::json!({
         "name": name,
         "theta_deg": theta_deg,

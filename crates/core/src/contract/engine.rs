@@ -3,6 +3,7 @@
 //! the base line, or the joints' intersection once the base line is zero), apply it, log it,
 //! repeat; then the cap.
 
+use crate::geom::DetMath;
 use super::check::{judge, validate_input};
 use super::close::{chord_replace, close_at, hole_close, merge_neighbours};
 use super::select::{candidates, Plan};
@@ -222,7 +223,7 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
 /// 3d along the intersection line of the two bisector planes (Figs. 7.9–7.12).
 fn delta_h(frame: &FaceFrame, c: &FeatureCollection, s_before: f64, s_after: f64) -> f64 {
     let positive = s_before.max(0.0) - s_after.max(0.0);
-    let mut dh = positive * frame.half_angle.cos();
+    let mut dh = positive * frame.half_angle.dcos();
     let (nb, na) = (s_before.min(0.0), s_after.min(0.0));
     if nb > na {
         let at = |s: f64| {

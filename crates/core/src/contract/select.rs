@@ -1,6 +1,7 @@
 //! Selection (§8 intro, §8.1, §9.3.1): the candidates of one face with their scores,
 //! contraction lengths and the procedure that would apply.
 
+use crate::geom::DetMath;
 use super::check::{judge, Refusal};
 use super::close::{chord_replace, close, close_at, hole_close};
 use super::{ContractError, PieceKind, Procedure, SweptPiece};
@@ -261,7 +262,7 @@ fn potential_length_after(c: &FeatureCollection, frame: &FaceFrame, p: &Potentia
             a.x + (b.x - a.x) * (at.y - a.y) / (b.y - a.y)
         }
         PotentialEnd::LeftJoint | PotentialEnd::RightJoint => {
-            let h = s * frame.half_angle.sin();
+            let h = s * frame.half_angle.dsin();
             let (o, jd) = if p.end == PotentialEnd::LeftJoint { (-h, c.left_joint) } else { (h, c.right_joint) };
             o + jd.x * at.y / jd.y
         }

@@ -126,6 +126,7 @@ pub fn regularise_keeping(contour: &Contour, theta: f64, contour_index: usize, k
 
 #[cfg(test)]
 mod tests {
+    use crate::geom::DetMath;
     use super::*;
 
     #[test]
@@ -135,7 +136,7 @@ mod tests {
         assert_eq!(infer_orientation(DVec2::new(0.0, 73.445), DVec2::new(-100.0, 76.555), theta), Orientation::ParallelAxis1);
         // F05 at 45°: `<`; a wall face 1° off vertical: `|`.
         assert_eq!(infer_orientation(DVec2::new(-100.0, 25.0), DVec2::new(-50.0, -25.0), theta), Orientation::Angled);
-        assert_eq!(infer_orientation(DVec2::ZERO, DVec2::new(1.0f64.to_radians().tan(), -1.0), theta), Orientation::ParallelAxis2);
+        assert_eq!(infer_orientation(DVec2::ZERO, DVec2::new(1.0f64.to_radians().dtan(), -1.0), theta), Orientation::ParallelAxis2);
         // A 5% fall (2.86°) stays angled.
         assert_eq!(infer_orientation(DVec2::ZERO, DVec2::new(1.0, 0.05), theta), Orientation::Angled);
     }

@@ -4,6 +4,7 @@
 //! parallel to axis 1 and segments classed `|` exactly parallel to axis 2 (see
 //! `classify::regularise`), because the later stages rely on exact parallels.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -119,12 +120,12 @@ pub struct Detail {
 
 /// The unit direction of axis 2 for an axes angle θ (radians): θ clockwise from axis 1.
 pub fn axis2_direction(theta: f64) -> DVec2 {
-    DVec2::new(theta.cos(), -theta.sin())
+    DVec2::new(theta.dcos(), -theta.dsin())
 }
 
 /// The outward unit normal of axis 2's face: signed distance to axis 2 is `p · n2`.
 pub fn axis2_outward_normal(theta: f64) -> DVec2 {
-    DVec2::new(-theta.sin(), -theta.cos())
+    DVec2::new(-theta.dsin(), -theta.dcos())
 }
 
 /// Signed distance of `p` to axis 1 (outward positive) — the y coordinate.

@@ -16,6 +16,7 @@
 //! violation for good and the loop ends after at most (segments + vertices) rounds; an
 //! explicit round limit turns a bug into an error instead of a hang.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 
 use super::model::{Contour, Detail, Orientation, SegmentDescriptor};
@@ -108,7 +109,7 @@ fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail
             return Ok(Contour { name: contour.name.clone(), points, segments });
         };
         let phi = angle_at(&points, k).to_radians();
-        let cut = t / (2.0 * (0.5 * phi).sin());
+        let cut = t / (2.0 * (0.5 * phi).dsin());
         let (before, after) = (k - 1, k);
         // Free ends can be lengthened to take the cut; inner neighbours must be long enough.
         for (seg, end, inner) in [(before, 0usize, 1usize), (after, n, n - 1)] {

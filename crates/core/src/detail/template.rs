@@ -18,6 +18,7 @@
 //! e.g. an eave soffit once the wall leans out past the fascia) is eliminated and its
 //! neighbours intersected, until none is left.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 
 use super::check::bisector_crossings;
@@ -35,7 +36,7 @@ enum Motion {
 }
 
 fn rotate_cw(v: DVec2, angle: f64) -> DVec2 {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = angle.dsin_cos();
     DVec2::new(v.x * c + v.y * s, -v.x * s + v.y * c)
 }
 
@@ -93,7 +94,7 @@ fn crossing_segment(contour: &Contour, c: usize, theta: f64) -> Option<(usize, D
 fn same_axis_distances(p: DVec2, theta0: f64, theta: f64) -> DVec2 {
     let d1 = super::model::distance_to_axis1(p);
     let d2 = super::model::distance_to_axis2(p, theta0);
-    DVec2::new(-(d2 + d1 * theta.cos()) / theta.sin(), d1)
+    DVec2::new(-(d2 + d1 * theta.dcos()) / theta.dsin(), d1)
 }
 
 /// One contour by the rotation algorithm.
@@ -197,7 +198,7 @@ impl InterpolationVariable {
     fn value(self, theta_deg: f64) -> f64 {
         match self {
             InterpolationVariable::Angle => theta_deg,
-            InterpolationVariable::Tangent => (theta_deg - 90.0).to_radians().tan(),
+            InterpolationVariable::Tangent => (theta_deg - 90.0).to_radians().dtan(),
         }
     }
 }

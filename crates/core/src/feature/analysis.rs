@@ -5,6 +5,7 @@
 //! Tolerance policy: `geom::EPS_LEN` scaled by the collection's size decides "same point"
 //! and "horizontal"; T and α never enter here.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 
 use super::FeatureCollection;
@@ -56,7 +57,7 @@ pub fn vertex_angle(c: &FeatureCollection, j: usize) -> f64 {
 
 /// Half the base line length (negative beyond the top).
 pub fn half_base(c: &FeatureCollection, half_angle: f64) -> f64 {
-    c.s * half_angle.sin()
+    c.s * half_angle.dsin()
 }
 
 /// The joints' intersection point in 2d (`None` when the joints are parallel).

@@ -9,6 +9,7 @@
 //! and `S` lie on different sides of `S_v`. Outside → feature: internal nose, HBP; outside →
 //! joint: external nose, OFP; inside → feature: neck, ILP.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
 
@@ -77,7 +78,7 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
     let mut out = Vec::new();
     let m = c.features.len();
     let e = eps(c);
-    let h = c.s * half_angle.sin();
+    let h = c.s * half_angle.dsin();
     for j in 1..m {
         let v = c.vertices[j];
         for dir in [-1.0_f64, 1.0] {

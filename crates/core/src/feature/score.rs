@@ -13,6 +13,7 @@
 //! ×2 for `jC`, 0 for `g`, the sum over the group for `f`, infinite for an infinite
 //! contraction length.
 
+use crate::geom::DetMath;
 use glam::DVec2;
 
 use super::analysis::{contraction, joints_intersection};
@@ -33,7 +34,7 @@ pub struct FieldFrame {
 
 impl FieldFrame {
     pub fn new(c: &FeatureCollection, half_angle: f64, field: ScoreField) -> Self {
-        let h = c.s * half_angle.sin();
+        let h = c.s * half_angle.dsin();
         let y_max = c.vertices.iter().fold(0.0_f64, |m, v| m.max(v.y));
         let y_joints = joints_intersection(c, half_angle).map_or(0.0, |p| p.y);
         let dist_max = c.vertices.iter().fold(0.0_f64, |m, v| m.max((v.y - y_joints).abs()));

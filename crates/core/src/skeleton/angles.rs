@@ -1,6 +1,7 @@
 //! Angles of the corner skeleton (§6.2): face angles λ, the structural axes angle θ per
 //! edge (eq. 6.3 and a direct construction), the joint angle φ (eq. 6.4), convexity.
 
+use crate::geom::DetMath;
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -89,8 +90,8 @@ impl CornerSkeleton {
         let lambda = self.face_angle(i);
         let mu = self.face_angle(i + n - 1);
         let phi = angle_between(self.edges[(i + n - 1) % n], self.edges[(i + 1) % n]);
-        let c = (phi.cos() - lambda.cos() * mu.cos()) / (lambda.sin() * mu.sin());
-        c.clamp(-1.0, 1.0).acos()
+        let c = (phi.dcos() - lambda.dcos() * mu.dcos()) / (lambda.dsin() * mu.dsin());
+        c.clamp(-1.0, 1.0).dacos()
     }
 
     /// φ of eq. 6.4 (radians): the angle in face `face`'s segment plane between its base
@@ -98,7 +99,7 @@ impl CornerSkeleton {
     /// convex edge: tan φ = tan(θ/2) cos(λ/2), λ the angle of face `face`.
     pub fn phi_eq64(&self, face: usize, edge: usize) -> f64 {
         let theta = self.theta(edge);
-        ((0.5 * theta).tan() * (0.5 * self.face_angle(face)).cos()).atan()
+        ((0.5 * theta).dtan() * (0.5 * self.face_angle(face)).dcos()).datan()
     }
 }
 
@@ -116,7 +117,7 @@ mod tests {
             assert!((k.theta_eq63(i) - right).abs() < 1e-15);
             assert_eq!(k.convexity(i), Convexity::Convex);
             // tan φ = tan 45° · cos 45° = 1/√2
-            assert!((k.phi_eq64(i, i).tan() - 0.5f64.sqrt()).abs() < 1e-15);
+            assert!((k.phi_eq64(i, i).dtan() - 0.5f64.sqrt()).abs() < 1e-15);
         }
         // edge 0 (−x): axis 1 along −y in the roof z = 0, axis 2 along −z in the wall y = 0.
         let f = k.edge_frame(0);

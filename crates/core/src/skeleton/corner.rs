@@ -7,6 +7,7 @@
 //! is the same corner: it is reversed (edge 0 stays first) and the caller gets the
 //! permutation so that per-edge assignments follow their edge.
 
+use crate::geom::DetMath;
 use glam::DVec3;
 
 use super::{CornerSkeleton, SkeletonError};
@@ -72,7 +73,7 @@ impl CornerSkeleton {
         let skeleton = CornerSkeleton { top, edges: order.iter().map(|&k| unit[k]).collect() };
         for i in 0..n {
             let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % n]);
-            if lambda.sin() < COPLANAR {
+            if lambda.dsin() < COPLANAR {
                 return Err(invalid(
                     format!("skeleton.edges[{}], skeleton.edges[{}]", order[i], order[(i + 1) % n]),
                     format!("the face between these edges is degenerate (face angle {:.6}°)", lambda.to_degrees()),
@@ -124,7 +125,7 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
     let mut sign = 0.0;
     for k in 0..n {
         let (p, q) = (projected[k], projected[(k + 1) % n]);
-        let step = p.cross(q).dot(outward).atan2(p.dot(q));
+        let step = p.cross(q).dot(outward).datan2(p.dot(q));
         if step.abs() < COPLANAR || std::f64::consts::PI - step.abs() < COPLANAR || (sign != 0.0 && step.signum() != sign) {
             return Err(invalid(
                 format!("skeleton.edges[{}]", (k + 1) % n),

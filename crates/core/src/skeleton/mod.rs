@@ -7,6 +7,7 @@
 
 pub mod extract;
 
+use crate::geom::DetMath;
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
@@ -87,12 +88,12 @@ impl FaceFrame {
 
     /// Half the base line length at `s` (negative beyond the top).
     pub fn half_base(&self, s: f64) -> f64 {
-        s * self.half_angle.sin()
+        s * self.half_angle.dsin()
     }
 
     /// Change of `s` when the base line shortens by `delta_a` (§7.3: ∂h = h/a·∂a).
     pub fn delta_s(&self, delta_a: f64) -> f64 {
-        delta_a / (2.0 * self.half_angle.sin())
+        delta_a / (2.0 * self.half_angle.dsin())
     }
 }
 

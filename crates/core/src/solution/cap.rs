@@ -11,6 +11,7 @@
 //! triangles form one piece.
 //! `fan`: planar triangles from the centroid of the opening.
 
+use crate::geom::DetMath;
 use std::collections::{BTreeMap, BTreeSet};
 
 use glam::{DMat3, DVec3};
@@ -291,7 +292,7 @@ fn extension_point(mesh: &Mesh, polygon: &[u32], centroid: DVec3) -> Option<DVec
     // Planes that meet in one point: solve exactly. Planes sharing a line (or parallel):
     // regularise toward the centroid, which picks the point of the line nearest to it.
     let scale = (a.x_axis.x + a.y_axis.y + a.z_axis.z) / 3.0;
-    let apex = if a.determinant().abs() > 1e-9 * scale.powi(3) {
+    let apex = if a.determinant().abs() > 1e-9 * scale.dpowi(3) {
         a.inverse() * rhs
     } else {
         let mu = 1e-9 * scale.max(1.0);

@@ -3,6 +3,7 @@
 //! triangle keeps them as corners, so no T-junction reappears). Deterministic: the ear
 //! with the largest smallest angle wins, ties to the lowest position in the polygon.
 
+use crate::geom::DetMath;
 use glam::{DVec2, DVec3};
 
 /// Newell's area vector of a closed 3d polygon: twice its area along its normal
@@ -29,7 +30,7 @@ fn min_angle(a: DVec2, b: DVec2, c: DVec2) -> f64 {
     let sin2 = |p: DVec2, q: DVec2, r: DVec2| {
         let (u, v) = (q - p, r - p);
         let den = u.length_squared() * v.length_squared();
-        if den > 0.0 { cross2(u, v).powi(2) / den } else { 0.0 }
+        if den > 0.0 { cross2(u, v).dpowi(2) / den } else { 0.0 }
     };
     sin2(a, b, c).min(sin2(b, c, a)).min(sin2(c, a, b))
 }

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Shared helpers of the contraction tests: hand-made collections built from a skeleton
 //! (first vertex on the left joint line, last on the right one) and the invariant checks
 //! every step log must pass.

@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Shared helpers of the composition tests: a fixed-seed PRNG, random corners, details
 //! built in code for any θ.
 #![allow(dead_code)]

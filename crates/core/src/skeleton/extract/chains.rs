@@ -8,6 +8,7 @@
 //! its PCA axis and pivot. A straight building edge split by T-junctions or fine
 //! tessellation is one piece; a faceted arc becomes several, none of which makes a corner.
 
+use crate::geom::DetMath;
 use glam::DVec3;
 
 use super::neighbours::MeshEdge;
@@ -120,7 +121,7 @@ pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_
 fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64, collinear: f64) -> Vec<Piece> {
     let p: Vec<DVec3> = vertices.iter().map(|&v| positions[v as usize]).collect();
     let dirs: Vec<DVec3> = p.windows(2).map(|w| (w[1] - w[0]).normalize_or_zero()).collect();
-    let cos_merge = merge_angle.cos();
+    let cos_merge = merge_angle.dcos();
     let mut out = Vec::new();
     let mut first = 0;
     while first < dirs.len() {
@@ -161,7 +162,7 @@ mod tests {
         // A quarter circle of 12 segments (7.5° turns): pieces of 4 segments (≤ 22.5°).
         let pos: Vec<DVec3> = (0..=12).map(|k| {
             let a = (k as f64) * 7.5f64.to_radians();
-            DVec3::new(a.cos(), a.sin(), 0.0)
+            DVec3::new(a.dcos(), a.dsin(), 0.0)
         }).collect();
         let verts: Vec<u32> = (0..=12).collect();
         let ps = pieces(&verts, &pos, 25f64.to_radians(), 1.0);
@@ -175,7 +176,7 @@ mod tests {
         let mut pos: Vec<DVec3> = vec![DVec3::new(0.0, 0.0, -4.0)];
         pos.extend((0..=6).map(|k| {
             let a = (k as f64) * 7.5f64.to_radians();
-            DVec3::new(1.0 - a.cos(), 0.0, a.sin())
+            DVec3::new(1.0 - a.dcos(), 0.0, a.dsin())
         }));
         let verts: Vec<u32> = (0..pos.len() as u32).collect();
         let ps = pieces(&verts, &pos, 25f64.to_radians(), 1e-3);

@@ -4,6 +4,7 @@
 //! walking the oriented triangle fan round the node (face i between e_i and e_{i+1},
 //! outward normal e_i × e_{i+1}), which is right for convex and re-entrant corners alike.
 
+use crate::geom::DetMath;
 use glam::DVec3;
 
 use super::chains::{Chain, SharpGraph};
@@ -195,8 +196,8 @@ fn geometric_order(inc: &[Incidence], outward: DVec3) -> Vec<Incidence> {
     let w = axis.cross(u);
     let mut o = inc.to_vec();
     o.sort_by(|a, b| {
-        let fa = a.direction.dot(w).atan2(a.direction.dot(u));
-        let fb = b.direction.dot(w).atan2(b.direction.dot(u));
+        let fa = a.direction.dot(w).datan2(a.direction.dot(u));
+        let fb = b.direction.dot(w).datan2(b.direction.dot(u));
         fa.total_cmp(&fb)
     });
     o

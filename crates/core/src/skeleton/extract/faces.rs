@@ -1,6 +1,7 @@
 //! Building faces: the regions of triangles between sharp (or open) edges, with their
 //! mean normal and, where the region has one boundary loop, its corners in order.
 
+use crate::geom::DetMath;
 use glam::DVec3;
 
 use super::neighbours::Neighbours;
@@ -16,7 +17,7 @@ pub fn faces(nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_ang
     }
     let normal: Vec<DVec3> = normal.iter().map(|n| n.normalize_or_zero()).collect();
     let mut planar = vec![true; r];
-    let cos_planar = planar_angle.cos();
+    let cos_planar = planar_angle.dcos();
     for (t, &reg) in nb.region_of.iter().enumerate() {
         if nb.areas[t] > 0.0 && nb.normals[t].dot(normal[reg as usize]) < cos_planar {
             planar[reg as usize] = false;

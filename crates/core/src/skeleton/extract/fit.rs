@@ -6,6 +6,7 @@
 //! representation of a cube corner") and its exact directions are used; otherwise the
 //! measured directions stand and the residual is reported.
 
+use crate::geom::DetMath;
 use glam::{DMat3, DVec3};
 use serde::Serialize;
 
@@ -54,11 +55,11 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     let measured = PyramidFit { n, half_apex_deg: half_apex.to_degrees(), residual_deg: None, regular: false };
     // Model pyramid: apex at the origin, axis +z, edges going down, counter-clockwise
     // seen from above (so e_i × e_{i+1} points outward, as in the skeleton's convention).
-    let (s, c) = half_apex.sin_cos();
+    let (s, c) = half_apex.dsin_cos();
     let model: Vec<DVec3> = (0..n)
         .map(|i| {
             let phi = std::f64::consts::TAU * i as f64 / n as f64;
-            DVec3::new(s * phi.cos(), s * phi.sin(), -c)
+            DVec3::new(s * phi.dcos(), s * phi.dsin(), -c)
         })
         .collect();
     // Least-squares affine map A with A·model_i ≈ edge_i: A = (Σ e mᵀ)(Σ m mᵀ)⁻¹.
@@ -95,10 +96,10 @@ mod tests {
         let measured: Vec<DVec3> = cube.iter().map(|e| (r * shear * *e).normalize()).collect();
         let (dirs, fit) = fit_pyramid(&measured, 0.25f64.to_radians());
         assert!(fit.regular, "{fit:?}");
-        assert!((fit.half_apex_deg - (1.0f64 / 3f64.sqrt()).acos().to_degrees()).abs() < 0.1);
+        assert!((fit.half_apex_deg - (1.0f64 / 3f64.sqrt()).dacos().to_degrees()).abs() < 0.1);
         for (d, e) in dirs.iter().zip(&cube) {
             // the shear of 0.001 (0.06°) is spread over the three edges
-            assert!(d.dot(r * *e) > (0.05f64.to_radians()).cos(), "{d} vs {}", r * *e);
+            assert!(d.dot(r * *e) > (0.05f64.to_radians()).dcos(), "{d} vs {}", r * *e);
         }
     }
 
