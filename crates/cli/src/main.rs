@@ -2,6 +2,7 @@
 
 use std::process::ExitCode;
 
+mod cmd_building;
 mod cmd_check;
 mod cmd_compose;
 mod cmd_corpus;
@@ -9,7 +10,7 @@ mod cmd_detail;
 mod cmd_skeleton;
 mod cmd_solve;
 
-const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] | corpus DIR [--update-golden] [--repeat N] [--json OUT] | detail SOURCE [--theta DEG] [--T M] [--alpha DEG] [--attributes] | detail --list";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] | corpus DIR [--update-golden] [--repeat N] [--json OUT] | detail SOURCE [--theta DEG] [--T M] [--alpha DEG] [--attributes] | detail --list | building MODEL.obj [--detail NAME] [--use CONFIG.json] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -32,6 +33,7 @@ fn run(args: &[String]) -> Result<(), String> {
         Some("solve") => cmd_solve::run(&args[1..]),
         Some("check") => cmd_check::run(&args[1..]),
         Some("skeleton") => cmd_skeleton::run(&args[1..]),
+        Some("building") => cmd_building::run(&args[1..]),
         Some("detail") => cmd_detail::run(&args[1..]),
         Some("corpus") => cmd_corpus::run(&args[1..]).and_then(|ok| if ok { Ok(()) } else { Err("corpus: some cases failed".into()) }),
         _ => Err(USAGE.to_string()),

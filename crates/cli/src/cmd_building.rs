@@ -1,0 +1,81 @@
+//! `cornerfold building MODEL.obj [--config OUT.json] [--use CONFIG.json] [--detail NAME]
+//! [--obj OUT.obj] [--glb OUT.glb]`: solve a whole building (every corner, the edge
+//! sweeps, the face interiors) and print a JSON summary: corners solved / failed with
+//! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
+
+use cornerfold::building::{parse_building_config, solve_building, uniform_assignment, BuildingConfig, ModelRef};
+use cornerfold::config::DetailSource;
+use cornerfold::io::obj::Unit;
+use cornerfold::skeleton::extract::ExtractOptions;
+
+const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb]";
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let mut model = None;
+    let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) = (None, None, None, None, None, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let slot = match a.as_str() {
+            "--config" => &mut config_out,
+            "--use" => &mut use_config,
+            "--detail" => &mut detail,
+            "--obj" => &mut obj,
+            "--glb" => &mut glb,
+            "--scale" => &mut scale,
+            s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
+            _ if model.is_none() => {
+                model = Some(a.clone());
+                continue;
+            }
+            _ => return Err(USAGE.into()),
+        };
+        *slot = Some(it.next().ok_or(USAGE)?.clone());
+    }
+    let path: String = model.ok_or(USAGE)?;
+    let mut config = match &use_config {
+        Some(p) => {
+            let bytes = std::fs::read(p).map_err(|e| format!("{p}: {e}"))?;
+            parse_building_config(&bytes, p).map_err(|e| e.to_string())?
+        }
+        None => BuildingConfig::new(ModelRef { model: path.clone(), scale: scale.clone(), tolerance: None }),
+    };
+    let unit_text = config.skeleton.scale.clone().or(scale).unwrap_or_else(|| "m".into());
+    let unit = Unit::parse(&unit_text).ok_or(format!("--scale: \"{unit_text}\" is not m, cm or mm"))?;
+    let options = ExtractOptions { tolerance: config.skeleton.tolerance, ..ExtractOptions::default() };
+    let skeleton = crate::cmd_skeleton::load(&path, unit, &options, false)?;
+    if let Some(name) = &detail {
+        let source = DetailSource::Library(if name.starts_with("library:") { name.clone() } else { format!("library:{name}") });
+        config.assign = uniform_assignment(&skeleton, &source);
+    }
+    let solved = solve_building(&skeleton, &config, &path).map_err(|e| e.to_string())?;
+    let write = |out: &Option<String>, bytes: &[u8]| -> Result<(), String> {
+        match out {
+            Some(p) => std::fs::write(p, bytes).map_err(|e| format!("{p}: {e}")),
+            None => Ok(()),
+        }
+    };
+    let mut written = config.clone();
+    written.assign = solved.assign.clone();
+    written.overrides.clear();
+    let json = |v: serde_json::Result<String>| v.map_err(|e| format!("JSON: {e}"));
+    write(&config_out, json(serde_json::to_string_pretty(&written))?.as_bytes())?;
+    write(&obj, cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes())?;
+    write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+    let summary = serde_json::json!({
+        "file": path,
+        "corners": skeleton.corners.len(),
+        "corners_solved": solved.corners.iter().filter(|o| o.solved).count(),
+        "corners_failed": solved.corners.iter().filter(|o| !o.solved).map(|o| serde_json::json!({"corner": o.corner, "kind": o.kind, "message": o.message})).collect::<Vec<_>>(),
+        "not_built": solved.messages,
+        "vertices": solved.verdict.vertices,
+        "triangles": solved.verdict.triangles,
+        "euler_characteristic": solved.verdict.euler_characteristic,
+        "boundary_edges": solved.verdict.boundary_edges,
+        "closed_manifold": solved.verdict.closed_manifold,
+        "ok": solved.verdict.ok,
+        "failures": solved.verdict.failures,
+        "hash": solved.mesh.hash(),
+    });
+    println!("{}", json(serde_json::to_string_pretty(&summary))?);
+    Ok(())
+}

@@ -1,0 +1,68 @@
+//! Default assignment of a detail to every building edge by its type (issue 10), and the
+//! axis-1 face rule that decides each corner's mirroring (docs/ALGORITHM.md, "The building").
+
+use glam::DVec3;
+
+use super::config::EdgeAssign;
+use crate::config::DetailSource;
+use crate::skeleton::extract::BuildingSkeleton;
+
+/// |cos| of the angle to the vertical above which an edge is vertical / a face horizontal.
+const VERTICAL_COS: f64 = 0.99;
+/// |n.z| below which a face is a wall.
+const WALL_SIN: f64 = 0.1;
+
+fn lib(name: &str) -> Option<DetailSource> {
+    Some(DetailSource::Library(format!("library:{name}")))
+}
+
+/// The default detail of every building edge, in edge order:
+/// - re-entrant → none ("not supported yet": the composition refuses re-entrant edges);
+/// - vertical (|t·z| ≥ 0.99) → insulated-wall-corner;
+/// - at the ground (both ends at the model's lowest height, within its tolerance) → plinth;
+/// - between a wall and a flat roof (n·z ≥ 0.99) → parapet, a sloped roof → eave;
+/// - between two roof faces (n·z > 0.1: ridge, hip, sloped roof edges) → ridge;
+/// - anything else → uniform-layer.
+///
+/// Axis-1 face: parapet and eave: the roof; plinth: the floor (the plinth is drawn with
+/// axis 1 on the slab's underside); otherwise the lower-numbered face.
+pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
+    let ground = b.corners.iter().map(|c| c.skeleton.top.z).fold(f64::INFINITY, f64::min);
+    b.edges
+        .iter()
+        .enumerate()
+        .map(|(k, e)| {
+            let n = e.faces.map(|f| b.faces.get(f as usize).map_or(DVec3::ZERO, |face| face.normal));
+            let t = (e.end - e.start).normalize_or_zero();
+            let lower = e.faces[0].min(e.faces[1]);
+            let roof_of = |pred: &dyn Fn(DVec3) -> bool| if pred(n[0]) { e.faces[0] } else { e.faces[1] };
+            let wall = |v: DVec3| v.z.abs() < WALL_SIN;
+            let (detail, axis1, reason) = if !e.convex {
+                (None, lower, "re-entrant edge: not supported yet (the composition refuses re-entrant edges)")
+            } else if t.z.abs() >= VERTICAL_COS {
+                (lib("insulated-wall-corner"), lower, "vertical convex edge")
+            } else if (e.start.z - ground).abs() <= b.tolerance && (e.end.z - ground).abs() <= b.tolerance {
+                (lib("plinth"), roof_of(&|v: DVec3| v.z < -WALL_SIN), "edge at the ground")
+            } else if (wall(n[0]) && n[1].z > WALL_SIN) || (wall(n[1]) && n[0].z > WALL_SIN) {
+                let roof = roof_of(&|v: DVec3| v.z > WALL_SIN);
+                let flat = n[0].z.max(n[1].z) >= VERTICAL_COS;
+                (lib(if flat { "parapet" } else { "eave" }), roof, if flat { "convex edge of a flat roof" } else { "eave of a sloped roof" })
+            } else if n[0].z > WALL_SIN && n[1].z > WALL_SIN {
+                (lib("ridge"), lower, "edge between two roof faces (ridge, hip)")
+            } else {
+                (lib("uniform-layer"), lower, "no rule for this edge type: uniform layer")
+            };
+            EdgeAssign { edge: k as u32, detail, axis1_face: axis1, reason: Some(reason.into()) }
+        })
+        .collect()
+}
+
+/// Every building edge with `detail` (e.g. `library:uniform-layer`), axis 1 on the
+/// lower-numbered face.
+pub fn uniform_assignment(b: &BuildingSkeleton, detail: &DetailSource) -> Vec<EdgeAssign> {
+    b.edges
+        .iter()
+        .enumerate()
+        .map(|(k, e)| EdgeAssign { edge: k as u32, detail: Some(detail.clone()), axis1_face: e.faces[0].min(e.faces[1]), reason: None })
+        .collect()
+}

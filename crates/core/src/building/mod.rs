@@ -1,0 +1,93 @@
+//! The whole building (issue 10; thesis Abstract, §4, Fig. 1.1 d): every corner solved
+//! with its edges' details, the edge sweeps between neighbouring corner solutions, the
+//! plain face interiors, one mesh, validated as a whole.
+//!
+//! Steps: `config` (`cornerfold-building/1`), `assign` (default detail by edge type and
+//! the axis-1 face rule), `corners` (d per corner, one `CornerConfig` per corner,
+//! `pipeline::solve_config`), `stitch` (edge sweeps, face interiors, one mesh).
+//! docs/ALGORITHM.md, "The building", records the decisions.
+
+use serde::Serialize;
+
+pub mod assign;
+pub mod config;
+pub mod corners;
+pub mod stitch;
+
+pub use assign::{default_assignment, uniform_assignment};
+pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};
+pub use corners::CornerOutcome;
+pub use stitch::PieceRole;
+
+use crate::skeleton::extract::BuildingSkeleton;
+use crate::solution::Mesh;
+use crate::validate::{Failure, Report};
+
+/// The verdict on the whole building mesh.
+#[derive(Debug, Clone, Serialize)]
+pub struct BuildingVerdict {
+    pub vertices: usize,
+    pub triangles: usize,
+    /// V − E + F of the whole mesh (2 for a closed genus-0 surface).
+    pub euler_characteristic: i64,
+    pub boundary_edges: usize,
+    pub boundary_loops: usize,
+    /// Every corner solved, every edge swept, every face interior built, and the mesh is
+    /// a closed 2-manifold with χ = 2 passing every other check of the validator.
+    pub closed_manifold: bool,
+    pub ok: bool,
+    /// The validator's failures other than its one-disc checks (`euler_characteristic`,
+    /// `boundary_loops`, which a corner solution needs and a building does not).
+    pub failures: Vec<Failure>,
+}
+
+#[derive(Debug, Clone, Serialize)]
+pub struct BuildingSolved {
+    pub assign: Vec<EdgeAssign>,
+    pub corners: Vec<CornerOutcome>,
+    /// Edges not swept and faces not built, with the reason.
+    pub messages: Vec<String>,
+    #[serde(skip)]
+    pub mesh: Mesh,
+    pub roles: Vec<PieceRole>,
+    #[serde(skip)]
+    pub report: Report,
+    pub verdict: BuildingVerdict,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BuildingError {
+    #[error("{file}: the model has no corner (no point where three or more sharp edges meet): there is nothing to solve")]
+    NoCorners { file: String },
+}
+
+/// Solve a building: its skeleton (extracted by the caller) and configuration. Every
+/// corner that can be solved is; the rest are named in `corners` and `messages`.
+pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str) -> Result<BuildingSolved, BuildingError> {
+    if b.corners.is_empty() {
+        return Err(BuildingError::NoCorners { file: file.into() });
+    }
+    let assign = corners::effective_assignment(config, &default_assignment(b));
+    let (solved, outcomes) = corners::solve_corners(b, config, &assign, file);
+    let stitched = stitch::stitch(b, &solved);
+    let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
+    let failures: Vec<Failure> = report
+        .failures
+        .iter()
+        .filter(|f| !matches!(f, Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }))
+        .cloned()
+        .collect();
+    let all_solved = outcomes.iter().all(|o| o.solved) && stitched.messages.is_empty();
+    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 && failures.is_empty();
+    let verdict = BuildingVerdict {
+        vertices: report.vertices,
+        triangles: report.triangles,
+        euler_characteristic: report.disc.euler_characteristic,
+        boundary_edges: report.manifold.boundary_edges,
+        boundary_loops: report.disc.boundary_loops,
+        closed_manifold: closed,
+        ok: closed && all_solved,
+        failures,
+    };
+    Ok(BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict })
+}

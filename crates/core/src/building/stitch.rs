@@ -1,0 +1,281 @@
+//! Edge sweeps and face interiors between the corner solutions, stitched into one mesh
+//! (issue 10, step 3). No new vertex is made: every strip and face polygon runs through
+//! the corners' boundary vertices, so sharing vertices is by construction
+//! (docs/ALGORITHM.md, "The building").
+
+use std::collections::BTreeSet;
+
+use glam::DVec3;
+use serde::Serialize;
+
+use super::corners::SolvedCorner;
+use crate::contract::PieceKind;
+use crate::skeleton::extract::BuildingSkeleton;
+use crate::solution::{Mesh, MeshPiece};
+
+/// What a piece of the building mesh is (parallel to `Mesh::pieces`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(tag = "role", rename_all = "snake_case")]
+pub enum PieceRole {
+    Corner { corner: u32 },
+    EdgeSweep { edge: u32 },
+    FaceInterior { face: u32 },
+}
+
+/// The boundary of one corner solution, in the expected order (face 0 left → right, …).
+struct Ring {
+    ids: Vec<u32>,
+    /// Per normalised face j: ring positions of its plain run's ends and its height.
+    runs: Vec<Option<(usize, usize, f64)>>,
+    is_key: Vec<bool>,
+}
+
+pub struct Stitched {
+    pub mesh: Mesh,
+    pub roles: Vec<PieceRole>,
+    pub messages: Vec<String>,
+}
+
+fn newell(points: &[DVec3]) -> DVec3 {
+    let mut n = DVec3::ZERO;
+    for k in 0..points.len() {
+        let (a, b) = (points[k], points[(k + 1) % points.len()]);
+        n += DVec3::new((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+    n
+}
+
+fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String> {
+    let mesh = &corner.solved.mesh;
+    let loops = crate::solution::topology::boundary_loops(&mesh.triangles);
+    let [ring] = loops.as_slice() else { return Err(format!("{} boundary loops, expected 1", loops.len())) };
+    let skeleton = &corner.solved.composition.skeleton;
+    let find = |p: DVec3, ring: &[u32]| -> Option<usize> {
+        ring.iter().position(|&v| (mesh.positions[v as usize] - p).length() <= 100.0 * tol)
+    };
+    let mut ring = ring.clone();
+    let mut faces = corner.solved.log.initial.clone();
+    faces.sort_by_key(|c| c.face);
+    let first = faces.first().ok_or("no collections")?;
+    let frame0 = skeleton.face_frame(first.face as usize);
+    let pts: Vec<DVec3> = first.vertices.iter().map(|v| frame0.point(first.s, *v)).collect();
+    let (Some(a), Some(b)) = (find(pts[0], &ring), pts.last().and_then(|p| find(*p, &ring))) else {
+        return Err("face 0's joint points are not on the boundary".into());
+    };
+    // Expected order runs face 0 from left to right; follow the ring that way.
+    let m = ring.len();
+    if (b + m - a) % m > m / 2 {
+        ring.reverse();
+    }
+    let m = ring.len();
+    let mut is_key = vec![false; m];
+    let mut runs = Vec::new();
+    for c in &faces {
+        let frame = skeleton.face_frame(c.face as usize);
+        let mut pos = Vec::new();
+        for v in &c.vertices {
+            let k = find(frame.point(c.s, *v), &ring).ok_or(format!("face {}: a section vertex is not on the boundary", c.face))?;
+            is_key[k] = true;
+            pos.push(k);
+        }
+        // The plain run: the longest horizontal feature (the joined free ends, §6.3).
+        let mut best: Option<(usize, f64)> = None;
+        for k in 0..c.vertices.len().saturating_sub(1) {
+            let (p, q) = (c.vertices[k], c.vertices[k + 1]);
+            let len = q.x - p.x;
+            if (q.y - p.y).abs() <= tol && len > tol && best.is_none_or(|(_, l)| len > l) {
+                best = Some((k, len));
+            }
+        }
+        runs.push(best.map(|(k, _)| (pos[k], pos[k + 1], c.vertices[k].y)));
+    }
+    Ok(Ring { ids: ring.iter().map(|v| v + offset).collect(), runs, is_key })
+}
+
+/// Ring positions from a to b going forward (both included).
+fn range(m: usize, a: usize, b: usize) -> Vec<usize> {
+    let mut out = vec![a];
+    let mut k = a;
+    while k != b {
+        k = (k + 1) % m;
+        out.push(k);
+    }
+    out
+}
+
+struct Builder<'a> {
+    mesh: Mesh,
+    roles: Vec<PieceRole>,
+    corner_boundary: BTreeSet<(u32, u32)>,
+    tol: f64,
+    _b: &'a BuildingSkeleton,
+}
+
+impl Builder<'_> {
+    /// Add a planar polygon of existing vertices, oriented against the corner boundaries
+    /// it shares an edge with, triangulated in its own plane.
+    fn polygon(&mut self, mut ids: Vec<u32>, role: PieceRole) -> Result<(), String> {
+        ids.dedup();
+        while ids.len() > 1 && ids.first() == ids.last() {
+            ids.pop();
+        }
+        if ids.len() < 3 {
+            return Ok(());
+        }
+        let m = ids.len();
+        let same = (0..m).any(|k| self.corner_boundary.contains(&(ids[k], ids[(k + 1) % m])));
+        if same {
+            ids.reverse();
+        }
+        let pts: Vec<DVec3> = ids.iter().map(|&v| self.mesh.positions[v as usize]).collect();
+        let normal = newell(&pts);
+        if normal.length() <= self.tol * self.tol {
+            return Ok(()); // collapsed to a segment (a seam strip of zero width)
+        }
+        let n = normal.normalize();
+        let tris = crate::solution::triangulate_polygon(&pts, n, self.tol)?;
+        let piece = self.mesh.pieces.len() as u32;
+        let offset = pts.iter().map(|p| p.dot(n)).sum::<f64>() / pts.len() as f64;
+        let (owner_edge, face) = match role {
+            PieceRole::EdgeSweep { edge } => (Some(edge), None),
+            PieceRole::FaceInterior { face } => (None, Some(face)),
+            PieceRole::Corner { .. } => (None, None),
+        };
+        self.mesh.pieces.push(MeshPiece { kind: PieceKind::FeatureSweep, owner_edge, face, step: 0, feature: None, normal: n, offset });
+        self.roles.push(role);
+        for [a, b, c] in tris {
+            let t = [ids[a], ids[b], ids[c]];
+            let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
+            self.mesh.triangles.push(if cross.dot(n) >= 0.0 { t } else { [t[0], t[2], t[1]] });
+            self.mesh.triangle_piece.push(piece);
+        }
+        Ok(())
+    }
+}
+
+/// Put the corner meshes together and span the edge sweeps and face interiors between them.
+pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
+    let tol = crate::solution::weld_tolerance(b.size);
+    let mut builder = Builder { mesh: Mesh::default(), roles: Vec::new(), corner_boundary: BTreeSet::new(), tol, _b: b };
+    let mut messages = Vec::new();
+    let mut rings: Vec<Option<Ring>> = Vec::new();
+    for c in corners {
+        let offset = builder.mesh.positions.len() as u32;
+        let m = &c.solved.mesh;
+        let piece0 = builder.mesh.pieces.len() as u32;
+        builder.mesh.positions.extend(m.positions.iter().copied());
+        builder.mesh.pieces.extend(m.pieces.iter().cloned());
+        builder.roles.extend(m.pieces.iter().map(|_| PieceRole::Corner { corner: c.corner }));
+        builder.mesh.triangles.extend(m.triangles.iter().map(|t| t.map(|v| v + offset)));
+        builder.mesh.triangle_piece.extend(m.triangle_piece.iter().map(|p| p + piece0));
+        for uses in crate::solution::topology::edge_uses(&m.triangles).values() {
+            if let [(u, v, _)] = uses.as_slice() {
+                builder.corner_boundary.insert((u + offset, v + offset));
+            }
+        }
+        match ring_of(c, offset, crate::solution::weld_tolerance(m.size_about(c.solved.composition.skeleton.top))) {
+            Ok(r) => rings.push(Some(r)),
+            Err(e) => {
+                messages.push(format!("corner {}: its boundary cannot be followed: {e}", c.corner));
+                rings.push(None);
+            }
+        }
+    }
+    let at = |corner: u32| corners.iter().position(|c| c.corner == corner);
+    for (ei, e) in b.edges.iter().enumerate() {
+        if let Err(m) = edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
+            messages.push(format!("edge {ei} (corners {:?}): {m}", e.corners));
+        }
+    }
+    for fi in 0..b.faces.len() {
+        if let Err(m) = face_interior(&mut builder, b, corners, &rings, fi as u32, &at) {
+            messages.push(format!("face {fi}: {m}"));
+        }
+    }
+    Stitched { mesh: builder.mesh, roles: builder.roles, messages }
+}
+
+/// A corner's section of an edge: vertex ids, which are key points, the face it starts in.
+type Chain = (Vec<u32>, Vec<bool>, Option<u32>);
+
+type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
+
+fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], ei: u32, at: &At) -> Result<(), String> {
+    let e = &b.edges[ei as usize];
+    let [Some(ca), Some(cb)] = e.corners else { return Err("an end of the edge is no corner: not swept (not implemented yet)".into()) };
+    let (Some(ka), Some(kb)) = (at(ca), at(cb)) else { return Err("a corner of the edge was not solved: not swept".into()) };
+    let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else { return Err("a corner's boundary is unknown: not swept".into()) };
+    let chain = |c: &SolvedCorner, r: &Ring| -> Result<Chain, String> {
+        let n = c.edges.len();
+        let i = c.edges.iter().position(|&x| x == ei).ok_or("the corner does not list the edge")?;
+        let before = (i + n - 1) % n;
+        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else { return Err(format!("corner {}: a face has no plain part", c.corner)) };
+        let pos = range(r.ids.len(), rb.1, ra.0);
+        Ok((pos.iter().map(|&k| r.ids[k]).collect(), pos.iter().map(|&k| r.is_key[k]).collect(), c.faces[before]))
+    };
+    let (va, key_a, from_a) = chain(&corners[ka], ra)?;
+    let (mut vb, mut key_b, from_b) = chain(&corners[kb], rb)?;
+    if from_a != from_b {
+        vb.reverse();
+        key_b.reverse();
+    }
+    let ka_pos: Vec<usize> = (0..va.len()).filter(|&k| key_a[k]).collect();
+    let kb_pos: Vec<usize> = (0..vb.len()).filter(|&k| key_b[k]).collect();
+    if ka_pos.len() != kb_pos.len() {
+        return Err(format!(
+            "the detail's sections at its corners differ ({} points at corner {ca}, {} at corner {cb}): the corners' joins changed it; not swept (not implemented yet)",
+            ka_pos.len(),
+            kb_pos.len()
+        ));
+    }
+    let dir = (e.end - e.start).normalize_or_zero();
+    let p = |v: u32| builder.mesh.positions[v as usize];
+    let is_seam = |x: DVec3, y: DVec3| (y - x).cross(dir).length() <= 1e-6 * (y - x).length().max(builder.tol);
+    let segs = ka_pos.len().saturating_sub(1);
+    let seam: Vec<bool> = (0..segs).map(|t| is_seam(p(va[ka_pos[t]]), p(va[ka_pos[t + 1]])) || is_seam(p(vb[kb_pos[t]]), p(vb[kb_pos[t + 1]]))).collect();
+    let mut start = 0;
+    for t in 1..=segs {
+        let cut = t == segs || !(seam[t - 1] || seam[t]);
+        if cut {
+            let mut ids: Vec<u32> = va[ka_pos[start]..=ka_pos[t]].to_vec();
+            ids.extend(vb[kb_pos[start]..=kb_pos[t]].iter().rev());
+            builder.polygon(ids, PieceRole::EdgeSweep { edge: ei })?;
+            start = t;
+        }
+    }
+    Ok(())
+}
+
+fn face_interior(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<(), String> {
+    let Some(list) = b.faces[fi as usize].corners.as_ref() else { return Err("no corner polygon: its interior is not built (not implemented yet)".into()) };
+    let Some(&first) = list.first() else { return Err("no corners".into()) };
+    let mut ids = Vec::new();
+    let mut height: Option<f64> = None;
+    let mut corner = first;
+    for _ in 0..list.len() {
+        let k = at(corner).ok_or(format!("corner {corner} was not solved: not built"))?;
+        let c = &corners[k];
+        let r = rings[k].as_ref().ok_or(format!("corner {corner}'s boundary is unknown"))?;
+        let j = c.faces.iter().position(|f| *f == Some(fi)).ok_or(format!("corner {corner} does not list the face"))?;
+        let (s, t, h) = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        if let Some(h0) = height {
+            if (h - h0).abs() > 100.0 * builder.tol {
+                return Err(format!("its free ends lie at different heights ({h0:.4} m and {h:.4} m at corner {corner}): a non-planar face interior is not implemented yet"));
+            }
+        }
+        height = Some(h);
+        ids.extend(range(r.ids.len(), s, t).iter().map(|&x| r.ids[x]));
+        let n = c.edges.len();
+        let edge = c.edges[(j + 1) % n];
+        let ends = b.edges[edge as usize].corners;
+        corner = match ends {
+            [Some(x), Some(y)] if x == corner => y,
+            [Some(x), Some(y)] if y == corner => x,
+            _ => return Err(format!("edge {edge} does not end in two corners")),
+        };
+        if corner == first {
+            return builder.polygon(ids, PieceRole::FaceInterior { face: fi });
+        }
+    }
+    Err("walking its corners did not come back to the first one".into())
+}
