@@ -78,18 +78,43 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
             is_key[k] = true;
             pos.push(k);
         }
-        // The plain run: the longest horizontal feature (the joined free ends, §6.3).
-        let mut best: Option<(usize, f64)> = None;
-        for k in 0..c.vertices.len().saturating_sub(1) {
-            let (p, q) = (c.vertices[k], c.vertices[k + 1]);
-            let len = q.x - p.x;
-            if (q.y - p.y).abs() <= tol && len > tol && best.is_none_or(|(_, l)| len > l) {
-                best = Some((k, len));
-            }
-        }
-        runs.push(best.map(|(k, _)| (pos[k], pos[k + 1], c.vertices[k].y)));
+        runs.push(plain_run(c, skeleton.n(), tol).map(|(k0, k1, h)| (pos[k0], pos[k1], h)));
     }
     Ok(Ring { ids: ring.iter().map(|v| v + offset).collect(), runs, is_key })
+}
+
+/// The plain run of a face's section (vertex indices of its ends, and its height): the
+/// free ends of its two edges' details where the join (§6.3) made them one horizontal
+/// feature — the features at the change of owner from the left edge to the right edge.
+/// None when they are not horizontal at one height (the join intersected them or put a
+/// step between them: no plane face interior can start there).
+fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Option<(usize, usize, f64)> {
+    let v = &c.vertices;
+    if v.len() != c.features.len() + 1 {
+        return None;
+    }
+    let right = (c.face as usize + 1) % n;
+    let t = c.features.iter().position(|f| f.owner_edge as usize == right).unwrap_or(c.features.len());
+    let flat = |k: usize| (v[k + 1].y - v[k].y).abs() <= tol && v[k + 1].x - v[k].x > tol;
+    let cand: Vec<usize> = [t.checked_sub(1), Some(t).filter(|&t| t < c.features.len())].into_iter().flatten().collect();
+    match cand.as_slice() {
+        [a, b] if flat(*a) && flat(*b) && (v[*a].y - v[*b].y).abs() <= tol => Some((*a, *b + 1, v[*a].y)),
+        [a, b] => {
+            // Merged free ends are one feature with the longer one's owner: the other
+            // candidate belongs to the detail proper; when both are flat (at different
+            // heights) the longer one is taken.
+            let len = |k: usize| v[k + 1].x - v[k].x;
+            let pick = match (flat(*a), flat(*b)) {
+                (true, false) => Some(*a),
+                (false, true) => Some(*b),
+                (true, true) => Some(if len(*a) >= len(*b) { *a } else { *b }),
+                (false, false) => None,
+            };
+            pick.map(|k| (k, k + 1, v[k].y))
+        }
+        [a] if flat(*a) => Some((*a, *a + 1, v[*a].y)),
+        _ => None,
+    }
 }
 
 /// Ring positions from a to b going forward (both included).
@@ -219,31 +244,51 @@ fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorn
         vb.reverse();
         key_b.reverse();
     }
-    let ka_pos: Vec<usize> = (0..va.len()).filter(|&k| key_a[k]).collect();
-    let kb_pos: Vec<usize> = (0..vb.len()).filter(|&k| key_b[k]).collect();
-    if ka_pos.len() != kb_pos.len() {
+    let dir = (e.end - e.start).normalize_or_zero();
+    let tol = builder.tol;
+    let positions = &builder.mesh.positions;
+    let ua = units(&va, &key_a, positions, dir, tol);
+    let ub = units(&vb, &key_b, positions, dir, tol);
+    if ua.len() != ub.len() {
         return Err(format!(
             "the detail's sections at its corners differ ({} points at corner {ca}, {} at corner {cb}): the corners' joins changed it; not swept (not implemented yet)",
-            ka_pos.len(),
-            kb_pos.len()
+            ua.len(),
+            ub.len()
         ));
     }
-    let dir = (e.end - e.start).normalize_or_zero();
-    let p = |v: u32| builder.mesh.positions[v as usize];
-    let is_seam = |x: DVec3, y: DVec3| (y - x).cross(dir).length() <= 1e-6 * (y - x).length().max(builder.tol);
-    let segs = ka_pos.len().saturating_sub(1);
-    let seam: Vec<bool> = (0..segs).map(|t| is_seam(p(va[ka_pos[t]]), p(va[ka_pos[t + 1]])) || is_seam(p(vb[kb_pos[t]]), p(vb[kb_pos[t + 1]]))).collect();
-    let mut start = 0;
-    for t in 1..=segs {
-        let cut = t == segs || !(seam[t - 1] || seam[t]);
-        if cut {
-            let mut ids: Vec<u32> = va[ka_pos[start]..=ka_pos[t]].to_vec();
-            ids.extend(vb[kb_pos[start]..=kb_pos[t]].iter().rev());
-            builder.polygon(ids, PieceRole::EdgeSweep { edge: ei })?;
-            start = t;
-        }
+    // One planar polygon per detail segment: from unit u's first point to unit u+1's
+    // first point (the last one to its last point), a seam (points on one line parallel
+    // to the edge: the two faces' sections of the bisector crossing) going with the
+    // segment after it (its line lies in that segment's sweep plane).
+    let m = ua.len();
+    for u in 0..m.saturating_sub(1) {
+        let end = |w: &[(usize, usize)]| if u + 2 == m { w[u + 1].1 } else { w[u + 1].0 };
+        let mut ids: Vec<u32> = va[ua[u].0..=end(&ua)].to_vec();
+        ids.extend(vb[ub[u].0..=end(&ub)].iter().rev());
+        builder.polygon(ids, PieceRole::EdgeSweep { edge: ei })?;
     }
     Ok(())
+}
+
+/// The key points of a corner's section of an edge grouped into units: consecutive key
+/// points on one line parallel to the edge (a seam segment, §6.2: the two faces' joint
+/// points) are one unit. Each unit is (first, last) index into the chain.
+fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    for k in (0..chain.len()).filter(|&k| key[k]) {
+        let p = positions[chain[k] as usize];
+        match out.last_mut() {
+            Some(last) if {
+                let q = positions[chain[last.1] as usize];
+                (p - q).cross(dir).length() <= 1e-6 * (p - q).length().max(tol)
+            } =>
+            {
+                last.1 = k
+            }
+            _ => out.push((k, k)),
+        }
+    }
+    out
 }
 
 fn face_interior(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<(), String> {

@@ -1,0 +1,71 @@
+//! Clear messages for what a building cannot give: a model without corners, an edge too
+//! short for its corners' details; the rest of the building still comes out.
+
+use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, BuildingError, ModelRef};
+use cornerfold::config::DetailSource;
+use cornerfold::io::obj::{read_obj, Unit};
+use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+
+fn model(name: &str, unit: Unit) -> Result<BuildingSkeleton, String> {
+    let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
+    let bytes = std::fs::read(&path).unwrap();
+    let soup = read_obj(&bytes, &path, unit).unwrap();
+    extract(&soup, &ExtractOptions::default()).map_err(|e| e.to_string())
+}
+
+fn config() -> BuildingConfig {
+    BuildingConfig::new(ModelRef { model: "m.obj".into(), scale: None, tolerance: None })
+}
+
+#[test]
+fn a_model_without_corners_says_so() {
+    let e = model("sphere.obj", Unit::M).unwrap_err();
+    assert!(e.contains("no corner"), "{e}");
+    let mut b = model("box.obj", Unit::M).unwrap();
+    b.corners.clear();
+    let err = solve_building(&b, &config(), "empty.obj").unwrap_err();
+    assert_eq!(err, BuildingError::NoCorners { file: "empty.obj".into() });
+    assert!(err.to_string().contains("empty.obj: the model has no corner"));
+}
+
+#[test]
+fn an_edge_too_short_names_the_edge_and_the_lengths() {
+    // The box in centimetres: 0.10 × 0.08 × 0.06 m. The uniform layer's farthest point is
+    // (1.0, 0.2): d = 2·√1.04 = 2.0396 m, far above 0.45 × any edge.
+    let b = model("box.obj", Unit::Cm).unwrap();
+    let mut c = config();
+    c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
+    let s = solve_building(&b, &c, "box-cm.obj").unwrap();
+    assert_eq!(s.corners.len(), 8);
+    for o in &s.corners {
+        assert!(!o.solved);
+        let m = o.message.as_deref().unwrap();
+        assert!(m.contains(&format!("corner {}", o.corner)) && m.contains("too short") && m.contains("needs d = 2.0396"), "{m}");
+        let e = m.split("edge ").nth(1).and_then(|r| r.split(' ').next()).and_then(|k| k.parse::<usize>().ok()).unwrap();
+        assert!(m.contains(&format!("length {:.4} m", b.edges[e].length)), "{m}");
+    }
+    assert!(!s.verdict.ok);
+    assert_eq!(s.mesh.triangles.len(), 0);
+}
+
+#[test]
+fn a_re_entrant_edge_is_named_and_the_rest_is_built() {
+    let b = model("l-shape.obj", Unit::M).unwrap();
+    let mut c = config();
+    c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
+    for a in c.assign.iter_mut() {
+        if !b.edges[a.edge as usize].convex {
+            a.detail = None;
+            a.reason = Some("re-entrant edge: not supported yet".into());
+        }
+    }
+    let s = solve_building(&b, &c, "l-shape.obj").unwrap();
+    let failed: Vec<_> = s.corners.iter().filter(|o| !o.solved).collect();
+    assert!(!failed.is_empty());
+    for o in &failed {
+        assert!(o.message.as_deref().is_some_and(|m| m.contains("re-entrant")), "{o:?}");
+    }
+    assert!(s.corners.iter().any(|o| o.solved));
+    assert!(!s.mesh.triangles.is_empty());
+    assert!(!s.verdict.ok);
+}
