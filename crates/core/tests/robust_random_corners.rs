@@ -1,0 +1,286 @@
+//! Robustness property test (issue 7): random corner skeletons (3–8 edges, face angles
+//! 5°–175°, convex and with re-entrant edges) × random library assignments (random
+//! mirror) × random T, α and score field through `solve_config`. Every case must end in
+//! either a mesh whose validator report passes (finite coordinates, valid indices) or a
+//! typed error — never a panic, never a hang, never an invalid mesh returned as Ok.
+//!
+//! Fixed seed, a small PRNG written here (no new crate). `CORNERFOLD_SOAK=N` runs N cases
+//! instead of the default (`npm run soak` runs 100,000). `CORNERFOLD_ROBUST_REPORT=path`
+//! writes the typed-error share and reasons as Markdown (docs/ROBUSTNESS.md quotes it).
+
+use std::collections::BTreeMap;
+use std::panic::{catch_unwind, AssertUnwindSafe};
+use std::time::{Duration, Instant};
+
+use cornerfold::config::{
+    AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ExplicitSkeleton, MirroredAssign, Params, ScoreField,
+    SkeletonSpec, CORNER_FORMAT,
+};
+use cornerfold::detail::LIBRARY_NAMES;
+use cornerfold::{solve_config, ErrorKind};
+
+/// Default number of random corners in `cargo test`.
+const DEFAULT_CASES: usize = 2_000;
+/// A single solve slower than this is reported as a (near-)hang.
+const SLOW_CASE: Duration = Duration::from_secs(10);
+
+/// xorshift64* — enough for test inputs, deterministic across platforms.
+struct Rng(u64);
+
+impl Rng {
+    fn new(seed: u64) -> Rng {
+        Rng(seed.max(1))
+    }
+    fn next_u64(&mut self) -> u64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        self.0.wrapping_mul(0x2545_F491_4F6C_DD1D)
+    }
+    fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.unit()
+    }
+    fn pick(&mut self, n: usize) -> usize {
+        (self.next_u64() % n as u64) as usize
+    }
+    fn chance(&mut self, p: f64) -> bool {
+        self.unit() < p
+    }
+}
+
+fn angle_between(a: [f64; 3], b: [f64; 3]) -> f64 {
+    let dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let la = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    let lb = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt();
+    (dot / (la * lb)).clamp(-1.0, 1.0).acos()
+}
+
+/// Random edge directions around a top, in cyclic order; face angles (between
+/// consecutive edges) in 5°–175°. A share of the corners get an edge pulled inward or
+/// upward so that re-entrant edges occur.
+fn random_edges(rng: &mut Rng) -> Vec<[f64; 3]> {
+    loop {
+        let n = 3 + rng.pick(6);
+        let mut steps: Vec<f64> = (0..n).map(|_| rng.range(0.2, 1.0)).collect();
+        let sum: f64 = steps.iter().sum();
+        steps.iter_mut().for_each(|s| *s *= std::f64::consts::TAU / sum);
+        let reentrant = rng.chance(0.35);
+        let mut azimuth = rng.range(0.0, std::f64::consts::TAU);
+        let mut edges = Vec::with_capacity(n);
+        for s in &steps {
+            let mut elevation = rng.range(0.05, 1.5);
+            let mut radial = 1.0;
+            if reentrant && rng.chance(0.3) {
+                // an edge nearer the vertical axis or pointing up bends its faces inward
+                elevation = rng.range(-0.6, 1.5);
+                radial = rng.range(0.2, 1.0);
+            }
+            let (c, sn) = (elevation.cos() * radial, -elevation.sin());
+            edges.push([azimuth.cos() * c, azimuth.sin() * c, sn]);
+            azimuth += s;
+        }
+        let ok = (0..n).all(|i| {
+            let a = angle_between(edges[i], edges[(i + 1) % n]).to_degrees();
+            (5.0..=175.0).contains(&a)
+        });
+        if ok {
+            return edges;
+        }
+    }
+}
+
+fn random_config(rng: &mut Rng) -> CornerConfig {
+    let edges = random_edges(rng);
+    let top = [rng.range(-10.0, 10.0), rng.range(-10.0, 10.0), rng.range(-10.0, 10.0)];
+    let n = edges.len();
+    // 1–3 library details, each edge picks one by index or by name, maybe mirrored
+    let k = 1 + rng.pick(3);
+    let details: Vec<DetailSource> =
+        (0..k).map(|_| DetailSource::Library(format!("library:{}", LIBRARY_NAMES[rng.pick(LIBRARY_NAMES.len())]))).collect();
+    let assign = (0..n)
+        .map(|_| {
+            let d = rng.pick(k);
+            match rng.pick(3) {
+                0 => AssignRef::Index(d as u32),
+                1 => match &details[d] {
+                    DetailSource::Library(name) => AssignRef::Name(name.clone()),
+                    DetailSource::Embedded(_) => AssignRef::Index(d as u32),
+                },
+                _ => AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(d as u32), mirror: rng.chance(0.5) }),
+            }
+        })
+        .collect();
+    let score_field = [ScoreField::SumOfSquares, ScoreField::XTimesYSquared, ScoreField::XPlusYSquared, ScoreField::X][rng.pick(4)];
+    let params = Params {
+        t: rng.range(0.001, 0.1),
+        alpha_deg: rng.range(1.0, 60.0),
+        score_field,
+        d: if rng.chance(0.2) { Some(rng.range(0.2, 3.0)) } else { None },
+        cap: if rng.chance(0.5) { CapStyle::Extend } else { CapStyle::Fan },
+    };
+    CornerConfig {
+        format: CORNER_FORMAT.into(),
+        skeleton: SkeletonSpec::Explicit(ExplicitSkeleton { top, edges }),
+        details,
+        assign,
+        params,
+        step: None,
+    }
+}
+
+/// A reason with its numbers blanked, so that errors of one kind group together.
+fn reason(message: &str) -> String {
+    let mut out = String::new();
+    let mut in_number = false;
+    for c in message.chars() {
+        if c.is_ascii_digit() || (in_number && (c == '.' || c == '-' || c == 'e')) {
+            if !in_number {
+                out.push('#');
+            }
+            in_number = true;
+        } else {
+            in_number = false;
+            out.push(c);
+        }
+    }
+    // the place before the first ": " is the file name (always "random.json" here)
+    let body = out.strip_prefix("random.json: ").unwrap_or(&out);
+    let trimmed: String = body.chars().take(110).collect();
+    trimmed.replace('|', "/")
+}
+
+#[derive(Default)]
+struct Tally {
+    cases: usize,
+    solved: usize,
+    typed: BTreeMap<String, usize>,
+    by_kind: BTreeMap<String, usize>,
+    failures: Vec<String>,
+    internal: Vec<String>,
+    slowest: Duration,
+}
+
+/// One case: what went wrong, if anything (a panic, a hang, an invalid Ok, an Internal).
+fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
+    let start = Instant::now();
+    let outcome = catch_unwind(AssertUnwindSafe(|| solve_config(config, "random.json")));
+    let took = start.elapsed();
+    tally.slowest = tally.slowest.max(took);
+    tally.cases += 1;
+    let json = || serde_json::to_string(config).unwrap_or_default();
+    if took > SLOW_CASE {
+        tally.failures.push(format!("case {case}: took {took:?} (hang?): {}", json()));
+    }
+    match outcome {
+        Err(panic) => {
+            let what = panic
+                .downcast_ref::<&str>()
+                .map(|s| s.to_string())
+                .or_else(|| panic.downcast_ref::<String>().cloned())
+                .unwrap_or_else(|| "non-string panic".into());
+            tally.failures.push(format!("case {case}: PANIC {what}: {}", json()));
+        }
+        Ok(Ok(solved)) => {
+            let mesh = &solved.mesh;
+            let finite = mesh.positions.iter().all(|p| p.is_finite());
+            let indices = mesh.triangles.iter().flatten().all(|&v| (v as usize) < mesh.positions.len());
+            if !solved.report.ok() || !finite || !indices || mesh.triangles.is_empty() {
+                tally.failures.push(format!(
+                    "case {case}: Ok but invalid (report ok {}, finite {finite}, indices {indices}, {} triangles): {}",
+                    solved.report.ok(),
+                    mesh.triangles.len(),
+                    json()
+                ));
+            } else {
+                tally.solved += 1;
+            }
+        }
+        Ok(Err(e)) => {
+            let kind = e.kind();
+            *tally.by_kind.entry(format!("{kind:?}")).or_default() += 1;
+            if kind == ErrorKind::Internal {
+                // A mesh the validator rejected (`Invalid`) or an internal invariant of
+                // the engine: typed, never shown as a result, but a bug of the engine.
+                // Counted and listed; `random_corners_have_no_internal_errors` (ignored)
+                // holds the stricter bar until the contraction engine meets it.
+                tally.internal.push(format!("case {case}: {e}: {}", json()));
+            }
+            *tally.typed.entry(format!("{kind:?}: {}", reason(&e.to_string()))).or_default() += 1;
+        }
+    }
+}
+
+fn markdown(t: &Tally, seed: u64) -> String {
+    let typed: usize = t.typed.values().sum();
+    let pct = |x: usize| 100.0 * x as f64 / t.cases.max(1) as f64;
+    let mut s = format!(
+        "Seed `{seed:#x}`, {} random corners: {} solved and validated ({:.1} %), {} typed errors ({:.1} %), \
+         {} failures (panic, hang, NaN or invalid mesh returned as Ok); slowest case {:.2} s (debug build).\n\n",
+        t.cases,
+        t.solved,
+        pct(t.solved),
+        typed,
+        pct(typed),
+        t.failures.len(),
+        t.slowest.as_secs_f64()
+    );
+    s += "| kind | corners | share |\n|---|---:|---:|\n";
+    for (k, n) in &t.by_kind {
+        s += &format!("| {k} | {n} | {:.1} % |\n", pct(*n));
+    }
+    s += "\nMost common reasons (numbers blanked as `#`):\n\n| corners | reason |\n|---:|---|\n";
+    let mut reasons: Vec<_> = t.typed.iter().collect();
+    reasons.sort_by(|a, b| b.1.cmp(a.1).then(a.0.cmp(b.0)));
+    for (r, n) in reasons.iter().take(12) {
+        s += &format!("| {n} | {r} |\n");
+    }
+    s
+}
+
+fn run_all() -> (Tally, u64, usize) {
+    let cases = std::env::var("CORNERFOLD_SOAK").ok().and_then(|v| v.parse().ok()).unwrap_or(DEFAULT_CASES);
+    let seed = 0x7_C0A2_EE25;
+    let mut rng = Rng::new(seed);
+    let mut tally = Tally::default();
+    // Panics are caught per case; keep their messages off stderr except the summary.
+    let hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(|_| {}));
+    for case in 0..cases {
+        let config = random_config(&mut rng);
+        run_case(case, &config, &mut tally);
+    }
+    std::panic::set_hook(hook);
+    (tally, seed, cases)
+}
+
+#[test]
+fn random_corners_solve_or_fail_typed() {
+    let (tally, seed, cases) = run_all();
+    let report = markdown(&tally, seed);
+    eprintln!("{report}");
+    if let Ok(path) = std::env::var("CORNERFOLD_ROBUST_REPORT") {
+        std::fs::write(&path, &report).expect("write the robustness report");
+    }
+    assert_eq!(tally.cases, cases);
+    assert!(
+        tally.failures.is_empty(),
+        "{} of {cases} random corners failed:\n{}",
+        tally.failures.len(),
+        tally.failures.iter().take(20).cloned().collect::<Vec<_>>().join("\n")
+    );
+}
+
+#[test]
+#[ignore = "contraction engine (issue owner `contract`/`solution`): ~12 % of random corners end in a typed Internal error (validator-rejected mesh); run with --ignored to list them"]
+fn random_corners_have_no_internal_errors() {
+    let (tally, _, cases) = run_all();
+    assert!(
+        tally.internal.is_empty(),
+        "{} of {cases} random corners end in an Internal error:\n{}",
+        tally.internal.len(),
+        tally.internal.iter().take(20).cloned().collect::<Vec<_>>().join("\n")
+    );
+}

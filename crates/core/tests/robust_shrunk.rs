@@ -1,0 +1,57 @@
+//! Literal corners found by `robust_random_corners` (seed 0x7c0a2ee25), kept as named
+//! cases. Each must end typed (never a panic, never an invalid mesh as Ok); the stricter
+//! bar — a validated mesh or a BadInput/Unsolvable/NotImplemented error, not Internal — is
+//! `#[ignore]`d until the contraction engine meets it (listed in docs/ROBUSTNESS.md).
+
+use cornerfold::config::parse_corner_config;
+use cornerfold::{solve_config, ErrorKind};
+
+fn solve_kind(json: &str) -> Option<ErrorKind> {
+    let config = parse_corner_config(json.as_bytes(), "shrunk.json").expect("the literal parses");
+    match solve_config(&config, "shrunk.json") {
+        Ok(solved) => {
+            assert!(solved.report.ok(), "an Ok mesh passes the validator");
+            assert!(solved.mesh.positions.iter().all(|p| p.is_finite()), "finite coordinates");
+            None
+        }
+        Err(e) => Some(e.kind()),
+    }
+}
+
+/// Three edges, eave + insulated wall corner, fan cap: the validator finds crossing triangles.
+const SELF_INTERSECTION_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-3.065163575856462,-3.4729977454643635,7.421351107189018],"edges":[[0.35008081974100597,0.21190083472378482,-0.9124370969512521],[-0.4367587859746832,0.24977554164199728,-0.8642071173459334],[0.07327927719254472,-0.32018206369168745,-0.9445176513037067]]},"details":["library:eave","library:insulated-wall-corner"],"assign":[1,{"detail":0,"mirror":false},0],"params":{"T":0.012092055690273436,"alpha_deg":47.48092605006493,"score_field":"xy2","cap":"fan"}}"#;
+
+/// Three edges, eave + insulated wall corner: features below T/α that no §8 rule allows remain.
+const UNBUILDABLE_LEFT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-4.108329041005334,4.342288632166525,-4.019769190264104],"edges":[[-0.06845951830737182,0.7868099806909487,-0.613386785509952],[-0.9133359869381679,0.2300958005705876,-0.3359662148542072],[-0.1430415982982079,-0.8444130756212199,-0.5162418608328909]]},"details":["library:insulated-wall-corner","library:eave"],"assign":[{"detail":1,"mirror":false},0,{"detail":1,"mirror":false}],"params":{"T":0.09209538746910102,"alpha_deg":32.291960816446554,"score_field":"x","cap":"extend"}}"#;
+
+/// Five edges, parapet only: the solution's triangulation meets a non-simple polygon.
+const NON_SIMPLE_PIECE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.30601025044841,5.9230108674773945,1.404744188642649],"edges":[[-0.5339863633486776,-0.6114297216437645,-0.5839625495254664],[0.021597881625101213,-0.17005578641808797,-0.9851977268624983],[0.12305029901298488,-0.036630686739458046,-0.9917241636169861],[0.17275900372028274,0.981647625943118,-0.08076054181229558],[-0.8043799016668174,0.002119237408197858,-0.5941115068968861]]},"details":["library:parapet"],"assign":[0,0,"library:parapet","library:parapet",0],"params":{"T":0.02623914322658248,"alpha_deg":37.878929483163866,"score_field":"x","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 3] =
+    [("self_intersection_3", SELF_INTERSECTION_3), ("unbuildable_left_3", UNBUILDABLE_LEFT_3), ("non_simple_piece_5", NON_SIMPLE_PIECE_5)];
+
+#[test]
+fn shrunk_corners_end_typed_without_panic() {
+    for (name, json) in ALL {
+        let outcome = std::panic::catch_unwind(|| solve_kind(json));
+        assert!(outcome.is_ok(), "{name}: panicked");
+    }
+}
+
+#[test]
+#[ignore = "contraction engine: validator rejects the mesh (self-intersection) — owner `contract`"]
+fn self_intersection_3_is_not_internal() {
+    assert_ne!(solve_kind(SELF_INTERSECTION_3), Some(ErrorKind::Internal));
+}
+
+#[test]
+#[ignore = "contraction engine: unbuildable features left that no §8 rule allows — owner `contract`"]
+fn unbuildable_left_3_is_not_internal() {
+    assert_ne!(solve_kind(UNBUILDABLE_LEFT_3), Some(ErrorKind::Internal));
+}
+
+#[test]
+#[ignore = "solution: a piece polygon is not simple (no ear) — owner `solution`"]
+fn non_simple_piece_5_is_not_internal() {
+    assert_ne!(solve_kind(NON_SIMPLE_PIECE_5), Some(ErrorKind::Internal));
+}
