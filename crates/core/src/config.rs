@@ -186,6 +186,7 @@ impl ConfigError {
 
 /// Parse a configuration from bytes; `file` names it in errors.
 pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, ConfigError> {
+    crate::limits::check_config_bytes(bytes, file)?;
     // The version first: a document of another version may not even have our shape.
     if let Ok(serde_json::Value::Object(map)) = serde_json::from_slice::<serde_json::Value>(bytes) {
         match map.get("format") {
@@ -218,6 +219,7 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
             message: format!("expected \"{CORNER_FORMAT}\", found \"{}\"", config.format),
         });
     }
+    crate::limits::check_config_size(&config, file)?;
     Ok(config)
 }
 

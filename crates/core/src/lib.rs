@@ -23,6 +23,7 @@ pub mod config;
 pub mod io;
 pub mod pipeline;
 pub mod corpus;
+pub mod limits;
 
 pub use error::{ErrorKind, SolveError};
 pub use pipeline::{compose_config, solve_config, solve_config_unchecked, Solved};

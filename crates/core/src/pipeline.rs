@@ -25,6 +25,7 @@ pub struct Solved {
 /// `file` names the configuration in errors; places are `skeleton.edges[k]`,
 /// `details[k]…`, `assign[k]`, `params.…` with k as written in the file.
 pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, SolveError> {
+    crate::limits::check_config_size(config, file)?;
     config::validate_params(&config.params, file)?;
     let explicit = config.skeleton.explicit(file)?;
     if config.assign.len() != explicit.edges.len() {

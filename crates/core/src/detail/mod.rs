@@ -76,6 +76,7 @@ impl Default for Buildability {
 
 /// Parse a `cornerfold-detail/1` JSON document; `file` names it in errors.
 pub fn parse_detail_json(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
+    crate::limits::check_detail_bytes(bytes, file)?;
     let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
         file: file.into(),
         place: format!("line {}, column {}", e.line(), e.column()),
@@ -92,6 +93,7 @@ pub fn detail_from_json_value(value: &serde_json::Value, file: &str) -> Result<D
 /// Check a detail as read, make it regular (`classify::regularise`) and check what the
 /// later stages rely on. Every reader ends here.
 pub fn finish_detail(raw: Detail, file: &str) -> Result<Detail, DetailError> {
+    crate::limits::check_detail_size(&raw, file)?;
     check::check_theta(raw.theta_deg, file, "theta_deg")?;
     if raw.contours.is_empty() {
         return Err(DetailError::Invalid { file: file.into(), place: "contours".into(), message: "a detail needs at least one contour".into() });

@@ -1,0 +1,61 @@
+#!/usr/bin/env node
+// Bounded fuzz runs (issue 7): each cargo-fuzz target in fuzz/ for --seconds N (default 60),
+// on the committed seeds (fuzz/seeds/<target>) plus a working corpus (fuzz/corpus/<target>,
+// not committed). Installs cargo-fuzz if missing. Exits non-zero if any target crashes;
+// crashing inputs land in fuzz/artifacts/<target>/ — turn each into a named regression test.
+//
+//   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--jobs 1]
+//   npm run fuzz -- --seconds 600
+import { spawnSync } from "node:child_process";
+import { mkdirSync, readdirSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+
+const root = join(dirname(fileURLToPath(import.meta.url)), "..");
+const fuzzDir = join(root, "fuzz");
+const args = process.argv.slice(2);
+const opt = (name, dflt) => {
+  const i = args.indexOf(`--${name}`);
+  return i >= 0 && args[i + 1] !== undefined ? args[i + 1] : dflt;
+};
+const seconds = Number(opt("seconds", "60"));
+if (!Number.isFinite(seconds) || seconds <= 0) {
+  console.error("--seconds must be a positive number");
+  process.exit(2);
+}
+const all = readdirSync(join(fuzzDir, "fuzz_targets"))
+  .filter((f) => f.endsWith(".rs"))
+  .map((f) => f.slice(0, -3))
+  .sort();
+const only = opt("only", "");
+const targets = only ? only.split(",").filter((t) => all.includes(t)) : all;
+
+const have = spawnSync("cargo", ["+nightly", "fuzz", "--version"], { stdio: "ignore" });
+if (have.status !== 0) {
+  console.log("installing cargo-fuzz (cargo install cargo-fuzz) …");
+  const inst = spawnSync("cargo", ["install", "cargo-fuzz", "--locked"], { stdio: "inherit" });
+  if (inst.status !== 0) process.exit(inst.status ?? 1);
+}
+
+const results = [];
+for (const t of targets) {
+  const corpus = join(fuzzDir, "corpus", t);
+  mkdirSync(corpus, { recursive: true });
+  console.log(`\n== fuzz ${t} for ${seconds} s`);
+  const run = spawnSync(
+    "nice",
+    [
+      "cargo", "+nightly", "fuzz", "run", t, corpus, join(fuzzDir, "seeds", t), "--",
+      `-max_total_time=${seconds}`, "-max_len=65536", "-rss_limit_mb=2048", "-timeout=10", "-print_final_stats=1",
+    ],
+    { cwd: fuzzDir, stdio: ["ignore", "inherit", "pipe"], encoding: "utf8" },
+  );
+  const err = run.stderr ?? "";
+  process.stderr.write(err.split("\n").slice(-25).join("\n") + "\n");
+  const stat = (k) => (err.match(new RegExp(`stat::${k}:\\s+(\\d+)`)) ?? [])[1] ?? "?";
+  const cov = (err.match(/cov: (\d+) ft: (\d+)/g) ?? []).pop() ?? "cov: ?";
+  results.push({ target: t, ok: run.status === 0, runs: stat("number_of_executed_units"), cov });
+}
+console.log("\n| target | result | runs | coverage |\n|---|---|---:|---|");
+for (const r of results) console.log(`| ${r.target} | ${r.ok ? "no crash" : "CRASH (see fuzz/artifacts)"} | ${r.runs} | ${r.cov} |`);
+process.exit(results.every((r) => r.ok) ? 0 : 1);
