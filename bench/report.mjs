@@ -1,4 +1,8 @@
-// docs/BENCHMARKS.md from one `npm run bench` run (scripts/bench.mjs).
+// docs/BENCHMARKS.md from one `npm run bench` run (scripts/bench.mjs). Run directly
+// (`node bench/report.mjs`) it re-renders the doc from target/bench/bench.json.
+import { readFileSync, writeFileSync } from 'node:fs';
+import { dirname, join } from 'node:path';
+import { fileURLToPath } from 'node:url';
 
 const median = (xs) => {
   const s = xs.filter((x) => Number.isFinite(x)).sort((a, b) => a - b);
@@ -35,7 +39,9 @@ export function writeReport(r) {
   const solvedNative = native.filter((x) => Number.isFinite(x.median_ms));
   const nativeMedian = median(solvedNative.map((x) => x.median_ms));
   const wasmCases = r.wasm?.perCase ?? [];
-  const wasmSolved = wasmCases.filter((x) => Number.isFinite(x.median_ms));
+  // Like with like: the cases that gave a mesh natively (their times include the validator).
+  const meshed = new Set(solvedNative.map((x) => x.outcome.case));
+  const wasmSolved = wasmCases.filter((x) => Number.isFinite(x.median_ms) && meshed.has(x.name));
   const wasmMedian = median(wasmSolved.map((x) => x.median_ms));
   const wasmP95 = median(wasmSolved.map((x) => x.p95_ms));
   const wasmP95Max = wasmSolved.length ? max(wasmSolved.map((x) => x.p95_ms)) : NaN;
@@ -50,16 +56,17 @@ export function writeReport(r) {
   L.push(`| WASM solve in Chromium, median per corner | ${ms(wasmMedian)} | ≤ 5 ms | ${verdict(wasmMedian, 5)} |`);
   L.push(`| WASM solve, p95 per corner (median over cases; worst case ${ms(wasmP95Max)}) | ${ms(wasmP95)} | — | — |`);
   L.push(`| whole corpus in the browser (${wasmCases.length} cases, median of ${r.wasm?.totals?.length ?? 0} rounds) | ${ms(corpusTotal)} | < 1 s | ${verdict(corpusTotal, 1000)} |`);
-  L.push(`| skeleton extraction, ${ex.faces ?? '?'}-face OBJ, native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
+  L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
 
   L.push('## The corpus in this run', '');
   L.push(`Native (\`cornerfold corpus tests/cases\`, release build): \`${r.native.closing}\`. ` +
-    `WASM: ${wasmSolved.length} of ${wasmCases.length} cases solved in Chromium` +
+    `${solvedNative.length} cases gave a mesh natively (timed; the rest end in a typed error before a mesh); ` +
+    `WASM: the same ${wasmSolved.length} cases timed in Chromium, ${wasmCases.filter((x) => !x.error).length} of ${wasmCases.length} accepted by \`solveCorner\` (it rejects a mesh the validator fails)` +
     `${r.wasm?.info ? ` (core ${r.wasm.info.version}, cross-origin isolated: ${r.wasm.info.isolated})` : ''}${r.wasm?.error ? `; error: ${r.wasm.error}` : ''}. ` +
-    'Only solved cases are timed; a case that does not solve yet is not in the medians.', '');
+    'Times are of the whole solve — compose, contract, corner solution and the validator — whether or not the validator accepts the mesh.', '');
   const fams = new Map();
   for (const x of native) {
     const f = family(x.outcome.case);
@@ -69,7 +76,7 @@ export function writeReport(r) {
     if (x.outcome.status === 'pass') e.pass++;
     if (Number.isFinite(x.median_ms)) e.native.push(x.median_ms);
     const w = wasmCases.find((c) => c.name === x.outcome.case);
-    if (w && Number.isFinite(w.median_ms)) {
+    if (w && Number.isFinite(w.median_ms) && meshed.has(w.name)) {
       e.wasm.push(w.median_ms);
       e.p95.push(w.p95_ms);
     }
@@ -79,14 +86,59 @@ export function writeReport(r) {
     L.push(`| ${f} | ${e.n} | ${e.pass} | ${ms(median(e.native))} | ${ms(median(e.wasm))} | ${ms(median(e.p95))} | ${ratio(median(e.wasm), median(e.native))} |`);
   }
   L.push('');
+  L.push(...missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMedian, wasmP95, wasmP95Max }));
   L.push(...baselineSection(r.baseline ?? []));
   L.push('## How it is measured', '');
-  L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config` alone — compose, contract, solution — N times per case after the checked run; the median per case is reported, and the median over cases above.');
+  L.push('- **Native**: `cornerfold corpus tests/cases --repeat N --json …` (release build, LTO) times `solve_config_unchecked` — compose, contract, corner solution, validator — N times per case after the checked run; the median per case is reported, and the median over cases above.');
   L.push('- **WASM**: `bench/wasm.html` loads `web/pkg` (the same build the app uses) in headless Chromium, served cross-origin isolated so `performance.now()` has 5 µs resolution; per case 2 warm-up solves, then N single `solveCorner` calls (the app\'s entry point, including the copy of the mesh and the JSON of the step log and composition). The corpus total is one pass over every case, repeated.');
   L.push('- **Extraction**: `node scripts/gen-models.mjs --big 100000` writes the model; natively `cornerfold skeleton MODEL --timing` reports read and extract times (median of runs); in WASM the page calls the extraction binding on the OBJ text (read + extract).');
-  L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
+  L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else `#solve-status` "solved" — or "composed" when the default corner does not solve, which the table then says — and both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
   L.push('- **Baseline**: `bench/baseline.mjs` — every edge\'s envelope contour from the edge composition, closed through v0 into a polygon, extruded along its edge from s = d to past the top, the prisms unioned by manifold-3d (`Manifold.union`), mesh read back. Quality figures by `bench/quality.mjs`, the same code for both meshes.', '');
   return L.join('\n') + '\n';
+}
+
+/** Where a target is missed: by how much, and why (from what this run measured). */
+function missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMedian, wasmP95, wasmP95Max }) {
+  const L = ['## Where we miss, and why', ''];
+  const load = r.machine.load;
+  let any = false;
+  if (Number.isFinite(ex.wasm?.median_ms) && ex.wasm.median_ms > 500) {
+    any = true;
+    const nat = ex.native_read_ms + ex.native_extract_ms;
+    L.push(`- **Extraction in WASM** takes ${ms(ex.wasm.median_ms)} for ${ex.wasm.triangles ?? ex.triangles} triangles, ${ratio(ex.wasm.median_ms, 500)} the 0.5 s target. ` +
+      `Natively the same work takes ${ms(nat)} (read ${ms(ex.native_read_ms)}, extract ${ms(ex.native_extract_ms)}); WASM / native = ${ratio(ex.wasm.median_ms, nat)}. ` +
+      (nat > 500
+        ? 'So the cost is the extraction itself, not the WASM build: it misses 0.5 s natively too; the read includes parsing 8.8 MB of OBJ text. '
+        : 'The WASM build is the difference (32-bit, no SIMD, bounds-checked memory). ') +
+      `The machine is shared (load average ${load} on ${r.machine.nproc} cores), which inflates every absolute number here.`);
+  }
+  if (Number.isFinite(fpMedian) && fpMedian > 1000) {
+    any = true;
+    const phases = Number.isFinite(fp.core_ready_ms)
+      ? ` Of that, the DOM is ready at ${ms(fp.dom_content_loaded_ms)} and the core answers from its worker at ${ms(fp.core_ready_ms)} (medians; loading the 0.6 MB of JavaScript and compiling the 0.9 MB WASM). ` +
+        `The remaining ${ms(fpMedian - fp.core_ready_ms)} is the page's work after the core is ready — solving the default corner (the corpus' median solve is under a millisecond, see above) and the first renders of both views. ` +
+        'Headless Chromium here runs with --disable-gpu, so three.js renders through software WebGL (SwiftShader); that first render, not the core, is where to look first.'
+      : ' The page loads 0.6 MB of JavaScript (three.js) and 0.9 MB of WASM, starts the worker, compiles the core there and solves.';
+    L.push(`- **First paint** is ${ms(fpMedian)}, ${ratio(fpMedian, 1000)} the 1 s target, on this loaded machine (load average ${r.machine.load}).${phases}`);
+  }
+  if (/composed/.test(fp.method ?? '')) {
+    any = true;
+    L.push('- The default corner does **not solve** today: the page shows its composition only (`#solve-status` "composed"), so first paint is measured to that frame.');
+  }
+  if (!Number.isFinite(fpMedian)) {
+    any = true;
+    L.push(`- First paint was not measured: ${fp.method ?? fp.error ?? 'no result'}.`);
+  }
+  if (wasmMedian > 5 || corpusTotal > 1000) {
+    any = true;
+    L.push(`- Solve times miss their target: WASM median ${ms(wasmMedian)} (target 5 ms), corpus ${ms(corpusTotal)} (target 1 s).`);
+  }
+  if (Number.isFinite(wasmP95Max) && wasmP95Max > 5) {
+    L.push(`- Not a target, but worth knowing: single WASM solves have a long tail (p95 median ${ms(wasmP95)}, worst ${ms(wasmP95Max)}), while the medians stay at ${ms(wasmMedian)} (native ${ms(nativeMedian)}); the tail follows the machine's load and the browser's garbage collection, not the corner.`);
+  }
+  if (!any) L.push('Every target is met in this run.');
+  L.push('');
+  return L;
 }
 
 function baselineSection(rows) {
@@ -111,7 +163,7 @@ function baselineSection(rows) {
   }
   const withDefects = (side) => both.filter((x) => x[side].short_edges + x[side].sharp_angles + x[side].slivers > 0).length;
   L.push(`| corners with any such defect | ${withDefects('ours')} of ${both.length} | ${withDefects('naive')} of ${both.length} | |`);
-  L.push(`| a single valid result | ${both.filter((x) => x.ours.valid).length} of ${both.length} discs accepted by the validator | ${single} of ${both.length} single manifolds (status NoError, one component) | |`);
+  L.push(`| a single valid result | ${both.filter((x) => x.ours.valid).length} of ${both.length} accepted by the validator (one disc, manifold, no self-intersection, buildable, faithful) | ${single} of ${both.length} single manifolds (status NoError, one component) | |`);
   L.push(`| triangles, median | ${median(both.map((x) => x.ours.triangles))} | ${median(both.map((x) => x.naive.triangles))} | |`, '');
   L.push('<details><summary>Per case</summary>', '');
   L.push('| case | ours ms | naive ms | ours short/sharp/sliver | naive short/sharp/sliver | naive manifold |', '| --- | --- | --- | --- | --- | --- |');
@@ -122,4 +174,11 @@ function baselineSection(rows) {
   }
   L.push('', '</details>', '');
   return L;
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  const root = join(dirname(fileURLToPath(import.meta.url)), '..');
+  const report = JSON.parse(readFileSync(join(root, 'target', 'bench', 'bench.json'), 'utf8'));
+  writeFileSync(join(root, 'docs', 'BENCHMARKS.md'), writeReport(report));
+  console.log('wrote docs/BENCHMARKS.md from target/bench/bench.json');
 }

@@ -61,7 +61,8 @@ async function baseline(records) {
       runs.push(last.ms);
     }
     const ours = quality(b.positions.flat(), b.triangles.flat(), b.T, b.alpha_deg);
-    ours.valid = rec.outcome.status === 'pass';
+    // Accepted by the validator (whatever the case's other expectations say).
+    ours.valid = !(rec.outcome.reasons ?? []).some((x) => String(x).startsWith('validator:'));
     rows.push({ case: rec.outcome.case, ours_ms: rec.median_ms, ours, naive: last, naive_ms: runs.sort((x, y) => x - y)[Math.floor(runs.length / 2)] });
   }
   return rows;
@@ -89,7 +90,8 @@ async function main() {
   }
 
   try {
-    if (!existsSync(join(distDir(ROOT), 'index.html'))) run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
+    // Always rebuilt (2–3 s): web/dist embeds the wasm of the moment it was built.
+    run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
     report.firstPaint = await firstPaint(distDir(ROOT), quick ? 3 : 7);
   } catch (e) {
     report.firstPaint = { error: e.message };
