@@ -23,6 +23,7 @@ pub mod config;
 pub mod io;
 pub mod pipeline;
 pub mod corpus;
+pub mod limits;
 pub mod building;
 
 pub use error::{ErrorKind, SolveError};

@@ -69,3 +69,19 @@ fn a_re_entrant_edge_is_named_and_the_rest_is_built() {
     assert!(!s.mesh.triangles.is_empty());
     assert!(!s.verdict.ok);
 }
+
+#[test]
+fn the_building_configuration_round_trips_and_refuses_another_format() {
+    let b = model("box.obj", Unit::M).unwrap();
+    let mut c = config();
+    c.assign = cornerfold::building::default_assignment(&b);
+    let json = serde_json::to_string(&c).unwrap();
+    let back = cornerfold::building::parse_building_config(json.as_bytes(), "b.json").unwrap();
+    assert_eq!(back, c);
+    let other = json.replace("cornerfold-building/1", "cornerfold-corner/1");
+    let e = cornerfold::building::parse_building_config(other.as_bytes(), "b.json").unwrap_err();
+    assert!(e.to_string().starts_with("b.json: format:"), "{e}");
+    let bad = json.replace("\"d_share\":0.45", "\"d_share\":0.7");
+    let e = cornerfold::building::parse_building_config(bad.as_bytes(), "b.json").unwrap_err();
+    assert!(e.to_string().contains("d_share"), "{e}");
+}

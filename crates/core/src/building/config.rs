@@ -72,6 +72,9 @@ impl BuildingConfig {
 /// Parse a building configuration; `file` names it in errors.
 pub fn parse_building_config(bytes: &[u8], file: &str) -> Result<BuildingConfig, crate::config::ConfigError> {
     let invalid = |place: &str, message: String| crate::config::ConfigError::Invalid { file: file.into(), place: place.into(), message };
+    if bytes.len() > crate::limits::MAX_CONFIG_BYTES {
+        return Err(invalid("(document)", format!("{} bytes exceeds the limit of {} bytes", bytes.len(), crate::limits::MAX_CONFIG_BYTES)));
+    }
     let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| invalid(&format!("line {}", e.line()), e.to_string()))?;
     match value.get("format") {
         Some(serde_json::Value::String(f)) if f == BUILDING_FORMAT => {}
