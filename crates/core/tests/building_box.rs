@@ -74,3 +74,17 @@ fn box_with_default_details_solves_or_names_each_failure() {
         assert!(s.messages.iter().all(|m| m.starts_with("edge ") || m.starts_with("face ") || m.starts_with("corner ")), "{:?}", s.messages);
     }
 }
+
+#[test]
+fn every_sample_model_gives_a_valid_partial_building_with_messages() {
+    // What is built must pass every check except completeness; what is not is named.
+    for name in ["box.obj", "l-shape.obj", "pentagon.obj", "hipped.obj", "hall.obj"] {
+        let b = model(name);
+        let s = solve_building(&b, &config(name), name).unwrap();
+        assert!(s.verdict.failures.is_empty(), "{name}: {:?}", s.verdict.failures);
+        for o in &s.corners {
+            assert!(o.solved || o.message.as_deref().is_some_and(|m| m.contains(&format!("{name}: corner {}", o.corner))), "{name}: {o:?}");
+        }
+        assert_eq!(s.verdict.ok, s.corners.iter().all(|o| o.solved) && s.messages.is_empty() && s.verdict.closed_manifold, "{name}");
+    }
+}

@@ -56,20 +56,29 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
     let mut ring = ring.clone();
     let mut faces = corner.solved.log.initial.clone();
     faces.sort_by_key(|c| c.face);
-    let first = faces.first().ok_or("no collections")?;
-    let frame0 = skeleton.face_frame(first.face as usize);
-    let pts: Vec<DVec3> = first.vertices.iter().map(|v| frame0.point(first.s, *v)).collect();
-    let (Some(a), Some(b)) = (find(pts[0], &ring), pts.last().and_then(|p| find(*p, &ring))) else {
-        return Err("face 0's joint points are not on the boundary".into());
-    };
-    // Expected order runs face 0 from left to right; follow the ring that way.
+    // Expected order runs face 0, face 1, face 2, … each left to right: follow the ring
+    // that way (the first points of three faces decide; a face may hold most of the ring).
+    let firsts: Vec<usize> = faces
+        .iter()
+        .take(3)
+        .map(|c| {
+            let frame = skeleton.face_frame(c.face as usize);
+            c.vertices.first().and_then(|v| find(frame.point(c.s, *v), &ring))
+        })
+        .collect::<Option<Vec<_>>>()
+        .ok_or("a face's joint point is not on the boundary")?;
     let m = ring.len();
-    if (b + m - a) % m > m / 2 {
-        ring.reverse();
+    if let [p0, p1, p2] = firsts[..] {
+        if (p1 + m - p0) % m > (p2 + m - p0) % m {
+            ring.reverse();
+        }
+    } else {
+        return Err("fewer than three faces".into());
     }
     let m = ring.len();
     let mut is_key = vec![false; m];
     let mut runs = Vec::new();
+    let mut order = Vec::new();
     for c in &faces {
         let frame = skeleton.face_frame(c.face as usize);
         let mut pos = Vec::new();
@@ -77,8 +86,19 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
             let k = find(frame.point(c.s, *v), &ring).ok_or(format!("face {}: a section vertex is not on the boundary", c.face))?;
             is_key[k] = true;
             pos.push(k);
+            order.push(k);
         }
         runs.push(plain_run(c, skeleton.n(), tol).map(|(k0, k1, h)| (pos[k0], pos[k1], h)));
+    }
+    // Every section point in the expected order must follow the ring once round.
+    let mut turn = 0;
+    for w in order.windows(2) {
+        if w[1] < w[0] {
+            turn += 1;
+        }
+    }
+    if turn > 1 {
+        return Err("the section points do not follow the boundary in order".into());
     }
     Ok(Ring { ids: ring.iter().map(|v| v + offset).collect(), runs, is_key })
 }
@@ -227,6 +247,9 @@ type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
 
 fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], ei: u32, at: &At) -> Result<(), String> {
     let e = &b.edges[ei as usize];
+    if e.pieces.len() > 1 {
+        return Err(format!("a curved edge ({} straight pieces): its sweep is not implemented yet", e.pieces.len()));
+    }
     let [Some(ca), Some(cb)] = e.corners else { return Err("an end of the edge is no corner: not swept (not implemented yet)".into()) };
     let (Some(ka), Some(kb)) = (at(ca), at(cb)) else { return Err("a corner of the edge was not solved: not swept".into()) };
     let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else { return Err("a corner's boundary is unknown: not swept".into()) };
@@ -292,6 +315,9 @@ fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64)
 }
 
 fn face_interior(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<(), String> {
+    if !b.faces[fi as usize].planar {
+        return Err("a curved face: its interior is not implemented yet (only planar faces are built)".into());
+    }
     let Some(list) = b.faces[fi as usize].corners.as_ref() else { return Err("no corner polygon: its interior is not built (not implemented yet)".into()) };
     let Some(&first) = list.first() else { return Err("no corners".into()) };
     let mut ids = Vec::new();
