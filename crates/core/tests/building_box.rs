@@ -88,3 +88,33 @@ fn every_sample_model_gives_a_valid_partial_building_with_messages() {
         assert_eq!(s.verdict.ok, s.corners.iter().all(|o| o.solved) && s.messages.is_empty() && s.verdict.closed_manifold, "{name}");
     }
 }
+
+#[test]
+fn box_with_parapets_wall_corners_and_a_ground_layer_is_one_closed_manifold() {
+    // The default assignment, with the ground edges' plinth replaced by the uniform layer
+    // (corners with the plinth still fail in the corner solution, see the test above).
+    let b = model("box.obj");
+    let mut c = config("box.obj");
+    c.assign = cornerfold::building::default_assignment(&b);
+    for a in c.assign.iter_mut() {
+        if matches!(&a.detail, Some(DetailSource::Library(n)) if n == "library:plinth") {
+            a.detail = Some(DetailSource::Library("library:uniform-layer".into()));
+        }
+    }
+    let s = solve_building(&b, &c, "box.obj").unwrap();
+    assert!(s.corners.iter().all(|o| o.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.ok && s.verdict.closed_manifold, "{:?}", s.verdict);
+    assert_eq!((s.verdict.euler_characteristic, s.verdict.boundary_edges), (2, 0));
+    // Every layer lies outside the structural box, and the closed surface encloses it.
+    let (lo, hi) = (DVec3::ZERO, DVec3::new(10.0, 8.0, 6.0));
+    for p in &s.mesh.positions {
+        let inside = (p.cmpgt(lo + 1e-9) & p.cmplt(hi - 1e-9)).all();
+        assert!(!inside, "vertex {p} inside the structural box");
+    }
+    let volume: f64 = s.mesh.triangles.iter().map(|t| {
+        let [a, b2, c2] = t.map(|i| s.mesh.positions[i as usize]);
+        a.dot(b2.cross(c2)) / 6.0
+    }).sum();
+    assert!(volume > 480.0, "volume {volume}");
+}
