@@ -85,10 +85,9 @@ test('the corpus in WASM: every case that is not a known failure passes', async 
   assert.deepEqual(unexpected, []);
 });
 
-// Marked todo while the core's transcendental functions differ between targets (natively
-// glibc's libm, in wasm32 Rust's port of musl's): the test runs and prints every case
-// whose hash differs, without failing `npm test`. Remove `todo` once it passes.
-test('the corpus in WASM: the same hashes (or error kinds) as the native golden.json', { todo: 'native ↔ WASM determinism of sin/cos/atan2/acos (issue 9)' }, async () => {
+// SPEC "Deterministic": bit-identical meshes natively and in WASM. The core's elementary
+// functions go through geom::DetMath (the libm crate on both targets) for this.
+test('the corpus in WASM: the same hashes (or error kinds) as the native golden.json', async () => {
   const all = await solveAllInWasm();
   const mismatched = [];
   for (const o of all) {

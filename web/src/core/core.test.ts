@@ -139,11 +139,9 @@ describe('the core in Node', () => {
     expect(new DataView(glb.buffer, glb.byteOffset).getUint32(8, true)).toBe(glb.length);
   }, 180_000);
 
-  // SPEC: "the same input gives a bit-identical mesh natively and in WASM". Known to fail
-  // (reported): vertices differ by 1 ulp (the wasm build's libm differs from the native one
-  // in sin/cos/atan2), and that flips which diagonal splits some planar quads. `it.fails`
-  // passes while the meshes differ; once they agree it fails: then make it a plain `it`.
-  it.fails('gives the bit-identical mesh natively and in WASM (known to differ: libm)', () => {
+  // SPEC: "the same input gives a bit-identical mesh natively and in WASM". The core's
+  // elementary functions go through geom::DetMath (libm on both targets) for this.
+  it('gives the bit-identical mesh natively and in WASM', () => {
     const config = JSON.stringify(CUBE);
     expect(core.solveCorner(config, 'cube.json').hash).toBe(nativeSolve(config).summary.hash);
   }, 180_000);
