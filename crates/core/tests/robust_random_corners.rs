@@ -1,3 +1,4 @@
+#![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! Robustness property test (issue 7): random corner skeletons (3–8 edges, face angles
 //! 5°–175°, convex and with re-entrant edges) × random library assignments (random
 //! mirror) × random T, α and score field through `solve_config`. Every case must end in
