@@ -91,7 +91,11 @@ pub fn solve_corner(config_json: &str, file: &str) -> Result<SolvedCorner, JsErr
         triangles: mesh.triangles.iter().flatten().copied().collect(),
         triangle_piece: mesh.triangle_piece.clone(),
         pieces: to_json(&mesh.pieces, "mesh pieces")?,
-        log: to_json(&solved.log, "step log")?,
+        // every collection annotated with scores, contraction lengths and potentials (Fig. 9.25)
+        log: to_json(
+            &cornerfold::feature::annotate::annotate_log(&solved.composition.skeleton, &solved.log, config.params.score_field),
+            "step log",
+        )?,
         composition: to_json(&solved.composition, "composition")?,
         report: to_json(&solved.report, "report")?,
         hash: mesh.hash(),

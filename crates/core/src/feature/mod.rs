@@ -85,6 +85,7 @@ pub struct FeatureCollection {
 pub mod analysis;
 pub mod potential;
 pub mod score;
+pub mod annotate;
 
 pub use analysis::{contraction, Contraction, Cut};
 pub use potential::{potentials, Potential, PotentialEnd, PotentialKind};
