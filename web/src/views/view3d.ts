@@ -108,7 +108,8 @@ export class View3d {
       // Opposite to the mean edge direction: the corner's outside.
       const m = new THREE.Vector3();
       for (const e of sk.edges) m.add(new THREE.Vector3(...e));
-      if (m.lengthSq() > 1e-12) dir.copy(m.normalize().negate()).add(new THREE.Vector3(0.25, -0.35, 0.3));
+      // A small skew and a lift so that no edge is seen end-on and the top reads as a top.
+      if (m.lengthSq() > 1e-12) dir.copy(m.normalize().negate()).add(new THREE.Vector3(0.12, -0.18, 0.45));
     }
     return dir.normalize();
   }
