@@ -154,7 +154,8 @@ client.onCrash((e) => store.report({ level: "error", source: "core", text: `${e.
 
 // ---- the URL hash, share links --------------------------------------------------------
 const hashSync = new HashSync(store, {
-  onBadLink: (e) => store.report({ level: "error", source: "link", text: `${e.message}. Showing the default corner instead.` }),
+  onBadLink: (e, initial) =>
+    store.report({ level: "error", source: "link", text: `${e.message}. ${initial ? "Showing the default corner instead." : "The current corner is kept."}` }),
   onLinkConfig: (config) => store.setConfig(config, "history", "shared link"),
   defaultConfig: EMBEDDED_DEFAULT,
 });
@@ -244,6 +245,8 @@ declare global {
       meshHash(): string | null;
       screenPointOfEdge(i: number): [number, number] | null;
       screenPointOfCorner(i: number): [number, number] | null;
+      /** Make the core panic inside the worker (browser tests of crash recovery). */
+      crashCoreForTest(message: string): Promise<void>;
     };
   }
 }
@@ -256,6 +259,7 @@ window.cornerfold = {
   meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
+  crashCoreForTest: (message) => client.request("panicForTest", { message }).then(() => undefined, () => undefined),
 };
 
 // ---- start --------------------------------------------------------------------------

@@ -8,8 +8,9 @@ import { decodeShareHash, encodeShareHash, isShareHash, ShareLinkError } from ".
 import type { CornerConfig } from "../state/types";
 
 export interface HashSyncOptions {
-  /** A link could not be opened: say so, then the caller falls back. */
-  onBadLink(error: ShareLinkError): void;
+  /** A link could not be opened: say so, then the caller falls back. `initial`: the page
+   *  opened on it (nothing else to show); otherwise the current corner is kept. */
+  onBadLink(error: ShareLinkError, initial: boolean): void;
   /** A link (or back/forward) brought a configuration. */
   onLinkConfig(config: CornerConfig): void;
   /** Back to the page without a hash: the default corner. */
@@ -43,8 +44,8 @@ export class HashSync {
     try {
       return await decodeShareHash(hash);
     } catch (e) {
-      if (e instanceof ShareLinkError) this.opts.onBadLink(e);
-      else this.opts.onBadLink(new ShareLinkError("damaged", String(e)));
+      if (e instanceof ShareLinkError) this.opts.onBadLink(e, true);
+      else this.opts.onBadLink(new ShareLinkError("damaged", String(e)), true);
       return null;
     }
   }
@@ -78,7 +79,7 @@ export class HashSync {
     try {
       this.opts.onLinkConfig(await decodeShareHash(hash));
     } catch (e) {
-      this.opts.onBadLink(e instanceof ShareLinkError ? e : new ShareLinkError("damaged", String(e)));
+      this.opts.onBadLink(e instanceof ShareLinkError ? e : new ShareLinkError("damaged", String(e)), false);
     }
   }
 }
