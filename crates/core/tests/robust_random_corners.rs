@@ -275,7 +275,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine (issue owner `contract`/`solution`): ~12 % of random corners end in a typed Internal error (validator-rejected mesh); run with --ignored to list them"]
+#[ignore = "contraction engine (issue owner `contract`/`solution`): ~18 % of random corners end in a typed Internal error (validator-rejected mesh); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(
