@@ -33,7 +33,10 @@ const targets = only ? only.split(",").filter((t) => all.includes(t)) : all;
 const have = spawnSync("cargo", ["+nightly", "fuzz", "--version"], { stdio: "ignore" });
 if (have.status !== 0) {
   console.log("installing cargo-fuzz (cargo install cargo-fuzz) …");
-  const inst = spawnSync("cargo", ["install", "cargo-fuzz", "--locked"], { stdio: "inherit" });
+  let inst = spawnSync("cargo", ["install", "cargo-fuzz", "--locked"], { stdio: "inherit" });
+  // As for wasm-bindgen-cli (scripts/setup.mjs): a locked dependency may be missing from the
+  // registry; the same version resolved afresh installs.
+  if (inst.status !== 0) inst = spawnSync("cargo", ["install", "cargo-fuzz"], { stdio: "inherit" });
   if (inst.status !== 0) process.exit(inst.status ?? 1);
 }
 
