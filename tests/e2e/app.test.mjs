@@ -27,10 +27,16 @@ test('the page loads, the core answers its version, both canvases are drawn', as
   assert.equal(await label.getAttribute('data-state'), 'ready', await label.textContent());
   assert.match(await label.textContent(), new RegExp(`\\b${cargoVersion().replaceAll('.', '\\.')}\\b`));
 
+  // The views draw when the first solve arrives from the worker, a moment after the core is
+  // ready: poll (a fresh CI clone once read the 3d canvas before its first frame).
   for (const canvas of ['#view3d', '#view2d']) {
-    const stats = await canvasStats(page, canvas);
+    let stats = await canvasStats(page, canvas);
+    for (let i = 0; i < 100 && !(stats.differing > 100 && stats.colours > 2); i++) {
+      await page.waitForTimeout(100);
+      stats = await canvasStats(page, canvas);
+    }
     assert.ok(stats.width > 0 && stats.height > 0, `${canvas} has no size`);
-    assert.ok(stats.differing > 100 && stats.colours > 2, `${canvas} looks blank: ${JSON.stringify(stats)}`);
+    assert.ok(stats.differing > 100 && stats.colours > 2, `${canvas} looks blank after 10 s: ${JSON.stringify(stats)}`);
   }
   await screenshot(page, 'first-load');
   assert.deepEqual(errors, []);
