@@ -84,23 +84,7 @@ pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &Corner
     for &(a, b) in boundary.iter().filter(|e| !outer_edges.contains(e)).chain(gap_edges.iter()) {
         next.entry(a).or_default().push(b);
     }
-    let mut openings: Vec<Vec<u32>> = Vec::new();
-    while let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) {
-        let mut chain = vec![start];
-        let mut at = start;
-        while let Some(list) = next.get_mut(&at) {
-            if list.is_empty() {
-                break;
-            }
-            let to = list.remove(0);
-            if to == start {
-                break;
-            }
-            chain.push(to);
-            at = to;
-        }
-        openings.push(chain);
-    }
+    let openings = super::topology::chain_loops(next);
     for opening in openings {
         if opening.len() < 3 {
             return Err(SolutionError::Internal(format!("an open chain of {} vertices is left after the contraction", opening.len())));

@@ -19,15 +19,9 @@ pub fn edge_uses(triangles: &[[u32; 3]]) -> EdgeUses {
     uses
 }
 
-/// Boundary loops: closed chains of directed boundary edges, each starting at its
-/// smallest vertex index; chains that do not close are returned as they are.
-pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
-    let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
-    for uses in edge_uses(triangles).values() {
-        if let [(a, b, _)] = uses.as_slice() {
-            next.entry(*a).or_default().push(*b);
-        }
-    }
+/// Chain directed edges (`from → [to, …]`) into loops, each starting at the smallest free
+/// vertex (deterministic: BTreeMap order); chains that do not close are returned as they are.
+pub fn chain_loops(mut next: BTreeMap<u32, Vec<u32>>) -> Vec<Vec<u32>> {
     let mut loops = Vec::new();
     while let Some((&start, _)) = next.iter().find(|(_, v)| !v.is_empty()) {
         let mut chain = vec![start];
@@ -46,6 +40,18 @@ pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
         loops.push(chain);
     }
     loops
+}
+
+/// Boundary loops: closed chains of directed boundary edges, each starting at its
+/// smallest vertex index; chains that do not close are returned as they are.
+pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
+    let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+    for uses in edge_uses(triangles).values() {
+        if let [(a, b, _)] = uses.as_slice() {
+            next.entry(*a).or_default().push(*b);
+        }
+    }
+    chain_loops(next)
 }
 
 #[cfg(test)]
