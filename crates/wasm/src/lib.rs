@@ -6,6 +6,7 @@
 //! The TypeScript contract of the JSON strings is owned here (`types.d.ts`, emitted
 //! into the generated `.d.ts` by `typescript_custom_section`).
 
+mod building;
 mod corner;
 mod corpus;
 mod error;
@@ -16,6 +17,7 @@ mod panic;
 
 use wasm_bindgen::prelude::*;
 
+pub use building::{export_building_glb, export_building_obj, parse_building, plan_building, BuildingSession, BuiltBuilding};
 pub use corpus::corpus_case;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
 pub use export::{export_glb, export_obj};

@@ -280,3 +280,70 @@ export interface Extraction {
   warning_count: number;
   triangles: number;
 }
+
+/** A building edge's detail (`cornerfold-building/1`, docs/formats.md). */
+export interface EdgeAssign {
+  edge: number;
+  /** `"library:NAME"`, an embedded detail document, or null (the edge is not solved). */
+  detail: string | DetailDoc | null;
+  /** The building face in which the detail's axis 1 lies (one of the edge's two faces). */
+  axis1_face: number;
+  reason?: string;
+}
+
+/** The building configuration `cornerfold-building/1`. */
+export interface BuildingConfig {
+  format: string;
+  skeleton: { model: string; scale?: string; tolerance?: number };
+  assign?: EdgeAssign[];
+  overrides?: EdgeAssign[];
+  params?: Partial<Params>;
+  d_share?: number;
+}
+
+/** What happened at one corner of a building. */
+export interface CornerOutcome {
+  corner: number;
+  solved: boolean;
+  d: number | null;
+  vertices: number;
+  triangles: number;
+  kind?: CoreErrorKind;
+  message?: string;
+}
+
+/** What a piece of the building mesh is (parallel to its pieces). */
+export type PieceRole =
+  | { role: "corner"; corner: number }
+  | { role: "edge_sweep"; edge: number }
+  | { role: "face_interior"; face: number };
+
+export interface BuildingVerdict {
+  vertices: number;
+  triangles: number;
+  euler_characteristic: number;
+  boundary_edges: number;
+  boundary_loops: number;
+  closed_manifold: boolean;
+  ok: boolean;
+  failures: ({ check: string } & Record<string, unknown>)[];
+}
+
+/** `BuiltBuilding.summary`: everything of a solved building but its mesh. */
+export interface BuildingSummary {
+  assign: EdgeAssign[];
+  corners: CornerOutcome[];
+  /** Edges not swept and faces not built, with the reason. */
+  messages: string[];
+  roles: PieceRole[];
+  verdict: BuildingVerdict;
+}
+
+/** `BuildingSession.plan()`: the skeleton and every edge's detail before any corner is solved. */
+export interface BuildingPlanInfo {
+  skeleton: BuildingSkeleton;
+  assign: EdgeAssign[];
+  config: BuildingConfig;
+  warnings: { line: number; message: string }[];
+  warning_count: number;
+}

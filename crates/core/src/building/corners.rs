@@ -90,9 +90,21 @@ pub fn solve_corners(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
     (solved, outcomes)
 }
 
-type Failed = (crate::ErrorKind, Option<f64>, String);
+pub type Failed = (crate::ErrorKind, Option<f64>, String);
 
-fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
+/// Solve corner `ci` (`corner_config`, then `pipeline::solve_config`).
+pub fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
+    let (corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
+    let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
+    Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+}
+
+/// The corner configuration of corner `ci` (explicit skeleton, its edges' details and
+/// mirror flags, `params.d` = its d), with the building edge per normalised skeleton edge,
+/// the building face per normalised face, and d. The page opens a corner's own view on it.
+pub type CornerPlan = (CornerConfig, Vec<u32>, Vec<Option<u32>>, f64);
+
+pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<CornerPlan, Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
     let explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect() };
@@ -136,6 +148,5 @@ fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign
         None => corner_d(b, ci, &resolved, config.d_share).map_err(|m| (BadInput, None, m))?,
     };
     corner_config.params.d = Some(d);
-    let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
-    Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+    Ok((corner_config, edges, faces, d))
 }

@@ -12,6 +12,7 @@ use serde::Serialize;
 pub mod assign;
 pub mod config;
 pub mod corners;
+pub mod staged;
 pub mod stitch;
 
 pub use assign::{default_assignment, uniform_assignment};
