@@ -28,6 +28,7 @@ import { faceTabs } from "./ui/faceTabs";
 import { messageArea } from "./ui/messages";
 import { cornersPanel, edgesPanel, layersPanel, libraryPanel, paramsPanel } from "./ui/panels";
 import { stepControls } from "./ui/steps";
+import { BuildingMode } from "./buildingMode";
 
 const client = new CoreClient();
 /** Core requests in flight (a probe: tests show the page answers while the worker works). */
@@ -69,7 +70,7 @@ if (!app) throw new Error("index.html has no #app");
 const versionLabel = el("span", { id: "core-version", "data-state": "loading", text: "core: loading…" });
 const status = el("span", { id: "solve-status", "data-state": "idle", text: "" });
 const meshInfo = el("span", { id: "mesh-info", "data-triangles": "", "data-hash": "" });
-const picker = filePicker((files) => void importFiles(files, deps));
+const picker = filePicker((files) => void importFiles(files, importDeps));
 const undoButton = el("button", { id: "undo", text: "Undo", title: "undo (Ctrl+Z)", onclick: () => history.undo() });
 const redoButton = el("button", { id: "redo", text: "Redo", title: "redo (Ctrl+Shift+Z)", onclick: () => history.redo() });
 const shareButton = el("button", { id: "share", class: "primary", text: "Share link", onclick: () => void share() });
@@ -81,10 +82,14 @@ const exportMenu = el("div", { class: "export", role: "group", "aria-label": "ex
   el("button", { id: "export-png-3d", text: "PNG 3d", onclick: () => void exportPng("3d") }),
   el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }));
 
+const modeCorner = el("button", { id: "mode-corner", class: "mode", "aria-pressed": "true", text: "Corner", title: "one corner: its 2d/3d contraction view", onclick: () => setMode("corner") });
+const modeBuilding = el("button", { id: "mode-building", class: "mode", "aria-pressed": "false", text: "Building", title: "the whole building: every corner, edge sweep and face", onclick: () => setMode("building") });
+const cornerTools = el("span", { class: "corner-tools" }, undoButton, redoButton, shareButton, exportMenu);
 const header = el("header", {},
   el("h1", { text: "cornerfold" }),
-  el("label", { class: "button", for: "file-input", tabindex: 0, text: "Open files…", title: "OBJ model, detail (.detail.json, OBJ polylines, DXF) or configuration JSON; or drop them on the page" }),
-  picker, undoButton, redoButton, shareButton, exportMenu,
+  el("span", { class: "modes", role: "group", "aria-label": "view" }, modeCorner, modeBuilding),
+  el("label", { class: "button", for: "file-input", tabindex: 0, text: "Open files…", title: "OBJ model (opens the building view), detail (.detail.json, OBJ polylines, DXF) or configuration JSON (corner or building); or drop them on the page" }),
+  picker, cornerTools,
   el("span", { class: "spacer" }), status, meshInfo, versionLabel);
 
 const canvas3d = el("canvas", { id: "view3d", "aria-label": "3d view of the corner" });
@@ -99,8 +104,37 @@ const main = el("main", {},
   sidebar,
   el("section", { class: "view view3d" }, canvas3d, fitButton),
   el("section", { class: "view view2d" }, faceTabs(store), el("div", { class: "canvas-wrap" }, canvas2d, fit2dButton)));
-app.append(header, messageArea(store), main, stepControls(store));
-installDrop(document.body, (files) => void importFiles(files, deps));
+const steps = stepControls(store);
+const building = new BuildingMode({
+  client,
+  cornerStore: store,
+  openCornerView: (config, name) => {
+    history.execute(new LoadConfigCommand(store, config, name));
+    setMode("corner");
+  },
+  setMode: (mode) => setMode(mode),
+});
+app.append(header, messageArea(store), main, building.element, steps);
+const importDeps = {
+  ...deps,
+  onModel: (file: string, text: string) => void building.openModel(file, text),
+  onBuildingConfig: (file: string, text: string) => void building.openConfig(file, text),
+};
+installDrop(document.body, (files) => void importFiles(files, importDeps));
+
+/** The corner view or the building view (issue 10). */
+function setMode(mode: "corner" | "building"): void {
+  const b = mode === "building";
+  main.hidden = b;
+  steps.hidden = b;
+  cornerTools.hidden = b;
+  building.element.hidden = !b;
+  document.body.dataset["mode"] = mode;
+  modeCorner.setAttribute("aria-pressed", String(!b));
+  modeBuilding.setAttribute("aria-pressed", String(b));
+  if (b) building.view.requestRender();
+  else view3d.requestRender();
+}
 
 const view3d = new View3d(canvas3d, store, {
   onEdgeClick: (edge) => store.selectEdge(store.selectedEdge === edge ? null : edge),
@@ -247,6 +281,26 @@ declare global {
       screenPointOfCorner(i: number): [number, number] | null;
       /** Make the core panic inside the worker (browser tests of crash recovery). */
       crashCoreForTest(message: string): Promise<void>;
+      /** The building view (issue 10). */
+      building: {
+        mode(): string;
+        state(): string;
+        idle(): boolean;
+        progress(): { done: number; total: number };
+        triangles(): number | null;
+        hash(): string | null;
+        /** Corner outcomes: solved flags and messages. */
+        corners(): { corner: number; solved: boolean; message?: string }[];
+        messages(): string[];
+        verdict(): unknown;
+        config(): string | null;
+        /** Worker and page milliseconds of the last solve. */
+        times(): unknown;
+        framesRendered(): number;
+        screenPointOfCorner(i: number): [number, number] | null;
+        screenPointOfEdge(i: number): [number, number] | null;
+        link(): Promise<string>;
+      };
     };
   }
 }
@@ -260,11 +314,32 @@ window.cornerfold = {
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
   crashCoreForTest: (message) => client.request("panicForTest", { message }).then(() => undefined, () => undefined),
+  building: {
+    mode: () => document.body.dataset["mode"] ?? "corner",
+    state: () => building.store.state,
+    idle: () => building.idle(),
+    progress: () => ({ ...building.store.progress }),
+    triangles: () => (building.store.solved ? building.store.solved.triangles.length / 3 : null),
+    hash: () => building.store.solved?.hash ?? null,
+    corners: () => building.store.outcomes.filter(Boolean).map((o) => ({ corner: o.corner, solved: o.solved, ...(o.message ? { message: o.message } : {}) })),
+    messages: () => [...(building.store.solved?.summary.messages ?? [])],
+    verdict: () => building.store.solved?.summary.verdict ?? null,
+    config: () => (building.store.config ? JSON.stringify(building.store.config) : null),
+    times: () => building.lastTimes,
+    framesRendered: () => building.view.frames,
+    screenPointOfCorner: (i) => building.view.markerScreenPoint(i),
+    screenPointOfEdge: (i) => building.view.edgeScreenPoint(i),
+    link: () => building.link(),
+  },
 };
 
 // ---- start --------------------------------------------------------------------------
 void (async () => {
   void loadLibrary();
+  if (await building.openLink(location.hash)) {
+    void scheduler.run();
+    return;
+  }
   const linked = await hashSync.readInitial();
   if (linked) store.setConfig(linked, "link", "shared link");
   else void scheduler.run();

@@ -4,7 +4,11 @@
 
 import type * as Pkg from '../../pkg/cornerfold_wasm.js';
 import type {
+  BuildingConfig,
+  BuildingPlanInfo,
+  BuildingSummary,
   Composition,
+  CornerOutcome,
   CornerConfig,
   Detail,
   ExtractOptions,
@@ -36,6 +40,31 @@ export interface SolvedCorner {
   hash: string;
 }
 
+/** The building mesh (layout as `SolvedCorner`'s) and its summary. */
+export interface BuiltBuilding {
+  positions: Float64Array;
+  triangles: Uint32Array;
+  trianglePiece: Uint32Array;
+  pieces: MeshPiece[];
+  summary: BuildingSummary;
+  /** Per solved corner (key: corner index), the building edge of each of its normalised
+   *  edges: what a corner piece's `owner_edge` indexes. */
+  cornerEdges: Record<string, number[]>;
+  hash: string;
+}
+
+/** A building being solved in stages (state in the core's memory; `free` it). */
+export interface BuildingSession {
+  cornerCount: number;
+  plan(): BuildingPlanInfo;
+  /** A failed corner is an outcome with its message, not an exception. */
+  solveCorner(i: number): CornerOutcome;
+  cornerConfig(i: number): CornerConfig;
+  /** Stitch the corners solved so far, one mesh, verdict. */
+  finish(): BuiltBuilding;
+  free(): void;
+}
+
 /** Every function throws a `CoreError` (errors.ts) on failure. */
 export interface Core {
   version(): string;
@@ -56,6 +85,12 @@ export interface Core {
   exportGlb(configJson: string, file: string): Uint8Array;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
+  /** A building (issue 10): OBJ bytes and a `cornerfold-building/1` configuration
+   *  (`""` = every default), solved in stages. */
+  planBuilding(bytes: Uint8Array, file: string, configJson: string): BuildingSession;
+  parseBuildingConfig(json: string, file: string): BuildingConfig;
+  exportBuildingObj(bytes: Uint8Array, file: string, configJson: string): string;
+  exportBuildingGlb(bytes: Uint8Array, file: string, configJson: string): Uint8Array;
 }
 
 export function wrapCore(pkg: CorePackage): Core {
@@ -100,5 +135,36 @@ export function wrapCore(pkg: CorePackage): Core {
     exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
     exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
+    planBuilding: (bytes, file, configJson) =>
+      guard(() => {
+        const session = pkg.planBuilding(bytes, file, configJson);
+        return {
+          cornerCount: session.cornerCount,
+          plan: () => guard(() => json<BuildingPlanInfo>(session.plan())),
+          solveCorner: (i) => guard(() => json<CornerOutcome>(session.solveCorner(i))),
+          cornerConfig: (i) => guard(() => json<CornerConfig>(session.cornerConfig(i))),
+          finish: () =>
+            guard(() => {
+              const built = session.finish();
+              try {
+                return {
+                  positions: built.positions,
+                  triangles: built.triangles,
+                  trianglePiece: built.trianglePiece,
+                  pieces: json<MeshPiece[]>(built.pieces),
+                  summary: json<BuildingSummary>(built.summary),
+                  cornerEdges: json<Record<string, number[]>>(built.cornerEdges),
+                  hash: built.hash,
+                };
+              } finally {
+                built.free();
+              }
+            }),
+          free: () => session.free(),
+        };
+      }),
+    parseBuildingConfig: (text, file) => guard(() => json<BuildingConfig>(pkg.parseBuildingConfig(text, file))),
+    exportBuildingObj: (bytes, file, configJson) => guard(() => pkg.exportBuildingObj(bytes, file, configJson)),
+    exportBuildingGlb: (bytes, file, configJson) => guard(() => pkg.exportBuildingGlb(bytes, file, configJson)),
   };
 }

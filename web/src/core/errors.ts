@@ -4,9 +4,10 @@
 
 import type { CoreErrorKind } from '../../pkg/cornerfold_wasm.js';
 
-/** The core's kinds, plus `panic` (a bug that crashed the module) and `crashed`
- *  (the worker died or could not start). */
-export type ErrorKind = CoreErrorKind | 'panic' | 'crashed';
+/** The core's kinds, plus `panic` (a bug that crashed the module), `crashed`
+ *  (the worker died or could not start) and `cancelled` (a newer request of the same
+ *  kind replaced it: a building solve abandoned between two corners). */
+export type ErrorKind = CoreErrorKind | 'panic' | 'crashed' | 'cancelled';
 
 export const CORE_ERROR_KINDS: readonly CoreErrorKind[] = ['bad_input', 'unsolvable', 'not_implemented', 'internal'];
 

@@ -15,6 +15,10 @@ export interface ImportDeps {
   store: Store;
   history: History;
   api: CoreApi;
+  /** An OBJ model was dropped: the building view opens on it (issue 10). */
+  onModel?(file: string, text: string): void;
+  /** A `cornerfold-building/1` configuration was dropped. */
+  onBuildingConfig?(file: string, text: string): void;
 }
 
 /** A detail document to embed in a configuration, for details read from OBJ or DXF. */
@@ -45,12 +49,15 @@ export async function importFile(file: File, deps: ImportDeps): Promise<void> {
   switch (kind.kind) {
     case "config": return importConfig(file.name, text, deps);
     case "detail": return importDetail(file.name, text, deps);
-    case "model": return importModel(file.name, text, deps);
+    case "model":
+      deps.onModel?.(file.name, text);
+      return importModel(file.name, text, deps);
     default: return fail(store, file.name, `not a file cornerfold reads: ${kind.reason}`);
   }
 }
 
-async function importConfig(name: string, text: string, { store, history, api }: ImportDeps): Promise<void> {
+async function importConfig(name: string, text: string, deps: ImportDeps): Promise<void> {
+  const { store, history, api } = deps;
   let raw: unknown;
   try {
     raw = JSON.parse(text);
@@ -58,6 +65,9 @@ async function importConfig(name: string, text: string, { store, history, api }:
     // The core's reader names the line and column (the browser's JSON.parse may not).
     const reason = await api.parseConfig(text, name).then(() => null, (c: unknown) => errorOf(c).message);
     return fail(store, name, reason ?? `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`);
+  }
+  if (raw && typeof raw === "object" && String((raw as { format?: unknown }).format ?? "").startsWith("cornerfold-building/") && deps.onBuildingConfig) {
+    return deps.onBuildingConfig(name, text);
   }
   const problem = shapeProblem(raw);
   if (problem) return fail(store, name, problem);

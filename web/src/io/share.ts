@@ -41,7 +41,7 @@ export function base64urlDecode(text: string): Uint8Array {
   return out;
 }
 
-async function pipeThrough(bytes: Uint8Array, stream: GenerateTransformStream, cap: number): Promise<Uint8Array> {
+export async function pipeThrough(bytes: Uint8Array, stream: GenerateTransformStream, cap: number): Promise<Uint8Array> {
   const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(stream).getReader();
   const chunks: Uint8Array[] = [];
   let total = 0;
@@ -64,7 +64,7 @@ async function pipeThrough(bytes: Uint8Array, stream: GenerateTransformStream, c
   return out;
 }
 
-type GenerateTransformStream = TransformStream<Uint8Array, Uint8Array>;
+export type GenerateTransformStream = TransformStream<Uint8Array, Uint8Array>;
 
 /** The hash (`#c=…`) that carries `config`. Keys are sorted so equal configurations give equal links. */
 export async function encodeShareHash(config: CornerConfig): Promise<string> {

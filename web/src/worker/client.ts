@@ -4,7 +4,7 @@
 // next request starts a fresh worker (or call `restart()`).
 
 import { CoreError, type CoreErrorData } from '../core/errors.js';
-import type { CallType, Calls, FromWorker, Request } from './protocol.js';
+import type { CallType, Calls, FromWorker, Progress, Request } from './protocol.js';
 import { isReply } from './protocol.js';
 
 /** What the client reads of a worker's events (MessageEvent / ErrorEvent). */
@@ -29,6 +29,7 @@ export const defaultWorkerFactory: WorkerFactory = () =>
 interface Pending {
   resolve: (value: never) => void;
   reject: (error: CoreError) => void;
+  onProgress?: (p: Progress) => void;
 }
 
 type ArgsOf<T extends CallType> = Calls[T]['args'];
@@ -54,12 +55,12 @@ export class CoreClient {
 
   /** Send a request; resolves with its result or rejects with a `CoreError`. Buffers in
    *  `transfer` are moved to the worker instead of copied (a large OBJ's bytes). */
-  request<T extends CallType>(type: T, args: ArgsOf<T>, transfer: Transferable[] = []): Promise<Calls[T]['result']> {
+  request<T extends CallType>(type: T, args: ArgsOf<T>, transfer: Transferable[] = [], onProgress?: (p: Progress) => void): Promise<Calls[T]['result']> {
     const worker = this.ensureWorker();
     const id = this.nextId++;
     const message = { ...args, id, type } as Request;
     return new Promise<Calls[T]['result']>((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (value: never) => void, reject });
+      this.pending.set(id, { resolve: resolve as (value: never) => void, reject, ...(onProgress ? { onProgress } : {}) });
       worker.postMessage(message, transfer);
     });
   }
@@ -116,6 +117,7 @@ export class CoreClient {
   private receive(message: FromWorker): void {
     if (!isReply(message)) {
       if (message.type === 'ready') this.resolveReady?.(message.version);
+      else if (message.type === 'progress') this.pending.get(message.request)?.onProgress?.(message);
       else this.crash(message.error);
       return;
     }

@@ -4,8 +4,9 @@
 
 import { loadCore } from '../core/load.js';
 import { CoreError, toCoreError } from '../core/errors.js';
+import { handleBuilding } from './building.js';
 import { handle, transferables } from './handler.js';
-import type { FromWorker, Request } from './protocol.js';
+import type { FromWorker, Reply, Request } from './protocol.js';
 
 const send = (message: FromWorker, transfer: Transferable[] = []) => self.postMessage(message, { transfer });
 
@@ -19,16 +20,31 @@ core.then(
   },
 );
 
+/** The newest building solve: an older one stops between two corners. */
+let latestBuilding = 0;
+const buildingHooks = {
+  progress: (p: FromWorker) => send(p),
+  isCurrent: (id: number) => id === latestBuilding,
+  // A macrotask: requests that arrived meanwhile are read before the next corner.
+  pause: () => new Promise<void>((resolve) => setTimeout(resolve, 0)),
+  now: () => performance.now(),
+};
+
+function answer(reply: Reply): void {
+  send(reply, transferables(reply));
+  if (!reply.ok && reply.error.kind === 'panic') {
+    send({ type: 'crashed', error: reply.error });
+    self.close();
+  }
+}
+
 self.addEventListener('message', (event: MessageEvent<Request>) => {
   const request = event.data;
+  if (request.type === 'solveBuilding') latestBuilding = request.id;
   core.then(
     (c) => {
-      const reply = handle(c, request);
-      send(reply, transferables(reply));
-      if (!reply.ok && reply.error.kind === 'panic') {
-        send({ type: 'crashed', error: reply.error });
-        self.close();
-      }
+      if (request.type === 'solveBuilding') void handleBuilding(c, request.id, request, buildingHooks).then(answer);
+      else answer(handle(c, request));
     },
     () => {
       const error = new CoreError('crashed', 'the WASM core did not load');

@@ -2,7 +2,7 @@
 // `Core`, so vitest runs it against the real core in Node.
 
 import type { Core } from '../core/core.js';
-import { toCoreError } from '../core/errors.js';
+import { CoreError, toCoreError } from '../core/errors.js';
 import type { Reply, Request } from './protocol.js';
 
 function call(core: Core, request: Request): unknown {
@@ -32,6 +32,23 @@ function call(core: Core, request: Request): unknown {
     case 'panicForTest':
       core.panicForTest(request.message);
       return null;
+    case 'solveBuilding':
+      // Asynchronous, with progress notices: building.ts (the worker routes it there).
+      throw new CoreError('internal', 'solveBuilding goes through handleBuilding (worker/building.ts)');
+    case 'buildingCornerConfig': {
+      const session = core.planBuilding(request.bytes, request.file, request.config);
+      try {
+        return session.cornerConfig(request.corner);
+      } finally {
+        session.free();
+      }
+    }
+    case 'parseBuildingConfig':
+      return core.parseBuildingConfig(request.config, request.file);
+    case 'exportBuildingObj':
+      return core.exportBuildingObj(request.bytes, request.file, request.config);
+    case 'exportBuildingGlb':
+      return core.exportBuildingGlb(request.bytes, request.file, request.config);
   }
 }
 
@@ -53,7 +70,12 @@ export function transferables(reply: Reply): Transferable[] {
       const { positions, triangles, trianglePiece } = reply.result;
       return [positions.buffer, triangles.buffer, trianglePiece.buffer];
     }
+    case 'solveBuilding': {
+      const { positions, triangles, trianglePiece } = reply.result;
+      return [positions.buffer, triangles.buffer, trianglePiece.buffer];
+    }
     case 'exportGlb':
+    case 'exportBuildingGlb':
       return [reply.result.buffer];
     default:
       return [];

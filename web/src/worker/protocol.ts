@@ -2,7 +2,7 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { Composition, CornerConfig, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
+import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
 import type { CoreErrorData } from '../core/errors.js';
 
 /** What each request sends (without the id) and what its reply carries. */
@@ -22,6 +22,39 @@ export interface Calls {
   exportGlb: { args: { config: string; file: string }; result: Uint8Array };
   /** Panics inside the core (tests of the crash path). */
   panicForTest: { args: { message: string }; result: null };
+  /** A whole building (issue 10), corner by corner: a `progress` notice after the plan and
+   *  after each corner; a newer `solveBuilding` cancels it between two corners. */
+  solveBuilding: { args: BuildingArgs; result: SolvedBuilding };
+  /** The corner configuration corner `corner` of the building is solved with. */
+  buildingCornerConfig: { args: BuildingArgs & { corner: number }; result: CornerConfig };
+  parseBuildingConfig: { args: { config: string; file: string }; result: BuildingConfig };
+  exportBuildingObj: { args: BuildingArgs; result: string };
+  exportBuildingGlb: { args: BuildingArgs; result: Uint8Array };
+}
+
+/** A building request: the model's OBJ bytes (copied: the page keeps them), its name, and
+ *  the `cornerfold-building/1` configuration as JSON (`""` = every default). */
+export interface BuildingArgs {
+  bytes: Uint8Array;
+  file: string;
+  config: string;
+}
+
+/** A solved building: its mesh, summary, the plan it started from, and the core's times. */
+export interface SolvedBuilding extends BuiltBuilding {
+  plan: BuildingPlanInfo;
+  /** Milliseconds in the worker: plan (read + extract + assign), corners, finish (stitch + validate). */
+  ms: { plan: number; corners: number; finish: number; total: number };
+}
+
+/** Progress of request `request`: `done` of `total` corners solved (`outcome` the last). */
+export interface Progress {
+  type: 'progress';
+  request: number;
+  done: number;
+  total: number;
+  plan?: BuildingPlanInfo;
+  outcome?: CornerOutcome;
 }
 
 export type CallType = keyof Calls;
@@ -32,7 +65,7 @@ export type Reply =
   | { [T in CallType]: { id: number; type: T; ok: true; result: Calls[T]['result'] } }[CallType]
   | { id: number; type: CallType; ok: false; error: CoreErrorData };
 
-export type Notice = { type: 'ready'; version: string } | { type: 'crashed'; error: CoreErrorData };
+export type Notice = { type: 'ready'; version: string } | { type: 'crashed'; error: CoreErrorData } | Progress;
 
 export type FromWorker = Reply | Notice;
 

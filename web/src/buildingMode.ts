@@ -1,0 +1,257 @@
+// The building view of the page (issue 10): its layout, solving the building in the
+// worker corner by corner (a progress notice per corner; a newer solve cancels an older
+// one), edge assignment as overrides in the building configuration, exports, the share
+// link, and opening a corner's own contraction view. main.ts switches between the corner
+// view and this one.
+
+import type { BuildingConfig, EdgeAssign } from "./core/core.js";
+import { normaliseConfig } from "./state/config";
+import type { CornerConfig } from "./state/types";
+import { BUILDING_FORMAT, BuildingStore, withOverride, type BuildingModel } from "./state/building";
+import type { Store } from "./state/store";
+import { errorOf } from "./state/solver";
+import type { CoreClient } from "./worker/client.js";
+import type { SolvedBuilding } from "./worker/protocol.js";
+import { BuildingView } from "./views/buildingView";
+import { buildingCornersPanel, buildingEdgesPanel, problemsPanel, statusPanel } from "./ui/buildingPanels";
+import { el } from "./ui/dom";
+import { download, downloadJson, canvasPng } from "./io/export";
+import { decodeBuildingHash, encodeBuildingHash, isBuildingHash } from "./io/buildingShare";
+import { objPreview } from "./io/objPreview";
+
+export const SAMPLE_MODELS = ["box", "l-shape", "pentagon", "hipped", "hall"];
+
+export interface BuildingModeDeps {
+  client: CoreClient;
+  /** The corner view's store: its library (details to assign) and its message area. */
+  cornerStore: Store;
+  /** Open a corner configuration in the corner view. */
+  openCornerView(config: CornerConfig, name: string): void;
+  setMode(mode: "corner" | "building"): void;
+}
+
+export class BuildingMode {
+  readonly store = new BuildingStore();
+  readonly element: HTMLElement;
+  readonly view: BuildingView;
+  private seq = 0;
+  private timer: ReturnType<typeof setTimeout> | null = null;
+  private undo: BuildingConfig[] = [];
+  /** Milliseconds of the last solve in the worker, and from request to answer in the page. */
+  lastTimes: { worker: SolvedBuilding["ms"]; page: number } | null = null;
+
+  constructor(private deps: BuildingModeDeps) {
+    const canvas = el("canvas", { id: "building3d", "aria-label": "3d view of the building" });
+    const fit = el("button", { class: "overlay-button", id: "fit-building", text: "Fit", title: "fit to view" });
+    const panelDeps = {
+      store: this.store,
+      library: () => deps.cornerStore.library,
+      assign: (_edge: number, entry: EdgeAssign) => this.assign(entry),
+      openCorner: (i: number) => void this.openCorner(i),
+      loadSample: (name: string) => void this.loadSample(name),
+      samples: SAMPLE_MODELS,
+    };
+    const toolbar = el("div", { class: "building-toolbar", role: "group", "aria-label": "building exports" },
+      el("button", { id: "building-undo", text: "Undo", title: "undo the last edge assignment", onclick: () => this.undoLast() }),
+      el("button", { id: "building-share", class: "primary", text: "Share link", onclick: () => void this.share() }),
+      el("span", { text: "Export:" }),
+      el("button", { id: "building-export-obj", text: "OBJ", onclick: () => void this.exportMesh("obj") }),
+      el("button", { id: "building-export-glb", text: "GLB", onclick: () => void this.exportMesh("glb") }),
+      el("button", { id: "building-export-config", text: "config", onclick: () => this.exportConfig() }),
+      el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }));
+    const sidebar = el("aside", { class: "sidebar" },
+      statusPanel(panelDeps), problemsPanel(this.store), buildingEdgesPanel(panelDeps), buildingCornersPanel(panelDeps));
+    this.element = el("main", { id: "building-main", class: "building-main", hidden: true },
+      sidebar, el("section", { class: "view building-view" }, toolbar, el("div", { class: "canvas-wrap" }, canvas, fit)));
+    this.view = new BuildingView(canvas, this.store, {
+      onEdgeClick: (edge) => this.store.selectEdge(this.store.selectedEdge === edge ? null : edge),
+      onCornerClick: (corner) => void this.openCorner(corner),
+    });
+    fit.addEventListener("click", () => this.view.fit());
+    this.store.signals.configChanged.add(() => this.schedule());
+  }
+
+  /** Messages of the building view name their source "building: FILE" (the importer
+   *  clears the file's own messages when its extraction answers). */
+  private report(level: "error" | "warning" | "info", source: string, text: string): void {
+    this.deps.cornerStore.report({ level, source: `building: ${source}`, text });
+  }
+
+  /** Show a model in the building view and solve it (`config`: from a link or a file). */
+  async openModel(file: string, text: string, config: BuildingConfig | null = null): Promise<void> {
+    const preview = await objPreview(text);
+    const model: BuildingModel = { file, text, positions: preview.positions, triangles: preview.triangles };
+    this.undo = [];
+    this.deps.setMode("building");
+    this.store.setModel(model, config ? { ...config, skeleton: { ...config.skeleton, model: file } } : null);
+    this.view.requestRender();
+  }
+
+  async loadSample(name: string): Promise<void> {
+    const file = `${name}.obj`;
+    try {
+      const r = await fetch(new URL(`models/${file}`, document.baseURI));
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      await this.openModel(file, await r.text());
+    } catch (e) {
+      this.report("error", file, `the sample could not be loaded: ${e instanceof Error ? e.message : String(e)}`);
+    }
+  }
+
+  /** A dropped `cornerfold-building/1` file: applied to the model in the view. */
+  async openConfig(name: string, text: string): Promise<void> {
+    const model = this.store.model;
+    if (!model) return this.report("error", name, "a building configuration needs its model: drop the OBJ model first (or both together, the model first)");
+    try {
+      const config = await this.deps.client.request("parseBuildingConfig", { config: text, file: name });
+      this.undo = [];
+      this.deps.setMode("building");
+      this.store.setConfig({ ...config, skeleton: { ...config.skeleton, model: model.file } }, "load");
+      this.report("info", name, `building configuration applied to ${model.file}`);
+    } catch (e) {
+      this.report("error", name, errorOf(e).message);
+    }
+  }
+
+  /** Open the building a `#b=` link carries; false when the hash is not one. */
+  async openLink(hash: string): Promise<boolean> {
+    if (!isBuildingHash(hash)) return false;
+    try {
+      const link = await decodeBuildingHash(hash);
+      await this.openModel(link.model.file, link.model.obj, link.config);
+    } catch (e) {
+      this.report("error", "link", `${e instanceof Error ? e.message : String(e)}. Showing the default corner instead.`);
+      return false;
+    }
+    return true;
+  }
+
+  private args(): { bytes: Uint8Array; file: string; config: string } | null {
+    const m = this.store.model;
+    const c = this.store.config;
+    if (!m || !c) return null;
+    return { bytes: new TextEncoder().encode(m.text), file: m.file, config: JSON.stringify(c) };
+  }
+
+  private schedule(): void {
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = setTimeout(() => {
+      this.timer = null;
+      void this.solve();
+    }, 30);
+  }
+
+  /** Is nothing pending (no solve scheduled or in flight)? */
+  idle(): boolean {
+    return this.timer === null && this.store.state !== "solving";
+  }
+
+  async solve(): Promise<void> {
+    const args = this.args();
+    if (!args) return;
+    const id = ++this.seq;
+    const t0 = performance.now();
+    this.store.startSolve();
+    try {
+      const solved = await this.deps.client.request("solveBuilding", args, [], (p) => {
+        if (id !== this.seq) return;
+        if (p.plan) this.store.setPlan(p.plan, p.total);
+        if (p.outcome) this.store.addOutcome(p.outcome, p.done, p.total);
+      });
+      if (id !== this.seq) return;
+      this.lastTimes = { worker: solved.ms, page: performance.now() - t0 };
+      this.store.setSolved(solved);
+      const { corners, messages, verdict } = solved.summary;
+      const failed = corners.filter((c) => !c.solved).length;
+      this.deps.cornerStore.clearMessages(`building: ${args.file}`);
+      this.report(verdict.ok ? "info" : "warning", args.file,
+        verdict.ok
+          ? `building solved: ${corners.length} corners, one closed 2-manifold of ${verdict.triangles} triangles`
+          : `${corners.length - failed} of ${corners.length} corners solved, ${messages.length} edges or faces not built; the rest of the building is shown (see "Not built")`);
+    } catch (e) {
+      if (id !== this.seq) return;
+      const err = errorOf(e);
+      if (err.kind === "cancelled") return;
+      this.store.setFailed(err);
+      this.deps.cornerStore.clearMessages(`building: ${args.file}`);
+      this.report("error", args.file, `${err.kind.replace(/_/g, " ")}: ${err.message}`);
+    }
+  }
+
+  assign(entry: EdgeAssign): void {
+    const c = this.store.config;
+    if (!c) return;
+    this.undo.push(structuredClone(c));
+    this.store.setConfig(withOverride(c, entry), "edit");
+  }
+
+  undoLast(): void {
+    const c = this.undo.pop();
+    if (c) this.store.setConfig(c, "undo");
+  }
+
+  async openCorner(i: number): Promise<void> {
+    const args = this.args();
+    if (!args) return;
+    const name = `${args.file} corner ${i}`;
+    try {
+      const config = await this.deps.client.request("buildingCornerConfig", { ...args, corner: i });
+      this.deps.openCornerView(normaliseConfig(config), name);
+    } catch (e) {
+      this.report("error", name, `its contraction view cannot be opened: ${errorOf(e).message}`);
+    }
+  }
+
+  async link(): Promise<string> {
+    const m = this.store.model;
+    const c = this.store.config;
+    if (!m || !c) throw new Error("no building to share: open a model first");
+    const hash = await encodeBuildingHash({ config: { ...c, format: BUILDING_FORMAT }, model: { file: m.file, obj: m.text } });
+    return location.href.split("#")[0] + hash;
+  }
+
+  private async share(): Promise<void> {
+    const button = this.element.querySelector<HTMLButtonElement>("#building-share");
+    try {
+      const link = await this.link();
+      if (button) button.dataset["link"] = link;
+      try {
+        await navigator.clipboard.writeText(link);
+        this.report("info", "share", "link copied: it opens this building with its edge assignments");
+      } catch {
+        this.report("info", "share", "copy this link (the clipboard was not available): " + link);
+      }
+    } catch (e) {
+      this.report("error", "share", e instanceof Error ? e.message : String(e));
+    }
+  }
+
+  private baseName(): string {
+    return (this.store.model?.file ?? "building").replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-");
+  }
+
+  private async exportMesh(format: "obj" | "glb"): Promise<void> {
+    const args = this.args();
+    if (!args) return this.report("info", "export", "open a model first");
+    try {
+      // Written by the core's exporters in the worker (the same building the view shows).
+      const bytes = format === "obj"
+        ? new TextEncoder().encode(await this.deps.client.request("exportBuildingObj", args))
+        : await this.deps.client.request("exportBuildingGlb", args);
+      download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type: format === "obj" ? "text/plain" : "model/gltf-binary" }));
+    } catch (e) {
+      const err = errorOf(e);
+      this.report("error", "export", `${format.toUpperCase()}: ${err.kind.replace(/_/g, " ")}: ${err.message}`);
+    }
+  }
+
+  private exportConfig(): void {
+    const c = this.store.config;
+    if (c) downloadJson(`cornerfold-${this.baseName()}.building.json`, c);
+  }
+
+  private async exportPng(canvas: HTMLCanvasElement): Promise<void> {
+    this.view.render();
+    download(`cornerfold-${this.baseName()}-building.png`, await canvasPng(canvas));
+  }
+}

@@ -1,0 +1,268 @@
+// The building view (three.js, issue 10): the conceptual model translucent, the building
+// mesh on top coloured by role or by detail, the building edges (click to select one and
+// assign its detail), the corners as markers coloured by their outcome (click to open the
+// corner's own 2d/3d contraction view). Renders on demand, never in a loop.
+
+import * as THREE from "three";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import type { BuildingStore } from "../state/building";
+import { triangleColours } from "./buildingColours";
+
+export interface BuildingViewEvents {
+  onEdgeClick(edge: number): void;
+  onCornerClick(corner: number): void;
+}
+
+const SOLVED = 0x2e9e4f;
+const FAILED = 0xd62728;
+const PENDING = 0x9a9a9a;
+const SELECTED = 0xff7f0e;
+
+export class BuildingView {
+  readonly renderer: THREE.WebGLRenderer;
+  private scene = new THREE.Scene();
+  private camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
+  private controls: OrbitControls;
+  private groups = { model: new THREE.Group(), mesh: new THREE.Group(), edges: new THREE.Group(), markers: new THREE.Group() };
+  private pickers: THREE.Mesh[] = [];
+  private markers: THREE.Mesh[] = [];
+  private frame = 0;
+  private fitted = "";
+  private raycaster = new THREE.Raycaster();
+  /** Frames rendered (a probe). */
+  frames = 0;
+
+  constructor(readonly canvas: HTMLCanvasElement, private store: BuildingStore, private events: BuildingViewEvents) {
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer.setClearColor(0xf4f4f0, 1);
+    this.camera.up.set(0, 0, 1);
+    this.controls = new OrbitControls(this.camera, canvas);
+    this.controls.addEventListener("change", () => this.requestRender());
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8a80, 2.0));
+    const sun = new THREE.DirectionalLight(0xffffff, 1.6);
+    sun.position.set(4, -3, 6);
+    this.scene.add(sun);
+    for (const g of Object.values(this.groups)) this.scene.add(g);
+    const s = store.signals;
+    s.modelChanged.add(() => this.rebuildModel());
+    s.planned.add(() => { this.rebuildEdges(); this.rebuildMarkers(); });
+    s.progress.add(() => this.rebuildMarkers());
+    s.solved.add(() => { this.rebuildEdges(); this.rebuildMarkers(); this.rebuildMesh(); });
+    s.failed.add(() => this.rebuildMarkers());
+    s.selectionChanged.add(() => this.rebuildEdges());
+    s.colourChanged.add(() => this.rebuildMesh());
+    s.configChanged.add(() => this.rebuildEdges());
+    new ResizeObserver(() => this.requestRender()).observe(canvas);
+    this.installPicking();
+  }
+
+  requestRender(): void {
+    if (this.frame) return;
+    this.frame = requestAnimationFrame(() => {
+      this.frame = 0;
+      this.render();
+    });
+  }
+
+  render(): void {
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    if (w === 0 || h === 0) return;
+    const dpr = window.devicePixelRatio || 1;
+    const size = this.renderer.getSize(new THREE.Vector2());
+    if (size.x !== w || size.y !== h || this.renderer.getPixelRatio() !== dpr) {
+      this.renderer.setPixelRatio(dpr);
+      this.renderer.setSize(w, h, false);
+      this.camera.aspect = w / h;
+      this.camera.updateProjectionMatrix();
+    }
+    this.renderer.render(this.scene, this.camera);
+    this.frames++;
+  }
+
+  /** Frame the model from the south-east, a little from above (an axonometric habit). */
+  fit(): void {
+    const box = new THREE.Box3();
+    for (const g of [this.groups.model, this.groups.mesh]) if (g.children.length) box.expandByObject(g);
+    if (box.isEmpty()) return;
+    const sphere = box.getBoundingSphere(new THREE.Sphere());
+    const r = Math.max(sphere.radius, 1e-3);
+    const dist = (r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2))) * 1.02;
+    const dir = new THREE.Vector3(0.62, -1, 0.72).normalize();
+    this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
+    this.camera.near = dist / 100;
+    this.camera.far = dist * 100;
+    this.camera.updateProjectionMatrix();
+    this.controls.target.copy(sphere.center);
+    this.controls.update();
+    this.requestRender();
+  }
+
+  private clear(g: THREE.Group): void {
+    for (const child of [...g.children]) {
+      g.remove(child);
+      child.traverse((o) => {
+        const m = o as THREE.Mesh;
+        m.geometry?.dispose();
+        const mat = m.material as THREE.Material | THREE.Material[] | undefined;
+        if (Array.isArray(mat)) mat.forEach((x) => x.dispose());
+        else mat?.dispose();
+      });
+    }
+  }
+
+  /** A length to size markers and pickers by: a share of the model's size. */
+  private scale(): number {
+    return (this.store.plan?.skeleton.size ?? 10) * 0.012;
+  }
+
+  private rebuildModel(): void {
+    const g = this.groups.model;
+    this.clear(g);
+    this.clear(this.groups.mesh);
+    this.clear(this.groups.edges);
+    this.clear(this.groups.markers);
+    this.pickers = [];
+    this.markers = [];
+    const model = this.store.model;
+    if (!model) return this.requestRender();
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.BufferAttribute(model.positions, 3));
+    geo.setIndex(new THREE.BufferAttribute(model.triangles, 1));
+    geo.computeVertexNormals();
+    g.add(new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ color: 0xb8c4d0, transparent: true, opacity: 0.22, side: THREE.DoubleSide, depthWrite: false })));
+    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo, 20), new THREE.LineBasicMaterial({ color: 0x7a8a99, transparent: true, opacity: 0.45 })));
+    if (this.fitted !== model.file) {
+      this.fitted = model.file;
+      this.fit();
+    }
+    this.requestRender();
+  }
+
+  private rebuildEdges(): void {
+    const g = this.groups.edges;
+    this.clear(g);
+    this.pickers = [];
+    const sk = this.store.plan?.skeleton;
+    if (!sk) return this.requestRender();
+    const assign = this.store.effectiveAssign();
+    const notBuilt = new Set<number>();
+    for (const m of this.store.solved?.summary.messages ?? []) {
+      const e = /^edge (\d+)/.exec(m);
+      if (e) notBuilt.add(Number(e[1]));
+    }
+    const r = this.scale();
+    sk.edges.forEach((e, i) => {
+      const a = new THREE.Vector3(...e.start);
+      const b = new THREE.Vector3(...e.end);
+      const selected = this.store.selectedEdge === i;
+      const none = assign[i]?.detail === null;
+      const colour = selected ? SELECTED : none || notBuilt.has(i) ? FAILED : 0x333333;
+      // Drawn over the building mesh (which wraps the conceptual model's edges).
+      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints([a, b]), new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: selected ? 1 : 0.5, depthTest: false }));
+      line.renderOrder = 10;
+      g.add(line);
+      const len = a.distanceTo(b);
+      if (len <= 0) return;
+      const picker = new THREE.Mesh(
+        new THREE.CylinderGeometry(r * 0.6, r * 0.6, len, 6),
+        new THREE.MeshBasicMaterial({ color: SELECTED, transparent: true, opacity: selected ? 0.45 : 0, depthWrite: false }),
+      );
+      picker.position.copy(a).lerp(b, 0.5);
+      picker.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
+      picker.userData = { edge: i };
+      g.add(picker);
+      this.pickers[i] = picker;
+    });
+    this.requestRender();
+  }
+
+  private rebuildMarkers(): void {
+    const g = this.groups.markers;
+    this.clear(g);
+    this.markers = [];
+    const sk = this.store.plan?.skeleton;
+    if (!sk) return this.requestRender();
+    const r = this.scale();
+    sk.corners.forEach((c, i) => {
+      const o = this.store.outcomes[i];
+      const colour = o === undefined ? PENDING : o.solved ? SOLVED : FAILED;
+      const marker = new THREE.Mesh(new THREE.SphereGeometry(r * (o && !o.solved ? 1.5 : 1.1), 16, 12), new THREE.MeshLambertMaterial({ color: colour, depthTest: false }));
+      marker.renderOrder = 11;
+      marker.position.set(...c.skeleton.top);
+      marker.userData = { corner: i };
+      g.add(marker);
+      this.markers[i] = marker;
+    });
+    this.requestRender();
+  }
+
+  private rebuildMesh(): void {
+    const g = this.groups.mesh;
+    this.clear(g);
+    const s = this.store.solved;
+    if (!s || s.triangles.length === 0) {
+      this.requestRender();
+      return;
+    }
+    const colours = triangleColours(
+      { trianglePiece: s.trianglePiece, pieces: s.pieces, roles: s.summary.roles, cornerEdges: s.cornerEdges, assign: s.summary.assign },
+      this.store.colourBy,
+    );
+    // Non-indexed, so every triangle keeps its piece's colour and a flat normal.
+    const nt = s.triangles.length / 3;
+    const pos = new Float32Array(nt * 9);
+    const col = new Float32Array(nt * 9);
+    for (let t = 0; t < nt; t++) {
+      const hex = colours[t]!;
+      const rgb = [((hex >> 16) & 255) / 255, ((hex >> 8) & 255) / 255, (hex & 255) / 255];
+      for (let c = 0; c < 3; c++) {
+        const v = s.triangles[t * 3 + c]!;
+        for (let k = 0; k < 3; k++) {
+          pos[t * 9 + c * 3 + k] = s.positions[v * 3 + k]!;
+          col[t * 9 + c * 3 + k] = rgb[k]!;
+        }
+      }
+    }
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+    geo.setAttribute("color", new THREE.BufferAttribute(col, 3));
+    geo.computeVertexNormals();
+    const mesh = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+    mesh.name = "building-mesh";
+    g.add(mesh);
+    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo, 10), new THREE.LineBasicMaterial({ color: 0x303030, transparent: true, opacity: 0.45 })));
+    this.requestRender();
+  }
+
+  private installPicking(): void {
+    let down: { x: number; y: number } | null = null;
+    this.canvas.addEventListener("pointerdown", (e) => (down = { x: e.clientX, y: e.clientY }));
+    this.canvas.addEventListener("pointerup", (e) => {
+      if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
+      const r = this.canvas.getBoundingClientRect();
+      const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
+      this.raycaster.setFromCamera(ndc, this.camera);
+      // Markers first: a corner sits on the end of its edges.
+      const corner = this.raycaster.intersectObjects(this.markers.filter(Boolean), false)[0];
+      if (corner) return this.events.onCornerClick((corner.object.userData as { corner: number }).corner);
+      const edge = this.raycaster.intersectObjects(this.pickers.filter(Boolean), false)[0];
+      if (edge) this.events.onEdgeClick((edge.object.userData as { edge: number }).edge);
+    });
+  }
+
+  private project(p: THREE.Vector3): [number, number] {
+    const v = p.clone().project(this.camera);
+    return [((v.x + 1) / 2) * this.canvas.clientWidth, ((1 - v.y) / 2) * this.canvas.clientHeight];
+  }
+
+  markerScreenPoint(i: number): [number, number] | null {
+    const m = this.markers[i];
+    return m ? this.project(m.position) : null;
+  }
+
+  edgeScreenPoint(i: number): [number, number] | null {
+    const p = this.pickers[i];
+    return p ? this.project(p.position) : null;
+  }
+}
