@@ -297,6 +297,7 @@ declare global {
         /** Worker and page milliseconds of the last solve. */
         times(): unknown;
         framesRendered(): number;
+        longestRenderMs(): number;
         screenPointOfCorner(i: number): [number, number] | null;
         screenPointOfEdge(i: number): [number, number] | null;
         link(): Promise<string>;
@@ -327,6 +328,7 @@ window.cornerfold = {
     config: () => (building.store.config ? JSON.stringify(building.store.config) : null),
     times: () => building.lastTimes,
     framesRendered: () => building.view.frames,
+    longestRenderMs: () => building.view.longestRenderMs,
     screenPointOfCorner: (i) => building.view.markerScreenPoint(i),
     screenPointOfEdge: (i) => building.view.edgeScreenPoint(i),
     link: () => building.link(),

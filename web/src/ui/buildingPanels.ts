@@ -21,6 +21,19 @@ export interface BuildingPanelDeps {
 
 const hex = (c: number) => `#${c.toString(16).padStart(6, "0")}`;
 
+/** `render` at most once per animation frame: a 100-corner solve sends 100 notices. */
+function perFrame(render: () => void): () => void {
+  let queued = false;
+  return () => {
+    if (queued) return;
+    queued = true;
+    requestAnimationFrame(() => {
+      queued = false;
+      render();
+    });
+  };
+}
+
 export function statusPanel(deps: BuildingPanelDeps): HTMLElement {
   const { store } = deps;
   const bar = el("progress", { id: "building-progress", max: 1, value: 0 });
@@ -67,7 +80,7 @@ export function statusPanel(deps: BuildingPanelDeps): HTMLElement {
     } else status.textContent = "drop an OBJ model, or open a sample";
     if (store.state !== "solved") verdict.textContent = "";
   };
-  store.signals.progress.add(render);
+  store.signals.progress.add(perFrame(render));
   store.signals.solved.add(() => { render(); renderLegend(); });
   store.signals.failed.add(render);
   store.signals.modelChanged.add(render);
@@ -98,7 +111,7 @@ export function problemsPanel(store: BuildingStore): HTMLElement {
     section.hidden = items.length === 0;
     for (const i of items) list.append(el("li", { class: `problem ${i.kind}`, "data-kind": i.kind, "data-index": i.index, text: i.text }));
   };
-  store.signals.progress.add(render);
+  store.signals.progress.add(perFrame(render));
   store.signals.solved.add(render);
   store.signals.failed.add(render);
   render();
@@ -117,31 +130,19 @@ export function buildingEdgesPanel(deps: BuildingPanelDeps): HTMLElement {
     sk.edges.forEach((e, i) => {
       const a = assign[i];
       if (!a) return;
-      const current = detailLabel(a.detail);
-      const select = el("select", { class: "edge-detail", "aria-label": `detail of building edge ${i}` },
-        el("option", { value: "none", text: "none (not solved)", selected: a.detail === null }),
-        ...library.map((entry, k) => el("option", { value: String(k), text: entry.name, selected: a.detail !== null && entry.name === current })));
-      if (a.detail !== null && !library.some((l) => l.name === current)) select.append(el("option", { value: "keep", text: current, selected: true }));
-      select.addEventListener("change", () => {
-        if (select.value === "keep") return;
-        const entry = select.value === "none" ? null : library[Number(select.value)];
-        deps.assign(i, { edge: i, detail: entry ? entry.source : null, axis1_face: a.axis1_face });
-      });
-      const other = e.faces[0] === a.axis1_face ? e.faces[1] : e.faces[0];
-      const flip = el("button", { class: "flip", title: `axis 1 of the detail in face ${a.axis1_face}; click to put it in face ${other}`, text: `axis 1: f${a.axis1_face}` });
-      flip.addEventListener("click", (ev) => {
-        ev.stopPropagation();
-        deps.assign(i, { edge: i, detail: a.detail, axis1_face: other });
-      });
+      const selected = store.selectedEdge === i;
       const item = el("li", {
-        class: `bedge${store.selectedEdge === i ? " selected" : ""}`, "data-edge": i, tabindex: 0,
-        onclick: (ev: Event) => { if (ev.target !== select && ev.target !== flip) store.selectEdge(store.selectedEdge === i ? null : i); },
+        class: `bedge${selected ? " selected" : ""}`, "data-edge": i, tabindex: 0,
+        onclick: (ev: Event) => { if (!(ev.target instanceof HTMLSelectElement || ev.target instanceof HTMLButtonElement)) store.selectEdge(selected ? null : i); },
+        onkeydown: (ev: Event) => { if ((ev as KeyboardEvent).key === "Enter") store.selectEdge(i); },
       },
       el("span", { class: "edge-name", text: `e${i}` }),
       el("span", { class: "edge-kind", text: `${e.convex ? "" : "re-entrant · "}${e.length.toFixed(2)} m · ${e.dihedral_deg.toFixed(0)}°`, title: a.reason ?? "" }),
-      select, flip);
+      el("span", { class: `detail-name${a.detail === null ? " none" : ""}`, text: detailLabel(a.detail) }));
+      // The editor only on the selected edge (a 100-corner building has 150 edges).
+      if (selected) item.append(...editor(deps, i, a, e.faces, library));
       list.append(item);
-      if (store.selectedEdge === i) requestAnimationFrame(() => item.scrollIntoView({ block: "nearest" }));
+      if (selected) requestAnimationFrame(() => item.scrollIntoView({ block: "nearest" }));
     });
   };
   for (const s of [store.signals.planned, store.signals.solved, store.signals.selectionChanged, store.signals.configChanged]) s.add(render);
@@ -150,6 +151,24 @@ export function buildingEdgesPanel(deps: BuildingPanelDeps): HTMLElement {
     el("h2", { text: "Building edges" }),
     el("p", { class: "hint", text: "Click an edge in the view or here, then pick its detail; the building solves again." }),
     list);
+}
+
+/** The detail picker and the axis-1 toggle of one building edge. */
+function editor(deps: BuildingPanelDeps, i: number, a: EdgeAssign, faces: [number, number], library: LibraryEntry[]): HTMLElement[] {
+  const current = detailLabel(a.detail);
+  const select = el("select", { class: "edge-detail", "aria-label": `detail of building edge ${i}` },
+    el("option", { value: "none", text: "none (not solved)", selected: a.detail === null }),
+    ...library.map((entry, k) => el("option", { value: String(k), text: entry.name, selected: a.detail !== null && entry.name === current })));
+  if (a.detail !== null && !library.some((l) => l.name === current)) select.append(el("option", { value: "keep", text: current, selected: true }));
+  select.addEventListener("change", () => {
+    if (select.value === "keep") return;
+    const entry = select.value === "none" ? null : library[Number(select.value)];
+    deps.assign(i, { edge: i, detail: entry ? entry.source : null, axis1_face: a.axis1_face });
+  });
+  const other = faces[0] === a.axis1_face ? faces[1] : faces[0];
+  const flip = el("button", { class: "flip", title: `axis 1 of the detail lies in face ${a.axis1_face}; click to put it in face ${other}`, text: `axis 1: f${a.axis1_face}` });
+  flip.addEventListener("click", () => deps.assign(i, { edge: i, detail: a.detail, axis1_face: other }));
+  return [select, flip];
 }
 
 export function buildingCornersPanel(deps: BuildingPanelDeps): HTMLElement {
@@ -170,7 +189,7 @@ export function buildingCornersPanel(deps: BuildingPanelDeps): HTMLElement {
     });
   };
   store.signals.planned.add(render);
-  store.signals.progress.add(render);
+  store.signals.progress.add(perFrame(render));
   store.signals.solved.add(render);
   render();
   return el("section", { class: "panel", "aria-label": "building corners" },

@@ -29,8 +29,9 @@ export class BuildingView {
   private frame = 0;
   private fitted = "";
   private raycaster = new THREE.Raycaster();
-  /** Frames rendered (a probe). */
+  /** Frames rendered, and the longest render in ms (probes: software GL is slow). */
   frames = 0;
+  longestRenderMs = 0;
 
   constructor(readonly canvas: HTMLCanvasElement, private store: BuildingStore, private events: BuildingViewEvents) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
@@ -46,7 +47,7 @@ export class BuildingView {
     const s = store.signals;
     s.modelChanged.add(() => this.rebuildModel());
     s.planned.add(() => { this.rebuildEdges(); this.rebuildMarkers(); });
-    s.progress.add(() => this.rebuildMarkers());
+    s.progress.add(() => this.recolourMarkers());
     s.solved.add(() => { this.rebuildEdges(); this.rebuildMarkers(); this.rebuildMesh(); });
     s.failed.add(() => this.rebuildMarkers());
     s.selectionChanged.add(() => this.rebuildEdges());
@@ -76,7 +77,9 @@ export class BuildingView {
       this.camera.aspect = w / h;
       this.camera.updateProjectionMatrix();
     }
+    const t0 = performance.now();
     this.renderer.render(this.scene, this.camera);
+    this.longestRenderMs = Math.max(this.longestRenderMs, performance.now() - t0);
     this.frames++;
   }
 
@@ -120,8 +123,8 @@ export class BuildingView {
     const g = this.groups.model;
     this.clear(g);
     this.clear(this.groups.mesh);
-    this.clear(this.groups.edges);
-    this.clear(this.groups.markers);
+    this.clearShared(this.groups.edges);
+    this.clearShared(this.groups.markers);
     this.pickers = [];
     this.markers = [];
     const model = this.store.model;
@@ -139,9 +142,31 @@ export class BuildingView {
     this.requestRender();
   }
 
+  // Shared materials: a 100-corner building has hundreds of markers and pickers.
+  private materials = {
+    hidden: new THREE.MeshBasicMaterial({ color: SELECTED, transparent: true, opacity: 0, depthWrite: false }),
+    picked: new THREE.MeshBasicMaterial({ color: SELECTED, transparent: true, opacity: 0.45, depthWrite: false }),
+    solved: new THREE.MeshLambertMaterial({ color: SOLVED, depthTest: false }),
+    failed: new THREE.MeshLambertMaterial({ color: FAILED, depthTest: false }),
+    pending: new THREE.MeshLambertMaterial({ color: PENDING, depthTest: false }),
+  };
+
+  /** Remove a group's children, disposing their geometry (materials are shared here). */
+  private clearShared(g: THREE.Group): void {
+    for (const child of [...g.children]) {
+      g.remove(child);
+      (child as THREE.Mesh).geometry?.dispose();
+    }
+  }
+
   private rebuildEdges(): void {
     const g = this.groups.edges;
-    this.clear(g);
+    for (const child of [...g.children]) {
+      g.remove(child);
+      const m = child as THREE.Mesh;
+      m.geometry?.dispose();
+      if (m.type === "LineSegments") (m.material as THREE.Material).dispose();
+    }
     this.pickers = [];
     const sk = this.store.plan?.skeleton;
     if (!sk) return this.requestRender();
@@ -152,47 +177,70 @@ export class BuildingView {
       if (e) notBuilt.add(Number(e[1]));
     }
     const r = this.scale();
+    // All edges as one set of line segments, coloured per edge (one draw call).
+    const pos: number[] = [];
+    const col: number[] = [];
+    const picker = new THREE.CylinderGeometry(r * 0.6, r * 0.6, 1, 6);
     sk.edges.forEach((e, i) => {
       const a = new THREE.Vector3(...e.start);
       const b = new THREE.Vector3(...e.end);
       const selected = this.store.selectedEdge === i;
-      const none = assign[i]?.detail === null;
-      const colour = selected ? SELECTED : none || notBuilt.has(i) ? FAILED : 0x333333;
-      // Drawn over the building mesh (which wraps the conceptual model's edges).
-      const line = new THREE.Line(new THREE.BufferGeometry().setFromPoints([a, b]), new THREE.LineBasicMaterial({ color: colour, transparent: true, opacity: selected ? 1 : 0.5, depthTest: false }));
-      line.renderOrder = 10;
-      g.add(line);
+      const colour = new THREE.Color(selected ? SELECTED : assign[i]?.detail === null || notBuilt.has(i) ? FAILED : 0x333333);
+      pos.push(a.x, a.y, a.z, b.x, b.y, b.z);
+      col.push(colour.r, colour.g, colour.b, colour.r, colour.g, colour.b);
       const len = a.distanceTo(b);
       if (len <= 0) return;
-      const picker = new THREE.Mesh(
-        new THREE.CylinderGeometry(r * 0.6, r * 0.6, len, 6),
-        new THREE.MeshBasicMaterial({ color: SELECTED, transparent: true, opacity: selected ? 0.45 : 0, depthWrite: false }),
-      );
-      picker.position.copy(a).lerp(b, 0.5);
-      picker.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
-      picker.userData = { edge: i };
-      g.add(picker);
-      this.pickers[i] = picker;
+      const p = new THREE.Mesh(picker, selected ? this.materials.picked : this.materials.hidden);
+      p.scale.set(1, len, 1);
+      p.position.copy(a).lerp(b, 0.5);
+      p.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
+      p.userData = { edge: i };
+      g.add(p);
+      this.pickers[i] = p;
     });
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
+    geo.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
+    // Drawn over the building mesh (which wraps the conceptual model's edges).
+    const lines = new THREE.LineSegments(geo, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.6, depthTest: false }));
+    lines.renderOrder = 10;
+    g.add(lines);
     this.requestRender();
+  }
+
+  private markerMaterial(i: number): THREE.Material {
+    const o = this.store.outcomes[i];
+    return o === undefined ? this.materials.pending : o.solved ? this.materials.solved : this.materials.failed;
   }
 
   private rebuildMarkers(): void {
     const g = this.groups.markers;
-    this.clear(g);
+    this.clearShared(g);
     this.markers = [];
     const sk = this.store.plan?.skeleton;
     if (!sk) return this.requestRender();
-    const r = this.scale();
+    const sphere = new THREE.SphereGeometry(this.scale() * 1.1, 12, 8);
     sk.corners.forEach((c, i) => {
+      const marker = new THREE.Mesh(sphere, this.markerMaterial(i));
       const o = this.store.outcomes[i];
-      const colour = o === undefined ? PENDING : o.solved ? SOLVED : FAILED;
-      const marker = new THREE.Mesh(new THREE.SphereGeometry(r * (o && !o.solved ? 1.5 : 1.1), 16, 12), new THREE.MeshLambertMaterial({ color: colour, depthTest: false }));
-      marker.renderOrder = 11;
+      if (o && !o.solved) marker.scale.setScalar(1.5 / 1.1);
       marker.position.set(...c.skeleton.top);
+      marker.renderOrder = 11;
       marker.userData = { corner: i };
       g.add(marker);
       this.markers[i] = marker;
+    });
+    this.requestRender();
+  }
+
+  /** Outcomes arrive one per corner: only the markers' colours and sizes change. */
+  private recolourMarkers(): void {
+    const sk = this.store.plan?.skeleton;
+    if (!sk || this.markers.length !== sk.corners.length) return this.rebuildMarkers();
+    this.markers.forEach((m, i) => {
+      const o = this.store.outcomes[i];
+      m.material = this.markerMaterial(i);
+      m.scale.setScalar(o && !o.solved ? 1.5 / 1.1 : 1);
     });
     this.requestRender();
   }

@@ -25,16 +25,22 @@ export async function solveBuilding(core: Core, id: number, args: BuildingArgs, 
     const total = session.cornerCount;
     const t1 = hooks.now();
     hooks.progress({ type: 'progress', request: id, done: 0, total, plan });
+    // Only the core's own time counts as solving; the turns given to the event loop
+    // between corners are counted apart (`waited`).
+    let solving = 0;
     for (let i = 0; i < total; i++) {
       await hooks.pause();
       if (!hooks.isCurrent(id)) throw new CoreError('cancelled', 'a newer building solve replaced this one');
+      const c0 = hooks.now();
       const outcome = session.solveCorner(i);
+      solving += hooks.now() - c0;
       hooks.progress({ type: 'progress', request: id, done: i + 1, total, outcome });
     }
     const t2 = hooks.now();
     const built = session.finish();
     const t3 = hooks.now();
-    return { ...built, plan, ms: { plan: t1 - t0, corners: t2 - t1, finish: t3 - t2, total: t3 - t0 } };
+    const finish = t3 - t2;
+    return { ...built, plan, ms: { plan: t1 - t0, corners: solving, finish, waited: t2 - t1 - solving, total: t1 - t0 + solving + finish } };
   } finally {
     session.free();
   }

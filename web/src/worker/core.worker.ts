@@ -25,8 +25,17 @@ let latestBuilding = 0;
 const buildingHooks = {
   progress: (p: FromWorker) => send(p),
   isCurrent: (id: number) => id === latestBuilding,
-  // A macrotask: requests that arrived meanwhile are read before the next corner.
-  pause: () => new Promise<void>((resolve) => setTimeout(resolve, 0)),
+  // A macrotask, so requests that arrived meanwhile are read before the next corner; a
+  // MessageChannel, not setTimeout, which nested is clamped to 4 ms (0.4 s per 100 corners).
+  pause: () =>
+    new Promise<void>((resolve) => {
+      const channel = new MessageChannel();
+      channel.port1.onmessage = () => {
+        channel.port1.close();
+        resolve();
+      };
+      channel.port2.postMessage(null);
+    }),
   now: () => performance.now(),
 };
 

@@ -43,8 +43,10 @@ export interface BuildingArgs {
 /** A solved building: its mesh, summary, the plan it started from, and the core's times. */
 export interface SolvedBuilding extends BuiltBuilding {
   plan: BuildingPlanInfo;
-  /** Milliseconds in the worker: plan (read + extract + assign), corners, finish (stitch + validate). */
-  ms: { plan: number; corners: number; finish: number; total: number };
+  /** Milliseconds in the worker: plan (read + extract + assign), corners (the core solving
+   *  them), finish (stitch + validate), total = their sum; `waited`: the turns given to the
+   *  event loop between corners (not the core's time). */
+  ms: { plan: number; corners: number; finish: number; waited: number; total: number };
 }
 
 /** Progress of request `request`: `done` of `total` corners solved (`outcome` the last). */
