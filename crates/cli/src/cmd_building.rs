@@ -1,5 +1,5 @@
 //! `cornerfold building MODEL.obj [--config OUT.json] [--use CONFIG.json] [--detail NAME]
-//! [--obj OUT.obj] [--glb OUT.glb]`: solve a whole building (every corner, the edge
+//! [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]`: solve a whole building (every corner, the edge
 //! sweeps, the face interiors) and print a JSON summary: corners solved / failed with
 //! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
 
@@ -8,11 +8,12 @@ use cornerfold::config::DetailSource;
 use cornerfold::io::obj::Unit;
 use cornerfold::skeleton::extract::ExtractOptions;
 
-const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb]";
+const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]";
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut model = None;
     let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) = (None, None, None, None, None, None);
+    let mut ifc = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let slot = match a.as_str() {
@@ -21,6 +22,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "--detail" => &mut detail,
             "--obj" => &mut obj,
             "--glb" => &mut glb,
+            "--ifc" => &mut ifc,
             "--scale" => &mut scale,
             s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
             _ if model.is_none() => {
@@ -61,6 +63,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     write(&config_out, json(serde_json::to_string_pretty(&written))?.as_bytes())?;
     write(&obj, cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes())?;
     write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+    if let Some(out) = &ifc {
+        let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, &path, &crate::cmd_solve::out_name(out)).map_err(|e| e.to_string())?;
+        write(&ifc, text.as_bytes())?;
+    }
     let summary = serde_json::json!({
         "file": path,
         "corners": skeleton.corners.len(),

@@ -1,17 +1,18 @@
-//! `cornerfold solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json]
+//! `cornerfold solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--log LOG.json]
 //! [--report REPORT.json]`: solve and validate a corner, write what was asked for and
 //! print a JSON summary (vertices, triangles, steps, mesh hash, cap share).
 
-const USAGE: &str = "usage: cornerfold solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json]";
+const USAGE: &str = "usage: cornerfold solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--log LOG.json] [--report REPORT.json]";
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut config_path = None;
-    let (mut obj, mut glb, mut log, mut report) = (None, None, None, None);
+    let (mut obj, mut glb, mut ifc, mut log, mut report) = (None, None, None, None, None);
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let slot = match a.as_str() {
             "--obj" => &mut obj,
             "--glb" => &mut glb,
+            "--ifc" => &mut ifc,
             "--log" => &mut log,
             "--report" => &mut report,
             s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
@@ -36,6 +37,10 @@ pub fn run(args: &[String]) -> Result<(), String> {
     };
     write(&obj, cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes())?;
     write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+    if let Some(out) = &ifc {
+        let (text, _) = cornerfold::io::ifc_groups::corner_ifc(&config, &solved, &path, &out_name(out)).map_err(|e| format!("{path}: {e}"))?;
+        write(&ifc, text.as_bytes())?;
+    }
     let pretty = |r: serde_json::Result<String>| r.map_err(|e| format!("JSON: {e}"));
     write(&log, pretty(serde_json::to_string_pretty(&solved.log))?.as_bytes())?;
     write(&report, pretty(serde_json::to_string_pretty(&solved.report))?.as_bytes())?;
@@ -50,4 +55,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
     });
     println!("{summary}");
     Ok(())
+}
+
+/// The file name of an output path (the IFC header's FILE_NAME: no directories).
+pub fn out_name(path: &str) -> String {
+    std::path::Path::new(path).file_name().map_or(path.into(), |n| n.to_string_lossy().into_owned())
 }

@@ -209,7 +209,14 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         let m = &c.solved.mesh;
         let piece0 = builder.mesh.pieces.len() as u32;
         builder.mesh.positions.extend(m.positions.iter().copied());
-        builder.mesh.pieces.extend(m.pieces.iter().cloned());
+        // In the building mesh a piece's owner edge and face are the building's (the
+        // corner's normalised indices mapped through its tables), as for the edge sweeps
+        // and face interiors: the exports group by them (io::ifc_groups).
+        builder.mesh.pieces.extend(m.pieces.iter().map(|p| MeshPiece {
+            owner_edge: p.owner_edge.and_then(|k| c.edges.get(k as usize).copied()),
+            face: p.face.and_then(|f| c.faces.get(f as usize).copied().flatten()),
+            ..p.clone()
+        }));
         builder.roles.extend(m.pieces.iter().map(|_| PieceRole::Corner { corner: c.corner }));
         builder.mesh.triangles.extend(m.triangles.iter().map(|t| t.map(|v| v + offset)));
         builder.mesh.triangle_piece.extend(m.triangle_piece.iter().map(|p| p + piece0));

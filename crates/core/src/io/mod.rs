@@ -5,3 +5,6 @@ pub mod obj;
 pub mod groups;
 pub mod obj_write;
 pub mod glb;
+pub mod ifc;
+pub mod ifc_faces;
+pub mod ifc_groups;
