@@ -1,27 +1,15 @@
 // The built app in headless chromium: it loads, the WASM core answers from its worker,
 // both canvases show something, and nothing is logged as an error.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { canvasStats, cargoVersion, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { canvasStats, cargoVersion, collectErrors, screenshot, useApp } from './harness.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 test('the page loads, the core answers its version, both canvases are drawn', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await page.goto(server.url);
+  await page.goto(app.server.url);
   const label = page.locator('#core-version');
   await label.and(page.locator('[data-state="ready"], [data-state="error"]')).waitFor({ timeout: 15_000 });
   assert.equal(await label.getAttribute('data-state'), 'ready', await label.textContent());

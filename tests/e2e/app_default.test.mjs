@@ -1,28 +1,16 @@
 // The app as a user first meets it: the embedded default corner, solved in the worker,
 // drawn in both views, with the same mesh the CLI gives; then step playback.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { canvasStats, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { canvasStats, collectErrors, screenshot, useApp } from './harness.mjs';
 import { canvasFingerprint, cliSolve, cubeWith, frames, hashFor, messages, openApp, probe } from './app_helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 test('the default corner opens in both views, and its mesh is the CLI\'s', async (t) => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  const state = await openApp(page, server.url);
+  const state = await openApp(page, app.server.url);
   await frames(page);
   for (const canvas of ['#view3d', '#view2d']) {
     const stats = await canvasStats(page, canvas);
@@ -46,9 +34,9 @@ test('the default corner opens in both views, and its mesh is the CLI\'s', async
 });
 
 test('step controls change the 2d view and the caption; the last step is the cap', async (t) => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  let state = await openApp(page, server.url);
+  let state = await openApp(page, app.server.url);
   if (state !== 'solved') {
     assert.equal(await page.locator('#step-next').isDisabled(), true, 'step buttons must be off without a step log');
     // Play the steps of a corner the core does solve: the cube with a parapet on every edge.
@@ -60,7 +48,7 @@ test('step controls change the 2d view and the caption; the last step is the cap
       return;
     }
     t.diagnostic('the default corner does not solve yet: playing the parapet cube instead');
-    state = await openApp(page, server.url + (await hashFor(page, config)));
+    state = await openApp(page, app.server.url + (await hashFor(page, config)));
     assert.equal(state, 'solved');
     assert.equal(await probe.triangles(page), cli.triangles, 'page vs CLI');
   }

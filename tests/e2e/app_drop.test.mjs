@@ -3,28 +3,16 @@
 import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import { after, before, test } from 'node:test';
-import { ROOT, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { ROOT, collectErrors, screenshot, useApp } from './harness.mjs';
 import { dropFiles, messages, openApp, probe, settled } from './app_helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 test('a broken configuration file is named with its line; the corner stays', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   const before = await probe.config(page);
   const broken = '{\n  "format": "cornerfold-corner/1",\n  "skeleton": {"top": [0, 0, 0], "edges": [[-1, 0, 0],]},\n  "details": [], "assign": []\n}\n';
   await dropFiles(page, { 'broken.corner.json': broken });
@@ -37,9 +25,9 @@ test('a broken configuration file is named with its line; the corner stays', asy
 });
 
 test('a broken OBJ model is named with its line; the corner stays', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   const before = await probe.config(page);
   await dropFiles(page, { 'bad.obj': 'v 0 0 0\nv 1 0 0\nv 0 1 zero\nf 1 2 3\n' });
   await page.locator('#messages .message.error[data-source="bad.obj"]').waitFor({ timeout: 10_000 });
@@ -52,9 +40,9 @@ test('a broken OBJ model is named with its line; the corner stays', async () => 
 });
 
 test('a detail name from a file is shown as text, never as HTML', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   const name = '<img src=x onerror="window.__pwned=1">';
   const doc = JSON.stringify({ format: 'cornerfold-detail/1', name, contours: [] });
   await dropFiles(page, { 'evil.detail.json': doc });
@@ -73,9 +61,9 @@ test('dropping a sample OBJ finds its corners; choosing one solves it', async (t
     t.skip('public/models/box.obj is not there yet (the extract helper adds it)');
     return;
   }
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   const before = await probe.config(page);
   await dropFiles(page, { 'box.obj': readFileSync(sample, 'utf8') });
   await page.waitForFunction(() => {

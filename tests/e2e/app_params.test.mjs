@@ -1,28 +1,16 @@
 // Parameters re-solve in the worker; the page answers a click within 200 ms while the
 // worker is busy with a large model.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { collectErrors, ensureBuilt, launchBrowser, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { collectErrors, useApp } from './harness.mjs';
 import { openApp, probe, settled } from './app_helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 test('changing T re-solves with the new T', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   const before = await page.locator('#solve-status').getAttribute('data-state');
   await page.fill('#param-T', '0.025');
   await page.locator('#solve-status[data-state="solving"]').waitFor({ timeout: 5_000 }).catch(() => undefined);
@@ -40,9 +28,9 @@ test('changing T re-solves with the new T', async () => {
 });
 
 test('the page answers a click within 200 ms while the worker reads a large model', async (t) => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   // A generated 120k-triangle model (a finely tessellated box), dropped as a user would.
   await page.evaluate(() => {
     const n = 100;
@@ -87,9 +75,9 @@ test('the page answers a click within 200 ms while the worker reads a large mode
 });
 
 test('clicking an edge in the 3d view and a library detail assigns it and re-solves', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await page.locator('#library .detail-card[data-name="eave"]').waitFor();
   const point = await page.evaluate(() => window.cornerfold.screenPointOfEdge(2));
   const box = await page.locator('#view3d').boundingBox();

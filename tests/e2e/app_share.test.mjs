@@ -2,23 +2,11 @@
 // a tampered, foreign or oversized link shows a clear message and the default corner;
 // back/forward walks between configurations.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { collectErrors, ensureBuilt, launchBrowser, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { collectErrors, useApp } from './harness.mjs';
 import { cubeWith, hashFor, messages, openApp, probe, settled } from './app_helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 /** Edit the default so the link carries something that is not the default. */
 async function editT(page, value) {
@@ -28,12 +16,12 @@ async function editT(page, value) {
 }
 
 test('a shared link restores the configuration, the step and the mesh', async (t) => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  if ((await openApp(page, server.url)) !== 'solved') {
+  if ((await openApp(page, app.server.url)) !== 'solved') {
     // Share a corner the core solves, so the mesh is compared too.
     t.diagnostic('the default corner does not solve yet: sharing the parapet cube instead');
-    await openApp(page, server.url + (await hashFor(page, cubeWith('parapet'))));
+    await openApp(page, app.server.url + (await hashFor(page, cubeWith('parapet'))));
   }
   await editT(page, 0.02);
   const n = Number((await page.locator('#step-slider').getAttribute('max')) ?? 0);
@@ -46,7 +34,7 @@ test('a shared link restores the configuration, the step and the mesh', async (t
   const hash = await probe.hash(page);
   if (hash === null) t.diagnostic('no mesh to compare: the shared corner did not solve');
 
-  const other = await browser.context.newPage();
+  const other = await app.browser.context.newPage();
   const otherErrors = collectErrors(other);
   await openApp(other, link);
   assert.equal(await probe.config(other), config);
@@ -60,8 +48,8 @@ test('a shared link restores the configuration, the step and the mesh', async (t
 });
 
 test('a tampered, foreign or oversized link shows a message and the default corner', async () => {
-  const page = await browser.context.newPage();
-  await openApp(page, server.url);
+  const page = await app.browser.context.newPage();
+  await openApp(page, app.server.url);
   const defaultConfig = await probe.config(page);
   await editT(page, 0.03);
   await page.click('#share');
@@ -70,24 +58,24 @@ test('a tampered, foreign or oversized link shows a message and the default corn
 
   const foreign = await (async () => {
     // A well-formed link from a future format version, packed the same way.
-    const p = await browser.context.newPage();
-    await p.goto(server.url);
+    const p = await app.browser.context.newPage();
+    await p.goto(app.server.url);
     const h = await p.evaluate(async () => {
       const json = JSON.stringify({ format: 'cornerfold-corner/9', skeleton: {}, details: [], assign: [] });
       const packed = await new Response(new Blob([json]).stream().pipeThrough(new CompressionStream('deflate-raw'))).arrayBuffer();
       return btoa(String.fromCharCode(...new Uint8Array(packed))).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
     });
     await p.close();
-    return `${server.url}#c=${h}`;
+    return `${app.server.url}#c=${h}`;
   })();
   const cases = [
     ['cut off', link.slice(0, link.length - 12), /damaged/],
-    ['garbage', `${server.url}#c=@@not-a-link@@`, /damaged/],
+    ['garbage', `${app.server.url}#c=@@not-a-link@@`, /damaged/],
     ['foreign version', foreign, /another version/],
-    ['oversized', `${server.url}#c=${'A'.repeat(70_000)}`, /too long/],
+    ['oversized', `${app.server.url}#c=${'A'.repeat(70_000)}`, /too long/],
   ];
   for (const [what, url, pattern] of cases) {
-    const p = await browser.context.newPage();
+    const p = await app.browser.context.newPage();
     const errors = collectErrors(p);
     await openApp(p, url);
     const shown = (await messages(p)).join('\n');
@@ -102,9 +90,9 @@ test('a tampered, foreign or oversized link shows a message and the default corn
 });
 
 test('back and forward walk between configurations', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await editT(page, 0.02);
   await page.waitForFunction(() => location.hash.startsWith('#c='));
   const h1 = await page.evaluate(() => location.hash);

@@ -7,9 +7,9 @@ import assert from 'node:assert/strict';
 import { existsSync, readdirSync, readFileSync, statSync } from 'node:fs';
 import { join, relative } from 'node:path';
 import { spawnSync } from 'node:child_process';
-import { after, before, test } from 'node:test';
+import { before, test } from 'node:test';
 
-import { ROOT, collectErrors, launchBrowser, serveStatic } from './harness.mjs';
+import { ROOT, collectErrors, useApp } from './harness.mjs';
 
 const CASES = join(ROOT, 'tests', 'cases');
 
@@ -33,19 +33,10 @@ const known = new Set(
     : [],
 );
 
-let server;
-let browser;
-
-before(async () => {
+before(() => {
   if (!existsSync(join(ROOT, 'web', 'pkg', 'cornerfold_wasm.js'))) throw new Error('web/pkg is missing: node scripts/build-wasm.mjs');
-  server = await serveStatic(ROOT);
-  browser = await launchBrowser();
 });
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp({ root: ROOT, build: false });
 
 let outcomes = null;
 
@@ -58,9 +49,9 @@ async function solveAllInWasm() {
     return { name, config: readFileSync(path, 'utf8'), expect: existsSync(expectPath) ? readFileSync(expectPath, 'utf8') : '' };
   });
   assert.ok(cases.length >= 170, `only ${cases.length} cases`);
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await page.goto(`${server.url}bench/wasm.html`);
+  await page.goto(`${app.server.url}bench/wasm.html`);
   await page.evaluate(() => window.__bench.ready);
   outcomes = await page.evaluate(async (cs) => {
     const core = await import('/web/pkg/cornerfold_wasm.js');

@@ -7,6 +7,7 @@ import { createServer } from 'node:http';
 import { tmpdir } from 'node:os';
 import { dirname, extname, join, normalize, resolve, sep } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { after, before } from 'node:test';
 import { chromium } from 'playwright-core';
 
 export const ROOT = resolve(dirname(fileURLToPath(import.meta.url)), '..', '..');
@@ -108,6 +109,25 @@ export async function launchBrowser() {
       rmSync(profile, { recursive: true, force: true });
     },
   };
+}
+
+/**
+ * The fixture every page test shares: registers `before`/`after` hooks that build web/dist
+ * when missing, serve `root` and launch chromium. The returned object's `server` and
+ * `browser` are set once `before` has run (use them inside tests only).
+ */
+export function useApp({ root = DIST, build = true } = {}) {
+  const app = { server: undefined, browser: undefined };
+  before(async () => {
+    if (build) ensureBuilt();
+    app.server = await serveStatic(root);
+    app.browser = await launchBrowser();
+  });
+  after(async () => {
+    await app.browser?.close();
+    await app.server?.close();
+  });
+  return app;
 }
 
 /** Messages that are not the app's errors. */

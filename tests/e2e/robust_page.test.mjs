@@ -2,23 +2,11 @@
 // the limit, a link with a <script> in a detail name, and a panic in the worker each leave
 // the page usable, with a clear message, and the previous corner still shown.
 import assert from 'node:assert/strict';
-import { after, before, test } from 'node:test';
-import { collectErrors, ensureBuilt, launchBrowser, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { collectErrors, useApp } from './harness.mjs';
 import { messages, openApp, probe, settled } from './app_helpers.mjs';
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 async function editT(page, value) {
   await page.fill('#param-T', String(value));
@@ -28,9 +16,9 @@ async function editT(page, value) {
 
 /** A page on a corner that is not the default (T edited), with its config and mesh hash. */
 async function editedPage() {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await editT(page, 0.02);
   const before = {
     config: await probe.config(page),
@@ -115,9 +103,9 @@ test('a link whose payload inflates past the limit: refused, the corner stays', 
 });
 
 test('a link with a <script> in a detail name: shown as text, never run', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await page.goto(server.url);
+  await page.goto(app.server.url);
   const hostile = '<script>window.__pwned=1</script><img src=x onerror="window.__pwned=2">';
   const config = {
     format: 'cornerfold-corner/1',
@@ -125,10 +113,10 @@ test('a link with a <script> in a detail name: shown as text, never run', async 
     details: ['library:parapet', { format: 'cornerfold-detail/1', name: hostile, contours: [] }],
     assign: [0, 0, 1],
   };
-  const link = `${server.url}#c=${await packLink(page, JSON.stringify(config))}`;
+  const link = `${app.server.url}#c=${await packLink(page, JSON.stringify(config))}`;
   await page.close();
 
-  const p = await browser.context.newPage();
+  const p = await app.browser.context.newPage();
   const pErrors = collectErrors(p);
   await openApp(p, link);
   assert.equal(await p.evaluate(() => window.__pwned), undefined, 'the script in the name ran');

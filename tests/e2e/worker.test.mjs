@@ -4,30 +4,21 @@
 import assert from 'node:assert/strict';
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { after, before, test } from 'node:test';
-import { DIST, cargoVersion, collectErrors, ensureBuilt, launchBrowser, serveStatic } from './harness.mjs';
+import { before, test } from 'node:test';
+import { DIST, cargoVersion, collectErrors, useApp } from './harness.mjs';
 
-let server;
-let browser;
+const app = useApp();
 let workerPath;
 
-before(async () => {
-  ensureBuilt();
+before(() => {
   workerPath = readdirSync(join(DIST, 'assets')).find((f) => /^core\.worker-.*\.js$/.test(f));
   assert.ok(workerPath, 'vite build emitted no core.worker-*.js');
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
 });
 
 test('the worker answers by id, reports a panic with its message, and a new worker answers', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await page.goto(server.url);
+  await page.goto(app.server.url);
   const result = await page.evaluate(async (url) => {
     const talk = (worker, requests, until) =>
       new Promise((resolve, reject) => {
@@ -57,7 +48,7 @@ test('the worker answers by id, reports a panic with its message, and a new work
     const again = await talk(second, [{ id: 1, type: 'version' }], (seen) => seen.some((m) => m.id === 1));
     second.terminate();
     return { answers, again };
-  }, `${server.url}assets/${workerPath}`);
+  }, `${app.server.url}assets/${workerPath}`);
 
   const version = cargoVersion();
   const [ready, ...rest] = result.answers;
