@@ -30,8 +30,10 @@ fn a_model_without_corners_says_so() {
 
 #[test]
 fn an_edge_too_short_names_the_edge_and_the_lengths() {
-    // The box in centimetres: 0.10 × 0.08 × 0.06 m. The uniform layer's farthest point is
-    // (1.0, 0.2): d = 2·√1.04 = 2.0396 m, far above 0.45 × any edge.
+    // The box in centimetres: 0.10 × 0.08 × 0.06 m. The uniform layer without its free
+    // ends is its corner point (−0.2, 0.2): it needs d ≥ 2·√0.08 + T = 0.5757 m, and its
+    // pieces reach 0.2·tan 45° = 0.2 m beyond d (the layer outside the other face), far
+    // above 0.45 × any edge.
     let b = model("box.obj", Unit::Cm).unwrap();
     let mut c = config();
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
@@ -40,7 +42,7 @@ fn an_edge_too_short_names_the_edge_and_the_lengths() {
     for o in &s.corners {
         assert!(!o.solved);
         let m = o.message.as_deref().unwrap();
-        assert!(m.contains(&format!("corner {}", o.corner)) && m.contains("too short") && m.contains("needs d = 2.0396"), "{m}");
+        assert!(m.contains(&format!("corner {}", o.corner)) && m.contains("too short") && m.contains("needs d ≥ 0.5757 m") && m.contains("reach 0.2000 m beyond d"), "{m}");
         let e = m.split("edge ").nth(1).and_then(|r| r.split(' ').next()).and_then(|k| k.parse::<usize>().ok()).unwrap();
         assert!(m.contains(&format!("length {:.4} m", b.edges[e].length)), "{m}");
     }

@@ -51,25 +51,70 @@ pub fn effective_assignment(config: &BuildingConfig, defaults: &[EdgeAssign]) ->
     out
 }
 
-/// d of a corner: what its details need (§4: the diameter of the smallest circle around
-/// v0 enclosing every contour point, `compose::default_d`), which must not exceed
-/// `d_share` × its shortest edge, so that the two corners of an edge never overlap
-/// (d_A + d_B ≤ 2·d_share·L < L). Err names the edge and the lengths.
-fn corner_d(b: &BuildingSkeleton, corner: u32, details: &[crate::detail::Detail], d_share: f64) -> Result<f64, String> {
-    let need = crate::compose::default_d(details);
-    let c = &b.corners[corner as usize];
-    for &e in &c.edges {
+/// The part of a detail that the contraction works on: every contour point except the
+/// outer points of its two free ends. The free ends continue the faces' layers (§6.3 joins
+/// them, extended or clipped, with the neighbouring edge's); how long they are drawn says
+/// nothing about the space the corner needs.
+fn proper_points(detail: &crate::detail::Detail) -> impl Iterator<Item = glam::DVec2> + '_ {
+    detail.contours.iter().flat_map(|c| {
+        let n = c.points.len();
+        c.points.iter().enumerate().filter(move |(k, _)| *k > 0 && *k + 1 < n).map(|(_, p)| *p)
+    })
+}
+
+/// What a corner's details need (§4: "enough space for all details to be intersected"):
+/// the diameter of the smallest circle round v0 that encloses the details without their
+/// free ends, plus T. At that d every face's two details meet at its bisector only with
+/// their free ends (for face angles ≥ 90°; a sharper face is checked by the composition).
+pub fn needed_d(details: &[crate::detail::Detail], t: f64) -> f64 {
+    2.0 * details.iter().flat_map(proper_points).map(|p| p.length()).fold(0.0, f64::max) + t
+}
+
+/// How far beyond d a corner's pieces reach along edge `i`: a detail point at in-face
+/// distance x from the edge (x < 0: outside the face, e.g. a coping's overhang) lands on
+/// the face's segment plane at d − x·tan(λ/2) along the edge ("Frames": the segment
+/// plane is (q − T)·b = s·cos(λ/2), b the face's bisector). Each point counts in the face
+/// of its side of the outward bisector of the axes (§6.2, the split), x measured along
+/// that side's axis; the larger face angle of the two is taken (mirror-independent).
+pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 2]) -> f64 {
+    let (half_sin, half_cos) = (0.5 * theta).sin_cos();
+    let a2 = glam::DVec2::new(theta.cos(), -theta.sin());
+    let out = detail
+        .contours
+        .iter()
+        .flat_map(|c| c.points.iter())
+        .map(|p| if half_cos * p.y + half_sin * p.x >= 0.0 { -p.x } else { -p.dot(a2) })
+        .fold(0.0, f64::max);
+    out * (0.5 * lambda[0].max(lambda[1])).tan()
+}
+
+/// d of a corner (docs/ALGORITHM.md, "The building", step 2): as generous as its edges
+/// allow — the enclosing diameter of its details (`compose::default_d`, the corner tool's
+/// default) — but never so large that its pieces reach beyond `d_share` × an edge's length
+/// (d + `reach_beyond_d` ≤ d_share·L, so the two corners of an edge never overlap:
+/// their reaches sum to ≤ 2·d_share·L < L), and never less than `needed_d`. Err names
+/// the edge and the lengths.
+fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges: &[u32], details: &[crate::detail::Detail], d_share: f64, t: f64) -> Result<f64, String> {
+    let need = needed_d(details, t);
+    let mut d = crate::compose::default_d(details).max(need);
+    let n = edges.len();
+    for (i, &e) in edges.iter().enumerate() {
         let edge = &b.edges[e as usize];
-        if need > d_share * edge.length {
+        let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
+        let reach = reach_beyond_d(&details[i], skeleton.theta(i), lambda);
+        let room = d_share * edge.length - reach;
+        if room < need {
             return Err(format!(
-                "edge {e} (corners {:?}) is too short for its corners' details: length {:.4} m, corner {corner} needs d = {need:.4} m, at most {d_share} × length = {:.4} m",
+                "edge {e} (corners {:?}) is too short for its corners' details: length {:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
+                 which must stay within {d_share} × length = {:.4} m (each corner's share of the edge)",
                 edge.corners,
                 edge.length,
                 d_share * edge.length
             ));
         }
+        d = d.min(room);
     }
-    Ok(need)
+    Ok(d)
 }
 
 /// Solve every corner; a corner that cannot be solved gives a message, the others go on.
@@ -133,9 +178,45 @@ fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign
     let resolved = crate::config::resolve_details(&corner_config, place).map_err(|e| (e.kind(), None, e.to_string()))?;
     let d = match config.params.d {
         Some(d) => d,
-        None => corner_d(b, ci, &resolved, config.d_share).map_err(|m| (BadInput, None, m))?,
+        None => {
+            let by_edge: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
+            corner_d(b, ci, &normalised.skeleton, &edges, &by_edge, config.d_share, config.params.t).map_err(|m| (BadInput, None, m))?
+        }
     };
     corner_config.params.d = Some(d);
     let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
     Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detail::library_detail;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn the_uniform_layer_needs_its_corner_point_and_reaches_its_thickness() {
+        // Without its free ends the layer is its corner point (−0.2, 0.2): need 2·√0.08 + T.
+        let layer = library_detail("uniform-layer").unwrap();
+        assert!((needed_d(std::slice::from_ref(&layer), 0.01) - (2.0 * 0.08f64.sqrt() + 0.01)).abs() < 1e-12);
+        // The corner point lies 0.2 outside each face: reach 0.2·tan 45° at a box corner,
+        // 0.2·tan 60° where a face angle is 120°.
+        assert!((reach_beyond_d(&layer, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]) - 0.2).abs() < 1e-12);
+        let r = reach_beyond_d(&layer, FRAC_PI_2, [FRAC_PI_2, 120f64.to_radians()]);
+        assert!((r - 0.2 * 3f64.sqrt()).abs() < 1e-12, "{r}");
+    }
+
+    #[test]
+    fn the_parapet_reaches_its_coping_height_beyond_the_wall_top() {
+        // As instanced, the parapet's falls are straightened by their `=` class: coping top
+        // (−0.5, 0.375). It lies on the wall's side of the split (axis 2 = −y at θ = 90°):
+        // 0.375 above the wall's top edge; the overhang x = −0.5 is along the wall's
+        // normal and does not move its projection along the edge.
+        let parapet = library_detail("parapet").unwrap();
+        let r = reach_beyond_d(&parapet, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]);
+        assert!((r - 0.375).abs() < 1e-9, "{r} {:?}", parapet.contours[0].points);
+        // Need: the farthest point without the free ends is the coping top, |(−0.5, 0.375)| = 0.625.
+        let need = needed_d(std::slice::from_ref(&parapet), 0.0);
+        assert!((need - 1.25).abs() < 1e-9, "{need}");
+    }
 }

@@ -175,7 +175,11 @@ impl Builder<'_> {
         let pts: Vec<DVec3> = ids.iter().map(|&v| self.mesh.positions[v as usize]).collect();
         let normal = newell(&pts);
         if normal.length() <= self.tol * self.tol {
-            return Ok(()); // collapsed to a segment (a seam strip of zero width)
+            let extent = pts.iter().map(|p| (*p - pts[0]).length()).fold(0.0, f64::max);
+            if extent <= self.tol {
+                return Ok(()); // collapsed to a point: nothing to span
+            }
+            return Err(format!("a piece collapsed to a line ({} points over {extent:.4} m): its boundary stays open", pts.len()));
         }
         let n = normal.normalize();
         let tris = crate::solution::triangulate_polygon(&pts, n, self.tol)?;
@@ -267,11 +271,16 @@ fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorn
         vb.reverse();
         key_b.reverse();
     }
-    let dir = (e.end - e.start).normalize_or_zero();
+    // Each corner's seam runs along its own skeleton edge (the fitted direction, which
+    // differs from the chord of the building edge by the fit's residual).
+    let dir_of = |c: &SolvedCorner| -> DVec3 {
+        let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
+        c.solved.composition.skeleton.edges.get(i).copied().unwrap_or(DVec3::ZERO)
+    };
     let tol = builder.tol;
     let positions = &builder.mesh.positions;
-    let ua = units(&va, &key_a, positions, dir, tol);
-    let ub = units(&vb, &key_b, positions, dir, tol);
+    let ua = units(&va, &key_a, positions, dir_of(&corners[ka]), tol);
+    let ub = units(&vb, &key_b, positions, dir_of(&corners[kb]), tol);
     if ua.len() != ub.len() {
         return Err(format!(
             "the detail's sections at its corners differ ({} points at corner {ca}, {} at corner {cb}): the corners' joins changed it; not swept (not implemented yet)",
@@ -279,18 +288,36 @@ fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorn
             ub.len()
         ));
     }
-    // One planar polygon per detail segment: from unit u's first point to unit u+1's
-    // first point (the last one to its last point), a seam (points on one line parallel
-    // to the edge: the two faces' sections of the bisector crossing) going with the
-    // segment after it (its line lies in that segment's sweep plane).
+    // One planar polygon per detail segment, from unit u to unit u+1 (`cuts`).
     let m = ua.len();
+    let ca_ = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_of(&corners[ka]));
+    let cb_ = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_of(&corners[kb]));
     for u in 0..m.saturating_sub(1) {
-        let end = |w: &[(usize, usize)]| if u + 2 == m { w[u + 1].1 } else { w[u + 1].0 };
-        let mut ids: Vec<u32> = va[ua[u].0..=end(&ua)].to_vec();
-        ids.extend(vb[ub[u].0..=end(&ub)].iter().rev());
+        let mut ids: Vec<u32> = va[ca_[u]..=ca_[u + 1]].to_vec();
+        ids.extend(vb[cb_[u]..=cb_[u + 1]].iter().rev());
         builder.polygon(ids, PieceRole::EdgeSweep { edge: ei })?;
     }
     Ok(())
+}
+
+/// Where the strips of one corner's section part (chain indices, one per unit): strip u
+/// runs from cut u to cut u+1. A seam (the two faces' sections of one detail point, on a
+/// line along the edge) goes with the strip whose edge on that line is the longer one —
+/// the strip of the seam end farther from the other corner — so that the shorter edge,
+/// shared by both strips, lies inside it and the three pieces on that line are conforming.
+/// That is the segment after the seam when the seam runs away from the corner, else the
+/// segment before it (decided at each corner alone: the faces' angles differ).
+fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> Vec<usize> {
+    let m = units.len();
+    let along = |k: usize| (positions[chain[k] as usize] - top).dot(dir);
+    (0..m)
+        .map(|k| match units[k] {
+            (first, _) if k == 0 => first,
+            (_, last) if k + 1 == m => last,
+            (first, last) if along(first) < along(last) => last,
+            (first, _) => first,
+        })
+        .collect()
 }
 
 /// The key points of a corner's section of an edge grouped into units: consecutive key
