@@ -3,6 +3,8 @@
 
 use serde::Serialize;
 
+use crate::geom::DetMath;
+
 use super::config::{BuildingConfig, EdgeAssign};
 use crate::config::{AssignRef, CornerConfig, DetailKey, ExplicitSkeleton, MirroredAssign, SkeletonSpec, CORNER_FORMAT};
 use crate::skeleton::extract::BuildingSkeleton;
@@ -77,15 +79,15 @@ pub fn needed_d(details: &[crate::detail::Detail], t: f64) -> f64 {
 /// of its side of the outward bisector of the axes (§6.2, the split), x measured along
 /// that side's axis; the larger face angle of the two is taken (mirror-independent).
 pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 2]) -> f64 {
-    let (half_sin, half_cos) = (0.5 * theta).sin_cos();
-    let a2 = glam::DVec2::new(theta.cos(), -theta.sin());
+    let (half_sin, half_cos) = (0.5 * theta).dsin_cos();
+    let a2 = glam::DVec2::new(theta.dcos(), -theta.dsin());
     let out = detail
         .contours
         .iter()
         .flat_map(|c| c.points.iter())
         .map(|p| if half_cos * p.y + half_sin * p.x >= 0.0 { -p.x } else { -p.dot(a2) })
         .fold(0.0, f64::max);
-    out * (0.5 * lambda[0].max(lambda[1])).tan()
+    out * (0.5 * lambda[0].max(lambda[1])).dtan()
 }
 
 /// d of a corner (docs/ALGORITHM.md, "The building", step 2): as generous as its edges
