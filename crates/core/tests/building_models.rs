@@ -48,8 +48,8 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
 /// overhang, insulated wall corner, hip) every upper corner fits (d is what the details
 /// need without their free ends, as far as the edges allow: `corners::corner_d`).
 #[test]
-fn pentagon_and_hipped_upper_corners_solve_with_the_default_details() {
-    for (name, ground) in [("pentagon.obj", vec![0, 2, 5, 7, 9]), ("hipped.obj", vec![0, 2, 6, 8])] {
+fn every_corner_but_the_plinth_corners_solves_with_the_default_details() {
+    for (name, ground) in [("pentagon.obj", vec![0, 2, 5, 7, 9]), ("hipped.obj", vec![0, 2, 6, 8]), ("box.obj", vec![0, 2, 4, 6]), ("hall.obj", vec![0, 1, 2, 3])] {
         let (b, s) = solve(name, &[]);
         let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
         // Not built yet: the plinth corners (a self-intersection in the corner solution,
@@ -64,8 +64,40 @@ fn pentagon_and_hipped_upper_corners_solve_with_the_default_details() {
 
 #[test]
 fn with_a_ground_layer_instead_of_the_plinth_box_pentagon_and_hipped_are_closed() {
-    for name in ["box.obj", "pentagon.obj", "hipped.obj"] {
+    for name in ["box.obj", "pentagon.obj", "hipped.obj", "hall.obj"] {
         let (_, s) = solve(name, &[("plinth", "uniform-layer")]);
         assert_closed(name, &s);
+    }
+}
+
+/// The hall (20 × 10 m, walls 4 m, a half-cylinder vault of radius 5 m in 24 facets): its
+/// gable edges rise 4 m as wall corners and turn over the vault in 24 pieces (26 pieces
+/// in all); each is swept piece by piece, its section mitred at the 25 vertices between.
+/// The wall-and-vault face is built as 26 planar facets (2 walls, 24 vault facets); the
+/// gables, with only two corners each, are built from the walk round their corners.
+#[test]
+fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
+    let (b, s) = solve("hall.obj", &[("plinth", "uniform-layer")]);
+    assert_closed("hall.obj", &s);
+    let curved: Vec<usize> = (0..b.edges.len()).filter(|&e| b.edges[e].pieces.len() > 1).collect();
+    assert_eq!(curved.len(), 2);
+    for &e in &curved {
+        assert_eq!(b.edges[e].pieces.len(), 26);
+        assert!(matches!(&s.assign[e].detail, Some(DetailSource::Library(n)) if n == "library:insulated-wall-corner"), "{:?}", s.assign[e]);
+        // Strips: (section units − 1) per piece, the same count on every piece.
+        let strips = s.roles.iter().filter(|r| **r == cornerfold::building::PieceRole::EdgeSweep { edge: e as u32 }).count();
+        assert!(strips > 0 && strips % 26 == 0, "edge {e}: {strips} strips");
+    }
+    let vault = (0..b.faces.len()).find(|&f| !b.faces[f].planar).unwrap();
+    let facets = s.roles.iter().filter(|r| **r == cornerfold::building::PieceRole::FaceInterior { face: vault as u32 }).count();
+    assert_eq!(facets, 26);
+    for f in (0..b.faces.len()).filter(|&f| b.faces[f].corners.is_none()) {
+        assert!(s.roles.contains(&cornerfold::building::PieceRole::FaceInterior { face: f as u32 }), "gable {f} not built");
+    }
+    // Every vertex lies outside the conceptual hall (on or outside the offset layers).
+    for p in &s.mesh.positions {
+        let inside_walls = p.x > 1e-9 && p.x < 20.0 - 1e-9 && p.y > 1e-9 && p.y < 10.0 - 1e-9 && p.z > 1e-9;
+        let inside_vault = p.z <= 4.0 || (p.y - 5.0) * (p.y - 5.0) + (p.z - 4.0) * (p.z - 4.0) < 4.9 * 4.9;
+        assert!(!(inside_walls && inside_vault), "vertex {p} inside the hall");
     }
 }

@@ -18,8 +18,9 @@ fn lib(name: &str) -> Option<DetailSource> {
 
 /// The default detail of every building edge, in edge order:
 /// - re-entrant → none ("not supported yet": the composition refuses re-entrant edges);
-/// - vertical (|t·z| ≥ 0.99) → insulated-wall-corner;
-/// - at the ground (both ends at the model's lowest height, within its tolerance) → plinth;
+/// - vertical (|t·z| ≥ 0.99, t the direction of its first piece) → insulated-wall-corner;
+/// - straight and at the ground (both ends at the model's lowest height, within its
+///   tolerance) → plinth;
 /// - between a wall and a flat roof (n·z ≥ 0.99) → parapet, a sloped roof → eave;
 /// - between two roof faces (n·z > 0.1: ridge, hip, sloped roof edges) → ridge;
 /// - anything else → uniform-layer.
@@ -33,7 +34,10 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
         .enumerate()
         .map(|(k, e)| {
             let n = e.faces.map(|f| b.faces.get(f as usize).map_or(DVec3::ZERO, |face| face.normal));
-            let t = (e.end - e.start).normalize_or_zero();
+            // A curved edge is typed by its direction at its corners (its first piece):
+            // a hall's gable edge rises as a wall corner before it turns over the vault.
+            let t = e.pieces.first().map_or((e.end - e.start).normalize_or_zero(), |p| p.axis);
+            let straight = e.pieces.len() <= 1;
             let lower = e.faces[0].min(e.faces[1]);
             let roof_of = |pred: &dyn Fn(DVec3) -> bool| if pred(n[0]) { e.faces[0] } else { e.faces[1] };
             let wall = |v: DVec3| v.z.abs() < WALL_SIN;
@@ -41,7 +45,7 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
                 (None, lower, "re-entrant edge: not supported yet (the composition refuses re-entrant edges)")
             } else if t.z.abs() >= VERTICAL_COS {
                 (lib("insulated-wall-corner"), lower, "vertical convex edge")
-            } else if (e.start.z - ground).abs() <= b.tolerance && (e.end.z - ground).abs() <= b.tolerance {
+            } else if straight && (e.start.z - ground).abs() <= b.tolerance && (e.end.z - ground).abs() <= b.tolerance {
                 (lib("plinth"), roof_of(&|v: DVec3| v.z < -WALL_SIN), "edge at the ground")
             } else if (wall(n[0]) && n[1].z > WALL_SIN) || (wall(n[1]) && n[0].z > WALL_SIN) {
                 let roof = roof_of(&|v: DVec3| v.z > WALL_SIN);

@@ -104,14 +104,21 @@ fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges:
         let edge = &b.edges[e as usize];
         let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
         let reach = reach_beyond_d(&details[i], skeleton.theta(i), lambda);
-        let room = d_share * edge.length - reach;
+        // A curved edge: the corner is built on its straight piece at this end, which it
+        // shares with no other corner (the sweep mitres the section at the piece's end).
+        let curved = edge.pieces.len() > 1;
+        let piece = if edge.corners[0] == Some(corner) { edge.pieces.first() } else { edge.pieces.last() };
+        let (length, share, what) = match piece {
+            Some(p) if curved => (p.length, 2.0 * d_share, "its straight piece at this corner"),
+            _ => (edge.length, d_share, "length"),
+        };
+        let room = share * length - reach;
         if room < need {
             return Err(format!(
-                "edge {e} (corners {:?}) is too short for its corners' details: length {:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
-                 which must stay within {d_share} × length = {:.4} m (each corner's share of the edge)",
+                "edge {e} (corners {:?}) is too short for its corners' details: {what} {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
+                 which must stay within {share} × {length:.4} m = {:.4} m (the corner's share of the edge)",
                 edge.corners,
-                edge.length,
-                d_share * edge.length
+                share * length
             ));
         }
         d = d.min(room);

@@ -12,7 +12,9 @@ use serde::Serialize;
 pub mod assign;
 pub mod config;
 pub mod corners;
+mod faces;
 pub mod stitch;
+mod sweep;
 
 pub use assign::{default_assignment, uniform_assignment};
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};

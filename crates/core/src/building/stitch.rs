@@ -3,7 +3,7 @@
 //! the corners' boundary vertices, so sharing vertices is by construction
 //! (docs/ALGORITHM.md, "The building").
 
-use std::collections::BTreeSet;
+use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
 use serde::Serialize;
@@ -23,11 +23,11 @@ pub enum PieceRole {
 }
 
 /// The boundary of one corner solution, in the expected order (face 0 left → right, …).
-struct Ring {
-    ids: Vec<u32>,
+pub(super) struct Ring {
+    pub(super) ids: Vec<u32>,
     /// Per normalised face j: ring positions of its plain run's ends and its height.
-    runs: Vec<Option<(usize, usize, f64)>>,
-    is_key: Vec<bool>,
+    pub(super) runs: Vec<Option<(usize, usize, f64)>>,
+    pub(super) is_key: Vec<bool>,
 }
 
 pub struct Stitched {
@@ -36,7 +36,7 @@ pub struct Stitched {
     pub messages: Vec<String>,
 }
 
-fn newell(points: &[DVec3]) -> DVec3 {
+pub(super) fn newell(points: &[DVec3]) -> DVec3 {
     let mut n = DVec3::ZERO;
     for k in 0..points.len() {
         let (a, b) = (points[k], points[(k + 1) % points.len()]);
@@ -138,7 +138,7 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
 }
 
 /// Ring positions from a to b going forward (both included).
-fn range(m: usize, a: usize, b: usize) -> Vec<usize> {
+pub(super) fn range(m: usize, a: usize, b: usize) -> Vec<usize> {
     let mut out = vec![a];
     let mut k = a;
     while k != b {
@@ -148,18 +148,42 @@ fn range(m: usize, a: usize, b: usize) -> Vec<usize> {
     out
 }
 
-struct Builder<'a> {
-    mesh: Mesh,
+pub(super) struct Builder {
+    pub(super) mesh: Mesh,
     roles: Vec<PieceRole>,
     corner_boundary: BTreeSet<(u32, u32)>,
-    tol: f64,
-    _b: &'a BuildingSkeleton,
+    pub(super) tol: f64,
+    /// Per (edge, face): the vertices an edge sweep made on its way between its corners
+    /// (the mitre points of a curved edge, `sweep`) on the face's side of the section,
+    /// from the edge's start corner to its end corner. The face interior runs through them.
+    pub(super) mitres: BTreeMap<(u32, u32), Vec<u32>>,
 }
 
-impl Builder<'_> {
+impl Builder {
+    /// Whether a polygon must be reversed: one of its edges runs the same way as a corner
+    /// boundary edge (a corner triangle's); None when it shares none.
+    pub(super) fn reversal(&self, ids: &[u32]) -> Option<bool> {
+        let m = ids.len();
+        let same = (0..m).any(|k| self.corner_boundary.contains(&(ids[k], ids[(k + 1) % m])));
+        let opposite = (0..m).any(|k| self.corner_boundary.contains(&(ids[(k + 1) % m], ids[k])));
+        if same {
+            Some(true)
+        } else if opposite {
+            Some(false)
+        } else {
+            None
+        }
+    }
+
     /// Add a planar polygon of existing vertices, oriented against the corner boundaries
     /// it shares an edge with, triangulated in its own plane.
-    fn polygon(&mut self, mut ids: Vec<u32>, role: PieceRole) -> Result<(), String> {
+    pub(super) fn polygon(&mut self, ids: Vec<u32>, role: PieceRole) -> Result<(), String> {
+        let reverse = self.reversal(&ids).unwrap_or(false);
+        self.polygon_as(ids, role, reverse)
+    }
+
+    /// Add a planar polygon, reversed when `reverse` (the caller knows its orientation).
+    pub(super) fn polygon_as(&mut self, mut ids: Vec<u32>, role: PieceRole, reverse: bool) -> Result<(), String> {
         ids.dedup();
         while ids.len() > 1 && ids.first() == ids.last() {
             ids.pop();
@@ -167,9 +191,7 @@ impl Builder<'_> {
         if ids.len() < 3 {
             return Ok(());
         }
-        let m = ids.len();
-        let same = (0..m).any(|k| self.corner_boundary.contains(&(ids[k], ids[(k + 1) % m])));
-        if same {
+        if reverse {
             ids.reverse();
         }
         let pts: Vec<DVec3> = ids.iter().map(|&v| self.mesh.positions[v as usize]).collect();
@@ -182,9 +204,13 @@ impl Builder<'_> {
             return Err(format!("a piece collapsed to a line ({} points over {extent:.4} m): its boundary stays open", pts.len()));
         }
         let n = normal.normalize();
+        let offset = pts.iter().map(|p| p.dot(n)).sum::<f64>() / pts.len() as f64;
+        let off_plane = pts.iter().map(|p| (p.dot(n) - offset).abs()).fold(0.0, f64::max);
+        if off_plane > 10.0 * self.tol {
+            return Err(format!("a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built", pts.len()));
+        }
         let tris = crate::solution::triangulate_polygon(&pts, n, self.tol)?;
         let piece = self.mesh.pieces.len() as u32;
-        let offset = pts.iter().map(|p| p.dot(n)).sum::<f64>() / pts.len() as f64;
         let (owner_edge, face) = match role {
             PieceRole::EdgeSweep { edge } => (Some(edge), None),
             PieceRole::FaceInterior { face } => (None, Some(face)),
@@ -205,7 +231,7 @@ impl Builder<'_> {
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
 pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let tol = crate::solution::weld_tolerance(b.size);
-    let mut builder = Builder { mesh: Mesh::default(), roles: Vec::new(), corner_boundary: BTreeSet::new(), tol, _b: b };
+    let mut builder = Builder { mesh: Mesh::default(), roles: Vec::new(), corner_boundary: BTreeSet::new(), tol, mitres: BTreeMap::new() };
     let mut messages = Vec::new();
     let mut rings: Vec<Option<Ring>> = Vec::new();
     for c in corners {
@@ -232,148 +258,17 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     }
     let at = |corner: u32| corners.iter().position(|c| c.corner == corner);
     for (ei, e) in b.edges.iter().enumerate() {
-        if let Err(m) = edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
+        if let Err(m) = super::sweep::edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
             messages.push(format!("edge {ei} (corners {:?}): {m}", e.corners));
         }
     }
     for fi in 0..b.faces.len() {
-        if let Err(m) = face_interior(&mut builder, b, corners, &rings, fi as u32, &at) {
+        if let Err(m) = super::faces::face_interior(&mut builder, b, corners, &rings, fi as u32, &at) {
             messages.push(format!("face {fi}: {m}"));
         }
     }
     Stitched { mesh: builder.mesh, roles: builder.roles, messages }
 }
 
-/// A corner's section of an edge: vertex ids, which are key points, the face it starts in.
-type Chain = (Vec<u32>, Vec<bool>, Option<u32>);
+pub(super) type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
 
-type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
-
-fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], ei: u32, at: &At) -> Result<(), String> {
-    let e = &b.edges[ei as usize];
-    if e.pieces.len() > 1 {
-        return Err(format!("a curved edge ({} straight pieces): its sweep is not implemented yet", e.pieces.len()));
-    }
-    let [Some(ca), Some(cb)] = e.corners else { return Err("an end of the edge is no corner: not swept (not implemented yet)".into()) };
-    let (Some(ka), Some(kb)) = (at(ca), at(cb)) else { return Err("a corner of the edge was not solved: not swept".into()) };
-    let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else { return Err("a corner's boundary is unknown: not swept".into()) };
-    let chain = |c: &SolvedCorner, r: &Ring| -> Result<Chain, String> {
-        let n = c.edges.len();
-        let i = c.edges.iter().position(|&x| x == ei).ok_or("the corner does not list the edge")?;
-        let before = (i + n - 1) % n;
-        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else { return Err(format!("corner {}: a face has no plain part", c.corner)) };
-        let pos = range(r.ids.len(), rb.1, ra.0);
-        Ok((pos.iter().map(|&k| r.ids[k]).collect(), pos.iter().map(|&k| r.is_key[k]).collect(), c.faces[before]))
-    };
-    let (va, key_a, from_a) = chain(&corners[ka], ra)?;
-    let (mut vb, mut key_b, from_b) = chain(&corners[kb], rb)?;
-    if from_a != from_b {
-        vb.reverse();
-        key_b.reverse();
-    }
-    // Each corner's seam runs along its own skeleton edge (the fitted direction, which
-    // differs from the chord of the building edge by the fit's residual).
-    let dir_of = |c: &SolvedCorner| -> DVec3 {
-        let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
-        c.solved.composition.skeleton.edges.get(i).copied().unwrap_or(DVec3::ZERO)
-    };
-    let tol = builder.tol;
-    let positions = &builder.mesh.positions;
-    let ua = units(&va, &key_a, positions, dir_of(&corners[ka]), tol);
-    let ub = units(&vb, &key_b, positions, dir_of(&corners[kb]), tol);
-    if ua.len() != ub.len() {
-        return Err(format!(
-            "the detail's sections at its corners differ ({} points at corner {ca}, {} at corner {cb}): the corners' joins changed it; not swept (not implemented yet)",
-            ua.len(),
-            ub.len()
-        ));
-    }
-    // One planar polygon per detail segment, from unit u to unit u+1 (`cuts`).
-    let m = ua.len();
-    let ca_ = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_of(&corners[ka]));
-    let cb_ = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_of(&corners[kb]));
-    for u in 0..m.saturating_sub(1) {
-        let mut ids: Vec<u32> = va[ca_[u]..=ca_[u + 1]].to_vec();
-        ids.extend(vb[cb_[u]..=cb_[u + 1]].iter().rev());
-        builder.polygon(ids, PieceRole::EdgeSweep { edge: ei })?;
-    }
-    Ok(())
-}
-
-/// Where the strips of one corner's section part (chain indices, one per unit): strip u
-/// runs from cut u to cut u+1. A seam (the two faces' sections of one detail point, on a
-/// line along the edge) goes with the strip whose edge on that line is the longer one —
-/// the strip of the seam end farther from the other corner — so that the shorter edge,
-/// shared by both strips, lies inside it and the three pieces on that line are conforming.
-/// That is the segment after the seam when the seam runs away from the corner, else the
-/// segment before it (decided at each corner alone: the faces' angles differ).
-fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> Vec<usize> {
-    let m = units.len();
-    let along = |k: usize| (positions[chain[k] as usize] - top).dot(dir);
-    (0..m)
-        .map(|k| match units[k] {
-            (first, _) if k == 0 => first,
-            (_, last) if k + 1 == m => last,
-            (first, last) if along(first) < along(last) => last,
-            (first, _) => first,
-        })
-        .collect()
-}
-
-/// The key points of a corner's section of an edge grouped into units: consecutive key
-/// points on one line parallel to the edge (a seam segment, §6.2: the two faces' joint
-/// points) are one unit. Each unit is (first, last) index into the chain.
-fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64) -> Vec<(usize, usize)> {
-    let mut out: Vec<(usize, usize)> = Vec::new();
-    for k in (0..chain.len()).filter(|&k| key[k]) {
-        let p = positions[chain[k] as usize];
-        match out.last_mut() {
-            Some(last) if {
-                let q = positions[chain[last.1] as usize];
-                (p - q).cross(dir).length() <= 1e-6 * (p - q).length().max(tol)
-            } =>
-            {
-                last.1 = k
-            }
-            _ => out.push((k, k)),
-        }
-    }
-    out
-}
-
-fn face_interior(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<(), String> {
-    if !b.faces[fi as usize].planar {
-        return Err("a curved face: its interior is not implemented yet (only planar faces are built)".into());
-    }
-    let Some(list) = b.faces[fi as usize].corners.as_ref() else { return Err("no corner polygon: its interior is not built (not implemented yet)".into()) };
-    let Some(&first) = list.first() else { return Err("no corners".into()) };
-    let mut ids = Vec::new();
-    let mut height: Option<f64> = None;
-    let mut corner = first;
-    for _ in 0..list.len() {
-        let k = at(corner).ok_or(format!("corner {corner} was not solved: not built"))?;
-        let c = &corners[k];
-        let r = rings[k].as_ref().ok_or(format!("corner {corner}'s boundary is unknown"))?;
-        let j = c.faces.iter().position(|f| *f == Some(fi)).ok_or(format!("corner {corner} does not list the face"))?;
-        let (s, t, h) = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
-        if let Some(h0) = height {
-            if (h - h0).abs() > 100.0 * builder.tol {
-                return Err(format!("its free ends lie at different heights ({h0:.4} m and {h:.4} m at corner {corner}): a non-planar face interior is not implemented yet"));
-            }
-        }
-        height = Some(h);
-        ids.extend(range(r.ids.len(), s, t).iter().map(|&x| r.ids[x]));
-        let n = c.edges.len();
-        let edge = c.edges[(j + 1) % n];
-        let ends = b.edges[edge as usize].corners;
-        corner = match ends {
-            [Some(x), Some(y)] if x == corner => y,
-            [Some(x), Some(y)] if y == corner => x,
-            _ => return Err(format!("edge {edge} does not end in two corners")),
-        };
-        if corner == first {
-            return builder.polygon(ids, PieceRole::FaceInterior { face: fi });
-        }
-    }
-    Err("walking its corners did not come back to the first one".into())
-}

@@ -1,0 +1,227 @@
+//! Edge sweeps (issue 10; thesis Abstract, Fig. 1.1 d: "ruled surfaces between
+//! neighbouring corner manifolds"): each edge's detail swept between the boundary loops
+//! of its two corner solutions as planar strips. A curved edge (several straight pieces,
+//! §9.1 Fig. 9.5) is swept piece by piece, the section mitred at every intermediate
+//! vertex, i.e. carried into the plane that bisects the two pieces there; every strip
+//! joins two sections whose points differ by one translation along its piece, so it stays
+//! planar (docs/ALGORITHM.md, "The building", step 5).
+
+use glam::DVec3;
+
+use super::corners::SolvedCorner;
+use super::stitch::{range, At, Builder, PieceRole, Ring};
+use crate::skeleton::extract::{BuildingEdge, BuildingSkeleton};
+
+/// A corner's section of an edge: vertex ids, which are key points, the face it starts in.
+type Chain = (Vec<u32>, Vec<bool>, Option<u32>);
+
+/// One cross-section of an edge sweep: its vertices and, per unit, where its strips part.
+struct Section {
+    ids: Vec<u32>,
+    cuts: Vec<usize>,
+}
+
+impl Section {
+    /// The vertices of strip u's side on this section.
+    fn side(&self, u: usize) -> &[u32] {
+        &self.ids[self.cuts[u]..=self.cuts[u + 1]]
+    }
+}
+
+pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], ei: u32, at: &At) -> Result<(), String> {
+    let e = &b.edges[ei as usize];
+    let [Some(ca), Some(cb)] = e.corners else { return Err("an end of the edge is no corner: not swept (not implemented yet)".into()) };
+    let (Some(ka), Some(kb)) = (at(ca), at(cb)) else { return Err("a corner of the edge was not solved: not swept".into()) };
+    let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else { return Err("a corner's boundary is unknown: not swept".into()) };
+    let chain = |c: &SolvedCorner, r: &Ring| -> Result<Chain, String> {
+        let n = c.edges.len();
+        let i = c.edges.iter().position(|&x| x == ei).ok_or("the corner does not list the edge")?;
+        let before = (i + n - 1) % n;
+        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else { return Err(format!("corner {}: a face has no plain part", c.corner)) };
+        let pos = range(r.ids.len(), rb.1, ra.0);
+        Ok((pos.iter().map(|&k| r.ids[k]).collect(), pos.iter().map(|&k| r.is_key[k]).collect(), c.faces[before]))
+    };
+    let (va, key_a, from_a) = chain(&corners[ka], ra)?;
+    let (mut vb, mut key_b, from_b) = chain(&corners[kb], rb)?;
+    if from_a != from_b {
+        vb.reverse();
+        key_b.reverse();
+    }
+    // Each corner's seam runs along its own skeleton edge (the fitted direction, which
+    // differs from the chord of the building edge by the fit's residual).
+    let dir_of = |c: &SolvedCorner| -> DVec3 {
+        let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
+        c.solved.composition.skeleton.edges.get(i).copied().unwrap_or(DVec3::ZERO)
+    };
+    let (dir_a, dir_b) = (dir_of(&corners[ka]), dir_of(&corners[kb]));
+    let tol = builder.tol;
+    let positions = &builder.mesh.positions;
+    let ua = units(&va, &key_a, positions, dir_a, tol);
+    let ub = units(&vb, &key_b, positions, dir_b, tol);
+    if ua.len() != ub.len() {
+        return Err(format!(
+            "the detail's sections at its corners differ ({} points at corner {ca}, {} at corner {cb}): the corners' joins changed it; not swept (not implemented yet)",
+            ua.len(),
+            ub.len()
+        ));
+    }
+    let m = ua.len();
+    if m == 0 {
+        return Err("the section has no point: nothing to sweep".into());
+    }
+    let cuts_a = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_a);
+    let cuts_b = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_b);
+    let mut sections = vec![Section { ids: va.clone(), cuts: cuts_a }];
+    // A curved edge: the section carried through every intermediate vertex's mitre plane,
+    // one new vertex per unit (a seam's points, on one line along the piece, meet there).
+    let planes = mitre_planes(e, dir_a, -dir_b)?;
+    let mut carried: Vec<DVec3> = ua.iter().map(|&(first, _)| builder.mesh.positions[va[first] as usize]).collect();
+    let mut dir = dir_a;
+    for (k, (point, normal)) in planes.iter().enumerate() {
+        let along = dir.dot(*normal);
+        if along.abs() <= 1e-9 {
+            return Err(format!("piece {k} runs inside the mitre plane at its end: not swept"));
+        }
+        let start = builder.mesh.positions.len() as u32;
+        for p in carried.iter_mut() {
+            let t = (*point - *p).dot(*normal) / along;
+            if t <= tol {
+                return Err(format!("the section reaches beyond the edge's vertex {} (piece {k} is {:.4} m long): not swept", k + 1, e.pieces[k].length));
+            }
+            *p += dir * t;
+            builder.mesh.positions.push(*p);
+        }
+        sections.push(Section { ids: (start..start + m as u32).collect(), cuts: (0..m).collect() });
+        dir = piece_dir(e, k + 1, planes.len(), dir_a, -dir_b);
+    }
+    if let Some((point, normal)) = planes.last() {
+        if ub.iter().any(|&(first, _)| (builder.mesh.positions[vb[first] as usize] - *point).dot(*normal) <= tol) {
+            return Err(format!("corner {cb}'s section reaches beyond the edge's last vertex (its last piece is {:.4} m long): not swept", e.pieces[planes.len()].length));
+        }
+    }
+    sections.push(Section { ids: vb.clone(), cuts: cuts_b });
+    // The face each end unit belongs to: unit 0 starts in the face before the edge at A.
+    let face_first = from_a;
+    let face_last = e.faces.iter().copied().find(|f| Some(*f) != from_a);
+    if sections.len() > 2 {
+        for (unit, face) in [(0, face_first), (m - 1, face_last)] {
+            if let Some(f) = face {
+                let ids = sections[1..sections.len() - 1].iter().map(|s| s.ids[unit]).collect();
+                builder.mitres.insert((ei, f), ids);
+            }
+        }
+    }
+    // One planar polygon per detail segment and piece: section k's side forward, section
+    // k+1's reversed. All of one edge turn the same way: the first that meets a corner
+    // boundary decides.
+    let mut strips = Vec::new();
+    for pair in sections.windows(2) {
+        for u in 0..m - 1 {
+            let mut ids: Vec<u32> = pair[0].side(u).to_vec();
+            ids.extend(pair[1].side(u).iter().rev());
+            strips.push(ids);
+        }
+    }
+    let reverse = strips.iter().find_map(|s| builder.reversal(s)).unwrap_or(false);
+    for ids in strips {
+        builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
+    }
+    Ok(())
+}
+
+/// The direction of piece k of a curved edge with `inner` intermediate vertices, oriented
+/// from corner A to corner B: the corners' own edge directions at both ends.
+fn piece_dir(e: &BuildingEdge, k: usize, inner: usize, first: DVec3, last: DVec3) -> DVec3 {
+    if k == 0 {
+        first
+    } else if k == inner {
+        last
+    } else {
+        e.pieces[k].axis
+    }
+}
+
+/// The mitre plane (point, unit normal) at every intermediate vertex of a curved edge:
+/// through the vertex where two consecutive pieces meet, normal to the bisector of their
+/// directions. Empty for a straight edge.
+fn mitre_planes(e: &BuildingEdge, first: DVec3, last: DVec3) -> Result<Vec<(DVec3, DVec3)>, String> {
+    let inner = e.pieces.len().saturating_sub(1);
+    let mut out = Vec::with_capacity(inner);
+    for k in 1..=inner {
+        let (p, q) = (&e.pieces[k - 1], &e.pieces[k]);
+        let vertex = meet(p.pivot, p.axis, q.pivot, q.axis).unwrap_or(0.5 * (p.pivot + p.axis * (0.5 * p.length) + q.pivot - q.axis * (0.5 * q.length)));
+        let bisector = (piece_dir(e, k - 1, inner, first, last) + piece_dir(e, k, inner, first, last)).normalize_or_zero();
+        if bisector == DVec3::ZERO {
+            return Err(format!("the edge turns back on itself at its vertex {k}: not swept"));
+        }
+        out.push((vertex, bisector));
+    }
+    Ok(out)
+}
+
+/// The point where two lines (nearly) meet: the midpoint of their closest points; None
+/// when they are parallel.
+fn meet(p: DVec3, u: DVec3, q: DVec3, v: DVec3) -> Option<DVec3> {
+    let w = p - q;
+    let (a, b, c, d, e) = (u.dot(u), u.dot(v), v.dot(v), u.dot(w), v.dot(w));
+    let den = a * c - b * b;
+    if den <= 1e-12 * a * c {
+        return None;
+    }
+    let s = (b * e - c * d) / den;
+    let t = (a * e - b * d) / den;
+    Some(0.5 * (p + u * s + q + v * t))
+}
+
+/// Where the strips of one corner's section part (chain indices, one per unit): strip u
+/// runs from cut u to cut u+1. A seam (the two faces' sections of one detail point, on a
+/// line along the edge) goes with the strip whose edge on that line is the longer one —
+/// the strip of the seam end farther from the other corner — so that the shorter edge,
+/// shared by both strips, lies inside it and the three pieces on that line are conforming.
+/// That is the segment after the seam when the seam runs away from the corner, else the
+/// segment before it (decided at each corner alone: the faces' angles differ).
+fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> Vec<usize> {
+    let m = units.len();
+    let along = |k: usize| (positions[chain[k] as usize] - top).dot(dir);
+    (0..m)
+        .map(|k| match units[k] {
+            (first, _) if k == 0 => first,
+            (_, last) if k + 1 == m => last,
+            (first, last) if along(first) < along(last) => last,
+            (first, _) => first,
+        })
+        .collect()
+}
+
+/// The key points of a corner's section of an edge grouped into units: consecutive key
+/// points on one line parallel to the edge (a seam segment, §6.2: the two faces' joint
+/// points) are one unit. Each unit is (first, last) index into the chain.
+fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64) -> Vec<(usize, usize)> {
+    let mut out: Vec<(usize, usize)> = Vec::new();
+    for k in (0..chain.len()).filter(|&k| key[k]) {
+        let p = positions[chain[k] as usize];
+        match out.last_mut() {
+            Some(last) if {
+                let q = positions[chain[last.1] as usize];
+                (p - q).cross(dir).length() <= 1e-6 * (p - q).length().max(tol)
+            } =>
+            {
+                last.1 = k
+            }
+            _ => out.push((k, k)),
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_lines_meet_at_their_common_point() {
+        let p = meet(DVec3::new(0.0, 0.0, 1.0), DVec3::Z, DVec3::new(1.0, 0.0, 2.0), DVec3::X).unwrap();
+        assert!((p - DVec3::new(0.0, 0.0, 2.0)).length() < 1e-12, "{p}");
+        assert!(meet(DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::X).is_none());
+    }
+}
