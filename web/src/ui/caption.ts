@@ -12,6 +12,7 @@ const PROCEDURE_WORDS: Record<Procedure, string> = {
   hbp_contraction: "contraction of a hole building potential (HBP)",
   ilp_shape_extraction: "shape extraction at an integrity loss potential (ILP)",
   ofp_limited: "contraction limited by an overflow potential (OFP)",
+  overlap_limited: "contraction limited by partial overlapping beyond the top (§7.3)",
   parent_child: "parent–child procedure",
   merge: "merge of collinear features",
   beyond_zero: "contraction beyond base line length zero",

@@ -37,7 +37,8 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
         let mut best: Option<Plan> = None;
         let mut skipped: Vec<(f64, String)> = Vec::new();
         for (i, c) in faces.iter().enumerate() {
-            let (plans, skips) = candidates(c, &frames[i], params)?;
+            let floor = super::overlap::seam_floor(&faces, &frames, i);
+            let (plans, skips) = candidates(c, &frames[i], params, floor)?;
             skipped.extend(skips);
             for p in plans {
                 if best.as_ref().is_none_or(|b| p.better_than(b)) {

@@ -11,6 +11,7 @@ use crate::feature::FeatureCollection;
 pub mod check;
 pub mod close;
 mod engine;
+pub mod overlap;
 pub mod select;
 
 /// The procedure a step applied (§8.1, §8.2, §9.3).
@@ -26,6 +27,9 @@ pub enum Procedure {
     HbpContraction,
     IlpShapeExtraction,
     OfpLimited,
+    /// A contraction limited so the face's joint points stop where the neighbour's joints
+    /// meet on the seam (partial overlapping beyond base line length zero, §7.3).
+    OverlapLimited,
     ParentChild,
     Merge,
     BeyondZero,

@@ -80,7 +80,8 @@ fn tie_distance(c: &FeatureCollection, half_angle: f64, k: usize) -> f64 {
 /// with hole closing; when there are none, the final partial contractions of the
 /// joint-adjacent features to T (§8.1 end).
 #[allow(clippy::needless_range_loop)] // k indexes vertices, features and scores alike
-pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
+/// `floor`: the smallest `s` the face may reach (partial overlapping, `overlap::seam_floor`).
+pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, floor: Option<f64>) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
     if m == 0 {
@@ -237,12 +238,20 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params) -> 
     for p in plans {
         limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
     }
-    if limited.is_empty() {
+    let mut kept = Vec::new();
+    for p in limited {
+        limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
+    }
+    if kept.is_empty() {
+        let mut limited = Vec::new();
         for p in finals {
             limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
         }
+        for p in limited {
+            limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
+        }
     }
-    Ok((limited, skipped))
+    Ok((kept, skipped))
 }
 
 /// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the
@@ -335,6 +344,62 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         Ok(_) => out.push(lim),
         Err(w) => skipped.push((plan.score, format!("face {} feature {id}: limited by the {what}, and then: {w}", c.face))),
     }
+}
+
+/// Partial overlapping (§7.3, `overlap`): no contraction may carry the face's joint points
+/// below its seam floor. A plain contraction that would is limited to the floor
+/// (`OverlapLimited`); one with a hole closing, a chord or a second cut is skipped (its
+/// follow-up was planned for the full δa).
+fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, floor: Option<f64>, plan: Plan, out: &mut Vec<Plan>, skipped: &mut Vec<Skipped>) {
+    let Some(floor) = floor else {
+        out.push(plan);
+        return;
+    };
+    let e = eps(c);
+    let max_da = (c.s - floor) / frame.delta_s(1.0);
+    if plan.delta_a <= max_da + e {
+        out.push(plan);
+        return;
+    }
+    let id = plan.chosen[0];
+    let why = format!("face {} feature {id}: its joint point would run past the neighbour's closing point on the seam (partial overlapping, §7.3)", c.face);
+    if max_da <= e || plan.hole_close_with.is_some() || plan.chord.is_some() || plan.second_cut.is_some() || plan.start.is_some() {
+        skipped.push((plan.score, why));
+        return;
+    }
+    let lim = Plan {
+        delta_a: max_da,
+        limit: Some(plan.limit.map_or(max_da, |l| l.min(max_da))),
+        procedure: Procedure::OverlapLimited,
+        reason: format!("{}; limited by partial overlapping (§7.3): contracted by {max_da:.4} until its joint point meets the neighbour's closing point on the seam", plan.reason),
+        ..plan.clone()
+    };
+    if simulate(c, frame, params, &lim).is_ok() {
+        out.push(lim);
+        return;
+    }
+    // at the floor a feature would be shorter than T: stop where the first one is T (§8.1)
+    let Some(moved) = close_vertices_at(c, &[(plan.cut, max_da)]) else { return };
+    let t = params.t;
+    let to_t = (0..c.features.len())
+        .filter_map(|k| {
+            let (l0, l1) = (length(c, k), (moved[k + 1] - moved[k]).length());
+            (l1 < t - e && l1 < l0 && l0 > t).then(|| max_da * (l0 - t) / (l0 - l1))
+        })
+        .fold(f64::INFINITY, f64::min);
+    if to_t.is_finite() && to_t > e {
+        let lim = Plan {
+            delta_a: to_t,
+            limit: Some(to_t),
+            reason: format!("{}; limited by partial overlapping (§7.3) to {max_da:.4}, and to {to_t:.4} where a feature is T", plan.reason),
+            ..lim
+        };
+        if simulate(c, frame, params, &lim).is_ok() {
+            out.push(lim);
+            return;
+        }
+    }
+    skipped.push((plan.score, format!("{why}, and no contraction up to it passes the checks")));
 }
 
 /// Apply a plan to a copy and judge the result (merges included).

@@ -132,9 +132,19 @@ pub fn triangles_intersect(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> bool {
     if side(db) || side(da) {
         return false;
     }
+    // Coplanar within the tolerance: every vertex of one lies within `tol` of the other's
+    // plane. The planes' intersection line is then ill-defined (two strips of one plane
+    // meeting at a seam differ by ~1e-8 rad after rounding) and the interval test along it
+    // would report the whole projections as overlapping; test the overlap in the plane.
+    if db.iter().all(|x| x.abs() <= tol) {
+        return coplanar_overlap(a, b, na, tol);
+    }
+    if da.iter().all(|x| x.abs() <= tol) {
+        return coplanar_overlap(b, a, nb, tol);
+    }
     let dir = na.cross(nb);
     if dir.length() <= 1e-12 {
-        return db.iter().all(|x| x.abs() <= tol) && coplanar_overlap(a, b, na, tol);
+        return false; // parallel planes farther apart than tol
     }
     let dir = dir.normalize();
     let (Some(ia), Some(ib)) = (interval(a, da, dir, tol), interval(b, db, dir, tol)) else { return false };
@@ -174,6 +184,23 @@ mod tests {
 
     fn tri(p: [(f64, f64, f64); 3]) -> [DVec3; 3] {
         p.map(|(x, y, z)| DVec3::new(x, y, z))
+    }
+
+    #[test]
+    fn nearly_coplanar_triangles_are_judged_in_their_plane() {
+        // two triangles of (almost) one plane, tilted by 2e-8 rad about the x axis, on
+        // either side of the line y = 0 (a seam between two coplanar strips: found in
+        // corpus/mix-rand-n4-ormn); far apart along the plane's intersection line, but
+        // sharing nothing in the plane
+        let k = 2e-8;
+        let a = tri([(0., 0.001, 0.), (1., 0.001, 0.), (1., 0.02, 0.)]);
+        let b = tri([(-0.01, -0.001, 0.), (1.2, -0.03, -1.2 * k), (0.0, -0.001, 0.)]);
+        let tol = 1e-7; // every vertex lies within tol of the other's plane
+        assert!(!triangles_intersect(&a, &b, tol));
+        assert!(!triangles_intersect(&b, &a, tol));
+        // the same, overlapping in the plane: a crossing
+        let c = tri([(0.5, -0.01, 0.), (1.2, 0.03, 1.2 * k), (0.5, 0.01, 0.)]);
+        assert!(triangles_intersect(&a, &c, tol));
     }
 
     #[test]
