@@ -49,9 +49,9 @@ const rawApi: CoreApi = {
     return m as unknown as { skeleton: BuildingSkeleton; warnings?: { line: number; message: string }[] };
   },
   exportMesh: async (config, file, format) =>
-    format === "obj"
-      ? new TextEncoder().encode(await client.request("exportObj", { config, file }))
-      : client.request("exportGlb", { config, file }),
+    format === "glb"
+      ? client.request("exportGlb", { config, file })
+      : new TextEncoder().encode(await client.request(format === "obj" ? "exportObj" : "exportIfc", { config, file })),
   writeDetail: (detail) => client.request("writeDetail", { detail: detail as never }),
 };
 const api = Object.fromEntries(
@@ -77,6 +77,7 @@ const exportMenu = el("div", { class: "export", role: "group", "aria-label": "ex
   el("span", { text: "Export:" }),
   el("button", { id: "export-obj", text: "OBJ", onclick: () => void exportMesh("obj") }),
   el("button", { id: "export-glb", text: "GLB", onclick: () => void exportMesh("glb") }),
+  el("button", { id: "export-ifc", text: "IFC", title: "IFC4: one element per detail", onclick: () => void exportMesh("ifc") }),
   el("button", { id: "export-config", text: "config", onclick: () => downloadJson(exportName("corner.json"), { ...store.config, step: store.step }) }),
   el("button", { id: "export-png-3d", text: "PNG 3d", onclick: () => void exportPng("3d") }),
   el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }));
@@ -205,11 +206,11 @@ function exportName(ext: string): string {
   return `cornerfold-${store.configName.replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-")}.${ext}`;
 }
 
-async function exportMesh(format: "obj" | "glb"): Promise<void> {
+async function exportMesh(format: "obj" | "glb" | "ifc"): Promise<void> {
   // Written by the core's exporters (a group per owner edge, issue 9) in the worker.
   try {
     const bytes = await api.exportMesh(JSON.stringify(store.config), store.configName, format);
-    const type = format === "obj" ? "text/plain" : "model/gltf-binary";
+    const type = { obj: "text/plain", glb: "model/gltf-binary", ifc: "application/x-step" }[format];
     download(exportName(format), new Blob([bytes as BlobPart], { type }));
   } catch (e) {
     const err = errorOf(e);

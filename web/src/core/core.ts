@@ -54,6 +54,10 @@ export interface Core {
   /** The corner solution of a configuration as OBJ text / glTF binary. */
   exportObj(configJson: string, file: string): string;
   exportGlb(configJson: string, file: string): Uint8Array;
+  /** The corner solution as an IFC4 file (docs/formats.md "IFC4 export"). */
+  exportIfc(configJson: string, file: string): string;
+  /** A building (OBJ model, unit, `cornerfold-building/1` JSON or "" for the defaults) as IFC4. */
+  exportBuildingIfc(model: Uint8Array, file: string, scale?: string, configJson?: string): string;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
 }
@@ -99,6 +103,8 @@ export function wrapCore(pkg: CorePackage): Core {
       guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ''))),
     exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
     exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
+    exportIfc: (text, file) => guard(() => pkg.exportIfc(text, file)),
+    exportBuildingIfc: (model, file, scale = '', config = '') => guard(() => pkg.exportBuildingIfc(model, file, scale, config)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
   };
 }

@@ -27,8 +27,8 @@ export interface CoreApi {
   library(name: string): Promise<Detail>;
   parseDetail(text: string, file: string): Promise<Detail>;
   extract(text: string, file: string): Promise<ExtractedModel>;
-  /** The solution of a configuration as OBJ or GLB bytes, written by the core. */
-  exportMesh(config: string, file: string, format: "obj" | "glb"): Promise<Uint8Array>;
+  /** The solution of a configuration as OBJ, GLB or IFC4 bytes, written by the core. */
+  exportMesh(config: string, file: string, format: "obj" | "glb" | "ifc"): Promise<Uint8Array>;
   /** A detail as a `cornerfold-detail/1` document (to embed one read from OBJ or DXF). */
   writeDetail(detail: Detail): Promise<string>;
 }

@@ -29,6 +29,8 @@ function call(core: Core, request: Request): unknown {
       return core.exportObj(request.config, request.file);
     case 'exportGlb':
       return core.exportGlb(request.config, request.file);
+    case 'exportIfc':
+      return core.exportIfc(request.config, request.file);
     case 'panicForTest':
       core.panicForTest(request.message);
       return null;

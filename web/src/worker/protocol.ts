@@ -20,6 +20,7 @@ export interface Calls {
   extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };
   exportObj: { args: { config: string; file: string }; result: string };
   exportGlb: { args: { config: string; file: string }; result: Uint8Array };
+  exportIfc: { args: { config: string; file: string }; result: string };
   /** Panics inside the core (tests of the crash path). */
   panicForTest: { args: { message: string }; result: null };
 }
