@@ -59,6 +59,15 @@ export function writeReport(r) {
   L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
+  const bs = r.building?.samples ?? [];
+  const bWorker = median(bs.map((x) => x.times?.worker?.total));
+  const bPage = median(bs.map((x) => x.times?.page));
+  const b0 = bs[0];
+  const bWhat = b0
+    ? `worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
+    : r.building?.error ?? 'not run';
+  L.push(`| building, 100 corners, WASM in Chromium (${bWhat}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`);
+  L.push(`| building, 100 corners, from the page's request to its answer (progress notices, turns between corners) | ${ms(bPage)} | — | — |`);
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
 
   L.push('## The corpus in this run', '');

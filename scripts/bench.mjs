@@ -15,6 +15,7 @@ import { firstPaint, wasmCorpus, distDir } from '../bench/browser.mjs';
 import { naiveCorner } from '../bench/baseline.mjs';
 import { quality } from '../bench/quality.mjs';
 import { extraction } from '../bench/extract.mjs';
+import { building100 } from '../bench/building.mjs';
 import { writeReport } from '../bench/report.mjs';
 import { buildWasm } from './build-wasm.mjs';
 import { ROOT, bin, log, probe, run } from './lib.mjs';
@@ -95,6 +96,12 @@ async function main() {
     report.firstPaint = await firstPaint(distDir(ROOT), quick ? 3 : 7);
   } catch (e) {
     report.firstPaint = { error: e.message };
+  }
+
+  try {
+    report.building = await building100(distDir(ROOT), quick ? 3 : 5);
+  } catch (e) {
+    report.building = { error: e.message };
   }
 
   report.baseline = await baseline(report.native.records);

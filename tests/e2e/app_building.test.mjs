@@ -83,14 +83,14 @@ for (const name of SAMPLES) {
     // Either a mesh is shown, or every corner failed and says why.
     assert.ok(triangles > 0 || failed.length === corners.length, `${name}: no mesh and not every corner failed`);
     // Every failed corner is listed with its index and a reason, in the page's own list.
-    const problems = await page.locator('#building-problems li.problem.corner').allTextContents();
+    const problems = await page.locator('#building-problems li.problem[data-kind="corner"]').allTextContents();
     assert.equal(problems.length, failed.length, problems.join('\n'));
     for (const c of failed) {
       assert.ok(problems.some((t) => t.startsWith(`corner ${c.corner} cannot be solved`) && t.length > 40), `corner ${c.corner} has no message`);
     }
     // Edges and faces not built are listed too (the core's messages).
     const notBuilt = await page.evaluate(() => window.cornerfold.building.messages());
-    const listed = await page.locator('#building-problems li.problem:not(.corner)').count();
+    const listed = await page.locator('#building-problems li.problem:not([data-kind="corner"])').count();
     assert.equal(listed, notBuilt.length);
     // The markers and the legend are there; the canvas is drawn.
     assert.equal(await page.locator('#building-corners button.corner').count(), corners.length);
@@ -184,6 +184,10 @@ test('share link and exports of the building', async () => {
   assert.equal(text.split('\n').filter((l) => l.startsWith('f ')).length, triangles);
   const [glb] = await Promise.all([page.waitForEvent('download'), page.locator('#building-export-glb').click()]);
   assert.equal(readFileSync(await glb.path()).subarray(0, 4).toString('latin1'), 'glTF');
+  const [ifc] = await Promise.all([page.waitForEvent('download'), page.locator('#building-export-ifc').click()]);
+  const step = readFileSync(await ifc.path(), 'utf8');
+  assert.match(step, /^ISO-10303-21;/);
+  assert.match(step, /FILE_SCHEMA\(\('IFC4'\)\)/);
   // The link opens the same building in a fresh page.
   const link = await page.evaluate(() => window.cornerfold.building.link());
   assert.match(link, /#b=[A-Za-z0-9_-]+$/);

@@ -129,6 +129,8 @@ function setMode(mode: "corner" | "building"): void {
   main.hidden = b;
   steps.hidden = b;
   cornerTools.hidden = b;
+  status.hidden = b;
+  meshInfo.hidden = b;
   building.element.hidden = !b;
   document.body.dataset["mode"] = mode;
   modeCorner.setAttribute("aria-pressed", String(!b));

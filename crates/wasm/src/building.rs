@@ -98,12 +98,7 @@ impl BuildingSession {
     pub fn finish(&mut self) -> Result<BuiltBuilding, JsError> {
         let solved = std::mem::take(&mut self.solved);
         let outcomes = std::mem::take(&mut self.outcomes);
-        // Per solved corner, the building edge of each of its (normalised) edges: a corner
-        // piece's `owner_edge` indexes these (the page colours pieces by detail with it).
-        let corner_edges: std::collections::BTreeMap<u32, Vec<u32>> = solved.iter().map(|c| (c.corner, c.edges.clone())).collect();
-        let mut out = built(staged::finish(&self.skeleton, &self.config, self.plan.clone(), &solved, outcomes))?;
-        out.corner_edges = to_json(&corner_edges, "corner edges")?;
-        Ok(out)
+        built(staged::finish(&self.skeleton, &self.config, self.plan.clone(), &solved, outcomes))
     }
 }
 
@@ -116,7 +111,6 @@ pub struct BuiltBuilding {
     triangle_piece: Vec<u32>,
     pieces: String,
     summary: String,
-    corner_edges: String,
     hash: String,
 }
 
@@ -144,12 +138,6 @@ impl BuiltBuilding {
     pub fn summary(&self) -> String {
         self.summary.clone()
     }
-    /// `{ [corner]: buildingEdge[] }` JSON: the building edge of each normalised edge of
-    /// every solved corner (what a corner piece's `owner_edge` indexes); `{}` from exports.
-    #[wasm_bindgen(getter, js_name = cornerEdges)]
-    pub fn corner_edges(&self) -> String {
-        self.corner_edges.clone()
-    }
     #[wasm_bindgen(getter)]
     pub fn hash(&self) -> String {
         self.hash.clone()
@@ -164,7 +152,6 @@ fn built(b: BuildingSolved) -> Result<BuiltBuilding, JsError> {
         triangle_piece: mesh.triangle_piece.clone(),
         pieces: to_json(&mesh.pieces, "mesh pieces")?,
         summary: to_json(&b, "building summary")?,
-        corner_edges: "{}".into(),
         hash: mesh.hash(),
     })
 }

@@ -47,9 +47,6 @@ export interface BuiltBuilding {
   trianglePiece: Uint32Array;
   pieces: MeshPiece[];
   summary: BuildingSummary;
-  /** Per solved corner (key: corner index), the building edge of each of its normalised
-   *  edges: what a corner piece's `owner_edge` indexes. */
-  cornerEdges: Record<string, number[]>;
   hash: string;
 }
 
@@ -159,7 +156,6 @@ export function wrapCore(pkg: CorePackage): Core {
                   trianglePiece: built.trianglePiece,
                   pieces: json<MeshPiece[]>(built.pieces),
                   summary: json<BuildingSummary>(built.summary),
-                  cornerEdges: json<Record<string, number[]>>(built.cornerEdges),
                   hash: built.hash,
                 };
               } finally {

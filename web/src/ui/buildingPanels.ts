@@ -101,7 +101,9 @@ export function problemsPanel(store: BuildingStore): HTMLElement {
     clear(list);
     const items: { kind: string; index: number; text: string }[] = [];
     for (const o of store.outcomes) {
-      if (o && !o.solved) items.push({ kind: "corner", index: o.corner, text: `corner ${o.corner} cannot be solved: ${(o.kind ?? "").replace(/_/g, " ")}: ${o.message ?? ""}` });
+      // The core's message names the file, the corner and its position: keep the position.
+      const why = (o?.message ?? "").replace(/^.*?: corner \d+ at (\([^)]*\)): /, "at $1: ");
+      if (o && !o.solved) items.push({ kind: "corner", index: o.corner, text: `corner ${o.corner} cannot be solved (${(o.kind ?? "").replace(/_/g, " ")}) ${why}` });
     }
     for (const m of store.solved?.summary.messages ?? []) {
       const k = /^(edge|face|corner) (\d+)/.exec(m);
@@ -109,7 +111,7 @@ export function problemsPanel(store: BuildingStore): HTMLElement {
     }
     if (store.state === "error" && store.error) items.push({ kind: "building", index: -1, text: `${store.error.kind.replace(/_/g, " ")}: ${store.error.message}` });
     section.hidden = items.length === 0;
-    for (const i of items) list.append(el("li", { class: `problem ${i.kind}`, "data-kind": i.kind, "data-index": i.index, text: i.text }));
+    for (const i of items) list.append(el("li", { class: `problem problem-${i.kind}`, "data-kind": i.kind, "data-index": i.index, text: i.text }));
   };
   store.signals.progress.add(perFrame(render));
   store.signals.solved.add(render);

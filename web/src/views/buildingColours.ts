@@ -16,22 +16,16 @@ export interface ColourInput {
   trianglePiece: Uint32Array;
   pieces: MeshPiece[];
   roles: PieceRole[];
-  /** Per solved corner, building edge per normalised corner edge. */
-  cornerEdges: Record<string, number[]>;
   assign: EdgeAssign[];
 }
 
-/** The building edge a piece belongs to, if any (face interiors belong to none). */
+/** The building edge a piece belongs to, if any (face interiors belong to none). In the
+ *  building mesh the core gives every piece its building edge (`owner_edge`). */
 export function pieceEdge(input: ColourInput, piece: number): number | null {
   const role = input.roles[piece];
-  if (!role) return null;
+  if (!role || role.role === "face_interior") return null;
   if (role.role === "edge_sweep") return role.edge;
-  if (role.role === "corner") {
-    const owner = input.pieces[piece]?.owner_edge;
-    if (owner === null || owner === undefined) return null;
-    return input.cornerEdges[String(role.corner)]?.[owner] ?? null;
-  }
-  return null;
+  return input.pieces[piece]?.owner_edge ?? null;
 }
 
 /** Detail names in first-use order, each with its colour (the legend). */

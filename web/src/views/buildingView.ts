@@ -254,7 +254,7 @@ export class BuildingView {
       return;
     }
     const colours = triangleColours(
-      { trianglePiece: s.trianglePiece, pieces: s.pieces, roles: s.summary.roles, cornerEdges: s.cornerEdges, assign: s.summary.assign },
+      { trianglePiece: s.trianglePiece, pieces: s.pieces, roles: s.summary.roles, assign: s.summary.assign },
       this.store.colourBy,
     );
     // Non-indexed, so every triangle keeps its piece's colour and a flat normal.

@@ -31,6 +31,8 @@ export interface Calls {
   parseBuildingConfig: { args: { config: string; file: string }; result: BuildingConfig };
   exportBuildingObj: { args: BuildingArgs; result: string };
   exportBuildingGlb: { args: BuildingArgs; result: Uint8Array };
+  /** IFC4 of the building (one element per detail group). */
+  exportBuildingIfc: { args: BuildingArgs; result: string };
 }
 
 /** A building request: the model's OBJ bytes (copied: the page keeps them), its name, and
