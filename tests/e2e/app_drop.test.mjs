@@ -80,10 +80,12 @@ test('dropping a sample OBJ finds its corners; choosing one solves it', async (t
     return;
   }
   assert.ok(corners >= 8, `a box has 8 corners, found ${corners}`);
+  // A dropped model opens the building view (issue 10) once the core has found its corners.
+  await page.waitForFunction(() => window.cornerfold.building.mode() === 'building' && window.cornerfold.building.idle());
   await screenshot(page, 'app-model-corners');
-  // Choose a corner by clicking its marker in the 3d view.
-  const point = await page.evaluate(() => window.cornerfold.screenPointOfCorner(0));
-  const box = await page.locator('#view3d').boundingBox();
+  // Choose a corner by clicking its marker in the building view: its contraction view opens.
+  const point = await page.evaluate(() => window.cornerfold.building.screenPointOfCorner(0));
+  const box = await page.locator('#building3d').boundingBox();
   await page.mouse.click(box.x + point[0], box.y + point[1]);
   await page.waitForFunction((b) => window.cornerfold.config() !== b, before);
   const state = await settled(page);

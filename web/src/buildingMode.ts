@@ -70,6 +70,7 @@ export class BuildingMode {
     });
     fit.addEventListener("click", () => this.view.fit());
     this.store.signals.configChanged.add(() => this.schedule());
+    this.store.signals.planned.add(() => void this.planned());
   }
 
   /** Messages of the building view name their source "building: FILE" (the importer
@@ -78,14 +79,36 @@ export class BuildingMode {
     this.deps.cornerStore.report({ level, source: `building: ${source}`, text });
   }
 
-  /** Show a model in the building view and solve it (`config`: from a link or a file). */
-  async openModel(file: string, text: string, config: BuildingConfig | null = null): Promise<void> {
-    const preview = await objPreview(text);
-    const model: BuildingModel = { file, text, positions: preview.positions, triangles: preview.triangles };
+  /** Solve a model in the building view (`config`: from a link or a file). `show`:
+   *  switch to the building view now, or once the core has found the model's corners (a
+   *  dropped file: a broken one leaves the page where it was, with the message). The
+   *  display-only preview of its triangles is read once the core has accepted the model. */
+  async openModel(file: string, text: string, config: BuildingConfig | null = null, show: "now" | "when planned" = "now"): Promise<void> {
+    const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
     this.undo = [];
-    this.deps.setMode("building");
+    this.showWhenPlanned = show === "when planned" ? model : null;
+    if (show === "now") this.deps.setMode("building");
     this.store.setModel(model, config ? { ...config, skeleton: { ...config.skeleton, model: file } } : null);
     this.view.requestRender();
+  }
+
+  /** The model to show once its plan arrives (a dropped file). */
+  private showWhenPlanned: BuildingModel | null = null;
+
+  private async planned(): Promise<void> {
+    const model = this.store.model;
+    if (!model) return;
+    if (this.showWhenPlanned === model) {
+      this.showWhenPlanned = null;
+      this.deps.setMode("building");
+    }
+    if (model.positions.length === 0) {
+      const preview = await objPreview(model.text);
+      if (this.store.model !== model) return;
+      model.positions = preview.positions;
+      model.triangles = preview.triangles;
+      this.store.signals.previewChanged.dispatch();
+    }
   }
 
   async loadSample(name: string): Promise<void> {

@@ -118,7 +118,7 @@ const building = new BuildingMode({
 app.append(header, messageArea(store), main, building.element, steps);
 const importDeps = {
   ...deps,
-  onModel: (file: string, text: string) => void building.openModel(file, text),
+  onModel: (file: string, text: string) => void building.openModel(file, text, null, "when planned"),
   onBuildingConfig: (file: string, text: string) => void building.openConfig(file, text),
 };
 installDrop(document.body, (files) => void importFiles(files, importDeps));

@@ -41,6 +41,8 @@ export class BuildingStore {
 
   readonly signals = {
     modelChanged: new Signal<void>(),
+    /** The display-only triangles of the model are read (after the core accepted it). */
+    previewChanged: new Signal<void>(),
     configChanged: new Signal<"edit" | "load" | "undo">(),
     planned: new Signal<BuildingPlanInfo>(),
     progress: new Signal<void>(),

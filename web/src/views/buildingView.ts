@@ -46,6 +46,7 @@ export class BuildingView {
     for (const g of Object.values(this.groups)) this.scene.add(g);
     const s = store.signals;
     s.modelChanged.add(() => this.rebuildModel());
+    s.previewChanged.add(() => this.rebuildPreview());
     s.planned.add(() => { this.rebuildEdges(); this.rebuildMarkers(); });
     s.progress.add(() => this.recolourMarkers());
     s.solved.add(() => { this.rebuildEdges(); this.rebuildMarkers(); this.rebuildMesh(); });
@@ -127,8 +128,15 @@ export class BuildingView {
     this.clearShared(this.groups.markers);
     this.pickers = [];
     this.markers = [];
+    this.rebuildPreview();
+  }
+
+  /** The conceptual model, translucent (its display-only triangles). */
+  private rebuildPreview(): void {
+    const g = this.groups.model;
+    this.clear(g);
     const model = this.store.model;
-    if (!model) return this.requestRender();
+    if (!model || model.triangles.length === 0) return this.requestRender();
     const geo = new THREE.BufferGeometry();
     geo.setAttribute("position", new THREE.BufferAttribute(model.positions, 3));
     geo.setIndex(new THREE.BufferAttribute(model.triangles, 1));
