@@ -27,8 +27,16 @@ const UNBUILDABLE_LEFT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{
 /// Five edges, parapet only: the solution's triangulation meets a non-simple polygon.
 const NON_SIMPLE_PIECE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.30601025044841,5.9230108674773945,1.404744188642649],"edges":[[-0.5339863633486776,-0.6114297216437645,-0.5839625495254664],[0.021597881625101213,-0.17005578641808797,-0.9851977268624983],[0.12305029901298488,-0.036630686739458046,-0.9917241636169861],[0.17275900372028274,0.981647625943118,-0.08076054181229558],[-0.8043799016668174,0.002119237408197858,-0.5941115068968861]]},"details":["library:parapet"],"assign":[0,0,"library:parapet","library:parapet",0],"params":{"T":0.02623914322658248,"alpha_deg":37.878929483163866,"score_field":"x","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 3] =
-    [("self_intersection_3", SELF_INTERSECTION_3), ("unbuildable_left_3", UNBUILDABLE_LEFT_3), ("non_simple_piece_5", NON_SIMPLE_PIECE_5)];
+/// Random case 2: eave on edge 1 cut by its joint into a 0.157 m part in face 0 and a 0.025 m
+/// part in face 1 (T = 0.087): one detail segment, one plane in 3d (jC, §6.3).
+const JC_SPLIT_AT_JOINT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-3.3384476617169305,8.981273826658942,8.957150130176036],"edges":[[0.03120301435607479,-0.1569123493614797,-0.9871194894808609],[0.1249935234468702,0.2339793725191604,-0.952875858934241],[-0.6538726350220373,-0.7017695808932597,-0.2827897319604022]]},"details":["library:plinth","library:eave"],"assign":[{"detail":1,"mirror":true},{"detail":1,"mirror":true},1],"params":{"T":0.08662982738050407,"alpha_deg":38.37624089990572,"score_field":"xy2","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 4] = [
+    ("self_intersection_3", SELF_INTERSECTION_3),
+    ("unbuildable_left_3", UNBUILDABLE_LEFT_3),
+    ("non_simple_piece_5", NON_SIMPLE_PIECE_5),
+    ("jc_split_at_joint_3", JC_SPLIT_AT_JOINT_3),
+];
 
 #[test]
 fn shrunk_corners_end_typed_without_panic() {
@@ -39,14 +47,16 @@ fn shrunk_corners_end_typed_without_panic() {
 }
 
 #[test]
-#[ignore = "contraction engine: validator rejects the mesh (self-intersection) — owner `contract`"]
 fn self_intersection_3_is_not_internal() {
+    // the crossing pairs were strips of two faces coplanar across a seam, judged along their
+    // ill-defined intersection line (validate::intersect: tested in their plane now)
     assert_ne!(solve_kind(SELF_INTERSECTION_3), Some(ErrorKind::Internal));
 }
 
 #[test]
-#[ignore = "contraction engine: unbuildable features left that no §8 rule allows — owner `contract`"]
 fn unbuildable_left_3_is_not_internal() {
+    // the short features were jC parts of one detail segment split by the joint
+    // (validate::buildable: the segment's width across the edge counts)
     assert_ne!(solve_kind(UNBUILDABLE_LEFT_3), Some(ErrorKind::Internal));
 }
 
@@ -54,4 +64,18 @@ fn unbuildable_left_3_is_not_internal() {
 #[ignore = "solution: a piece polygon is not simple (no ear) — owner `solution`"]
 fn non_simple_piece_5_is_not_internal() {
     assert_ne!(solve_kind(NON_SIMPLE_PIECE_5), Some(ErrorKind::Internal));
+}
+
+#[test]
+fn jc_split_at_joint_3_names_the_continuation() {
+    let config = parse_corner_config(JC_SPLIT_AT_JOINT_3.as_bytes(), "shrunk.json").expect("the literal parses");
+    let solved = match solve_config(&config, "shrunk.json") {
+        Ok(s) => s,
+        Err(e) => panic!("{e}"),
+    };
+    let b = solved.report.buildability.as_ref().expect("a solve has a buildability report");
+    // the 0.025 m part of face 1 (feature 8) is listed, allowed by jC with face 0's feature 7
+    let v = b.violations.iter().find(|v| v.step.is_none() && v.face == 1 && v.feature == 8).expect("listed");
+    assert!(v.value < solved.report.buildability.as_ref().unwrap().t);
+    assert!(v.allowed_by.iter().any(|a| a.starts_with("jC") && a.contains("feature 7 of face 0")), "{:?}", v.allowed_by);
 }

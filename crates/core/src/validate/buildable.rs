@@ -9,6 +9,7 @@ use super::Failure;
 use crate::config::Params;
 use crate::contract::StepLog;
 use crate::feature::FeatureCollection;
+use crate::skeleton::CornerSkeleton;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Violation {
@@ -34,19 +35,84 @@ pub struct BuildabilityReport {
     pub alpha_deg: f64,
 }
 
-pub(super) fn check_buildability(log: &StepLog, params: &Params, failures: &mut Vec<Failure>) -> BuildabilityReport {
+pub(super) fn check_buildability(skeleton: &CornerSkeleton, log: &StepLog, params: &Params, failures: &mut Vec<Failure>) -> BuildabilityReport {
     let mut report = BuildabilityReport { min_feature_length: None, min_angle_deg: None, violations: Vec::new(), t: params.t, alpha_deg: params.alpha_deg };
+    // every face's collection as it stands after each step (a step changes one face)
+    let mut state: Vec<FeatureCollection> = log.initial.clone();
     for c in &log.initial {
         check_collection(c, None, &[], params, &mut report);
     }
+    allow_joint_continuations(skeleton, &state, None, params, &mut report);
     for step in &log.steps {
         check_collection(&step.after, Some(step.index), &step.allowances, params, &mut report);
+        if let Some(slot) = state.get_mut(step.face as usize) {
+            *slot = step.after.clone();
+        }
+        allow_joint_continuations(skeleton, &state, Some(step.index), params, &mut report);
     }
     let unallowed = report.violations.iter().filter(|v| v.allowed_by.is_empty()).count();
     if unallowed > 0 {
         failures.push(Failure::Buildability { count: unallowed });
     }
     report
+}
+
+/// jC (§6.3, "the polyline segment continues in the neighboring segment"): a joint-adjacent
+/// feature that the joint cut from one detail segment continues in the neighbour face as
+/// the rest of that segment (same owner edge, same source segment, both jC). In 3d both
+/// parts lie in one plane, the segment's sweep along the edge: one physical face. Its size
+/// is the segment's width across the edge — the sum of both parts' components normal to
+/// the edge — and a part shorter than T is allowed (named) when that sum is ≥ T.
+fn allow_joint_continuations(skeleton: &CornerSkeleton, faces: &[FeatureCollection], step: Option<u32>, params: &Params, report: &mut BuildabilityReport) {
+    let n = faces.len();
+    if n != skeleton.n() {
+        return;
+    }
+    for v in report.violations.iter_mut().filter(|v| v.step == step && v.what == "length" && v.allowed_by.is_empty()) {
+        let i = v.face as usize;
+        let Some(c) = faces.get(i) else { continue };
+        let Some(k) = c.features.iter().position(|f| f.id == v.feature) else { continue };
+        let m = c.features.len();
+        // (this end's edge, the neighbour face, the neighbour's feature index at that joint)
+        let mut ends = Vec::new();
+        if k == 0 {
+            ends.push((i, (i + n - 1) % n, None));
+        }
+        if k + 1 == m {
+            ends.push(((i + 1) % n, (i + 1) % n, Some(0)));
+        }
+        for (edge, j, at) in ends {
+            let o = &faces[j];
+            let Some(kj) = at.or(o.features.len().checked_sub(1)) else { continue };
+            let (f, Some(g)) = (&c.features[k], o.features.get(kj)) else { continue };
+            if o.vertices.len() != o.features.len() + 1 {
+                continue;
+            }
+            let same = f.owner_edge as usize == edge
+                && g.owner_edge as usize == edge
+                && f.descriptor.joint_continuity
+                && g.descriptor.joint_continuity
+                && f.source.is_some()
+                && f.source == g.source;
+            if !same {
+                continue;
+            }
+            let e = skeleton.edges[edge].normalize();
+            let across = |cc: &FeatureCollection, face: usize, idx: usize| -> f64 {
+                let fr = skeleton.face_frame(face);
+                let d = fr.point(cc.s, cc.vertices[idx + 1]) - fr.point(cc.s, cc.vertices[idx]);
+                (d - e * d.dot(e)).length()
+            };
+            let width = across(c, i, k) + across(o, j, kj);
+            if width >= params.t * (1.0 - 1e-9) {
+                v.allowed_by.push(format!(
+                    "jC (§6.3): continues across edge {edge} as feature {} of face {j}; the detail segment is {width:.4} ≥ T wide across the edge",
+                    g.id
+                ));
+                break;
+            }
+        }
+    }
 }
 
 fn check_collection(c: &FeatureCollection, step: Option<u32>, allowances: &[String], params: &Params, report: &mut BuildabilityReport) {

@@ -168,7 +168,7 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
     let disc = manifold::check_disc(mesh, edges, &mut failures);
     let boundary = expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
     let self_intersection = intersect::check_self_intersection(mesh, tol, &mut failures);
-    let buildability = context.map(|c| buildable::check_buildability(c.log, params, &mut failures));
+    let buildability = context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
     let faithfulness = faithful::check_faithfulness(mesh, context, 100.0 * tol, &mut failures);
     Report {
         vertices: mesh.positions.len(),
