@@ -13,6 +13,7 @@ pub mod assign;
 pub mod config;
 pub mod corners;
 mod faces;
+pub mod staged;
 pub mod stitch;
 mod sweep;
 
