@@ -67,6 +67,18 @@ pub fn judge(before: &FeatureCollection, after: &FeatureCollection, half_angle: 
             return Err(Refusal::Overflow { feature: after.features[j].id });
         }
     }
+    // The joint vertices lie on their own joint line by construction; beyond base line
+    // length zero (Fig. 7.9) the joint lines cross at the joints' intersection point, and a
+    // joint vertex below it lies outside the *other* joint: the face's section would have
+    // crossed that edge's bisector plane into the neighbour face (its strips overlap).
+    if m >= 2 {
+        if right_joint_side(after, half_angle, after.vertices[0]) < -e {
+            return Err(Refusal::Overflow { feature: after.features[0].id });
+        }
+        if left_joint_side(after, half_angle, after.vertices[m - 1]) > e {
+            return Err(Refusal::Overflow { feature: after.features[m - 2].id });
+        }
+    }
     Ok(())
 }
 

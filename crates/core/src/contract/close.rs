@@ -6,7 +6,7 @@
 use glam::DVec2;
 
 use super::{FacePoint, PieceKind, SweptPiece};
-use crate::feature::analysis::{close_vertices_at, eps, Cut};
+use crate::feature::analysis::{close_vertices_at, eps, joints_intersection, left_joint_side, right_joint_side, Cut};
 use crate::feature::FeatureCollection;
 use crate::geom::{cross2, EPS_ANGLE};
 use crate::skeleton::FaceFrame;
@@ -30,18 +30,31 @@ pub fn close(c: &FeatureCollection, frame: &FaceFrame, cut: Cut, delta_a: f64) -
 
 /// Close at several cuts at once (parent–child, §8.2).
 pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -> Option<Closed> {
-    let moved = close_vertices_at(c, cuts)?;
+    let mut moved = close_vertices_at(c, cuts)?;
     let delta_a: f64 = cuts.iter().map(|x| x.1).sum();
     let s_after = c.s - frame.delta_s(delta_a);
     let e = eps(c);
-    let pieces = (0..c.features.len())
+    let m = c.features.len();
+    let (first_via, last_via) = clip_to_joints(c, frame, s_after, &mut moved);
+    let pieces = (0..m)
         .map(|k| {
-            let ring = [
+            let mut ring = vec![
                 FacePoint { s: c.s, p: c.vertices[k] },
                 FacePoint { s: c.s, p: c.vertices[k + 1] },
                 FacePoint { s: s_after, p: moved[k + 1] },
                 FacePoint { s: s_after, p: moved[k] },
             ];
+            // a joint vertex that passed the joints' intersection point went through it
+            if k + 1 == m {
+                if let Some(via) = last_via {
+                    ring.insert(2, via);
+                }
+            }
+            if k == 0 {
+                if let Some(via) = first_via {
+                    ring.push(via);
+                }
+            }
             SweptPiece {
                 kind: PieceKind::FeatureSweep,
                 face: c.face,
@@ -56,6 +69,69 @@ pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -
     after.vertices = moved;
     let eliminated = eliminate_points(&mut after);
     Some(Closed { after, pieces, eliminated })
+}
+
+/// Beyond base line length zero (Figs. 7.9–7.12) the joint lines cross at the joints'
+/// intersection point M, which rises as the face contracts; the collection lives between
+/// the joints, above M. A joint vertex moves along its own joint line (its seam); once M
+/// has passed its height it would lie outside the *other* joint (in 3d: across that edge's
+/// bisector plane, inside the neighbour face, whose strips it would overlap). So the end
+/// feature is clipped by the other joint line: its end becomes the crossing with that line
+/// and from then on slides along it (in 3d along the other bisector plane, which the
+/// neighbour's end feature meets from its side). Returns, per end, the point M where the
+/// vertex met the other joint during this step (its track bends there: the swept piece gets
+/// that corner). An end whose neighbouring vertex is outside too is left unclipped (the
+/// checks refuse it: `check::judge`, Overflow).
+fn clip_to_joints(c: &FeatureCollection, frame: &FaceFrame, s_after: f64, moved: &mut [DVec2]) -> (Option<FacePoint>, Option<FacePoint>) {
+    let m = c.features.len();
+    if s_after >= 0.0 || m < 2 {
+        return (None, None);
+    }
+    let e = eps(c);
+    let ha = frame.half_angle;
+    let mut after = c.clone();
+    after.s = s_after;
+    after.vertices = moved.to_vec();
+    // where a vertex of height h met the joints' intersection point (it lies on M's track)
+    let via = |h: f64| -> Option<FacePoint> {
+        let (s, p) = joints_meet_at_height(c, frame, h)?;
+        (s < c.s && s > s_after).then_some(FacePoint { s, p })
+    };
+    let crossing = |side: &dyn Fn(DVec2) -> f64, inner: DVec2, end: DVec2| -> DVec2 {
+        let (a, b) = (side(inner), side(end));
+        inner + (end - inner) * (a / (a - b))
+    };
+    let mut last_via = None;
+    let lside = |p: DVec2| left_joint_side(&after, ha, p);
+    if lside(moved[m]) > e && lside(moved[m - 1]) < -e {
+        moved[m] = crossing(&lside, moved[m - 1], moved[m]);
+        if left_joint_side(c, ha, c.vertices[m]) < -e {
+            last_via = via(c.vertices[m].y);
+        }
+    }
+    let mut first_via = None;
+    let rside = |p: DVec2| -right_joint_side(&after, ha, p);
+    if rside(moved[0]) > e && rside(moved[1]) < -e {
+        moved[0] = crossing(&rside, moved[1], moved[0]);
+        if right_joint_side(c, ha, c.vertices[0]) > e {
+            first_via = via(c.vertices[0].y);
+        }
+    }
+    (first_via, last_via)
+}
+
+/// The `s` at which the joints' intersection point M of `c`'s face has height `h`, and M
+/// there (M scales with s: both joint lines pass through (∓s·sin(λ/2), 0)); `None` when
+/// the joints are parallel or never reach that height.
+pub fn joints_meet_at_height(c: &FeatureCollection, frame: &FaceFrame, h: f64) -> Option<(f64, DVec2)> {
+    let mut unit = c.clone();
+    unit.s = 1.0;
+    let m1 = joints_intersection(&unit, frame.half_angle)?;
+    if m1.y.abs() < 1e-15 {
+        return None;
+    }
+    let s = h / m1.y;
+    Some((s, m1 * s))
 }
 
 /// Drop consecutive points that coincide in 3d (a triangle when a feature collapses).

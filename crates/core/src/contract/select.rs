@@ -284,6 +284,7 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         }
         return;
     }
+    let Some(plan) = limit_by_joints(c, frame, params, plan, skipped) else { return };
     let field = FieldFrame::new(c, frame.half_angle, params.score_field);
     let mut best: Option<(f64, Potential)> = None;
     for p in potentials(c, frame.half_angle, &field) {
@@ -335,6 +336,59 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         Ok(_) => out.push(lim),
         Err(w) => skipped.push((plan.score, format!("face {} feature {id}: limited by the {what}, and then: {w}", c.face))),
     }
+}
+
+/// Beyond base line length zero an end feature is clipped by the other joint once the
+/// joints' intersection point has passed its joint vertex (`close::clip_to_joints`), and it
+/// shortens from then on. Like a potential (§8.2: "potential ≥ T"), this limits the
+/// contraction to the δa at which the clipped end feature is T long (or to where the
+/// vertex meets the joints' intersection point, when it is shorter than T already); the
+/// overflow across the joint is what an OFP guards against, hence `OfpLimited` (a final
+/// partial contraction stays `FinalPartial`). `None`: the plan is skipped (already there).
+fn limit_by_joints(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: Plan, skipped: &mut Vec<Skipped>) -> Option<Plan> {
+    let m = c.features.len();
+    if m < 2 {
+        return Some(plan);
+    }
+    let t = params.t;
+    let e = eps(c);
+    let s_full = c.s - frame.delta_s(plan.delta_a);
+    if s_full >= 0.0 {
+        return Some(plan);
+    }
+    let end_length = |d: f64, id: u32| -> Option<f64> {
+        let cl = close(c, frame, plan.cut, d)?;
+        let k = cl.after.features.iter().position(|f| f.id == id)?;
+        Some(length(&cl.after, k))
+    };
+    let mut best: Option<(f64, u32)> = None;
+    for (k, v) in [(0usize, 0usize), (m - 1, m)] {
+        let id = c.features[k].id;
+        let Some((s_meet, _)) = super::close::joints_meet_at_height(c, frame, c.vertices[v].y) else { continue };
+        if !(s_meet < c.s && s_meet > s_full) {
+            continue;
+        }
+        let Some(l1) = end_length(plan.delta_a, id) else { continue };
+        if l1 >= t - e {
+            continue;
+        }
+        // from the meeting on, both ends of the clipped feature move linearly in δa
+        let d_meet = (c.s - s_meet) * 2.0 * frame.half_angle.dsin();
+        let Some(l0) = end_length(d_meet, id) else { continue };
+        let d = if l0 <= t + e || l0 - l1 <= e { d_meet } else { d_meet + (l0 - t) / (l0 - l1) * (plan.delta_a - d_meet) };
+        if best.is_none_or(|b| d < b.0) {
+            best = Some((d, id));
+        }
+    }
+    let Some((d, id)) = best else { return Some(plan) };
+    let chosen = plan.chosen[0];
+    if d <= e {
+        skipped.push((plan.score, format!("face {} feature {chosen}: end feature {id} is clipped by the other joint beyond zero and already at T", c.face)));
+        return None;
+    }
+    let procedure = if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited };
+    let reason = format!("{}; limited by the joints beyond zero: end feature {id} is clipped by the other joint, contracted by {d:.4} until it is T", plan.reason);
+    Some(Plan { delta_a: d, limit: Some(d), procedure, reason, ..plan })
 }
 
 /// Apply a plan to a copy and judge the result (merges included).

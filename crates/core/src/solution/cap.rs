@@ -279,8 +279,15 @@ fn extension_point(mesh: &Mesh, polygon: &[u32], centroid: DVec3) -> Option<DVec
     let apex = if a.determinant().abs() > 1e-9 * scale.dpowi(3) {
         a.inverse() * rhs
     } else {
+        // iterated Tikhonov: each pass removes all but ~μ/λ of the error across the line,
+        // so the apex lies on the planes' common line to rounding, not only to ~μ
         let mu = 1e-9 * scale.max(1.0);
-        (a + DMat3::from_diagonal(DVec3::splat(mu))).inverse() * (rhs + centroid * mu)
+        let inv = (a + DMat3::from_diagonal(DVec3::splat(mu))).inverse();
+        let mut x = centroid;
+        for _ in 0..3 {
+            x = inv * (rhs + x * mu);
+        }
+        x
     };
     let diameter = polygon.iter().map(|&i| (mesh.positions[i as usize] - centroid).length()).fold(0.0, f64::max) * 2.0;
     (apex.is_finite() && (apex - centroid).length() <= diameter).then_some(apex)
