@@ -4,6 +4,7 @@
 //! `#[ignore]`d until the contraction engine meets it (listed in docs/ROBUSTNESS.md).
 
 use cornerfold::config::parse_corner_config;
+use cornerfold::contract::Procedure;
 use cornerfold::{solve_config, ErrorKind};
 
 fn solve_kind(json: &str) -> Option<ErrorKind> {
@@ -31,7 +32,17 @@ const NON_SIMPLE_PIECE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{
 /// part in face 1 (T = 0.087): one detail segment, one plane in 3d (jC, §6.3).
 const JC_SPLIT_AT_JOINT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-3.3384476617169305,8.981273826658942,8.957150130176036],"edges":[[0.03120301435607479,-0.1569123493614797,-0.9871194894808609],[0.1249935234468702,0.2339793725191604,-0.952875858934241],[-0.6538726350220373,-0.7017695808932597,-0.2827897319604022]]},"details":["library:plinth","library:eave"],"assign":[{"detail":1,"mirror":true},{"detail":1,"mirror":true},1],"params":{"T":0.08662982738050407,"alpha_deg":38.37624089990572,"score_field":"xy2","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 4] = [
+/// Random case 950: face 1's feature 7 is contracted until feature 9 in its reach is T, and
+/// is then 0.070 m < T = 0.081 until the hole closing eliminates it (§8.1, Fig. 8.3).
+const PARTIAL_THEN_HOLE_CLOSE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-7.6569910766490175,-9.927088993557252,4.543572859088659],"edges":[[0.44569577884749473,-0.042742347796814385,-0.8941634998267046],[0.34373621517685393,0.542834278063676,-0.7662743379071096],[-0.9128786524817154,0.27521764296447093,-0.3015092284561926],[-0.6202556314215297,-0.61394826256423,-0.4882115141864668],[0.2595426319740092,-0.3259697176847111,-0.9090552047816204]]},"details":["library:parapet","library:ridge"],"assign":[0,{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:parapet",{"detail":0,"mirror":false}],"params":{"T":0.08102229160678054,"alpha_deg":27.546499698907652,"score_field":"x2+y2","d":2.7908680976637967,"cap":"extend"}}"#;
+
+/// Random case 736: an HBP contraction leaves a feature a hair under T until the vector
+/// becomes g in the next step (§8.2, Fig. 8.4).
+const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-9.347887908287083,3.8229563338539823,0.07720843453068404],"edges":[[-0.04592327847506792,-0.19069944399074826,-0.9805736966468767],[0.2104256875342,-0.08244888203139808,-0.9741268972149018],[-0.016008700295417115,0.3049259649822354,-0.9522415016131696],[-0.529555403164921,0.03708753625205128,-0.8474642114175623]]},"details":["library:eave"],"assign":[{"detail":0,"mirror":true},"library:eave",0,"library:eave"],"params":{"T":0.07821334268214632,"alpha_deg":22.91780002300986,"score_field":"x2+y2","cap":"fan"}}"#;
+
+const ALL: [(&str, &str); 6] = [
+    ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
+    ("hbp_then_chord_3", HBP_THEN_CHORD_3),
     ("self_intersection_3", SELF_INTERSECTION_3),
     ("unbuildable_left_3", UNBUILDABLE_LEFT_3),
     ("non_simple_piece_5", NON_SIMPLE_PIECE_5),
@@ -78,4 +89,30 @@ fn jc_split_at_joint_3_names_the_continuation() {
     let v = b.violations.iter().find(|v| v.step.is_none() && v.face == 1 && v.feature == 8).expect("listed");
     assert!(v.value < solved.report.buildability.as_ref().unwrap().t);
     assert!(v.allowed_by.iter().any(|a| a.starts_with("jC") && a.contains("feature 7 of face 0")), "{:?}", v.allowed_by);
+}
+
+#[test]
+fn short_features_before_a_hole_closing_are_named() {
+    for (name, json, rule) in [
+        ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5, "§8.1 partial contraction, then hole closing"),
+        ("hbp_then_chord_3", HBP_THEN_CHORD_3, "§8.2 HBP contraction"),
+    ] {
+        let config = parse_corner_config(json.as_bytes(), name).expect("the literal parses");
+        let solved = match solve_config(&config, name) {
+            Ok(s) => s,
+            Err(e) => panic!("{name}: {e}"),
+        };
+        let b = solved.report.buildability.as_ref().expect("a buildability report");
+        let closing = |v: &&cornerfold::validate::Violation| {
+            v.step.is_some_and(|i| matches!(solved.log.steps[i as usize].procedure, Procedure::PartialToT | Procedure::HbpContraction))
+        };
+        let short: Vec<_> = b.violations.iter().filter(|v| v.what == "length").filter(closing).collect();
+        assert!(!short.is_empty(), "{name}: the intermediate collection has a feature < T");
+        for v in short {
+            assert!(v.allowed_by.iter().any(|a| a.starts_with(rule)), "{name}: {:?}", v.allowed_by);
+            // and the step after it (the generated feature) leaves no feature < T
+            let next = &solved.log.steps[v.step.unwrap() as usize + 1];
+            assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction), "{name}: {:?}", next.procedure);
+        }
+    }
 }

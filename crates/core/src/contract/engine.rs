@@ -114,6 +114,8 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     if !closed.eliminated.is_empty() {
         reason.push_str(&format!("; eliminated {:?}", closed.eliminated));
     }
+    let closing_step = steps.len();
+    let intermediate = after.clone();
     steps.push(Step {
         index: steps.len() as u32,
         face: plan.face,
@@ -188,6 +190,18 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             allowances: Vec::new(),
         });
     }
+    if plan.hole_close_with.is_some() || plan.chord.is_some() {
+        let rule = if plan.hole_close_with.is_some() {
+            "§8.1 partial contraction, then hole closing (Fig. 8.3)"
+        } else if plan.procedure == Procedure::HbpContraction {
+            "§8.2 HBP contraction (Fig. 8.4)"
+        } else {
+            "§8.2 ILP shape extraction (Fig. 8.5)"
+        };
+        if let Some(note) = resolved_short_features(&intermediate, &after, params.t, rule) {
+            steps[closing_step].allowances.push(note);
+        }
+    }
     let mut merged = Vec::new();
     loop {
         let r = merge_neighbours(&mut after);
@@ -217,6 +231,29 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     }
     faces[i] = after;
     Ok(())
+}
+
+/// The partial contraction before a hole closing or a chord replacement may leave features
+/// shorter than T for one step: the generated feature that follows eliminates or clips them
+/// (Figs. 8.3–8.5). Names them when every such feature is gone or at least T in `final_`
+/// (otherwise `None`: the validator then reports them as unallowed).
+fn resolved_short_features(intermediate: &FeatureCollection, final_: &FeatureCollection, t: f64, rule: &str) -> Option<String> {
+    use crate::feature::analysis::length;
+    let size = intermediate.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
+    let gone = crate::solution::weld_tolerance(size);
+    let short: Vec<(u32, f64)> = (0..intermediate.features.len())
+        .map(|k| (intermediate.features[k].id, length(intermediate, k)))
+        .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))
+        .collect();
+    if short.is_empty() {
+        return None;
+    }
+    let resolved = short.iter().all(|(id, _)| match final_.features.iter().position(|f| f.id == *id) {
+        None => true,
+        Some(k) => length(final_, k) >= t * (1.0 - 1e-9),
+    });
+    let list: Vec<String> = short.iter().map(|(id, l)| format!("feature {id} ({l:.4})")).collect();
+    resolved.then(|| format!("{rule}: {} shorter than T only until the generated feature of the next step eliminates or clips it", list.join(", ")))
 }
 
 /// ∂h of §7.3 while the base line is positive (Δs·cos(λ/2): the advance along the face's
