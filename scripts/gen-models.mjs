@@ -16,6 +16,7 @@
 // -tjunctions (quads cut in two so their new vertices lie on the neighbours' edges),
 // -noise (every vertex moved by up to NOISE per axis).
 // No-corner models: sphere, plane, two-edges (a point with only two sharp edges).
+//   street     ten detached hipped-roof houses stepping up, 100 corners (no defect variants)
 
 import { readFileSync, writeFileSync, mkdirSync } from 'node:fs';
 import { dirname, join } from 'node:path';
@@ -107,6 +108,29 @@ function hipped() {
   m.poly([b, c, r2], [1, 0, 1], 'roof-right');
   m.poly([c, d, r1, r2], [0, 1, 1], 'roof-back');
   m.poly([d, a, r1], [-1, 0, 1], 'roof-left');
+  return m;
+}
+
+/**
+ * A street of ten detached hipped-roof houses (10 corners each: 4 at the ground, 4 at the
+ * eaves, 2 at the ridge), 100 corners in all: the 100-corner benchmark building (issue 10).
+ * They step up along the street — each 0.5 m higher at the eaves and 1 m longer than the
+ * one before — so no two are alike; 3 m apart, so no corner's pieces reach the next house.
+ */
+function street() {
+  const m = new Model('street');
+  let x0 = 0;
+  for (let h = 0; h < 10; h++) {
+    const [w, d, eaves] = [12 + h, 8, 4 + 0.5 * h];
+    const { top } = prism(m, [[x0, 0], [x0 + w, 0], [x0 + w, d], [x0, d]], eaves, { roof: false });
+    const [a, b, c, e] = top;
+    const r1 = [x0 + 4, 4, eaves + 3], r2 = [x0 + w - 4, 4, eaves + 3];
+    m.poly([a, b, r2, r1], [0, -1, 1], `house${h}-roof-front`);
+    m.poly([b, c, r2], [1, 0, 1], `house${h}-roof-right`);
+    m.poly([c, e, r1, r2], [0, 1, 1], `house${h}-roof-back`);
+    m.poly([e, a, r1], [-1, 0, 1], `house${h}-roof-left`);
+    x0 += w + 3;
+  }
   return m;
 }
 
@@ -276,7 +300,7 @@ function main() {
   mkdirSync(dir, { recursive: true });
   const files = {};
   for (const m of [boxModel(), lShape(), pentagon(), hipped(), hall()]) Object.assign(files, variants(m));
-  for (const m of [sphere(), plane(), twoEdges()]) files[`${m.name}.obj`] = toObj(m, { objects: true });
+  for (const m of [sphere(), plane(), twoEdges(), street()]) files[`${m.name}.obj`] = toObj(m, { objects: true });
   if (args.includes('--check')) {
     // The committed models must be what this script writes (golden files).
     const stale = Object.entries(files).filter(([name, text]) => {

@@ -13,6 +13,7 @@ const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--u
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut model = None;
     let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) = (None, None, None, None, None, None);
+    let mut repeat = None;
     let mut ifc = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
@@ -24,6 +25,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             "--glb" => &mut glb,
             "--ifc" => &mut ifc,
             "--scale" => &mut scale,
+            "--repeat" => &mut repeat,
             s if s.starts_with("--") => return Err(format!("unknown option {s}\n{USAGE}")),
             _ if model.is_none() => {
                 model = Some(a.clone());
@@ -49,7 +51,23 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let source = DetailSource::Library(if name.starts_with("library:") { name.clone() } else { format!("library:{name}") });
         config.assign = uniform_assignment(&skeleton, &source);
     }
+    let started = std::time::Instant::now();
     let solved = solve_building(&skeleton, &config, &path).map_err(|e| e.to_string())?;
+    let mut runs_ms = vec![started.elapsed().as_secs_f64() * 1e3];
+    // --repeat N: solve N times in all and report the median (the benchmark, scripts/bench.mjs).
+    let n: usize = match &repeat {
+        Some(r) => r.parse().ok().filter(|&n| n >= 1).ok_or(format!("--repeat: \"{r}\" is not a count ≥ 1"))?,
+        None => 1,
+    };
+    for _ in 1..n {
+        let t = std::time::Instant::now();
+        let again = solve_building(&skeleton, &config, &path).map_err(|e| e.to_string())?;
+        runs_ms.push(t.elapsed().as_secs_f64() * 1e3);
+        if again.mesh.hash() != solved.mesh.hash() {
+            return Err("the building solved twice gave different meshes (non-deterministic)".into());
+        }
+    }
+    runs_ms.sort_by(f64::total_cmp);
     let write = |out: &Option<String>, bytes: &[u8]| -> Result<(), String> {
         match out {
             Some(p) => std::fs::write(p, bytes).map_err(|e| format!("{p}: {e}")),
@@ -81,6 +99,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "ok": solved.verdict.ok,
         "failures": solved.verdict.failures,
         "hash": solved.mesh.hash(),
+        "components": solved.verdict.components,
+        "timing": repeat.as_ref().map(|_| serde_json::json!({"runs": runs_ms.len(), "median_ms": runs_ms[runs_ms.len() / 2], "min_ms": runs_ms[0], "max_ms": runs_ms[runs_ms.len() - 1]})),
     });
     println!("{}", json(serde_json::to_string_pretty(&summary))?);
     Ok(())

@@ -101,3 +101,36 @@ fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
         assert!(!(inside_walls && inside_vault), "vertex {p} inside the hall");
     }
 }
+
+/// The 100-corner benchmark building (scripts/gen-models.mjs `street`): ten detached
+/// hipped-roof houses, 10 corners each — ten closed parts, χ = 2 each.
+#[test]
+fn the_street_of_ten_houses_is_ten_closed_parts() {
+    let (b, s) = solve("street.obj", &[("plinth", "uniform-layer")]);
+    assert_eq!(b.corners.len(), 100);
+    assert_eq!(s.verdict.components, 10);
+    assert_eq!(s.verdict.euler_characteristic, 20);
+    assert!(s.corners.iter().all(|o| o.solved), "{:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
+    assert!(s.messages.is_empty() && s.verdict.failures.is_empty(), "{:?} {:?}", s.messages, s.verdict.failures);
+    assert!(s.verdict.closed_manifold && s.verdict.ok);
+}
+
+/// Not built yet: the L's inner corners (5, 5, 0) and (5, 5, 7), where the floor and the
+/// roof have a face angle of 270°. The corner skeleton reads the outside as −Σ e_k and
+/// would solve the convex corner of the other side; the building refuses them by name
+/// and builds the rest without a failure of the validator.
+#[test]
+fn the_l_shape_builds_all_but_its_inner_corners() {
+    let b = model("l-shape.obj");
+    let mut c = BuildingConfig::new(ModelRef { model: "l-shape.obj".into(), scale: None, tolerance: None });
+    c.assign = cornerfold::building::uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
+    let s = solve_building(&b, &c, "l-shape.obj").unwrap();
+    let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
+    let inner: Vec<u32> = (0..b.corners.len() as u32).filter(|&k| b.corners[k as usize].re_entrant).collect();
+    assert_eq!(inner.len(), 2);
+    assert!(failed.iter().all(|k| inner.contains(k)), "failed {failed:?}, inner {inner:?}");
+    for o in s.corners.iter().filter(|o| !o.solved) {
+        assert!(o.message.as_deref().is_some_and(|m| m.contains("re-entrant") && m.contains(&format!("corner {}", o.corner))), "{o:?}");
+    }
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+}

@@ -153,6 +153,22 @@ fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign
     let normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
     let order = &normalised.order;
     let n = order.len();
+    // The corner skeleton knows only its edge directions: it reads the outside as
+    // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
+    // angle above 180° at the corner, the inner corner of an L), solving it would build
+    // the other side's corner.
+    for (i, &w) in order.iter().enumerate() {
+        let reads_convex = normalised.skeleton.convexity(i) == crate::skeleton::Convexity::Convex;
+        if let Some(&convex) = c.convex.get(w) {
+            if reads_convex != convex {
+                return Err((
+                    NotImplemented,
+                    None,
+                    format!("edge {} is {} in the model, but the corner's skeleton reads it as {} (a face angle above 180° at this corner): not solved (not implemented yet)", c.edges[w], if convex { "convex" } else { "re-entrant" }, if reads_convex { "convex" } else { "not convex" }),
+                ));
+            }
+        }
+    }
     let written_face = |j: usize| -> Option<u32> {
         // Normalised face j lies between written edges order[j] and order[j+1].
         let (p, q) = (order[j], order[(j + 1) % n]);

@@ -34,8 +34,10 @@ pub struct BuildingVerdict {
     pub euler_characteristic: i64,
     pub boundary_edges: usize,
     pub boundary_loops: usize,
-    /// Every corner solved, every edge swept, every face interior built, and the mesh is
-    /// a closed 2-manifold with χ = 2 passing every other check of the validator.
+    /// Connected parts of the mesh (10 for a street of detached houses).
+    pub components: usize,
+    /// No boundary edge, χ = 2 per part (each part a closed genus-0 surface, as the
+    /// conceptual models are), and every other check of the validator passed.
     pub closed_manifold: bool,
     pub ok: bool,
     /// The validator's failures other than its one-disc checks (`euler_characteristic`,
@@ -80,16 +82,43 @@ pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str)
         .cloned()
         .collect();
     let all_solved = outcomes.iter().all(|o| o.solved) && stitched.messages.is_empty();
-    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 && failures.is_empty();
+    let components = components(&stitched.mesh);
+    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 * components as i64 && failures.is_empty();
     let verdict = BuildingVerdict {
         vertices: report.vertices,
         triangles: report.triangles,
         euler_characteristic: report.disc.euler_characteristic,
         boundary_edges: report.manifold.boundary_edges,
         boundary_loops: report.disc.boundary_loops,
+        components,
         closed_manifold: closed,
         ok: closed && all_solved,
         failures,
     };
     Ok(BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict })
+}
+
+/// The number of connected parts of a mesh (triangles joined by shared vertices).
+fn components(mesh: &Mesh) -> usize {
+    let mut parent: Vec<u32> = (0..mesh.positions.len() as u32).collect();
+    fn root(parent: &mut [u32], mut v: u32) -> u32 {
+        while parent[v as usize] != v {
+            parent[v as usize] = parent[parent[v as usize] as usize];
+            v = parent[v as usize];
+        }
+        v
+    }
+    for t in &mesh.triangles {
+        for k in 1..3 {
+            let (a, b) = (root(&mut parent, t[0]), root(&mut parent, t[k]));
+            parent[a.max(b) as usize] = a.min(b);
+        }
+    }
+    let mut used = vec![false; mesh.positions.len()];
+    for t in &mesh.triangles {
+        for &v in t {
+            used[v as usize] = true;
+        }
+    }
+    (0..mesh.positions.len() as u32).filter(|&v| used[v as usize] && root(&mut parent, v) == v).count()
 }
