@@ -74,7 +74,13 @@ pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str)
     }
     let assign = corners::effective_assignment(config, &default_assignment(b));
     let (solved, outcomes) = corners::solve_corners(b, config, &assign, file);
-    let stitched = stitch::stitch(b, &solved);
+    Ok(assemble(b, config, assign, &solved, outcomes))
+}
+
+/// The edge sweeps and face interiors between the solved corners, one mesh, validated as
+/// a whole: the last step of `solve_building` and of `staged::finish`.
+pub(crate) fn assemble(b: &BuildingSkeleton, config: &BuildingConfig, assign: Vec<EdgeAssign>, solved: &[corners::SolvedCorner], outcomes: Vec<CornerOutcome>) -> BuildingSolved {
+    let stitched = stitch::stitch(b, solved);
     let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
     let failures: Vec<Failure> = report
         .failures
@@ -96,7 +102,7 @@ pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str)
         ok: closed && all_solved,
         failures,
     };
-    Ok(BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict })
+    BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict }
 }
 
 /// The number of connected parts of a mesh (triangles joined by shared vertices).

@@ -8,10 +8,9 @@
 //! the sample models.
 
 use super::corners::{self, CornerOutcome, SolvedCorner};
-use super::{default_assignment, BuildingConfig, BuildingError, BuildingSolved, BuildingVerdict, EdgeAssign};
+use super::{default_assignment, BuildingConfig, BuildingError, BuildingSolved, EdgeAssign};
 use crate::config::CornerConfig;
 use crate::skeleton::extract::BuildingSkeleton;
-use crate::validate::Failure;
 
 /// What the stages share: the effective assignment of every building edge.
 #[derive(Debug, Clone)]
@@ -67,27 +66,7 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, plan: &Build
 /// Stage 3: the edge sweeps and face interiors between the solved corners, one mesh,
 /// validated as a whole (the verdict of `solve_building`). `solved` in corner order.
 pub fn finish(b: &BuildingSkeleton, config: &BuildingConfig, plan: BuildingPlan, solved: &[SolvedCorner], outcomes: Vec<CornerOutcome>) -> BuildingSolved {
-    let stitched = super::stitch::stitch(b, solved);
-    let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
-    let failures: Vec<Failure> = report
-        .failures
-        .iter()
-        .filter(|f| !matches!(f, Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }))
-        .cloned()
-        .collect();
-    let all_solved = outcomes.iter().all(|o| o.solved) && stitched.messages.is_empty();
-    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 && failures.is_empty();
-    let verdict = BuildingVerdict {
-        vertices: report.vertices,
-        triangles: report.triangles,
-        euler_characteristic: report.disc.euler_characteristic,
-        boundary_edges: report.manifold.boundary_edges,
-        boundary_loops: report.disc.boundary_loops,
-        closed_manifold: closed,
-        ok: closed && all_solved,
-        failures,
-    };
-    BuildingSolved { assign: plan.assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict }
+    super::assemble(b, config, plan.assign, solved, outcomes)
 }
 
 #[cfg(test)]
