@@ -87,6 +87,7 @@ pub fn resolve(corner: &ModelCorner, base: &std::path::Path, config_file: &str) 
     Ok(ExplicitSkeleton {
         top: found.skeleton.top.to_array(),
         edges: found.skeleton.edges.iter().map(|e| e.to_array()).collect(),
+        reflex_faces: found.reflex_faces(&building),
     })
 }
 
@@ -100,3 +101,4 @@ pub fn resolve_config(mut config: cornerfold::config::CornerConfig, config_file:
     }
     Ok(config)
 }
+

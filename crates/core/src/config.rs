@@ -88,6 +88,12 @@ pub enum SkeletonSpec {
 pub struct ExplicitSkeleton {
     pub top: [f64; 3],
     pub edges: Vec<[f64; 3]>,
+    /// Faces (face k lies between edges k and k+1, as written) whose angle at the top is
+    /// more than 180° — e.g. the roof at the inner corner of an L-shaped building. With
+    /// reflex faces the written order decides the outside and is not reversed
+    /// (docs/ALGORITHM.md, "Re-entrant edges").
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reflex_faces: Vec<u32>,
 }
 
 /// A corner of a conceptual model file: `corner` indexes the building skeleton's corners

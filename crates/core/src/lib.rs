@@ -27,7 +27,7 @@ pub mod limits;
 pub mod building;
 
 pub use error::{ErrorKind, SolveError};
-pub use pipeline::{compose_config, solve_config, solve_config_unchecked, Solved};
+pub use pipeline::{compose_config, solve_config, solve_config_classified, solve_config_unchecked, Solved};
 
 /// Version of the core, shown by the CLI and the page.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

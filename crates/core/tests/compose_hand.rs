@@ -12,7 +12,7 @@ use cornerfold::skeleton::CornerSkeleton;
 use glam::{DVec2, DVec3};
 
 fn skeleton(edges: &[[f64; 3]]) -> CornerSkeleton {
-    CornerSkeleton::from_spec(&ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec() }).unwrap().skeleton
+    CornerSkeleton::from_spec(&ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec(), reflex_faces: Vec::new() }).unwrap().skeleton
 }
 
 fn cube() -> CornerSkeleton {

@@ -150,7 +150,7 @@ fn free_ends_must_be_parallel_to_their_axes() {
 #[test]
 fn theta_out_of_range() {
     let d = library_detail("eave").unwrap();
-    for theta in [0.0, 180.0, -10.0, 200.0, f64::NAN] {
+    for theta in [0.0, 180.0, -10.0, 360.0, 400.0, f64::NAN] {
         let e = instance(&d, theta, &Buildability::default()).unwrap_err();
         assert_eq!(e.kind(), ErrorKind::BadInput, "{theta}");
         assert!(e.to_string().contains("θ"), "{e}");

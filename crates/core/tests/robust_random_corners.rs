@@ -124,7 +124,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
     };
     CornerConfig {
         format: CORNER_FORMAT.into(),
-        skeleton: SkeletonSpec::Explicit(ExplicitSkeleton { top, edges }),
+        skeleton: SkeletonSpec::Explicit(ExplicitSkeleton { top, edges, reflex_faces: Vec::new() }),
         details,
         assign,
         params,

@@ -95,7 +95,7 @@ type Failed = (crate::ErrorKind, Option<f64>, String);
 fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
-    let explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect() };
+    let explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(), reflex_faces: Vec::new() };
     let normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
     let order = &normalised.order;
     let n = order.len();

@@ -21,6 +21,7 @@ mod edge;
 mod features;
 mod join;
 mod polyline;
+pub mod reflex;
 mod segment;
 
 pub use edge::{default_d, edge_composition, mirror_detail, outward_bisector, place};
@@ -72,6 +73,10 @@ pub struct Composition {
     pub edge_composition: Vec<Vec<Vec<DVec3>>>,
     /// One feature collection per face, at s = d (§6.3).
     pub collections: Vec<FeatureCollection>,
+    /// Skeleton edges that are virtual flat edges splitting a reflex face (docs/ALGORITHM.md,
+    /// "Re-entrant edges"); the faces on both sides are the two halves of one face.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub virtual_edges: Vec<u32>,
 }
 
 /// Align one detail per edge with the corner skeleton (§6.2, §6.3, §9.2). `details[i]`
@@ -84,7 +89,17 @@ pub fn compose(skeleton: &CornerSkeleton, details: &[Detail], params: &Params) -
 
 /// `compose` with a caller's name for each edge in errors (e.g. `assign[2] (detail "x")`).
 pub fn compose_labelled(skeleton: &CornerSkeleton, details: &[Detail], labels: &[String], params: &Params) -> Result<Composition, ComposeError> {
+    compose_split(skeleton, details, labels, params, &vec![false; skeleton.n()])
+}
+
+/// `compose_labelled` for a skeleton whose reflex faces were split
+/// (`CornerSkeleton::split_reflex`): `virtual_edges[i]` marks edge i as a virtual flat
+/// edge, whose detail is the face's build-up (`reflex::flat_detail`).
+pub fn compose_split(skeleton: &CornerSkeleton, details: &[Detail], labels: &[String], params: &Params, virtual_edges: &[bool]) -> Result<Composition, ComposeError> {
     let n = skeleton.n();
+    if virtual_edges.len() != n {
+        return Err(ComposeError::Internal(format!("{} virtual-edge flags for {n} edges", virtual_edges.len())));
+    }
     if details.len() != n || labels.len() != n {
         return Err(ComposeError::Invalid { place: "details".into(), message: format!("{} details for {n} edges: one per edge", details.len()) });
     }
@@ -94,14 +109,12 @@ pub fn compose_labelled(skeleton: &CornerSkeleton, details: &[Detail], labels: &
     let mut theta = Vec::with_capacity(n);
     for i in 0..n {
         match skeleton.convexity(i) {
-            Convexity::Convex => {}
+            Convexity::Flat if virtual_edges[i] => {}
+            _ if virtual_edges[i] => return Err(ComposeError::Internal(format!("{}: a virtual edge that is not flat", labels[i]))),
+            // A re-entrant edge (θ > 180°) is placed by the same frame (docs/ALGORITHM.md,
+            // "Re-entrant edges"): its joint lines lean inward instead of outward.
+            Convexity::Convex | Convexity::Reentrant => {}
             Convexity::Flat => return Err(ComposeError::NotImplementedAt { place: labels[i].clone(), what: "a flat edge (θ = 180°): its two faces are one plane".into() }),
-            Convexity::Reentrant => {
-                return Err(ComposeError::NotImplementedAt {
-                    place: labels[i].clone(),
-                    what: format!("a re-entrant edge (θ = {:.4}° > 180°)", skeleton.theta(i).to_degrees()),
-                })
-            }
         }
         let th = skeleton.theta(i);
         if (details[i].theta_deg - th.to_degrees()).abs() > 1e-6 {
@@ -148,6 +161,7 @@ pub fn compose_labelled(skeleton: &CornerSkeleton, details: &[Detail], labels: &
         theta_deg: theta.iter().map(|t| t.to_degrees()).collect(),
         edge_composition: edge_comp,
         collections,
+        virtual_edges: (0..n).filter(|&i| virtual_edges[i]).map(|i| i as u32).collect(),
     })
 }
 

@@ -83,8 +83,9 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
         }
     };
     // Unchecked: a mesh that fails an invariant is still summarised, and every failed
-    // check is named (the validator's report is part of `Solved`).
-    let solved = crate::pipeline::solve_config_unchecked(&config, case);
+    // check is named (the validator's report is part of `Solved`) — except at a corner
+    // with a re-entrant edge, whose failure is "not implemented" (`solve_config_classified`).
+    let solved = crate::pipeline::solve_config_classified(&config, case);
     let mut reasons = Vec::new();
     match solved {
         Err(e) => {

@@ -80,13 +80,23 @@ pub fn check_contour_shape(contour: &Contour, c: usize, file: &str) -> Result<()
     Ok(())
 }
 
-/// The θ of a detail or an instance request: strictly between 0° and 180°.
+/// The θ of a detail or an instance request: strictly between 0° and 360°, and not 180°
+/// (a flat edge has no structural corner to rotate about). θ > 180° is a re-entrant edge
+/// (docs/ALGORITHM.md, "Re-entrant edges"): the rotation of Fig. 5.5 is the same rigid
+/// motion of the second parallel set about v0 for any θ.
 pub fn check_theta(theta_deg: f64, file: &str, place: &str) -> Result<(), DetailError> {
-    if !theta_deg.is_finite() || theta_deg <= 0.0 || theta_deg >= 180.0 {
-        return Err(invalid(file, place.to_string(), format!("axes angle θ must lie strictly between 0° and 180°, found {theta_deg}")));
+    if !theta_deg.is_finite() || theta_deg <= 0.0 || theta_deg >= 360.0 || (theta_deg - 180.0).abs() < FLAT_THETA_DEG {
+        return Err(invalid(
+            file,
+            place.to_string(),
+            format!("axes angle θ must lie strictly between 0° and 360° and not at 180° (a flat edge), found {theta_deg}"),
+        ));
     }
     Ok(())
 }
+
+/// |θ − 180°| below which an axes angle counts as flat (degrees).
+pub const FLAT_THETA_DEG: f64 = 1e-6;
 
 /// Checks of a regular detail: free ends, fixed-shape axes, bisector crossings.
 pub fn check_regular_detail(detail: &Detail, file: &str) -> Result<(), DetailError> {

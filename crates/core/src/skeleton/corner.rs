@@ -29,7 +29,20 @@ fn invalid(place: impl Into<String>, message: impl Into<String>) -> SkeletonErro
 #[derive(Debug, Clone, PartialEq)]
 pub struct NormalisedSkeleton {
     pub skeleton: CornerSkeleton,
+    /// Per skeleton edge, the written index of the edge; for a virtual edge (below), the
+    /// written index of the reflex face it splits.
     pub order: Vec<usize>,
+    /// Per skeleton edge: a *virtual* flat edge (θ = 180°) along the bisector of a reflex
+    /// face's angle, which splits that face in two faces of less than 180° each
+    /// (docs/ALGORITHM.md, "Re-entrant edges"). All false without reflex faces.
+    pub virtual_edges: Vec<bool>,
+}
+
+impl NormalisedSkeleton {
+    /// Whether the corner has virtual edges (a written face was reflex).
+    pub fn has_virtual_edges(&self) -> bool {
+        self.virtual_edges.iter().any(|&v| v)
+    }
 }
 
 impl CornerSkeleton {
@@ -38,7 +51,82 @@ impl CornerSkeleton {
     pub fn from_spec(spec: &ExplicitSkeleton) -> Result<NormalisedSkeleton, SkeletonError> {
         let top = DVec3::from_array(spec.top);
         let edges: Vec<DVec3> = spec.edges.iter().map(|e| DVec3::from_array(*e)).collect();
-        CornerSkeleton::normalised(top, &edges)
+        if spec.reflex_faces.is_empty() {
+            CornerSkeleton::normalised(top, &edges)
+        } else {
+            CornerSkeleton::split_reflex(top, &edges, &spec.reflex_faces)
+        }
+    }
+
+    /// A corner with reflex faces (angle at the top > 180°), written in its own cyclic
+    /// order: seen from outside, face k turns from edge k to edge k+1 counter-clockwise
+    /// (right-hand rule about its outward normal), so the order is kept as written (its
+    /// reverse is the complementary solid). Each reflex face k is split by a virtual edge
+    /// along the bisector of its angle, `v = −normalize(e_k + e_{k+1})`, into two faces of
+    /// λ_k/2 < 180° each; then `e_i × e_{i+1}` is the outward normal of every face and
+    /// every module works on the split skeleton unchanged.
+    pub fn split_reflex(top: DVec3, edges: &[DVec3], reflex_faces: &[u32]) -> Result<NormalisedSkeleton, SkeletonError> {
+        if !top.is_finite() {
+            return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
+        }
+        let n = edges.len();
+        if n < 3 {
+            return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
+        }
+        let mut unit = Vec::with_capacity(n);
+        for (k, e) in edges.iter().enumerate() {
+            let len = e.length();
+            if !e.is_finite() || !len.is_finite() || len <= ZERO_LENGTH {
+                return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction must be finite and of non-zero length"));
+            }
+            unit.push(*e / len);
+        }
+        for a in 0..n {
+            for b in a + 1..n {
+                if (unit[a] - unit[b]).length() < SAME_DIRECTION {
+                    return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
+                }
+            }
+        }
+        check_not_coplanar(&unit)?;
+        let mut reflex = vec![false; n];
+        for (j, &k) in reflex_faces.iter().enumerate() {
+            let k = k as usize;
+            if k >= n || reflex[k] {
+                return Err(invalid(format!("skeleton.reflex_faces[{j}]"), format!("must name each face once, 0 ≤ face < {n}, found {k}")));
+            }
+            reflex[k] = true;
+        }
+        let (mut out, mut order, mut virtual_edges) = (Vec::new(), Vec::new(), Vec::new());
+        for k in 0..n {
+            out.push(unit[k]);
+            order.push(k);
+            virtual_edges.push(false);
+            if reflex[k] {
+                let sum = unit[k] + unit[(k + 1) % n];
+                if sum.length() < COPLANAR {
+                    return Err(invalid(
+                        format!("skeleton.edges[{k}], skeleton.edges[{}]", (k + 1) % n),
+                        "a reflex face whose edges are opposite (angle 180°) has no bisector to split it",
+                    ));
+                }
+                out.push(-sum.normalize());
+                order.push(k);
+                virtual_edges.push(true);
+            }
+        }
+        let skeleton = CornerSkeleton { top, edges: out };
+        let m = skeleton.n();
+        for i in 0..m {
+            let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % m]);
+            if lambda.dsin() < COPLANAR {
+                return Err(invalid(
+                    format!("skeleton.edges[{}], skeleton.edges[{}]", order[i], order[(i + 1) % m]),
+                    format!("the face between these edges is degenerate (face angle {:.6}°)", lambda.to_degrees()),
+                ));
+            }
+        }
+        Ok(NormalisedSkeleton { skeleton, order, virtual_edges })
     }
 
     /// Validate and normalise: any positive lengths, either cyclic direction.
@@ -80,7 +168,29 @@ impl CornerSkeleton {
                 ));
             }
         }
-        Ok(NormalisedSkeleton { skeleton, order })
+        let virtual_edges = vec![false; n];
+        Ok(NormalisedSkeleton { skeleton, order, virtual_edges })
+    }
+}
+
+/// The faces (k between edges k and k+1) that are reflex, given each face's outward
+/// normal where known: the normal points against `e_k × e_{k+1}` (a face swept the long
+/// way round). For the `reflex_faces` of a model corner (`skeleton::extract` walks the
+/// fan, so its order is the outside's counter-clockwise order).
+pub fn reflex_faces_of(edges: &[DVec3], normals: &[Option<DVec3>]) -> Vec<u32> {
+    let n = edges.len();
+    (0..n)
+        .filter(|&k| normals.get(k).copied().flatten().is_some_and(|normal| normal.dot(edges[k].cross(edges[(k + 1) % n])) < 0.0))
+        .map(|k| k as u32)
+        .collect()
+}
+
+impl super::extract::BuildingCorner {
+    /// The corner's reflex faces (for `ExplicitSkeleton::reflex_faces`), from the normals
+    /// of the building faces round it.
+    pub fn reflex_faces(&self, building: &super::extract::BuildingSkeleton) -> Vec<u32> {
+        let normals: Vec<Option<DVec3>> = self.faces.iter().map(|f| f.and_then(|f| building.faces.get(f as usize)).map(|face| face.normal)).collect();
+        reflex_faces_of(&self.skeleton.edges, &normals)
     }
 }
 
@@ -154,7 +264,7 @@ mod tests {
     use super::*;
 
     fn spec(edges: &[[f64; 3]]) -> ExplicitSkeleton {
-        ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec() }
+        ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec(), reflex_faces: Vec::new() }
     }
 
     #[test]

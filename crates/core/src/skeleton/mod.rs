@@ -17,7 +17,7 @@ mod angles;
 mod corner;
 
 pub use angles::{Convexity, EdgeFrame, FLAT_SIN};
-pub use corner::NormalisedSkeleton;
+pub use corner::{reflex_faces_of, NormalisedSkeleton};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CornerSkeleton {
@@ -110,11 +110,19 @@ impl CornerSkeleton {
 
     /// Unit normal of the bisector plane of edge `i` (the plane through the edge that
     /// halves the dihedral angle between face i−1 and face i; it contains the joint).
+    /// At a flat edge (θ = 180°, the virtual edge of a reflex face) the two normals agree
+    /// and the bisector plane is the plane through the edge and that normal: its normal is
+    /// the in-face direction u1 (the joint line is then normal to the base line, φ = 90°
+    /// of eq. 6.4).
     pub fn bisector_normal(&self, i: usize) -> DVec3 {
         let n = self.n();
         let before = self.face_frame((i + n - 1) % n).normal;
         let after = self.face_frame(i).normal;
-        (after - before).normalize()
+        let m = after - before;
+        if m.length() < FLAT_SIN {
+            return self.edge_frame(i).u1;
+        }
+        m.normalize()
     }
 
     /// Unit 2d direction, in face `face`'s segment plane, of the joint line on edge
