@@ -96,7 +96,7 @@ fn virtual_sections(placed: Vec<Option<detail::Detail>>, labels: &[String], t: f
             return Err(ComposeError::Internal(format!("{file}: {}: a virtual edge needs a real edge on both sides", labels[i])).into());
         };
         let h = h1.max(h2);
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Err(ComposeError::NotImplementedAt {
                 place: format!("{file}: {}", labels[i]),
                 what: format!("a reflex face whose details end at or below its surface (free ends at heights {h1:.4} and {h2:.4})"),
