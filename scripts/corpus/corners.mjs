@@ -3,7 +3,7 @@
 // θ_i (the structural axes angle of edge i, eq. 6.3) is the dihedral angle inside the
 // building between face i−1 and face i: θ_i = π − ∠(N_{i−1}, N_i) at a convex edge.
 
-import { angle, cross, deg, dot, r12v, rad, unit, uniform } from './vec.mjs';
+import { add, angle, cross, deg, dot, r12v, rad, scale, unit, uniform } from './vec.mjs';
 
 export const CUBE = { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] };
 
@@ -129,4 +129,20 @@ export function reentrantPyramid(n, betaDeg, k, innerBetaDeg) {
   const phi = (2 * Math.PI * k) / n;
   edges[k] = r12v([Math.sin(b) * Math.cos(phi), Math.sin(b) * Math.sin(phi), -Math.cos(b)]);
   return { top: [0, 0, 0], edges };
+}
+
+/**
+ * A corner with reflex faces (angle at the top > 180°, e.g. the roof at the inner corner of
+ * an L-shaped building) split as the composition splits it (docs/ALGORITHM.md "Re-entrant
+ * edges"): after each reflex face k a virtual flat edge v = −unit(e_k + e_{k+1}).
+ */
+export function splitReflex(skeleton, reflexFaces) {
+  const e = skeleton.edges.map(unit);
+  const n = e.length;
+  const edges = [];
+  for (let k = 0; k < n; k++) {
+    edges.push(e[k]);
+    if (reflexFaces.includes(k)) edges.push(scale(unit(add(e[k], e[(k + 1) % n])), -1));
+  }
+  return { top: skeleton.top, edges };
 }

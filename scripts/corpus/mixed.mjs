@@ -2,7 +2,8 @@
 // parameter variations, and re-entrant corners.
 
 import { LIBRARY, uniformLayer } from './details.mjs';
-import { CUBE, convexAt, faceNormals, jitteredPyramid, randomRotation, reentrantPyramid, thetas, trihedral } from './corners.mjs';
+import { CUBE, convexAt, faceNormals, jitteredPyramid, randomRotation, reentrantPyramid, rotate, splitReflex, thetas, trihedral } from './corners.mjs';
+import { offsetCorner } from './offset.mjs';
 import { ALL_PROCEDURES, CAPS, SCORE_FIELDS, config, validCase } from './families.mjs';
 import { prng, r12, r12v, uniform, unit } from './vec.mjs';
 
@@ -117,6 +118,67 @@ export function* paramFamilies() {
   }
 }
 
+const REENTRANT_DERIVATION =
+  'a re-entrant edge (θ > 180°) is composed by the same frames as a convex one (docs/ALGORITHM.md ' +
+  '"Re-entrant edges": the θ-instance by the rotation of Fig. 5.5, its joint lines lean inward, eq. 6.4 ' +
+  'with tan(θ/2) < 0); no closed form here: the validator must accept the corner solution (SPEC ' +
+  'invariants) and the golden hash pins it';
+
+/** The inner corners of an L-shaped building, written as the extraction writes them. */
+const L_TOP = { top: [5, 5, 7], edges: [[0, 0, -1], [0, 1, 0], [1, 0, 0]], reflex: [1] };
+const L_BOTTOM = { top: [5, 5, 0], edges: [[0, 1, 0], [0, 0, 1], [1, 0, 0]], reflex: [2] };
+
+function reflexConfig(sk, details, assign, params) {
+  return {
+    format: 'cornerfold-corner/1',
+    skeleton: { top: sk.top, edges: sk.edges, reflex_faces: sk.reflex },
+    details,
+    assign,
+    params,
+  };
+}
+
+function moved(sk, rotation, top) {
+  return { top: top.map(r12), edges: sk.edges.map((e) => r12v(rotate(rotation, e))), reflex: sk.reflex };
+}
+
+/** A uniform layer on every edge of a corner with a reflex face: its offset (analytic). */
+function reflexLayerCase(name, sk, t, d, shows) {
+  const split = splitReflex(sk, sk.reflex);
+  const n = split.edges.length;
+  const sol = offsetCorner(split, t, d);
+  if (!sol) throw new Error(`${name}: offset planes share no point`);
+  const freeEnd = r12(0.3 * d);
+  return {
+    name,
+    config: reflexConfig(sk, [uniformLayer(t, freeEnd)], sk.edges.map(() => 0), { T: 0.01, alpha_deg: 20, d }),
+    expect: {
+      shows,
+      derivation:
+        'the offset of the L (docs/ALGORITHM.md "Re-entrant edges"): the reflex face is split by a virtual ' +
+        'flat edge along the bisector of its 270° angle into two 135° faces (scripts/corpus/corners.mjs ' +
+        'splitReflex); the three offset planes meet in one point at distance t from every face; each face one ' +
+        'full contraction to it (the two halves of the reflex face beyond base line length zero), a planar ' +
+        'triangle in its offset plane (scripts/corpus/offset.mjs); nothing to cap',
+      outcome: 'valid',
+      contraction_steps: { min: n, max: n },
+      steps: { min: n, max: n + 1 },
+      cap_pieces_max: 0,
+      procedures: { allowed: ['full_horizontal', 'beyond_zero', 'cap'], forbidden: ['hole_closing'] },
+      faces_contracted: n,
+      cap_share_max: 0,
+      mesh: {
+        vertices: sol.vertices,
+        triangles: sol.triangles,
+        boundary_vertices: sol.boundaryVertices,
+        area: r12(sol.area),
+        vertices_include: [r12v(sol.apex)],
+        planes: sol.planes.map(r12v),
+      },
+    },
+  };
+}
+
 export function* reentrantFamilies() {
   const cases = [
     [5, 50, 0, 5], [5, 50, 2, 0], [6, 45, 0, 10], [6, 45, 3, 5], [6, 60, 1, 15], [5, 40, 1, 8], [6, 35, 5, 3], [5, 65, 4, 10],
@@ -130,21 +192,45 @@ export function* reentrantFamilies() {
     if (reentrant.length === 0) throw new Error(`re-entrant case n=${n} k=${k} is convex`);
     for (const detail of ['layer', 'lib']) {
       const details = detail === 'layer' ? [uniformLayer(0.15, 0.2)] : ['library:insulated-wall-corner'];
-      yield {
-        name: `reentrant-n${n}-b${beta}-k${k}-${detail}`,
-        config: config(sk, details, sk.edges.map(() => 0), { d: 1 }),
-        expect: {
-          shows: `a corner with re-entrant edge(s) ${reentrant.join(', ')} (interior dihedral > 180°)`,
-          derivation:
-            'the method of §6–8 assumes a convex corner (θ in (0°, 180°) for the templates, §5.3); a re-entrant ' +
-            'edge must give a typed error naming the rule, not a mesh, until it is supported',
-          outcome: 'error',
-          error_kinds: ['unsolvable', 'not_implemented'],
-          error_mentions: ['re-entrant', 'reentrant', 'convex', 'reflex'],
-        },
-      };
+      yield validCase(`reentrant-n${n}-b${beta}-k${k}-${detail}`, sk, details, sk.edges.map(() => 0), { d: 1 },
+        `a corner with re-entrant edge(s) ${reentrant.join(', ')} (θ = ${thetas(sk.edges).map((t) => t.toFixed(1)).join(', ')}°)`,
+        REENTRANT_DERIVATION);
     }
   }
+  // The inner corners of an L-shaped building (public/models/l-shape.obj): a re-entrant
+  // vertical edge and a reflex face (the roof at the top, the floor at the ground).
+  const rnd = prng(0x1a5e);
+  yield reflexLayerCase('reentrant-l-top-layer', L_TOP, 0.2, 1.5, 'uniform layer on the inner top corner of an L (re-entrant wall edge, roof 270° at the corner)');
+  yield reflexLayerCase('reentrant-l-bottom-layer', L_BOTTOM, 0.15, 1, 'uniform layer on the inner ground corner of an L (re-entrant wall edge, floor 270° at the corner)');
+  for (const k of [0, 1]) {
+    const rot = randomRotation(rnd);
+    const top = [uniform(rnd, -5, 5), uniform(rnd, -5, 5), uniform(rnd, -5, 5)];
+    yield reflexLayerCase(`reentrant-l-top-layer-moved${k}`, moved(L_TOP, rot, top), 0.1 + 0.1 * k, 1.2,
+      'the inner top corner of an L, rotated and moved: its offset moves with it');
+  }
+  // Library details as the building assigns them (crates/core/src/building/assign.rs):
+  // parapet on the roof edges (axis 1 in the roof, mirrored where the roof is the face before
+  // the edge), plinth on the ground edges (axis 1 in the floor), the inner wall corner on the
+  // re-entrant vertical edge.
+  const libDerivation =
+    'library details at the inner corners of an L (docs/ALGORITHM.md "Re-entrant edges", docs/formats.md ' +
+    '"inner-wall-corner"): no closed form; the validator must accept the corner solution and the golden ' +
+    'hash pins it';
+  yield {
+    name: 'reentrant-l-top-lib',
+    config: reflexConfig(L_TOP, ['library:inner-wall-corner', 'library:parapet'], [0, 1, { detail: 1, mirror: true }], {}),
+    expect: { shows: 'parapets turning the inner corner of an L over an inner wall corner', derivation: libDerivation, outcome: 'valid', steps: { min: 1 } },
+  };
+  yield {
+    name: 'reentrant-l-bottom-lib',
+    config: reflexConfig(L_BOTTOM, ['library:inner-wall-corner', 'library:plinth'], [{ detail: 1, mirror: true }, 0, 1], {}),
+    expect: { shows: 'plinths turning the inner corner of an L under an inner wall corner', derivation: libDerivation, outcome: 'valid', steps: { min: 1 } },
+  };
+  yield {
+    name: 'reentrant-l-top-inner-layer',
+    config: reflexConfig(L_TOP, ['library:uniform-layer', 'library:parapet'], [0, 1, { detail: 1, mirror: true }], {}),
+    expect: { shows: 'parapets turning the inner corner of an L over a uniform layer', derivation: libDerivation, outcome: 'valid', steps: { min: 1 } },
+  };
 }
 
 export { ALL_PROCEDURES, r12 };

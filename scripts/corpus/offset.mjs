@@ -25,11 +25,23 @@ export function offsetCorner(skeleton, t, d) {
   const n = e.length;
   const N = faceNormals(skeleton.edges);
   const offsetOf = (i) => dot(N[i], top) + t;
-  const apex = solve3([N[0], N[1], N[2]], [offsetOf(0), offsetOf(1), offsetOf(2)]);
+  // Three faces whose planes are independent (a reflex face split in two gives two
+  // coplanar halves: docs/ALGORITHM.md "Re-entrant edges").
+  let apex = null;
+  for (let a = 0; a < n && !apex; a++) {
+    for (let b = a + 1; b < n && !apex; b++) {
+      for (let c = b + 1; c < n && !apex; c++) {
+        if (Math.abs(dot(N[a], cross(N[b], N[c]))) > 1e-6) apex = solve3([N[a], N[b], N[c]], [offsetOf(a), offsetOf(b), offsetOf(c)]);
+      }
+    }
+  }
+  if (!apex) return null;
   if (!N.every((Ni, i) => Math.abs(dot(Ni, apex) - offsetOf(i)) < EPS)) return null;
 
   // w_i: from the top to the edge's offset line, normal to the edge.
-  const w = e.map((ei, i) => solve3([N[(i + n - 1) % n], N[i], ei], [t, t, 0]));
+  // (At a flat edge, the virtual edge of a reflex face, both faces are one plane: t·N_i.)
+  const w = e.map((ei, i) =>
+    norm(cross(N[(i + n - 1) % n], N[i])) < 1e-9 ? scale(N[i], t) : solve3([N[(i + n - 1) % n], N[i], ei], [t, t, 0]));
   // Segment plane of face i at s = d: normal m_i (in the face, normal to the base line).
   const m = e.map((ei, i) => unit(cross(N[i], unit(sub(e[(i + 1) % n], ei)))));
   const onPlane = (face, edge) => {

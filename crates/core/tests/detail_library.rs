@@ -5,20 +5,22 @@
 use cornerfold::detail::*;
 use glam::DVec2;
 
-const THETA90: f64 = std::f64::consts::FRAC_PI_2;
 
 #[test]
-fn every_library_detail_reads_and_is_usable_at_90_degrees() {
+fn every_library_detail_reads_and_is_usable_at_its_angle() {
     assert!(library_names().len() >= 6);
     for name in library_names() {
         let d = library_detail(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(d.name, name);
-        assert_eq!(d.theta_deg, 90.0);
+        // Drawn at 90°, except the inner corner of a re-entrant edge (270°).
+        let drawn = if name == "inner-wall-corner" { 270.0 } else { 90.0 };
+        assert_eq!(d.theta_deg, drawn);
+        let axis2 = axis2_direction(drawn.to_radians());
         for (c, contour) in d.contours.iter().enumerate() {
             let n = contour.segments.len();
             assert_eq!(contour.segments[0].orientation, Orientation::ParallelAxis1, "{name} contour {c}");
             assert_eq!(contour.segments[n - 1].orientation, Orientation::ParallelAxis2, "{name} contour {c}");
-            let crossings = bisector_crossings(&contour.points, THETA90);
+            let crossings = bisector_crossings(&contour.points, drawn.to_radians());
             assert_eq!(crossings.len(), 1, "{name} contour {c}");
             if c == 0 {
                 assert!(crossings[0].outward, "{name}: the envelope crosses the outward bisector");
@@ -32,7 +34,7 @@ fn every_library_detail_reads_and_is_usable_at_90_degrees() {
                 let angle = (a.perp_dot(b).abs()).atan2(a.dot(b)).to_degrees();
                 assert!(angle >= 20.0, "{name} contour {c}: angle {angle}° at point {k}");
             }
-            // Regular: `=` exactly parallel to axis 1, `|` exactly to axis 2 (vertical at 90°).
+            // Regular: `=` exactly parallel to axis 1, `|` exactly to axis 2 (vertical at 90° and 270°).
             for (k, s) in contour.segments.iter().enumerate() {
                 let (p, q) = (contour.points[k], contour.points[k + 1]);
                 match s.orientation {
@@ -42,17 +44,19 @@ fn every_library_detail_reads_and_is_usable_at_90_degrees() {
                 }
             }
             // Free ends reach well past the features (0.6–1.2 m from v0).
-            assert!(contour.points[0].x >= 0.6 && contour.points[n].y <= -0.6, "{name} contour {c}");
+            assert!(contour.points[0].x >= 0.6 && contour.points[n].dot(axis2) >= 0.6, "{name} contour {c}");
         }
         let env = &d.contours[0];
-        if name != "uniform-layer" {
+        if name != "uniform-layer" && name != "inner-wall-corner" {
             assert!(env.segments.iter().any(|s| s.fixed_shape.is_some()), "{name} has a fixed shape");
         }
         assert!(env.segments.iter().any(|s| s.orientation != Orientation::Angled && s.fixed_shape.is_none()), "{name} has a parallel set");
-        // The 90° instance is the detail itself (no rotation, nothing to repair).
-        let i = instance(&d, 90.0, &Buildability::default()).unwrap();
+        // The instance at its own angle is the detail itself (no rotation, nothing to repair).
+        let i = instance(&d, drawn, &Buildability::default()).unwrap();
         for (a, b) in i.contours.iter().zip(&d.contours) {
-            assert_eq!(a.points, b.points, "{name}");
+            // (bit-exact at 90°; at 270° cos θ is not exactly 0 and a free end moves by 1 ulp)
+            let tol = if drawn == 90.0 { 0.0 } else { 1e-12 };
+            assert!(a.points.iter().zip(&b.points).all(|(p, q)| (*p - *q).length() <= tol), "{name}: {:?} vs {:?}", a.points, b.points);
         }
     }
 }

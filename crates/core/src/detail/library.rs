@@ -12,10 +12,11 @@ const LIBRARY: &[(&str, &str)] = &[
     ("plinth", include_str!("../../../../public/library/plinth.detail.json")),
     ("ridge", include_str!("../../../../public/library/ridge.detail.json")),
     ("uniform-layer", include_str!("../../../../public/library/uniform-layer.detail.json")),
+    ("inner-wall-corner", include_str!("../../../../public/library/inner-wall-corner.detail.json")),
 ];
 
 /// The names of the built-in details, in library order.
-pub const LIBRARY_NAMES: &[&str] = &["parapet", "eave", "insulated-wall-corner", "plinth", "ridge", "uniform-layer"];
+pub const LIBRARY_NAMES: &[&str] = &["parapet", "eave", "insulated-wall-corner", "plinth", "ridge", "uniform-layer", "inner-wall-corner"];
 
 /// The names of the built-in details, in library order.
 pub fn library_names() -> Vec<&'static str> {
