@@ -104,14 +104,21 @@ fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges:
         let edge = &b.edges[e as usize];
         let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
         let reach = reach_beyond_d(&details[i], skeleton.theta(i), lambda);
-        let room = d_share * edge.length - reach;
+        // A curved edge: the corner is built on its straight piece at this end, which it
+        // shares with no other corner (the sweep mitres the section at the piece's end).
+        let curved = edge.pieces.len() > 1;
+        let piece = if edge.corners[0] == Some(corner) { edge.pieces.first() } else { edge.pieces.last() };
+        let (length, share, what) = match piece {
+            Some(p) if curved => (p.length, 2.0 * d_share, "its straight piece at this corner"),
+            _ => (edge.length, d_share, "length"),
+        };
+        let room = share * length - reach;
         if room < need {
             return Err(format!(
-                "edge {e} (corners {:?}) is too short for its corners' details: length {:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
-                 which must stay within {d_share} × length = {:.4} m (each corner's share of the edge)",
+                "edge {e} (corners {:?}) is too short for its corners' details: {what} {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
+                 which must stay within {share} × {length:.4} m = {:.4} m (the corner's share of the edge)",
                 edge.corners,
-                edge.length,
-                d_share * edge.length
+                share * length
             ));
         }
         d = d.min(room);
@@ -137,9 +144,21 @@ pub fn solve_corners(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
     (solved, outcomes)
 }
 
-type Failed = (crate::ErrorKind, Option<f64>, String);
+pub type Failed = (crate::ErrorKind, Option<f64>, String);
 
-fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
+/// Solve corner `ci` (`corner_config`, then `pipeline::solve_config`).
+pub fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
+    let (corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
+    let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
+    Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+}
+
+/// The corner configuration of corner `ci` (explicit skeleton, its edges' details and
+/// mirror flags, `params.d` = its d), with the building edge per normalised skeleton edge,
+/// the building face per normalised face, and d. The page opens a corner's own view on it.
+pub type CornerPlan = (CornerConfig, Vec<u32>, Vec<Option<u32>>, f64);
+
+pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<CornerPlan, Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
     let explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(), reflex_faces: Vec::new() };
@@ -186,8 +205,7 @@ fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign
         }
     };
     corner_config.params.d = Some(d);
-    let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
-    Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+    Ok((corner_config, edges, faces, d))
 }
 
 #[cfg(test)]
