@@ -9,8 +9,13 @@ const THETAS: [f64; 7] = [30.0, 45.0, 60.0, 90.0, 120.0, 138.19, 150.0];
 
 /// Axis 2 turns clockwise from (0, −1) at 90° to (cos θ, −sin θ): the rotation that moves
 /// everything fixed to axis 2, written from that definition.
+/// `v` of a detail drawn at θ0 = 90° turned with axis 2 to θ (`with_axis2_from` for any θ0).
 fn with_axis2(v: DVec2, theta_deg: f64) -> DVec2 {
-    let d = (theta_deg - 90.0).to_radians();
+    with_axis2_from(v, 90.0, theta_deg)
+}
+
+fn with_axis2_from(v: DVec2, theta0_deg: f64, theta_deg: f64) -> DVec2 {
+    let d = (theta_deg - theta0_deg).to_radians();
     DVec2::new(v.x * d.cos() + v.y * d.sin(), -v.x * d.sin() + v.y * d.cos())
 }
 
@@ -57,7 +62,7 @@ fn check_instance(base: &Detail, inst: &Detail, theta: f64, b: &Buildability, wh
             let (p0, q0) = (bc.points[k], bc.points[k + 1]);
             // Fixed shapes keep their pose to their axis and v0 (§5.3).
             if let Some(axis) = bs.fixed_to_axis() {
-                let (a, e) = if axis == 1 { (p0, q0) } else { (with_axis2(p0, theta), with_axis2(q0, theta)) };
+                let (a, e) = if axis == 1 { (p0, q0) } else { (with_axis2_from(p0, base.theta_deg, theta), with_axis2_from(q0, base.theta_deg, theta)) };
                 assert!(dist_to_line(p, a, e) < 1e-9 && dist_to_line(q, a, e) < 1e-9, "{what} contour {c} segment {j} left its pose");
                 assert!((q - p).dot(e - a) > 0.0, "{what} contour {c} segment {j} turned over");
             }
@@ -69,7 +74,7 @@ fn check_instance(base: &Detail, inst: &Detail, theta: f64, b: &Buildability, wh
                     assert_eq!(s.orientation, Orientation::ParallelAxis1);
                 }
                 (Orientation::ParallelAxis2, None | Some(2)) => {
-                    let d0 = distance_to_axis2(p0, 90f64.to_radians());
+                    let d0 = distance_to_axis2(p0, base.theta_deg.to_radians());
                     assert!((distance_to_axis2(p, t) - d0).abs() < 1e-9 && (distance_to_axis2(q, t) - d0).abs() < 1e-9, "{what} {c}/{j}");
                     assert_eq!(s.orientation, Orientation::ParallelAxis2);
                 }
@@ -149,7 +154,7 @@ fn free_ends_keep_their_projected_length() {
                 let n = rc.points.len();
                 let m = bc.points.len();
                 let l_new = (rc.points[n - 1] - rc.points[n - 2]).dot(axis2_direction(t)).abs();
-                let l_old = (bc.points[m - 1] - bc.points[m - 2]).dot(axis2_direction(90f64.to_radians())).abs();
+                let l_old = (bc.points[m - 1] - bc.points[m - 2]).dot(axis2_direction(d.theta_deg.to_radians())).abs();
                 assert!((l_new - l_old).abs() < 1e-12, "{name} {theta}");
             }
         }
