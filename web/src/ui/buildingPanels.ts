@@ -90,7 +90,10 @@ export function statusPanel(deps: BuildingPanelDeps): HTMLElement {
   renderLegend();
   return el("section", { class: "panel", "aria-label": "building" },
     el("h2", { text: "Building" }), sample, model, el("div", { class: "progress-row" }, bar), status, verdict,
-    el("label", { class: "param" }, el("span", { text: "colour" }), colour), legend);
+    el("label", { class: "param" }, el("span", { text: "colour" }), colour), legend,
+    el("ul", { class: "legend markers", "aria-label": "corner markers" },
+      ...([["solved", 0x2e9e4f], ["cannot be solved", 0xd62728], ["not solved yet", 0x9a9a9a]] as const).map(([name, c]) =>
+        el("li", {}, el("span", { class: "swatch dot", style: `background:${hex(c)}` }), `corner ${name}`))));
 }
 
 /** Per failed corner, not-swept edge and not-built face: what and why. */
