@@ -40,7 +40,13 @@ const PARTIAL_THEN_HOLE_CLOSE_5: &str = r#"{"format":"cornerfold-corner/1","skel
 /// becomes g in the next step (§8.2, Fig. 8.4).
 const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-9.347887908287083,3.8229563338539823,0.07720843453068404],"edges":[[-0.04592327847506792,-0.19069944399074826,-0.9805736966468767],[0.2104256875342,-0.08244888203139808,-0.9741268972149018],[-0.016008700295417115,0.3049259649822354,-0.9522415016131696],[-0.529555403164921,0.03708753625205128,-0.8474642114175623]]},"details":["library:eave"],"assign":[{"detail":0,"mirror":true},"library:eave",0,"library:eave"],"params":{"T":0.07821334268214632,"alpha_deg":22.91780002300986,"score_field":"x2+y2","cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 6] = [
+/// Random case 760 (seed 0x7c0a2ee25, generator with the inner wall corner): face 0's
+/// plateau is contracted to the seam floor next to a collinear neighbour and is 0.020 m < T
+/// until the Merge step that follows joins the two.
+const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.699444273123554,-6.069740582517936,-4.134928407122538],"edges":[[-0.046094435043400696,-0.07283940644772088,-0.9962779350795506],[0.4218318639488735,-0.5308503850970795,-0.7350209161647724],[0.3235731235439717,0.4644500978838403,-0.8243703902346862],[-0.8707616984772361,0.16439246808618266,-0.4634103806579786],[-0.1989087914991176,-0.08615344595713675,-0.9762237839829919]]},"details":["library:ridge"],"assign":["library:ridge","library:ridge",{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:ridge"],"params":{"T":0.08075159241818576,"alpha_deg":50.29941608228364,"score_field":"x+y2","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 7] = [
+    ("short_then_merged_5", SHORT_THEN_MERGED_5),
     ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
     ("hbp_then_chord_3", HBP_THEN_CHORD_3),
     ("self_intersection_3", SELF_INTERSECTION_3),
@@ -92,10 +98,11 @@ fn jc_split_at_joint_3_names_the_continuation() {
 }
 
 #[test]
-fn short_features_before_a_hole_closing_are_named() {
+fn short_features_before_a_hole_closing_or_merge_are_named() {
     for (name, json, rule) in [
         ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5, "§8.1 partial contraction, then hole closing"),
         ("hbp_then_chord_3", HBP_THEN_CHORD_3, "§8.2 HBP contraction"),
+        ("short_then_merged_5", SHORT_THEN_MERGED_5, "collinear neighbours (issue 4)"),
     ] {
         let config = parse_corner_config(json.as_bytes(), name).expect("the literal parses");
         let solved = match solve_config(&config, name) {
@@ -104,7 +111,10 @@ fn short_features_before_a_hole_closing_are_named() {
         };
         let b = solved.report.buildability.as_ref().expect("a buildability report");
         let closing = |v: &&cornerfold::validate::Violation| {
-            v.step.is_some_and(|i| matches!(solved.log.steps[i as usize].procedure, Procedure::PartialToT | Procedure::HbpContraction))
+            v.step.is_some_and(|i| {
+                let next = solved.log.steps.get(i as usize + 1).map(|s| s.procedure);
+                matches!(next, Some(Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge))
+            })
         };
         let short: Vec<_> = b.violations.iter().filter(|v| v.what == "length").filter(closing).collect();
         assert!(!short.is_empty(), "{name}: the intermediate collection has a feature < T");
@@ -112,7 +122,7 @@ fn short_features_before_a_hole_closing_are_named() {
             assert!(v.allowed_by.iter().any(|a| a.starts_with(rule)), "{name}: {:?}", v.allowed_by);
             // and the step after it (the generated feature) leaves no feature < T
             let next = &solved.log.steps[v.step.unwrap() as usize + 1];
-            assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction), "{name}: {:?}", next.procedure);
+            assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge), "{name}: {:?}", next.procedure);
         }
     }
 }

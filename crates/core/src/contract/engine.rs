@@ -190,18 +190,6 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             allowances: Vec::new(),
         });
     }
-    if plan.hole_close_with.is_some() || plan.chord.is_some() {
-        let rule = if plan.hole_close_with.is_some() {
-            "§8.1 partial contraction, then hole closing (Fig. 8.3)"
-        } else if plan.procedure == Procedure::HbpContraction {
-            "§8.2 HBP contraction (Fig. 8.4)"
-        } else {
-            "§8.2 ILP shape extraction (Fig. 8.5)"
-        };
-        if let Some(note) = resolved_short_features(&intermediate, &after, params.t, rule) {
-            steps[closing_step].allowances.push(note);
-        }
-    }
     let mut merged = Vec::new();
     loop {
         let r = merge_neighbours(&mut after);
@@ -209,6 +197,22 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             break;
         }
         merged.extend(r);
+    }
+    let rule = if plan.hole_close_with.is_some() {
+        Some("§8.1 partial contraction, then hole closing (Fig. 8.3)")
+    } else if plan.chord.is_some() && plan.procedure == Procedure::HbpContraction {
+        Some("§8.2 HBP contraction (Fig. 8.4)")
+    } else if plan.chord.is_some() {
+        Some("§8.2 ILP shape extraction (Fig. 8.5)")
+    } else if !merged.is_empty() {
+        Some("collinear neighbours (issue 4): merged by the Merge step that follows")
+    } else {
+        None
+    };
+    if let Some(rule) = rule {
+        if let Some(note) = resolved_short_features(&before, &intermediate, &after, params, rule) {
+            steps[closing_step].allowances.push(note);
+        }
     }
     if !merged.is_empty() {
         steps.push(Step {
@@ -235,15 +239,29 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
 
 /// The partial contraction before a hole closing or a chord replacement may leave features
 /// shorter than T for one step: the generated feature that follows eliminates or clips them
-/// (Figs. 8.3–8.5). Names them when every such feature is gone or at least T in `final_`
-/// (otherwise `None`: the validator then reports them as unallowed).
-fn resolved_short_features(intermediate: &FeatureCollection, final_: &FeatureCollection, t: f64, rule: &str) -> Option<String> {
-    use crate::feature::analysis::length;
+/// (Figs. 8.3–8.5); a feature shortened next to a collinear neighbour is merged with it by the
+/// `Merge` step that follows. Names them when every such feature is gone or at least T in
+/// `final_` and no angle below α that survives is left (otherwise `None`: the validator then
+/// reports them as unallowed). Only features the step changed count: an unchanged one was
+/// judged in the collection where it first appeared.
+fn resolved_short_features(before: &FeatureCollection, intermediate: &FeatureCollection, final_: &FeatureCollection, params: &Params, rule: &str) -> Option<String> {
+    use crate::feature::analysis::{length, vertex_angle};
+    let t = params.t;
+    let alpha = params.alpha_deg.to_radians();
+    let ids = |c: &FeatureCollection, j: usize| (c.features[j - 1].id, c.features[j].id);
+    let sharp_survives = (1..intermediate.vertices.len().saturating_sub(1)).any(|j| {
+        vertex_angle(intermediate, j) < alpha - 1e-9 && (1..final_.vertices.len().saturating_sub(1)).any(|i| ids(final_, i) == ids(intermediate, j))
+    });
+    if sharp_survives {
+        return None;
+    }
     let size = intermediate.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
     let gone = crate::solution::weld_tolerance(size);
     let short: Vec<(u32, f64)> = (0..intermediate.features.len())
         .map(|k| (intermediate.features[k].id, length(intermediate, k)))
         .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))
+        // a short feature this step did not change was there before (and judged there)
+        .filter(|&(id, l)| before.features.iter().position(|f| f.id == id).is_none_or(|k| (length(before, k) - l).abs() > gone))
         .collect();
     if short.is_empty() {
         return None;
