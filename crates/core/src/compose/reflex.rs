@@ -41,3 +41,31 @@ pub fn flat_detail(name: String, h: f64, reach: f64) -> Detail {
         instances: Vec::new(),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::detail::bisector_crossings;
+
+    #[test]
+    fn the_flat_section_crosses_the_face_normal_once_at_its_height() {
+        let d = flat_detail("flat".into(), 0.25, 0.02);
+        let x = bisector_crossings(&d.contours[0].points, std::f64::consts::PI);
+        assert_eq!(x.len(), 1);
+        assert!(x[0].outward && (x[0].point - DVec2::new(0.0, 0.25)).length() < 1e-15);
+        // the free-end heights it is built from, on the uniform layer at 90°
+        let layer = Detail {
+            name: "layer".into(),
+            theta_deg: 90.0,
+            contours: vec![Contour {
+                name: None,
+                points: vec![DVec2::new(1.0, 0.2), DVec2::new(-0.3, 0.2), DVec2::new(-0.3, -1.0)],
+                segments: vec![SegmentDescriptor::plain(Orientation::ParallelAxis1), SegmentDescriptor::plain(Orientation::ParallelAxis2)],
+            }],
+            description: None,
+            instances: Vec::new(),
+        };
+        assert_eq!(free_end_height_axis1(&layer), Some(0.2));
+        assert!((free_end_height_axis2(&layer).unwrap() - 0.3).abs() < 1e-15);
+    }
+}

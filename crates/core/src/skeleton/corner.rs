@@ -285,6 +285,41 @@ mod tests {
     }
 
     #[test]
+    fn a_reflex_face_is_split_by_its_bisector_and_the_order_is_kept() {
+        // The inner top corner of an L: −z (re-entrant), +y, +x; the roof (face 1) is 270°.
+        let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [1., 0., 0.]]);
+        s.reflex_faces = vec![1];
+        let k = CornerSkeleton::from_spec(&s).unwrap();
+        assert_eq!(k.order, vec![0, 1, 1, 2]);
+        assert_eq!(k.virtual_edges, vec![false, false, true, false]);
+        let v = -DVec3::new(1.0, 1.0, 0.0).normalize();
+        assert!((k.skeleton.edges[2] - v).length() < 1e-15);
+        // every face's e_i × e_{i+1} is its outward normal: walls +x, +y, both roof halves +z
+        let normals: Vec<DVec3> = (0..4).map(|i| k.skeleton.face_frame(i).normal).collect();
+        for (n, want) in normals.iter().zip([DVec3::X, DVec3::Z, DVec3::Z, DVec3::Y]) {
+            assert!((*n - want).length() < 1e-12, "{normals:?}");
+        }
+        assert!((k.skeleton.theta(0).to_degrees() - 270.0).abs() < 1e-9);
+        assert!((k.skeleton.theta(2).to_degrees() - 180.0).abs() < 1e-9);
+        // the flat edge's bisector plane contains the edge and the roof normal
+        let m = k.skeleton.bisector_normal(2);
+        assert!(m.dot(v).abs() < 1e-12 && m.dot(DVec3::Z).abs() < 1e-12 && m.is_normalized());
+    }
+
+    #[test]
+    fn bad_reflex_faces_are_named() {
+        let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [1., 0., 0.]]);
+        s.reflex_faces = vec![1, 1];
+        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces[1]");
+        s.reflex_faces = vec![5];
+        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces[0]");
+        // a reflex face between opposite edges has no bisector
+        let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [0., -1., 0.], [1., 0., 0.]]);
+        s.reflex_faces = vec![1];
+        assert!(CornerSkeleton::from_spec(&s).unwrap_err().to_string().contains("opposite"));
+    }
+
+    #[test]
     fn bad_skeletons_name_the_place() {
         assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.]])).unwrap_err()), "skeleton.edges");
         assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., f64::NAN, 0.], [0., 0., -1.]])).unwrap_err()), "skeleton.edges[1]");
