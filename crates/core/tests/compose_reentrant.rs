@@ -128,3 +128,48 @@ fn a_reflex_face_needs_its_flag_and_bad_flags_are_named() {
     assert_eq!(e.kind(), ErrorKind::BadInput);
     assert!(e.to_string().contains("skeleton.reflex_faces[0]"), "{e}");
 }
+
+/// Random inner corners of an L-like building (a re-entrant near-vertical edge, two
+/// roof edges around a notch of 40°–150°, the roof reflex) × random library details,
+/// mirror flags, T, α and d: every case a validated mesh or a typed error, never a panic.
+#[test]
+fn random_reflex_corners_solve_or_fail_typed() {
+    let mut state: u64 = 0x2545_F491_4F6C_DD1D;
+    let mut unit = move || {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+    };
+    let names = cornerfold::detail::LIBRARY_NAMES;
+    let (mut solved, mut typed) = (0, std::collections::BTreeMap::<String, usize>::new());
+    let cases = 150;
+    for _ in 0..cases {
+        let notch = (40.0 + 110.0 * unit()).to_radians();
+        let a0 = std::f64::consts::TAU * unit();
+        let slope = |u: f64| -0.3 * u;
+        let e1 = DVec3::new((a0 + notch).cos(), (a0 + notch).sin(), slope(unit()));
+        let e2 = DVec3::new(a0.cos(), a0.sin(), slope(unit()));
+        let tilt = 0.3 * unit();
+        let mid = a0 + 0.5 * notch;
+        let e0 = DVec3::new(tilt * mid.cos(), tilt * mid.sin(), -1.0);
+        let pick = |u: f64| format!("library:{}", names[((u * names.len() as f64) as usize).min(names.len() - 1)]);
+        let details: Vec<String> = (0..3).map(|_| pick(unit())).collect();
+        let assign: Vec<serde_json::Value> = (0..3).map(|k| serde_json::json!({"detail": k, "mirror": unit() < 0.5})).collect();
+        let json = serde_json::json!({"format": "cornerfold-corner/1",
+            "skeleton": {"top": [unit(), unit(), unit()], "edges": [e0.to_array(), e1.to_array(), e2.to_array()], "reflex_faces": [1]},
+            "details": details, "assign": assign,
+            "params": {"T": 0.002 + 0.03 * unit(), "alpha_deg": 5.0 + 30.0 * unit(), "d": if unit() < 0.5 { serde_json::Value::Null } else { serde_json::json!(0.8 + 2.0 * unit()) }}});
+        let config = parse_corner_config(json.to_string().as_bytes(), "r.json").unwrap();
+        match std::panic::catch_unwind(|| solve_config(&config, "r.json")) {
+            Err(_) => panic!("panic on {json}"),
+            Ok(Ok(s)) => {
+                assert!(s.report.ok() && s.mesh.positions.iter().all(|p| p.is_finite()), "{json}");
+                solved += 1;
+            }
+            Ok(Err(e)) => *typed.entry(format!("{:?}", e.kind())).or_default() += 1,
+        }
+    }
+    eprintln!("random reflex corners: {solved} of {cases} solved and validated; typed errors {typed:?}");
+    assert!(solved > 0, "no random reflex corner solved: {typed:?}");
+}
