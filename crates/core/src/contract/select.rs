@@ -310,7 +310,10 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
     let Some((d, p)) = best else {
         match simulate(c, frame, params, &plan) {
             Ok(_) => out.push(plan),
-            Err(w) => skipped.push((plan.score, format!("face {} feature {}: {w}", c.face, plan.chosen[0]))),
+            Err(w) => match limit_by_overflow(c, frame, params, &plan) {
+                Some(lim) => out.push(lim),
+                None => skipped.push((plan.score, format!("face {} feature {}: {w}", c.face, plan.chosen[0]))),
+            },
         }
         return;
     };
@@ -454,6 +457,67 @@ fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, f
         }
     }
     skipped.push((plan.score, format!("{why}, and no contraction up to it passes the checks")));
+}
+
+/// A contraction that would carry an inner vertex across a joint (`check::judge`,
+/// Overflow) and that no OFP limits (the vertex is no external nose, Def. 7.5) is limited
+/// like one: to the δa at which the vertex is T from that joint, measured horizontally
+/// (§8.2 "potential ≥ T"; the distance is linear in δa for a vertex that does not slide).
+/// Tried only for a plan that no potential limits and that the checks refuse; `None` when
+/// no vertex overflows, it is at T already, or the limited plan is refused too.
+fn limit_by_overflow(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: &Plan) -> Option<Plan> {
+    let m = c.features.len();
+    if m < 2 || plan.second_cut.is_some() || plan.hole_close_with.is_some() || plan.chord.is_some() || plan.start.is_some() {
+        return None;
+    }
+    let t = params.t;
+    let e = eps(c);
+    let ha = frame.half_angle;
+    // horizontal distances of the inner vertices from the two joints after closing by d
+    let distances = |d: f64| -> Option<Vec<[f64; 2]>> {
+        let v = close_vertices_at(c, &[(plan.cut, d)])?;
+        let s = c.s - frame.delta_s(d);
+        let h = s * ha.dsin();
+        Some(
+            (1..m)
+                .map(|j| {
+                    let p = v[j];
+                    let xl = -h + c.left_joint.x * p.y / c.left_joint.y;
+                    let xr = h + c.right_joint.x * p.y / c.right_joint.y;
+                    [p.x - xl, xr - p.x]
+                })
+                .collect(),
+        )
+    };
+    if c.left_joint.y.abs() < 1e-12 || c.right_joint.y.abs() < 1e-12 {
+        return None;
+    }
+    let (d0, d1) = (distances(0.0)?, distances(plan.delta_a)?);
+    let mut best: Option<(f64, usize)> = None;
+    for (j, (a, b)) in d0.iter().zip(&d1).enumerate() {
+        for side in 0..2 {
+            let (l0, l1) = (a[side], b[side]);
+            if l1 >= -e || l0 <= l1 + e {
+                continue; // stays inside, or does not approach the joint
+            }
+            let d = ((l0 - t).max(0.0) / (l0 - l1)) * plan.delta_a;
+            if best.is_none_or(|x| d < x.0) {
+                best = Some((d, j + 1));
+            }
+        }
+    }
+    let (d, j) = best?;
+    if d >= plan.delta_a - e || d <= e {
+        return None;
+    }
+    let lim = Plan {
+        delta_a: d,
+        limit: Some(plan.limit.map_or(d, |l| l.min(d))),
+        procedure: if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited },
+        reason: format!("{}; vertex {j} would cross a joint (overflow, no OFP at it): contracted by {d:.4} until it is T from the joint", plan.reason),
+        ..plan.clone()
+    };
+    simulate(c, frame, params, &lim).is_ok().then_some(lim)
 }
 
 /// Apply a plan to a copy and judge the result (merges included).
