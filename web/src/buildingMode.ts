@@ -57,6 +57,7 @@ export class BuildingMode {
       el("span", { text: "Export:" }),
       el("button", { id: "building-export-obj", text: "OBJ", onclick: () => void this.exportMesh("obj") }),
       el("button", { id: "building-export-glb", text: "GLB", onclick: () => void this.exportMesh("glb") }),
+      el("button", { id: "building-export-ifc", text: "IFC", title: "IFC4: one element per detail", onclick: () => void this.exportMesh("ifc") }),
       el("button", { id: "building-export-config", text: "config", onclick: () => this.exportConfig() }),
       el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }));
     const sidebar = el("aside", { class: "sidebar" },
@@ -69,6 +70,7 @@ export class BuildingMode {
     });
     fit.addEventListener("click", () => this.view.fit());
     this.store.signals.configChanged.add(() => this.schedule());
+    this.store.signals.planned.add(() => void this.planned());
   }
 
   /** Messages of the building view name their source "building: FILE" (the importer
@@ -77,14 +79,36 @@ export class BuildingMode {
     this.deps.cornerStore.report({ level, source: `building: ${source}`, text });
   }
 
-  /** Show a model in the building view and solve it (`config`: from a link or a file). */
-  async openModel(file: string, text: string, config: BuildingConfig | null = null): Promise<void> {
-    const preview = await objPreview(text);
-    const model: BuildingModel = { file, text, positions: preview.positions, triangles: preview.triangles };
+  /** Solve a model in the building view (`config`: from a link or a file). `show`:
+   *  switch to the building view now, or once the core has found the model's corners (a
+   *  dropped file: a broken one leaves the page where it was, with the message). The
+   *  display-only preview of its triangles is read once the core has accepted the model. */
+  async openModel(file: string, text: string, config: BuildingConfig | null = null, show: "now" | "when planned" = "now"): Promise<void> {
+    const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
     this.undo = [];
-    this.deps.setMode("building");
+    this.showWhenPlanned = show === "when planned" ? model : null;
+    if (show === "now") this.deps.setMode("building");
     this.store.setModel(model, config ? { ...config, skeleton: { ...config.skeleton, model: file } } : null);
     this.view.requestRender();
+  }
+
+  /** The model to show once its plan arrives (a dropped file). */
+  private showWhenPlanned: BuildingModel | null = null;
+
+  private async planned(): Promise<void> {
+    const model = this.store.model;
+    if (!model) return;
+    if (this.showWhenPlanned === model) {
+      this.showWhenPlanned = null;
+      this.deps.setMode("building");
+    }
+    if (model.positions.length === 0) {
+      const preview = await objPreview(model.text);
+      if (this.store.model !== model) return;
+      model.positions = preview.positions;
+      model.triangles = preview.triangles;
+      this.store.signals.previewChanged.dispatch();
+    }
   }
 
   async loadSample(name: string): Promise<void> {
@@ -230,15 +254,16 @@ export class BuildingMode {
     return (this.store.model?.file ?? "building").replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-");
   }
 
-  private async exportMesh(format: "obj" | "glb"): Promise<void> {
+  private async exportMesh(format: "obj" | "glb" | "ifc"): Promise<void> {
     const args = this.args();
     if (!args) return this.report("info", "export", "open a model first");
     try {
       // Written by the core's exporters in the worker (the same building the view shows).
-      const bytes = format === "obj"
-        ? new TextEncoder().encode(await this.deps.client.request("exportBuildingObj", args))
-        : await this.deps.client.request("exportBuildingGlb", args);
-      download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type: format === "obj" ? "text/plain" : "model/gltf-binary" }));
+      const bytes = format === "glb"
+        ? await this.deps.client.request("exportBuildingGlb", args)
+        : new TextEncoder().encode(await this.deps.client.request(format === "obj" ? "exportBuildingObj" : "exportBuildingIfc", args));
+      const type = { obj: "text/plain", glb: "model/gltf-binary", ifc: "application/x-step" }[format];
+      download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type }));
     } catch (e) {
       const err = errorOf(e);
       this.report("error", "export", `${format.toUpperCase()}: ${err.kind.replace(/_/g, " ")}: ${err.message}`);
