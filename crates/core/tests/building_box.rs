@@ -92,7 +92,8 @@ fn every_sample_model_gives_a_valid_partial_building_with_messages() {
 #[test]
 fn box_with_parapets_wall_corners_and_a_ground_layer_is_one_closed_manifold() {
     // The default assignment, with the ground edges' plinth replaced by the uniform layer
-    // (corners with the plinth still fail in the corner solution, see the test above).
+    // (with the plinth every corner solves, but not every edge sweep and face is built yet,
+    // see the test above).
     let b = model("box.obj");
     let mut c = config("box.obj");
     c.assign = cornerfold::building::default_assignment(&b);
