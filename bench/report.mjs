@@ -64,9 +64,10 @@ export function writeReport(r) {
   const bPage = median(bs.map((x) => x.times?.page));
   const b0 = bs[0];
   const bWhat = b0
-    ? `worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
+    ? `${b0.model ?? 'comb-100.obj'}; worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
     : r.building?.error ?? 'not run';
-  L.push(`| building, 100 corners, WASM in Chromium (${bWhat}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`);
+  const bWhen = r.building?.date ? `; rerun alone on ${r.building.date}, load ${r.building.load}` : '';
+  L.push(`| building, 100 corners, WASM in Chromium (${bWhat}${bWhen}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`);
   L.push(`| building, 100 corners, from the page's request to its answer (progress notices, turns between corners) | ${ms(bPage)} | — | — |`);
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
 

@@ -5,6 +5,8 @@
 // side in the same run. Writes docs/BENCHMARKS.md and target/bench/*.json.
 //
 //   npm run bench [-- --quick]     (--quick: fewer repeats, for trying the harness)
+//   npm run bench -- --only-building   (rerun the 100-corner building in the browser only,
+//                                       into the last run's target/bench/bench.json)
 
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
@@ -69,7 +71,24 @@ async function baseline(records) {
   return rows;
 }
 
+/** The building row alone, on top of the last full run (its machine and date stay; the
+ *  building's own date is recorded beside it). */
+async function onlyBuilding() {
+  const file = join(OUT, 'bench.json');
+  if (!existsSync(file)) throw new Error('no target/bench/bench.json: run the whole bench first');
+  const report = JSON.parse(readFileSync(file, 'utf8'));
+  buildWasm();
+  run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
+  report.building = await building100(distDir(ROOT), quick ? 3 : 5);
+  report.building.date = new Date().toISOString();
+  report.building.load = probe('cat', ['/proc/loadavg'])?.split(' ').slice(0, 3).join(' ') ?? 'unknown';
+  writeFileSync(file, JSON.stringify(report, null, 2));
+  writeFileSync(join(ROOT, 'docs', 'BENCHMARKS.md'), writeReport(report));
+  log('wrote the building row into docs/BENCHMARKS.md and target/bench/bench.json');
+}
+
 async function main() {
+  if (process.argv.includes('--only-building')) return onlyBuilding();
   const started = Date.now();
   const report = { machine: machine(), date: new Date().toISOString(), repeat: REPEAT };
   log(`machine: ${JSON.stringify(report.machine)}`);

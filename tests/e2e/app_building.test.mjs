@@ -15,7 +15,6 @@ import { dropFiles, openApp } from './app_helpers.mjs';
 import { combObj } from './building_models.mjs';
 
 const SAMPLES = ['box', 'l-shape', 'pentagon', 'hipped', 'hall'];
-const CLI = join(ROOT, 'target', 'debug', 'cornerfold');
 
 let server;
 let browser;
@@ -55,11 +54,12 @@ async function openSample(page, name) {
   return buildingSettled(page);
 }
 
-/** `cornerfold building MODEL [--use CONFIG]`'s JSON summary, or null without a built CLI. */
+/** `cornerfold building MODEL [--use CONFIG]`'s JSON summary, through `cargo run` so the
+ *  CLI is never older than the core the page was built from (null without cargo). */
 function cli(model, config) {
-  if (!existsSync(CLI)) return null;
-  const args = ['building', model, ...(config ? ['--use', config] : [])];
-  const r = spawnSync(CLI, args, { encoding: 'utf8' });
+  const args = ['run', '-q', '-p', 'cornerfold-cli', '--', 'building', model, ...(config ? ['--use', config] : [])];
+  const r = spawnSync('nice', ['cargo', ...args], { cwd: ROOT, encoding: 'utf8' });
+  if (r.error) return null;
   if (r.status !== 0) return { error: r.stderr };
   return JSON.parse(r.stdout);
 }
@@ -100,7 +100,8 @@ for (const name of SAMPLES) {
     const shot = await screenshot(page, `building-${name}`);
     // The page's mesh is the CLI's (WASM and native are bit-identical, SPEC).
     const native = cli(join(ROOT, 'public', 'models', `${name}.obj`));
-    if (native && !native.error) {
+    assert.ok(!native?.error, native?.error);
+    if (native) {
       assert.equal(native.triangles, triangles, `${name}: CLI triangles`);
       assert.equal(native.corners_solved, corners.length - failed.length);
       assert.equal(native.hash, await b.hash(page), `${name}: CLI hash`);
@@ -163,7 +164,8 @@ test('clicking an edge and picking a detail re-solves; the override is in the co
   const file = join(dir, 'box.building.json');
   writeFileSync(file, JSON.stringify(config));
   const native = cli(join(ROOT, 'public', 'models', 'box.obj'), file);
-  if (native && !native.error) assert.equal(native.hash, await b.hash(page));
+  assert.ok(!native?.error, native?.error);
+  if (native) assert.equal(native.hash, await b.hash(page));
   // Undo goes back to the first building.
   await page.locator('#building-undo').click();
   await page.waitForFunction((h) => window.cornerfold.building.idle() && window.cornerfold.building.hash() === h, before, { timeout: 30_000 });
@@ -207,14 +209,50 @@ test('share link and exports of the building', async () => {
   await Promise.all([page.close(), other.close(), damaged.close()]);
 });
 
-test('a generated 100-corner building solves with the progress bar advancing and the page responsive', async () => {
+test('an edge too short for its details and a model without corners: clear messages, the rest still shown', async () => {
+  const page = await browser.context.newPage();
+  const errors = collectErrors(page);
+  await openApp(page, server.url);
+  // Teeth 3 m wide: their edges cannot carry two corners' details (d ≤ 0.45 × 3 m).
+  await dropFiles(page, { 'short-teeth.obj': combObj(2, 6, { width: 3, gap: 8, depth: 10, reach: 3 }) });
+  await page.waitForFunction(() => window.cornerfold.building.mode() === 'building');
+  await buildingSettled(page);
+  const problems = await page.locator('#building-problems li.problem[data-kind="corner"]').allTextContents();
+  const short = problems.filter((t) => /edge \d+ \(corners .*\) is too short for its corners' details: length 3\.0000 m/.test(t));
+  assert.ok(short.length > 0, problems.join('\n'));
+  // The other corners are still solved and shown.
+  const corners = await b.corners(page);
+  assert.ok(corners.some((c) => c.solved), 'no corner solved');
+  assert.ok((await b.triangles(page)) > 0);
+  await screenshot(page, 'building-short-edge');
+  // A model without corners: a message naming the file, and the page stays where it was.
+  await page.locator('#mode-corner').click();
+  const plane = readFileSync(join(ROOT, 'public', 'models', 'plane.obj'), 'utf8');
+  await dropFiles(page, { 'plane.obj': plane });
+  await page.locator('#messages .message.error[data-source="building: plane.obj"]').waitFor({ timeout: 20_000 });
+  const text = await page.locator('#messages .message.error[data-source="building: plane.obj"]').textContent();
+  assert.match(text ?? '', /plane\.obj: no corner/);
+  assert.equal(await page.evaluate(() => window.cornerfold.building.mode()), 'corner');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+const STREET = join(ROOT, 'public', 'models', 'street.obj');
+const LARGE = [
+  // The sample street (ten hipped-roof houses, scripts/gen-models.mjs) once it is there …
+  ...(existsSync(STREET) ? [{ file: 'street.obj', text: () => readFileSync(STREET, 'utf8'), shot: 'building-street-100' }] : []),
+  // … and the comb generated here (re-entrant corners too).
+  { file: 'comb-100.obj', text: () => combObj(12), shot: 'building-comb-100' },
+];
+
+for (const large of LARGE) test(`a 100-corner building (${large.file}) solves with the progress bar advancing and the page responsive`, async () => {
   const page = await browser.context.newPage();
   const errors = collectErrors(page);
   await openApp(page, server.url);
   // A user at the building view (its shaders compiled on a first, small building) drops a
   // large one.
   await openSample(page, 'box');
-  const obj = combObj(12);
+  const obj = large.text();
   // A frame counter on the main thread, and every value the progress bar shows.
   await page.evaluate(() => {
     const w = window;
@@ -236,9 +274,12 @@ test('a generated 100-corner building solves with the progress bar advancing and
     }).observe(bar, { attributes: true, attributeFilter: ['data-done'] });
   });
   const ticks0 = await page.evaluate(() => { window.__watch = true; return window.__ticks; });
-  await dropFiles(page, { 'comb-100.obj': obj });
-  await page.waitForFunction(() => window.cornerfold.building.state() === 'solving', null, { timeout: 20_000 });
-  await buildingSettled(page, 120_000);
+  await dropFiles(page, { [large.file]: obj });
+  await page.waitForFunction((f) => document.querySelector('#building-model')?.textContent?.includes(f), large.file);
+  await page.waitForFunction(() => {
+    const x = window.cornerfold.building;
+    return x.idle() && x.state() === 'solved' && x.corners().length >= 100;
+  }, null, { timeout: 120_000 });
   const result = await page.evaluate(() => ({
     ticks: window.__ticks,
     maxGap: window.__maxGap,
@@ -257,10 +298,10 @@ test('a generated 100-corner building solves with the progress bar advancing and
   // … while the main thread kept drawing frames.
   assert.ok(result.ticks - ticks0 >= 5, `only ${result.ticks - ticks0} frames during the solve`);
   const solvedCount = corners.filter((c) => c.solved).length;
-  await screenshot(page, 'building-comb-100');
+  await screenshot(page, large.shot);
   mkdirSync(ARTIFACTS, { recursive: true });
-  const record = { corners: 100, solved: solvedCount, triangles: await b.triangles(page), worker_ms: result.times.worker, page_ms: result.times.page, frames: result.ticks - ticks0, longest_frame_gap_ms: result.maxGap, longest_render_ms: result.longestRenderMs, progress_values_seen: result.progress.length };
-  writeFileSync(join(ARTIFACTS, 'building-100.json'), JSON.stringify(record, null, 2) + '\n');
+  const record = { model: large.file, corners: 100, solved: solvedCount, triangles: await b.triangles(page), worker_ms: result.times.worker, page_ms: result.times.page, frames: result.ticks - ticks0, longest_frame_gap_ms: result.maxGap, longest_render_ms: result.longestRenderMs, progress_values_seen: result.progress.length };
+  writeFileSync(join(ARTIFACTS, `${large.shot}.json`), JSON.stringify(record, null, 2) + '\n');
   console.log(`# 100 corners: ${JSON.stringify(record)}`);
   assert.deepEqual(errors, []);
   await page.close();

@@ -18,8 +18,8 @@ export function combFootprint(teeth = 12, { width = 6, gap = 6, depth = 10, reac
 }
 
 /** The comb as an OBJ prism of height `height`: floor, roof, one quad per wall. */
-export function combObj(teeth = 12, height = 6) {
-  const fp = combFootprint(teeth);
+export function combObj(teeth = 12, height = 6, dims = undefined) {
+  const fp = combFootprint(teeth, dims);
   const n = fp.length;
   const lines = [`# cornerfold test model: a comb with ${teeth} teeth, ${2 * n} corners (tests/e2e/building_models.mjs)`];
   for (const [x, y] of fp) lines.push(`v ${x} ${y} 0`);

@@ -33,7 +33,8 @@ export interface BuildingModeDeps {
 export class BuildingMode {
   readonly store = new BuildingStore();
   readonly element: HTMLElement;
-  readonly view: BuildingView;
+  private canvas: HTMLCanvasElement;
+  private lazyView: BuildingView | null = null;
   private seq = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
   private undo: BuildingConfig[] = [];
@@ -64,13 +65,25 @@ export class BuildingMode {
       statusPanel(panelDeps), problemsPanel(this.store), buildingEdgesPanel(panelDeps), buildingCornersPanel(panelDeps));
     this.element = el("main", { id: "building-main", class: "building-main", hidden: true },
       sidebar, el("section", { class: "view building-view" }, toolbar, el("div", { class: "canvas-wrap" }, canvas, fit)));
-    this.view = new BuildingView(canvas, this.store, {
-      onEdgeClick: (edge) => this.store.selectEdge(this.store.selectedEdge === edge ? null : edge),
-      onCornerClick: (corner) => void this.openCorner(corner),
-    });
+    this.canvas = canvas;
     fit.addEventListener("click", () => this.view.fit());
     this.store.signals.configChanged.add(() => this.schedule());
     this.store.signals.planned.add(() => void this.planned());
+  }
+
+  /** The 3d view, made when first needed: a second WebGL context at load would slow the
+   *  first paint of the corner view. */
+  get view(): BuildingView {
+    this.lazyView ??= new BuildingView(this.canvas, this.store, {
+      onEdgeClick: (edge) => this.store.selectEdge(this.store.selectedEdge === edge ? null : edge),
+      onCornerClick: (corner) => void this.openCorner(corner),
+    });
+    return this.lazyView;
+  }
+
+  /** The view if it was made (probes that must not make it). */
+  viewIfMade(): BuildingView | null {
+    return this.lazyView;
   }
 
   /** Messages of the building view name their source "building: FILE" (the importer
@@ -89,7 +102,7 @@ export class BuildingMode {
     this.showWhenPlanned = show === "when planned" ? model : null;
     if (show === "now") this.deps.setMode("building");
     this.store.setModel(model, config ? { ...config, skeleton: { ...config.skeleton, model: file } } : null);
-    this.view.requestRender();
+    this.lazyView?.requestRender();
   }
 
   /** The model to show once its plan arrives (a dropped file). */

@@ -56,15 +56,33 @@ export class BuildingView {
     s.configChanged.add(() => this.rebuildEdges());
     new ResizeObserver(() => this.requestRender()).observe(canvas);
     this.installPicking();
+    // Made when first shown: draw what the store already holds.
+    this.rebuildModel();
+    this.rebuildEdges();
+    this.rebuildMarkers();
+    this.rebuildMesh();
   }
 
   requestRender(): void {
-    if (this.frame) return;
+    if (this.frame || this.throttle) return;
+    // While corners arrive, at most one frame per 200 ms: drawing is the main thread's
+    // biggest cost (software GL in the tests), and the page must stay responsive.
+    const wait = this.store.state === "solving" ? 200 - (performance.now() - this.lastRender) : 0;
+    if (wait > 0) {
+      this.throttle = setTimeout(() => {
+        this.throttle = null;
+        this.requestRender();
+      }, wait);
+      return;
+    }
     this.frame = requestAnimationFrame(() => {
       this.frame = 0;
       this.render();
     });
   }
+
+  private throttle: ReturnType<typeof setTimeout> | null = null;
+  private lastRender = 0;
 
   render(): void {
     const w = this.canvas.clientWidth;
@@ -79,6 +97,7 @@ export class BuildingView {
       this.camera.updateProjectionMatrix();
     }
     const t0 = performance.now();
+    this.lastRender = t0;
     this.renderer.render(this.scene, this.camera);
     this.longestRenderMs = Math.max(this.longestRenderMs, performance.now() - t0);
     this.frames++;
@@ -203,6 +222,8 @@ export class BuildingView {
       p.position.copy(a).lerp(b, 0.5);
       p.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), b.clone().sub(a).normalize());
       p.userData = { edge: i };
+      // Not drawn unless selected (the raycaster still finds it: it ignores `visible`).
+      p.visible = selected;
       g.add(p);
       this.pickers[i] = p;
     });
