@@ -45,7 +45,14 @@ const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"t
 /// until the Merge step that follows joins the two.
 const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.699444273123554,-6.069740582517936,-4.134928407122538],"edges":[[-0.046094435043400696,-0.07283940644772088,-0.9962779350795506],[0.4218318639488735,-0.5308503850970795,-0.7350209161647724],[0.3235731235439717,0.4644500978838403,-0.8243703902346862],[-0.8707616984772361,0.16439246808618266,-0.4634103806579786],[-0.1989087914991176,-0.08615344595713675,-0.9762237839829919]]},"details":["library:ridge"],"assign":["library:ridge","library:ridge",{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:ridge"],"params":{"T":0.08075159241818576,"alpha_deg":50.29941608228364,"score_field":"x+y2","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 7] = [
+/// Random case 173 (generator with the inner wall corner): three convex edges, plinth +
+/// insulated wall corner + uniform layer, extend cap; no fan and no projection closes the
+/// long opening left by a narrow face without crossing a strip: the guided 3d ear clipping
+/// (`solution::cap_ears`) does.
+const CAP_BY_EARS_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[6.446427087341732,7.088318353286354,9.744783721064955],"edges":[[-0.3803367076696728,-0.1399649474327831,-0.9141957133399456],[-0.16582665301692243,-0.4288843473707412,-0.8880088612900091],[0.5950273072041345,0.7780978716257035,-0.20126153594998394]]},"details":["library:plinth","library:insulated-wall-corner","library:uniform-layer"],"assign":[2,{"detail":0,"mirror":true},0],"params":{"T":0.0037766421507391696,"alpha_deg":52.29915857181541,"score_field":"x2+y2","d":0.342397667414407,"cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 8] = [
+    ("cap_by_ears_3", CAP_BY_EARS_3),
     ("short_then_merged_5", SHORT_THEN_MERGED_5),
     ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
     ("hbp_then_chord_3", HBP_THEN_CHORD_3),
@@ -125,4 +132,9 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge), "{name}: {:?}", next.procedure);
         }
     }
+}
+
+#[test]
+fn cap_by_ears_3_solves() {
+    assert_eq!(solve_kind(CAP_BY_EARS_3), None, "a validated mesh");
 }

@@ -141,6 +141,8 @@ enum Candidate {
     Projected,
     /// Fan from the opening's k-th vertex.
     FromVertex(usize),
+    /// Ear clipping in 3d guided by the corner around it (`cap_ears`), the last resort.
+    Ears,
 }
 
 /// Close one opening with the first candidate whose triangles cross neither the
@@ -152,6 +154,7 @@ fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol
         CapStyle::Fan => vec![Candidate::Centroid, Candidate::Projected],
     };
     order.extend((0..polygon.len()).map(Candidate::FromVertex));
+    order.push(Candidate::Ears);
     let snapshot = (mesh.positions.len(), mesh.triangles.len(), mesh.pieces.len());
     let mut first_applied = None;
     for &candidate in &order {
@@ -247,6 +250,11 @@ fn apply(mesh: &mut Mesh, polygon: &[u32], candidate: Candidate, step: u32, tol:
         }
         Candidate::Centroid => fan(mesh, polygon, centroid, step, tol),
         Candidate::FromVertex(k) => fan(mesh, polygon, pts[k], step, tol),
+        Candidate::Ears => {
+            if !super::cap_ears::clip_ears(mesh, polygon, step, tol) {
+                return false;
+            }
+        }
     }
     mesh.triangles.len() > before
 }

@@ -17,6 +17,7 @@ use crate::error::ErrorKind;
 mod assemble;
 mod boundary;
 mod cap;
+mod cap_ears;
 mod faces;
 pub mod topology;
 mod triangulate;
