@@ -173,3 +173,30 @@ fn random_reflex_corners_solve_or_fail_typed() {
     eprintln!("random reflex corners: {solved} of {cases} solved and validated; typed errors {typed:?}");
     assert!(solved > 0, "no random reflex corner solved: {typed:?}");
 }
+
+/// The sample L-shaped building (issue 10): its two inner corners — the roof and the floor
+/// reflex there — solve in the building with the default details (the inner wall corner on
+/// the re-entrant vertical edge), like every other corner, and the building's validator
+/// finds nothing wrong with what is built.
+#[test]
+fn the_l_shapes_inner_corners_solve_in_the_building() {
+    use cornerfold::building::{default_assignment, solve_building, BuildingConfig, ModelRef};
+    let path = format!("{}/../../public/models/l-shape.obj", env!("CARGO_MANIFEST_DIR"));
+    let soup = cornerfold::io::obj::read_obj(&std::fs::read(&path).unwrap(), &path, cornerfold::io::obj::Unit::M).unwrap();
+    let b = cornerfold::skeleton::extract::extract(&soup, &Default::default()).unwrap();
+    let inner: Vec<usize> = (0..b.corners.len()).filter(|&k| b.corners[k].re_entrant).collect();
+    assert_eq!(inner.len(), 2);
+    for &k in &inner {
+        assert_eq!(b.corners[k].reflex_faces(&b).len(), 1, "corner {k}: one reflex face (roof or floor)");
+    }
+    let mut c = BuildingConfig::new(ModelRef { model: "l-shape.obj".into(), scale: None, tolerance: None });
+    c.assign = default_assignment(&b);
+    let reentrant: Vec<_> = c.assign.iter().filter(|a| !b.edges[a.edge as usize].convex).collect();
+    assert!(!reentrant.is_empty() && reentrant.iter().all(|a| matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:inner-wall-corner")));
+    let s = solve_building(&b, &c, "l-shape.obj").unwrap();
+    for &k in &inner {
+        let o = &s.corners[k];
+        assert!(o.solved, "{o:?}");
+    }
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+}

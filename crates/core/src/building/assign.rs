@@ -17,7 +17,7 @@ fn lib(name: &str) -> Option<DetailSource> {
 }
 
 /// The default detail of every building edge, in edge order:
-/// - re-entrant → none ("not supported yet": the composition refuses re-entrant edges);
+/// - re-entrant and vertical → inner-wall-corner (drawn at θ = 270°); other re-entrant → none;
 /// - vertical (|t·z| ≥ 0.99, t the direction of its first piece) → insulated-wall-corner;
 /// - straight and at the ground (both ends at the model's lowest height, within its
 ///   tolerance) → plinth;
@@ -41,8 +41,10 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
             let lower = e.faces[0].min(e.faces[1]);
             let roof_of = |pred: &dyn Fn(DVec3) -> bool| if pred(n[0]) { e.faces[0] } else { e.faces[1] };
             let wall = |v: DVec3| v.z.abs() < WALL_SIN;
-            let (detail, axis1, reason) = if !e.convex {
-                (None, lower, "re-entrant edge: not supported yet (the composition refuses re-entrant edges)")
+            let (detail, axis1, reason) = if !e.convex && t.z.abs() >= VERTICAL_COS {
+                (lib("inner-wall-corner"), lower, "vertical re-entrant edge (an inside corner of the walls)")
+            } else if !e.convex {
+                (None, lower, "re-entrant edge other than vertical: no default detail yet")
             } else if t.z.abs() >= VERTICAL_COS {
                 (lib("insulated-wall-corner"), lower, "vertical convex edge")
             } else if straight && (e.start.z - ground).abs() <= b.tolerance && (e.end.z - ground).abs() <= b.tolerance {

@@ -96,11 +96,15 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
 /// (d + `reach_beyond_d` ≤ d_share·L, so the two corners of an edge never overlap:
 /// their reaches sum to ≤ 2·d_share·L < L), and never less than `needed_d`. Err names
 /// the edge and the lengths.
-fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges: &[u32], details: &[crate::detail::Detail], d_share: f64, t: f64) -> Result<f64, String> {
+#[allow(clippy::too_many_arguments)]
+fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges: &[u32], virtual_edge: &[bool], details: &[crate::detail::Detail], d_share: f64, t: f64) -> Result<f64, String> {
     let need = needed_d(details, t);
     let mut d = crate::compose::default_d(details).max(need);
     let n = edges.len();
     for (i, &e) in edges.iter().enumerate() {
+        if virtual_edge[i] {
+            continue; // a virtual flat edge carries the face's plain section only
+        }
         let edge = &b.edges[e as usize];
         let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
         let reach = reach_beyond_d(&details[i], skeleton.theta(i), lambda);
@@ -161,15 +165,41 @@ pub type CornerPlan = (CornerConfig, Vec<u32>, Vec<Option<u32>>, f64);
 pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<CornerPlan, Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
-    let explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(), reflex_faces: Vec::new() };
-    let normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
+    // A face with an angle above 180° at the corner (the L's roof and floor at its inner
+    // corners) is named, so the skeleton keeps the model's order and splits that face by a
+    // virtual flat edge (docs/ALGORITHM.md "Re-entrant edges"). A virtual edge maps to the
+    // building edge before it, and both halves to the reflex face.
+    // Only where the plain reading contradicts the model's convexity: a curved face's mean
+    // normal says little about its angle at one corner.
+    let mut explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(), reflex_faces: Vec::new() };
+    let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
+        k.order.iter().enumerate().all(|(i, &w)| k.virtual_edges[i] || c.convex.get(w).is_none_or(|&cv| cv == (k.skeleton.convexity(i) == crate::skeleton::Convexity::Convex)))
+    };
+    let mut normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
+    if !reads_model(&normalised) {
+        let reflex_faces = c.reflex_faces(b);
+        if !reflex_faces.is_empty() {
+            let split = ExplicitSkeleton { reflex_faces, ..explicit.clone() };
+            if let Ok(k) = CornerSkeleton::from_spec(&split) {
+                if reads_model(&k) {
+                    explicit = split;
+                    normalised = k;
+                }
+            }
+        }
+    }
     let order = &normalised.order;
+    let virtual_edge = &normalised.virtual_edges;
     let n = order.len();
+    let written = c.edges.len();
     // The corner skeleton knows only its edge directions: it reads the outside as
     // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
     // angle above 180° at the corner, the inner corner of an L), solving it would build
     // the other side's corner.
     for (i, &w) in order.iter().enumerate() {
+        if virtual_edge[i] {
+            continue;
+        }
         let reads_convex = normalised.skeleton.convexity(i) == crate::skeleton::Convexity::Convex;
         if let Some(&convex) = c.convex.get(w) {
             if reads_convex != convex {
@@ -182,9 +212,10 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
         }
     }
     let written_face = |j: usize| -> Option<u32> {
-        // Normalised face j lies between written edges order[j] and order[j+1].
+        // Normalised face j lies between written edges order[j] and order[j+1]; a split
+        // corner keeps the written order, each half in the written face order[j].
         let (p, q) = (order[j], order[(j + 1) % n]);
-        let w = if (p + 1) % n == q { p } else { q };
+        let w = if normalised.has_virtual_edges() || (p + 1) % written == q { p } else { q };
         c.faces.get(w).copied().flatten()
     };
     let edges: Vec<u32> = order.iter().map(|&w| c.edges[w]).collect();
@@ -192,6 +223,9 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
     let mut sources = Vec::new();
     let mut refs = Vec::new();
     for (i, &e) in edges.iter().enumerate() {
+        if virtual_edge[i] {
+            continue;
+        }
         let a = assign.get(e as usize).ok_or((Internal, None, format!("no assignment for edge {e}")))?;
         let Some(source) = &a.detail else {
             return Err((NotImplemented, None, format!("edge {e} has no detail: {}", a.reason.as_deref().unwrap_or("none assigned"))));
@@ -199,17 +233,17 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
         let after = faces[i];
         let mirror = after.is_some_and(|f| f != a.axis1_face);
         sources.push(source.clone());
-        refs.push((i, AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(i as u32), mirror })));
+        refs.push((i, sources.len() - 1, AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(i as u32), mirror })));
     }
     // The CornerConfig lists assignments in written edge order.
-    let mut assign_written = vec![AssignRef::Index(0); n];
-    let mut details_written = vec![sources[0].clone(); n];
-    for (i, r) in refs {
+    let mut assign_written = vec![AssignRef::Index(0); written];
+    let mut details_written = vec![sources[0].clone(); written];
+    for (i, k, r) in refs {
         assign_written[order[i]] = match r {
             AssignRef::Mirrored(m) => AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(order[i] as u32), mirror: m.mirror }),
             other => other,
         };
-        details_written[order[i]] = sources[i].clone();
+        details_written[order[i]] = sources[k].clone();
     }
     let mut corner_config = CornerConfig { format: CORNER_FORMAT.into(), skeleton: SkeletonSpec::Explicit(explicit), details: details_written, assign: assign_written, params: config.params.clone(), step: None };
     let resolved = crate::config::resolve_details(&corner_config, place).map_err(|e| (e.kind(), None, e.to_string()))?;
@@ -217,7 +251,7 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
         Some(d) => d,
         None => {
             let by_edge: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
-            corner_d(b, ci, &normalised.skeleton, &edges, &by_edge, config.d_share, config.params.t).map_err(|m| (BadInput, None, m))?
+            corner_d(b, ci, &normalised.skeleton, &edges, virtual_edge, &by_edge, config.d_share, config.params.t).map_err(|m| (BadInput, None, m))?
         }
     };
     corner_config.params.d = Some(d);

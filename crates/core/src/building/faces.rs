@@ -28,7 +28,21 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
         let c = &corners[k];
         let r = rings[k].as_ref().ok_or(format!("corner {corner}'s boundary is unknown"))?;
         let j = c.faces.iter().position(|f| *f == Some(fi)).ok_or(format!("corner {corner} does not list the face"))?;
+        let n = c.edges.len();
+        // A reflex face (angle above 180° at the corner) is split by a virtual flat edge
+        // into faces j and j+1 (docs/ALGORITHM.md "Re-entrant edges"): one run through both
+        // halves and the virtual joint point between them; the face's edges are j and j+2.
+        let split = c.solved.composition.virtual_edges.contains(&(((j + 1) % n) as u32));
         let (s, t, h) = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let (t, far) = if split {
+            let (_, t2, h2) = r.runs[(j + 1) % n].ok_or(format!("corner {corner}: no plain part on this face's second half"))?;
+            if (h2 - h).abs() > 100.0 * builder.tol {
+                return Err(format!("corner {corner}: the halves of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+            }
+            (t2, (j + 2) % n)
+        } else {
+            (t, (j + 1) % n)
+        };
         if let Some(h0) = height {
             if (h - h0).abs() > 100.0 * builder.tol {
                 return Err(format!("its free ends lie at different heights ({h0:.4} m and {h:.4} m at corner {corner}): a face interior between them is not implemented yet"));
@@ -39,8 +53,7 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
         // (the run then goes left to right); at a corner whose cyclic order runs the other
         // way round the face (a re-entrant corner) that is its left edge, and the run is
         // taken backwards.
-        let n = c.edges.len();
-        let (left, right) = (c.edges[j], c.edges[(j + 1) % n]);
+        let (left, right) = (c.edges[j], c.edges[far]);
         let forward = came_by != Some(right);
         let edge = if forward { right } else { left };
         let run = range(r.ids.len(), s, t);
