@@ -275,7 +275,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine (issue owner `contract`/`solution`): ~6 % of random corners (114 of 2000) end in a typed Internal error (validator-rejected mesh: mostly the cap crossing a strip, and details below T/α at the random thresholds); run with --ignored to list them"]
+#[ignore = "contraction engine (issue owner `contract`/`solution`): ~2 % of random corners (36 of 2000) end in a typed Internal error (validator-rejected mesh: features below T or α left — mostly detail angles below the random α in the oblique segment plane — and a cap crossing a strip); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(
