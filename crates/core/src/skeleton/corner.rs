@@ -115,6 +115,14 @@ impl CornerSkeleton {
                 virtual_edges.push(true);
             }
         }
+        for (i, v) in out.iter().enumerate().filter(|(i, _)| virtual_edges[*i]) {
+            if let Some(j) = out.iter().enumerate().position(|(j, e)| j != i && (*e - *v).length() < SAME_DIRECTION) {
+                return Err(invalid(
+                    format!("skeleton.reflex_faces (face {})", order[i]),
+                    format!("the bisector of the reflex face runs along skeleton.edges[{}]: the face is not reflex there", order[j]),
+                ));
+            }
+        }
         let skeleton = CornerSkeleton { top, edges: out };
         let m = skeleton.n();
         for i in 0..m {
@@ -317,6 +325,10 @@ mod tests {
         let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [0., -1., 0.], [1., 0., 0.]]);
         s.reflex_faces = vec![1];
         assert!(CornerSkeleton::from_spec(&s).unwrap_err().to_string().contains("opposite"));
+        // a reflex face's bisector along another edge
+        let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [1., 0., 0.], [-1., -1., 0.]]);
+        s.reflex_faces = vec![1];
+        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces (face 1)");
     }
 
     #[test]
