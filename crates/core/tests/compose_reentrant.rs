@@ -199,4 +199,14 @@ fn the_l_shapes_inner_corners_solve_in_the_building() {
         assert!(o.solved, "{o:?}");
     }
     assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    // With a ground layer instead of the plinth (as the box, pentagon and hipped house in
+    // building_models.rs) the whole L is one closed 2-manifold: χ = 2, no boundary.
+    for a in c.assign.iter_mut() {
+        if matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:plinth") {
+            a.detail = Some(cornerfold::config::DetailSource::Library("library:uniform-layer".into()));
+        }
+    }
+    let s = solve_building(&b, &c, "l-shape.obj").unwrap();
+    assert!(s.corners.iter().all(|o| o.solved) && s.messages.is_empty(), "{:?} {:?}", s.corners, s.messages);
+    assert!(s.verdict.closed_manifold && s.verdict.ok && s.verdict.euler_characteristic == 2, "{:?}", s.verdict);
 }
