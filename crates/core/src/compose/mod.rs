@@ -5,8 +5,8 @@
 //! sits at `top + d·e_i + x·u1 + y·N_i` (`edge::place`); its envelope is split by the
 //! outward bisector of the axes (`edge::split_envelope`), the axis-1 part projected along
 //! e_i onto face i's segment plane, the axis-2 part onto face i−1's (`segment`); each
-//! face's two polylines are joined at their free ends (`join`) and become features
-//! (`features`).
+//! face's two polylines are joined at their free ends (`join`), repaired for T and α
+//! (`repair`, §5.3) and become features (`features`).
 
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
@@ -22,6 +22,7 @@ mod features;
 mod join;
 mod polyline;
 pub mod reflex;
+mod repair;
 mod segment;
 
 pub use edge::{default_d, edge_composition, mirror_detail, outward_bisector, place};
@@ -152,6 +153,8 @@ pub fn compose_split(skeleton: &CornerSkeleton, details: &[Detail], labels: &[St
             message: format!("cannot join the free ends of the two details (Fig. 6.7): {why}"),
         })?;
         let joined = features::merge_collinear(joined);
+        // §5.3 on the projected section: the oblique projection can make angles sharper
+        let joined = repair::repair(joined, params.t, params.alpha_deg).map_err(|why| ComposeError::Internal(format!("face {f}: {why}")))?;
         let joints = (skeleton.joint_direction(f, f), skeleton.joint_direction(f, right_edge));
         collections.push(features::collection(f as u32, d, joints, joined, &mut next_id));
     }
