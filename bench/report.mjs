@@ -59,7 +59,8 @@ export function writeReport(r) {
   L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
-  L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`, '');
+  L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`);
+  L.push(...buildingRows(r.building), '');
 
   L.push('## The corpus in this run', '');
   L.push(`Native (\`cornerfold corpus tests/cases\`, release build): \`${r.native.closing}\`. ` +
@@ -93,6 +94,7 @@ export function writeReport(r) {
   L.push('- **WASM**: `bench/wasm.html` loads `web/pkg` (the same build the app uses) in headless Chromium, served cross-origin isolated so `performance.now()` has 5 µs resolution; per case 2 warm-up solves, then N single `solveCorner` calls (the app\'s entry point, including the copy of the mesh and the JSON of the step log and composition). The corpus total is one pass over every case, repeated.');
   L.push('- **Extraction**: `node scripts/gen-models.mjs --big 100000` writes the model; natively `cornerfold skeleton MODEL --timing` reports read and extract times (median of runs); in WASM the page calls the extraction binding on the OBJ text (read + extract).');
   L.push('- **First paint**: time from navigation start to the UI\'s first solved frame (the marker named in the table, else `#solve-status` "solved" — or "composed" when the default corner does not solve, which the table then says — and both canvases non-blank, polled every animation frame), median over fresh page loads of the built app (`web/dist`) on a local server.');
+  L.push(BUILDING_HOW);
   L.push('- **Baseline**: `bench/baseline.mjs` — every edge\'s envelope contour from the edge composition, closed through v0 into a polygon, extruded along its edge from s = d to past the top, the prisms unioned by manifold-3d (`Manifold.union`), mesh read back. Quality figures by `bench/quality.mjs`, the same code for both meshes.', '');
   return L.join('\n') + '\n';
 }
@@ -181,4 +183,18 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   const report = JSON.parse(readFileSync(join(root, 'target', 'bench', 'bench.json'), 'utf8'));
   writeFileSync(join(root, 'docs', 'BENCHMARKS.md'), writeReport(report));
   console.log('wrote docs/BENCHMARKS.md from target/bench/bench.json');
+}
+
+/** How the building rows are measured (also patched in by `bench.mjs --building`). */
+export const BUILDING_HOW = '- **Building, 100 corners**: `cornerfold building public/models/street.obj --repeat N` (release build) times `solve_building` on the extracted skeleton — every corner, the edge sweeps, the face interiors, stitching and the validator on the whole mesh — N times, median; each run must give the same mesh hash. "with a ground layer": the default details with the plinth replaced by the uniform layer (the plinth corners do not solve yet), the configuration written by `--config` and read back with `--use`.';
+
+/** Table rows for the 100-corner building (`r.building` from bench.mjs). */
+export function buildingRows(b) {
+  if (!b) return [];
+  const row = (what, x) => {
+    if (!x || x.error) return `| building, 100 corners, ${what}, native | ${x?.error ?? 'not run'} | — | — |`;
+    const t = x.timing ?? {};
+    return `| building, 100 corners, ${what}, native (${x.corners_solved}/${x.corners} corners solved, ${x.triangles} triangles, ${x.ok ? 'closed, validator ok' : 'not closed'}; median of ${t.runs}) | ${ms(t.median_ms)} | — | — |`;
+  };
+  return [row('default details', b.defaults), row('with a ground layer', b.groundLayer)];
 }

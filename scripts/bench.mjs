@@ -5,18 +5,14 @@
 // side in the same run. Writes docs/BENCHMARKS.md and target/bench/*.json.
 //
 //   npm run bench [-- --quick]     (--quick: fewer repeats, for trying the harness)
+//   node scripts/bench.mjs --building   (only the 100-corner building, patched into the doc)
 
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { spawnSync } from 'node:child_process';
 
-import { firstPaint, wasmCorpus, distDir } from '../bench/browser.mjs';
-import { naiveCorner } from '../bench/baseline.mjs';
-import { quality } from '../bench/quality.mjs';
-import { extraction } from '../bench/extract.mjs';
-import { writeReport } from '../bench/report.mjs';
-import { buildWasm } from './build-wasm.mjs';
+import { BUILDING_HOW, buildingRows, writeReport } from '../bench/report.mjs';
 import { ROOT, bin, log, probe, run } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -48,7 +44,43 @@ function nativeCorpus() {
   return { closing, records: JSON.parse(readFileSync(json, 'utf8')).cases };
 }
 
+/** The 100-corner building (issue 10), native: default details and with a ground layer. */
+function nativeBuilding() {
+  run('nice', ['cargo', 'build', '--release', '--quiet', '-p', 'cornerfold-cli']);
+  const exe = join(ROOT, 'target', 'release', 'cornerfold');
+  const model = join('public', 'models', 'street.obj');
+  const solve = (extra) => {
+    const r = spawnSync(exe, ['building', model, '--repeat', String(REPEAT), ...extra], { cwd: ROOT, encoding: 'utf8' });
+    if (r.status !== 0) return { error: (r.stderr || r.stdout).trim().split('\n')[0] };
+    return JSON.parse(r.stdout);
+  };
+  const config = join(OUT, 'street-config.json');
+  const defaults = solve(['--config', config]);
+  const ground = join(OUT, 'street-ground-layer.json');
+  writeFileSync(ground, readFileSync(config, 'utf8').replaceAll('library:plinth', 'library:uniform-layer'));
+  const groundLayer = solve(['--use', ground]);
+  for (const [what, x] of [['defaults', defaults], ['ground layer', groundLayer]]) {
+    log(`building, 100 corners, ${what}: ${x.error ?? `${x.corners_solved}/${x.corners} corners, median ${x.timing?.median_ms?.toFixed(1)} ms`}`);
+  }
+  return { defaults, groundLayer };
+}
+
+/** `--building`: measure the building only and patch its rows into docs/BENCHMARKS.md. */
+function patchBuilding(building) {
+  const path = join(ROOT, 'docs', 'BENCHMARKS.md');
+  const lines = readFileSync(path, 'utf8').split('\n').filter((l) => !l.startsWith('| building, 100 corners') && !l.startsWith('- **Building, 100 corners**'));
+  const at = lines.findIndex((l) => l.startsWith('| WASM / native per corner'));
+  const rows = buildingRows(building).map((r) => r.replace(' | — | — |', ` (measured ${new Date().toISOString()} by \`node scripts/bench.mjs --building\`) | — | — |`));
+  lines.splice(at >= 0 ? at + 1 : lines.length, 0, ...rows);
+  const how = lines.findIndex((l) => l.startsWith('- **Baseline**'));
+  lines.splice(how >= 0 ? how : lines.length, 0, BUILDING_HOW);
+  writeFileSync(path, lines.join('\n'));
+  log('patched the building rows into docs/BENCHMARKS.md');
+}
+
 async function baseline(records) {
+  const { naiveCorner } = await import('../bench/baseline.mjs');
+  const { quality } = await import('../bench/quality.mjs');
   const rows = [];
   for (const rec of records) {
     const b = rec.bench;
@@ -73,7 +105,16 @@ async function main() {
   const report = { machine: machine(), date: new Date().toISOString(), repeat: REPEAT };
   log(`machine: ${JSON.stringify(report.machine)}`);
 
+  if (process.argv.includes('--building')) {
+    patchBuilding(nativeBuilding());
+    return;
+  }
+  // Loaded here: `--building` needs neither the browser nor manifold-3d.
+  const { firstPaint, wasmCorpus, distDir } = await import('../bench/browser.mjs');
+  const { extraction } = await import('../bench/extract.mjs');
+  const { buildWasm } = await import('./build-wasm.mjs');
   report.native = nativeCorpus();
+  report.building = nativeBuilding();
 
   buildWasm();
   const cases = report.native.records.map((r) => ({ name: r.outcome.case, path: join(ROOT, 'tests', 'cases', r.outcome.case) }));
