@@ -33,7 +33,9 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
     assert!(s.corners.iter().all(|o| o.solved), "{name}: {:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
     assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
     assert!(s.verdict.failures.is_empty(), "{name}: {:?}", s.verdict.failures);
-    assert_eq!((s.verdict.euler_characteristic, s.verdict.boundary_edges), (2, 0), "{name}");
+    // χ = 2 per connected part (the street: ten detached houses).
+    assert_eq!((s.verdict.euler_characteristic, s.verdict.boundary_edges), (2 * s.verdict.components as i64, 0), "{name}");
+    assert_eq!(s.verdict.components, if name == "street.obj" { 10 } else { 1 }, "{name}");
     assert!(s.verdict.closed_manifold && s.verdict.ok, "{name}: {:?}", s.verdict);
     // Outward orientation: the enclosed volume is positive and exceeds the conceptual
     // model's (every layer lies outside the structure).
@@ -44,21 +46,30 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
     assert!(volume > 0.0, "{name}: volume {volume}");
 }
 
-/// The pentagon tower's façades are 4.70 m long: with the default details (eave 0.55 m
-/// overhang, insulated wall corner, hip) every upper corner fits (d is what the details
-/// need without their free ends, as far as the edges allow: `corners::corner_d`).
+/// With the default details (plinth, insulated wall corner, parapet or eave, ridge) the
+/// box, the hipped-roof house, the hall and the 100-corner street are each one closed
+/// 2-manifold. Their wall faces meet details of different layer thickness (plinth 0.12 m,
+/// wall corner 0.18 m, parapet 0.25 m): the joins' steps make bands and step strips.
 #[test]
-fn every_corner_but_the_plinth_corners_solves_with_the_default_details() {
-    for (name, ground) in [("pentagon.obj", vec![0, 2, 5, 7, 9]), ("hipped.obj", vec![0, 2, 6, 8]), ("box.obj", vec![0, 2, 4, 6]), ("hall.obj", vec![0, 1, 2, 3])] {
-        let (b, s) = solve(name, &[]);
-        let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
-        // Not built yet: the plinth corners (a self-intersection in the corner solution,
-        // being fixed in `solution`). Nothing else may fail.
-        assert!(failed.iter().all(|c| ground.contains(c)), "{name}: failed {failed:?}");
-        for c in &failed {
-            assert!(b.corners[*c as usize].skeleton.top.z.abs() < 1e-9, "{name}: corner {c} is no ground corner");
-        }
-        assert!(s.verdict.failures.is_empty(), "{name}: {:?}", s.verdict.failures);
+fn box_hipped_hall_and_street_are_closed_with_the_default_details() {
+    for name in ["box.obj", "hipped.obj", "hall.obj", "street.obj"] {
+        let (_, s) = solve(name, &[]);
+        assert_closed(name, &s);
+    }
+}
+
+/// The pentagon tower's façades are 4.70 m long: with the default details every corner
+/// fits (d is what the details need without their free ends, as far as the edges allow:
+/// `corners::corner_d`). Not built yet: ground corner 7, whose corner solution the
+/// validator refuses (two boundary loops: `solution`); nothing else may fail.
+#[test]
+fn the_pentagon_builds_all_but_the_corners_listed() {
+    let (_, s) = solve("pentagon.obj", &[]);
+    let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
+    assert!(failed.iter().all(|c| [7].contains(c)), "failed {failed:?}");
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    for m in &s.messages {
+        assert!(failed.iter().any(|c| m.contains(&format!("corner {c}"))) || m.starts_with("edge "), "{m}");
     }
 }
 
@@ -89,8 +100,11 @@ fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
         assert!(strips > 0 && strips % 26 == 0, "edge {e}: {strips} strips");
     }
     let vault = (0..b.faces.len()).find(|&f| !b.faces[f].planar).unwrap();
+    // 24 vault facets and 2 walls; the two ground edges carry the ground layer (0.2 m)
+    // while the curved edges carry the wall corner's 0.18 m: a band and a step strip along
+    // each ground edge.
     let facets = s.roles.iter().filter(|r| **r == cornerfold::building::PieceRole::FaceInterior { face: vault as u32 }).count();
-    assert_eq!(facets, 26);
+    assert_eq!(facets, 26 + 2 * 2);
     for f in (0..b.faces.len()).filter(|&f| b.faces[f].corners.is_none()) {
         assert!(s.roles.contains(&cornerfold::building::PieceRole::FaceInterior { face: f as u32 }), "gable {f} not built");
     }

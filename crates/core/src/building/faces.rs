@@ -10,17 +10,30 @@ use super::corners::SolvedCorner;
 use super::stitch::{range, At, Builder, PieceRole, Ring};
 use crate::skeleton::extract::BuildingSkeleton;
 
-/// The face's boundary loop: vertex ids, and per curved edge passed its mitre points'
-/// positions in the loop.
-struct Walk {
-    ids: Vec<u32>,
-    curved: Vec<Vec<usize>>,
+/// One corner on the face's loop, in walking order: its free end on the edge it was
+/// reached by (`inp`, height `h_in`) and on the edge it is left by (`out`, `h_out`); when
+/// the join put a step between them (`Run`), `step` runs from `inp`'s last point to
+/// `out`'s first (both included); otherwise `inp` = `out` = the one run.
+struct Visit {
+    corner: u32,
+    single: bool,
+    inp: Vec<u32>,
+    step: Vec<u32>,
+    out: Vec<u32>,
+    h_in: f64,
+    h_out: f64,
 }
 
-fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<Walk, String> {
+/// A corner and the edge after it: the edge's mitre points on this face (curved edges).
+struct Leg {
+    visit: Visit,
+    edge: u32,
+    mitres: Vec<u32>,
+}
+
+fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<Vec<Leg>, String> {
     let first = b.corners.iter().position(|c| c.faces.contains(&Some(fi))).ok_or("no corner lies on it: its interior is not built (not implemented yet)")? as u32;
-    let mut out = Walk { ids: Vec::new(), curved: Vec::new() };
-    let mut height: Option<f64> = None;
+    let mut legs = Vec::new();
     let mut corner = first;
     let mut came_by: Option<u32> = None;
     for _ in 0..=b.corners.len() {
@@ -28,13 +41,7 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
         let c = &corners[k];
         let r = rings[k].as_ref().ok_or(format!("corner {corner}'s boundary is unknown"))?;
         let j = c.faces.iter().position(|f| *f == Some(fi)).ok_or(format!("corner {corner} does not list the face"))?;
-        let (s, t, h) = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
-        if let Some(h0) = height {
-            if (h - h0).abs() > 100.0 * builder.tol {
-                return Err(format!("its free ends lie at different heights ({h0:.4} m and {h:.4} m at corner {corner}): a face interior between them is not implemented yet"));
-            }
-        }
-        height = Some(h);
+        let run = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
         // Leave by the face's edge we did not come by: its right edge at the first corner
         // (the run then goes left to right); at a corner whose cyclic order runs the other
         // way round the face (a re-entrant corner) that is its left edge, and the run is
@@ -43,11 +50,36 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
         let (left, right) = (c.edges[j], c.edges[(j + 1) % n]);
         let forward = came_by != Some(right);
         let edge = if forward { right } else { left };
-        let run = range(r.ids.len(), s, t);
-        if forward {
-            out.ids.extend(run.iter().map(|&x| r.ids[x]));
-        } else {
-            out.ids.extend(run.iter().rev().map(|&x| r.ids[x]));
+        let m = r.ids.len();
+        let ids = |a: usize, z: usize| -> Vec<u32> { range(m, a, z).iter().map(|&x| r.ids[x]).collect() };
+        let (pl, pr) = (ids(run.left.0, run.left.1), ids(run.right.0, run.right.1));
+        let step = if run.single() { Vec::new() } else { ids(run.left.1, run.right.0) };
+        let mut visit = Visit { corner, single: run.single(), inp: pl, step, out: pr, h_in: run.left.2, h_out: run.right.2 };
+        if !forward {
+            let rev = |v: &mut Vec<u32>| v.reverse();
+            std::mem::swap(&mut visit.inp, &mut visit.out);
+            std::mem::swap(&mut visit.h_in, &mut visit.h_out);
+            rev(&mut visit.inp);
+            rev(&mut visit.out);
+            rev(&mut visit.step);
+        }
+        // Seams that this face's loop passes through at the run's ends (`sweep::cuts`).
+        if let Some(seam) = visit.inp.first().and_then(|v| builder.seams.get(v)) {
+            let mut ext: Vec<u32> = seam[1..].iter().rev().copied().collect();
+            ext.append(&mut visit.inp);
+            visit.inp = ext;
+        }
+        if let Some(seam) = visit.out.last().and_then(|v| builder.seams.get(v)) {
+            visit.out.extend(seam[1..].iter());
+        }
+        if visit.single {
+            // One run serves both edges: the same list with both ends extended.
+            let mut both = visit.inp.clone();
+            if let Some(seam) = both.last().and_then(|v| builder.seams.get(v)) {
+                both.extend(seam[1..].iter());
+            }
+            visit.inp = both.clone();
+            visit.out = both;
         }
         came_by = Some(edge);
         let ends = b.edges[edge as usize].corners;
@@ -56,47 +88,129 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
             [Some(x), Some(y)] if y == corner => x,
             _ => return Err(format!("edge {edge} does not end in two corners")),
         };
-        if let Some(mitres) = builder.mitres.get(&(edge, fi)) {
-            let start = out.ids.len();
-            if ends[0] == Some(corner) {
-                out.ids.extend(mitres.iter());
-            } else {
-                out.ids.extend(mitres.iter().rev());
-            }
-            out.curved.push((start..out.ids.len()).collect());
-        } else if b.edges[edge as usize].pieces.len() > 1 {
-            return Err(format!("its curved edge {edge} was not swept: not built"));
-        }
+        let mitres = match builder.mitres.get(&(edge, fi)) {
+            Some(m) if ends[0] == Some(corner) => m.clone(),
+            Some(m) => m.iter().rev().copied().collect(),
+            None if b.edges[edge as usize].pieces.len() > 1 => return Err(format!("its curved edge {edge} was not swept: not built")),
+            None => Vec::new(),
+        };
+        legs.push(Leg { visit, edge, mitres });
         corner = next;
         if corner == first {
-            return Ok(out);
+            return Ok(legs);
         }
     }
     Err("walking its corners did not come back to the first one".into())
 }
 
 pub(super) fn face_interior(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], fi: u32, at: &At) -> Result<(), String> {
-    let w = walk(builder, b, corners, rings, fi, at)?;
+    let legs = walk(builder, b, corners, rings, fi, at)?;
     let role = PieceRole::FaceInterior { face: fi };
-    if b.faces[fi as usize].planar {
-        return builder.polygon(w.ids, role);
+    let tol = builder.tol;
+    let same = move |a: f64, b: f64| (a - b).abs() <= 100.0 * tol;
+    let h0 = legs[0].visit.h_in;
+    if legs.iter().all(|l| l.visit.single && same(l.visit.h_in, h0)) {
+        // One height: one loop through every corner's run and the edges' mitre points.
+        let mut ids = Vec::new();
+        let mut curved = Vec::new();
+        for l in &legs {
+            ids.extend(l.visit.inp.iter());
+            if !l.mitres.is_empty() {
+                curved.push((ids.len()..ids.len() + l.mitres.len()).collect::<Vec<usize>>());
+                ids.extend(l.mitres.iter());
+            }
+        }
+        if b.faces[fi as usize].planar {
+            return builder.polygon(ids, role);
+        }
+        return curved_facets(builder, ids, &curved, role);
     }
-    // A curved face between two curved edges of as many pieces (a vault, a shell swept
-    // along a curve): facet k joins mitre points k, k+1 of one edge with the matching
-    // ones of the other; the first and the last facet hold the rest of the loop.
-    let [p, q] = w.curved.as_slice() else {
-        return Err(format!("a curved face bounded by {} curved edges: only a face between two curved edges is built (its facets run between their mitre points); not implemented yet", w.curved.len()));
+    let (ids, curved) = stepped(builder, &legs, role, &same)?;
+    if b.faces[fi as usize].planar {
+        let reverse = builder.reversal(&ids).unwrap_or(false);
+        return builder.polygon_as(ids, role, reverse);
+    }
+    curved_facets(builder, ids, &curved, role)
+}
+
+/// A planar face whose edges' free ends lie at different heights (the joins put steps at
+/// its corners, Fig. 6.7): the main interior at the height H that every corner touches,
+/// and along each edge of another height a band at its height, joined to the main
+/// interior by a step strip from the step at one end corner to the step at the other.
+/// Both steps are the join's segments normal to the face, so every strip is a planar
+/// trapezoid; the band and the main interior lie in the face's offset planes (for a
+/// curved face: the bands lie along straight edges, in one facet; the main interior is
+/// cut into facets by the caller). Builds the bands and strips; returns the main loop and
+/// the positions of its curved edges' mitre points.
+fn stepped(builder: &mut Builder, legs: &[Leg], role: PieceRole, same: &dyn Fn(f64, f64) -> bool) -> Result<(Vec<u32>, Vec<Vec<usize>>), String> {
+    let mut heights: Vec<f64> = legs.iter().flat_map(|l| [l.visit.h_in, l.visit.h_out]).collect();
+    heights.sort_by(f64::total_cmp);
+    heights.dedup_by(|a, b| same(*a, *b));
+    let touches = |h: f64| legs.iter().filter(|l| same(l.visit.h_in, h) || same(l.visit.h_out, h)).count();
+    let Some(&main) = heights.iter().filter(|&&h| touches(h) == legs.len()).max_by_key(|&&h| {
+        // The main height: where a curved edge's free end lies (a band must be planar), then
+        // the one most corners have on both sides.
+        let curved = legs.iter().filter(|l| !l.mitres.is_empty() && same(l.visit.h_out, h)).count();
+        (curved, legs.iter().filter(|l| same(l.visit.h_in, h) && same(l.visit.h_out, h)).count())
+    }) else {
+        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
+        return Err(format!("its edges' free ends lie at heights {} and no one height reaches every corner: a face interior with steps between two other heights is not implemented yet", list.join(", ")));
+    };
+    let n = legs.len();
+    let mut main_ids = Vec::new();
+    let mut curved = Vec::new();
+    let mut pieces = Vec::new();
+    for (i, l) in legs.iter().enumerate() {
+        let v = &l.visit;
+        let (h_in, h_out) = (same(v.h_in, main), same(v.h_out, main));
+        match (h_in, h_out) {
+            (true, true) if v.single => main_ids.extend(v.inp.iter()),
+            (true, true) => main_ids.extend(v.inp.iter().chain(&v.step).chain(&v.out)),
+            (true, false) => main_ids.extend(v.inp.iter()),
+            (false, true) => main_ids.extend(v.out.iter()),
+            (false, false) => return Err(format!("at corner {} both edges' free ends differ from the main height {main:.4} m: not implemented yet", v.corner)),
+        }
+        if h_out {
+            if !l.mitres.is_empty() {
+                curved.push((main_ids.len()..main_ids.len() + l.mitres.len()).collect::<Vec<usize>>());
+            }
+            main_ids.extend(l.mitres.iter());
+            continue;
+        }
+        // The band along this leg's edge, and its step strip.
+        let w = &legs[(i + 1) % n].visit;
+        if !same(w.h_in, v.h_out) {
+            return Err(format!("edge {}: its free ends lie at {:.4} m at corner {} and {:.4} m at corner {}: not built", l.edge, v.h_out, v.corner, w.h_in, w.corner));
+        }
+        let band: Vec<u32> = v.out.iter().chain(&l.mitres).chain(&w.inp).copied().collect();
+        let strip: Vec<u32> = v.step.iter().chain(&w.step).copied().collect();
+        pieces.push(band);
+        pieces.push(strip);
+    }
+    let reverse = builder.reversal(&main_ids).unwrap_or(false);
+    for p in pieces {
+        builder.polygon_as(p, role, reverse)?;
+    }
+    Ok((main_ids, curved))
+}
+
+/// A curved face between two curved edges of as many pieces (a vault, a shell swept along
+/// a curve): facet k joins mitre points k, k+1 of one edge with the matching ones of the
+/// other; the first and the last facet hold the rest of the loop.
+fn curved_facets(builder: &mut Builder, ids: Vec<u32>, curved: &[Vec<usize>], role: PieceRole) -> Result<(), String> {
+    let [p, q] = curved else {
+        return Err(format!("a curved face bounded by {} curved edges: only a face between two curved edges is built (its facets run between their mitre points); not implemented yet", curved.len()));
     };
     if p.len() != q.len() || p.is_empty() {
         return Err(format!("a curved face between curved edges of {} and {} pieces: its facets cannot be paired; not implemented yet", p.len() + 1, q.len() + 1));
     }
-    let reverse = builder.reversal(&w.ids).unwrap_or(false);
-    let l = w.ids.len();
-    let around = |from: usize, to: usize| -> Vec<u32> { range(l, from, to).iter().map(|&k| w.ids[k]).collect() };
+    let reverse = builder.reversal(&ids).unwrap_or(false);
+    let l = ids.len();
+    let around = |from: usize, to: usize| -> Vec<u32> { range(l, from, to).iter().map(|&k| ids[k]).collect() };
     let m = p.len();
     let mut facets = vec![around(q[m - 1], p[0])];
     for k in 0..m - 1 {
-        facets.push(vec![w.ids[p[k]], w.ids[p[k + 1]], w.ids[q[m - 2 - k]], w.ids[q[m - 1 - k]]]);
+        facets.push(vec![ids[p[k]], ids[p[k + 1]], ids[q[m - 2 - k]], ids[q[m - 1 - k]]]);
     }
     facets.push(around(p[m - 1], q[0]));
     for f in facets {

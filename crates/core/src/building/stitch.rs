@@ -26,7 +26,7 @@ pub enum PieceRole {
 pub(super) struct Ring {
     pub(super) ids: Vec<u32>,
     /// Per normalised face j: ring positions of its plain run's ends and its height.
-    pub(super) runs: Vec<Option<(usize, usize, f64)>>,
+    pub(super) runs: Vec<Option<Run>>,
     pub(super) is_key: Vec<bool>,
 }
 
@@ -88,7 +88,8 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
             pos.push(k);
             order.push(k);
         }
-        runs.push(plain_run(c, skeleton.n(), tol).map(|(k0, k1, h)| (pos[k0], pos[k1], h)));
+        let at = |(k0, k1, h): Piece| (pos[k0], pos[k1], h);
+        runs.push(plain_run(c, skeleton.n(), tol).map(|r| Run { left: at(r.left), right: at(r.right) }));
     }
     // Every section point in the expected order must follow the ring once round.
     let mut turn = 0;
@@ -103,37 +104,64 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
     Ok(Ring { ids: ring.iter().map(|v| v + offset).collect(), runs, is_key })
 }
 
-/// The plain run of a face's section (vertex indices of its ends, and its height): the
-/// free ends of its two edges' details where the join (§6.3) made them one horizontal
-/// feature — the features at the change of owner from the left edge to the right edge.
-/// None when they are not horizontal at one height (the join intersected them or put a
-/// step between them: no plane face interior can start there).
-fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Option<(usize, usize, f64)> {
+/// A flat piece of a face's section: ring positions (or collection vertex indices) of its
+/// two ends, and its height above the base line.
+pub(super) type Piece = (usize, usize, f64);
+
+/// The plain part of a face's section at a corner: the free end of its left edge's detail
+/// and that of its right edge's (§6.3). When the join made them one horizontal feature
+/// both are that one run; when it put a step between them (their heights differ by more
+/// than T, Fig. 6.7) they are the two flat features on either side of the step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Run {
+    pub(super) left: Piece,
+    pub(super) right: Piece,
+}
+
+impl Run {
+    pub(super) fn single(&self) -> bool {
+        self.left == self.right
+    }
+}
+
+/// The plain run of a face's section (see `Run`), found at the change of feature owner
+/// from the left edge to the right edge. None when neither side has a horizontal free end
+/// there (the join intersected them: no face interior can start there).
+fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Option<Run> {
     let v = &c.vertices;
-    if v.len() != c.features.len() + 1 {
+    let nf = c.features.len();
+    if v.len() != nf + 1 {
         return None;
     }
-    let right = (c.face as usize + 1) % n;
-    let t = c.features.iter().position(|f| f.owner_edge as usize == right).unwrap_or(c.features.len());
+    let right_edge = (c.face as usize + 1) % n;
+    let t = c.features.iter().position(|f| f.owner_edge as usize == right_edge).unwrap_or(nf);
     let flat = |k: usize| (v[k + 1].y - v[k].y).abs() <= tol && v[k + 1].x - v[k].x > tol;
-    let cand: Vec<usize> = [t.checked_sub(1), Some(t).filter(|&t| t < c.features.len())].into_iter().flatten().collect();
-    match cand.as_slice() {
-        [a, b] if flat(*a) && flat(*b) && (v[*a].y - v[*b].y).abs() <= tol => Some((*a, *b + 1, v[*a].y)),
-        [a, b] => {
-            // Merged free ends are one feature with the longer one's owner: the other
-            // candidate belongs to the detail proper; when both are flat (at different
-            // heights) the longer one is taken.
-            let len = |k: usize| v[k + 1].x - v[k].x;
-            let pick = match (flat(*a), flat(*b)) {
-                (true, false) => Some(*a),
-                (false, true) => Some(*b),
-                (true, true) => Some(if len(*a) >= len(*b) { *a } else { *b }),
-                (false, false) => None,
-            };
-            pick.map(|k| (k, k + 1, v[k].y))
-        }
-        [a] if flat(*a) => Some((*a, *a + 1, v[*a].y)),
+    let piece = |k: usize| (k, k + 1, v[k].y);
+    // The left edge's last flat feature before the owner change, the right edge's first
+    // after it — past one step the join generated (a feature from no detail segment).
+    let step = |k: usize| c.features[k].source.is_none() && !flat(k);
+    let left = match t.checked_sub(1) {
+        Some(a) if flat(a) => Some(a),
+        Some(a) if a >= 1 && step(a) && flat(a - 1) => Some(a - 1),
         _ => None,
+    };
+    let right = match t {
+        b if b < nf && flat(b) => Some(b),
+        b if b + 1 < nf && step(b) && flat(b + 1) => Some(b + 1),
+        _ => None,
+    };
+    match (left, right) {
+        (Some(a), Some(b)) if b == a + 1 && (v[a].y - v[b].y).abs() <= tol => Some(Run { left: (a, b + 1, v[a].y), right: (a, b + 1, v[a].y) }),
+        (Some(a), Some(b)) if b == a + 2 && step(a + 1) => Some(Run { left: piece(a), right: piece(b) }),
+        // Both flat but no step of the join between them: one belongs to the detail
+        // proper; the longer one is taken (the free ends are drawn long).
+        (Some(a), Some(b)) => {
+            let k = if v[a + 1].x - v[a].x >= v[b + 1].x - v[b].x { a } else { b };
+            Some(Run { left: piece(k), right: piece(k) })
+        }
+        // Merged free ends are one feature with the longer one's owner: it serves both.
+        (Some(k), None) | (None, Some(k)) => Some(Run { left: piece(k), right: piece(k) }),
+        (None, None) => None,
     }
 }
 
@@ -157,6 +185,9 @@ pub(super) struct Builder {
     /// (the mitre points of a curved edge, `sweep`) on the face's side of the section,
     /// from the edge's start corner to its end corner. The face interior runs through them.
     pub(super) mitres: BTreeMap<(u32, u32), Vec<u32>>,
+    /// Seams a face interior passes through (`sweep::cuts`): keyed by the end of a face's
+    /// run at a corner, the seam's points from it outward.
+    pub(super) seams: BTreeMap<u32, Vec<u32>>,
 }
 
 impl Builder {
@@ -231,7 +262,7 @@ impl Builder {
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
 pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let tol = crate::solution::weld_tolerance(b.size);
-    let mut builder = Builder { mesh: Mesh::default(), roles: Vec::new(), corner_boundary: BTreeSet::new(), tol, mitres: BTreeMap::new() };
+    let mut builder = Builder { mesh: Mesh::default(), roles: Vec::new(), corner_boundary: BTreeSet::new(), tol, mitres: BTreeMap::new(), seams: BTreeMap::new() };
     let mut messages = Vec::new();
     let mut rings: Vec<Option<Ring>> = Vec::new();
     for c in corners {

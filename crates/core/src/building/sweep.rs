@@ -38,7 +38,10 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
         let i = c.edges.iter().position(|&x| x == ei).ok_or("the corner does not list the edge")?;
         let before = (i + n - 1) % n;
         let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else { return Err(format!("corner {}: a face has no plain part", c.corner)) };
-        let pos = range(r.ids.len(), rb.1, ra.0);
+        // From the edge's own free end in the face before (that face's right piece) to
+        // its own free end in the face after (that face's left piece): a step between two
+        // edges' free ends belongs to the face (`faces`), not to either edge's sweep.
+        let pos = range(r.ids.len(), rb.right.1, ra.left.0);
         Ok((pos.iter().map(|&k| r.ids[k]).collect(), pos.iter().map(|&k| r.is_key[k]).collect(), c.faces[before]))
     };
     let (va, key_a, from_a) = chain(&corners[ka], ra)?;
@@ -69,8 +72,11 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
     if m == 0 {
         return Err("the section has no point: nothing to sweep".into());
     }
-    let cuts_a = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_a);
-    let cuts_b = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_b);
+    let (cuts_a, seams_a) = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_a);
+    let (cuts_b, seams_b) = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_b);
+    for seam in seams_a.into_iter().chain(seams_b) {
+        builder.seams.insert(seam[0], seam);
+    }
     let mut sections = vec![Section { ids: va.clone(), cuts: cuts_a }];
     // A curved edge: the section carried through every intermediate vertex's mitre plane,
     // one new vertex per unit (a seam's points, on one line along the piece, meet there).
@@ -175,22 +181,51 @@ fn meet(p: DVec3, u: DVec3, q: DVec3, v: DVec3) -> Option<DVec3> {
 
 /// Where the strips of one corner's section part (chain indices, one per unit): strip u
 /// runs from cut u to cut u+1. A seam (the two faces' sections of one detail point, on a
-/// line along the edge) goes with the strip whose edge on that line is the longer one —
-/// the strip of the seam end farther from the other corner — so that the shorter edge,
-/// shared by both strips, lies inside it and the three pieces on that line are conforming.
-/// That is the segment after the seam when the seam runs away from the corner, else the
-/// segment before it (decided at each corner alone: the faces' angles differ).
-fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> Vec<usize> {
+/// line along the edge) goes with the piece whose edge on that line is the longer one —
+/// the piece on the side of the seam end farther from the other corner — so that the
+/// shorter edge, shared by both pieces, lies inside it and the pieces on that line are
+/// conforming (decided at each corner alone: the faces' angles differ). Between two
+/// strips that is the strip before or after; at the first and the last unit it may be
+/// the face interior beyond: then the seam's points are returned (run end first,
+/// outward) for the face's loop to pass through (`Builder::seams`).
+fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> (Vec<usize>, Vec<Vec<u32>>) {
     let m = units.len();
     let along = |k: usize| (positions[chain[k] as usize] - top).dot(dir);
-    (0..m)
-        .map(|k| match units[k] {
-            (first, _) if k == 0 => first,
-            (_, last) if k + 1 == m => last,
-            (first, last) if along(first) < along(last) => last,
-            (first, _) => first,
+    let mut seams = Vec::new();
+    let cuts = (0..m)
+        .map(|k| {
+            let (first, last) = units[k];
+            // The end of the seam farther from the other corner, i.e. nearer this one.
+            let first_outer = along(first) < along(last);
+            if k == 0 && k + 1 == m {
+                // One unit: the two faces meet at the seam; the one with the longer edge takes it.
+                if first != last {
+                    seams.push(if first_outer { chain[first..=last].to_vec() } else { chain[first..=last].iter().rev().copied().collect() });
+                }
+                first
+            } else if k == 0 {
+                // The face before is the piece before the seam.
+                if first_outer {
+                    seams.push(chain[first..=last].to_vec());
+                    last
+                } else {
+                    first
+                }
+            } else if k + 1 == m {
+                if first_outer {
+                    last
+                } else {
+                    seams.push(chain[first..=last].iter().rev().copied().collect());
+                    first
+                }
+            } else if first_outer {
+                last
+            } else {
+                first
+            }
         })
-        .collect()
+        .collect();
+    (cuts, seams)
 }
 
 /// The key points of a corner's section of an edge grouped into units: consecutive key
