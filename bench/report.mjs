@@ -59,8 +59,17 @@ export function writeReport(r) {
   L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
+  const bs = r.building?.samples ?? [];
+  const bWorker = median(bs.map((x) => x.times?.worker?.total));
+  const bPage = median(bs.map((x) => x.times?.page));
+  const b0 = bs[0];
+  const bWhat = b0
+    ? `worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
+    : r.building?.error ?? 'not run';
+  L.push(`| building, 100 corners, WASM in Chromium (${bWhat}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`);
+  L.push(`| building, 100 corners, from the page's request to its answer (progress notices, turns between corners) | ${ms(bPage)} | — | — |`);
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`);
-  L.push(...buildingRows(r.building), '');
+  L.push(...buildingRows(r.buildingNative), '');
 
   L.push('## The corpus in this run', '');
   L.push(`Native (\`cornerfold corpus tests/cases\`, release build): \`${r.native.closing}\`. ` +
@@ -186,15 +195,15 @@ if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
 }
 
 /** How the building rows are measured (also patched in by `bench.mjs --building`). */
-export const BUILDING_HOW = '- **Building, 100 corners**: `cornerfold building public/models/street.obj --repeat N` (release build) times `solve_building` on the extracted skeleton — every corner, the edge sweeps, the face interiors, stitching and the validator on the whole mesh — N times, median; each run must give the same mesh hash. "with a ground layer": the default details with the plinth replaced by the uniform layer (the plinth corners do not solve yet), the configuration written by `--config` and read back with `--use`.';
+export const BUILDING_HOW = '- **Building natively, 100 corners**: `cornerfold building public/models/street.obj --repeat N` (release build) times `solve_building` on the extracted skeleton — every corner, the edge sweeps, the face interiors, stitching and the validator on the whole mesh — N times, median; each run must give the same mesh hash. "with a ground layer": the default details with the plinth replaced by the uniform layer, the configuration written by `--config` and read back with `--use`.';
 
-/** Table rows for the 100-corner building (`r.building` from bench.mjs). */
+/** Table rows for the 100-corner building natively (`r.buildingNative` from bench.mjs). */
 export function buildingRows(b) {
   if (!b) return [];
   const row = (what, x) => {
-    if (!x || x.error) return `| building, 100 corners, ${what}, native | ${x?.error ?? 'not run'} | — | — |`;
+    if (!x || x.error) return `| building natively, 100 corners, ${what} | ${x?.error ?? 'not run'} | — | — |`;
     const t = x.timing ?? {};
-    return `| building, 100 corners, ${what}, native (${x.corners_solved}/${x.corners} corners solved, ${x.triangles} triangles, ${x.ok ? 'closed, validator ok' : 'not closed'}; median of ${t.runs}) | ${ms(t.median_ms)} | — | — |`;
+    return `| building natively, 100 corners, ${what} (${x.corners_solved}/${x.corners} corners solved, ${x.triangles} triangles, ${x.ok ? 'closed, validator ok' : 'not closed'}; median of ${t.runs}) | ${ms(t.median_ms)} | — | — |`;
   };
   return [row('default details', b.defaults), row('with a ground layer', b.groundLayer)];
 }

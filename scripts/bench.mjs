@@ -68,7 +68,7 @@ function nativeBuilding() {
 /** `--building`: measure the building only and patch its rows into docs/BENCHMARKS.md. */
 function patchBuilding(building) {
   const path = join(ROOT, 'docs', 'BENCHMARKS.md');
-  const lines = readFileSync(path, 'utf8').split('\n').filter((l) => !l.startsWith('| building, 100 corners') && !l.startsWith('- **Building, 100 corners**'));
+  const lines = readFileSync(path, 'utf8').split('\n').filter((l) => !l.startsWith('| building natively, 100 corners') && !l.startsWith('- **Building natively, 100 corners**'));
   const at = lines.findIndex((l) => l.startsWith('| WASM / native per corner'));
   const rows = buildingRows(building).map((r) => r.replace(' | — | — |', ` (measured ${new Date().toISOString()} by \`node scripts/bench.mjs --building\`) | — | — |`));
   lines.splice(at >= 0 ? at + 1 : lines.length, 0, ...rows);
@@ -114,7 +114,7 @@ async function main() {
   const { extraction } = await import('../bench/extract.mjs');
   const { buildWasm } = await import('./build-wasm.mjs');
   report.native = nativeCorpus();
-  report.building = nativeBuilding();
+  report.buildingNative = nativeBuilding();
 
   buildWasm();
   const cases = report.native.records.map((r) => ({ name: r.outcome.case, path: join(ROOT, 'tests', 'cases', r.outcome.case) }));
@@ -136,6 +136,13 @@ async function main() {
     report.firstPaint = await firstPaint(distDir(ROOT), quick ? 3 : 7);
   } catch (e) {
     report.firstPaint = { error: e.message };
+  }
+
+  try {
+    const { building100 } = await import('../bench/building.mjs');
+    report.building = await building100(distDir(ROOT), quick ? 3 : 5);
+  } catch (e) {
+    report.building = { error: e.message };
   }
 
   report.baseline = await baseline(report.native.records);

@@ -114,6 +114,8 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     if !closed.eliminated.is_empty() {
         reason.push_str(&format!("; eliminated {:?}", closed.eliminated));
     }
+    let closing_step = steps.len();
+    let intermediate = after.clone();
     steps.push(Step {
         index: steps.len() as u32,
         face: plan.face,
@@ -196,6 +198,22 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         }
         merged.extend(r);
     }
+    let rule = if plan.hole_close_with.is_some() {
+        Some("§8.1 partial contraction, then hole closing (Fig. 8.3)")
+    } else if plan.chord.is_some() && plan.procedure == Procedure::HbpContraction {
+        Some("§8.2 HBP contraction (Fig. 8.4)")
+    } else if plan.chord.is_some() {
+        Some("§8.2 ILP shape extraction (Fig. 8.5)")
+    } else if !merged.is_empty() {
+        Some("collinear neighbours (issue 4): merged by the Merge step that follows")
+    } else {
+        None
+    };
+    if let Some(rule) = rule {
+        if let Some(note) = resolved_short_features(&before, &intermediate, &after, params, rule) {
+            steps[closing_step].allowances.push(note);
+        }
+    }
     if !merged.is_empty() {
         steps.push(Step {
             index: steps.len() as u32,
@@ -217,6 +235,43 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     }
     faces[i] = after;
     Ok(())
+}
+
+/// The partial contraction before a hole closing or a chord replacement may leave features
+/// shorter than T for one step: the generated feature that follows eliminates or clips them
+/// (Figs. 8.3–8.5); a feature shortened next to a collinear neighbour is merged with it by the
+/// `Merge` step that follows. Names them when every such feature is gone or at least T in
+/// `final_` and no angle below α that survives is left (otherwise `None`: the validator then
+/// reports them as unallowed). Only features the step changed count: an unchanged one was
+/// judged in the collection where it first appeared.
+fn resolved_short_features(before: &FeatureCollection, intermediate: &FeatureCollection, final_: &FeatureCollection, params: &Params, rule: &str) -> Option<String> {
+    use crate::feature::analysis::{length, vertex_angle};
+    let t = params.t;
+    let alpha = params.alpha_deg.to_radians();
+    let ids = |c: &FeatureCollection, j: usize| (c.features[j - 1].id, c.features[j].id);
+    let sharp_survives = (1..intermediate.vertices.len().saturating_sub(1)).any(|j| {
+        vertex_angle(intermediate, j) < alpha - 1e-9 && (1..final_.vertices.len().saturating_sub(1)).any(|i| ids(final_, i) == ids(intermediate, j))
+    });
+    if sharp_survives {
+        return None;
+    }
+    let size = intermediate.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
+    let gone = crate::solution::weld_tolerance(size);
+    let short: Vec<(u32, f64)> = (0..intermediate.features.len())
+        .map(|k| (intermediate.features[k].id, length(intermediate, k)))
+        .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))
+        // a short feature this step did not change was there before (and judged there)
+        .filter(|&(id, l)| before.features.iter().position(|f| f.id == id).is_none_or(|k| (length(before, k) - l).abs() > gone))
+        .collect();
+    if short.is_empty() {
+        return None;
+    }
+    let resolved = short.iter().all(|(id, _)| match final_.features.iter().position(|f| f.id == *id) {
+        None => true,
+        Some(k) => length(final_, k) >= t * (1.0 - 1e-9),
+    });
+    let list: Vec<String> = short.iter().map(|(id, l)| format!("feature {id} ({l:.4})")).collect();
+    resolved.then(|| format!("{rule}: {} shorter than T only until the generated feature of the next step eliminates or clips it", list.join(", ")))
 }
 
 /// ∂h of §7.3 while the base line is positive (Δs·cos(λ/2): the advance along the face's
