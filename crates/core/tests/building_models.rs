@@ -46,13 +46,14 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
     assert!(volume > 0.0, "{name}: volume {volume}");
 }
 
-/// With the default details (plinth, insulated wall corner, parapet or eave, ridge) the
-/// box, the hipped-roof house, the hall and the 100-corner street are each one closed
+/// With the default details (plinth, insulated and inner wall corner, parapet or eave,
+/// ridge) the box, the L (its inner corners' reflex floor and roof split by virtual
+/// edges), the hipped-roof house, the hall and the 100-corner street are each one closed
 /// 2-manifold. Their wall faces meet details of different layer thickness (plinth 0.12 m,
 /// wall corner 0.18 m, parapet 0.25 m): the joins' steps make bands and step strips.
 #[test]
-fn box_hipped_hall_and_street_are_closed_with_the_default_details() {
-    for name in ["box.obj", "hipped.obj", "hall.obj", "street.obj"] {
+fn box_l_shape_hipped_hall_and_street_are_closed_with_the_default_details() {
+    for name in ["box.obj", "l-shape.obj", "hipped.obj", "hall.obj", "street.obj"] {
         let (_, s) = solve(name, &[]);
         assert_closed(name, &s);
     }
@@ -129,10 +130,9 @@ fn the_street_of_ten_houses_is_ten_closed_parts() {
     assert!(s.verdict.closed_manifold && s.verdict.ok);
 }
 
-/// Not built yet: the L's inner corners (5, 5, 0) and (5, 5, 7), where the floor and the
-/// roof have a face angle of 270°. The corner skeleton reads the outside as −Σ e_k and
-/// would solve the convex corner of the other side; the building refuses them by name
-/// and builds the rest without a failure of the validator.
+/// The L with the uniform layer on every edge (also the re-entrant one): its inner
+/// corners, where the floor and the roof have a face angle of 270°, are read with their
+/// reflex faces split; whatever is not built is named, and the validator finds no fault.
 #[test]
 fn the_l_shape_builds_all_but_its_inner_corners() {
     let b = model("l-shape.obj");

@@ -7,7 +7,7 @@
 //! (docs/ALGORITHM.md, "The building", step 6).
 
 use super::corners::SolvedCorner;
-use super::stitch::{range, At, Builder, PieceRole, Ring};
+use super::stitch::{range, At, Builder, PieceRole, Ring, Run};
 use crate::skeleton::extract::BuildingSkeleton;
 
 /// One corner on the face's loop, in walking order: its free end on the edge it was
@@ -41,13 +41,28 @@ fn walk(builder: &Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings
         let c = &corners[k];
         let r = rings[k].as_ref().ok_or(format!("corner {corner}'s boundary is unknown"))?;
         let j = c.faces.iter().position(|f| *f == Some(fi)).ok_or(format!("corner {corner} does not list the face"))?;
-        let run = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let n = c.edges.len();
+        // A reflex face (angle above 180° at the corner) is split by a virtual flat edge
+        // into faces j and j+1 (docs/ALGORITHM.md "Re-entrant edges"): one run through both
+        // halves and the virtual joint point between them; the face's edges are j and j+2.
+        let split = c.solved.composition.virtual_edges.contains(&(((j + 1) % n) as u32));
+        let first_half = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let (run, far) = if split {
+            let second = r.runs[(j + 1) % n].ok_or(format!("corner {corner}: no plain part on this face's second half"))?;
+            let (h, h2) = (first_half.left.2, second.right.2);
+            if !first_half.single() || !second.single() || (h2 - h).abs() > 100.0 * builder.tol {
+                return Err(format!("corner {corner}: the halves of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+            }
+            let whole = (first_half.left.0, second.right.1, h);
+            (Run { left: whole, right: whole }, (j + 2) % n)
+        } else {
+            (first_half, (j + 1) % n)
+        };
         // Leave by the face's edge we did not come by: its right edge at the first corner
         // (the run then goes left to right); at a corner whose cyclic order runs the other
         // way round the face (a re-entrant corner) that is its left edge, and the run is
         // taken backwards.
-        let n = c.edges.len();
-        let (left, right) = (c.edges[j], c.edges[(j + 1) % n]);
+        let (left, right) = (c.edges[j], c.edges[far]);
         let forward = came_by != Some(right);
         let edge = if forward { right } else { left };
         let m = r.ids.len();
