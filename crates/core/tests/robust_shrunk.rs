@@ -51,7 +51,13 @@ const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":
 /// (`solution::cap_ears`) does.
 const CAP_BY_EARS_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[6.446427087341732,7.088318353286354,9.744783721064955],"edges":[[-0.3803367076696728,-0.1399649474327831,-0.9141957133399456],[-0.16582665301692243,-0.4288843473707412,-0.8880088612900091],[0.5950273072041345,0.7780978716257035,-0.20126153594998394]]},"details":["library:plinth","library:insulated-wall-corner","library:uniform-layer"],"assign":[2,{"detail":0,"mirror":true},0],"params":{"T":0.0037766421507391696,"alpha_deg":52.29915857181541,"score_field":"x2+y2","d":0.342397667414407,"cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 8] = [
+/// Random case 98: three convex edges, eave, fan cap. Beyond zero a full contraction of
+/// face 1 clipped *both* end features onto the other joint line: the section turned over
+/// (first vertex right of the last) and the two end strips crossed; `check::judge` refuses it.
+const TURNED_OVER_SECTION_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-8.646303534795344,-2.6652002912647044,4.8593907122219715],"edges":[[-0.5991233717787655,0.674409801774371,-0.43153517198381014],[0.28729195896884396,-0.7098317878937476,-0.6431190894441012],[0.20908807281900693,0.8596906874067547,0.17784375018588722]]},"details":["library:eave"],"assign":[0,{"detail":0,"mirror":true},{"detail":0,"mirror":false}],"params":{"T":0.05385858380337902,"alpha_deg":15.907097293799048,"score_field":"x","cap":"fan"}}"#;
+
+const ALL: [(&str, &str); 9] = [
+    ("turned_over_section_3", TURNED_OVER_SECTION_3),
     ("cap_by_ears_3", CAP_BY_EARS_3),
     ("short_then_merged_5", SHORT_THEN_MERGED_5),
     ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
@@ -137,4 +143,9 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
 #[test]
 fn cap_by_ears_3_solves() {
     assert_eq!(solve_kind(CAP_BY_EARS_3), None, "a validated mesh");
+}
+
+#[test]
+fn turned_over_section_3_solves() {
+    assert_eq!(solve_kind(TURNED_OVER_SECTION_3), None, "a validated mesh");
 }

@@ -78,6 +78,15 @@ pub fn judge(before: &FeatureCollection, after: &FeatureCollection, half_angle: 
         if left_joint_side(after, half_angle, after.vertices[m - 1]) > e {
             return Err(Refusal::Overflow { feature: after.features[m - 2].id });
         }
+        // Both ends clipped onto the *other* joint line (`close::clip_to_joints`) while the
+        // face still has a positive width there: the section turned over during the step
+        // (its first vertex now right of its last) and its two end strips cross in 3d.
+        let (first, last) = (after.vertices[0], after.vertices[m - 1]);
+        let first_swapped = right_joint_side(after, half_angle, first).abs() <= e && left_joint_side(after, half_angle, first) < -e;
+        let last_swapped = left_joint_side(after, half_angle, last).abs() <= e && right_joint_side(after, half_angle, last) > e;
+        if first_swapped && last_swapped {
+            return Err(Refusal::SelfIntersection { features: (after.features[0].id, after.features[m - 2].id) });
+        }
     }
     Ok(())
 }
