@@ -5,19 +5,16 @@
 // side in the same run. Writes docs/BENCHMARKS.md and target/bench/*.json.
 //
 //   npm run bench [-- --quick]     (--quick: fewer repeats, for trying the harness)
+//   node scripts/bench.mjs --building   (only the 100-corner building, patched into the doc)
+//   npm run bench -- --only-building   (rerun the 100-corner building in the browser only,
+//                                       into the last run's target/bench/bench.json)
 
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { spawnSync } from 'node:child_process';
 
-import { firstPaint, wasmCorpus, distDir } from '../bench/browser.mjs';
-import { naiveCorner } from '../bench/baseline.mjs';
-import { quality } from '../bench/quality.mjs';
-import { extraction } from '../bench/extract.mjs';
-import { building100 } from '../bench/building.mjs';
-import { writeReport } from '../bench/report.mjs';
-import { buildWasm } from './build-wasm.mjs';
+import { BUILDING_HOW, buildingRows, writeReport } from '../bench/report.mjs';
 import { ROOT, bin, log, probe, run } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -49,7 +46,43 @@ function nativeCorpus() {
   return { closing, records: JSON.parse(readFileSync(json, 'utf8')).cases };
 }
 
+/** The 100-corner building (issue 10), native: default details and with a ground layer. */
+function nativeBuilding() {
+  run('nice', ['cargo', 'build', '--release', '--quiet', '-p', 'cornerfold-cli']);
+  const exe = join(ROOT, 'target', 'release', 'cornerfold');
+  const model = join('public', 'models', 'street.obj');
+  const solve = (extra) => {
+    const r = spawnSync(exe, ['building', model, '--repeat', String(REPEAT), ...extra], { cwd: ROOT, encoding: 'utf8' });
+    if (r.status !== 0) return { error: (r.stderr || r.stdout).trim().split('\n')[0] };
+    return JSON.parse(r.stdout);
+  };
+  const config = join(OUT, 'street-config.json');
+  const defaults = solve(['--config', config]);
+  const ground = join(OUT, 'street-ground-layer.json');
+  writeFileSync(ground, readFileSync(config, 'utf8').replaceAll('library:plinth', 'library:uniform-layer'));
+  const groundLayer = solve(['--use', ground]);
+  for (const [what, x] of [['defaults', defaults], ['ground layer', groundLayer]]) {
+    log(`building, 100 corners, ${what}: ${x.error ?? `${x.corners_solved}/${x.corners} corners, median ${x.timing?.median_ms?.toFixed(1)} ms`}`);
+  }
+  return { defaults, groundLayer };
+}
+
+/** `--building`: measure the building only and patch its rows into docs/BENCHMARKS.md. */
+function patchBuilding(building) {
+  const path = join(ROOT, 'docs', 'BENCHMARKS.md');
+  const lines = readFileSync(path, 'utf8').split('\n').filter((l) => !l.startsWith('| building natively, 100 corners') && !l.startsWith('- **Building natively, 100 corners**'));
+  const at = lines.findIndex((l) => l.startsWith('| WASM / native per corner'));
+  const rows = buildingRows(building).map((r) => r.replace(' | — | — |', ` (measured ${new Date().toISOString()} by \`node scripts/bench.mjs --building\`) | — | — |`));
+  lines.splice(at >= 0 ? at + 1 : lines.length, 0, ...rows);
+  const how = lines.findIndex((l) => l.startsWith('- **Baseline**'));
+  lines.splice(how >= 0 ? how : lines.length, 0, BUILDING_HOW);
+  writeFileSync(path, lines.join('\n'));
+  log('patched the building rows into docs/BENCHMARKS.md');
+}
+
 async function baseline(records) {
+  const { naiveCorner } = await import('../bench/baseline.mjs');
+  const { quality } = await import('../bench/quality.mjs');
   const rows = [];
   for (const rec of records) {
     const b = rec.bench;
@@ -69,12 +102,41 @@ async function baseline(records) {
   return rows;
 }
 
+/** The building row alone, on top of the last full run (its machine and date stay; the
+ *  building's own date is recorded beside it). */
+async function onlyBuilding() {
+  const file = join(OUT, 'bench.json');
+  if (!existsSync(file)) throw new Error('no target/bench/bench.json: run the whole bench first');
+  const report = JSON.parse(readFileSync(file, 'utf8'));
+  const { distDir } = await import('../bench/browser.mjs');
+  const { buildWasm } = await import('./build-wasm.mjs');
+  const { building100 } = await import('../bench/building.mjs');
+  buildWasm();
+  run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
+  report.building = await building100(distDir(ROOT), quick ? 3 : 5);
+  report.building.date = new Date().toISOString();
+  report.building.load = probe('cat', ['/proc/loadavg'])?.split(' ').slice(0, 3).join(' ') ?? 'unknown';
+  writeFileSync(file, JSON.stringify(report, null, 2));
+  writeFileSync(join(ROOT, 'docs', 'BENCHMARKS.md'), writeReport(report));
+  log('wrote the building row into docs/BENCHMARKS.md and target/bench/bench.json');
+}
+
 async function main() {
+  if (process.argv.includes('--only-building')) return onlyBuilding();
   const started = Date.now();
   const report = { machine: machine(), date: new Date().toISOString(), repeat: REPEAT };
   log(`machine: ${JSON.stringify(report.machine)}`);
 
+  if (process.argv.includes('--building')) {
+    patchBuilding(nativeBuilding());
+    return;
+  }
+  // Loaded here: `--building` needs neither the browser nor manifold-3d.
+  const { firstPaint, wasmCorpus, distDir } = await import('../bench/browser.mjs');
+  const { extraction } = await import('../bench/extract.mjs');
+  const { buildWasm } = await import('./build-wasm.mjs');
   report.native = nativeCorpus();
+  report.buildingNative = nativeBuilding();
 
   buildWasm();
   const cases = report.native.records.map((r) => ({ name: r.outcome.case, path: join(ROOT, 'tests', 'cases', r.outcome.case) }));
@@ -99,6 +161,7 @@ async function main() {
   }
 
   try {
+    const { building100 } = await import('../bench/building.mjs');
     report.building = await building100(distDir(ROOT), quick ? 3 : 5);
   } catch (e) {
     report.building = { error: e.message };
