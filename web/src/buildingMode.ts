@@ -57,6 +57,7 @@ export class BuildingMode {
       el("span", { text: "Export:" }),
       el("button", { id: "building-export-obj", text: "OBJ", onclick: () => void this.exportMesh("obj") }),
       el("button", { id: "building-export-glb", text: "GLB", onclick: () => void this.exportMesh("glb") }),
+      el("button", { id: "building-export-ifc", text: "IFC", title: "IFC4: one element per edge detail, face interior, corner cap", onclick: () => void this.exportMesh("ifc") }),
       el("button", { id: "building-export-config", text: "config", onclick: () => this.exportConfig() }),
       el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }));
     const sidebar = el("aside", { class: "sidebar" },
@@ -230,15 +231,16 @@ export class BuildingMode {
     return (this.store.model?.file ?? "building").replace(/\.[^.]*$/, "").replace(/[^A-Za-z0-9_-]+/g, "-");
   }
 
-  private async exportMesh(format: "obj" | "glb"): Promise<void> {
+  private async exportMesh(format: "obj" | "glb" | "ifc"): Promise<void> {
     const args = this.args();
     if (!args) return this.report("info", "export", "open a model first");
     try {
       // Written by the core's exporters in the worker (the same building the view shows).
-      const bytes = format === "obj"
-        ? new TextEncoder().encode(await this.deps.client.request("exportBuildingObj", args))
-        : await this.deps.client.request("exportBuildingGlb", args);
-      download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type: format === "obj" ? "text/plain" : "model/gltf-binary" }));
+      const bytes = format === "glb"
+        ? await this.deps.client.request("exportBuildingGlb", args)
+        : new TextEncoder().encode(await this.deps.client.request(format === "obj" ? "exportBuildingObj" : "exportBuildingIfc", args));
+      const type = { obj: "text/plain", glb: "model/gltf-binary", ifc: "application/x-step" }[format];
+      download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type }));
     } catch (e) {
       const err = errorOf(e);
       this.report("error", "export", `${format.toUpperCase()}: ${err.kind.replace(/_/g, " ")}: ${err.message}`);

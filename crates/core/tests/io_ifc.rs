@@ -6,7 +6,7 @@
 
 use std::collections::BTreeMap;
 
-use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, ModelRef};
+use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, ModelRef, PieceRole};
 use cornerfold::config::DetailSource;
 use cornerfold::io::ifc_groups::building_ifc;
 use cornerfold::io::obj::{read_obj, Unit};
@@ -50,6 +50,12 @@ fn offset_box_reads_back_as_its_edges_faces_and_corner_triangles() {
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
     let s = solve_building(&b, &c, "box.obj").unwrap();
     assert!(s.verdict.ok, "{:?}", s.verdict);
+    // a corner piece's owner edge is the building's: one of its corner's edges
+    for (p, role) in s.roles.iter().enumerate() {
+        if let (PieceRole::Corner { corner }, Some(e)) = (role, s.mesh.pieces[p].owner_edge) {
+            assert!(b.corners[*corner as usize].edges.contains(&e), "piece {p} of corner {corner} names edge {e}");
+        }
+    }
     let (text, _) = building_ifc(&s, "box.obj", "box.ifc").unwrap();
     assert_eq!(text, building_ifc(&s, "box.obj", "box.ifc").unwrap().0, "deterministic");
     let e = entities(&text);

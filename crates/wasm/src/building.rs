@@ -1,8 +1,9 @@
 //! Bindings for the whole building (issue 10), in the stages of
 //! `cornerfold::building::staged`: `planBuilding` (extract + assign) → `solveCorner(i)` for
 //! every corner (the worker posts a progress notice after each) → `finish` (edge sweeps,
-//! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` solve the
-//! building again in one go (deterministic: the same mesh the page shows).
+//! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` /
+//! `exportBuildingIfc` solve the building again in one go (deterministic: the same mesh
+//! the page shows).
 
 use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
 use cornerfold::building::staged::{self, BuildingPlan};
@@ -98,8 +99,8 @@ impl BuildingSession {
     pub fn finish(&mut self) -> Result<BuiltBuilding, JsError> {
         let solved = std::mem::take(&mut self.solved);
         let outcomes = std::mem::take(&mut self.outcomes);
-        // Per solved corner, the building edge of each of its (normalised) edges: a corner
-        // piece's `owner_edge` indexes these (the page colours pieces by detail with it).
+        // Per solved corner, the building edge of each of its (normalised) edges (the
+        // building mesh's corner pieces carry the building edge as `owner_edge` already).
         let corner_edges: std::collections::BTreeMap<u32, Vec<u32>> = solved.iter().map(|c| (c.corner, c.edges.clone())).collect();
         let mut out = built(staged::finish(&self.skeleton, &self.config, self.plan.clone(), &solved, outcomes))?;
         out.corner_edges = to_json(&corner_edges, "corner edges")?;
@@ -145,7 +146,8 @@ impl BuiltBuilding {
         self.summary.clone()
     }
     /// `{ [corner]: buildingEdge[] }` JSON: the building edge of each normalised edge of
-    /// every solved corner (what a corner piece's `owner_edge` indexes); `{}` from exports.
+    /// every solved corner (informative: the mesh's corner pieces carry the building edge as
+    /// `owner_edge`); `{}` from exports.
     #[wasm_bindgen(getter, js_name = cornerEdges)]
     pub fn corner_edges(&self) -> String {
         self.corner_edges.clone()
@@ -184,6 +186,15 @@ pub fn export_building_obj(bytes: &[u8], file: &str, config_json: &str) -> Resul
 #[wasm_bindgen(js_name = exportBuildingGlb)]
 pub fn export_building_glb(bytes: &[u8], file: &str, config_json: &str) -> Result<Vec<u8>, JsError> {
     Ok(cornerfold::io::glb::write_glb(&solve_whole(bytes, file, config_json)?.mesh))
+}
+
+/// The building as an IFC4 file (docs/formats.md "IFC4 export"): one
+/// IfcBuildingElementProxy per building edge's detail, per face interior, per corner cap.
+#[wasm_bindgen(js_name = exportBuildingIfc)]
+pub fn export_building_ifc(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
+    let solved = solve_whole(bytes, file, config_json)?;
+    let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, file, &crate::export::ifc_name(file)).map_err(|e| to_js(e.kind(), &e))?;
+    Ok(text)
 }
 
 /// Parse a `cornerfold-building/1` configuration; returns it normalised (JSON).

@@ -20,7 +20,7 @@ use wasm_bindgen::prelude::*;
 pub use building::{export_building_glb, export_building_obj, parse_building, plan_building, BuildingSession, BuiltBuilding};
 pub use corpus::corpus_case;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
-pub use export::{export_building_ifc, export_glb, export_ifc, export_obj};
+pub use export::{export_glb, export_ifc, export_obj};
 pub use library::{library_detail, library_names, parse_detail, write_detail};
 pub use model::extract_skeleton;
 pub use panic::{panic_for_test, take_panic_message};

@@ -85,8 +85,6 @@ export interface Core {
   exportGlb(configJson: string, file: string): Uint8Array;
   /** The corner solution as an IFC4 file (docs/formats.md "IFC4 export"). */
   exportIfc(configJson: string, file: string): string;
-  /** A building (OBJ model, unit, `cornerfold-building/1` JSON or "" for the defaults) as IFC4. */
-  exportBuildingIfc(model: Uint8Array, file: string, scale?: string, configJson?: string): string;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
   /** A building (issue 10): OBJ bytes and a `cornerfold-building/1` configuration
@@ -95,6 +93,8 @@ export interface Core {
   parseBuildingConfig(json: string, file: string): BuildingConfig;
   exportBuildingObj(bytes: Uint8Array, file: string, configJson: string): string;
   exportBuildingGlb(bytes: Uint8Array, file: string, configJson: string): Uint8Array;
+  /** The building as IFC4 (docs/formats.md "IFC4 export"). */
+  exportBuildingIfc(bytes: Uint8Array, file: string, configJson: string): string;
 }
 
 export function wrapCore(pkg: CorePackage): Core {
@@ -139,7 +139,6 @@ export function wrapCore(pkg: CorePackage): Core {
     exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
     exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
     exportIfc: (text, file) => guard(() => pkg.exportIfc(text, file)),
-    exportBuildingIfc: (model, file, scale = '', config = '') => guard(() => pkg.exportBuildingIfc(model, file, scale, config)),
     panicForTest: (message) => guard(() => pkg.panicForTest(message)),
     planBuilding: (bytes, file, configJson) =>
       guard(() => {
@@ -172,5 +171,6 @@ export function wrapCore(pkg: CorePackage): Core {
     parseBuildingConfig: (text, file) => guard(() => json<BuildingConfig>(pkg.parseBuildingConfig(text, file))),
     exportBuildingObj: (bytes, file, configJson) => guard(() => pkg.exportBuildingObj(bytes, file, configJson)),
     exportBuildingGlb: (bytes, file, configJson) => guard(() => pkg.exportBuildingGlb(bytes, file, configJson)),
+    exportBuildingIfc: (bytes, file, configJson) => guard(() => pkg.exportBuildingIfc(bytes, file, configJson)),
   };
 }

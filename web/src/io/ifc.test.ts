@@ -102,8 +102,12 @@ const area = ([a, b, c]: [Vec, Vec, Vec]) => {
 const near = (points: Vec[], of: Vec[]) => points.every((p) => of.some((q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) < 1e-5));
 
 /** Checks that hold for any export: faces index their points, use all of them, and
- *  triangulate into exactly as many triangles as web-ifc made of them. */
+ *  triangulate into exactly as many triangles as web-ifc made of them. No face has a
+ *  hole here: web-ifc 0.0.81 drops the collinear boundary points of a face with voids
+ *  before it triangulates (a square ring: 8 triangles, not 16, its area right), so
+ *  triangle counts would no longer tell; such a face must come with its own check. */
 function checkFaces(e: ReadElement): void {
+  expect(e.faces.every((f) => f.inner.length === 0), `${e.name}: a face with voids`).toBe(true);
   const used = new Set<number>();
   let fromFaces = 0;
   for (const f of e.faces) {
@@ -183,7 +187,7 @@ describe('IFC4 export read back by web-ifc', () => {
 
   it('the box building (default details): the native CLI writes the same file; web-ifc reads back its OBJ groups, triangles and area', () => {
     const model = readFileSync(join(ROOT, 'public', 'models', 'box.obj'));
-    const text = core.exportBuildingIfc(new Uint8Array(model), 'box.obj');
+    const text = core.exportBuildingIfc(new Uint8Array(model), 'box.obj', '');
     const dir = mkdtempSync(join(tmpdir(), 'cornerfold-ifc-'));
     let obj: string;
     try {

@@ -16,7 +16,8 @@ export interface ColourInput {
   trianglePiece: Uint32Array;
   pieces: MeshPiece[];
   roles: PieceRole[];
-  /** Per solved corner, building edge per normalised corner edge. */
+  /** Per solved corner, building edge per normalised corner edge (informative: the
+   *  pieces' owner_edge is the building edge already). */
   cornerEdges: Record<string, number[]>;
   assign: EdgeAssign[];
 }
@@ -27,9 +28,10 @@ export function pieceEdge(input: ColourInput, piece: number): number | null {
   if (!role) return null;
   if (role.role === "edge_sweep") return role.edge;
   if (role.role === "corner") {
+    // In the building mesh a corner piece's owner_edge is already the building edge
+    // (building::stitch maps the corner's normalised index; docs/ALGORITHM.md "The building").
     const owner = input.pieces[piece]?.owner_edge;
-    if (owner === null || owner === undefined) return null;
-    return input.cornerEdges[String(role.corner)]?.[owner] ?? null;
+    return owner === null || owner === undefined ? null : owner;
   }
   return null;
 }

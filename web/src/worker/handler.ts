@@ -51,6 +51,8 @@ function call(core: Core, request: Request): unknown {
       return core.exportBuildingObj(request.bytes, request.file, request.config);
     case 'exportBuildingGlb':
       return core.exportBuildingGlb(request.bytes, request.file, request.config);
+    case 'exportBuildingIfc':
+      return core.exportBuildingIfc(request.bytes, request.file, request.config);
   }
 }
 

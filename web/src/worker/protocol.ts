@@ -31,6 +31,7 @@ export interface Calls {
   parseBuildingConfig: { args: { config: string; file: string }; result: BuildingConfig };
   exportBuildingObj: { args: BuildingArgs; result: string };
   exportBuildingGlb: { args: BuildingArgs; result: Uint8Array };
+  exportBuildingIfc: { args: BuildingArgs; result: string };
 }
 
 /** A building request: the model's OBJ bytes (copied: the page keeps them), its name, and
