@@ -26,7 +26,8 @@ pub fn corner_detail_names(config: &CornerConfig, file: &str) -> Result<Vec<Stri
     let normalised = CornerSkeleton::from_spec(explicit)?;
     let mut details = crate::config::resolve_details(config, file)?;
     let assign = crate::config::resolve_assign(config, &mut details, explicit.edges.len(), file)?;
-    Ok(normalised.order.iter().map(|&given| details[assign[given].detail].name.clone()).collect())
+    let name = |given: usize| assign.get(given).and_then(|a| details.get(a.detail)).map_or_else(|| "detail".to_string(), |d| d.name.clone());
+    Ok(normalised.order.iter().map(|&given| name(given)).collect())
 }
 
 fn table<K: Ord + Copy>(mesh: &Mesh, key_of: impl Fn(usize) -> K, element: impl Fn(K) -> IfcElement) -> ElementTable {
