@@ -100,6 +100,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         "failures": solved.verdict.failures,
         "hash": solved.mesh.hash(),
         "components": solved.verdict.components,
+        "corner_d": solved.corners.iter().map(|o| o.d).collect::<Vec<_>>(),
         "timing": repeat.as_ref().map(|_| serde_json::json!({"runs": runs_ms.len(), "median_ms": runs_ms[runs_ms.len() / 2], "min_ms": runs_ms[0], "max_ms": runs_ms[runs_ms.len() - 1]})),
     });
     println!("{}", json(serde_json::to_string_pretty(&summary))?);

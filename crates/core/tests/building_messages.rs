@@ -87,3 +87,27 @@ fn the_building_configuration_round_trips_and_refuses_another_format() {
     let e = cornerfold::building::parse_building_config(bad.as_bytes(), "b.json").unwrap_err();
     assert!(e.to_string().contains("d_share"), "{e}");
 }
+
+#[test]
+fn a_corner_that_cannot_be_solved_is_named_and_the_rest_is_built() {
+    // Edge 0 of the box without a detail: its two corners cannot be solved; the other six
+    // are, with the edges and faces between them, and what is built passes the validator.
+    let b = model("box.obj", Unit::M).unwrap();
+    let mut c = config();
+    c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
+    c.overrides.push(cornerfold::building::EdgeAssign { edge: 0, detail: None, axis1_face: c.assign[0].axis1_face, reason: Some("left open on purpose".into()) });
+    let s = solve_building(&b, &c, "box.obj").unwrap();
+    let ends = b.edges[0].corners.map(|x| x.unwrap());
+    for o in &s.corners {
+        if ends.contains(&o.corner) {
+            let m = o.message.as_deref().unwrap();
+            assert!(!o.solved && m.contains(&format!("box.obj: corner {}", o.corner)) && m.contains("edge 0 has no detail: left open on purpose"), "{m}");
+        } else {
+            assert!(o.solved, "{o:?}");
+        }
+    }
+    assert!(s.messages.iter().any(|m| m.starts_with("edge 0 ")), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    assert!(!s.verdict.ok && s.verdict.boundary_edges > 0);
+    assert!(s.mesh.triangles.len() > 6 * 3, "the six other corners and the pieces between them");
+}
