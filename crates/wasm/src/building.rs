@@ -1,8 +1,9 @@
 //! Bindings for the whole building (issue 10), in the stages of
 //! `cornerfold::building::staged`: `planBuilding` (extract + assign) → `solveCorner(i)` for
 //! every corner (the worker posts a progress notice after each) → `finish` (edge sweeps,
-//! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` solve the
-//! building again in one go (deterministic: the same mesh the page shows).
+//! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` /
+//! `exportBuildingIfc` solve the building again in one go (deterministic: the same mesh
+//! the page shows).
 
 use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
 use cornerfold::building::staged::{self, BuildingPlan};
@@ -171,6 +172,15 @@ pub fn export_building_obj(bytes: &[u8], file: &str, config_json: &str) -> Resul
 #[wasm_bindgen(js_name = exportBuildingGlb)]
 pub fn export_building_glb(bytes: &[u8], file: &str, config_json: &str) -> Result<Vec<u8>, JsError> {
     Ok(cornerfold::io::glb::write_glb(&solve_whole(bytes, file, config_json)?.mesh))
+}
+
+/// The building as an IFC4 file (docs/formats.md "IFC4 export"): one
+/// IfcBuildingElementProxy per building edge's detail, per face interior, per corner cap.
+#[wasm_bindgen(js_name = exportBuildingIfc)]
+pub fn export_building_ifc(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
+    let solved = solve_whole(bytes, file, config_json)?;
+    let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, file, &crate::export::ifc_name(file)).map_err(|e| to_js(e.kind(), &e))?;
+    Ok(text)
 }
 
 /// Parse a `cornerfold-building/1` configuration; returns it normalised (JSON).

@@ -52,7 +52,7 @@ function call(core: Core, request: Request): unknown {
     case 'exportBuildingGlb':
       return core.exportBuildingGlb(request.bytes, request.file, request.config);
     case 'exportBuildingIfc':
-      return core.exportBuildingIfc(request.bytes, request.file, '', request.config);
+      return core.exportBuildingIfc(request.bytes, request.file, request.config);
   }
 }
 
