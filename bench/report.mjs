@@ -59,16 +59,7 @@ export function writeReport(r) {
   L.push(`| skeleton extraction, OBJ of ${ex.triangles ?? '?'} triangles (${ex.faces ?? '?'} faces), native (read + extract) | ${ex.error ? ex.error : `${ms(ex.native_read_ms)} + ${ms(ex.native_extract_ms)}`} | — | — |`);
   L.push(`| skeleton extraction in WASM (read + extract) | ${ex.wasm?.error ?? ms(ex.wasm?.median_ms)} | ≤ 0.5 s | ${verdict(ex.wasm?.median_ms, 500)} |`);
   L.push(`| first paint of the default corner (${fp.method ?? fp.error ?? '—'}) | ${ms(fpMedian)} | ≤ 1 s | ${verdict(fpMedian, 1000)} |`);
-  const bs = r.building?.samples ?? [];
-  const bWorker = median(bs.map((x) => x.times?.worker?.total));
-  const bPage = median(bs.map((x) => x.times?.page));
-  const b0 = bs[0];
-  const bWhat = b0
-    ? `${b0.model ?? 'comb-100.obj'}; worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
-    : r.building?.error ?? 'not run';
-  const bWhen = r.building?.date ? `; rerun alone on ${r.building.date}, load ${r.building.load}` : '';
-  L.push(`| building, 100 corners, WASM in Chromium (${bWhat}${bWhen}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`);
-  L.push(`| building, 100 corners, from the page's request to its answer (progress notices, turns between corners) | ${ms(bPage)} | — | — |`);
+  L.push(...wasmBuildingRows(r.building));
   L.push(`| WASM / native per corner | ${ratio(wasmMedian, nativeMedian)} | — | — |`);
   L.push(...buildingRows(r.buildingNative), '');
 
@@ -207,4 +198,21 @@ export function buildingRows(b) {
     return `| building natively, 100 corners, ${what} (${x.corners_solved}/${x.corners} corners solved, ${x.triangles} triangles, ${x.ok ? 'closed, validator ok' : 'not closed'}; median of ${t.runs}) | ${ms(t.median_ms)} | — | — |`;
   };
   return [row('default details', b.defaults), row('with a ground layer', b.groundLayer)];
+}
+
+/** The two rows of the 100-corner building in the browser (`r.building` from
+ *  bench/building.mjs; also patched in alone by `bench.mjs --only-building`). */
+export function wasmBuildingRows(building) {
+  const bs = building?.samples ?? [];
+  const bWorker = median(bs.map((x) => x.times?.worker?.total));
+  const bPage = median(bs.map((x) => x.times?.page));
+  const b0 = bs[0];
+  const what = b0
+    ? `${b0.model ?? 'comb-100.obj'}; worker: plan + ${b0.corners} corners + stitch and validator, median of ${bs.length}; ${b0.solved} corners solved, ${b0.triangles} triangles`
+    : building?.error ?? 'not run';
+  const when = building?.date ? `; measured alone on ${building.date}, load ${building.load}` : '';
+  return [
+    `| building, 100 corners, WASM in Chromium (${what}${when}) | ${ms(bWorker)} | < 1 s | ${verdict(bWorker, 1000)} |`,
+    `| building, 100 corners, from the page's request to its answer (progress notices, turns between corners) | ${ms(bPage)} | — | — |`,
+  ];
 }

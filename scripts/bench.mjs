@@ -14,7 +14,7 @@ import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { spawnSync } from 'node:child_process';
 
-import { BUILDING_HOW, buildingRows, writeReport } from '../bench/report.mjs';
+import { BUILDING_HOW, buildingRows, wasmBuildingRows, writeReport } from '../bench/report.mjs';
 import { ROOT, bin, log, probe, run } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -102,23 +102,28 @@ async function baseline(records) {
   return rows;
 }
 
-/** The building row alone, on top of the last full run (its machine and date stay; the
- *  building's own date is recorded beside it). */
+/** `--only-building`: the 100-corner building in the browser alone, its two rows patched
+ *  into docs/BENCHMARKS.md (the other rows and their machine stay; the rows say when and at
+ *  which load they were measured). */
 async function onlyBuilding() {
-  const file = join(OUT, 'bench.json');
-  if (!existsSync(file)) throw new Error('no target/bench/bench.json: run the whole bench first');
-  const report = JSON.parse(readFileSync(file, 'utf8'));
   const { distDir } = await import('../bench/browser.mjs');
   const { buildWasm } = await import('./build-wasm.mjs');
   const { building100 } = await import('../bench/building.mjs');
   buildWasm();
   run(bin('vite'), ['build', '--config', 'web/vite.config.ts']);
-  report.building = await building100(distDir(ROOT), quick ? 3 : 5);
-  report.building.date = new Date().toISOString();
-  report.building.load = probe('cat', ['/proc/loadavg'])?.split(' ').slice(0, 3).join(' ') ?? 'unknown';
-  writeFileSync(file, JSON.stringify(report, null, 2));
-  writeFileSync(join(ROOT, 'docs', 'BENCHMARKS.md'), writeReport(report));
-  log('wrote the building row into docs/BENCHMARKS.md and target/bench/bench.json');
+  const load = probe('cat', ['/proc/loadavg'])?.split(' ').slice(0, 3).join(' ') ?? 'unknown';
+  const building = await building100(distDir(ROOT), quick ? 3 : 5);
+  building.date = new Date().toISOString();
+  building.load = load;
+  writeFileSync(join(OUT, 'building-wasm.json'), JSON.stringify(building, null, 2));
+  const path = join(ROOT, 'docs', 'BENCHMARKS.md');
+  const mine = (l) => l.startsWith('| building, 100 corners, WASM in Chromium') || l.startsWith("| building, 100 corners, from the page's request");
+  const lines = readFileSync(path, 'utf8').split('\n').filter((l) => !mine(l));
+  let at = lines.findIndex((l) => l.startsWith('| WASM / native per corner'));
+  if (at < 0) at = lines.findIndex((l) => l.startsWith('| first paint')) + 1;
+  lines.splice(at, 0, ...wasmBuildingRows(building));
+  writeFileSync(path, lines.join('\n'));
+  log('patched the WASM building rows into docs/BENCHMARKS.md');
 }
 
 async function main() {
