@@ -64,6 +64,11 @@ export class BuildingView {
   }
 
   requestRender(): void {
+    if (this.throttle && this.store.state !== "solving") {
+      // The solve has answered: draw at the next frame, not when the throttle ends.
+      clearTimeout(this.throttle);
+      this.throttle = null;
+    }
     if (this.frame || this.throttle) return;
     // While corners arrive, at most one frame per 200 ms: drawing is the main thread's
     // biggest cost (software GL in the tests), and the page must stay responsive.
