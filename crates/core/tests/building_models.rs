@@ -48,12 +48,12 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
 
 /// With the default details (plinth, insulated and inner wall corner, parapet or eave,
 /// ridge) the box, the L (its inner corners' reflex floor and roof split by virtual
-/// edges), the hipped-roof house, the hall and the 100-corner street are each one closed
-/// 2-manifold. Their wall faces meet details of different layer thickness (plinth 0.12 m,
+/// edges), the pentagon tower, the hipped-roof house, the hall and the 100-corner street
+/// are each one closed 2-manifold. Their wall faces meet details of different layer thickness (plinth 0.12 m,
 /// wall corner 0.18 m, parapet 0.25 m): the joins' steps make bands and step strips.
 #[test]
-fn box_l_shape_hipped_hall_and_street_are_closed_with_the_default_details() {
-    for name in ["box.obj", "l-shape.obj", "hipped.obj", "hall.obj", "street.obj"] {
+fn every_sample_model_is_closed_with_the_default_details() {
+    for name in ["box.obj", "l-shape.obj", "pentagon.obj", "hipped.obj", "hall.obj", "street.obj"] {
         let (_, s) = solve(name, &[]);
         assert_closed(name, &s);
     }
@@ -61,17 +61,17 @@ fn box_l_shape_hipped_hall_and_street_are_closed_with_the_default_details() {
 
 /// The pentagon tower's façades are 4.70 m long: with the default details every corner
 /// fits (d is what the details need without their free ends, as far as the edges allow:
-/// `corners::corner_d`). Not built yet: ground corner 7, whose corner solution the
-/// validator refuses (two boundary loops: `solution`); nothing else may fail.
+/// `corners::corner_d`), within 0.45 of every edge.
 #[test]
-fn the_pentagon_builds_all_but_the_corners_listed() {
-    let (_, s) = solve("pentagon.obj", &[]);
-    let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
-    assert!(failed.iter().all(|c| [7].contains(c)), "failed {failed:?}");
-    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
-    for m in &s.messages {
-        assert!(failed.iter().any(|c| m.contains(&format!("corner {c}"))) || m.starts_with("edge "), "{m}");
+fn the_pentagon_corners_fit_their_edges() {
+    let (b, s) = solve("pentagon.obj", &[]);
+    for o in &s.corners {
+        let d = o.d.unwrap();
+        for &e in &b.corners[o.corner as usize].edges {
+            assert!(d < 0.45 * b.edges[e as usize].length, "corner {} d {d} edge {e}", o.corner);
+        }
     }
+    assert!(s.verdict.ok);
 }
 
 #[test]

@@ -150,11 +150,30 @@ pub fn solve_corners(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
 
 pub type Failed = (crate::ErrorKind, Option<f64>, String);
 
+/// Smaller d tried, as shares of the chosen d, when the corner solution at the chosen d is
+/// refused by the validator (an `Internal` error): any d between `needed_d` and the
+/// chosen one gives the same detail sections along the edges (translated), so the building
+/// may take another (docs/ALGORITHM.md, "The building", step 3).
+const RETRY_D: [f64; 4] = [0.95, 0.9, 0.85, 0.8];
+
 /// Solve corner `ci` (`corner_config`, then `pipeline::solve_config`).
 pub fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
-    let (corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
-    let solved = crate::solve_config(&corner_config, place).map_err(|e| (e.kind(), Some(d), e.to_string()))?;
-    Ok((SolvedCorner { corner: ci, solved, edges, faces }, d))
+    let (mut corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
+    let first = match crate::solve_config(&corner_config, place) {
+        Ok(solved) => return Ok((SolvedCorner { corner: ci, solved, edges, faces }, d)),
+        Err(e) => e,
+    };
+    if first.kind() == crate::ErrorKind::Internal && config.params.d.is_none() {
+        let resolved = crate::config::resolve_details(&corner_config, place).map_err(|e| (e.kind(), None, e.to_string()))?;
+        let need = needed_d(&resolved, config.params.t);
+        for share in RETRY_D.iter().map(|f| f * d).filter(|&x| x >= need) {
+            corner_config.params.d = Some(share);
+            if let Ok(solved) = crate::solve_config(&corner_config, place) {
+                return Ok((SolvedCorner { corner: ci, solved, edges, faces }, share));
+            }
+        }
+    }
+    Err((first.kind(), Some(d), first.to_string()))
 }
 
 /// The corner configuration of corner `ci` (explicit skeleton, its edges' details and
