@@ -40,11 +40,15 @@ const e2eFiles = () =>
 const steps = [
   { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace'], count: counters.cargo },
   { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
+  // The native CLI, built once here: vitest and the browser tests compare the page's core
+  // with it through `cargo run`, which is then a freshness check, not a build racing a test's
+  // timeout.
+  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli'] },
   { name: 'wasm build', fn: () => buildWasm() },
   { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
-  { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build'], count: counters.vitest },
+  { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
-  { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build'], count: counters.node },
+  { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build', 'cli build'], count: counters.node },
   // Issue 7: every fuzz target for a short bounded time on its committed seeds (cargo fuzz,
   // nightly); `npm run fuzz -- --seconds 600` is the long run (docs/ROBUSTNESS.md).
   { name: 'fuzz (bounded)', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--seconds', '15'] },
