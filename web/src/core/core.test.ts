@@ -8,6 +8,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { Core } from './core.js';
 import { CoreError, parseErrorMessage } from './errors.js';
 import { loadCoreNode } from './load-node.js';
+import { LIBRARY_NAMES } from '../state/defaultConfig.js';
 
 const ROOT = fileURLToPath(new URL('../../..', import.meta.url));
 
@@ -160,6 +161,10 @@ describe('details', () => {
       .filter((f) => f.endsWith('.detail.json'))
       .map((f) => f.slice(0, -'.detail.json'.length));
     expect([...core.libraryNames()].sort()).toEqual(files.sort());
+  });
+
+  it("the page's fallback list (used when the core's list cannot be read) names the same details", () => {
+    expect([...LIBRARY_NAMES].sort()).toEqual([...core.libraryNames()].sort());
   });
 
   it('reads a library file as its library entry, and writes it back', () => {
