@@ -148,3 +148,23 @@ fn the_l_shape_builds_all_but_its_inner_corners() {
     }
     assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
 }
+
+/// The defect variants of the sample models (scripts/gen-models.mjs): one object per
+/// polygon, duplicated and flipped faces, T-junctions give the same closed building.
+/// Not built yet, named: the -noise and -cracks variants (each corner's skeleton is fitted
+/// on its own, so the two corners of an edge differ by the noise and their strips are up
+/// to 7·10⁻⁵ m off planar: "not planar … not built"), and pentagon-tjunctions (degenerate
+/// triangles in its face polygons).
+#[test]
+fn the_defect_variants_with_clean_geometry_are_closed() {
+    for base in ["box", "l-shape", "pentagon", "hipped", "hall"] {
+        for variant in ["split", "duplicates", "flipped", "tjunctions"] {
+            let name = format!("{base}-{variant}.obj");
+            if name == "pentagon-tjunctions.obj" {
+                continue;
+            }
+            let (_, s) = solve(&name, &[]);
+            assert_closed(&name, &s);
+        }
+    }
+}
