@@ -45,6 +45,9 @@ fn an_edge_too_short_names_the_edge_and_the_lengths() {
         assert!(m.contains(&format!("corner {}", o.corner)) && m.contains("too short") && m.contains("needs d ≥ 0.5757 m") && m.contains("reach 0.2000 m beyond d"), "{m}");
         let e = m.split("edge ").nth(1).and_then(|r| r.split(' ').next()).and_then(|k| k.parse::<usize>().ok()).unwrap();
         assert!(m.contains(&format!("length {:.4} m", b.edges[e].length)), "{m}");
+        // the edge's ends as a person reads them, not as Rust prints an array of options
+        let [Some(c0), Some(c1)] = b.edges[e].corners else { panic!("a box edge has two corners") };
+        assert!(m.contains(&format!("(corners {c0} and {c1})")) && !m.contains("Some("), "{m}");
     }
     assert!(!s.verdict.ok);
     assert_eq!(s.mesh.triangles.len(), 0);

@@ -119,9 +119,9 @@ fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges:
         let room = share * length - reach;
         if room < need {
             return Err(format!(
-                "edge {e} (corners {:?}) is too short for its corners' details: {what} {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
+                "edge {e} ({}) is too short for its corners' details: {what} {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
                  which must stay within {share} × {length:.4} m = {:.4} m (the corner's share of the edge)",
-                edge.corners,
+                edge.ends_label(),
                 share * length
             ));
         }

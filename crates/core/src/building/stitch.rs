@@ -297,7 +297,7 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let at = |corner: u32| corners.iter().position(|c| c.corner == corner);
     for (ei, e) in b.edges.iter().enumerate() {
         if let Err(m) = super::sweep::edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
-            messages.push(format!("edge {ei} (corners {:?}): {m}", e.corners));
+            messages.push(format!("edge {ei} ({}): {m}", e.ends_label()));
         }
     }
     for fi in 0..b.faces.len() {

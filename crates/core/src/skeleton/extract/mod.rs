@@ -112,6 +112,18 @@ pub struct BuildingEdge {
     pub pieces: Vec<EdgePiece>,
 }
 
+impl BuildingEdge {
+    /// How a message names the edge's ends for a person: "corners 2 and 7", "corner 2 and
+    /// an open end", "no corner at either end".
+    pub fn ends_label(&self) -> String {
+        match self.corners {
+            [Some(a), Some(b)] => format!("corners {a} and {b}"),
+            [Some(a), None] | [None, Some(a)] => format!("corner {a} and an open end"),
+            [None, None] => "no corner at either end".to_string(),
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EdgePiece {
     pub pivot: DVec3,
