@@ -9,26 +9,14 @@ import { spawnSync } from 'node:child_process';
 import { existsSync, mkdirSync, mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
-import { after, before, test } from 'node:test';
-import { ARTIFACTS, ROOT, canvasStats, collectErrors, ensureBuilt, launchBrowser, screenshot, serveStatic } from './harness.mjs';
+import { test } from 'node:test';
+import { ARTIFACTS, ROOT, canvasStats, collectErrors, screenshot, useApp } from './harness.mjs';
 import { dropFiles, openApp } from './app_helpers.mjs';
 import { combObj } from './building_models.mjs';
 
 const SAMPLES = ['box', 'l-shape', 'pentagon', 'hipped', 'hall'];
 
-let server;
-let browser;
-
-before(async () => {
-  ensureBuilt();
-  server = await serveStatic();
-  browser = await launchBrowser();
-});
-
-after(async () => {
-  await browser?.close();
-  await server?.close();
-});
+const app = useApp();
 
 const b = {
   state: (page) => page.evaluate(() => window.cornerfold.building.state()),
@@ -71,9 +59,9 @@ async function clickAt(page, selector, point) {
 
 for (const name of SAMPLES) {
   test(`sample ${name}: the building view shows its mesh and names every corner it could not solve`, async () => {
-    const page = await browser.context.newPage();
+    const page = await app.browser.context.newPage();
     const errors = collectErrors(page);
-    await openApp(page, server.url);
+    await openApp(page, app.server.url);
     const state = await openSample(page, name);
     assert.equal(await page.evaluate(() => window.cornerfold.building.mode()), 'building');
     assert.equal(state, 'solved', `the building solve did not answer with a building: ${await page.locator('#building-status').textContent()}`);
@@ -108,15 +96,21 @@ for (const name of SAMPLES) {
     }
     const v = await page.evaluate(() => window.cornerfold.building.verdict());
     console.log(`# ${name}: ${corners.length} corners, ${failed.length} failed, ${notBuilt.length} not built, ${triangles} triangles, closed ${v.closed_manifold}, χ ${v.euler_characteristic}; ${shot}`);
+    // Issue 10's bar: every sample closes into one 2-manifold the validator accepts (χ = 2
+    // per part), every corner solved and nothing left unbuilt.
+    assert.deepEqual(failed.map((c) => c.corner), [], `${name}: corners not solved`);
+    assert.deepEqual(notBuilt, [], `${name}: not built`);
+    assert.equal(v.closed_manifold, true, `${name}: not closed: ${JSON.stringify(v.failures)}`);
+    assert.equal(v.ok, true, `${name}: the validator refuses the building: ${JSON.stringify(v.failures)}`);
     assert.deepEqual(errors, []);
     await page.close();
   });
 }
 
 test('a corner marker opens that corner in the corner view', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await openSample(page, 'box');
   const corners = await b.corners(page);
   const solved = corners.find((c) => c.solved);
@@ -141,9 +135,9 @@ test('a corner marker opens that corner in the corner view', async () => {
 });
 
 test('clicking an edge and picking a detail re-solves; the override is in the configuration the CLI reads', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await openSample(page, 'box');
   const before = await b.hash(page);
   // Edge 0 by clicking it in the view.
@@ -174,9 +168,9 @@ test('clicking an edge and picking a detail re-solves; the override is in the co
 });
 
 test('share link and exports of the building', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   await openSample(page, 'hipped');
   const hash = await b.hash(page);
   const triangles = await b.triangles(page);
@@ -193,14 +187,14 @@ test('share link and exports of the building', async () => {
   // The link opens the same building in a fresh page.
   const link = await page.evaluate(() => window.cornerfold.building.link());
   assert.match(link, /#b=[A-Za-z0-9_-]+$/);
-  const other = await browser.context.newPage();
+  const other = await app.browser.context.newPage();
   const otherErrors = collectErrors(other);
   await other.goto(link);
   await other.locator('#core-version[data-state="ready"]').waitFor({ timeout: 20_000 });
   await buildingSettled(other);
   assert.equal(await b.hash(other), hash);
   // A damaged link says so and the page still works.
-  const damaged = await browser.context.newPage();
+  const damaged = await app.browser.context.newPage();
   const damagedErrors = collectErrors(damaged);
   await damaged.goto(link.slice(0, link.length - 40));
   await damaged.locator('#messages .message.error').first().waitFor({ timeout: 20_000 });
@@ -210,9 +204,9 @@ test('share link and exports of the building', async () => {
 });
 
 test('an edge too short for its details and a model without corners: clear messages, the rest still shown', async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   // Teeth 3 m wide: their edges cannot carry two corners' details (d ≤ 0.45 × 3 m).
   await dropFiles(page, { 'short-teeth.obj': combObj(2, 6, { width: 3, gap: 8, depth: 10, reach: 3 }) });
   await page.waitForFunction(() => window.cornerfold.building.mode() === 'building');
@@ -246,9 +240,9 @@ const LARGE = [
 ];
 
 for (const large of LARGE) test(`a 100-corner building (${large.file}) solves with the progress bar advancing and the page responsive`, async () => {
-  const page = await browser.context.newPage();
+  const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openApp(page, server.url);
+  await openApp(page, app.server.url);
   // A user at the building view (its shaders compiled on a first, small building) drops a
   // large one.
   await openSample(page, 'box');
