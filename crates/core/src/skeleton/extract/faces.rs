@@ -31,6 +31,7 @@ pub fn faces(nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_ang
         .map(|reg| BuildingFace {
             normal: normal[reg],
             area: area[reg],
+            offset: 0.0, // set by `planes::face_offsets`
             planar: planar[reg],
             corners: corner_loop(&boundary[reg], corner_of),
         })

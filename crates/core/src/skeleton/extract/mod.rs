@@ -18,6 +18,7 @@ mod faces;
 pub mod fit;
 mod neighbours;
 pub mod pca;
+mod planes;
 mod weld;
 
 use glam::DVec3;
@@ -93,6 +94,10 @@ pub struct BuildingCorner {
     /// False when the mesh round the corner is open or non-manifold and the cyclic order
     /// came from the directions round the mean outward normal instead of the face fan.
     pub ordered_by_fan: bool,
+    /// True when `skeleton` (point and directions) was made to agree with its faces'
+    /// shared planes (`planes`: a noisy model's idealised building); the pyramid fit is
+    /// then reported but its directions are not used.
+    pub from_face_planes: bool,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -138,6 +143,9 @@ pub struct BuildingFace {
     /// Area-weighted outward normal.
     pub normal: DVec3,
     pub area: f64,
+    /// The face's plane is `normal · x = offset` (area-weighted least squares over its
+    /// triangles; meaningful when `planar`).
+    pub offset: f64,
     /// True when every triangle is within the sharp angle's tenth of the mean normal.
     pub planar: bool,
     /// Its corners in boundary order (counter-clockwise seen from outside), when the face
@@ -281,9 +289,18 @@ fn assemble(
                 faces: c.faces.clone(),
                 fit,
                 ordered_by_fan: c.fan_ordered,
+                from_face_planes: false,
             }
         })
-        .collect();
-    let faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
-    BuildingSkeleton { tolerance, size, corners, edges: edges.into_iter().map(|e| e.0).collect(), faces, repair: mesh.stats.clone() }
+        .collect::<Vec<_>>();
+    let mut faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
+    let mut offsets = planes::face_offsets(mesh, nb, &faces);
+    planes::concurrent_offsets(&corners, &faces, &mut offsets, size);
+    for (f, d) in faces.iter_mut().zip(&offsets) {
+        f.offset = *d;
+    }
+    let mut corners = corners;
+    let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
+    planes::idealise(&mut corners, &mut edges, &faces, &offsets, tolerance, size);
+    BuildingSkeleton { tolerance, size, corners, edges, faces, repair: mesh.stats.clone() }
 }
