@@ -294,13 +294,9 @@ fn assemble(
         })
         .collect::<Vec<_>>();
     let mut faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
-    let mut offsets = planes::face_offsets(mesh, nb, &faces);
-    planes::concurrent_offsets(&corners, &faces, &mut offsets, size);
-    for (f, d) in faces.iter_mut().zip(&offsets) {
-        f.offset = *d;
-    }
+    let fitted = planes::idealised_planes(mesh, nb, &corners, &faces);
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
-    planes::idealise(&mut corners, &mut edges, &faces, &offsets, tolerance, size);
+    planes::idealise(&mut corners, &mut edges, &mut faces, &fitted, tolerance, size);
     BuildingSkeleton { tolerance, size, corners, edges, faces, repair: mesh.stats.clone() }
 }

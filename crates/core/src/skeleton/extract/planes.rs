@@ -21,72 +21,114 @@ pub const EXACT_RELATIVE: f64 = 1e-9;
 /// Smallest sine of the angle between two face planes that still defines their line.
 const MIN_SINE: f64 = 1e-3;
 
-/// The offset `d` of each face's plane `n·x = d` (n the face's area-weighted normal):
-/// the area-weighted least-squares offset over the face's triangles (the mean of n·x over
-/// the face's area, i.e. over the triangles' centroids weighted by area).
-pub fn face_offsets(mesh: &Welded, nb: &Neighbours, faces: &[BuildingFace]) -> Vec<f64> {
-    let mut sum = vec![0.0; faces.len()];
-    let mut area = vec![0.0; faces.len()];
-    for (t, &reg) in nb.region_of.iter().enumerate() {
-        let r = reg as usize;
-        let centroid = mesh.triangles[t].iter().map(|&v| mesh.positions[v as usize]).sum::<DVec3>() / 3.0;
-        sum[r] += nb.areas[t] * faces[r].normal.dot(centroid);
-        area[r] += nb.areas[t];
-    }
-    sum.iter().zip(&area).map(|(s, a)| if *a > 0.0 { s / a } else { 0.0 }).collect()
+/// Area-weighted moments of a face's triangles (each vertex carrying a third of its
+/// triangle's area): total weight, first and second moments.
+#[derive(Clone, Copy, Default)]
+struct Moments {
+    w: f64,
+    s: DVec3,
+    ss: DMat3,
 }
 
-/// Where four or more planar faces meet at a corner, their fitted planes (noisy) do not
-/// pass through one point. The idealised building's do: the offsets are moved, as little
-/// as possible in the area-weighted sense, into the set where every corner's planes meet
-/// — alternating projections (each corner's offsets onto the range of its normals,
-/// `d ← N (NᵀWN)⁻¹ NᵀW d`), which converge to the nearest offsets meeting every corner.
-/// Normals (and so edge directions) stay as fitted.
-pub fn concurrent_offsets(corners: &[BuildingCorner], faces: &[BuildingFace], offsets: &mut [f64], size: f64) {
-    let sets: Vec<Vec<usize>> = corners
+impl Moments {
+    fn add(&mut self, p: DVec3, w: f64) {
+        self.w += w;
+        self.s += p * w;
+        self.ss += super::pca::outer(p, p) * w;
+    }
+    fn scaled(self, k: f64) -> Moments {
+        Moments { w: self.w * k, s: self.s * k, ss: self.ss * k }
+    }
+    /// The least-squares plane (n, d) of the weighted points, n on the side of `towards`.
+    fn plane(self, towards: DVec3) -> Option<(DVec3, f64)> {
+        if self.w <= 0.0 {
+            return None;
+        }
+        let c = self.s / self.w;
+        let cov = self.ss - super::pca::outer(c, c) * self.w;
+        let (_, v) = super::pca::symmetric_eigen(cov);
+        let n = v.col(2).normalize_or_zero();
+        let n = if n.dot(towards) < 0.0 { -n } else { n };
+        (n != DVec3::ZERO).then(|| (n, n.dot(c)))
+    }
+}
+
+/// The planes of the idealised building, one per face (`(normal, offset)`, `n·x = d`).
+/// A face's plane alone is the area-weighted least-squares plane of its triangles. But
+/// where four or more faces meet at a corner, noisy planes do not pass through one point
+/// (and with fitted normals kept, offsets alone cannot make them: the pentagon tower's
+/// constraints leave only a point). So planes and corner points are fitted together:
+/// alternately each face's plane is fitted to its triangles and its corners' points
+/// (weight μ relative to the face's own area), and each corner's point is put at the
+/// least-squares point of its faces' planes; μ grows from 10⁻² to 10¹² so the planes end
+/// passing through their corners (the corners of three faces meet them anyway). Curved
+/// faces (`planar: false`) keep their mean normal and take no part.
+pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorner], faces: &[BuildingFace]) -> Vec<(DVec3, f64)> {
+    let mut data = vec![Moments::default(); faces.len()];
+    for (t, &reg) in nb.region_of.iter().enumerate() {
+        for &v in &mesh.triangles[t] {
+            data[reg as usize].add(mesh.positions[v as usize], nb.areas[t] / 3.0);
+        }
+    }
+    let mut planes: Vec<(DVec3, f64)> =
+        faces.iter().zip(&data).map(|(f, m)| if f.planar { m.plane(f.normal).unwrap_or((f.normal, 0.0)) } else { (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE))) }).collect();
+    // Corners whose faces are all known and planar, with their (deduplicated) faces.
+    let members: Vec<(usize, Vec<usize>)> = corners
         .iter()
-        .filter_map(|c| {
-            let f: Option<Vec<usize>> = c.faces.iter().map(|f| f.map(|f| f as usize)).collect();
-            let mut f = f?;
+        .enumerate()
+        .filter_map(|(i, c)| {
+            let mut f: Vec<usize> = c.faces.iter().map(|f| f.map(|f| f as usize)).collect::<Option<_>>()?;
             f.sort_unstable();
             f.dedup();
-            (f.len() > 3 && f.iter().all(|&k| faces.get(k).is_some_and(|x| x.planar))).then_some(f)
+            (f.len() >= 3 && f.iter().all(|&k| faces.get(k).is_some_and(|x| x.planar))).then_some((i, f))
         })
         .collect();
-    if sets.is_empty() {
-        return;
+    if !members.iter().any(|(_, f)| f.len() > 3) {
+        return planes; // three planes always meet: nothing to reconcile
     }
-    let total: f64 = faces.iter().map(|f| f.area).sum::<f64>().max(f64::MIN_POSITIVE);
-    let weight = |k: usize| (faces[k].area / total).max(1e-12);
-    for _ in 0..10_000 {
-        let mut moved: f64 = 0.0;
-        for set in &sets {
-            let (mut m, mut r) = (DMat3::ZERO, DVec3::ZERO);
-            for &k in set {
-                let n = faces[k].normal;
-                m += super::pca::outer(n, n) * weight(k);
-                r += n * (weight(k) * offsets[k]);
+    let mut points: Vec<DVec3> = members.iter().map(|(i, _)| corners[*i].skeleton.top).collect();
+    let normalised: Vec<Moments> = data.iter().map(|m| m.scaled(1.0 / m.w.max(f64::MIN_POSITIVE))).collect();
+    let mut mu = 1e-2;
+    while mu <= 1e12 {
+        for _ in 0..30 {
+            let mut fit = normalised.clone();
+            for ((_, fs), p) in members.iter().zip(&points) {
+                for &f in fs {
+                    fit[f].add(*p, mu);
+                }
             }
-            if m.determinant().abs() < 1e-18 {
-                continue;
+            for (f, face) in faces.iter().enumerate() {
+                if face.planar {
+                    if let Some(pl) = fit[f].plane(planes[f].0) {
+                        planes[f] = pl;
+                    }
+                }
             }
-            let x = m.inverse() * r;
-            for &k in set {
-                let d = faces[k].normal.dot(x);
-                moved = moved.max((d - offsets[k]).abs());
-                offsets[k] = d;
+            for ((_, fs), p) in members.iter().zip(points.iter_mut()) {
+                if let Some(x) = meet(fs.iter().map(|&f| planes[f])) {
+                    *p = x;
+                }
             }
         }
-        if moved <= 1e-13 * size {
-            break;
-        }
+        mu *= 100.0;
     }
+    planes
+}
+
+/// Least-squares point of planes: (Σ n nᵀ) x = Σ n d.
+fn meet(planes: impl Iterator<Item = (DVec3, f64)>) -> Option<DVec3> {
+    let (mut m, mut r) = (DMat3::ZERO, DVec3::ZERO);
+    for (n, d) in planes {
+        m += super::pca::outer(n, n);
+        r += n * d;
+    }
+    (m.determinant().abs() >= MIN_SINE * MIN_SINE).then(|| m.inverse() * r).filter(|x| x.is_finite())
 }
 
 /// A corner's geometry from its faces' planes: (top, edge directions), or `None` when a
 /// face is unknown or curved, two neighbouring planes are near parallel, or the point
 /// lands farther than `reach` from the measured one.
-fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], offsets: &[f64], reach: f64) -> Option<(DVec3, Vec<DVec3>)> {
+fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], fitted: &[(DVec3, f64)], reach: f64) -> Option<(DVec3, Vec<DVec3>)> {
     let n = c.skeleton.edges.len();
     if c.faces.len() != n || n < 3 {
         return None;
@@ -95,10 +137,10 @@ fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], offsets: &[f64
     for f in &c.faces {
         let f = (*f)? as usize;
         let face = faces.get(f)?;
-        if !face.planar || face.normal == DVec3::ZERO {
+        if !face.planar || fitted[f].0 == DVec3::ZERO {
             return None;
         }
-        planes.push((face.normal, offsets[f]));
+        planes.push(fitted[f]);
     }
     // Edge i lies between faces i − 1 and i.
     let mut dirs = Vec::with_capacity(n);
@@ -111,30 +153,32 @@ fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], offsets: &[f64
         let line = line.normalize();
         dirs.push(if line.dot(c.skeleton.edges[i]) >= 0.0 { line } else { -line });
     }
-    // Least-squares point of the planes: (Σ n nᵀ) x = Σ n d.
-    let (mut m, mut r) = (DMat3::ZERO, DVec3::ZERO);
-    for (nrm, d) in &planes {
-        m += super::pca::outer(*nrm, *nrm);
-        r += *nrm * *d;
-    }
-    if m.determinant().abs() < MIN_SINE * MIN_SINE {
-        return None;
-    }
-    let top = m.inverse() * r;
-    (top.is_finite() && top.distance(c.skeleton.top) <= reach).then_some((top, dirs))
+    // The planes meet in one point (to rounding) when `idealised_planes` reconciled them.
+    let top = meet(planes.iter().copied())?;
+    let off = planes.iter().map(|(n, d)| (n.dot(top) - d).abs()).fold(0.0, f64::max);
+    (off <= 1e-9 * reach.max(1.0) && top.distance(c.skeleton.top) <= reach).then_some((top, dirs))
 }
 
-/// Make corners and straight edges agree with the faces' shared planes (module doc).
-/// Returns the number of corners changed.
-pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], faces: &[BuildingFace], offsets: &[f64], tolerance: f64, size: f64) -> usize {
-    let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners.iter().map(|c| corner_from_planes(c, faces, offsets, 10.0 * tolerance)).collect();
+/// Make corners, straight edges and planar faces agree with the idealised planes
+/// (module doc); a model that already agrees keeps its measured geometry. Returns the
+/// number of corners changed.
+pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], faces: &mut [BuildingFace], fitted: &[(DVec3, f64)], tolerance: f64, size: f64) -> usize {
+    let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners.iter().map(|c| corner_from_planes(c, faces, fitted, 10.0 * tolerance)).collect();
     let exact = EXACT_RELATIVE * size;
     let deviates = corners.iter().zip(&ideal).any(|(c, i)| match i {
         Some((top, dirs)) => top.distance(c.skeleton.top) > exact || dirs.iter().zip(&c.skeleton.edges).any(|(d, e)| d.distance(*e) > EXACT_RELATIVE),
         None => false,
     });
+    for (f, p) in faces.iter_mut().zip(fitted) {
+        f.offset = if deviates && f.planar { p.1 } else { f.normal.dot(p.0) * p.1 };
+    }
     if !deviates {
         return 0;
+    }
+    for (f, p) in faces.iter_mut().zip(fitted) {
+        if f.planar {
+            f.normal = p.0;
+        }
     }
     let mut changed = 0;
     for (c, i) in corners.iter_mut().zip(ideal) {
@@ -165,10 +209,9 @@ pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], face
         let p = &mut e.pieces[0];
         let axis = if line.dot(p.axis) >= 0.0 { line } else { -line };
         // The pivot moves onto the planes' line: the point of both planes nearest to it.
-        let (da, db) = (offsets[e.faces[0] as usize], offsets[e.faces[1] as usize]);
         let m = DMat3::from_cols(fa.normal, fb.normal, axis).transpose();
-        if let Some(pivot) = (m.determinant().abs() > MIN_SINE).then(|| m.inverse() * DVec3::new(da, db, axis.dot(p.pivot))) {
-            p.pivot = pivot;
+        if m.determinant().abs() > MIN_SINE {
+            p.pivot = m.inverse() * DVec3::new(fa.offset, fb.offset, axis.dot(p.pivot));
         }
         p.axis = axis;
     }
