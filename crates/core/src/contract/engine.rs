@@ -57,23 +57,9 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
     let last = faces.clone();
     let index = steps.len() as u32;
     let face0 = last.first().cloned().ok_or_else(|| ContractError::Internal("no faces".into()))?;
-    steps.push(Step {
-        index,
-        face: 0,
-        procedure: Procedure::Cap,
-        chosen: Vec::new(),
-        reason: format!("every face has reached its contraction limits: cap the corner ({:?} style, Fig. 9.28)", params.cap),
-        score: 0.0,
-        contraction_length: 0.0,
-        limit: None,
-        delta_a: 0.0,
-        delta_h: 0.0,
-        s_before: face0.s,
-        s_after: face0.s,
-        pieces: Vec::new(),
-        after: face0,
-        allowances: Vec::new(),
-    });
+    let reason = format!("every face has reached its contraction limits: cap the corner ({:?} style, Fig. 9.28)", params.cap);
+    let s = face0.s;
+    steps.push(Step { index, ..Step::still(0, Procedure::Cap, Vec::new(), reason, s, face0) });
     Ok(StepLog { initial: collections.to_vec(), steps, last })
 }
 
@@ -143,23 +129,9 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
             message,
         })?;
         after = closed_hole;
-        steps.push(Step {
-            index: steps.len() as u32,
-            face: plan.face,
-            procedure: Procedure::HoleClosing,
-            chosen: vec![nid],
-            reason: format!("hole closing: the contraction chord of feature {nid} becomes generated feature {g_id} (score 0)"),
-            score: 0.0,
-            contraction_length: 0.0,
-            limit: None,
-            delta_a: 0.0,
-            delta_h: 0.0,
-            s_before: s_after,
-            s_after,
-            pieces: vec![piece],
-            after: after.clone(),
-            allowances: Vec::new(),
-            });
+        let reason = format!("hole closing: the contraction chord of feature {nid} becomes generated feature {g_id} (score 0)");
+        let still = Step::still(plan.face, Procedure::HoleClosing, vec![nid], reason, s_after, after.clone());
+        steps.push(Step { index: steps.len() as u32, pieces: vec![piece], ..still });
     }
     if let Some((j, sid, kind)) = plan.chord {
         let g_id = *next_id;
@@ -172,23 +144,9 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         let (replaced, piece) = chord_replace(&after, frame, j, sid, g_id, pk)
             .map_err(|message| ContractError::Unsolvable { face: plan.face, feature: Some(sid), rule: rule.into(), message })?;
         after = replaced;
-        steps.push(Step {
-            index: steps.len() as u32,
-            face: plan.face,
-            procedure,
-            chosen: vec![sid],
-            reason: format!("{rule}: the potential vector at T becomes generated feature {g_id} (score 0), ending on feature {sid}"),
-            score: 0.0,
-            contraction_length: 0.0,
-            limit: None,
-            delta_a: 0.0,
-            delta_h: 0.0,
-            s_before: s_after,
-            s_after,
-            pieces: vec![piece],
-            after: after.clone(),
-            allowances: Vec::new(),
-        });
+        let reason = format!("{rule}: the potential vector at T becomes generated feature {g_id} (score 0), ending on feature {sid}");
+        let still = Step::still(plan.face, procedure, vec![sid], reason, s_after, after.clone());
+        steps.push(Step { index: steps.len() as u32, pieces: vec![piece], ..still });
     }
     let mut merged = Vec::new();
     loop {
@@ -215,23 +173,9 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         }
     }
     if !merged.is_empty() {
-        steps.push(Step {
-            index: steps.len() as u32,
-            face: plan.face,
-            procedure: Procedure::Merge,
-            chosen: merged.clone(),
-            reason: format!("neighbours became collinear or antiparallel and overlapping: removed {merged:?}"),
-            score: 0.0,
-            contraction_length: 0.0,
-            limit: None,
-            delta_a: 0.0,
-            delta_h: 0.0,
-            s_before: s_after,
-            s_after,
-            pieces: Vec::new(),
-            after: after.clone(),
-            allowances: Vec::new(),
-            });
+        let reason = format!("neighbours became collinear or antiparallel and overlapping: removed {merged:?}");
+        let still = Step::still(plan.face, Procedure::Merge, merged.clone(), reason, s_after, after.clone());
+        steps.push(Step { index: steps.len() as u32, ..still });
     }
     faces[i] = after;
     Ok(())

@@ -96,6 +96,30 @@ pub struct Step {
     pub allowances: Vec<String>,
 }
 
+impl Step {
+    /// A step that moves no section (δa = δh = 0, s unchanged): hole closing, chord
+    /// replacement, merge and cap. Its index and pieces are set by the caller.
+    fn still(face: u32, procedure: Procedure, chosen: Vec<u32>, reason: String, s: f64, after: FeatureCollection) -> Step {
+        Step {
+            index: 0,
+            face,
+            procedure,
+            chosen,
+            reason,
+            score: 0.0,
+            contraction_length: 0.0,
+            limit: None,
+            delta_a: 0.0,
+            delta_h: 0.0,
+            s_before: s,
+            s_after: s,
+            pieces: Vec::new(),
+            after,
+            allowances: Vec::new(),
+        }
+    }
+}
+
 /// The whole step log: the collections before the first step and every step.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct StepLog {
