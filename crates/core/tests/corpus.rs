@@ -2,12 +2,10 @@
 //! `tests/cases/` is solved, validated and checked against its expectation and its golden
 //! entry — the same `corpus::run_case` that `cornerfold corpus` and the browser run.
 //!
-//! Ratchet while the method is being completed: a case that fails today is listed, with
+//! Ratchet while the method was being completed: a case that failed was listed, with
 //! its reason, in `tests/cases/known-failures.txt` (written by `cornerfold corpus
-//! tests/cases --update-golden`, reviewed like the golden diff). Any failure of a case
-//! that is not listed fails this test; a listed case that passes is reported so the list
-//! shrinks. `cornerfold corpus tests/cases` is the strict form: every listed case counts
-//! as failed there.
+//! tests/cases --update-golden`, reviewed like the golden diff). Since every case passes,
+//! the list must be empty and any failing case fails this test.
 
 use std::path::{Path, PathBuf};
 
@@ -55,6 +53,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     assert!(cases.len() >= 170, "the corpus has {} cases, the issue asks for 170 or more", cases.len());
     let golden = golden(&root);
     let known = known_failures(&root);
+    // Issue 6 asks for 0 failed: the ratchet that carried the method's gaps is empty now and
+    // must stay so (a case that regresses fails here, listed or not).
+    assert!(known.is_empty(), "tests/cases/known-failures.txt lists {} cases: {known:?}", known.len());
     let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
     for path in &cases {
         let case = path.strip_prefix(&root).unwrap_or(path).to_string_lossy().replace('\\', "/");
