@@ -16,6 +16,7 @@ mod faces;
 pub mod staged;
 pub mod stitch;
 mod sweep;
+mod weld;
 
 pub use assign::{default_assignment, uniform_assignment};
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};

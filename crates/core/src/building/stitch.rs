@@ -305,6 +305,7 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
             messages.push(format!("face {fi}: {m}"));
         }
     }
+    super::weld::weld(&mut builder.mesh, tol);
     Stitched { mesh: builder.mesh, roles: builder.roles, messages }
 }
 
