@@ -294,7 +294,7 @@ fn assemble(
         })
         .collect::<Vec<_>>();
     let mut faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
-    let fitted = planes::idealised_planes(mesh, nb, &corners, &faces);
+    let fitted = planes::idealised_planes(mesh, nb, &corners, &faces, options.snap_angle_deg.to_radians());
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
     planes::idealise(&mut corners, &mut edges, &mut faces, &fitted, tolerance, size);

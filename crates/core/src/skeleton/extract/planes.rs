@@ -10,6 +10,7 @@
 //! A model whose measured corners already agree with the planes (to `EXACT_RELATIVE` ×
 //! its size) keeps its measured geometry bit for bit: exact input is not rounded anew.
 
+use crate::geom::DetMath;
 use glam::{DMat3, DVec3};
 
 use super::neighbours::Neighbours;
@@ -20,6 +21,27 @@ use super::{BuildingCorner, BuildingEdge, BuildingFace};
 pub const EXACT_RELATIVE: f64 = 1e-9;
 /// Smallest sine of the angle between two face planes that still defines their line.
 const MIN_SINE: f64 = 1e-3;
+
+/// Faces within the snap angle of level (floors, flat roofs) or plumb (walls) are kept so:
+/// the idealised building's walls are vertical (as §9.1's pyramid fit picks the cube
+/// corner for a corner within its snap angle of one).
+#[derive(Clone, Copy, PartialEq)]
+enum Snap {
+    Level,
+    Plumb,
+    Free,
+}
+
+fn snap_of(n: DVec3, snap_angle: f64) -> Snap {
+    let s = snap_angle.sin();
+    if n.z.abs() >= (1.0 - s * s).sqrt() {
+        Snap::Level
+    } else if n.z.abs() <= s {
+        Snap::Plumb
+    } else {
+        Snap::Free
+    }
+}
 
 /// Area-weighted moments of a face's triangles (each vertex carrying a third of its
 /// triangle's area): total weight, first and second moments.
@@ -39,15 +61,28 @@ impl Moments {
     fn scaled(self, k: f64) -> Moments {
         Moments { w: self.w * k, s: self.s * k, ss: self.ss * k }
     }
-    /// The least-squares plane (n, d) of the weighted points, n on the side of `towards`.
-    fn plane(self, towards: DVec3) -> Option<(DVec3, f64)> {
+    /// The least-squares plane (n, d) of the weighted points, n on the side of `towards`;
+    /// a `Level` face keeps n = ±z, a `Plumb` face keeps n horizontal.
+    fn plane(self, towards: DVec3, snap: Snap) -> Option<(DVec3, f64)> {
         if self.w <= 0.0 {
             return None;
         }
         let c = self.s / self.w;
         let cov = self.ss - super::pca::outer(c, c) * self.w;
-        let (_, v) = super::pca::symmetric_eigen(cov);
-        let n = v.col(2).normalize_or_zero();
+        let n = match snap {
+            Snap::Level => DVec3::Z,
+            Snap::Plumb => {
+                // Smallest eigenvector of the covariance's horizontal 2×2 block: the largest
+                // lies at θ = ½·atan2(2b, a − c), the smallest normal to it.
+                let (a, b, c2) = (cov.x_axis.x, cov.x_axis.y, cov.y_axis.y);
+                let (sin, cos) = (0.5 * (2.0 * b).datan2(a - c2)).dsin_cos();
+                DVec3::new(-sin, cos, 0.0)
+            }
+            Snap::Free => {
+                let (_, v) = super::pca::symmetric_eigen(cov);
+                v.col(2).normalize_or_zero()
+            }
+        };
         let n = if n.dot(towards) < 0.0 { -n } else { n };
         (n != DVec3::ZERO).then(|| (n, n.dot(c)))
     }
@@ -63,7 +98,8 @@ impl Moments {
 /// least-squares point of its faces' planes; μ grows from 10⁻² to 10¹² so the planes end
 /// passing through their corners (the corners of three faces meet them anyway). Curved
 /// faces (`planar: false`) keep their mean normal and take no part.
-pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorner], faces: &[BuildingFace]) -> Vec<(DVec3, f64)> {
+pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorner], faces: &[BuildingFace], snap_angle: f64) -> Vec<(DVec3, f64)> {
+    let snaps: Vec<Snap> = faces.iter().map(|f| snap_of(f.normal, snap_angle)).collect();
     let mut data = vec![Moments::default(); faces.len()];
     for (t, &reg) in nb.region_of.iter().enumerate() {
         for &v in &mesh.triangles[t] {
@@ -71,7 +107,7 @@ pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorne
         }
     }
     let mut planes: Vec<(DVec3, f64)> =
-        faces.iter().zip(&data).map(|(f, m)| if f.planar { m.plane(f.normal).unwrap_or((f.normal, 0.0)) } else { (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE))) }).collect();
+        faces.iter().zip(&data).zip(&snaps).map(|((f, m), &snap)| if f.planar { m.plane(f.normal, snap).unwrap_or((f.normal, 0.0)) } else { (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE))) }).collect();
     // Corners whose faces are all known and planar, with their (deduplicated) faces.
     let members: Vec<(usize, Vec<usize>)> = corners
         .iter()
@@ -99,7 +135,7 @@ pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorne
             }
             for (f, face) in faces.iter().enumerate() {
                 if face.planar {
-                    if let Some(pl) = fit[f].plane(planes[f].0) {
+                    if let Some(pl) = fit[f].plane(planes[f].0, snaps[f]) {
                         planes[f] = pl;
                     }
                 }
