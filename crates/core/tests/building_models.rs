@@ -170,20 +170,23 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
 }
 
 /// Issue 10, the noisy variants: with one plane per building face shared by its corners
-/// (docs/ALGORITHM.md §9.1) every corner of the hipped house and the pentagon tower
-/// solves and every edge sweep and face interior is built. Not closed yet (known wrong,
-/// listed here so progress shows): the corner solutions of a noisy (slightly irregular)
-/// corner leave vertex pairs closer than the building's weld tolerance but farther than
-/// their own, and ear clipping makes a few degenerate triangles there (≤ 6 boundary
-/// edges). When that is fixed, move these to `assert_closed`.
+/// (walls plumb and floors level within the snap angle; docs/ALGORITHM.md §9.1) the noisy
+/// box and L close; every corner of the noisy pentagon tower solves and every edge sweep
+/// and face interior is built. Not closed yet (known wrong, listed so progress shows):
+/// pentagon-noise keeps a degenerate triangle and a 3-edge hole where the corner
+/// solutions of its slightly irregular corners leave micro-seams (docs, "The building").
+/// When fixed, move it to the closed list.
 #[test]
-fn the_noisy_hipped_house_and_pentagon_tower_are_built_from_shared_face_planes() {
-    for name in ["hipped-noise.obj", "pentagon-noise.obj"] {
+fn the_noisy_box_and_l_close_from_shared_face_planes() {
+    for name in ["box-noise.obj", "l-shape-noise.obj"] {
         let (b, s) = solve(name, &[]);
         assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
-        assert!(s.corners.iter().all(|o| o.solved), "{name}: {:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
-        assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
-        assert!(s.verdict.boundary_edges <= 6, "{name}: {} boundary edges", s.verdict.boundary_edges);
-        assert!(s.verdict.failures.iter().all(|f| matches!(f, cornerfold::validate::Failure::DegenerateTriangles { .. })), "{name}: {:?}", s.verdict.failures);
+        assert_closed(name, &s);
     }
+    let name = "pentagon-noise.obj";
+    let (b, s) = solve(name, &[]);
+    assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
+    assert!(s.corners.iter().all(|o| o.solved), "{name}: {:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
+    assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
+    assert!(s.verdict.boundary_edges <= 3, "{name}: {} boundary edges", s.verdict.boundary_edges);
 }

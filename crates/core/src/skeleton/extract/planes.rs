@@ -33,7 +33,7 @@ enum Snap {
 }
 
 fn snap_of(n: DVec3, snap_angle: f64) -> Snap {
-    let s = snap_angle.sin();
+    let s = snap_angle.dsin();
     if n.z.abs() >= (1.0 - s * s).sqrt() {
         Snap::Level
     } else if n.z.abs() <= s {
@@ -252,4 +252,34 @@ pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], face
         p.axis = axis;
     }
     changed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn moments(points: &[DVec3]) -> Moments {
+        let mut m = Moments::default();
+        for p in points {
+            m.add(*p, 1.0);
+        }
+        m
+    }
+
+    #[test]
+    fn a_plumb_face_keeps_a_horizontal_normal_through_its_points() {
+        // A wall 0.01 rad off plumb: its plumb plane is the vertical least-squares plane.
+        let (s, c) = 0.5f64.dsin_cos(); // wall direction in plan
+        let along = DVec3::new(c, s, 0.0);
+        let out = DVec3::new(-s, c, 0.0);
+        let pts: Vec<DVec3> = [(0.0, 0.0), (4.0, 0.0), (0.0, 3.0), (4.0, 3.0)]
+            .iter()
+            .map(|&(u, z)| out * 2.0 + along * u + DVec3::Z * z + out * (0.01 * (z - 1.5)))
+            .collect();
+        let (n, d) = moments(&pts).plane(out, Snap::Plumb).unwrap();
+        assert!(n.z == 0.0 && (n - out).length() < 1e-12, "{n}");
+        assert!((d - 2.0).abs() < 1e-12, "{d}");
+        let (n, _) = moments(&pts).plane(out, Snap::Free).unwrap();
+        assert!((n.z.abs() - 0.01).abs() < 1e-4, "{n}"); // free: the tilt stays
+    }
 }
