@@ -240,7 +240,17 @@ impl Builder {
         if off_plane > 10.0 * self.tol {
             return Err(format!("a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built", pts.len()));
         }
-        let tris = crate::solution::triangulate_polygon(&pts, n, self.tol)?;
+        // Face interiors: spade's constrained Delaunay triangulation (SPEC stage 7) — their
+        // boundaries carry every event point of the pieces round them, where ear clipping
+        // fans out slivers. Should it refuse the loop, ear clipping spans the same vertices.
+        let cdt = match role {
+            PieceRole::FaceInterior { .. } => crate::solution::triangulate_region(&pts, n, &[(0..pts.len()).collect()]).ok(),
+            _ => None,
+        };
+        let tris = match cdt {
+            Some(t) => t,
+            None => crate::solution::triangulate_polygon(&pts, n, self.tol)?,
+        };
         let piece = self.mesh.pieces.len() as u32;
         let (owner_edge, face) = match role {
             PieceRole::EdgeSweep { edge } => (Some(edge), None),

@@ -18,6 +18,7 @@ mod assemble;
 mod boundary;
 mod cap;
 mod cap_ears;
+mod cdt;
 mod faces;
 pub mod topology;
 mod triangulate;
@@ -25,6 +26,7 @@ mod triangulate;
 pub use assemble::weld_tolerance;
 pub use faces::PlanarFace;
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
+pub use cdt::triangulate_region;
 pub use triangulate::triangulate_polygon;
 
 /// The planar piece a triangle was swept from (faithfulness, SPEC invariants).
