@@ -1,0 +1,219 @@
+//! One plane per building face, shared by all its corners (our extension of §9.1; the
+//! thesis fits each corner alone, Fig. 9.6–9.8). A noisy or cracked conceptual model
+//! stands for an idealised building: every planar face is one plane, fitted once over
+//! all its triangles (area-weighted), and every corner and straight edge is made to agree
+//! with those planes — the corner point is where its faces' planes meet (least squares
+//! for four or more), an edge's direction is the intersection line of its two faces'
+//! planes, oriented as measured. So the two corners of an edge, the edge's sweep and the
+//! face's interior all see the same geometry, and the strips between corners are planar.
+//!
+//! A model whose measured corners already agree with the planes (to `EXACT_RELATIVE` ×
+//! its size) keeps its measured geometry bit for bit: exact input is not rounded anew.
+
+use glam::{DMat3, DVec3};
+
+use super::neighbours::Neighbours;
+use super::weld::Welded;
+use super::{BuildingCorner, BuildingEdge, BuildingFace};
+
+/// Agreement (relative to the model's size) below which the measured geometry stands.
+pub const EXACT_RELATIVE: f64 = 1e-9;
+/// Smallest sine of the angle between two face planes that still defines their line.
+const MIN_SINE: f64 = 1e-3;
+
+/// Area-weighted moments of a face's triangles (each vertex carrying a third of its
+/// triangle's area): total weight, first and second moments.
+#[derive(Clone, Copy, Default)]
+struct Moments {
+    w: f64,
+    s: DVec3,
+    ss: DMat3,
+}
+
+impl Moments {
+    fn add(&mut self, p: DVec3, w: f64) {
+        self.w += w;
+        self.s += p * w;
+        self.ss += super::pca::outer(p, p) * w;
+    }
+    fn scaled(self, k: f64) -> Moments {
+        Moments { w: self.w * k, s: self.s * k, ss: self.ss * k }
+    }
+    /// The least-squares plane (n, d) of the weighted points, n on the side of `towards`.
+    fn plane(self, towards: DVec3) -> Option<(DVec3, f64)> {
+        if self.w <= 0.0 {
+            return None;
+        }
+        let c = self.s / self.w;
+        let cov = self.ss - super::pca::outer(c, c) * self.w;
+        let (_, v) = super::pca::symmetric_eigen(cov);
+        let n = v.col(2).normalize_or_zero();
+        let n = if n.dot(towards) < 0.0 { -n } else { n };
+        (n != DVec3::ZERO).then(|| (n, n.dot(c)))
+    }
+}
+
+/// The planes of the idealised building, one per face (`(normal, offset)`, `n·x = d`).
+/// A face's plane alone is the area-weighted least-squares plane of its triangles. But
+/// where four or more faces meet at a corner, noisy planes do not pass through one point
+/// (and with fitted normals kept, offsets alone cannot make them: the pentagon tower's
+/// constraints leave only a point). So planes and corner points are fitted together:
+/// alternately each face's plane is fitted to its triangles and its corners' points
+/// (weight μ relative to the face's own area), and each corner's point is put at the
+/// least-squares point of its faces' planes; μ grows from 10⁻² to 10¹² so the planes end
+/// passing through their corners (the corners of three faces meet them anyway). Curved
+/// faces (`planar: false`) keep their mean normal and take no part.
+pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorner], faces: &[BuildingFace]) -> Vec<(DVec3, f64)> {
+    let mut data = vec![Moments::default(); faces.len()];
+    for (t, &reg) in nb.region_of.iter().enumerate() {
+        for &v in &mesh.triangles[t] {
+            data[reg as usize].add(mesh.positions[v as usize], nb.areas[t] / 3.0);
+        }
+    }
+    let mut planes: Vec<(DVec3, f64)> =
+        faces.iter().zip(&data).map(|(f, m)| if f.planar { m.plane(f.normal).unwrap_or((f.normal, 0.0)) } else { (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE))) }).collect();
+    // Corners whose faces are all known and planar, with their (deduplicated) faces.
+    let members: Vec<(usize, Vec<usize>)> = corners
+        .iter()
+        .enumerate()
+        .filter_map(|(i, c)| {
+            let mut f: Vec<usize> = c.faces.iter().map(|f| f.map(|f| f as usize)).collect::<Option<_>>()?;
+            f.sort_unstable();
+            f.dedup();
+            (f.len() >= 3 && f.iter().all(|&k| faces.get(k).is_some_and(|x| x.planar))).then_some((i, f))
+        })
+        .collect();
+    if !members.iter().any(|(_, f)| f.len() > 3) {
+        return planes; // three planes always meet: nothing to reconcile
+    }
+    let mut points: Vec<DVec3> = members.iter().map(|(i, _)| corners[*i].skeleton.top).collect();
+    let normalised: Vec<Moments> = data.iter().map(|m| m.scaled(1.0 / m.w.max(f64::MIN_POSITIVE))).collect();
+    let mut mu = 1e-2;
+    while mu <= 1e12 {
+        for _ in 0..30 {
+            let mut fit = normalised.clone();
+            for ((_, fs), p) in members.iter().zip(&points) {
+                for &f in fs {
+                    fit[f].add(*p, mu);
+                }
+            }
+            for (f, face) in faces.iter().enumerate() {
+                if face.planar {
+                    if let Some(pl) = fit[f].plane(planes[f].0) {
+                        planes[f] = pl;
+                    }
+                }
+            }
+            for ((_, fs), p) in members.iter().zip(points.iter_mut()) {
+                if let Some(x) = meet(fs.iter().map(|&f| planes[f])) {
+                    *p = x;
+                }
+            }
+        }
+        mu *= 100.0;
+    }
+    planes
+}
+
+/// Least-squares point of planes: (Σ n nᵀ) x = Σ n d.
+fn meet(planes: impl Iterator<Item = (DVec3, f64)>) -> Option<DVec3> {
+    let (mut m, mut r) = (DMat3::ZERO, DVec3::ZERO);
+    for (n, d) in planes {
+        m += super::pca::outer(n, n);
+        r += n * d;
+    }
+    (m.determinant().abs() >= MIN_SINE * MIN_SINE).then(|| m.inverse() * r).filter(|x| x.is_finite())
+}
+
+/// A corner's geometry from its faces' planes: (top, edge directions), or `None` when a
+/// face is unknown or curved, two neighbouring planes are near parallel, or the point
+/// lands farther than `reach` from the measured one.
+fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], fitted: &[(DVec3, f64)], reach: f64) -> Option<(DVec3, Vec<DVec3>)> {
+    let n = c.skeleton.edges.len();
+    if c.faces.len() != n || n < 3 {
+        return None;
+    }
+    let mut planes = Vec::with_capacity(n);
+    for f in &c.faces {
+        let f = (*f)? as usize;
+        let face = faces.get(f)?;
+        if !face.planar || fitted[f].0 == DVec3::ZERO {
+            return None;
+        }
+        planes.push(fitted[f]);
+    }
+    // Edge i lies between faces i − 1 and i.
+    let mut dirs = Vec::with_capacity(n);
+    for i in 0..n {
+        let (a, b) = (planes[(i + n - 1) % n].0, planes[i].0);
+        let line = a.cross(b);
+        if line.length() < MIN_SINE {
+            return None;
+        }
+        let line = line.normalize();
+        dirs.push(if line.dot(c.skeleton.edges[i]) >= 0.0 { line } else { -line });
+    }
+    // The planes meet in one point (to rounding) when `idealised_planes` reconciled them.
+    let top = meet(planes.iter().copied())?;
+    let off = planes.iter().map(|(n, d)| (n.dot(top) - d).abs()).fold(0.0, f64::max);
+    (off <= 1e-9 * reach.max(1.0) && top.distance(c.skeleton.top) <= reach).then_some((top, dirs))
+}
+
+/// Make corners, straight edges and planar faces agree with the idealised planes
+/// (module doc); a model that already agrees keeps its measured geometry. Returns the
+/// number of corners changed.
+pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], faces: &mut [BuildingFace], fitted: &[(DVec3, f64)], tolerance: f64, size: f64) -> usize {
+    let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners.iter().map(|c| corner_from_planes(c, faces, fitted, 10.0 * tolerance)).collect();
+    let exact = EXACT_RELATIVE * size;
+    let deviates = corners.iter().zip(&ideal).any(|(c, i)| match i {
+        Some((top, dirs)) => top.distance(c.skeleton.top) > exact || dirs.iter().zip(&c.skeleton.edges).any(|(d, e)| d.distance(*e) > EXACT_RELATIVE),
+        None => false,
+    });
+    for (f, p) in faces.iter_mut().zip(fitted) {
+        f.offset = if deviates && f.planar { p.1 } else { f.normal.dot(p.0) * p.1 };
+    }
+    if !deviates {
+        return 0;
+    }
+    for (f, p) in faces.iter_mut().zip(fitted) {
+        if f.planar {
+            f.normal = p.0;
+        }
+    }
+    let mut changed = 0;
+    for (c, i) in corners.iter_mut().zip(ideal) {
+        if let Some((top, dirs)) = i {
+            c.skeleton.top = top;
+            c.skeleton.edges = dirs;
+            c.from_face_planes = true;
+            changed += 1;
+        }
+    }
+    for e in edges.iter_mut() {
+        // Its ends at corners are those corners' points.
+        for (k, end) in [&mut e.start, &mut e.end].into_iter().enumerate() {
+            if let Some(c) = e.corners[k].and_then(|c| corners.get(c as usize)).filter(|c| c.from_face_planes) {
+                *end = c.skeleton.top;
+            }
+        }
+        let [fa, fb] = e.faces.map(|f| faces.get(f as usize));
+        let (Some(fa), Some(fb)) = (fa, fb) else { continue };
+        if e.pieces.len() != 1 || !fa.planar || !fb.planar {
+            continue;
+        }
+        let line = fa.normal.cross(fb.normal);
+        if line.length() < MIN_SINE {
+            continue;
+        }
+        let line = line.normalize();
+        let p = &mut e.pieces[0];
+        let axis = if line.dot(p.axis) >= 0.0 { line } else { -line };
+        // The pivot moves onto the planes' line: the point of both planes nearest to it.
+        let m = DMat3::from_cols(fa.normal, fb.normal, axis).transpose();
+        if m.determinant().abs() > MIN_SINE {
+            p.pivot = m.inverse() * DVec3::new(fa.offset, fb.offset, axis.dot(p.pivot));
+        }
+        p.axis = axis;
+    }
+    changed
+}
