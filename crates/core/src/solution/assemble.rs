@@ -6,6 +6,7 @@ use std::collections::HashMap;
 
 use glam::DVec3;
 
+use super::cdt::triangulate_region;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{Mesh, MeshPiece, SolutionError};
 use crate::contract::StepLog;
@@ -160,8 +161,12 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
     let mut mesh = Mesh { positions, ..Default::default() };
     for poly in polygons {
         let pts: Vec<DVec3> = poly.vertices.iter().map(|&i| mesh.positions[i as usize]).collect();
-        let local = triangulate_polygon(&pts, poly.piece.normal, tol)
-            .map_err(|m| SolutionError::Internal(format!("{}: {m}", poly.place)))?;
+        // spade's CDT (issue 9: non-convex polygons by constrained Delaunay), ear clipping
+        // when spade refuses the loop (a collapsed piece, vertices within the weld tolerance)
+        let local = match triangulate_region(&pts, poly.piece.normal, &[(0..pts.len()).collect()]) {
+            Ok(t) => t,
+            Err(_) => triangulate_polygon(&pts, poly.piece.normal, tol).map_err(|m| SolutionError::Internal(format!("{}: {m}", poly.place)))?,
+        };
         if local.is_empty() {
             continue;
         }
