@@ -150,19 +150,14 @@ fn the_l_shape_builds_all_but_its_inner_corners() {
 }
 
 /// The defect variants of the sample models (scripts/gen-models.mjs): one object per
-/// polygon, duplicated and flipped faces, T-junctions give the same closed building.
-/// Not built yet, named: the -noise and -cracks variants (each corner's skeleton is fitted
-/// on its own, so the two corners of an edge differ by the noise and their strips are up
-/// to 7·10⁻⁵ m off planar: "not planar … not built"), and pentagon-tjunctions (degenerate
-/// triangles in its face polygons).
+/// polygon, duplicated and flipped faces, T-junctions give the same closed building
+/// (pentagon-tjunctions since the building flips the slivers a corner solution leaves,
+/// `building::weld::flip_slivers`). The -noise and -cracks variants: the next test.
 #[test]
 fn the_defect_variants_with_clean_geometry_are_closed() {
     for base in ["box", "l-shape", "pentagon", "hipped", "hall"] {
         for variant in ["split", "duplicates", "flipped", "tjunctions"] {
             let name = format!("{base}-{variant}.obj");
-            if name == "pentagon-tjunctions.obj" {
-                continue;
-            }
             let (_, s) = solve(&name, &[]);
             assert_closed(&name, &s);
         }
@@ -173,8 +168,8 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
 /// (walls plumb and floors level within the snap angle; docs/ALGORITHM.md §9.1) the noisy
 /// box and L close; every corner of the noisy pentagon tower solves and every edge sweep
 /// and face interior is built. Not closed yet (known wrong, listed so progress shows):
-/// pentagon-noise keeps a degenerate triangle and a 3-edge hole where the corner
-/// solutions of its slightly irregular corners leave micro-seams (docs, "The building").
+/// pentagon-noise keeps a 3-edge hole at a micro-seam (1.5·10⁻⁵ m) of a hip corner that
+/// neither a strip nor the face takes (docs, "The building").
 /// When fixed, move it to the closed list.
 #[test]
 fn the_noisy_box_and_l_close_from_shared_face_planes() {

@@ -316,6 +316,10 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         }
     }
     super::weld::weld(&mut builder.mesh, tol);
+    // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
+    let centre = builder.mesh.positions.iter().fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
+    let check_tol = crate::solution::weld_tolerance(builder.mesh.size_about((centre.0 + centre.1) * 0.5));
+    super::weld::flip_slivers(&mut builder.mesh, check_tol);
     Stitched { mesh: builder.mesh, roles: builder.roles, messages }
 }
 

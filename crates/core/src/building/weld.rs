@@ -71,3 +71,96 @@ pub fn weld(mesh: &mut Mesh, tol: f64) {
     mesh.triangles = keep_tri.into_iter().map(|t| t.map(|v| new_index[v as usize])).collect();
     mesh.triangle_piece = keep_piece;
 }
+
+/// Slivers (a triangle whose apex lies within the tolerance of its longest edge, e.g. a
+/// corner solution's ear at a vertex that is straight to its own tolerance but not to the
+/// building's) are flipped away: with the triangle across the longest edge, in the same
+/// piece (one plane), the edge is replaced by the one from the apex to the other
+/// triangle's far vertex, when both new triangles stand above the tolerance. A mesh
+/// without slivers (every clean model) is unchanged.
+pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
+    use std::collections::BTreeMap;
+    let height = |m: &Mesh, t: [u32; 3]| {
+        let [a, b, c] = t.map(|i| m.positions[i as usize]);
+        let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+        if longest > 0.0 { (b - a).cross(c - a).length() / longest } else { 0.0 }
+    };
+    let slivers: Vec<usize> = (0..mesh.triangles.len()).filter(|&t| height(mesh, mesh.triangles[t]) <= tol).collect();
+    if slivers.is_empty() {
+        return;
+    }
+    let mut by_edge: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        for k in 0..3 {
+            by_edge.insert((tri[k], tri[(k + 1) % 3]), t);
+        }
+    }
+    for t in slivers {
+        let tri = mesh.triangles[t];
+        if height(mesh, tri) > tol {
+            continue; // already flipped with a neighbour
+        }
+        // Rotate so that (a, b) is the longest edge and c the apex.
+        let len = |k: usize| mesh.positions[tri[k] as usize].distance(mesh.positions[tri[(k + 1) % 3] as usize]);
+        let k = (0..3).max_by(|&i, &j| len(i).total_cmp(&len(j))).unwrap_or(0);
+        let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
+        let Some(&u) = by_edge.get(&(b, a)) else { continue };
+        if mesh.triangle_piece[u] != mesh.triangle_piece[t] {
+            continue;
+        }
+        let ut = mesh.triangles[u];
+        let Some(&x) = ut.iter().find(|&&v| v != a && v != b) else { continue };
+        let (n1, n2) = ([a, x, c], [x, b, c]);
+        if height(mesh, n1) <= tol || height(mesh, n2) <= tol || by_edge.contains_key(&(x, c)) || by_edge.contains_key(&(c, x)) {
+            continue;
+        }
+        for tri in [tri, ut] {
+            for k in 0..3 {
+                by_edge.remove(&(tri[k], tri[(k + 1) % 3]));
+            }
+        }
+        mesh.triangles[t] = n1;
+        mesh.triangles[u] = n2;
+        for (i, tri) in [(t, n1), (u, n2)] {
+            for k in 0..3 {
+                by_edge.insert((tri[k], tri[(k + 1) % 3]), i);
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    fn mesh(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>) -> Mesh {
+        let n = triangles.len();
+        Mesh { positions, triangles, triangle_piece: vec![0; n], pieces: Vec::new() }
+    }
+
+    #[test]
+    fn a_sliver_is_flipped_with_its_neighbour_in_the_same_piece() {
+        // c lies 10⁻⁹ above the segment a–b (tolerance 10⁻⁷): triangle (a, b, c) is a sliver.
+        let p = vec![DVec3::ZERO, DVec3::new(2.0, 0.0, 0.0), DVec3::new(1.0, 1e-9, 0.0), DVec3::new(1.0, -1.0, 0.0)];
+        let mut m = mesh(p, vec![[0, 1, 2], [1, 0, 3]]);
+        flip_slivers(&mut m, 1e-7);
+        assert_eq!(m.triangles, vec![[0, 3, 2], [3, 1, 2]]);
+        // In different pieces (a crease) it stays.
+        let mut m2 = mesh(m.positions.clone(), vec![[0, 1, 2], [1, 0, 3]]);
+        m2.triangle_piece = vec![0, 1];
+        flip_slivers(&mut m2, 1e-7);
+        assert_eq!(m2.triangles, vec![[0, 1, 2], [1, 0, 3]]);
+    }
+
+    #[test]
+    fn vertices_closer_than_the_tolerance_are_one_and_the_collapsed_triangle_goes() {
+        // Vertex 3 is vertex 1 moved by 10⁻⁹: the strip (1, 3, 2) collapses.
+        let p = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1.0, 1e-9, 0.0), DVec3::new(1.0, 1.0, 0.0)];
+        let mut m = mesh(p, vec![[0, 1, 2], [1, 3, 2], [3, 4, 2]]);
+        weld(&mut m, 1e-7);
+        assert_eq!(m.positions.len(), 4);
+        assert_eq!(m.triangles, vec![[0, 1, 2], [1, 3, 2]]); // old 4 is new 3
+        assert_eq!(m.triangle_piece.len(), 2);
+    }
+}
