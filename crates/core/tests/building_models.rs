@@ -166,22 +166,13 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
 
 /// Issue 10, the noisy variants: with one plane per building face shared by its corners
 /// (walls plumb and floors level within the snap angle; docs/ALGORITHM.md §9.1) the noisy
-/// box and L close; every corner of the noisy pentagon tower solves and every edge sweep
-/// and face interior is built. Not closed yet (known wrong, listed so progress shows):
-/// pentagon-noise keeps a 3-edge hole at a micro-seam (1.5·10⁻⁵ m) of a hip corner that
-/// neither a strip nor the face takes (docs, "The building").
-/// When fixed, move it to the closed list.
+/// box, L and pentagon tower close, every corner idealised. Not closed yet (known wrong;
+/// docs, "The building"): hipped-noise, hall-noise and the -cracks variants.
 #[test]
-fn the_noisy_box_and_l_close_from_shared_face_planes() {
-    for name in ["box-noise.obj", "l-shape-noise.obj"] {
+fn the_noisy_box_l_and_pentagon_close_from_shared_face_planes() {
+    for name in ["box-noise.obj", "l-shape-noise.obj", "pentagon-noise.obj"] {
         let (b, s) = solve(name, &[]);
         assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
         assert_closed(name, &s);
     }
-    let name = "pentagon-noise.obj";
-    let (b, s) = solve(name, &[]);
-    assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
-    assert!(s.corners.iter().all(|o| o.solved), "{name}: {:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
-    assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
-    assert!(s.verdict.boundary_edges <= 3, "{name}: {} boundary edges", s.verdict.boundary_edges);
 }

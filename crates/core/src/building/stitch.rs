@@ -251,6 +251,10 @@ impl Builder {
             Some(t) => t,
             None => crate::solution::triangulate_polygon(&pts, n, self.tol)?,
         };
+        // Ear clipping lets a last thin triangle go when its area is below the tolerance ×
+        // the polygon's extent (a noisy corner's micro-seam at a strip's end): that leaves
+        // a hole. Then a fan from a vertex that sees the whole polygon spans it.
+        let tris = if covers_boundary(&tris, ids.len()) { tris } else { star_fan(&pts, n, self.tol).unwrap_or(tris) };
         let piece = self.mesh.pieces.len() as u32;
         let (owner_edge, face) = match role {
             PieceRole::EdgeSweep { edge } => (Some(edge), None),
@@ -267,6 +271,31 @@ impl Builder {
         }
         Ok(())
     }
+}
+
+/// Every side (k, k+1) of a polygon of `m` points is a side of one of the triangles.
+fn covers_boundary(tris: &[[usize; 3]], m: usize) -> bool {
+    let mut sides: Vec<(usize, usize)> = tris.iter().flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3])))).collect();
+    sides.sort_unstable();
+    (0..m).all(|k| sides.binary_search(&(k.min((k + 1) % m), k.max((k + 1) % m))).is_ok())
+}
+
+/// A fan from the first vertex whose every triangle turns the polygon's way (seen along
+/// `n`) and stands above `tol` (the validator's smallest height): then the polygon is
+/// star-shaped from it and the fan covers it exactly once.
+fn star_fan(pts: &[DVec3], n: DVec3, tol: f64) -> Option<Vec<[usize; 3]>> {
+    let m = pts.len();
+    let sign = if newell(pts).dot(n) >= 0.0 { 1.0 } else { -1.0 };
+    (0..m).find_map(|v| {
+        let fan: Vec<[usize; 3]> = (1..m - 1).map(|k| [v, (v + k) % m, (v + k + 1) % m]).collect();
+        fan.iter()
+            .all(|&[a, b, c]| {
+                let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
+                let longest = pts[a].distance(pts[b]).max(pts[b].distance(pts[c])).max(pts[c].distance(pts[a]));
+                sign * cross.dot(n) > 0.0 && cross.length() > tol * longest
+            })
+            .then_some(fan)
+    })
 }
 
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
@@ -325,3 +354,21 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
 
 pub(super) type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
 
+
+#[cfg(test)]
+mod fan_tests {
+    use super::*;
+
+    #[test]
+    fn a_polygon_whose_triangles_miss_a_side_is_spanned_by_a_star_fan() {
+        // A strip with a 10⁻⁵ micro-seam on its long side (points 3, 4, 5 on one line).
+        let pts = vec![DVec3::new(0.0, 0.0, 0.0), DVec3::new(0.0, 0.04, 0.0), DVec3::new(2.0, 0.04, 0.0), DVec3::new(2.0, 0.0, 0.0), DVec3::new(2.0 - 1e-5, 0.0, 0.0)];
+        // The ear clipping's answer without the thin last triangle (0, 3, 4)... misses side 3–4.
+        let partial = vec![[0, 1, 2], [0, 2, 3]];
+        assert!(!covers_boundary(&partial, pts.len()));
+        let fan = star_fan(&pts, DVec3::Z, 1e-8).unwrap();
+        assert!(covers_boundary(&fan, pts.len()));
+        let area: f64 = fan.iter().map(|&[a, b, c]| 0.5 * (pts[b] - pts[a]).cross(pts[c] - pts[a]).z).sum();
+        assert!((area.abs() - 2.0 * 0.04).abs() < 1e-12, "{area}"); // in the polygon's own winding
+    }
+}
