@@ -232,18 +232,33 @@ fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3
 /// points on one line parallel to the edge (a seam segment, §6.2: the two faces' joint
 /// points) are one unit. Each unit is (first, last) index into the chain.
 fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64) -> Vec<(usize, usize)> {
+    // On one line along the edge: off it by less than 10⁻⁶ of the distance, or by rounding
+    // (a noisy corner's micro-seam, 10⁻⁷ m long, is off by 10⁻¹² m).
+    let on_line = |a: usize, b: usize| {
+        let d = positions[chain[a] as usize] - positions[chain[b] as usize];
+        d.cross(dir).length() <= (1e-6 * d.length()).max(1e-3 * tol)
+    };
+    let near = |a: usize, b: usize| positions[chain[a] as usize].distance(positions[chain[b] as usize]) <= 100.0 * tol;
     let mut out: Vec<(usize, usize)> = Vec::new();
-    for k in (0..chain.len()).filter(|&k| key[k]) {
-        let p = positions[chain[k] as usize];
-        match out.last_mut() {
-            Some(last) if {
-                let q = positions[chain[last.1] as usize];
-                (p - q).cross(dir).length() <= 1e-6 * (p - q).length().max(tol)
-            } =>
-            {
-                last.1 = k
+    // A ring vertex that is no key point but lies on a key point's line next to it (a
+    // slightly irregular corner's micro-step along the edge, 10⁻⁷ m) belongs to its unit,
+    // as a seam does: else the two corners' sections part their strips on either side of it.
+    let mut pending: Option<usize> = None;
+    for k in 0..chain.len() {
+        if key[k] {
+            match out.last_mut() {
+                Some(last) if on_line(k, last.1) => last.1 = k,
+                _ => {
+                    let start = pending.filter(|&j| j + 1 == k && on_line(j, k) && near(j, k)).unwrap_or(k);
+                    out.push((start, k));
+                }
             }
-            _ => out.push((k, k)),
+            pending = None;
+        } else {
+            match out.last_mut() {
+                Some(last) if last.1 + 1 == k && key[last.1] && on_line(k, last.1) && near(k, last.1) => last.1 = k,
+                _ => pending = Some(k),
+            }
         }
     }
     out
