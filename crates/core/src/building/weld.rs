@@ -74,10 +74,12 @@ pub fn weld(mesh: &mut Mesh, tol: f64) {
 
 /// Slivers (a triangle whose apex lies within the tolerance of its longest edge, e.g. a
 /// corner solution's ear at a vertex that is straight to its own tolerance but not to the
-/// building's) are flipped away: with the triangle across the longest edge, in the same
-/// piece (one plane), the edge is replaced by the one from the apex to the other
-/// triangle's far vertex, when both new triangles stand above the tolerance. A mesh
-/// without slivers (every clean model) is unchanged.
+/// building's) are removed: with the triangle across the longest edge in the same piece
+/// (one plane) the edge is flipped to the one from the apex to that triangle's far vertex;
+/// across a crease (another piece) that triangle is split at the apex, which lies on its
+/// edge within the tolerance, and the sliver goes — when the new triangles stand above
+/// the tolerance and make no edge twice. A mesh without slivers (every clean model) is
+/// unchanged.
 pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
     use std::collections::BTreeMap;
     let height = |m: &Mesh, t: [u32; 3]| {
@@ -95,8 +97,12 @@ pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
             by_edge.insert((tri[k], tri[(k + 1) % 3]), t);
         }
     }
+    let mut removed = false;
     for t in slivers {
         let tri = mesh.triangles[t];
+        if tri[0] == tri[1] {
+            continue;
+        }
         if height(mesh, tri) > tol {
             continue; // already flipped with a neighbour
         }
@@ -105,13 +111,35 @@ pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
         let k = (0..3).max_by(|&i, &j| len(i).total_cmp(&len(j))).unwrap_or(0);
         let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
         let Some(&u) = by_edge.get(&(b, a)) else { continue };
-        if mesh.triangle_piece[u] != mesh.triangle_piece[t] {
-            continue;
-        }
         let ut = mesh.triangles[u];
         let Some(&x) = ut.iter().find(|&&v| v != a && v != b) else { continue };
         let (n1, n2) = ([a, x, c], [x, b, c]);
         if height(mesh, n1) <= tol || height(mesh, n2) <= tol || by_edge.contains_key(&(x, c)) || by_edge.contains_key(&(c, x)) {
+            continue;
+        }
+        if mesh.triangle_piece[u] != mesh.triangle_piece[t] {
+            // A crease: the neighbour keeps its plane. The apex lies on its edge (within the
+            // tolerance), so the neighbour is split there into (b, c, x) and (c, a, x) and the
+            // sliver goes.
+            let (p, q) = ([b, c, x], [c, a, x]);
+            if height(mesh, p) <= tol || height(mesh, q) <= tol {
+                continue;
+            }
+            for tri in [tri, ut] {
+                for k in 0..3 {
+                    by_edge.remove(&(tri[k], tri[(k + 1) % 3]));
+                }
+            }
+            mesh.triangles[u] = p;
+            mesh.triangles.push(q);
+            mesh.triangle_piece.push(mesh.triangle_piece[u]);
+            mesh.triangles[t] = [c, c, c]; // removed below
+            for (i, tri) in [(u, p), (mesh.triangles.len() - 1, q)] {
+                for k in 0..3 {
+                    by_edge.insert((tri[k], tri[(k + 1) % 3]), i);
+                }
+            }
+            removed = true;
             continue;
         }
         for tri in [tri, ut] {
@@ -126,6 +154,13 @@ pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
                 by_edge.insert((tri[k], tri[(k + 1) % 3]), i);
             }
         }
+    }
+    if removed {
+        let keep: Vec<bool> = mesh.triangles.iter().map(|t| t[0] != t[1]).collect();
+        let mut k = keep.iter();
+        mesh.triangles.retain(|_| *k.next().unwrap_or(&true));
+        let mut k = keep.iter();
+        mesh.triangle_piece.retain(|_| *k.next().unwrap_or(&true));
     }
 }
 
@@ -146,11 +181,13 @@ mod tests {
         let mut m = mesh(p, vec![[0, 1, 2], [1, 0, 3]]);
         flip_slivers(&mut m, 1e-7);
         assert_eq!(m.triangles, vec![[0, 3, 2], [3, 1, 2]]);
-        // In different pieces (a crease) it stays.
+        // In different pieces (a crease) the neighbour is split at the apex instead, in
+        // its own piece, and the sliver goes.
         let mut m2 = mesh(m.positions.clone(), vec![[0, 1, 2], [1, 0, 3]]);
         m2.triangle_piece = vec![0, 1];
         flip_slivers(&mut m2, 1e-7);
-        assert_eq!(m2.triangles, vec![[0, 1, 2], [1, 0, 3]]);
+        assert_eq!(m2.triangles, vec![[1, 2, 3], [2, 0, 3]]);
+        assert_eq!(m2.triangle_piece, vec![1, 1]);
     }
 
     #[test]
