@@ -166,12 +166,12 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
 
 /// Issue 10, the noisy variants: with one plane per building face shared by its corners
 /// (walls plumb and floors level within the snap angle; docs/ALGORITHM.md §9.1) the noisy
-/// box, L and pentagon tower close, and so do the cracked L and pentagon, every corner
+/// box, L and pentagon tower close, and so do the cracked box, L and pentagon, every corner
 /// idealised. Not closed yet (known wrong; docs, "The building"): hipped-noise,
-/// hall-noise, box-cracks, hipped-cracks, hall-cracks.
+/// hall-noise, hipped-cracks, hall-cracks.
 #[test]
 fn the_noisy_box_l_and_pentagon_close_from_shared_face_planes() {
-    for name in ["box-noise.obj", "l-shape-noise.obj", "pentagon-noise.obj", "l-shape-cracks.obj", "pentagon-cracks.obj"] {
+    for name in ["box-noise.obj", "l-shape-noise.obj", "pentagon-noise.obj", "box-cracks.obj", "l-shape-cracks.obj", "pentagon-cracks.obj"] {
         let (b, s) = solve(name, &[]);
         assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
         assert_closed(name, &s);

@@ -344,7 +344,9 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
             messages.push(format!("face {fi}: {m}"));
         }
     }
-    super::weld::weld(&mut builder.mesh, tol);
+    // Ten times the tolerance: a noisy corner's micro-steps along an edge reach 5·10⁻⁷ m on
+    // the 14 m box (docs/ALGORITHM.md, "The building"); no clean model has such pairs.
+    super::weld::weld(&mut builder.mesh, 10.0 * tol);
     // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
     let centre = builder.mesh.positions.iter().fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(lo, hi), p| (lo.min(*p), hi.max(*p)));
     let check_tol = crate::solution::weld_tolerance(builder.mesh.size_about((centre.0 + centre.1) * 0.5));

@@ -1,4 +1,5 @@
-//! The building mesh welded at the building's tolerance. Each corner solution is welded
+//! The building mesh welded at ten times the building's tolerance (the caller's choice).
+//! Each corner solution is welded
 //! at its own tolerance (10⁻⁸ × the corner's size), the building at 10⁻⁸ × the building's:
 //! a slightly irregular corner (a noisy model's idealised building, §9.1 "one plane per
 //! face") can leave two of its vertices between the two — distinct for the corner,
