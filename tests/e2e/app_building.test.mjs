@@ -231,6 +231,39 @@ test('an edge too short for its details and a model without corners: clear messa
   await page.close();
 });
 
+test('a corner that cannot be solved: its message in the page, the rest of the building still shown', async () => {
+  const page = await app.browser.context.newPage();
+  const errors = collectErrors(page);
+  await openApp(page, app.server.url);
+  await openSample(page, 'l-shape');
+  const before = await b.hash(page);
+  // The eave cannot be drawn at the L's re-entrant edge (θ = 270°): its contour no longer
+  // crosses the bisector (§5 rules), so both corners of edge 6 are unsolvable.
+  await page.locator('#building-edges li.bedge[data-edge="6"]').click();
+  await page.locator('#building-edges li.bedge.selected[data-edge="6"]').waitFor();
+  await page.locator('#building-edges li.bedge[data-edge="6"] select.edge-detail').selectOption({ label: 'eave' });
+  await page.waitForFunction((h) => window.cornerfold.building.idle() && window.cornerfold.building.hash() !== h, before, { timeout: 30_000 });
+  const corners = await b.corners(page);
+  const failed = corners.filter((c) => !c.solved).map((c) => c.corner).sort((x, y) => x - y);
+  assert.deepEqual(failed, [4, 5]);
+  const problems = await page.locator('#building-problems li.problem[data-kind="corner"]').allTextContents();
+  for (const c of failed) {
+    assert.ok(problems.some((t) => t.startsWith(`corner ${c} cannot be solved`) && /eave at θ = 270°/.test(t)), problems.join('\n'));
+  }
+  // The edges of the failed corners are listed as not swept; the other ten corners and
+  // everything between them are still built and drawn.
+  const notBuilt = await page.evaluate(() => window.cornerfold.building.messages());
+  assert.ok(notBuilt.some((m) => m.startsWith('edge 6 (corners 4 and 5)')), notBuilt.join('\n'));
+  assert.equal(corners.filter((c) => c.solved).length, 10);
+  assert.ok((await b.triangles(page)) > 0);
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  const stats = await canvasStats(page, '#building3d');
+  assert.ok(stats.differing > stats.width * stats.height * 0.03, JSON.stringify(stats));
+  await screenshot(page, 'building-unsolvable-corner');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 const STREET = join(ROOT, 'public', 'models', 'street.obj');
 const LARGE = [
   // The sample street (ten hipped-roof houses, scripts/gen-models.mjs) once it is there …
