@@ -12,7 +12,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
 
-use crate::solution::topology::chain_loops;
+use crate::solution::topology::{chain_loops, union_find_root as find};
 use crate::solution::Mesh;
 
 /// One face: its outer loop and its holes, as mesh vertex indices, counter-clockwise
@@ -21,20 +21,6 @@ use crate::solution::Mesh;
 pub struct FaceLoops {
     pub outer: Vec<u32>,
     pub inner: Vec<Vec<u32>>,
-}
-
-fn find(parent: &mut [usize], i: usize) -> usize {
-    let mut r = i;
-    while parent[r] != r {
-        r = parent[r];
-    }
-    let mut j = i;
-    while parent[j] != r {
-        let next = parent[j];
-        parent[j] = r;
-        j = next;
-    }
-    r
 }
 
 /// Per piece: the index of the planar face it lies in.

@@ -8,7 +8,7 @@ use std::collections::BTreeMap;
 use glam::DVec3;
 use serde::Serialize;
 
-use super::topology::{boundary_loops, edge_uses};
+use super::topology::{boundary_loops, edge_uses, union_find_root as find};
 use super::{weld_tolerance, Mesh};
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -22,20 +22,6 @@ pub struct PlanarFace {
     pub triangles: Vec<u32>,
     /// Boundary loops of the face (vertex indices, counter-clockwise seen from outside).
     pub loops: Vec<Vec<u32>>,
-}
-
-fn find(parent: &mut [usize], i: usize) -> usize {
-    let mut r = i;
-    while parent[r] != r {
-        r = parent[r];
-    }
-    let mut j = i;
-    while parent[j] != r {
-        let next = parent[j];
-        parent[j] = r;
-        j = next;
-    }
-    r
 }
 
 impl Mesh {

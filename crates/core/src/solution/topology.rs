@@ -54,6 +54,22 @@ pub fn boundary_loops(triangles: &[[u32; 3]]) -> Vec<Vec<u32>> {
     chain_loops(next)
 }
 
+/// The root of `i` in a union-find forest stored as parent indices, with path compression
+/// (planar faces merge coplanar neighbouring pieces; the IFC writer merges triangles).
+pub fn union_find_root(parent: &mut [usize], i: usize) -> usize {
+    let mut r = i;
+    while parent[r] != r {
+        r = parent[r];
+    }
+    let mut j = i;
+    while parent[j] != r {
+        let next = parent[j];
+        parent[j] = r;
+        j = next;
+    }
+    r
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
