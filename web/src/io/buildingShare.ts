@@ -5,7 +5,7 @@
 
 import { BUILDING_FORMAT } from "../state/building";
 import type { BuildingConfig } from "../core/core.js";
-import { base64urlDecode, base64urlEncode, MAX_CONFIG_BYTES, MAX_LINK_CHARS, pipeThrough, ShareLinkError, type GenerateTransformStream } from "./share";
+import { base64urlEncode, MAX_CONFIG_BYTES, MAX_LINK_CHARS, pipeThrough, ShareLinkError, unpackPayload, type GenerateTransformStream } from "./share";
 
 export const BUILDING_HASH_PREFIX = "#b=";
 
@@ -41,18 +41,7 @@ export async function encodeBuildingHash(link: BuildingLink): Promise<string> {
 
 export async function decodeBuildingHash(hash: string): Promise<BuildingLink> {
   if (!isBuildingHash(hash)) throw new ShareLinkError("damaged", "the link does not carry a cornerfold building");
-  const payload = hash.slice(BUILDING_HASH_PREFIX.length);
-  if (payload.length > MAX_LINK_CHARS) {
-    throw new ShareLinkError("oversized", `the link is too long (${payload.length} characters; at most ${MAX_LINK_CHARS}); it was not opened`);
-  }
-  const packed = base64urlDecode(payload);
-  let raw: Uint8Array;
-  try {
-    raw = await pipeThrough(packed, new DecompressionStream("deflate-raw") as GenerateTransformStream, MAX_CONFIG_BYTES);
-  } catch (e) {
-    if (e instanceof ShareLinkError) throw e;
-    throw new ShareLinkError("damaged", "the link is damaged (its data does not unpack); it may have been cut off when copied");
-  }
+  const raw = await unpackPayload(hash.slice(BUILDING_HASH_PREFIX.length));
   let value: unknown;
   try {
     value = JSON.parse(new TextDecoder("utf-8", { fatal: true }).decode(raw));

@@ -73,6 +73,23 @@ export async function encodeShareHash(config: CornerConfig): Promise<string> {
   return HASH_PREFIX + base64urlEncode(packed);
 }
 
+/**
+ * A link's payload (after its `#c=` / `#b=` prefix) back to the bytes it packed: refused
+ * when longer than MAX_LINK_CHARS, inflated under the MAX_CONFIG_BYTES cap.
+ */
+export async function unpackPayload(payload: string): Promise<Uint8Array> {
+  if (payload.length > MAX_LINK_CHARS) {
+    throw new ShareLinkError("oversized", `the link is too long (${payload.length} characters; at most ${MAX_LINK_CHARS}); it was not opened`);
+  }
+  const packed = base64urlDecode(payload);
+  try {
+    return await pipeThrough(packed, new DecompressionStream("deflate-raw") as GenerateTransformStream, MAX_CONFIG_BYTES);
+  } catch (e) {
+    if (e instanceof ShareLinkError) throw e;
+    throw new ShareLinkError("damaged", "the link is damaged (its data does not unpack); it may have been cut off when copied");
+  }
+}
+
 /** Is this hash a configuration link at all? */
 export function isShareHash(hash: string): boolean {
   return hash.startsWith(HASH_PREFIX);
@@ -81,18 +98,7 @@ export function isShareHash(hash: string): boolean {
 /** Read a configuration from a `#c=` hash; throws `ShareLinkError` with a user-facing message. */
 export async function decodeShareHash(hash: string): Promise<CornerConfig> {
   if (!isShareHash(hash)) throw new ShareLinkError("damaged", "the link does not carry a cornerfold configuration");
-  const payload = hash.slice(HASH_PREFIX.length);
-  if (payload.length > MAX_LINK_CHARS) {
-    throw new ShareLinkError("oversized", `the link is too long (${payload.length} characters; at most ${MAX_LINK_CHARS}); it was not opened`);
-  }
-  const packed = base64urlDecode(payload);
-  let raw: Uint8Array;
-  try {
-    raw = await pipeThrough(packed, new DecompressionStream("deflate-raw") as GenerateTransformStream, MAX_CONFIG_BYTES);
-  } catch (e) {
-    if (e instanceof ShareLinkError) throw e;
-    throw new ShareLinkError("damaged", "the link is damaged (its data does not unpack); it may have been cut off when copied");
-  }
+  const raw = await unpackPayload(hash.slice(HASH_PREFIX.length));
   let text: string;
   try {
     text = new TextDecoder("utf-8", { fatal: true }).decode(raw);
