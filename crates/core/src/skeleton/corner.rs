@@ -66,29 +66,8 @@ impl CornerSkeleton {
     /// λ_k/2 < 180° each; then `e_i × e_{i+1}` is the outward normal of every face and
     /// every module works on the split skeleton unchanged.
     pub fn split_reflex(top: DVec3, edges: &[DVec3], reflex_faces: &[u32]) -> Result<NormalisedSkeleton, SkeletonError> {
-        if !top.is_finite() {
-            return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
-        }
-        let n = edges.len();
-        if n < 3 {
-            return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
-        }
-        let mut unit = Vec::with_capacity(n);
-        for (k, e) in edges.iter().enumerate() {
-            let len = e.length();
-            if !e.is_finite() || !len.is_finite() || len <= ZERO_LENGTH {
-                return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction must be finite and of non-zero length"));
-            }
-            unit.push(*e / len);
-        }
-        for a in 0..n {
-            for b in a + 1..n {
-                if (unit[a] - unit[b]).length() < SAME_DIRECTION {
-                    return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
-                }
-            }
-        }
-        check_not_coplanar(&unit)?;
+        let unit = unit_edges(top, edges)?;
+        let n = unit.len();
         let mut reflex = vec![false; n];
         for (j, &k) in reflex_faces.iter().enumerate() {
             let k = k as usize;
@@ -139,32 +118,8 @@ impl CornerSkeleton {
 
     /// Validate and normalise: any positive lengths, either cyclic direction.
     pub fn normalised(top: DVec3, edges: &[DVec3]) -> Result<NormalisedSkeleton, SkeletonError> {
-        if !top.is_finite() {
-            return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
-        }
-        let n = edges.len();
-        if n < 3 {
-            return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
-        }
-        let mut unit = Vec::with_capacity(n);
-        for (k, e) in edges.iter().enumerate() {
-            if !e.is_finite() {
-                return Err(invalid(format!("skeleton.edges[{k}]"), "coordinates must be finite numbers (no NaN or infinity)"));
-            }
-            let len = e.length();
-            if len.is_nan() || len <= ZERO_LENGTH || !len.is_finite() {
-                return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction has zero length"));
-            }
-            unit.push(*e / len);
-        }
-        for a in 0..n {
-            for b in a + 1..n {
-                if (unit[a] - unit[b]).length() < SAME_DIRECTION {
-                    return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
-                }
-            }
-        }
-        check_not_coplanar(&unit)?;
+        let unit = unit_edges(top, edges)?;
+        let n = unit.len();
         let order = cyclic_order(&unit)?;
         let skeleton = CornerSkeleton { top, edges: order.iter().map(|&k| unit[k]).collect() };
         for i in 0..n {
@@ -200,6 +155,39 @@ impl super::extract::BuildingCorner {
         let normals: Vec<Option<DVec3>> = self.faces.iter().map(|f| f.and_then(|f| building.faces.get(f as usize)).map(|face| face.normal)).collect();
         reflex_faces_of(&self.skeleton.edges, &normals)
     }
+}
+
+/// The checks every written corner skeleton passes (a finite top, at least three finite
+/// edges of non-zero length, no two in one direction, not all in one plane), and its edge
+/// directions as unit vectors in the written order.
+fn unit_edges(top: DVec3, edges: &[DVec3]) -> Result<Vec<DVec3>, SkeletonError> {
+    if !top.is_finite() {
+        return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
+    }
+    let n = edges.len();
+    if n < 3 {
+        return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
+    }
+    let mut unit = Vec::with_capacity(n);
+    for (k, e) in edges.iter().enumerate() {
+        if !e.is_finite() {
+            return Err(invalid(format!("skeleton.edges[{k}]"), "coordinates must be finite numbers (no NaN or infinity)"));
+        }
+        let len = e.length();
+        if len.is_nan() || len <= ZERO_LENGTH || !len.is_finite() {
+            return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction has zero length"));
+        }
+        unit.push(*e / len);
+    }
+    for a in 0..n {
+        for b in a + 1..n {
+            if (unit[a] - unit[b]).length() < SAME_DIRECTION {
+                return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
+            }
+        }
+    }
+    check_not_coplanar(&unit)?;
+    Ok(unit)
 }
 
 /// All edges in one plane (or on one line) span no corner.
