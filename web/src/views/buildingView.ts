@@ -7,6 +7,7 @@ import * as THREE from "three";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { BuildingStore } from "../state/building";
 import { triangleColours } from "./buildingColours";
+import { clearGroup } from "./dispose";
 
 export interface BuildingViewEvents {
   onEdgeClick(edge: number): void;
@@ -126,19 +127,6 @@ export class BuildingView {
     this.requestRender();
   }
 
-  private clear(g: THREE.Group): void {
-    for (const child of [...g.children]) {
-      g.remove(child);
-      child.traverse((o) => {
-        const m = o as THREE.Mesh;
-        m.geometry?.dispose();
-        const mat = m.material as THREE.Material | THREE.Material[] | undefined;
-        if (Array.isArray(mat)) mat.forEach((x) => x.dispose());
-        else mat?.dispose();
-      });
-    }
-  }
-
   /** A length to size markers and pickers by: a share of the model's size. */
   private scale(): number {
     return (this.store.plan?.skeleton.size ?? 10) * 0.012;
@@ -146,8 +134,8 @@ export class BuildingView {
 
   private rebuildModel(): void {
     const g = this.groups.model;
-    this.clear(g);
-    this.clear(this.groups.mesh);
+    clearGroup(g);
+    clearGroup(this.groups.mesh);
     this.clearShared(this.groups.edges);
     this.clearShared(this.groups.markers);
     this.pickers = [];
@@ -158,7 +146,7 @@ export class BuildingView {
   /** The conceptual model, translucent (its display-only triangles). */
   private rebuildPreview(): void {
     const g = this.groups.model;
-    this.clear(g);
+    clearGroup(g);
     const model = this.store.model;
     if (!model || model.triangles.length === 0) return this.requestRender();
     const geo = new THREE.BufferGeometry();
@@ -281,7 +269,7 @@ export class BuildingView {
 
   private rebuildMesh(): void {
     const g = this.groups.mesh;
-    this.clear(g);
+    clearGroup(g);
     const s = this.store.solved;
     if (!s || s.triangles.length === 0) {
       this.requestRender();

@@ -9,6 +9,7 @@ import { OrbitControls } from "three/addons/controls/OrbitControls.js";
 import type { Store } from "../state/store";
 import type { Vec3 } from "../state/types";
 import { EDGE_COLOURS, HIGHLIGHT, meshLayers } from "./meshLayers";
+import { clearGroup } from "./dispose";
 
 export interface View3dEvents {
   /** The user clicked skeleton edge `edge` (raycast). */
@@ -128,23 +129,10 @@ export class View3d {
     this.requestRender();
   }
 
-  private clear(g: THREE.Group): void {
-    for (const child of [...g.children]) {
-      g.remove(child);
-      child.traverse((o) => {
-        const m = o as THREE.Mesh;
-        m.geometry?.dispose();
-        const mat = m.material as THREE.Material | THREE.Material[] | undefined;
-        if (Array.isArray(mat)) mat.forEach((x) => x.dispose());
-        else mat?.dispose();
-      });
-    }
-  }
-
   private rebuildModel(): void {
     const g = this.groups.model;
-    this.clear(g);
-    this.clear(this.groups.markers);
+    clearGroup(g);
+    clearGroup(this.groups.markers);
     const model = this.store.model;
     if (!model) return;
     const geo = new THREE.BufferGeometry();
@@ -172,7 +160,7 @@ export class View3d {
 
   private rebuildSkeleton(): void {
     const g = this.groups.skeleton;
-    this.clear(g);
+    clearGroup(g);
     this.edgePickers = [];
     const sk = this.store.composition?.skeleton ?? this.store.config.skeleton;
     const top = new THREE.Vector3(...sk.top);
@@ -212,7 +200,7 @@ export class View3d {
 
   private rebuildComposition(): void {
     const g = this.groups.composition;
-    this.clear(g);
+    clearGroup(g);
     const comp = this.store.composition;
     if (!comp) return;
     comp.edge_composition.forEach((contours, edge) => {
@@ -227,7 +215,7 @@ export class View3d {
 
   private rebuildSolution(): void {
     const g = this.groups.solution;
-    this.clear(g);
+    clearGroup(g);
     const solved = this.store.solved;
     if (!solved) return this.requestRender();
     const layers = meshLayers(solved.mesh, solved.log, this.store.step);
