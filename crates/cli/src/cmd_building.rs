@@ -114,7 +114,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     )?;
     write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
     if let Some(out) = &ifc {
-        let (text, _) = cornerfold::io::ifc_groups::building_ifc(
+        let (text, _) = cornerfold::building::ifc::building_ifc(
             &solved,
             &path,
             &crate::cmd_solve::out_name(out),

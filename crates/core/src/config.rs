@@ -3,6 +3,8 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::detail::DetailError;
+pub use crate::detail::{default_alpha, default_t};
 use crate::error::ErrorKind;
 
 mod resolve;
@@ -57,13 +59,6 @@ pub struct Params {
     pub d: Option<f64>,
     #[serde(default)]
     pub cap: CapStyle,
-}
-
-pub fn default_t() -> f64 {
-    0.01
-}
-pub fn default_alpha() -> f64 {
-    20.0
 }
 
 impl Default for Params {
@@ -202,9 +197,86 @@ impl ConfigError {
     }
 }
 
+/// What can stop resolving a configuration's details: the configuration itself, or a
+/// detail it embeds or names. The solve's error (`SolveError`) wraps either as it is.
+#[derive(Debug, thiserror::Error)]
+pub enum ResolveError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error(transparent)]
+    Detail(#[from] DetailError),
+}
+
+impl ResolveError {
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            ResolveError::Config(e) => e.kind(),
+            ResolveError::Detail(e) => e.kind(),
+        }
+    }
+}
+
+/// A configuration's size in bytes, checked before it is parsed.
+pub fn check_config_bytes(bytes: &[u8], file: &str) -> Result<(), ConfigError> {
+    if bytes.len() > crate::limits::MAX_CONFIG_BYTES {
+        return Err(ConfigError::Invalid {
+            file: file.into(),
+            place: "file".into(),
+            message: crate::limits::too_large(
+                "configuration size in bytes",
+                bytes.len(),
+                crate::limits::MAX_CONFIG_BYTES,
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// A configuration's edge and detail counts (a parsed one, or one built in code).
+pub fn check_config_size(config: &CornerConfig, file: &str) -> Result<(), ConfigError> {
+    let invalid = |place: &str, message: String| ConfigError::Invalid {
+        file: file.into(),
+        place: place.into(),
+        message,
+    };
+    if let SkeletonSpec::Explicit(e) = &config.skeleton {
+        if e.edges.len() > crate::limits::MAX_CORNER_EDGES {
+            return Err(invalid(
+                "skeleton.edges",
+                crate::limits::too_large(
+                    "number of edges",
+                    e.edges.len(),
+                    crate::limits::MAX_CORNER_EDGES,
+                ),
+            ));
+        }
+    }
+    if config.details.len() > crate::limits::MAX_CONFIG_DETAILS {
+        return Err(invalid(
+            "details",
+            crate::limits::too_large(
+                "number of details",
+                config.details.len(),
+                crate::limits::MAX_CONFIG_DETAILS,
+            ),
+        ));
+    }
+    if config.assign.len() > crate::limits::MAX_CORNER_EDGES {
+        return Err(invalid(
+            "assign",
+            crate::limits::too_large(
+                "number of assignments",
+                config.assign.len(),
+                crate::limits::MAX_CORNER_EDGES,
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Parse a configuration from bytes; `file` names it in errors.
 pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, ConfigError> {
-    crate::limits::check_config_bytes(bytes, file)?;
+    check_config_bytes(bytes, file)?;
     // The version first: a document of another version may not even have our shape.
     if let Ok(serde_json::Value::Object(map)) = serde_json::from_slice::<serde_json::Value>(bytes) {
         match map.get("format") {
@@ -216,13 +288,15 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
                     message: format!("expected \"{CORNER_FORMAT}\", found {other}"),
                 })
             }
-            None => return Err(ConfigError::Invalid {
-                file: file.to_string(),
-                place: "format".into(),
-                message: format!(
+            None => {
+                return Err(ConfigError::Invalid {
+                    file: file.to_string(),
+                    place: "format".into(),
+                    message: format!(
                     "missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""
                 ),
-            }),
+                })
+            }
         }
     }
     let config: CornerConfig = serde_json::from_slice(bytes).map_err(|e| ConfigError::Invalid {
@@ -237,7 +311,7 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
             message: format!("expected \"{CORNER_FORMAT}\", found \"{}\"", config.format),
         });
     }
-    crate::limits::check_config_size(&config, file)?;
+    check_config_size(&config, file)?;
     Ok(config)
 }
 

@@ -24,11 +24,15 @@ pub mod limits;
 pub mod pipeline;
 pub mod skeleton;
 pub mod solution;
+pub mod soup;
+pub mod steplog;
+pub mod tolerance;
 pub mod validate;
 
-pub use error::{ErrorKind, SolveError};
+pub use error::ErrorKind;
 pub use pipeline::{
-    compose_config, solve_config, solve_config_classified, solve_config_unchecked, Solved,
+    compose_config, solve_config, solve_config_classified, solve_config_unchecked, SolveError,
+    Solved,
 };
 
 /// Version of the core, shown by the CLI and the page.

@@ -1,10 +1,9 @@
 //! Input limits (issue 7, docs/formats.md "Limits"): what the readers accept before any
 //! quadratic work starts, so a hostile or broken file is a clear `BadInput` naming the
-//! limit, never minutes of work or gigabytes of memory. The OBJ reader's own limits live
+//! limit, never minutes of work or gigabytes of memory. The checks themselves live with
+//! what they check (`detail::check_detail_size`, `config::check_config_size`, …): this
+//! room only holds the numbers, below both. The OBJ reader's own limits live
 //! in `io::obj` (`MAX_OBJ_BYTES`, …); the share link's in web/src/io/share.ts.
-
-use crate::config::{ConfigError, CornerConfig, SkeletonSpec};
-use crate::detail::{Detail, DetailError};
 
 /// Largest detail file (JSON, OBJ polylines or DXF), bytes.
 pub const MAX_DETAIL_BYTES: usize = 16 * 1024 * 1024;
@@ -20,98 +19,8 @@ pub const MAX_CORNER_EDGES: usize = 64;
 /// Most entries in a configuration's `details`.
 pub const MAX_CONFIG_DETAILS: usize = 64;
 
-fn too_large(what: &str, got: usize, max: usize) -> String {
+pub(crate) fn too_large(what: &str, got: usize, max: usize) -> String {
     format!("{what}: {got} exceeds the limit of {max} (docs/formats.md \"Limits\")")
-}
-
-/// A detail file's size, checked first by every detail reader.
-pub fn check_detail_bytes(bytes: &[u8], file: &str) -> Result<(), DetailError> {
-    if bytes.len() > MAX_DETAIL_BYTES {
-        return Err(DetailError::Invalid {
-            file: file.into(),
-            place: "file".into(),
-            message: too_large("file size in bytes", bytes.len(), MAX_DETAIL_BYTES),
-        });
-    }
-    Ok(())
-}
-
-/// A detail's contour and point counts, checked before it is made regular.
-pub fn check_detail_size(detail: &Detail, file: &str) -> Result<(), DetailError> {
-    if detail.contours.len() > MAX_DETAIL_CONTOURS {
-        return Err(DetailError::Invalid {
-            file: file.into(),
-            place: "contours".into(),
-            message: too_large(
-                "number of contours",
-                detail.contours.len(),
-                MAX_DETAIL_CONTOURS,
-            ),
-        });
-    }
-    let points: usize = detail.contours.iter().map(|c| c.points.len()).sum();
-    if points > MAX_DETAIL_POINTS {
-        return Err(DetailError::Invalid {
-            file: file.into(),
-            place: "contours".into(),
-            message: too_large(
-                "number of points in all contours",
-                points,
-                MAX_DETAIL_POINTS,
-            ),
-        });
-    }
-    Ok(())
-}
-
-/// A configuration's size in bytes, checked before it is parsed.
-pub fn check_config_bytes(bytes: &[u8], file: &str) -> Result<(), ConfigError> {
-    if bytes.len() > MAX_CONFIG_BYTES {
-        return Err(ConfigError::Invalid {
-            file: file.into(),
-            place: "file".into(),
-            message: too_large("configuration size in bytes", bytes.len(), MAX_CONFIG_BYTES),
-        });
-    }
-    Ok(())
-}
-
-/// A configuration's edge and detail counts (a parsed one, or one built in code).
-pub fn check_config_size(config: &CornerConfig, file: &str) -> Result<(), ConfigError> {
-    let invalid = |place: &str, message: String| ConfigError::Invalid {
-        file: file.into(),
-        place: place.into(),
-        message,
-    };
-    if let SkeletonSpec::Explicit(e) = &config.skeleton {
-        if e.edges.len() > MAX_CORNER_EDGES {
-            return Err(invalid(
-                "skeleton.edges",
-                too_large("number of edges", e.edges.len(), MAX_CORNER_EDGES),
-            ));
-        }
-    }
-    if config.details.len() > MAX_CONFIG_DETAILS {
-        return Err(invalid(
-            "details",
-            too_large(
-                "number of details",
-                config.details.len(),
-                MAX_CONFIG_DETAILS,
-            ),
-        ));
-    }
-    if config.assign.len() > MAX_CORNER_EDGES {
-        return Err(invalid(
-            "assign",
-            too_large(
-                "number of assignments",
-                config.assign.len(),
-                MAX_CORNER_EDGES,
-            ),
-        ));
-    }
-    Ok(())
 }
 
 #[cfg(test)]

@@ -3,12 +3,60 @@
 
 use crate::compose::{compose_split, mirror_detail, ComposeError, Composition};
 use crate::config::{self, CornerConfig};
-use crate::contract::StepLog;
 use crate::detail::{self, Buildability, DetailError};
+use crate::error::ErrorKind;
 use crate::skeleton::{Convexity, CornerSkeleton, SkeletonError};
 use crate::solution::Mesh;
+use crate::steplog::StepLog;
 use crate::validate::Report;
-use crate::SolveError;
+
+/// The error of a whole solve: one variant per stage, each wrapping that stage's own
+/// small enum. `kind()` separates bad input (the user can fix it) from a corner the
+/// method cannot solve and from internal bugs (please file an issue).
+#[derive(Debug, thiserror::Error)]
+pub enum SolveError {
+    #[error(transparent)]
+    Config(#[from] crate::config::ConfigError),
+    #[error(transparent)]
+    Detail(#[from] crate::detail::DetailError),
+    #[error(transparent)]
+    Skeleton(#[from] crate::skeleton::SkeletonError),
+    #[error(transparent)]
+    Compose(#[from] crate::compose::ComposeError),
+    #[error(transparent)]
+    Contract(#[from] crate::contract::ContractError),
+    #[error(transparent)]
+    Solution(#[from] crate::solution::SolutionError),
+    #[error("not implemented yet: {0}")]
+    NotImplemented(&'static str),
+    /// The corner solution broke an invariant (the validator's report names which).
+    #[error("the corner solution fails the validator (please file an issue): {}", .0.failures.iter().map(|f| f.to_string()).collect::<Vec<_>>().join("; "))]
+    Invalid(Box<crate::validate::Report>),
+}
+
+impl SolveError {
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            SolveError::Config(e) => e.kind(),
+            SolveError::Detail(e) => e.kind(),
+            SolveError::Skeleton(e) => e.kind(),
+            SolveError::Compose(e) => e.kind(),
+            SolveError::Contract(e) => e.kind(),
+            SolveError::Solution(e) => e.kind(),
+            SolveError::NotImplemented(_) => ErrorKind::NotImplemented,
+            SolveError::Invalid(_) => ErrorKind::Internal,
+        }
+    }
+}
+
+impl From<config::ResolveError> for SolveError {
+    fn from(e: config::ResolveError) -> Self {
+        match e {
+            config::ResolveError::Config(e) => SolveError::Config(e),
+            config::ResolveError::Detail(e) => SolveError::Detail(e),
+        }
+    }
+}
 
 /// Everything a solve produces, with the validator's report on the mesh.
 #[derive(Debug, Clone, serde::Serialize)]
@@ -25,7 +73,7 @@ pub struct Solved {
 /// `file` names the configuration in errors; places are `skeleton.edges[k]`,
 /// `details[k]…`, `assign[k]`, `params.…` with k as written in the file.
 pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, SolveError> {
-    crate::limits::check_config_size(config, file)?;
+    config::check_config_size(config, file)?;
     config::validate_params(&config.params, file)?;
     let explicit = config.skeleton.explicit(file)?;
     if config.assign.len() != explicit.edges.len() {

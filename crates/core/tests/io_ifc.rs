@@ -6,11 +6,11 @@
 
 use std::collections::BTreeMap;
 
+use cornerfold::building::ifc::building_ifc;
 use cornerfold::building::{
     solve_building, uniform_assignment, BuildingConfig, ModelRef, PieceRole,
 };
 use cornerfold::config::DetailSource;
-use cornerfold::io::ifc_groups::building_ifc;
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, ExtractOptions};
 use glam::DVec3;

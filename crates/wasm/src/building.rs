@@ -227,7 +227,7 @@ pub fn export_building_glb(
 pub fn export_building_ifc(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
     let solved = solve_whole(bytes, file, config_json)?;
     let (text, _) =
-        cornerfold::io::ifc_groups::building_ifc(&solved, file, &crate::export::ifc_name(file))
+        cornerfold::building::ifc::building_ifc(&solved, file, &crate::export::ifc_name(file))
             .map_err(|e| to_js(e.kind(), &e))?;
     Ok(text)
 }

@@ -6,8 +6,8 @@
 //! into its planar facets between the mitre points of its two curved edges
 //! (docs/ALGORITHM.md, "The building", step 6).
 
+use super::builder::{range, At, Builder, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
-use super::stitch::{range, At, Builder, PieceRole, Ring, Run};
 use crate::skeleton::extract::BuildingSkeleton;
 
 /// One corner on the face's loop, in walking order: its free end on the edge it was

@@ -10,18 +10,20 @@
 use serde::Serialize;
 
 pub mod assign;
+mod builder;
 pub mod config;
 pub mod corners;
 mod faces;
+pub mod ifc;
 pub mod staged;
 pub mod stitch;
 mod sweep;
 mod weld;
 
 pub use assign::{default_assignment, uniform_assignment};
+pub use builder::PieceRole;
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};
 pub use corners::CornerOutcome;
-pub use stitch::PieceRole;
 
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::Mesh;

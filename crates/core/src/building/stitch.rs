@@ -6,47 +6,16 @@
 use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
-use serde::Serialize;
 
+use super::builder::{Builder, Piece, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
-use crate::contract::PieceKind;
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::{Mesh, MeshPiece};
-
-/// What a piece of the building mesh is (parallel to `Mesh::pieces`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(tag = "role", rename_all = "snake_case")]
-pub enum PieceRole {
-    Corner { corner: u32 },
-    EdgeSweep { edge: u32 },
-    FaceInterior { face: u32 },
-}
-
-/// The boundary of one corner solution, in the expected order (face 0 left → right, …).
-pub(super) struct Ring {
-    pub(super) ids: Vec<u32>,
-    /// Per normalised face j: ring positions of its plain run's ends and its height.
-    pub(super) runs: Vec<Option<Run>>,
-    pub(super) is_key: Vec<bool>,
-}
 
 pub struct Stitched {
     pub mesh: Mesh,
     pub roles: Vec<PieceRole>,
     pub messages: Vec<String>,
-}
-
-pub(super) fn newell(points: &[DVec3]) -> DVec3 {
-    let mut n = DVec3::ZERO;
-    for k in 0..points.len() {
-        let (a, b) = (points[k], points[(k + 1) % points.len()]);
-        n += DVec3::new(
-            (a.y - b.y) * (a.z + b.z),
-            (a.z - b.z) * (a.x + b.x),
-            (a.x - b.x) * (a.y + b.y),
-        );
-    }
-    n
 }
 
 fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String> {
@@ -123,26 +92,6 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
     })
 }
 
-/// A flat piece of a face's section: ring positions (or collection vertex indices) of its
-/// two ends, and its height above the base line.
-pub(super) type Piece = (usize, usize, f64);
-
-/// The plain part of a face's section at a corner: the free end of its left edge's detail
-/// and that of its right edge's (§6.3). When the join made them one horizontal feature
-/// both are that one run; when it put a step between them (their heights differ by more
-/// than T, Fig. 6.7) they are the two flat features on either side of the step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub(super) struct Run {
-    pub(super) left: Piece,
-    pub(super) right: Piece,
-}
-
-impl Run {
-    pub(super) fn single(&self) -> bool {
-        self.left == self.right
-    }
-}
-
 /// The plain run of a face's section (see `Run`), found at the change of feature owner
 /// from the left edge to the right edge. None when neither side has a horizontal free end
 /// there (the join intersected them: no face interior can start there).
@@ -204,189 +153,9 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
     }
 }
 
-/// Ring positions from a to b going forward (both included).
-pub(super) fn range(m: usize, a: usize, b: usize) -> Vec<usize> {
-    let mut out = vec![a];
-    let mut k = a;
-    while k != b {
-        k = (k + 1) % m;
-        out.push(k);
-    }
-    out
-}
-
-pub(super) struct Builder {
-    pub(super) mesh: Mesh,
-    roles: Vec<PieceRole>,
-    corner_boundary: BTreeSet<(u32, u32)>,
-    pub(super) tol: f64,
-    /// Per (edge, face): the vertices an edge sweep made on its way between its corners
-    /// (the mitre points of a curved edge, `sweep`) on the face's side of the section,
-    /// from the edge's start corner to its end corner. The face interior runs through them.
-    pub(super) mitres: BTreeMap<(u32, u32), Vec<u32>>,
-    /// Seams a face interior passes through (`sweep::cuts`): keyed by the end of a face's
-    /// run at a corner, the seam's points from it outward.
-    pub(super) seams: BTreeMap<u32, Vec<u32>>,
-}
-
-impl Builder {
-    /// Whether a polygon must be reversed: one of its edges runs the same way as a corner
-    /// boundary edge (a corner triangle's); None when it shares none.
-    pub(super) fn reversal(&self, ids: &[u32]) -> Option<bool> {
-        let m = ids.len();
-        let same = (0..m).any(|k| self.corner_boundary.contains(&(ids[k], ids[(k + 1) % m])));
-        let opposite = (0..m).any(|k| self.corner_boundary.contains(&(ids[(k + 1) % m], ids[k])));
-        if same {
-            Some(true)
-        } else if opposite {
-            Some(false)
-        } else {
-            None
-        }
-    }
-
-    /// Add a planar polygon of existing vertices, oriented against the corner boundaries
-    /// it shares an edge with, triangulated in its own plane.
-    pub(super) fn polygon(&mut self, ids: Vec<u32>, role: PieceRole) -> Result<(), String> {
-        let reverse = self.reversal(&ids).unwrap_or(false);
-        self.polygon_as(ids, role, reverse)
-    }
-
-    /// Add a planar polygon, reversed when `reverse` (the caller knows its orientation).
-    pub(super) fn polygon_as(
-        &mut self,
-        mut ids: Vec<u32>,
-        role: PieceRole,
-        reverse: bool,
-    ) -> Result<(), String> {
-        ids.dedup();
-        while ids.len() > 1 && ids.first() == ids.last() {
-            ids.pop();
-        }
-        if ids.len() < 3 {
-            return Ok(());
-        }
-        if reverse {
-            ids.reverse();
-        }
-        let pts: Vec<DVec3> = ids
-            .iter()
-            .map(|&v| self.mesh.positions[v as usize])
-            .collect();
-        let normal = newell(&pts);
-        if normal.length() <= self.tol * self.tol {
-            let extent = pts
-                .iter()
-                .map(|p| (*p - pts[0]).length())
-                .fold(0.0, f64::max);
-            if extent <= self.tol {
-                return Ok(()); // collapsed to a point: nothing to span
-            }
-            return Err(format!("a piece collapsed to a line ({} points over {extent:.4} m): its boundary stays open", pts.len()));
-        }
-        let n = normal.normalize();
-        let offset = pts.iter().map(|p| p.dot(n)).sum::<f64>() / pts.len() as f64;
-        let off_plane = pts
-            .iter()
-            .map(|p| (p.dot(n) - offset).abs())
-            .fold(0.0, f64::max);
-        if off_plane > 10.0 * self.tol {
-            return Err(format!(
-                "a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built",
-                pts.len()
-            ));
-        }
-        // Face interiors: spade's constrained Delaunay triangulation (SPEC stage 7) — their
-        // boundaries carry every event point of the pieces round them, where ear clipping
-        // fans out slivers. Should it refuse the loop, ear clipping spans the same vertices.
-        let cdt = match role {
-            PieceRole::FaceInterior { .. } => {
-                crate::solution::triangulate_region(&pts, n, &[(0..pts.len()).collect()]).ok()
-            }
-            _ => None,
-        };
-        let tris = match cdt {
-            Some(t) => t,
-            None => crate::solution::triangulate_polygon(&pts, n, self.tol)?,
-        };
-        // Ear clipping lets a last thin triangle go when its area is below the tolerance ×
-        // the polygon's extent (a noisy corner's micro-seam at a strip's end): that leaves
-        // a hole. Then a fan from a vertex that sees the whole polygon spans it.
-        let tris = if covers_boundary(&tris, ids.len()) {
-            tris
-        } else {
-            star_fan(&pts, n, self.tol).unwrap_or(tris)
-        };
-        let piece = self.mesh.pieces.len() as u32;
-        let (owner_edge, face) = match role {
-            PieceRole::EdgeSweep { edge } => (Some(edge), None),
-            PieceRole::FaceInterior { face } => (None, Some(face)),
-            PieceRole::Corner { .. } => (None, None),
-        };
-        self.mesh.pieces.push(MeshPiece {
-            kind: PieceKind::FeatureSweep,
-            owner_edge,
-            face,
-            step: 0,
-            feature: None,
-            normal: n,
-            offset,
-        });
-        self.roles.push(role);
-        for [a, b, c] in tris {
-            let t = [ids[a], ids[b], ids[c]];
-            let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
-            self.mesh.triangles.push(if cross.dot(n) >= 0.0 {
-                t
-            } else {
-                [t[0], t[2], t[1]]
-            });
-            self.mesh.triangle_piece.push(piece);
-        }
-        Ok(())
-    }
-}
-
-/// Every side (k, k+1) of a polygon of `m` points is a side of one of the triangles.
-fn covers_boundary(tris: &[[usize; 3]], m: usize) -> bool {
-    let mut sides: Vec<(usize, usize)> = tris
-        .iter()
-        .flat_map(|t| (0..3).map(move |k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3]))))
-        .collect();
-    sides.sort_unstable();
-    (0..m).all(|k| {
-        sides
-            .binary_search(&(k.min((k + 1) % m), k.max((k + 1) % m)))
-            .is_ok()
-    })
-}
-
-/// A fan from the first vertex whose every triangle turns the polygon's way (seen along
-/// `n`) and stands above `tol` (the validator's smallest height): then the polygon is
-/// star-shaped from it and the fan covers it exactly once.
-fn star_fan(pts: &[DVec3], n: DVec3, tol: f64) -> Option<Vec<[usize; 3]>> {
-    let m = pts.len();
-    let sign = if newell(pts).dot(n) >= 0.0 { 1.0 } else { -1.0 };
-    (0..m).find_map(|v| {
-        let fan: Vec<[usize; 3]> = (1..m - 1)
-            .map(|k| [v, (v + k) % m, (v + k + 1) % m])
-            .collect();
-        fan.iter()
-            .all(|&[a, b, c]| {
-                let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
-                let longest = pts[a]
-                    .distance(pts[b])
-                    .max(pts[b].distance(pts[c]))
-                    .max(pts[c].distance(pts[a]));
-                sign * cross.dot(n) > 0.0 && cross.length() > tol * longest
-            })
-            .then_some(fan)
-    })
-}
-
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
 pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
-    let tol = crate::solution::weld_tolerance(b.size);
+    let tol = crate::tolerance::weld_tolerance(b.size);
     let mut builder = Builder {
         mesh: Mesh::default(),
         roles: Vec::new(),
@@ -435,7 +204,7 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         match ring_of(
             c,
             offset,
-            crate::solution::weld_tolerance(m.size_about(c.solved.composition.skeleton.top)),
+            crate::tolerance::weld_tolerance(m.size_about(c.solved.composition.skeleton.top)),
         ) {
             Ok(r) => rings.push(Some(r)),
             Err(e) => {
@@ -469,40 +238,11 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         |(lo, hi), p| (lo.min(*p), hi.max(*p)),
     );
     let check_tol =
-        crate::solution::weld_tolerance(builder.mesh.size_about((centre.0 + centre.1) * 0.5));
+        crate::tolerance::weld_tolerance(builder.mesh.size_about((centre.0 + centre.1) * 0.5));
     super::weld::flip_slivers(&mut builder.mesh, check_tol);
     Stitched {
         mesh: builder.mesh,
         roles: builder.roles,
         messages,
-    }
-}
-
-pub(super) type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
-
-#[cfg(test)]
-mod fan_tests {
-    use super::*;
-
-    #[test]
-    fn a_polygon_whose_triangles_miss_a_side_is_spanned_by_a_star_fan() {
-        // A strip with a 10⁻⁵ micro-seam on its long side (points 3, 4, 5 on one line).
-        let pts = vec![
-            DVec3::new(0.0, 0.0, 0.0),
-            DVec3::new(0.0, 0.04, 0.0),
-            DVec3::new(2.0, 0.04, 0.0),
-            DVec3::new(2.0, 0.0, 0.0),
-            DVec3::new(2.0 - 1e-5, 0.0, 0.0),
-        ];
-        // The ear clipping's answer without the thin last triangle (0, 3, 4)... misses side 3–4.
-        let partial = vec![[0, 1, 2], [0, 2, 3]];
-        assert!(!covers_boundary(&partial, pts.len()));
-        let fan = star_fan(&pts, DVec3::Z, 1e-8).unwrap();
-        assert!(covers_boundary(&fan, pts.len()));
-        let area: f64 = fan
-            .iter()
-            .map(|&[a, b, c]| 0.5 * (pts[b] - pts[a]).cross(pts[c] - pts[a]).z)
-            .sum();
-        assert!((area.abs() - 2.0 * 0.04).abs() < 1e-12, "{area}"); // in the polygon's own winding
     }
 }

@@ -8,8 +8,8 @@
 
 use glam::DVec3;
 
+use super::builder::{range, At, Builder, PieceRole, Ring};
 use super::corners::SolvedCorner;
-use super::stitch::{range, At, Builder, PieceRole, Ring};
 use crate::skeleton::extract::{BuildingEdge, BuildingSkeleton};
 
 /// A corner's section of an edge: vertex ids, which are key points, the face it starts in.

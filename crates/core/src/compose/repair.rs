@@ -40,7 +40,7 @@ struct Limits {
     t: f64,
     short: f64,
     alpha: f64,
-    /// Segments up to this length are eliminated points (`solution::weld_tolerance`).
+    /// Segments up to this length are eliminated points (`tolerance::weld_tolerance`).
     point: f64,
 }
 
@@ -160,7 +160,7 @@ pub(crate) fn repair(p: Polyline, t: f64, alpha_deg: f64) -> Result<Polyline, St
         t,
         short: t * (1.0 - LENGTH_SLACK),
         alpha: alpha_deg.to_radians() - ANGLE_SLACK,
-        point: crate::solution::weld_tolerance(size),
+        point: crate::tolerance::weld_tolerance(size),
     };
     let mut p = p;
     let rounds = 2 * (p.segments.len() + p.vertices.len()) + 8;

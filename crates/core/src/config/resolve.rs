@@ -2,9 +2,8 @@
 //! "Corner configuration"). Every error names the file and the place (`details[1]`,
 //! `assign[2]`, `params.T`).
 
-use super::{AssignRef, ConfigError, CornerConfig, DetailKey, DetailSource, Params};
+use super::{AssignRef, ConfigError, CornerConfig, DetailKey, DetailSource, Params, ResolveError};
 use crate::detail::{self, Detail, DetailError};
-use crate::SolveError;
 
 /// Prefix of a built-in library reference.
 pub const LIBRARY_PREFIX: &str = "library:";
@@ -56,18 +55,18 @@ pub fn validate_params(params: &Params, file: &str) -> Result<(), ConfigError> {
 }
 
 /// A library detail by its reference `library:NAME`, errors at `place`.
-fn library(reference: &str, file: &str, place: &str) -> Result<Detail, SolveError> {
+fn library(reference: &str, file: &str, place: &str) -> Result<Detail, ResolveError> {
     let name = reference.strip_prefix(LIBRARY_PREFIX).ok_or_else(|| {
         invalid(file, place, format!("\"{reference}\" is neither an embedded detail nor a \"{LIBRARY_PREFIX}NAME\" reference"))
     })?;
     detail::library_detail(name).map_err(|e| match e {
-        DetailError::Invalid { .. } => SolveError::Config(invalid(file, place, e.to_string())),
-        other => SolveError::Detail(other),
+        DetailError::Invalid { .. } => ResolveError::Config(invalid(file, place, e.to_string())),
+        other => ResolveError::Detail(other),
     })
 }
 
 /// Every entry of `details`, in order.
-pub fn resolve_details(config: &CornerConfig, file: &str) -> Result<Vec<Detail>, SolveError> {
+pub fn resolve_details(config: &CornerConfig, file: &str) -> Result<Vec<Detail>, ResolveError> {
     config
         .details
         .iter()
@@ -90,7 +89,7 @@ pub fn resolve_assign(
     details: &mut Vec<Detail>,
     edges: usize,
     file: &str,
-) -> Result<Vec<ResolvedAssign>, SolveError> {
+) -> Result<Vec<ResolvedAssign>, ResolveError> {
     if config.assign.len() != edges {
         return Err(invalid(
             file,

@@ -337,7 +337,7 @@ fn resolved_short_features(
         .iter()
         .map(|v| v.length())
         .fold(1e-3, f64::max);
-    let gone = crate::solution::weld_tolerance(size);
+    let gone = crate::tolerance::weld_tolerance(size);
     let short: Vec<(u32, f64)> = (0..intermediate.features.len())
         .map(|k| (intermediate.features[k].id, length(intermediate, k)))
         .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))

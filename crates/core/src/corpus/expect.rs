@@ -5,7 +5,7 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::contract::Procedure;
+use crate::steplog::Procedure;
 
 pub const EXPECT_FORMAT: &str = "cornerfold-expect/1";
 

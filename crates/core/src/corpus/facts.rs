@@ -5,8 +5,8 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
 
-use crate::contract::{PieceKind, Procedure, StepLog};
 use crate::solution::Mesh;
+use crate::steplog::{PieceKind, Procedure, StepLog};
 
 /// Vertices on edges that only one triangle uses.
 pub fn boundary_vertex_count(mesh: &Mesh) -> usize {

@@ -22,9 +22,9 @@ pub use facts::{
 };
 pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry, GOLDEN_FORMAT};
 
-use crate::contract::StepLog;
 use crate::error::ErrorKind;
 use crate::solution::Mesh;
+use crate::steplog::StepLog;
 
 /// Everything a solved case is pinned by, plus what the corpus summary reports.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -210,7 +210,7 @@ fn check_solved(
         let n = log
             .steps
             .iter()
-            .filter(|s| s.procedure != crate::contract::Procedure::Cap)
+            .filter(|s| s.procedure != crate::steplog::Procedure::Cap)
             .count();
         if !range.contains(n) {
             r.push(format!(
@@ -223,7 +223,7 @@ fn check_solved(
         let n = mesh
             .pieces
             .iter()
-            .filter(|p| p.kind == crate::contract::PieceKind::Cap)
+            .filter(|p| p.kind == crate::steplog::PieceKind::Cap)
             .count();
         if n > max {
             r.push(format!("cap pieces: {n}, at most {max}"));

@@ -5,9 +5,9 @@
 use glam::{DVec2, DVec3};
 
 use super::*;
-use crate::contract::{PieceKind, Procedure, Step, StepLog};
 use crate::feature::FeatureCollection;
 use crate::solution::{Mesh, MeshPiece};
+use crate::steplog::{PieceKind, Procedure, Step, StepLog};
 
 const EXPECT: &[u8] = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.expect.json");
 

@@ -97,7 +97,7 @@ impl Building {
 
 /// Read a detail from ASCII DXF text; `file` names it in errors.
 pub fn parse_detail_dxf(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
-    crate::limits::check_detail_bytes(bytes, file)?;
+    super::check_detail_bytes(bytes, file)?;
     let text = std::str::from_utf8(bytes)
         .map_err(|e| invalid(file, 1, format!("not ASCII DXF text: {e}")))?;
     let pairs = pairs(text, file)?;

@@ -76,19 +76,72 @@ pub struct Buildability {
     pub alpha_deg: f64,
 }
 
+/// The default minimal segment length T (metres), also `config::Params`'.
+pub fn default_t() -> f64 {
+    0.01
+}
+/// The default minimal angle α (degrees), also `config::Params`'.
+pub fn default_alpha() -> f64 {
+    20.0
+}
+
 impl Default for Buildability {
     /// The defaults of `config::Params`: T = 0.01 m, α = 20°.
     fn default() -> Self {
         Buildability {
-            t: crate::config::default_t(),
-            alpha_deg: crate::config::default_alpha(),
+            t: default_t(),
+            alpha_deg: default_alpha(),
         }
     }
 }
 
+/// A detail file's size, checked first by every detail reader.
+pub fn check_detail_bytes(bytes: &[u8], file: &str) -> Result<(), DetailError> {
+    if bytes.len() > crate::limits::MAX_DETAIL_BYTES {
+        return Err(DetailError::Invalid {
+            file: file.into(),
+            place: "file".into(),
+            message: crate::limits::too_large(
+                "file size in bytes",
+                bytes.len(),
+                crate::limits::MAX_DETAIL_BYTES,
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// A detail's contour and point counts, checked before it is made regular.
+pub fn check_detail_size(detail: &Detail, file: &str) -> Result<(), DetailError> {
+    if detail.contours.len() > crate::limits::MAX_DETAIL_CONTOURS {
+        return Err(DetailError::Invalid {
+            file: file.into(),
+            place: "contours".into(),
+            message: crate::limits::too_large(
+                "number of contours",
+                detail.contours.len(),
+                crate::limits::MAX_DETAIL_CONTOURS,
+            ),
+        });
+    }
+    let points: usize = detail.contours.iter().map(|c| c.points.len()).sum();
+    if points > crate::limits::MAX_DETAIL_POINTS {
+        return Err(DetailError::Invalid {
+            file: file.into(),
+            place: "contours".into(),
+            message: crate::limits::too_large(
+                "number of points in all contours",
+                points,
+                crate::limits::MAX_DETAIL_POINTS,
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// Parse a `cornerfold-detail/1` JSON document; `file` names it in errors.
 pub fn parse_detail_json(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
-    crate::limits::check_detail_bytes(bytes, file)?;
+    check_detail_bytes(bytes, file)?;
     let value: serde_json::Value =
         serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
             file: file.into(),
@@ -109,7 +162,7 @@ pub fn detail_from_json_value(
 /// Check a detail as read, make it regular (`classify::regularise`) and check what the
 /// later stages rely on. Every reader ends here.
 pub fn finish_detail(raw: Detail, file: &str) -> Result<Detail, DetailError> {
-    crate::limits::check_detail_size(&raw, file)?;
+    check_detail_size(&raw, file)?;
     check::check_theta(raw.theta_deg, file, "theta_deg")?;
     if raw.contours.is_empty() {
         return Err(DetailError::Invalid {

@@ -58,7 +58,7 @@ pub(super) fn bare_contour(name: Option<String>, mut points: Vec<DVec2>, theta: 
 
 /// Read a detail from OBJ text; `file` names it in errors (and the detail).
 pub fn parse_detail_obj(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
-    crate::limits::check_detail_bytes(bytes, file)?;
+    super::check_detail_bytes(bytes, file)?;
     let text =
         std::str::from_utf8(bytes).map_err(|e| invalid(file, 1, format!("not UTF-8 text: {e}")))?;
     let mut vertices: Vec<DVec2> = Vec::new();

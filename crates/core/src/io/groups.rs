@@ -4,8 +4,8 @@
 
 use std::collections::BTreeMap;
 
-use crate::contract::PieceKind;
 use crate::solution::Mesh;
+use crate::steplog::PieceKind;
 
 /// A group key in export order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]

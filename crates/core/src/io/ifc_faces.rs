@@ -177,8 +177,8 @@ fn polygon(mesh: &Mesh, patch: &[usize]) -> Option<FaceLoops> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::contract::PieceKind;
     use crate::solution::MeshPiece;
+    use crate::steplog::PieceKind;
 
     fn piece(normal: DVec3, offset: f64) -> MeshPiece {
         MeshPiece {

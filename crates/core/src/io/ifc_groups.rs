@@ -4,16 +4,13 @@
 //! - A corner solution: one element per export group (`io::groups`): each corner edge's
 //!   detail (`edge_k`, type = the detail's name), then the cap, the hole closings and the
 //!   cappings — the same grouping as the OBJ and glTF exports.
-//! - A building: one element per building edge with a detail (its corners' pieces of that
-//!   detail and the edge sweep between them), one per face interior (the plain part of a
-//!   building face), one per corner for its pieces that belong to no edge (cap, hole
-//!   closings, cappings).
+//! - A building's table is the building's own (`building::ifc`): the writer below does not
+//!   depend on the building.
 
 use std::collections::BTreeMap;
 
 use super::groups::{group_of, Group};
 use super::ifc::{write_ifc, ElementTable, IfcElement, IfcSummary};
-use crate::building::{BuildingSolved, PieceRole};
 use crate::config::{CornerConfig, DetailSource};
 use crate::skeleton::CornerSkeleton;
 use crate::solution::Mesh;
@@ -35,7 +32,7 @@ pub fn corner_detail_names(config: &CornerConfig, file: &str) -> Result<Vec<Stri
     Ok(normalised.order.iter().map(|&given| name(given)).collect())
 }
 
-fn table<K: Ord + Copy>(
+pub(crate) fn table<K: Ord + Copy>(
     mesh: &Mesh,
     key_of: impl Fn(usize) -> K,
     element: impl Fn(K) -> IfcElement,
@@ -88,14 +85,6 @@ pub fn corner_table(mesh: &Mesh, detail_names: &[String]) -> ElementTable {
     })
 }
 
-/// A building element key, in export order.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
-enum Part {
-    Edge(u32),
-    Face(u32),
-    Corner(u32),
-}
-
 /// The name of a detail source: a library name without its prefix, an embedded detail's
 /// `name`.
 pub fn detail_source_name(source: &DetailSource) -> String {
@@ -110,42 +99,6 @@ pub fn detail_source_name(source: &DetailSource) -> String {
             .unwrap_or("embedded detail")
             .to_string(),
     }
-}
-
-/// A solved building's elements.
-pub fn building_table(solved: &BuildingSolved) -> ElementTable {
-    let mesh = &solved.mesh;
-    let key_of = |p: usize| match (solved.roles.get(p), mesh.pieces[p].owner_edge) {
-        (Some(PieceRole::EdgeSweep { edge }), _) => Part::Edge(*edge),
-        (Some(PieceRole::FaceInterior { face }), _) => Part::Face(*face),
-        (Some(PieceRole::Corner { .. }), Some(edge)) => Part::Edge(edge),
-        (Some(PieceRole::Corner { corner }), None) => Part::Corner(*corner),
-        (None, _) => Part::Corner(u32::MAX),
-    };
-    table(mesh, key_of, |part| match part {
-        Part::Edge(e) => {
-            let detail = solved
-                .assign
-                .get(e as usize)
-                .and_then(|a| a.detail.as_ref())
-                .map_or("no detail".into(), detail_source_name);
-            IfcElement { name: format!("edge {e}: {detail}"), object_type: detail, description: format!("building edge {e}: its corners' pieces of the detail and the edge sweep between them") }
-        }
-        Part::Face(f) => IfcElement {
-            name: format!("face {f}"),
-            object_type: "face interior".into(),
-            description: format!(
-                "building face {f}: the plain part between the corner and edge pieces"
-            ),
-        },
-        Part::Corner(c) => IfcElement {
-            name: format!("corner {c}: cap"),
-            object_type: "cap".into(),
-            description: format!(
-                "building corner {c}: the cap, hole closings and cappings (§7.2, §7.3)"
-            ),
-        },
-    })
 }
 
 /// What can stop an IFC export: the configuration (its details resolved again for their
@@ -180,20 +133,6 @@ pub fn corner_ifc(
         &solved.mesh,
         &corner_table(&solved.mesh, &names),
         &format!("cornerfold corner {file}"),
-        out_name,
-    )?)
-}
-
-/// The IFC file of a solved building (`file` names its model).
-pub fn building_ifc(
-    solved: &BuildingSolved,
-    file: &str,
-    out_name: &str,
-) -> Result<(String, IfcSummary), IfcExportError> {
-    Ok(write_ifc(
-        &solved.mesh,
-        &building_table(solved),
-        &format!("cornerfold building {file}"),
         out_name,
     )?)
 }

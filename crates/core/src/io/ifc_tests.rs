@@ -6,8 +6,8 @@ use std::collections::{BTreeMap, BTreeSet};
 use glam::DVec3;
 
 use super::*;
-use crate::contract::PieceKind;
 use crate::solution::MeshPiece;
+use crate::steplog::PieceKind;
 
 /// The unit cube: 8 vertices, 6 square pieces of 2 triangles each, outward.
 fn cube() -> Mesh {

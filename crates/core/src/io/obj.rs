@@ -14,6 +14,7 @@ use glam::{DVec2, DVec3};
 use serde::Serialize;
 
 use crate::error::ErrorKind;
+pub use crate::soup::{ObjWarning, PolygonSoup};
 
 /// Largest accepted file (bytes).
 pub const MAX_OBJ_BYTES: usize = 512 * 1024 * 1024;
@@ -55,31 +56,6 @@ impl Unit {
             _ => None,
         }
     }
-}
-
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct ObjWarning {
-    pub line: u32,
-    pub message: String,
-}
-
-/// A triangulated polygon soup in metres.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
-pub struct PolygonSoup {
-    pub positions: Vec<DVec3>,
-    /// Triangles with the winding of the polygon they come from.
-    pub triangles: Vec<[u32; 3]>,
-    /// Per triangle: index of its polygon (`f` statement, 0-based, in file order).
-    pub triangle_polygon: Vec<u32>,
-    /// Per polygon: index into `objects`.
-    pub polygon_object: Vec<u32>,
-    /// Per polygon: its line in the file (1-based).
-    pub polygon_line: Vec<u32>,
-    /// Object names (`o` / `g`); `"default"` for faces before any name.
-    pub objects: Vec<String>,
-    pub warnings: Vec<ObjWarning>,
-    /// All warnings, also those not kept.
-    pub warning_count: usize,
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

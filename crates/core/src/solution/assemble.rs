@@ -9,18 +9,9 @@ use glam::DVec3;
 use super::cdt::triangulate_region;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{Mesh, MeshPiece, SolutionError};
-use crate::contract::StepLog;
 use crate::skeleton::CornerSkeleton;
-
-/// Relative weld tolerance: two points closer than `WELD_RELATIVE × size` are one vertex,
-/// and a vertex closer than that to a piece edge lies on it. `size` is the largest
-/// distance of a piece vertex from the top (the corner's size), at least 1 mm.
-pub const WELD_RELATIVE: f64 = 1e-8;
-
-/// The weld tolerance for a corner of the given size (metres).
-pub fn weld_tolerance(size: f64) -> f64 {
-    WELD_RELATIVE * size.max(1e-3)
-}
+use crate::steplog::StepLog;
+use crate::tolerance::weld_tolerance;
 
 /// Deterministic vertex welding: a uniform grid of cells of the tolerance's size;
 /// a new point joins the lowest-index vertex within the tolerance (HashMap only for

@@ -9,8 +9,8 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
-use crate::contract::StepLog;
 use crate::skeleton::CornerSkeleton;
+use crate::steplog::StepLog;
 
 /// The expected boundary loop: vertices of the closed polyline (the last joins the first),
 /// consecutive coincident points removed. Faces in skeleton order, each left → right.

@@ -21,8 +21,8 @@ use super::topology::edge_uses;
 use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{weld_tolerance, Mesh, MeshPiece, SolutionError};
 use crate::config::CapStyle;
-use crate::contract::PieceKind;
 use crate::skeleton::CornerSkeleton;
+use crate::steplog::PieceKind;
 
 /// Close what the contraction left open. The boundary edges of the assembled strips
 /// are either *outer* (between two boundary vertices that follow each other along the
@@ -257,7 +257,7 @@ fn crosses(mesh: &Mesh, first_new: usize, tol: f64) -> bool {
             if lo.cmpgt(bhi + DVec3::splat(tol)).any() || blo.cmpgt(hi + DVec3::splat(tol)).any() {
                 return false;
             }
-            crate::validate::triangles_intersect(&a, &b, tol)
+            crate::geom::triangles_intersect(&a, &b, tol)
         })
     })
 }

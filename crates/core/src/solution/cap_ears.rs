@@ -11,7 +11,7 @@ use glam::DVec3;
 
 use super::topology::edge_uses;
 use super::{Mesh, MeshPiece};
-use crate::contract::PieceKind;
+use crate::steplog::PieceKind;
 
 fn smallest_angle(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let angle = |p: DVec3, q: DVec3, r: DVec3| crate::geom::angle_between(q - p, r - p);
@@ -31,7 +31,7 @@ fn crosses_mesh(mesh: &Mesh, t: [u32; 3], tol: f64) -> bool {
         if lo.cmpgt(bhi + DVec3::splat(tol)).any() || blo.cmpgt(hi + DVec3::splat(tol)).any() {
             return false;
         }
-        crate::validate::triangles_intersect(&a, &b, tol)
+        crate::geom::triangles_intersect(&a, &b, tol)
     })
 }
 

@@ -11,8 +11,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::contract::PieceKind;
 use crate::error::ErrorKind;
+use crate::steplog::PieceKind;
 
 mod assemble;
 mod boundary;
@@ -23,7 +23,7 @@ mod faces;
 pub mod topology;
 mod triangulate;
 
-pub use assemble::weld_tolerance;
+pub use crate::tolerance::{weld_tolerance, WELD_RELATIVE};
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
 pub use cdt::triangulate_region;
 pub use faces::PlanarFace;
@@ -123,7 +123,7 @@ impl SolutionError {
 ///    the seam segments between them) is closed by the cap (`params.cap`).
 pub fn build(
     skeleton: &crate::skeleton::CornerSkeleton,
-    log: &crate::contract::StepLog,
+    log: &crate::steplog::StepLog,
     params: &crate::config::Params,
 ) -> Result<Mesh, SolutionError> {
     if skeleton.n() < 3 {
@@ -137,7 +137,7 @@ pub fn build(
     let cap_step = log
         .steps
         .iter()
-        .find(|s| s.procedure == crate::contract::Procedure::Cap)
+        .find(|s| s.procedure == crate::steplog::Procedure::Cap)
         .map(|s| s.index);
     let cap_step = cap_step.unwrap_or(log.steps.len() as u32);
     cap::close_openings(&mut mesh, &outer, skeleton, params.cap, cap_step)?;

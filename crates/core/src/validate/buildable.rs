@@ -7,9 +7,9 @@ use serde::Serialize;
 
 use super::Failure;
 use crate::config::Params;
-use crate::contract::StepLog;
 use crate::feature::FeatureCollection;
 use crate::skeleton::CornerSkeleton;
+use crate::steplog::StepLog;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Violation {
@@ -160,7 +160,7 @@ fn check_collection(
     report: &mut BuildabilityReport,
 ) {
     let size = c.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
-    let eliminated = crate::solution::weld_tolerance(size);
+    let eliminated = crate::tolerance::weld_tolerance(size);
     let alpha = params.alpha_deg.to_radians();
     let mut previous: Option<glam::DVec2> = None;
     for (k, feature) in c.features.iter().enumerate() {

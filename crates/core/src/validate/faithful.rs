@@ -10,9 +10,9 @@ use std::collections::BTreeMap;
 use serde::Serialize;
 
 use super::{Failure, SolveContext};
-use crate::contract::PieceKind;
 use crate::feature::FeatureCollection;
 use crate::solution::Mesh;
+use crate::steplog::PieceKind;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct FaithfulnessReport {

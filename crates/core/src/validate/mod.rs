@@ -18,18 +18,19 @@ use glam::DVec3;
 use serde::Serialize;
 
 use crate::config::Params;
-use crate::contract::StepLog;
 use crate::skeleton::CornerSkeleton;
 use crate::solution::Mesh;
+use crate::steplog::StepLog;
 
 mod buildable;
 mod faithful;
 mod intersect;
 mod manifold;
 
+pub use crate::geom::triangles_intersect;
 pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
-pub use intersect::{triangles_intersect, IntersectionReport};
+pub use intersect::IntersectionReport;
 pub use manifold::{DiscReport, ManifoldReport};
 
 /// What the validator needs from the solve besides the mesh (absent for a bare OBJ mesh).
@@ -162,7 +163,7 @@ pub fn validate(
     context: Option<SolveContext<'_>>,
     params: &Params,
 ) -> Report {
-    let tol = crate::solution::weld_tolerance(mesh_size(mesh));
+    let tol = crate::tolerance::weld_tolerance(mesh_size(mesh));
     let mut failures = Vec::new();
     let degenerate_triangles = degenerate(mesh, tol);
     if let Some(&first) = degenerate_triangles.first() {

@@ -25,7 +25,7 @@ use glam::DVec3;
 use serde::Serialize;
 
 use super::{CornerSkeleton, SkeletonError};
-use crate::io::obj::PolygonSoup;
+use crate::soup::PolygonSoup;
 pub use fit::PyramidFit;
 pub use weld::RepairStats;
 

@@ -1,14 +1,14 @@
 //! Small geometric helpers shared by every stage.
 //!
-//! Tolerances: `EPS_LEN` for "same point" in metres, `EPS_ANGLE` for "parallel" in
-//! radians. User thresholds (T, α) live in `config::Params`, never here.
+//! Tolerances live in `tolerance` (re-exported here for the stages that name them
+//! through `geom`). User thresholds (T, α) live in `config::Params`, never here.
 
 use glam::{DVec2, DVec3};
 
-/// Two points closer than this (metres) are the same point.
-pub const EPS_LEN: f64 = 1e-9;
-/// Two directions closer than this (radians) are parallel.
-pub const EPS_ANGLE: f64 = 1e-9;
+mod triangles;
+
+pub use crate::tolerance::{EPS_ANGLE, EPS_LEN};
+pub use triangles::triangles_intersect;
 
 /// z-component of the 2d cross product.
 #[inline]

@@ -4,9 +4,9 @@
 
 use serde_json::{json, Value};
 
-use super::{analyse, FeatureCollection};
+use super::StepLog;
 use crate::config::ScoreField;
-use crate::contract::StepLog;
+use crate::feature::{analyse, FeatureCollection};
 use crate::skeleton::CornerSkeleton;
 
 /// JSON of one collection with its analysis merged in (`preservation_score`,
