@@ -46,7 +46,7 @@ function nativeCorpus() {
   return { closing, records: JSON.parse(readFileSync(json, 'utf8')).cases };
 }
 
-/** The 100-corner building (issue 10), native: default details and with a ground layer. */
+/** The 100-corner building, native: default details and with a ground layer. */
 function nativeBuilding() {
   run('nice', ['cargo', 'build', '--release', '--quiet', '-p', 'cornerfold-cli']);
   const exe = join(ROOT, 'target', 'release', 'cornerfold');

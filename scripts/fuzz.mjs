@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-// Bounded fuzz runs (issue 7): each cargo-fuzz target in fuzz/ for --seconds N (default 60),
+// Bounded fuzz runs (docs/ROBUSTNESS.md): each cargo-fuzz target in fuzz/ for --seconds N (default 60),
 // on the committed seeds (fuzz/seeds/<target>) plus a working corpus (fuzz/corpus/<target>,
 // not committed). Installs cargo-fuzz if missing. Exits non-zero if any target crashes;
 // crashing inputs land in fuzz/artifacts/<target>/ — turn each into a named regression test.

@@ -113,7 +113,7 @@ function hipped() {
 
 /**
  * A street of ten detached hipped-roof houses (10 corners each: 4 at the ground, 4 at the
- * eaves, 2 at the ridge), 100 corners in all: the 100-corner benchmark building (issue 10).
+ * eaves, 2 at the ridge), 100 corners in all: the 100-corner benchmark building.
  * They step up along the street — each 0.5 m higher at the eaves and 1 m longer than the
  * one before — so no two are alike; 3 m apart, so no corner's pieces reach the next house.
  */

@@ -49,7 +49,7 @@ const steps = [
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
   { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build', 'cli build'], count: counters.node },
-  // Issue 7: every fuzz target for a short bounded time on its committed seeds (cargo fuzz,
+  // Every fuzz target for a short bounded time on its committed seeds (cargo fuzz,
   // nightly); `npm run fuzz -- --seconds 600` is the long run (docs/ROBUSTNESS.md).
   { name: 'fuzz (bounded)', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--seconds', '15'] },
 ];

@@ -1,4 +1,4 @@
-// The building view (issue 10): every sample model loads and shows a mesh or a message
+// The building view: every sample model loads and shows a mesh or a message
 // per failed corner, with screenshots; the page's mesh is the CLI's (same hash); a corner
 // marker opens the corner view; an edge clicked and reassigned re-solves and the
 // configuration carries the override (the CLI reading it gives the same mesh); share link
@@ -96,7 +96,7 @@ for (const name of SAMPLES) {
     }
     const v = await page.evaluate(() => window.cornerfold.building.verdict());
     console.log(`# ${name}: ${corners.length} corners, ${failed.length} failed, ${notBuilt.length} not built, ${triangles} triangles, closed ${v.closed_manifold}, χ ${v.euler_characteristic}; ${shot}`);
-    // Issue 10's bar: every sample closes into one 2-manifold the validator accepts (χ = 2
+    // The building's bar: every sample closes into one 2-manifold the validator accepts (χ = 2
     // per part), every corner solved and nothing left unbuilt.
     assert.deepEqual(failed.map((c) => c.corner), [], `${name}: corners not solved`);
     assert.deepEqual(notBuilt, [], `${name}: not built`);

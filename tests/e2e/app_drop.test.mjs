@@ -80,7 +80,7 @@ test('dropping a sample OBJ finds its corners; choosing one solves it', async (t
     return;
   }
   assert.ok(corners >= 8, `a box has 8 corners, found ${corners}`);
-  // A dropped model opens the building view (issue 10) once the core has found its corners.
+  // A dropped model opens the building view once the core has found its corners.
   await page.waitForFunction(() => window.cornerfold.building.mode() === 'building' && window.cornerfold.building.idle());
   await screenshot(page, 'app-model-corners');
   // Choose a corner by clicking its marker in the building view: its contraction view opens.

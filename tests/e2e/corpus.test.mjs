@@ -73,7 +73,7 @@ test('the corpus in WASM: every case passes (170 or more, none listed as a known
   const passed = all.filter((o) => o.status === 'pass').length;
   console.log(`# corpus in WASM: ${passed} passed, ${all.length - passed} failed (${known.size} known failures)`);
   assert.ok(all.length >= 170, `the corpus has ${all.length} cases`);
-  // Issue 6 asks for 0 failed: the ratchet file must stay empty.
+  // 0 failed: the ratchet file must stay empty.
   assert.deepEqual([...known], [], 'tests/cases/known-failures.txt lists cases');
   const failed = all.filter((o) => o.status !== 'pass').map((o) => `${o.case}: ${o.status} ${JSON.stringify(o.reasons)}`);
   assert.deepEqual(failed, []);

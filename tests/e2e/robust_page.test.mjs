@@ -1,4 +1,4 @@
-// The page survives (issue 7): a 50 MB garbage file, a link whose payload inflates past
+// The page survives (docs/ROBUSTNESS.md): a 50 MB garbage file, a link whose payload inflates past
 // the limit, a link with a <script> in a detail name, and a panic in the worker each leave
 // the page usable, with a clear message, and the previous corner still shown.
 import assert from 'node:assert/strict';

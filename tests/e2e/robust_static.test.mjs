@@ -1,4 +1,4 @@
-// Static guards (issue 7): no file-derived text ever reaches innerHTML/outerHTML/
+// Static guards (docs/ROBUSTNESS.md): no file-derived text ever reaches innerHTML/outerHTML/
 // insertAdjacentHTML/document.write in web/src (allow-list: none today), and the built
 // index.html carries the Content-Security-Policy (own scripts + 'wasm-unsafe-eval' only).
 import assert from 'node:assert/strict';

@@ -1,4 +1,4 @@
-// The building view of the page (issue 10): its layout, solving the building in the
+// The building view of the page: its layout, solving the building in the
 // worker corner by corner (a progress notice per corner; a newer solve cancels an older
 // one), edge assignment as overrides in the building configuration, exports, the share
 // link, and opening a corner's own contraction view. main.ts switches between the corner

@@ -123,7 +123,7 @@ const importDeps = {
 };
 installDrop(document.body, (files) => void importFiles(files, importDeps));
 
-/** The corner view or the building view (issue 10). */
+/** The corner view or the building view. */
 function setMode(mode: "corner" | "building"): void {
   const b = mode === "building";
   main.hidden = b;
@@ -243,7 +243,7 @@ function exportName(ext: string): string {
 }
 
 async function exportMesh(format: "obj" | "glb" | "ifc"): Promise<void> {
-  // Written by the core's exporters (a group per owner edge, issue 9) in the worker.
+  // Written by the core's exporters (a group per owner edge) in the worker.
   try {
     const bytes = await api.exportMesh(JSON.stringify(store.config), store.configName, format);
     const type = { obj: "text/plain", glb: "model/gltf-binary", ifc: "application/x-step" }[format];
@@ -284,7 +284,7 @@ declare global {
       screenPointOfCorner(i: number): [number, number] | null;
       /** Make the core panic inside the worker (browser tests of crash recovery). */
       crashCoreForTest(message: string): Promise<void>;
-      /** The building view (issue 10). */
+      /** The building view. */
       building: {
         mode(): string;
         state(): string;

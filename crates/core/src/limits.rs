@@ -1,4 +1,4 @@
-//! Input limits (issue 7, docs/formats.md "Limits"): what the readers accept before any
+//! Input limits (docs/formats.md "Limits"): what the readers accept before any
 //! quadratic work starts, so a hostile or broken file is a clear `BadInput` naming the
 //! limit, never minutes of work or gigabytes of memory. The checks themselves live with
 //! what they check (`detail::check_detail_size`, `config::check_config_size`, …): this

@@ -1,4 +1,4 @@
-//! Every sample model as one building mesh (issue 10, "Done when"): what is built passes
+//! Every sample model as one building mesh: what is built passes
 //! the validator as one closed 2-manifold (χ = 2); what is not built yet is listed here
 //! explicitly, so that a regression fails and progress shows as a list to shorten.
 
@@ -261,7 +261,7 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
     }
 }
 
-/// Issue 10, the noisy variants: with one plane per building face shared by its corners
+/// The noisy variants: with one plane per building face shared by its corners
 /// (walls plumb and floors level within the snap angle; docs/ALGORITHM.md §9.1) the noisy
 /// box, L and pentagon tower close, and so do the cracked box, L and pentagon, every corner
 /// idealised. Not closed yet (known wrong; docs, "The building"): hipped-noise,

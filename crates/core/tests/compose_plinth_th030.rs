@@ -1,5 +1,5 @@
 #![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
-//! corpus/lib-plinth-tri-th030 (issues 6/9): the plinth on a trihedral corner whose edge 0
+//! corpus/lib-plinth-tri-th030: the plinth on a trihedral corner whose edge 0
 //! has θ = 30°. The θ-instance's corner between the under-slab insulation (0.12 over
 //! axis 1) and the plinth insulation (0.14 outside axis 2) is 30° in the detail frame, but it
 //! lies beyond edge 0's bisector, so it is projected along e_0 onto face 2's segment plane

@@ -217,7 +217,7 @@ fn random_reflex_corners_solve_or_fail_typed() {
     assert!(solved > 0, "no random reflex corner solved: {typed:?}");
 }
 
-/// The sample L-shaped building (issue 10): its two inner corners — the roof and the floor
+/// The sample L-shaped building: its two inner corners — the roof and the floor
 /// reflex there — solve in the building with the default details (the inner wall corner on
 /// the re-entrant vertical edge), like every other corner, and the building's validator
 /// finds nothing wrong with what is built.

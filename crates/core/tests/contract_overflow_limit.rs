@@ -3,7 +3,7 @@
 //! vertex across a joint, where no OFP stands
 //! (the vertex is no external nose, Def. 7.5), is limited like one: the vertex stops T from
 //! the joint (§8.2 "potential ≥ T"), instead of the whole contraction being skipped.
-//! corpus/lib-eave-tri-th030 (issue 6/9): at the 30° eave edge face 2's joint lines are
+//! corpus/lib-eave-tri-th030: at the 30° eave edge face 2's joint lines are
 //! nearly flat (tan φ = tan 15°·cos(λ/2), eq. 6.4), its final partial contraction was
 //! refused, the face stopped before the top and the cap over the gap crossed the strips.
 

@@ -1,5 +1,5 @@
 #![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
-//! Partial overlapping beyond base line length zero (§7.3, issues 6 and 9): corners with
+//! Partial overlapping beyond base line length zero (§7.3): corners with
 //! n ≥ 4 edges whose offset face planes do not meet in one point.
 //!
 //! A uniform layer of thickness t on every edge has a closed-form envelope: the mitred
@@ -79,7 +79,7 @@ macro_rules! uniform_case {
     };
 }
 
-// the four corpus cases of issue 9 (edge incidence / crossing strips before the floor)
+// four corpus cases whose strips met at an edge or crossed before the overlap floor
 uniform_case!(
     ul_jit4_keuw_strips_stay_in_the_offset_solid,
     "ul-jit4-keuw.corner.json"
@@ -125,7 +125,7 @@ fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
 }
 
 /// Three corpus cases whose strips of two faces are coplanar across a seam (the plinth's
-/// layer continued past the joint): the validator's near-coplanar pairs (issue 9).
+/// layer continued past the joint): the validator's near-coplanar pairs.
 #[test]
 fn mixed_random_corners_with_coplanar_seams_validate() {
     for (name, json) in [

@@ -59,7 +59,7 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     );
     let golden = golden(&root);
     let known = known_failures(&root);
-    // Issue 6 asks for 0 failed: the ratchet that carried the method's gaps is empty now and
+    // 0 failed: the ratchet that carried the method's gaps is empty now and
     // must stay so (a case that regresses fails here, listed or not).
     assert!(
         known.is_empty(),

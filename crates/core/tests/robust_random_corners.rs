@@ -1,5 +1,5 @@
 #![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
-//! Robustness property test (issue 7): random corner skeletons (3–8 edges, face angles
+//! Robustness property test (docs/ROBUSTNESS.md): random corner skeletons (3–8 edges, face angles
 //! 5°–175°, convex and with re-entrant edges) × random library assignments (random
 //! mirror) × random T, α and score field through `solve_config`. Every case must end in
 //! either a mesh whose validator report passes (finite coordinates, valid indices) or a

@@ -140,7 +140,7 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
         (
             "short_then_merged_5",
             SHORT_THEN_MERGED_5,
-            "collinear neighbours (issue 4)",
+            "collinear neighbours: merged",
         ),
     ] {
         let config = parse_corner_config(json.as_bytes(), name).expect("the literal parses");

@@ -1,4 +1,4 @@
-//! The ground corner of a box (issue 6/9, corpus/mix-box-bottom-*.corner.json and the box
+//! The ground corner of a box (corpus/mix-box-bottom-*.corner.json and the box
 //! model's corners 0, 2, 4, 6): the insulated wall corner on the vertical edge meets the
 //! plinth on both ground edges. Beyond base line length zero the wall faces' end features
 //! used to run past the joints' intersection point and overlap each other in the bottom

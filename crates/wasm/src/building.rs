@@ -1,4 +1,4 @@
-//! Bindings for the whole building (issue 10), in the stages of
+//! Bindings for the whole building, in the stages of
 //! `cornerfold::building::staged`: `planBuilding` (extract + assign) → `solveCorner(i)` for
 //! every corner (the worker posts a progress notice after each) → `finish` (edge sweeps,
 //! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` /

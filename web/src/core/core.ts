@@ -84,7 +84,7 @@ export interface Core {
   exportIfc(configJson: string, file: string): string;
   /** Panics inside the core on purpose (tests of the crash path). */
   panicForTest(message: string): void;
-  /** A building (issue 10): OBJ bytes and a `cornerfold-building/1` configuration
+  /** A building: OBJ bytes and a `cornerfold-building/1` configuration
    *  (`""` = every default), solved in stages. */
   planBuilding(bytes: Uint8Array, file: string, configJson: string): BuildingSession;
   parseBuildingConfig(json: string, file: string): BuildingConfig;

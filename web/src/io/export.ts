@@ -1,5 +1,5 @@
 // Downloads: the configuration JSON, a PNG of each view, and the solution as OBJ / GLB
-// (written by the core's exporters, via the worker, once they land: issue 9).
+// (written by the core's exporters, via the worker).
 
 export function download(name: string, data: Blob): void {
   const url = URL.createObjectURL(data);

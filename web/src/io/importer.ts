@@ -15,7 +15,7 @@ export interface ImportDeps {
   store: Store;
   history: History;
   api: CoreApi;
-  /** An OBJ model was dropped: the building view opens on it (issue 10). */
+  /** An OBJ model was dropped: the building view opens on it. */
   onModel?(file: string, text: string): void;
   /** A `cornerfold-building/1` configuration was dropped. */
   onBuildingConfig?(file: string, text: string): void;

@@ -1,4 +1,4 @@
-// The building view's state (issue 10): the conceptual model (its OBJ text, kept for
+// The building view's state: the conceptual model (its OBJ text, kept for
 // every solve and for the share link), the `cornerfold-building/1` configuration being
 // edited, and the answer of the core: the plan (skeleton, every edge's detail), the corner
 // outcomes as they arrive, the building mesh. Every change dispatches a typed signal.

@@ -217,7 +217,7 @@ export interface Solved {
   report?: unknown;
 }
 
-// ---- building skeleton from an OBJ (skeleton::extract, issue 5) ---------------------
+// ---- building skeleton from an OBJ (skeleton::extract) ------------------------------
 
 /** `skeleton::extract::BuildingCorner` (the fields the page uses). */
 export interface ExtractedCorner {

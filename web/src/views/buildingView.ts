@@ -1,4 +1,4 @@
-// The building view (three.js, issue 10): the conceptual model translucent, the building
+// The building view (three.js): the conceptual model translucent, the building
 // mesh on top coloured by role or by detail, the building edges (click to select one and
 // assign its detail), the corners as markers coloured by their outcome (click to open the
 // corner's own 2d/3d contraction view). Renders on demand, never in a loop.

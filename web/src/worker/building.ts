@@ -1,4 +1,4 @@
-// The worker's side of a building solve (issue 10): plan, every corner, finish, with a
+// The worker's side of a building solve: plan, every corner, finish, with a
 // progress notice after the plan and after each corner. Between two corners it gives the
 // event loop a turn, so a newer building request can cancel this one (`isCurrent`) and
 // other requests are answered meanwhile. Pure over a `Core`: vitest runs it in Node.

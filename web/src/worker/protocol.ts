@@ -23,7 +23,7 @@ export interface Calls {
   exportIfc: { args: { config: string; file: string }; result: string };
   /** Panics inside the core (tests of the crash path). */
   panicForTest: { args: { message: string }; result: null };
-  /** A whole building (issue 10), corner by corner: a `progress` notice after the plan and
+  /** A whole building, corner by corner: a `progress` notice after the plan and
    *  after each corner; a newer `solveBuilding` cancels it between two corners. */
   solveBuilding: { args: BuildingArgs; result: SolvedBuilding };
   /** The corner configuration corner `corner` of the building is solved with. */

@@ -1,4 +1,4 @@
-//! Default assignment of a detail to every building edge by its type (issue 10), and the
+//! Default assignment of a detail to every building edge by its type, and the
 //! axis-1 face rule that decides each corner's mirroring (docs/ALGORITHM.md, "The building").
 
 use glam::DVec3;

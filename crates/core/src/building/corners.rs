@@ -1,4 +1,4 @@
-//! Solve every corner of a building with its edges' details (issue 10, step 2): one
+//! Solve every corner of a building with its edges' details (the building's second step): one
 //! `CornerConfig` per corner, d chosen per corner, `pipeline::solve_config`.
 
 use serde::Serialize;

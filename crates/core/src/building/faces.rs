@@ -1,4 +1,4 @@
-//! Face interiors (issue 10): the plain part of each face between its corners' and
+//! Face interiors: the plain part of each face between its corners' and
 //! edges' pieces — its offset at the height of the details' free ends. Found by walking
 //! the face's corners along its edges (no corner polygon of the extraction is needed, so
 //! a face with two corners, e.g. a gable under a curved edge, is built too), through the

@@ -1,4 +1,4 @@
-//! The whole building (issue 10; thesis Abstract, §4, Fig. 1.1 d): every corner solved
+//! The whole building (thesis Abstract, §4, Fig. 1.1 d): every corner solved
 //! with its edges' details, the edge sweeps between neighbouring corner solutions, the
 //! plain face interiors, one mesh, validated as a whole.
 //!

@@ -1,5 +1,5 @@
 //! Edge sweeps and face interiors between the corner solutions, stitched into one mesh
-//! (issue 10, step 3). No new vertex is made: every strip and face polygon runs through
+//! (the building's third step). No new vertex is made: every strip and face polygon runs through
 //! the corners' boundary vertices, so sharing vertices is by construction
 //! (docs/ALGORITHM.md, "The building").
 

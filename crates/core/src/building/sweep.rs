@@ -1,4 +1,4 @@
-//! Edge sweeps (issue 10; thesis Abstract, Fig. 1.1 d: "ruled surfaces between
+//! Edge sweeps (thesis Abstract, Fig. 1.1 d: "ruled surfaces between
 //! neighbouring corner manifolds"): each edge's detail swept between the boundary loops
 //! of its two corner solutions as planar strips. A curved edge (several straight pieces,
 //! §9.1 Fig. 9.5) is swept piece by piece, the section mitred at every intermediate

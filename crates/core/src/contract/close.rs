@@ -214,7 +214,7 @@ pub fn eliminate_points(c: &mut FeatureCollection) -> Vec<u32> {
 }
 
 /// One pass of merging collinear neighbours and cancelling antiparallel overlapping
-/// neighbours (issue 4). Returns the ids removed; empty when nothing changed.
+/// neighbours (the Merge procedure). Returns the ids removed; empty when nothing changed.
 pub fn merge_neighbours(c: &mut FeatureCollection) -> Vec<u32> {
     let e = eps(c);
     let mut removed = Vec::new();

@@ -156,7 +156,7 @@ fn apply(
             params.alpha_deg.to_radians(),
         ) {
             allowances.push(format!(
-                "cancelling neighbours (issue 4): {}; removed by the Merge step that follows",
+                "cancelling neighbours: {}; removed by the Merge step that follows",
                 r.describe()
             ));
         }
@@ -276,7 +276,7 @@ fn apply(
     } else if plan.chord.is_some() {
         Some("§8.2 ILP shape extraction (Fig. 8.5)")
     } else if !merged.is_empty() {
-        Some("collinear neighbours (issue 4): merged by the Merge step that follows")
+        Some("collinear neighbours: merged by the Merge step that follows")
     } else {
         None
     };

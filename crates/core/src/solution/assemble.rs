@@ -182,7 +182,7 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
             .iter()
             .map(|&i| mesh.positions[i as usize])
             .collect();
-        // spade's CDT (issue 9: non-convex polygons by constrained Delaunay), ear clipping
+        // spade's CDT (a non-convex piece by constrained Delaunay), ear clipping
         // when spade refuses the loop (a collapsed piece, vertices within the weld tolerance)
         let local = match triangulate_region(&pts, poly.piece.normal, &[(0..pts.len()).collect()]) {
             Ok(t) => t,

@@ -1,5 +1,5 @@
 //! Constrained Delaunay triangulation of a planar region (spade), for the building's face
-//! interiors (SPEC stage 7, issue 10: "each face's plain interior triangulated (spade CDT),
+//! interiors (SPEC stage 7: "each face's plain interior triangulated (spade CDT),
 //! holes allowed"). A face interior is a large polygon whose boundary carries every event
 //! point of the corner and edge pieces round it (many collinear vertices); ear clipping
 //! gives fans of slivers there, Delaunay the best-shaped triangles on exactly those vertices.
