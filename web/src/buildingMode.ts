@@ -52,19 +52,42 @@ export class BuildingMode {
       loadSample: (name: string) => void this.loadSample(name),
       samples: SAMPLE_MODELS,
     };
-    const toolbar = el("div", { class: "building-toolbar", role: "group", "aria-label": "building exports" },
-      el("button", { id: "building-undo", text: "Undo", title: "undo the last edge assignment", onclick: () => this.undoLast() }),
+    const toolbar = el(
+      "div",
+      { class: "building-toolbar", role: "group", "aria-label": "building exports" },
+      el("button", {
+        id: "building-undo",
+        text: "Undo",
+        title: "undo the last edge assignment",
+        onclick: () => this.undoLast(),
+      }),
       el("button", { id: "building-share", class: "primary", text: "Share link", onclick: () => void this.share() }),
       el("span", { text: "Export:" }),
       el("button", { id: "building-export-obj", text: "OBJ", onclick: () => void this.exportMesh("obj") }),
       el("button", { id: "building-export-glb", text: "GLB", onclick: () => void this.exportMesh("glb") }),
-      el("button", { id: "building-export-ifc", text: "IFC", title: "IFC4: one element per detail", onclick: () => void this.exportMesh("ifc") }),
+      el("button", {
+        id: "building-export-ifc",
+        text: "IFC",
+        title: "IFC4: one element per detail",
+        onclick: () => void this.exportMesh("ifc"),
+      }),
       el("button", { id: "building-export-config", text: "config", onclick: () => this.exportConfig() }),
-      el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }));
-    const sidebar = el("aside", { class: "sidebar" },
-      statusPanel(panelDeps), problemsPanel(this.store), buildingEdgesPanel(panelDeps), buildingCornersPanel(panelDeps));
-    this.element = el("main", { id: "building-main", class: "building-main", hidden: true },
-      sidebar, el("section", { class: "view building-view" }, toolbar, el("div", { class: "canvas-wrap" }, canvas, fit)));
+      el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }),
+    );
+    const sidebar = el(
+      "aside",
+      { class: "sidebar" },
+      statusPanel(panelDeps),
+      problemsPanel(this.store),
+      buildingEdgesPanel(panelDeps),
+      buildingCornersPanel(panelDeps),
+    );
+    this.element = el(
+      "main",
+      { id: "building-main", class: "building-main", hidden: true },
+      sidebar,
+      el("section", { class: "view building-view" }, toolbar, el("div", { class: "canvas-wrap" }, canvas, fit)),
+    );
     this.canvas = canvas;
     fit.addEventListener("click", () => this.view.fit());
     this.store.signals.configChanged.add(() => this.schedule());
@@ -96,7 +119,12 @@ export class BuildingMode {
    *  switch to the building view now, or once the core has found the model's corners (a
    *  dropped file: a broken one leaves the page where it was, with the message). The
    *  display-only preview of its triangles is read once the core has accepted the model. */
-  async openModel(file: string, text: string, config: BuildingConfig | null = null, show: "now" | "when planned" = "now"): Promise<void> {
+  async openModel(
+    file: string,
+    text: string,
+    config: BuildingConfig | null = null,
+    show: "now" | "when planned" = "now",
+  ): Promise<void> {
     const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
     this.undo = [];
     this.showWhenPlanned = show === "when planned" ? model : null;
@@ -138,7 +166,12 @@ export class BuildingMode {
   /** A dropped `cornerfold-building/1` file: applied to the model in the view. */
   async openConfig(name: string, text: string): Promise<void> {
     const model = this.store.model;
-    if (!model) return this.report("error", name, "a building configuration needs its model: drop the OBJ model first (or both together, the model first)");
+    if (!model)
+      return this.report(
+        "error",
+        name,
+        "a building configuration needs its model: drop the OBJ model first (or both together, the model first)",
+      );
     try {
       const config = await this.deps.client.request("parseBuildingConfig", { config: text, file: name });
       this.undo = [];
@@ -157,7 +190,11 @@ export class BuildingMode {
       const link = await decodeBuildingHash(hash);
       await this.openModel(link.model.file, link.model.obj, link.config);
     } catch (e) {
-      this.report("error", "link", `${e instanceof Error ? e.message : String(e)}. Showing the default corner instead.`);
+      this.report(
+        "error",
+        "link",
+        `${e instanceof Error ? e.message : String(e)}. Showing the default corner instead.`,
+      );
       return false;
     }
     return true;
@@ -201,10 +238,13 @@ export class BuildingMode {
       const { corners, messages, verdict } = solved.summary;
       const failed = corners.filter((c) => !c.solved).length;
       this.deps.cornerStore.clearMessages(`building: ${args.file}`);
-      this.report(verdict.ok ? "info" : "warning", args.file,
+      this.report(
+        verdict.ok ? "info" : "warning",
+        args.file,
         verdict.ok
           ? `building solved: ${corners.length} corners, one closed 2-manifold of ${verdict.triangles} triangles`
-          : `${corners.length - failed} of ${corners.length} corners solved, ${messages.length} edges or faces not built; the rest of the building is shown (see "Not built")`);
+          : `${corners.length - failed} of ${corners.length} corners solved, ${messages.length} edges or faces not built; the rest of the building is shown (see "Not built")`,
+      );
     } catch (e) {
       if (id !== this.seq) return;
       const err = errorOf(e);
@@ -243,7 +283,10 @@ export class BuildingMode {
     const m = this.store.model;
     const c = this.store.config;
     if (!m || !c) throw new Error("no building to share: open a model first");
-    const hash = await encodeBuildingHash({ config: { ...c, format: BUILDING_FORMAT }, model: { file: m.file, obj: m.text } });
+    const hash = await encodeBuildingHash({
+      config: { ...c, format: BUILDING_FORMAT },
+      model: { file: m.file, obj: m.text },
+    });
     return location.href.split("#")[0] + hash;
   }
 
@@ -272,9 +315,12 @@ export class BuildingMode {
     if (!args) return this.report("info", "export", "open a model first");
     try {
       // Written by the core's exporters in the worker (the same building the view shows).
-      const bytes = format === "glb"
-        ? await this.deps.client.request("exportBuildingGlb", args)
-        : new TextEncoder().encode(await this.deps.client.request(format === "obj" ? "exportBuildingObj" : "exportBuildingIfc", args));
+      const bytes =
+        format === "glb"
+          ? await this.deps.client.request("exportBuildingGlb", args)
+          : new TextEncoder().encode(
+              await this.deps.client.request(format === "obj" ? "exportBuildingObj" : "exportBuildingIfc", args),
+            );
       const type = { obj: "text/plain", glb: "model/gltf-binary", ifc: "application/x-step" }[format];
       download(`cornerfold-${this.baseName()}-building.${format}`, new Blob([bytes as BlobPart], { type }));
     } catch (e) {

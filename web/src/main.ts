@@ -56,7 +56,10 @@ const rawApi: CoreApi = {
   writeDetail: (detail) => client.request("writeDetail", { detail: detail as never }),
 };
 const api = Object.fromEntries(
-  Object.entries(rawApi).map(([k, f]) => [k, (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args))]),
+  Object.entries(rawApi).map(([k, f]) => [
+    k,
+    (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args)),
+  ]),
 ) as unknown as CoreApi;
 
 const store = new Store(EMBEDDED_DEFAULT);
@@ -72,39 +75,98 @@ const status = el("span", { id: "solve-status", "data-state": "idle", text: "" }
 const meshInfo = el("span", { id: "mesh-info", "data-triangles": "", "data-hash": "" });
 const picker = filePicker((files) => void importFiles(files, importDeps));
 const undoButton = el("button", { id: "undo", text: "Undo", title: "undo (Ctrl+Z)", onclick: () => history.undo() });
-const redoButton = el("button", { id: "redo", text: "Redo", title: "redo (Ctrl+Shift+Z)", onclick: () => history.redo() });
+const redoButton = el("button", {
+  id: "redo",
+  text: "Redo",
+  title: "redo (Ctrl+Shift+Z)",
+  onclick: () => history.redo(),
+});
 const shareButton = el("button", { id: "share", class: "primary", text: "Share link", onclick: () => void share() });
-const exportMenu = el("div", { class: "export", role: "group", "aria-label": "export" },
+const exportMenu = el(
+  "div",
+  { class: "export", role: "group", "aria-label": "export" },
   el("span", { text: "Export:" }),
   el("button", { id: "export-obj", text: "OBJ", onclick: () => void exportMesh("obj") }),
   el("button", { id: "export-glb", text: "GLB", onclick: () => void exportMesh("glb") }),
-  el("button", { id: "export-ifc", text: "IFC", title: "IFC4: one element per detail", onclick: () => void exportMesh("ifc") }),
-  el("button", { id: "export-config", text: "config", onclick: () => downloadJson(exportName("corner.json"), { ...store.config, step: store.step }) }),
+  el("button", {
+    id: "export-ifc",
+    text: "IFC",
+    title: "IFC4: one element per detail",
+    onclick: () => void exportMesh("ifc"),
+  }),
+  el("button", {
+    id: "export-config",
+    text: "config",
+    onclick: () => downloadJson(exportName("corner.json"), { ...store.config, step: store.step }),
+  }),
   el("button", { id: "export-png-3d", text: "PNG 3d", onclick: () => void exportPng("3d") }),
-  el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }));
+  el("button", { id: "export-png-2d", text: "PNG 2d", onclick: () => void exportPng("2d") }),
+);
 
-const modeCorner = el("button", { id: "mode-corner", class: "mode", "aria-pressed": "true", text: "Corner", title: "one corner: its 2d/3d contraction view", onclick: () => setMode("corner") });
-const modeBuilding = el("button", { id: "mode-building", class: "mode", "aria-pressed": "false", text: "Building", title: "the whole building: every corner, edge sweep and face", onclick: () => setMode("building") });
+const modeCorner = el("button", {
+  id: "mode-corner",
+  class: "mode",
+  "aria-pressed": "true",
+  text: "Corner",
+  title: "one corner: its 2d/3d contraction view",
+  onclick: () => setMode("corner"),
+});
+const modeBuilding = el("button", {
+  id: "mode-building",
+  class: "mode",
+  "aria-pressed": "false",
+  text: "Building",
+  title: "the whole building: every corner, edge sweep and face",
+  onclick: () => setMode("building"),
+});
 const cornerTools = el("span", { class: "corner-tools" }, undoButton, redoButton, shareButton, exportMenu);
-const header = el("header", {},
+const header = el(
+  "header",
+  {},
   el("h1", { text: "cornerfold" }),
   el("span", { class: "modes", role: "group", "aria-label": "view" }, modeCorner, modeBuilding),
-  el("label", { class: "button", for: "file-input", tabindex: 0, text: "Open files…", title: "OBJ model (opens the building view), detail (.detail.json, OBJ polylines, DXF) or configuration JSON (corner or building); or drop them on the page" }),
-  picker, cornerTools,
-  el("span", { class: "spacer" }), status, meshInfo, versionLabel);
+  el("label", {
+    class: "button",
+    for: "file-input",
+    tabindex: 0,
+    text: "Open files…",
+    title:
+      "OBJ model (opens the building view), detail (.detail.json, OBJ polylines, DXF) or configuration JSON (corner or building); or drop them on the page",
+  }),
+  picker,
+  cornerTools,
+  el("span", { class: "spacer" }),
+  status,
+  meshInfo,
+  versionLabel,
+);
 
 const canvas3d = el("canvas", { id: "view3d", "aria-label": "3d view of the corner" });
 const canvas2d = el("canvas", { id: "view2d", "aria-label": "2d view of a face's feature collection" });
 const fitButton = el("button", { class: "overlay-button", id: "fit-3d", text: "Fit", title: "fit to view" });
-const fit2dButton = el("button", { class: "overlay-button", id: "fit-2d", text: "Fit", title: "fit (or double-click)" });
+const fit2dButton = el("button", {
+  class: "overlay-button",
+  id: "fit-2d",
+  text: "Fit",
+  title: "fit (or double-click)",
+});
 
-const sidebar = el("aside", { class: "sidebar" },
-  edgesPanel(store, history), libraryPanel(store, history), paramsPanel(store, history), layersPanel(store),
-  cornersPanel(store, (i) => chooseCorner(i)));
-const main = el("main", {},
+const sidebar = el(
+  "aside",
+  { class: "sidebar" },
+  edgesPanel(store, history),
+  libraryPanel(store, history),
+  paramsPanel(store, history),
+  layersPanel(store),
+  cornersPanel(store, (i) => chooseCorner(i)),
+);
+const main = el(
+  "main",
+  {},
   sidebar,
   el("section", { class: "view view3d" }, canvas3d, fitButton),
-  el("section", { class: "view view2d" }, faceTabs(store), el("div", { class: "canvas-wrap" }, canvas2d, fit2dButton)));
+  el("section", { class: "view view2d" }, faceTabs(store), el("div", { class: "canvas-wrap" }, canvas2d, fit2dButton)),
+);
 const steps = stepControls(store);
 const building = new BuildingMode({
   client,
@@ -169,7 +231,11 @@ store.signals.solveFailed.add((e) => {
   }
   store.clearMessages("solve");
   const stale = store.solved && !store.solvedIsCurrent() ? " — the view still shows the last corner that solved" : "";
-  store.report({ level: e.kind === "not_implemented" ? "warning" : "error", source: "solve", text: `${e.kind.replace("_", " ")}: ${e.message}${stale}` });
+  store.report({
+    level: e.kind === "not_implemented" ? "warning" : "error",
+    source: "solve",
+    text: `${e.kind.replace("_", " ")}: ${e.message}${stale}`,
+  });
 });
 
 function setStatus(state: string, text: string): void {
@@ -187,12 +253,22 @@ client.ready().then(
     versionLabel.textContent = `core failed: ${errorOf(e).message}`;
   },
 );
-client.onCrash((e) => store.report({ level: "error", source: "core", text: `${e.message} — the core was restarted; the last corner stays on screen` }));
+client.onCrash((e) =>
+  store.report({
+    level: "error",
+    source: "core",
+    text: `${e.message} — the core was restarted; the last corner stays on screen`,
+  }),
+);
 
 // ---- the URL hash, share links --------------------------------------------------------
 const hashSync = new HashSync(store, {
   onBadLink: (e, initial) =>
-    store.report({ level: "error", source: "link", text: `${e.message}. ${initial ? "Showing the default corner instead." : "The current corner is kept."}` }),
+    store.report({
+      level: "error",
+      source: "link",
+      text: `${e.message}. ${initial ? "Showing the default corner instead." : "The current corner is kept."}`,
+    }),
   onLinkConfig: (config) => store.setConfig(config, "history", "shared link"),
   defaultConfig: EMBEDDED_DEFAULT,
 });
@@ -226,7 +302,12 @@ async function loadLibrary(): Promise<void> {
     }
     store.addLibraryEntry({ source: `library:${name}`, name, detail, origin: "library" });
   }
-  if (missing.length) store.report({ level: "warning", source: "library", text: `the core could not read ${missing.length} built-in detail(s) (${missing.join(", ")}); they show no thumbnail` });
+  if (missing.length)
+    store.report({
+      level: "warning",
+      source: "library",
+      text: `the core could not read ${missing.length} built-in detail(s) (${missing.join(", ")}); they show no thumbnail`,
+    });
 }
 
 // ---- model corners ------------------------------------------------------------------
@@ -250,7 +331,11 @@ async function exportMesh(format: "obj" | "glb" | "ifc"): Promise<void> {
     download(exportName(format), new Blob([bytes as BlobPart], { type }));
   } catch (e) {
     const err = errorOf(e);
-    store.report({ level: "error", source: "export", text: `${format.toUpperCase()}: ${err.kind.replace("_", " ")}: ${err.message}` });
+    store.report({
+      level: "error",
+      source: "export",
+      text: `${format.toUpperCase()}: ${err.kind.replace("_", " ")}: ${err.message}`,
+    });
   }
 }
 
@@ -317,7 +402,11 @@ window.cornerfold = {
   meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
-  crashCoreForTest: (message) => client.request("panicForTest", { message }).then(() => undefined, () => undefined),
+  crashCoreForTest: (message) =>
+    client.request("panicForTest", { message }).then(
+      () => undefined,
+      () => undefined,
+    ),
   building: {
     mode: () => document.body.dataset["mode"] ?? "corner",
     state: () => building.store.state,
@@ -325,7 +414,10 @@ window.cornerfold = {
     progress: () => ({ ...building.store.progress }),
     triangles: () => (building.store.solved ? building.store.solved.triangles.length / 3 : null),
     hash: () => building.store.solved?.hash ?? null,
-    corners: () => building.store.outcomes.filter(Boolean).map((o) => ({ corner: o.corner, solved: o.solved, ...(o.message ? { message: o.message } : {}) })),
+    corners: () =>
+      building.store.outcomes
+        .filter(Boolean)
+        .map((o) => ({ corner: o.corner, solved: o.solved, ...(o.message ? { message: o.message } : {}) })),
     messages: () => [...(building.store.solved?.summary.messages ?? [])],
     verdict: () => building.store.solved?.summary.verdict ?? null,
     config: () => (building.store.config ? JSON.stringify(building.store.config) : null),

@@ -2,7 +2,7 @@
 // by the browser loader (load.ts) and the Node loader for vitest (load-node.ts); only
 // the worker calls it in the app: the page never runs the core on the main thread.
 
-import type * as Pkg from '../../pkg/cornerfold_wasm.js';
+import type * as Pkg from "../../pkg/cornerfold_wasm.js";
 import type {
   BuildingConfig,
   BuildingPlanInfo,
@@ -16,10 +16,10 @@ import type {
   MeshPiece,
   Report,
   StepLog,
-} from '../../pkg/cornerfold_wasm.js';
-import { toCoreError } from './errors.js';
+} from "../../pkg/cornerfold_wasm.js";
+import { toCoreError } from "./errors.js";
 
-export type * from '../../pkg/cornerfold_wasm.js';
+export type * from "../../pkg/cornerfold_wasm.js";
 export type CorePackage = typeof Pkg;
 
 /**
@@ -131,8 +131,8 @@ export function wrapCore(pkg: CorePackage): Core {
     libraryDetail: (name) => guard(() => json<Detail>(pkg.libraryDetail(name))),
     parseDetail: (text, file) => guard(() => json<Detail>(pkg.parseDetail(text, file))),
     writeDetail: (detail) => guard(() => pkg.writeDetail(JSON.stringify(detail))),
-    extractSkeleton: (bytes, file, scale = '', options) =>
-      guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ''))),
+    extractSkeleton: (bytes, file, scale = "", options) =>
+      guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ""))),
     exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),
     exportGlb: (text, file) => guard(() => pkg.exportGlb(text, file)),
     exportIfc: (text, file) => guard(() => pkg.exportIfc(text, file)),

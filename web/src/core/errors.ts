@@ -2,14 +2,14 @@
 // (crates/wasm/src/error.rs); a panic surfaces as a WebAssembly.RuntimeError whose
 // readable message the panic hook kept (crates/wasm/src/panic.rs).
 
-import type { CoreErrorKind } from '../../pkg/cornerfold_wasm.js';
+import type { CoreErrorKind } from "../../pkg/cornerfold_wasm.js";
 
 /** The core's kinds, plus `panic` (a bug that crashed the module), `crashed`
  *  (the worker died or could not start) and `cancelled` (a newer request of the same
  *  kind replaced it: a building solve abandoned between two corners). */
-export type ErrorKind = CoreErrorKind | 'panic' | 'crashed' | 'cancelled';
+export type ErrorKind = CoreErrorKind | "panic" | "crashed" | "cancelled";
 
-export const CORE_ERROR_KINDS: readonly CoreErrorKind[] = ['bad_input', 'unsolvable', 'not_implemented', 'internal'];
+export const CORE_ERROR_KINDS: readonly CoreErrorKind[] = ["bad_input", "unsolvable", "not_implemented", "internal"];
 
 /** What crosses the worker boundary (structured-clone safe). */
 export interface CoreErrorData {
@@ -22,7 +22,7 @@ export class CoreError extends Error implements CoreErrorData {
 
   constructor(kind: ErrorKind, message: string) {
     super(message);
-    this.name = 'CoreError';
+    this.name = "CoreError";
     this.kind = kind;
   }
 
@@ -41,7 +41,7 @@ const PREFIX = /^(bad_input|unsolvable|not_implemented|internal): ([\s\S]*)$/;
 export function parseErrorMessage(text: string): CoreErrorData {
   const m = PREFIX.exec(text);
   if (m && m[1] !== undefined && m[2] !== undefined) return { kind: m[1] as CoreErrorKind, message: m[2] };
-  return { kind: 'internal', message: text };
+  return { kind: "internal", message: text };
 }
 
 /** Turn anything a binding threw into a CoreError. `panicMessage` fetches the message
@@ -55,11 +55,11 @@ export function toCoreError(thrown: unknown, panicMessage: () => string | undefi
     } catch {
       kept = undefined; // the module is broken beyond reading its last words
     }
-    return new CoreError('panic', kept ?? `the core crashed: ${thrown.message}`);
+    return new CoreError("panic", kept ?? `the core crashed: ${thrown.message}`);
   }
   if (thrown instanceof Error) {
     const { kind, message } = parseErrorMessage(thrown.message);
     return new CoreError(kind, message);
   }
-  return new CoreError('internal', String(thrown));
+  return new CoreError("internal", String(thrown));
 }

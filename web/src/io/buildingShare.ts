@@ -5,7 +5,15 @@
 
 import { BUILDING_FORMAT } from "../state/building";
 import type { BuildingConfig } from "../core/core.js";
-import { base64urlEncode, MAX_CONFIG_BYTES, MAX_LINK_CHARS, pipeThrough, ShareLinkError, unpackPayload, type GenerateTransformStream } from "./share";
+import {
+  base64urlEncode,
+  MAX_CONFIG_BYTES,
+  MAX_LINK_CHARS,
+  pipeThrough,
+  ShareLinkError,
+  unpackPayload,
+  type GenerateTransformStream,
+} from "./share";
 
 export const BUILDING_HASH_PREFIX = "#b=";
 
@@ -22,19 +30,28 @@ export function isBuildingHash(hash: string): boolean {
 /** Keys sorted, so equal buildings give equal links. */
 function canonical(value: unknown): string {
   return JSON.stringify(value, (_k, v: unknown) =>
-    v && typeof v === "object" && !Array.isArray(v) ? Object.fromEntries(Object.entries(v as Record<string, unknown>).sort(([a], [b]) => (a < b ? -1 : 1))) : v);
+    v && typeof v === "object" && !Array.isArray(v)
+      ? Object.fromEntries(Object.entries(v as Record<string, unknown>).sort(([a], [b]) => (a < b ? -1 : 1)))
+      : v,
+  );
 }
 
 /** The `#b=` hash; throws `ShareLinkError("oversized")` when the link would exceed the cap. */
 export async function encodeBuildingHash(link: BuildingLink): Promise<string> {
   const json = new TextEncoder().encode(canonical(link));
   if (json.byteLength > MAX_CONFIG_BYTES) {
-    throw new ShareLinkError("oversized", `the building and its model are ${(json.byteLength / 1024).toFixed(0)} KiB; a link carries at most ${MAX_CONFIG_BYTES / 1024} KiB: export the configuration and the model instead`);
+    throw new ShareLinkError(
+      "oversized",
+      `the building and its model are ${(json.byteLength / 1024).toFixed(0)} KiB; a link carries at most ${MAX_CONFIG_BYTES / 1024} KiB: export the configuration and the model instead`,
+    );
   }
   const packed = await pipeThrough(json, new CompressionStream("deflate-raw") as GenerateTransformStream, Infinity);
   const payload = base64urlEncode(packed);
   if (payload.length > MAX_LINK_CHARS) {
-    throw new ShareLinkError("oversized", `the link would be ${payload.length} characters (at most ${MAX_LINK_CHARS}): export the configuration and the model instead`);
+    throw new ShareLinkError(
+      "oversized",
+      `the link would be ${payload.length} characters (at most ${MAX_LINK_CHARS}): export the configuration and the model instead`,
+    );
   }
   return BUILDING_HASH_PREFIX + payload;
 }
@@ -51,10 +68,16 @@ export async function decodeBuildingHash(hash: string): Promise<BuildingLink> {
   const v = value as Partial<BuildingLink> | null;
   const fmt = v?.config && typeof v.config === "object" ? (v.config as { format?: unknown }).format : undefined;
   if (typeof fmt === "string" && fmt.startsWith("cornerfold-building/") && fmt !== BUILDING_FORMAT) {
-    throw new ShareLinkError("foreign", `the link was made by another version of cornerfold (format "${fmt}"; this page reads "${BUILDING_FORMAT}")`);
+    throw new ShareLinkError(
+      "foreign",
+      `the link was made by another version of cornerfold (format "${fmt}"; this page reads "${BUILDING_FORMAT}")`,
+    );
   }
   if (fmt !== BUILDING_FORMAT || typeof v?.model?.file !== "string" || typeof v.model.obj !== "string") {
-    throw new ShareLinkError("damaged", `the link's building is not usable: it needs a "${BUILDING_FORMAT}" configuration and the model's OBJ text`);
+    throw new ShareLinkError(
+      "damaged",
+      `the link's building is not usable: it needs a "${BUILDING_FORMAT}" configuration and the model's OBJ text`,
+    );
   }
   // The core reads the configuration itself (parseBuildingConfig) before it is used.
   return { config: v.config as BuildingConfig, model: { file: v.model.file, obj: v.model.obj } };

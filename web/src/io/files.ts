@@ -27,13 +27,18 @@ export function classify(name: string, text: string): Classified {
     if (m?.[1] === "cornerfold-detail" || lower.endsWith(".detail.json")) return { kind: "detail" };
     return { kind: "config" };
   }
-  return { kind: "unknown", reason: "cornerfold reads OBJ models, details (.detail.json, OBJ polylines, DXF) and configurations (.json)" };
+  return {
+    kind: "unknown",
+    reason: "cornerfold reads OBJ models, details (.detail.json, OBJ polylines, DXF) and configurations (.json)",
+  };
 }
 
 /** Read a file as text, refusing files too large to be a model (a 50 MB garbage file…). */
 export async function readText(file: File): Promise<string> {
   if (file.size > MAX_FILE_BYTES) {
-    throw new Error(`${file.name}: the file is ${(file.size / 1048576).toFixed(1)} MB; cornerfold reads files up to ${MAX_FILE_BYTES / 1048576} MB`);
+    throw new Error(
+      `${file.name}: the file is ${(file.size / 1048576).toFixed(1)} MB; cornerfold reads files up to ${MAX_FILE_BYTES / 1048576} MB`,
+    );
   }
   return await file.text();
 }

@@ -23,7 +23,10 @@ export class HashSync {
   private seq = 0;
   private stepTimer: ReturnType<typeof setTimeout> | null = null;
 
-  constructor(private store: Store, private opts: HashSyncOptions) {
+  constructor(
+    private store: Store,
+    private opts: HashSyncOptions,
+  ) {
     store.signals.configChanged.add((reason) => {
       if (reason === "history" || reason === "link") return void this.write("replace");
       void this.write("push");

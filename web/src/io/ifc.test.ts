@@ -3,18 +3,18 @@
 // as many points as the groups' vertices, faces whose triangulation gives back every
 // triangle of the mesh (web-ifc's own triangulation: per element and in total, same
 // area, vertices on the mesh's), and every reference resolves.
-import { spawnSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
-import { tmpdir } from 'node:os';
-import { join } from 'node:path';
-import { fileURLToPath } from 'node:url';
-import { beforeAll, describe, expect, it } from 'vitest';
-import * as WebIFC from 'web-ifc';
-import type { Core, MeshPiece } from '../core/core.js';
-import { loadCoreNode } from '../core/load-node.js';
+import { spawnSync } from "node:child_process";
+import { mkdtempSync, readFileSync, rmSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { beforeAll, describe, expect, it } from "vitest";
+import * as WebIFC from "web-ifc";
+import type { Core, MeshPiece } from "../core/core.js";
+import { loadCoreNode } from "../core/load-node.js";
 
-const ROOT = fileURLToPath(new URL('../../..', import.meta.url));
-const WEB_IFC_DIR = join(ROOT, 'node_modules', 'web-ifc') + '/';
+const ROOT = fileURLToPath(new URL("../../..", import.meta.url));
+const WEB_IFC_DIR = join(ROOT, "node_modules", "web-ifc") + "/";
 
 type Vec = [number, number, number];
 
@@ -31,7 +31,7 @@ interface ReadElement {
 
 let api: WebIFC.IfcAPI;
 
-const value = <T>(x: { value: T } | T): T => (x !== null && typeof x === 'object' && 'value' in x ? x.value : x);
+const value = <T>(x: { value: T } | T): T => (x !== null && typeof x === "object" && "value" in x ? x.value : x);
 
 function readIfc(text: string): { schema: string; elements: ReadElement[]; faceEntities: number; contained: number } {
   const model = api.OpenModel(new TextEncoder().encode(text));
@@ -52,10 +52,13 @@ function readIfc(text: string): { schema: string; elements: ReadElement[]; faceE
         const m = placed.flatTransformation;
         const at = (i: number): Vec => {
           const [x, y, z] = [v[6 * i] as number, v[6 * i + 1] as number, v[6 * i + 2] as number];
-          const w = [0, 1, 2].map((r) => (m[r] as number) * x + (m[4 + r] as number) * y + (m[8 + r] as number) * z + (m[12 + r] as number));
+          const w = [0, 1, 2].map(
+            (r) => (m[r] as number) * x + (m[4 + r] as number) * y + (m[8 + r] as number) * z + (m[12 + r] as number),
+          );
           return [w[0] as number, -(w[2] as number), w[1] as number];
         };
-        for (let k = 0; k + 2 < idx.length; k += 3) tris.push([at(idx[k] as number), at(idx[k + 1] as number), at(idx[k + 2] as number)]);
+        for (let k = 0; k + 2 < idx.length; k += 3)
+          tris.push([at(idx[k] as number), at(idx[k + 1] as number), at(idx[k + 2] as number)]);
         geometry.delete();
       }
       meshes.set(mesh.expressID, tris);
@@ -70,11 +73,19 @@ function readIfc(text: string): { schema: string; elements: ReadElement[]; faceE
       const set = items[0];
       expect(set.type).toBe(WebIFC.IFCPOLYGONALFACESET);
       const points: Vec[] = set.Coordinates.CoordList.map((p: { value: number }[]) => p.map(value) as Vec);
-      const faces = set.Faces.map((f: { CoordIndex: { value: number }[]; InnerCoordIndices?: { value: number }[][] }) => ({
-        outer: f.CoordIndex.map(value),
-        inner: (f.InnerCoordIndices ?? []).map((l) => l.map(value)),
-      }));
-      elements.push({ name: value(proxy.Name), objectType: value(proxy.ObjectType), points, faces, triangles: meshes.get(id) ?? [] });
+      const faces = set.Faces.map(
+        (f: { CoordIndex: { value: number }[]; InnerCoordIndices?: { value: number }[][] }) => ({
+          outer: f.CoordIndex.map(value),
+          inner: (f.InnerCoordIndices ?? []).map((l) => l.map(value)),
+        }),
+      );
+      elements.push({
+        name: value(proxy.Name),
+        objectType: value(proxy.ObjectType),
+        points,
+        faces,
+        triangles: meshes.get(id) ?? [],
+      });
     }
     const faceEntities = api.GetLineIDsWithType(model, WebIFC.IFCINDEXEDPOLYGONALFACE, true).size();
     const rel = api.GetLineIDsWithType(model, WebIFC.IFCRELCONTAINEDINSPATIALSTRUCTURE);
@@ -87,10 +98,10 @@ function readIfc(text: string): { schema: string; elements: ReadElement[]; faceE
 
 /** The mesh grouped as the export documents it: per triangle its group's name. */
 function groupOf(piece: MeshPiece | undefined): string {
-  if (!piece) return 'unowned';
-  if (piece.kind === 'cap') return 'cap';
+  if (!piece) return "unowned";
+  if (piece.kind === "cap") return "cap";
   if (piece.owner_edge !== null && piece.owner_edge !== undefined) return `edge_${piece.owner_edge}`;
-  return piece.kind === 'feature_sweep' ? 'unowned' : piece.kind;
+  return piece.kind === "feature_sweep" ? "unowned" : piece.kind;
 }
 
 const sub = (a: Vec, b: Vec): Vec => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
@@ -99,7 +110,8 @@ const area = ([a, b, c]: [Vec, Vec, Vec]) => {
   return 0.5 * Math.hypot(u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]);
 };
 /** Every point within 1e-5 m of one of `of` (web-ifc's vertices are f32). */
-const near = (points: Vec[], of: Vec[]) => points.every((p) => of.some((q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) < 1e-5));
+const near = (points: Vec[], of: Vec[]) =>
+  points.every((p) => of.some((q) => Math.hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]) < 1e-5));
 
 /** Checks that hold for any export: faces index their points, use all of them, and
  *  triangulate into exactly as many triangles as web-ifc made of them. No face has a
@@ -107,7 +119,10 @@ const near = (points: Vec[], of: Vec[]) => points.every((p) => of.some((q) => Ma
  *  before it triangulates (a square ring: 8 triangles, not 16, its area right), so
  *  triangle counts would no longer tell; such a face must come with its own check. */
 function checkFaces(e: ReadElement): void {
-  expect(e.faces.every((f) => f.inner.length === 0), `${e.name}: a face with voids`).toBe(true);
+  expect(
+    e.faces.every((f) => f.inner.length === 0),
+    `${e.name}: a face with voids`,
+  ).toBe(true);
   const used = new Set<number>();
   let fromFaces = 0;
   for (const f of e.faces) {
@@ -122,7 +137,7 @@ function checkFaces(e: ReadElement): void {
   expect(e.triangles.length, `${e.name}: web-ifc's triangles`).toBe(fromFaces);
 }
 
-describe('IFC4 export read back by web-ifc', () => {
+describe("IFC4 export read back by web-ifc", () => {
   let core: Core;
   beforeAll(async () => {
     core = await loadCoreNode();
@@ -135,12 +150,16 @@ describe('IFC4 export read back by web-ifc', () => {
   function checkCorner(config: string, name: string): ReturnType<typeof readIfc> {
     const solved = core.solveCorner(config, name);
     const text = core.exportIfc(config, name);
-    expect(core.exportIfc(config, name), 'deterministic').toBe(text);
+    expect(core.exportIfc(config, name), "deterministic").toBe(text);
     const read = readIfc(text);
-    expect(read.schema).toBe('IFC4');
+    expect(read.schema).toBe("IFC4");
     // the mesh's groups, computed here from its piece table
     const groups = new Map<string, { tris: number; vertices: Set<number>; area: number }>();
-    const pos = (i: number): Vec => [solved.positions[3 * i] as number, solved.positions[3 * i + 1] as number, solved.positions[3 * i + 2] as number];
+    const pos = (i: number): Vec => [
+      solved.positions[3 * i] as number,
+      solved.positions[3 * i + 1] as number,
+      solved.positions[3 * i + 2] as number,
+    ];
     for (let t = 0; t < solved.trianglePiece.length; t++) {
       const g = groupOf(solved.pieces[solved.trianglePiece[t] as number]);
       const entry = groups.get(g) ?? { tris: 0, vertices: new Set<number>(), area: 0 };
@@ -151,12 +170,14 @@ describe('IFC4 export read back by web-ifc', () => {
       groups.set(g, entry);
     }
     expect(read.elements.map((e) => e.name).sort()).toEqual([...groups.keys()].sort());
-    expect(read.contained, 'every element in the storey').toBe(groups.size);
-    const details = new Set((JSON.parse(config) as { details: string[] }).details.map((d) => d.replace('library:', '')));
+    expect(read.contained, "every element in the storey").toBe(groups.size);
+    const details = new Set(
+      (JSON.parse(config) as { details: string[] }).details.map((d) => d.replace("library:", "")),
+    );
     for (const e of read.elements) {
       const g = groups.get(e.name);
       if (!g) throw new Error(`element ${e.name} is no group of the mesh`);
-      if (e.name.startsWith('edge_')) expect(details.has(e.objectType), e.objectType).toBe(true);
+      if (e.name.startsWith("edge_")) expect(details.has(e.objectType), e.objectType).toBe(true);
       expect(e.points.length, `${e.name}: points`).toBe(g.vertices.size);
       expect(e.triangles.length, `${e.name}: triangles`).toBe(g.tris);
       const readArea = e.triangles.reduce((s, t) => s + area(t), 0);
@@ -167,36 +188,56 @@ describe('IFC4 export read back by web-ifc', () => {
       checkFaces(e);
     }
     const faces = read.elements.reduce((s, e) => s + e.faces.length, 0);
-    expect(read.faceEntities, 'faces in the file = faces of the face sets').toBe(faces);
+    expect(read.faceEntities, "faces in the file = faces of the face sets").toBe(faces);
     expect(faces).toBe((text.match(/=IFCINDEXEDPOLYGONALFACE(WITHVOIDS)?\(/g) ?? []).length);
     expect(faces).toBeLessThan(solved.trianglePiece.length);
     expect(read.elements.reduce((s, e) => s + e.triangles.length, 0)).toBe(solved.trianglePiece.length);
     return read;
   }
 
-  it('the default corner: one element per detail group, points, faces and triangles as the mesh', () => {
-    const read = checkCorner(readFileSync(join(ROOT, 'public', 'default.corner.json'), 'utf8'), 'default.corner.json');
+  it("the default corner: one element per detail group, points, faces and triangles as the mesh", () => {
+    const read = checkCorner(readFileSync(join(ROOT, "public", "default.corner.json"), "utf8"), "default.corner.json");
     // three edges (parapet, mirrored parapet, insulated wall corner) and the cap
-    expect(read.elements.map((e) => e.objectType).sort()).toEqual(['cap', 'insulated-wall-corner', 'parapet', 'parapet']);
+    expect(read.elements.map((e) => e.objectType).sort()).toEqual([
+      "cap",
+      "insulated-wall-corner",
+      "parapet",
+      "parapet",
+    ]);
   });
 
-  it('a six-edge eave pyramid corner', () => {
-    const read = checkCorner(readFileSync(join(ROOT, 'fuzz', 'seeds', 'share_payload', 'lib-eave-pyr6.corner.json'), 'utf8'), 'pyr6.json');
-    expect(read.elements.filter((e) => e.objectType === 'eave')).toHaveLength(6);
+  it("a six-edge eave pyramid corner", () => {
+    const read = checkCorner(
+      readFileSync(join(ROOT, "fuzz", "seeds", "share_payload", "lib-eave-pyr6.corner.json"), "utf8"),
+      "pyr6.json",
+    );
+    expect(read.elements.filter((e) => e.objectType === "eave")).toHaveLength(6);
   });
 
-  it('the box building (default details): the native CLI writes the same file; web-ifc reads back its OBJ groups, triangles and area', () => {
-    const model = readFileSync(join(ROOT, 'public', 'models', 'box.obj'));
-    const text = core.exportBuildingIfc(new Uint8Array(model), 'box.obj', '');
-    const dir = mkdtempSync(join(tmpdir(), 'cornerfold-ifc-'));
+  it("the box building (default details): the native CLI writes the same file; web-ifc reads back its OBJ groups, triangles and area", () => {
+    const model = readFileSync(join(ROOT, "public", "models", "box.obj"));
+    const text = core.exportBuildingIfc(new Uint8Array(model), "box.obj", "");
+    const dir = mkdtempSync(join(tmpdir(), "cornerfold-ifc-"));
     let obj: string;
     try {
-      const args = ['run', '-q', '-p', 'cornerfold-cli', '--', 'building', join(ROOT, 'public', 'models', 'box.obj'), '--obj', join(dir, 'box.obj'), '--ifc', join(dir, 'box.ifc')];
-      const cli = spawnSync('cargo', args, { cwd: ROOT, encoding: 'utf8' });
+      const args = [
+        "run",
+        "-q",
+        "-p",
+        "cornerfold-cli",
+        "--",
+        "building",
+        join(ROOT, "public", "models", "box.obj"),
+        "--obj",
+        join(dir, "box.obj"),
+        "--ifc",
+        join(dir, "box.ifc"),
+      ];
+      const cli = spawnSync("cargo", args, { cwd: ROOT, encoding: "utf8" });
       if (cli.status !== 0) throw new Error(`cornerfold building failed: ${cli.stderr}`);
-      obj = readFileSync(join(dir, 'box.obj'), 'utf8');
+      obj = readFileSync(join(dir, "box.obj"), "utf8");
       // the same bytes but for the project's name (the CLI names the model by its path)
-      const native = readFileSync(join(dir, 'box.ifc'), 'utf8');
+      const native = readFileSync(join(dir, "box.ifc"), "utf8");
       const unnamed = (t: string) => t.replace(/cornerfold building [^']*'/g, "cornerfold building'");
       expect(unnamed(native)).toBe(unnamed(text));
     } finally {
@@ -205,23 +246,23 @@ describe('IFC4 export read back by web-ifc', () => {
     // the OBJ export of the same building: its vertices, and per group its triangles
     const vertices: Vec[] = [];
     const groups = new Map<string, [Vec, Vec, Vec][]>();
-    let group = '';
-    for (const line of obj.split('\n')) {
-      const [tag, ...rest] = line.split(' ');
-      if (tag === 'v') vertices.push(rest.map(Number) as Vec);
-      else if (tag === 'g') group = rest.join(' ');
-      else if (tag === 'f') {
-        const tri = rest.map((r) => vertices[Number(r.split('/')[0]) - 1] as Vec) as [Vec, Vec, Vec];
+    let group = "";
+    for (const line of obj.split("\n")) {
+      const [tag, ...rest] = line.split(" ");
+      if (tag === "v") vertices.push(rest.map(Number) as Vec);
+      else if (tag === "g") group = rest.join(" ");
+      else if (tag === "f") {
+        const tri = rest.map((r) => vertices[Number(r.split("/")[0]) - 1] as Vec) as [Vec, Vec, Vec];
         groups.set(group, [...(groups.get(group) ?? []), tri]);
       }
     }
     const read = readIfc(text);
-    expect(read.schema).toBe('IFC4');
+    expect(read.schema).toBe("IFC4");
     expect(read.contained).toBe(read.elements.length);
     // one element per building edge with a detail: the OBJ's edge_N groups
-    const edges = [...groups.keys()].filter((g) => g.startsWith('edge_'));
+    const edges = [...groups.keys()].filter((g) => g.startsWith("edge_"));
     expect(edges.length).toBeGreaterThan(0);
-    const edgeElements = read.elements.filter((e) => e.name.startsWith('edge '));
+    const edgeElements = read.elements.filter((e) => e.name.startsWith("edge "));
     expect(edgeElements.map((e) => `edge_${e.name.split(/[ :]/)[1]}`).sort()).toEqual(edges.sort());
     for (const e of edgeElements) {
       const tris = groups.get(`edge_${e.name.split(/[ :]/)[1]}`) ?? [];
@@ -230,10 +271,11 @@ describe('IFC4 export read back by web-ifc', () => {
     }
     // face interiors are the OBJ's unowned feature sweeps; a corner's pieces of no edge
     // its cap, hole closings and cappings
-    const count = (prefix: string) => read.elements.filter((e) => e.name.startsWith(prefix)).reduce((s, e) => s + e.triangles.length, 0);
+    const count = (prefix: string) =>
+      read.elements.filter((e) => e.name.startsWith(prefix)).reduce((s, e) => s + e.triangles.length, 0);
     const objCount = (...names: string[]) => names.reduce((s, n) => s + (groups.get(n)?.length ?? 0), 0);
-    expect(count('face ')).toBe(objCount('unowned'));
-    expect(count('corner ')).toBe(objCount('cap', 'hole_closing', 'capping'));
+    expect(count("face ")).toBe(objCount("unowned"));
+    expect(count("corner ")).toBe(objCount("cap", "hole_closing", "capping"));
     const all = [...groups.values()].flat();
     expect(read.elements.reduce((s, e) => s + e.triangles.length, 0)).toBe(all.length);
     const readArea = read.elements.reduce((s, e) => s + e.triangles.reduce((a, t) => a + area(t), 0), 0);

@@ -47,12 +47,15 @@ export async function importFile(file: File, deps: ImportDeps): Promise<void> {
   const kind = classify(file.name, text);
   store.clearMessages(file.name);
   switch (kind.kind) {
-    case "config": return importConfig(file.name, text, deps);
-    case "detail": return importDetail(file.name, text, deps);
+    case "config":
+      return importConfig(file.name, text, deps);
+    case "detail":
+      return importDetail(file.name, text, deps);
     case "model":
       deps.onModel?.(file.name, text);
       return importModel(file.name, text, deps);
-    default: return fail(store, file.name, `not a file cornerfold reads: ${kind.reason}`);
+    default:
+      return fail(store, file.name, `not a file cornerfold reads: ${kind.reason}`);
   }
 }
 
@@ -63,10 +66,22 @@ async function importConfig(name: string, text: string, deps: ImportDeps): Promi
     raw = JSON.parse(text);
   } catch (e) {
     // The core's reader names the line and column (the browser's JSON.parse may not).
-    const reason = await api.parseConfig(text, name).then(() => null, (c: unknown) => errorOf(c).message);
-    return fail(store, name, reason ?? `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`);
+    const reason = await api.parseConfig(text, name).then(
+      () => null,
+      (c: unknown) => errorOf(c).message,
+    );
+    return fail(
+      store,
+      name,
+      reason ?? `${jsonErrorPlace(text, e)}: not valid JSON (${e instanceof Error ? e.message : e})`,
+    );
   }
-  if (raw && typeof raw === "object" && String((raw as { format?: unknown }).format ?? "").startsWith("cornerfold-building/") && deps.onBuildingConfig) {
+  if (
+    raw &&
+    typeof raw === "object" &&
+    String((raw as { format?: unknown }).format ?? "").startsWith("cornerfold-building/") &&
+    deps.onBuildingConfig
+  ) {
     return deps.onBuildingConfig(name, text);
   }
   const problem = shapeProblem(raw);
@@ -87,9 +102,17 @@ async function importDetail(name: string, text: string, { store, api }: ImportDe
     const detail = await api.parseDetail(text, name);
     let doc: DetailDoc;
     if (name.toLowerCase().endsWith(".json")) doc = JSON.parse(text) as DetailDoc;
-    else doc = await api.writeDetail(detail).then((t) => JSON.parse(t) as DetailDoc, () => detailDoc(detail));
+    else
+      doc = await api.writeDetail(detail).then(
+        (t) => JSON.parse(t) as DetailDoc,
+        () => detailDoc(detail),
+      );
     store.addLibraryEntry({ source: doc, name: detail.name, detail, origin: "file", file: name });
-    store.report({ level: "info", source: name, text: `detail "${detail.name}" added to the library: select an edge and click it` });
+    store.report({
+      level: "info",
+      source: name,
+      text: `detail "${detail.name}" added to the library: select an edge and click it`,
+    });
   } catch (e) {
     fail(store, name, errorOf(e).message);
   }
@@ -102,18 +125,29 @@ async function importModel(name: string, text: string, { store, api }: ImportDep
   // preview of the triangles in slices.
   const extraction = api.extract(text, name);
   let answered = false;
-  extraction.then(() => (answered = true), () => (answered = true));
+  extraction.then(
+    () => (answered = true),
+    () => (answered = true),
+  );
   const preview = await objPreview(text);
-  if (!answered) store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
+  if (!answered)
+    store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton: null });
   try {
     const model = await extraction;
     if (store.model && store.model.file !== name && store.model !== previous) return; // another model was dropped meanwhile
     const skeleton = model.skeleton;
     store.clearMessages(name);
     store.setModel({ file: name, positions: preview.positions, triangles: preview.triangles, skeleton });
-    for (const w of model.warnings?.slice(0, 3) ?? []) store.report({ level: "warning", source: name, text: `line ${w.line}: ${w.message}` });
+    for (const w of model.warnings?.slice(0, 3) ?? [])
+      store.report({ level: "warning", source: name, text: `line ${w.line}: ${w.message}` });
     const n = skeleton.corners?.length ?? 0;
-    store.report({ level: n ? "info" : "warning", source: name, text: n ? `${n} corners found: click a marker or pick one in the list to solve it` : "no corners found in this model" });
+    store.report({
+      level: n ? "info" : "warning",
+      source: name,
+      text: n
+        ? `${n} corners found: click a marker or pick one in the list to solve it`
+        : "no corners found in this model",
+    });
   } catch (e) {
     store.clearMessages(name);
     fail(store, name, errorOf(e).message);

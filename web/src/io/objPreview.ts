@@ -22,10 +22,14 @@ export async function objPreview(text: string, sliceLines = 20000): Promise<Prev
       else pos.push(0, 0, 0); // keep the numbering; the core reports the line
     } else if (line.startsWith("f ")) {
       const n = pos.length / 3;
-      const idx = line.slice(2).trim().split(/\s+/).map((tok) => {
-        const i = parseInt(tok.split("/")[0] ?? "", 10);
-        return i < 0 ? n + i : i - 1;
-      });
+      const idx = line
+        .slice(2)
+        .trim()
+        .split(/\s+/)
+        .map((tok) => {
+          const i = parseInt(tok.split("/")[0] ?? "", 10);
+          return i < 0 ? n + i : i - 1;
+        });
       if (idx.some((i) => !Number.isInteger(i) || i < 0 || i >= n)) continue;
       for (let k = 1; k + 1 < idx.length; k++) tri.push(idx[0]!, idx[k]!, idx[k + 1]!);
     }

@@ -1,10 +1,25 @@
 import { describe, expect, it } from "vitest";
-import { base64urlDecode, base64urlEncode, decodeShareHash, encodeShareHash, MAX_CONFIG_BYTES, MAX_LINK_CHARS, ShareLinkError } from "./share";
+import {
+  base64urlDecode,
+  base64urlEncode,
+  decodeShareHash,
+  encodeShareHash,
+  MAX_CONFIG_BYTES,
+  MAX_LINK_CHARS,
+  ShareLinkError,
+} from "./share";
 import type { CornerConfig } from "../state/types";
 
 const cube: CornerConfig = {
   format: "cornerfold-corner/1",
-  skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
+  skeleton: {
+    top: [0, 0, 0],
+    edges: [
+      [-1, 0, 0],
+      [0, -1, 0],
+      [0, 0, -1],
+    ],
+  },
   details: ["library:parapet", { format: "cornerfold-detail/1", name: "<img src=x onerror=alert(1)>", contours: [] }],
   assign: [0, { detail: 1, mirror: true }, 0],
   params: { T: 0.02, alpha_deg: 25, score_field: "x2+y2", cap: "fan", d: 1.5 },
@@ -12,7 +27,9 @@ const cube: CornerConfig = {
 };
 
 async function deflate(bytes: Uint8Array): Promise<Uint8Array> {
-  const buf = await new Response(new Blob([bytes as BlobPart]).stream().pipeThrough(new CompressionStream("deflate-raw"))).arrayBuffer();
+  const buf = await new Response(
+    new Blob([bytes as BlobPart]).stream().pipeThrough(new CompressionStream("deflate-raw")),
+  ).arrayBuffer();
   return new Uint8Array(buf);
 }
 

@@ -16,7 +16,10 @@ export const HASH_PREFIX = "#c=";
 export type ShareLinkProblem = "damaged" | "foreign" | "oversized";
 
 export class ShareLinkError extends Error {
-  constructor(readonly problem: ShareLinkProblem, message: string) {
+  constructor(
+    readonly problem: ShareLinkProblem,
+    message: string,
+  ) {
     super(message);
     this.name = "ShareLinkError";
   }
@@ -41,7 +44,11 @@ export function base64urlDecode(text: string): Uint8Array {
   return out;
 }
 
-export async function pipeThrough(bytes: Uint8Array, stream: GenerateTransformStream, cap: number): Promise<Uint8Array> {
+export async function pipeThrough(
+  bytes: Uint8Array,
+  stream: GenerateTransformStream,
+  cap: number,
+): Promise<Uint8Array> {
   const reader = new Blob([bytes as BlobPart]).stream().pipeThrough(stream).getReader();
   const chunks: Uint8Array[] = [];
   let total = 0;
@@ -51,7 +58,10 @@ export async function pipeThrough(bytes: Uint8Array, stream: GenerateTransformSt
     total += value.byteLength;
     if (total > cap) {
       await reader.cancel().catch(() => undefined);
-      throw new ShareLinkError("oversized", `the link's configuration is larger than ${cap / 1024} KiB once unpacked; it was not opened`);
+      throw new ShareLinkError(
+        "oversized",
+        `the link's configuration is larger than ${cap / 1024} KiB once unpacked; it was not opened`,
+      );
     }
     chunks.push(value);
   }
@@ -79,14 +89,24 @@ export async function encodeShareHash(config: CornerConfig): Promise<string> {
  */
 export async function unpackPayload(payload: string): Promise<Uint8Array> {
   if (payload.length > MAX_LINK_CHARS) {
-    throw new ShareLinkError("oversized", `the link is too long (${payload.length} characters; at most ${MAX_LINK_CHARS}); it was not opened`);
+    throw new ShareLinkError(
+      "oversized",
+      `the link is too long (${payload.length} characters; at most ${MAX_LINK_CHARS}); it was not opened`,
+    );
   }
   const packed = base64urlDecode(payload);
   try {
-    return await pipeThrough(packed, new DecompressionStream("deflate-raw") as GenerateTransformStream, MAX_CONFIG_BYTES);
+    return await pipeThrough(
+      packed,
+      new DecompressionStream("deflate-raw") as GenerateTransformStream,
+      MAX_CONFIG_BYTES,
+    );
   } catch (e) {
     if (e instanceof ShareLinkError) throw e;
-    throw new ShareLinkError("damaged", "the link is damaged (its data does not unpack); it may have been cut off when copied");
+    throw new ShareLinkError(
+      "damaged",
+      "the link is damaged (its data does not unpack); it may have been cut off when copied",
+    );
   }
 }
 
@@ -113,7 +133,10 @@ export async function decodeShareHash(hash: string): Promise<CornerConfig> {
   }
   const fmt = value && typeof value === "object" ? (value as { format?: unknown }).format : undefined;
   if (typeof fmt === "string" && fmt.startsWith("cornerfold-corner/") && fmt !== CORNER_FORMAT) {
-    throw new ShareLinkError("foreign", `the link was made by another version of cornerfold (format "${fmt}"; this page reads "${CORNER_FORMAT}")`);
+    throw new ShareLinkError(
+      "foreign",
+      `the link was made by another version of cornerfold (format "${fmt}"; this page reads "${CORNER_FORMAT}")`,
+    );
   }
   const problem = shapeProblem(value);
   if (problem) throw new ShareLinkError("damaged", `the link's configuration is not usable: ${problem}`);

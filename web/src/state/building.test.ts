@@ -9,7 +9,10 @@ describe("building configuration edits", () => {
     c = withOverride(c, { edge: 3, detail: "library:eave", axis1_face: 1, reason: "x" });
     c = withOverride(c, { edge: 1, detail: null, axis1_face: 0 });
     c = withOverride(c, { edge: 3, detail: "library:parapet", axis1_face: 2 });
-    expect(c.overrides).toEqual([{ edge: 1, detail: null, axis1_face: 0 }, { edge: 3, detail: "library:parapet", axis1_face: 2 }]);
+    expect(c.overrides).toEqual([
+      { edge: 1, detail: null, axis1_face: 0 },
+      { edge: 3, detail: "library:parapet", axis1_face: 2 },
+    ]);
     expect(defaultBuildingConfig("box.obj").overrides).toEqual([]);
   });
 
@@ -22,7 +25,10 @@ describe("building configuration edits", () => {
 });
 
 describe("building share links", () => {
-  const link = { config: withOverride(defaultBuildingConfig("box.obj"), { edge: 0, detail: "library:eave", axis1_face: 1 }), model: { file: "box.obj", obj: "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" } };
+  const link = {
+    config: withOverride(defaultBuildingConfig("box.obj"), { edge: 0, detail: "library:eave", axis1_face: 1 }),
+    model: { file: "box.obj", obj: "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n" },
+  };
 
   it("round-trips the configuration and the model, and equal buildings give equal links", async () => {
     const hash = await encodeBuildingHash(link);
@@ -34,11 +40,18 @@ describe("building share links", () => {
   it("refuses damaged, foreign and oversized links with a reason", async () => {
     const hash = await encodeBuildingHash(link);
     await expect(decodeBuildingHash(hash.slice(0, hash.length - 10))).rejects.toBeInstanceOf(ShareLinkError);
-    const foreign = await encodeBuildingHash({ ...link, config: { ...link.config, format: "cornerfold-building/9" } }).catch(() => null);
+    const foreign = await encodeBuildingHash({
+      ...link,
+      config: { ...link.config, format: "cornerfold-building/9" },
+    }).catch(() => null);
     if (foreign) await expect(decodeBuildingHash(foreign)).rejects.toThrow(/another version/);
     await expect(decodeBuildingHash("#b=" + "A".repeat(MAX_LINK_CHARS + 1))).rejects.toThrow(/too long/);
     // A model too large for a link is refused when the link is made, not cut.
-    const noise = Array.from({ length: 60000 }, (_, i) => `v ${(i * 7919) % 10007} ${(i * 104729) % 10009} ${i}`).join("\n");
-    await expect(encodeBuildingHash({ ...link, model: { file: "big.obj", obj: noise } })).rejects.toThrow(/export the configuration/);
+    const noise = Array.from({ length: 60000 }, (_, i) => `v ${(i * 7919) % 10007} ${(i * 104729) % 10009} ${i}`).join(
+      "\n",
+    );
+    await expect(encodeBuildingHash({ ...link, model: { file: "big.obj", obj: noise } })).rejects.toThrow(
+      /export the configuration/,
+    );
   });
 });

@@ -39,7 +39,10 @@ abstract class ConfigCommand implements Command {
 
 export class SetParamsCommand extends ConfigCommand {
   readonly name = "Set parameters";
-  constructor(store: Store, private patch: Partial<Params> & { d?: number | undefined }) {
+  constructor(
+    store: Store,
+    private patch: Partial<Params> & { d?: number | undefined },
+  ) {
     super(store);
   }
   protected apply(c: CornerConfig): CornerConfig {
@@ -55,7 +58,11 @@ export class SetParamsCommand extends ConfigCommand {
 
 export class AssignDetailCommand extends ConfigCommand {
   readonly name = "Assign detail";
-  constructor(store: Store, private edge: number, private source: DetailSource) {
+  constructor(
+    store: Store,
+    private edge: number,
+    private source: DetailSource,
+  ) {
     super(store);
   }
   protected apply(c: CornerConfig): CornerConfig {
@@ -70,7 +77,11 @@ export class AssignDetailCommand extends ConfigCommand {
 
 export class SetMirrorCommand extends ConfigCommand {
   readonly name = "Mirror detail";
-  constructor(store: Store, private edge: number, private mirror: boolean) {
+  constructor(
+    store: Store,
+    private edge: number,
+    private mirror: boolean,
+  ) {
     super(store);
   }
   protected apply(c: CornerConfig): CornerConfig {
@@ -87,7 +98,11 @@ export class SetMirrorCommand extends ConfigCommand {
 export class LoadConfigCommand extends ConfigCommand {
   readonly name = "Load configuration";
   private beforeName: string;
-  constructor(store: Store, private config: CornerConfig, private file: string) {
+  constructor(
+    store: Store,
+    private config: CornerConfig,
+    private file: string,
+  ) {
     super(store);
     this.beforeName = store.configName;
   }

@@ -6,7 +6,14 @@ import type { CornerConfig } from "./types";
 
 const base: CornerConfig = {
   format: "cornerfold-corner/1",
-  skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
+  skeleton: {
+    top: [0, 0, 0],
+    edges: [
+      [-1, 0, 0],
+      [0, -1, 0],
+      [0, 0, -1],
+    ],
+  },
   details: ["library:parapet", "library:insulated-wall-corner"],
   assign: [0, { detail: 0, mirror: true }, 1],
   params: { T: 0.01, alpha_deg: 20, score_field: "x+y2", cap: "extend" },
@@ -66,7 +73,13 @@ describe("commands", () => {
     h.execute(new AssignDetailCommand(store, 2, "library:plinth"));
     expect(store.config.params.T).toBe(0.05);
     expect(store.config.details).toContain("library:plinth");
-    expect(h.toJSON()).toEqual({ done: [{ type: "SetParams", params: { T: 0.05 } }, { type: "AssignDetail", edge: 2, detail: "library:plinth" }], undone: [] });
+    expect(h.toJSON()).toEqual({
+      done: [
+        { type: "SetParams", params: { T: 0.05 } },
+        { type: "AssignDetail", edge: 2, detail: "library:plinth" },
+      ],
+      undone: [],
+    });
     h.undo();
     h.undo();
     expect(store.config).toEqual(base);

@@ -1,7 +1,14 @@
 // Pure helpers on corner configurations: normalising, comparing, assigning details.
 // The core validates; these only keep the page's copy well-formed.
 
-import { CORNER_FORMAT, type AssignRef, type CornerConfig, type DetailKey, type DetailSource, type Params } from "./types";
+import {
+  CORNER_FORMAT,
+  type AssignRef,
+  type CornerConfig,
+  type DetailKey,
+  type DetailSource,
+  type Params,
+} from "./types";
 
 export const DEFAULT_PARAMS: Params = { T: 0.01, alpha_deg: 20, score_field: "x+y2", cap: "extend" };
 
@@ -51,7 +58,8 @@ export function solveKey(c: CornerConfig): string {
 export function shapeProblem(raw: unknown): string | null {
   if (!raw || typeof raw !== "object" || Array.isArray(raw)) return "not a JSON object";
   const c = raw as Partial<CornerConfig>;
-  if (c.format !== CORNER_FORMAT) return `format: expected "${CORNER_FORMAT}", found ${JSON.stringify(c.format ?? null)}`;
+  if (c.format !== CORNER_FORMAT)
+    return `format: expected "${CORNER_FORMAT}", found ${JSON.stringify(c.format ?? null)}`;
   if (!c.skeleton || !Array.isArray(c.skeleton.edges)) return "skeleton: missing edges";
   if (!Array.isArray(c.details)) return "details: missing";
   if (!Array.isArray(c.assign)) return "assign: missing";

@@ -6,7 +6,14 @@ import type { CornerConfig } from "./types";
 
 const config: CornerConfig = {
   format: "cornerfold-corner/1",
-  skeleton: { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] },
+  skeleton: {
+    top: [0, 0, 0],
+    edges: [
+      [-1, 0, 0],
+      [0, -1, 0],
+      [0, 0, -1],
+    ],
+  },
   details: ["library:uniform-layer"],
   assign: [0, 0, 0],
   params: { T: 0.01, alpha_deg: 20, score_field: "x+y2", cap: "extend" },
@@ -33,20 +40,35 @@ function deferred<T>() {
 
 function api(overrides: Partial<CoreApi>): CoreApi {
   const missing = () => Promise.reject(new Error("not in this test"));
-  return { solve: missing, compose: missing, parseConfig: missing, libraryNames: missing, library: missing, parseDetail: missing, extract: missing, exportMesh: missing, writeDetail: missing, ...overrides };
+  return {
+    solve: missing,
+    compose: missing,
+    parseConfig: missing,
+    libraryNames: missing,
+    library: missing,
+    parseDetail: missing,
+    extract: missing,
+    exportMesh: missing,
+    writeDetail: missing,
+    ...overrides,
+  };
 }
 
 describe("SolveScheduler", () => {
   it("drops a stale result that arrives after a newer one", async () => {
     const store = new Store(config);
     const calls: { t: number; d: ReturnType<typeof deferred<SolvedCorner>> }[] = [];
-    const sched = new SolveScheduler(store, api({
-      solve: (json) => {
-        const d = deferred<SolvedCorner>();
-        calls.push({ t: (JSON.parse(json) as CornerConfig).params.T, d });
-        return d.promise;
-      },
-    }), 0);
+    const sched = new SolveScheduler(
+      store,
+      api({
+        solve: (json) => {
+          const d = deferred<SolvedCorner>();
+          calls.push({ t: (JSON.parse(json) as CornerConfig).params.T, d });
+          return d.promise;
+        },
+      }),
+      0,
+    );
     const first = sched.run();
     store.setConfig({ ...config, params: { ...config.params, T: 0.05 } }, "load");
     const second = sched.run();
@@ -73,10 +95,14 @@ describe("SolveScheduler", () => {
   it("shows the composition with the error when only contraction is missing", async () => {
     const store = new Store(config);
     const comp = fakeSolved(0).composition;
-    const sched = new SolveScheduler(store, api({
-      solve: () => Promise.reject({ kind: "not_implemented", message: "not implemented yet: contraction engine" }),
-      compose: () => Promise.resolve(comp),
-    }), 0);
+    const sched = new SolveScheduler(
+      store,
+      api({
+        solve: () => Promise.reject({ kind: "not_implemented", message: "not implemented yet: contraction engine" }),
+        compose: () => Promise.resolve(comp),
+      }),
+      0,
+    );
     await sched.run();
     expect(store.solved).toBeNull();
     expect(store.composition).toEqual(comp);

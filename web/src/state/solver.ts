@@ -61,7 +61,11 @@ export class SolveScheduler {
   /** Resolves when the solve in flight (if any) has been applied or dropped. */
   idle: Promise<void> = Promise.resolve();
 
-  constructor(private store: Store, private api: CoreApi, private debounceMs = 120) {
+  constructor(
+    private store: Store,
+    private api: CoreApi,
+    private debounceMs = 120,
+  ) {
     store.signals.configChanged.add((reason) => this.schedule(reason === "edit" ? this.debounceMs : 0));
   }
 

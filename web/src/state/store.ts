@@ -60,7 +60,12 @@ export class Store {
   library: LibraryEntry[] = [];
   model: LoadedModel | null = null;
   layers: Record<LayerName, boolean> = {
-    model: true, skeleton: true, composition: true, solution: true, edges: true, heatmap: false,
+    model: true,
+    skeleton: true,
+    composition: true,
+    solution: true,
+    edges: true,
+    heatmap: false,
   };
   messages: Message[] = [];
 

@@ -143,9 +143,20 @@ export interface FeatureCollection {
 // ---- step log (contract/mod.rs) -----------------------------------------------------
 
 export type Procedure =
-  | "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "hole_closing"
-  | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "overlap_limited" | "parent_child" | "merge"
-  | "beyond_zero" | "final_partial" | "cap";
+  | "full_horizontal"
+  | "full_slanted"
+  | "side_effect"
+  | "partial_to_t"
+  | "hole_closing"
+  | "hbp_contraction"
+  | "ilp_shape_extraction"
+  | "ofp_limited"
+  | "overlap_limited"
+  | "parent_child"
+  | "merge"
+  | "beyond_zero"
+  | "final_partial"
+  | "cap";
 
 export type PieceKind = "feature_sweep" | "hole_closing" | "capping" | "cap";
 

@@ -33,7 +33,9 @@ export function stepCaption(log: StepLog, k: number): string {
     return `Start: the feature collections as composed (${n} steps follow). Next: face F${next.face}, ${procedureWords(next.procedure)}.`;
   }
   const s: Step = log.steps[k - 1]!;
-  const ids = s.chosen.length ? ` of feature${s.chosen.length > 1 ? "s" : ""} ${s.chosen.map((i) => `#${i}`).join(", ")}` : "";
+  const ids = s.chosen.length
+    ? ` of feature${s.chosen.length > 1 ? "s" : ""} ${s.chosen.map((i) => `#${i}`).join(", ")}`
+    : "";
   const numbers = `δa = ${figure(s.delta_a)}, score ${figure(s.score)}, contraction length ${figure(s.contraction_length)}, limit ${figure(s.limit, true)}`;
   const why = s.reason ? ` — ${s.reason}` : "";
   const allowed = s.allowances?.length ? ` Allowed by: ${s.allowances.join("; ")}.` : "";

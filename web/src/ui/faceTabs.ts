@@ -11,8 +11,12 @@ export function faceTabs(store: Store): HTMLElement {
     const n = store.composition?.collections.length ?? store.config.skeleton.edges.length;
     for (let i = 0; i < n; i++) {
       const tab = el("button", {
-        role: "tab", class: "tab", id: `face-tab-${i}`, "aria-selected": String(i === store.face),
-        text: `F${i} (e${i}–e${(i + 1) % n})`, onclick: () => store.setFace(i),
+        role: "tab",
+        class: "tab",
+        id: `face-tab-${i}`,
+        "aria-selected": String(i === store.face),
+        text: `F${i} (e${i}–e${(i + 1) % n})`,
+        onclick: () => store.setFace(i),
       });
       bar.append(tab);
     }

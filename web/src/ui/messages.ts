@@ -8,10 +8,15 @@ export function messageArea(store: Store): HTMLElement {
   const render = () => {
     clear(list);
     store.messages.forEach((m, i) => {
-      list.append(el("div", { class: `message ${m.level}`, "data-source": m.source },
-        el("strong", { text: m.source ? `${m.source}: ` : "" }),
-        el("span", { class: "text", text: m.text }),
-        el("button", { class: "dismiss", "aria-label": "dismiss", text: "×", onclick: () => store.dismiss(i) })));
+      list.append(
+        el(
+          "div",
+          { class: `message ${m.level}`, "data-source": m.source },
+          el("strong", { text: m.source ? `${m.source}: ` : "" }),
+          el("span", { class: "text", text: m.text }),
+          el("button", { class: "dismiss", "aria-label": "dismiss", text: "×", onclick: () => store.dismiss(i) }),
+        ),
+      );
     });
   };
   store.signals.messagesChanged.add(render);

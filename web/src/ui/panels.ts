@@ -17,27 +17,49 @@ export function edgesPanel(store: Store, history: History): HTMLElement {
     c.assign.forEach((a, i) => {
       const idx = resolveAssign(c, a);
       const src = idx >= 0 ? c.details[idx] : undefined;
-      const mirror = el("input", { type: "checkbox", "aria-label": `mirror the detail of edge ${i}`, checked: isMirrored(a) });
+      const mirror = el("input", {
+        type: "checkbox",
+        "aria-label": `mirror the detail of edge ${i}`,
+        checked: isMirrored(a),
+      });
       mirror.addEventListener("change", () => history.execute(new SetMirrorCommand(store, i, mirror.checked)));
-      const item = el("li", {
-        class: `edge${store.selectedEdge === i ? " selected" : ""}`, "data-edge": i, tabindex: 0,
-        onclick: (e: Event) => { if (e.target !== mirror) store.selectEdge(store.selectedEdge === i ? null : i); },
-        onkeydown: (e: Event) => { if ((e as KeyboardEvent).key === "Enter") store.selectEdge(i); },
-      },
-      el("span", { class: "swatch", "data-edge": i }),
-      el("span", { class: "edge-name", text: `e${i}` }),
-      el("span", { class: "theta", text: theta?.[i] !== undefined ? `θ ${theta[i]!.toFixed(1)}°` : "θ —" }),
-      el("span", { class: "detail-name", text: src !== undefined ? sourceName(src) : "(missing)" }),
-      el("label", { class: "mirror", title: "mirror: axis 1 in the face before the edge" }, mirror, "mirror"));
+      const item = el(
+        "li",
+        {
+          class: `edge${store.selectedEdge === i ? " selected" : ""}`,
+          "data-edge": i,
+          tabindex: 0,
+          onclick: (e: Event) => {
+            if (e.target !== mirror) store.selectEdge(store.selectedEdge === i ? null : i);
+          },
+          onkeydown: (e: Event) => {
+            if ((e as KeyboardEvent).key === "Enter") store.selectEdge(i);
+          },
+        },
+        el("span", { class: "swatch", "data-edge": i }),
+        el("span", { class: "edge-name", text: `e${i}` }),
+        el("span", { class: "theta", text: theta?.[i] !== undefined ? `θ ${theta[i]!.toFixed(1)}°` : "θ —" }),
+        el("span", { class: "detail-name", text: src !== undefined ? sourceName(src) : "(missing)" }),
+        el("label", { class: "mirror", title: "mirror: axis 1 in the face before the edge" }, mirror, "mirror"),
+      );
       list.append(item);
     });
   };
-  for (const s of [store.signals.configChanged, store.signals.solved, store.signals.solveFailed, store.signals.selectionChanged]) s.add(render);
+  for (const s of [
+    store.signals.configChanged,
+    store.signals.solved,
+    store.signals.solveFailed,
+    store.signals.selectionChanged,
+  ])
+    s.add(render);
   render();
-  return el("section", { class: "panel", "aria-label": "edges" },
+  return el(
+    "section",
+    { class: "panel", "aria-label": "edges" },
     el("h2", { text: "Edges" }),
     el("p", { class: "hint", text: "Select an edge here or click it in the 3d view, then pick a detail." }),
-    list);
+    list,
+  );
 }
 
 export function libraryPanel(store: Store, history: History): HTMLElement {
@@ -46,17 +68,29 @@ export function libraryPanel(store: Store, history: History): HTMLElement {
     clear(grid);
     for (const entry of store.library) {
       const thumb = el("canvas", { class: "thumb", width: 96, height: 72 });
-      const card = el("button", {
-        class: "detail-card", "data-name": entry.name, title: entry.file ? `from ${entry.file}` : "built-in",
-        onclick: () => {
-          const edge = store.selectedEdge;
-          if (edge === null) {
-            store.report({ level: "info", source: "library", text: `select an edge first, then click "${entry.name}" to assign it` });
-            return;
-          }
-          history.execute(new AssignDetailCommand(store, edge, entry.source));
+      const card = el(
+        "button",
+        {
+          class: "detail-card",
+          "data-name": entry.name,
+          title: entry.file ? `from ${entry.file}` : "built-in",
+          onclick: () => {
+            const edge = store.selectedEdge;
+            if (edge === null) {
+              store.report({
+                level: "info",
+                source: "library",
+                text: `select an edge first, then click "${entry.name}" to assign it`,
+              });
+              return;
+            }
+            history.execute(new AssignDetailCommand(store, edge, entry.source));
+          },
         },
-      }, thumb, el("span", { class: "name", text: entry.name }), entry.origin === "file" ? el("span", { class: "badge", text: "file" }) : null);
+        thumb,
+        el("span", { class: "name", text: entry.name }),
+        entry.origin === "file" ? el("span", { class: "badge", text: "file" }) : null,
+      );
       grid.append(card);
       requestAnimationFrame(() => drawThumbnail(thumb, entry.detail));
     }
@@ -76,7 +110,11 @@ export function paramsPanel(store: Store, history: History): HTMLElement {
   const alpha = num("param-alpha", "α (°)", "0.1");
   const d = num("param-d", "d (m)", "0.001");
   const dAuto = el("input", { id: "param-d-auto", type: "checkbox", "aria-label": "d automatic" });
-  const score = el("select", { id: "param-score" }, ...SCORE_FIELDS.map((f) => el("option", { value: f, text: f.replace("2", "²").replace("2", "²") })));
+  const score = el(
+    "select",
+    { id: "param-score" },
+    ...SCORE_FIELDS.map((f) => el("option", { value: f, text: f.replace("2", "²").replace("2", "²") })),
+  );
   const cap = el("select", { id: "param-cap" }, ...CAP_STYLES.map((c) => el("option", { value: c, text: c })));
 
   const update = () => {
@@ -89,32 +127,59 @@ export function paramsPanel(store: Store, history: History): HTMLElement {
     score.value = p.score_field;
     cap.value = p.cap;
   };
-  const commit = (patch: ConstructorParameters<typeof SetParamsCommand>[1]) => history.execute(new SetParamsCommand(store, patch));
+  const commit = (patch: ConstructorParameters<typeof SetParamsCommand>[1]) =>
+    history.execute(new SetParamsCommand(store, patch));
   const positive = (input: HTMLInputElement): number | null => {
     const v = Number(input.value);
     const ok = input.value.trim() !== "" && Number.isFinite(v) && v > 0;
     input.setCustomValidity(ok ? "" : "a positive number");
     return ok ? v : null;
   };
-  T.input.addEventListener("input", () => { const v = positive(T.input); if (v !== null && v !== store.config.params.T) commit({ T: v }); });
-  alpha.input.addEventListener("input", () => { const v = positive(alpha.input); if (v !== null && v !== store.config.params.alpha_deg) commit({ alpha_deg: v }); });
-  d.input.addEventListener("change", () => { const v = positive(d.input); if (v !== null) commit({ d: v }); });
-  dAuto.addEventListener("change", () => commit(dAuto.checked ? { d: undefined } : { d: Number(d.input.value) || store.composition?.d || 1 }));
+  T.input.addEventListener("input", () => {
+    const v = positive(T.input);
+    if (v !== null && v !== store.config.params.T) commit({ T: v });
+  });
+  alpha.input.addEventListener("input", () => {
+    const v = positive(alpha.input);
+    if (v !== null && v !== store.config.params.alpha_deg) commit({ alpha_deg: v });
+  });
+  d.input.addEventListener("change", () => {
+    const v = positive(d.input);
+    if (v !== null) commit({ d: v });
+  });
+  dAuto.addEventListener("change", () =>
+    commit(dAuto.checked ? { d: undefined } : { d: Number(d.input.value) || store.composition?.d || 1 }),
+  );
   score.addEventListener("change", () => commit({ score_field: score.value as ScoreField }));
   cap.addEventListener("change", () => commit({ cap: cap.value as CapStyle }));
   store.signals.configChanged.add(update);
   store.signals.solved.add(update);
   update();
-  return el("section", { class: "panel params", "aria-label": "parameters" },
-    el("h2", { text: "Parameters" }), T.row, alpha.row,
+  return el(
+    "section",
+    { class: "panel params", "aria-label": "parameters" },
+    el("h2", { text: "Parameters" }),
+    T.row,
+    alpha.row,
     el("label", { class: "param" }, el("span", { text: "score field" }), score),
-    el("label", { class: "param" }, el("span", { text: "d (m)" }), d.input, el("label", { class: "auto" }, dAuto, "auto")),
-    el("label", { class: "param" }, el("span", { text: "cap" }), cap));
+    el(
+      "label",
+      { class: "param" },
+      el("span", { text: "d (m)" }),
+      d.input,
+      el("label", { class: "auto" }, dAuto, "auto"),
+    ),
+    el("label", { class: "param" }, el("span", { text: "cap" }), cap),
+  );
 }
 
 const LAYER_LABELS: [LayerName, string][] = [
-  ["model", "model"], ["skeleton", "skeleton"], ["composition", "edge composition"],
-  ["solution", "corner solution"], ["edges", "mesh edges"], ["heatmap", "score heat map (2d)"],
+  ["model", "model"],
+  ["skeleton", "skeleton"],
+  ["composition", "edge composition"],
+  ["solution", "corner solution"],
+  ["edges", "mesh edges"],
+  ["heatmap", "score heat map (2d)"],
 ];
 
 export function layersPanel(store: Store): HTMLElement {
@@ -129,7 +194,12 @@ export function layersPanel(store: Store): HTMLElement {
 /** The corners found in a dropped model: choose one to solve it. */
 export function cornersPanel(store: Store, onChoose: (corner: number) => void): HTMLElement {
   const list = el("ol", { id: "corner-list", class: "corner-list", start: 0 });
-  const section = el("section", { class: "panel", "aria-label": "model corners", hidden: true }, el("h2", { text: "Model corners" }), list);
+  const section = el(
+    "section",
+    { class: "panel", "aria-label": "model corners", hidden: true },
+    el("h2", { text: "Model corners" }),
+    list,
+  );
   const render = () => {
     clear(list);
     const m = store.model;
@@ -139,10 +209,18 @@ export function cornersPanel(store: Store, onChoose: (corner: number) => void): 
     if (!m.skeleton) list.append(el("li", { class: "hint", text: "finding corners…" }));
     else if (corners.length === 0) list.append(el("li", { class: "hint", text: "no corners found" }));
     corners.forEach((c, i) => {
-      list.append(el("li", {}, el("button", {
-        class: "corner", "data-corner": i, onclick: () => onChoose(i),
-        text: `corner ${i}: ${c.skeleton.edges.length} edges${c.re_entrant ? " (re-entrant)" : ""} at (${c.skeleton.top.map((v) => v.toFixed(2)).join(", ")})`,
-      })));
+      list.append(
+        el(
+          "li",
+          {},
+          el("button", {
+            class: "corner",
+            "data-corner": i,
+            onclick: () => onChoose(i),
+            text: `corner ${i}: ${c.skeleton.edges.length} edges${c.re_entrant ? " (re-entrant)" : ""} at (${c.skeleton.top.map((v) => v.toFixed(2)).join(", ")})`,
+          }),
+        ),
+      );
     });
   };
   store.signals.modelChanged.add(render);

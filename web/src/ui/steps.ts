@@ -14,10 +14,25 @@ export function stepControls(store: Store): HTMLElement {
     play.textContent = "Play";
     play.setAttribute("aria-label", "play");
   };
-  const first = el("button", { id: "step-first", "aria-label": "first step", title: "first step", text: "|◀", onclick: () => (stop(), go(0)) });
-  const prev = el("button", { id: "step-prev", "aria-label": "previous step", title: "previous step", text: "◀", onclick: () => (stop(), go(store.step - 1)) });
+  const first = el("button", {
+    id: "step-first",
+    "aria-label": "first step",
+    title: "first step",
+    text: "|◀",
+    onclick: () => (stop(), go(0)),
+  });
+  const prev = el("button", {
+    id: "step-prev",
+    "aria-label": "previous step",
+    title: "previous step",
+    text: "◀",
+    onclick: () => (stop(), go(store.step - 1)),
+  });
   const play = el("button", {
-    id: "step-play", "aria-label": "play", title: "play / pause", text: "Play",
+    id: "step-play",
+    "aria-label": "play",
+    title: "play / pause",
+    text: "Play",
     onclick: () => {
       if (timer) return stop();
       if (store.step >= store.stepCount()) go(0);
@@ -29,8 +44,20 @@ export function stepControls(store: Store): HTMLElement {
       }, 700);
     },
   });
-  const next = el("button", { id: "step-next", "aria-label": "next step", title: "next step", text: "▶", onclick: () => (stop(), go(store.step + 1)) });
-  const last = el("button", { id: "step-last", "aria-label": "last step", title: "last step", text: "▶|", onclick: () => (stop(), go(store.stepCount())) });
+  const next = el("button", {
+    id: "step-next",
+    "aria-label": "next step",
+    title: "next step",
+    text: "▶",
+    onclick: () => (stop(), go(store.step + 1)),
+  });
+  const last = el("button", {
+    id: "step-last",
+    "aria-label": "last step",
+    title: "last step",
+    text: "▶|",
+    onclick: () => (stop(), go(store.stepCount())),
+  });
   const slider = el("input", { id: "step-slider", type: "range", min: 0, max: 0, value: 0, "aria-label": "step" });
   slider.addEventListener("input", () => (stop(), go(Number(slider.value))));
   const counter = el("span", { id: "step-counter", class: "counter", text: "0 / 0" });
@@ -42,7 +69,13 @@ export function stepControls(store: Store): HTMLElement {
     slider.value = String(store.step);
     counter.textContent = `${store.step} / ${n}`;
     const log = store.solved?.log;
-    caption.textContent = log ? stepCaption(log, store.step) : store.solving ? "Solving…" : store.composition ? "The feature collections as composed; the contraction did not run (see the message)." : "";
+    caption.textContent = log
+      ? stepCaption(log, store.step)
+      : store.solving
+        ? "Solving…"
+        : store.composition
+          ? "The feature collections as composed; the contraction did not run (see the message)."
+          : "";
     const none = n === 0;
     for (const b of [first, prev, play, next, last]) b.disabled = none;
     slider.disabled = none;
@@ -54,6 +87,10 @@ export function stepControls(store: Store): HTMLElement {
   store.signals.solveStarted.add(update);
   store.signals.configChanged.add(() => stop());
   update();
-  return el("section", { class: "steps", "aria-label": "step playback" },
-    el("div", { class: "step-buttons" }, first, prev, play, next, last, slider, counter), caption);
+  return el(
+    "section",
+    { class: "steps", "aria-label": "step playback" },
+    el("div", { class: "step-buttons" }, first, prev, play, next, last, slider, counter),
+    caption,
+  );
 }

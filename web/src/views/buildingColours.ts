@@ -7,7 +7,11 @@ import type { ColourBy } from "../state/building";
 import { detailLabel } from "../state/building";
 
 export const ROLE_COLOURS = { corner: 0xe39b3b, edge_sweep: 0x5b8fc7, face_interior: 0xd8d3c4 } as const;
-export const ROLE_LABELS = { corner: "corner pieces", edge_sweep: "edge sweeps", face_interior: "face interiors" } as const;
+export const ROLE_LABELS = {
+  corner: "corner pieces",
+  edge_sweep: "edge sweeps",
+  face_interior: "face interiors",
+} as const;
 const DETAIL_PALETTE = [0x4e79a7, 0x59a14f, 0xe15759, 0xb07aa1, 0x76b7b2, 0x9c755f, 0xedc948, 0xff9da7, 0xbab0ac];
 const PLAIN = 0xd8d3c4;
 const UNKNOWN = 0xaaaaaa;
@@ -48,7 +52,7 @@ export function triangleColours(input: ColourInput, by: ColourBy): Uint32Array {
     if (role.role === "face_interior") return PLAIN;
     const edge = pieceEdge(input, p);
     const a = edge === null ? undefined : input.assign[edge];
-    return a && a.detail !== null ? legend.get(detailLabel(a.detail)) ?? UNKNOWN : UNKNOWN;
+    return a && a.detail !== null ? (legend.get(detailLabel(a.detail)) ?? UNKNOWN) : UNKNOWN;
   });
   for (let t = 0; t < n; t++) out[t] = perPiece[input.trianglePiece[t]!] ?? UNKNOWN;
   return out;

@@ -24,7 +24,12 @@ export class BuildingView {
   private scene = new THREE.Scene();
   private camera = new THREE.PerspectiveCamera(35, 1, 0.01, 1000);
   private controls: OrbitControls;
-  private groups = { model: new THREE.Group(), mesh: new THREE.Group(), edges: new THREE.Group(), markers: new THREE.Group() };
+  private groups = {
+    model: new THREE.Group(),
+    mesh: new THREE.Group(),
+    edges: new THREE.Group(),
+    markers: new THREE.Group(),
+  };
   private pickers: THREE.Mesh[] = [];
   private markers: THREE.Mesh[] = [];
   private frame = 0;
@@ -34,7 +39,11 @@ export class BuildingView {
   frames = 0;
   longestRenderMs = 0;
 
-  constructor(readonly canvas: HTMLCanvasElement, private store: BuildingStore, private events: BuildingViewEvents) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private store: BuildingStore,
+    private events: BuildingViewEvents,
+  ) {
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0xf4f4f0, 1);
     this.camera.up.set(0, 0, 1);
@@ -48,9 +57,16 @@ export class BuildingView {
     const s = store.signals;
     s.modelChanged.add(() => this.rebuildModel());
     s.previewChanged.add(() => this.rebuildPreview());
-    s.planned.add(() => { this.rebuildEdges(); this.rebuildMarkers(); });
+    s.planned.add(() => {
+      this.rebuildEdges();
+      this.rebuildMarkers();
+    });
     s.progress.add(() => this.recolourMarkers());
-    s.solved.add(() => { this.rebuildEdges(); this.rebuildMarkers(); this.rebuildMesh(); });
+    s.solved.add(() => {
+      this.rebuildEdges();
+      this.rebuildMarkers();
+      this.rebuildMesh();
+    });
     s.failed.add(() => this.rebuildMarkers());
     s.selectionChanged.add(() => this.rebuildEdges());
     s.colourChanged.add(() => this.rebuildMesh());
@@ -153,8 +169,24 @@ export class BuildingView {
     geo.setAttribute("position", new THREE.BufferAttribute(model.positions, 3));
     geo.setIndex(new THREE.BufferAttribute(model.triangles, 1));
     geo.computeVertexNormals();
-    g.add(new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ color: 0xb8c4d0, transparent: true, opacity: 0.22, side: THREE.DoubleSide, depthWrite: false })));
-    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo, 20), new THREE.LineBasicMaterial({ color: 0x7a8a99, transparent: true, opacity: 0.45 })));
+    g.add(
+      new THREE.Mesh(
+        geo,
+        new THREE.MeshLambertMaterial({
+          color: 0xb8c4d0,
+          transparent: true,
+          opacity: 0.22,
+          side: THREE.DoubleSide,
+          depthWrite: false,
+        }),
+      ),
+    );
+    g.add(
+      new THREE.LineSegments(
+        new THREE.EdgesGeometry(geo, 20),
+        new THREE.LineBasicMaterial({ color: 0x7a8a99, transparent: true, opacity: 0.45 }),
+      ),
+    );
     if (this.fitted !== model.file) {
       this.fitted = model.file;
       this.fit();
@@ -205,7 +237,9 @@ export class BuildingView {
       const a = new THREE.Vector3(...e.start);
       const b = new THREE.Vector3(...e.end);
       const selected = this.store.selectedEdge === i;
-      const colour = new THREE.Color(selected ? SELECTED : assign[i]?.detail === null || notBuilt.has(i) ? FAILED : 0x333333);
+      const colour = new THREE.Color(
+        selected ? SELECTED : assign[i]?.detail === null || notBuilt.has(i) ? FAILED : 0x333333,
+      );
       pos.push(a.x, a.y, a.z, b.x, b.y, b.z);
       col.push(colour.r, colour.g, colour.b, colour.r, colour.g, colour.b);
       const len = a.distanceTo(b);
@@ -224,7 +258,10 @@ export class BuildingView {
     geo.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
     geo.setAttribute("color", new THREE.Float32BufferAttribute(col, 3));
     // Drawn over the building mesh (which wraps the conceptual model's edges).
-    const lines = new THREE.LineSegments(geo, new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.6, depthTest: false }));
+    const lines = new THREE.LineSegments(
+      geo,
+      new THREE.LineBasicMaterial({ vertexColors: true, transparent: true, opacity: 0.6, depthTest: false }),
+    );
     lines.renderOrder = 10;
     g.add(lines);
     this.requestRender();
@@ -298,10 +335,24 @@ export class BuildingView {
     geo.setAttribute("position", new THREE.BufferAttribute(pos, 3));
     geo.setAttribute("color", new THREE.BufferAttribute(col, 3));
     geo.computeVertexNormals();
-    const mesh = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }));
+    const mesh = new THREE.Mesh(
+      geo,
+      new THREE.MeshLambertMaterial({
+        vertexColors: true,
+        side: THREE.DoubleSide,
+        polygonOffset: true,
+        polygonOffsetFactor: 1,
+        polygonOffsetUnits: 1,
+      }),
+    );
     mesh.name = "building-mesh";
     g.add(mesh);
-    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo, 10), new THREE.LineBasicMaterial({ color: 0x303030, transparent: true, opacity: 0.45 })));
+    g.add(
+      new THREE.LineSegments(
+        new THREE.EdgesGeometry(geo, 10),
+        new THREE.LineBasicMaterial({ color: 0x303030, transparent: true, opacity: 0.45 }),
+      ),
+    );
     this.requestRender();
   }
 
@@ -311,7 +362,10 @@ export class BuildingView {
     this.canvas.addEventListener("pointerup", (e) => {
       if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
       const r = this.canvas.getBoundingClientRect();
-      const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
+      const ndc = new THREE.Vector2(
+        ((e.clientX - r.left) / r.width) * 2 - 1,
+        -((e.clientY - r.top) / r.height) * 2 + 1,
+      );
       this.raycaster.setFromCamera(ndc, this.camera);
       // Markers first: a corner sits on the end of its edges.
       const corner = this.raycaster.intersectObjects(this.markers.filter(Boolean), false)[0];

@@ -1,5 +1,16 @@
 import { describe, expect, it } from "vitest";
-import { annotation, collectionAt, descriptorText, faceForStep, figure, fitTransform, halfBase, toScreen, toWorld, zoomAt } from "./collection";
+import {
+  annotation,
+  collectionAt,
+  descriptorText,
+  faceForStep,
+  figure,
+  fitTransform,
+  halfBase,
+  toScreen,
+  toWorld,
+  zoomAt,
+} from "./collection";
 import type { CornerSkeleton, FeatureCollection, Step, StepLog } from "../state/types";
 
 // SPEC's first worked example: cube corner, edges −x, −y, −z, a uniform layer of thickness
@@ -9,19 +20,44 @@ import type { CornerSkeleton, FeatureCollection, Step, StepLog } from "../state/
 const d = 2;
 const t = 0.3;
 const r2 = Math.SQRT2;
-const cube: CornerSkeleton = { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] };
+const cube: CornerSkeleton = {
+  top: [0, 0, 0],
+  edges: [
+    [-1, 0, 0],
+    [0, -1, 0],
+    [0, 0, -1],
+  ],
+};
 const face0: FeatureCollection = {
-  face: 0, s: d,
+  face: 0,
+  s: d,
   left_joint: [-r2 / Math.sqrt(3), 1 / Math.sqrt(3)],
   right_joint: [r2 / Math.sqrt(3), 1 / Math.sqrt(3)],
-  vertices: [[-(d + 2 * t) / r2, t], [(d + 2 * t) / r2, t]],
-  features: [{ id: 0, owner_edge: 0, descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false } }],
+  vertices: [
+    [-(d + 2 * t) / r2, t],
+    [(d + 2 * t) / r2, t],
+  ],
+  features: [
+    { id: 0, owner_edge: 0, descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false } },
+  ],
 };
 
 function step(index: number, face: number, after: FeatureCollection): Step {
   return {
-    index, face, procedure: "full_horizontal", chosen: [0], reason: "lowest score", score: 1, contraction_length: 1, limit: null,
-    delta_a: 1, delta_h: 0.5, s_before: d, s_after: 0, pieces: [], after,
+    index,
+    face,
+    procedure: "full_horizontal",
+    chosen: [0],
+    reason: "lowest score",
+    score: 1,
+    contraction_length: 1,
+    limit: null,
+    delta_a: 1,
+    delta_h: 0.5,
+    s_before: d,
+    s_after: 0,
+    pieces: [],
+    after,
   };
 }
 
@@ -57,7 +93,11 @@ describe("step bookkeeping", () => {
   const f1: FeatureCollection = { ...face0, face: 1 };
   const after0: FeatureCollection = { ...face0, s: 0.5 };
   const after1: FeatureCollection = { ...f1, s: 0.25 };
-  const log: StepLog = { initial: [face0, f1], steps: [step(0, 0, after0), step(1, 1, after1), step(2, 0, { ...face0, s: 0 })], last: [] };
+  const log: StepLog = {
+    initial: [face0, f1],
+    steps: [step(0, 0, after0), step(1, 1, after1), step(2, 0, { ...face0, s: 0 })],
+    last: [],
+  };
 
   it("shows the initial collection before any step, and a face's latest after", () => {
     expect(collectionAt(log, 0, 0)).toBe(face0);
@@ -77,7 +117,11 @@ describe("step bookkeeping", () => {
 
 describe("annotation (Fig. 9.25)", () => {
   it("writes the descriptor in the thesis' notation", () => {
-    const f = { id: 3, owner_edge: 1, descriptor: { orientation: "<" as const, joint_continuity: true, fixed_shape: 2, generated: true, active: true } };
+    const f = {
+      id: 3,
+      owner_edge: 1,
+      descriptor: { orientation: "<" as const, joint_continuity: true, fixed_shape: 2, generated: true, active: true },
+    };
     expect(descriptorText(f)).toBe("< jC f2 g a");
   });
 

@@ -15,7 +15,7 @@ export function collectionAt(log: StepLog, k: number, face: number): FeatureColl
 
 /** The step shown as "just done" at position k (null at k = 0). */
 export function stepDone(log: StepLog, k: number): Step | null {
-  return k > 0 ? log.steps[Math.min(k, log.steps.length) - 1] ?? null : null;
+  return k > 0 ? (log.steps[Math.min(k, log.steps.length) - 1] ?? null) : null;
 }
 
 /** The step that comes next at position k (its features are the active ones). */
@@ -69,7 +69,12 @@ export function collectionBounds(c: FeatureCollection, half: number): Bounds {
   const b = { minX: Math.min(...xs), maxX: Math.max(...xs), minY: Math.min(...ys), maxY: Math.max(...ys) };
   // Room for the annotations beside the features: more at the sides than above.
   const size = Math.max(b.maxX - b.minX, b.maxY - b.minY, 1e-3);
-  return { minX: b.minX - 0.22 * size, maxX: b.maxX + 0.22 * size, minY: b.minY - 0.1 * size, maxY: b.maxY + 0.15 * size };
+  return {
+    minX: b.minX - 0.22 * size,
+    maxX: b.maxX + 0.22 * size,
+    minY: b.minY - 0.1 * size,
+    maxY: b.maxY + 0.15 * size,
+  };
 }
 
 /** World (x right, y up, metres) ↔ screen (CSS pixels, y down). */
@@ -136,9 +141,12 @@ export function featureColour(f: Feature): string {
   const d = f.descriptor;
   if (d.generated) return "#7f7f7f";
   switch (d.orientation) {
-    case "=": return "#1f5fa8";
-    case "|": return "#6a3d9a";
-    default: return "#2a9d3a";
+    case "=":
+      return "#1f5fa8";
+    case "|":
+      return "#6a3d9a";
+    default:
+      return "#2a9d3a";
   }
 }
 
@@ -151,9 +159,13 @@ export const POTENTIAL_STYLE: Record<string, { colour: string; width: number; la
 /** The score field of §7.1.2 at normalised (x, y) ∈ [0,1]²: x from the medial axis, y from the base line. */
 export function scoreField(field: string, x: number, y: number): number {
   switch (field) {
-    case "x2+y2": return x * x + y * y;
-    case "xy2": return x * y * y;
-    case "x": return x;
-    default: return x + y * y;
+    case "x2+y2":
+      return x * x + y * y;
+    case "xy2":
+      return x * y * y;
+    case "x":
+      return x;
+    default:
+      return x + y * y;
   }
 }

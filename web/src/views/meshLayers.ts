@@ -28,7 +28,7 @@ export function trianglePhases(mesh: Mesh, log: StepLog, k: number): Phase[] {
   const nt = mesh.triangles.length / 3;
   for (let t = 0; t < nt; t++) {
     const piece = mesh.pieces[mesh.trianglePiece[t] ?? -1];
-    const j = piece ? position.get(piece.step) ?? piece.step : 0;
+    const j = piece ? (position.get(piece.step) ?? piece.step) : 0;
     phases.push(j === k - 1 ? 1 : j < k ? 0 : 2);
   }
   return phases;

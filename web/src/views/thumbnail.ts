@@ -24,10 +24,13 @@ export function drawThumbnail(canvas: HTMLCanvasElement, detail: Detail | null):
   }
   const xs = [0, ...pts.map((p) => p[0])];
   const ys = [0, ...pts.map((p) => p[1])];
-  const minX = Math.min(...xs), maxX = Math.max(...xs), minY = Math.min(...ys), maxY = Math.max(...ys);
+  const minX = Math.min(...xs),
+    maxX = Math.max(...xs),
+    minY = Math.min(...ys),
+    maxY = Math.max(...ys);
   const s = Math.min((w - 10) / Math.max(maxX - minX, 1e-9), (h - 10) / Math.max(maxY - minY, 1e-9));
-  const tx = (x: number) => 5 + (x - minX) * s + ((w - 10) - (maxX - minX) * s) / 2;
-  const ty = (y: number) => h - 5 - (y - minY) * s - ((h - 10) - (maxY - minY) * s) / 2;
+  const tx = (x: number) => 5 + (x - minX) * s + (w - 10 - (maxX - minX) * s) / 2;
+  const ty = (y: number) => h - 5 - (y - minY) * s - (h - 10 - (maxY - minY) * s) / 2;
   // Axes: axis 1 along +x, axis 2 along (cos θ, −sin θ).
   const th = (detail.theta_deg * Math.PI) / 180;
   const L = Math.max(maxX - minX, maxY - minY);

@@ -7,8 +7,18 @@
 import type { Store } from "../state/store";
 import type { FeatureCollection, Step, Vec2 } from "../state/types";
 import {
-  annotation, collectionAt, collectionBounds, featureColour, fitTransform, halfBase, POTENTIAL_STYLE,
-  scoreField, stepNext, toScreen, zoomAt, type ViewTransform,
+  annotation,
+  collectionAt,
+  collectionBounds,
+  featureColour,
+  fitTransform,
+  halfBase,
+  POTENTIAL_STYLE,
+  scoreField,
+  stepNext,
+  toScreen,
+  zoomAt,
+  type ViewTransform,
 } from "./collection";
 
 const BASE_BLUE = "#1f77b4";
@@ -24,7 +34,10 @@ export class View2d {
   /** The user zoomed or panned: keep their view while stepping. */
   private userView = false;
 
-  constructor(readonly canvas: HTMLCanvasElement, private store: Store) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private store: Store,
+  ) {
     const ctx = canvas.getContext("2d");
     if (!ctx) throw new Error("2d canvas not available");
     this.ctx = ctx;
@@ -68,7 +81,11 @@ export class View2d {
 
   private onDrag(e: PointerEvent): void {
     if (!this.drag || !this.transform) return;
-    this.transform = { ...this.transform, ox: this.transform.ox + e.clientX - this.drag.x, oy: this.transform.oy + e.clientY - this.drag.y };
+    this.transform = {
+      ...this.transform,
+      ox: this.transform.ox + e.clientX - this.drag.x,
+      oy: this.transform.oy + e.clientY - this.drag.y,
+    };
     this.userView = true;
     this.drag = { x: e.clientX, y: e.clientY };
     this.requestRender();
@@ -121,7 +138,12 @@ export class View2d {
       const tiny = first !== undefined && spanOf(c) < 0.05 * spanOf(first);
       if (first && tiny) {
         const a = collectionBounds(first, Math.abs(halfBase(first, sk)));
-        b = { minX: Math.min(a.minX, b.minX), maxX: Math.max(a.maxX, b.maxX), minY: Math.min(a.minY, b.minY), maxY: Math.max(a.maxY, b.maxY) };
+        b = {
+          minX: Math.min(a.minX, b.minX),
+          maxX: Math.max(a.maxX, b.maxX),
+          minY: Math.min(a.minY, b.minY),
+          maxY: Math.max(a.maxY, b.maxY),
+        };
       }
       this.transform = fitTransform(b, w, h - 60);
       this.fitKey = key;
@@ -141,7 +163,11 @@ export class View2d {
     ctx.fillStyle = "#666";
     ctx.font = "14px system-ui, sans-serif";
     ctx.textAlign = "center";
-    const msg = this.store.solving ? "solving…" : this.store.solveError ? "no feature collection to show (see the message above)" : "no corner loaded";
+    const msg = this.store.solving
+      ? "solving…"
+      : this.store.solveError
+        ? "no feature collection to show (see the message above)"
+        : "no corner loaded";
     ctx.fillText(msg, w / 2, h / 2);
     ctx.textAlign = "left";
   }
@@ -160,7 +186,10 @@ export class View2d {
     ctx.strokeStyle = JOINT_ORANGE;
     ctx.lineWidth = 2;
     const reach = (h * 2) / t.scale;
-    for (const [end, dir] of [[-half, c.left_joint], [half, c.right_joint]] as [number, Vec2][]) {
+    for (const [end, dir] of [
+      [-half, c.left_joint],
+      [half, c.right_joint],
+    ] as [number, Vec2][]) {
       const a = toScreen(t, [end - dir[0] * reach * 0.05, -dir[1] * reach * 0.05]);
       const b = toScreen(t, [end + dir[0] * reach, dir[1] * reach]);
       line(ctx, a, b);
@@ -276,7 +305,11 @@ export class View2d {
     const { ctx } = this;
     for (const p of c.potentials ?? []) {
       if (!p.segment) continue;
-      const style = POTENTIAL_STYLE[String(p.kind).toLowerCase()] ?? { colour: "#444", width: 2, label: String(p.kind) };
+      const style = POTENTIAL_STYLE[String(p.kind).toLowerCase()] ?? {
+        colour: "#444",
+        width: 2,
+        label: String(p.kind),
+      };
       ctx.save();
       ctx.strokeStyle = style.colour;
       ctx.lineWidth = style.width;
@@ -338,7 +371,8 @@ export class View2d {
     y = h - 30;
     for (const [k, s] of Object.entries(POTENTIAL_STYLE)) item(s.colour, k.toUpperCase(), [10, 6], s.width);
     ctx.fillStyle = "#555";
-    const note = pots === undefined ? "scores, potentials: not in the core's output yet (—)" : `${pots.length} potential(s)`;
+    const note =
+      pots === undefined ? "scores, potentials: not in the core's output yet (—)" : `${pots.length} potential(s)`;
     ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, 30);
     ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
     ctx.restore();

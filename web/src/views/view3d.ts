@@ -35,7 +35,11 @@ export class View3d {
   private fitted = "";
   private raycaster = new THREE.Raycaster();
 
-  constructor(readonly canvas: HTMLCanvasElement, private store: Store, private events: View3dEvents) {
+  constructor(
+    readonly canvas: HTMLCanvasElement,
+    private store: Store,
+    private events: View3dEvents,
+  ) {
     // preserveDrawingBuffer: PNG export and pixel checks read the canvas after rendering.
     this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
     this.renderer.setClearColor(0xf4f4f0, 1);
@@ -90,7 +94,7 @@ export class View3d {
     if (box.isEmpty()) return;
     const sphere = box.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 1e-3);
-    const dist = r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2)) * 1.05;
+    const dist = (r / Math.sin(THREE.MathUtils.degToRad(this.camera.fov / 2))) * 1.05;
     // Look at the corner from outside, slightly from above: the octant the faces face.
     const dir = this.viewDirection();
     this.camera.position.copy(sphere.center).addScaledVector(dir, dist);
@@ -139,13 +143,27 @@ export class View3d {
     geo.setAttribute("position", new THREE.BufferAttribute(model.positions, 3));
     geo.setIndex(new THREE.BufferAttribute(model.triangles, 1));
     geo.computeVertexNormals();
-    const mat = new THREE.MeshLambertMaterial({ color: 0xb8c4d0, transparent: true, opacity: 0.25, side: THREE.DoubleSide, depthWrite: false });
+    const mat = new THREE.MeshLambertMaterial({
+      color: 0xb8c4d0,
+      transparent: true,
+      opacity: 0.25,
+      side: THREE.DoubleSide,
+      depthWrite: false,
+    });
     g.add(new THREE.Mesh(geo, mat));
-    g.add(new THREE.LineSegments(new THREE.EdgesGeometry(geo, 20), new THREE.LineBasicMaterial({ color: 0x7a8a99, transparent: true, opacity: 0.5 })));
+    g.add(
+      new THREE.LineSegments(
+        new THREE.EdgesGeometry(geo, 20),
+        new THREE.LineBasicMaterial({ color: 0x7a8a99, transparent: true, opacity: 0.5 }),
+      ),
+    );
     geo.computeBoundingSphere();
     const r = (geo.boundingSphere?.radius ?? 1) * 0.025;
     (model.skeleton?.corners ?? []).forEach((c, i) => {
-      const marker = new THREE.Mesh(new THREE.SphereGeometry(r, 16, 12), new THREE.MeshLambertMaterial({ color: c.re_entrant ? 0xd62728 : 0xff7f0e }));
+      const marker = new THREE.Mesh(
+        new THREE.SphereGeometry(r, 16, 12),
+        new THREE.MeshLambertMaterial({ color: c.re_entrant ? 0xd62728 : 0xff7f0e }),
+      );
       marker.position.set(...c.skeleton.top);
       marker.userData = { corner: i };
       this.groups.markers.add(marker);
@@ -174,7 +192,10 @@ export class View3d {
       g.add(new THREE.Line(geo, new THREE.LineBasicMaterial({ color: colour, linewidth: 2 })));
       // A fat invisible cylinder makes the edge easy to hit with the mouse.
       const len = top.distanceTo(end);
-      const picker = new THREE.Mesh(new THREE.CylinderGeometry(L * 0.03, L * 0.03, len, 8), new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity: selected ? 0.35 : 0 }));
+      const picker = new THREE.Mesh(
+        new THREE.CylinderGeometry(L * 0.03, L * 0.03, len, 8),
+        new THREE.MeshBasicMaterial({ color: colour, transparent: true, opacity: selected ? 0.35 : 0 }),
+      );
       picker.position.copy(top).lerp(end, 0.5);
       picker.quaternion.setFromUnitVectors(new THREE.Vector3(0, 1, 0), end.clone().sub(top).normalize());
       picker.userData = { edge: i };
@@ -191,8 +212,22 @@ export class View3d {
     const fg = new THREE.BufferGeometry();
     fg.setAttribute("position", new THREE.Float32BufferAttribute(pos, 3));
     fg.computeVertexNormals();
-    g.add(new THREE.Mesh(fg, new THREE.MeshBasicMaterial({ color: 0x9aa7b4, transparent: true, opacity: 0.12, side: THREE.DoubleSide, depthWrite: false })));
-    const dot = new THREE.Mesh(new THREE.SphereGeometry(L * 0.02, 16, 12), new THREE.MeshBasicMaterial({ color: 0x222222 }));
+    g.add(
+      new THREE.Mesh(
+        fg,
+        new THREE.MeshBasicMaterial({
+          color: 0x9aa7b4,
+          transparent: true,
+          opacity: 0.12,
+          side: THREE.DoubleSide,
+          depthWrite: false,
+        }),
+      ),
+    );
+    const dot = new THREE.Mesh(
+      new THREE.SphereGeometry(L * 0.02, 16, 12),
+      new THREE.MeshBasicMaterial({ color: 0x222222 }),
+    );
     dot.position.copy(top);
     g.add(dot);
     this.requestRender();
@@ -225,15 +260,37 @@ export class View3d {
     geo.computeVertexNormals();
     for (const grp of layers.groups) geo.addGroup(grp.start, grp.count, grp.material);
     const materials = [
-      new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }),
-      new THREE.MeshLambertMaterial({ color: HIGHLIGHT, emissive: 0x662200, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1 }),
-      new THREE.MeshLambertMaterial({ vertexColors: true, transparent: true, opacity: 0.14, side: THREE.DoubleSide, depthWrite: false }),
+      new THREE.MeshLambertMaterial({
+        vertexColors: true,
+        side: THREE.DoubleSide,
+        polygonOffset: true,
+        polygonOffsetFactor: 1,
+        polygonOffsetUnits: 1,
+      }),
+      new THREE.MeshLambertMaterial({
+        color: HIGHLIGHT,
+        emissive: 0x662200,
+        side: THREE.DoubleSide,
+        polygonOffset: true,
+        polygonOffsetFactor: 1,
+        polygonOffsetUnits: 1,
+      }),
+      new THREE.MeshLambertMaterial({
+        vertexColors: true,
+        transparent: true,
+        opacity: 0.14,
+        side: THREE.DoubleSide,
+        depthWrite: false,
+      }),
     ];
     const mesh = new THREE.Mesh(geo, materials);
     mesh.name = "corner-solution";
     g.add(mesh);
     if (this.store.layers.edges) {
-      const edges = new THREE.LineSegments(new THREE.EdgesGeometry(geo, 1), new THREE.LineBasicMaterial({ color: 0x222222, transparent: true, opacity: 0.7 }));
+      const edges = new THREE.LineSegments(
+        new THREE.EdgesGeometry(geo, 1),
+        new THREE.LineBasicMaterial({ color: 0x222222, transparent: true, opacity: 0.7 }),
+      );
       edges.name = "solution-edges";
       g.add(edges);
     }
@@ -259,7 +316,10 @@ export class View3d {
       // A click, not the end of an orbit drag.
       if (!down || Math.hypot(e.clientX - down.x, e.clientY - down.y) > 4) return;
       const r = this.canvas.getBoundingClientRect();
-      const ndc = new THREE.Vector2(((e.clientX - r.left) / r.width) * 2 - 1, -((e.clientY - r.top) / r.height) * 2 + 1);
+      const ndc = new THREE.Vector2(
+        ((e.clientX - r.left) / r.width) * 2 - 1,
+        -((e.clientY - r.top) / r.height) * 2 + 1,
+      );
       this.raycaster.setFromCamera(ndc, this.camera);
       const targets: THREE.Object3D[] = [];
       if (this.groups.markers.visible) targets.push(...this.groups.markers.children);

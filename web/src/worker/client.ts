@@ -3,9 +3,9 @@
 // is rejected with a `CoreError` of kind `crashed`/`panic`, listeners are told, and the
 // next request starts a fresh worker (or call `restart()`).
 
-import { CoreError, type CoreErrorData } from '../core/errors.js';
-import type { CallType, Calls, FromWorker, Progress, Request } from './protocol.js';
-import { isReply } from './protocol.js';
+import { CoreError, type CoreErrorData } from "../core/errors.js";
+import type { CallType, Calls, FromWorker, Progress, Request } from "./protocol.js";
+import { isReply } from "./protocol.js";
 
 /** What the client reads of a worker's events (MessageEvent / ErrorEvent). */
 export interface WorkerEventLike {
@@ -18,13 +18,13 @@ export interface WorkerEventLike {
 export interface WorkerLike {
   postMessage(message: unknown, transfer: Transferable[]): void;
   terminate(): void;
-  addEventListener(type: 'message' | 'error' | 'messageerror', listener: (event: WorkerEventLike) => void): void;
+  addEventListener(type: "message" | "error" | "messageerror", listener: (event: WorkerEventLike) => void): void;
 }
 
 export type WorkerFactory = () => WorkerLike;
 
 export const defaultWorkerFactory: WorkerFactory = () =>
-  new Worker(new URL('./core.worker.ts', import.meta.url), { type: 'module', name: 'cornerfold-core' });
+  new Worker(new URL("./core.worker.ts", import.meta.url), { type: "module", name: "cornerfold-core" });
 
 interface Pending {
   resolve: (value: never) => void;
@@ -32,7 +32,7 @@ interface Pending {
   onProgress?: (p: Progress) => void;
 }
 
-type ArgsOf<T extends CallType> = Calls[T]['args'];
+type ArgsOf<T extends CallType> = Calls[T]["args"];
 
 export class CoreClient {
   private worker: WorkerLike | undefined;
@@ -55,24 +55,33 @@ export class CoreClient {
 
   /** Send a request; resolves with its result or rejects with a `CoreError`. Buffers in
    *  `transfer` are moved to the worker instead of copied (a large OBJ's bytes). */
-  request<T extends CallType>(type: T, args: ArgsOf<T>, transfer: Transferable[] = [], onProgress?: (p: Progress) => void): Promise<Calls[T]['result']> {
+  request<T extends CallType>(
+    type: T,
+    args: ArgsOf<T>,
+    transfer: Transferable[] = [],
+    onProgress?: (p: Progress) => void,
+  ): Promise<Calls[T]["result"]> {
     const worker = this.ensureWorker();
     const id = this.nextId++;
     const message = { ...args, id, type } as Request;
-    return new Promise<Calls[T]['result']>((resolve, reject) => {
-      this.pending.set(id, { resolve: resolve as (value: never) => void, reject, ...(onProgress ? { onProgress } : {}) });
+    return new Promise<Calls[T]["result"]>((resolve, reject) => {
+      this.pending.set(id, {
+        resolve: resolve as (value: never) => void,
+        reject,
+        ...(onProgress ? { onProgress } : {}),
+      });
       worker.postMessage(message, transfer);
     });
   }
 
   version(): Promise<string> {
-    return this.request('version', {});
+    return this.request("version", {});
   }
-  solve(config: string, file = 'configuration'): Promise<Calls['solve']['result']> {
-    return this.request('solve', { config, file });
+  solve(config: string, file = "configuration"): Promise<Calls["solve"]["result"]> {
+    return this.request("solve", { config, file });
   }
-  compose(config: string, file = 'configuration'): Promise<Calls['compose']['result']> {
-    return this.request('compose', { config, file });
+  compose(config: string, file = "configuration"): Promise<Calls["compose"]["result"]> {
+    return this.request("compose", { config, file });
   }
 
   /** Called with the error whenever the worker crashes. Returns an unsubscribe function. */
@@ -83,12 +92,12 @@ export class CoreClient {
 
   /** Throw away the current worker (failing its pending requests) and start a new one. */
   restart(): Promise<string> {
-    this.crash({ kind: 'crashed', message: 'the core worker was restarted' }, false);
+    this.crash({ kind: "crashed", message: "the core worker was restarted" }, false);
     return this.ready();
   }
 
   dispose(): void {
-    this.crash({ kind: 'crashed', message: 'the core worker was stopped' }, false);
+    this.crash({ kind: "crashed", message: "the core worker was stopped" }, false);
   }
 
   private ensureWorker(): WorkerLike {
@@ -101,23 +110,25 @@ export class CoreClient {
       this.rejectReady = reject;
     });
     this.readyPromise.catch(() => undefined); // a crash before anyone asked is not unhandled
-    worker.addEventListener('message', (event) => {
+    worker.addEventListener("message", (event) => {
       if (this.worker === worker) this.receive(event.data as FromWorker);
     });
-    worker.addEventListener('error', (event) => {
+    worker.addEventListener("error", (event) => {
       event.preventDefault?.();
-      if (this.worker === worker) this.crash({ kind: 'crashed', message: `the core worker failed: ${event.message || 'unknown error'}` });
+      if (this.worker === worker)
+        this.crash({ kind: "crashed", message: `the core worker failed: ${event.message || "unknown error"}` });
     });
-    worker.addEventListener('messageerror', () => {
-      if (this.worker === worker) this.crash({ kind: 'crashed', message: 'a message from the core worker could not be read' });
+    worker.addEventListener("messageerror", () => {
+      if (this.worker === worker)
+        this.crash({ kind: "crashed", message: "a message from the core worker could not be read" });
     });
     return worker;
   }
 
   private receive(message: FromWorker): void {
     if (!isReply(message)) {
-      if (message.type === 'ready') this.resolveReady?.(message.version);
-      else if (message.type === 'progress') this.pending.get(message.request)?.onProgress?.(message);
+      if (message.type === "ready") this.resolveReady?.(message.version);
+      else if (message.type === "progress") this.pending.get(message.request)?.onProgress?.(message);
       else this.crash(message.error);
       return;
     }

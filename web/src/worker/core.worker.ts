@@ -2,20 +2,20 @@
 // requests in order. After a panic the module's state is unknown: the worker reports
 // `crashed` and closes; the page's client starts a fresh one.
 
-import { loadCore } from '../core/load.js';
-import { CoreError, toCoreError } from '../core/errors.js';
-import { handleBuilding } from './building.js';
-import { handle, transferables } from './handler.js';
-import type { FromWorker, Reply, Request } from './protocol.js';
+import { loadCore } from "../core/load.js";
+import { CoreError, toCoreError } from "../core/errors.js";
+import { handleBuilding } from "./building.js";
+import { handle, transferables } from "./handler.js";
+import type { FromWorker, Reply, Request } from "./protocol.js";
 
 const send = (message: FromWorker, transfer: Transferable[] = []) => self.postMessage(message, { transfer });
 
 const core = loadCore();
 
 core.then(
-  (c) => send({ type: 'ready', version: c.version() }),
+  (c) => send({ type: "ready", version: c.version() }),
   (e: unknown) => {
-    send({ type: 'crashed', error: toCoreError(e, () => undefined).toData() });
+    send({ type: "crashed", error: toCoreError(e, () => undefined).toData() });
     self.close();
   },
 );
@@ -41,22 +41,22 @@ const buildingHooks = {
 
 function answer(reply: Reply): void {
   send(reply, transferables(reply));
-  if (!reply.ok && reply.error.kind === 'panic') {
-    send({ type: 'crashed', error: reply.error });
+  if (!reply.ok && reply.error.kind === "panic") {
+    send({ type: "crashed", error: reply.error });
     self.close();
   }
 }
 
-self.addEventListener('message', (event: MessageEvent<Request>) => {
+self.addEventListener("message", (event: MessageEvent<Request>) => {
   const request = event.data;
-  if (request.type === 'solveBuilding') latestBuilding = request.id;
+  if (request.type === "solveBuilding") latestBuilding = request.id;
   core.then(
     (c) => {
-      if (request.type === 'solveBuilding') void handleBuilding(c, request.id, request, buildingHooks).then(answer);
+      if (request.type === "solveBuilding") void handleBuilding(c, request.id, request, buildingHooks).then(answer);
       else answer(handle(c, request));
     },
     () => {
-      const error = new CoreError('crashed', 'the WASM core did not load');
+      const error = new CoreError("crashed", "the WASM core did not load");
       send({ id: request.id, type: request.type, ok: false, error: error.toData() });
     },
   );

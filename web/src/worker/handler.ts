@@ -1,43 +1,43 @@
 // What the worker does with one request: call the core, shape the reply. Pure over a
 // `Core`, so vitest runs it against the real core in Node.
 
-import type { Core } from '../core/core.js';
-import { CoreError, toCoreError } from '../core/errors.js';
-import type { Reply, Request } from './protocol.js';
+import type { Core } from "../core/core.js";
+import { CoreError, toCoreError } from "../core/errors.js";
+import type { Reply, Request } from "./protocol.js";
 
 function call(core: Core, request: Request): unknown {
   switch (request.type) {
-    case 'version':
+    case "version":
       return core.version();
-    case 'parseConfig':
+    case "parseConfig":
       return core.parseCornerConfig(request.config, request.file);
-    case 'compose':
+    case "compose":
       return core.composeCorner(request.config, request.file);
-    case 'solve':
+    case "solve":
       return core.solveCorner(request.config, request.file);
-    case 'libraryNames':
+    case "libraryNames":
       return core.libraryNames();
-    case 'library':
+    case "library":
       return core.libraryDetail(request.name);
-    case 'parseDetail':
+    case "parseDetail":
       return core.parseDetail(request.text, request.file);
-    case 'writeDetail':
+    case "writeDetail":
       return core.writeDetail(request.detail);
-    case 'extract':
+    case "extract":
       return core.extractSkeleton(request.bytes, request.file, request.scale, request.options);
-    case 'exportObj':
+    case "exportObj":
       return core.exportObj(request.config, request.file);
-    case 'exportGlb':
+    case "exportGlb":
       return core.exportGlb(request.config, request.file);
-    case 'exportIfc':
+    case "exportIfc":
       return core.exportIfc(request.config, request.file);
-    case 'panicForTest':
+    case "panicForTest":
       core.panicForTest(request.message);
       return null;
-    case 'solveBuilding':
+    case "solveBuilding":
       // Asynchronous, with progress notices: building.ts (the worker routes it there).
-      throw new CoreError('internal', 'solveBuilding goes through handleBuilding (worker/building.ts)');
-    case 'buildingCornerConfig': {
+      throw new CoreError("internal", "solveBuilding goes through handleBuilding (worker/building.ts)");
+    case "buildingCornerConfig": {
       const session = core.planBuilding(request.bytes, request.file, request.config);
       try {
         return session.cornerConfig(request.corner);
@@ -45,13 +45,13 @@ function call(core: Core, request: Request): unknown {
         session.free();
       }
     }
-    case 'parseBuildingConfig':
+    case "parseBuildingConfig":
       return core.parseBuildingConfig(request.config, request.file);
-    case 'exportBuildingObj':
+    case "exportBuildingObj":
       return core.exportBuildingObj(request.bytes, request.file, request.config);
-    case 'exportBuildingGlb':
+    case "exportBuildingGlb":
       return core.exportBuildingGlb(request.bytes, request.file, request.config);
-    case 'exportBuildingIfc':
+    case "exportBuildingIfc":
       return core.exportBuildingIfc(request.bytes, request.file, request.config);
   }
 }
@@ -70,16 +70,16 @@ export function handle(core: Core, request: Request): Reply {
 export function transferables(reply: Reply): Transferable[] {
   if (!reply.ok) return [];
   switch (reply.type) {
-    case 'solve': {
+    case "solve": {
       const { positions, triangles, trianglePiece } = reply.result;
       return [positions.buffer, triangles.buffer, trianglePiece.buffer];
     }
-    case 'solveBuilding': {
+    case "solveBuilding": {
       const { positions, triangles, trianglePiece } = reply.result;
       return [positions.buffer, triangles.buffer, trianglePiece.buffer];
     }
-    case 'exportGlb':
-    case 'exportBuildingGlb':
+    case "exportGlb":
+    case "exportBuildingGlb":
       return [reply.result.buffer];
     default:
       return [];

@@ -2,8 +2,19 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
-import type { CoreErrorData } from '../core/errors.js';
+import type {
+  BuildingConfig,
+  BuildingPlanInfo,
+  BuiltBuilding,
+  Composition,
+  CornerConfig,
+  CornerOutcome,
+  Detail,
+  ExtractOptions,
+  Extraction,
+  SolvedCorner,
+} from "../core/core.js";
+import type { CoreErrorData } from "../core/errors.js";
 
 /** What each request sends (without the id) and what its reply carries. */
 export interface Calls {
@@ -54,7 +65,7 @@ export interface SolvedBuilding extends BuiltBuilding {
 
 /** Progress of request `request`: `done` of `total` corners solved (`outcome` the last). */
 export interface Progress {
-  type: 'progress';
+  type: "progress";
   request: number;
   done: number;
   total: number;
@@ -64,16 +75,16 @@ export interface Progress {
 
 export type CallType = keyof Calls;
 
-export type Request = { [T in CallType]: { id: number; type: T } & Calls[T]['args'] }[CallType];
+export type Request = { [T in CallType]: { id: number; type: T } & Calls[T]["args"] }[CallType];
 
 export type Reply =
-  | { [T in CallType]: { id: number; type: T; ok: true; result: Calls[T]['result'] } }[CallType]
+  | { [T in CallType]: { id: number; type: T; ok: true; result: Calls[T]["result"] } }[CallType]
   | { id: number; type: CallType; ok: false; error: CoreErrorData };
 
-export type Notice = { type: 'ready'; version: string } | { type: 'crashed'; error: CoreErrorData } | Progress;
+export type Notice = { type: "ready"; version: string } | { type: "crashed"; error: CoreErrorData } | Progress;
 
 export type FromWorker = Reply | Notice;
 
 export function isReply(message: FromWorker): message is Reply {
-  return 'id' in message;
+  return "id" in message;
 }
