@@ -1,6 +1,6 @@
 //! Exported OBJ and GLB read back with the same vertices, triangles and groups.
 
-mod solution_support;
+use crate::solution_support;
 
 use std::collections::BTreeSet;
 

@@ -68,7 +68,7 @@ macro_rules! uniform_case {
     ($test:ident, $file:literal) => {
         #[test]
         fn $test() {
-            let json = include_str!(concat!("../../../tests/cases/corpus/", $file));
+            let json = include_str!(concat!("../../../../tests/cases/corpus/", $file));
             let out = strips_outside_offset_solid(json, $file, 0.15);
             assert!(
                 out < 1e-9,
@@ -111,7 +111,7 @@ fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
     // faces 0 and 2 close at valid vertices of the offset solid (their joints' meeting
     // point lies inside the other faces' half-spaces); faces 1 and 3 would close outside
     // it and stop where a joint point meets the neighbour's closing point
-    let json = include_str!("../../../tests/cases/corpus/ul-jit4-keuw.corner.json");
+    let json = include_str!("../../../../tests/cases/corpus/ul-jit4-keuw.corner.json");
     let log = solve(json, "ul-jit4-keuw").log;
     let limited: Vec<u32> = log
         .steps
@@ -131,15 +131,15 @@ fn mixed_random_corners_with_coplanar_seams_validate() {
     for (name, json) in [
         (
             "mix-rand-n4-ormn",
-            include_str!("../../../tests/cases/corpus/mix-rand-n4-ormn.corner.json"),
+            include_str!("../../../../tests/cases/corpus/mix-rand-n4-ormn.corner.json"),
         ),
         (
             "mix-rand-n5-daz2",
-            include_str!("../../../tests/cases/corpus/mix-rand-n5-daz2.corner.json"),
+            include_str!("../../../../tests/cases/corpus/mix-rand-n5-daz2.corner.json"),
         ),
         (
             "mix-rand-n6-v2ek",
-            include_str!("../../../tests/cases/corpus/mix-rand-n6-v2ek.corner.json"),
+            include_str!("../../../../tests/cases/corpus/mix-rand-n6-v2ek.corner.json"),
         ),
     ] {
         let solved = solve(json, name);

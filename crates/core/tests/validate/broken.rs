@@ -1,6 +1,6 @@
 //! Deliberately broken meshes are caught, each by the check named after its defect.
 
-mod solution_support;
+use crate::solution_support;
 
 use cornerfold::config::Params;
 use cornerfold::solution::topology::edge_uses;

@@ -1,7 +1,7 @@
 #![allow(clippy::disallowed_methods)] // test inputs only; the core itself uses geom::DetMath
 //! The cap closes what the contraction leaves open (Fig. 9.28), from hand-made logs.
 
-mod solution_support;
+use crate::solution_support;
 
 use cornerfold::config::{CapStyle, Params};
 use cornerfold::contract::PieceKind;

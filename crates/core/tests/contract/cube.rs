@@ -3,7 +3,7 @@
 //! feature has length √2·(s + 2t); one full contraction per face sweeps a triangle to the
 //! apex (t, t, t) at s = −2t.
 
-mod common;
+use crate::common;
 
 use cornerfold::config::Params;
 use cornerfold::contract::{contract, PieceKind, Procedure};

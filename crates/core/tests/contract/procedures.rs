@@ -3,7 +3,7 @@
 //! happening. Every expected number is a hand calculation written next to it (cube corner:
 //! λ = 90°, so Δs = δa/√2; joint lines at height y lie at x = ∓(a/2 + √2·y)).
 
-mod common;
+use crate::common;
 
 use common::{face_steps, run_case};
 use cornerfold::contract::{PieceKind, Procedure, StepLog};

@@ -33,7 +33,7 @@ fn assert_error(json: &str, place: &str, words: &str) {
 
 #[test]
 fn the_default_corner_composes() {
-    let json = include_str!("../../../public/default.corner.json");
+    let json = include_str!("../../../../public/default.corner.json");
     let c = parse_corner_config(json.as_bytes(), "default.corner.json").unwrap();
     let comp = compose_config(&c, "default.corner.json").unwrap();
     assert_eq!(comp.collections.len(), 3);

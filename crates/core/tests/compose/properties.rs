@@ -3,7 +3,7 @@
 //! eq. 6.3 and 6.4 against direct constructions, the §6.2 scaling, and the composition
 //! projected back onto the edge normal planes against the edge composition.
 
-mod compose_common;
+use crate::compose_common;
 
 use compose_common::{bumped_layer, cross2, random_corner, Rng};
 use cornerfold::compose::{compose, outward_bisector, project_point, Composition};

@@ -1,7 +1,7 @@
 //! Fixed-seed random collections on the cube corner: the contraction never panics; it either
 //! returns a log that passes every invariant check or a typed error.
 
-mod common;
+use crate::common;
 
 use cornerfold::config::Params;
 use cornerfold::contract::{contract, ContractError};

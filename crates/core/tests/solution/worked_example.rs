@@ -1,6 +1,6 @@
 //! SPEC "The first worked example" from a hand-made step log: the offset cube corner.
 
-mod solution_support;
+use crate::solution_support;
 
 use cornerfold::config::Params;
 use cornerfold::solution::{build, expected_boundary};

@@ -2,7 +2,7 @@
 //! Hand-checked corners: the cube (SPEC's worked example), the regular pentagon pyramid
 //! of Fig. 5.8 (the icosahedron's vertex), and one irregular 4-edge corner.
 
-mod compose_common;
+use crate::compose_common;
 
 use compose_common::{bumped_layer, layer};
 use cornerfold::compose::compose;

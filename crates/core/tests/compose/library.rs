@@ -170,8 +170,7 @@ fn mixed_and_mirrored_details_on_every_corner() {
     }
 }
 
-#[path = "compose_common/mod.rs"]
-mod compose_common;
+use crate::compose_common;
 
 #[test]
 fn random_convex_corners_with_library_details() {

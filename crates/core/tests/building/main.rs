@@ -1,0 +1,6 @@
+//! Integration tests of the whole building: sample models, messages, the box.
+//! One test binary for the area, each file a module: one link instead of one per file.
+
+mod box_model;
+mod messages;
+mod models;
