@@ -4,10 +4,15 @@
 // not committed). Installs cargo-fuzz if missing. Exits non-zero if any target crashes;
 // crashing inputs land in fuzz/artifacts/<target>/ — turn each into a named regression test.
 //
-//   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--jobs 1]
+// --smoke (what `npm test` runs): every target built in one cargo invocation, then each
+// run once over its committed seeds only (libFuzzer -runs=0: no new inputs, nothing
+// written), so a target that no longer builds or a seed that crashes again fails the
+// tests in seconds; the long search stays `npm run fuzz`.
+//
+//   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--smoke]
 //   npm run fuzz -- --seconds 600
 import { spawnSync } from "node:child_process";
-import { mkdirSync, readdirSync } from "node:fs";
+import { existsSync, mkdirSync, readdirSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -38,6 +43,39 @@ if (have.status !== 0) {
   // registry; the same version resolved afresh installs.
   if (inst.status !== 0) inst = spawnSync("cargo", ["install", "cargo-fuzz"], { stdio: "inherit" });
   if (inst.status !== 0) process.exit(inst.status ?? 1);
+}
+
+const smoke = args.includes("--smoke");
+if (smoke) process.exit(runSmoke());
+
+/** Build every target at once, then replay each one's committed seeds. */
+function runSmoke() {
+  const build = spawnSync("nice", ["cargo", "+nightly", "fuzz", "build", ...(only ? targets : [])], {
+    cwd: fuzzDir,
+    stdio: "inherit",
+  });
+  if (build.status !== 0) return build.status ?? 1;
+  const host = /^host: (\S+)$/m.exec(spawnSync("rustc", ["-vV"], { encoding: "utf8" }).stdout ?? "")?.[1];
+  let failed = 0;
+  for (const t of targets) {
+    const exe = join(fuzzDir, "target", host ?? "", "release", t);
+    const seeds = join(fuzzDir, "seeds", t);
+    const n = readdirSync(seeds).length;
+    // the binary cargo fuzz built, else cargo fuzz itself (same flags, so no rebuild)
+    const run = existsSync(exe)
+      ? spawnSync(exe, ["-runs=0", "-rss_limit_mb=2048", "-timeout=10", seeds], { encoding: "utf8" })
+      : spawnSync("cargo", ["+nightly", "fuzz", "run", t, seeds, "--", "-runs=0", "-timeout=10"], {
+          cwd: fuzzDir,
+          encoding: "utf8",
+        });
+    const ok = run.status === 0;
+    if (!ok) {
+      failed += 1;
+      process.stderr.write((run.stderr ?? "").split("\n").slice(-25).join("\n") + "\n");
+    }
+    console.log(`fuzz smoke ${t}: ${n} seeds, ${ok ? "no crash" : "CRASH"}`);
+  }
+  return failed === 0 ? 0 : 1;
 }
 
 const results = [];

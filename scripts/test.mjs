@@ -1,6 +1,7 @@
 // `npm test`: set up what is missing, then run every check in order, each runner
-// printing its own summary: cargo test, clippy, the wasm build (the core must build for
-// wasm32), tsc (strict), vitest, vite build, the browser tests. Ends with one line
+// printing its own summary: rustfmt and prettier (formatting), cargo test, clippy, the
+// wasm build (the core must build for wasm32), tsc (strict), vitest, vite build, the
+// browser tests, the fuzz smoke. Ends with one line
 // "total: N passed, M failed" over all runners' tests; exits non-zero on any failure.
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -38,6 +39,9 @@ const e2eFiles = () =>
     .map((f) => join('tests', 'e2e', f));
 
 const steps = [
+  // Formatting first: seconds, and a failure names the file before any build starts.
+  { name: 'cargo fmt', cmd: 'cargo', args: ['fmt', '--all', '--', '--check'] },
+  { name: 'prettier', cmd: bin('prettier'), args: ['--check', 'web/src/**/*.ts', 'web/vite.config.ts'] },
   { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace'], count: counters.cargo },
   { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
   // The native CLI, built once here: vitest and the browser tests compare the page's core
@@ -49,9 +53,9 @@ const steps = [
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
   { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build', 'cli build'], count: counters.node },
-  // Every fuzz target for a short bounded time on its committed seeds (cargo fuzz,
-  // nightly); `npm run fuzz -- --seconds 600` is the long run (docs/ROBUSTNESS.md).
-  { name: 'fuzz (bounded)', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--seconds', '15'] },
+  // Every fuzz target built and replayed over its committed seeds (cargo fuzz, nightly);
+  // `npm run fuzz -- --seconds 600` is the long search (docs/ROBUSTNESS.md).
+  { name: 'fuzz smoke', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--smoke'] },
 ];
 
 async function main() {
