@@ -42,6 +42,9 @@ const steps = [
   // Formatting first: seconds, and a failure names the file before any build starts.
   { name: 'cargo fmt', cmd: 'cargo', args: ['fmt', '--all', '--', '--check'] },
   { name: 'prettier', cmd: bin('prettier'), args: ['--check', 'web/src/**/*.ts', 'web/vite.config.ts'] },
+  // No issue numbers in code; no literal tolerance in the core outside its tolerance room
+  // but the documented exceptions (scripts/tolerances-allowed.txt).
+  { name: 'source check', cmd: process.execPath, args: [join('scripts', 'check-source.mjs')] },
   { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace'], count: counters.cargo },
   { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
   // The native CLI, built once here: vitest and the browser tests compare the page's core

@@ -132,7 +132,7 @@ pub(super) fn edge_sweep(
     let mut dir = dir_a;
     for (k, (point, normal)) in planes.iter().enumerate() {
         let along = dir.dot(*normal);
-        if along.abs() <= 1e-9 {
+        if along.abs() <= crate::tolerance::EPS_LEN {
             return Err(format!(
                 "piece {k} runs inside the mitre plane at its end: not swept"
             ));
@@ -244,7 +244,7 @@ fn meet(p: DVec3, u: DVec3, q: DVec3, v: DVec3) -> Option<DVec3> {
     let w = p - q;
     let (a, b, c, d, e) = (u.dot(u), u.dot(v), v.dot(v), u.dot(w), v.dot(w));
     let den = a * c - b * b;
-    if den <= 1e-12 * a * c {
+    if den <= crate::tolerance::NEAR_ZERO * a * c {
         return None;
     }
     let s = (b * e - c * d) / den;
@@ -325,7 +325,9 @@ fn units(
     // (a noisy corner's micro-seam, 10⁻⁷ m long, is off by 10⁻¹² m).
     let on_line = |a: usize, b: usize| {
         let d = positions[chain[a] as usize] - positions[chain[b] as usize];
-        d.cross(dir).length() <= (1e-6 * d.length()).max(1e-3 * tol)
+        d.cross(dir).length()
+            <= (crate::tolerance::LOOSE_RELATIVE * d.length())
+                .max(crate::tolerance::SUB_TOLERANCE * tol)
     };
     let near = |a: usize, b: usize| {
         positions[chain[a] as usize].distance(positions[chain[b] as usize]) <= 100.0 * tol

@@ -36,7 +36,7 @@ pub fn weld(mesh: &mut Mesh, tol: f64) {
             if pb.x - pa.x > tol {
                 break;
             }
-            if a != b && pa.distance(pb) <= tol {
+            if a != b && crate::tolerance::same_point(pa, pb, tol) {
                 let (ra, rb) = (find(&mut root, a), find(&mut root, b));
                 if ra != rb {
                     root[ra.max(rb) as usize] = ra.min(rb);

@@ -13,10 +13,10 @@ use crate::geom::cross2;
 /// the face frame. Only numerical noise lives here: drawing inaccuracies were resolved
 /// by the detail's own classes, and the classes that make a segment parallel to the
 /// face's structural axis are carried over exactly.
-pub const ORIENTATION_TOLERANCE: f64 = 1e-6;
+pub use crate::tolerance::LOOSE_RELATIVE as ORIENTATION_TOLERANCE;
 
 /// |sin| of the angle below which two consecutive segments are collinear.
-const COLLINEAR_SIN: f64 = 1e-9;
+use crate::tolerance::EPS_ANGLE as COLLINEAR_SIN;
 
 fn mergeable(a: &SegmentInfo, b: &SegmentInfo, da: DVec2, db: DVec2) -> bool {
     a.owner == b.owner

@@ -28,7 +28,7 @@ use crate::feature::FeatureOrientation;
 use crate::geom::{line_intersection, EPS_LEN};
 
 /// |dy|/|d| below which an end segment counts as horizontal when its class does not say.
-const HORIZONTAL_SIN: f64 = 1e-9;
+use crate::tolerance::EPS_ANGLE as HORIZONTAL_SIN;
 
 fn is_horizontal(p: &Polyline, k: usize) -> bool {
     let (a, b) = p.segment(k);
@@ -216,7 +216,7 @@ fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
     };
     for k in 0..m {
         if let Some((tau, point)) = param(k) {
-            if tau > 1e-12 && tau <= 1.0 {
+            if tau > crate::tolerance::NEAR_ZERO && tau <= 1.0 {
                 return Some(keep(k, point));
             }
         }

@@ -170,7 +170,7 @@ pub fn compose_split(
             }
         }
         let th = skeleton.theta(i);
-        if (details[i].theta_deg - th.to_degrees()).abs() > 1e-6 {
+        if (details[i].theta_deg - th.to_degrees()).abs() > crate::tolerance::LOOSE_RELATIVE {
             return Err(ComposeError::Invalid {
                 place: labels[i].clone(),
                 message: format!("the detail is drawn for θ = {}°, the edge needs θ = {:.9}° (use its template instance)", details[i].theta_deg, th.to_degrees()),

@@ -20,7 +20,7 @@
 //!
 //! A violation no rule can repair is left as it is: the validator names it.
 //!
-//! Thresholds are the validator's (lengths < T·(1 − 1e-9), angles < α − 1e-9 rad,
+//! Thresholds are the validator's (`tolerance::short_below`, `tolerance::sharp_below`,
 //! segments up to the weld tolerance count as eliminated points), so the repair fires
 //! exactly where the validator would fail the initial collection and nowhere else.
 //!
@@ -30,11 +30,6 @@
 
 use super::polyline::{first_self_intersection, Polyline, SegmentInfo};
 use crate::geom::{angle_between2, line_intersection, DetMath};
-
-/// Relative slack of the length threshold (the validator's).
-const LENGTH_SLACK: f64 = 1e-9;
-/// Absolute slack of the angle threshold in radians (the validator's).
-const ANGLE_SLACK: f64 = 1e-9;
 
 struct Limits {
     t: f64,
@@ -155,11 +150,11 @@ fn sharp_vertices(p: &Polyline, lim: &Limits) -> Vec<usize> {
 
 /// Apply the §5.3 rules to a face's joined polyline until none fires (module doc).
 pub(crate) fn repair(p: Polyline, t: f64, alpha_deg: f64) -> Result<Polyline, String> {
-    let size = p.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
+    let size = crate::tolerance::size_of(p.vertices.iter().map(|v| v.length()));
     let lim = Limits {
         t,
-        short: t * (1.0 - LENGTH_SLACK),
-        alpha: alpha_deg.to_radians() - ANGLE_SLACK,
+        short: crate::tolerance::short_below(t),
+        alpha: crate::tolerance::sharp_below(alpha_deg.to_radians()),
         point: crate::tolerance::weld_tolerance(size),
     };
     let mut p = p;

@@ -83,10 +83,11 @@ pub fn judge(
         let pair = (after.features[j - 1].id, after.features[j].id);
         let existed = (1..before.vertices.len().saturating_sub(1)).any(|i| {
             (before.features[i - 1].id, before.features[i].id) == pair
-                && (vertex_angle(before, i) - vertex_angle(after, j)).abs() < 1e-9
+                && (vertex_angle(before, i) - vertex_angle(after, j)).abs()
+                    < crate::tolerance::EPS_ANGLE
         });
         let angle = vertex_angle(after, j);
-        if !existed && angle < alpha - 1e-9 {
+        if !existed && crate::tolerance::is_sharp(angle, alpha) {
             return Err(Refusal::Angle {
                 at_features: pair,
                 degrees: angle.to_degrees(),
@@ -202,7 +203,7 @@ pub fn validate_input(k: &CornerSkeleton, cs: &[FeatureCollection]) -> Result<()
                 ),
             ));
         }
-        let tol = 1e-6 * crate::feature::analysis::scale(c);
+        let tol = crate::tolerance::LOOSE_RELATIVE * crate::feature::analysis::scale(c);
         let m = c.features.len();
         if left_joint_side(c, frame.half_angle, c.vertices[0]).abs() > tol {
             return Err(bad(

@@ -154,7 +154,7 @@ pub fn joints_meet_at_height(
     let mut unit = c.clone();
     unit.s = 1.0;
     let m1 = joints_intersection(&unit, frame.half_angle)?;
-    if m1.y.abs() < 1e-15 {
+    if m1.y.abs() < crate::tolerance::ROUNDING {
         return None;
     }
     let s = h / m1.y;

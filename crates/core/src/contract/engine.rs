@@ -325,22 +325,18 @@ fn resolved_short_features(
     let alpha = params.alpha_deg.to_radians();
     let ids = |c: &FeatureCollection, j: usize| (c.features[j - 1].id, c.features[j].id);
     let sharp_survives = (1..intermediate.vertices.len().saturating_sub(1)).any(|j| {
-        vertex_angle(intermediate, j) < alpha - 1e-9
+        crate::tolerance::is_sharp(vertex_angle(intermediate, j), alpha)
             && (1..final_.vertices.len().saturating_sub(1))
                 .any(|i| ids(final_, i) == ids(intermediate, j))
     });
     if sharp_survives {
         return None;
     }
-    let size = intermediate
-        .vertices
-        .iter()
-        .map(|v| v.length())
-        .fold(1e-3, f64::max);
+    let size = crate::tolerance::size_of(intermediate.vertices.iter().map(|v| v.length()));
     let gone = crate::tolerance::weld_tolerance(size);
     let short: Vec<(u32, f64)> = (0..intermediate.features.len())
         .map(|k| (intermediate.features[k].id, length(intermediate, k)))
-        .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))
+        .filter(|&(_, l)| l > gone && crate::tolerance::is_short(l, t))
         // a short feature this step did not change was there before (and judged there)
         .filter(|&(id, l)| {
             before
@@ -357,7 +353,7 @@ fn resolved_short_features(
         short.iter().all(
             |(id, _)| match final_.features.iter().position(|f| f.id == *id) {
                 None => true,
-                Some(k) => length(final_, k) >= t * (1.0 - 1e-9),
+                Some(k) => crate::tolerance::long_enough(length(final_, k), t),
             },
         );
     let list: Vec<String> = short

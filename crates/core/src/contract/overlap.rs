@@ -27,13 +27,13 @@ use crate::skeleton::FaceFrame;
 /// plane family where its width at `y` is zero (`None` when the joints are parallel).
 fn joints_meet_at_height(c: &FeatureCollection, f: &FaceFrame, y: f64) -> Option<glam::DVec3> {
     let (jl, jr) = (c.left_joint, c.right_joint);
-    if jl.y.abs() < 1e-12 || jr.y.abs() < 1e-12 {
+    if jl.y.abs() < crate::tolerance::NEAR_ZERO || jr.y.abs() < crate::tolerance::NEAR_ZERO {
         return None;
     }
     // left: x = −s·sin(λ/2) + (jl.x/jl.y)·y; right: x = s·sin(λ/2) + (jr.x/jr.y)·y
     let (a, b) = (jl.x / jl.y, jr.x / jr.y);
     let sh = crate::geom::DetMath::dsin(f.half_angle);
-    if sh.abs() < 1e-12 {
+    if sh.abs() < crate::tolerance::NEAR_ZERO {
         return None;
     }
     let s = (a - b) * y / (2.0 * sh);
@@ -49,7 +49,7 @@ pub fn seam_floor(faces: &[FeatureCollection], frames: &[FaceFrame], i: usize) -
     let c = &faces[i];
     let f = &frames[i];
     let (first, last) = (*c.vertices.first()?, *c.vertices.last()?);
-    let scale = crate::feature::analysis::scale(c).max(1e-9);
+    let scale = crate::feature::analysis::scale(c).max(crate::tolerance::EPS_LEN);
     let mut floor: Option<f64> = None;
     // left seam: edge i, shared with face i−1's right joint; right seam: edge i+1, face i+1's left
     let prev = (i + n - 1) % n;
@@ -81,7 +81,7 @@ pub fn seam_floor(faces: &[FeatureCollection], frames: &[FaceFrame], i: usize) -
         // the joint point moves by −Δs·edge: it reaches q after Δs = (p − q)·edge
         let along = (p - q).dot(edge);
         let off = ((p - q) - edge * along).length();
-        if off > 1e-6 * scale {
+        if off > crate::tolerance::LOOSE_RELATIVE * scale {
             continue; // not on this face's seam (the details' joint points differ)
         }
         let s = c.s - along;

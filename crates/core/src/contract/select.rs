@@ -55,18 +55,21 @@ impl Plan {
     pub fn better_than(&self, other: &Plan) -> bool {
         // §8 intro: the HBP with the lowest score first, else the lowest-scored feature
         match (self.hbp_score, other.hbp_score) {
-            (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0) => {
+            (Some(a), Some(b))
+                if (a - b).abs()
+                    > crate::tolerance::TIE_RELATIVE * a.abs().max(b.abs()).max(1.0) =>
+            {
                 return a < b
             }
             (Some(_), None) => return true,
             (None, Some(_)) => return false,
             _ => {}
         }
-        let tol = 1e-9 * self.score.abs().max(other.score.abs()).max(1.0);
+        let tol = crate::tolerance::TIE_RELATIVE * self.score.abs().max(other.score.abs()).max(1.0);
         if (self.score - other.score).abs() > tol {
             return self.score < other.score;
         }
-        let dt = 1e-9
+        let dt = crate::tolerance::TIE_RELATIVE
             * self
                 .tie_distance
                 .abs()
@@ -314,7 +317,7 @@ fn potential_length_after(
         PotentialEnd::Feature(id) => {
             let k = c.features.iter().position(|f| f.id == id)?;
             let (a, b) = (v[k], v[k + 1]);
-            if (a.y - b.y).abs() < 1e-15 {
+            if (a.y - b.y).abs() < crate::tolerance::ROUNDING {
                 return None;
             }
             a.x + (b.x - a.x) * (at.y - a.y) / (b.y - a.y)
@@ -366,7 +369,7 @@ fn limit_by_potentials(
             continue;
         };
         let rate = l1 - l0;
-        if rate >= -1e-12 {
+        if rate >= -crate::tolerance::NEAR_ZERO {
             continue;
         }
         let d = ((l0 - t) / -rate).max(0.0);
@@ -647,7 +650,9 @@ fn limit_by_overflow(
                 .collect(),
         )
     };
-    if c.left_joint.y.abs() < 1e-12 || c.right_joint.y.abs() < 1e-12 {
+    if c.left_joint.y.abs() < crate::tolerance::NEAR_ZERO
+        || c.right_joint.y.abs() < crate::tolerance::NEAR_ZERO
+    {
         return None;
     }
     let (d0, d1) = (distances(0.0)?, distances(plan.delta_a)?);

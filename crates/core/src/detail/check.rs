@@ -132,7 +132,7 @@ pub fn check_theta(theta_deg: f64, file: &str, place: &str) -> Result<(), Detail
 }
 
 /// |θ − 180°| below which an axes angle counts as flat (degrees).
-pub const FLAT_THETA_DEG: f64 = 1e-6;
+pub use crate::tolerance::LOOSE_RELATIVE as FLAT_THETA_DEG;
 
 /// Checks of a regular detail: free ends, fixed-shape axes, bisector crossings.
 pub fn check_regular_detail(detail: &Detail, file: &str) -> Result<(), DetailError> {

@@ -64,7 +64,7 @@ fn project(point: DVec2, (base, dir): (DVec2, DVec2)) -> DVec2 {
 }
 
 fn lines_coincide((p, u): (DVec2, DVec2), (q, _): (DVec2, DVec2)) -> bool {
-    crate::geom::cross2(u.normalize(), q - p).abs() <= 1e-9
+    crate::geom::cross2(u.normalize(), q - p).abs() <= crate::tolerance::EPS_LEN
 }
 
 /// Make `=` and `|` segments exactly parallel to their axes at axes angle θ (radians);
@@ -122,7 +122,7 @@ pub fn regularise_keeping(
     // A class override that contradicts the drawing too much can fold a segment over.
     for k in 0..segments.len() {
         let len = (points[k + 1] - points[k]).length();
-        if len <= 1e-9 {
+        if len <= crate::tolerance::EPS_LEN {
             return Err(Problem {
                 place: format!("contour {contour_index}, segment {k}"),
                 message: "segment has zero length once made exactly parallel to its axis".into(),

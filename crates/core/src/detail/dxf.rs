@@ -173,7 +173,7 @@ pub fn parse_detail_dxf(bytes: &[u8], file: &str) -> Result<Detail, DetailError>
                 })?;
                 b.points.push(DVec2::new(x, number(p, file)?));
             }
-            (In::Lw | In::Vertex, 42) if number(p, file)?.abs() > 1e-12 => {
+            (In::Lw | In::Vertex, 42) if number(p, file)?.abs() > crate::tolerance::NEAR_ZERO => {
                 return Err(invalid(
                     file,
                     p.line,

@@ -76,7 +76,7 @@ pub fn parse_detail_obj(bytes: &[u8], file: &str) -> Result<Detail, DetailError>
                 let y = coordinate(tokens.next(), file, line)?;
                 if let Some(z) = tokens.next() {
                     let z = coordinate(Some(z), file, line)?;
-                    if z.abs() > 1e-9 {
+                    if z.abs() > crate::tolerance::EPS_LEN {
                         return Err(invalid(
                             file,
                             line,

@@ -22,9 +22,6 @@ use glam::DVec2;
 use super::model::{Contour, Detail, Orientation, SegmentDescriptor};
 use super::{Buildability, DetailError};
 
-/// Relative slack so that a chamfer of length exactly T is not "shorter than T".
-const SLACK: f64 = 1e-9;
-
 fn angle_at(points: &[DVec2], k: usize) -> f64 {
     crate::geom::angle_between2(points[k - 1] - points[k], points[k + 1] - points[k]).to_degrees()
 }
@@ -87,7 +84,7 @@ fn repair_contour(
         message,
     };
     let t = b.t;
-    let short = t * (1.0 - SLACK);
+    let short = crate::tolerance::short_below(t);
     let mut points = contour.points.clone();
     let mut segments = contour.segments.clone();
     let rounds = 4 * (segments.len() + points.len()) + 16;

@@ -60,7 +60,7 @@ fn instance_descriptor(s: &SegmentDescriptor, k: usize, delta: f64) -> SegmentDe
         (s.fixed_to_axis(), s.orientation),
         (Some(1), Orientation::ParallelAxis2) | (Some(2), Orientation::ParallelAxis1)
     );
-    if off_axis && delta.abs() > 1e-12 {
+    if off_axis && delta.abs() > crate::tolerance::NEAR_ZERO {
         d.orientation = Orientation::Angled;
     }
     d

@@ -187,7 +187,7 @@ pub fn contraction(c: &FeatureCollection, k: usize) -> Option<Contraction> {
     }
     let cut = Cut::Vertex(lower);
     let rate = length_rate(c, k, cut)?;
-    if rate >= -1e-12 {
+    if rate >= -crate::tolerance::NEAR_ZERO {
         return None;
     }
     let length = d.length() / -rate;

@@ -121,14 +121,14 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
                 continue;
             };
             let probe = v + d
-                * (t * 1e-3)
-                    .min(1e-6 * crate::feature::analysis::scale(c))
+                * (t * crate::tolerance::SUB_TOLERANCE)
+                    .min(crate::tolerance::LOOSE_RELATIVE * crate::feature::analysis::scale(c))
                     .max(e);
             let starts_inside = inside(c, half_angle, probe);
             // an ILP needs a neck at a covered pocket (air with construction above it next to
             // the vertex: the volume recedes, §8.2); the rim of an open notch only sees the
             // notch's mouth, which is its contraction chord (Def. 7.3)
-            let step = 1e-6 * crate::feature::analysis::scale(c);
+            let step = crate::tolerance::LOOSE_RELATIVE * crate::feature::analysis::scale(c);
             let covered = [-1.0, 1.0].iter().any(|sx| {
                 let n = crossings_above(c, v + DVec2::new(sx * step, -step));
                 n >= 2 && n.is_multiple_of(2)

@@ -41,7 +41,7 @@ impl FieldFrame {
             .vertices
             .iter()
             .fold(0.0_f64, |m, v| m.max((v.y - y_joints).abs()));
-        let tiny = 1e-12;
+        let tiny = crate::tolerance::NEAR_ZERO;
         FieldFrame {
             field,
             half_base: if h > tiny { Some(h) } else { None },

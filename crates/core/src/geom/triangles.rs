@@ -55,7 +55,7 @@ pub fn triangles_intersect(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> bool {
         return coplanar_overlap(b, a, nb, tol);
     }
     let dir = na.cross(nb);
-    if dir.length() <= 1e-12 {
+    if dir.length() <= crate::tolerance::NEAR_ZERO {
         return false; // parallel planes farther apart than tol
     }
     let dir = dir.normalize();

@@ -21,7 +21,7 @@ pub enum Convexity {
 }
 
 /// |sin| of the out-of-plane angle below which an edge counts as flat.
-pub const FLAT_SIN: f64 = 1e-9;
+pub use crate::tolerance::EPS_ANGLE as FLAT_SIN;
 
 /// The frame of the plane normal to edge `i` (§9.2, Fig. 9.11): the detail of edge `i`
 /// is placed here with `x → u1`, `y → normal`, axis 2 → `u2`.

@@ -14,11 +14,11 @@ use super::{CornerSkeleton, SkeletonError};
 use crate::config::ExplicitSkeleton;
 
 /// Two unit directions closer than this are the same direction.
-const SAME_DIRECTION: f64 = 1e-9;
-/// A direction vector shorter than this is "zero length".
-const ZERO_LENGTH: f64 = 1e-12;
+use crate::tolerance::EPS_ANGLE as SAME_DIRECTION;
 /// |sin| below which three directions are taken as coplanar, or a face as flat.
-const COPLANAR: f64 = 1e-9;
+use crate::tolerance::EPS_ANGLE as COPLANAR;
+/// A direction vector shorter than this is "zero length".
+use crate::tolerance::NEAR_ZERO as ZERO_LENGTH;
 
 fn invalid(place: impl Into<String>, message: impl Into<String>) -> SkeletonError {
     SkeletonError::Invalid {
@@ -324,7 +324,7 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
         total += step;
     }
     let turns = total / std::f64::consts::TAU;
-    if (turns.abs() - 1.0).abs() > 1e-6 {
+    if (turns.abs() - 1.0).abs() > crate::tolerance::LOOSE_RELATIVE {
         return Err(invalid(
             "skeleton.edges",
             format!("edges not in cyclic order: they wind {:.0} times around the corner's mean direction instead of once", turns.abs()),

@@ -147,7 +147,7 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
                 .map(|&i| welder.positions[i as usize])
                 .collect();
             let area_vector = newell_normal(&pts);
-            if area_vector.length() * 0.5 <= tol * size.max(1e-3) {
+            if area_vector.length() * 0.5 <= crate::tolerance::scaled(tol, size) {
                 continue; // zero-area piece
             }
             let normal = area_vector.normalize();
@@ -230,7 +230,7 @@ pub(crate) fn split_at_vertices(polygon: &[u32], positions: &[DVec3], tol: f64) 
             if r <= 0.0 || r >= 1.0 {
                 continue;
             }
-            if (a + ab * r - p).length() <= tol {
+            if crate::tolerance::same_point(a + ab * r, p, tol) {
                 on_edge.push((r, j));
             }
         }

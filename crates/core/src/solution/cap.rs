@@ -341,12 +341,12 @@ fn extension_point(mesh: &Mesh, polygon: &[u32], centroid: DVec3) -> Option<DVec
     // Planes that meet in one point: solve exactly. Planes sharing a line (or parallel):
     // regularise toward the centroid, which picks the point of the line nearest to it.
     let scale = (a.x_axis.x + a.y_axis.y + a.z_axis.z) / 3.0;
-    let apex = if a.determinant().abs() > 1e-9 * scale.dpowi(3) {
+    let apex = if a.determinant().abs() > crate::tolerance::EXACT_RELATIVE * scale.dpowi(3) {
         a.inverse() * rhs
     } else {
         // iterated Tikhonov: each pass removes all but ~μ/λ of the error across the line,
         // so the apex lies on the planes' common line to rounding, not only to ~μ
-        let mu = 1e-9 * scale.max(1.0);
+        let mu = crate::tolerance::EXACT_RELATIVE * scale.max(1.0);
         let inv = (a + DMat3::from_diagonal(DVec3::splat(mu))).inverse();
         let mut x = centroid;
         for _ in 0..3 {
@@ -384,7 +384,7 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
     let m = polygon.len();
     let apex_index = match polygon
         .iter()
-        .position(|&i| (mesh.positions[i as usize] - apex).length() <= tol)
+        .position(|&i| crate::tolerance::same_point(mesh.positions[i as usize], apex, tol))
     {
         Some(k) => polygon[k],
         None => {
@@ -407,8 +407,9 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
             })
         })
         .collect();
-    let same =
-        |p: (DVec3, f64), q: (DVec3, f64)| p.0.dot(q.0) > 1.0 - 1e-9 && (p.1 - q.1).abs() <= tol;
+    let same = |p: (DVec3, f64), q: (DVec3, f64)| {
+        crate::tolerance::same_normal(p.0, q.0) && (p.1 - q.1).abs() <= tol
+    };
     let defined: Vec<usize> = (0..m).filter(|&k| planes[k].is_some()).collect();
     let Some(&first_defined) = defined.first() else {
         return;

@@ -67,7 +67,7 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
                 continue;
             }
             let q = smallest_angle(pa, pb, pc);
-            if best.is_none_or(|(bq, _)| q > bq + 1e-12) {
+            if best.is_none_or(|(bq, _)| q > bq + crate::tolerance::NEAR_ZERO) {
                 best = Some((q, k));
             }
         }

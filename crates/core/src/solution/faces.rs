@@ -50,7 +50,7 @@ impl Mesh {
                 );
                 let (a, b) = (&self.pieces[p], &self.pieces[q]);
                 if p != q
-                    && a.normal.dot(b.normal) > 1.0 - 1e-9
+                    && crate::tolerance::same_normal(a.normal, b.normal)
                     && (a.offset - b.offset).abs() <= tol
                 {
                     let (rp, rq) = (find(&mut parent, p), find(&mut parent, q));

@@ -141,7 +141,7 @@ fn allow_joint_continuations(
                 (d - e * d.dot(e)).length()
             };
             let width = across(c, i, k) + across(o, j, kj);
-            if width >= params.t * (1.0 - 1e-9) {
+            if crate::tolerance::long_enough(width, params.t) {
                 v.allowed_by.push(format!(
                     "jC (§6.3): continues across edge {edge} as feature {} of face {j}; the detail segment is {width:.4} ≥ T wide across the edge",
                     g.id
@@ -159,7 +159,7 @@ fn check_collection(
     params: &Params,
     report: &mut BuildabilityReport,
 ) {
-    let size = c.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
+    let size = crate::tolerance::size_of(c.vertices.iter().map(|v| v.length()));
     let eliminated = crate::tolerance::weld_tolerance(size);
     let alpha = params.alpha_deg.to_radians();
     let mut previous: Option<glam::DVec2> = None;
@@ -183,12 +183,12 @@ fn check_collection(
                 allowed_by: allowances.to_vec(),
             });
         };
-        if length < params.t * (1.0 - 1e-9) {
+        if crate::tolerance::is_short(length, params.t) {
             violation("length", length);
         }
         if let Some(before) = previous {
             let angle = crate::geom::angle_between2(-before, b - a);
-            if angle < alpha - 1e-9 {
+            if crate::tolerance::is_sharp(angle, alpha) {
                 violation("angle", angle.to_degrees());
             }
             let deg = angle.to_degrees();

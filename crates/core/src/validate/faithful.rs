@@ -30,7 +30,7 @@ pub struct FaithfulnessReport {
 }
 
 /// Sine below which a plane contains a direction.
-const CONTAINS_SIN: f64 = 1e-6;
+use crate::tolerance::LOOSE_RELATIVE as CONTAINS_SIN;
 
 pub(super) fn check_faithfulness(
     mesh: &Mesh,

@@ -168,7 +168,11 @@ pub(super) fn check_boundary(
         .fold(0.0, f64::max);
     let missing_points = expected
         .iter()
-        .filter(|&&e| !boundary.iter().any(|&b| (b - e).length() <= tol))
+        .filter(|&&e| {
+            !boundary
+                .iter()
+                .any(|&b| crate::tolerance::same_point(b, e, tol))
+        })
         .count();
     let max_deviation = if boundary.is_empty() {
         f64::INFINITY

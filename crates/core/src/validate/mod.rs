@@ -3,16 +3,19 @@
 //! buildability of every step's collection, faithfulness of every triangle to its piece.
 //! One check per type (`Failure`), gathered in one serde `Report`; every test runs it.
 //!
-//! Tolerances, all relative to the corner's size (largest vertex distance from the
-//! centre of the mesh's bounding box, at least 1 mm), `tol = solution::weld_tolerance`:
+//! Tolerances (the `tolerance` room's scaling rule), all relative to the corner's size
+//! (largest vertex distance from the centre of the mesh's bounding box, at least 1 mm),
+//! `tol = tolerance::weld_tolerance`:
 //! - same point / on a line: `tol` (1e-8 × size);
 //! - a triangle lies in its piece's plane, a boundary vertex on the expected boundary:
 //!   `100 × tol`;
 //! - two triangles intersect when their overlap is longer than `tol` (touching is not
 //!   crossing); degenerate: a triangle's height below `tol`;
-//! - a sweep plane contains a direction when the sine of their angle is below 1e-6;
-//! - buildability: lengths ≥ T·(1 − 1e-9), angles ≥ α − 1e-9 rad (T and α themselves
-//!   are the user's thresholds, never tolerances).
+//! - a sweep plane contains a direction when the sine of their angle is below
+//!   `tolerance::LOOSE_RELATIVE` (1e-6);
+//! - buildability: `tolerance::is_short` (below T·(1 − 1e-9)) and `tolerance::is_sharp`
+//!   (below α − 1e-9 rad), as the contraction's checks and the repairs ask (T and α
+//!   themselves are the user's thresholds, never tolerances).
 
 use glam::DVec3;
 use serde::Serialize;

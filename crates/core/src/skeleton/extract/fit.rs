@@ -30,7 +30,7 @@ pub struct PyramidFit {
 /// `None` when `A` is singular.
 pub fn polar_rotation(a: DMat3) -> Option<DMat3> {
     let (values, v) = symmetric_eigen(a.transpose() * a);
-    if values[2] <= 1e-12 * values[0].max(1e-300) {
+    if values[2] <= crate::tolerance::NEAR_ZERO * values[0].max(1e-300) {
         return None;
     }
     let inv_sqrt =
@@ -78,7 +78,7 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
         em += outer(*e, *m);
         mm += outer(*m, *m);
     }
-    if mm.determinant().abs() < 1e-12 {
+    if mm.determinant().abs() < crate::tolerance::NEAR_ZERO {
         return (edges.to_vec(), measured);
     }
     let Some(r) = polar_rotation(em * mm.inverse()) else {
@@ -97,7 +97,7 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     };
     // Edges that already are the model (to rounding) stay as measured: exact input keeps
     // its exact directions instead of the rotation's rounding.
-    if fit.regular && residual > 1e-9 {
+    if fit.regular && residual > crate::tolerance::EPS_LEN {
         (fitted, fit)
     } else {
         (edges.to_vec(), fit)

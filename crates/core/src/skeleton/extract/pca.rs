@@ -109,7 +109,7 @@ pub fn closest_point_to_lines(lines: &[(DVec3, DVec3)]) -> Option<DVec3> {
         rhs += proj * p;
     }
     let (values, _) = symmetric_eigen(m);
-    if values[2] < 1e-6 * values[0].max(1e-300) {
+    if values[2] < crate::tolerance::LOOSE_RELATIVE * values[0].max(1e-300) {
         return None;
     }
     let x = m.inverse() * rhs;

@@ -18,9 +18,9 @@ use super::weld::Welded;
 use super::{BuildingCorner, BuildingEdge, BuildingFace};
 
 /// Agreement (relative to the model's size) below which the measured geometry stands.
-pub const EXACT_RELATIVE: f64 = 1e-9;
+pub use crate::tolerance::EXACT_RELATIVE;
 /// Smallest sine of the angle between two face planes that still defines their line.
-const MIN_SINE: f64 = 1e-3;
+use crate::tolerance::SUB_TOLERANCE as MIN_SINE;
 
 /// Faces within the snap angle of level (floors, flat roofs) or plumb (walls) are kept so:
 /// the idealised building's walls are vertical (as §9.1's pyramid fit picks the cube
@@ -240,7 +240,8 @@ fn corner_from_planes(
         .iter()
         .map(|(n, d)| (n.dot(top) - d).abs())
         .fold(0.0, f64::max);
-    (off <= 1e-9 * reach.max(1.0) && top.distance(c.skeleton.top) <= reach).then_some((top, dirs))
+    (off <= EXACT_RELATIVE * reach.max(1.0) && top.distance(c.skeleton.top) <= reach)
+        .then_some((top, dirs))
 }
 
 /// Make corners, straight edges and planar faces agree with the idealised planes

@@ -245,7 +245,7 @@ fn too_thin(p: &[DVec3], t: [u32; 3], tol: f64) -> bool {
     let [a, b, c] = t.map(|i| p[i as usize]);
     let longest = (b - a).length().max((c - b).length()).max((a - c).length());
     let twice_area = (b - a).cross(c - a).length();
-    twice_area <= 1e-3 * tol * longest
+    twice_area <= crate::tolerance::SUB_TOLERANCE * tol * longest
 }
 
 /// Open edges (used by one triangle) sorted: (min, max, triangle, position in triangle).
