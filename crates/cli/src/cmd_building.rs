@@ -3,14 +3,39 @@
 //! sweeps, the face interiors) and print a JSON summary: corners solved / failed with
 //! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
 
-use cornerfold::building::{parse_building_config, solve_building, uniform_assignment, BuildingConfig, ModelRef};
+use cornerfold::building::{parse_building_config, solve_building, uniform_assignment, BuildingConfig, BuildingSolved, ModelRef};
 use cornerfold::config::DetailSource;
 use cornerfold::io::obj::Unit;
-use cornerfold::skeleton::extract::ExtractOptions;
+use cornerfold::skeleton::extract::{BuildingSkeleton, ExtractOptions};
 
-const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]";
+const USAGE: &str = "usage: cornerfold building MODEL.obj|FILE.city.json|FILE.city.jsonl|- [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]";
+
+/// The report of one solved building: what `building MODEL.obj` prints and what each
+/// entry of a CityJSON model's report holds.
+pub fn report(skeleton: &BuildingSkeleton, solved: &BuildingSolved) -> serde_json::Value {
+    serde_json::json!({
+        "corners": skeleton.corners.len(),
+        "corners_solved": solved.corners.iter().filter(|o| o.solved).count(),
+        "corners_failed": solved.corners.iter().filter(|o| !o.solved).map(|o| serde_json::json!({"corner": o.corner, "kind": o.kind, "message": o.message})).collect::<Vec<_>>(),
+        "not_built": solved.messages,
+        "vertices": solved.verdict.vertices,
+        "triangles": solved.verdict.triangles,
+        "euler_characteristic": solved.verdict.euler_characteristic,
+        "boundary_edges": solved.verdict.boundary_edges,
+        "closed_manifold": solved.verdict.closed_manifold,
+        "ok": solved.verdict.ok,
+        "failures": solved.verdict.failures,
+        "hash": solved.mesh.hash(),
+        "components": solved.verdict.components,
+        "corner_d": solved.corners.iter().map(|o| o.d).collect::<Vec<_>>(),
+    })
+}
 
 pub fn run(args: &[String]) -> Result<(), String> {
+    // a CityJSON model (or `-`): every building of it (cmd_cityjson)
+    if args.first().is_some_and(|a| crate::cmd_cityjson::is_cityjson_path(a)) {
+        return crate::cmd_cityjson::run(args);
+    }
     let mut model = None;
     let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) = (None, None, None, None, None, None);
     let mut repeat = None;
@@ -85,24 +110,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, &path, &crate::cmd_solve::out_name(out)).map_err(|e| e.to_string())?;
         write(&ifc, text.as_bytes())?;
     }
-    let summary = serde_json::json!({
-        "file": path,
-        "corners": skeleton.corners.len(),
-        "corners_solved": solved.corners.iter().filter(|o| o.solved).count(),
-        "corners_failed": solved.corners.iter().filter(|o| !o.solved).map(|o| serde_json::json!({"corner": o.corner, "kind": o.kind, "message": o.message})).collect::<Vec<_>>(),
-        "not_built": solved.messages,
-        "vertices": solved.verdict.vertices,
-        "triangles": solved.verdict.triangles,
-        "euler_characteristic": solved.verdict.euler_characteristic,
-        "boundary_edges": solved.verdict.boundary_edges,
-        "closed_manifold": solved.verdict.closed_manifold,
-        "ok": solved.verdict.ok,
-        "failures": solved.verdict.failures,
-        "hash": solved.mesh.hash(),
-        "components": solved.verdict.components,
-        "corner_d": solved.corners.iter().map(|o| o.d).collect::<Vec<_>>(),
-        "timing": repeat.as_ref().map(|_| serde_json::json!({"runs": runs_ms.len(), "median_ms": runs_ms[runs_ms.len() / 2], "min_ms": runs_ms[0], "max_ms": runs_ms[runs_ms.len() - 1]})),
-    });
+    let mut summary = report(&skeleton, &solved);
+    summary["file"] = serde_json::json!(path);
+    summary["timing"] = serde_json::json!(repeat.as_ref().map(|_| serde_json::json!({"runs": runs_ms.len(), "median_ms": runs_ms[runs_ms.len() / 2], "min_ms": runs_ms[0], "max_ms": runs_ms[runs_ms.len() - 1]})));
     println!("{}", json(serde_json::to_string_pretty(&summary))?);
     Ok(())
 }

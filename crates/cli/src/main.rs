@@ -4,13 +4,14 @@ use std::process::ExitCode;
 
 mod cmd_building;
 mod cmd_check;
+mod cmd_cityjson;
 mod cmd_compose;
 mod cmd_corpus;
 mod cmd_detail;
 mod cmd_skeleton;
 mod cmd_solve;
 
-const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] | corpus DIR [--update-golden] [--repeat N] [--json OUT] | detail SOURCE [--theta DEG] [--T M] [--alpha DEG] [--attributes] | detail --list | building MODEL.obj [--detail NAME] [--use CONFIG.json] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb]";
+const USAGE: &str = "usage: cornerfold --version | compose CONFIG.json | solve CONFIG.json [--obj OUT.obj] [--glb OUT.glb] [--log LOG.json] [--report REPORT.json] | check FILE | skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] | corpus DIR [--update-golden] [--repeat N] [--json OUT] | detail SOURCE [--theta DEG] [--T M] [--alpha DEG] [--attributes] | detail --list | building MODEL.obj [--detail NAME] [--use CONFIG.json] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] | building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--obj|--glb|--ifc OUT] [--cityjson OUT|-]";
 
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -8,3 +8,5 @@ pub mod glb;
 pub mod ifc;
 pub mod ifc_faces;
 pub mod ifc_groups;
+/// CityJSON 1.x/2.0 and CityJSONSeq in, CityJSON 2.0 with the detailed surface out.
+pub mod cityjson;

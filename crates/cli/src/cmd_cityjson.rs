@@ -1,0 +1,503 @@
+//! `cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L]
+//! [--detail NAME] [--threads N] [--obj|--glb|--ifc OUT] [--cityjson OUT]`: every Building
+//! and BuildingPart of a city model built like an OBJ model (soup → skeleton extraction →
+//! building), one JSON report `{"file", "objects": [...], "summary": {...}}`.
+//!
+//! Buildings are independent: they are built on every core (`std::thread::scope`), the
+//! report keeps the file's order. A CityJSONSeq (`.jsonl`, or `-` whose first line is a
+//! whole CityJSON object) is read and written as a stream, a batch of features at a time,
+//! so memory stays that of a few buildings however long the city is.
+
+use std::io::{BufRead, Write};
+
+use cornerfold::building::{
+    solve_building, uniform_assignment, BuildingConfig, BuildingSolved, ModelRef,
+};
+use cornerfold::config::DetailSource;
+use cornerfold::io::cityjson::{
+    self, CityObjectSoup, DetailedSurface, Frame, ReadOptions, SeqHeader,
+};
+use cornerfold::skeleton::extract::{extract, ExtractOptions};
+
+const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--cityjson OUT|-]";
+
+/// Features read and built together in a CityJSONSeq, per thread.
+const BATCH_PER_THREAD: usize = 4;
+
+/// A path the `building` command reads as CityJSON rather than OBJ.
+pub fn is_cityjson_path(p: &str) -> bool {
+    p == "-" || p.ends_with(".json") || p.ends_with(".jsonl")
+}
+
+struct Options {
+    path: String,
+    read: ReadOptions,
+    detail: Option<String>,
+    threads: usize,
+    obj: Option<String>,
+    glb: Option<String>,
+    ifc: Option<String>,
+    cityjson: Option<String>,
+}
+
+fn parse_args(args: &[String]) -> Result<Options, String> {
+    let mut path = None;
+    let (mut object, mut lod, mut detail, mut threads, mut obj, mut glb, mut ifc, mut city) =
+        (None, None, None, None, None, None, None, None);
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        let slot = match a.as_str() {
+            "--object" => &mut object,
+            "--lod" => &mut lod,
+            "--detail" => &mut detail,
+            "--threads" => &mut threads,
+            "--obj" => &mut obj,
+            "--glb" => &mut glb,
+            "--ifc" => &mut ifc,
+            "--cityjson" => &mut city,
+            s if s.starts_with("--") => {
+                return Err(format!("unknown option {s} for a CityJSON model\n{USAGE}"))
+            }
+            _ if path.is_none() => {
+                path = Some(a.clone());
+                continue;
+            }
+            _ => return Err(USAGE.into()),
+        };
+        *slot = Some(it.next().ok_or(USAGE)?.clone());
+    }
+    let threads = match threads {
+        Some(t) => t
+            .parse()
+            .ok()
+            .filter(|&n: &usize| n >= 1)
+            .ok_or(format!("--threads: \"{t}\" is not a count ≥ 1"))?,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    Ok(Options {
+        path: path.ok_or(USAGE)?,
+        read: ReadOptions {
+            lod,
+            object,
+            detailed: false,
+        },
+        detail,
+        threads,
+        obj,
+        glb,
+        ifc,
+        cityjson: city,
+    })
+}
+
+/// One object built (or not), and what the report says of it.
+struct Built {
+    entry: serde_json::Value,
+    solved: Option<BuildingSolved>,
+    corners: usize,
+    corners_solved: usize,
+    closed: bool,
+}
+
+fn semantics_count(o: &CityObjectSoup) -> serde_json::Value {
+    let mut m = serde_json::Map::new();
+    for (name, n, _) in o.semantic_areas() {
+        m.insert(name, serde_json::json!(n));
+    }
+    serde_json::Value::Object(m)
+}
+
+/// Build one object: extract its skeleton from its soup (local frame) and solve it.
+fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&str>) -> Built {
+    let mut entry = serde_json::json!({
+        "id": o.id,
+        "kind": o.kind,
+        "parent": o.parent,
+        "lod": o.lod,
+        "geometry": o.geometry_type,
+        "surfaces": o.face_semantics.len(),
+        "semantics": semantics_count(o),
+        "origin": o.to_world(frame, glam::DVec3::ZERO).to_array(),
+        "notes": o.notes,
+    });
+    let mut built = Built {
+        entry: serde_json::Value::Null,
+        solved: None,
+        corners: 0,
+        corners_solved: 0,
+        closed: false,
+    };
+    let fail = |mut entry: serde_json::Value, kind: cornerfold::ErrorKind, message: String| {
+        entry["built"] = serde_json::json!(false);
+        entry["error"] = serde_json::json!({"kind": kind, "message": message});
+        entry
+    };
+    if o.soup.triangles.is_empty() {
+        built.entry = fail(
+            entry,
+            cornerfold::ErrorKind::BadInput,
+            format!(
+                "{file}: object \"{}\": no surface to build ({})",
+                o.id,
+                o.notes.join("; ")
+            ),
+        );
+        return built;
+    }
+    let skeleton = match extract(&o.soup, &ExtractOptions::default()) {
+        Ok(s) => s,
+        Err(e) => {
+            built.entry = fail(entry, e.kind(), format!("{file}: object \"{}\": {e}", o.id));
+            return built;
+        }
+    };
+    let name = format!("{file}#{}", o.id);
+    let mut config = BuildingConfig::new(ModelRef {
+        model: name.clone(),
+        scale: None,
+        tolerance: None,
+    });
+    if let Some(d) = detail {
+        let source = DetailSource::Library(if d.starts_with("library:") {
+            d.to_string()
+        } else {
+            format!("library:{d}")
+        });
+        config.assign = uniform_assignment(&skeleton, &source);
+    }
+    built.corners = skeleton.corners.len();
+    match solve_building(&skeleton, &config, &name) {
+        Ok(solved) => {
+            let report = crate::cmd_building::report(&skeleton, &solved);
+            if let (Some(e), Some(r)) = (entry.as_object_mut(), report.as_object()) {
+                e.extend(r.clone());
+            }
+            let has_mesh = !solved.mesh.triangles.is_empty();
+            entry["built"] = serde_json::json!(has_mesh);
+            built.corners_solved = solved.corners.iter().filter(|c| c.solved).count();
+            built.closed = has_mesh && solved.verdict.closed_manifold;
+            built.entry = entry;
+            built.solved = Some(solved);
+        }
+        Err(e) => {
+            entry["corners"] = serde_json::json!(skeleton.corners.len());
+            built.entry = fail(entry, cornerfold::ErrorKind::Unsolvable, e.to_string());
+        }
+    }
+    built
+}
+
+/// `f` over `items` on `threads` threads, results in the items' order.
+fn par_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let threads = threads.min(items.len()).max(1);
+    let mut out: Vec<(usize, R)> = std::thread::scope(|s| {
+        let handles: Vec<_> = (0..threads)
+            .map(|_| {
+                s.spawn(|| {
+                    let mut mine = Vec::new();
+                    loop {
+                        let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                        let Some(item) = items.get(i) else { break };
+                        mine.push((i, f(item)));
+                    }
+                    mine
+                })
+            })
+            .collect();
+        // a panicking worker is a bug of ours: its objects are missing from the report,
+        // and the count check below says so
+        handles
+            .into_iter()
+            .filter_map(|h| h.join().ok())
+            .flatten()
+            .collect()
+    });
+    out.sort_by_key(|(i, _)| *i);
+    out.into_iter().map(|(_, r)| r).collect()
+}
+
+#[derive(Default)]
+struct Summary {
+    objects: Vec<serde_json::Value>,
+    built: usize,
+    closed: usize,
+    corners: usize,
+    corners_solved: usize,
+}
+
+impl Summary {
+    fn add(&mut self, b: &Built) {
+        self.objects.push(b.entry.clone());
+        self.built += usize::from(b.entry["built"] == serde_json::json!(true));
+        self.closed += usize::from(b.closed);
+        self.corners += b.corners;
+        self.corners_solved += b.corners_solved;
+    }
+
+    fn print(self, file: &str, notes: &[String], to_stderr: bool) -> Result<(), String> {
+        let report = serde_json::json!({
+            "file": file,
+            "notes": notes,
+            "objects": self.objects,
+            "summary": {"objects": self.objects.len(), "built": self.built, "closed": self.closed, "corners": self.corners, "corners_solved": self.corners_solved},
+        });
+        let text = serde_json::to_string_pretty(&report)
+            .map_err(|e| format!("internal error: JSON: {e}"))?;
+        if to_stderr {
+            eprintln!("{text}");
+        } else {
+            println!("{text}");
+        }
+        Ok(())
+    }
+}
+
+pub fn run(args: &[String]) -> Result<(), String> {
+    let o = parse_args(args)?;
+    if o.path == "-" {
+        let stdin = std::io::stdin();
+        let mut input = stdin.lock();
+        let mut first = Vec::new();
+        // the first non-blank line decides: a whole JSON object is a CityJSONSeq header
+        loop {
+            first.clear();
+            if input
+                .read_until(b'\n', &mut first)
+                .map_err(|e| format!("-: {e}"))?
+                == 0
+                || first.iter().any(|b| !b.is_ascii_whitespace())
+            {
+                break;
+            }
+        }
+        if cityjson::is_cityjson_seq(&first) {
+            return run_seq(&o, "-", first, &mut input);
+        }
+        let mut all = first;
+        std::io::Read::read_to_end(&mut input, &mut all).map_err(|e| format!("-: {e}"))?;
+        return run_file(&o, "-", &all);
+    }
+    if o.path.ends_with(".jsonl") {
+        let f = std::fs::File::open(&o.path).map_err(|e| format!("{}: {e}", o.path))?;
+        let mut input = std::io::BufReader::new(f);
+        let mut first = Vec::new();
+        input
+            .read_until(b'\n', &mut first)
+            .map_err(|e| format!("{}: {e}", o.path))?;
+        return run_seq(&o, &o.path.clone(), first, &mut input);
+    }
+    let bytes = std::fs::read(&o.path).map_err(|e| format!("{}: {e}", o.path))?;
+    run_file(&o, &o.path.clone(), &bytes)
+}
+
+fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
+    let model = cityjson::read_cityjson(bytes, file, &o.read).map_err(|e| e.to_string())?;
+    let built = par_map(&model.objects, o.threads, |obj| {
+        build_object(obj, &model.frame, file, o.detail.as_deref())
+    });
+    if built.len() != model.objects.len() {
+        return Err("internal error: a worker thread panicked (please file an issue)".into());
+    }
+    let mut summary = Summary::default();
+    for b in &built {
+        summary.add(b);
+    }
+    write_single(o, &model.objects, &built, &model.frame, file)?;
+    if let Some(out) = &o.cityjson {
+        let surfaces: Vec<DetailedSurface> = model
+            .objects
+            .iter()
+            .zip(&built)
+            .filter_map(|(obj, b)| {
+                b.solved
+                    .as_ref()
+                    .map(|s| cityjson::detailed_surface(obj, s))
+            })
+            .collect();
+        let text = cityjson::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
+        write_out(out, text.as_bytes())?;
+    }
+    summary.print(file, &model.notes, o.cityjson.as_deref() == Some("-"))
+}
+
+/// `--obj`, `--glb`, `--ifc`: the one object built, in the input's coordinates (the GLB,
+/// whose positions are 32-bit floats, in the object's local frame, its origin reported).
+fn write_single(
+    o: &Options,
+    objects: &[CityObjectSoup],
+    built: &[Built],
+    frame: &Frame,
+    file: &str,
+) -> Result<(), String> {
+    if o.obj.is_none() && o.glb.is_none() && o.ifc.is_none() {
+        return Ok(());
+    }
+    let solved: Vec<(&CityObjectSoup, &BuildingSolved)> = objects
+        .iter()
+        .zip(built)
+        .filter_map(|(obj, b)| b.solved.as_ref().map(|s| (obj, s)))
+        .collect();
+    let [(obj, solved)] = solved.as_slice() else {
+        return Err(format!("--obj/--glb/--ifc write one building, and {} were built: choose one with --object ID (--cityjson writes them all)", solved.len()));
+    };
+    if let Some(out) = &o.glb {
+        write_out(out, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+        eprintln!("cornerfold: {out}: in the local frame of object \"{}\", whose origin is {:?} in {file}'s coordinates", obj.id, obj.to_world(frame, glam::DVec3::ZERO).to_array());
+    }
+    let mut world = (*solved).clone();
+    for p in &mut world.mesh.positions {
+        *p = obj.to_world(frame, *p);
+    }
+    if let Some(out) = &o.obj {
+        write_out(
+            out,
+            cornerfold::io::obj_write::write_obj(&world.mesh).as_bytes(),
+        )?;
+    }
+    if let Some(out) = &o.ifc {
+        let (text, _) = cornerfold::io::ifc_groups::building_ifc(
+            &world,
+            &format!("{file}#{}", obj.id),
+            &crate::cmd_solve::out_name(out),
+        )
+        .map_err(|e| e.to_string())?;
+        write_out(out, text.as_bytes())?;
+    }
+    Ok(())
+}
+
+fn write_out(out: &str, bytes: &[u8]) -> Result<(), String> {
+    if out == "-" {
+        let mut stdout = std::io::stdout().lock();
+        return stdout
+            .write_all(bytes)
+            .and_then(|_| stdout.flush())
+            .map_err(|e| format!("stdout: {e}"));
+    }
+    std::fs::write(out, bytes).map_err(|e| format!("{out}: {e}"))
+}
+
+/// One feature line: its objects built, and its line of the written CityJSONSeq.
+struct FeatureDone {
+    built: Vec<Built>,
+    notes: Vec<String>,
+    written: Option<String>,
+}
+
+fn run_seq(o: &Options, file: &str, first: Vec<u8>, input: &mut dyn BufRead) -> Result<(), String> {
+    if o.obj.is_some() || o.glb.is_some() || o.ifc.is_some() {
+        return Err("--obj/--glb/--ifc write one building: with a CityJSONSeq use --cityjson OUT (or convert the one feature)".into());
+    }
+    let header = cityjson::read_seq_header(&first, file, 1, &o.read).map_err(|e| e.to_string())?;
+    let mut out: Option<Box<dyn Write>> = match &o.cityjson {
+        None => None,
+        Some(p) if p == "-" => Some(Box::new(std::io::BufWriter::new(std::io::stdout()))),
+        Some(p) => Some(Box::new(std::io::BufWriter::new(
+            std::fs::File::create(p).map_err(|e| format!("{p}: {e}"))?,
+        ))),
+    };
+    let out_name = o.cityjson.clone().unwrap_or_default();
+    let io_err = |e: std::io::Error| format!("{out_name}: {e}");
+    let mut summary = Summary::default();
+    let mut notes: Vec<String> = header.objects.notes.clone();
+    if let Some(w) = out.as_mut() {
+        let line = cityjson::write_seq_header(&first, file, &header).map_err(|e| e.to_string())?;
+        writeln!(w, "{line}").map_err(io_err)?;
+    }
+    for obj in &header.objects.objects {
+        summary.add(&build_object(obj, &header.frame, file, o.detail.as_deref()));
+    }
+    let batch = o.threads * BATCH_PER_THREAD;
+    let mut line_no = 1usize;
+    let mut done = false;
+    while !done {
+        let mut lines: Vec<(usize, Vec<u8>)> = Vec::with_capacity(batch);
+        while lines.len() < batch {
+            let mut line = Vec::new();
+            if input
+                .read_until(b'\n', &mut line)
+                .map_err(|e| format!("{file}: {e}"))?
+                == 0
+            {
+                done = true;
+                break;
+            }
+            line_no += 1;
+            if line.iter().any(|b| !b.is_ascii_whitespace()) {
+                lines.push((line_no, line));
+            }
+        }
+        let results = par_map(&lines, o.threads, |(n, line)| {
+            feature(o, &header, file, *n, line)
+        });
+        if results.len() != lines.len() {
+            return Err("internal error: a worker thread panicked (please file an issue)".into());
+        }
+        for r in results {
+            let r = r?;
+            for b in &r.built {
+                summary.add(b);
+            }
+            for n in r.notes {
+                if !notes.contains(&n) {
+                    notes.push(n);
+                }
+            }
+            if let (Some(w), Some(line)) = (out.as_mut(), r.written) {
+                writeln!(w, "{line}").map_err(io_err)?;
+            }
+        }
+    }
+    if let Some(w) = out.as_mut() {
+        w.flush().map_err(io_err)?;
+    }
+    if let Some(id) = &o.read.object {
+        if summary.objects.is_empty() {
+            return Err(format!(
+                "{file}: object \"{id}\": no Building or BuildingPart of this id in the file"
+            ));
+        }
+    }
+    summary.print(file, &notes, o.cityjson.as_deref() == Some("-"))
+}
+
+fn feature(
+    o: &Options,
+    header: &SeqHeader,
+    file: &str,
+    line_no: usize,
+    line: &[u8],
+) -> Result<FeatureDone, String> {
+    let model = cityjson::read_seq_feature(header, line, file, line_no, &o.read)
+        .map_err(|e| e.to_string())?;
+    let built: Vec<Built> = model
+        .objects
+        .iter()
+        .map(|obj| build_object(obj, &header.frame, file, o.detail.as_deref()))
+        .collect();
+    let written = match &o.cityjson {
+        None => None,
+        Some(_) => {
+            let surfaces: Vec<DetailedSurface> = model
+                .objects
+                .iter()
+                .zip(&built)
+                .filter_map(|(obj, b)| {
+                    b.solved
+                        .as_ref()
+                        .map(|s| cityjson::detailed_surface(obj, s))
+                })
+                .collect();
+            Some(
+                cityjson::write_seq_feature(header, line, file, line_no, &surfaces)
+                    .map_err(|e| e.to_string())?,
+            )
+        }
+    };
+    Ok(FeatureDone {
+        built,
+        notes: model.notes,
+        written,
+    })
+}
