@@ -24,6 +24,25 @@ const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|-
 /// Features read and built together in a CityJSONSeq, per thread.
 const BATCH_PER_THREAD: usize = 4;
 
+/// One line of `input` into `line` (cleared first), at most the reader's byte limit: a
+/// longer line is an error before it fills memory. Returns the bytes read (0 at the end).
+fn read_line_capped(
+    input: &mut dyn BufRead,
+    line: &mut Vec<u8>,
+    file: &str,
+    line_no: usize,
+) -> Result<usize, String> {
+    line.clear();
+    let limit = cityjson::MAX_CITYJSON_BYTES;
+    let n = std::io::Read::take(&mut *input, limit as u64 + 1)
+        .read_until(b'\n', line)
+        .map_err(|e| format!("{file}: {e}"))?;
+    if line.len() > limit {
+        return Err(format!("{file}: line {line_no}: longer than the limit of {limit} bytes (docs/formats.md \"Limits\")"));
+    }
+    Ok(n)
+}
+
 /// A path the `building` command reads as CityJSON rather than OBJ.
 pub fn is_cityjson_path(p: &str) -> bool {
     p == "-" || p.ends_with(".json") || p.ends_with(".jsonl")
@@ -133,15 +152,12 @@ fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&s
         entry
     };
     if o.soup.triangles.is_empty() {
-        built.entry = fail(
-            entry,
-            cornerfold::ErrorKind::BadInput,
-            format!(
-                "{file}: object \"{}\": no surface to build ({})",
-                o.id,
-                o.notes.join("; ")
-            ),
-        );
+        // nothing of its own to build (a Building whose parts carry the geometry, or no
+        // geometry at the LOD asked for): not an error, the notes say why
+        entry["built"] = serde_json::json!(false);
+        entry["skipped"] =
+            serde_json::json!(format!("no surface to build: {}", o.notes.join("; ")));
+        built.entry = entry;
         return built;
     }
     let skeleton = match extract(&o.soup, &ExtractOptions::default()) {
@@ -177,7 +193,8 @@ fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&s
             built.corners_solved = solved.corners.iter().filter(|c| c.solved).count();
             built.closed = has_mesh && solved.verdict.closed_manifold;
             built.entry = entry;
-            built.solved = Some(solved);
+            // only a mesh is written back (an empty one is said in the report)
+            built.solved = has_mesh.then_some(solved);
         }
         Err(e) => {
             entry["corners"] = serde_json::json!(skeleton.corners.len());
@@ -260,32 +277,39 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let mut input = stdin.lock();
         let mut first = Vec::new();
         // the first non-blank line decides: a whole JSON object is a CityJSONSeq header
+        let mut skipped = 0;
         loop {
-            first.clear();
-            if input
-                .read_until(b'\n', &mut first)
-                .map_err(|e| format!("-: {e}"))?
-                == 0
-                || first.iter().any(|b| !b.is_ascii_whitespace())
-            {
+            let end = read_line_capped(&mut input, &mut first, "-", skipped + 1)? == 0;
+            if end || first.iter().any(|b| !b.is_ascii_whitespace()) {
                 break;
             }
+            skipped += 1;
         }
         if cityjson::is_cityjson_seq(&first) {
-            return run_seq(&o, "-", first, &mut input);
+            return run_seq(&o, "-", first, skipped, &mut input);
         }
         let mut all = first;
-        std::io::Read::read_to_end(&mut input, &mut all).map_err(|e| format!("-: {e}"))?;
+        let limit = cityjson::MAX_CITYJSON_BYTES as u64;
+        std::io::Read::read_to_end(&mut std::io::Read::take(&mut input, limit + 1), &mut all)
+            .map_err(|e| format!("-: {e}"))?;
+        if all.len() as u64 > limit {
+            return Err(format!("-: file: more than the limit of {limit} bytes (docs/formats.md \"Limits\"; stream a city as CityJSONSeq)"));
+        }
         return run_file(&o, "-", &all);
     }
     if o.path.ends_with(".jsonl") {
         let f = std::fs::File::open(&o.path).map_err(|e| format!("{}: {e}", o.path))?;
         let mut input = std::io::BufReader::new(f);
         let mut first = Vec::new();
-        input
-            .read_until(b'\n', &mut first)
-            .map_err(|e| format!("{}: {e}", o.path))?;
-        return run_seq(&o, &o.path.clone(), first, &mut input);
+        read_line_capped(&mut input, &mut first, &o.path, 1)?;
+        return run_seq(&o, &o.path.clone(), first, 0, &mut input);
+    }
+    // the size first: a file over the limit is refused before it is read
+    let size = std::fs::metadata(&o.path)
+        .map_err(|e| format!("{}: {e}", o.path))?
+        .len();
+    if size > cityjson::MAX_CITYJSON_BYTES as u64 {
+        return Err(format!("{}: file: {size} bytes exceed the limit of {} bytes (docs/formats.md \"Limits\"; stream a city as CityJSONSeq)", o.path, cityjson::MAX_CITYJSON_BYTES));
     }
     let bytes = std::fs::read(&o.path).map_err(|e| format!("{}: {e}", o.path))?;
     run_file(&o, &o.path.clone(), &bytes)
@@ -385,11 +409,20 @@ struct FeatureDone {
     written: Option<String>,
 }
 
-fn run_seq(o: &Options, file: &str, first: Vec<u8>, input: &mut dyn BufRead) -> Result<(), String> {
+/// `skipped`: blank lines before the metadata line.
+fn run_seq(
+    o: &Options,
+    file: &str,
+    first: Vec<u8>,
+    skipped: usize,
+    input: &mut dyn BufRead,
+) -> Result<(), String> {
     if o.obj.is_some() || o.glb.is_some() || o.ifc.is_some() {
         return Err("--obj/--glb/--ifc write one building: with a CityJSONSeq use --cityjson OUT (or convert the one feature)".into());
     }
-    let header = cityjson::read_seq_header(&first, file, 1, &o.read).map_err(|e| e.to_string())?;
+    let mut line_no = skipped + 1;
+    let header =
+        cityjson::read_seq_header(&first, file, line_no, &o.read).map_err(|e| e.to_string())?;
     let mut out: Option<Box<dyn Write>> = match &o.cityjson {
         None => None,
         Some(p) if p == "-" => Some(Box::new(std::io::BufWriter::new(std::io::stdout()))),
@@ -405,25 +438,42 @@ fn run_seq(o: &Options, file: &str, first: Vec<u8>, input: &mut dyn BufRead) -> 
         let line = cityjson::write_seq_header(&first, file, &header).map_err(|e| e.to_string())?;
         writeln!(w, "{line}").map_err(io_err)?;
     }
-    for obj in &header.objects.objects {
-        summary.add(&build_object(obj, &header.frame, file, o.detail.as_deref()));
+    // buildings on the metadata line itself (a one-line CityJSON file): a feature of their own
+    if !header.objects.objects.is_empty() {
+        let built = par_map(&header.objects.objects, o.threads, |obj| {
+            build_object(obj, &header.frame, file, o.detail.as_deref())
+        });
+        for b in &built {
+            summary.add(b);
+        }
+        if let Some(w) = out.as_mut() {
+            let surfaces: Vec<DetailedSurface> = header
+                .objects
+                .objects
+                .iter()
+                .zip(&built)
+                .filter_map(|(obj, b)| {
+                    b.solved
+                        .as_ref()
+                        .map(|s| cityjson::detailed_surface(obj, s))
+                })
+                .collect();
+            let line = cityjson::write_seq_feature(&header, &first, file, line_no, &surfaces)
+                .map_err(|e| e.to_string())?;
+            writeln!(w, "{line}").map_err(io_err)?;
+        }
     }
     let batch = o.threads * BATCH_PER_THREAD;
-    let mut line_no = 1usize;
     let mut done = false;
     while !done {
         let mut lines: Vec<(usize, Vec<u8>)> = Vec::with_capacity(batch);
         while lines.len() < batch {
             let mut line = Vec::new();
-            if input
-                .read_until(b'\n', &mut line)
-                .map_err(|e| format!("{file}: {e}"))?
-                == 0
-            {
+            line_no += 1;
+            if read_line_capped(input, &mut line, file, line_no)? == 0 {
                 done = true;
                 break;
             }
-            line_no += 1;
             if line.iter().any(|b| !b.is_ascii_whitespace()) {
                 lines.push((line_no, line));
             }

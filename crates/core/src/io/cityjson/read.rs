@@ -143,14 +143,14 @@ pub(crate) fn read_transform(t: Option<&Value>, place: &Place) -> Result<Frame, 
         if !(scale[k] > 1e-9 && scale[k] <= 1e3) {
             return Err(place.invalid(
                 format!("transform.scale[{k}]"),
-                format!("{} is not a scale in (1e-9, 1000]", scale[k]),
+                format!("{:?} is not a scale in (1e-9, 1000]", scale[k]),
             ));
         }
         if translate[k].abs() > MAX_WORLD_COORDINATE {
             return Err(place.invalid(
                 format!("transform.translate[{k}]"),
                 format!(
-                    "{} is beyond ±{MAX_WORLD_COORDINATE} m (no map projection reaches it)",
+                    "{:?} is beyond ±{MAX_WORLD_COORDINATE} m (no map projection reaches it)",
                     translate[k]
                 ),
             ));

@@ -316,7 +316,11 @@ fn rewrite(
     for o in objects.values_mut() {
         upgrade_object(o);
     }
-    for d in built {
+    // a surface without polygons (no triangle was built) adds nothing
+    for d in built
+        .iter()
+        .filter(|d| d.groups.iter().any(|g| !g.polygons.is_empty()))
+    {
         let Some(o) = objects.get_mut(&d.id) else {
             return Err(CityJsonError::Internal {
                 file: place.file.into(),
@@ -389,11 +393,97 @@ fn parse_object(bytes: &[u8], place: &Place) -> Result<Map<String, Value>, CityJ
     }
 }
 
-fn to_text(v: &Map<String, Value>, place: &Place) -> Result<String, CityJsonError> {
-    serde_json::to_string(v).map_err(|e| CityJsonError::Internal {
+/// The document as text with its members in a fixed order (type, version, transform,
+/// metadata, the rest by name, CityObjects, vertices) and the city objects in the order of
+/// the input (`order`: serde_json's map would sort them by id).
+fn to_text(
+    v: &Map<String, Value>,
+    order: &[String],
+    place: &Place,
+) -> Result<String, CityJsonError> {
+    struct Objects<'a>(&'a Map<String, Value>, &'a [String]);
+    impl serde::Serialize for Objects<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            use serde::ser::SerializeMap;
+            let mut m = s.serialize_map(Some(self.0.len()))?;
+            for id in self.1.iter().filter(|id| self.0.contains_key(*id)) {
+                m.serialize_entry(id, &self.0[id])?;
+            }
+            for (id, o) in self.0.iter().filter(|(id, _)| !self.1.contains(id)) {
+                m.serialize_entry(id, o)?;
+            }
+            m.end()
+        }
+    }
+    struct Doc<'a>(&'a Map<String, Value>, &'a [String]);
+    impl serde::Serialize for Doc<'_> {
+        fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+            use serde::ser::SerializeMap;
+            const FIRST: [&str; 5] = ["type", "id", "version", "transform", "metadata"];
+            const LAST: [&str; 2] = ["CityObjects", "vertices"];
+            let mut m = s.serialize_map(Some(self.0.len()))?;
+            for k in FIRST {
+                if let Some(x) = self.0.get(k) {
+                    m.serialize_entry(k, x)?;
+                }
+            }
+            for (k, x) in self
+                .0
+                .iter()
+                .filter(|(k, _)| !FIRST.contains(&k.as_str()) && !LAST.contains(&k.as_str()))
+            {
+                m.serialize_entry(k, x)?;
+            }
+            if let Some(Value::Object(objects)) = self.0.get("CityObjects") {
+                m.serialize_entry("CityObjects", &Objects(objects, self.1))?;
+            }
+            if let Some(x) = self.0.get("vertices") {
+                m.serialize_entry("vertices", x)?;
+            }
+            m.end()
+        }
+    }
+    serde_json::to_string(&Doc(v, order)).map_err(|e| CityJsonError::Internal {
         file: place.file.into(),
         message: e.to_string(),
     })
+}
+
+/// The ids of `CityObjects` in the order of the input.
+fn object_order(bytes: &[u8]) -> Vec<String> {
+    #[derive(serde::Deserialize)]
+    struct Order {
+        #[serde(rename = "CityObjects")]
+        objects: Option<Keys>,
+    }
+    struct Keys(Vec<String>);
+    impl<'de> serde::Deserialize<'de> for Keys {
+        fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+            struct V;
+            impl<'de> serde::de::Visitor<'de> for V {
+                type Value = Keys;
+                fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                    f.write_str("an object")
+                }
+                fn visit_map<A: serde::de::MapAccess<'de>>(
+                    self,
+                    mut map: A,
+                ) -> Result<Keys, A::Error> {
+                    let mut out = Vec::new();
+                    while let Some((k, _)) = map.next_entry::<String, serde::de::IgnoredAny>()? {
+                        out.push(k);
+                    }
+                    Ok(Keys(out))
+                }
+            }
+            d.deserialize_map(V)
+        }
+    }
+    // the document parsed as a whole already; a failure here only loses the order
+    serde_json::from_slice::<Order>(bytes)
+        .ok()
+        .and_then(|o| o.objects)
+        .map_or(Vec::new(), |k| k.0)
 }
 
 /// A CityJSON 2.0 file: the input file (`bytes`, as read) with the detailed surfaces added.
@@ -413,7 +503,7 @@ pub fn write_cityjson(
         Some(m) => doc.insert("metadata".into(), m),
         None => doc.remove("metadata"),
     };
-    to_text(&doc, &place)
+    to_text(&doc, &object_order(bytes), &place)
 }
 
 /// The first line of a written CityJSONSeq: 2.0, the output `transform`, no objects.
@@ -438,7 +528,7 @@ pub fn write_seq_header(
     }
     doc.insert("CityObjects".into(), json!({}));
     doc.insert("vertices".into(), json!([]));
-    to_text(&doc, &place)
+    to_text(&doc, &object_order(bytes), &place)
 }
 
 /// One CityJSONFeature line of a written CityJSONSeq (`bytes` the input line).
@@ -470,5 +560,5 @@ pub fn write_seq_feature(
             .unwrap_or_default();
         doc.insert("id".into(), json!(first));
     }
-    to_text(&doc, &place)
+    to_text(&doc, &object_order(bytes), &place)
 }
