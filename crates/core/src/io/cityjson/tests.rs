@@ -231,3 +231,49 @@ fn a_sequence_reads_as_the_file_does() {
         "{e}"
     );
 }
+
+/// The fuzz target's seeds, every prefix and every byte replaced by a few others: the
+/// reader returns (a model or an error) and never panics (fuzz/fuzz_targets/cityjson.rs
+/// explores further with `node scripts/fuzz.mjs --only cityjson`).
+#[test]
+fn every_prefix_and_byte_change_of_the_fuzz_seeds_reads_or_errs() {
+    let seeds: [&[u8]; 4] = [
+        include_bytes!("../../../../../fuzz/seeds/cityjson/cube-solid.city.json"),
+        include_bytes!("../../../../../fuzz/seeds/cityjson/hole-multisurface-1.0.city.json"),
+        include_bytes!("../../../../../fuzz/seeds/cityjson/multisolid-template-1.1.city.json"),
+        include_bytes!("../../../../../fuzz/seeds/cityjson/cube.city.jsonl"),
+    ];
+    let options = ReadOptions::default();
+    let mut read = 0;
+    for seed in seeds {
+        assert!(
+            read_cityjson(seed, "s", &options).is_ok()
+                || read_cityjson_seq(seed, "s", &options).is_ok()
+        );
+        for n in 0..seed.len() {
+            let _ = read_cityjson(&seed[..n], "s", &options);
+            let _ = read_cityjson_seq(&seed[..n], "s", &options);
+        }
+        for i in 0..seed.len() {
+            for b in [b'0', b'9', b'-', b'[', b']', b',', b'"', b'e', b'\n'] {
+                let mut x = seed.to_vec();
+                x[i] = b;
+                if let Ok(m) = read_cityjson(&x, "s", &options) {
+                    read += 1;
+                    let _ = write_cityjson(&x, "s", &[]);
+                    for o in &m.objects {
+                        assert_eq!(o.face_semantics.len(), o.soup.polygon_object.len());
+                        assert!(o
+                            .soup
+                            .triangles
+                            .iter()
+                            .flatten()
+                            .all(|&v| (v as usize) < o.soup.positions.len()));
+                    }
+                }
+                let _ = read_cityjson_seq(&x, "s", &options);
+            }
+        }
+    }
+    assert!(read > 100, "changed seeds that still read: {read}");
+}
