@@ -59,9 +59,15 @@ export type Orientation = "=" | "|" | "<";
 export interface SegmentDescriptor {
   orientation: Orientation;
   fixed_shape?: number;
+  /** The axis (1 or 2) a fixed shape keeps its pose to; absent = axis 1. */
+  fixed_axis?: number;
   parent?: number;
   child?: number;
   significant: boolean;
+  /** In an instance: the stored segment it comes from. */
+  origin?: number;
+  /** Made by the template (a connector) or the buildability repair (a chamfer). */
+  generated?: boolean;
 }
 
 export interface Contour {
@@ -78,6 +84,59 @@ export interface Detail {
   description?: string;
   /** Stored instances for other angles (Fig. 5.7): `contours[c][k]` is point k of contour c. */
   instances?: { theta_deg: number; contours: Vec2[][] }[];
+}
+
+/** Table 5.1 of one segment (`detail::SegmentAttributes`): lengths in metres, angles in degrees. */
+export interface SegmentAttributes {
+  length: number;
+  angle_axis1_deg: number;
+  projected_axis1: number;
+  angle_axis2_deg: number;
+  projected_axis2: number;
+  distance_axis1: number;
+  distance_axis2: number;
+  parallel_set_distance: number | null;
+}
+
+/** `detailAttributes`: one row per segment of the drawing. */
+export interface SegmentRow {
+  contour: number;
+  segment: number;
+  /** Table 5.1 of the segment as drawn. */
+  drawn: SegmentAttributes;
+  classes: SegmentDescriptor;
+  /** Table 5.2's distance of its parallel set once the classes are made exact. */
+  regular_distance?: number;
+}
+
+export type DetailRule = "shape" | "free_end" | "bisector" | "classes" | "detail";
+
+/** `checkDetail`: one §5.1 rule failure and its place. */
+export interface RuleFailure {
+  rule: DetailRule;
+  contour?: number;
+  segment?: number;
+  point?: Vec2;
+  place: string;
+  message: string;
+}
+
+export type RepairKind = "lengthened" | "eliminated" | "chamfered";
+
+/** A repair of Fig. 5.6 that acted on the instance (`segment`: of the instance; for an
+ *  eliminated one, the stored segment). */
+export interface RepairMark {
+  kind: RepairKind;
+  contour: number;
+  segment: number;
+  point: Vec2;
+}
+
+/** `detailInstance`: the θ-instance, before repair, and the repairs. */
+export interface MarkedInstance {
+  instance: Detail;
+  unrepaired: Detail;
+  repairs: RepairMark[];
 }
 
 export interface CornerSkeleton {

@@ -69,7 +69,11 @@ pub enum BuildingError {
 
 /// Solve a building: its skeleton (extracted by the caller) and configuration. Every
 /// corner that can be solved is; the rest are named in `corners` and `messages`.
-pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str) -> Result<BuildingSolved, BuildingError> {
+pub fn solve_building(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    file: &str,
+) -> Result<BuildingSolved, BuildingError> {
     if b.corners.is_empty() {
         return Err(BuildingError::NoCorners { file: file.into() });
     }
@@ -80,18 +84,31 @@ pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str)
 
 /// The edge sweeps and face interiors between the solved corners, one mesh, validated as
 /// a whole: the last step of `solve_building` and of `staged::finish`.
-pub(crate) fn assemble(b: &BuildingSkeleton, config: &BuildingConfig, assign: Vec<EdgeAssign>, solved: &[corners::SolvedCorner], outcomes: Vec<CornerOutcome>) -> BuildingSolved {
+pub(crate) fn assemble(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: Vec<EdgeAssign>,
+    solved: &[corners::SolvedCorner],
+    outcomes: Vec<CornerOutcome>,
+) -> BuildingSolved {
     let stitched = stitch::stitch(b, solved);
     let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
     let failures: Vec<Failure> = report
         .failures
         .iter()
-        .filter(|f| !matches!(f, Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }))
+        .filter(|f| {
+            !matches!(
+                f,
+                Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }
+            )
+        })
         .cloned()
         .collect();
     let all_solved = outcomes.iter().all(|o| o.solved) && stitched.messages.is_empty();
     let components = components(&stitched.mesh);
-    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 * components as i64 && failures.is_empty();
+    let closed = report.manifold.boundary_edges == 0
+        && report.disc.euler_characteristic == 2 * components as i64
+        && failures.is_empty();
     let verdict = BuildingVerdict {
         vertices: report.vertices,
         triangles: report.triangles,
@@ -103,7 +120,15 @@ pub(crate) fn assemble(b: &BuildingSkeleton, config: &BuildingConfig, assign: Ve
         ok: closed && all_solved,
         failures,
     };
-    BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict }
+    BuildingSolved {
+        assign,
+        corners: outcomes,
+        messages: stitched.messages,
+        mesh: stitched.mesh,
+        roles: stitched.roles,
+        report,
+        verdict,
+    }
 }
 
 /// The number of connected parts of a mesh (triangles joined by shared vertices).
@@ -128,5 +153,7 @@ fn components(mesh: &Mesh) -> usize {
             used[v as usize] = true;
         }
     }
-    (0..mesh.positions.len() as u32).filter(|&v| used[v as usize] && root(&mut parent, v) == v).count()
+    (0..mesh.positions.len() as u32)
+        .filter(|&v| used[v as usize] && root(&mut parent, v) == v)
+        .count()
 }
