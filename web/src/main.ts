@@ -29,6 +29,9 @@ import { messageArea } from "./ui/messages";
 import { cornersPanel, edgesPanel, layersPanel, libraryPanel, paramsPanel } from "./ui/panels";
 import { stepControls } from "./ui/steps";
 import { BuildingMode } from "./buildingMode";
+import { DetailEditor, isEditorHash, loadSavedIntoLibrary } from "./editor/editor";
+import type { EditorApi } from "./editor/store";
+import { classify, readText } from "./io/files";
 
 const client = new CoreClient();
 /** Core requests in flight (a probe: tests show the page answers while the worker works). */
@@ -54,6 +57,14 @@ const rawApi: CoreApi = {
       ? client.request("exportGlb", { config, file })
       : new TextEncoder().encode(await client.request(format === "obj" ? "exportObj" : "exportIfc", { config, file })),
   writeDetail: (detail) => client.request("writeDetail", { detail: detail as never }),
+};
+const editorApi: EditorApi = {
+  readDetailDrawing: (text, file) => client.request("readDetailDrawing", { text, file }),
+  parseDetail: (text, file) => client.request("parseDetail", { text, file }),
+  writeDetail: (detail) => client.request("writeDetail", { detail }),
+  detailAttributes: (detail) => client.request("detailAttributes", { detail }),
+  checkDetail: (detail) => client.request("checkDetail", { detail }),
+  detailInstance: (detail, theta, T, alpha) => client.request("detailInstance", { detail, theta, T, alpha }),
 };
 const api = Object.fromEntries(
   Object.entries(rawApi).map(([k, f]) => [k, (...args: unknown[]) => counted((f as (...a: unknown[]) => Promise<unknown>)(...args))]),
@@ -99,7 +110,10 @@ const fitButton = el("button", { class: "overlay-button", id: "fit-3d", text: "F
 const fit2dButton = el("button", { class: "overlay-button", id: "fit-2d", text: "Fit", title: "fit (or double-click)" });
 
 const sidebar = el("aside", { class: "sidebar" },
-  edgesPanel(store, history), libraryPanel(store, history), paramsPanel(store, history), layersPanel(store),
+  edgesPanel(store, history), libraryPanel(store, history, (entry) => {
+    setMode("editor");
+    void editor.openFile(`${entry.name}.detail.json`, JSON.stringify(entry.source));
+  }), paramsPanel(store, history), layersPanel(store),
   cornersPanel(store, (i) => chooseCorner(i)));
 const main = el("main", {},
   sidebar,
@@ -115,29 +129,65 @@ const building = new BuildingMode({
   },
   setMode: (mode) => setMode(mode),
 });
-app.append(header, messageArea(store), main, building.element, steps);
+let libraryNames: string[] = [...LIBRARY_NAMES];
+const editor = new DetailEditor({
+  api: editorApi,
+  corner: store,
+  libraryNames: () => libraryNames,
+  onClose: () => void closeEditor(),
+});
+app.append(header, messageArea(store), main, building.element, editor.element, steps);
 const importDeps = {
   ...deps,
   onModel: (file: string, text: string) => void building.openModel(file, text, null, "when planned"),
   onBuildingConfig: (file: string, text: string) => void building.openConfig(file, text),
 };
-installDrop(document.body, (files) => void importFiles(files, importDeps));
+installDrop(document.body, (files) => void dropped(files));
 
-/** The corner view or the building view (issue 10). */
-function setMode(mode: "corner" | "building"): void {
+/** While the editor is open, a dropped detail file opens in it; anything else as usual. */
+async function dropped(files: Iterable<File>): Promise<void> {
+  if (!editor.isOpen) return importFiles(files, importDeps);
+  for (const f of files) {
+    const text = await readText(f).catch(() => null);
+    if (text !== null && classify(f.name, text).kind === "detail") await editor.openFile(f.name, text);
+    else await importFiles([f], importDeps);
+  }
+}
+
+/** The corner view, the building view, or the detail editor. */
+function setMode(mode: "corner" | "building" | "editor"): void {
   const b = mode === "building";
-  main.hidden = b;
-  steps.hidden = b;
-  cornerTools.hidden = b;
-  status.hidden = b;
-  meshInfo.hidden = b;
+  const e = mode === "editor";
+  main.hidden = b || e;
+  steps.hidden = b || e;
+  cornerTools.hidden = b || e;
+  status.hidden = b || e;
+  meshInfo.hidden = b || e;
   building.element.hidden = !b;
+  editor.show(e);
   document.body.dataset["mode"] = mode;
-  modeCorner.setAttribute("aria-pressed", String(!b));
+  modeCorner.setAttribute("aria-pressed", String(mode === "corner"));
   modeBuilding.setAttribute("aria-pressed", String(b));
   if (b) building.view.requestRender();
-  else view3d.requestRender();
+  else if (!e) view3d.requestRender();
 }
+
+/** `#editor…` in the URL: open the editor on what it names. */
+async function openEditor(hash: string): Promise<void> {
+  setMode("editor");
+  await editor.openHash(hash, { T: store.config.params.T, alpha: store.config.params.alpha_deg });
+}
+
+async function closeEditor(): Promise<void> {
+  setMode("corner");
+  // Back to the corner's own link (Back returns to the editor).
+  window.history.pushState(null, "", await hashSync.link());
+}
+
+window.addEventListener("hashchange", () => {
+  if (isEditorHash(location.hash)) void openEditor(location.hash);
+  else if (editor.isOpen) setMode("corner");
+});
 
 const view3d = new View3d(canvas3d, store, {
   onEdgeClick: (edge) => store.selectEdge(store.selectedEdge === edge ? null : edge),
@@ -213,6 +263,7 @@ async function loadLibrary(): Promise<void> {
   let names = LIBRARY_NAMES;
   try {
     names = await api.libraryNames();
+    libraryNames = [...names];
   } catch {
     // The core's list is not bound yet: use the names the SPEC promises.
   }
@@ -227,6 +278,8 @@ async function loadLibrary(): Promise<void> {
     store.addLibraryEntry({ source: `library:${name}`, name, detail, origin: "library" });
   }
   if (missing.length) store.report({ level: "warning", source: "library", text: `the core could not read ${missing.length} built-in detail(s) (${missing.join(", ")}); they show no thumbnail` });
+  // "My details" after the built-in ones.
+  await loadSavedIntoLibrary(store, editorApi);
 }
 
 // ---- model corners ------------------------------------------------------------------
@@ -284,6 +337,21 @@ declare global {
       screenPointOfCorner(i: number): [number, number] | null;
       /** Make the core panic inside the worker (browser tests of crash recovery). */
       crashCoreForTest(message: string): Promise<void>;
+      /** The detail editor. */
+      editor: {
+        open(): boolean;
+        /** True once the core has answered for the current drawing and view. */
+        idle(): boolean;
+        doc(): string;
+        source(): unknown;
+        rows(): { label: string; classes: unknown; length: number; a1: number; l1: number; a2: number; l2: number; distance: number | null }[];
+        failures(): unknown[];
+        instance(): unknown;
+        instanceError(): string | null;
+        /** Page coordinates of a point of the drawing (metres). */
+        screenPoint(x: number, y: number): [number, number];
+        hash(): Promise<string>;
+      };
       /** The building view (issue 10). */
       building: {
         mode(): string;
@@ -317,6 +385,21 @@ window.cornerfold = {
   meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
+  editor: {
+    open: () => editor.isOpen,
+    idle: () => editor.store.idle(),
+    doc: () => JSON.stringify(editor.store.doc),
+    source: () => ({ ...editor.store.source, dirty: editor.store.dirty }),
+    rows: () => editor.store.analysis.rows.map((r) => ({
+      label: editor.labelOf(r.contour, r.segment), classes: r.classes, length: r.drawn.length, a1: r.drawn.angle_axis1_deg,
+      l1: r.drawn.projected_axis1, a2: r.drawn.angle_axis2_deg, l2: r.drawn.projected_axis2, distance: r.regular_distance ?? null,
+    })),
+    failures: () => editor.store.analysis.failures,
+    instance: () => editor.store.analysis.instance,
+    instanceError: () => editor.store.analysis.instanceError,
+    screenPoint: (x, y) => editor.screenPoint([x, y]),
+    hash: () => editor.currentHash(),
+  },
   crashCoreForTest: (message) => client.request("panicForTest", { message }).then(() => undefined, () => undefined),
   building: {
     mode: () => document.body.dataset["mode"] ?? "corner",
@@ -341,6 +424,12 @@ window.cornerfold = {
 // ---- start --------------------------------------------------------------------------
 void (async () => {
   void loadLibrary();
+  if (isEditorHash(location.hash)) {
+    // The editor on top; the default corner behind it for when the designer goes back.
+    void scheduler.run();
+    await openEditor(location.hash);
+    return;
+  }
   if (await building.openLink(location.hash)) {
     void scheduler.run();
     return;

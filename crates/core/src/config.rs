@@ -216,13 +216,15 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
                     message: format!("expected \"{CORNER_FORMAT}\", found {other}"),
                 })
             }
-            None => return Err(ConfigError::Invalid {
-                file: file.to_string(),
-                place: "format".into(),
-                message: format!(
+            None => {
+                return Err(ConfigError::Invalid {
+                    file: file.to_string(),
+                    place: "format".into(),
+                    message: format!(
                     "missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""
                 ),
-            }),
+                })
+            }
         }
     }
     let config: CornerConfig = serde_json::from_slice(bytes).map_err(|e| ConfigError::Invalid {

@@ -12,6 +12,9 @@ import type {
   CornerConfig,
   Detail,
   ExtractOptions,
+  MarkedInstance,
+  RuleFailure,
+  SegmentRow,
   Extraction,
   MeshPiece,
   Report,
@@ -75,6 +78,14 @@ export interface Core {
   parseDetail(text: string, file: string): Detail;
   /** A `Detail` written as a `cornerfold-detail/1` document. */
   writeDetail(detail: Detail): string;
+  /** A `cornerfold-detail/1` document as drawn (classes inferred, not made regular). */
+  readDetailDrawing(text: string, file: string): Detail;
+  /** Table 5.1 per segment of a drawn detail, with its classes (the detail editor). */
+  detailAttributes(detail: Detail): SegmentRow[];
+  /** Every §5.1 rule failure of a drawn detail with its place (empty = the readers accept it). */
+  checkDetail(detail: Detail): RuleFailure[];
+  /** The θ-instance (Fig. 5.5/5.8) with the repairs of Fig. 5.6 for T and α marked. */
+  detailInstance(detail: Detail, thetaDeg: number, T: number, alphaDeg: number): MarkedInstance;
   /** The building skeleton of an OBJ model (§9.1); `scale` "m" (default), "cm" or "mm". */
   extractSkeleton(bytes: Uint8Array, file: string, scale?: string, options?: ExtractOptions): Extraction;
   /** The corner solution of a configuration as OBJ text / glTF binary. */
@@ -131,6 +142,10 @@ export function wrapCore(pkg: CorePackage): Core {
     libraryDetail: (name) => guard(() => json<Detail>(pkg.libraryDetail(name))),
     parseDetail: (text, file) => guard(() => json<Detail>(pkg.parseDetail(text, file))),
     writeDetail: (detail) => guard(() => pkg.writeDetail(JSON.stringify(detail))),
+    readDetailDrawing: (text, file) => guard(() => json<Detail>(pkg.readDetailDrawing(text, file))),
+    detailAttributes: (detail) => guard(() => json<SegmentRow[]>(pkg.detailAttributes(JSON.stringify(detail)))),
+    checkDetail: (detail) => guard(() => json<RuleFailure[]>(pkg.checkDetail(JSON.stringify(detail)))),
+    detailInstance: (detail, theta, T, alpha) => guard(() => json<MarkedInstance>(pkg.detailInstance(JSON.stringify(detail), theta, T, alpha))),
     extractSkeleton: (bytes, file, scale = '', options) =>
       guard(() => json<Extraction>(pkg.extractSkeleton(bytes, file, scale, options ? JSON.stringify(options) : ''))),
     exportObj: (text, file) => guard(() => pkg.exportObj(text, file)),

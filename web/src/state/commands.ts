@@ -133,6 +133,12 @@ export class History {
     return true;
   }
 
+  /** Forget both stacks (a new document opened: undo does not reach into the old one). */
+  clear(): void {
+    this.done = [];
+    this.undone = [];
+  }
+
   canUndo(): boolean {
     return this.done.length > 0;
   }

@@ -15,7 +15,8 @@ export interface LibraryEntry {
   name: string;
   /** The core's reading of it (for the thumbnail); null while unknown. */
   detail: Detail | null;
-  origin: "library" | "file";
+  /** Built in, dropped from a file, or one of "my details" (kept in this browser). */
+  origin: "library" | "file" | "mine";
   /** File the detail came from (for messages). */
   file?: string;
 }

@@ -61,9 +61,13 @@ export type Orientation = "=" | "|" | "<";
 export interface SegmentDescriptor {
   orientation: Orientation;
   fixed_shape?: number;
+  /** The axis (1 or 2) a fixed shape keeps its pose to; absent = axis 1. */
+  fixed_axis?: number;
   parent?: number;
   child?: number;
   significant: boolean;
+  origin?: number;
+  generated?: boolean;
 }
 
 export interface Contour {

@@ -40,7 +40,7 @@ export function edgesPanel(store: Store, history: History): HTMLElement {
     list);
 }
 
-export function libraryPanel(store: Store, history: History): HTMLElement {
+export function libraryPanel(store: Store, history: History, onEditFile?: (entry: Store["library"][number]) => void): HTMLElement {
   const grid = el("div", { id: "library", class: "library" });
   const render = () => {
     clear(grid);
@@ -56,14 +56,20 @@ export function libraryPanel(store: Store, history: History): HTMLElement {
           }
           history.execute(new AssignDetailCommand(store, edge, entry.source));
         },
-      }, thumb, el("span", { class: "name", text: entry.name }), entry.origin === "file" ? el("span", { class: "badge", text: "file" }) : null);
-      grid.append(card);
+      }, thumb, el("span", { class: "name", text: entry.name }), entry.origin !== "library" ? el("span", { class: `badge ${entry.origin}`, text: entry.origin === "mine" ? "mine" : "file" }) : null);
+      // Open it in the detail editor: built-in and saved ones by name; a dropped file's
+      // detail has no name the URL could find, so it is opened from the document itself.
+      const edit = el("a", { class: "edit-detail", "data-name": entry.name, title: `open "${entry.name}" in the detail editor`, text: "edit", href: entry.origin === "library" ? `#editor=library:${entry.name}` : entry.origin === "mine" ? `#editor=mine:${encodeURIComponent(entry.name)}` : "#editor" });
+      if (entry.origin === "file") edit.addEventListener("click", (e) => { e.preventDefault(); onEditFile?.(entry); });
+      grid.append(el("div", { class: "detail-cell" }, card, edit));
       requestAnimationFrame(() => drawThumbnail(thumb, entry.detail));
     }
   };
   store.signals.libraryChanged.add(render);
   render();
-  return el("section", { class: "panel", "aria-label": "library" }, el("h2", { text: "Library" }), grid);
+  return el("section", { class: "panel", "aria-label": "library" },
+    el("h2", { text: "Library" }, el("a", { id: "new-detail", class: "new-detail", href: "#editor", title: "draw a detail of your own in the detail editor", text: "+ new detail" })),
+    grid);
 }
 
 export function paramsPanel(store: Store, history: History): HTMLElement {

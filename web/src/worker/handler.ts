@@ -23,6 +23,14 @@ function call(core: Core, request: Request): unknown {
       return core.parseDetail(request.text, request.file);
     case 'writeDetail':
       return core.writeDetail(request.detail);
+    case 'readDetailDrawing':
+      return core.readDetailDrawing(request.text, request.file);
+    case 'detailAttributes':
+      return core.detailAttributes(request.detail);
+    case 'checkDetail':
+      return core.checkDetail(request.detail);
+    case 'detailInstance':
+      return core.detailInstance(request.detail, request.theta, request.T, request.alpha);
     case 'extract':
       return core.extractSkeleton(request.bytes, request.file, request.scale, request.options);
     case 'exportObj':

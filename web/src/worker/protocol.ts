@@ -2,7 +2,7 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
+import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptions, Extraction, MarkedInstance, RuleFailure, SegmentRow, SolvedCorner } from '../core/core.js';
 import type { CoreErrorData } from '../core/errors.js';
 
 /** What each request sends (without the id) and what its reply carries. */
@@ -15,6 +15,11 @@ export interface Calls {
   library: { args: { name: string }; result: Detail };
   parseDetail: { args: { text: string; file: string }; result: Detail };
   writeDetail: { args: { detail: Detail }; result: string };
+  /** The detail editor: the drawing as read, Table 5.1, §5.1 checks, the marked θ-instance. */
+  readDetailDrawing: { args: { text: string; file: string }; result: Detail };
+  detailAttributes: { args: { detail: Detail }; result: SegmentRow[] };
+  checkDetail: { args: { detail: Detail }; result: RuleFailure[] };
+  detailInstance: { args: { detail: Detail; theta: number; T: number; alpha: number }; result: MarkedInstance };
   /** Skeleton extraction from an OBJ model (§9.1); `bytes` is moved to the worker when
    *  sent with `request(..., [bytes.buffer])`. */
   extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };

@@ -316,9 +316,17 @@ fn contour_repairs(c: usize, u: &Contour, r: &Contour, b: &Buildability) -> Vec<
     }
     let (nu, nr) = (u.segments.len(), r.segments.len());
     if nu > 0 && nr > 0 {
-        for (ku, kr, end) in [(0, 0, 0), (nu - 1, nr - 1, r.points.len() - 1)] {
+        // Rule 1 moves the end point itself (an elimination next to a free end moves the
+        // inner vertex instead, which lengthens the end without this rule acting).
+        for (ku, kr, eu, end) in [
+            (0, 0, 0, 0),
+            (nu - 1, nr - 1, u.points.len() - 1, r.points.len() - 1),
+        ] {
             let same = u.segments[ku].origin == r.segments[kr].origin;
-            if same && seg_len(r, kr) > seg_len(u, ku) + tol {
+            if same
+                && (r.points[end] - u.points[eu]).length() > tol
+                && seg_len(r, kr) > seg_len(u, ku) + tol
+            {
                 marks.push(RepairMark {
                     kind: RepairKind::Lengthened,
                     contour: c,
