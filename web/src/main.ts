@@ -387,7 +387,7 @@ window.cornerfold = {
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
   editor: {
     open: () => editor.isOpen,
-    idle: () => editor.store.idle(),
+    idle: () => editor.store.idle() && !editor.opening,
     doc: () => JSON.stringify(editor.store.doc),
     source: () => ({ ...editor.store.source, dirty: editor.store.dirty }),
     rows: () => editor.store.analysis.rows.map((r) => ({

@@ -74,6 +74,8 @@ export class DetailEditor {
   private readonly sourceLabel = el("span", { id: "editor-source", class: "editor-source" });
   private hashTimer: ReturnType<typeof setTimeout> | null = null;
   private openSeq = 0;
+  /** An `#editor…` hash is being opened (the library file or the saved record is read). */
+  opening = false;
 
   constructor(private deps: EditorDeps) {
     this.store = new EditorStore(deps.api);
@@ -171,6 +173,7 @@ export class DetailEditor {
   /** Open what an `#editor…` hash names; a bad one says why and opens a new detail. */
   async openHash(hash: string, params: { T: number; alpha: number }): Promise<void> {
     const seq = ++this.openSeq;
+    this.opening = true;
     this.store.T = params.T;
     this.store.alpha = params.alpha;
     const arg = hash.startsWith(EDITOR_HASH + "=") ? decodeURIComponent(hash.slice(EDITOR_HASH.length + 1)) : "";
@@ -209,6 +212,8 @@ export class DetailEditor {
       if (seq !== this.openSeq) return;
       this.store.load(emptyDoc(this.freshName()), { kind: "new" });
       this.say("error", `${hash}: ${messageOf(e)}. A new detail is open instead.`);
+    } finally {
+      if (seq === this.openSeq) this.opening = false;
     }
   }
 
