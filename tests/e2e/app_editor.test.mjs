@@ -103,6 +103,16 @@ test('draw, classify, see 120°, save, assign, solve; reload; share to a fresh p
   const [p, q] = [c.points[j], c.points[j + 1]];
   assert.ok(Math.abs(p[0]) < 1e-9 && Math.abs(p[1] - 0.2) < 1e-9, `chamfer start ${p}`);
   assert.ok(Math.abs(Math.atan2(q[1] - p[1], q[0] - p[0]) * 180 / Math.PI + 135) < 1e-6, 'chamfer still at 225°');
+  // With T = 0.4 m the chamfer is shorter than T: Fig. 5.6's elimination, marked where it acts.
+  await page.fill('#editor-T', '0.4');
+  await page.locator('#editor-T').dispatchEvent('change');
+  await editor.idle(page);
+  assert.deepEqual((await editor.instance(page)).repairs.map((r) => [r.kind, r.segment]), [['eliminated', 1]]);
+  await screenshot(page, 'editor-repair-T');
+  await page.fill('#editor-T', '0.01');
+  await page.locator('#editor-T').dispatchEvent('change');
+  await editor.idle(page);
+  assert.deepEqual((await editor.instance(page)).repairs, []);
   await page.fill('#editor-name', 'my-chamfer');
   await page.locator('#editor-name').dispatchEvent('change');
   await editor.idle(page);

@@ -245,6 +245,7 @@ const hashSync = new HashSync(store, {
     store.report({ level: "error", source: "link", text: `${e.message}. ${initial ? "Showing the default corner instead." : "The current corner is kept."}` }),
   onLinkConfig: (config) => store.setConfig(config, "history", "shared link"),
   defaultConfig: EMBEDDED_DEFAULT,
+  paused: () => editor.isOpen,
 });
 
 async function share(): Promise<void> {

@@ -114,18 +114,55 @@ function drawFrame(g: CanvasRenderingContext2D, f: Frame2d, thetaDeg: number, w:
   g.beginPath();
   g.arc(v0[0], v0[1], 3.5, 0, 2 * Math.PI);
   g.fill();
-  text(g, "v0", [v0[0] + 8, v0[1] + 12], INK, "left");
-  // Axis names near the canvas edge, inside it.
-  const along = (d: Vec2, frac: number): Vec2 => {
-    const far = Math.min(w, h) * frac / f.scale;
-    return f.toScreen([d[0] * far, d[1] * far]);
-  };
-  const p1 = along([1, 0], 0.42);
-  text(g, "axis 1", [p1[0], p1[1] + 12], "#666");
-  const p2 = along(a2, 0.42);
-  text(g, "axis 2", [p2[0] + 26, p2[1]], "#666");
-  const pb = along(b, 0.38);
-  text(g, "outward bisector", [pb[0], pb[1] - 10], "#b07a00");
+  // v0 named on the side away from both axes (the building's wedge is where layers run).
+  const away: Vec2 = [-(1 + a2[0]), -(0 + a2[1])];
+  const al = Math.hypot(away[0], away[1]) || 1;
+  text(g, "v0", [v0[0] + 16 * away[0] / al, v0[1] - 16 * away[1] / al], INK);
+  // Axis names where their rays leave the canvas, inside it.
+  const p1 = rayExit(v0, [1, 0], w, h, 30);
+  text(g, "axis 1", [p1[0] - 8, p1[1] + 12], "#666", "right");
+  const p2 = rayExit(v0, [a2[0], -a2[1]], w, h, 24);
+  text(g, "axis 2", [p2[0] + 8, p2[1] - 4], "#666", "left");
+  const pb = rayExit(v0, [b[0], -b[1]], w, h, 26);
+  text(g, "outward bisector", [pb[0] + 6, pb[1] + 4], "#b07a00", pb[0] > w / 2 ? "right" : "left");
+}
+
+/** Where the screen ray from `o` along `d` leaves the canvas shrunk by `inset`. */
+function rayExit(o: Vec2, d: Vec2, w: number, h: number, inset: number): Vec2 {
+  let t = Infinity;
+  if (d[0] > 1e-9) t = Math.min(t, (w - inset - o[0]) / d[0]);
+  if (d[0] < -1e-9) t = Math.min(t, (inset - o[0]) / d[0]);
+  if (d[1] > 1e-9) t = Math.min(t, (h - inset - o[1]) / d[1]);
+  if (d[1] < -1e-9) t = Math.min(t, (inset - o[1]) / d[1]);
+  t = Math.max(0, Number.isFinite(t) ? t : 0);
+  return [o[0] + d[0] * t, o[1] + d[1] * t];
+}
+
+/** Label boxes placed so far in one render: a label that would overlap one moves outward. */
+export class LabelPlacer {
+  private boxes: [number, number, number, number][] = [];
+
+  /** Reserve an area (points, other text) labels should avoid. */
+  reserve(x: number, y: number, r: number): void {
+    this.boxes.push([x - r, y - r, x + r, y + r]);
+  }
+
+  place(g: CanvasRenderingContext2D, s: string, mid: Vec2, n: Vec2, font: string): Vec2 {
+    g.font = font;
+    const w = g.measureText(s).width / 2 + 2;
+    const hh = 8;
+    for (const dist of [13, 24, 36, -14, -26, 48, 60]) {
+      const p: Vec2 = [mid[0] + n[0] * dist, mid[1] + n[1] * dist];
+      const box: [number, number, number, number] = [p[0] - w, p[1] - hh, p[0] + w, p[1] + hh];
+      if (!this.boxes.some((b) => box[0] < b[2] && box[2] > b[0] && box[1] < b[3] && box[3] > b[1])) {
+        this.boxes.push(box);
+        return p;
+      }
+    }
+    const p: Vec2 = [mid[0] + n[0] * 13, mid[1] + n[1] * 13];
+    this.boxes.push([p[0] - w, p[1] - hh, p[0] + w, p[1] + hh]);
+    return p;
+  }
 }
 
 function arrow(g: CanvasRenderingContext2D, a: Vec2, b: Vec2, colour: string): void {
@@ -144,8 +181,9 @@ function arrow(g: CanvasRenderingContext2D, a: Vec2, b: Vec2, colour: string): v
 }
 
 /** One contour: its segments coloured by class, an arrow and a label per segment. */
-function drawContour(g: CanvasRenderingContext2D, f: Frame2d, c: Contour, label: (k: number) => string, opts: { width?: number; points?: boolean; dim?: boolean } = {}): void {
+function drawContour(g: CanvasRenderingContext2D, f: Frame2d, c: Contour, label: (k: number) => string, opts: { width?: number; points?: boolean; dim?: boolean; labels?: LabelPlacer } = {}): void {
   const pts = c.points.map((p) => f.toScreen(p));
+  const labels = opts.labels ?? new LabelPlacer();
   for (let k = 0; k + 1 < pts.length; k++) {
     const s = c.segments[k];
     const colour = opts.dim ? "#bbb" : s ? classColour(s) : INK;
@@ -162,7 +200,8 @@ function drawContour(g: CanvasRenderingContext2D, f: Frame2d, c: Contour, label:
     // On the right of the direction of travel: outside the building for a contour drawn
     // from the axis-1 end to the axis-2 end.
     const n: Vec2 = [-(b[1] - a[1]) / l, (b[0] - a[0]) / l];
-    text(g, label(k), [(a[0] + b[0]) / 2 - n[0] * 13, (a[1] + b[1]) / 2 - n[1] * 13], colour, "center", "bold 12px system-ui, sans-serif");
+    const font = "bold 12px system-ui, sans-serif";
+    text(g, label(k), labels.place(g, label(k), [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2], n, font), colour, "center", font);
   }
   if (opts.points) {
     g.fillStyle = "#fff";
@@ -348,11 +387,15 @@ export class DrawingCanvas {
     const doc = this.doc;
     drawGrid(g, this.frame, w, h, this.grid);
     drawFrame(g, this.frame, doc.theta_deg, w, h);
-    doc.contours.forEach((contour, ci) => {
-      const shown = this.drag && this.drag.contour === ci ? { ...contour, points: contour.points.map((p, k) => (k === this.drag!.point ? this.drag!.at : p)) } : contour;
-      drawContour(g, this.frame, shown, (k) => segmentLabel(doc, ci, k), { points: true, width: ci === 0 ? 2.6 : 1.8 });
+    const labels = new LabelPlacer();
+    const shownContours = doc.contours.map((contour, ci) => (this.drag && this.drag.contour === ci ? { ...contour, points: contour.points.map((p, k) => (k === this.drag!.point ? this.drag!.at : p)) } : contour));
+    for (const c of shownContours) for (const p of c.points) labels.reserve(...this.frame.toScreen(p), 4);
+    labels.reserve(...this.frame.toScreen([0, 0]), 6);
+    for (const f of this.failures) if (f.point) labels.reserve(...this.frame.toScreen(f.point), 14);
+    shownContours.forEach((shown, ci) => {
+      drawContour(g, this.frame, shown, (k) => segmentLabel(doc, ci, k), { points: true, width: ci === 0 ? 2.6 : 1.8, labels });
       const end = this.frame.toScreen(shown.points[0]!);
-      text(g, contour.name ?? (ci === 0 ? "envelope" : `contour ${ci}`), [end[0] + 6, end[1] - 12], "#666", "left", "italic 11px system-ui, sans-serif");
+      text(g, shown.name ?? (ci === 0 ? "envelope" : `contour ${ci}`), [end[0] + 8, end[1], ], "#666", "left", "italic 11px system-ui, sans-serif");
     });
     if (this.selected) {
       const p = doc.contours[this.selected.contour]?.points[this.selected.point];
@@ -481,17 +524,27 @@ export class InstanceCanvas {
       drawContour(g, this.frame, contour, () => "", { dim: true, width: 1.2 });
       g.setLineDash([]);
     }
-    st.instance.contours.forEach((contour, ci) => drawContour(g, this.frame, contour, (k) => st.labels(ci, contour.segments[k]!, k), { width: ci === 0 ? 2.6 : 1.8 }));
+    const labels = new LabelPlacer();
+    for (const c of st.instance.contours) for (const p of c.points) labels.reserve(...this.frame.toScreen(p), 4);
+    labels.reserve(...this.frame.toScreen([0, 0]), 6);
+    for (const r of st.repairs) labels.reserve(...this.frame.toScreen(r.point), 13);
+    st.instance.contours.forEach((contour, ci) => drawContour(g, this.frame, contour, (k) => st.labels(ci, contour.segments[k]!, k), { width: ci === 0 ? 2.6 : 1.8, labels }));
+    const v0 = this.frame.toScreen([0, 0]);
     st.repairs.forEach((r) => {
       const s = this.frame.toScreen(r.point);
-      const [sym, what] = REPAIR_TEXT[r.kind];
+      const [sym, kind] = REPAIR_TEXT[r.kind];
+      const seg = r.kind === "eliminated" ? st.labels(r.contour, { orientation: "<", significant: false, origin: r.segment }, r.segment) : null;
+      const what = seg ? `${seg}: ${kind}` : kind;
       g.strokeStyle = "#ff7f0e";
       g.lineWidth = 2.5;
       g.beginPath();
       g.arc(s[0], s[1], 12, 0, 2 * Math.PI);
       g.stroke();
       text(g, sym, [s[0], s[1]], "#e65100", "center", "bold 13px system-ui, sans-serif");
-      text(g, what, [s[0] + 16, s[1] + 16], "#e65100", "left", "11px system-ui, sans-serif");
+      // The note goes on the side away from v0 (the frame's labels are there).
+      const d: Vec2 = [s[0] - v0[0], s[1] - v0[1]];
+      const dl = Math.hypot(d[0], d[1]) || 1;
+      text(g, what, [s[0] + (d[0] / dl) * 18, s[1] + (d[1] / dl) * 18 - 6], "#e65100", d[0] < 0 ? "right" : "left", "11px system-ui, sans-serif");
     });
     text(g, st.repairs.length ? `${st.repairs.length} repair(s) of Fig. 5.6 (T, α)` : "no repair needed (T, α)", [10, 32], st.repairs.length ? "#e65100" : "#666", "left", "11px system-ui, sans-serif");
     legend(g, h, [...CLASS_LEGEND, [COLOURS.generated, "generated"], ["#bbb", "before repair"]]);

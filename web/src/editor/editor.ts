@@ -12,7 +12,7 @@ import { base64urlEncode, pipeThrough, unpackPayload, type GenerateTransformStre
 import type { Store as CornerStore } from "../state/store";
 import { DETAIL_FORMAT, type DetailDoc } from "../state/types";
 import { clear, el } from "../ui/dom";
-import { DrawingCanvas, fmt, InstanceCanvas } from "./canvas";
+import { DrawingCanvas, InstanceCanvas } from "./canvas";
 import { AddContourCommand, DeleteContourCommand, DeletePointCommand, InsertPointCommand, MovePointCommand, RenameCommand, SetClassesCommand } from "./commands";
 import { attributeClasses, EditError, emptyDoc, segmentLabel, type ClassPatch, type EditorDoc } from "./doc";
 import { listSaved, putSaved } from "./saved";
@@ -88,12 +88,12 @@ export class DetailEditor {
       select: (sel) => this.store.select(sel),
     });
     this.instanceView = new InstanceCanvas(instCanvas);
-    const close = el("button", { id: "editor-close", text: "Back to the corner", onclick: () => deps.onClose() });
+    const close = el("button", { id: "editor-close", text: "Close", title: "back to the corner", onclick: () => deps.onClose() });
     const bar = el("div", { class: "editor-bar" },
-      el("strong", { text: "Detail editor" }), this.sourceLabel,
+      el("strong", { text: "Detail editor" }),
       el("label", { class: "param" }, el("span", { text: "name" }), this.nameInput),
       this.drawButton, this.finishButton, this.deletePointButton, this.deleteContourButton, this.undoButton, this.redoButton,
-      el("span", { class: "spacer" }), this.saveButton, this.exportButton, close);
+      el("span", { class: "spacer" }), this.sourceLabel, this.saveButton, this.exportButton, close);
     const thresholds = el("div", { class: "editor-bar editor-instance-bar" },
       el("label", { class: "param theta" }, el("span", { text: "instance θ" }), this.thetaSlider, this.thetaValue, el("span", { text: "°" })),
       el("label", { class: "param" }, el("span", { text: "T (m)" }), this.tInput),
@@ -101,7 +101,7 @@ export class DetailEditor {
     this.element = el("section", { id: "editor", class: "editor", hidden: true, "aria-label": "detail editor" },
       bar, this.status,
       el("div", { class: "editor-views" },
-        el("figure", { class: "editor-figure" }, drawCanvas, el("figcaption", { class: "hint", text: "Drag a point to move it, double-click a segment to insert one, select a point and press Delete to remove it. Red rings: rules of §5.1 that fail (listed below)." })),
+        el("figure", { class: "editor-figure" }, drawCanvas, el("figcaption", { class: "hint", text: "drag: move · double-click a segment: insert · Delete: remove the selected point · red rings: failing §5.1 rules" })),
         el("figure", { class: "editor-figure" }, thresholds, instCanvas)),
       this.failureList,
       el("div", { class: "editor-table-wrap" }, this.table));
@@ -113,8 +113,8 @@ export class DetailEditor {
       const sel = this.store.selected;
       if (sel) this.run(new DeleteContourCommand(this.store, sel.contour));
     });
-    this.undoButton.addEventListener("click", () => this.store.history.undo());
-    this.redoButton.addEventListener("click", () => this.store.history.redo());
+    this.undoButton.addEventListener("click", () => this.undo(false));
+    this.redoButton.addEventListener("click", () => this.undo(true));
     this.saveButton.addEventListener("click", () => void this.save());
     this.exportButton.addEventListener("click", () => void this.exportJson());
     this.nameInput.addEventListener("change", () => {
@@ -244,6 +244,14 @@ export class DetailEditor {
     }
     this.store.history.execute(cmd);
     this.say("idle", "");
+    // The history records the command after it ran: the buttons see it now.
+    this.renderBar();
+  }
+
+  private undo(redo: boolean): void {
+    if (redo) this.store.history.redo();
+    else this.store.history.undo();
+    this.renderBar();
   }
 
   private async addContour(points: Vec2[]): Promise<void> {
@@ -288,8 +296,7 @@ export class DetailEditor {
       // The page's own Ctrl+Z listener undoes corner edits; in the editor this one acts.
       e.stopImmediatePropagation();
       e.preventDefault();
-      if (e.shiftKey) this.store.history.redo();
-      else this.store.history.undo();
+      this.undo(e.shiftKey);
     }
   }
 
@@ -462,7 +469,7 @@ export class DetailEditor {
         num(r.drawn.angle_axis2_deg, "°", ic.angleAxis2, "a2"),
         num(r.drawn.projected_axis2, "", null, "l2"),
         el("td", {}, orient),
-        el("td", { class: "num dist", text: d !== undefined ? fmt(d, 3) : "—" }, d !== undefined ? tag(ic.distance) : null),
+        el("td", { class: "num dist", text: d !== undefined ? (Math.abs(d) < 5e-4 ? "0.000" : d.toFixed(3)) : "—" }, d !== undefined ? tag(ic.distance) : null),
         el("td", {}, idInput("fixed_shape")), el("td", {}, axis), el("td", {}, idInput("parent")), el("td", {}, idInput("child")),
         el("td", {}, sig)));
     }

@@ -15,6 +15,8 @@ export interface HashSyncOptions {
   onLinkConfig(config: CornerConfig): void;
   /** Back to the page without a hash: the default corner. */
   defaultConfig: CornerConfig;
+  /** While true the hash belongs to someone else (the detail editor): nothing is written. */
+  paused?(): boolean;
 }
 
 export class HashSync {
@@ -63,7 +65,7 @@ export class HashSync {
     const c = cloneConfig(this.store.config);
     c.step = this.store.step;
     const hash = await encodeShareHash(c);
-    if (id !== this.seq || hash === location.hash) return;
+    if (id !== this.seq || hash === location.hash || this.opts.paused?.()) return;
     this.written = hash;
     const url = location.pathname + location.search + hash;
     if (mode === "push") history.pushState(null, "", url);
