@@ -226,3 +226,30 @@ test('a dropped DXF opens in the editor with its inferred classes; bad input is 
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+test('a saved detail is assigned to a building edge and travels in the building configuration', async () => {
+  const page = await app.browser.context.newPage();
+  const errors = collectErrors(page);
+  await openApp(page, app.server.url);
+  // Saved by the test above in this browser profile.
+  await page.locator('#library .detail-card[data-name="my-chamfer"] .badge.mine').waitFor();
+  await page.locator('#mode-building').click();
+  await page.locator('#building-sample').selectOption('box');
+  const solved = () => page.waitForFunction(() => {
+    const x = window.cornerfold.building;
+    return x.idle() && (x.state() === 'solved' || x.state() === 'error');
+  }, null, { timeout: 60_000 });
+  await page.waitForFunction(() => document.querySelector('#building-model')?.textContent?.includes('box.obj'));
+  await solved();
+  const before = await page.evaluate(() => window.cornerfold.building.hash());
+  await page.locator('#building-edges li.bedge[data-edge="0"]').click();
+  await page.locator('#building-edges li.bedge.selected[data-edge="0"]').waitFor();
+  await page.locator('#building-edges li.bedge[data-edge="0"] select.edge-detail').selectOption({ label: 'my-chamfer' });
+  await page.waitForFunction((h) => window.cornerfold.building.idle() && window.cornerfold.building.hash() !== h, before, { timeout: 60_000 });
+  assert.equal(await page.evaluate(() => window.cornerfold.building.state()), 'solved');
+  const config = JSON.parse(await page.evaluate(() => window.cornerfold.building.config()));
+  assert.deepEqual(config.overrides.map((o) => [o.edge, o.detail?.name]), [[0, 'my-chamfer']]);
+  await screenshot(page, 'editor-building-edge');
+  assert.deepEqual(errors, []);
+  await page.close();
+});
