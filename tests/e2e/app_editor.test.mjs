@@ -78,6 +78,13 @@ test('draw, classify, see 120°, save, assign, solve; reload; share to a fresh p
   assert.deepEqual(drawn.map((p) => p.map((c) => Math.round(c * 1000) / 1000)), [[0.8, 0.2], [0, 0.2], [-0.2, 0], [-0.2, -0.8]]);
   assert.deepEqual(await editor.failures(page), []);
 
+  // Intentional / incidental per attribute: F03's angle to axis 2 made incidental and back.
+  await page.click('#editor-table tr[data-label="F03"] td.a2 button.ic');
+  await editor.idle(page);
+  assert.equal((await editor.rows(page))[2].classes.orientation, '<');
+  await page.click('#editor-table tr[data-label="F03"] td.a2 button.ic');
+  await editor.idle(page);
+  assert.equal((await editor.rows(page))[2].classes.orientation, '|');
   // Classify: the chamfer is a fixed shape on axis 1 and significant.
   await setCell(page, 'F02', 'input.fixed-shape', '1');
   await page.locator('#editor-table tr[data-label="F02"] input.significant').check();
@@ -209,6 +216,30 @@ test('a dropped DXF opens in the editor with its inferred classes; bad input is 
   await page.waitForFunction(() => document.querySelector('#editor-status')?.dataset.state === 'error');
   assert.match(await editor.status(page), /broken\.detail\.json: line 1, column \d+/);
   assert.equal((await editor.rows(page)).length, 3);
+
+  // Move a point by dragging it (snapped to the parallel of axis 1 through its neighbour and
+  // to the grid), insert one by double-clicking a segment; both undo.
+  const opened = await editor.doc(page);
+  const at = (x, y) => page.evaluate(([a, b]) => window.cornerfold.editor.screenPoint(a, b), [x, y]);
+  let [u0, v0] = await at(0.05, 0.25);
+  const [u1, v1] = await at(0.2, 0.253);
+  await page.mouse.move(u0, v0);
+  await page.mouse.down();
+  await page.mouse.move((u0 + u1) / 2, v1, { steps: 3 });
+  await page.mouse.move(u1, v1, { steps: 3 });
+  await page.mouse.up();
+  await editor.idle(page);
+  const moved = (await editor.doc(page)).contours[0].points[1];
+  assert.ok(Math.abs(moved[0] - 0.2) < 1e-9 && Math.abs(moved[1] - 0.25) < 1e-9, `moved to ${moved}`);
+  [u0, v0] = await at(-0.25, -0.5);
+  await page.mouse.dblclick(u0, v0);
+  await editor.idle(page);
+  assert.equal((await editor.doc(page)).contours[0].points.length, 5);
+  assert.deepEqual((await editor.rows(page)).map((r) => r.classes.orientation), ['=', '<', '|', '|']);
+  await page.click('#editor-undo');
+  await page.click('#editor-undo');
+  await editor.idle(page);
+  assert.deepEqual(await editor.doc(page), opened);
 
   // An impossible edit: a contour of two points cannot lose one.
   for (const [x, y] of [[-0.25, -0.05], [0.05, 0.25]]) {

@@ -433,8 +433,15 @@ export class DetailEditor {
       const ic = attributeClasses(s);
       const label = segmentLabel(doc, r.contour, r.segment);
       const tag = (intentional: boolean) => el("span", { class: `ic ${intentional ? "intentional" : "incidental"}`, title: intentional ? "intentional: kept by the templates" : "incidental: may change", text: intentional ? "I" : "i" });
-      const num = (v: number, unit: string, intentional: boolean | null, cls: string) => el("td", { class: `num ${cls}` }, `${unit === "°" ? v.toFixed(2) : v.toFixed(3)}${unit}`, intentional === null ? null : tag(intentional));
+      const num = (v: number, unit: string, intentional: boolean | null, cls: string, toggle?: HTMLElement) => el("td", { class: `num ${cls}` }, `${unit === "°" ? v.toFixed(2) : v.toFixed(3)}${unit}`, toggle ?? (intentional === null ? null : tag(intentional)));
       const patch = (p: ClassPatch) => this.run(new SetClassesCommand(this.store, r.contour, r.segment, p));
+      // The angle to an axis made intentional (the segment joins that axis' parallel set)
+      // or incidental (angled) with one click: the same command as the class selector.
+      const angleToggle = (axis: 1 | 2, intentional: boolean) => {
+        const b = el("button", { class: `ic toggle ${intentional ? "intentional" : "incidental"}`, "data-axis": axis, "aria-label": `${label}: angle to axis ${axis} ${intentional ? "intentional" : "incidental"}`, title: intentional ? `intentional: click to make it incidental (class <)` : `incidental: click to make it intentional (class ${axis === 1 ? "=" : "|"}, parallel set ${axis})`, text: intentional ? "I" : "i" });
+        b.addEventListener("click", () => patch({ orientation: intentional ? "<" : axis === 1 ? "=" : "|" }));
+        return b;
+      };
       const orient = el("select", { class: "orientation", "aria-label": `${label} class` },
         ...(["=", "|", "<"] as const).map((o) => el("option", { value: o, text: o, selected: s.orientation === o })));
       orient.addEventListener("change", () => patch({ orientation: orient.value as SegmentDescriptor["orientation"] }));
@@ -464,9 +471,9 @@ export class DetailEditor {
         el("th", { text: label, scope: "row" }),
         el("td", { text: doc.contours[r.contour]?.name ?? String(r.contour) }),
         num(r.drawn.length, "", ic.length, "length"),
-        num(r.drawn.angle_axis1_deg, "°", ic.angleAxis1, "a1"),
+        num(r.drawn.angle_axis1_deg, "°", ic.angleAxis1, "a1", angleToggle(1, ic.angleAxis1)),
         num(r.drawn.projected_axis1, "", null, "l1"),
-        num(r.drawn.angle_axis2_deg, "°", ic.angleAxis2, "a2"),
+        num(r.drawn.angle_axis2_deg, "°", ic.angleAxis2, "a2", angleToggle(2, ic.angleAxis2)),
         num(r.drawn.projected_axis2, "", null, "l2"),
         el("td", {}, orient),
         el("td", { class: "num dist", text: d !== undefined ? (Math.abs(d) < 5e-4 ? "0.000" : d.toFixed(3)) : "—" }, d !== undefined ? tag(ic.distance) : null),
