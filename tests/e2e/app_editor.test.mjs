@@ -130,6 +130,13 @@ test('draw, classify, see 120°, save, assign, solve; reload; share to a fresh p
 
   await page.click('#editor-save');
   await page.waitForFunction(() => /saved "my-chamfer"/.test(document.querySelector('#editor-status')?.textContent ?? ''));
+  // Exported as the core writes it: a cornerfold-detail/1 document with the classes.
+  await page.click('#editor-export');
+  const exported = JSON.parse(await page.locator('#editor-export[data-text]').getAttribute('data-text'));
+  assert.equal(exported.format, 'cornerfold-detail/1');
+  assert.equal(exported.name, 'my-chamfer');
+  assert.deepEqual(exported.contours[0].segments.map((s) => s.orientation), ['=', '<', '|']);
+  assert.equal(exported.contours[0].segments[1].fixed_shape, 1);
 
   // An impossible edit and a failed save: a message at its place, the saved version kept.
   await page.locator('#editor-table tr[data-label="F03"] select.orientation').selectOption('<');
@@ -202,7 +209,10 @@ const DXF = [
 test('a dropped DXF opens in the editor with its inferred classes; bad input is refused at its place', async () => {
   const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
-  await openEditor(page, '#editor');
+  // A link to a detail that does not exist: said where the editor's messages are.
+  await openEditor(page, '#editor=library:nope');
+  assert.match(await editor.status(page), /no built-in detail "nope"/);
+  assert.equal((await editor.doc(page)).contours.length, 0, 'a new detail instead');
   await dropFiles(page, { 'chamfer.dxf': DXF });
   await page.waitForFunction(() => window.cornerfold.editor.doc().includes('envelope'));
   await editor.idle(page);
