@@ -54,6 +54,15 @@ test('#editor=library:parapet shows the parapet and ten rows of Table 5.1 with t
   assert.ok(await editor.instance(page), 'the 120° instance of the parapet');
   assert.equal(page.url().split('#')[1], 'editor=library:parapet');
   await screenshot(page, 'editor-parapet');
+  // Every built-in detail opens, passes the rules and has an instance at 120°.
+  for (const name of ['eave', 'insulated-wall-corner', 'plinth', 'ridge', 'uniform-layer', 'inner-wall-corner']) {
+    await page.evaluate((n) => { location.hash = `#editor=library:${n}`; }, name);
+    await page.waitForFunction((n) => window.cornerfold.editor.source().name === n && window.cornerfold.editor.idle(), name);
+    assert.ok((await editor.rows(page)).length >= 2, name);
+    assert.deepEqual(await editor.failures(page), [], name);
+    assert.ok(await editor.instance(page), `${name}: ${await page.evaluate(() => window.cornerfold.editor.instanceError())}`);
+  }
+  await screenshot(page, 'editor-inner-wall-corner');
   assert.deepEqual(errors, []);
   await page.close();
 });
