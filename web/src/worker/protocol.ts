@@ -12,6 +12,9 @@ import type {
   Detail,
   ExtractOptions,
   Extraction,
+  MarkedInstance,
+  RuleFailure,
+  SegmentRow,
   SolvedCorner,
 } from "../core/core.js";
 import type { CoreErrorData } from "../core/errors.js";
@@ -26,6 +29,11 @@ export interface Calls {
   library: { args: { name: string }; result: Detail };
   parseDetail: { args: { text: string; file: string }; result: Detail };
   writeDetail: { args: { detail: Detail }; result: string };
+  /** The detail editor: the drawing as read, Table 5.1, §5.1 checks, the marked θ-instance. */
+  readDetailDrawing: { args: { text: string; file: string }; result: Detail };
+  detailAttributes: { args: { detail: Detail }; result: SegmentRow[] };
+  checkDetail: { args: { detail: Detail }; result: RuleFailure[] };
+  detailInstance: { args: { detail: Detail; theta: number; T: number; alpha: number }; result: MarkedInstance };
   /** Skeleton extraction from an OBJ model (§9.1); `bytes` is moved to the worker when
    *  sent with `request(..., [bytes.buffer])`. */
   extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };

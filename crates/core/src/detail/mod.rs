@@ -20,6 +20,7 @@ mod library;
 mod model;
 mod obj;
 mod repair;
+mod review;
 mod template;
 
 pub use attributes::{contour_attributes, segment_attributes, SegmentAttributes};
@@ -33,6 +34,10 @@ pub use model::{
     Contour, Detail, Orientation, SegmentDescriptor, StoredInstance,
 };
 pub use obj::parse_detail_obj;
+pub use review::{
+    instance_with_repairs, read_detail_drawing, rule_failures, MarkedInstance, RepairKind,
+    RepairMark, Rule, RuleFailure,
+};
 pub use template::{interpolate_stored, rotate, InterpolationVariable};
 
 use crate::error::ErrorKind;

@@ -83,6 +83,7 @@ pub struct FeatureCollection {
 }
 
 pub mod analysis;
+pub mod annotate;
 pub mod potential;
 pub mod score;
 
