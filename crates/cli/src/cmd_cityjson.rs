@@ -336,7 +336,7 @@ fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
             .filter_map(|(obj, b)| {
                 b.solved
                     .as_ref()
-                    .map(|s| cityjson::detailed_surface(obj, s))
+                    .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
             })
             .collect();
         let text = cityjson::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
@@ -455,7 +455,7 @@ fn run_seq(
                 .filter_map(|(obj, b)| {
                     b.solved
                         .as_ref()
-                        .map(|s| cityjson::detailed_surface(obj, s))
+                        .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
                 })
                 .collect();
             let line = cityjson::write_seq_feature(&header, &first, file, line_no, &surfaces)
@@ -536,7 +536,7 @@ fn feature(
                 .filter_map(|(obj, b)| {
                     b.solved
                         .as_ref()
-                        .map(|s| cityjson::detailed_surface(obj, s))
+                        .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
                 })
                 .collect();
             Some(

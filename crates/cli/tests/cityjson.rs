@@ -375,7 +375,7 @@ fn written_cityjson_validates_and_reads_back_with_the_same_surfaces() {
             if solved.mesh.triangles.is_empty() {
                 continue;
             }
-            written.push(cityjson::detailed_surface(o, &solved));
+            written.push(cornerfold::building::cityjson::detailed_surface(o, &solved));
         }
         assert!(
             !written.is_empty(),

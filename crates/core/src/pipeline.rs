@@ -3,7 +3,6 @@
 
 use crate::compose::{compose_split, mirror_detail, ComposeError, Composition};
 use crate::config::{self, CornerConfig};
-use crate::contract::StepLog;
 use crate::detail::{self, Buildability, DetailError};
 use crate::error::ErrorKind;
 use crate::skeleton::{Convexity, CornerSkeleton, SkeletonError};

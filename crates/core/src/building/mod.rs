@@ -11,6 +11,7 @@ use serde::Serialize;
 
 pub mod assign;
 mod builder;
+pub mod cityjson;
 pub mod config;
 pub mod corners;
 mod faces;

@@ -17,7 +17,7 @@ use super::{classify, template, Buildability, DetailError, InterpolationVariable
 /// A `cornerfold-detail/1` document as drawn: read and scaled to metres, missing classes
 /// inferred (§5.2), but not made regular and not checked beyond syntax.
 pub fn read_detail_drawing(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
-    crate::limits::check_detail_bytes(bytes, file)?;
+    super::check_detail_bytes(bytes, file)?;
     let value: serde_json::Value =
         serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
             file: file.into(),
@@ -25,7 +25,7 @@ pub fn read_detail_drawing(bytes: &[u8], file: &str) -> Result<Detail, DetailErr
             message: e.to_string(),
         })?;
     let raw = super::json::read_raw(&value, file)?;
-    crate::limits::check_detail_size(&raw, file)?;
+    super::check_detail_size(&raw, file)?;
     Ok(raw)
 }
 

@@ -83,7 +83,6 @@ pub struct FeatureCollection {
 }
 
 pub mod analysis;
-pub mod annotate;
 pub mod potential;
 pub mod score;
 

@@ -34,8 +34,8 @@ pub use error::CityJsonError;
 pub use read::read_cityjson;
 pub use seq::{is_cityjson_seq, read_cityjson_seq, read_seq_feature, read_seq_header, SeqHeader};
 pub use write::{
-    detailed_surface, write_cityjson, write_seq_feature, write_seq_header, DetailedSurface,
-    SurfaceGroup,
+    write_cityjson, write_seq_feature, write_seq_header, DetailedSurface, SurfaceGroup,
+    SEMANTIC_COS,
 };
 
 use glam::DVec3;

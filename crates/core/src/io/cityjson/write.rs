@@ -23,16 +23,14 @@ use serde_json::{json, Map, Value};
 
 use super::error::Place;
 use super::{
-    CityJsonError, CityObjectSoup, Frame, SeqHeader, SurfaceSemantic, DETAILED_GEOMETRY_ATTRIBUTE,
+    CityJsonError, Frame, SeqHeader, SurfaceSemantic, DETAILED_GEOMETRY_ATTRIBUTE,
     DETAILS_ATTRIBUTE,
 };
-use crate::building::{BuildingSolved, PieceRole};
-use crate::io::ifc_faces::{element_faces, face_of_piece};
 
 /// Finest output grid before `scale` is refined, metres.
 const OUTPUT_GRID: f64 = 1e-4;
-/// cos 45°: an input polygon lends its semantic to triangles facing within 45° of it.
-const SEMANTIC_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
+/// cos 45° (read by `building::cityjson`): an input polygon lends its semantic to triangles facing within 45° of it.
+pub const SEMANTIC_COS: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
 /// Triangles of one semantic and one part of the building, as polygons.
 #[derive(Debug, Clone, PartialEq)]
@@ -98,108 +96,6 @@ fn polygon_area(positions: &[DVec3], rings: &[Vec<u32>]) -> f64 {
         }
     }
     0.5 * n.length()
-}
-
-/// The detailed surface of a built object (`solved` from its soup in its local frame).
-pub fn detailed_surface(object: &CityObjectSoup, solved: &BuildingSolved) -> DetailedSurface {
-    let mesh = &solved.mesh;
-    let soup = &object.soup;
-    // the input triangles' planes and their polygons' semantics
-    let planes: Vec<(DVec3, DVec3, Option<&SurfaceSemantic>)> = soup
-        .triangles
-        .iter()
-        .zip(&soup.triangle_polygon)
-        .filter_map(|(t, &p)| {
-            let [a, b, c] = t.map(|i| soup.positions[i as usize]);
-            let n = (b - a).cross(c - a).normalize_or_zero();
-            (n != DVec3::ZERO).then(|| {
-                (
-                    a,
-                    n,
-                    object
-                        .face_semantics
-                        .get(p as usize)
-                        .and_then(Option::as_ref),
-                )
-            })
-        })
-        .collect();
-    let detail_of = |e: u32| {
-        solved
-            .assign
-            .get(e as usize)
-            .and_then(|a| a.detail.as_ref())
-            .map(crate::io::ifc_groups::detail_source_name)
-    };
-    // (semantic, part) → (the part's detail, its triangles)
-    type Groups = BTreeMap<(Option<SurfaceSemantic>, String), (Option<String>, Vec<usize>)>;
-    let mut groups: Groups = BTreeMap::new();
-    for (t, tri) in mesh.triangles.iter().enumerate() {
-        let [a, b, c] = tri.map(|i| mesh.positions[i as usize]);
-        let n = (b - a).cross(c - a).normalize_or_zero();
-        let centroid = (a + b + c) / 3.0;
-        let mut best: Option<(f64, Option<&SurfaceSemantic>)> = None;
-        for &(p, m, s) in &planes {
-            if n.dot(m) >= SEMANTIC_COS {
-                let d = m.dot(centroid - p).abs();
-                if best.is_none_or(|(bd, _)| d < bd) {
-                    best = Some((d, s));
-                }
-            }
-        }
-        let semantic = best.and_then(|(_, s)| s.cloned());
-        let piece = mesh.triangle_piece.get(t).copied().unwrap_or(u32::MAX) as usize;
-        let (part, detail) = match (
-            solved.roles.get(piece).copied(),
-            mesh.pieces.get(piece).and_then(|p| p.owner_edge),
-        ) {
-            (Some(PieceRole::EdgeSweep { edge }), _)
-            | (Some(PieceRole::Corner { .. }), Some(edge)) => {
-                (format!("edge {edge}"), detail_of(edge))
-            }
-            (Some(PieceRole::FaceInterior { face }), _) => (format!("face {face}"), None),
-            (Some(PieceRole::Corner { corner }), None) => (format!("corner {corner} cap"), None),
-            (None, _) => ("unassigned".to_string(), None),
-        };
-        groups
-            .entry((semantic, part))
-            .or_insert((detail, Vec::new()))
-            .1
-            .push(t);
-    }
-    let face_of = face_of_piece(mesh);
-    let groups = groups
-        .into_iter()
-        .map(|((semantic, part), (detail, tris))| {
-            let polygons = element_faces(mesh, &tris, &face_of)
-                .into_iter()
-                .map(|f| std::iter::once(f.outer).chain(f.inner).collect())
-                .collect();
-            SurfaceGroup {
-                semantic,
-                part,
-                detail,
-                polygons,
-            }
-        })
-        .collect();
-    let mut details: Vec<String> = solved
-        .assign
-        .iter()
-        .filter_map(|a| a.detail.as_ref())
-        .map(crate::io::ifc_groups::detail_source_name)
-        .collect();
-    details.sort();
-    details.dedup();
-    DetailedSurface {
-        id: object.id.clone(),
-        lod: object.lod.clone().unwrap_or_else(|| "2".into()),
-        closed: solved.verdict.closed_manifold && solved.verdict.components == 1,
-        origin_grid: object.origin_grid,
-        positions: mesh.positions.clone(),
-        groups,
-        details,
-    }
 }
 
 /// The output grid: per axis the factor 10ⁿ the input scale is divided by.
