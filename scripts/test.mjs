@@ -38,12 +38,15 @@ const e2eFiles = () =>
     .map((f) => join('tests', 'e2e', f));
 
 const steps = [
-  { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace'], count: counters.cargo },
+  // `ts`: the TypeScript contract test (crates/wasm/src/contract.rs) fails when
+  // web/src/generated differs from the Rust types. The CLI build below asks for the same
+  // feature so that cargo reuses the core it built here.
+  { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace', '--features', 'cornerfold-wasm/ts'], count: counters.cargo },
   { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
   // The native CLI, built once here: vitest and the browser tests compare the page's core
   // with it through `cargo run`, which is then a freshness check, not a build racing a test's
   // timeout.
-  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli'] },
+  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli', '--features', 'cornerfold/ts'] },
   { name: 'wasm build', fn: () => buildWasm() },
   { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },

@@ -17,6 +17,7 @@ pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
 
 /// Score fields of §7.1.2 (x from the face's medial axis, y from the base line).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum ScoreField {
     #[serde(rename = "x2+y2")]
     SumOfSquares,
@@ -32,6 +33,7 @@ pub enum ScoreField {
 
 /// How the corner is closed after the last contraction (Fig. 9.28).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum CapStyle {
     /// The higher joint-adjacent feature is extended to close the corner (thesis).
@@ -43,6 +45,7 @@ pub enum CapStyle {
 
 /// Parameters; every key optional (defaults in docs/formats.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct Params {
     /// Minimal buildable segment length T in metres.
@@ -79,6 +82,7 @@ impl Default for Params {
 /// that the caller resolves (the core never reads files): the CLI and the page extract
 /// the building skeleton (`skeleton::extract`) and replace it by its explicit form.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum SkeletonSpec {
     Explicit(ExplicitSkeleton),
@@ -87,6 +91,7 @@ pub enum SkeletonSpec {
 
 /// A corner skeleton given by its top and its edge directions (cyclic order, §6.1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct ExplicitSkeleton {
     pub top: [f64; 3],
@@ -103,6 +108,7 @@ pub struct ExplicitSkeleton {
 /// (their deterministic order, docs/formats.md). `scale` is the model's unit ("m", "cm",
 /// "mm"; metres by default); `tolerance` overrides the weld tolerance in metres.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct ModelCorner {
     pub model: String,
@@ -134,16 +140,21 @@ impl SkeletonSpec {
 
 /// A detail: embedded `cornerfold-detail/1` object, or `"library:NAME"`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum DetailSource {
     Library(String),
-    Embedded(serde_json::Value),
+    Embedded(
+        // a `cornerfold-detail/1` document, validated by the core when resolved
+        #[cfg_attr(feature = "ts", ts(type = "{ [key: string]: unknown }"))] serde_json::Value,
+    ),
 }
 
 /// Which detail an edge gets: an index into `details`, or a detail's name / `library:NAME`,
 /// or an object that also mirrors the detail (its axis 1 then lies in the face *before*
 /// the edge; docs/formats.md).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum AssignRef {
     Index(u32),
@@ -152,6 +163,7 @@ pub enum AssignRef {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct MirroredAssign {
     pub detail: DetailKey,
@@ -161,6 +173,7 @@ pub struct MirroredAssign {
 
 /// An index into `details` or a name / `library:NAME`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(untagged)]
 pub enum DetailKey {
     Index(u32),
@@ -168,6 +181,7 @@ pub enum DetailKey {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CornerConfig {
     pub format: String,
     pub skeleton: SkeletonSpec,

@@ -7,6 +7,7 @@ use serde::Serialize;
 
 /// What the user can do about an error.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum ErrorKind {
     /// The input is malformed or out of range: the message names file and place.

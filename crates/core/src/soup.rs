@@ -7,6 +7,7 @@ use serde::Serialize;
 
 /// A warning of the reader that made the soup, at a line of its file.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ObjWarning {
     pub line: u32,
     pub message: String,

@@ -7,11 +7,13 @@
 
 use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
 use cornerfold::building::staged::{self, BuildingPlan};
+use cornerfold::building::EdgeAssign;
 use cornerfold::building::{
     parse_building_config, solve_building, BuildingConfig, BuildingSolved, ModelRef,
 };
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::soup::ObjWarning;
 use cornerfold::ErrorKind;
 use wasm_bindgen::prelude::*;
 
@@ -22,7 +24,7 @@ fn load(
     bytes: &[u8],
     file: &str,
     config_json: &str,
-) -> Result<(BuildingConfig, BuildingSkeleton, serde_json::Value), JsError> {
+) -> Result<(BuildingConfig, BuildingSkeleton, Warnings), JsError> {
     let config = match config_json.trim() {
         "" => BuildingConfig::new(ModelRef {
             model: file.into(),
@@ -48,9 +50,30 @@ fn load(
     };
     let skeleton =
         extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
-    let warnings =
-        serde_json::json!({ "warnings": soup.warnings, "warning_count": soup.warning_count });
+    let warnings = Warnings {
+        kept: soup.warnings,
+        count: soup.warning_count,
+    };
     Ok((config, skeleton, warnings))
+}
+
+/// The OBJ reader's warnings: the first few kept, all counted.
+struct Warnings {
+    kept: Vec<ObjWarning>,
+    count: usize,
+}
+
+/// What `BuildingSession.plan()` returns: the skeleton and every edge's detail before any
+/// corner is solved.
+#[derive(serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct BuildingPlanInfo<'a> {
+    pub skeleton: &'a BuildingSkeleton,
+    pub assign: &'a Vec<EdgeAssign>,
+    /// The configuration as read (normalised).
+    pub config: &'a BuildingConfig,
+    pub warnings: &'a Vec<ObjWarning>,
+    pub warning_count: usize,
 }
 
 fn building_error(e: &cornerfold::building::BuildingError) -> JsError {
@@ -64,7 +87,7 @@ pub struct BuildingSession {
     skeleton: BuildingSkeleton,
     config: BuildingConfig,
     plan: BuildingPlan,
-    warnings: serde_json::Value,
+    warnings: Warnings,
     solved: Vec<SolvedCorner>,
     outcomes: Vec<CornerOutcome>,
 }
@@ -99,13 +122,13 @@ impl BuildingSession {
     /// `BuildingPlanInfo` JSON: the skeleton, the effective assignment, the configuration
     /// as read (normalised), the reader's warnings.
     pub fn plan(&self) -> Result<String, JsError> {
-        let out = serde_json::json!({
-            "skeleton": self.skeleton,
-            "assign": self.plan.assign,
-            "config": self.config,
-            "warnings": self.warnings["warnings"],
-            "warning_count": self.warnings["warning_count"],
-        });
+        let out = BuildingPlanInfo {
+            skeleton: &self.skeleton,
+            assign: &self.plan.assign,
+            config: &self.config,
+            warnings: &self.warnings.kept,
+            warning_count: self.warnings.count,
+        };
         to_json(&out, "building plan")
     }
 

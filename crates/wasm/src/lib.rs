@@ -7,6 +7,8 @@
 //! into the generated `.d.ts` by `typescript_custom_section`).
 
 mod building;
+#[cfg(all(test, feature = "ts"))]
+mod contract;
 mod corner;
 mod corpus;
 mod error;

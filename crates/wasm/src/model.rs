@@ -2,16 +2,27 @@
 //! building skeleton (its corners are what a configuration's model skeleton indexes) out.
 
 use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::soup::ObjWarning;
 use cornerfold::ErrorKind;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
 
+/// What `extractSkeleton` returns.
+#[derive(serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct Extraction {
+    pub skeleton: BuildingSkeleton,
+    /// OBJ statements ignored, by line (a few kept; `warning_count` counts all).
+    pub warnings: Vec<ObjWarning>,
+    pub warning_count: usize,
+    pub triangles: usize,
+}
+
 /// Extract the building skeleton of an OBJ model. `scale` is the model's unit ("m", "cm",
 /// "mm"; "" = metres); `options_json` is `ExtractOptions` JSON ("" = defaults). Returns
-/// `{"skeleton": BuildingSkeleton, "warnings": [{line, message}], "warning_count": n,
-/// "triangles": n}`.
+/// `Extraction` JSON.
 #[wasm_bindgen(js_name = extractSkeleton)]
 pub fn extract_skeleton(
     bytes: &[u8],
@@ -36,11 +47,11 @@ pub fn extract_skeleton(
     let soup = read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?;
     let skeleton =
         extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
-    let out = serde_json::json!({
-        "skeleton": skeleton,
-        "warnings": soup.warnings,
-        "warning_count": soup.warning_count,
-        "triangles": soup.triangles.len(),
-    });
+    let out = Extraction {
+        skeleton,
+        warning_count: soup.warning_count,
+        triangles: soup.triangles.len(),
+        warnings: soup.warnings,
+    };
     to_json(&out, "building skeleton")
 }

@@ -12,6 +12,7 @@ use crate::steplog::PieceKind;
 
 /// What a piece of the building mesh is (parallel to `Mesh::pieces`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(tag = "role", rename_all = "snake_case")]
 pub enum PieceRole {
     Corner { corner: u32 },

@@ -11,6 +11,7 @@ pub const BUILDING_FORMAT: &str = "cornerfold-building/1";
 /// The conceptual model the building skeleton is extracted from (the core never reads
 /// files: the CLI and the page extract it, `skeleton::extract`).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct ModelRef {
     pub model: String,
@@ -25,6 +26,7 @@ pub struct ModelRef {
 /// `mirror` puts the detail's axis 1 on `axis1_face` — kept explicit so an edited
 /// configuration means the same placement whatever the default rule becomes.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct EdgeAssign {
     /// Building edge index (the skeleton's deterministic order).
@@ -40,6 +42,7 @@ pub struct EdgeAssign {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(deny_unknown_fields)]
 pub struct BuildingConfig {
     pub format: String,

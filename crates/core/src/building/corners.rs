@@ -28,6 +28,7 @@ pub struct SolvedCorner {
 
 /// What happened at one corner (the summary lists every corner).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CornerOutcome {
     pub corner: u32,
     pub solved: bool,

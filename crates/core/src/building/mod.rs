@@ -31,6 +31,7 @@ use crate::validate::{Failure, Report};
 
 /// The verdict on the whole building mesh.
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingVerdict {
     pub vertices: usize,
     pub triangles: usize,
@@ -50,6 +51,7 @@ pub struct BuildingVerdict {
 }
 
 #[derive(Debug, Clone, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingSolved {
     pub assign: Vec<EdgeAssign>,
     pub corners: Vec<CornerOutcome>,

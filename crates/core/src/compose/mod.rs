@@ -71,6 +71,7 @@ impl ComposeError {
 
 /// The result of alignment: everything the contraction and the views need.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Composition {
     pub skeleton: CornerSkeleton,
     /// Distance of the edge composition from the top.
@@ -79,6 +80,7 @@ pub struct Composition {
     pub theta_deg: Vec<f64>,
     /// Edge composition (§6.2): per edge, each contour of its θ-instance as 3d polylines
     /// in the plane normal to the edge at distance d.
+    #[cfg_attr(feature = "ts", ts(as = "Vec<Vec<Vec<[f64; 3]>>>"))]
     pub edge_composition: Vec<Vec<Vec<DVec3>>>,
     /// One feature collection per face, at s = d (§6.3).
     pub collections: Vec<FeatureCollection>,

@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 
 /// Orientation class of a segment relative to the structural axes (Table 5.2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum Orientation {
     /// `=`: parallel to axis 1 (member of parallel set 1).
     #[serde(rename = "=")]
@@ -34,6 +35,7 @@ impl Orientation {
 
 /// The human-confirmed descriptor of one contour segment (Tables 5.1/5.2).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SegmentDescriptor {
     pub orientation: Orientation,
     /// Fixed-shape group (`f`), fixed in pose to its axis and v0 (§5.3).
@@ -85,9 +87,11 @@ impl SegmentDescriptor {
 
 /// One directed polyline of a detail, from the axis-1 free end to the axis-2 free end.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Contour {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
+    #[cfg_attr(feature = "ts", ts(as = "Vec<[f64; 2]>"))]
     pub points: Vec<DVec2>,
     /// `segments[k]` describes `points[k] → points[k+1]`.
     pub segments: Vec<SegmentDescriptor>,
@@ -96,14 +100,17 @@ pub struct Contour {
 /// A stored template instance (Fig. 5.7): the same contours (same number of points each)
 /// drawn for another axes angle.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StoredInstance {
     pub theta_deg: f64,
     /// `contours[c][k]` is point `k` of contour `c`.
+    #[cfg_attr(feature = "ts", ts(as = "Vec<Vec<[f64; 2]>>"))]
     pub contours: Vec<Vec<DVec2>>,
 }
 
 /// A detail description at one structural-axes angle θ.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Detail {
     pub name: String,
     /// Angle between the structural axes in degrees for which `contours` are drawn.

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 /// Orientation of a feature relative to its base line (§6.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum FeatureOrientation {
     /// `=`: parallel to the base line.
     #[serde(rename = "=")]
@@ -23,6 +24,7 @@ pub enum FeatureOrientation {
 
 /// The rich descriptor of a feature (§6.3, Fig. 7.6).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Descriptor {
     pub orientation: FeatureOrientation,
     /// `jC`: the feature continues across a joint into the neighbour face.
@@ -47,6 +49,7 @@ pub struct Descriptor {
 
 /// Where a feature came from in its owner edge's detail.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FeatureSource {
     pub contour: u32,
     pub segment: u32,
@@ -54,6 +57,7 @@ pub struct FeatureSource {
 
 /// One feature: `vertices[k] → vertices[k+1]` of its collection.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Feature {
     /// Stable id within the corner, kept through every step (for the step log and UI).
     pub id: u32,
@@ -66,6 +70,7 @@ pub struct Feature {
 
 /// The feature collection of one face at one moment of the contraction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FeatureCollection {
     /// Face index: between edge `face` (left joint) and edge `face+1 mod n` (right joint).
     pub face: u32,
@@ -73,10 +78,13 @@ pub struct FeatureCollection {
     /// edges); negative beyond the top (Fig. 7.9).
     pub s: f64,
     /// Unit 2d direction of the left joint line through `(−a/2, 0)`, with y > 0.
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub left_joint: DVec2,
     /// Unit 2d direction of the right joint line through `(a/2, 0)`, with y > 0.
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub right_joint: DVec2,
     /// Polyline from the left joint to the right joint; a single point once collapsed.
+    #[cfg_attr(feature = "ts", ts(as = "Vec<[f64; 2]>"))]
     pub vertices: Vec<DVec2>,
     /// `features[k]` joins `vertices[k]` and `vertices[k+1]`.
     pub features: Vec<Feature>,

@@ -19,6 +19,7 @@ use super::FeatureCollection;
 use crate::geom::cross2;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum PotentialKind {
     /// Hole building potential: from an internal nose, outside the segment polygon.
     Hbp,
@@ -30,6 +31,7 @@ pub enum PotentialKind {
 
 /// What a potential vector ends on.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub enum PotentialEnd {
     Feature(u32),
     LeftJoint,
@@ -37,11 +39,14 @@ pub enum PotentialEnd {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Potential {
     pub kind: PotentialKind,
     /// Index of the nose / neck vertex in the collection.
     pub vertex: usize,
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub from: DVec2,
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub to: DVec2,
     pub end: PotentialEnd,
     pub length: f64,

@@ -20,9 +20,12 @@ pub use angles::{Convexity, EdgeFrame, FLAT_SIN};
 pub use corner::{reflex_faces_of, NormalisedSkeleton};
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CornerSkeleton {
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub top: DVec3,
     /// Unit directions from the top along each edge, in cyclic order.
+    #[cfg_attr(feature = "ts", ts(as = "Vec<[f64; 3]>"))]
     pub edges: Vec<DVec3>,
 }
 

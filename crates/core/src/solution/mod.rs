@@ -31,6 +31,7 @@ pub use triangulate::triangulate_polygon;
 
 /// The planar piece a triangle was swept from (faithfulness, SPEC invariants).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MeshPiece {
     pub kind: PieceKind,
     pub owner_edge: Option<u32>,
@@ -38,6 +39,7 @@ pub struct MeshPiece {
     pub step: u32,
     pub feature: Option<u32>,
     /// Plane of the piece: `normal · p = offset`.
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub normal: DVec3,
     pub offset: f64,
 }

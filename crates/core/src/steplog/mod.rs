@@ -13,6 +13,7 @@ pub mod annotate;
 
 /// The procedure a step applied (§8.1, §8.2, §9.3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Procedure {
     FullHorizontal,
@@ -36,6 +37,7 @@ pub enum Procedure {
 
 /// What kind of surface piece a swept polygon is (the validator's faithfulness check).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum PieceKind {
     /// Swept by a feature: its segment and the edge its side moved along.
@@ -50,13 +52,16 @@ pub enum PieceKind {
 
 /// A point of a face's segment plane at parameter `s` (maps to 3d by `FaceFrame::point`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FacePoint {
     pub s: f64,
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub p: DVec2,
 }
 
 /// One planar polygon swept during a step, in face coordinates.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SweptPiece {
     pub kind: PieceKind,
     pub face: u32,
@@ -69,6 +74,7 @@ pub struct SweptPiece {
 
 /// One step of the contraction.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Step {
     pub index: u32,
     pub face: u32,
@@ -126,6 +132,7 @@ impl Step {
 
 /// The whole step log: the collections before the first step and every step.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct StepLog {
     pub initial: Vec<FeatureCollection>,
     pub steps: Vec<Step>,

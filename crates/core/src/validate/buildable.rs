@@ -12,6 +12,7 @@ use crate::skeleton::CornerSkeleton;
 use crate::steplog::StepLog;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Violation {
     /// `None` for the initial collections (the segment composition at s = d).
     pub step: Option<u32>,
@@ -25,6 +26,7 @@ pub struct Violation {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildabilityReport {
     /// Shortest feature over every collection (`None`: no feature at all).
     pub min_feature_length: Option<f64>,

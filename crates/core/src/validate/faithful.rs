@@ -15,6 +15,7 @@ use crate::solution::Mesh;
 use crate::steplog::PieceKind;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct FaithfulnessReport {
     /// False for a mesh without pieces (a bare OBJ): nothing to be faithful to.
     pub checked: bool,

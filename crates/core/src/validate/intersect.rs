@@ -14,6 +14,7 @@ use crate::geom::triangles_intersect;
 use crate::solution::Mesh;
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct IntersectionReport {
     /// Candidate pairs tested exactly (bounding boxes overlap, no shared vertex).
     pub tested_pairs: usize,

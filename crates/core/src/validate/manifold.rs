@@ -12,6 +12,7 @@ use crate::solution::topology::{boundary_loops, edge_uses};
 use crate::solution::{distance_to_loop, Mesh};
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct ManifoldReport {
     pub boundary_edges: usize,
     pub interior_edges: usize,
@@ -24,6 +25,7 @@ pub struct ManifoldReport {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct DiscReport {
     /// V − E + F.
     pub euler_characteristic: i64,

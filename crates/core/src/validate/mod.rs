@@ -42,6 +42,7 @@ pub struct SolveContext<'a> {
 
 /// One failed invariant, named after its check.
 #[derive(Debug, Clone, PartialEq, Serialize, thiserror::Error)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(tag = "check", rename_all = "snake_case")]
 pub enum Failure {
     #[error("edge incidence: {count} edges are used by more than two triangles (first {first:?})")]
@@ -98,6 +99,7 @@ impl Failure {
 
 /// The boundary check: how far the mesh's boundary is from the expected loop.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BoundaryReport {
     pub expected_points: usize,
     /// Largest distance of a boundary vertex from the expected polyline.
@@ -108,6 +110,7 @@ pub struct BoundaryReport {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct Report {
     pub vertices: usize,
     pub edges: usize,

@@ -13,6 +13,7 @@ use serde::Serialize;
 use super::pca::{outer, symmetric_eigen};
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct PyramidFit {
     /// Number of edges of the model pyramid.
     pub n: usize,

@@ -41,6 +41,7 @@ pub const DEFAULT_COLLINEAR_FACTOR: f64 = 3.0;
 pub const DEFAULT_SNAP_ANGLE_DEG: f64 = 0.25;
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(default, deny_unknown_fields)]
 pub struct ExtractOptions {
     /// Weld tolerance in metres; `None` = `DEFAULT_TOLERANCE_FACTOR` × model diagonal.
@@ -67,6 +68,7 @@ impl Default for ExtractOptions {
 
 /// The building skeleton (§3, §4): corners, the edges between them, and the faces.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingSkeleton {
     /// Weld tolerance used, metres.
     pub tolerance: f64,
@@ -79,6 +81,7 @@ pub struct BuildingSkeleton {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingCorner {
     /// Top and edge directions in the skeleton's cyclic convention (§6.1).
     pub skeleton: CornerSkeleton,
@@ -101,10 +104,13 @@ pub struct BuildingCorner {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingEdge {
     /// The corners at its start and end (an end that is no corner is `None`).
     pub corners: [Option<u32>; 2],
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub start: DVec3,
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub end: DVec3,
     /// Length along the chain.
     pub length: f64,
@@ -130,8 +136,11 @@ impl BuildingEdge {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct EdgePiece {
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub pivot: DVec3,
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub axis: DVec3,
     pub length: f64,
     /// Mesh edges in the piece.
@@ -139,8 +148,10 @@ pub struct EdgePiece {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct BuildingFace {
     /// Area-weighted outward normal.
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 3]"))]
     pub normal: DVec3,
     pub area: f64,
     /// The face's plane is `normal · x = offset` (area-weighted least squares over its

@@ -58,6 +58,7 @@ pub struct Welded {
 }
 
 #[derive(Debug, Clone, Default, PartialEq, serde::Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RepairStats {
     /// Soup vertices merged into another within the tolerance (§9.1 Fig. 9.2).
     pub vertices_welded: usize,
