@@ -5,9 +5,10 @@
 // view and this one.
 
 import type { BuildingConfig, EdgeAssign } from "./core/core.js";
+import { History, OverrideEdgeCommand } from "./state/commands";
 import { normaliseConfig } from "./state/config";
 import type { CornerConfig } from "./state/types";
-import { BUILDING_FORMAT, BuildingStore, withOverride, type BuildingModel } from "./state/building";
+import { BUILDING_FORMAT, BuildingStore, type BuildingModel } from "./state/building";
 import type { Store } from "./state/store";
 import { errorOf } from "./state/solver";
 import type { CoreClient } from "./worker/client.js";
@@ -37,7 +38,8 @@ export class BuildingMode {
   private lazyView: BuildingView | null = null;
   private seq = 0;
   private timer: ReturnType<typeof setTimeout> | null = null;
-  private undo: BuildingConfig[] = [];
+  /** Every edit of the building as a command (state/commands.ts): undo and redo. */
+  readonly history = new History();
   /** Milliseconds of the last solve in the worker, and from request to answer in the page. */
   lastTimes: { worker: SolvedBuilding["ms"]; page: number } | null = null;
 
@@ -53,7 +55,8 @@ export class BuildingMode {
       samples: SAMPLE_MODELS,
     };
     const toolbar = el("div", { class: "building-toolbar", role: "group", "aria-label": "building exports" },
-      el("button", { id: "building-undo", text: "Undo", title: "undo the last edge assignment", onclick: () => this.undoLast() }),
+      el("button", { id: "building-undo", text: "Undo", title: "undo (Ctrl+Z)", onclick: () => this.undoLast() }),
+      el("button", { id: "building-redo", text: "Redo", title: "redo (Ctrl+Shift+Z)", onclick: () => this.redoLast() }),
       el("button", { id: "building-share", class: "primary", text: "Share link", onclick: () => void this.share() }),
       el("span", { text: "Export:" }),
       el("button", { id: "building-export-obj", text: "OBJ", onclick: () => void this.exportMesh("obj") }),
@@ -98,7 +101,7 @@ export class BuildingMode {
    *  display-only preview of its triangles is read once the core has accepted the model. */
   async openModel(file: string, text: string, config: BuildingConfig | null = null, show: "now" | "when planned" = "now"): Promise<void> {
     const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
-    this.undo = [];
+    this.history.clear();
     this.showWhenPlanned = show === "when planned" ? model : null;
     if (show === "now") this.deps.setMode("building");
     this.store.setModel(model, config ? { ...config, skeleton: { ...config.skeleton, model: file } } : null);
@@ -141,7 +144,7 @@ export class BuildingMode {
     if (!model) return this.report("error", name, "a building configuration needs its model: drop the OBJ model first (or both together, the model first)");
     try {
       const config = await this.deps.client.request("parseBuildingConfig", { config: text, file: name });
-      this.undo = [];
+      this.history.clear();
       this.deps.setMode("building");
       this.store.setConfig({ ...config, skeleton: { ...config.skeleton, model: model.file } }, "load");
       this.report("info", name, `building configuration applied to ${model.file}`);
@@ -216,15 +219,16 @@ export class BuildingMode {
   }
 
   assign(entry: EdgeAssign): void {
-    const c = this.store.config;
-    if (!c) return;
-    this.undo.push(structuredClone(c));
-    this.store.setConfig(withOverride(c, entry), "edit");
+    if (!this.store.config) return;
+    this.history.execute(new OverrideEdgeCommand(this.store, entry));
   }
 
   undoLast(): void {
-    const c = this.undo.pop();
-    if (c) this.store.setConfig(c, "undo");
+    this.history.undo();
+  }
+
+  redoLast(): void {
+    this.history.redo();
   }
 
   async openCorner(i: number): Promise<void> {

@@ -264,8 +264,10 @@ window.addEventListener("keydown", (e) => {
   if (!(e.ctrlKey || e.metaKey) || e.key.toLowerCase() !== "z") return;
   if (e.target instanceof HTMLInputElement && e.target.type !== "checkbox" && e.target.type !== "range") return;
   e.preventDefault();
-  if (e.shiftKey) history.redo();
-  else history.undo();
+  // each view has its own history: the building's edits are not the corner's
+  const h = document.body.dataset["mode"] === "building" ? building.history : history;
+  if (e.shiftKey) h.redo();
+  else h.undo();
 });
 
 // ---- probes for tests and power users (read-only) -------------------------------------

@@ -3,8 +3,9 @@
 //! message prefixed by its kind (`bad_input: …`, `unsolvable: …`, `not_implemented: …`,
 //! `internal: …`); `web/src/core/` turns that prefix back into a typed error.
 //!
-//! The TypeScript contract of the JSON strings is owned here (`types.d.ts`, emitted
-//! into the generated `.d.ts` by `typescript_custom_section`).
+//! The TypeScript contract of the JSON strings is generated from the Rust types by ts-rs
+//! into `web/src/generated/` (`contract.rs`, `npm run types`); `web/src/core/core.ts`
+//! pairs each binding with its type.
 
 mod building;
 #[cfg(all(test, feature = "ts"))]
@@ -29,9 +30,6 @@ pub use export::{export_glb, export_ifc, export_obj};
 pub use library::{library_detail, library_names, parse_detail, write_detail};
 pub use model::extract_skeleton;
 pub use panic::{panic_for_test, take_panic_message};
-
-#[wasm_bindgen(typescript_custom_section)]
-const TS_TYPES: &'static str = include_str!("types.d.ts");
 
 /// Runs when the module is instantiated: installs the panic hook (see `panic.rs`).
 #[wasm_bindgen(start)]

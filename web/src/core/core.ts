@@ -3,10 +3,12 @@
 // the worker calls it in the app: the page never runs the core on the main thread.
 
 import type * as Pkg from '../../pkg/cornerfold_wasm.js';
+// The JSON types are generated from the Rust types (web/src/generated, `npm run types`).
 import type {
+  AnnotatedLog,
   BuildingConfig,
   BuildingPlanInfo,
-  BuildingSummary,
+  BuildingSolved,
   Composition,
   CornerOutcome,
   CornerConfig,
@@ -15,12 +17,16 @@ import type {
   Extraction,
   MeshPiece,
   Report,
-  StepLog,
-} from '../../pkg/cornerfold_wasm.js';
+} from '../generated/index.js';
 import { toCoreError } from './errors.js';
 
 export type * from '../../pkg/cornerfold_wasm.js';
+export type * from '../generated/index.js';
 export type CorePackage = typeof Pkg;
+/** `BuiltBuilding.summary`: everything of a solved building but its mesh. */
+export type BuildingSummary = BuildingSolved;
+/** `extractSkeleton`'s options: every key optional (serde fills the defaults). */
+export type ExtractOptionsInput = Partial<ExtractOptions>;
 
 /**
  * A solved corner. Mesh layout of `cornerfold::solution::Mesh`: `positions` xyz per
@@ -32,7 +38,8 @@ export interface SolvedCorner {
   triangles: Uint32Array;
   trianglePiece: Uint32Array;
   pieces: MeshPiece[];
-  log: StepLog;
+  /** The step log with every collection annotated (Fig. 9.25). */
+  log: AnnotatedLog;
   composition: Composition;
   /** The validator's report: every invariant held (a failing mesh is an error instead). */
   report: Report;
@@ -76,7 +83,7 @@ export interface Core {
   /** A `Detail` written as a `cornerfold-detail/1` document. */
   writeDetail(detail: Detail): string;
   /** The building skeleton of an OBJ model (§9.1); `scale` "m" (default), "cm" or "mm". */
-  extractSkeleton(bytes: Uint8Array, file: string, scale?: string, options?: ExtractOptions): Extraction;
+  extractSkeleton(bytes: Uint8Array, file: string, scale?: string, options?: ExtractOptionsInput): Extraction;
   /** The corner solution of a configuration as OBJ text / glTF binary. */
   exportObj(configJson: string, file: string): string;
   exportGlb(configJson: string, file: string): Uint8Array;
@@ -118,7 +125,7 @@ export function wrapCore(pkg: CorePackage): Core {
             triangles: solved.triangles,
             trianglePiece: solved.trianglePiece,
             pieces: json<MeshPiece[]>(solved.pieces),
-            log: json<StepLog>(solved.log),
+            log: json<AnnotatedLog>(solved.log),
             composition: json<Composition>(solved.composition),
             report: json<Report>(solved.report),
             hash: solved.hash,

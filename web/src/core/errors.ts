@@ -2,7 +2,7 @@
 // (crates/wasm/src/error.rs); a panic surfaces as a WebAssembly.RuntimeError whose
 // readable message the panic hook kept (crates/wasm/src/panic.rs).
 
-import type { CoreErrorKind } from '../../pkg/cornerfold_wasm.js';
+import type { ErrorKind as CoreErrorKind } from '../generated/index.js';
 
 /** The core's kinds, plus `panic` (a bug that crashed the module), `crashed`
  *  (the worker died or could not start) and `cancelled` (a newer request of the same

@@ -2,9 +2,10 @@
 // `commands/`). A command records the configuration before and after, so undo restores
 // exactly; `toJSON` is the edit in the configuration's own vocabulary.
 
+import { withOverride, type BuildingStore } from "./building";
 import { assignDetail, cloneConfig, setMirror } from "./config";
 import type { Store } from "./store";
-import type { CornerConfig, DetailSource, Params } from "./types";
+import type { BuildingConfig, CornerConfig, DetailSource, EdgeAssign, Params } from "./types";
 
 export interface Command {
   readonly name: string;
@@ -106,6 +107,49 @@ export class LoadConfigCommand extends ConfigCommand {
   }
 }
 
+// ---- the building view's edits (its `cornerfold-building/1` configuration) ----------
+
+/** Base of the building's edits: swaps whole building configurations, as `ConfigCommand`
+ *  does for a corner, so undo and redo restore exactly (every change re-solves). */
+abstract class BuildingConfigCommand implements Command {
+  abstract readonly name: string;
+  protected before: BuildingConfig;
+  protected after: BuildingConfig | null = null;
+
+  constructor(protected store: BuildingStore) {
+    if (!store.config) throw new Error("no building configuration to edit: open a model first");
+    this.before = structuredClone(store.config);
+  }
+
+  protected abstract apply(c: BuildingConfig): BuildingConfig;
+
+  execute(): void {
+    this.after ??= this.apply(structuredClone(this.before));
+    this.store.setConfig(this.after, "edit");
+  }
+
+  undo(): void {
+    this.store.setConfig(this.before, "undo");
+  }
+
+  abstract toJSON(): unknown;
+}
+
+/** A building edge's detail (and the face its axis 1 lies in), as an override: the
+ *  building view's one edit (the edges panel's detail choice and its axis-1 flip). */
+export class OverrideEdgeCommand extends BuildingConfigCommand {
+  readonly name = "Assign edge detail";
+  constructor(store: BuildingStore, private entry: EdgeAssign) {
+    super(store);
+  }
+  protected apply(c: BuildingConfig): BuildingConfig {
+    return withOverride(c, this.entry);
+  }
+  toJSON(): unknown {
+    return { type: "OverrideEdge", edge: this.entry.edge, detail: this.entry.detail, axis1_face: this.entry.axis1_face };
+  }
+}
+
 /** Undo / redo stacks. */
 export class History {
   private done: Command[] = [];
@@ -131,6 +175,12 @@ export class History {
     cmd.execute();
     this.done.push(cmd);
     return true;
+  }
+
+  /** Forget every edit (a new model or configuration starts a new history). */
+  clear(): void {
+    this.done = [];
+    this.undone = [];
   }
 
   canUndo(): boolean {

@@ -1,204 +1,78 @@
-// The data the core hands to the page, as serde writes the Rust types (field names are
-// the Rust ones: crates/core/src/{config,compose,feature,contract,solution}). glam vectors
-// serialise as arrays. `Option<T>` fields without `skip_serializing_if` arrive as `null`;
-// those with it are absent (`?`). Keep this file in step with the Rust sources.
+// The data the core hands to the page. Every type of the core's JSON is generated from the
+// Rust types by ts-rs (web/src/generated, `npm run types`; a cargo test fails when it
+// drifts). This file only re-exports them and derives, by type transformations, the few
+// variants the page needs (a union narrowed, annotation fields made optional): no type of
+// the core's JSON is declared here by hand.
 
-export type Vec2 = [number, number];
-export type Vec3 = [number, number, number];
+import type {
+  AnnotatedCollection,
+  AnnotatedFeature,
+  AnnotatedLog,
+  AnnotatedStep,
+  BuildingCorner,
+  CapStyle,
+  CornerConfig as GeneratedCornerConfig,
+  CornerSkeleton,
+  DetailSource,
+  ExplicitSkeleton,
+  Feature as PlainFeature,
+  FeatureCollection as PlainCollection,
+  MeshPiece,
+  ScoreField,
+  Composition,
+  Report,
+} from "../generated/index";
+
+export type * from "../generated/index";
+
+/** glam's `DVec2` / `DVec3` as serde writes them: arrays. */
+export type Vec2 = PlainCollection["left_joint"];
+export type Vec3 = CornerSkeleton["top"];
 
 // ---- configuration `cornerfold-corner/1` (config.rs) -------------------------------
 
 export const CORNER_FORMAT = "cornerfold-corner/1";
 export const DETAIL_FORMAT = "cornerfold-detail/1";
 
-export type ScoreField = "x2+y2" | "xy2" | "x+y2" | "x";
-export const SCORE_FIELDS: readonly ScoreField[] = ["x+y2", "x2+y2", "xy2", "x"];
-export type CapStyle = "extend" | "fan";
-export const CAP_STYLES: readonly CapStyle[] = ["extend", "fan"];
+/** Every score field / cap style, in the order the panel offers them; `satisfies` keeps
+ *  these lists within the generated unions. */
+export const SCORE_FIELDS = ["x+y2", "x2+y2", "xy2", "x"] as const satisfies readonly ScoreField[];
+export const CAP_STYLES = ["extend", "fan"] as const satisfies readonly CapStyle[];
 
-export interface Params {
-  /** Minimal buildable segment length T, metres. */
-  T: number;
-  /** Minimal buildable angle α, degrees. */
-  alpha_deg: number;
-  score_field: ScoreField;
-  /** Distance of the edge composition from the top; absent = automatic (§4). */
-  d?: number;
-  cap: CapStyle;
-}
+/** A `cornerfold-detail/1` document embedded in a configuration (validated by the core). */
+export type DetailDoc = Exclude<DetailSource, string>;
 
-export interface SkeletonSpec {
-  top: Vec3;
-  edges: Vec3[];
-}
+/** The configuration as the page keeps it: the core's `parseCornerConfig` output, whose
+ *  skeleton the page has made explicit (a model corner is resolved by skeleton extraction
+ *  before the configuration reaches the store, io/corner.ts). */
+export type CornerConfig = Omit<GeneratedCornerConfig, "skeleton"> & { skeleton: ExplicitSkeleton };
+/** What a user may write: any configuration the core reads, model corners included. */
+export type CornerConfigInput = GeneratedCornerConfig;
 
-/** A `cornerfold-detail/1` document as written in a file (validated by the core). */
-export type DetailDoc = { [key: string]: unknown };
-/** `"library:NAME"` or an embedded detail document. */
-export type DetailSource = string | DetailDoc;
-export type DetailKey = number | string;
-export interface MirroredAssign {
-  detail: DetailKey;
-  mirror?: boolean;
-}
-export type AssignRef = number | string | MirroredAssign;
+// ---- feature collections: plain (composition) or annotated (step log) --------------
 
-export interface CornerConfig {
-  format: string;
-  skeleton: SkeletonSpec;
-  details: DetailSource[];
-  /** One entry per edge, in edge order. */
-  assign: AssignRef[];
-  params: Params;
-  /** Current step shown (number of steps applied; a shared link restores it). */
-  step?: number;
-}
+/** The analysis fields the step log adds to a feature (steplog/annotate.rs). */
+type FeatureAnalysis = Omit<AnnotatedFeature, keyof PlainFeature>;
 
-// ---- details (detail/mod.rs) --------------------------------------------------------
+/** A feature as the 2d view draws it: the analysis fields are there for the step log's
+ *  collections and absent for the composition's (shown as "—"). */
+export type Feature = PlainFeature & Partial<FeatureAnalysis>;
 
-export type Orientation = "=" | "|" | "<";
-
-export interface SegmentDescriptor {
-  orientation: Orientation;
-  fixed_shape?: number;
-  parent?: number;
-  child?: number;
-  significant: boolean;
-}
-
-export interface Contour {
-  name?: string;
-  points: Vec2[];
-  segments: SegmentDescriptor[];
-}
-
-export interface Detail {
-  name: string;
-  theta_deg: number;
-  contours: Contour[];
-}
-
-// ---- skeleton, composition (skeleton/mod.rs, compose/mod.rs) ------------------------
-
-export interface CornerSkeleton {
-  top: Vec3;
-  edges: Vec3[];
-}
-
-export interface Composition {
-  skeleton: CornerSkeleton;
-  d: number;
-  theta_deg: number[];
-  /** Per edge, per contour: a 3d polyline in the plane normal to the edge at distance d. */
-  edge_composition: Vec3[][][];
-  collections: FeatureCollection[];
-}
-
-// ---- feature collections (feature/mod.rs) -------------------------------------------
-
-export interface Descriptor {
-  orientation: Orientation;
-  joint_continuity: boolean;
-  fixed_shape?: number;
-  parent?: number;
-  child?: number;
-  generated: boolean;
-  active: boolean;
-}
-
-export interface Feature {
-  id: number;
-  descriptor: Descriptor;
-  owner_edge: number;
-  source?: { contour: number; segment: number };
-  // Filled by the feature analysis once it lands (§7.1, §7.2); rendered when present.
-  contraction_length?: number | null;
-  preservation_score?: number | null;
-  /** Maximal contraction allowed by the potentials (`null` = infinite). */
-  max_contraction?: number | null;
-}
-
-export type PotentialKind = "hbp" | "ofp" | "ilp";
-
-/** A potential (Def. 7.6) as the analysis reports it; fields optional until it lands. */
-export interface Potential {
-  kind: PotentialKind | string;
-  /** The 2d segment that draws it, when the analysis gives one. */
-  segment?: [Vec2, Vec2];
-  length?: number;
-  score?: number;
-  reach?: number[];
-}
-
-export interface FeatureCollection {
-  face: number;
-  s: number;
-  left_joint: Vec2;
-  right_joint: Vec2;
-  vertices: Vec2[];
+/** A collection as the 2d view draws it (the step log's or the composition's). */
+export type FeatureCollection = Omit<PlainCollection, "features"> & {
   features: Feature[];
-  potentials?: Potential[];
-}
+  potentials?: AnnotatedCollection["potentials"];
+};
 
-// ---- step log (contract/mod.rs) -----------------------------------------------------
+/** The step log as `solveCorner` returns it: every collection annotated (Fig. 9.25). */
+export type StepLog = AnnotatedLog;
+export type Step = AnnotatedStep;
+export type Potential = AnnotatedCollection["potentials"][number];
 
-export type Procedure =
-  | "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "hole_closing"
-  | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "overlap_limited" | "parent_child" | "merge"
-  | "beyond_zero" | "final_partial" | "cap";
+// ---- the corner's mesh (typed arrays across the worker boundary) -------------------
 
-export type PieceKind = "feature_sweep" | "hole_closing" | "capping" | "cap";
-
-export interface FacePoint {
-  s: number;
-  p: Vec2;
-}
-
-export interface SweptPiece {
-  kind: PieceKind;
-  face: number;
-  feature: number | null;
-  owner_edge: number | null;
-  polygon: FacePoint[];
-}
-
-export interface Step {
-  index: number;
-  face: number;
-  procedure: Procedure;
-  chosen: number[];
-  reason: string;
-  score: number;
-  contraction_length: number;
-  /** Upper limit from potentials (`null` = infinite). */
-  limit: number | null;
-  delta_a: number;
-  delta_h: number;
-  s_before: number;
-  s_after: number;
-  pieces: SweptPiece[];
-  after: FeatureCollection;
-  allowances?: string[];
-}
-
-export interface StepLog {
-  initial: FeatureCollection[];
-  steps: Step[];
-  last: FeatureCollection[];
-}
-
-// ---- mesh (solution/mod.rs; typed arrays across the worker boundary) ----------------
-
-export interface MeshPiece {
-  kind: PieceKind;
-  owner_edge: number | null;
-  face: number | null;
-  step: number;
-  feature: number | null;
-  normal: Vec3;
-  offset: number;
-}
-
+/** The mesh as the page holds it: `cornerfold::solution::Mesh`'s layout in typed arrays
+ *  (`SolvedCorner` in core/core.ts), its pieces the core's JSON. */
 export interface Mesh {
   /** xyz per vertex. */
   positions: Float64Array;
@@ -209,36 +83,18 @@ export interface Mesh {
   pieces: MeshPiece[];
 }
 
-/** Everything one solve produces. `report` is the validator's, when it lands. */
+/** Everything one solve produces. */
 export interface Solved {
   composition: Composition;
   log: StepLog;
   mesh: Mesh;
-  report?: unknown;
+  report?: Report;
 }
 
-// ---- building skeleton from an OBJ (skeleton::extract, issue 5) ---------------------
+// ---- building skeleton (skeleton::extract) -----------------------------------------
 
-/** `skeleton::extract::BuildingCorner` (the fields the page uses). */
-export interface ExtractedCorner {
-  /** Top and edge directions in the skeleton's cyclic convention (§6.1). */
-  skeleton: CornerSkeleton;
-  /** Per skeleton edge: the building edge. */
-  edges: number[];
-  /** Per skeleton edge: convex (true) or re-entrant (false). */
-  convex: boolean[];
-  re_entrant: boolean;
-  [key: string]: unknown;
-}
-
-/** `skeleton::extract::BuildingSkeleton` (the fields the page uses). */
-export interface BuildingSkeleton {
-  tolerance: number;
-  size: number;
-  corners: ExtractedCorner[];
-  [key: string]: unknown;
-}
+export type ExtractedCorner = BuildingCorner;
 
 // ---- errors -------------------------------------------------------------------------
 
-export type CoreErrorKind = "bad_input" | "unsolvable" | "not_implemented" | "internal";
+export type { ErrorKind as CoreErrorKind } from "../generated/index";

@@ -1,4 +1,7 @@
-import { describe, expect, it } from "vitest";
+import { readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { beforeAll, describe, expect, it } from "vitest";
+import { loadCoreNode } from "../core/load-node";
 import { annotation, collectionAt, descriptorText, faceForStep, figure, fitTransform, halfBase, toScreen, toWorld, zoomAt } from "./collection";
 import type { CornerSkeleton, FeatureCollection, Step, StepLog } from "../state/types";
 
@@ -81,12 +84,42 @@ describe("annotation (Fig. 9.25)", () => {
     expect(descriptorText(f)).toBe("< jC f2 g a");
   });
 
-  it("shows Inf for an infinite limit and — for what the core did not report", () => {
+  it("shows Inf for an infinite figure and — for what the core did not report", () => {
     expect(figure(null, true)).toBe("Inf");
     expect(figure(undefined)).toBe("—");
     expect(figure(13.46)).toBe("13.46");
     expect(figure(Infinity)).toBe("Inf");
-    const f = { ...face0.features[0]!, preservation_score: 13.46, max_contraction: null };
-    expect(annotation(f)).toBe("= jC  13.46  Inf");
+    // a composition's collection carries no analysis: every figure is "—"
+    expect(annotation(face0.features[0]!)).toBe("= jC  —  cl —  reach —");
+  });
+});
+
+// Fig. 9.25's label from what the real core sends (the WASM core loaded in Node): the
+// annotated step log of the default corner.
+describe("Fig. 9.25 label from the core", () => {
+  let log: StepLog;
+  beforeAll(async () => {
+    const core = await loadCoreNode();
+    const text = readFileSync(fileURLToPath(new URL("../../../public/default.corner.json", import.meta.url)), "utf8");
+    log = core.solveCorner(text, "default.corner.json").log;
+  });
+
+  it("shows each feature's contraction length and reach as the core computed them", () => {
+    const features = log.initial.flatMap((c) => c.features);
+    expect(features.length).toBeGreaterThan(0);
+    for (const f of features) {
+      const [, score, cl, reach] = annotation(f).split(/  /);
+      expect(score).toBe(figure(f.preservation_score, true));
+      // null = infinite (§7.1.1), as Fig. 9.25 prints it
+      expect(cl).toBe(`cl ${f.contraction_length === null ? "Inf" : figure(f.contraction_length)}`);
+      expect(reach).toBe(`reach {${f.reach.join(",")}}`);
+    }
+    // the default corner has both: contractible features with a reach, and features that
+    // no contraction reaches zero (the parapets' verticals)
+    const finite = features.filter((f) => f.contraction_length !== null);
+    expect(finite.length).toBeGreaterThan(0);
+    expect(features.some((f) => f.contraction_length === null)).toBe(true);
+    expect(finite.some((f) => f.reach.length > 0)).toBe(true);
+    for (const f of finite) expect(f.contraction_length!).toBeGreaterThan(0);
   });
 });

@@ -125,9 +125,13 @@ export function figure(v: number | null | undefined, infiniteWhenNull = false): 
   return Math.abs(v) >= 100 ? v.toFixed(1) : v.toFixed(3).replace(/\.?0+$/, "") || "0";
 }
 
-/** Annotation of Fig. 9.25: descriptor, preservation score, maximal contraction. */
+/** Annotation of Fig. 9.25 (§9.3): descriptor, preservation score, contraction length
+ *  ("Inf" where infinite, the figure's notation) and reach (the ids of the features whose
+ *  length the contraction changes, §9.3.1). "—" where the collection is not annotated
+ *  (the composition's collections). */
 export function annotation(f: Feature): string {
-  return `${descriptorText(f)}  ${figure(f.preservation_score)}  ${figure(f.max_contraction, true)}`;
+  const reach = f.reach === undefined ? "—" : `{${f.reach.join(",")}}`;
+  return `${descriptorText(f)}  ${figure(f.preservation_score, true)}  cl ${figure(f.contraction_length, true)}  reach ${reach}`;
 }
 
 /** Colour by descriptor: generated features grey, else by orientation class (a fixed
