@@ -2,7 +2,8 @@
 // drawn in both views, with the same mesh the CLI gives; then step playback.
 import assert from 'node:assert/strict';
 import { test } from 'node:test';
-import { canvasStats, collectErrors, screenshot, useApp } from './harness.mjs';
+import { join } from 'node:path';
+import { ARTIFACTS, canvasStats, collectErrors, screenshot, useApp } from './harness.mjs';
 import { canvasFingerprint, cliSolve, cubeWith, frames, hashFor, messages, openApp, probe } from './app_helpers.mjs';
 
 const app = useApp();
@@ -61,6 +62,14 @@ test('step controls change the 2d view and the caption; the last step is the cap
   await page.click('#step-first');
   await frames(page);
   const firstCaption = await page.locator('#step-caption').textContent();
+  // Fig. 9.25's labels: "id: descriptor  score  cl LENGTH  reach {ids}", the figures the
+  // core computed (a dash would mean the field never arrived).
+  const labels = await page.evaluate(() => window.cornerfold.labels2d());
+  assert.ok(labels.length > 0, 'no feature label drawn');
+  for (const label of labels) assert.match(label, /^\d+: .+  (\d|Inf)\S*  cl (\d\S*|Inf)  reach \{[\d,]*\}$/, label);
+  assert.ok(labels.some((l) => /cl \d/.test(l)), `no finite contraction length among ${labels.join(' | ')}`);
+  await screenshot(page, 'app-fig925-labels');
+  await page.locator('#view2d').screenshot({ path: join(ARTIFACTS, 'app-fig925-labels-2d.png') });
   const firstPixels = await canvasFingerprint(page, '#view2d');
   await page.click('#step-next');
   await frames(page);

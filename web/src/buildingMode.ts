@@ -4,7 +4,8 @@
 // link, and opening a corner's own contraction view. main.ts switches between the corner
 // view and this one.
 
-import type { BuildingConfig, EdgeAssign } from "./core/core.js";
+import type { EdgeAssign } from "./core/core.js";
+import type { BuildingConfigInput } from "./state/types";
 import { History, OverrideEdgeCommand } from "./state/commands";
 import { normaliseConfig } from "./state/config";
 import type { CornerConfig } from "./state/types";
@@ -99,7 +100,7 @@ export class BuildingMode {
    *  switch to the building view now, or once the core has found the model's corners (a
    *  dropped file: a broken one leaves the page where it was, with the message). The
    *  display-only preview of its triangles is read once the core has accepted the model. */
-  async openModel(file: string, text: string, config: BuildingConfig | null = null, show: "now" | "when planned" = "now"): Promise<void> {
+  async openModel(file: string, text: string, config: BuildingConfigInput | null = null, show: "now" | "when planned" = "now"): Promise<void> {
     const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
     this.history.clear();
     this.showWhenPlanned = show === "when planned" ? model : null;

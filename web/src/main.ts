@@ -284,6 +284,8 @@ declare global {
       meshHash(): string | null;
       screenPointOfEdge(i: number): [number, number] | null;
       screenPointOfCorner(i: number): [number, number] | null;
+      /** The 2d view's feature labels as last drawn (Fig. 9.25). */
+      labels2d(): string[];
       /** Make the core panic inside the worker (browser tests of crash recovery). */
       crashCoreForTest(message: string): Promise<void>;
       /** The building view (issue 10). */
@@ -319,6 +321,7 @@ window.cornerfold = {
   meshHash: () => (store.solved ? meshHash(store.solved.mesh) : null),
   screenPointOfEdge: (i) => view3d.edgeScreenPoint(i),
   screenPointOfCorner: (i) => view3d.markerScreenPoint(i),
+  labels2d: () => view2d.labels.slice(),
   crashCoreForTest: (message) => client.request("panicForTest", { message }).then(() => undefined, () => undefined),
   building: {
     mode: () => document.body.dataset["mode"] ?? "corner",

@@ -4,4 +4,4 @@ import type { ErrorKind } from "./ErrorKind";
 /**
  * What happened at one corner (the summary lists every corner).
  */
-export type CornerOutcome = { corner: number, solved: boolean, d: number | null, vertices: number, triangles: number, kind: ErrorKind | null, message: string | null, };
+export type CornerOutcome = { corner: number, solved: boolean, d: number | null, vertices: number, triangles: number, kind?: ErrorKind, message?: string, };

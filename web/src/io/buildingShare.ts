@@ -4,14 +4,14 @@
 // encoded length and the inflated size (share.ts). Decoding never trusts the link.
 
 import { BUILDING_FORMAT } from "../state/building";
-import type { BuildingConfig } from "../core/core.js";
+import type { BuildingConfigInput } from "../state/types";
 import { base64urlEncode, MAX_CONFIG_BYTES, MAX_LINK_CHARS, pipeThrough, ShareLinkError, unpackPayload, type GenerateTransformStream } from "./share";
 
 export const BUILDING_HASH_PREFIX = "#b=";
 
 /** What a building link carries. */
 export interface BuildingLink {
-  config: BuildingConfig;
+  config: BuildingConfigInput;
   model: { file: string; obj: string };
 }
 
@@ -57,5 +57,5 @@ export async function decodeBuildingHash(hash: string): Promise<BuildingLink> {
     throw new ShareLinkError("damaged", `the link's building is not usable: it needs a "${BUILDING_FORMAT}" configuration and the model's OBJ text`);
   }
   // The core reads the configuration itself (parseBuildingConfig) before it is used.
-  return { config: v.config as BuildingConfig, model: { file: v.model.file, obj: v.model.obj } };
+  return { config: v.config as BuildingConfigInput, model: { file: v.model.file, obj: v.model.obj } };
 }

@@ -4,7 +4,8 @@
 // outcomes as they arrive, the building mesh. Every change dispatches a typed signal.
 
 import { Signal } from "./events";
-import type { BuildingConfig, BuildingPlanInfo, CornerOutcome, EdgeAssign } from "../core/core.js";
+import type { BuildingPlanInfo, CornerOutcome, EdgeAssign } from "../core/core.js";
+import type { BuildingConfigInput } from "./types";
 import type { SolvedBuilding } from "../worker/protocol.js";
 
 export const BUILDING_FORMAT = "cornerfold-building/1";
@@ -28,7 +29,7 @@ export interface BuildingError {
 
 export class BuildingStore {
   model: BuildingModel | null = null;
-  config: BuildingConfig | null = null;
+  config: BuildingConfigInput | null = null;
   state: BuildingState = "idle";
   plan: BuildingPlanInfo | null = null;
   /** Corner outcomes of the solve in progress (or the last one), by corner. */
@@ -52,7 +53,7 @@ export class BuildingStore {
     colourChanged: new Signal<void>(),
   };
 
-  setModel(model: BuildingModel, config: BuildingConfig | null): void {
+  setModel(model: BuildingModel, config: BuildingConfigInput | null): void {
     this.model = model;
     this.config = config ?? defaultBuildingConfig(model.file);
     this.plan = null;
@@ -63,7 +64,7 @@ export class BuildingStore {
     this.signals.configChanged.dispatch("load");
   }
 
-  setConfig(config: BuildingConfig, reason: "edit" | "undo" | "load"): void {
+  setConfig(config: BuildingConfigInput, reason: "edit" | "undo" | "load"): void {
     this.config = structuredClone(config);
     this.signals.configChanged.dispatch(reason);
   }
@@ -128,13 +129,13 @@ export class BuildingStore {
   }
 }
 
-export function defaultBuildingConfig(file: string): BuildingConfig {
+export function defaultBuildingConfig(file: string): BuildingConfigInput {
   return { format: BUILDING_FORMAT, skeleton: { model: file }, assign: [], overrides: [] };
 }
 
 /** The configuration with edge `edge`'s detail (and axis-1 face) set as an override; a
  *  previous override of the same edge is replaced, so the list stays one per edge. */
-export function withOverride(config: BuildingConfig, entry: EdgeAssign): BuildingConfig {
+export function withOverride(config: BuildingConfigInput, entry: EdgeAssign): BuildingConfigInput {
   const c = structuredClone(config);
   const { reason: _reason, ...clean } = entry;
   c.overrides = [...(c.overrides ?? []).filter((o) => o.edge !== entry.edge), clean];

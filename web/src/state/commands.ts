@@ -5,7 +5,7 @@
 import { withOverride, type BuildingStore } from "./building";
 import { assignDetail, cloneConfig, setMirror } from "./config";
 import type { Store } from "./store";
-import type { BuildingConfig, CornerConfig, DetailSource, EdgeAssign, Params } from "./types";
+import type { BuildingConfigInput, CornerConfig, DetailSource, EdgeAssign, Params } from "./types";
 
 export interface Command {
   readonly name: string;
@@ -113,15 +113,15 @@ export class LoadConfigCommand extends ConfigCommand {
  *  does for a corner, so undo and redo restore exactly (every change re-solves). */
 abstract class BuildingConfigCommand implements Command {
   abstract readonly name: string;
-  protected before: BuildingConfig;
-  protected after: BuildingConfig | null = null;
+  protected before: BuildingConfigInput;
+  protected after: BuildingConfigInput | null = null;
 
   constructor(protected store: BuildingStore) {
     if (!store.config) throw new Error("no building configuration to edit: open a model first");
     this.before = structuredClone(store.config);
   }
 
-  protected abstract apply(c: BuildingConfig): BuildingConfig;
+  protected abstract apply(c: BuildingConfigInput): BuildingConfigInput;
 
   execute(): void {
     this.after ??= this.apply(structuredClone(this.before));
@@ -142,7 +142,7 @@ export class OverrideEdgeCommand extends BuildingConfigCommand {
   constructor(store: BuildingStore, private entry: EdgeAssign) {
     super(store);
   }
-  protected apply(c: BuildingConfig): BuildingConfig {
+  protected apply(c: BuildingConfigInput): BuildingConfigInput {
     return withOverride(c, this.entry);
   }
   toJSON(): unknown {

@@ -55,7 +55,7 @@ export function shapeProblem(raw: unknown): string | null {
   if (!c.skeleton || !Array.isArray(c.skeleton.edges)) return "skeleton: missing edges";
   if (!Array.isArray(c.details)) return "details: missing";
   if (!Array.isArray(c.assign)) return "assign: missing";
-  if (c.step !== undefined && (!Number.isInteger(c.step) || c.step < 0)) return "step: not a non-negative integer";
+  if (c.step !== undefined && c.step !== null && (!Number.isInteger(c.step) || c.step < 0)) return "step: not a non-negative integer";
   return null;
 }
 

@@ -5,18 +5,12 @@
 
 import { solveKey } from "./config";
 import type { SolveError, Store } from "./store";
-import type { BuildingSkeleton, Composition, CornerConfig, Detail, MeshPiece, Solved, StepLog } from "./types";
+import type { SolvedCorner as CoreSolvedCorner } from "../core/core.js";
+import type { BuildingSkeleton, Composition, CornerConfig, Detail, Solved } from "./types";
 
-/** The mesh and the log as the worker hands them over (web/src/core `SolvedCorner`). */
-export interface SolvedCorner {
-  positions: Float64Array;
-  triangles: Uint32Array;
-  trianglePiece: Uint32Array;
-  pieces: MeshPiece[];
-  log: StepLog;
-  composition: Composition;
-  report?: unknown;
-}
+/** The mesh and the log as the worker hands them over (web/src/core `SolvedCorner`; the
+ *  page does not need the hash, and a test may leave out the report). */
+export type SolvedCorner = Omit<CoreSolvedCorner, "hash" | "report"> & Partial<Pick<CoreSolvedCorner, "report">>;
 
 /** What the page asks of the core; web/src/worker's client is adapted to it in main.ts. */
 export interface CoreApi {

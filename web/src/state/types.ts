@@ -9,6 +9,7 @@ import type {
   AnnotatedFeature,
   AnnotatedLog,
   AnnotatedStep,
+  BuildingConfig,
   BuildingCorner,
   CapStyle,
   CornerConfig as GeneratedCornerConfig,
@@ -48,6 +49,11 @@ export type DetailDoc = Exclude<DetailSource, string>;
 export type CornerConfig = Omit<GeneratedCornerConfig, "skeleton"> & { skeleton: ExplicitSkeleton };
 /** What a user may write: any configuration the core reads, model corners included. */
 export type CornerConfigInput = GeneratedCornerConfig;
+
+/** A building configuration as the page writes it (a new model's default, a link's):
+ *  `params` and `d_share` may be left to the core's defaults. `BuildingConfig` is the
+ *  core's normalised answer (`parseBuildingConfig`, the plan). */
+export type BuildingConfigInput = Omit<BuildingConfig, "params" | "d_share"> & Partial<Pick<BuildingConfig, "params" | "d_share">>;
 
 // ---- feature collections: plain (composition) or annotated (step log) --------------
 

@@ -3,7 +3,7 @@ import { fileURLToPath } from "node:url";
 import { beforeAll, describe, expect, it } from "vitest";
 import { loadCoreNode } from "../core/load-node";
 import { annotation, collectionAt, descriptorText, faceForStep, figure, fitTransform, halfBase, toScreen, toWorld, zoomAt } from "./collection";
-import type { CornerSkeleton, FeatureCollection, Step, StepLog } from "../state/types";
+import type { AnnotatedCollection, CornerSkeleton, Step, StepLog } from "../state/types";
 
 // SPEC's first worked example: cube corner, edges −x, −y, −z, a uniform layer of thickness
 // t on every edge. Face F0 at s = d: one horizontal feature at height t from joint to
@@ -13,15 +13,17 @@ const d = 2;
 const t = 0.3;
 const r2 = Math.SQRT2;
 const cube: CornerSkeleton = { top: [0, 0, 0], edges: [[-1, 0, 0], [0, -1, 0], [0, 0, -1]] };
-const face0: FeatureCollection = {
+// As the step log sends it: annotated (here: no contraction length, no reach).
+const face0: AnnotatedCollection = {
   face: 0, s: d,
   left_joint: [-r2 / Math.sqrt(3), 1 / Math.sqrt(3)],
   right_joint: [r2 / Math.sqrt(3), 1 / Math.sqrt(3)],
   vertices: [[-(d + 2 * t) / r2, t], [(d + 2 * t) / r2, t]],
-  features: [{ id: 0, owner_edge: 0, descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false } }],
+  features: [{ id: 0, owner_edge: 0, descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false }, preservation_score: null, contraction_length: null, reach: [] }],
+  potentials: [],
 };
 
-function step(index: number, face: number, after: FeatureCollection): Step {
+function step(index: number, face: number, after: AnnotatedCollection): Step {
   return {
     index, face, procedure: "full_horizontal", chosen: [0], reason: "lowest score", score: 1, contraction_length: 1, limit: null,
     delta_a: 1, delta_h: 0.5, s_before: d, s_after: 0, pieces: [], after,
@@ -57,9 +59,9 @@ describe("collection geometry", () => {
 });
 
 describe("step bookkeeping", () => {
-  const f1: FeatureCollection = { ...face0, face: 1 };
-  const after0: FeatureCollection = { ...face0, s: 0.5 };
-  const after1: FeatureCollection = { ...f1, s: 0.25 };
+  const f1: AnnotatedCollection = { ...face0, face: 1 };
+  const after0: AnnotatedCollection = { ...face0, s: 0.5 };
+  const after1: AnnotatedCollection = { ...f1, s: 0.25 };
   const log: StepLog = { initial: [face0, f1], steps: [step(0, 0, after0), step(1, 1, after1), step(2, 0, { ...face0, s: 0 })], last: [] };
 
   it("shows the initial collection before any step, and a face's latest after", () => {
@@ -90,7 +92,10 @@ describe("annotation (Fig. 9.25)", () => {
     expect(figure(13.46)).toBe("13.46");
     expect(figure(Infinity)).toBe("Inf");
     // a composition's collection carries no analysis: every figure is "—"
-    expect(annotation(face0.features[0]!)).toBe("= jC  —  cl —  reach —");
+    const { preservation_score: _s, contraction_length: _c, reach: _r, ...plain } = face0.features[0]!;
+    expect(annotation(plain)).toBe("= jC  —  cl —  reach —");
+    // an annotated one with infinite figures and an empty reach
+    expect(annotation(face0.features[0]!)).toBe("= jC  Inf  cl Inf  reach {}");
   });
 });
 

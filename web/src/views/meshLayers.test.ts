@@ -12,7 +12,7 @@ const mesh: Mesh = {
   trianglePiece: new Uint32Array([0, 1, 2]),
   pieces: [piece(0, 0), piece(1, 1), { ...piece(2, null), kind: "cap" }],
 };
-const after = { face: 0, s: 0, left_joint: [0, 1] as [number, number], right_joint: [0, 1] as [number, number], vertices: [], features: [] };
+const after = { face: 0, s: 0, left_joint: [0, 1] as [number, number], right_joint: [0, 1] as [number, number], vertices: [], features: [], potentials: [] };
 const log: StepLog = {
   initial: [],
   steps: [0, 1, 2].map((index) => ({

@@ -23,6 +23,8 @@ export class View2d {
   private frame = 0;
   /** The user zoomed or panned: keep their view while stepping. */
   private userView = false;
+  /** The feature labels of the last render (Fig. 9.25), for the browser tests' probe. */
+  labels: string[] = [];
 
   constructor(readonly canvas: HTMLCanvasElement, private store: Store) {
     const ctx = canvas.getContext("2d");
@@ -93,6 +95,7 @@ export class View2d {
     const w = canvas.clientWidth;
     const h = canvas.clientHeight;
     if (w === 0 || h === 0) return;
+    this.labels = [];
     if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
       canvas.width = Math.round(w * dpr);
       canvas.height = Math.round(h * dpr);
@@ -202,7 +205,9 @@ export class View2d {
       // Annotate features long enough on screen to carry a label, and always the active one.
       if (chosen.has(f.id) || Math.hypot(pb[0] - pa[0], pb[1] - pa[1]) >= 28) {
         ctx.fillStyle = chosen.has(f.id) ? "#b35900" : "#333";
-        ctx.fillText(`${f.id}: ${annotation(f)}`, mx + nx * 12 + 4, my + ny * 12 + 4);
+        const label = `${f.id}: ${annotation(f)}`;
+        this.labels.push(label);
+        ctx.fillText(label, mx + nx * 12 + 4, my + ny * 12 + 4);
       }
     });
     // Vertices as small dots: where the features meet.
