@@ -160,9 +160,21 @@ test('clicking an edge and picking a detail re-solves; the override is in the co
   const native = cli(join(ROOT, 'public', 'models', 'box.obj'), file);
   assert.ok(!native?.error, native?.error);
   if (native) assert.equal(native.hash, await b.hash(page));
-  // Undo goes back to the first building.
+  // Undo goes back to the first building, redo forward to the edited one, and the keys do
+  // the same in the building view.
+  const edited = await b.hash(page);
+  const at = (h) => page.waitForFunction((x) => window.cornerfold.building.idle() && window.cornerfold.building.hash() === x, h, { timeout: 30_000 });
   await page.locator('#building-undo').click();
-  await page.waitForFunction((h) => window.cornerfold.building.idle() && window.cornerfold.building.hash() === h, before, { timeout: 30_000 });
+  await at(before);
+  assert.deepEqual(JSON.parse(await b.config(page)).overrides, []);
+  await page.locator('#building-redo').click();
+  await at(edited);
+  assert.deepEqual(JSON.parse(await b.config(page)).overrides.map((o) => [o.edge, o.detail]), [[0, `library:${target}`]]);
+  await page.locator('#building3d').focus().catch(() => {});
+  await page.keyboard.press('Control+z');
+  await at(before);
+  await page.keyboard.press('Control+Shift+z');
+  await at(edited);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -343,9 +343,9 @@ export class View2d {
     y = h - 30;
     for (const [k, s] of Object.entries(POTENTIAL_STYLE)) item(s.colour, k.toUpperCase(), [10, 6], s.width);
     ctx.fillStyle = "#555";
-    const note = pots === undefined ? "scores, potentials: not in the core's output yet (—)" : `${pots.length} potential(s)`;
+    const note = pots === undefined ? "no step log: no scores, no potentials (—)" : `${pots.length} potential(s)`;
     ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, 30);
-    ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
+    ctx.fillText("label: id: descriptor  score  cl contraction length  reach {ids} (Fig. 9.25)", 8, 16);
     ctx.restore();
   }
 }
