@@ -6,7 +6,7 @@
 import { solveKey } from "./config";
 import type { SolveError, Store } from "./store";
 import type { SolvedCorner as CoreSolvedCorner } from "../core/core.js";
-import type { BuildingSkeleton, Composition, CornerConfig, Detail, Solved } from "./types";
+import type { Composition, CornerConfig, Detail, Extraction, Solved } from "./types";
 
 /** The mesh and the log as the worker hands them over (web/src/core `SolvedCorner`; the
  *  page does not need the hash, and a test may leave out the report). */
@@ -28,10 +28,7 @@ export interface CoreApi {
 }
 
 /** An OBJ model as the core read it: its building skeleton and the reader's warnings. */
-export interface ExtractedModel {
-  skeleton: BuildingSkeleton;
-  warnings?: { line: number; message: string }[];
-}
+export type ExtractedModel = Pick<Extraction, "skeleton"> & Partial<Pick<Extraction, "warnings">>;
 
 export function toSolved(s: SolvedCorner): Solved {
   return {

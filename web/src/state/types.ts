@@ -47,8 +47,6 @@ export type DetailDoc = Exclude<DetailSource, string>;
  *  skeleton the page has made explicit (a model corner is resolved by skeleton extraction
  *  before the configuration reaches the store, io/corner.ts). */
 export type CornerConfig = Omit<GeneratedCornerConfig, "skeleton"> & { skeleton: ExplicitSkeleton };
-/** What a user may write: any configuration the core reads, model corners included. */
-export type CornerConfigInput = GeneratedCornerConfig;
 
 /** A building configuration as the page writes it (a new model's default, a link's):
  *  `params` and `d_share` may be left to the core's defaults. `BuildingConfig` is the

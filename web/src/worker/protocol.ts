@@ -2,7 +2,7 @@
 // reply carries the same id and either a result or a typed error. The worker also
 // speaks unasked: `ready` once the core is loaded, `crashed` when it must be restarted.
 
-import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptions, Extraction, SolvedCorner } from '../core/core.js';
+import type { BuildingConfig, BuildingPlanInfo, BuiltBuilding, Composition, CornerConfig, CornerOutcome, Detail, ExtractOptionsInput, Extraction, SolvedCorner } from '../core/core.js';
 import type { CoreErrorData } from '../core/errors.js';
 
 /** What each request sends (without the id) and what its reply carries. */
@@ -17,7 +17,7 @@ export interface Calls {
   writeDetail: { args: { detail: Detail }; result: string };
   /** Skeleton extraction from an OBJ model (§9.1); `bytes` is moved to the worker when
    *  sent with `request(..., [bytes.buffer])`. */
-  extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };
+  extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptionsInput }; result: Extraction };
   exportObj: { args: { config: string; file: string }; result: string };
   exportGlb: { args: { config: string; file: string }; result: Uint8Array };
   exportIfc: { args: { config: string; file: string }; result: string };
