@@ -403,8 +403,10 @@ window.addEventListener("keydown", (e) => {
   if (!(e.ctrlKey || e.metaKey) || e.key.toLowerCase() !== "z") return;
   if (e.target instanceof HTMLInputElement && e.target.type !== "checkbox" && e.target.type !== "range") return;
   e.preventDefault();
-  if (e.shiftKey) history.redo();
-  else history.undo();
+  // each view has its own history: the building's edits are not the corner's
+  const h = document.body.dataset["mode"] === "building" ? building.history : history;
+  if (e.shiftKey) h.redo();
+  else h.undo();
 });
 
 // ---- probes for tests and power users (read-only) -------------------------------------
@@ -421,6 +423,8 @@ declare global {
       meshHash(): string | null;
       screenPointOfEdge(i: number): [number, number] | null;
       screenPointOfCorner(i: number): [number, number] | null;
+      /** The 2d view's feature labels as last drawn (Fig. 9.25). */
+      labels2d(): string[];
       /** Make the core panic inside the worker (browser tests of crash recovery). */
       crashCoreForTest(message: string): Promise<void>;
       /** The detail editor. */
@@ -502,6 +506,7 @@ window.cornerfold = {
     screenPoint: (x, y) => editor.screenPoint([x, y]),
     hash: () => editor.currentHash(),
   },
+  labels2d: () => view2d.labels.slice(),
   crashCoreForTest: (message) =>
     client.request("panicForTest", { message }).then(
       () => undefined,

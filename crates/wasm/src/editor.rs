@@ -31,12 +31,14 @@ pub fn read_detail_drawing(text: &str, file: &str) -> Result<String, JsError> {
 /// and the parallel-set distance once the classes are made exact (absent while the detail
 /// breaks a rule or the regular form merged segments).
 #[derive(Serialize)]
-struct SegmentRow<'a> {
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub(crate) struct SegmentRow<'a> {
     contour: usize,
     segment: usize,
     drawn: SegmentAttributes,
     classes: &'a SegmentDescriptor,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     regular_distance: Option<f64>,
 }
 

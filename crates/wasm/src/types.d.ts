@@ -1,4 +1,4 @@
-
+<<<<<<< ours
 // ---- cornerfold JSON contract (crates/wasm/src/types.d.ts) ----
 // The shapes of the JSON strings the bindings return, as serde writes the core's types.
 // glam vectors serialise as arrays: Vec2 = [x, y], Vec3 = [x, y, z].
@@ -179,9 +179,20 @@ export interface Composition {
 }
 
 export type Procedure =
-  | "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "hole_closing"
-  | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "overlap_limited" | "parent_child" | "merge"
-  | "beyond_zero" | "final_partial" | "cap";
+  | "full_horizontal"
+  | "full_slanted"
+  | "side_effect"
+  | "partial_to_t"
+  | "hole_closing"
+  | "hbp_contraction"
+  | "ilp_shape_extraction"
+  | "ofp_limited"
+  | "overlap_limited"
+  | "parent_child"
+  | "merge"
+  | "beyond_zero"
+  | "final_partial"
+  | "cap";
 
 export type PieceKind = "feature_sweep" | "hole_closing" | "capping" | "cap";
 
@@ -373,9 +384,7 @@ export interface CornerOutcome {
 
 /** What a piece of the building mesh is (parallel to its pieces). */
 export type PieceRole =
-  | { role: "corner"; corner: number }
-  | { role: "edge_sweep"; edge: number }
-  | { role: "face_interior"; face: number };
+  { role: "corner"; corner: number } | { role: "edge_sweep"; edge: number } | { role: "face_interior"; face: number };
 
 export interface BuildingVerdict {
   vertices: number;
@@ -406,3 +415,5 @@ export interface BuildingPlanInfo {
   warnings: { line: number; message: string }[];
   warning_count: number;
 }
+=======
+>>>>>>> theirs

@@ -4,7 +4,8 @@
 // frame"): v0, axis 1, axis 2 at θ, the outward bisector, the building's wedge shaded; the
 // contours directed (an arrow per segment) and labelled F01, F02, … as in Fig. 5.4.
 
-import type { Contour, Detail, RepairMark, RuleFailure, SegmentDescriptor, Vec2 } from "../core/core.js";
+import type { Contour, Detail, RepairMark, RuleFailure, SegmentDescriptor } from "../core/core.js";
+import type { Vec2 } from "../state/types.js";
 import {
   axis2Direction,
   nearestPoint,

@@ -5,7 +5,8 @@
 // changes (the caller shows the message at its place).
 
 import type { Command } from "../state/commands";
-import type { Contour, Vec2 } from "../core/core.js";
+import type { Contour } from "../core/core.js";
+import type { Vec2 } from "../state/types.js";
 import {
   addContour,
   cloneDoc,

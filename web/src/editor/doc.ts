@@ -6,7 +6,8 @@
 // Frame (docs/formats.md "The frame"): v0 at the origin, axis 1 along +x, axis 2 along
 // (cos θ, −sin θ), the outward bisector between the two outward normals.
 
-import type { Contour, Detail, SegmentDescriptor, Vec2 } from "../core/core.js";
+import type { Contour, Detail, SegmentDescriptor } from "../core/core.js";
+import type { Vec2 } from "../state/types.js";
 
 export type EditorDoc = Detail;
 

@@ -7,7 +7,8 @@
 
 import { beforeAll, describe, expect, it } from "vitest";
 import { loadCoreNode } from "../core/load-node";
-import type { Core, Detail, Vec2 } from "../core/core.js";
+import type { Core, Detail } from "../core/core.js";
+import type { Vec2 } from "../state/types.js";
 import { SetClassesCommand, DeletePointCommand, InsertPointCommand } from "./commands";
 import { deletePoint, insertPoint, segmentLabel, snapPoint, type EditorDoc } from "./doc";
 import { EditorStore, type EditorApi } from "./store";

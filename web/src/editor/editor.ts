@@ -7,7 +7,8 @@
 // `#editor=doc:PAYLOAD` (the drawing itself, packed as share links are), so the URL keeps
 // what is open. Browser tests read it through `window.cornerfold.editor`.
 
-import type { Detail, SegmentDescriptor, SegmentRow, Vec2 } from "../core/core.js";
+import type { Detail, SegmentDescriptor, SegmentRow } from "../core/core.js";
+import type { Vec2 } from "../state/types.js";
 import { base64urlEncode, pipeThrough, unpackPayload, type GenerateTransformStream } from "../io/share";
 import type { Store as CornerStore } from "../state/store";
 import { DETAIL_FORMAT, type DetailDoc } from "../state/types";
@@ -552,7 +553,7 @@ export class DetailEditor {
             unrepaired: inst.unrepaired,
             repairs: inst.repairs,
             labels: (c, s, k) =>
-              s.origin !== undefined ? segmentLabel(doc, c, s.origin) : s.generated ? "g" : segmentLabel(doc, c, k),
+              s.origin != null ? segmentLabel(doc, c, s.origin) : s.generated ? "g" : segmentLabel(doc, c, k),
           }
         : null,
       analysis.instanceError,

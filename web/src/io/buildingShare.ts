@@ -4,7 +4,7 @@
 // encoded length and the inflated size (share.ts). Decoding never trusts the link.
 
 import { BUILDING_FORMAT } from "../state/building";
-import type { BuildingConfig } from "../core/core.js";
+import type { BuildingConfigInput } from "../state/types";
 import {
   base64urlEncode,
   MAX_CONFIG_BYTES,
@@ -19,7 +19,7 @@ export const BUILDING_HASH_PREFIX = "#b=";
 
 /** What a building link carries. */
 export interface BuildingLink {
-  config: BuildingConfig;
+  config: BuildingConfigInput;
   model: { file: string; obj: string };
 }
 
@@ -80,5 +80,5 @@ export async function decodeBuildingHash(hash: string): Promise<BuildingLink> {
     );
   }
   // The core reads the configuration itself (parseBuildingConfig) before it is used.
-  return { config: v.config as BuildingConfig, model: { file: v.model.file, obj: v.model.obj } };
+  return { config: v.config as BuildingConfigInput, model: { file: v.model.file, obj: v.model.obj } };
 }

@@ -1,4 +1,7 @@
-import { describe, expect, it } from "vitest";
+import { readFileSync } from "node:fs";
+import { fileURLToPath } from "node:url";
+import { beforeAll, describe, expect, it } from "vitest";
+import { loadCoreNode } from "../core/load-node";
 import {
   annotation,
   collectionAt,
@@ -11,7 +14,7 @@ import {
   toWorld,
   zoomAt,
 } from "./collection";
-import type { CornerSkeleton, FeatureCollection, Step, StepLog } from "../state/types";
+import type { AnnotatedCollection, CornerSkeleton, Step, StepLog } from "../state/types";
 
 // SPEC's first worked example: cube corner, edges −x, −y, −z, a uniform layer of thickness
 // t on every edge. Face F0 at s = d: one horizontal feature at height t from joint to
@@ -28,7 +31,8 @@ const cube: CornerSkeleton = {
     [0, 0, -1],
   ],
 };
-const face0: FeatureCollection = {
+// As the step log sends it: annotated (here: no contraction length, no reach).
+const face0: AnnotatedCollection = {
   face: 0,
   s: d,
   left_joint: [-r2 / Math.sqrt(3), 1 / Math.sqrt(3)],
@@ -38,11 +42,19 @@ const face0: FeatureCollection = {
     [(d + 2 * t) / r2, t],
   ],
   features: [
-    { id: 0, owner_edge: 0, descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false } },
+    {
+      id: 0,
+      owner_edge: 0,
+      descriptor: { orientation: "=", joint_continuity: true, generated: false, active: false },
+      preservation_score: null,
+      contraction_length: null,
+      reach: [],
+    },
   ],
+  potentials: [],
 };
 
-function step(index: number, face: number, after: FeatureCollection): Step {
+function step(index: number, face: number, after: AnnotatedCollection): Step {
   return {
     index,
     face,
@@ -90,9 +102,9 @@ describe("collection geometry", () => {
 });
 
 describe("step bookkeeping", () => {
-  const f1: FeatureCollection = { ...face0, face: 1 };
-  const after0: FeatureCollection = { ...face0, s: 0.5 };
-  const after1: FeatureCollection = { ...f1, s: 0.25 };
+  const f1: AnnotatedCollection = { ...face0, face: 1 };
+  const after0: AnnotatedCollection = { ...face0, s: 0.5 };
+  const after1: AnnotatedCollection = { ...f1, s: 0.25 };
   const log: StepLog = {
     initial: [face0, f1],
     steps: [step(0, 0, after0), step(1, 1, after1), step(2, 0, { ...face0, s: 0 })],
@@ -125,12 +137,45 @@ describe("annotation (Fig. 9.25)", () => {
     expect(descriptorText(f)).toBe("< jC f2 g a");
   });
 
-  it("shows Inf for an infinite limit and — for what the core did not report", () => {
+  it("shows Inf for an infinite figure and — for what the core did not report", () => {
     expect(figure(null, true)).toBe("Inf");
     expect(figure(undefined)).toBe("—");
     expect(figure(13.46)).toBe("13.46");
     expect(figure(Infinity)).toBe("Inf");
-    const f = { ...face0.features[0]!, preservation_score: 13.46, max_contraction: null };
-    expect(annotation(f)).toBe("= jC  13.46  Inf");
+    // a composition's collection carries no analysis: every figure is "—"
+    const { preservation_score: _s, contraction_length: _c, reach: _r, ...plain } = face0.features[0]!;
+    expect(annotation(plain)).toBe("= jC  —  cl —  reach —");
+    // an annotated one with infinite figures and an empty reach
+    expect(annotation(face0.features[0]!)).toBe("= jC  Inf  cl Inf  reach {}");
+  });
+});
+
+// Fig. 9.25's label from what the real core sends (the WASM core loaded in Node): the
+// annotated step log of the default corner.
+describe("Fig. 9.25 label from the core", () => {
+  let log: StepLog;
+  beforeAll(async () => {
+    const core = await loadCoreNode();
+    const text = readFileSync(fileURLToPath(new URL("../../../public/default.corner.json", import.meta.url)), "utf8");
+    log = core.solveCorner(text, "default.corner.json").log;
+  });
+
+  it("shows each feature's contraction length and reach as the core computed them", () => {
+    const features = log.initial.flatMap((c) => c.features);
+    expect(features.length).toBeGreaterThan(0);
+    for (const f of features) {
+      const [, score, cl, reach] = annotation(f).split(/  /);
+      expect(score).toBe(figure(f.preservation_score, true));
+      // null = infinite (§7.1.1), as Fig. 9.25 prints it
+      expect(cl).toBe(`cl ${f.contraction_length === null ? "Inf" : figure(f.contraction_length)}`);
+      expect(reach).toBe(`reach {${f.reach.join(",")}}`);
+    }
+    // the default corner has both: contractible features with a reach, and features that
+    // no contraction reaches zero (the parapets' verticals)
+    const finite = features.filter((f) => f.contraction_length !== null);
+    expect(finite.length).toBeGreaterThan(0);
+    expect(features.some((f) => f.contraction_length === null)).toBe(true);
+    expect(finite.some((f) => f.reach.length > 0)).toBe(true);
+    for (const f of finite) expect(f.contraction_length!).toBeGreaterThan(0);
   });
 });

@@ -27,6 +27,7 @@ const after = {
   right_joint: [0, 1] as [number, number],
   vertices: [],
   features: [],
+  potentials: [],
 };
 const log: StepLog = {
   initial: [],

@@ -33,6 +33,8 @@ export class View2d {
   private frame = 0;
   /** The user zoomed or panned: keep their view while stepping. */
   private userView = false;
+  /** The feature labels of the last render (Fig. 9.25), for the browser tests' probe. */
+  labels: string[] = [];
 
   constructor(
     readonly canvas: HTMLCanvasElement,
@@ -110,6 +112,7 @@ export class View2d {
     const w = canvas.clientWidth;
     const h = canvas.clientHeight;
     if (w === 0 || h === 0) return;
+    this.labels = [];
     if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
       canvas.width = Math.round(w * dpr);
       canvas.height = Math.round(h * dpr);
@@ -231,7 +234,9 @@ export class View2d {
       // Annotate features long enough on screen to carry a label, and always the active one.
       if (chosen.has(f.id) || Math.hypot(pb[0] - pa[0], pb[1] - pa[1]) >= 28) {
         ctx.fillStyle = chosen.has(f.id) ? "#b35900" : "#333";
-        ctx.fillText(`${f.id}: ${annotation(f)}`, mx + nx * 12 + 4, my + ny * 12 + 4);
+        const label = `${f.id}: ${annotation(f)}`;
+        this.labels.push(label);
+        ctx.fillText(label, mx + nx * 12 + 4, my + ny * 12 + 4);
       }
     });
     // Vertices as small dots: where the features meet.
@@ -371,10 +376,9 @@ export class View2d {
     y = h - 30;
     for (const [k, s] of Object.entries(POTENTIAL_STYLE)) item(s.colour, k.toUpperCase(), [10, 6], s.width);
     ctx.fillStyle = "#555";
-    const note =
-      pots === undefined ? "scores, potentials: not in the core's output yet (—)" : `${pots.length} potential(s)`;
+    const note = pots === undefined ? "no step log: no scores, no potentials (—)" : `${pots.length} potential(s)`;
     ctx.fillText(`face F${c.face} · s = ${c.s.toFixed(3)} · ${note}`, 8, 30);
-    ctx.fillText("label: id: descriptor  score  max contraction (Fig. 9.25)", 8, 16);
+    ctx.fillText("label: id: descriptor  score  cl contraction length  reach {ids} (Fig. 9.25)", 8, 16);
     ctx.restore();
   }
 }

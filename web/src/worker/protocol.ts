@@ -10,7 +10,7 @@ import type {
   CornerConfig,
   CornerOutcome,
   Detail,
-  ExtractOptions,
+  ExtractOptionsInput,
   Extraction,
   MarkedInstance,
   RuleFailure,
@@ -36,7 +36,10 @@ export interface Calls {
   detailInstance: { args: { detail: Detail; theta: number; T: number; alpha: number }; result: MarkedInstance };
   /** Skeleton extraction from an OBJ model (§9.1); `bytes` is moved to the worker when
    *  sent with `request(..., [bytes.buffer])`. */
-  extract: { args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptions }; result: Extraction };
+  extract: {
+    args: { bytes: Uint8Array; file: string; scale?: string; options?: ExtractOptionsInput };
+    result: Extraction;
+  };
   exportObj: { args: { config: string; file: string }; result: string };
   exportGlb: { args: { config: string; file: string }; result: Uint8Array };
   exportIfc: { args: { config: string; file: string }; result: string };

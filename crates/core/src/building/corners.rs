@@ -28,6 +28,7 @@ pub struct SolvedCorner {
 
 /// What happened at one corner (the summary lists every corner).
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct CornerOutcome {
     pub corner: u32,
     pub solved: bool,
@@ -35,8 +36,10 @@ pub struct CornerOutcome {
     pub vertices: usize,
     pub triangles: usize,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub kind: Option<crate::ErrorKind>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub message: Option<String>,
 }
 

@@ -11,6 +11,7 @@ use super::model::{axis2_direction, distance_to_axis1, distance_to_axis2, Contou
 
 /// Table 5.1 for one segment, plus the Table 5.2 distance of its parallel set.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct SegmentAttributes {
     /// `L`: Euclidean length.
     pub length: f64,

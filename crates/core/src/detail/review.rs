@@ -31,6 +31,7 @@ pub fn read_detail_drawing(bytes: &[u8], file: &str) -> Result<Detail, DetailErr
 
 /// Which rule a failure breaks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum Rule {
     /// Fewer than 2 points, a repeated point, a descriptor count that does not match.
@@ -50,14 +51,18 @@ pub enum Rule {
 
 /// One failed rule and where: contour, segment (or the vertex between two), a point to mark.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RuleFailure {
     pub rule: Rule,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub contour: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
     pub segment: Option<usize>,
     /// Where to show it, in the detail's frame (metres).
     #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<[f64; 2]>", optional))]
     pub point: Option<DVec2>,
     pub place: String,
     pub message: String,
@@ -211,6 +216,7 @@ pub fn rule_failures(raw: &Detail) -> Vec<RuleFailure> {
 
 /// What the buildability repair (Fig. 5.6) did to an instance.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 #[serde(rename_all = "snake_case")]
 pub enum RepairKind {
     /// Rule 1: a free end shorter than T was lengthened.
@@ -222,6 +228,7 @@ pub enum RepairKind {
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct RepairMark {
     pub kind: RepairKind,
     pub contour: usize,
@@ -229,11 +236,13 @@ pub struct RepairMark {
     /// segment, the stored segment it came from (`origin`).
     pub segment: usize,
     /// Where it acted, in the instance's frame.
+    #[cfg_attr(feature = "ts", ts(as = "[f64; 2]"))]
     pub point: DVec2,
 }
 
 /// A θ-instance, the same instance before the repair, and the repairs between them.
 #[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
 pub struct MarkedInstance {
     pub instance: Detail,
     pub unrepaired: Detail,
