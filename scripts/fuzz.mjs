@@ -50,7 +50,9 @@ if (smoke) process.exit(runSmoke());
 
 /** Build every target at once, then replay each one's committed seeds. */
 function runSmoke() {
-  const build = spawnSync("nice", ["cargo", "+nightly", "fuzz", "build", ...(only ? targets : [])], {
+  // --dev (no optimisation) and no sanitizer: a replay of a few seeds needs neither, and the
+  // build is most of the smoke's time on a fresh machine (the long runs build their own).
+  const build = spawnSync("nice", ["cargo", "+nightly", "fuzz", "build", "--dev", "-s", "none", ...(only ? targets : [])], {
     cwd: fuzzDir,
     stdio: "inherit",
   });
@@ -58,13 +60,13 @@ function runSmoke() {
   const host = /^host: (\S+)$/m.exec(spawnSync("rustc", ["-vV"], { encoding: "utf8" }).stdout ?? "")?.[1];
   let failed = 0;
   for (const t of targets) {
-    const exe = join(fuzzDir, "target", host ?? "", "release", t);
+    const exe = join(fuzzDir, "target", host ?? "", "debug", t);
     const seeds = join(fuzzDir, "seeds", t);
     const n = readdirSync(seeds).length;
     // the binary cargo fuzz built, else cargo fuzz itself (same flags, so no rebuild)
     const run = existsSync(exe)
       ? spawnSync(exe, ["-runs=0", "-rss_limit_mb=2048", "-timeout=10", seeds], { encoding: "utf8" })
-      : spawnSync("cargo", ["+nightly", "fuzz", "run", t, seeds, "--", "-runs=0", "-timeout=10"], {
+      : spawnSync("cargo", ["+nightly", "fuzz", "run", "--dev", "-s", "none", t, seeds, "--", "-runs=0", "-timeout=10"], {
           cwd: fuzzDir,
           encoding: "utf8",
         });

@@ -41,7 +41,7 @@ const e2eFiles = () =>
 const steps = [
   // Formatting first: seconds, and a failure names the file before any build starts.
   { name: 'cargo fmt', cmd: 'cargo', args: ['fmt', '--all', '--', '--check'] },
-  { name: 'prettier', cmd: bin('prettier'), args: ['--check', 'web/src/**/*.ts', 'web/vite.config.ts'] },
+  { name: 'prettier', cmd: bin('prettier'), args: ['--check', '--cache', 'web/src/**/*.ts', 'web/vite.config.ts'] },
   // No issue numbers in code; no literal tolerance in the core outside its tolerance room
   // but the documented exceptions (scripts/tolerances-allowed.txt).
   { name: 'source check', cmd: process.execPath, args: [join('scripts', 'check-source.mjs')] },
