@@ -4,15 +4,15 @@
 // not committed). Installs cargo-fuzz if missing. Exits non-zero if any target crashes;
 // crashing inputs land in fuzz/artifacts/<target>/ — turn each into a named regression test.
 //
-// --smoke (what `npm test` runs): every target built in one cargo invocation, then each
-// run once over its committed seeds only (libFuzzer -runs=0: no new inputs, nothing
+// --smoke (what `npm test` runs): every target built in one stable cargo invocation, then
+// each run once over its committed seeds only (libFuzzer -runs=0: no new inputs, nothing
 // written), so a target that no longer builds or a seed that crashes again fails the
-// tests in seconds; the long search stays `npm run fuzz`.
+// tests in seconds; needs neither cargo-fuzz nor nightly. The search stays `npm run fuzz`.
 //
 //   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--smoke]
 //   npm run fuzz -- --seconds 600
 import { spawnSync } from "node:child_process";
-import { existsSync, mkdirSync, readdirSync } from "node:fs";
+import { mkdirSync, readdirSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -35,6 +35,49 @@ const all = readdirSync(join(fuzzDir, "fuzz_targets"))
 const only = opt("only", "");
 const targets = only ? only.split(",").filter((t) => all.includes(t)) : all;
 
+const smoke = args.includes("--smoke");
+if (smoke) process.exit(runSmoke());
+
+/**
+ * Build every target in one cargo invocation and replay each one's committed seeds. Built
+ * with the stable toolchain into the workspace's own target dir, with the workspace's dev
+ * profile (root Cargo.toml, mirrored by the --config flags below), so the dependencies are
+ * the ones `cargo test` already built; no cargo-fuzz, no nightly and no coverage
+ * instrumentation, which a replay does not need (the long runs below build their own,
+ * instrumented, release targets). The binaries land in target/debug/<target>.
+ */
+function runSmoke() {
+  const target = join(root, "target");
+  const build = spawnSync(
+    "nice",
+    [
+      "cargo", "build", "--bins",
+      "--config", 'profile.dev.debug="line-tables-only"',
+      "--config", 'profile.dev.package."*".opt-level=2',
+      "--config", "profile.dev.package.cornerfold.opt-level=0",
+      ...(only ? targets.flatMap((t) => ["--bin", t]) : []),
+    ],
+    { cwd: fuzzDir, stdio: "inherit", env: { ...process.env, CARGO_TARGET_DIR: target } },
+  );
+  if (build.status !== 0) return build.status ?? 1;
+  let failed = 0;
+  for (const t of targets) {
+    const seeds = join(fuzzDir, "seeds", t);
+    const n = readdirSync(seeds).length;
+    // -runs=0: the seeds only, no new inputs, nothing written
+    const run = spawnSync(join(target, "debug", t), ["-runs=0", "-rss_limit_mb=2048", "-timeout=10", seeds], {
+      encoding: "utf8",
+    });
+    const ok = run.status === 0;
+    if (!ok) {
+      failed += 1;
+      process.stderr.write((run.stderr ?? String(run.error ?? "")).split("\n").slice(-25).join("\n") + "\n");
+    }
+    console.log(`fuzz smoke ${t}: ${n} seeds, ${ok ? "no crash" : "CRASH"}`);
+  }
+  return failed === 0 ? 0 : 1;
+}
+
 const have = spawnSync("cargo", ["+nightly", "fuzz", "--version"], { stdio: "ignore" });
 if (have.status !== 0) {
   console.log("installing cargo-fuzz (cargo install cargo-fuzz) …");
@@ -43,41 +86,6 @@ if (have.status !== 0) {
   // registry; the same version resolved afresh installs.
   if (inst.status !== 0) inst = spawnSync("cargo", ["install", "cargo-fuzz"], { stdio: "inherit" });
   if (inst.status !== 0) process.exit(inst.status ?? 1);
-}
-
-const smoke = args.includes("--smoke");
-if (smoke) process.exit(runSmoke());
-
-/** Build every target at once, then replay each one's committed seeds. */
-function runSmoke() {
-  // --dev (no optimisation) and no sanitizer: a replay of a few seeds needs neither, and the
-  // build is most of the smoke's time on a fresh machine (the long runs build their own).
-  const build = spawnSync("nice", ["cargo", "+nightly", "fuzz", "build", "--dev", "-s", "none", ...(only ? targets : [])], {
-    cwd: fuzzDir,
-    stdio: "inherit",
-  });
-  if (build.status !== 0) return build.status ?? 1;
-  const host = /^host: (\S+)$/m.exec(spawnSync("rustc", ["-vV"], { encoding: "utf8" }).stdout ?? "")?.[1];
-  let failed = 0;
-  for (const t of targets) {
-    const exe = join(fuzzDir, "target", host ?? "", "debug", t);
-    const seeds = join(fuzzDir, "seeds", t);
-    const n = readdirSync(seeds).length;
-    // the binary cargo fuzz built, else cargo fuzz itself (same flags, so no rebuild)
-    const run = existsSync(exe)
-      ? spawnSync(exe, ["-runs=0", "-rss_limit_mb=2048", "-timeout=10", seeds], { encoding: "utf8" })
-      : spawnSync("cargo", ["+nightly", "fuzz", "run", "--dev", "-s", "none", t, seeds, "--", "-runs=0", "-timeout=10"], {
-          cwd: fuzzDir,
-          encoding: "utf8",
-        });
-    const ok = run.status === 0;
-    if (!ok) {
-      failed += 1;
-      process.stderr.write((run.stderr ?? "").split("\n").slice(-25).join("\n") + "\n");
-    }
-    console.log(`fuzz smoke ${t}: ${n} seeds, ${ok ? "no crash" : "CRASH"}`);
-  }
-  return failed === 0 ? 0 : 1;
 }
 
 const results = [];
