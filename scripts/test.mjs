@@ -56,8 +56,8 @@ const steps = [
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
   { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build', 'cli build'], count: counters.node },
-  // Every fuzz target built and replayed over its committed seeds (cargo fuzz, nightly);
-  // `npm run fuzz -- --seconds 600` is the long search (docs/ROBUSTNESS.md).
+  // Every fuzz target built (stable cargo, the workspace's dependencies) and replayed over its
+  // committed seeds; `npm run fuzz -- --seconds 600` is the long search (docs/ROBUSTNESS.md).
   { name: 'fuzz smoke', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--smoke'] },
 ];
 
