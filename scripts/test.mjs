@@ -41,7 +41,7 @@ const e2eFiles = () =>
 const steps = [
   // Formatting first: seconds, and a failure names the file before any build starts.
   { name: 'cargo fmt', cmd: 'cargo', args: ['fmt', '--all', '--', '--check'] },
-  { name: 'prettier', cmd: bin('prettier'), args: ['--check', 'web/src/**/*.ts', 'web/vite.config.ts'] },
+  { name: 'prettier', cmd: bin('prettier'), args: ['--check', '--cache', 'web/src/**/*.ts', 'web/vite.config.ts'] },
   // No issue numbers in code; no literal tolerance in the core outside its tolerance room
   // but the documented exceptions (scripts/tolerances-allowed.txt).
   { name: 'source check', cmd: process.execPath, args: [join('scripts', 'check-source.mjs')] },
@@ -59,8 +59,8 @@ const steps = [
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
   { name: 'browser tests', cmd: process.execPath, args: () => ['--test', ...e2eFiles()], needs: ['vite build', 'cli build'], count: counters.node },
-  // Every fuzz target built and replayed over its committed seeds (cargo fuzz, nightly);
-  // `npm run fuzz -- --seconds 600` is the long search (docs/ROBUSTNESS.md).
+  // Every fuzz target built (stable cargo, the workspace's dependencies) and replayed over its
+  // committed seeds; `npm run fuzz -- --seconds 600` is the long search (docs/ROBUSTNESS.md).
   { name: 'fuzz smoke', cmd: process.execPath, args: [join('scripts', 'fuzz.mjs'), '--smoke'] },
 ];
 
