@@ -234,39 +234,69 @@ fn par_map<T: Sync, R: Send>(items: &[T], threads: usize, f: impl Fn(&T) -> R + 
     out.into_iter().map(|(_, r)| r).collect()
 }
 
-#[derive(Default)]
+/// The report, written as the objects are built: `{"file", "objects": [...], "notes",
+/// "summary"}`, one entry at a time, so a CityJSONSeq of a whole city keeps no list of
+/// entries in memory (the summary is counted on the way).
 struct Summary {
-    objects: Vec<serde_json::Value>,
+    out: Box<dyn Write>,
+    objects: usize,
     built: usize,
     closed: usize,
     corners: usize,
     corners_solved: usize,
 }
 
+fn report_err(e: impl std::fmt::Display) -> String {
+    format!("the report: {e}")
+}
+
 impl Summary {
-    fn add(&mut self, b: &Built) {
-        self.objects.push(b.entry.clone());
+    /// Start the report on stdout, or on stderr when stdout carries the written CityJSON.
+    fn start(file: &str, to_stderr: bool) -> Result<Summary, String> {
+        let mut out: Box<dyn Write> = if to_stderr {
+            Box::new(std::io::stderr())
+        } else {
+            Box::new(std::io::BufWriter::new(std::io::stdout()))
+        };
+        let name = serde_json::to_string(file).map_err(report_err)?;
+        write!(out, "{{\n  \"file\": {name},\n  \"objects\": [").map_err(report_err)?;
+        Ok(Summary {
+            out,
+            objects: 0,
+            built: 0,
+            closed: 0,
+            corners: 0,
+            corners_solved: 0,
+        })
+    }
+
+    fn add(&mut self, b: &Built) -> Result<(), String> {
+        let text = serde_json::to_string_pretty(&b.entry).map_err(report_err)?;
+        let indented = text.replace('\n', "\n    ");
+        write!(
+            self.out,
+            "{}\n    {indented}",
+            if self.objects == 0 { "" } else { "," }
+        )
+        .map_err(report_err)?;
+        self.objects += 1;
         self.built += usize::from(b.entry["built"] == serde_json::json!(true));
         self.closed += usize::from(b.closed);
         self.corners += b.corners;
         self.corners_solved += b.corners_solved;
+        Ok(())
     }
 
-    fn print(self, file: &str, notes: &[String], to_stderr: bool) -> Result<(), String> {
-        let report = serde_json::json!({
-            "file": file,
-            "notes": notes,
-            "objects": self.objects,
-            "summary": {"objects": self.objects.len(), "built": self.built, "closed": self.closed, "corners": self.corners, "corners_solved": self.corners_solved},
-        });
-        let text = serde_json::to_string_pretty(&report)
-            .map_err(|e| format!("internal error: JSON: {e}"))?;
-        if to_stderr {
-            eprintln!("{text}");
-        } else {
-            println!("{text}");
-        }
-        Ok(())
+    fn finish(mut self, notes: &[String]) -> Result<(), String> {
+        let notes = serde_json::to_string(notes).map_err(report_err)?;
+        let summary = serde_json::json!({"objects": self.objects, "built": self.built, "closed": self.closed, "corners": self.corners, "corners_solved": self.corners_solved});
+        let close = if self.objects == 0 { "]" } else { "\n  ]" };
+        writeln!(
+            self.out,
+            "{close},\n  \"notes\": {notes},\n  \"summary\": {summary}\n}}"
+        )
+        .map_err(report_err)?;
+        self.out.flush().map_err(report_err)
     }
 }
 
@@ -323,10 +353,6 @@ fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
     if built.len() != model.objects.len() {
         return Err("internal error: a worker thread panicked (please file an issue)".into());
     }
-    let mut summary = Summary::default();
-    for b in &built {
-        summary.add(b);
-    }
     write_single(o, &model.objects, &built, &model.frame, file)?;
     if let Some(out) = &o.cityjson {
         let surfaces: Vec<DetailedSurface> = model
@@ -342,7 +368,11 @@ fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
         let text = cityjson::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
         write_out(out, text.as_bytes())?;
     }
-    summary.print(file, &model.notes, o.cityjson.as_deref() == Some("-"))
+    let mut summary = Summary::start(file, o.cityjson.as_deref() == Some("-"))?;
+    for b in &built {
+        summary.add(b)?;
+    }
+    summary.finish(&model.notes)
 }
 
 /// `--obj`, `--glb`, `--ifc`: the one object built, in the input's coordinates (the GLB,
@@ -432,7 +462,7 @@ fn run_seq(
     };
     let out_name = o.cityjson.clone().unwrap_or_default();
     let io_err = |e: std::io::Error| format!("{out_name}: {e}");
-    let mut summary = Summary::default();
+    let mut summary = Summary::start(file, o.cityjson.as_deref() == Some("-"))?;
     let mut notes: Vec<String> = header.objects.notes.clone();
     if let Some(w) = out.as_mut() {
         let line = cityjson::write_seq_header(&first, file, &header).map_err(|e| e.to_string())?;
@@ -444,7 +474,7 @@ fn run_seq(
             build_object(obj, &header.frame, file, o.detail.as_deref())
         });
         for b in &built {
-            summary.add(b);
+            summary.add(b)?;
         }
         if let Some(w) = out.as_mut() {
             let surfaces: Vec<DetailedSurface> = header
@@ -487,7 +517,7 @@ fn run_seq(
         for r in results {
             let r = r?;
             for b in &r.built {
-                summary.add(b);
+                summary.add(b)?;
             }
             for n in r.notes {
                 if !notes.contains(&n) {
@@ -502,14 +532,14 @@ fn run_seq(
     if let Some(w) = out.as_mut() {
         w.flush().map_err(io_err)?;
     }
-    if let Some(id) = &o.read.object {
-        if summary.objects.is_empty() {
-            return Err(format!(
-                "{file}: object \"{id}\": no Building or BuildingPart of this id in the file"
-            ));
-        }
+    let found = summary.objects > 0;
+    summary.finish(&notes)?;
+    match &o.read.object {
+        Some(id) if !found => Err(format!(
+            "{file}: object \"{id}\": no Building or BuildingPart of this id in the file"
+        )),
+        _ => Ok(()),
     }
-    summary.print(file, &notes, o.cityjson.as_deref() == Some("-"))
 }
 
 fn feature(
