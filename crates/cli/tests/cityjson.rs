@@ -492,3 +492,23 @@ fn the_cli_writes_cityjson_and_cityjsonseq_that_validate() {
         assert_eq!(report["summary"], r["summary"]);
     }
 }
+
+#[test]
+fn a_one_point_zero_file_without_transform_is_written_as_valid_two_point_zero() {
+    let seed = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fuzz/seeds/cityjson/hole-multisurface-1.0.city.json");
+    let bytes = std::fs::read(&seed).unwrap();
+    let text = cityjson::write_cityjson(&bytes, "hole.city.json", &[]).unwrap();
+    assert_valid(&text, "the 1.0 seed written as 2.0");
+    let doc: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(doc["CityObjects"]["p"]["geometry"][0]["lod"], json!("1"));
+    assert_eq!(doc["transform"]["scale"], json!([0.0001, 0.0001, 0.0001]));
+    // 4 m → 40000 grid units of 0.1 mm
+    assert_eq!(doc["vertices"][2], json!([40000, 40000, 0]));
+    let back = cityjson::read_cityjson(text.as_bytes(), "back", &ReadOptions::default()).unwrap();
+    let first = cityjson::read_cityjson(&bytes, "hole", &ReadOptions::default()).unwrap();
+    assert_eq!(
+        back.objects[0].semantic_areas(),
+        first.objects[0].semantic_areas()
+    );
+}

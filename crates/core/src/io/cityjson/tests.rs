@@ -277,3 +277,52 @@ fn every_prefix_and_byte_change_of_the_fuzz_seeds_reads_or_errs() {
     }
     assert!(read > 100, "changed seeds that still read: {read}");
 }
+
+#[test]
+fn a_multisolid_reads_every_shell_with_semantics_by_solid_shell_and_surface() {
+    let m = read_cityjson(
+        include_bytes!("../../../../../fuzz/seeds/cityjson/multisolid-template-1.1.city.json"),
+        "ms",
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    let o = &m.objects[0];
+    assert_eq!(
+        (o.geometry_type.as_deref(), o.lod.as_deref()),
+        (Some("MultiSolid"), Some("2.2"))
+    );
+    assert_eq!(
+        o.face_place,
+        vec!["[0][0][0]", "[0][0][1]", "[0][0][2]", "[0][0][3]"]
+    );
+    let closure = Some(SurfaceSemantic::Other("ClosureSurface".into()));
+    assert_eq!(
+        o.face_semantics,
+        vec![closure.clone(), None, closure.clone(), closure]
+    );
+    assert!(
+        o.notes
+            .iter()
+            .any(|n| n.starts_with("geometry 1: a geometry template instance")),
+        "{:?}",
+        o.notes
+    );
+    // a 1.0 file without transform: scale 1, the origin a whole metre
+    let m = read_cityjson(
+        include_bytes!("../../../../../fuzz/seeds/cityjson/hole-multisurface-1.0.city.json"),
+        "h",
+        &ReadOptions::default(),
+    )
+    .unwrap();
+    assert!(!m.frame.has_transform);
+    assert_eq!(
+        m.objects.iter().map(|o| o.id.as_str()).collect::<Vec<_>>(),
+        vec!["p", "b"]
+    );
+    assert_eq!(m.objects[0].origin_grid, glam::DVec3::new(2.0, 2.0, 0.0));
+    assert!(
+        m.notes.iter().any(|n| n.contains("Road (1)")),
+        "{:?}",
+        m.notes
+    );
+}
