@@ -175,11 +175,15 @@ pub(crate) fn read_objects(
     model: &mut CityModel,
 ) -> Result<(), CityJsonError> {
     let mut skipped: BTreeMap<String, usize> = BTreeMap::new();
+    let mut seen: std::collections::HashSet<&str> = std::collections::HashSet::new();
     for (id, value) in &objects.0 {
+        let at = format!("object \"{id}\"");
+        if !seen.insert(id.as_str()) {
+            return Err(place.invalid(&at, "appears twice in CityObjects (ids are unique)"));
+        }
         if options.object.as_ref().is_some_and(|o| o != id) {
             continue;
         }
-        let at = format!("object \"{id}\"");
         let kind = match value.get("type").and_then(Value::as_str) {
             Some("Building") => ObjectKind::Building,
             Some("BuildingPart") => ObjectKind::BuildingPart,

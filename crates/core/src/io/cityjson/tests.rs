@@ -326,3 +326,17 @@ fn a_multisolid_reads_every_shell_with_semantics_by_solid_shell_and_surface() {
         m.notes
     );
 }
+
+#[test]
+fn a_repeated_object_id_is_an_error() {
+    let text = cube("2.0").replacen(
+        r#""CityObjects":{"b1":"#,
+        r#""CityObjects":{"b1":{"type":"Road"},"b1":"#,
+        1,
+    );
+    let e = read(&text).unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "t.city.json: object \"b1\": appears twice in CityObjects (ids are unique)"
+    );
+}

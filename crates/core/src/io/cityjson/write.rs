@@ -406,10 +406,20 @@ fn to_text(
         fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
             use serde::ser::SerializeMap;
             let mut m = s.serialize_map(Some(self.0.len()))?;
-            for id in self.1.iter().filter(|id| self.0.contains_key(*id)) {
-                m.serialize_entry(id, &self.0[id])?;
+            // each id once (a repeated key of the input was one object to serde_json too)
+            let mut written = std::collections::BTreeSet::new();
+            for id in self.1 {
+                if let Some(o) = self.0.get(id) {
+                    if written.insert(id.as_str()) {
+                        m.serialize_entry(id, o)?;
+                    }
+                }
             }
-            for (id, o) in self.0.iter().filter(|(id, _)| !self.1.contains(id)) {
+            for (id, o) in self
+                .0
+                .iter()
+                .filter(|(id, _)| !written.contains(id.as_str()))
+            {
                 m.serialize_entry(id, o)?;
             }
             m.end()
