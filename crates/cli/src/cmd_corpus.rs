@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cornerfold::corpus::{golden_diff, parse_expectation, parse_golden, run_case, CaseOutcome, Golden, Status};
+use cornerfold::corpus::{golden_diff, parse_expectation, parse_golden, run_case, CaseOutcome, Golden, Status, SurfaceTally};
 
 pub const USAGE: &str = "corpus DIR [--update-golden] [--repeat N] [--json OUT]";
 
@@ -139,8 +139,8 @@ fn print_outcome(o: &CaseOutcome, ms: Option<f64>) {
     match &o.status {
         Status::Pass => match (&o.summary, &o.error) {
             (Some(s), _) => println!(
-                "PASS {}  steps {} V {} T {} cap {:.3} hash {}{time}",
-                o.case, s.steps, s.vertices, s.triangles, s.cap_share, s.hash
+                "PASS {}  steps {} V {} T {} cap {:.3} hash {}  arris<T {} corner<α {} cap-only {:.3}{time}",
+                o.case, s.steps, s.vertices, s.triangles, s.cap_share, s.hash, s.short_arrises, s.sharp_corners, s.cap_only_share
             ),
             (None, Some((kind, _))) => println!("PASS {}  expected {kind} error{time}", o.case),
             (None, None) => println!("PASS {}", o.case),
@@ -172,6 +172,7 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     let mut fresh = golden.clone();
     let mut records = Vec::new();
     let mut outcomes = Vec::new();
+    let mut surface = SurfaceTally::default();
     for path in &cases {
         let case = relative(path, &root);
         let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
@@ -195,6 +196,9 @@ pub fn run(args: &[String]) -> Result<bool, String> {
             if o.repeat > 0 && outcome.summary.is_some() { time_solve(&bytes, &case, o.repeat) } else { (vec![], None) };
         let ms = median_ms(samples.clone());
         print_outcome(&outcome, ms);
+        if let Some(s) = &outcome.summary {
+            surface.add(&case, s);
+        }
         if matches!(outcome.status, Status::Pass) {
             passed += 1;
         } else {
@@ -229,6 +233,7 @@ pub fn run(args: &[String]) -> Result<bool, String> {
         let text = serde_json::to_string_pretty(&serde_json::json!({ "cases": records })).map_err(|e| e.to_string())?;
         std::fs::write(json, text).map_err(|e| format!("{}: {e}", json.display()))?;
     }
+    println!("{}", surface.line());
     println!("{passed} passed, {failed} failed");
     Ok(failed == 0)
 }

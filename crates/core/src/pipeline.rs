@@ -173,8 +173,9 @@ pub fn solve_config_unchecked(config: &CornerConfig, file: &str) -> Result<Solve
 }
 
 fn solve_composed(config: &CornerConfig, composition: Composition) -> Result<Solved, SolveError> {
-    let log = crate::contract::contract(&composition.skeleton, &composition.collections, &config.params)?;
+    let mut log = crate::contract::contract(&composition.skeleton, &composition.collections, &config.params)?;
     let mesh = crate::solution::build(&composition.skeleton, &log, &config.params)?;
+    crate::solution::record_cap(&mut log, &mesh);
     let boundary = crate::solution::expected_boundary(&composition.skeleton, &log);
     let context = crate::validate::SolveContext { skeleton: &composition.skeleton, log: &log };
     let report = crate::validate::validate(&mesh, Some(&boundary), Some(context), &config.params);

@@ -313,13 +313,15 @@ fn ofp_slot_off_axis() {
 
 /// An upstand of thickness w: its top (id 2) is the only contractible feature; the HBP through
 /// the body (length w) limits it to δa = w − T; the vector becomes g (the section of the thin
-/// fin is the hole-closing polygon, 4 corners), g is contracted next by T.
+/// fin is the hole-closing polygon, 4 corners), g is contracted next by T. The chord step
+/// is the second half of the HBP contraction (Fig. 8.4), logged as such — not as §8.1's
+/// hole closing, although its piece is a hole-closing polygon.
 fn check_hbp(name: &str, w: f64, inner_face: u32) {
     let log = run_case(name);
     let st = face_steps(&log, 0);
     assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::HbpContraction, vec![2]), "{name}");
     assert!(close_to(st[0].delta_a, w - 0.01), "{name}: {}", st[0].delta_a);
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![inner_face]), "{name}");
+    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HbpContraction, vec![inner_face]), "{name}");
     assert_eq!(st[1].pieces[0].kind, PieceKind::HoleClosing);
     assert_eq!(st[1].pieces[0].polygon.len(), 4);
     assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]), "{name}");

@@ -9,7 +9,16 @@
 
 use std::path::{Path, PathBuf};
 
-use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status};
+use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status, SurfaceTally};
+
+/// The validator's surface check over the corpus (docs/ALGORITHM.md "Surface
+/// buildability"), a progress guard: the figures reached so far may not get worse. The
+/// targets are 2 % of the corners with an arris below T (4 of 231), no cap above 2 % of a
+/// corner's area; these ceilings come down as the contraction meets them.
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 36;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 99;
+const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 24;
+const MAX_CAP_SHARE: f64 = 0.625;
 
 fn cases_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/cases")
@@ -57,6 +66,7 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     // must stay so (a case that regresses fails here, listed or not).
     assert!(known.is_empty(), "tests/cases/known-failures.txt lists {} cases: {known:?}", known.len());
     let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
+    let mut surface = SurfaceTally::default();
     for path in &cases {
         let case = path.strip_prefix(&root).unwrap_or(path).to_string_lossy().replace('\\', "/");
         let expect_path = PathBuf::from(path.to_string_lossy().replace(".corner.json", ".expect.json"));
@@ -66,6 +76,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         let entry = golden.cases.get(&case);
         let outcome = run_case(&case, &config, &expect, entry);
         let listed = known.iter().any(|k| k == &case);
+        if let Some(s) = &outcome.summary {
+            surface.add(&case, s);
+        }
         match outcome.status {
             Status::Pass => {
                 passed += 1;
@@ -86,6 +99,11 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         println!("  now passing, remove from known-failures.txt (cornerfold corpus tests/cases --update-golden): {fixed:?}");
     }
     assert!(failures.is_empty(), "{} corpus cases failed:\n{}", failures.len(), failures.join("\n"));
+    println!("{}", surface.line());
+    assert!(surface.with_short_arris <= MAX_CORNERS_WITH_SHORT_ARRIS, "regressed: {}", surface.line());
+    assert!(surface.with_sharp_corner <= MAX_CORNERS_WITH_SHARP_CORNER, "regressed: {}", surface.line());
+    assert!(surface.cap_above_2pct <= MAX_CORNERS_WITH_CAP_ABOVE_2PCT, "regressed: {}", surface.line());
+    assert!(surface.cap_share_max <= MAX_CAP_SHARE, "regressed: {}", surface.line());
     // Every pinned case must be in the corpus (a deleted case is a golden change too).
     for case in golden.cases.keys() {
         assert!(root.join(case).is_file(), "golden.json pins {case}, which is not in tests/cases");

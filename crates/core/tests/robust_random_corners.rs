@@ -22,6 +22,12 @@ use cornerfold::{solve_config, ErrorKind};
 
 /// Default number of random corners in `cargo test`.
 const DEFAULT_CASES: usize = 2_000;
+/// The validator's surface check over the default run, a progress guard (the figures
+/// reached may not get worse; targets: ≤ 2 % of the solved corners with an arris below T,
+/// no cap above 2 % of a corner's area, 0 internal errors): ceilings for seed 0x7c0a2ee25.
+const MAX_SHORT_ARRIS: usize = 898;
+const MAX_CAP_ABOVE_2PCT: usize = 584;
+const MAX_INTERNAL: usize = 30;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -162,6 +168,12 @@ struct Tally {
     failures: Vec<String>,
     internal: Vec<String>,
     slowest: Duration,
+    /// The validator's surface check over the solved corners (advisory until met):
+    /// corners with an arris shorter than T, with a face corner below α, largest cap share.
+    short_arris: usize,
+    sharp_corner: usize,
+    cap_share_max: f64,
+    cap_above_2pct: usize,
 }
 
 /// One case: what went wrong, if anything (a panic, a hang, an invalid Ok, an Internal).
@@ -197,6 +209,11 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 ));
             } else {
                 tally.solved += 1;
+                let surface = &solved.report.surface;
+                tally.short_arris += usize::from(!surface.short_arrises.is_empty());
+                tally.sharp_corner += usize::from(!surface.sharp_corners.is_empty());
+                tally.cap_share_max = tally.cap_share_max.max(surface.cap_share);
+                tally.cap_above_2pct += usize::from(surface.cap_share > 0.02);
             }
         }
         Ok(Err(e)) => {
@@ -227,6 +244,16 @@ fn markdown(t: &Tally, seed: u64) -> String {
         pct(typed),
         t.failures.len(),
         t.slowest.as_secs_f64()
+    );
+    s += &format!(
+        "Surface (validator's surface check, advisory): of the {} solved corners {} have an arris shorter than T ({:.1} %), \
+         {} a face corner below α; the cap closes more than 2 % of the area in {} (largest share {:.3}).\n\n",
+        t.solved,
+        t.short_arris,
+        100.0 * t.short_arris as f64 / t.solved.max(1) as f64,
+        t.sharp_corner,
+        t.cap_above_2pct,
+        t.cap_share_max
     );
     s += "| kind | corners | share |\n|---|---:|---:|\n";
     for (k, n) in &t.by_kind {
@@ -266,6 +293,11 @@ fn random_corners_solve_or_fail_typed() {
         std::fs::write(&path, &report).expect("write the robustness report");
     }
     assert_eq!(tally.cases, cases);
+    if cases == DEFAULT_CASES {
+        assert!(tally.short_arris <= MAX_SHORT_ARRIS, "regressed: {} solved corners with an arris below T", tally.short_arris);
+        assert!(tally.cap_above_2pct <= MAX_CAP_ABOVE_2PCT, "regressed: {} corners with a cap above 2 %", tally.cap_above_2pct);
+        assert!(tally.internal.len() <= MAX_INTERNAL, "regressed: {} internal errors", tally.internal.len());
+    }
     assert!(
         tally.failures.is_empty(),
         "{} of {cases} random corners failed:\n{}",

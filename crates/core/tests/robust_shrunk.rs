@@ -126,7 +126,9 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
         let closing = |v: &&cornerfold::validate::Violation| {
             v.step.is_some_and(|i| {
                 let next = solved.log.steps.get(i as usize + 1).map(|s| s.procedure);
-                matches!(next, Some(Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge))
+                // the follow-up step: hole closing, the chord step of an HBP contraction
+                // (logged as HbpContraction), shape extraction, or a merge
+                matches!(next, Some(Procedure::HoleClosing | Procedure::HbpContraction | Procedure::IlpShapeExtraction | Procedure::Merge))
             })
         };
         let short: Vec<_> = b.violations.iter().filter(|v| v.what == "length").filter(closing).collect();
@@ -135,7 +137,11 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             assert!(v.allowed_by.iter().any(|a| a.starts_with(rule)), "{name}: {:?}", v.allowed_by);
             // and the step after it (the generated feature) leaves no feature < T
             let next = &solved.log.steps[v.step.unwrap() as usize + 1];
-            assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge), "{name}: {:?}", next.procedure);
+            assert!(
+                matches!(next.procedure, Procedure::HoleClosing | Procedure::HbpContraction | Procedure::IlpShapeExtraction | Procedure::Merge),
+                "{name}: {:?}",
+                next.procedure
+            );
         }
     }
 }

@@ -121,7 +121,7 @@ export interface Composition {
 
 export type Procedure =
   | "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "hole_closing"
-  | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "overlap_limited" | "parent_child" | "merge"
+  | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "joint_limited" | "overflow_limited" | "overlap_limited" | "parent_child" | "merge"
   | "beyond_zero" | "final_partial" | "cap";
 
 export type PieceKind = "feature_sweep" | "hole_closing" | "capping" | "cap";
@@ -150,6 +150,10 @@ export interface Step {
   pieces: SweptPiece[];
   after: FeatureCollection;
   allowances?: string[];
+  /** For beyond_zero: the contraction it was before the base line passed zero. */
+  beyond_zero_of?: Procedure;
+  /** For cap: what the cap closed (its triangles in 3d and their area share). */
+  cap?: { share: number; area: number; triangles: [Vec3, Vec3, Vec3][] };
 }
 
 export interface StepLog {

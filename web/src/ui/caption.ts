@@ -12,6 +12,8 @@ const PROCEDURE_WORDS: Record<Procedure, string> = {
   hbp_contraction: "contraction of a hole building potential (HBP)",
   ilp_shape_extraction: "shape extraction at an integrity loss potential (ILP)",
   ofp_limited: "contraction limited by an overflow potential (OFP)",
+  joint_limited: "contraction limited beyond the top where an end feature clipped by the other joint is T",
+  overflow_limited: "contraction limited where a vertex would cross a joint (no OFP at it)",
   overlap_limited: "contraction limited by partial overlapping beyond the top (§7.3)",
   parent_child: "parent–child procedure",
   merge: "merge of collinear features",

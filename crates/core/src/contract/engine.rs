@@ -93,10 +93,18 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     let s_before = faces[i].s;
     let s_after = after.s;
     let mut procedure = plan.procedure;
+    let mut beyond_zero_of = None;
+    let mut reason = plan.reason.clone();
     if matches!(procedure, Procedure::FullHorizontal | Procedure::FullSlanted | Procedure::SideEffect) && s_after < 0.0 {
+        beyond_zero_of = Some(procedure);
+        let what = match procedure {
+            Procedure::FullHorizontal => "full horizontal contraction",
+            Procedure::FullSlanted => "full slanted contraction",
+            _ => "contraction with a side effect",
+        };
+        reason = format!("{what} beyond base line length zero (s {s_before:.4} → {s_after:.4}): {reason}");
         procedure = Procedure::BeyondZero;
     }
-    let mut reason = plan.reason.clone();
     if !closed.eliminated.is_empty() {
         reason.push_str(&format!("; eliminated {:?}", closed.eliminated));
     }
@@ -118,6 +126,8 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         pieces,
         after: after.clone(),
         allowances,
+        beyond_zero_of,
+        cap: None,
     });
     if let Some(nid) = plan.hole_close_with {
         let g_id = *next_id;
@@ -136,8 +146,9 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     if let Some((j, sid, kind)) = plan.chord {
         let g_id = *next_id;
         *next_id += 1;
+        // the chord step of an HBP contraction is part of it (Fig. 8.4), not a §8.1 hole closing
         let (pk, procedure, rule) = if kind == crate::feature::PotentialKind::Hbp {
-            (super::PieceKind::HoleClosing, Procedure::HoleClosing, "§8.2 HBP contraction")
+            (super::PieceKind::HoleClosing, Procedure::HbpContraction, "§8.2 HBP contraction")
         } else {
             (super::PieceKind::Capping, Procedure::IlpShapeExtraction, "§8.2 ILP shape extraction")
         };

@@ -26,7 +26,14 @@ pub enum Procedure {
     HoleClosing,
     HbpContraction,
     IlpShapeExtraction,
+    /// A contraction limited so that an overflow potential (Def. 7.5, §8.2) stays ≥ T.
     OfpLimited,
+    /// A contraction limited beyond base line length zero where an end feature, clipped
+    /// by the other joint, is T (§8.2 "potential ≥ T" applied to the joints; no OFP).
+    JointLimited,
+    /// A contraction limited where an inner vertex that would cross a joint is T from it
+    /// and no OFP stands at it (the vertex is no external nose, Def. 7.5).
+    OverflowLimited,
     /// A contraction limited so the face's joint points stop where the neighbour's joints
     /// meet on the seam (partial overlapping beyond base line length zero, §7.3).
     OverlapLimited,
@@ -38,7 +45,7 @@ pub enum Procedure {
 }
 
 /// What kind of surface piece a swept polygon is (the validator's faithfulness check).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PieceKind {
     /// Swept by a feature: its segment and the edge its side moved along.
@@ -94,6 +101,25 @@ pub struct Step {
     /// §8 rules that knowingly allowed a feature < T or an angle < α in this step.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub allowances: Vec<String>,
+    /// For `BeyondZero`: the contraction it was (`FullHorizontal`, `FullSlanted` or
+    /// `SideEffect`) before the base line passed zero (Figs. 7.9–7.12).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub beyond_zero_of: Option<Procedure>,
+    /// For `Cap`: what the cap closed, filled in by the corner solution
+    /// (`solution::record_cap`), absent until then.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cap: Option<CapRecord>,
+}
+
+/// The cap's geometry and share of the corner solution (Fig. 9.28): what no §8 rule closed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct CapRecord {
+    /// Area share of the cap pieces in the whole corner solution.
+    pub share: f64,
+    /// Area of the cap (m²).
+    pub area: f64,
+    /// The cap's triangles in 3d, counter-clockwise seen from outside.
+    pub triangles: Vec<[glam::DVec3; 3]>,
 }
 
 impl Step {
@@ -116,6 +142,8 @@ impl Step {
             pieces: Vec::new(),
             after,
             allowances: Vec::new(),
+            beyond_zero_of: None,
+            cap: None,
         }
     }
 }

@@ -355,8 +355,9 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
 /// shortens from then on. Like a potential (§8.2: "potential ≥ T"), this limits the
 /// contraction to the δa at which the clipped end feature is T long (or to where the
 /// vertex meets the joints' intersection point, when it is shorter than T already); the
-/// overflow across the joint is what an OFP guards against, hence `OfpLimited` (a final
-/// partial contraction stays `FinalPartial`). `None`: the plan is skipped (already there).
+/// overflow across the joint is what an OFP guards against, but no OFP stands here, hence
+/// `JointLimited` (a final partial contraction stays `FinalPartial`). `None`: the plan is
+/// skipped (already there).
 fn limit_by_joints(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: Plan, skipped: &mut Vec<Skipped>) -> Option<Plan> {
     let m = c.features.len();
     if m < 2 {
@@ -398,7 +399,7 @@ fn limit_by_joints(c: &FeatureCollection, frame: &FaceFrame, params: &Params, pl
         skipped.push((plan.score, format!("face {} feature {chosen}: end feature {id} is clipped by the other joint beyond zero and already at T", c.face)));
         return None;
     }
-    let procedure = if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited };
+    let procedure = if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::JointLimited };
     let reason = format!("{}; limited by the joints beyond zero: end feature {id} is clipped by the other joint, contracted by {d:.4} until it is T", plan.reason);
     Some(Plan { delta_a: d, limit: Some(d), procedure, reason, ..plan })
 }
@@ -513,7 +514,7 @@ fn limit_by_overflow(c: &FeatureCollection, frame: &FaceFrame, params: &Params, 
     let lim = Plan {
         delta_a: d,
         limit: Some(plan.limit.map_or(d, |l| l.min(d))),
-        procedure: if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited },
+        procedure: if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OverflowLimited },
         reason: format!("{}; vertex {j} would cross a joint (overflow, no OFP at it): contracted by {d:.4} until it is T from the joint", plan.reason),
         ..plan.clone()
     };

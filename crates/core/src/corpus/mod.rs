@@ -32,6 +32,67 @@ pub struct Summary {
     pub procedures: Vec<String>,
     /// Area share of cap and hole-closing pieces.
     pub cap_share: f64,
+    /// The validator's surface check (`validate::measure_surface`): arrises shorter
+    /// than T, interior mesh edges between planar faces shorter than T, face corners
+    /// below α (not excused), the cap pieces' own area share.
+    pub short_arrises: usize,
+    pub short_arris_edges: usize,
+    pub sharp_corners: usize,
+    pub min_arris: Option<f64>,
+    pub cap_only_share: f64,
+}
+
+/// The surface figures over a corpus run (printed by `cornerfold corpus`, asserted by
+/// `cargo test --test corpus`).
+#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+pub struct SurfaceTally {
+    /// Solved cases.
+    pub solved: usize,
+    /// Solved cases with at least one arris shorter than T.
+    pub with_short_arris: usize,
+    /// Solved cases with at least one interior mesh edge between planar faces < T.
+    pub with_short_arris_edge: usize,
+    /// Solved cases with at least one face corner below α.
+    pub with_sharp_corner: usize,
+    pub short_arrises: usize,
+    pub sharp_corners: usize,
+    /// Largest cap-only area share, and its case.
+    pub cap_share_max: f64,
+    pub cap_share_max_case: String,
+    /// Solved cases whose cap closes more than 2 % of the area.
+    pub cap_above_2pct: usize,
+}
+
+impl SurfaceTally {
+    pub fn add(&mut self, case: &str, s: &Summary) {
+        self.solved += 1;
+        self.with_short_arris += usize::from(s.short_arrises > 0);
+        self.with_short_arris_edge += usize::from(s.short_arris_edges > 0);
+        self.with_sharp_corner += usize::from(s.sharp_corners > 0);
+        self.short_arrises += s.short_arrises;
+        self.sharp_corners += s.sharp_corners;
+        self.cap_above_2pct += usize::from(s.cap_only_share > 0.02);
+        if s.cap_only_share > self.cap_share_max || self.cap_share_max_case.is_empty() {
+            self.cap_share_max = s.cap_only_share;
+            self.cap_share_max_case = case.to_string();
+        }
+    }
+
+    /// One line: `surface: …` (the corpus command's summary).
+    pub fn line(&self) -> String {
+        format!(
+            "surface: {} of {} corners with an arris < T ({} arrises; {} with a mesh edge between planar faces < T), {} with a face corner < α ({} corners), cap share max {:.3} ({}), {} corners with cap > 2 %",
+            self.with_short_arris,
+            self.solved,
+            self.short_arrises,
+            self.with_short_arris_edge,
+            self.with_sharp_corner,
+            self.sharp_corners,
+            self.cap_share_max,
+            self.cap_share_max_case,
+            self.cap_above_2pct
+        )
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -111,7 +172,7 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
             }
         }
         Ok(solved) => {
-            let summary = summarise(&solved.log, &solved.mesh);
+            let summary = summarise(&solved.log, &solved.mesh, &solved.report.surface);
             match expect.outcome {
                 Outcome::Error => reasons.push(format!("expected a typed error {:?}, got a corner solution", expect.error_kinds)),
                 Outcome::Valid => {
@@ -139,7 +200,7 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
     outcome
 }
 
-fn summarise(log: &StepLog, mesh: &Mesh) -> Summary {
+fn summarise(log: &StepLog, mesh: &Mesh, surface: &crate::validate::SurfaceReport) -> Summary {
     Summary {
         hash: mesh.hash(),
         vertices: mesh.positions.len(),
@@ -147,6 +208,11 @@ fn summarise(log: &StepLog, mesh: &Mesh) -> Summary {
         steps: log.steps.len(),
         procedures: procedures_used(log).into_iter().map(procedure_name).collect(),
         cap_share: cap_share(mesh),
+        short_arrises: surface.short_arrises.len(),
+        short_arris_edges: surface.short_arris_edges,
+        sharp_corners: surface.sharp_corners.len(),
+        min_arris: surface.min_arris,
+        cap_only_share: surface.cap_share,
     }
 }
 

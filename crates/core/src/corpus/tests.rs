@@ -32,6 +32,8 @@ fn step(index: u32, face: u32, procedure: Procedure) -> Step {
         pieces: vec![],
         after: collection(face),
         allowances: vec![],
+        beyond_zero_of: None,
+        cap: None,
     }
 }
 
@@ -66,7 +68,8 @@ fn offset_cube(t: f64, d: f64) -> Solved {
 
 fn check(solved: &Solved) -> Vec<String> {
     let e = parse_expectation(EXPECT, "ul-cube-t0.2-d1.expect.json").unwrap();
-    check_solved(&e, &solved.log, &solved.mesh, &summarise(&solved.log, &solved.mesh))
+    let surface = crate::validate::measure_surface(&solved.mesh, None, &crate::config::Params::default(), 1e-9);
+    check_solved(&e, &solved.log, &solved.mesh, &summarise(&solved.log, &solved.mesh, &surface))
 }
 
 #[test]

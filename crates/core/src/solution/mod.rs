@@ -134,6 +134,28 @@ pub fn build(
     Ok(mesh)
 }
 
+/// Record in the log's `Cap` step what the cap closed in `mesh` (Fig. 9.28): its
+/// triangles and their share of the area, and the share in the step's reason, so that the
+/// log says how much no §8 rule closed.
+pub fn record_cap(log: &mut crate::contract::StepLog, mesh: &Mesh) {
+    let Some(step) = log.steps.iter_mut().find(|s| s.procedure == crate::contract::Procedure::Cap) else { return };
+    let mut total = 0.0;
+    let mut area = 0.0;
+    let mut triangles = Vec::new();
+    for (t, tri) in mesh.triangles.iter().enumerate() {
+        let a = 0.5 * mesh.triangle_cross(t).length();
+        total += a;
+        let is_cap = mesh.triangle_piece.get(t).and_then(|&p| mesh.pieces.get(p as usize)).is_some_and(|p| p.kind == PieceKind::Cap);
+        if is_cap {
+            area += a;
+            triangles.push(tri.map(|i| mesh.positions[i as usize]));
+        }
+    }
+    let share = if total > 0.0 { area / total } else { 0.0 };
+    step.reason.push_str(&format!("; the cap closes {:.2} % of the corner's area ({} triangles)", 100.0 * share, triangles.len()));
+    step.cap = Some(crate::contract::CapRecord { share, area, triangles });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

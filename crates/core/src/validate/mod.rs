@@ -1,7 +1,13 @@
 //! The validator (SPEC "Invariants"): manifold with boundary, one disc whose boundary is
 //! the segment composition at s = d, no self-intersection, no degenerate triangle,
-//! buildability of every step's collection, faithfulness of every triangle to its piece.
+//! buildability of every step's collection, faithfulness of every triangle to its piece,
+//! and buildability of the 3d surface (`surface`: arrises ≥ T, face corners ≥ α).
 //! One check per type (`Failure`), gathered in one serde `Report`; every test runs it.
+//!
+//! The surface check is *measured, not yet enforced*: its failures go to
+//! `Report::advisory`, not `failures`, while the corner solution does not yet meet it by
+//! construction (docs/ALGORITHM.md "Surface buildability" has the figures). It moves to
+//! `failures` once the corpus and the random corners meet it.
 //!
 //! Tolerances, all relative to the corner's size (largest vertex distance from the
 //! centre of the mesh's bounding box, at least 1 mm), `tol = solution::weld_tolerance`:
@@ -26,11 +32,13 @@ mod buildable;
 mod faithful;
 mod intersect;
 mod manifold;
+mod surface;
 
 pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
 pub use intersect::{triangles_intersect, IntersectionReport};
 pub use manifold::{DiscReport, ManifoldReport};
+pub use surface::{measure_surface, PieceRef, SharpCorner, ShortArris, SurfaceReport};
 
 /// What the validator needs from the solve besides the mesh (absent for a bare OBJ mesh).
 #[derive(Debug, Clone, Copy)]
@@ -67,6 +75,10 @@ pub enum Failure {
     OffPlane { count: usize, first: u32 },
     #[error("faithfulness: {count} feature-sweep pieces whose plane does not contain their feature and edge (first {first})")]
     SweepPlane { count: usize, first: u32 },
+    #[error("surface: {count} arrises shorter than T (shortest {shortest}, made by step {step} face {face:?})")]
+    ShortArris { count: usize, shortest: f64, step: u32, face: Option<u32> },
+    #[error("surface: {count} face corners below α (sharpest {sharpest_deg}°, made by step {step} face {face:?})")]
+    SharpCorner { count: usize, sharpest_deg: f64, step: u32, face: Option<u32> },
 }
 
 impl Failure {
@@ -85,6 +97,8 @@ impl Failure {
             Failure::Buildability { .. } => "buildability",
             Failure::OffPlane { .. } => "off_plane",
             Failure::SweepPlane { .. } => "sweep_plane",
+            Failure::ShortArris { .. } => "short_arris",
+            Failure::SharpCorner { .. } => "sharp_corner",
         }
     }
 }
@@ -114,7 +128,10 @@ pub struct Report {
     pub degenerate_triangles: Vec<u32>,
     pub buildability: Option<BuildabilityReport>,
     pub faithfulness: FaithfulnessReport,
+    pub surface: SurfaceReport,
     pub failures: Vec<Failure>,
+    /// Failed checks that are measured but not yet enforced (the surface check).
+    pub advisory: Vec<Failure>,
 }
 
 impl Report {
@@ -170,6 +187,8 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
     let self_intersection = intersect::check_self_intersection(mesh, tol, &mut failures);
     let buildability = context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
     let faithfulness = faithful::check_faithfulness(mesh, context, 100.0 * tol, &mut failures);
+    let surface = surface::measure_surface(mesh, context.map(|c| c.skeleton), params, tol);
+    let advisory = surface_failures(&surface);
     Report {
         vertices: mesh.positions.len(),
         edges,
@@ -182,8 +201,26 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
         degenerate_triangles,
         buildability,
         faithfulness,
+        surface,
         failures,
+        advisory,
     }
+}
+
+/// The surface check's failures, each naming the step and face of its worst case (the
+/// latest piece beside it: the earlier one was there first).
+fn surface_failures(s: &SurfaceReport) -> Vec<Failure> {
+    let mut out = Vec::new();
+    let latest = |refs: &mut dyn Iterator<Item = &PieceRef>| refs.max_by_key(|r| r.step).map_or((0, None), |r| (r.step, r.face));
+    if let Some(a) = s.short_arrises.iter().min_by(|a, b| a.length.total_cmp(&b.length)) {
+        let (step, face) = latest(&mut a.sides.iter().flatten());
+        out.push(Failure::ShortArris { count: s.short_arrises.len(), shortest: a.length, step, face });
+    }
+    if let Some(c) = s.sharp_corners.iter().min_by(|a, b| a.angle_deg.total_cmp(&b.angle_deg)) {
+        let (step, face) = latest(&mut c.pieces.iter());
+        out.push(Failure::SharpCorner { count: s.sharp_corners.len(), sharpest_deg: c.angle_deg, step, face });
+    }
+    out
 }
 
 /// Triangles with a repeated or out-of-range index, or a height below `tol`.

@@ -81,6 +81,8 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
             }],
             after: after.clone(),
             allowances: vec![],
+            beyond_zero_of: Some(Procedure::FullHorizontal),
+            cap: None,
         });
         initial.push(c);
     }
