@@ -3,11 +3,15 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::detail::DetailError;
+pub use crate::detail::{default_alpha, default_t};
 use crate::error::ErrorKind;
 
 mod resolve;
 
-pub use resolve::{resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX};
+pub use resolve::{
+    resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX,
+};
 
 pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
 
@@ -57,16 +61,15 @@ pub struct Params {
     pub cap: CapStyle,
 }
 
-pub fn default_t() -> f64 {
-    0.01
-}
-pub fn default_alpha() -> f64 {
-    20.0
-}
-
 impl Default for Params {
     fn default() -> Self {
-        Params { t: default_t(), alpha_deg: default_alpha(), score_field: ScoreField::default(), d: None, cap: CapStyle::default() }
+        Params {
+            t: default_t(),
+            alpha_deg: default_alpha(),
+            score_field: ScoreField::default(),
+            d: None,
+            cap: CapStyle::default(),
+        }
     }
 }
 
@@ -181,7 +184,11 @@ pub struct CornerConfig {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ConfigError {
     #[error("{file}: {place}: {message}")]
-    Invalid { file: String, place: String, message: String },
+    Invalid {
+        file: String,
+        place: String,
+        message: String,
+    },
 }
 
 impl ConfigError {
@@ -190,9 +197,86 @@ impl ConfigError {
     }
 }
 
+/// What can stop resolving a configuration's details: the configuration itself, or a
+/// detail it embeds or names. The solve's error (`SolveError`) wraps either as it is.
+#[derive(Debug, thiserror::Error)]
+pub enum ResolveError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error(transparent)]
+    Detail(#[from] DetailError),
+}
+
+impl ResolveError {
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            ResolveError::Config(e) => e.kind(),
+            ResolveError::Detail(e) => e.kind(),
+        }
+    }
+}
+
+/// A configuration's size in bytes, checked before it is parsed.
+pub fn check_config_bytes(bytes: &[u8], file: &str) -> Result<(), ConfigError> {
+    if bytes.len() > crate::limits::MAX_CONFIG_BYTES {
+        return Err(ConfigError::Invalid {
+            file: file.into(),
+            place: "file".into(),
+            message: crate::limits::too_large(
+                "configuration size in bytes",
+                bytes.len(),
+                crate::limits::MAX_CONFIG_BYTES,
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// A configuration's edge and detail counts (a parsed one, or one built in code).
+pub fn check_config_size(config: &CornerConfig, file: &str) -> Result<(), ConfigError> {
+    let invalid = |place: &str, message: String| ConfigError::Invalid {
+        file: file.into(),
+        place: place.into(),
+        message,
+    };
+    if let SkeletonSpec::Explicit(e) = &config.skeleton {
+        if e.edges.len() > crate::limits::MAX_CORNER_EDGES {
+            return Err(invalid(
+                "skeleton.edges",
+                crate::limits::too_large(
+                    "number of edges",
+                    e.edges.len(),
+                    crate::limits::MAX_CORNER_EDGES,
+                ),
+            ));
+        }
+    }
+    if config.details.len() > crate::limits::MAX_CONFIG_DETAILS {
+        return Err(invalid(
+            "details",
+            crate::limits::too_large(
+                "number of details",
+                config.details.len(),
+                crate::limits::MAX_CONFIG_DETAILS,
+            ),
+        ));
+    }
+    if config.assign.len() > crate::limits::MAX_CORNER_EDGES {
+        return Err(invalid(
+            "assign",
+            crate::limits::too_large(
+                "number of assignments",
+                config.assign.len(),
+                crate::limits::MAX_CORNER_EDGES,
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Parse a configuration from bytes; `file` names it in errors.
 pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, ConfigError> {
-    crate::limits::check_config_bytes(bytes, file)?;
+    check_config_bytes(bytes, file)?;
     // The version first: a document of another version may not even have our shape.
     if let Ok(serde_json::Value::Object(map)) = serde_json::from_slice::<serde_json::Value>(bytes) {
         match map.get("format") {
@@ -208,7 +292,9 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
                 return Err(ConfigError::Invalid {
                     file: file.to_string(),
                     place: "format".into(),
-                    message: format!("missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""),
+                    message: format!(
+                    "missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""
+                ),
                 })
             }
         }
@@ -225,7 +311,7 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
             message: format!("expected \"{CORNER_FORMAT}\", found \"{}\"", config.format),
         });
     }
-    crate::limits::check_config_size(&config, file)?;
+    check_config_size(&config, file)?;
     Ok(config)
 }
 
@@ -243,7 +329,10 @@ mod tests {
         .unwrap();
         assert_eq!(c.params.t, 0.01);
         assert_eq!(c.params.score_field, ScoreField::XPlusYSquared);
-        assert_eq!(c.details[0], DetailSource::Library("library:parapet".into()));
+        assert_eq!(
+            c.details[0],
+            DetailSource::Library("library:parapet".into())
+        );
     }
 
     #[test]
@@ -256,7 +345,12 @@ mod tests {
         .unwrap();
         assert_eq!(
             c.skeleton,
-            SkeletonSpec::Model(ModelCorner { model: "box.obj".into(), corner: 2, scale: None, tolerance: None })
+            SkeletonSpec::Model(ModelCorner {
+                model: "box.obj".into(),
+                corner: 2,
+                scale: None,
+                tolerance: None
+            })
         );
         let e = c.skeleton.explicit("c.json").unwrap_err();
         assert!(e.to_string().contains("resolve the model first"), "{e}");
@@ -273,7 +367,10 @@ mod tests {
         let e = c.skeleton.explicit("c.json").unwrap();
         assert_eq!(e.top, [0.0, 0.0, 1.0]);
         let back = serde_json::to_value(&c.skeleton).unwrap();
-        assert_eq!(back, serde_json::json!({"top":[0.0,0.0,1.0],"edges":[[-1.0,0.0,0.0],[0.0,-1.0,0.0],[0.0,0.0,-1.0]]}));
+        assert_eq!(
+            back,
+            serde_json::json!({"top":[0.0,0.0,1.0],"edges":[[-1.0,0.0,0.0],[0.0,-1.0,0.0],[0.0,0.0,-1.0]]})
+        );
         // a typo in either form is not silently accepted
         assert!(parse_corner_config(
             br#"{"format":"cornerfold-corner/1","skeleton":{"top":[0,0,1],"edge":[]},"details":[],"assign":[]}"#,

@@ -11,7 +11,7 @@ use glam::DVec3;
 
 use super::topology::edge_uses;
 use super::{Mesh, MeshPiece};
-use crate::contract::PieceKind;
+use crate::steplog::PieceKind;
 
 fn smallest_angle(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let angle = |p: DVec3, q: DVec3, r: DVec3| crate::geom::angle_between(q - p, r - p);
@@ -31,7 +31,7 @@ fn crosses_mesh(mesh: &Mesh, t: [u32; 3], tol: f64) -> bool {
         if lo.cmpgt(bhi + DVec3::splat(tol)).any() || blo.cmpgt(hi + DVec3::splat(tol)).any() {
             return false;
         }
-        crate::validate::triangles_intersect(&a, &b, tol)
+        crate::geom::triangles_intersect(&a, &b, tol)
     })
 }
 
@@ -52,7 +52,10 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
             }
             let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
             let area = (pb - pa).cross(pc - pa).length() * 0.5;
-            let longest = (pb - pa).length().max((pc - pb).length()).max((pa - pc).length());
+            let longest = (pb - pa)
+                .length()
+                .max((pc - pb).length())
+                .max((pa - pc).length());
             if area <= tol * longest {
                 continue; // a sliver or a collinear triple: not an ear
             }
@@ -75,7 +78,15 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
         let (a, b, c) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
         let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
         let n = (pb - pa).cross(pc - pa).normalize();
-        mesh.pieces.push(MeshPiece { kind: PieceKind::Cap, owner_edge: None, face: None, step, feature: None, normal: n, offset: n.dot(pa) });
+        mesh.pieces.push(MeshPiece {
+            kind: PieceKind::Cap,
+            owner_edge: None,
+            face: None,
+            step,
+            feature: None,
+            normal: n,
+            offset: n.dot(pa),
+        });
         mesh.triangles.push([a, b, c]);
         mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
         ring.remove(k);

@@ -11,8 +11,8 @@
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
-use crate::contract::PieceKind;
 use crate::error::ErrorKind;
+use crate::steplog::PieceKind;
 
 mod assemble;
 mod boundary;
@@ -23,10 +23,10 @@ mod faces;
 pub mod topology;
 mod triangulate;
 
-pub use assemble::weld_tolerance;
-pub use faces::PlanarFace;
+pub use crate::tolerance::{weld_tolerance, WELD_RELATIVE};
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
 pub use cdt::triangulate_region;
+pub use faces::PlanarFace;
 pub use triangulate::triangulate_polygon;
 
 /// The planar piece a triangle was swept from (faithfulness, SPEC invariants).
@@ -85,7 +85,10 @@ impl Mesh {
 
     /// Largest distance of a vertex from `center` (the corner's size for tolerances).
     pub fn size_about(&self, center: DVec3) -> f64 {
-        self.positions.iter().map(|p| (*p - center).length()).fold(0.0, f64::max)
+        self.positions
+            .iter()
+            .map(|p| (*p - center).length())
+            .fold(0.0, f64::max)
     }
 }
 
@@ -120,15 +123,22 @@ impl SolutionError {
 ///    the seam segments between them) is closed by the cap (`params.cap`).
 pub fn build(
     skeleton: &crate::skeleton::CornerSkeleton,
-    log: &crate::contract::StepLog,
+    log: &crate::steplog::StepLog,
     params: &crate::config::Params,
 ) -> Result<Mesh, SolutionError> {
     if skeleton.n() < 3 {
-        return Err(SolutionError::Internal(format!("corner skeleton with {} edges", skeleton.n())));
+        return Err(SolutionError::Internal(format!(
+            "corner skeleton with {} edges",
+            skeleton.n()
+        )));
     }
     let mut mesh = assemble::assemble(skeleton, log)?;
     let outer = expected_boundary(skeleton, log);
-    let cap_step = log.steps.iter().find(|s| s.procedure == crate::contract::Procedure::Cap).map(|s| s.index);
+    let cap_step = log
+        .steps
+        .iter()
+        .find(|s| s.procedure == crate::steplog::Procedure::Cap)
+        .map(|s| s.index);
     let cap_step = cap_step.unwrap_or(log.steps.len() as u32);
     cap::close_openings(&mut mesh, &outer, skeleton, params.cap, cap_step)?;
     Ok(mesh)
@@ -137,23 +147,41 @@ pub fn build(
 /// Record in the log's `Cap` step what the cap closed in `mesh` (Fig. 9.28): its
 /// triangles and their share of the area, and the share in the step's reason, so that the
 /// log says how much no §8 rule closed.
-pub fn record_cap(log: &mut crate::contract::StepLog, mesh: &Mesh) {
-    let Some(step) = log.steps.iter_mut().find(|s| s.procedure == crate::contract::Procedure::Cap) else { return };
+pub fn record_cap(log: &mut crate::steplog::StepLog, mesh: &Mesh) {
+    let Some(step) = log
+        .steps
+        .iter_mut()
+        .find(|s| s.procedure == crate::steplog::Procedure::Cap)
+    else {
+        return;
+    };
     let mut total = 0.0;
     let mut area = 0.0;
     let mut triangles = Vec::new();
     for (t, tri) in mesh.triangles.iter().enumerate() {
         let a = 0.5 * mesh.triangle_cross(t).length();
         total += a;
-        let is_cap = mesh.triangle_piece.get(t).and_then(|&p| mesh.pieces.get(p as usize)).is_some_and(|p| p.kind == PieceKind::Cap);
+        let is_cap = mesh
+            .triangle_piece
+            .get(t)
+            .and_then(|&p| mesh.pieces.get(p as usize))
+            .is_some_and(|p| p.kind == PieceKind::Cap);
         if is_cap {
             area += a;
             triangles.push(tri.map(|i| mesh.positions[i as usize]));
         }
     }
     let share = if total > 0.0 { area / total } else { 0.0 };
-    step.reason.push_str(&format!("; the cap closes {:.2} % of the corner's area ({} triangles)", 100.0 * share, triangles.len()));
-    step.cap = Some(crate::contract::CapRecord { share, area, triangles });
+    step.reason.push_str(&format!(
+        "; the cap closes {:.2} % of the corner's area ({} triangles)",
+        100.0 * share,
+        triangles.len()
+    ));
+    step.cap = Some(crate::steplog::CapRecord {
+        share,
+        area,
+        triangles,
+    });
 }
 
 #[cfg(test)]

@@ -24,9 +24,9 @@ use glam::DVec3;
 use serde::Serialize;
 
 use crate::config::Params;
-use crate::contract::StepLog;
 use crate::skeleton::CornerSkeleton;
 use crate::solution::Mesh;
+use crate::steplog::StepLog;
 
 mod buildable;
 mod faithful;
@@ -34,9 +34,10 @@ mod intersect;
 mod manifold;
 mod surface;
 
+pub use crate::geom::triangles_intersect;
 pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
-pub use intersect::{triangles_intersect, IntersectionReport};
+pub use intersect::IntersectionReport;
 pub use manifold::{DiscReport, ManifoldReport};
 pub use surface::{measure_surface, PieceRef, SharpCorner, ShortArris, SurfaceReport};
 
@@ -65,20 +66,36 @@ pub enum Failure {
     BoundaryLoops { found: usize },
     #[error("boundary mismatch: the boundary deviates by {max_deviation} from the segment composition at s = d ({missing} expected points missing)")]
     BoundaryMismatch { max_deviation: f64, missing: usize },
-    #[error("self-intersection: {count} pairs of triangles sharing no vertex cross (first {first:?})")]
+    #[error(
+        "self-intersection: {count} pairs of triangles sharing no vertex cross (first {first:?})"
+    )]
     SelfIntersection { count: usize, first: [u32; 2] },
     #[error("degenerate triangles: {count} (first {first})")]
     DegenerateTriangles { count: usize, first: u32 },
-    #[error("buildability: {count} features shorter than T or angles below α that no §8 rule allows")]
+    #[error(
+        "buildability: {count} features shorter than T or angles below α that no §8 rule allows"
+    )]
     Buildability { count: usize },
-    #[error("faithfulness: {count} triangles do not lie in the plane of their piece (first {first})")]
+    #[error(
+        "faithfulness: {count} triangles do not lie in the plane of their piece (first {first})"
+    )]
     OffPlane { count: usize, first: u32 },
     #[error("faithfulness: {count} feature-sweep pieces whose plane does not contain their feature and edge (first {first})")]
     SweepPlane { count: usize, first: u32 },
     #[error("surface: {count} arrises shorter than T (shortest {shortest}, made by step {step} face {face:?})")]
-    ShortArris { count: usize, shortest: f64, step: u32, face: Option<u32> },
+    ShortArris {
+        count: usize,
+        shortest: f64,
+        step: u32,
+        face: Option<u32>,
+    },
     #[error("surface: {count} face corners below α (sharpest {sharpest_deg}°, made by step {step} face {face:?})")]
-    SharpCorner { count: usize, sharpest_deg: f64, step: u32, face: Option<u32> },
+    SharpCorner {
+        count: usize,
+        sharpest_deg: f64,
+        step: u32,
+        face: Option<u32>,
+    },
 }
 
 impl Failure {
@@ -151,20 +168,36 @@ fn mesh_size(mesh: &Mesh) -> f64 {
     if mesh.positions.is_empty() {
         return 0.0;
     }
-    let lo = mesh.positions.iter().copied().fold(DVec3::splat(f64::INFINITY), DVec3::min);
-    let hi = mesh.positions.iter().copied().fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
+    let lo = mesh
+        .positions
+        .iter()
+        .copied()
+        .fold(DVec3::splat(f64::INFINITY), DVec3::min);
+    let hi = mesh
+        .positions
+        .iter()
+        .copied()
+        .fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
     mesh.size_about((lo + hi) * 0.5)
 }
 
 /// Check every invariant of the SPEC on `mesh`. `expected_boundary` is the closed
 /// polyline of the segment composition at s = d (`solution::expected_boundary`); the
 /// context (skeleton and step log) enables buildability and the sweep-plane check.
-pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Option<SolveContext<'_>>, params: &Params) -> Report {
-    let tol = crate::solution::weld_tolerance(mesh_size(mesh));
+pub fn validate(
+    mesh: &Mesh,
+    expected_boundary: Option<&[DVec3]>,
+    context: Option<SolveContext<'_>>,
+    params: &Params,
+) -> Report {
+    let tol = crate::tolerance::weld_tolerance(mesh_size(mesh));
     let mut failures = Vec::new();
     let degenerate_triangles = degenerate(mesh, tol);
     if let Some(&first) = degenerate_triangles.first() {
-        failures.push(Failure::DegenerateTriangles { count: degenerate_triangles.len(), first });
+        failures.push(Failure::DegenerateTriangles {
+            count: degenerate_triangles.len(),
+            first,
+        });
     }
     // Geometric checks only see triangles whose indices exist.
     let nv = mesh.positions.len() as u32;
@@ -172,20 +205,27 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
     let mesh = if mesh.triangles.iter().all(|t| t.iter().all(|&i| i < nv)) {
         mesh
     } else {
-        let keep: Vec<usize> = (0..mesh.triangles.len()).filter(|&t| mesh.triangles[t].iter().all(|&i| i < nv)).collect();
+        let keep: Vec<usize> = (0..mesh.triangles.len())
+            .filter(|&t| mesh.triangles[t].iter().all(|&i| i < nv))
+            .collect();
         sane = Mesh {
             positions: mesh.positions.clone(),
             triangles: keep.iter().map(|&t| mesh.triangles[t]).collect(),
-            triangle_piece: keep.iter().filter_map(|&t| mesh.triangle_piece.get(t).copied()).collect(),
+            triangle_piece: keep
+                .iter()
+                .filter_map(|&t| mesh.triangle_piece.get(t).copied())
+                .collect(),
             pieces: mesh.pieces.clone(),
         };
         &sane
     };
     let (manifold, edges) = manifold::check_manifold(mesh, &mut failures);
     let disc = manifold::check_disc(mesh, edges, &mut failures);
-    let boundary = expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
+    let boundary =
+        expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
     let self_intersection = intersect::check_self_intersection(mesh, tol, &mut failures);
-    let buildability = context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
+    let buildability =
+        context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
     let faithfulness = faithful::check_faithfulness(mesh, context, 100.0 * tol, &mut failures);
     let surface = surface::measure_surface(mesh, context.map(|c| c.skeleton), params, tol);
     let advisory = surface_failures(&surface);
@@ -211,14 +251,35 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
 /// latest piece beside it: the earlier one was there first).
 fn surface_failures(s: &SurfaceReport) -> Vec<Failure> {
     let mut out = Vec::new();
-    let latest = |refs: &mut dyn Iterator<Item = &PieceRef>| refs.max_by_key(|r| r.step).map_or((0, None), |r| (r.step, r.face));
-    if let Some(a) = s.short_arrises.iter().min_by(|a, b| a.length.total_cmp(&b.length)) {
+    let latest = |refs: &mut dyn Iterator<Item = &PieceRef>| {
+        refs.max_by_key(|r| r.step)
+            .map_or((0, None), |r| (r.step, r.face))
+    };
+    if let Some(a) = s
+        .short_arrises
+        .iter()
+        .min_by(|a, b| a.length.total_cmp(&b.length))
+    {
         let (step, face) = latest(&mut a.sides.iter().flatten());
-        out.push(Failure::ShortArris { count: s.short_arrises.len(), shortest: a.length, step, face });
+        out.push(Failure::ShortArris {
+            count: s.short_arrises.len(),
+            shortest: a.length,
+            step,
+            face,
+        });
     }
-    if let Some(c) = s.sharp_corners.iter().min_by(|a, b| a.angle_deg.total_cmp(&b.angle_deg)) {
+    if let Some(c) = s
+        .sharp_corners
+        .iter()
+        .min_by(|a, b| a.angle_deg.total_cmp(&b.angle_deg))
+    {
         let (step, face) = latest(&mut c.pieces.iter());
-        out.push(Failure::SharpCorner { count: s.sharp_corners.len(), sharpest_deg: c.angle_deg, step, face });
+        out.push(Failure::SharpCorner {
+            count: s.sharp_corners.len(),
+            sharpest_deg: c.angle_deg,
+            step,
+            face,
+        });
     }
     out
 }
@@ -233,7 +294,10 @@ fn degenerate(mesh: &Mesh, tol: f64) -> Vec<u32> {
                 return true;
             }
             let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
-            let longest = (pb - pa).length().max((pc - pb).length()).max((pa - pc).length());
+            let longest = (pb - pa)
+                .length()
+                .max((pc - pb).length())
+                .max((pa - pc).length());
             mesh.triangle_cross(t).length() <= tol * longest
         })
         .map(|t| t as u32)

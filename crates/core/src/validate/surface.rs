@@ -22,11 +22,11 @@ use glam::DVec3;
 use serde::Serialize;
 
 use crate::config::Params;
-use crate::contract::PieceKind;
 use crate::geom::DetMath;
 use crate::skeleton::CornerSkeleton;
 use crate::solution::topology::{boundary_loops, edge_uses, union_find_root as find};
 use crate::solution::Mesh;
+use crate::steplog::PieceKind;
 
 /// One mesh piece on a side of a violation: what made it (the mesh's piece table).
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord, Serialize)]
