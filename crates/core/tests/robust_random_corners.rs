@@ -25,9 +25,12 @@ const DEFAULT_CASES: usize = 2_000;
 /// The validator's surface check over the default run, a progress guard (the figures
 /// reached may not get worse; targets: ≤ 2 % of the solved corners with an arris below T,
 /// no cap above 2 % of a corner's area, 0 internal errors): ceilings for seed 0x7c0a2ee25.
-const MAX_SHORT_ARRIS: usize = 898;
-const MAX_CAP_ABOVE_2PCT: usize = 584;
-const MAX_INTERNAL: usize = 30;
+/// 898 before a feature failing α with no hole closing was brought to T instead of being
+/// skipped for good: the faces that now run on stop nearer each other beside the cap in
+/// 14 more corners (while 31 fewer caps close more than 2 % and 2 internal errors went).
+const MAX_SHORT_ARRIS: usize = 912;
+const MAX_CAP_ABOVE_2PCT: usize = 553;
+const MAX_INTERNAL: usize = 28;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 

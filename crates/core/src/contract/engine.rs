@@ -48,23 +48,37 @@ pub fn contract(
     // joint-adjacent feature down to T, so the number of steps is bounded by this.
     let total: usize = faces.iter().map(|c| c.features.len()).sum();
     let cap = 8 * total + 8 * k.n() + 16;
+    let convex = (0..k.n()).all(|i| k.convexity(i) != crate::skeleton::Convexity::Reentrant);
     loop {
         if steps.len() > cap {
             return Err(ContractError::StepCap(cap));
         }
         let mut best: Option<Plan> = None;
+        let mut stalled: Option<Plan> = None;
         let mut skipped: Vec<(f64, String)> = Vec::new();
         for (i, c) in faces.iter().enumerate() {
             let floor = super::overlap::seam_floor(&faces, &frames, i);
-            let (plans, skips) = candidates(c, &frames[i], params, floor)?;
-            skipped.extend(skips);
-            for p in plans {
+            let offer = candidates(c, &frames[i], params, floor)?;
+            skipped.extend(offer.skipped);
+            for p in offer.plans {
                 if best.as_ref().is_none_or(|b| p.better_than(b)) {
                     best = Some(p);
                 }
             }
+            for p in offer.stalled {
+                if stalled.as_ref().is_none_or(|b| p.better_than(b)) {
+                    stalled = Some(p);
+                }
+            }
         }
-        let Some(mut plan) = best else { break };
+        // a feature skipped for α with no hole closing is not skipped for good: when nothing
+        // else is left it is brought to T (§8.1) before the cap closes the corner. Not at a
+        // corner with a re-entrant edge (our extension, docs/ALGORITHM.md "Re-entrant
+        // edges"): there the faces running on made caps that cross the strips.
+        let stalled = if convex { stalled } else { None };
+        let Some(mut plan) = best.or(stalled) else {
+            break;
+        };
         // §9.3.1: name the lower-scored features that were skipped for this one
         let lower: Vec<&String> = skipped
             .iter()

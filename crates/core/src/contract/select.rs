@@ -18,6 +18,16 @@ use crate::skeleton::FaceFrame;
 /// A candidate that was skipped: its score and why, in words (§9.3.1).
 pub type Skipped = (f64, String);
 
+/// What one face offers: its candidates, the ones skipped, and the *stalled* contractions —
+/// features whose full contraction fails α where no hole closing applies, offered as a
+/// partial contraction to T (§8.1) only when no face has any other candidate left, so that
+/// §9.3.1's skip holds while there is a next one and the feature is not skipped for good.
+pub struct Offer {
+    pub plans: Vec<Plan>,
+    pub skipped: Vec<Skipped>,
+    pub stalled: Vec<Plan>,
+}
+
 /// One possible step.
 #[derive(Debug, Clone)]
 pub struct Plan {
@@ -98,11 +108,16 @@ pub fn candidates(
     frame: &FaceFrame,
     params: &Params,
     floor: Option<f64>,
-) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
+) -> Result<Offer, ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
+    let mut stalled = Vec::new();
     if m == 0 {
-        return Ok((Vec::new(), skipped));
+        return Ok(Offer {
+            plans: Vec::new(),
+            skipped,
+            stalled,
+        });
     }
     let alpha = params.alpha_deg.to_radians();
     let t = params.t;
@@ -263,6 +278,16 @@ pub fn candidates(
                 }
                 if plans.len() == before {
                     skipped.push((scores[k], format!("{why}, and no hole closing applies")));
+                    stalled.push(Plan {
+                        delta_a: d,
+                        procedure: Procedure::PartialToT,
+                        limit: Some(d),
+                        reason: format!(
+                            "feature {id} (score {:.4}, contraction length {:.4}): full contraction would leave {degrees:.2}° < α between {} and {} and no hole closing applies: partial contraction to T (§8.1), taken because no other contraction is left",
+                            scores[k], con.length, at_features.0, at_features.1
+                        ),
+                        ..base.clone()
+                    });
                 }
             }
             // crossing itself or a joint: a potential may limit it (judged there)
@@ -294,7 +319,22 @@ pub fn candidates(
             limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
         }
     }
-    Ok((kept, skipped))
+    let mut stalled_kept = Vec::new();
+    if kept.is_empty() {
+        let mut limited = Vec::new();
+        let mut ignored = Vec::new();
+        for p in stalled {
+            limit_by_potentials(c, frame, params, p, &mut limited, &mut ignored);
+        }
+        for p in limited {
+            limit_by_overlap(c, frame, params, floor, p, &mut stalled_kept, &mut ignored);
+        }
+    }
+    Ok(Offer {
+        plans: kept,
+        skipped,
+        stalled: stalled_kept,
+    })
 }
 
 /// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the
