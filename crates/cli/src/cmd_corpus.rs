@@ -283,6 +283,7 @@ pub fn run(args: &[String]) -> Result<bool, String> {
             .map_err(|e| e.to_string())?;
         std::fs::write(json, text).map_err(|e| format!("{}: {e}", json.display()))?;
     }
+    println!("{}", surface.procedures_line());
     println!("{}", surface.line());
     println!("{passed} passed, {failed} failed");
     Ok(failed == 0)

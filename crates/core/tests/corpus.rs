@@ -19,7 +19,9 @@ use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Stat
 /// skipped for good; that step let lib-parapet-tri-th060 and lib-plinth-tri-th060 run on
 /// and leave one more short arris beside the cap (while the cap's share fell from 0.624
 /// to 0.260 at most).
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 37;
+/// The hand-made library-like cases in tests/cases/details/ add two (the recessed gutter's
+/// lip on the cube and on the θ = 120° corner): 39.
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 39;
 const MAX_CORNERS_WITH_SHARP_CORNER: usize = 99;
 const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 23;
 const MAX_CAP_SHARE: f64 = 0.261;
@@ -128,7 +130,27 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         failures.len(),
         failures.join("\n")
     );
+    println!("{}", surface.procedures_line());
     println!("{}", surface.line());
+    // §8's procedures each shown by at least 3 cases through the real pipeline, as far as
+    // reached: the others (parent–child, the reach-triggered hole closing) not yet
+    for p in [
+        "full_horizontal",
+        "full_slanted",
+        "side_effect",
+        "partial_to_t",
+        "hole_closing",
+        "hbp_contraction",
+        "ilp_shape_extraction",
+        "ofp_limited",
+        "beyond_zero",
+    ] {
+        let n = surface.procedure_cases.get(p).copied().unwrap_or(0);
+        assert!(
+            n >= 3,
+            "procedure {p} is shown by {n} corpus cases, at least 3 expected"
+        );
+    }
     let line = surface.line();
     assert!(
         surface.with_short_arris <= MAX_CORNERS_WITH_SHORT_ARRIS,

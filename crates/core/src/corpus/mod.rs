@@ -65,6 +65,8 @@ pub struct SurfaceTally {
     pub cap_share_max_case: String,
     /// Solved cases whose cap closes more than 2 % of the area.
     pub cap_above_2pct: usize,
+    /// Solved cases per procedure of the step log (snake_case name).
+    pub procedure_cases: std::collections::BTreeMap<String, usize>,
 }
 
 impl SurfaceTally {
@@ -76,6 +78,9 @@ impl SurfaceTally {
         self.short_arrises += s.short_arrises;
         self.sharp_corners += s.sharp_corners;
         self.cap_above_2pct += usize::from(s.cap_only_share > 0.02);
+        for p in &s.procedures {
+            *self.procedure_cases.entry(p.clone()).or_default() += 1;
+        }
         if s.cap_only_share > self.cap_share_max || self.cap_share_max_case.is_empty() {
             self.cap_share_max = s.cap_only_share;
             self.cap_share_max_case = case.to_string();
@@ -83,6 +88,16 @@ impl SurfaceTally {
     }
 
     /// One line: `surface: …` (the corpus command's summary).
+    /// One line: `procedures: NAME N, …` (solved cases whose step log shows each).
+    pub fn procedures_line(&self) -> String {
+        let list: Vec<String> = self
+            .procedure_cases
+            .iter()
+            .map(|(p, n)| format!("{p} {n}"))
+            .collect();
+        format!("procedures (cases): {}", list.join(", "))
+    }
+
     pub fn line(&self) -> String {
         format!(
             "surface: {} of {} corners with an arris < T ({} arrises; {} with a mesh edge between planar faces < T), {} with a face corner < α ({} corners), cap share max {:.3} ({}), {} corners with cap > 2 %",
