@@ -254,10 +254,16 @@ pub fn candidates(
                     .into_iter()
                     .filter(|&i| i < m)
                     .collect();
-                // the neighbour with the lower upper end first: its chord reaches the other side
+                // §8.1: "we take the neighbor with finite contraction length" — first; between
+                // two such (the thesis is silent), the one with the lower upper end: its
+                // chord reaches the other side
                 nbrs.sort_by(|&x, &y| {
+                    let infinite =
+                        |i: usize| contraction(c, i).is_none_or(|h| !h.length.is_finite());
                     let top = |i: usize| c.vertices[i].y.max(c.vertices[i + 1].y);
-                    top(x).total_cmp(&top(y))
+                    infinite(x)
+                        .cmp(&infinite(y))
+                        .then(top(x).total_cmp(&top(y)))
                 });
                 for nb in nbrs {
                     let oid = c.features[nb].id;
