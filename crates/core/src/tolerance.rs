@@ -31,7 +31,9 @@
 //!   (`skeleton::extract::planes`);
 //! - defaults of user-visible options: the corpus expectation tolerance
 //!   (`corpus::expect`, docs/corpus.md) and the extraction's tolerance factor
-//!   (`skeleton::extract`).
+//!   (`skeleton::extract`);
+//! - limits and grids of a file format: the CityJSON reader's accepted `transform` scale
+//!   and the writer's 0.1 mm output grid (`io::cityjson`, docs/formats.md).
 
 /// Two points closer than this (metres) are the same point, in absolute terms (inputs in
 /// metres, before any size is known).

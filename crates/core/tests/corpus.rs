@@ -9,7 +9,22 @@
 
 use std::path::{Path, PathBuf};
 
-use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status};
+use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status, SurfaceTally};
+
+/// The validator's surface check over the corpus (docs/ALGORITHM.md "Surface
+/// buildability"), a progress guard: the figures reached so far may not get worse. The
+/// targets are 2 % of the corners with an arris below T (4 of 231), no cap above 2 % of a
+/// corner's area; these ceilings come down as the contraction meets them.
+/// 36 before a feature failing α with no hole closing was brought to T instead of being
+/// skipped for good; that step let lib-parapet-tri-th060 and lib-plinth-tri-th060 run on
+/// and leave one more short arris beside the cap (while the cap's share fell from 0.624
+/// to 0.260 at most).
+/// The hand-made library-like cases in tests/cases/details/ add two (the recessed gutter's
+/// lip on the cube and on the θ = 120° corner): 39.
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 39;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 99;
+const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 23;
+const MAX_CAP_SHARE: f64 = 0.261;
 
 fn cases_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/cases")
@@ -67,6 +82,7 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         known.len()
     );
     let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
+    let mut surface = SurfaceTally::default();
     for path in &cases {
         let case = path
             .strip_prefix(&root)
@@ -84,6 +100,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         let entry = golden.cases.get(&case);
         let outcome = run_case(&case, &config, &expect, entry);
         let listed = known.iter().any(|k| k == &case);
+        if let Some(s) = &outcome.summary {
+            surface.add(&case, s);
+        }
         match outcome.status {
             Status::Pass => {
                 passed += 1;
@@ -111,6 +130,41 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         failures.len(),
         failures.join("\n")
     );
+    println!("{}", surface.procedures_line());
+    println!("{}", surface.line());
+    // §8's procedures each shown by at least 3 cases through the real pipeline, as far as
+    // reached: the others (parent–child, the reach-triggered hole closing) not yet
+    for p in [
+        "full_horizontal",
+        "full_slanted",
+        "side_effect",
+        "partial_to_t",
+        "hole_closing",
+        "hbp_contraction",
+        "ilp_shape_extraction",
+        "ofp_limited",
+        "beyond_zero",
+    ] {
+        let n = surface.procedure_cases.get(p).copied().unwrap_or(0);
+        assert!(
+            n >= 3,
+            "procedure {p} is shown by {n} corpus cases, at least 3 expected"
+        );
+    }
+    let line = surface.line();
+    assert!(
+        surface.with_short_arris <= MAX_CORNERS_WITH_SHORT_ARRIS,
+        "regressed: {line}"
+    );
+    assert!(
+        surface.with_sharp_corner <= MAX_CORNERS_WITH_SHARP_CORNER,
+        "regressed: {line}"
+    );
+    assert!(
+        surface.cap_above_2pct <= MAX_CORNERS_WITH_CAP_ABOVE_2PCT,
+        "regressed: {line}"
+    );
+    assert!(surface.cap_share_max <= MAX_CAP_SHARE, "regressed: {line}");
     // Every pinned case must be in the corpus (a deleted case is a golden change too).
     for case in golden.cases.keys() {
         assert!(

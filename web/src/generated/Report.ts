@@ -6,9 +6,14 @@ import type { Failure } from "./Failure";
 import type { FaithfulnessReport } from "./FaithfulnessReport";
 import type { IntersectionReport } from "./IntersectionReport";
 import type { ManifoldReport } from "./ManifoldReport";
+import type { SurfaceReport } from "./SurfaceReport";
 
 export type Report = { vertices: number, edges: number, triangles: number, 
 /**
  * The same-point tolerance used (metres).
  */
-tolerance: number, manifold: ManifoldReport, disc: DiscReport, boundary: BoundaryReport | null, self_intersection: IntersectionReport, degenerate_triangles: Array<number>, buildability: BuildabilityReport | null, faithfulness: FaithfulnessReport, failures: Array<Failure>, };
+tolerance: number, manifold: ManifoldReport, disc: DiscReport, boundary: BoundaryReport | null, self_intersection: IntersectionReport, degenerate_triangles: Array<number>, buildability: BuildabilityReport | null, faithfulness: FaithfulnessReport, surface: SurfaceReport, failures: Array<Failure>, 
+/**
+ * Failed checks that are measured but not yet enforced (the surface check).
+ */
+advisory: Array<Failure>, };

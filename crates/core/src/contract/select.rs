@@ -18,6 +18,16 @@ use crate::skeleton::FaceFrame;
 /// A candidate that was skipped: its score and why, in words (§9.3.1).
 pub type Skipped = (f64, String);
 
+/// What one face offers: its candidates, the ones skipped, and the *stalled* contractions —
+/// features whose full contraction fails α where no hole closing applies, offered as a
+/// partial contraction to T (§8.1) only when no face has any other candidate left, so that
+/// §9.3.1's skip holds while there is a next one and the feature is not skipped for good.
+pub struct Offer {
+    pub plans: Vec<Plan>,
+    pub skipped: Vec<Skipped>,
+    pub stalled: Vec<Plan>,
+}
+
 /// One possible step.
 #[derive(Debug, Clone)]
 pub struct Plan {
@@ -101,11 +111,16 @@ pub fn candidates(
     frame: &FaceFrame,
     params: &Params,
     floor: Option<f64>,
-) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
+) -> Result<Offer, ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
+    let mut stalled = Vec::new();
     if m == 0 {
-        return Ok((Vec::new(), skipped));
+        return Ok(Offer {
+            plans: Vec::new(),
+            skipped,
+            stalled,
+        });
     }
     let alpha = params.alpha_deg.to_radians();
     let t = params.t;
@@ -242,10 +257,16 @@ pub fn candidates(
                     .into_iter()
                     .filter(|&i| i < m)
                     .collect();
-                // the neighbour with the lower upper end first: its chord reaches the other side
+                // §8.1: "we take the neighbor with finite contraction length" — first; between
+                // two such (the thesis is silent), the one with the lower upper end: its
+                // chord reaches the other side
                 nbrs.sort_by(|&x, &y| {
+                    let infinite =
+                        |i: usize| contraction(c, i).is_none_or(|h| !h.length.is_finite());
                     let top = |i: usize| c.vertices[i].y.max(c.vertices[i + 1].y);
-                    top(x).total_cmp(&top(y))
+                    infinite(x)
+                        .cmp(&infinite(y))
+                        .then(top(x).total_cmp(&top(y)))
                 });
                 for nb in nbrs {
                     let oid = c.features[nb].id;
@@ -266,6 +287,16 @@ pub fn candidates(
                 }
                 if plans.len() == before {
                     skipped.push((scores[k], format!("{why}, and no hole closing applies")));
+                    stalled.push(Plan {
+                        delta_a: d,
+                        procedure: Procedure::PartialToT,
+                        limit: Some(d),
+                        reason: format!(
+                            "feature {id} (score {:.4}, contraction length {:.4}): full contraction would leave {degrees:.2}° < α between {} and {} and no hole closing applies: partial contraction to T (§8.1), taken because no other contraction is left",
+                            scores[k], con.length, at_features.0, at_features.1
+                        ),
+                        ..base.clone()
+                    });
                 }
             }
             // crossing itself or a joint: a potential may limit it (judged there)
@@ -297,7 +328,22 @@ pub fn candidates(
             limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
         }
     }
-    Ok((kept, skipped))
+    let mut stalled_kept = Vec::new();
+    if kept.is_empty() {
+        let mut limited = Vec::new();
+        let mut ignored = Vec::new();
+        for p in stalled {
+            limit_by_potentials(c, frame, params, p, &mut limited, &mut ignored);
+        }
+        for p in limited {
+            limit_by_overlap(c, frame, params, floor, p, &mut stalled_kept, &mut ignored);
+        }
+    }
+    Ok(Offer {
+        plans: kept,
+        skipped,
+        stalled: stalled_kept,
+    })
 }
 
 /// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the
@@ -459,8 +505,9 @@ fn limit_by_potentials(
 /// shortens from then on. Like a potential (§8.2: "potential ≥ T"), this limits the
 /// contraction to the δa at which the clipped end feature is T long (or to where the
 /// vertex meets the joints' intersection point, when it is shorter than T already); the
-/// overflow across the joint is what an OFP guards against, hence `OfpLimited` (a final
-/// partial contraction stays `FinalPartial`). `None`: the plan is skipped (already there).
+/// overflow across the joint is what an OFP guards against, but no OFP stands here, hence
+/// `JointLimited` (a final partial contraction stays `FinalPartial`). `None`: the plan is
+/// skipped (already there).
 fn limit_by_joints(
     c: &FeatureCollection,
     frame: &FaceFrame,
@@ -524,7 +571,7 @@ fn limit_by_joints(
     let procedure = if plan.procedure == Procedure::FinalPartial {
         Procedure::FinalPartial
     } else {
-        Procedure::OfpLimited
+        Procedure::JointLimited
     };
     let reason = format!("{}; limited by the joints beyond zero: end feature {id} is clipped by the other joint, contracted by {d:.4} until it is T", plan.reason);
     Some(Plan {
@@ -676,7 +723,7 @@ fn limit_by_overflow(
     let lim = Plan {
         delta_a: d,
         limit: Some(plan.limit.map_or(d, |l| l.min(d))),
-        procedure: if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited },
+        procedure: if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OverflowLimited },
         reason: format!("{}; vertex {j} would cross a joint (overflow, no OFP at it): contracted by {d:.4} until it is T from the joint", plan.reason),
         ..plan.clone()
     };

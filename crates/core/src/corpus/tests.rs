@@ -39,6 +39,8 @@ fn step(index: u32, face: u32, procedure: Procedure) -> Step {
         pieces: vec![],
         after: collection(face),
         allowances: vec![],
+        beyond_zero_of: None,
+        cap: None,
     }
 }
 
@@ -85,11 +87,13 @@ fn offset_cube(t: f64, d: f64) -> Solved {
 
 fn check(solved: &Solved) -> Vec<String> {
     let e = parse_expectation(EXPECT, "ul-cube-t0.2-d1.expect.json").unwrap();
+    let params = crate::config::Params::default();
+    let surface = crate::validate::measure_surface(&solved.mesh, None, &params, 1e-9);
     check_solved(
         &e,
         &solved.log,
         &solved.mesh,
-        &summarise(&solved.log, &solved.mesh),
+        &summarise(&solved.log, &solved.mesh, &surface),
     )
 }
 

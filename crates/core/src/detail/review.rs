@@ -290,7 +290,7 @@ fn seg_len(c: &Contour, k: usize) -> f64 {
 /// `generated` segments without origin, exactly T long, whose ends are new points.
 fn contour_repairs(c: usize, u: &Contour, r: &Contour, b: &Buildability) -> Vec<RepairMark> {
     let mut marks = Vec::new();
-    let tol = 1e-9 * b.t.max(1.0);
+    let tol = crate::tolerance::EXACT_RELATIVE * b.t.max(1.0);
     let is_vertex_of_u = |p: DVec2| u.points.iter().any(|q| (*q - p).length() <= tol);
     for (k, s) in u.segments.iter().enumerate() {
         if let Some(o) = s.origin {
@@ -312,7 +312,7 @@ fn contour_repairs(c: usize, u: &Contour, r: &Contour, b: &Buildability) -> Vec<
         };
         let chamfer = s.generated
             && s.origin.is_none()
-            && ((*q - *p).length() - b.t).abs() <= tol.max(1e-9 * b.t)
+            && ((*q - *p).length() - b.t).abs() <= tol.max(crate::tolerance::EXACT_RELATIVE * b.t)
             && !(is_vertex_of_u(*p) && is_vertex_of_u(*q));
         if chamfer {
             marks.push(RepairMark {

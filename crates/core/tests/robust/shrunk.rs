@@ -158,7 +158,12 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
                 let next = solved.log.steps.get(i as usize + 1).map(|s| s.procedure);
                 matches!(
                     next,
-                    Some(Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge)
+                    Some(
+                        Procedure::HoleClosing
+                            | Procedure::HbpContraction
+                            | Procedure::IlpShapeExtraction
+                            | Procedure::Merge
+                    )
                 )
             })
         };
@@ -183,7 +188,10 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             assert!(
                 matches!(
                     next.procedure,
-                    Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge
+                    Procedure::HoleClosing
+                        | Procedure::HbpContraction
+                        | Procedure::IlpShapeExtraction
+                        | Procedure::Merge
                 ),
                 "{name}: {:?}",
                 next.procedure

@@ -107,7 +107,7 @@ fn refinement(frame: &Frame) -> DVec3 {
     };
     let k = |s: f64| {
         let mut k = 1.0;
-        while s / k > OUTPUT_GRID * (1.0 + 1e-9) && k < 1e12 {
+        while s / k > OUTPUT_GRID * (1.0 + crate::tolerance::EXACT_RELATIVE) && k < 1e12 {
             k *= 10.0;
         }
         k
