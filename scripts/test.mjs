@@ -48,7 +48,7 @@ const steps = [
   // `ts`: the TypeScript contract test (crates/wasm/src/contract.rs) fails when
   // web/src/generated differs from the Rust types. The CLI build below asks for the same
   // feature so that cargo reuses the core it built here.
-  { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace', '--features', 'cornerfold-wasm/ts'], count: counters.cargo },
+  { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace', '--no-fail-fast', '--features', 'cornerfold-wasm/ts'], count: counters.cargo },
   { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
   // The native CLI, built once here: vitest and the browser tests compare the page's core
   // with it through `cargo run`, which is then a freshness check, not a build racing a test's

@@ -80,6 +80,9 @@ test('draw, classify, see 120°, save, assign, solve; reload; share to a fresh p
     await page.mouse.click(u, v);
   }
   await page.click('#editor-finish');
+  // The finished contour is in the document before its analysis is awaited (on a loaded
+  // machine the click's command can land after the first idle check).
+  await page.waitForFunction(() => JSON.parse(window.cornerfold.editor.doc()).contours.length === 1, null, { timeout: 20_000 });
   await editor.idle(page);
   let rows = await editor.rows(page);
   assert.deepEqual(rows.map((r) => r.classes.orientation), ['=', '<', '|'], 'the classes the core inferred');

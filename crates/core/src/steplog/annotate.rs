@@ -6,7 +6,7 @@
 
 use serde::Serialize;
 
-use super::{Procedure, Step, StepLog, SweptPiece};
+use super::{CapRecord, Procedure, Step, StepLog, SweptPiece};
 use crate::config::ScoreField;
 use crate::feature::{analyse, Feature, FeatureCollection, PotentialKind};
 use crate::skeleton::CornerSkeleton;
@@ -75,6 +75,14 @@ pub struct AnnotatedStep {
     pub after: AnnotatedCollection,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub allowances: Vec<String>,
+    /// For `beyond_zero`: the contraction it was before the base line passed zero.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub beyond_zero_of: Option<Procedure>,
+    /// For `cap`: what the cap closed.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub cap: Option<CapRecord>,
 }
 
 /// A `StepLog` (same fields) with every collection annotated.
@@ -148,6 +156,8 @@ fn annotate_step(skeleton: &CornerSkeleton, s: &Step, field: ScoreField) -> Anno
         pieces: s.pieces.clone(),
         after: annotate_collection(skeleton, &s.after, field),
         allowances: s.allowances.clone(),
+        beyond_zero_of: s.beyond_zero_of,
+        cap: s.cap.clone(),
     }
 }
 
