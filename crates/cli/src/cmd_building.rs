@@ -3,7 +3,9 @@
 //! sweeps, the face interiors) and print a JSON summary: corners solved / failed with
 //! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
 
-use cornerfold::building::{parse_building_config, solve_building, uniform_assignment, BuildingConfig, ModelRef};
+use cornerfold::building::{
+    parse_building_config, solve_building, uniform_assignment, BuildingConfig, ModelRef,
+};
 use cornerfold::config::DetailSource;
 use cornerfold::io::obj::Unit;
 use cornerfold::skeleton::extract::ExtractOptions;
@@ -12,7 +14,8 @@ const USAGE: &str = "usage: cornerfold building MODEL.obj [--scale m|cm|mm] [--u
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let mut model = None;
-    let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) = (None, None, None, None, None, None);
+    let (mut config_out, mut use_config, mut detail, mut obj, mut glb, mut scale) =
+        (None, None, None, None, None, None);
     let mut repeat = None;
     let mut ifc = None;
     let mut it = args.iter();
@@ -41,14 +44,31 @@ pub fn run(args: &[String]) -> Result<(), String> {
             let bytes = std::fs::read(p).map_err(|e| format!("{p}: {e}"))?;
             parse_building_config(&bytes, p).map_err(|e| e.to_string())?
         }
-        None => BuildingConfig::new(ModelRef { model: path.clone(), scale: scale.clone(), tolerance: None }),
+        None => BuildingConfig::new(ModelRef {
+            model: path.clone(),
+            scale: scale.clone(),
+            tolerance: None,
+        }),
     };
-    let unit_text = config.skeleton.scale.clone().or(scale).unwrap_or_else(|| "m".into());
-    let unit = Unit::parse(&unit_text).ok_or(format!("--scale: \"{unit_text}\" is not m, cm or mm"))?;
-    let options = ExtractOptions { tolerance: config.skeleton.tolerance, ..ExtractOptions::default() };
+    let unit_text = config
+        .skeleton
+        .scale
+        .clone()
+        .or(scale)
+        .unwrap_or_else(|| "m".into());
+    let unit =
+        Unit::parse(&unit_text).ok_or(format!("--scale: \"{unit_text}\" is not m, cm or mm"))?;
+    let options = ExtractOptions {
+        tolerance: config.skeleton.tolerance,
+        ..ExtractOptions::default()
+    };
     let skeleton = crate::cmd_skeleton::load(&path, unit, &options, false)?;
     if let Some(name) = &detail {
-        let source = DetailSource::Library(if name.starts_with("library:") { name.clone() } else { format!("library:{name}") });
+        let source = DetailSource::Library(if name.starts_with("library:") {
+            name.clone()
+        } else {
+            format!("library:{name}")
+        });
         config.assign = uniform_assignment(&skeleton, &source);
     }
     let started = std::time::Instant::now();
@@ -56,7 +76,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let mut runs_ms = vec![started.elapsed().as_secs_f64() * 1e3];
     // --repeat N: solve N times in all and report the median (the benchmark, scripts/bench.mjs).
     let n: usize = match &repeat {
-        Some(r) => r.parse().ok().filter(|&n| n >= 1).ok_or(format!("--repeat: \"{r}\" is not a count ≥ 1"))?,
+        Some(r) => r
+            .parse()
+            .ok()
+            .filter(|&n| n >= 1)
+            .ok_or(format!("--repeat: \"{r}\" is not a count ≥ 1"))?,
         None => 1,
     };
     for _ in 1..n {
@@ -64,7 +88,9 @@ pub fn run(args: &[String]) -> Result<(), String> {
         let again = solve_building(&skeleton, &config, &path).map_err(|e| e.to_string())?;
         runs_ms.push(t.elapsed().as_secs_f64() * 1e3);
         if again.mesh.hash() != solved.mesh.hash() {
-            return Err("the building solved twice gave different meshes (non-deterministic)".into());
+            return Err(
+                "the building solved twice gave different meshes (non-deterministic)".into(),
+            );
         }
     }
     runs_ms.sort_by(f64::total_cmp);
@@ -78,11 +104,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     written.assign = solved.assign.clone();
     written.overrides.clear();
     let json = |v: serde_json::Result<String>| v.map_err(|e| format!("JSON: {e}"));
-    write(&config_out, json(serde_json::to_string_pretty(&written))?.as_bytes())?;
-    write(&obj, cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes())?;
+    write(
+        &config_out,
+        json(serde_json::to_string_pretty(&written))?.as_bytes(),
+    )?;
+    write(
+        &obj,
+        cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes(),
+    )?;
     write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
     if let Some(out) = &ifc {
-        let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, &path, &crate::cmd_solve::out_name(out)).map_err(|e| e.to_string())?;
+        let (text, _) = cornerfold::io::ifc_groups::building_ifc(
+            &solved,
+            &path,
+            &crate::cmd_solve::out_name(out),
+        )
+        .map_err(|e| e.to_string())?;
         write(&ifc, text.as_bytes())?;
     }
     let summary = serde_json::json!({

@@ -9,28 +9,45 @@ const USAGE: &str = "usage: cornerfold check FILE [--log LOG.json] [--obj OUT.ob
 
 pub fn run(args: &[String]) -> Result<(), String> {
     let path = args.first().ok_or(USAGE)?;
-    let option = |name: &str| args.iter().position(|a| a == name).and_then(|k| args.get(k + 1));
+    let option = |name: &str| {
+        args.iter()
+            .position(|a| a == name)
+            .and_then(|k| args.get(k + 1))
+    };
     let (log_out, obj_out) = (option("--log"), option("--obj"));
     let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
-    let is_obj = path.to_ascii_lowercase().ends_with(".obj") || bytes.iter().find(|b| !b.is_ascii_whitespace()) != Some(&b'{');
+    let is_obj = path.to_ascii_lowercase().ends_with(".obj")
+        || bytes.iter().find(|b| !b.is_ascii_whitespace()) != Some(&b'{');
     let report = if is_obj {
-        let soup = cornerfold::io::obj::read_obj(&bytes, path, cornerfold::io::obj::Unit::M).map_err(|e| e.to_string())?;
-        let mesh = Mesh { positions: soup.positions, triangles: soup.triangles, ..Mesh::default() };
+        let soup = cornerfold::io::obj::read_obj(&bytes, path, cornerfold::io::obj::Unit::M)
+            .map_err(|e| e.to_string())?;
+        let mesh = Mesh {
+            positions: soup.positions,
+            triangles: soup.triangles,
+            ..Mesh::default()
+        };
         cornerfold::validate::validate(&mesh, None, None, &cornerfold::config::Params::default())
     } else {
-        let config = cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+        let config =
+            cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
         let config = crate::cmd_skeleton::resolve_config(config, path)?;
-        let solved = cornerfold::solve_config_unchecked(&config, path).map_err(|e| format!("{path}: {e}"))?;
+        let solved = cornerfold::solve_config_unchecked(&config, path)
+            .map_err(|e| format!("{path}: {e}"))?;
         if let Some(out) = log_out {
-            let text = serde_json::to_string_pretty(&solved.log).map_err(|e| format!("JSON: {e}"))?;
+            let text =
+                serde_json::to_string_pretty(&solved.log).map_err(|e| format!("JSON: {e}"))?;
             std::fs::write(out, text).map_err(|e| format!("{out}: {e}"))?;
         }
         if let Some(out) = obj_out {
-            std::fs::write(out, cornerfold::io::obj_write::write_obj(&solved.mesh)).map_err(|e| format!("{out}: {e}"))?;
+            std::fs::write(out, cornerfold::io::obj_write::write_obj(&solved.mesh))
+                .map_err(|e| format!("{out}: {e}"))?;
         }
         solved.report
     };
-    println!("{}", serde_json::to_string_pretty(&report).map_err(|e| format!("JSON: {e}"))?);
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&report).map_err(|e| format!("JSON: {e}"))?
+    );
     if report.ok() {
         Ok(())
     } else {

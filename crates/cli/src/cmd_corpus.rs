@@ -10,7 +10,9 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cornerfold::corpus::{golden_diff, parse_expectation, parse_golden, run_case, CaseOutcome, Golden, Status};
+use cornerfold::corpus::{
+    golden_diff, parse_expectation, parse_golden, run_case, CaseOutcome, Golden, Status,
+};
 
 pub const USAGE: &str = "corpus DIR [--update-golden] [--repeat N] [--json OUT]";
 
@@ -22,17 +24,26 @@ struct Options {
 }
 
 fn options(args: &[String]) -> Result<Options, String> {
-    let mut o = Options { dir: PathBuf::new(), update_golden: false, repeat: 0, json: None };
+    let mut o = Options {
+        dir: PathBuf::new(),
+        update_golden: false,
+        repeat: 0,
+        json: None,
+    };
     let mut it = args.iter();
     while let Some(a) = it.next() {
         match a.as_str() {
             "--update-golden" => o.update_golden = true,
             "--repeat" => {
                 let n = it.next().ok_or("--repeat needs a number")?;
-                o.repeat = n.parse().map_err(|_| format!("--repeat: not a number: {n}"))?;
+                o.repeat = n
+                    .parse()
+                    .map_err(|_| format!("--repeat: not a number: {n}"))?;
             }
             "--json" => o.json = Some(PathBuf::from(it.next().ok_or("--json needs a file")?)),
-            _ if a.starts_with("--") => return Err(format!("unknown option {a}; usage: cornerfold {USAGE}")),
+            _ if a.starts_with("--") => {
+                return Err(format!("unknown option {a}; usage: cornerfold {USAGE}"))
+            }
             _ if o.dir.as_os_str().is_empty() => o.dir = PathBuf::from(a),
             _ => return Err(format!("usage: cornerfold {USAGE}")),
         }
@@ -76,7 +87,10 @@ fn find_golden(dir: &Path) -> Option<PathBuf> {
 
 fn relative(path: &Path, root: &Path) -> String {
     let abs = std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf());
-    abs.strip_prefix(root).unwrap_or(&abs).to_string_lossy().replace('\\', "/")
+    abs.strip_prefix(root)
+        .unwrap_or(&abs)
+        .to_string_lossy()
+        .replace('\\', "/")
 }
 
 fn median_ms(mut samples: Vec<f64>) -> Option<f64> {
@@ -90,7 +104,9 @@ fn median_ms(mut samples: Vec<f64>) -> Option<f64> {
 /// Time `solve_config_unchecked` `repeat` times (milliseconds each, the validator not
 /// included); also returns what the baseline of `npm run bench` needs from the last solve.
 fn time_solve(bytes: &[u8], case: &str, repeat: usize) -> (Vec<f64>, Option<serde_json::Value>) {
-    let Ok(config) = cornerfold::config::parse_corner_config(bytes, case) else { return (vec![], None) };
+    let Ok(config) = cornerfold::config::parse_corner_config(bytes, case) else {
+        return (vec![], None);
+    };
     let mut samples = Vec::with_capacity(repeat);
     let mut last = None;
     for _ in 0..repeat {
@@ -116,7 +132,8 @@ fn time_solve(bytes: &[u8], case: &str, repeat: usize) -> (Vec<f64>, Option<serd
     (samples, bench)
 }
 
-const KNOWN_FAILURES_HEADER: &str = "# Corpus cases that fail today, with their first reason. Written by\n\
+const KNOWN_FAILURES_HEADER: &str =
+    "# Corpus cases that fail today, with their first reason. Written by\n\
 # `cornerfold corpus tests/cases --update-golden`; cargo test fails on any failing case that is\n\
 # not listed here. Fix the cause, rerun the command, and its line goes.\n";
 
@@ -128,7 +145,11 @@ fn known_failures_text(outcomes: &[CaseOutcome]) -> String {
             Status::Fail(r) => r.first().cloned().unwrap_or_default(),
             Status::Pending(m) => format!("pending: {m}"),
         };
-        let reason: String = reason.replace(['\t', '\n'], " ").chars().take(240).collect();
+        let reason: String = reason
+            .replace(['\t', '\n'], " ")
+            .chars()
+            .take(240)
+            .collect();
         text.push_str(&format!("{}\t{reason}\n", o.case));
     }
     text
@@ -165,7 +186,10 @@ pub fn run(args: &[String]) -> Result<bool, String> {
         None => std::fs::canonicalize(&o.dir).map_err(|e| format!("{}: {e}", o.dir.display()))?,
     };
     let golden = match &golden_path {
-        Some(g) => parse_golden(&std::fs::read(g).map_err(|e| format!("{}: {e}", g.display()))?, &g.to_string_lossy())?,
+        Some(g) => parse_golden(
+            &std::fs::read(g).map_err(|e| format!("{}: {e}", g.display()))?,
+            &g.to_string_lossy(),
+        )?,
         None => Golden::empty(),
     };
     let (mut passed, mut failed) = (0usize, 0usize);
@@ -175,7 +199,10 @@ pub fn run(args: &[String]) -> Result<bool, String> {
     for path in &cases {
         let case = relative(path, &root);
         let bytes = std::fs::read(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        let expect_path = PathBuf::from(path.to_string_lossy().replace(".corner.json", ".expect.json"));
+        let expect_path = PathBuf::from(
+            path.to_string_lossy()
+                .replace(".corner.json", ".expect.json"),
+        );
         let outcome = match std::fs::read(&expect_path) {
             Err(_) => CaseOutcome {
                 case: case.clone(),
@@ -184,15 +211,27 @@ pub fn run(args: &[String]) -> Result<bool, String> {
                 error: None,
             },
             Ok(eb) => match parse_expectation(&eb, &expect_path.to_string_lossy()) {
-                Err(e) => CaseOutcome { case: case.clone(), status: Status::Fail(vec![e]), summary: None, error: None },
+                Err(e) => CaseOutcome {
+                    case: case.clone(),
+                    status: Status::Fail(vec![e]),
+                    summary: None,
+                    error: None,
+                },
                 Ok(expect) => {
-                    let pinned = if o.update_golden { None } else { golden.cases.get(&case) };
+                    let pinned = if o.update_golden {
+                        None
+                    } else {
+                        golden.cases.get(&case)
+                    };
                     run_case(&case, &bytes, &expect, pinned)
                 }
             },
         };
-        let (samples, bench) =
-            if o.repeat > 0 && outcome.summary.is_some() { time_solve(&bytes, &case, o.repeat) } else { (vec![], None) };
+        let (samples, bench) = if o.repeat > 0 && outcome.summary.is_some() {
+            time_solve(&bytes, &case, o.repeat)
+        } else {
+            (vec![], None)
+        };
         let ms = median_ms(samples.clone());
         print_outcome(&outcome, ms);
         if matches!(outcome.status, Status::Pass) {
@@ -222,11 +261,13 @@ pub fn run(args: &[String]) -> Result<bool, String> {
             println!("  {line}");
         }
         let known = root.join("known-failures.txt");
-        std::fs::write(&known, known_failures_text(&outcomes)).map_err(|e| format!("{}: {e}", known.display()))?;
+        std::fs::write(&known, known_failures_text(&outcomes))
+            .map_err(|e| format!("{}: {e}", known.display()))?;
         println!("known failures {}: {failed} cases", known.display());
     }
     if let Some(json) = &o.json {
-        let text = serde_json::to_string_pretty(&serde_json::json!({ "cases": records })).map_err(|e| e.to_string())?;
+        let text = serde_json::to_string_pretty(&serde_json::json!({ "cases": records }))
+            .map_err(|e| e.to_string())?;
         std::fs::write(json, text).map_err(|e| format!("{}: {e}", json.display()))?;
     }
     println!("{passed} passed, {failed} failed");

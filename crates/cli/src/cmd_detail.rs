@@ -13,7 +13,9 @@ fn number(args: &[String], name: &str) -> Result<Option<f64>, String> {
         None => Ok(None),
         Some(k) => {
             let text = args.get(k + 1).ok_or(USAGE)?;
-            text.parse().map(Some).map_err(|_| format!("{name}: \"{text}\" is not a number"))
+            text.parse()
+                .map(Some)
+                .map_err(|_| format!("{name}: \"{text}\" is not a number"))
         }
     }
 }
@@ -39,12 +41,22 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     .map_err(|e| e.to_string())?;
     let defaults = Buildability::default();
-    let b = Buildability { t: number(args, "--T")?.unwrap_or(defaults.t), alpha_deg: number(args, "--alpha")?.unwrap_or(defaults.alpha_deg) };
+    let b = Buildability {
+        t: number(args, "--T")?.unwrap_or(defaults.t),
+        alpha_deg: number(args, "--alpha")?.unwrap_or(defaults.alpha_deg),
+    };
     let theta = number(args, "--theta")?.unwrap_or(d.theta_deg);
     let inst = detail::instance(&d, theta, &b).map_err(|e| e.to_string())?;
     if args.iter().any(|a| a == "--attributes") {
-        let table: Vec<_> = inst.contours.iter().map(|c| detail::contour_attributes(c, theta)).collect();
-        println!("{}", serde_json::to_string_pretty(&table).map_err(|e| format!("JSON: {e}"))?);
+        let table: Vec<_> = inst
+            .contours
+            .iter()
+            .map(|c| detail::contour_attributes(c, theta))
+            .collect();
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&table).map_err(|e| format!("JSON: {e}"))?
+        );
     } else {
         println!("{}", detail::write_detail_json(&inst));
     }

@@ -26,7 +26,8 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let path = config_path.ok_or(USAGE)?;
     let bytes = std::fs::read(&path).map_err(|e| format!("{path}: {e}"))?;
-    let config = cornerfold::config::parse_corner_config(&bytes, &path).map_err(|e| e.to_string())?;
+    let config =
+        cornerfold::config::parse_corner_config(&bytes, &path).map_err(|e| e.to_string())?;
     let config = crate::cmd_skeleton::resolve_config(config, &path)?;
     let solved = cornerfold::solve_config(&config, &path).map_err(|e| format!("{path}: {e}"))?;
     let write = |out: &Option<String>, bytes: &[u8]| -> Result<(), String> {
@@ -35,15 +36,26 @@ pub fn run(args: &[String]) -> Result<(), String> {
             None => Ok(()),
         }
     };
-    write(&obj, cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes())?;
+    write(
+        &obj,
+        cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes(),
+    )?;
     write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
     if let Some(out) = &ifc {
-        let (text, _) = cornerfold::io::ifc_groups::corner_ifc(&config, &solved, &path, &out_name(out)).map_err(|e| format!("{path}: {e}"))?;
+        let (text, _) =
+            cornerfold::io::ifc_groups::corner_ifc(&config, &solved, &path, &out_name(out))
+                .map_err(|e| format!("{path}: {e}"))?;
         write(&ifc, text.as_bytes())?;
     }
     let pretty = |r: serde_json::Result<String>| r.map_err(|e| format!("JSON: {e}"));
-    write(&log, pretty(serde_json::to_string_pretty(&solved.log))?.as_bytes())?;
-    write(&report, pretty(serde_json::to_string_pretty(&solved.report))?.as_bytes())?;
+    write(
+        &log,
+        pretty(serde_json::to_string_pretty(&solved.log))?.as_bytes(),
+    )?;
+    write(
+        &report,
+        pretty(serde_json::to_string_pretty(&solved.report))?.as_bytes(),
+    )?;
     let summary = serde_json::json!({
         "file": path,
         "vertices": solved.mesh.positions.len(),
@@ -59,5 +71,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
 
 /// The file name of an output path (the IFC header's FILE_NAME: no directories).
 pub fn out_name(path: &str) -> String {
-    std::path::Path::new(path).file_name().map_or(path.into(), |n| n.to_string_lossy().into_owned())
+    std::path::Path::new(path)
+        .file_name()
+        .map_or(path.into(), |n| n.to_string_lossy().into_owned())
 }

@@ -35,7 +35,13 @@ fn run(args: &[String]) -> Result<(), String> {
         Some("skeleton") => cmd_skeleton::run(&args[1..]),
         Some("building") => cmd_building::run(&args[1..]),
         Some("detail") => cmd_detail::run(&args[1..]),
-        Some("corpus") => cmd_corpus::run(&args[1..]).and_then(|ok| if ok { Ok(()) } else { Err("corpus: some cases failed".into()) }),
+        Some("corpus") => cmd_corpus::run(&args[1..]).and_then(|ok| {
+            if ok {
+                Ok(())
+            } else {
+                Err("corpus: some cases failed".into())
+            }
+        }),
         _ => Err(USAGE.to_string()),
     }
 }

@@ -7,7 +7,9 @@ use crate::error::ErrorKind;
 
 mod resolve;
 
-pub use resolve::{resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX};
+pub use resolve::{
+    resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX,
+};
 
 pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
 
@@ -66,7 +68,13 @@ pub fn default_alpha() -> f64 {
 
 impl Default for Params {
     fn default() -> Self {
-        Params { t: default_t(), alpha_deg: default_alpha(), score_field: ScoreField::default(), d: None, cap: CapStyle::default() }
+        Params {
+            t: default_t(),
+            alpha_deg: default_alpha(),
+            score_field: ScoreField::default(),
+            d: None,
+            cap: CapStyle::default(),
+        }
     }
 }
 
@@ -181,7 +189,11 @@ pub struct CornerConfig {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ConfigError {
     #[error("{file}: {place}: {message}")]
-    Invalid { file: String, place: String, message: String },
+    Invalid {
+        file: String,
+        place: String,
+        message: String,
+    },
 }
 
 impl ConfigError {
@@ -208,7 +220,9 @@ pub fn parse_corner_config(bytes: &[u8], file: &str) -> Result<CornerConfig, Con
                 return Err(ConfigError::Invalid {
                     file: file.to_string(),
                     place: "format".into(),
-                    message: format!("missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""),
+                    message: format!(
+                    "missing: a corner configuration starts with \"format\": \"{CORNER_FORMAT}\""
+                ),
                 })
             }
         }
@@ -243,7 +257,10 @@ mod tests {
         .unwrap();
         assert_eq!(c.params.t, 0.01);
         assert_eq!(c.params.score_field, ScoreField::XPlusYSquared);
-        assert_eq!(c.details[0], DetailSource::Library("library:parapet".into()));
+        assert_eq!(
+            c.details[0],
+            DetailSource::Library("library:parapet".into())
+        );
     }
 
     #[test]
@@ -256,7 +273,12 @@ mod tests {
         .unwrap();
         assert_eq!(
             c.skeleton,
-            SkeletonSpec::Model(ModelCorner { model: "box.obj".into(), corner: 2, scale: None, tolerance: None })
+            SkeletonSpec::Model(ModelCorner {
+                model: "box.obj".into(),
+                corner: 2,
+                scale: None,
+                tolerance: None
+            })
         );
         let e = c.skeleton.explicit("c.json").unwrap_err();
         assert!(e.to_string().contains("resolve the model first"), "{e}");
@@ -273,7 +295,10 @@ mod tests {
         let e = c.skeleton.explicit("c.json").unwrap();
         assert_eq!(e.top, [0.0, 0.0, 1.0]);
         let back = serde_json::to_value(&c.skeleton).unwrap();
-        assert_eq!(back, serde_json::json!({"top":[0.0,0.0,1.0],"edges":[[-1.0,0.0,0.0],[0.0,-1.0,0.0],[0.0,0.0,-1.0]]}));
+        assert_eq!(
+            back,
+            serde_json::json!({"top":[0.0,0.0,1.0],"edges":[[-1.0,0.0,0.0],[0.0,-1.0,0.0],[0.0,0.0,-1.0]]})
+        );
         // a typo in either form is not silently accepted
         assert!(parse_corner_config(
             br#"{"format":"cornerfold-corner/1","skeleton":{"top":[0,0,1],"edge":[]},"details":[],"assign":[]}"#,

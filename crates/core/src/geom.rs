@@ -89,7 +89,11 @@ impl DetMath for f64 {
         for _ in 0..n.unsigned_abs() {
             r *= self;
         }
-        if n < 0 { 1.0 / r } else { r }
+        if n < 0 {
+            1.0 / r
+        } else {
+            r
+        }
     }
 }
 
@@ -99,7 +103,13 @@ mod tests {
 
     #[test]
     fn intersection_of_axes() {
-        let p = line_intersection(DVec2::new(0.0, 1.0), DVec2::X, DVec2::new(2.0, 0.0), DVec2::Y).unwrap();
+        let p = line_intersection(
+            DVec2::new(0.0, 1.0),
+            DVec2::X,
+            DVec2::new(2.0, 0.0),
+            DVec2::Y,
+        )
+        .unwrap();
         assert!((p - DVec2::new(2.0, 1.0)).length() < 1e-12);
         assert!(line_intersection(DVec2::ZERO, DVec2::X, DVec2::Y, DVec2::X).is_none());
     }

@@ -10,24 +10,26 @@
 //!
 //! The core is pure: no I/O except parsing bytes that the caller hands in.
 
-pub mod geom;
-pub mod error;
-pub mod detail;
-pub mod skeleton;
+pub mod building;
 pub mod compose;
-pub mod feature;
+pub mod config;
 pub mod contract;
+pub mod corpus;
+pub mod detail;
+pub mod error;
+pub mod feature;
+pub mod geom;
+pub mod io;
+pub mod limits;
+pub mod pipeline;
+pub mod skeleton;
 pub mod solution;
 pub mod validate;
-pub mod config;
-pub mod io;
-pub mod pipeline;
-pub mod corpus;
-pub mod limits;
-pub mod building;
 
 pub use error::{ErrorKind, SolveError};
-pub use pipeline::{compose_config, solve_config, solve_config_classified, solve_config_unchecked, Solved};
+pub use pipeline::{
+    compose_config, solve_config, solve_config_classified, solve_config_unchecked, Solved,
+};
 
 /// Version of the core, shown by the CLI and the page.
 pub const VERSION: &str = env!("CARGO_PKG_VERSION");

@@ -42,7 +42,11 @@ pub fn check_detail_size(detail: &Detail, file: &str) -> Result<(), DetailError>
         return Err(DetailError::Invalid {
             file: file.into(),
             place: "contours".into(),
-            message: too_large("number of contours", detail.contours.len(), MAX_DETAIL_CONTOURS),
+            message: too_large(
+                "number of contours",
+                detail.contours.len(),
+                MAX_DETAIL_CONTOURS,
+            ),
         });
     }
     let points: usize = detail.contours.iter().map(|c| c.points.len()).sum();
@@ -50,7 +54,11 @@ pub fn check_detail_size(detail: &Detail, file: &str) -> Result<(), DetailError>
         return Err(DetailError::Invalid {
             file: file.into(),
             place: "contours".into(),
-            message: too_large("number of points in all contours", points, MAX_DETAIL_POINTS),
+            message: too_large(
+                "number of points in all contours",
+                points,
+                MAX_DETAIL_POINTS,
+            ),
         });
     }
     Ok(())
@@ -70,17 +78,38 @@ pub fn check_config_bytes(bytes: &[u8], file: &str) -> Result<(), ConfigError> {
 
 /// A configuration's edge and detail counts (a parsed one, or one built in code).
 pub fn check_config_size(config: &CornerConfig, file: &str) -> Result<(), ConfigError> {
-    let invalid = |place: &str, message: String| ConfigError::Invalid { file: file.into(), place: place.into(), message };
+    let invalid = |place: &str, message: String| ConfigError::Invalid {
+        file: file.into(),
+        place: place.into(),
+        message,
+    };
     if let SkeletonSpec::Explicit(e) = &config.skeleton {
         if e.edges.len() > MAX_CORNER_EDGES {
-            return Err(invalid("skeleton.edges", too_large("number of edges", e.edges.len(), MAX_CORNER_EDGES)));
+            return Err(invalid(
+                "skeleton.edges",
+                too_large("number of edges", e.edges.len(), MAX_CORNER_EDGES),
+            ));
         }
     }
     if config.details.len() > MAX_CONFIG_DETAILS {
-        return Err(invalid("details", too_large("number of details", config.details.len(), MAX_CONFIG_DETAILS)));
+        return Err(invalid(
+            "details",
+            too_large(
+                "number of details",
+                config.details.len(),
+                MAX_CONFIG_DETAILS,
+            ),
+        ));
     }
     if config.assign.len() > MAX_CORNER_EDGES {
-        return Err(invalid("assign", too_large("number of assignments", config.assign.len(), MAX_CORNER_EDGES)));
+        return Err(invalid(
+            "assign",
+            too_large(
+                "number of assignments",
+                config.assign.len(),
+                MAX_CORNER_EDGES,
+            ),
+        ));
     }
     Ok(())
 }
@@ -98,37 +127,62 @@ mod tests {
     #[test]
     fn a_detail_file_over_the_byte_limit_is_refused_by_every_reader() {
         let big = vec![b' '; MAX_DETAIL_BYTES + 1];
-        for e in [parse_detail_json(&big, "d.json"), parse_detail_obj(&big, "d.obj"), parse_detail_dxf(&big, "d.dxf")] {
+        for e in [
+            parse_detail_json(&big, "d.json"),
+            parse_detail_obj(&big, "d.obj"),
+            parse_detail_dxf(&big, "d.dxf"),
+        ] {
             let m = message(e.unwrap_err());
-            assert!(m.contains("exceeds the limit of 16777216") && m.contains(": file:"), "{m}");
+            assert!(
+                m.contains("exceeds the limit of 16777216") && m.contains(": file:"),
+                "{m}"
+            );
         }
     }
 
     #[test]
     fn too_many_points_or_contours_are_refused() {
         // one contour of MAX + 1 points along axis 1 (a bare layer would be valid otherwise)
-        let pts: Vec<String> = (0..=MAX_DETAIL_POINTS).map(|i| format!("[{},0.1]", 1.0 + i as f64 * 0.001)).collect();
-        let json = format!(r#"{{"format":"cornerfold-detail/1","name":"big","contours":[{{"points":[{}]}}]}}"#, pts.join(","));
+        let pts: Vec<String> = (0..=MAX_DETAIL_POINTS)
+            .map(|i| format!("[{},0.1]", 1.0 + i as f64 * 0.001))
+            .collect();
+        let json = format!(
+            r#"{{"format":"cornerfold-detail/1","name":"big","contours":[{{"points":[{}]}}]}}"#,
+            pts.join(",")
+        );
         let m = message(parse_detail_json(json.as_bytes(), "big.json").unwrap_err());
-        assert!(m.contains("number of points in all contours: 10001 exceeds the limit of 10000"), "{m}");
+        assert!(
+            m.contains("number of points in all contours: 10001 exceeds the limit of 10000"),
+            "{m}"
+        );
         let contour = r#"{"points":[[1,0.1],[2,0.1]]}"#;
         let many = vec![contour; MAX_DETAIL_CONTOURS + 1].join(",");
-        let json = format!(r#"{{"format":"cornerfold-detail/1","name":"many","contours":[{many}]}}"#);
+        let json =
+            format!(r#"{{"format":"cornerfold-detail/1","name":"many","contours":[{many}]}}"#);
         let m = message(parse_detail_json(json.as_bytes(), "many.json").unwrap_err());
-        assert!(m.contains("number of contours: 257 exceeds the limit of 256"), "{m}");
+        assert!(
+            m.contains("number of contours: 257 exceeds the limit of 256"),
+            "{m}"
+        );
     }
 
     #[test]
     fn configuration_limits() {
         let big = vec![b' '; MAX_CONFIG_BYTES + 1];
         let m = message(parse_corner_config(&big, "c.json").unwrap_err());
-        assert!(m.contains("configuration size in bytes: 1048577 exceeds"), "{m}");
+        assert!(
+            m.contains("configuration size in bytes: 1048577 exceeds"),
+            "{m}"
+        );
         let edges = vec!["[-1,0,-1]"; MAX_CORNER_EDGES + 1].join(",");
         let assign = vec!["0"; MAX_CORNER_EDGES + 1].join(",");
         let json = format!(
             r#"{{"format":"cornerfold-corner/1","skeleton":{{"top":[0,0,0],"edges":[{edges}]}},"details":["library:parapet"],"assign":[{assign}]}}"#
         );
         let m = message(parse_corner_config(json.as_bytes(), "c.json").unwrap_err());
-        assert!(m.contains("c.json: skeleton.edges: number of edges: 65 exceeds the limit of 64"), "{m}");
+        assert!(
+            m.contains("c.json: skeleton.edges: number of edges: 65 exceeds the limit of 64"),
+            "{m}"
+        );
     }
 }

@@ -3,9 +3,9 @@
 
 use crate::compose::{compose_split, mirror_detail, ComposeError, Composition};
 use crate::config::{self, CornerConfig};
+use crate::contract::StepLog;
 use crate::detail::{self, Buildability, DetailError};
 use crate::skeleton::{Convexity, CornerSkeleton, SkeletonError};
-use crate::contract::StepLog;
 use crate::solution::Mesh;
 use crate::validate::Report;
 use crate::SolveError;
@@ -32,18 +32,28 @@ pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, 
         return Err(config::ConfigError::Invalid {
             file: file.to_string(),
             place: "assign".into(),
-            message: format!("{} assignments for {} edges: one detail per edge, in edge order", config.assign.len(), explicit.edges.len()),
+            message: format!(
+                "{} assignments for {} edges: one detail per edge, in edge order",
+                config.assign.len(),
+                explicit.edges.len()
+            ),
         }
         .into());
     }
     let normalised = CornerSkeleton::from_spec(explicit).map_err(|e| match e {
-        SkeletonError::Invalid { place, message } => SkeletonError::Invalid { place: format!("{file}: {place}"), message },
+        SkeletonError::Invalid { place, message } => SkeletonError::Invalid {
+            place: format!("{file}: {place}"),
+            message,
+        },
         other => other,
     })?;
     let skeleton = &normalised.skeleton;
     let mut details = config::resolve_details(config, file)?;
     let assign = config::resolve_assign(config, &mut details, explicit.edges.len(), file)?;
-    let buildability = Buildability { t: config.params.t, alpha_deg: config.params.alpha_deg };
+    let buildability = Buildability {
+        t: config.params.t,
+        alpha_deg: config.params.alpha_deg,
+    };
     let n = skeleton.n();
     let mut placed: Vec<Option<detail::Detail>> = Vec::with_capacity(n);
     let mut labels = Vec::with_capacity(n);
@@ -51,7 +61,9 @@ pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, 
         if normalised.virtual_edges[i] {
             // Filled in below, from the free ends of its two neighbours.
             placed.push(None);
-            labels.push(format!("skeleton.reflex_faces (face {given}, virtual edge)"));
+            labels.push(format!(
+                "skeleton.reflex_faces (face {given}, virtual edge)"
+            ));
             continue;
         }
         let a = assign[given];
@@ -67,22 +79,44 @@ pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, 
         }
         let theta_deg = skeleton.theta(i).to_degrees();
         let instance = detail::instance(source, theta_deg, &buildability).map_err(|e| match e {
-            DetailError::Invalid { file: inner, place, message } => {
-                DetailError::Invalid { file: file.to_string(), place: format!("{label} at θ = {theta_deg:.4}°: {inner}: {place}"), message }
-            }
+            DetailError::Invalid {
+                file: inner,
+                place,
+                message,
+            } => DetailError::Invalid {
+                file: file.to_string(),
+                place: format!("{label} at θ = {theta_deg:.4}°: {inner}: {place}"),
+                message,
+            },
             other => other,
         })?;
-        placed.push(Some(if a.mirror { mirror_detail(&instance) } else { instance }));
+        placed.push(Some(if a.mirror {
+            mirror_detail(&instance)
+        } else {
+            instance
+        }));
         labels.push(label);
     }
     let placed = virtual_sections(placed, &labels, config.params.t, file)?;
-    Ok(compose_split(skeleton, &placed, &labels, &config.params, &normalised.virtual_edges).map_err(|e| e.in_file(file))?)
+    Ok(compose_split(
+        skeleton,
+        &placed,
+        &labels,
+        &config.params,
+        &normalised.virtual_edges,
+    )
+    .map_err(|e| e.in_file(file))?)
 }
 
 /// The detail of every virtual edge (a reflex face split in two, docs/ALGORITHM.md
 /// "Re-entrant edges"): the face's plain section at the higher of the free ends of the
 /// two real edges beside it (axis 2 of the edge after it, axis 1 of the edge before it).
-fn virtual_sections(placed: Vec<Option<detail::Detail>>, labels: &[String], t: f64, file: &str) -> Result<Vec<detail::Detail>, SolveError> {
+fn virtual_sections(
+    placed: Vec<Option<detail::Detail>>,
+    labels: &[String],
+    t: f64,
+    file: &str,
+) -> Result<Vec<detail::Detail>, SolveError> {
     use crate::compose::reflex::{flat_detail, free_end_height_axis1, free_end_height_axis2};
     let n = placed.len();
     let mut out = Vec::with_capacity(n);
@@ -91,9 +125,19 @@ fn virtual_sections(placed: Vec<Option<detail::Detail>>, labels: &[String], t: f
             out.push(d.clone());
             continue;
         }
-        let (before, after) = (placed[(i + n - 1) % n].as_ref(), placed[(i + 1) % n].as_ref());
-        let (Some(h1), Some(h2)) = (before.and_then(free_end_height_axis1), after.and_then(free_end_height_axis2)) else {
-            return Err(ComposeError::Internal(format!("{file}: {}: a virtual edge needs a real edge on both sides", labels[i])).into());
+        let (before, after) = (
+            placed[(i + n - 1) % n].as_ref(),
+            placed[(i + 1) % n].as_ref(),
+        );
+        let (Some(h1), Some(h2)) = (
+            before.and_then(free_end_height_axis1),
+            after.and_then(free_end_height_axis2),
+        ) else {
+            return Err(ComposeError::Internal(format!(
+                "{file}: {}: a virtual edge needs a real edge on both sides",
+                labels[i]
+            ))
+            .into());
         };
         let h = h1.max(h2);
         if h.is_nan() || h <= 0.0 {
@@ -103,7 +147,11 @@ fn virtual_sections(placed: Vec<Option<detail::Detail>>, labels: &[String], t: f
             }
             .into());
         }
-        out.push(flat_detail(format!("flat section of reflex face (virtual edge {i})"), h, 2.0 * t));
+        out.push(flat_detail(
+            format!("flat section of reflex face (virtual edge {i})"),
+            h,
+            2.0 * t,
+        ));
     }
     Ok(out)
 }
@@ -135,14 +183,18 @@ pub fn solve_config_classified(config: &CornerConfig, file: &str) -> Result<Solv
         }
     });
     match solved {
-        Err(e) if e.kind() == crate::ErrorKind::Internal => Err(match reentrant_edge(config, &composition) {
-            Some((label, theta)) => ComposeError::NotImplementedAt {
-                place: format!("{file}: {label}"),
-                what: format!("the solution of this corner with a re-entrant edge (θ = {theta:.4}°); {e}"),
-            }
-            .into(),
-            None => e,
-        }),
+        Err(e) if e.kind() == crate::ErrorKind::Internal => {
+            Err(match reentrant_edge(config, &composition) {
+                Some((label, theta)) => ComposeError::NotImplementedAt {
+                    place: format!("{file}: {label}"),
+                    what: format!(
+                        "the solution of this corner with a re-entrant edge (θ = {theta:.4}°); {e}"
+                    ),
+                }
+                .into(),
+                None => e,
+            })
+        }
         other => other,
     }
 }
@@ -173,10 +225,22 @@ pub fn solve_config_unchecked(config: &CornerConfig, file: &str) -> Result<Solve
 }
 
 fn solve_composed(config: &CornerConfig, composition: Composition) -> Result<Solved, SolveError> {
-    let log = crate::contract::contract(&composition.skeleton, &composition.collections, &config.params)?;
+    let log = crate::contract::contract(
+        &composition.skeleton,
+        &composition.collections,
+        &config.params,
+    )?;
     let mesh = crate::solution::build(&composition.skeleton, &log, &config.params)?;
     let boundary = crate::solution::expected_boundary(&composition.skeleton, &log);
-    let context = crate::validate::SolveContext { skeleton: &composition.skeleton, log: &log };
+    let context = crate::validate::SolveContext {
+        skeleton: &composition.skeleton,
+        log: &log,
+    };
     let report = crate::validate::validate(&mesh, Some(&boundary), Some(context), &config.params);
-    Ok(Solved { composition, log, mesh, report })
+    Ok(Solved {
+        composition,
+        log,
+        mesh,
+        report,
+    })
 }

@@ -17,7 +17,11 @@ fn model(name: &str) -> BuildingSkeleton {
 }
 
 fn config(name: &str) -> BuildingConfig {
-    BuildingConfig::new(ModelRef { model: name.into(), scale: None, tolerance: None })
+    BuildingConfig::new(ModelRef {
+        model: name.into(),
+        scale: None,
+        tolerance: None,
+    })
 }
 
 #[test]
@@ -41,8 +45,15 @@ fn box_with_uniform_layer_is_the_offset_box() {
         assert!(inside && on_plane, "vertex {p} is not on the offset box");
     }
     for k in 0..8 {
-        let q = DVec3::new(if k & 1 == 0 { lo.x } else { hi.x }, if k & 2 == 0 { lo.y } else { hi.y }, if k & 4 == 0 { lo.z } else { hi.z });
-        assert!(s.mesh.positions.iter().any(|p| (*p - q).length() < 1e-9), "offset corner {q} missing");
+        let q = DVec3::new(
+            if k & 1 == 0 { lo.x } else { hi.x },
+            if k & 2 == 0 { lo.y } else { hi.y },
+            if k & 4 == 0 { lo.z } else { hi.z },
+        );
+        assert!(
+            s.mesh.positions.iter().any(|p| (*p - q).length() < 1e-9),
+            "offset corner {q} missing"
+        );
     }
     let (mut area, mut volume) = (0.0, 0.0);
     for tri in &s.mesh.triangles {
@@ -51,8 +62,14 @@ fn box_with_uniform_layer_is_the_offset_box() {
         volume += a.dot(b2.cross(c2)) / 6.0;
     }
     let e = hi - lo;
-    assert!((area - 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)).abs() < 1e-6, "area {area}");
-    assert!((volume - e.x * e.y * e.z).abs() < 1e-6, "volume {volume} (outward orientation gives +)");
+    assert!(
+        (area - 2.0 * (e.x * e.y + e.y * e.z + e.z * e.x)).abs() < 1e-6,
+        "area {area}"
+    );
+    assert!(
+        (volume - e.x * e.y * e.z).abs() < 1e-6,
+        "volume {volume} (outward orientation gives +)"
+    );
 }
 
 #[test]
@@ -60,32 +77,74 @@ fn box_with_default_details_solves_or_names_each_failure() {
     let b = model("box.obj");
     let s = solve_building(&b, &config("box.obj"), "box.obj").unwrap();
     for o in &s.corners {
-        assert!(o.solved || o.message.as_deref().is_some_and(|m| m.contains(&format!("corner {}", o.corner))), "{o:?}");
+        assert!(
+            o.solved
+                || o.message
+                    .as_deref()
+                    .is_some_and(|m| m.contains(&format!("corner {}", o.corner))),
+            "{o:?}"
+        );
     }
     // The box's edges: 4 vertical (wall corner), 4 at the roof (parapet), 4 at the ground (plinth).
     let names: Vec<String> = s.assign.iter().map(|a| format!("{:?}", a.detail)).collect();
     for (name, count) in [("insulated-wall-corner", 4), ("parapet", 4), ("plinth", 4)] {
-        assert_eq!(names.iter().filter(|n| n.contains(name)).count(), count, "{names:?}");
+        assert_eq!(
+            names.iter().filter(|n| n.contains(name)).count(),
+            count,
+            "{names:?}"
+        );
     }
     if s.corners.iter().all(|o| o.solved) && s.messages.is_empty() {
-        assert!(s.verdict.ok && s.verdict.euler_characteristic == 2, "{:?}", s.verdict);
+        assert!(
+            s.verdict.ok && s.verdict.euler_characteristic == 2,
+            "{:?}",
+            s.verdict
+        );
     } else {
         assert!(!s.verdict.ok);
-        assert!(s.messages.iter().all(|m| m.starts_with("edge ") || m.starts_with("face ") || m.starts_with("corner ")), "{:?}", s.messages);
+        assert!(
+            s.messages.iter().all(|m| m.starts_with("edge ")
+                || m.starts_with("face ")
+                || m.starts_with("corner ")),
+            "{:?}",
+            s.messages
+        );
     }
 }
 
 #[test]
 fn every_sample_model_gives_a_valid_partial_building_with_messages() {
     // What is built must pass every check except completeness; what is not is named.
-    for name in ["box.obj", "l-shape.obj", "pentagon.obj", "hipped.obj", "hall.obj"] {
+    for name in [
+        "box.obj",
+        "l-shape.obj",
+        "pentagon.obj",
+        "hipped.obj",
+        "hall.obj",
+    ] {
         let b = model(name);
         let s = solve_building(&b, &config(name), name).unwrap();
-        assert!(s.verdict.failures.is_empty(), "{name}: {:?}", s.verdict.failures);
+        assert!(
+            s.verdict.failures.is_empty(),
+            "{name}: {:?}",
+            s.verdict.failures
+        );
         for o in &s.corners {
-            assert!(o.solved || o.message.as_deref().is_some_and(|m| m.contains(&format!("{name}: corner {}", o.corner))), "{name}: {o:?}");
+            assert!(
+                o.solved
+                    || o.message
+                        .as_deref()
+                        .is_some_and(|m| m.contains(&format!("{name}: corner {}", o.corner))),
+                "{name}: {o:?}"
+            );
         }
-        assert_eq!(s.verdict.ok, s.corners.iter().all(|o| o.solved) && s.messages.is_empty() && s.verdict.closed_manifold, "{name}");
+        assert_eq!(
+            s.verdict.ok,
+            s.corners.iter().all(|o| o.solved)
+                && s.messages.is_empty()
+                && s.verdict.closed_manifold,
+            "{name}"
+        );
     }
 }
 
@@ -106,16 +165,24 @@ fn box_with_parapets_wall_corners_and_a_ground_layer_is_one_closed_manifold() {
     assert!(s.corners.iter().all(|o| o.solved), "{:?}", s.corners);
     assert!(s.messages.is_empty(), "{:?}", s.messages);
     assert!(s.verdict.ok && s.verdict.closed_manifold, "{:?}", s.verdict);
-    assert_eq!((s.verdict.euler_characteristic, s.verdict.boundary_edges), (2, 0));
+    assert_eq!(
+        (s.verdict.euler_characteristic, s.verdict.boundary_edges),
+        (2, 0)
+    );
     // Every layer lies outside the structural box, and the closed surface encloses it.
     let (lo, hi) = (DVec3::ZERO, DVec3::new(10.0, 8.0, 6.0));
     for p in &s.mesh.positions {
         let inside = (p.cmpgt(lo + 1e-9) & p.cmplt(hi - 1e-9)).all();
         assert!(!inside, "vertex {p} inside the structural box");
     }
-    let volume: f64 = s.mesh.triangles.iter().map(|t| {
-        let [a, b2, c2] = t.map(|i| s.mesh.positions[i as usize]);
-        a.dot(b2.cross(c2)) / 6.0
-    }).sum();
+    let volume: f64 = s
+        .mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b2, c2] = t.map(|i| s.mesh.positions[i as usize]);
+            a.dot(b2.cross(c2)) / 6.0
+        })
+        .sum();
     assert!(volume > 480.0, "volume {volume}");
 }

@@ -1,7 +1,9 @@
 //! Clear messages for what a building cannot give: a model without corners, an edge too
 //! short for its corners' details; the rest of the building still comes out.
 
-use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, BuildingError, ModelRef};
+use cornerfold::building::{
+    solve_building, uniform_assignment, BuildingConfig, BuildingError, ModelRef,
+};
 use cornerfold::config::DetailSource;
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
@@ -14,7 +16,11 @@ fn model(name: &str, unit: Unit) -> Result<BuildingSkeleton, String> {
 }
 
 fn config() -> BuildingConfig {
-    BuildingConfig::new(ModelRef { model: "m.obj".into(), scale: None, tolerance: None })
+    BuildingConfig::new(ModelRef {
+        model: "m.obj".into(),
+        scale: None,
+        tolerance: None,
+    })
 }
 
 #[test]
@@ -24,8 +30,15 @@ fn a_model_without_corners_says_so() {
     let mut b = model("box.obj", Unit::M).unwrap();
     b.corners.clear();
     let err = solve_building(&b, &config(), "empty.obj").unwrap_err();
-    assert_eq!(err, BuildingError::NoCorners { file: "empty.obj".into() });
-    assert!(err.to_string().contains("empty.obj: the model has no corner"));
+    assert_eq!(
+        err,
+        BuildingError::NoCorners {
+            file: "empty.obj".into()
+        }
+    );
+    assert!(err
+        .to_string()
+        .contains("empty.obj: the model has no corner"));
 }
 
 #[test]
@@ -42,12 +55,31 @@ fn an_edge_too_short_names_the_edge_and_the_lengths() {
     for o in &s.corners {
         assert!(!o.solved);
         let m = o.message.as_deref().unwrap();
-        assert!(m.contains(&format!("corner {}", o.corner)) && m.contains("too short") && m.contains("needs d ≥ 0.5757 m") && m.contains("reach 0.2000 m beyond d"), "{m}");
-        let e = m.split("edge ").nth(1).and_then(|r| r.split(' ').next()).and_then(|k| k.parse::<usize>().ok()).unwrap();
-        assert!(m.contains(&format!("length {:.4} m", b.edges[e].length)), "{m}");
+        assert!(
+            m.contains(&format!("corner {}", o.corner))
+                && m.contains("too short")
+                && m.contains("needs d ≥ 0.5757 m")
+                && m.contains("reach 0.2000 m beyond d"),
+            "{m}"
+        );
+        let e = m
+            .split("edge ")
+            .nth(1)
+            .and_then(|r| r.split(' ').next())
+            .and_then(|k| k.parse::<usize>().ok())
+            .unwrap();
+        assert!(
+            m.contains(&format!("length {:.4} m", b.edges[e].length)),
+            "{m}"
+        );
         // the edge's ends as a person reads them, not as Rust prints an array of options
-        let [Some(c0), Some(c1)] = b.edges[e].corners else { panic!("a box edge has two corners") };
-        assert!(m.contains(&format!("(corners {c0} and {c1})")) && !m.contains("Some("), "{m}");
+        let [Some(c0), Some(c1)] = b.edges[e].corners else {
+            panic!("a box edge has two corners")
+        };
+        assert!(
+            m.contains(&format!("(corners {c0} and {c1})")) && !m.contains("Some("),
+            "{m}"
+        );
     }
     assert!(!s.verdict.ok);
     assert_eq!(s.mesh.triangles.len(), 0);
@@ -68,7 +100,12 @@ fn a_re_entrant_edge_is_named_and_the_rest_is_built() {
     let failed: Vec<_> = s.corners.iter().filter(|o| !o.solved).collect();
     assert!(!failed.is_empty());
     for o in &failed {
-        assert!(o.message.as_deref().is_some_and(|m| m.contains("re-entrant")), "{o:?}");
+        assert!(
+            o.message
+                .as_deref()
+                .is_some_and(|m| m.contains("re-entrant")),
+            "{o:?}"
+        );
     }
     assert!(s.corners.iter().any(|o| o.solved));
     assert!(!s.mesh.triangles.is_empty());
@@ -98,19 +135,36 @@ fn a_corner_that_cannot_be_solved_is_named_and_the_rest_is_built() {
     let b = model("box.obj", Unit::M).unwrap();
     let mut c = config();
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
-    c.overrides.push(cornerfold::building::EdgeAssign { edge: 0, detail: None, axis1_face: c.assign[0].axis1_face, reason: Some("left open on purpose".into()) });
+    c.overrides.push(cornerfold::building::EdgeAssign {
+        edge: 0,
+        detail: None,
+        axis1_face: c.assign[0].axis1_face,
+        reason: Some("left open on purpose".into()),
+    });
     let s = solve_building(&b, &c, "box.obj").unwrap();
     let ends = b.edges[0].corners.map(|x| x.unwrap());
     for o in &s.corners {
         if ends.contains(&o.corner) {
             let m = o.message.as_deref().unwrap();
-            assert!(!o.solved && m.contains(&format!("box.obj: corner {}", o.corner)) && m.contains("edge 0 has no detail: left open on purpose"), "{m}");
+            assert!(
+                !o.solved
+                    && m.contains(&format!("box.obj: corner {}", o.corner))
+                    && m.contains("edge 0 has no detail: left open on purpose"),
+                "{m}"
+            );
         } else {
             assert!(o.solved, "{o:?}");
         }
     }
-    assert!(s.messages.iter().any(|m| m.starts_with("edge 0 ")), "{:?}", s.messages);
+    assert!(
+        s.messages.iter().any(|m| m.starts_with("edge 0 ")),
+        "{:?}",
+        s.messages
+    );
     assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
     assert!(!s.verdict.ok && s.verdict.boundary_edges > 0);
-    assert!(s.mesh.triangles.len() > 6 * 3, "the six other corners and the pieces between them");
+    assert!(
+        s.mesh.triangles.len() > 6 * 3,
+        "the six other corners and the pieces between them"
+    );
 }

@@ -2,7 +2,9 @@
 //! the validator as one closed 2-manifold (χ = 2); what is not built yet is listed here
 //! explicitly, so that a regression fails and progress shows as a list to shorten.
 
-use cornerfold::building::{default_assignment, solve_building, BuildingConfig, BuildingSolved, ModelRef};
+use cornerfold::building::{
+    default_assignment, solve_building, BuildingConfig, BuildingSolved, ModelRef,
+};
 use cornerfold::config::DetailSource;
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
@@ -16,11 +18,16 @@ fn model(name: &str) -> BuildingSkeleton {
 
 fn solve(name: &str, replace: &[(&str, &str)]) -> (BuildingSkeleton, BuildingSolved) {
     let b = model(name);
-    let mut c = BuildingConfig::new(ModelRef { model: name.into(), scale: None, tolerance: None });
+    let mut c = BuildingConfig::new(ModelRef {
+        model: name.into(),
+        scale: None,
+        tolerance: None,
+    });
     c.assign = default_assignment(&b);
     for a in c.assign.iter_mut() {
         for (from, to) in replace {
-            if matches!(&a.detail, Some(DetailSource::Library(n)) if n == &format!("library:{from}")) {
+            if matches!(&a.detail, Some(DetailSource::Library(n)) if n == &format!("library:{from}"))
+            {
                 a.detail = Some(DetailSource::Library(format!("library:{to}")));
             }
         }
@@ -30,19 +37,44 @@ fn solve(name: &str, replace: &[(&str, &str)]) -> (BuildingSkeleton, BuildingSol
 }
 
 fn assert_closed(name: &str, s: &BuildingSolved) {
-    assert!(s.corners.iter().all(|o| o.solved), "{name}: {:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
+    assert!(
+        s.corners.iter().all(|o| o.solved),
+        "{name}: {:?}",
+        s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>()
+    );
     assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
-    assert!(s.verdict.failures.is_empty(), "{name}: {:?}", s.verdict.failures);
+    assert!(
+        s.verdict.failures.is_empty(),
+        "{name}: {:?}",
+        s.verdict.failures
+    );
     // χ = 2 per connected part (the street: ten detached houses).
-    assert_eq!((s.verdict.euler_characteristic, s.verdict.boundary_edges), (2 * s.verdict.components as i64, 0), "{name}");
-    assert_eq!(s.verdict.components, if name == "street.obj" { 10 } else { 1 }, "{name}");
-    assert!(s.verdict.closed_manifold && s.verdict.ok, "{name}: {:?}", s.verdict);
+    assert_eq!(
+        (s.verdict.euler_characteristic, s.verdict.boundary_edges),
+        (2 * s.verdict.components as i64, 0),
+        "{name}"
+    );
+    assert_eq!(
+        s.verdict.components,
+        if name == "street.obj" { 10 } else { 1 },
+        "{name}"
+    );
+    assert!(
+        s.verdict.closed_manifold && s.verdict.ok,
+        "{name}: {:?}",
+        s.verdict
+    );
     // Outward orientation: the enclosed volume is positive and exceeds the conceptual
     // model's (every layer lies outside the structure).
-    let volume: f64 = s.mesh.triangles.iter().map(|t| {
-        let [a, b, c] = t.map(|i| s.mesh.positions[i as usize]);
-        a.dot(b.cross(c)) / 6.0
-    }).sum();
+    let volume: f64 = s
+        .mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|i| s.mesh.positions[i as usize]);
+            a.dot(b.cross(c)) / 6.0
+        })
+        .sum();
     assert!(volume > 0.0, "{name}: volume {volume}");
 }
 
@@ -53,7 +85,14 @@ fn assert_closed(name: &str, s: &BuildingSolved) {
 /// wall corner 0.18 m, parapet 0.25 m): the joins' steps make bands and step strips.
 #[test]
 fn every_sample_model_is_closed_with_the_default_details() {
-    for name in ["box.obj", "l-shape.obj", "pentagon.obj", "hipped.obj", "hall.obj", "street.obj"] {
+    for name in [
+        "box.obj",
+        "l-shape.obj",
+        "pentagon.obj",
+        "hipped.obj",
+        "hall.obj",
+        "street.obj",
+    ] {
         let (_, s) = solve(name, &[]);
         assert_closed(name, &s);
     }
@@ -68,7 +107,11 @@ fn the_pentagon_corners_fit_their_edges() {
     for o in &s.corners {
         let d = o.d.unwrap();
         for &e in &b.corners[o.corner as usize].edges {
-            assert!(d < 0.45 * b.edges[e as usize].length, "corner {} d {d} edge {e}", o.corner);
+            assert!(
+                d < 0.45 * b.edges[e as usize].length,
+                "corner {} d {d} edge {e}",
+                o.corner
+            );
         }
     }
     assert!(s.verdict.ok);
@@ -91,29 +134,52 @@ fn with_a_ground_layer_instead_of_the_plinth_box_pentagon_and_hipped_are_closed(
 fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
     let (b, s) = solve("hall.obj", &[("plinth", "uniform-layer")]);
     assert_closed("hall.obj", &s);
-    let curved: Vec<usize> = (0..b.edges.len()).filter(|&e| b.edges[e].pieces.len() > 1).collect();
+    let curved: Vec<usize> = (0..b.edges.len())
+        .filter(|&e| b.edges[e].pieces.len() > 1)
+        .collect();
     assert_eq!(curved.len(), 2);
     for &e in &curved {
         assert_eq!(b.edges[e].pieces.len(), 26);
-        assert!(matches!(&s.assign[e].detail, Some(DetailSource::Library(n)) if n == "library:insulated-wall-corner"), "{:?}", s.assign[e]);
+        assert!(
+            matches!(&s.assign[e].detail, Some(DetailSource::Library(n)) if n == "library:insulated-wall-corner"),
+            "{:?}",
+            s.assign[e]
+        );
         // Strips: (section units − 1) per piece, the same count on every piece.
-        let strips = s.roles.iter().filter(|r| **r == cornerfold::building::PieceRole::EdgeSweep { edge: e as u32 }).count();
+        let strips = s
+            .roles
+            .iter()
+            .filter(|r| **r == cornerfold::building::PieceRole::EdgeSweep { edge: e as u32 })
+            .count();
         assert!(strips > 0 && strips % 26 == 0, "edge {e}: {strips} strips");
     }
     let vault = (0..b.faces.len()).find(|&f| !b.faces[f].planar).unwrap();
     // 24 vault facets and 2 walls; the two ground edges carry the ground layer (0.2 m)
     // while the curved edges carry the wall corner's 0.18 m: a band and a step strip along
     // each ground edge.
-    let facets = s.roles.iter().filter(|r| **r == cornerfold::building::PieceRole::FaceInterior { face: vault as u32 }).count();
+    let facets = s
+        .roles
+        .iter()
+        .filter(|r| **r == cornerfold::building::PieceRole::FaceInterior { face: vault as u32 })
+        .count();
     assert_eq!(facets, 26 + 2 * 2);
     for f in (0..b.faces.len()).filter(|&f| b.faces[f].corners.is_none()) {
-        assert!(s.roles.contains(&cornerfold::building::PieceRole::FaceInterior { face: f as u32 }), "gable {f} not built");
+        assert!(
+            s.roles
+                .contains(&cornerfold::building::PieceRole::FaceInterior { face: f as u32 }),
+            "gable {f} not built"
+        );
     }
     // Every vertex lies outside the conceptual hall (on or outside the offset layers).
     for p in &s.mesh.positions {
-        let inside_walls = p.x > 1e-9 && p.x < 20.0 - 1e-9 && p.y > 1e-9 && p.y < 10.0 - 1e-9 && p.z > 1e-9;
-        let inside_vault = p.z <= 4.0 || (p.y - 5.0) * (p.y - 5.0) + (p.z - 4.0) * (p.z - 4.0) < 4.9 * 4.9;
-        assert!(!(inside_walls && inside_vault), "vertex {p} inside the hall");
+        let inside_walls =
+            p.x > 1e-9 && p.x < 20.0 - 1e-9 && p.y > 1e-9 && p.y < 10.0 - 1e-9 && p.z > 1e-9;
+        let inside_vault =
+            p.z <= 4.0 || (p.y - 5.0) * (p.y - 5.0) + (p.z - 4.0) * (p.z - 4.0) < 4.9 * 4.9;
+        assert!(
+            !(inside_walls && inside_vault),
+            "vertex {p} inside the hall"
+        );
     }
 }
 
@@ -125,8 +191,17 @@ fn the_street_of_ten_houses_is_ten_closed_parts() {
     assert_eq!(b.corners.len(), 100);
     assert_eq!(s.verdict.components, 10);
     assert_eq!(s.verdict.euler_characteristic, 20);
-    assert!(s.corners.iter().all(|o| o.solved), "{:?}", s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>());
-    assert!(s.messages.is_empty() && s.verdict.failures.is_empty(), "{:?} {:?}", s.messages, s.verdict.failures);
+    assert!(
+        s.corners.iter().all(|o| o.solved),
+        "{:?}",
+        s.corners.iter().filter(|o| !o.solved).collect::<Vec<_>>()
+    );
+    assert!(
+        s.messages.is_empty() && s.verdict.failures.is_empty(),
+        "{:?} {:?}",
+        s.messages,
+        s.verdict.failures
+    );
     assert!(s.verdict.closed_manifold && s.verdict.ok);
 }
 
@@ -136,15 +211,37 @@ fn the_street_of_ten_houses_is_ten_closed_parts() {
 #[test]
 fn the_l_shape_builds_all_but_its_inner_corners() {
     let b = model("l-shape.obj");
-    let mut c = BuildingConfig::new(ModelRef { model: "l-shape.obj".into(), scale: None, tolerance: None });
-    c.assign = cornerfold::building::uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
+    let mut c = BuildingConfig::new(ModelRef {
+        model: "l-shape.obj".into(),
+        scale: None,
+        tolerance: None,
+    });
+    c.assign = cornerfold::building::uniform_assignment(
+        &b,
+        &DetailSource::Library("library:uniform-layer".into()),
+    );
     let s = solve_building(&b, &c, "l-shape.obj").unwrap();
-    let failed: Vec<u32> = s.corners.iter().filter(|o| !o.solved).map(|o| o.corner).collect();
-    let inner: Vec<u32> = (0..b.corners.len() as u32).filter(|&k| b.corners[k as usize].re_entrant).collect();
+    let failed: Vec<u32> = s
+        .corners
+        .iter()
+        .filter(|o| !o.solved)
+        .map(|o| o.corner)
+        .collect();
+    let inner: Vec<u32> = (0..b.corners.len() as u32)
+        .filter(|&k| b.corners[k as usize].re_entrant)
+        .collect();
     assert_eq!(inner.len(), 2);
-    assert!(failed.iter().all(|k| inner.contains(k)), "failed {failed:?}, inner {inner:?}");
+    assert!(
+        failed.iter().all(|k| inner.contains(k)),
+        "failed {failed:?}, inner {inner:?}"
+    );
     for o in s.corners.iter().filter(|o| !o.solved) {
-        assert!(o.message.as_deref().is_some_and(|m| m.contains("re-entrant") && m.contains(&format!("corner {}", o.corner))), "{o:?}");
+        assert!(
+            o.message.as_deref().is_some_and(
+                |m| m.contains("re-entrant") && m.contains(&format!("corner {}", o.corner))
+            ),
+            "{o:?}"
+        );
     }
     assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
 }
@@ -171,7 +268,14 @@ fn the_defect_variants_with_clean_geometry_are_closed() {
 /// hall-noise, hipped-cracks, hall-cracks.
 #[test]
 fn the_noisy_box_l_and_pentagon_close_from_shared_face_planes() {
-    for name in ["box-noise.obj", "l-shape-noise.obj", "pentagon-noise.obj", "box-cracks.obj", "l-shape-cracks.obj", "pentagon-cracks.obj"] {
+    for name in [
+        "box-noise.obj",
+        "l-shape-noise.obj",
+        "pentagon-noise.obj",
+        "box-cracks.obj",
+        "l-shape-cracks.obj",
+        "pentagon-cracks.obj",
+    ] {
         let (b, s) = solve(name, &[]);
         assert!(b.corners.iter().all(|c| c.from_face_planes), "{name}");
         assert_closed(name, &s);

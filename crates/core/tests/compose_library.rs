@@ -3,11 +3,17 @@
 //! configuration path: the invariants every feature collection must keep.
 
 use cornerfold::compose::Composition;
-use cornerfold::config::parse_corner_config;
 use cornerfold::compose_config;
+use cornerfold::config::parse_corner_config;
 use glam::DVec2;
 
-const LIBRARY: [&str; 5] = ["parapet", "eave", "insulated-wall-corner", "plinth", "ridge"];
+const LIBRARY: [&str; 5] = [
+    "parapet",
+    "eave",
+    "insulated-wall-corner",
+    "plinth",
+    "ridge",
+];
 
 fn corners() -> Vec<(&'static str, Vec<[f64; 3]>)> {
     let sin2 = 0.5 / (1.0 - 72f64.to_radians().cos());
@@ -21,7 +27,15 @@ fn corners() -> Vec<(&'static str, Vec<[f64; 3]>)> {
     vec![
         ("cube", vec![[-1., 0., 0.], [0., -1., 0.], [0., 0., -1.]]),
         ("pentagon", pentagon),
-        ("irregular", vec![[1., 0., -1.], [0., 1., -2.], [-1., 0., -1.], [0., -1., -0.5]]),
+        (
+            "irregular",
+            vec![
+                [1., 0., -1.],
+                [0., 1., -2.],
+                [-1., 0., -1.],
+                [0., -1., -0.5],
+            ],
+        ),
     ]
 }
 
@@ -50,21 +64,39 @@ fn check(c: &Composition, t: f64, what: &str) {
         let half = frame.half_base(c.d);
         let v = &col.vertices;
         assert_eq!(col.features.len() + 1, v.len(), "{what} face {f}");
-        assert!(cross2(v[0] - DVec2::new(-half, 0.0), col.left_joint).abs() < 1e-9, "{what} face {f}: first vertex off the left joint");
-        assert!(cross2(v[v.len() - 1] - DVec2::new(half, 0.0), col.right_joint).abs() < 1e-9, "{what} face {f}: last vertex off the right joint");
+        assert!(
+            cross2(v[0] - DVec2::new(-half, 0.0), col.left_joint).abs() < 1e-9,
+            "{what} face {f}: first vertex off the left joint"
+        );
+        assert!(
+            cross2(v[v.len() - 1] - DVec2::new(half, 0.0), col.right_joint).abs() < 1e-9,
+            "{what} face {f}: last vertex off the right joint"
+        );
         // The seam: this face's left joint point and the previous face's right joint point
         // are projections of the same bisector point along e_f onto two segment planes, so
         // they lie on one line parallel to e_f, and coincide when both face angles agree.
         let prev = &c.collections[(f + n - 1) % n];
         let here = frame.point(c.d, v[0]);
-        let there = k.face_frame((f + n - 1) % n).point(c.d, prev.vertices[prev.vertices.len() - 1]);
-        assert!((here - there).cross(k.edges[f]).length() < 1e-9, "{what} face {f}: joint points off one seam line");
+        let there = k
+            .face_frame((f + n - 1) % n)
+            .point(c.d, prev.vertices[prev.vertices.len() - 1]);
+        assert!(
+            (here - there).cross(k.edges[f]).length() < 1e-9,
+            "{what} face {f}: joint points off one seam line"
+        );
         if (k.face_angle(f) - k.face_angle(f + n - 1)).abs() < 1e-12 {
-            assert!((here - there).length() < 1e-9, "{what} face {f}: joint points differ by {}", (here - there).length());
+            assert!(
+                (here - there).length() < 1e-9,
+                "{what} face {f}: joint points differ by {}",
+                (here - there).length()
+            );
         }
         // the joint-adjacent features belong to their joint's edge (one feature from joint
         // to joint belongs to either)
-        let (first, last) = (col.features[0].owner_edge as usize, col.features[col.features.len() - 1].owner_edge as usize);
+        let (first, last) = (
+            col.features[0].owner_edge as usize,
+            col.features[col.features.len() - 1].owner_edge as usize,
+        );
         if col.features.len() == 1 {
             assert!(first == f || first == (f + 1) % n, "{what} face {f}");
         } else {
@@ -74,11 +106,20 @@ fn check(c: &Composition, t: f64, what: &str) {
             ids.push(feat.id);
             let len = (v[j + 1] - v[j]).length();
             let at_joint = j == 0 || j + 1 == col.features.len();
-            assert_eq!(feat.descriptor.joint_continuity, at_joint, "{what} face {f} feature {j}");
+            assert_eq!(
+                feat.descriptor.joint_continuity, at_joint,
+                "{what} face {f} feature {j}"
+            );
             assert!(len > 1e-9, "{what} face {f} feature {j}: zero length");
-            assert!(at_joint || len >= t - 1e-12, "{what} face {f} feature {j}: {len} < T");
+            assert!(
+                at_joint || len >= t - 1e-12,
+                "{what} face {f} feature {j}: {len} < T"
+            );
             for b in j + 2..col.features.len() {
-                assert!(!meet(v[j], v[j + 1], v[b], v[b + 1]), "{what} face {f}: features {j} and {b} cross");
+                assert!(
+                    !meet(v[j], v[j + 1], v[b], v[b + 1]),
+                    "{what} face {f}: features {j} and {b} cross"
+                );
             }
         }
     }
@@ -115,7 +156,13 @@ fn mixed_and_mirrored_details_on_every_corner() {
     for (name, edges) in corners() {
         for shift in 0..5 {
             let assign: Vec<String> = (0..edges.len())
-                .map(|i| if i % 2 == 1 { format!(r#"{{"detail":{},"mirror":true}}"#, (i + shift) % 5) } else { ((i + shift) % 5).to_string() })
+                .map(|i| {
+                    if i % 2 == 1 {
+                        format!(r#"{{"detail":{},"mirror":true}}"#, (i + shift) % 5)
+                    } else {
+                        ((i + shift) % 5).to_string()
+                    }
+                })
                 .collect();
             let c = compose(&edges, &details, &format!("[{}]", assign.join(",")));
             check(&c, 0.01, &format!("{name}/shift {shift}"));
@@ -138,7 +185,13 @@ fn random_convex_corners_with_library_details() {
         let k = compose_common::random_corner(&mut rng, true);
         let edges: Vec<[f64; 3]> = k.edges.iter().map(|e| e.to_array()).collect();
         let assign: Vec<String> = (0..edges.len())
-            .map(|_| format!(r#"{{"detail":{},"mirror":{}}}"#, rng.pick(5), rng.pick(2) == 1))
+            .map(|_| {
+                format!(
+                    r#"{{"detail":{},"mirror":{}}}"#,
+                    rng.pick(5),
+                    rng.pick(2) == 1
+                )
+            })
             .collect();
         let json = format!(
             r#"{{"format":"cornerfold-corner/1","skeleton":{{"top":[0,0,0],"edges":{}}},"details":{},"assign":[{}]}}"#,
@@ -154,9 +207,17 @@ fn random_convex_corners_with_library_details() {
             }
             Err(e) => {
                 let s = e.to_string();
-                assert!(e.kind() == cornerfold::ErrorKind::BadInput && s.contains(": face ") && s.contains("Fig. 6.7"), "case {case}: {s}");
+                assert!(
+                    e.kind() == cornerfold::ErrorKind::BadInput
+                        && s.contains(": face ")
+                        && s.contains("Fig. 6.7"),
+                    "case {case}: {s}"
+                );
             }
         }
     }
-    assert!(composed >= cases * 9 / 10, "only {composed} of {cases} random corners composed");
+    assert!(
+        composed >= cases * 9 / 10,
+        "only {composed} of {cases} random corners composed"
+    );
 }

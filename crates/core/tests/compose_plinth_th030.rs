@@ -53,7 +53,11 @@ fn the_oblique_30_degree_corner_is_chamfered_in_face_2() {
     let e = &c.skeleton.edges;
     let lambda2 = e[2].normalize().dot(e[0].normalize()).acos();
     let (phi, piece) = hand_phi(lambda2);
-    assert!((phi.to_degrees() - 13.43).abs() < 0.01, "φ = {}°", phi.to_degrees());
+    assert!(
+        (phi.to_degrees() - 13.43).abs() < 0.01,
+        "φ = {}°",
+        phi.to_degrees()
+    );
     // faces 0 and 1 need no repair: four features each (=, the drip <, =, the jC end)
     assert_eq!(c.collections[0].features.len(), 4);
     assert_eq!(c.collections[1].features.len(), 4);
@@ -64,23 +68,50 @@ fn the_oblique_30_degree_corner_is_chamfered_in_face_2() {
     let m = v.len();
     let (a, b, cc, j) = (v[m - 4], v[m - 3], v[m - 2], v[m - 1]);
     let cut = T / (2.0 * (phi / 2.0).sin());
-    assert!(((cc - b).length() - T).abs() < 1e-9, "chamfer {}", (cc - b).length());
-    assert!(((j - cc).length() - (piece - cut)).abs() < 1e-9, "jC end {} vs {}", (j - cc).length(), piece - cut);
+    assert!(
+        ((cc - b).length() - T).abs() < 1e-9,
+        "chamfer {}",
+        (cc - b).length()
+    );
+    assert!(
+        ((j - cc).length() - (piece - cut)).abs() < 1e-9,
+        "jC end {} vs {}",
+        (j - cc).length(),
+        piece - cut
+    );
     let blunt = 90.0 + phi.to_degrees() / 2.0;
-    assert!((angle_deg(a, b, cc) - blunt).abs() < 1e-6, "{} vs {blunt}", angle_deg(a, b, cc));
-    assert!((angle_deg(b, cc, j) - blunt).abs() < 1e-6, "{} vs {blunt}", angle_deg(b, cc, j));
+    assert!(
+        (angle_deg(a, b, cc) - blunt).abs() < 1e-6,
+        "{} vs {blunt}",
+        angle_deg(a, b, cc)
+    );
+    assert!(
+        (angle_deg(b, cc, j) - blunt).abs() < 1e-6,
+        "{} vs {blunt}",
+        angle_deg(b, cc, j)
+    );
     // the plinth insulation (0.14) and the under-slab piece ending at the joint (0.12)
-    assert!((b.y - 0.14).abs() < 1e-9 && (a.y - 0.14).abs() < 1e-9, "{a} {b}");
+    assert!(
+        (b.y - 0.14).abs() < 1e-9 && (a.y - 0.14).abs() < 1e-9,
+        "{a} {b}"
+    );
     assert!((j.y - 0.12).abs() < 1e-9, "{j}");
     let (chamfer, end) = (&f2.features[3], &f2.features[4]);
     assert_eq!(chamfer.source, None);
     assert_eq!(chamfer.owner_edge, 0);
     assert!(end.descriptor.joint_continuity && end.owner_edge == 0);
-    assert_eq!(end.source.map(|s| s.segment), Some(0), "the under-slab segment continues from face 0");
+    assert_eq!(
+        end.source.map(|s| s.segment),
+        Some(0),
+        "the under-slab segment continues from face 0"
+    );
     // the joint point is the one the bisector crossing gives: on face 2's right joint
     // line, shared with face 0's left joint along the seam (unchanged by the repair)
     let lj0 = c.collections[0].vertices[0];
-    assert!((j.y - lj0.y).abs() < 1e-9, "both faces' joint points are at the crossing's height 0.12");
+    assert!(
+        (j.y - lj0.y).abs() < 1e-9,
+        "both faces' joint points are at the crossing's height 0.12"
+    );
 }
 
 #[test]
@@ -90,5 +121,9 @@ fn the_corner_solution_is_buildable() {
     let b = solved.report.buildability.as_ref().unwrap();
     assert!(b.violations.is_empty(), "{:#?}", b.violations);
     assert!(b.min_angle_deg.unwrap() >= ALPHA, "{:?}", b.min_angle_deg);
-    assert!(b.min_feature_length.unwrap() >= T * (1.0 - 1e-9), "{:?}", b.min_feature_length);
+    assert!(
+        b.min_feature_length.unwrap() >= T * (1.0 - 1e-9),
+        "{:?}",
+        b.min_feature_length
+    );
 }

@@ -24,12 +24,23 @@ fn theta_by_eq_6_3_agrees_with_the_direct_construction() {
                 Convexity::Reentrant => std::f64::consts::TAU - raw,
                 _ => raw,
             };
-            assert!((k.theta(i) - expect).abs() < 1e-9, "case {case} edge {i}: {} vs {}", k.theta(i), expect);
+            assert!(
+                (k.theta(i) - expect).abs() < 1e-9,
+                "case {case} edge {i}: {} vs {}",
+                k.theta(i),
+                expect
+            );
             // a third way: π minus the angle between the outward face normals
             if k.convexity(i) == Convexity::Convex {
                 let n = k.n();
-                let by_normals = std::f64::consts::PI - k.face_frame((i + n - 1) % n).normal.angle_between(k.face_frame(i).normal);
-                assert!((k.theta(i) - by_normals).abs() < 1e-9, "case {case} edge {i}");
+                let by_normals = std::f64::consts::PI
+                    - k.face_frame((i + n - 1) % n)
+                        .normal
+                        .angle_between(k.face_frame(i).normal);
+                assert!(
+                    (k.theta(i) - by_normals).abs() < 1e-9,
+                    "case {case} edge {i}"
+                );
             }
         }
     }
@@ -49,7 +60,10 @@ fn axis_2_lands_on_u2_in_the_face_before_the_edge() {
             // …is the unit vector in face i−1 normal to e_i, pointing into the face
             let before = k.edges[(i + n - 1) % n];
             let u2 = (before - k.edges[i] * before.dot(k.edges[i])).normalize();
-            assert!((v - u2).length() < 1e-9, "case {case} edge {i}: {v} vs {u2}");
+            assert!(
+                (v - u2).length() < 1e-9,
+                "case {case} edge {i}: {v} vs {u2}"
+            );
         }
     }
 }
@@ -70,10 +84,17 @@ fn phi_by_eq_6_4_agrees_with_the_projected_bisector() {
                 let half = k.face_frame(face).half_base(d);
                 let outward = if left_end { -(p.x + half) } else { p.x - half };
                 let phi = p.y.atan2(outward);
-                assert!((phi - k.phi_eq64(face, i)).abs() < 1e-9, "case {case} edge {i} face {face}: {phi} vs {}", k.phi_eq64(face, i));
+                assert!(
+                    (phi - k.phi_eq64(face, i)).abs() < 1e-9,
+                    "case {case} edge {i} face {face}: {phi} vs {}",
+                    k.phi_eq64(face, i)
+                );
                 let dir = k.joint_direction(face, i);
                 let base_end = DVec2::new(if left_end { -half } else { half }, 0.0);
-                assert!(cross2(p - base_end, dir).abs() < 1e-9, "case {case}: not on the joint line");
+                assert!(
+                    cross2(p - base_end, dir).abs() < 1e-9,
+                    "case {case}: not on the joint line"
+                );
             }
         }
     }
@@ -93,7 +114,10 @@ fn projection_keeps_heights_and_scales_distances_by_one_over_cos_half_lambda() {
             let p = project_point(&k, i, i, d, DVec2::new(x, y));
             let lambda = k.face_angle(i);
             let expect = DVec2::new(-k.face_frame(i).half_base(d) + x / (0.5 * lambda).cos(), y);
-            assert!((p - expect).length() < 1e-9, "case {case} edge {i}: {p} vs {expect}");
+            assert!(
+                (p - expect).length() < 1e-9,
+                "case {case} edge {i}: {p} vs {expect}"
+            );
             // axis-2 side: distance x along axis 2, y outside it, into face i−1
             let a2 = DVec2::new(th.cos(), -th.sin());
             let n2 = DVec2::new(-th.sin(), -th.cos());
@@ -101,7 +125,10 @@ fn projection_keeps_heights_and_scales_distances_by_one_over_cos_half_lambda() {
             let q = project_point(&k, i, f, d, a2 * x + n2 * y);
             let mu = k.face_angle(f);
             let expect = DVec2::new(k.face_frame(f).half_base(d) - x / (0.5 * mu).cos(), y);
-            assert!((q - expect).length() < 1e-9, "case {case} edge {i}: {q} vs {expect}");
+            assert!(
+                (q - expect).length() < 1e-9,
+                "case {case} edge {i}: {q} vs {expect}"
+            );
         }
     }
 }
@@ -120,10 +147,17 @@ fn check_back_projection(k: &CornerSkeleton, c: &Composition, case: usize) {
         let half = frame.half_base(c.d);
         let first = col.vertices[0] - DVec2::new(-half, 0.0);
         let last = col.vertices[col.vertices.len() - 1] - DVec2::new(half, 0.0);
-        assert!(cross2(first, col.left_joint).abs() < 1e-9 && cross2(last, col.right_joint).abs() < 1e-9, "case {case} face {f}");
+        assert!(
+            cross2(first, col.left_joint).abs() < 1e-9
+                && cross2(last, col.right_joint).abs() < 1e-9,
+            "case {case} face {f}"
+        );
         for (j, feat) in col.features.iter().enumerate() {
             let owner = feat.owner_edge as usize;
-            assert!(owner == f || owner == (f + 1) % n, "case {case} face {f}: owner {owner}");
+            assert!(
+                owner == f || owner == (f + 1) % n,
+                "case {case} face {f}: owner {owner}"
+            );
             let Some(src) = feat.source else { continue };
             let poly = &c.edge_composition[owner][src.contour as usize];
             let (sa, sb) = (poly[src.segment as usize], poly[src.segment as usize + 1]);
@@ -132,7 +166,11 @@ fn check_back_projection(k: &CornerSkeleton, c: &Composition, case: usize) {
                 // back along the owner edge onto its normal plane at distance d
                 let q = frame.point(c.d, v);
                 let back = q - e * ((q - k.top).dot(e) - c.d);
-                assert!(line_distance(back, sa, sb) < 1e-9, "case {case} face {f} feature {j}: {} off its source line", line_distance(back, sa, sb));
+                assert!(
+                    line_distance(back, sa, sb) < 1e-9,
+                    "case {case} face {f} feature {j}: {} off its source line",
+                    line_distance(back, sa, sb)
+                );
             }
         }
     }
@@ -147,9 +185,20 @@ fn composed_collections_project_back_onto_the_edge_composition() {
         let n = k.n();
         let thickness = [0.1, 0.2, 0.3];
         let details: Vec<_> = (0..n)
-            .map(|i| bumped_layer(&format!("d{i}"), k.theta(i).to_degrees(), thickness[rng.pick(3)], 0.05, 0.4))
+            .map(|i| {
+                bumped_layer(
+                    &format!("d{i}"),
+                    k.theta(i).to_degrees(),
+                    thickness[rng.pick(3)],
+                    0.05,
+                    0.4,
+                )
+            })
             .collect();
-        let params = Params { d: Some(4.0), ..Params::default() };
+        let params = Params {
+            d: Some(4.0),
+            ..Params::default()
+        };
         let c = compose(&k, &details, &params).unwrap_or_else(|e| panic!("case {case}: {e}"));
         check_back_projection(&k, &c, case);
         composed += 1;
@@ -164,7 +213,12 @@ fn the_random_corners_cover_reentrant_edges_and_all_sizes() {
     for _ in 0..CASES {
         let k = random_corner(&mut rng, false);
         sizes[k.n()] += 1;
-        reentrant += (0..k.n()).filter(|&i| k.convexity(i) == Convexity::Reentrant).count();
+        reentrant += (0..k.n())
+            .filter(|&i| k.convexity(i) == Convexity::Reentrant)
+            .count();
     }
-    assert!(reentrant > 0 && sizes[3..].iter().all(|&s| s > 0), "{reentrant} {sizes:?}");
+    assert!(
+        reentrant > 0 && sizes[3..].iter().all(|&s| s > 0),
+        "{reentrant} {sizes:?}"
+    );
 }

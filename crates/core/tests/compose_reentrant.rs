@@ -23,7 +23,10 @@ fn layer(t: f64) -> serde_json::Value {
 /// face 1 (the roof, between +y and +x) is reflex.
 fn l_corner(r: DMat3, details: serde_json::Value) -> CornerConfig {
     let top = r * DVec3::new(5.0, 5.0, 7.0);
-    let edges: Vec<[f64; 3]> = [-DVec3::Z, DVec3::Y, DVec3::X].iter().map(|e| (r * *e).to_array()).collect();
+    let edges: Vec<[f64; 3]> = [-DVec3::Z, DVec3::Y, DVec3::X]
+        .iter()
+        .map(|e| (r * *e).to_array())
+        .collect();
     let json = serde_json::json!({"format": "cornerfold-corner/1",
         "skeleton": {"top": top.to_array(), "edges": edges, "reflex_faces": [1]},
         "details": details, "assign": [0, 0, 0], "params": {"d": D}});
@@ -58,7 +61,10 @@ fn hand_vertices() -> Vec<DVec3> {
 /// Area of a plane polygon given in order (shoelace on two coordinates).
 fn shoelace(p: &[(f64, f64)]) -> f64 {
     let n = p.len();
-    0.5 * (0..n).map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1).sum::<f64>().abs()
+    0.5 * (0..n)
+        .map(|i| p[i].0 * p[(i + 1) % n].1 - p[(i + 1) % n].0 * p[i].1)
+        .sum::<f64>()
+        .abs()
 }
 
 fn rotation() -> DMat3 {
@@ -76,22 +82,40 @@ fn l_inner_corner_with_a_uniform_layer_is_its_offset() {
         let hand = hand_vertices();
         assert_eq!(local.len(), hand.len(), "{local:?}");
         for h in &hand {
-            assert!(local.iter().any(|p| (*p - *h).length() < 1e-9), "missing {h}: {local:?}");
+            assert!(
+                local.iter().any(|p| (*p - *h).length() < 1e-9),
+                "missing {h}: {local:?}"
+            );
         }
         // every triangle lies in one offset plane and faces out of the building
-        let planes = [(DVec3::X, 5.0 + T), (DVec3::Y, 5.0 + T), (DVec3::Z, 7.0 + T)];
+        let planes = [
+            (DVec3::X, 5.0 + T),
+            (DVec3::Y, 5.0 + T),
+            (DVec3::Z, 7.0 + T),
+        ];
         let mut area = [0.0; 3];
         for (k, tri) in mesh.triangles.iter().enumerate() {
             let v: Vec<DVec3> = tri.iter().map(|&i| local[i as usize]).collect();
-            let j = planes.iter().position(|(n, o)| v.iter().all(|p| (p.dot(*n) - o).abs() < 1e-9)).unwrap_or_else(|| panic!("triangle {k} {v:?} off the offset planes"));
+            let j = planes
+                .iter()
+                .position(|(n, o)| v.iter().all(|p| (p.dot(*n) - o).abs() < 1e-9))
+                .unwrap_or_else(|| panic!("triangle {k} {v:?} off the offset planes"));
             let cross = (v[1] - v[0]).cross(v[2] - v[0]);
-            assert!(cross.normalize().dot(planes[j].0) > 1.0 - 1e-9, "triangle {k} faces inward");
+            assert!(
+                cross.normalize().dot(planes[j].0) > 1.0 - 1e-9,
+                "triangle {k} faces inward"
+            );
             area[j] += 0.5 * cross.length();
         }
         // walls: right triangles with legs d (seam and top edge); roof: the plan polygon
         // apex → wall top → roof seam → virtual joint → roof seam → wall top
-        let [apex, _, wy, wx, sy, sx, v] = hand_vertices()[..] else { unreachable!() };
-        assert!((area[0] - 0.5 * D * D).abs() < 1e-9 && (area[1] - 0.5 * D * D).abs() < 1e-9, "{area:?}");
+        let [apex, _, wy, wx, sy, sx, v] = hand_vertices()[..] else {
+            unreachable!()
+        };
+        assert!(
+            (area[0] - 0.5 * D * D).abs() < 1e-9 && (area[1] - 0.5 * D * D).abs() < 1e-9,
+            "{area:?}"
+        );
         let roof = shoelace(&[apex, wy, sy, v, sx, wx].map(|p| (p.x, p.y)));
         assert!((area[2] - roof).abs() < 1e-9, "roof {} vs {roof}", area[2]);
         assert_eq!(solved.report.disc.euler_characteristic, 1);
@@ -104,7 +128,11 @@ fn l_inner_corner_with_a_uniform_layer_is_its_offset() {
 
 #[test]
 fn the_reentrant_edge_has_theta_270_and_its_joints_lean_inward() {
-    let c = cornerfold::compose_config(&l_corner(DMat3::IDENTITY, serde_json::json!([layer(T)])), "l.json").unwrap();
+    let c = cornerfold::compose_config(
+        &l_corner(DMat3::IDENTITY, serde_json::json!([layer(T)])),
+        "l.json",
+    )
+    .unwrap();
     // split skeleton: −z, +y, v, +x
     let theta: Vec<f64> = c.theta_deg.iter().map(|t| t.round()).collect();
     assert_eq!(theta, vec![270.0, 90.0, 180.0, 90.0]);
@@ -113,7 +141,10 @@ fn the_reentrant_edge_has_theta_270_and_its_joints_lean_inward() {
     let f0 = &c.collections[0];
     let a = 2.0 * D * (std::f64::consts::FRAC_PI_4).sin();
     let first = f0.vertices[0];
-    assert!((first.x - (-0.5 * a + 2f64.sqrt() * T)).abs() < 1e-12 && (first.y - T).abs() < 1e-12, "{first}");
+    assert!(
+        (first.x - (-0.5 * a + 2f64.sqrt() * T)).abs() < 1e-12 && (first.y - T).abs() < 1e-12,
+        "{first}"
+    );
 }
 
 #[test]
@@ -153,9 +184,16 @@ fn random_reflex_corners_solve_or_fail_typed() {
         let tilt = 0.3 * unit();
         let mid = a0 + 0.5 * notch;
         let e0 = DVec3::new(tilt * mid.cos(), tilt * mid.sin(), -1.0);
-        let pick = |u: f64| format!("library:{}", names[((u * names.len() as f64) as usize).min(names.len() - 1)]);
+        let pick = |u: f64| {
+            format!(
+                "library:{}",
+                names[((u * names.len() as f64) as usize).min(names.len() - 1)]
+            )
+        };
         let details: Vec<String> = (0..3).map(|_| pick(unit())).collect();
-        let assign: Vec<serde_json::Value> = (0..3).map(|k| serde_json::json!({"detail": k, "mirror": unit() < 0.5})).collect();
+        let assign: Vec<serde_json::Value> = (0..3)
+            .map(|k| serde_json::json!({"detail": k, "mirror": unit() < 0.5}))
+            .collect();
         let json = serde_json::json!({"format": "cornerfold-corner/1",
             "skeleton": {"top": [unit(), unit(), unit()], "edges": [e0.to_array(), e1.to_array(), e2.to_array()], "reflex_faces": [1]},
             "details": details, "assign": assign,
@@ -164,13 +202,18 @@ fn random_reflex_corners_solve_or_fail_typed() {
         match std::panic::catch_unwind(|| solve_config(&config, "r.json")) {
             Err(_) => panic!("panic on {json}"),
             Ok(Ok(s)) => {
-                assert!(s.report.ok() && s.mesh.positions.iter().all(|p| p.is_finite()), "{json}");
+                assert!(
+                    s.report.ok() && s.mesh.positions.iter().all(|p| p.is_finite()),
+                    "{json}"
+                );
                 solved += 1;
             }
             Ok(Err(e)) => *typed.entry(format!("{:?}", e.kind())).or_default() += 1,
         }
     }
-    eprintln!("random reflex corners: {solved} of {cases} solved and validated; typed errors {typed:?}");
+    eprintln!(
+        "random reflex corners: {solved} of {cases} solved and validated; typed errors {typed:?}"
+    );
     assert!(solved > 0, "no random reflex corner solved: {typed:?}");
 }
 
@@ -181,17 +224,39 @@ fn random_reflex_corners_solve_or_fail_typed() {
 #[test]
 fn the_l_shapes_inner_corners_solve_in_the_building() {
     use cornerfold::building::{default_assignment, solve_building, BuildingConfig, ModelRef};
-    let path = format!("{}/../../public/models/l-shape.obj", env!("CARGO_MANIFEST_DIR"));
-    let soup = cornerfold::io::obj::read_obj(&std::fs::read(&path).unwrap(), &path, cornerfold::io::obj::Unit::M).unwrap();
+    let path = format!(
+        "{}/../../public/models/l-shape.obj",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let soup = cornerfold::io::obj::read_obj(
+        &std::fs::read(&path).unwrap(),
+        &path,
+        cornerfold::io::obj::Unit::M,
+    )
+    .unwrap();
     let b = cornerfold::skeleton::extract::extract(&soup, &Default::default()).unwrap();
-    let inner: Vec<usize> = (0..b.corners.len()).filter(|&k| b.corners[k].re_entrant).collect();
+    let inner: Vec<usize> = (0..b.corners.len())
+        .filter(|&k| b.corners[k].re_entrant)
+        .collect();
     assert_eq!(inner.len(), 2);
     for &k in &inner {
-        assert_eq!(b.corners[k].reflex_faces(&b).len(), 1, "corner {k}: one reflex face (roof or floor)");
+        assert_eq!(
+            b.corners[k].reflex_faces(&b).len(),
+            1,
+            "corner {k}: one reflex face (roof or floor)"
+        );
     }
-    let mut c = BuildingConfig::new(ModelRef { model: "l-shape.obj".into(), scale: None, tolerance: None });
+    let mut c = BuildingConfig::new(ModelRef {
+        model: "l-shape.obj".into(),
+        scale: None,
+        tolerance: None,
+    });
     c.assign = default_assignment(&b);
-    let reentrant: Vec<_> = c.assign.iter().filter(|a| !b.edges[a.edge as usize].convex).collect();
+    let reentrant: Vec<_> = c
+        .assign
+        .iter()
+        .filter(|a| !b.edges[a.edge as usize].convex)
+        .collect();
     assert!(!reentrant.is_empty() && reentrant.iter().all(|a| matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:inner-wall-corner")));
     let s = solve_building(&b, &c, "l-shape.obj").unwrap();
     for &k in &inner {
@@ -202,11 +267,23 @@ fn the_l_shapes_inner_corners_solve_in_the_building() {
     // With a ground layer instead of the plinth (as the box, pentagon and hipped house in
     // building_models.rs) the whole L is one closed 2-manifold: χ = 2, no boundary.
     for a in c.assign.iter_mut() {
-        if matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:plinth") {
-            a.detail = Some(cornerfold::config::DetailSource::Library("library:uniform-layer".into()));
+        if matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:plinth")
+        {
+            a.detail = Some(cornerfold::config::DetailSource::Library(
+                "library:uniform-layer".into(),
+            ));
         }
     }
     let s = solve_building(&b, &c, "l-shape.obj").unwrap();
-    assert!(s.corners.iter().all(|o| o.solved) && s.messages.is_empty(), "{:?} {:?}", s.corners, s.messages);
-    assert!(s.verdict.closed_manifold && s.verdict.ok && s.verdict.euler_characteristic == 2, "{:?}", s.verdict);
+    assert!(
+        s.corners.iter().all(|o| o.solved) && s.messages.is_empty(),
+        "{:?} {:?}",
+        s.corners,
+        s.messages
+    );
+    assert!(
+        s.verdict.closed_manifold && s.verdict.ok && s.verdict.euler_characteristic == 2,
+        "{:?}",
+        s.verdict
+    );
 }

@@ -17,16 +17,32 @@ fn cube_layer_contracts_each_face_once_to_the_apex() {
     let log = contract(&k, &cs, &p).unwrap();
     common::check_log(&k, &log, &p);
     let procs: Vec<_> = log.steps.iter().map(|s| s.procedure).collect();
-    assert_eq!(procs, vec![Procedure::BeyondZero, Procedure::BeyondZero, Procedure::BeyondZero, Procedure::Cap]);
+    assert_eq!(
+        procs,
+        vec![
+            Procedure::BeyondZero,
+            Procedure::BeyondZero,
+            Procedure::BeyondZero,
+            Procedure::Cap
+        ]
+    );
     let apex = DVec3::new(t, t, t);
     let sqrt2 = 2.0_f64.sqrt();
     for (i, st) in log.steps.iter().take(3).enumerate() {
         // exact ties (the three faces are congruent) go in face order
         assert_eq!(st.face as usize, i);
-        assert!((st.delta_a - sqrt2 * (d + 2.0 * t)).abs() < 1e-12, "{}", st.delta_a);
+        assert!(
+            (st.delta_a - sqrt2 * (d + 2.0 * t)).abs() < 1e-12,
+            "{}",
+            st.delta_a
+        );
         assert!((st.s_after + 2.0 * t).abs() < 1e-12, "{}", st.s_after);
         // ∂h: d·cos 45° to the top, then the joints' intersection runs from the top to the apex
-        assert!((st.delta_h - (d / sqrt2 + 3.0_f64.sqrt() * t)).abs() < 1e-12, "{}", st.delta_h);
+        assert!(
+            (st.delta_h - (d / sqrt2 + 3.0_f64.sqrt() * t)).abs() < 1e-12,
+            "{}",
+            st.delta_h
+        );
         assert_eq!(st.pieces.len(), 1);
         let pc = &st.pieces[0];
         assert_eq!(pc.kind, PieceKind::FeatureSweep);
@@ -39,7 +55,11 @@ fn cube_layer_contracts_each_face_once_to_the_apex() {
     }
     // face 0 (z = 0, normal +z): the triangle from (−d−t, t, t) and (t, −d−t, t) to the apex
     let f0 = k.face_frame(0);
-    let pts: Vec<DVec3> = log.steps[0].pieces[0].polygon.iter().map(|q| f0.point(q.s, q.p)).collect();
+    let pts: Vec<DVec3> = log.steps[0].pieces[0]
+        .polygon
+        .iter()
+        .map(|q| f0.point(q.s, q.p))
+        .collect();
     assert!((pts[0] - DVec3::new(-d - t, t, t)).length() < 1e-12);
     assert!((pts[1] - DVec3::new(t, -d - t, t)).length() < 1e-12);
     // counter-clockwise seen from outside (+z)
@@ -65,7 +85,12 @@ fn unsolvable_errors_name_face_feature_and_rule() {
     let (k, mut cs) = common::cube_layer(2.0, 0.3);
     cs[1].vertices[0].x += 0.5;
     match contract(&k, &cs, &Params::default()) {
-        Err(ContractError::Unsolvable { face, feature, rule, message }) => {
+        Err(ContractError::Unsolvable {
+            face,
+            feature,
+            rule,
+            message,
+        }) => {
             assert_eq!((face, feature), (1, Some(10)));
             assert!(rule.contains("§7"), "{rule}");
             assert!(message.contains("left joint"), "{message}");
@@ -75,12 +100,23 @@ fn unsolvable_errors_name_face_feature_and_rule() {
     // joint directions that are not the skeleton's
     let (k, mut cs) = common::cube_layer(2.0, 0.3);
     cs[2].right_joint = glam::DVec2::Y;
-    assert!(matches!(contract(&k, &cs, &Params::default()), Err(ContractError::Unsolvable { face: 2, .. })));
+    assert!(matches!(
+        contract(&k, &cs, &Params::default()),
+        Err(ContractError::Unsolvable { face: 2, .. })
+    ));
     // thresholds out of range
     let (k, cs) = common::cube_layer(2.0, 0.3);
-    let p = Params { t: 0.0, ..Params::default() };
-    assert!(matches!(contract(&k, &cs, &p), Err(ContractError::Unsolvable { ref rule, .. }) if rule == "parameters"));
-    let p = Params { alpha_deg: f64::NAN, ..Params::default() };
+    let p = Params {
+        t: 0.0,
+        ..Params::default()
+    };
+    assert!(
+        matches!(contract(&k, &cs, &p), Err(ContractError::Unsolvable { ref rule, .. }) if rule == "parameters")
+    );
+    let p = Params {
+        alpha_deg: f64::NAN,
+        ..Params::default()
+    };
     assert!(contract(&k, &cs, &p).is_err());
 }
 

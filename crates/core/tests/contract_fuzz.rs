@@ -9,7 +9,10 @@ use cornerfold::contract::{contract, ContractError};
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 11) as f64 / (1u64 << 53) as f64
     }
 }
@@ -27,10 +30,26 @@ fn random_collections_never_panic() {
             let n = 1 + (rng.next() * 5.0) as usize;
             let mut xs: Vec<f64> = (0..n).map(|_| -1.5 + 3.0 * rng.next()).collect();
             xs.sort_by(f64::total_cmp);
-            let inner: Vec<(f64, f64)> = xs.iter().map(|&x| ((x * 100.0).round() / 100.0, 0.2 + (rng.next() * 10.0).round() / 10.0)).collect();
+            let inner: Vec<(f64, f64)> = xs
+                .iter()
+                .map(|&x| {
+                    (
+                        (x * 100.0).round() / 100.0,
+                        0.2 + (rng.next() * 10.0).round() / 10.0,
+                    )
+                })
+                .collect();
             let yl = 0.2 + (rng.next() * 10.0).round() / 10.0;
             let yr = 0.2 + (rng.next() * 10.0).round() / 10.0;
-            let mut c = common::collection(&k, face, 2.0 * std::f64::consts::SQRT_2, yl, &inner, yr, 10 * face as u32);
+            let mut c = common::collection(
+                &k,
+                face,
+                2.0 * std::f64::consts::SQRT_2,
+                yl,
+                &inner,
+                yr,
+                10 * face as u32,
+            );
             // drop zero-length features from coincident random points
             let mut i = 0;
             while i < c.features.len() {

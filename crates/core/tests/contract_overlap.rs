@@ -27,11 +27,24 @@ fn solve(json: &str, name: &str) -> cornerfold::pipeline::Solved {
 /// mitred offset solid).
 fn strips_outside_offset_solid(json: &str, name: &str, t: f64) -> f64 {
     let v: serde_json::Value = serde_json::from_str(json).expect("JSON");
-    let vec3 = |a: &serde_json::Value| DVec3::new(a[0].as_f64().unwrap(), a[1].as_f64().unwrap(), a[2].as_f64().unwrap());
+    let vec3 = |a: &serde_json::Value| {
+        DVec3::new(
+            a[0].as_f64().unwrap(),
+            a[1].as_f64().unwrap(),
+            a[2].as_f64().unwrap(),
+        )
+    };
     let top = vec3(&v["skeleton"]["top"]);
-    let edges: Vec<DVec3> = v["skeleton"]["edges"].as_array().unwrap().iter().map(|e| vec3(e).normalize()).collect();
+    let edges: Vec<DVec3> = v["skeleton"]["edges"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|e| vec3(e).normalize())
+        .collect();
     let n = edges.len();
-    let normals: Vec<DVec3> = (0..n).map(|i| edges[i].cross(edges[(i + 1) % n]).normalize()).collect();
+    let normals: Vec<DVec3> = (0..n)
+        .map(|i| edges[i].cross(edges[(i + 1) % n]).normalize())
+        .collect();
     let solved = solve(json, name);
     let mesh = &solved.mesh;
     let mut worst = f64::NEG_INFINITY;
@@ -41,7 +54,10 @@ fn strips_outside_offset_solid(json: &str, name: &str, t: f64) -> f64 {
         }
         for &i in tri {
             let p = mesh.positions[i as usize] - top;
-            let out = normals.iter().map(|nj| nj.dot(p) - t).fold(f64::NEG_INFINITY, f64::max);
+            let out = normals
+                .iter()
+                .map(|nj| nj.dot(p) - t)
+                .fold(f64::NEG_INFINITY, f64::max);
             worst = worst.max(out);
         }
     }
@@ -54,19 +70,41 @@ macro_rules! uniform_case {
         fn $test() {
             let json = include_str!(concat!("../../../tests/cases/corpus/", $file));
             let out = strips_outside_offset_solid(json, $file, 0.15);
-            assert!(out < 1e-9, "{}: a strip leaves the offset solid by {out:.3e} m", $file);
+            assert!(
+                out < 1e-9,
+                "{}: a strip leaves the offset solid by {out:.3e} m",
+                $file
+            );
         }
     };
 }
 
 // the four corpus cases of issue 9 (edge incidence / crossing strips before the floor)
-uniform_case!(ul_jit4_keuw_strips_stay_in_the_offset_solid, "ul-jit4-keuw.corner.json");
-uniform_case!(ul_jit4_qzqo_strips_stay_in_the_offset_solid, "ul-jit4-qzqo.corner.json");
-uniform_case!(ul_jit6_qh76_strips_stay_in_the_offset_solid, "ul-jit6-qh76.corner.json");
-uniform_case!(ul_jit6_zoqs_strips_stay_in_the_offset_solid, "ul-jit6-zoqs.corner.json");
+uniform_case!(
+    ul_jit4_keuw_strips_stay_in_the_offset_solid,
+    "ul-jit4-keuw.corner.json"
+);
+uniform_case!(
+    ul_jit4_qzqo_strips_stay_in_the_offset_solid,
+    "ul-jit4-qzqo.corner.json"
+);
+uniform_case!(
+    ul_jit6_qh76_strips_stay_in_the_offset_solid,
+    "ul-jit6-qh76.corner.json"
+);
+uniform_case!(
+    ul_jit6_zoqs_strips_stay_in_the_offset_solid,
+    "ul-jit6-zoqs.corner.json"
+);
 // valid before, but a face's triangle stood 2 cm proud of the layer
-uniform_case!(ul_jit5_068b_strips_stay_in_the_offset_solid, "ul-jit5-068b.corner.json");
-uniform_case!(ul_jit5_vq9p_strips_stay_in_the_offset_solid, "ul-jit5-vq9p.corner.json");
+uniform_case!(
+    ul_jit5_068b_strips_stay_in_the_offset_solid,
+    "ul-jit5-068b.corner.json"
+);
+uniform_case!(
+    ul_jit5_vq9p_strips_stay_in_the_offset_solid,
+    "ul-jit5-vq9p.corner.json"
+);
 
 #[test]
 fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
@@ -75,7 +113,12 @@ fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
     // it and stop where a joint point meets the neighbour's closing point
     let json = include_str!("../../../tests/cases/corpus/ul-jit4-keuw.corner.json");
     let log = solve(json, "ul-jit4-keuw").log;
-    let limited: Vec<u32> = log.steps.iter().filter(|s| s.procedure == Procedure::OverlapLimited).map(|s| s.face).collect();
+    let limited: Vec<u32> = log
+        .steps
+        .iter()
+        .filter(|s| s.procedure == Procedure::OverlapLimited)
+        .map(|s| s.face)
+        .collect();
     let mut sorted = limited.clone();
     sorted.sort_unstable();
     assert_eq!(sorted, vec![1, 3], "{limited:?}");
@@ -86,9 +129,18 @@ fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
 #[test]
 fn mixed_random_corners_with_coplanar_seams_validate() {
     for (name, json) in [
-        ("mix-rand-n4-ormn", include_str!("../../../tests/cases/corpus/mix-rand-n4-ormn.corner.json")),
-        ("mix-rand-n5-daz2", include_str!("../../../tests/cases/corpus/mix-rand-n5-daz2.corner.json")),
-        ("mix-rand-n6-v2ek", include_str!("../../../tests/cases/corpus/mix-rand-n6-v2ek.corner.json")),
+        (
+            "mix-rand-n4-ormn",
+            include_str!("../../../tests/cases/corpus/mix-rand-n4-ormn.corner.json"),
+        ),
+        (
+            "mix-rand-n5-daz2",
+            include_str!("../../../tests/cases/corpus/mix-rand-n5-daz2.corner.json"),
+        ),
+        (
+            "mix-rand-n6-v2ek",
+            include_str!("../../../tests/cases/corpus/mix-rand-n6-v2ek.corner.json"),
+        ),
     ] {
         let solved = solve(json, name);
         assert!(solved.report.ok(), "{name}");

@@ -33,13 +33,19 @@ fn len(c: &cornerfold::feature::FeatureCollection, id: u32) -> f64 {
 fn horizontal_dip() {
     let log = run_case("horizontal_dip");
     let s0 = first(&log);
-    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullHorizontal, vec![2]));
+    assert_eq!(
+        (s0.face, s0.procedure, s0.chosen.clone()),
+        (0, Procedure::FullHorizontal, vec![2])
+    );
     assert!(close_to(s0.delta_a, 0.8));
     // s = 2/sin 45° = 2√2, Δs = 0.8/√2
     assert!(close_to(s0.s_after, 2.0 * SQRT2 - 0.8 / SQRT2));
     // the verticals (1, 3) cancel, the plateaus (0, 4) merge: one feature 4 + 2√2 − 0.8 long
     let m = &log.steps[1];
-    assert_eq!((m.procedure, m.chosen.clone()), (Procedure::Merge, vec![1, 3, 4]));
+    assert_eq!(
+        (m.procedure, m.chosen.clone()),
+        (Procedure::Merge, vec![1, 3, 4])
+    );
     assert_eq!(ids(&m.after), vec![0]);
     assert!(close_to(len(&m.after, 0), 4.0 + 2.0 * SQRT2 - 0.8));
 }
@@ -48,7 +54,10 @@ fn horizontal_dip() {
 fn horizontal_trough() {
     let log = run_case("horizontal_trough");
     let s0 = first(&log);
-    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullHorizontal, vec![2]));
+    assert_eq!(
+        (s0.face, s0.procedure, s0.chosen.clone()),
+        (0, Procedure::FullHorizontal, vec![2])
+    );
     assert!(close_to(s0.delta_a, 0.6));
     assert_eq!(ids(&s0.after), vec![0, 1, 3, 4]);
     // the walls meet on the medial axis at the bottom's height
@@ -60,7 +69,10 @@ fn horizontal_trough() {
 fn horizontal_terrace() {
     let log = run_case("horizontal_terrace");
     let s0 = first(&log);
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullHorizontal, vec![2]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::FullHorizontal, vec![2])
+    );
     assert!(close_to(s0.delta_a, 0.7));
     // the short vertical (0.3) cancels against the tall one (0.7), which keeps 0.4
     let m = &log.steps[1];
@@ -75,7 +87,10 @@ fn horizontal_terrace() {
 fn slanted_v_left() {
     let log = run_case("slanted_v_left");
     let s0 = first(&log);
-    assert_eq!((s0.face, s0.procedure, s0.chosen.clone()), (0, Procedure::FullSlanted, vec![1]));
+    assert_eq!(
+        (s0.face, s0.procedure, s0.chosen.clone()),
+        (0, Procedure::FullSlanted, vec![1])
+    );
     // chord from (−0.5, 1) to the right side's line y = 0.5 + x at y = 1: x = 0.5
     assert!(close_to(s0.contraction_length, 1.0) && close_to(s0.delta_a, 1.0));
     // the right side is clipped: from (0, 1) to (0.2, 1.2)
@@ -90,7 +105,10 @@ fn slanted_v_left() {
 fn slanted_v_right() {
     let log = run_case("slanted_v_right");
     let s0 = first(&log);
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullSlanted, vec![2]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::FullSlanted, vec![2])
+    );
     assert!(close_to(s0.delta_a, 1.0));
     assert_eq!(ids(&s0.after), vec![0, 1, 3]);
     assert!(close_to(len(&s0.after, 1), 0.2 * SQRT2));
@@ -100,7 +118,10 @@ fn slanted_v_right() {
 fn slanted_v_steep() {
     let log = run_case("slanted_v_steep");
     let s0 = first(&log);
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::FullSlanted, vec![1]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::FullSlanted, vec![1])
+    );
     // chord from (−0.4, 1) to y = 0.6 + x at y = 1: x = 0.4
     assert!(close_to(s0.delta_a, 0.8));
     assert!(close_to(len(&s0.after, 2), 0.5 * SQRT2));
@@ -113,7 +134,10 @@ fn side_effect_symmetric_v() {
     let log = run_case("side_effect_symmetric_v");
     let s0 = first(&log);
     // equal scores and heights: the left side by position
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![1]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::SideEffect, vec![1])
+    );
     assert!(close_to(s0.delta_a, 1.0));
     assert!(s0.reason.contains("eliminated [1, 2]"), "{}", s0.reason);
     assert_eq!(log.steps[1].procedure, Procedure::Merge);
@@ -125,17 +149,27 @@ fn side_effect_vertical_right() {
     let log = run_case("side_effect_vertical_right");
     let s0 = first(&log);
     // the vertical (x̂ = 0) scores lower: ∫ŷ² = 0.5·(0.25 + 0.5 + 1)/3 ≈ 0.29 < 0.50
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![2]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::SideEffect, vec![2])
+    );
     // chord from the vertical's top (0, 1) to the slanted side's line at y = 1: x = −0.5
     assert!(close_to(s0.delta_a, 0.5));
-    assert!(s0.reason.contains("eliminated [1, 2]") || s0.reason.contains("eliminated [2, 1]"), "{}", s0.reason);
+    assert!(
+        s0.reason.contains("eliminated [1, 2]") || s0.reason.contains("eliminated [2, 1]"),
+        "{}",
+        s0.reason
+    );
 }
 
 #[test]
 fn side_effect_vertical_left() {
     let log = run_case("side_effect_vertical_left");
     let s0 = first(&log);
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::SideEffect, vec![1]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::SideEffect, vec![1])
+    );
     assert!(close_to(s0.delta_a, 0.5));
 }
 
@@ -146,23 +180,53 @@ fn side_effect_vertical_left() {
 /// T first: δa = (√0.8 − T)·(14/15)/√0.8; the chord left is T·(14/15)/√0.8 = the g feature.
 fn check_hole_reach(log: &StepLog, f: u32, n: u32, t: f64) {
     let st = face_steps(log, 0);
-    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::PartialToT, vec![f]));
+    assert_eq!(
+        (st[0].procedure, st[0].chosen.clone()),
+        (Procedure::PartialToT, vec![f])
+    );
     let chord = 14.0 / 15.0;
     let l = 0.8_f64.sqrt();
-    assert!(close_to(st[0].delta_a, (l - t) * chord / l), "{}", st[0].delta_a);
+    assert!(
+        close_to(st[0].delta_a, (l - t) * chord / l),
+        "{}",
+        st[0].delta_a
+    );
     assert!(close_to(len(&st[0].after, n), t));
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![n]));
+    assert_eq!(
+        (st[1].procedure, st[1].chosen.clone()),
+        (Procedure::HoleClosing, vec![n])
+    );
     assert_eq!(st[1].pieces.len(), 1);
     assert_eq!(st[1].pieces[0].kind, PieceKind::HoleClosing);
     assert_eq!(st[1].pieces[0].polygon.len(), 3);
-    let g = st[1].after.features.iter().find(|x| x.descriptor.generated).unwrap().id;
+    let g = st[1]
+        .after
+        .features
+        .iter()
+        .find(|x| x.descriptor.generated)
+        .unwrap()
+        .id;
     // the generated feature (score 0) is contracted in the very next step, fully
-    let next = &log.steps[log.steps.iter().position(|s| std::ptr::eq(s, st[1])).unwrap() + 1];
-    assert_eq!((next.face, next.procedure, next.chosen.clone()), (0, Procedure::FullHorizontal, vec![g]));
+    let next = &log.steps[log
+        .steps
+        .iter()
+        .position(|s| std::ptr::eq(s, st[1]))
+        .unwrap()
+        + 1];
+    assert_eq!(
+        (next.face, next.procedure, next.chosen.clone()),
+        (0, Procedure::FullHorizontal, vec![g])
+    );
     assert!(close_to(next.delta_a, t * chord / l), "{}", next.delta_a);
     assert_eq!(next.score, 0.0);
     // then only the joint-adjacent features are brought down to T
-    assert!(st[3..].iter().all(|s| matches!(s.procedure, Procedure::FinalPartial | Procedure::OfpLimited)), "{:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
+    assert!(
+        st[3..]
+            .iter()
+            .all(|s| matches!(s.procedure, Procedure::FinalPartial | Procedure::OfpLimited)),
+        "{:?}",
+        st.iter().map(|s| s.procedure).collect::<Vec<_>>()
+    );
 }
 
 #[test]
@@ -180,21 +244,37 @@ fn hole_alpha() {
     let log = run_case("hole_alpha");
     let st = face_steps(&log, 0);
     // the bottom (0.1 long) would leave atan(0.1) + atan(1/12) = 10.47° between the walls
-    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::PartialToT, vec![2]));
+    assert_eq!(
+        (st[0].procedure, st[0].chosen.clone()),
+        (Procedure::PartialToT, vec![2])
+    );
     assert!(close_to(st[0].delta_a, 0.1 - 0.01));
     assert!(st[0].reason.contains("10.47"), "{}", st[0].reason);
     // the lower wall (1, top at y = 1) closes the hole across to the right wall at y = 1
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![1]));
+    assert_eq!(
+        (st[1].procedure, st[1].chosen.clone()),
+        (Procedure::HoleClosing, vec![1])
+    );
     assert_eq!(st[1].pieces[0].polygon.len(), 4);
     // the chord ends on the right wall at x = 0.005 + 0.05·0.5/0.6; the wall keeps
     // (0.1 − 0.1·0.5/0.6·... ) i.e. the part from y = 1 to y = 1.1: √(0.1² + (0.05/6)²)
     let g = &st[1].after;
     let right_wall = len(g, 3);
-    assert!(close_to(right_wall, (0.01_f64 + (0.05_f64 / 6.0).powi(2)).sqrt()), "{right_wall}");
+    assert!(
+        close_to(right_wall, (0.01_f64 + (0.05_f64 / 6.0).powi(2)).sqrt()),
+        "{right_wall}"
+    );
     // the generated feature is flush with the plateau but active: not merged, contracted next
     // by its length: from U.x = −0.1 + 0.045 to Q.x = 0.005 + 0.05·0.5/0.6
-    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]));
-    assert!(close_to(st[2].delta_a, 0.055 + 0.005 + 0.05 * 0.5 / 0.6), "{}", st[2].delta_a);
+    assert_eq!(
+        (st[2].procedure, st[2].chosen.clone()),
+        (Procedure::FullHorizontal, vec![21])
+    );
+    assert!(
+        close_to(st[2].delta_a, 0.055 + 0.005 + 0.05 * 0.5 / 0.6),
+        "{}",
+        st[2].delta_a
+    );
     assert_eq!(ids(&st[2].after), vec![0, 3, 4]);
 }
 
@@ -218,7 +298,11 @@ fn check_layers_beyond_zero(log: &StepLog) {
 
 #[test]
 fn beyond_zero_and_cap_in_three_cases() {
-    for name in ["horizontal_dip", "slanted_v_left", "side_effect_symmetric_v"] {
+    for name in [
+        "horizontal_dip",
+        "slanted_v_left",
+        "side_effect_symmetric_v",
+    ] {
         check_layers_beyond_zero(&run_case(name));
     }
 }
@@ -228,13 +312,19 @@ fn final_partial_brings_joint_adjacent_features_to_t() {
     for name in ["slanted_v_left", "slanted_v_right", "slanted_v_steep"] {
         let log = run_case(name);
         let st = face_steps(&log, 0);
-        let finals: Vec<_> = st.iter().filter(|s| s.procedure == Procedure::FinalPartial).collect();
+        let finals: Vec<_> = st
+            .iter()
+            .filter(|s| s.procedure == Procedure::FinalPartial)
+            .collect();
         assert!(!finals.is_empty(), "{name}");
         for f in &finals {
             let c = &f.after;
             let id = f.chosen[0];
             let k = c.features.iter().position(|x| x.id == id).unwrap();
-            assert!(k == 0 || k + 1 == c.features.len(), "{name}: joint-adjacent");
+            assert!(
+                k == 0 || k + 1 == c.features.len(),
+                "{name}: joint-adjacent"
+            );
             assert!(close_to(len(c, id), 0.01), "{name}");
         }
     }
@@ -245,12 +335,22 @@ fn final_partial_brings_joint_adjacent_features_to_t() {
     // y = 1, x = a/2 + √2 (a/2 = s·sin 45°), is T to the right of the vertex.
     let log = run_case("slanted_v_left");
     let st = face_steps(&log, 0);
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::FinalPartial, vec![0]));
+    assert_eq!(
+        (st[1].procedure, st[1].chosen.clone()),
+        (Procedure::FinalPartial, vec![0])
+    );
     assert!(close_to(st[1].delta_a, 1.5 + SQRT2 - 0.01));
-    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::OfpLimited, vec![3]));
+    assert_eq!(
+        (st[2].procedure, st[2].chosen.clone()),
+        (Procedure::OfpLimited, vec![3])
+    );
     let a = &st[2].after;
     let joint_x = a.s * std::f64::consts::FRAC_1_SQRT_2 + SQRT2 * 1.0;
-    assert!(close_to(joint_x - a.vertices[1].x, 0.01), "{}", joint_x - a.vertices[1].x);
+    assert!(
+        close_to(joint_x - a.vertices[1].x, 0.01),
+        "{}",
+        joint_x - a.vertices[1].x
+    );
     assert_eq!(st.len(), 3);
 }
 
@@ -264,13 +364,22 @@ fn like_21c() {
     // blocked by α and cannot be partially contracted: skipped for face 0's feature 1
     let s0 = first(&log);
     assert_eq!(s0.face, 0);
-    assert!(s0.reason.contains("skipped lower scores: face 1 feature 12"), "{}", s0.reason);
+    assert!(
+        s0.reason
+            .contains("skipped lower scores: face 1 feature 12"),
+        "{}",
+        s0.reason
+    );
     check_hole_reach(&log, 1, 2, t);
     // face 0's base line (a/2 = 0.5) goes past zero during the final partial contractions
-    assert!(face_steps(&log, 0).iter().any(|s| s.procedure == Procedure::FinalPartial && s.s_after < 0.0 && s.s_before > 0.0));
+    assert!(face_steps(&log, 0)
+        .iter()
+        .any(|s| s.procedure == Procedure::FinalPartial && s.s_after < 0.0 && s.s_before > 0.0));
     // face 1: its slot stays; only its joint-adjacent features move, as far as the OFPs from
     // the slot's bottom corners allow
-    assert!(face_steps(&log, 1).iter().all(|s| s.procedure == Procedure::OfpLimited));
+    assert!(face_steps(&log, 1)
+        .iter()
+        .all(|s| s.procedure == Procedure::OfpLimited));
     assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);
 }
 
@@ -283,12 +392,28 @@ fn check_ofp_slot(name: &str, half: f64, b: f64, x_l: f64, x_r: f64) {
     let log = run_case(name);
     let t = 0.05;
     let st = face_steps(&log, 0);
-    let ofp: Vec<_> = st.iter().filter(|s| s.procedure == Procedure::OfpLimited).collect();
-    assert_eq!(ofp.len(), 2, "{name}: {:?}", st.iter().map(|s| s.procedure).collect::<Vec<_>>());
+    let ofp: Vec<_> = st
+        .iter()
+        .filter(|s| s.procedure == Procedure::OfpLimited)
+        .collect();
+    assert_eq!(
+        ofp.len(),
+        2,
+        "{name}: {:?}",
+        st.iter().map(|s| s.procedure).collect::<Vec<_>>()
+    );
     let left = ofp.iter().find(|s| s.chosen == vec![0]).unwrap();
     let right = ofp.iter().find(|s| s.chosen == vec![4]).unwrap();
-    assert!(close_to(left.delta_a, x_l + half + SQRT2 * b - t), "{name}: {}", left.delta_a);
-    assert!(close_to(right.delta_a, half + SQRT2 * b - x_r - t), "{name}: {}", right.delta_a);
+    assert!(
+        close_to(left.delta_a, x_l + half + SQRT2 * b - t),
+        "{name}: {}",
+        left.delta_a
+    );
+    assert!(
+        close_to(right.delta_a, half + SQRT2 * b - x_r - t),
+        "{name}: {}",
+        right.delta_a
+    );
     assert!(left.reason.contains("OFP") && right.reason.contains("OFP"));
     // the slot itself (bottom id 2, already T) is never contracted
     assert!(st.iter().all(|s| !s.chosen.contains(&2)));
@@ -317,12 +442,28 @@ fn ofp_slot_off_axis() {
 fn check_hbp(name: &str, w: f64, inner_face: u32) {
     let log = run_case(name);
     let st = face_steps(&log, 0);
-    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::HbpContraction, vec![2]), "{name}");
-    assert!(close_to(st[0].delta_a, w - 0.01), "{name}: {}", st[0].delta_a);
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::HoleClosing, vec![inner_face]), "{name}");
+    assert_eq!(
+        (st[0].procedure, st[0].chosen.clone()),
+        (Procedure::HbpContraction, vec![2]),
+        "{name}"
+    );
+    assert!(
+        close_to(st[0].delta_a, w - 0.01),
+        "{name}: {}",
+        st[0].delta_a
+    );
+    assert_eq!(
+        (st[1].procedure, st[1].chosen.clone()),
+        (Procedure::HoleClosing, vec![inner_face]),
+        "{name}"
+    );
     assert_eq!(st[1].pieces[0].kind, PieceKind::HoleClosing);
     assert_eq!(st[1].pieces[0].polygon.len(), 4);
-    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]), "{name}");
+    assert_eq!(
+        (st[2].procedure, st[2].chosen.clone()),
+        (Procedure::FullHorizontal, vec![21]),
+        "{name}"
+    );
     assert!(close_to(st[2].delta_a, 0.01));
 }
 
@@ -349,12 +490,28 @@ fn hbp_upstand_mirror() {
 fn check_ilp(name: &str, w: f64, bottom: u32, wall: u32) {
     let log = run_case(name);
     let st = face_steps(&log, 0);
-    assert_eq!((st[0].procedure, st[0].chosen.clone()), (Procedure::IlpShapeExtraction, vec![bottom]), "{name}");
-    assert!(close_to(st[0].delta_a, w - 0.01), "{name}: {}", st[0].delta_a);
-    assert_eq!((st[1].procedure, st[1].chosen.clone()), (Procedure::IlpShapeExtraction, vec![wall]), "{name}");
+    assert_eq!(
+        (st[0].procedure, st[0].chosen.clone()),
+        (Procedure::IlpShapeExtraction, vec![bottom]),
+        "{name}"
+    );
+    assert!(
+        close_to(st[0].delta_a, w - 0.01),
+        "{name}: {}",
+        st[0].delta_a
+    );
+    assert_eq!(
+        (st[1].procedure, st[1].chosen.clone()),
+        (Procedure::IlpShapeExtraction, vec![wall]),
+        "{name}"
+    );
     assert_eq!(st[1].pieces[0].kind, PieceKind::Capping);
     assert_eq!(st[1].pieces[0].polygon.len(), 5);
-    assert_eq!((st[2].procedure, st[2].chosen.clone()), (Procedure::FullHorizontal, vec![21]), "{name}");
+    assert_eq!(
+        (st[2].procedure, st[2].chosen.clone()),
+        (Procedure::FullHorizontal, vec![21]),
+        "{name}"
+    );
     assert!(close_to(st[2].delta_a, 0.01));
 }
 
@@ -380,12 +537,17 @@ fn pc_two_notches() {
     let log = run_case("pc_two_notches");
     let s0 = first(&log);
     // each notch's chord is 0.4: both cuts close by 0.4, the plateau between stays in place
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![2, 4]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::ParentChild, vec![2, 4])
+    );
     assert!(close_to(s0.delta_a, 0.8));
     assert!(close_to(s0.s_after, 2.0 * SQRT2 - 0.8 / SQRT2));
     assert_eq!(ids(&s0.after), vec![0, 3, 6]);
     let mid = s0.after.features.iter().position(|f| f.id == 3).unwrap();
-    assert!(close_to(s0.after.vertices[mid].x, -0.8) && close_to(s0.after.vertices[mid + 1].x, 0.8));
+    assert!(
+        close_to(s0.after.vertices[mid].x, -0.8) && close_to(s0.after.vertices[mid + 1].x, 0.8)
+    );
     assert_eq!(log.steps[1].procedure, Procedure::Merge);
 }
 
@@ -394,7 +556,10 @@ fn pc_smaller_child() {
     let log = run_case("pc_smaller_child");
     let s0 = first(&log);
     // the child's chord is 0.2, the parent's 0.4: the parent's notch closes halfway
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![2, 4]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::ParentChild, vec![2, 4])
+    );
     assert!(close_to(s0.delta_a, 0.4));
     assert_eq!(ids(&s0.after), vec![0, 3, 4, 5, 6]);
     assert!(close_to(len(&s0.after, 4), 0.2_f64.sqrt() / 2.0));
@@ -404,7 +569,10 @@ fn pc_smaller_child() {
 fn pc_child_right() {
     let log = run_case("pc_child_right");
     let s0 = first(&log);
-    assert_eq!((s0.procedure, s0.chosen.clone()), (Procedure::ParentChild, vec![4, 2]));
+    assert_eq!(
+        (s0.procedure, s0.chosen.clone()),
+        (Procedure::ParentChild, vec![4, 2])
+    );
     assert!(close_to(s0.delta_a, 0.8));
 }
 
@@ -417,12 +585,17 @@ fn like_31h() {
     check_hole_reach(&log, 1, 2, t);
     let f1 = face_steps(&log, 1);
     // the ILP (mouth 0.5) limits the pocket's bottom to 0.5 − T, then shape extraction
-    assert_eq!((f1[0].procedure, f1[0].chosen.clone()), (Procedure::IlpShapeExtraction, vec![12]));
+    assert_eq!(
+        (f1[0].procedure, f1[0].chosen.clone()),
+        (Procedure::IlpShapeExtraction, vec![12])
+    );
     assert!(close_to(f1[0].delta_a, 0.5 - t));
     assert_eq!(f1[1].procedure, Procedure::IlpShapeExtraction);
     assert_eq!(f1[1].pieces[0].kind, PieceKind::Capping);
     // the OFPs of face 2's slot limit its plateaus
-    assert!(face_steps(&log, 2).iter().any(|s| s.procedure == Procedure::OfpLimited));
+    assert!(face_steps(&log, 2)
+        .iter()
+        .any(|s| s.procedure == Procedure::OfpLimited));
     assert_eq!(log.steps.last().unwrap().procedure, Procedure::Cap);
 }
 
@@ -432,7 +605,17 @@ fn dump() {
     let name = std::env::var("CASE").unwrap();
     let log = run_case(&name);
     for s in &log.steps {
-        println!("{} f{} {:?} {:?} δa={:.5} s={:.4}->{:.4} | {}", s.index, s.face, s.procedure, s.chosen, s.delta_a, s.s_before, s.s_after, s.reason);
-        println!("    {:?}", s.after.vertices.iter().map(|v| (format!("{:.3}", v.x), format!("{:.3}", v.y))).collect::<Vec<_>>());
+        println!(
+            "{} f{} {:?} {:?} δa={:.5} s={:.4}->{:.4} | {}",
+            s.index, s.face, s.procedure, s.chosen, s.delta_a, s.s_before, s.s_after, s.reason
+        );
+        println!(
+            "    {:?}",
+            s.after
+                .vertices
+                .iter()
+                .map(|v| (format!("{:.3}", v.x), format!("{:.3}", v.y)))
+                .collect::<Vec<_>>()
+        );
     }
 }

@@ -16,8 +16,10 @@ fn cases_root() -> PathBuf {
 }
 
 fn find_cases(dir: &Path, out: &mut Vec<PathBuf>) {
-    let mut entries: Vec<PathBuf> =
-        std::fs::read_dir(dir).expect("tests/cases is readable").filter_map(|e| e.ok().map(|e| e.path())).collect();
+    let mut entries: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("tests/cases is readable")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .collect();
     entries.sort();
     for p in entries {
         if p.is_dir() {
@@ -50,17 +52,33 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     let root = cases_root();
     let mut cases = Vec::new();
     find_cases(&root, &mut cases);
-    assert!(cases.len() >= 170, "the corpus has {} cases, the issue asks for 170 or more", cases.len());
+    assert!(
+        cases.len() >= 170,
+        "the corpus has {} cases, the issue asks for 170 or more",
+        cases.len()
+    );
     let golden = golden(&root);
     let known = known_failures(&root);
     // Issue 6 asks for 0 failed: the ratchet that carried the method's gaps is empty now and
     // must stay so (a case that regresses fails here, listed or not).
-    assert!(known.is_empty(), "tests/cases/known-failures.txt lists {} cases: {known:?}", known.len());
+    assert!(
+        known.is_empty(),
+        "tests/cases/known-failures.txt lists {} cases: {known:?}",
+        known.len()
+    );
     let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
     for path in &cases {
-        let case = path.strip_prefix(&root).unwrap_or(path).to_string_lossy().replace('\\', "/");
-        let expect_path = PathBuf::from(path.to_string_lossy().replace(".corner.json", ".expect.json"));
-        let expect_bytes = std::fs::read(&expect_path).unwrap_or_else(|_| panic!("{case}: no expectation file"));
+        let case = path
+            .strip_prefix(&root)
+            .unwrap_or(path)
+            .to_string_lossy()
+            .replace('\\', "/");
+        let expect_path = PathBuf::from(
+            path.to_string_lossy()
+                .replace(".corner.json", ".expect.json"),
+        );
+        let expect_bytes =
+            std::fs::read(&expect_path).unwrap_or_else(|_| panic!("{case}: no expectation file"));
         let expect = parse_expectation(&expect_bytes, &case).unwrap_or_else(|e| panic!("{e}"));
         let config = std::fs::read(path).unwrap_or_else(|e| panic!("{case}: {e}"));
         let entry = golden.cases.get(&case);
@@ -74,7 +92,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
                 }
             }
             _ if listed => tolerated += 1,
-            Status::Pending(message) => failures.push(format!("{case}: not implemented: {message}")),
+            Status::Pending(message) => {
+                failures.push(format!("{case}: not implemented: {message}"))
+            }
             Status::Fail(reasons) => failures.push(format!("{case}: {}", reasons.join("; "))),
         }
     }
@@ -85,9 +105,17 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     if !fixed.is_empty() {
         println!("  now passing, remove from known-failures.txt (cornerfold corpus tests/cases --update-golden): {fixed:?}");
     }
-    assert!(failures.is_empty(), "{} corpus cases failed:\n{}", failures.len(), failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "{} corpus cases failed:\n{}",
+        failures.len(),
+        failures.join("\n")
+    );
     // Every pinned case must be in the corpus (a deleted case is a golden change too).
     for case in golden.cases.keys() {
-        assert!(root.join(case).is_file(), "golden.json pins {case}, which is not in tests/cases");
+        assert!(
+            root.join(case).is_file(),
+            "golden.json pins {case}, which is not in tests/cases"
+        );
     }
 }

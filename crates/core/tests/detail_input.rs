@@ -18,7 +18,10 @@ fn bare_json_contour_gets_inferred_classes() {
     let d = parse_detail_json(LAYER.as_bytes(), "layer.json").unwrap();
     assert_eq!(d.theta_deg, 90.0);
     let s = &d.contours[0].segments;
-    assert_eq!((s[0].orientation, s[1].orientation), (Orientation::ParallelAxis1, Orientation::ParallelAxis2));
+    assert_eq!(
+        (s[0].orientation, s[1].orientation),
+        (Orientation::ParallelAxis1, Orientation::ParallelAxis2)
+    );
 }
 
 #[test]
@@ -26,7 +29,10 @@ fn json_round_trip_is_exact() {
     for name in library_names() {
         let d = library_detail(name).unwrap();
         let text = write_detail_json(&d);
-        assert!(text.starts_with("{\n  \"format\": \"cornerfold-detail/1\",\n  \"name\""), "{name}");
+        assert!(
+            text.starts_with("{\n  \"format\": \"cornerfold-detail/1\",\n  \"name\""),
+            "{name}"
+        );
         let back = parse_detail_json(text.as_bytes(), "back.json").unwrap();
         // Regularising again moves points by rounding only (cos 90° is 6e-17 in f64).
         assert_eq!(back.contours.len(), d.contours.len());
@@ -37,13 +43,19 @@ fn json_round_trip_is_exact() {
                 assert!((*p - *q).length() < 1e-12, "{name}");
             }
         }
-        assert_eq!((back.name, back.theta_deg, back.description), (d.name, d.theta_deg, d.description));
+        assert_eq!(
+            (back.name, back.theta_deg, back.description),
+            (d.name, d.theta_deg, d.description)
+        );
     }
 }
 
 #[test]
 fn units_are_scaled_to_metres() {
-    let mm = LAYER.replace("\"name\"", "\"units\":\"mm\",\"name\"").replace("1.0", "1000").replace("0.2", "200");
+    let mm = LAYER
+        .replace("\"name\"", "\"units\":\"mm\",\"name\"")
+        .replace("1.0", "1000")
+        .replace("0.2", "200");
     let d = parse_detail_json(mm.as_bytes(), "mm.json").unwrap();
     assert_eq!(d.contours[0].points[0], DVec2::new(1.0, 0.2));
 }
@@ -56,10 +68,16 @@ fn override_wins_over_geometry() {
     let e = parse_detail_json(bare.as_bytes(), "o.json").unwrap_err();
     assert_eq!(invalid_place(&e).1, "contour 0, segments 0 and 1");
     // The file says `<` (user intent takes precedence, §5.2): accepted as drawn.
-    let with = bare.replace("]]}]}", r#"]],"segments":[{},{"orientation":"<","significant":true},null]}]}"#);
+    let with = bare.replace(
+        "]]}]}",
+        r#"]],"segments":[{},{"orientation":"<","significant":true},null]}]}"#,
+    );
     let d = parse_detail_json(with.as_bytes(), "o.json").unwrap();
     let s = &d.contours[0].segments;
-    assert_eq!((s[1].orientation, s[1].significant), (Orientation::Angled, true));
+    assert_eq!(
+        (s[1].orientation, s[1].significant),
+        (Orientation::Angled, true)
+    );
     assert_eq!(s[2].orientation, Orientation::ParallelAxis2);
     assert!((d.contours[0].points[2] - DVec2::new(-0.2, 0.205)).length() < 1e-12);
     assert_eq!(d.name, "o.json");
@@ -79,8 +97,15 @@ fn wrong_or_missing_format_version() {
 
 #[test]
 fn syntax_error_names_line_and_column() {
-    let e = parse_detail_json(b"{\n  \"format\": \"cornerfold-detail/1\",\n  \"contours\": [,]\n}", "bad.json").unwrap_err();
-    assert_eq!(invalid_place(&e), ("bad.json".into(), "line 3, column 16".into()));
+    let e = parse_detail_json(
+        b"{\n  \"format\": \"cornerfold-detail/1\",\n  \"contours\": [,]\n}",
+        "bad.json",
+    )
+    .unwrap_err();
+    assert_eq!(
+        invalid_place(&e),
+        ("bad.json".into(), "line 3, column 16".into())
+    );
 }
 
 #[test]
@@ -95,16 +120,27 @@ fn non_finite_coordinates_name_the_point() {
         theta_deg: 90.0,
         contours: vec![Contour {
             name: None,
-            points: vec![DVec2::new(1.0, 0.2), DVec2::new(f64::NAN, 0.2), DVec2::new(-0.2, -1.0)],
-            segments: vec![SegmentDescriptor::plain(Orientation::ParallelAxis1), SegmentDescriptor::plain(Orientation::ParallelAxis2)],
+            points: vec![
+                DVec2::new(1.0, 0.2),
+                DVec2::new(f64::NAN, 0.2),
+                DVec2::new(-0.2, -1.0),
+            ],
+            segments: vec![
+                SegmentDescriptor::plain(Orientation::ParallelAxis1),
+                SegmentDescriptor::plain(Orientation::ParallelAxis2),
+            ],
         }],
         description: None,
         instances: vec![],
     };
     let e = finish_detail(nan, "nan.json").unwrap_err();
-    assert_eq!(invalid_place(&e), ("nan.json".into(), "contour 0, point 1".into()));
+    assert_eq!(
+        invalid_place(&e),
+        ("nan.json".into(), "contour 0, point 1".into())
+    );
     // OBJ: "nan" parses as a float in Rust; it is still rejected with its line.
-    let e = parse_detail_obj(b"v 1 0.2 0\nv nan 0.2 0\nv -0.2 -1 0\nl 1 2 3\n", "nan.obj").unwrap_err();
+    let e =
+        parse_detail_obj(b"v 1 0.2 0\nv nan 0.2 0\nv -0.2 -1 0\nl 1 2 3\n", "nan.obj").unwrap_err();
     assert_eq!(invalid_place(&e), ("nan.obj".into(), "line 2".into()));
 }
 
@@ -112,9 +148,15 @@ fn non_finite_coordinates_name_the_point() {
 fn contour_with_fewer_than_two_points() {
     let one = r#"{"format":"cornerfold-detail/1","contours":[{"points":[[1.0,0.2]]}]}"#;
     let e = parse_detail_json(one.as_bytes(), "one.json").unwrap_err();
-    assert_eq!(invalid_place(&e), ("one.json".into(), "contours[0].points".into()));
+    assert_eq!(
+        invalid_place(&e),
+        ("one.json".into(), "contours[0].points".into())
+    );
     let none = r#"{"format":"cornerfold-detail/1","contours":[]}"#;
-    assert_eq!(invalid_place(&parse_detail_json(none.as_bytes(), "none.json").unwrap_err()).1, "contours");
+    assert_eq!(
+        invalid_place(&parse_detail_json(none.as_bytes(), "none.json").unwrap_err()).1,
+        "contours"
+    );
 }
 
 #[test]
@@ -123,9 +165,15 @@ fn descriptor_count_and_bad_class_are_named() {
     let e = parse_detail_json(json.as_bytes(), "c.json").unwrap_err();
     assert_eq!(invalid_place(&e).1, "contours[0].segments[1].orientation");
     let json = r#"{"format":"cornerfold-detail/1","contours":[{"points":[[1.0,0.2],[-0.2,0.2],[-0.2,-1.0]],"segments":[{}]}]}"#;
-    assert_eq!(invalid_place(&parse_detail_json(json.as_bytes(), "c.json").unwrap_err()).1, "contours[0].segments");
+    assert_eq!(
+        invalid_place(&parse_detail_json(json.as_bytes(), "c.json").unwrap_err()).1,
+        "contours[0].segments"
+    );
     let json = LAYER.replace("\"name\"", "\"colour\":1,\"name\"");
-    assert!(parse_detail_json(json.as_bytes(), "k.json").unwrap_err().to_string().contains("unknown key \"colour\""));
+    assert!(parse_detail_json(json.as_bytes(), "k.json")
+        .unwrap_err()
+        .to_string()
+        .contains("unknown key \"colour\""));
 }
 
 #[test]
@@ -137,7 +185,10 @@ fn axes_that_do_not_cross_the_contour() {
     assert!(e.to_string().contains("bisector"), "{e}");
     // An envelope that crosses only the inward half (drawn inside the building).
     let inside = r#"{"format":"cornerfold-detail/1","contours":[{"points":[[1.0,-0.2],[0.2,-0.2],[0.2,-1.0]]}]}"#;
-    assert_eq!(invalid_place(&parse_detail_json(inside.as_bytes(), "in.json").unwrap_err()).1, "contour 0");
+    assert_eq!(
+        invalid_place(&parse_detail_json(inside.as_bytes(), "in.json").unwrap_err()).1,
+        "contour 0"
+    );
 }
 
 #[test]
@@ -156,7 +207,10 @@ fn theta_out_of_range() {
         assert!(e.to_string().contains("θ"), "{e}");
     }
     let bad = LAYER.replace("\"name\"", "\"theta_deg\":180,\"name\"");
-    assert_eq!(invalid_place(&parse_detail_json(bad.as_bytes(), "t.json").unwrap_err()).1, "theta_deg");
+    assert_eq!(
+        invalid_place(&parse_detail_json(bad.as_bytes(), "t.json").unwrap_err()).1,
+        "theta_deg"
+    );
 }
 
 #[test]
@@ -169,7 +223,10 @@ fn obj_polylines_one_contour_per_object() {
     assert_eq!(d.contours[0].name.as_deref(), Some("envelope"));
     // The interior was drawn from its axis-2 end: it is reversed.
     assert_eq!(d.contours[1].points[0], DVec2::new(1.0, -0.25));
-    assert_eq!(d.contours[1].segments[0].orientation, Orientation::ParallelAxis1);
+    assert_eq!(
+        d.contours[1].segments[0].orientation,
+        Orientation::ParallelAxis1
+    );
 }
 
 #[test]
@@ -183,7 +240,12 @@ fn obj_errors_name_the_line() {
     ];
     for (text, place) in cases {
         let e = parse_detail_obj(text, "bad.obj").unwrap_err();
-        assert_eq!(invalid_place(&e), ("bad.obj".into(), place.into()), "{}", String::from_utf8_lossy(text));
+        assert_eq!(
+            invalid_place(&e),
+            ("bad.obj".into(), place.into()),
+            "{}",
+            String::from_utf8_lossy(text)
+        );
     }
 }
 
@@ -193,28 +255,51 @@ const DXF_LW: &str = "0\nSECTION\n2\nENTITIES\n0\nLWPOLYLINE\n8\nenvelope\n90\n3
 fn dxf_lwpolyline_and_polyline() {
     let d = parse_detail_dxf(DXF_LW.as_bytes(), "layer.dxf").unwrap();
     assert_eq!(d.contours[0].name.as_deref(), Some("envelope"));
-    let want = [DVec2::new(1.0, 0.2), DVec2::new(-0.2, 0.2), DVec2::new(-0.2, -1.0)];
+    let want = [
+        DVec2::new(1.0, 0.2),
+        DVec2::new(-0.2, 0.2),
+        DVec2::new(-0.2, -1.0),
+    ];
     assert_eq!(d.contours[0].points.len(), 3);
     for (p, q) in d.contours[0].points.iter().zip(want) {
         assert!((*p - q).length() < 1e-12, "{p} vs {q}");
     }
     let poly = "0\nSECTION\n2\nENTITIES\n0\nPOLYLINE\n8\nlayer\n66\n1\n70\n0\n0\nVERTEX\n10\n-0.2\n20\n-1.0\n0\nVERTEX\n10\n-0.2\n20\n0.2\n0\nVERTEX\n10\n1.0\n20\n0.2\n0\nSEQEND\n0\nENDSEC\n0\nEOF\n";
     let d = parse_detail_dxf(poly.as_bytes(), "poly.dxf").unwrap();
-    assert_eq!(d.contours[0].points[0], DVec2::new(1.0, 0.2), "reversed to start at axis 1");
+    assert_eq!(
+        d.contours[0].points[0],
+        DVec2::new(1.0, 0.2),
+        "reversed to start at axis 1"
+    );
 }
 
 #[test]
 fn dxf_errors_name_the_line() {
     let closed = DXF_LW.replace("70\n0\n", "70\n1\n");
-    assert_eq!(invalid_place(&parse_detail_dxf(closed.as_bytes(), "c.dxf").unwrap_err()).1, "line 11");
+    assert_eq!(
+        invalid_place(&parse_detail_dxf(closed.as_bytes(), "c.dxf").unwrap_err()).1,
+        "line 11"
+    );
     let bad_number = DXF_LW.replace("20\n0.2\n10\n-0.2", "20\nzero\n10\n-0.2");
-    assert_eq!(invalid_place(&parse_detail_dxf(bad_number.as_bytes(), "n.dxf").unwrap_err()).1, "line 16");
+    assert_eq!(
+        invalid_place(&parse_detail_dxf(bad_number.as_bytes(), "n.dxf").unwrap_err()).1,
+        "line 16"
+    );
     let bad_code = DXF_LW.replace("90\n3\n", "x9\n3\n");
-    assert_eq!(invalid_place(&parse_detail_dxf(bad_code.as_bytes(), "g.dxf").unwrap_err()).1, "line 9");
+    assert_eq!(
+        invalid_place(&parse_detail_dxf(bad_code.as_bytes(), "g.dxf").unwrap_err()).1,
+        "line 9"
+    );
     let bulge = DXF_LW.replace("10\n-0.2\n20\n0.2\n", "10\n-0.2\n20\n0.2\n42\n0.5\n");
-    assert_eq!(invalid_place(&parse_detail_dxf(bulge.as_bytes(), "b.dxf").unwrap_err()).1, "line 21");
+    assert_eq!(
+        invalid_place(&parse_detail_dxf(bulge.as_bytes(), "b.dxf").unwrap_err()).1,
+        "line 21"
+    );
     let inf = DXF_LW.replace("10\n1.0\n", "10\ninf\n");
-    assert_eq!(invalid_place(&parse_detail_dxf(inf.as_bytes(), "i.dxf").unwrap_err()).1, "line 14");
+    assert_eq!(
+        invalid_place(&parse_detail_dxf(inf.as_bytes(), "i.dxf").unwrap_err()).1,
+        "line 14"
+    );
 }
 
 #[test]

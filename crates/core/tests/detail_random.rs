@@ -30,7 +30,11 @@ fn random_contour(rng: &mut Rng) -> Vec<DVec2> {
     pts.push(p);
     for _ in 0..inner {
         // Move outward-left or down, sometimes diagonally, sometimes a tiny step.
-        let step = if rng.next() < 0.2 { rng.range(0.002, 0.015) } else { rng.range(0.02, 0.2) };
+        let step = if rng.next() < 0.2 {
+            rng.range(0.002, 0.015)
+        } else {
+            rng.range(0.02, 0.2)
+        };
         let a = rng.range(-110.0, 20.0).to_radians() + std::f64::consts::PI;
         p += DVec2::new(a.cos(), a.sin()) * step;
         pts.push(p);
@@ -67,20 +71,35 @@ fn random_details_never_panic() {
                     inst_ok += 1;
                     for c in &i.contours {
                         for w in c.points.windows(2) {
-                            assert!((w[1] - w[0]).length() >= b.t * (1.0 - 1e-9), "case {case} at {theta}°");
+                            assert!(
+                                (w[1] - w[0]).length() >= b.t * (1.0 - 1e-9),
+                                "case {case} at {theta}°"
+                            );
                         }
                         for k in 1..c.points.len() - 1 {
-                            let (u, v) = (c.points[k - 1] - c.points[k], c.points[k + 1] - c.points[k]);
-                            assert!(u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees() >= b.alpha_deg - 1e-9, "case {case} at {theta}°");
+                            let (u, v) =
+                                (c.points[k - 1] - c.points[k], c.points[k + 1] - c.points[k]);
+                            assert!(
+                                u.perp_dot(v).abs().atan2(u.dot(v)).to_degrees()
+                                    >= b.alpha_deg - 1e-9,
+                                "case {case} at {theta}°"
+                            );
                         }
                     }
                 }
                 // Typically a zig-zag that the rotation moves across the bisector: the
                 // composition could not split it, so the instance is refused.
-                Err(e) => assert_eq!(e.kind(), ErrorKind::Unsolvable, "case {case} at {theta}°: {e}"),
+                Err(e) => assert_eq!(
+                    e.kind(),
+                    ErrorKind::Unsolvable,
+                    "case {case} at {theta}°: {e}"
+                ),
             }
         }
     }
     // The generator makes mostly usable details, so the test exercises the template.
-    assert!(read_ok > 100 && inst_ok > 300, "read {read_ok}, instances {inst_ok}");
+    assert!(
+        read_ok > 100 && inst_ok > 300,
+        "read {read_ok}, instances {inst_ok}"
+    );
 }

@@ -7,7 +7,10 @@ use cornerfold::skeleton::extract::{extract, ExtractOptions};
 struct Lcg(u64);
 impl Lcg {
     fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         self.0 >> 33
     }
     fn below(&mut self, n: u64) -> u64 {
@@ -33,7 +36,9 @@ fn random_soups_never_panic_and_are_deterministic() {
             }
             text += "\n";
         }
-        let Ok(soup) = read_obj(text.as_bytes(), "fuzz.obj", Unit::M) else { continue };
+        let Ok(soup) = read_obj(text.as_bytes(), "fuzz.obj", Unit::M) else {
+            continue;
+        };
         let a = extract(&soup, &ExtractOptions::default());
         let b = extract(&soup, &ExtractOptions::default());
         match (&a, &b) {
@@ -43,8 +48,17 @@ fn random_soups_never_panic_and_are_deterministic() {
         }
         if let Ok(s) = a {
             for c in &s.corners {
-                assert!(c.skeleton.edges.len() >= 3 && c.skeleton.top.is_finite(), "case {case}");
-                assert!(c.skeleton.edges.iter().all(|e| (e.length() - 1.0).abs() < 1e-9), "case {case}");
+                assert!(
+                    c.skeleton.edges.len() >= 3 && c.skeleton.top.is_finite(),
+                    "case {case}"
+                );
+                assert!(
+                    c.skeleton
+                        .edges
+                        .iter()
+                        .all(|e| (e.length() - 1.0).abs() < 1e-9),
+                    "case {case}"
+                );
             }
         }
     }
@@ -53,7 +67,9 @@ fn random_soups_never_panic_and_are_deterministic() {
 #[test]
 fn random_obj_bytes_never_panic() {
     let mut rng = Lcg(7);
-    let pieces: [&str; 14] = ["v", "f", " ", "1", "-1", "/", "//", "0.5", "\n", "\r\n", "o x", "#", "nan", "1e400"];
+    let pieces: [&str; 14] = [
+        "v", "f", " ", "1", "-1", "/", "//", "0.5", "\n", "\r\n", "o x", "#", "nan", "1e400",
+    ];
     for _ in 0..2000 {
         let mut text = String::new();
         for _ in 0..rng.below(40) {

@@ -7,8 +7,12 @@ use cornerfold::skeleton::SkeletonError;
 use cornerfold::ErrorKind;
 
 fn load(name: &str) -> PolygonSoup {
-    let path = format!("{}/../../public/models/{name}.obj", env!("CARGO_MANIFEST_DIR"));
-    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e} (run node scripts/gen-models.mjs)"));
+    let path = format!(
+        "{}/../../public/models/{name}.obj",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let bytes = std::fs::read(&path)
+        .unwrap_or_else(|e| panic!("{path}: {e} (run node scripts/gen-models.mjs)"));
     read_obj(&bytes, &path, Unit::M).unwrap()
 }
 
@@ -25,7 +29,10 @@ fn no_corner(name: &str) -> String {
 #[test]
 fn sphere_has_no_corner() {
     let m = no_corner("sphere");
-    assert!(m.starts_with("no corner") && m.contains("0 sharp mesh edges"), "{m}");
+    assert!(
+        m.starts_with("no corner") && m.contains("0 sharp mesh edges"),
+        "{m}"
+    );
 }
 
 #[test]
@@ -50,14 +57,31 @@ fn an_open_box_has_only_its_closed_corners() {
     let soup = read_obj(text.as_bytes(), "open.obj", Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
     assert_eq!(b.corners.len(), 4);
-    assert!(b.corners.iter().all(|c| c.skeleton.top.z == 0.0 && c.skeleton.edges.len() == 3));
+    assert!(b
+        .corners
+        .iter()
+        .all(|c| c.skeleton.top.z == 0.0 && c.skeleton.edges.len() == 3));
 }
 
 #[test]
 fn bad_options_are_named() {
     let soup = load("box");
-    let e = extract(&soup, &ExtractOptions { tolerance: Some(-1.0), ..Default::default() }).unwrap_err();
+    let e = extract(
+        &soup,
+        &ExtractOptions {
+            tolerance: Some(-1.0),
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().starts_with("tolerance:"), "{e}");
-    let e = extract(&soup, &ExtractOptions { sharp_angle_deg: f64::NAN, ..Default::default() }).unwrap_err();
+    let e = extract(
+        &soup,
+        &ExtractOptions {
+            sharp_angle_deg: f64::NAN,
+            ..Default::default()
+        },
+    )
+    .unwrap_err();
     assert!(e.to_string().starts_with("sharp_angle_deg:"), "{e}");
 }

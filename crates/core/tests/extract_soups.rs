@@ -18,7 +18,14 @@ fn three_wall_meshes_meeting_in_one_point_make_one_corner() {
     let c = &b.corners[0];
     assert!(c.skeleton.top.length() < 1e-4, "{}", c.skeleton.top);
     for d in [DVec3::X, DVec3::Y, DVec3::Z] {
-        assert!(c.skeleton.edges.iter().any(|e| e.angle_between(d).to_degrees() < 0.5), "{d}: {:?}", c.skeleton.edges);
+        assert!(
+            c.skeleton
+                .edges
+                .iter()
+                .any(|e| e.angle_between(d).to_degrees() < 0.5),
+            "{d}: {:?}",
+            c.skeleton.edges
+        );
     }
     // The open piece faces away from the model's centre: the solid is the +x+y+z octant,
     // so e_i × e_{i+1} points away from it (−x, −y or −z).
@@ -34,7 +41,13 @@ fn a_rotated_box_in_millimetres_keeps_its_corners() {
     let r = DMat3::from_axis_angle(DVec3::new(0.2, 0.9, -0.4).normalize(), 0.83);
     let shift = DVec3::new(1234.5, -77.0, 310.0); // metres
     let (w, d, h) = (10.0, 8.0, 6.0);
-    let corner = |i: usize| DVec3::new(if i & 1 == 1 { w } else { 0.0 }, if i & 2 == 2 { d } else { 0.0 }, if i & 4 == 4 { h } else { 0.0 });
+    let corner = |i: usize| {
+        DVec3::new(
+            if i & 1 == 1 { w } else { 0.0 },
+            if i & 2 == 2 { d } else { 0.0 },
+            if i & 4 == 4 { h } else { 0.0 },
+        )
+    };
     let place = |p: DVec3| r * p + shift;
     let mut text = String::new();
     for i in 0..8 {
@@ -48,10 +61,18 @@ fn a_rotated_box_in_millimetres_keeps_its_corners() {
     assert_eq!(b.corners.len(), 8);
     for i in 0..8 {
         let p = place(corner(i));
-        let c = b.corners.iter().find(|c| c.skeleton.top.distance(p) < 1e-6 * b.size).unwrap_or_else(|| panic!("corner {i} at {p}"));
+        let c = b
+            .corners
+            .iter()
+            .find(|c| c.skeleton.top.distance(p) < 1e-6 * b.size)
+            .unwrap_or_else(|| panic!("corner {i} at {p}"));
         for j in [1usize, 2, 4] {
             let dir = (place(corner(i ^ j)) - p).normalize();
-            assert!(c.skeleton.edges.iter().any(|e| e.angle_between(dir).to_degrees() < 0.5));
+            assert!(c
+                .skeleton
+                .edges
+                .iter()
+                .any(|e| e.angle_between(dir).to_degrees() < 0.5));
         }
         // Convex corner: det(e0, e1, e2) < 0 in the skeleton's convention (cube: −x, −y, −z).
         let e = &c.skeleton.edges;

@@ -6,7 +6,9 @@
 
 use std::collections::BTreeMap;
 
-use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, ModelRef, PieceRole};
+use cornerfold::building::{
+    solve_building, uniform_assignment, BuildingConfig, ModelRef, PieceRole,
+};
 use cornerfold::config::DetailSource;
 use cornerfold::io::ifc_groups::building_ifc;
 use cornerfold::io::obj::{read_obj, Unit};
@@ -15,12 +17,24 @@ use glam::DVec3;
 
 /// id → (entity type, arguments) of the DATA section.
 fn entities(text: &str) -> BTreeMap<u32, (String, String)> {
-    let data = text.split_once("DATA;\n").unwrap().1.split_once("ENDSEC;").unwrap().0;
+    let data = text
+        .split_once("DATA;\n")
+        .unwrap()
+        .1
+        .split_once("ENDSEC;")
+        .unwrap()
+        .0;
     data.lines()
         .map(|line| {
             let (id, rest) = line.split_once('=').unwrap();
             let (kind, args) = rest.split_once('(').unwrap();
-            (id[1..].parse().unwrap(), (kind.to_string(), args.strip_suffix(");").unwrap().to_string()))
+            (
+                id[1..].parse().unwrap(),
+                (
+                    kind.to_string(),
+                    args.strip_suffix(");").unwrap().to_string(),
+                ),
+            )
         })
         .collect()
 }
@@ -31,14 +45,28 @@ fn lists<T: std::str::FromStr>(text: &str) -> Vec<Vec<T>> {
     for part in text.split('(').filter(|p| p.contains(')')) {
         let inner = part.split(')').next().unwrap();
         if !inner.is_empty() {
-            out.push(inner.split(',').map(|s| s.trim().replace("E", "e").parse().ok().unwrap()).collect());
+            out.push(
+                inner
+                    .split(',')
+                    .map(|s| s.trim().replace("E", "e").parse().ok().unwrap())
+                    .collect(),
+            );
         }
     }
     out
 }
 
 fn refs(args: &str) -> Vec<u32> {
-    args.split('#').skip(1).map(|r| r.chars().take_while(char::is_ascii_digit).collect::<String>().parse().unwrap()).collect()
+    args.split('#')
+        .skip(1)
+        .map(|r| {
+            r.chars()
+                .take_while(char::is_ascii_digit)
+                .collect::<String>()
+                .parse()
+                .unwrap()
+        })
+        .collect()
 }
 
 #[test]
@@ -46,30 +74,66 @@ fn offset_box_reads_back_as_its_edges_faces_and_corner_triangles() {
     let path = format!("{}/../../public/models/box.obj", env!("CARGO_MANIFEST_DIR"));
     let soup = read_obj(&std::fs::read(&path).unwrap(), &path, Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let mut c = BuildingConfig::new(ModelRef { model: "box.obj".into(), scale: None, tolerance: None });
+    let mut c = BuildingConfig::new(ModelRef {
+        model: "box.obj".into(),
+        scale: None,
+        tolerance: None,
+    });
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
     let s = solve_building(&b, &c, "box.obj").unwrap();
     assert!(s.verdict.ok, "{:?}", s.verdict);
     // a corner piece's owner edge is the building's: one of its corner's edges
     for (p, role) in s.roles.iter().enumerate() {
         if let (PieceRole::Corner { corner }, Some(e)) = (role, s.mesh.pieces[p].owner_edge) {
-            assert!(b.corners[*corner as usize].edges.contains(&e), "piece {p} of corner {corner} names edge {e}");
+            assert!(
+                b.corners[*corner as usize].edges.contains(&e),
+                "piece {p} of corner {corner} names edge {e}"
+            );
         }
     }
     let (text, _) = building_ifc(&s, "box.obj", "box.ifc").unwrap();
-    assert_eq!(text, building_ifc(&s, "box.obj", "box.ifc").unwrap().0, "deterministic");
+    assert_eq!(
+        text,
+        building_ifc(&s, "box.obj", "box.ifc").unwrap().0,
+        "deterministic"
+    );
     let e = entities(&text);
     for (id, (_, args)) in &e {
-        assert!(refs(args).iter().all(|r| e.contains_key(r)), "#{id} has a dangling reference");
+        assert!(
+            refs(args).iter().all(|r| e.contains_key(r)),
+            "#{id} has a dangling reference"
+        );
     }
-    let proxies: Vec<&(String, String)> = e.values().filter(|(k, _)| k == "IFCBUILDINGELEMENTPROXY").collect();
+    let proxies: Vec<&(String, String)> = e
+        .values()
+        .filter(|(k, _)| k == "IFCBUILDINGELEMENTPROXY")
+        .collect();
     // 12 box edges (each its two corners' triangles of the layer) and 6 face interiors;
     // the uniform layer's corner has no cap (SPEC: three swept triangles)
     assert_eq!(proxies.len(), 12 + 6);
-    assert_eq!(proxies.iter().filter(|(_, a)| a.contains("'uniform-layer'")).count(), 12);
-    assert_eq!(proxies.iter().filter(|(_, a)| a.contains("'face interior'")).count(), 6);
-    let contained = e.values().find(|(k, _)| k == "IFCRELCONTAINEDINSPATIALSTRUCTURE").unwrap();
-    assert_eq!(refs(&contained.1).len(), 18 + 1, "every element in the storey");
+    assert_eq!(
+        proxies
+            .iter()
+            .filter(|(_, a)| a.contains("'uniform-layer'"))
+            .count(),
+        12
+    );
+    assert_eq!(
+        proxies
+            .iter()
+            .filter(|(_, a)| a.contains("'face interior'"))
+            .count(),
+        6
+    );
+    let contained = e
+        .values()
+        .find(|(k, _)| k == "IFCRELCONTAINEDINSPATIALSTRUCTURE")
+        .unwrap();
+    assert_eq!(
+        refs(&contained.1).len(),
+        18 + 1,
+        "every element in the storey"
+    );
 
     let t = 0.2;
     let (lo, hi) = (DVec3::splat(-t), DVec3::new(10.0 + t, 8.0 + t, 6.0 + t));
@@ -79,7 +143,10 @@ fn offset_box_reads_back_as_its_edges_faces_and_corner_triangles() {
             continue;
         }
         let r = refs(args);
-        let coords: Vec<DVec3> = lists::<f64>(&e[&r[0]].1).iter().map(|p| DVec3::new(p[0], p[1], p[2])).collect();
+        let coords: Vec<DVec3> = lists::<f64>(&e[&r[0]].1)
+            .iter()
+            .map(|p| DVec3::new(p[0], p[1], p[2]))
+            .collect();
         points += coords.len();
         for f in &r[1..] {
             let (fk, fa) = &e[f];
@@ -93,8 +160,17 @@ fn offset_box_reads_back_as_its_edges_faces_and_corner_triangles() {
             }
             area += 0.5 * n.length();
             // the polygon lies in one plane of the offset box, its normal outward
-            let axis = (0..3).find(|&a| poly.iter().all(|p| (p[a] - lo[a]).abs() < 1e-9) || poly.iter().all(|p| (p[a] - hi[a]).abs() < 1e-9)).unwrap();
-            let outward = if (poly[0][axis] - hi[axis]).abs() < 1e-9 { 1.0 } else { -1.0 };
+            let axis = (0..3)
+                .find(|&a| {
+                    poly.iter().all(|p| (p[a] - lo[a]).abs() < 1e-9)
+                        || poly.iter().all(|p| (p[a] - hi[a]).abs() < 1e-9)
+                })
+                .unwrap();
+            let outward = if (poly[0][axis] - hi[axis]).abs() < 1e-9 {
+                1.0
+            } else {
+                -1.0
+            };
             assert!(n[axis] * outward > 0.0, "face {f} faces inward");
         }
     }
@@ -103,5 +179,8 @@ fn offset_box_reads_back_as_its_edges_faces_and_corner_triangles() {
     // an edge element: two disjoint triangles (6 points); a face interior: 8
     assert_eq!(points, 12 * 6 + 6 * 8);
     let d = hi - lo;
-    assert!((area - 2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)).abs() < 1e-6, "area {area}");
+    assert!(
+        (area - 2.0 * (d.x * d.y + d.y * d.z + d.z * d.x)).abs() < 1e-6,
+        "area {area}"
+    );
 }

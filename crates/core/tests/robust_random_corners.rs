@@ -14,8 +14,8 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
 use cornerfold::config::{
-    AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ExplicitSkeleton, MirroredAssign, Params, ScoreField,
-    SkeletonSpec, CORNER_FORMAT,
+    AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ExplicitSkeleton, MirroredAssign,
+    Params, ScoreField, SkeletonSpec, CORNER_FORMAT,
 };
 use cornerfold::detail::LIBRARY_NAMES;
 use cornerfold::{solve_config, ErrorKind};
@@ -67,7 +67,9 @@ fn random_edges(rng: &mut Rng) -> Vec<[f64; 3]> {
         let n = 3 + rng.pick(6);
         let mut steps: Vec<f64> = (0..n).map(|_| rng.range(0.2, 1.0)).collect();
         let sum: f64 = steps.iter().sum();
-        steps.iter_mut().for_each(|s| *s *= std::f64::consts::TAU / sum);
+        steps
+            .iter_mut()
+            .for_each(|s| *s *= std::f64::consts::TAU / sum);
         let reentrant = rng.chance(0.35);
         let mut azimuth = rng.range(0.0, std::f64::consts::TAU);
         let mut edges = Vec::with_capacity(n);
@@ -95,12 +97,22 @@ fn random_edges(rng: &mut Rng) -> Vec<[f64; 3]> {
 
 fn random_config(rng: &mut Rng) -> CornerConfig {
     let edges = random_edges(rng);
-    let top = [rng.range(-10.0, 10.0), rng.range(-10.0, 10.0), rng.range(-10.0, 10.0)];
+    let top = [
+        rng.range(-10.0, 10.0),
+        rng.range(-10.0, 10.0),
+        rng.range(-10.0, 10.0),
+    ];
     let n = edges.len();
     // 1–3 library details, each edge picks one by index or by name, maybe mirrored
     let k = 1 + rng.pick(3);
-    let details: Vec<DetailSource> =
-        (0..k).map(|_| DetailSource::Library(format!("library:{}", LIBRARY_NAMES[rng.pick(LIBRARY_NAMES.len())]))).collect();
+    let details: Vec<DetailSource> = (0..k)
+        .map(|_| {
+            DetailSource::Library(format!(
+                "library:{}",
+                LIBRARY_NAMES[rng.pick(LIBRARY_NAMES.len())]
+            ))
+        })
+        .collect();
     let assign = (0..n)
         .map(|_| {
             let d = rng.pick(k);
@@ -110,21 +122,41 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
                     DetailSource::Library(name) => AssignRef::Name(name.clone()),
                     DetailSource::Embedded(_) => AssignRef::Index(d as u32),
                 },
-                _ => AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(d as u32), mirror: rng.chance(0.5) }),
+                _ => AssignRef::Mirrored(MirroredAssign {
+                    detail: DetailKey::Index(d as u32),
+                    mirror: rng.chance(0.5),
+                }),
             }
         })
         .collect();
-    let score_field = [ScoreField::SumOfSquares, ScoreField::XTimesYSquared, ScoreField::XPlusYSquared, ScoreField::X][rng.pick(4)];
+    let score_field = [
+        ScoreField::SumOfSquares,
+        ScoreField::XTimesYSquared,
+        ScoreField::XPlusYSquared,
+        ScoreField::X,
+    ][rng.pick(4)];
     let params = Params {
         t: rng.range(0.001, 0.1),
         alpha_deg: rng.range(1.0, 60.0),
         score_field,
-        d: if rng.chance(0.2) { Some(rng.range(0.2, 3.0)) } else { None },
-        cap: if rng.chance(0.5) { CapStyle::Extend } else { CapStyle::Fan },
+        d: if rng.chance(0.2) {
+            Some(rng.range(0.2, 3.0))
+        } else {
+            None
+        },
+        cap: if rng.chance(0.5) {
+            CapStyle::Extend
+        } else {
+            CapStyle::Fan
+        },
     };
     CornerConfig {
         format: CORNER_FORMAT.into(),
-        skeleton: SkeletonSpec::Explicit(ExplicitSkeleton { top, edges, reflex_faces: Vec::new() }),
+        skeleton: SkeletonSpec::Explicit(ExplicitSkeleton {
+            top,
+            edges,
+            reflex_faces: Vec::new(),
+        }),
         details,
         assign,
         params,
@@ -173,7 +205,9 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
     tally.cases += 1;
     let json = || serde_json::to_string(config).unwrap_or_default();
     if took > SLOW_CASE {
-        tally.failures.push(format!("case {case}: took {took:?} (hang?): {}", json()));
+        tally
+            .failures
+            .push(format!("case {case}: took {took:?} (hang?): {}", json()));
     }
     match outcome {
         Err(panic) => {
@@ -182,12 +216,18 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 .map(|s| s.to_string())
                 .or_else(|| panic.downcast_ref::<String>().cloned())
                 .unwrap_or_else(|| "non-string panic".into());
-            tally.failures.push(format!("case {case}: PANIC {what}: {}", json()));
+            tally
+                .failures
+                .push(format!("case {case}: PANIC {what}: {}", json()));
         }
         Ok(Ok(solved)) => {
             let mesh = &solved.mesh;
             let finite = mesh.positions.iter().all(|p| p.is_finite());
-            let indices = mesh.triangles.iter().flatten().all(|&v| (v as usize) < mesh.positions.len());
+            let indices = mesh
+                .triangles
+                .iter()
+                .flatten()
+                .all(|&v| (v as usize) < mesh.positions.len());
             if !solved.report.ok() || !finite || !indices || mesh.triangles.is_empty() {
                 tally.failures.push(format!(
                     "case {case}: Ok but invalid (report ok {}, finite {finite}, indices {indices}, {} triangles): {}",
@@ -209,7 +249,10 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 // holds the stricter bar until the contraction engine meets it.
                 tally.internal.push(format!("case {case}: {e}: {}", json()));
             }
-            *tally.typed.entry(format!("{kind:?}: {}", reason(&e.to_string()))).or_default() += 1;
+            *tally
+                .typed
+                .entry(format!("{kind:?}: {}", reason(&e.to_string())))
+                .or_default() += 1;
         }
     }
 }
@@ -242,7 +285,10 @@ fn markdown(t: &Tally, seed: u64) -> String {
 }
 
 fn run_all() -> (Tally, u64, usize) {
-    let cases = std::env::var("CORNERFOLD_SOAK").ok().and_then(|v| v.parse().ok()).unwrap_or(DEFAULT_CASES);
+    let cases = std::env::var("CORNERFOLD_SOAK")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(DEFAULT_CASES);
     let seed = 0x7_C0A2_EE25;
     let mut rng = Rng::new(seed);
     let mut tally = Tally::default();
@@ -270,7 +316,13 @@ fn random_corners_solve_or_fail_typed() {
         tally.failures.is_empty(),
         "{} of {cases} random corners failed:\n{}",
         tally.failures.len(),
-        tally.failures.iter().take(20).cloned().collect::<Vec<_>>().join("\n")
+        tally
+            .failures
+            .iter()
+            .take(20)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }
 
@@ -282,6 +334,12 @@ fn random_corners_have_no_internal_errors() {
         tally.internal.is_empty(),
         "{} of {cases} random corners end in an Internal error:\n{}",
         tally.internal.len(),
-        tally.internal.iter().take(20).cloned().collect::<Vec<_>>().join("\n")
+        tally
+            .internal
+            .iter()
+            .take(20)
+            .cloned()
+            .collect::<Vec<_>>()
+            .join("\n")
     );
 }

@@ -12,7 +12,10 @@ fn solve_kind(json: &str) -> Option<ErrorKind> {
     match solve_config(&config, "shrunk.json") {
         Ok(solved) => {
             assert!(solved.report.ok(), "an Ok mesh passes the validator");
-            assert!(solved.mesh.positions.iter().all(|p| p.is_finite()), "finite coordinates");
+            assert!(
+                solved.mesh.positions.iter().all(|p| p.is_finite()),
+                "finite coordinates"
+            );
             None
         }
         Err(e) => Some(e.kind()),
@@ -98,44 +101,93 @@ fn non_simple_piece_5_is_not_internal() {
 
 #[test]
 fn jc_split_at_joint_3_names_the_continuation() {
-    let config = parse_corner_config(JC_SPLIT_AT_JOINT_3.as_bytes(), "shrunk.json").expect("the literal parses");
+    let config = parse_corner_config(JC_SPLIT_AT_JOINT_3.as_bytes(), "shrunk.json")
+        .expect("the literal parses");
     let solved = match solve_config(&config, "shrunk.json") {
         Ok(s) => s,
         Err(e) => panic!("{e}"),
     };
-    let b = solved.report.buildability.as_ref().expect("a solve has a buildability report");
+    let b = solved
+        .report
+        .buildability
+        .as_ref()
+        .expect("a solve has a buildability report");
     // the 0.025 m part of face 1 (feature 8) is listed, allowed by jC with face 0's feature 7
-    let v = b.violations.iter().find(|v| v.step.is_none() && v.face == 1 && v.feature == 8).expect("listed");
+    let v = b
+        .violations
+        .iter()
+        .find(|v| v.step.is_none() && v.face == 1 && v.feature == 8)
+        .expect("listed");
     assert!(v.value < solved.report.buildability.as_ref().unwrap().t);
-    assert!(v.allowed_by.iter().any(|a| a.starts_with("jC") && a.contains("feature 7 of face 0")), "{:?}", v.allowed_by);
+    assert!(
+        v.allowed_by
+            .iter()
+            .any(|a| a.starts_with("jC") && a.contains("feature 7 of face 0")),
+        "{:?}",
+        v.allowed_by
+    );
 }
 
 #[test]
 fn short_features_before_a_hole_closing_or_merge_are_named() {
     for (name, json, rule) in [
-        ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5, "§8.1 partial contraction, then hole closing"),
+        (
+            "partial_then_hole_close_5",
+            PARTIAL_THEN_HOLE_CLOSE_5,
+            "§8.1 partial contraction, then hole closing",
+        ),
         ("hbp_then_chord_3", HBP_THEN_CHORD_3, "§8.2 HBP contraction"),
-        ("short_then_merged_5", SHORT_THEN_MERGED_5, "collinear neighbours (issue 4)"),
+        (
+            "short_then_merged_5",
+            SHORT_THEN_MERGED_5,
+            "collinear neighbours (issue 4)",
+        ),
     ] {
         let config = parse_corner_config(json.as_bytes(), name).expect("the literal parses");
         let solved = match solve_config(&config, name) {
             Ok(s) => s,
             Err(e) => panic!("{name}: {e}"),
         };
-        let b = solved.report.buildability.as_ref().expect("a buildability report");
+        let b = solved
+            .report
+            .buildability
+            .as_ref()
+            .expect("a buildability report");
         let closing = |v: &&cornerfold::validate::Violation| {
             v.step.is_some_and(|i| {
                 let next = solved.log.steps.get(i as usize + 1).map(|s| s.procedure);
-                matches!(next, Some(Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge))
+                matches!(
+                    next,
+                    Some(Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge)
+                )
             })
         };
-        let short: Vec<_> = b.violations.iter().filter(|v| v.what == "length").filter(closing).collect();
-        assert!(!short.is_empty(), "{name}: the intermediate collection has a feature < T");
+        let short: Vec<_> = b
+            .violations
+            .iter()
+            .filter(|v| v.what == "length")
+            .filter(closing)
+            .collect();
+        assert!(
+            !short.is_empty(),
+            "{name}: the intermediate collection has a feature < T"
+        );
         for v in short {
-            assert!(v.allowed_by.iter().any(|a| a.starts_with(rule)), "{name}: {:?}", v.allowed_by);
+            assert!(
+                v.allowed_by.iter().any(|a| a.starts_with(rule)),
+                "{name}: {:?}",
+                v.allowed_by
+            );
             // and the step after it (the generated feature) leaves no feature < T
             let next = &solved.log.steps[v.step.unwrap() as usize + 1];
-            assert!(matches!(next.procedure, Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge), "{name}: {:?}", next.procedure);
+            assert!(
+                matches!(
+                    next.procedure,
+                    Procedure::HoleClosing | Procedure::IlpShapeExtraction | Procedure::Merge
+                ),
+                "{name}: {:?}",
+                next.procedure
+            );
         }
     }
 }

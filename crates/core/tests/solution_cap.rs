@@ -9,7 +9,9 @@ use cornerfold::solution::{build, expected_boundary};
 use cornerfold::validate::{validate, SolveContext};
 
 fn area(mesh: &cornerfold::solution::Mesh) -> f64 {
-    (0..mesh.triangles.len()).map(|t| mesh.triangle_cross(t).length() * 0.5).sum()
+    (0..mesh.triangles.len())
+        .map(|t| mesh.triangle_cross(t).length() * 0.5)
+        .sum()
 }
 
 #[test]
@@ -19,17 +21,32 @@ fn extend_cap_completes_the_offset_cube_corner() {
     let (k, log) = solution_support::partial_cube(d, t, s_end);
     let mesh = build(&k, &log, &Params::default()).unwrap();
     let boundary = expected_boundary(&k, &log);
-    let report = validate(&mesh, Some(&boundary), Some(SolveContext { skeleton: &k, log: &log }), &Params::default());
+    let report = validate(
+        &mesh,
+        Some(&boundary),
+        Some(SolveContext {
+            skeleton: &k,
+            log: &log,
+        }),
+        &Params::default(),
+    );
     assert!(report.ok(), "{:#?}", report.failures);
     // every vertex lies in one of the offset planes x = t, y = t, z = t, and the cap's
     // apex is their meeting point (t, t, t): the features are extended to close it
     for p in &mesh.positions {
         assert!([p.x, p.y, p.z].iter().any(|c| (c - t).abs() < 1e-9), "{p}");
     }
-    assert!(mesh.positions.iter().any(|p| (*p - glam::DVec3::splat(t)).length() < 1e-9));
+    assert!(mesh
+        .positions
+        .iter()
+        .any(|p| (*p - glam::DVec3::splat(t)).length() < 1e-9));
     // analytic area: three right triangles with legs d + 2t
     let total = 1.5 * (d + 2.0 * t).powi(2);
-    assert!((area(&mesh) - total).abs() < 1e-9, "{} vs {total}", area(&mesh));
+    assert!(
+        (area(&mesh) - total).abs() < 1e-9,
+        "{} vs {total}",
+        area(&mesh)
+    );
     // the cap covers the triangles that were not swept: ½(s_i + 2t)² each
     let capped: f64 = s_end.iter().map(|s| 0.5 * (s + 2.0 * t).powi(2)).sum();
     assert!((report.faithfulness.cap_area_share - capped / total).abs() < 1e-9);
@@ -40,7 +57,10 @@ fn extend_cap_completes_the_offset_cube_corner() {
     let faces = mesh.planar_faces();
     assert_eq!(faces.len(), 3, "{faces:#?}");
     for e in [glam::DVec3::X, glam::DVec3::Y, glam::DVec3::Z] {
-        assert!(faces.iter().any(|f| (f.normal - e).length() < 1e-9), "no face with normal {e}");
+        assert!(
+            faces.iter().any(|f| (f.normal - e).length() < 1e-9),
+            "no face with normal {e}"
+        );
     }
     for f in &faces {
         assert!((f.offset - t).abs() < 1e-9);
@@ -51,10 +71,21 @@ fn extend_cap_completes_the_offset_cube_corner() {
 #[test]
 fn fan_cap_is_valid_with_the_same_boundary() {
     let (k, log) = solution_support::partial_cube(1.0, 0.1, [0.2, 0.5, 0.3]);
-    let params = Params { cap: CapStyle::Fan, ..Params::default() };
+    let params = Params {
+        cap: CapStyle::Fan,
+        ..Params::default()
+    };
     let mesh = build(&k, &log, &params).unwrap();
     let boundary = expected_boundary(&k, &log);
-    let report = validate(&mesh, Some(&boundary), Some(SolveContext { skeleton: &k, log: &log }), &params);
+    let report = validate(
+        &mesh,
+        Some(&boundary),
+        Some(SolveContext {
+            skeleton: &k,
+            log: &log,
+        }),
+        &params,
+    );
     assert!(report.ok(), "{:#?}", report.failures);
     assert!(report.faithfulness.cap_area_share > 0.0);
 }

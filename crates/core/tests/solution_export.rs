@@ -27,7 +27,9 @@ fn read_obj(text: &str) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<String>, usize) {
             Some("vn") => normals += 1,
             Some("g") => groups.push(it.next().unwrap().to_string()),
             Some("f") => {
-                let c: Vec<u32> = it.map(|x| x.split('/').next().unwrap().parse::<u32>().unwrap() - 1).collect();
+                let c: Vec<u32> = it
+                    .map(|x| x.split('/').next().unwrap().parse::<u32>().unwrap() - 1)
+                    .collect();
                 assert_eq!(c.len(), 3);
                 f.push([c[0], c[1], c[2]]);
             }
@@ -41,7 +43,10 @@ fn read_obj(text: &str) -> (Vec<DVec3>, Vec<[u32; 3]>, Vec<String>, usize) {
 fn obj_round_trip_keeps_every_vertex_and_triangle() {
     let mesh = capped();
     let (v, f, groups, normals) = read_obj(&write_obj(&mesh));
-    assert_eq!(v, mesh.positions, "positions are bit-identical after the round trip");
+    assert_eq!(
+        v, mesh.positions,
+        "positions are bit-identical after the round trip"
+    );
     assert_eq!(f.len(), mesh.triangles.len());
     assert_eq!(normals, mesh.triangles.len());
     let written: BTreeSet<[u32; 3]> = f.into_iter().collect();
@@ -72,11 +77,17 @@ fn glb_structure_is_valid() {
     assert_eq!(bin_at + 8 + bin_len, glb.len());
     let bin = &glb[bin_at + 8..];
     assert_eq!(doc["asset"]["version"], "2.0");
-    assert_eq!(doc["buffers"][0]["byteLength"].as_u64().unwrap() as usize, bin_len);
+    assert_eq!(
+        doc["buffers"][0]["byteLength"].as_u64().unwrap() as usize,
+        bin_len
+    );
     let meshes = doc["meshes"].as_array().unwrap();
     let names: Vec<&str> = meshes.iter().map(|m| m["name"].as_str().unwrap()).collect();
     assert_eq!(names, vec!["edge_0", "edge_1", "edge_2", "cap"]);
-    let (accessors, views) = (doc["accessors"].as_array().unwrap(), doc["bufferViews"].as_array().unwrap());
+    let (accessors, views) = (
+        doc["accessors"].as_array().unwrap(),
+        doc["bufferViews"].as_array().unwrap(),
+    );
     let mut triangles = 0;
     for m in meshes {
         let prim = &m["primitives"][0];
@@ -84,18 +95,35 @@ fn glb_structure_is_valid() {
         let idx = &accessors[prim["indices"].as_u64().unwrap() as usize];
         assert_eq!(pos["componentType"], 5126);
         assert_eq!(idx["componentType"], 5125);
-        let (count, icount) = (pos["count"].as_u64().unwrap() as usize, idx["count"].as_u64().unwrap() as usize);
+        let (count, icount) = (
+            pos["count"].as_u64().unwrap() as usize,
+            idx["count"].as_u64().unwrap() as usize,
+        );
         assert_eq!(icount % 3, 0);
         triangles += icount / 3;
         let view = &views[pos["bufferView"].as_u64().unwrap() as usize];
-        let (off, len) = (view["byteOffset"].as_u64().unwrap() as usize, view["byteLength"].as_u64().unwrap() as usize);
+        let (off, len) = (
+            view["byteOffset"].as_u64().unwrap() as usize,
+            view["byteLength"].as_u64().unwrap() as usize,
+        );
         assert_eq!(off % 4, 0);
         assert_eq!(len, 12 * count);
         assert!(off + len <= bin_len);
         // min/max agree with the stored positions
-        let (min, max) = (pos["min"].as_array().unwrap(), pos["max"].as_array().unwrap());
+        let (min, max) = (
+            pos["min"].as_array().unwrap(),
+            pos["max"].as_array().unwrap(),
+        );
         for k in 0..3 {
-            let values: Vec<f32> = (0..count).map(|i| f32::from_le_bytes(bin[off + 12 * i + 4 * k..off + 12 * i + 4 * k + 4].try_into().unwrap())).collect();
+            let values: Vec<f32> = (0..count)
+                .map(|i| {
+                    f32::from_le_bytes(
+                        bin[off + 12 * i + 4 * k..off + 12 * i + 4 * k + 4]
+                            .try_into()
+                            .unwrap(),
+                    )
+                })
+                .collect();
             let lo = values.iter().copied().fold(f32::INFINITY, f32::min);
             let hi = values.iter().copied().fold(f32::NEG_INFINITY, f32::max);
             assert_eq!(min[k].as_f64().unwrap() as f32, lo);
@@ -108,5 +136,8 @@ fn glb_structure_is_valid() {
         }
     }
     assert_eq!(triangles, mesh.triangles.len());
-    assert_eq!(doc["nodes"][0]["children"].as_array().unwrap().len(), meshes.len());
+    assert_eq!(
+        doc["nodes"][0]["children"].as_array().unwrap().len(),
+        meshes.len()
+    );
 }

@@ -16,7 +16,10 @@ use cornerfold::solve_config;
 use glam::DVec3;
 
 fn box_bottom() -> cornerfold::Solved {
-    let path = format!("{}/../../tests/cases/corpus/mix-box-bottom-eave.corner.json", env!("CARGO_MANIFEST_DIR"));
+    let path = format!(
+        "{}/../../tests/cases/corpus/mix-box-bottom-eave.corner.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let bytes = std::fs::read(&path).unwrap();
     let config = parse_corner_config(&bytes, &path).unwrap();
     solve_config(&config, &path).unwrap()
@@ -35,13 +38,22 @@ fn every_face_stays_between_its_bisector_planes() {
     // strip reached (0.12, 0.18, −0.12), across x = y into face 2's half)
     let solved = box_bottom();
     let m = &solved.mesh;
-    let sides: [&dyn Fn(DVec3) -> f64; 3] = [&|p| (p.x - p.y).min(p.x + p.z), &|p| (-p.x - p.z).min(-p.y - p.z), &|p| (p.y - p.x).min(p.y + p.z)];
+    let sides: [&dyn Fn(DVec3) -> f64; 3] = [
+        &|p| (p.x - p.y).min(p.x + p.z),
+        &|p| (-p.x - p.z).min(-p.y - p.z),
+        &|p| (p.y - p.x).min(p.y + p.z),
+    ];
     for (t, tri) in m.triangles.iter().enumerate() {
         let piece = &m.pieces[m.triangle_piece[t] as usize];
-        let (PieceKind::FeatureSweep, Some(face)) = (piece.kind, piece.face) else { continue };
+        let (PieceKind::FeatureSweep, Some(face)) = (piece.kind, piece.face) else {
+            continue;
+        };
         for &i in tri {
             let p = m.positions[i as usize];
-            assert!(sides[face as usize](p) >= -1e-9, "triangle {t} of face {face} has {p} outside the face");
+            assert!(
+                sides[face as usize](p) >= -1e-9,
+                "triangle {t} of face {face} has {p} outside the face"
+            );
         }
     }
 }
@@ -52,13 +64,26 @@ fn wall_corner_reaches_the_bottom_plane_and_the_cap_extends_the_features() {
     let m = &solved.mesh;
     // nothing below the under-slab insulation, nothing outside the corner's envelope
     for p in &m.positions {
-        assert!(p.z >= -0.12 - 1e-9 && p.x <= 0.21 + 1e-9 && p.y <= 0.21 + 1e-9 && p.x + p.y <= 0.39 + 1e-9, "{p}");
+        assert!(
+            p.z >= -0.12 - 1e-9
+                && p.x <= 0.21 + 1e-9
+                && p.y <= 0.21 + 1e-9
+                && p.x + p.y <= 0.39 + 1e-9,
+            "{p}"
+        );
     }
     // the column's faces x = 0.21 and y = 0.21 are contracted fully: they reach the bottom
     // plane where the bevel starts; there the walls' last sections (y = 0.18 in face 0,
     // x = 0.18 in face 2) end, and their bottom strips meet on edge 0's bisector plane x = y
-    for q in [DVec3::new(0.21, 0.18, -0.12), DVec3::new(0.18, 0.21, -0.12), DVec3::new(0.18, 0.18, -0.12)] {
-        assert!(m.positions.iter().any(|p| (*p - q).length() < 1e-9), "missing {q}");
+    for q in [
+        DVec3::new(0.21, 0.18, -0.12),
+        DVec3::new(0.18, 0.21, -0.12),
+        DVec3::new(0.18, 0.18, -0.12),
+    ] {
+        assert!(
+            m.positions.iter().any(|p| (*p - q).length() < 1e-9),
+            "missing {q}"
+        );
     }
     // Fig. 9.28: the cap is the features extended: the bevel down to the bottom plane and
     // the bottom plane under the bevel — each cap triangle lies in one of the two planes
@@ -71,8 +96,15 @@ fn wall_corner_reaches_the_bottom_plane_and_the_cap_extends_the_features() {
         let pts = tri.map(|i| m.positions[i as usize]);
         let in_bottom = pts.iter().all(|p| (p.z + 0.12).abs() < 1e-6);
         let in_bevel = pts.iter().all(|p| (p.x + p.y - 0.39).abs() < 1e-6);
-        assert!(in_bottom || in_bevel, "cap triangle {t} {pts:?} in neither plane");
+        assert!(
+            in_bottom || in_bevel,
+            "cap triangle {t} {pts:?} in neither plane"
+        );
     }
     assert!(caps > 0);
-    assert!(solved.report.faithfulness.cap_area_share < 1e-3, "{}", solved.report.faithfulness.cap_area_share);
+    assert!(
+        solved.report.faithfulness.cap_area_share < 1e-3,
+        "{}",
+        solved.report.faithfulness.cap_area_share
+    );
 }

@@ -19,9 +19,18 @@ fn offset_cube_corner_is_three_triangles_meeting_at_t_t_t() {
     assert_eq!(mesh.positions.len(), 4);
     assert_eq!(mesh.triangles.len(), 3);
     // analytic: the three joint points and the offset apex (hand calculation, SPEC)
-    let expected = [DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t), DVec3::splat(t)];
+    let expected = [
+        DVec3::new(-d - t, t, t),
+        DVec3::new(t, -d - t, t),
+        DVec3::new(t, t, -d - t),
+        DVec3::splat(t),
+    ];
     for e in expected {
-        assert!(mesh.positions.iter().any(|&p| close(p, e)), "missing {e}: {:?}", mesh.positions);
+        assert!(
+            mesh.positions.iter().any(|&p| close(p, e)),
+            "missing {e}: {:?}",
+            mesh.positions
+        );
     }
     // each triangle lies in its face's offset plane (z = t, x = t, y = t) and faces outward
     let normals = [DVec3::Z, DVec3::X, DVec3::Y];
@@ -35,7 +44,15 @@ fn offset_cube_corner_is_three_triangles_meeting_at_t_t_t() {
     }
     let boundary = expected_boundary(&k, &log);
     assert_eq!(boundary.len(), 3);
-    let report = validate(&mesh, Some(&boundary), Some(SolveContext { skeleton: &k, log: &log }), &Params::default());
+    let report = validate(
+        &mesh,
+        Some(&boundary),
+        Some(SolveContext {
+            skeleton: &k,
+            log: &log,
+        }),
+        &Params::default(),
+    );
     assert!(report.ok(), "{:#?}", report.failures);
     assert_eq!(report.disc.euler_characteristic, 1);
     assert_eq!(report.disc.boundary_loops, 1);
@@ -44,7 +61,9 @@ fn offset_cube_corner_is_three_triangles_meeting_at_t_t_t() {
     assert!(report.faithfulness.checked);
     let faces = mesh.planar_faces();
     assert_eq!(faces.len(), 3);
-    assert!(faces.iter().all(|f| f.loops.len() == 1 && f.loops[0].len() == 3));
+    assert!(faces
+        .iter()
+        .all(|f| f.loops.len() == 1 && f.loops[0].len() == 3));
 }
 
 #[test]
@@ -54,5 +73,8 @@ fn same_log_gives_the_same_hash() {
     let b = build(&k, &log, &Params::default()).unwrap();
     assert_eq!(a.hash(), b.hash());
     let (k2, log2) = solution_support::worked_example(1.5, 0.2);
-    assert_ne!(a.hash(), build(&k2, &log2, &Params::default()).unwrap().hash());
+    assert_ne!(
+        a.hash(),
+        build(&k2, &log2, &Params::default()).unwrap().hash()
+    );
 }

@@ -8,15 +8,30 @@ use cornerfold::solution::{build, expected_boundary, Mesh};
 use cornerfold::validate::{validate, Report, SolveContext};
 use glam::DVec3;
 
-fn solved() -> (Mesh, Vec<DVec3>, cornerfold::skeleton::CornerSkeleton, cornerfold::contract::StepLog) {
+fn solved() -> (
+    Mesh,
+    Vec<DVec3>,
+    cornerfold::skeleton::CornerSkeleton,
+    cornerfold::contract::StepLog,
+) {
     let (k, log) = solution_support::partial_cube(2.0, 0.3, [0.5, 0.8, 1.1]);
     let mesh = build(&k, &log, &Params::default()).unwrap();
     let boundary = expected_boundary(&k, &log);
     (mesh, boundary, k, log)
 }
 
-fn check(mesh: &Mesh, boundary: &[DVec3], k: &cornerfold::skeleton::CornerSkeleton, log: &cornerfold::contract::StepLog) -> Report {
-    validate(mesh, Some(boundary), Some(SolveContext { skeleton: k, log }), &Params::default())
+fn check(
+    mesh: &Mesh,
+    boundary: &[DVec3],
+    k: &cornerfold::skeleton::CornerSkeleton,
+    log: &cornerfold::contract::StepLog,
+) -> Report {
+    validate(
+        mesh,
+        Some(boundary),
+        Some(SolveContext { skeleton: k, log }),
+        &Params::default(),
+    )
 }
 
 /// A triangle whose three edges all have a neighbour.
@@ -95,7 +110,11 @@ fn crossing_triangles_are_found() {
     let (mut solved, b, k, log) = solved();
     let c = DVec3::splat(0.3) + DVec3::new(-0.4, -0.4, 0.0); // a point of the z = t piece
     let base = solved.positions.len() as u32;
-    solved.positions.extend([c + DVec3::new(0.0, 0.0, -0.2), c + DVec3::new(0.0, 0.0, 0.2), c + DVec3::new(0.1, -0.1, 0.0)]);
+    solved.positions.extend([
+        c + DVec3::new(0.0, 0.0, -0.2),
+        c + DVec3::new(0.0, 0.0, 0.2),
+        c + DVec3::new(0.1, -0.1, 0.0),
+    ]);
     solved.triangles.push([base, base + 1, base + 2]);
     solved.triangle_piece.push(0);
     let r = check(&solved, &b, &k, &log);
@@ -115,7 +134,12 @@ fn moved_vertex_leaves_its_plane_and_the_boundary() {
 fn a_patch_over_the_boundary_is_a_disc_but_not_faithful() {
     // one planar triangle over the boundary loop: a disc, but no sweep plane contains it
     let (mesh, b, k, log) = solved();
-    let mut patch = Mesh { positions: b.clone(), triangles: vec![[0, 1, 2]], triangle_piece: vec![0], pieces: vec![mesh.pieces[0].clone()] };
+    let mut patch = Mesh {
+        positions: b.clone(),
+        triangles: vec![[0, 1, 2]],
+        triangle_piece: vec![0],
+        pieces: vec![mesh.pieces[0].clone()],
+    };
     let n = (b[1] - b[0]).cross(b[2] - b[0]).normalize();
     patch.pieces[0].normal = n;
     patch.pieces[0].offset = n.dot(b[0]);

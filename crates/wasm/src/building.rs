@@ -7,7 +7,9 @@
 
 use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
 use cornerfold::building::staged::{self, BuildingPlan};
-use cornerfold::building::{parse_building_config, solve_building, BuildingConfig, BuildingSolved, ModelRef};
+use cornerfold::building::{
+    parse_building_config, solve_building, BuildingConfig, BuildingSolved, ModelRef,
+};
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
 use cornerfold::ErrorKind;
@@ -16,19 +18,38 @@ use wasm_bindgen::prelude::*;
 use crate::error::{to_js, to_json};
 
 /// The configuration (`""` = every default for `file`) and the skeleton of its model.
-fn load(bytes: &[u8], file: &str, config_json: &str) -> Result<(BuildingConfig, BuildingSkeleton, serde_json::Value), JsError> {
+fn load(
+    bytes: &[u8],
+    file: &str,
+    config_json: &str,
+) -> Result<(BuildingConfig, BuildingSkeleton, serde_json::Value), JsError> {
     let config = match config_json.trim() {
-        "" => BuildingConfig::new(ModelRef { model: file.into(), scale: None, tolerance: None }),
-        text => parse_building_config(text.as_bytes(), "building configuration").map_err(|e| to_js(e.kind(), &e))?,
+        "" => BuildingConfig::new(ModelRef {
+            model: file.into(),
+            scale: None,
+            tolerance: None,
+        }),
+        text => parse_building_config(text.as_bytes(), "building configuration")
+            .map_err(|e| to_js(e.kind(), &e))?,
     };
     let unit = match config.skeleton.scale.as_deref() {
         None | Some("") => Unit::M,
-        Some(s) => Unit::parse(s).ok_or_else(|| to_js(ErrorKind::BadInput, &format!("building configuration: skeleton.scale: '{s}' is not m, cm or mm")))?,
+        Some(s) => Unit::parse(s).ok_or_else(|| {
+            to_js(
+                ErrorKind::BadInput,
+                &format!("building configuration: skeleton.scale: '{s}' is not m, cm or mm"),
+            )
+        })?,
     };
     let soup = read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?;
-    let options = ExtractOptions { tolerance: config.skeleton.tolerance, ..ExtractOptions::default() };
-    let skeleton = extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
-    let warnings = serde_json::json!({ "warnings": soup.warnings, "warning_count": soup.warning_count });
+    let options = ExtractOptions {
+        tolerance: config.skeleton.tolerance,
+        ..ExtractOptions::default()
+    };
+    let skeleton =
+        extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
+    let warnings =
+        serde_json::json!({ "warnings": soup.warnings, "warning_count": soup.warning_count });
     Ok((config, skeleton, warnings))
 }
 
@@ -51,10 +72,21 @@ pub struct BuildingSession {
 /// Stage 1: read the OBJ model, extract its skeleton, fix every edge's detail. `config_json`
 /// is a `cornerfold-building/1` configuration, or `""` for every default.
 #[wasm_bindgen(js_name = planBuilding)]
-pub fn plan_building(bytes: &[u8], file: &str, config_json: &str) -> Result<BuildingSession, JsError> {
+pub fn plan_building(
+    bytes: &[u8],
+    file: &str,
+    config_json: &str,
+) -> Result<BuildingSession, JsError> {
     let (config, skeleton, warnings) = load(bytes, file, config_json)?;
     let plan = staged::plan(&skeleton, &config, file).map_err(|e| building_error(&e))?;
-    Ok(BuildingSession { skeleton, config, plan, warnings, solved: Vec::new(), outcomes: Vec::new() })
+    Ok(BuildingSession {
+        skeleton,
+        config,
+        plan,
+        warnings,
+        solved: Vec::new(),
+        outcomes: Vec::new(),
+    })
 }
 
 #[wasm_bindgen]
@@ -91,7 +123,8 @@ impl BuildingSession {
     /// The `cornerfold-corner/1` configuration corner `i` is solved with (its own view).
     #[wasm_bindgen(js_name = cornerConfig)]
     pub fn corner_config(&self, i: u32) -> Result<String, JsError> {
-        let config = staged::corner_config(&self.skeleton, &self.config, &self.plan, i).map_err(|(kind, m)| to_js(kind, &m))?;
+        let config = staged::corner_config(&self.skeleton, &self.config, &self.plan, i)
+            .map_err(|(kind, m)| to_js(kind, &m))?;
         to_json(&config, "corner configuration")
     }
 
@@ -99,7 +132,13 @@ impl BuildingSession {
     pub fn finish(&mut self) -> Result<BuiltBuilding, JsError> {
         let solved = std::mem::take(&mut self.solved);
         let outcomes = std::mem::take(&mut self.outcomes);
-        built(staged::finish(&self.skeleton, &self.config, self.plan.clone(), &solved, outcomes))
+        built(staged::finish(
+            &self.skeleton,
+            &self.config,
+            self.plan.clone(),
+            &solved,
+            outcomes,
+        ))
     }
 }
 
@@ -165,13 +204,21 @@ fn solve_whole(bytes: &[u8], file: &str, config_json: &str) -> Result<BuildingSo
 /// The building mesh as OBJ text (groups per owner edge, as the corner's export).
 #[wasm_bindgen(js_name = exportBuildingObj)]
 pub fn export_building_obj(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
-    Ok(cornerfold::io::obj_write::write_obj(&solve_whole(bytes, file, config_json)?.mesh))
+    Ok(cornerfold::io::obj_write::write_obj(
+        &solve_whole(bytes, file, config_json)?.mesh,
+    ))
 }
 
 /// The building mesh as a glTF binary (.glb).
 #[wasm_bindgen(js_name = exportBuildingGlb)]
-pub fn export_building_glb(bytes: &[u8], file: &str, config_json: &str) -> Result<Vec<u8>, JsError> {
-    Ok(cornerfold::io::glb::write_glb(&solve_whole(bytes, file, config_json)?.mesh))
+pub fn export_building_glb(
+    bytes: &[u8],
+    file: &str,
+    config_json: &str,
+) -> Result<Vec<u8>, JsError> {
+    Ok(cornerfold::io::glb::write_glb(
+        &solve_whole(bytes, file, config_json)?.mesh,
+    ))
 }
 
 /// The building as an IFC4 file (docs/formats.md "IFC4 export"): one
@@ -179,7 +226,9 @@ pub fn export_building_glb(bytes: &[u8], file: &str, config_json: &str) -> Resul
 #[wasm_bindgen(js_name = exportBuildingIfc)]
 pub fn export_building_ifc(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
     let solved = solve_whole(bytes, file, config_json)?;
-    let (text, _) = cornerfold::io::ifc_groups::building_ifc(&solved, file, &crate::export::ifc_name(file)).map_err(|e| to_js(e.kind(), &e))?;
+    let (text, _) =
+        cornerfold::io::ifc_groups::building_ifc(&solved, file, &crate::export::ifc_name(file))
+            .map_err(|e| to_js(e.kind(), &e))?;
     Ok(text)
 }
 

@@ -93,7 +93,11 @@ pub fn solve_corner(config_json: &str, file: &str) -> Result<SolvedCorner, JsErr
         pieces: to_json(&mesh.pieces, "mesh pieces")?,
         // every collection annotated with scores, contraction lengths and potentials (Fig. 9.25)
         log: to_json(
-            &cornerfold::feature::annotate::annotate_log(&solved.composition.skeleton, &solved.log, config.params.score_field),
+            &cornerfold::feature::annotate::annotate_log(
+                &solved.composition.skeleton,
+                &solved.log,
+                config.params.score_field,
+            ),
             "step log",
         )?,
         composition: to_json(&solved.composition, "composition")?,

@@ -24,8 +24,12 @@ pub fn to_js(kind: ErrorKind, error: &dyn std::fmt::Display) -> JsError {
 
 /// Serialising our own data cannot fail on valid data: if it does, it is a bug.
 pub fn to_json<T: serde::Serialize>(value: &T, what: &str) -> Result<String, JsError> {
-    serde_json::to_string(value)
-        .map_err(|e| to_js(ErrorKind::Internal, &format!("serialising {what} (please file an issue): {e}")))
+    serde_json::to_string(value).map_err(|e| {
+        to_js(
+            ErrorKind::Internal,
+            &format!("serialising {what} (please file an issue): {e}"),
+        )
+    })
 }
 
 #[cfg(test)]
@@ -35,7 +39,10 @@ mod tests {
     #[test]
     fn message_is_prefixed_by_kind() {
         let e = cornerfold::SolveError::NotImplemented("composition");
-        assert_eq!(message(e.kind(), &e), "not_implemented: not implemented yet: composition");
+        assert_eq!(
+            message(e.kind(), &e),
+            "not_implemented: not implemented yet: composition"
+        );
         assert_eq!(kind_name(ErrorKind::BadInput), "bad_input");
     }
 }

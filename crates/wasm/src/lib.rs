@@ -17,9 +17,12 @@ mod panic;
 
 use wasm_bindgen::prelude::*;
 
-pub use building::{export_building_glb, export_building_obj, parse_building, plan_building, BuildingSession, BuiltBuilding};
-pub use corpus::corpus_case;
+pub use building::{
+    export_building_glb, export_building_obj, parse_building, plan_building, BuildingSession,
+    BuiltBuilding,
+};
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
+pub use corpus::corpus_case;
 pub use export::{export_glb, export_ifc, export_obj};
 pub use library::{library_detail, library_names, parse_detail, write_detail};
 pub use model::extract_skeleton;

@@ -9,7 +9,10 @@ use crate::error::{to_js, to_json};
 /// Names of the built-in library details (`public/library/*.detail.json`, compiled in).
 #[wasm_bindgen(js_name = libraryNames)]
 pub fn library_names() -> Vec<String> {
-    detail::library_names().into_iter().map(String::from).collect()
+    detail::library_names()
+        .into_iter()
+        .map(String::from)
+        .collect()
 }
 
 /// A built-in library detail by name; returns `Detail` JSON.
@@ -38,7 +41,11 @@ pub fn parse_detail(text: &str, file: &str) -> Result<String, JsError> {
 /// A `Detail` (as `parseDetail` returns it) written as a `cornerfold-detail/1` document.
 #[wasm_bindgen(js_name = writeDetail)]
 pub fn write_detail(detail_json: &str) -> Result<String, JsError> {
-    let detail: Detail = serde_json::from_str(detail_json)
-        .map_err(|e| to_js(ErrorKind::BadInput, &format!("detail: line {}, column {}: {e}", e.line(), e.column())))?;
+    let detail: Detail = serde_json::from_str(detail_json).map_err(|e| {
+        to_js(
+            ErrorKind::BadInput,
+            &format!("detail: line {}, column {}: {e}", e.line(), e.column()),
+        )
+    })?;
     Ok(detail::write_detail_json(&detail))
 }

@@ -13,17 +13,29 @@ use crate::error::{to_js, to_json};
 /// `{"skeleton": BuildingSkeleton, "warnings": [{line, message}], "warning_count": n,
 /// "triangles": n}`.
 #[wasm_bindgen(js_name = extractSkeleton)]
-pub fn extract_skeleton(bytes: &[u8], file: &str, scale: &str, options_json: &str) -> Result<String, JsError> {
+pub fn extract_skeleton(
+    bytes: &[u8],
+    file: &str,
+    scale: &str,
+    options_json: &str,
+) -> Result<String, JsError> {
     let unit = match scale {
         "" => Unit::M,
-        s => Unit::parse(s).ok_or_else(|| to_js(ErrorKind::BadInput, &format!("{file}: scale: '{s}' is not m, cm or mm")))?,
+        s => Unit::parse(s).ok_or_else(|| {
+            to_js(
+                ErrorKind::BadInput,
+                &format!("{file}: scale: '{s}' is not m, cm or mm"),
+            )
+        })?,
     };
     let options: ExtractOptions = match options_json.trim() {
         "" => ExtractOptions::default(),
-        text => serde_json::from_str(text).map_err(|e| to_js(ErrorKind::BadInput, &format!("extraction options: {e}")))?,
+        text => serde_json::from_str(text)
+            .map_err(|e| to_js(ErrorKind::BadInput, &format!("extraction options: {e}")))?,
     };
     let soup = read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?;
-    let skeleton = extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
+    let skeleton =
+        extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
     let out = serde_json::json!({
         "skeleton": skeleton,
         "warnings": soup.warnings,

@@ -65,24 +65,58 @@ pub fn default_d_share() -> f64 {
 
 impl BuildingConfig {
     pub fn new(model: ModelRef) -> Self {
-        BuildingConfig { format: BUILDING_FORMAT.into(), skeleton: model, assign: Vec::new(), overrides: Vec::new(), params: Params::default(), d_share: default_d_share() }
+        BuildingConfig {
+            format: BUILDING_FORMAT.into(),
+            skeleton: model,
+            assign: Vec::new(),
+            overrides: Vec::new(),
+            params: Params::default(),
+            d_share: default_d_share(),
+        }
     }
 }
 
 /// Parse a building configuration; `file` names it in errors.
-pub fn parse_building_config(bytes: &[u8], file: &str) -> Result<BuildingConfig, crate::config::ConfigError> {
-    let invalid = |place: &str, message: String| crate::config::ConfigError::Invalid { file: file.into(), place: place.into(), message };
+pub fn parse_building_config(
+    bytes: &[u8],
+    file: &str,
+) -> Result<BuildingConfig, crate::config::ConfigError> {
+    let invalid = |place: &str, message: String| crate::config::ConfigError::Invalid {
+        file: file.into(),
+        place: place.into(),
+        message,
+    };
     if bytes.len() > crate::limits::MAX_CONFIG_BYTES {
-        return Err(invalid("(document)", format!("{} bytes exceeds the limit of {} bytes", bytes.len(), crate::limits::MAX_CONFIG_BYTES)));
+        return Err(invalid(
+            "(document)",
+            format!(
+                "{} bytes exceeds the limit of {} bytes",
+                bytes.len(),
+                crate::limits::MAX_CONFIG_BYTES
+            ),
+        ));
     }
-    let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| invalid(&format!("line {}", e.line()), e.to_string()))?;
+    let value: serde_json::Value = serde_json::from_slice(bytes)
+        .map_err(|e| invalid(&format!("line {}", e.line()), e.to_string()))?;
     match value.get("format") {
         Some(serde_json::Value::String(f)) if f == BUILDING_FORMAT => {}
-        other => return Err(invalid("format", format!("expected \"{BUILDING_FORMAT}\", found {other:?}"))),
+        other => {
+            return Err(invalid(
+                "format",
+                format!("expected \"{BUILDING_FORMAT}\", found {other:?}"),
+            ))
+        }
     }
-    let config: BuildingConfig = serde_json::from_value(value).map_err(|e| invalid("(document)", e.to_string()))?;
+    let config: BuildingConfig =
+        serde_json::from_value(value).map_err(|e| invalid("(document)", e.to_string()))?;
     if !(config.d_share.is_finite() && config.d_share > 0.0 && config.d_share < 0.5) {
-        return Err(invalid("d_share", format!("{} is not in (0, 0.5): neighbouring corners would overlap", config.d_share)));
+        return Err(invalid(
+            "d_share",
+            format!(
+                "{} is not in (0, 0.5): neighbouring corners would overlap",
+                config.d_share
+            ),
+        ));
     }
     Ok(config)
 }

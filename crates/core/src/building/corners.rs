@@ -6,7 +6,10 @@ use serde::Serialize;
 use crate::geom::DetMath;
 
 use super::config::{BuildingConfig, EdgeAssign};
-use crate::config::{AssignRef, CornerConfig, DetailKey, ExplicitSkeleton, MirroredAssign, SkeletonSpec, CORNER_FORMAT};
+use crate::config::{
+    AssignRef, CornerConfig, DetailKey, ExplicitSkeleton, MirroredAssign, SkeletonSpec,
+    CORNER_FORMAT,
+};
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::skeleton::CornerSkeleton;
 use crate::Solved;
@@ -38,7 +41,15 @@ pub struct CornerOutcome {
 }
 
 fn failed(corner: u32, d: Option<f64>, kind: crate::ErrorKind, message: String) -> CornerOutcome {
-    CornerOutcome { corner, solved: false, d, vertices: 0, triangles: 0, kind: Some(kind), message: Some(message) }
+    CornerOutcome {
+        corner,
+        solved: false,
+        d,
+        vertices: 0,
+        triangles: 0,
+        kind: Some(kind),
+        message: Some(message),
+    }
 }
 
 /// The assignment of every building edge: `config.assign` (or `defaults` where it has no
@@ -60,7 +71,11 @@ pub fn effective_assignment(config: &BuildingConfig, defaults: &[EdgeAssign]) ->
 fn proper_points(detail: &crate::detail::Detail) -> impl Iterator<Item = glam::DVec2> + '_ {
     detail.contours.iter().flat_map(|c| {
         let n = c.points.len();
-        c.points.iter().enumerate().filter(move |(k, _)| *k > 0 && *k + 1 < n).map(|(_, p)| *p)
+        c.points
+            .iter()
+            .enumerate()
+            .filter(move |(k, _)| *k > 0 && *k + 1 < n)
+            .map(|(_, p)| *p)
     })
 }
 
@@ -69,7 +84,12 @@ fn proper_points(detail: &crate::detail::Detail) -> impl Iterator<Item = glam::D
 /// free ends, plus T. At that d every face's two details meet at its bisector only with
 /// their free ends (for face angles ≥ 90°; a sharper face is checked by the composition).
 pub fn needed_d(details: &[crate::detail::Detail], t: f64) -> f64 {
-    2.0 * details.iter().flat_map(proper_points).map(|p| p.length()).fold(0.0, f64::max) + t
+    2.0 * details
+        .iter()
+        .flat_map(proper_points)
+        .map(|p| p.length())
+        .fold(0.0, f64::max)
+        + t
 }
 
 /// How far beyond d a corner's pieces reach along edge `i`: a detail point at in-face
@@ -85,7 +105,13 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
         .contours
         .iter()
         .flat_map(|c| c.points.iter())
-        .map(|p| if half_cos * p.y + half_sin * p.x >= 0.0 { -p.x } else { -p.dot(a2) })
+        .map(|p| {
+            if half_cos * p.y + half_sin * p.x >= 0.0 {
+                -p.x
+            } else {
+                -p.dot(a2)
+            }
+        })
         .fold(0.0, f64::max);
     out * (0.5 * lambda[0].max(lambda[1])).dtan()
 }
@@ -97,7 +123,16 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
 /// their reaches sum to ≤ 2·d_share·L < L), and never less than `needed_d`. Err names
 /// the edge and the lengths.
 #[allow(clippy::too_many_arguments)]
-fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges: &[u32], virtual_edge: &[bool], details: &[crate::detail::Detail], d_share: f64, t: f64) -> Result<f64, String> {
+fn corner_d(
+    b: &BuildingSkeleton,
+    corner: u32,
+    skeleton: &CornerSkeleton,
+    edges: &[u32],
+    virtual_edge: &[bool],
+    details: &[crate::detail::Detail],
+    d_share: f64,
+    t: f64,
+) -> Result<f64, String> {
     let need = needed_d(details, t);
     let mut d = crate::compose::default_d(details).max(need);
     let n = edges.len();
@@ -111,7 +146,11 @@ fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges:
         // A curved edge: the corner is built on its straight piece at this end, which it
         // shares with no other corner (the sweep mitres the section at the piece's end).
         let curved = edge.pieces.len() > 1;
-        let piece = if edge.corners[0] == Some(corner) { edge.pieces.first() } else { edge.pieces.last() };
+        let piece = if edge.corners[0] == Some(corner) {
+            edge.pieces.first()
+        } else {
+            edge.pieces.last()
+        };
         let (length, share, what) = match piece {
             Some(p) if curved => (p.length, 2.0 * d_share, "its straight piece at this corner"),
             _ => (edge.length, d_share, "length"),
@@ -130,19 +169,50 @@ fn corner_d(b: &BuildingSkeleton, corner: u32, skeleton: &CornerSkeleton, edges:
     Ok(d)
 }
 
-/// Solve every corner; a corner that cannot be solved gives a message, the others go on.
-pub fn solve_corners(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], file: &str) -> (Vec<SolvedCorner>, Vec<CornerOutcome>) {
+/// How a message names corner `ci` of `b` (in its local frame): by its point in the
+/// input's coordinates (`origin` added back).
+pub fn place(b: &BuildingSkeleton, file: &str, ci: u32, origin: glam::DVec3) -> String {
+    match b.corners.get(ci as usize) {
+        Some(c) => {
+            let p = c.skeleton.top + origin;
+            format!(
+                "{file}: corner {ci} at ({:.3}, {:.3}, {:.3})",
+                p.x, p.y, p.z
+            )
+        }
+        None => format!("{file}: corner {ci}"),
+    }
+}
+
+/// Solve every corner of `b` (in its local frame, `origin` only names places); a corner
+/// that cannot be solved gives a message, the others go on.
+pub fn solve_corners(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    file: &str,
+    origin: glam::DVec3,
+) -> (Vec<SolvedCorner>, Vec<CornerOutcome>) {
     let mut solved = Vec::new();
     let mut outcomes = Vec::new();
-    for (ci, c) in b.corners.iter().enumerate() {
-        let ci = ci as u32;
-        let place = format!("{file}: corner {ci} at ({:.3}, {:.3}, {:.3})", c.skeleton.top.x, c.skeleton.top.y, c.skeleton.top.z);
+    for ci in 0..b.corners.len() as u32 {
+        let place = place(b, file, ci, origin);
         match solve_one(b, config, assign, ci, &place) {
             Ok((s, d)) => {
-                outcomes.push(CornerOutcome { corner: ci, solved: true, d: Some(d), vertices: s.solved.mesh.positions.len(), triangles: s.solved.mesh.triangles.len(), kind: None, message: None });
+                outcomes.push(CornerOutcome {
+                    corner: ci,
+                    solved: true,
+                    d: Some(d),
+                    vertices: s.solved.mesh.positions.len(),
+                    triangles: s.solved.mesh.triangles.len(),
+                    kind: None,
+                    message: None,
+                });
                 solved.push(s);
             }
-            Err((kind, d, message)) => outcomes.push(failed(ci, d, kind, format!("{place}: {message}"))),
+            Err((kind, d, message)) => {
+                outcomes.push(failed(ci, d, kind, format!("{place}: {message}")))
+            }
         }
     }
     (solved, outcomes)
@@ -157,19 +227,44 @@ pub type Failed = (crate::ErrorKind, Option<f64>, String);
 const RETRY_D: [f64; 4] = [0.95, 0.9, 0.85, 0.8];
 
 /// Solve corner `ci` (`corner_config`, then `pipeline::solve_config`).
-pub fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<(SolvedCorner, f64), Failed> {
+pub fn solve_one(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+    place: &str,
+) -> Result<(SolvedCorner, f64), Failed> {
     let (mut corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
     let first = match crate::solve_config(&corner_config, place) {
-        Ok(solved) => return Ok((SolvedCorner { corner: ci, solved, edges, faces }, d)),
+        Ok(solved) => {
+            return Ok((
+                SolvedCorner {
+                    corner: ci,
+                    solved,
+                    edges,
+                    faces,
+                },
+                d,
+            ))
+        }
         Err(e) => e,
     };
     if first.kind() == crate::ErrorKind::Internal && config.params.d.is_none() {
-        let resolved = crate::config::resolve_details(&corner_config, place).map_err(|e| (e.kind(), None, e.to_string()))?;
+        let resolved = crate::config::resolve_details(&corner_config, place)
+            .map_err(|e| (e.kind(), None, e.to_string()))?;
         let need = needed_d(&resolved, config.params.t);
         for share in RETRY_D.iter().map(|f| f * d).filter(|&x| x >= need) {
             corner_config.params.d = Some(share);
             if let Ok(solved) = crate::solve_config(&corner_config, place) {
-                return Ok((SolvedCorner { corner: ci, solved, edges, faces }, share));
+                return Ok((
+                    SolvedCorner {
+                        corner: ci,
+                        solved,
+                        edges,
+                        faces,
+                    },
+                    share,
+                ));
             }
         }
     }
@@ -181,7 +276,13 @@ pub fn solve_one(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAs
 /// the building face per normalised face, and d. The page opens a corner's own view on it.
 pub type CornerPlan = (CornerConfig, Vec<u32>, Vec<Option<u32>>, f64);
 
-pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[EdgeAssign], ci: u32, place: &str) -> Result<CornerPlan, Failed> {
+pub fn corner_config(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+    place: &str,
+) -> Result<CornerPlan, Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
     // A face with an angle above 180° at the corner (the L's roof and floor at its inner
@@ -190,15 +291,28 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
     // building edge before it, and both halves to the reflex face.
     // Only where the plain reading contradicts the model's convexity: a curved face's mean
     // normal says little about its angle at one corner.
-    let mut explicit = ExplicitSkeleton { top: c.skeleton.top.to_array(), edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(), reflex_faces: Vec::new() };
-    let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
-        k.order.iter().enumerate().all(|(i, &w)| k.virtual_edges[i] || c.convex.get(w).is_none_or(|&cv| cv == (k.skeleton.convexity(i) == crate::skeleton::Convexity::Convex)))
+    let mut explicit = ExplicitSkeleton {
+        top: c.skeleton.top.to_array(),
+        edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(),
+        reflex_faces: Vec::new(),
     };
-    let mut normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
+    let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
+        k.order.iter().enumerate().all(|(i, &w)| {
+            k.virtual_edges[i]
+                || c.convex.get(w).is_none_or(|&cv| {
+                    cv == (k.skeleton.convexity(i) == crate::skeleton::Convexity::Convex)
+                })
+        })
+    };
+    let mut normalised =
+        CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
     if !reads_model(&normalised) {
         let reflex_faces = c.reflex_faces(b);
         if !reflex_faces.is_empty() {
-            let split = ExplicitSkeleton { reflex_faces, ..explicit.clone() };
+            let split = ExplicitSkeleton {
+                reflex_faces,
+                ..explicit.clone()
+            };
             if let Ok(k) = CornerSkeleton::from_spec(&split) {
                 if reads_model(&k) {
                     explicit = split;
@@ -234,7 +348,11 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
         // Normalised face j lies between written edges order[j] and order[j+1]; a split
         // corner keeps the written order, each half in the written face order[j].
         let (p, q) = (order[j], order[(j + 1) % n]);
-        let w = if normalised.has_virtual_edges() || (p + 1) % written == q { p } else { q };
+        let w = if normalised.has_virtual_edges() || (p + 1) % written == q {
+            p
+        } else {
+            q
+        };
         c.faces.get(w).copied().flatten()
     };
     let edges: Vec<u32> = order.iter().map(|&w| c.edges[w]).collect();
@@ -245,32 +363,72 @@ pub fn corner_config(b: &BuildingSkeleton, config: &BuildingConfig, assign: &[Ed
         if virtual_edge[i] {
             continue;
         }
-        let a = assign.get(e as usize).ok_or((Internal, None, format!("no assignment for edge {e}")))?;
+        let a = assign.get(e as usize).ok_or((
+            Internal,
+            None,
+            format!("no assignment for edge {e}"),
+        ))?;
         let Some(source) = &a.detail else {
-            return Err((NotImplemented, None, format!("edge {e} has no detail: {}", a.reason.as_deref().unwrap_or("none assigned"))));
+            return Err((
+                NotImplemented,
+                None,
+                format!(
+                    "edge {e} has no detail: {}",
+                    a.reason.as_deref().unwrap_or("none assigned")
+                ),
+            ));
         };
         let after = faces[i];
         let mirror = after.is_some_and(|f| f != a.axis1_face);
         sources.push(source.clone());
-        refs.push((i, sources.len() - 1, AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(i as u32), mirror })));
+        refs.push((
+            i,
+            sources.len() - 1,
+            AssignRef::Mirrored(MirroredAssign {
+                detail: DetailKey::Index(i as u32),
+                mirror,
+            }),
+        ));
     }
     // The CornerConfig lists assignments in written edge order.
     let mut assign_written = vec![AssignRef::Index(0); written];
     let mut details_written = vec![sources[0].clone(); written];
     for (i, k, r) in refs {
         assign_written[order[i]] = match r {
-            AssignRef::Mirrored(m) => AssignRef::Mirrored(MirroredAssign { detail: DetailKey::Index(order[i] as u32), mirror: m.mirror }),
+            AssignRef::Mirrored(m) => AssignRef::Mirrored(MirroredAssign {
+                detail: DetailKey::Index(order[i] as u32),
+                mirror: m.mirror,
+            }),
             other => other,
         };
         details_written[order[i]] = sources[k].clone();
     }
-    let mut corner_config = CornerConfig { format: CORNER_FORMAT.into(), skeleton: SkeletonSpec::Explicit(explicit), details: details_written, assign: assign_written, params: config.params.clone(), step: None };
-    let resolved = crate::config::resolve_details(&corner_config, place).map_err(|e| (e.kind(), None, e.to_string()))?;
+    let mut corner_config = CornerConfig {
+        format: CORNER_FORMAT.into(),
+        skeleton: SkeletonSpec::Explicit(explicit),
+        details: details_written,
+        assign: assign_written,
+        params: config.params.clone(),
+        step: None,
+    };
+    let resolved = crate::config::resolve_details(&corner_config, place)
+        .map_err(|e| (e.kind(), None, e.to_string()))?;
     let d = match config.params.d {
         Some(d) => d,
         None => {
-            let by_edge: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
-            corner_d(b, ci, &normalised.skeleton, &edges, virtual_edge, &by_edge, config.d_share, config.params.t).map_err(|m| (BadInput, None, m))?
+            let by_edge: Vec<crate::detail::Detail> =
+                order.iter().map(|&w| resolved[w].clone()).collect();
+            corner_d(
+                b,
+                ci,
+                &normalised.skeleton,
+                &edges,
+                virtual_edge,
+                &by_edge,
+                config.d_share,
+                config.params.t,
+            )
+            .map_err(|m| (BadInput, None, m))?
         }
     };
     corner_config.params.d = Some(d);
@@ -287,7 +445,10 @@ mod tests {
     fn the_uniform_layer_needs_its_corner_point_and_reaches_its_thickness() {
         // Without its free ends the layer is its corner point (−0.2, 0.2): need 2·√0.08 + T.
         let layer = library_detail("uniform-layer").unwrap();
-        assert!((needed_d(std::slice::from_ref(&layer), 0.01) - (2.0 * 0.08f64.sqrt() + 0.01)).abs() < 1e-12);
+        assert!(
+            (needed_d(std::slice::from_ref(&layer), 0.01) - (2.0 * 0.08f64.sqrt() + 0.01)).abs()
+                < 1e-12
+        );
         // The corner point lies 0.2 outside each face: reach 0.2·tan 45° at a box corner,
         // 0.2·tan 60° where a face angle is 120°.
         assert!((reach_beyond_d(&layer, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]) - 0.2).abs() < 1e-12);
@@ -303,7 +464,11 @@ mod tests {
         // normal and does not move its projection along the edge.
         let parapet = library_detail("parapet").unwrap();
         let r = reach_beyond_d(&parapet, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]);
-        assert!((r - 0.375).abs() < 1e-9, "{r} {:?}", parapet.contours[0].points);
+        assert!(
+            (r - 0.375).abs() < 1e-9,
+            "{r} {:?}",
+            parapet.contours[0].points
+        );
         // Need: the farthest point without the free ends is the coping top, |(−0.5, 0.375)| = 0.625.
         let need = needed_d(std::slice::from_ref(&parapet), 0.0);
         assert!((need - 1.25).abs() < 1e-9, "{need}");

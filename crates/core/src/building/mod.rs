@@ -69,29 +69,72 @@ pub enum BuildingError {
 
 /// Solve a building: its skeleton (extracted by the caller) and configuration. Every
 /// corner that can be solved is; the rest are named in `corners` and `messages`.
-pub fn solve_building(b: &BuildingSkeleton, config: &BuildingConfig, file: &str) -> Result<BuildingSolved, BuildingError> {
+pub fn solve_building(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    file: &str,
+) -> Result<BuildingSolved, BuildingError> {
     if b.corners.is_empty() {
         return Err(BuildingError::NoCorners { file: file.into() });
     }
-    let assign = corners::effective_assignment(config, &default_assignment(b));
-    let (solved, outcomes) = corners::solve_corners(b, config, &assign, file);
-    Ok(assemble(b, config, assign, &solved, outcomes))
+    let (local, origin) = local_frame(b);
+    let assign = corners::effective_assignment(config, &default_assignment(&local));
+    let (solved, outcomes) = corners::solve_corners(&local, config, &assign, file, origin);
+    Ok(assemble(&local, config, assign, &solved, outcomes, origin))
+}
+
+/// The building in its local frame (docs/ALGORITHM.md, "The building", "Local frame"):
+/// the skeleton moved by −origin (`BuildingSkeleton::local_origin`), and the origin. Every
+/// corner, sweep and check works there; `assemble` moves the mesh back.
+pub(crate) fn local_frame(b: &BuildingSkeleton) -> (BuildingSkeleton, glam::DVec3) {
+    let origin = b.local_origin();
+    (b.translated(-origin), origin)
+}
+
+/// The mesh moved from the local frame back to the input's coordinates (positions and
+/// the pieces' planes).
+fn to_input_frame(mesh: &mut Mesh, origin: glam::DVec3) {
+    if origin == glam::DVec3::ZERO {
+        return;
+    }
+    for p in &mut mesh.positions {
+        *p += origin;
+    }
+    for piece in &mut mesh.pieces {
+        piece.offset += piece.normal.dot(origin);
+    }
 }
 
 /// The edge sweeps and face interiors between the solved corners, one mesh, validated as
-/// a whole: the last step of `solve_building` and of `staged::finish`.
-pub(crate) fn assemble(b: &BuildingSkeleton, config: &BuildingConfig, assign: Vec<EdgeAssign>, solved: &[corners::SolvedCorner], outcomes: Vec<CornerOutcome>) -> BuildingSolved {
-    let stitched = stitch::stitch(b, solved);
+/// a whole (in the local frame: `b` and `solved` are there), then moved back by `origin`:
+/// the last step of `solve_building` and of `staged::finish`.
+pub(crate) fn assemble(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: Vec<EdgeAssign>,
+    solved: &[corners::SolvedCorner],
+    outcomes: Vec<CornerOutcome>,
+    origin: glam::DVec3,
+) -> BuildingSolved {
+    let mut stitched = stitch::stitch(b, solved);
     let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
     let failures: Vec<Failure> = report
         .failures
         .iter()
-        .filter(|f| !matches!(f, Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }))
+        .filter(|f| {
+            !matches!(
+                f,
+                Failure::EulerCharacteristic { .. } | Failure::BoundaryLoops { .. }
+            )
+        })
         .cloned()
         .collect();
     let all_solved = outcomes.iter().all(|o| o.solved) && stitched.messages.is_empty();
     let components = components(&stitched.mesh);
-    let closed = report.manifold.boundary_edges == 0 && report.disc.euler_characteristic == 2 * components as i64 && failures.is_empty();
+    let closed = report.manifold.boundary_edges == 0
+        && report.disc.euler_characteristic == 2 * components as i64
+        && failures.is_empty();
+    to_input_frame(&mut stitched.mesh, origin);
     let verdict = BuildingVerdict {
         vertices: report.vertices,
         triangles: report.triangles,
@@ -103,7 +146,15 @@ pub(crate) fn assemble(b: &BuildingSkeleton, config: &BuildingConfig, assign: Ve
         ok: closed && all_solved,
         failures,
     };
-    BuildingSolved { assign, corners: outcomes, messages: stitched.messages, mesh: stitched.mesh, roles: stitched.roles, report, verdict }
+    BuildingSolved {
+        assign,
+        corners: outcomes,
+        messages: stitched.messages,
+        mesh: stitched.mesh,
+        roles: stitched.roles,
+        report,
+        verdict,
+    }
 }
 
 /// The number of connected parts of a mesh (triangles joined by shared vertices).
@@ -128,5 +179,7 @@ fn components(mesh: &Mesh) -> usize {
             used[v as usize] = true;
         }
     }
-    (0..mesh.positions.len() as u32).filter(|&v| used[v as usize] && root(&mut parent, v) == v).count()
+    (0..mesh.positions.len() as u32)
+        .filter(|&v| used[v as usize] && root(&mut parent, v) == v)
+        .count()
 }

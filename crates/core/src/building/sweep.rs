@@ -28,21 +28,44 @@ impl Section {
     }
 }
 
-pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &[SolvedCorner], rings: &[Option<Ring>], ei: u32, at: &At) -> Result<(), String> {
+pub(super) fn edge_sweep(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    corners: &[SolvedCorner],
+    rings: &[Option<Ring>],
+    ei: u32,
+    at: &At,
+) -> Result<(), String> {
     let e = &b.edges[ei as usize];
-    let [Some(ca), Some(cb)] = e.corners else { return Err("an end of the edge is no corner: not swept (not implemented yet)".into()) };
-    let (Some(ka), Some(kb)) = (at(ca), at(cb)) else { return Err("a corner of the edge was not solved: not swept".into()) };
-    let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else { return Err("a corner's boundary is unknown: not swept".into()) };
+    let [Some(ca), Some(cb)] = e.corners else {
+        return Err("an end of the edge is no corner: not swept (not implemented yet)".into());
+    };
+    let (Some(ka), Some(kb)) = (at(ca), at(cb)) else {
+        return Err("a corner of the edge was not solved: not swept".into());
+    };
+    let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else {
+        return Err("a corner's boundary is unknown: not swept".into());
+    };
     let chain = |c: &SolvedCorner, r: &Ring| -> Result<Chain, String> {
         let n = c.edges.len();
-        let i = c.edges.iter().position(|&x| x == ei).ok_or("the corner does not list the edge")?;
+        let i = c
+            .edges
+            .iter()
+            .position(|&x| x == ei)
+            .ok_or("the corner does not list the edge")?;
         let before = (i + n - 1) % n;
-        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else { return Err(format!("corner {}: a face has no plain part", c.corner)) };
+        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else {
+            return Err(format!("corner {}: a face has no plain part", c.corner));
+        };
         // From the edge's own free end in the face before (that face's right piece) to
         // its own free end in the face after (that face's left piece): a step between two
         // edges' free ends belongs to the face (`faces`), not to either edge's sweep.
         let pos = range(r.ids.len(), rb.right.1, ra.left.0);
-        Ok((pos.iter().map(|&k| r.ids[k]).collect(), pos.iter().map(|&k| r.is_key[k]).collect(), c.faces[before]))
+        Ok((
+            pos.iter().map(|&k| r.ids[k]).collect(),
+            pos.iter().map(|&k| r.is_key[k]).collect(),
+            c.faces[before],
+        ))
     };
     let (va, key_a, from_a) = chain(&corners[ka], ra)?;
     let (mut vb, mut key_b, from_b) = chain(&corners[kb], rb)?;
@@ -54,7 +77,13 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
     // differs from the chord of the building edge by the fit's residual).
     let dir_of = |c: &SolvedCorner| -> DVec3 {
         let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
-        c.solved.composition.skeleton.edges.get(i).copied().unwrap_or(DVec3::ZERO)
+        c.solved
+            .composition
+            .skeleton
+            .edges
+            .get(i)
+            .copied()
+            .unwrap_or(DVec3::ZERO)
     };
     let (dir_a, dir_b) = (dir_of(&corners[ka]), dir_of(&corners[kb]));
     let tol = builder.tol;
@@ -72,21 +101,41 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
     if m == 0 {
         return Err("the section has no point: nothing to sweep".into());
     }
-    let (cuts_a, seams_a) = cuts(&va, &ua, positions, corners[ka].solved.composition.skeleton.top, dir_a);
-    let (cuts_b, seams_b) = cuts(&vb, &ub, positions, corners[kb].solved.composition.skeleton.top, dir_b);
+    let (cuts_a, seams_a) = cuts(
+        &va,
+        &ua,
+        positions,
+        corners[ka].solved.composition.skeleton.top,
+        dir_a,
+    );
+    let (cuts_b, seams_b) = cuts(
+        &vb,
+        &ub,
+        positions,
+        corners[kb].solved.composition.skeleton.top,
+        dir_b,
+    );
     for seam in seams_a.into_iter().chain(seams_b) {
         builder.seams.insert(seam[0], seam);
     }
-    let mut sections = vec![Section { ids: va.clone(), cuts: cuts_a }];
+    let mut sections = vec![Section {
+        ids: va.clone(),
+        cuts: cuts_a,
+    }];
     // A curved edge: the section carried through every intermediate vertex's mitre plane,
     // one new vertex per unit (a seam's points, on one line along the piece, meet there).
     let planes = mitre_planes(e, dir_a, -dir_b)?;
-    let mut carried: Vec<DVec3> = ua.iter().map(|&(first, _)| builder.mesh.positions[va[first] as usize]).collect();
+    let mut carried: Vec<DVec3> = ua
+        .iter()
+        .map(|&(first, _)| builder.mesh.positions[va[first] as usize])
+        .collect();
     let mut dir = dir_a;
     for (k, (point, normal)) in planes.iter().enumerate() {
         let along = dir.dot(*normal);
         if along.abs() <= 1e-9 {
-            return Err(format!("piece {k} runs inside the mitre plane at its end: not swept"));
+            return Err(format!(
+                "piece {k} runs inside the mitre plane at its end: not swept"
+            ));
         }
         let start = builder.mesh.positions.len() as u32;
         for p in carried.iter_mut() {
@@ -97,22 +146,33 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
             *p += dir * t;
             builder.mesh.positions.push(*p);
         }
-        sections.push(Section { ids: (start..start + m as u32).collect(), cuts: (0..m).collect() });
+        sections.push(Section {
+            ids: (start..start + m as u32).collect(),
+            cuts: (0..m).collect(),
+        });
         dir = piece_dir(e, k + 1, planes.len(), dir_a, -dir_b);
     }
     if let Some((point, normal)) = planes.last() {
-        if ub.iter().any(|&(first, _)| (builder.mesh.positions[vb[first] as usize] - *point).dot(*normal) <= tol) {
+        if ub.iter().any(|&(first, _)| {
+            (builder.mesh.positions[vb[first] as usize] - *point).dot(*normal) <= tol
+        }) {
             return Err(format!("corner {cb}'s section reaches beyond the edge's last vertex (its last piece is {:.4} m long): not swept", e.pieces[planes.len()].length));
         }
     }
-    sections.push(Section { ids: vb.clone(), cuts: cuts_b });
+    sections.push(Section {
+        ids: vb.clone(),
+        cuts: cuts_b,
+    });
     // The face each end unit belongs to: unit 0 starts in the face before the edge at A.
     let face_first = from_a;
     let face_last = e.faces.iter().copied().find(|f| Some(*f) != from_a);
     if sections.len() > 2 {
         for (unit, face) in [(0, face_first), (m - 1, face_last)] {
             if let Some(f) = face {
-                let ids = sections[1..sections.len() - 1].iter().map(|s| s.ids[unit]).collect();
+                let ids = sections[1..sections.len() - 1]
+                    .iter()
+                    .map(|s| s.ids[unit])
+                    .collect();
                 builder.mitres.insert((ei, f), ids);
             }
         }
@@ -128,7 +188,10 @@ pub(super) fn edge_sweep(builder: &mut Builder, b: &BuildingSkeleton, corners: &
             strips.push(ids);
         }
     }
-    let reverse = strips.iter().find_map(|s| builder.reversal(s)).unwrap_or(false);
+    let reverse = strips
+        .iter()
+        .find_map(|s| builder.reversal(s))
+        .unwrap_or(false);
     for ids in strips {
         builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
     }
@@ -150,15 +213,25 @@ fn piece_dir(e: &BuildingEdge, k: usize, inner: usize, first: DVec3, last: DVec3
 /// The mitre plane (point, unit normal) at every intermediate vertex of a curved edge:
 /// through the vertex where two consecutive pieces meet, normal to the bisector of their
 /// directions. Empty for a straight edge.
-fn mitre_planes(e: &BuildingEdge, first: DVec3, last: DVec3) -> Result<Vec<(DVec3, DVec3)>, String> {
+fn mitre_planes(
+    e: &BuildingEdge,
+    first: DVec3,
+    last: DVec3,
+) -> Result<Vec<(DVec3, DVec3)>, String> {
     let inner = e.pieces.len().saturating_sub(1);
     let mut out = Vec::with_capacity(inner);
     for k in 1..=inner {
         let (p, q) = (&e.pieces[k - 1], &e.pieces[k]);
-        let vertex = meet(p.pivot, p.axis, q.pivot, q.axis).unwrap_or(0.5 * (p.pivot + p.axis * (0.5 * p.length) + q.pivot - q.axis * (0.5 * q.length)));
-        let bisector = (piece_dir(e, k - 1, inner, first, last) + piece_dir(e, k, inner, first, last)).normalize_or_zero();
+        let vertex = meet(p.pivot, p.axis, q.pivot, q.axis).unwrap_or(
+            0.5 * (p.pivot + p.axis * (0.5 * p.length) + q.pivot - q.axis * (0.5 * q.length)),
+        );
+        let bisector = (piece_dir(e, k - 1, inner, first, last)
+            + piece_dir(e, k, inner, first, last))
+        .normalize_or_zero();
         if bisector == DVec3::ZERO {
-            return Err(format!("the edge turns back on itself at its vertex {k}: not swept"));
+            return Err(format!(
+                "the edge turns back on itself at its vertex {k}: not swept"
+            ));
         }
         out.push((vertex, bisector));
     }
@@ -188,7 +261,13 @@ fn meet(p: DVec3, u: DVec3, q: DVec3, v: DVec3) -> Option<DVec3> {
 /// strips that is the strip before or after; at the first and the last unit it may be
 /// the face interior beyond: then the seam's points are returned (run end first,
 /// outward) for the face's loop to pass through (`Builder::seams`).
-fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3, dir: DVec3) -> (Vec<usize>, Vec<Vec<u32>>) {
+fn cuts(
+    chain: &[u32],
+    units: &[(usize, usize)],
+    positions: &[DVec3],
+    top: DVec3,
+    dir: DVec3,
+) -> (Vec<usize>, Vec<Vec<u32>>) {
     let m = units.len();
     let along = |k: usize| (positions[chain[k] as usize] - top).dot(dir);
     let mut seams = Vec::new();
@@ -200,7 +279,11 @@ fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3
             if k == 0 && k + 1 == m {
                 // One unit: the two faces meet at the seam; the one with the longer edge takes it.
                 if first != last {
-                    seams.push(if first_outer { chain[first..=last].to_vec() } else { chain[first..=last].iter().rev().copied().collect() });
+                    seams.push(if first_outer {
+                        chain[first..=last].to_vec()
+                    } else {
+                        chain[first..=last].iter().rev().copied().collect()
+                    });
                 }
                 first
             } else if k == 0 {
@@ -231,14 +314,22 @@ fn cuts(chain: &[u32], units: &[(usize, usize)], positions: &[DVec3], top: DVec3
 /// The key points of a corner's section of an edge grouped into units: consecutive key
 /// points on one line parallel to the edge (a seam segment, §6.2: the two faces' joint
 /// points) are one unit. Each unit is (first, last) index into the chain.
-fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64) -> Vec<(usize, usize)> {
+fn units(
+    chain: &[u32],
+    key: &[bool],
+    positions: &[DVec3],
+    dir: DVec3,
+    tol: f64,
+) -> Vec<(usize, usize)> {
     // On one line along the edge: off it by less than 10⁻⁶ of the distance, or by rounding
     // (a noisy corner's micro-seam, 10⁻⁷ m long, is off by 10⁻¹² m).
     let on_line = |a: usize, b: usize| {
         let d = positions[chain[a] as usize] - positions[chain[b] as usize];
         d.cross(dir).length() <= (1e-6 * d.length()).max(1e-3 * tol)
     };
-    let near = |a: usize, b: usize| positions[chain[a] as usize].distance(positions[chain[b] as usize]) <= 100.0 * tol;
+    let near = |a: usize, b: usize| {
+        positions[chain[a] as usize].distance(positions[chain[b] as usize]) <= 100.0 * tol
+    };
     let mut out: Vec<(usize, usize)> = Vec::new();
     // A ring vertex that is no key point but lies on a key point's line next to it (a
     // slightly irregular corner's micro-step along the edge, 10⁻⁷ m) belongs to its unit,
@@ -249,14 +340,20 @@ fn units(chain: &[u32], key: &[bool], positions: &[DVec3], dir: DVec3, tol: f64)
             match out.last_mut() {
                 Some(last) if on_line(k, last.1) => last.1 = k,
                 _ => {
-                    let start = pending.filter(|&j| j + 1 == k && on_line(j, k) && near(j, k)).unwrap_or(k);
+                    let start = pending
+                        .filter(|&j| j + 1 == k && on_line(j, k) && near(j, k))
+                        .unwrap_or(k);
                     out.push((start, k));
                 }
             }
             pending = None;
         } else {
             match out.last_mut() {
-                Some(last) if last.1 + 1 == k && key[last.1] && on_line(k, last.1) && near(k, last.1) => last.1 = k,
+                Some(last)
+                    if last.1 + 1 == k && key[last.1] && on_line(k, last.1) && near(k, last.1) =>
+                {
+                    last.1 = k
+                }
                 _ => pending = Some(k),
             }
         }
@@ -270,7 +367,13 @@ mod tests {
 
     #[test]
     fn two_lines_meet_at_their_common_point() {
-        let p = meet(DVec3::new(0.0, 0.0, 1.0), DVec3::Z, DVec3::new(1.0, 0.0, 2.0), DVec3::X).unwrap();
+        let p = meet(
+            DVec3::new(0.0, 0.0, 1.0),
+            DVec3::Z,
+            DVec3::new(1.0, 0.0, 2.0),
+            DVec3::X,
+        )
+        .unwrap();
         assert!((p - DVec3::new(0.0, 0.0, 2.0)).length() < 1e-12, "{p}");
         assert!(meet(DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::X).is_none());
     }

@@ -13,7 +13,12 @@ use crate::solution::Mesh;
 pub fn weld(mesh: &mut Mesh, tol: f64) {
     let n = mesh.positions.len();
     let mut order: Vec<u32> = (0..n as u32).collect();
-    order.sort_by(|&a, &b| mesh.positions[a as usize].x.total_cmp(&mesh.positions[b as usize].x).then(a.cmp(&b)));
+    order.sort_by(|&a, &b| {
+        mesh.positions[a as usize]
+            .x
+            .total_cmp(&mesh.positions[b as usize].x)
+            .then(a.cmp(&b))
+    });
     let mut root: Vec<u32> = (0..n as u32).collect();
     fn find(root: &mut [u32], mut v: u32) -> u32 {
         while root[v as usize] != v {
@@ -69,7 +74,10 @@ pub fn weld(mesh: &mut Mesh, tol: f64) {
         }
     }
     mesh.positions = positions;
-    mesh.triangles = keep_tri.into_iter().map(|t| t.map(|v| new_index[v as usize])).collect();
+    mesh.triangles = keep_tri
+        .into_iter()
+        .map(|t| t.map(|v| new_index[v as usize]))
+        .collect();
     mesh.triangle_piece = keep_piece;
 }
 
@@ -86,9 +94,15 @@ pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
     let height = |m: &Mesh, t: [u32; 3]| {
         let [a, b, c] = t.map(|i| m.positions[i as usize]);
         let longest = (b - a).length().max((c - b).length()).max((a - c).length());
-        if longest > 0.0 { (b - a).cross(c - a).length() / longest } else { 0.0 }
+        if longest > 0.0 {
+            (b - a).cross(c - a).length() / longest
+        } else {
+            0.0
+        }
     };
-    let slivers: Vec<usize> = (0..mesh.triangles.len()).filter(|&t| height(mesh, mesh.triangles[t]) <= tol).collect();
+    let slivers: Vec<usize> = (0..mesh.triangles.len())
+        .filter(|&t| height(mesh, mesh.triangles[t]) <= tol)
+        .collect();
     if slivers.is_empty() {
         return;
     }
@@ -108,14 +122,26 @@ pub fn flip_slivers(mesh: &mut Mesh, tol: f64) {
             continue; // already flipped with a neighbour
         }
         // Rotate so that (a, b) is the longest edge and c the apex.
-        let len = |k: usize| mesh.positions[tri[k] as usize].distance(mesh.positions[tri[(k + 1) % 3] as usize]);
-        let k = (0..3).max_by(|&i, &j| len(i).total_cmp(&len(j))).unwrap_or(0);
+        let len = |k: usize| {
+            mesh.positions[tri[k] as usize].distance(mesh.positions[tri[(k + 1) % 3] as usize])
+        };
+        let k = (0..3)
+            .max_by(|&i, &j| len(i).total_cmp(&len(j)))
+            .unwrap_or(0);
         let (a, b, c) = (tri[k], tri[(k + 1) % 3], tri[(k + 2) % 3]);
-        let Some(&u) = by_edge.get(&(b, a)) else { continue };
+        let Some(&u) = by_edge.get(&(b, a)) else {
+            continue;
+        };
         let ut = mesh.triangles[u];
-        let Some(&x) = ut.iter().find(|&&v| v != a && v != b) else { continue };
+        let Some(&x) = ut.iter().find(|&&v| v != a && v != b) else {
+            continue;
+        };
         let (n1, n2) = ([a, x, c], [x, b, c]);
-        if height(mesh, n1) <= tol || height(mesh, n2) <= tol || by_edge.contains_key(&(x, c)) || by_edge.contains_key(&(c, x)) {
+        if height(mesh, n1) <= tol
+            || height(mesh, n2) <= tol
+            || by_edge.contains_key(&(x, c))
+            || by_edge.contains_key(&(c, x))
+        {
             continue;
         }
         if mesh.triangle_piece[u] != mesh.triangle_piece[t] {
@@ -172,13 +198,23 @@ mod tests {
 
     fn mesh(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>) -> Mesh {
         let n = triangles.len();
-        Mesh { positions, triangles, triangle_piece: vec![0; n], pieces: Vec::new() }
+        Mesh {
+            positions,
+            triangles,
+            triangle_piece: vec![0; n],
+            pieces: Vec::new(),
+        }
     }
 
     #[test]
     fn a_sliver_is_flipped_with_its_neighbour_in_the_same_piece() {
         // c lies 10⁻⁹ above the segment a–b (tolerance 10⁻⁷): triangle (a, b, c) is a sliver.
-        let p = vec![DVec3::ZERO, DVec3::new(2.0, 0.0, 0.0), DVec3::new(1.0, 1e-9, 0.0), DVec3::new(1.0, -1.0, 0.0)];
+        let p = vec![
+            DVec3::ZERO,
+            DVec3::new(2.0, 0.0, 0.0),
+            DVec3::new(1.0, 1e-9, 0.0),
+            DVec3::new(1.0, -1.0, 0.0),
+        ];
         let mut m = mesh(p, vec![[0, 1, 2], [1, 0, 3]]);
         flip_slivers(&mut m, 1e-7);
         assert_eq!(m.triangles, vec![[0, 3, 2], [3, 1, 2]]);
@@ -194,7 +230,13 @@ mod tests {
     #[test]
     fn vertices_closer_than_the_tolerance_are_one_and_the_collapsed_triangle_goes() {
         // Vertex 3 is vertex 1 moved by 10⁻⁹: the strip (1, 3, 2) collapses.
-        let p = vec![DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1.0, 1e-9, 0.0), DVec3::new(1.0, 1.0, 0.0)];
+        let p = vec![
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::Y,
+            DVec3::new(1.0, 1e-9, 0.0),
+            DVec3::new(1.0, 1.0, 0.0),
+        ];
         let mut m = mesh(p, vec![[0, 1, 2], [1, 3, 2], [3, 4, 2]]);
         weld(&mut m, 1e-7);
         assert_eq!(m.positions.len(), 4);

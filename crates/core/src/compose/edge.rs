@@ -55,8 +55,17 @@ pub fn place(skeleton: &CornerSkeleton, i: usize, d: f64, p: DVec2) -> DVec3 {
 }
 
 /// Every contour of edge `i`'s detail as a 3d polyline in the edge's normal plane.
-pub fn edge_composition(skeleton: &CornerSkeleton, i: usize, d: f64, detail: &Detail) -> Vec<Vec<DVec3>> {
-    detail.contours.iter().map(|c| c.points.iter().map(|p| place(skeleton, i, d, *p)).collect()).collect()
+pub fn edge_composition(
+    skeleton: &CornerSkeleton,
+    i: usize,
+    d: f64,
+    detail: &Detail,
+) -> Vec<Vec<DVec3>> {
+    detail
+        .contours
+        .iter()
+        .map(|c| c.points.iter().map(|p| place(skeleton, i, d, *p)).collect())
+        .collect()
 }
 
 /// The outward bisector of the structural axes for the angle θ (radians): the ray from
@@ -69,12 +78,20 @@ pub fn outward_bisector(theta: f64) -> DVec2 {
 /// bisector ray: `(axis-1 part, axis-2 part)`, both in detail coordinates, both running
 /// in the contour's direction; the crossing is the last point of the first part and the
 /// first point of the second.
-pub(crate) fn split_envelope(detail: &Detail, theta: f64, owner: u32, label: &str) -> Result<(Polyline, Polyline), ComposeError> {
+pub(crate) fn split_envelope(
+    detail: &Detail,
+    theta: f64,
+    owner: u32,
+    label: &str,
+) -> Result<(Polyline, Polyline), ComposeError> {
     let place = format!("{label}: contours[0]");
     let contour = detail
         .contours
         .first()
-        .ok_or_else(|| ComposeError::Invalid { place: label.to_string(), message: "the detail has no contour".into() })?;
+        .ok_or_else(|| ComposeError::Invalid {
+            place: label.to_string(),
+            message: "the detail has no contour".into(),
+        })?;
     let pts = &contour.points;
     if pts.len() < 2 || contour.segments.len() + 1 != pts.len() {
         return Err(ComposeError::Invalid {
@@ -83,7 +100,10 @@ pub(crate) fn split_envelope(detail: &Detail, theta: f64, owner: u32, label: &st
         });
     }
     if let Some(k) = pts.iter().position(|p| !p.is_finite()) {
-        return Err(ComposeError::Invalid { place: format!("{place}.points[{k}]"), message: "coordinates must be finite".into() });
+        return Err(ComposeError::Invalid {
+            place: format!("{place}.points[{k}]"),
+            message: "coordinates must be finite".into(),
+        });
     }
     let b = outward_bisector(theta);
     let side: Vec<f64> = pts.iter().map(|p| cross2(b, *p)).collect();
@@ -112,7 +132,10 @@ pub(crate) fn split_envelope(detail: &Detail, theta: f64, owner: u32, label: &st
     let (k, x) = crossings[0];
     let info = |j: usize| SegmentInfo {
         owner,
-        source: Some(FeatureSource { contour: 0, segment: j as u32 }),
+        source: Some(FeatureSource {
+            contour: 0,
+            segment: j as u32,
+        }),
         fixed_shape: contour.segments[j].fixed_shape,
         parent: contour.segments[j].parent,
         child: contour.segments[j].child,
@@ -120,13 +143,23 @@ pub(crate) fn split_envelope(detail: &Detail, theta: f64, owner: u32, label: &st
         exact: None,
         detail_class: Some(contour.segments[j].orientation),
     };
-    let mut first = Polyline { vertices: pts[..=k].to_vec(), segments: (0..k).map(info).collect() };
+    let mut first = Polyline {
+        vertices: pts[..=k].to_vec(),
+        segments: (0..k).map(info).collect(),
+    };
     if (x - pts[k]).length() > EPS_LEN {
         first.vertices.push(x);
         first.segments.push(info(k));
     }
-    let mut second = Polyline { vertices: vec![x], segments: Vec::new() };
-    let start = if (x - pts[k + 1]).length() > EPS_LEN { k } else { k + 1 };
+    let mut second = Polyline {
+        vertices: vec![x],
+        segments: Vec::new(),
+    };
+    let start = if (x - pts[k + 1]).length() > EPS_LEN {
+        k
+    } else {
+        k + 1
+    };
     for j in start..pts.len() - 1 {
         second.vertices.push(pts[j + 1]);
         second.segments.push(info(j));

@@ -66,7 +66,13 @@ pub fn classify(a: DVec2, b: DVec2) -> FeatureOrientation {
 }
 
 /// The feature collection of `face` at `s`; ids are taken from `next_id` onwards.
-pub(crate) fn collection(face: u32, s: f64, joints: (DVec2, DVec2), p: Polyline, next_id: &mut u32) -> FeatureCollection {
+pub(crate) fn collection(
+    face: u32,
+    s: f64,
+    joints: (DVec2, DVec2),
+    p: Polyline,
+    next_id: &mut u32,
+) -> FeatureCollection {
     let last = p.segments.len().saturating_sub(1);
     let features = p
         .segments
@@ -92,5 +98,12 @@ pub(crate) fn collection(face: u32, s: f64, joints: (DVec2, DVec2), p: Polyline,
             }
         })
         .collect();
-    FeatureCollection { face, s, left_joint: joints.0, right_joint: joints.1, vertices: p.vertices, features }
+    FeatureCollection {
+        face,
+        s,
+        left_joint: joints.0,
+        right_joint: joints.1,
+        vertices: p.vertices,
+        features,
+    }
 }

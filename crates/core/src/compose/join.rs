@@ -32,7 +32,8 @@ const HORIZONTAL_SIN: f64 = 1e-9;
 
 fn is_horizontal(p: &Polyline, k: usize) -> bool {
     let (a, b) = p.segment(k);
-    p.segments[k].exact == Some(FeatureOrientation::Horizontal) || (b - a).y.abs() <= HORIZONTAL_SIN * (b - a).length()
+    p.segments[k].exact == Some(FeatureOrientation::Horizontal)
+        || (b - a).y.abs() <= HORIZONTAL_SIN * (b - a).length()
 }
 
 /// The joined polyline, or the reasons why every candidate failed.
@@ -81,7 +82,11 @@ fn at_height(p: DVec2, dir: DVec2, h: f64) -> Option<DVec2> {
     Some(p + dir * ((h - p.y) / dir.y))
 }
 
-fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+fn uniform(
+    left: &Polyline,
+    right: &Polyline,
+    h: f64,
+) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
     let m = left.segments.len();
     let mut lv = left.vertices.clone();
     let mut rv = right.vertices.clone();
@@ -119,17 +124,25 @@ fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<u
     if tilt_left || tilt_right {
         // The tilted end keeps its free end's x; the other (horizontal) end meets it there.
         let junction = if tilt_left { lv[m] } else { rv[0] };
-        if (junction - lv[m - 1]).dot(left.last() - lv[m - 1]) <= 0.0 || (rv[1] - junction).dot(rv[1] - right.vertices[0]) <= 0.0 {
+        if (junction - lv[m - 1]).dot(left.last() - lv[m - 1]) <= 0.0
+            || (rv[1] - junction).dot(rv[1] - right.vertices[0]) <= 0.0
+        {
             return Err(format!("height {h:.6}: an end segment would reverse"));
         }
         let mut vertices = lv[..m].to_vec();
         vertices.push(junction);
         vertices.extend_from_slice(&rv[1..]);
         let mut segments = left.segments.clone();
-        segments[m - 1].exact = if tilt_left { None } else { segments[m - 1].exact };
+        segments[m - 1].exact = if tilt_left {
+            None
+        } else {
+            segments[m - 1].exact
+        };
         segments.extend_from_slice(&right.segments);
         segments[m].exact = if tilt_right { None } else { segments[m].exact };
-        let touched = (m.saturating_sub(2)..=m + 1).filter(|&k| k < segments.len()).collect();
+        let touched = (m.saturating_sub(2)..=m + 1)
+            .filter(|&k| k < segments.len())
+            .collect();
         return Ok((Polyline { vertices, segments }, touched, vec![m]));
     }
     // Both ends horizontal at h: one feature from the left polyline's last inner vertex to
@@ -138,25 +151,37 @@ fn uniform(left: &Polyline, right: &Polyline, h: f64) -> Result<(Polyline, Vec<u
     let left_len = (lv[m] - lv[m - 1]).length();
     let right_len = (rv[1] - rv[0]).length();
     let take_right = m > 1 && (right.segments.len() == 1 || right_len > left_len);
-    let mut merged = if take_right { right.segments[0].clone() } else { left.segments[m - 1].clone() };
+    let mut merged = if take_right {
+        right.segments[0].clone()
+    } else {
+        left.segments[m - 1].clone()
+    };
     merged.exact = Some(FeatureOrientation::Horizontal);
     if (rv[1] - lv[m - 1]).x <= 0.0 {
-        return Err(format!("height {h:.6}: the free ends overlap beyond their end segments"));
+        return Err(format!(
+            "height {h:.6}: the free ends overlap beyond their end segments"
+        ));
     }
     let mut vertices = lv[..m].to_vec();
     vertices.extend_from_slice(&rv[1..]);
     let mut segments: Vec<SegmentInfo> = left.segments[..m - 1].to_vec();
     segments.push(merged);
     segments.extend_from_slice(&right.segments[1..]);
-    let touched = (m.saturating_sub(2)..=m).filter(|&k| k < segments.len()).collect();
+    let touched = (m.saturating_sub(2)..=m)
+        .filter(|&k| k < segments.len())
+        .collect();
     Ok((Polyline { vertices, segments }, touched, vec![m - 1, m]))
 }
 
-fn intersection(left: &Polyline, right: &Polyline) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+fn intersection(
+    left: &Polyline,
+    right: &Polyline,
+) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
     let m = left.segments.len();
     let (l0, l1) = left.segment(m - 1);
     let (r0, r1) = right.segment(0);
-    let p = line_intersection(l0, l1 - l0, r0, r1 - r0).ok_or("intersection: the end segments are parallel")?;
+    let p = line_intersection(l0, l1 - l0, r0, r1 - r0)
+        .ok_or("intersection: the end segments are parallel")?;
     if (p - l0).dot(l1 - l0) <= 0.0 || (r1 - p).dot(r1 - r0) <= 0.0 {
         return Err("intersection: it lies behind an end segment".into());
     }
@@ -184,7 +209,10 @@ fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
     let keep = |k: usize, point: DVec2| {
         let mut vertices = left.vertices[..=k].to_vec();
         vertices.push(point);
-        Polyline { vertices, segments: left.segments[..=k].to_vec() }
+        Polyline {
+            vertices,
+            segments: left.segments[..=k].to_vec(),
+        }
     };
     for k in 0..m {
         if let Some((tau, point)) = param(k) {
@@ -202,9 +230,16 @@ fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
 /// A vertical step at `x` (Fig. 6.7 b/d): both polylines cut (or their end segments
 /// extended) at x, counted from their joints, and joined by a `|` feature owned by the
 /// higher one. Cutting deeper than the end segment is what overlapping details need.
-fn step(left: &Polyline, right: &Polyline, x: f64) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
-    let l = cut_at_x(left, x).ok_or_else(|| format!("step at x = {x:.6}: the left polyline does not reach it"))?;
-    let r = cut_at_x(&right.clone().reversed(), x).ok_or_else(|| format!("step at x = {x:.6}: the right polyline does not reach it"))?.reversed();
+fn step(
+    left: &Polyline,
+    right: &Polyline,
+    x: f64,
+) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
+    let l = cut_at_x(left, x)
+        .ok_or_else(|| format!("step at x = {x:.6}: the left polyline does not reach it"))?;
+    let r = cut_at_x(&right.clone().reversed(), x)
+        .ok_or_else(|| format!("step at x = {x:.6}: the right polyline does not reach it"))?
+        .reversed();
     let (pl, pr) = (l.last(), r.vertices[0]);
     let ml = l.segments.len();
     let mut vertices = l.vertices.clone();
@@ -214,7 +249,11 @@ fn step(left: &Polyline, right: &Polyline, x: f64) -> Result<(Polyline, Vec<usiz
         segments.extend_from_slice(&r.segments);
         return Ok((Polyline { vertices, segments }, vec![ml - 1, ml], vec![ml]));
     }
-    let higher = if pl.y > pr.y { &l.segments[ml - 1] } else { &r.segments[0] };
+    let higher = if pl.y > pr.y {
+        &l.segments[ml - 1]
+    } else {
+        &r.segments[0]
+    };
     segments.push(SegmentInfo {
         owner: higher.owner,
         source: None,
@@ -227,21 +266,30 @@ fn step(left: &Polyline, right: &Polyline, x: f64) -> Result<(Polyline, Vec<usiz
     });
     vertices.extend_from_slice(&r.vertices);
     segments.extend_from_slice(&r.segments);
-    Ok((Polyline { vertices, segments }, vec![ml - 1, ml, ml + 1], vec![ml, ml + 1]))
+    Ok((
+        Polyline { vertices, segments },
+        vec![ml - 1, ml, ml + 1],
+        vec![ml, ml + 1],
+    ))
 }
 
 fn validate(p: &Polyline, touched: &[usize], moved: &[usize], t: f64) -> Result<(), String> {
     for &k in touched {
         let (a, b) = p.segment(k);
         if (b - a).length() < t {
-            return Err(format!("a joined segment would be {:.6} long, shorter than T = {t}", (b - a).length()));
+            return Err(format!(
+                "a joined segment would be {:.6} long, shorter than T = {t}",
+                (b - a).length()
+            ));
         }
     }
     if moved.iter().any(|&k| p.vertices[k].y <= 0.0) {
         return Err("a joined free end would reach the base line (Fig. 6.7 c/d)".into());
     }
     if let Some((a, b)) = first_self_intersection(p, EPS_LEN) {
-        return Err(format!("the joined polyline would cross itself (segments {a} and {b})"));
+        return Err(format!(
+            "the joined polyline would cross itself (segments {a} and {b})"
+        ));
     }
     Ok(())
 }

@@ -46,7 +46,9 @@ impl ComposeError {
     pub fn kind(&self) -> ErrorKind {
         match self {
             ComposeError::Invalid { .. } => ErrorKind::BadInput,
-            ComposeError::NotImplemented(_) | ComposeError::NotImplementedAt { .. } => ErrorKind::NotImplemented,
+            ComposeError::NotImplemented(_) | ComposeError::NotImplementedAt { .. } => {
+                ErrorKind::NotImplemented
+            }
             ComposeError::Internal(_) => ErrorKind::Internal,
         }
     }
@@ -54,8 +56,14 @@ impl ComposeError {
     /// The same error with `prefix: ` in front of its place (the pipeline adds the file).
     pub fn in_file(self, prefix: &str) -> ComposeError {
         match self {
-            ComposeError::Invalid { place, message } => ComposeError::Invalid { place: format!("{prefix}: {place}"), message },
-            ComposeError::NotImplementedAt { place, what } => ComposeError::NotImplementedAt { place: format!("{prefix}: {place}"), what },
+            ComposeError::Invalid { place, message } => ComposeError::Invalid {
+                place: format!("{prefix}: {place}"),
+                message,
+            },
+            ComposeError::NotImplementedAt { place, what } => ComposeError::NotImplementedAt {
+                place: format!("{prefix}: {place}"),
+                what,
+            },
             other => other,
         }
     }
@@ -83,39 +91,83 @@ pub struct Composition {
 /// Align one detail per edge with the corner skeleton (§6.2, §6.3, §9.2). `details[i]`
 /// is edge i's detail already instanced for θ_i (and mirrored if assigned so). Errors
 /// name the edge as `edge i (detail "NAME")`.
-pub fn compose(skeleton: &CornerSkeleton, details: &[Detail], params: &Params) -> Result<Composition, ComposeError> {
-    let labels: Vec<String> = details.iter().enumerate().map(|(i, d)| format!("edge {i} (detail \"{}\")", d.name)).collect();
+pub fn compose(
+    skeleton: &CornerSkeleton,
+    details: &[Detail],
+    params: &Params,
+) -> Result<Composition, ComposeError> {
+    let labels: Vec<String> = details
+        .iter()
+        .enumerate()
+        .map(|(i, d)| format!("edge {i} (detail \"{}\")", d.name))
+        .collect();
     compose_labelled(skeleton, details, &labels, params)
 }
 
 /// `compose` with a caller's name for each edge in errors (e.g. `assign[2] (detail "x")`).
-pub fn compose_labelled(skeleton: &CornerSkeleton, details: &[Detail], labels: &[String], params: &Params) -> Result<Composition, ComposeError> {
-    compose_split(skeleton, details, labels, params, &vec![false; skeleton.n()])
+pub fn compose_labelled(
+    skeleton: &CornerSkeleton,
+    details: &[Detail],
+    labels: &[String],
+    params: &Params,
+) -> Result<Composition, ComposeError> {
+    compose_split(
+        skeleton,
+        details,
+        labels,
+        params,
+        &vec![false; skeleton.n()],
+    )
 }
 
 /// `compose_labelled` for a skeleton whose reflex faces were split
 /// (`CornerSkeleton::split_reflex`): `virtual_edges[i]` marks edge i as a virtual flat
 /// edge, whose detail is the face's build-up (`reflex::flat_detail`).
-pub fn compose_split(skeleton: &CornerSkeleton, details: &[Detail], labels: &[String], params: &Params, virtual_edges: &[bool]) -> Result<Composition, ComposeError> {
+pub fn compose_split(
+    skeleton: &CornerSkeleton,
+    details: &[Detail],
+    labels: &[String],
+    params: &Params,
+    virtual_edges: &[bool],
+) -> Result<Composition, ComposeError> {
     let n = skeleton.n();
     if virtual_edges.len() != n {
-        return Err(ComposeError::Internal(format!("{} virtual-edge flags for {n} edges", virtual_edges.len())));
+        return Err(ComposeError::Internal(format!(
+            "{} virtual-edge flags for {n} edges",
+            virtual_edges.len()
+        )));
     }
     if details.len() != n || labels.len() != n {
-        return Err(ComposeError::Invalid { place: "details".into(), message: format!("{} details for {n} edges: one per edge", details.len()) });
+        return Err(ComposeError::Invalid {
+            place: "details".into(),
+            message: format!("{} details for {n} edges: one per edge", details.len()),
+        });
     }
     if !(params.t.is_finite() && params.t > 0.0) {
-        return Err(ComposeError::Invalid { place: "params.T".into(), message: format!("must be a positive length, found {}", params.t) });
+        return Err(ComposeError::Invalid {
+            place: "params.T".into(),
+            message: format!("must be a positive length, found {}", params.t),
+        });
     }
     let mut theta = Vec::with_capacity(n);
     for i in 0..n {
         match skeleton.convexity(i) {
             Convexity::Flat if virtual_edges[i] => {}
-            _ if virtual_edges[i] => return Err(ComposeError::Internal(format!("{}: a virtual edge that is not flat", labels[i]))),
+            _ if virtual_edges[i] => {
+                return Err(ComposeError::Internal(format!(
+                    "{}: a virtual edge that is not flat",
+                    labels[i]
+                )))
+            }
             // A re-entrant edge (θ > 180°) is placed by the same frame (docs/ALGORITHM.md,
             // "Re-entrant edges"): its joint lines lean inward instead of outward.
             Convexity::Convex | Convexity::Reentrant => {}
-            Convexity::Flat => return Err(ComposeError::NotImplementedAt { place: labels[i].clone(), what: "a flat edge (θ = 180°): its two faces are one plane".into() }),
+            Convexity::Flat => {
+                return Err(ComposeError::NotImplementedAt {
+                    place: labels[i].clone(),
+                    what: "a flat edge (θ = 180°): its two faces are one plane".into(),
+                })
+            }
         }
         let th = skeleton.theta(i);
         if (details[i].theta_deg - th.to_degrees()).abs() > 1e-6 {
@@ -128,35 +180,64 @@ pub fn compose_split(skeleton: &CornerSkeleton, details: &[Detail], labels: &[St
     }
     let d = match params.d {
         Some(d) if d.is_finite() && d > 0.0 => d,
-        Some(d) => return Err(ComposeError::Invalid { place: "params.d".into(), message: format!("must be a positive distance, found {d}") }),
+        Some(d) => {
+            return Err(ComposeError::Invalid {
+                place: "params.d".into(),
+                message: format!("must be a positive distance, found {d}"),
+            })
+        }
         None => {
             let d = default_d(details);
             if !(d.is_finite() && d > 0.0) {
-                return Err(ComposeError::Invalid { place: "details".into(), message: "all contour points lie at v0: no default d".into() });
+                return Err(ComposeError::Invalid {
+                    place: "details".into(),
+                    message: "all contour points lie at v0: no default d".into(),
+                });
             }
             d
         }
     };
-    let edge_comp = (0..n).map(|i| edge_composition(skeleton, i, d, &details[i])).collect();
+    let edge_comp = (0..n)
+        .map(|i| edge_composition(skeleton, i, d, &details[i]))
+        .collect();
     let mut splits = Vec::with_capacity(n);
     for i in 0..n {
-        splits.push(edge::split_envelope(&details[i], theta[i], i as u32, &labels[i])?);
+        splits.push(edge::split_envelope(
+            &details[i],
+            theta[i],
+            i as u32,
+            &labels[i],
+        )?);
     }
     let mut next_id = 0;
     let mut collections = Vec::with_capacity(n);
     for f in 0..n {
         let right_edge = (f + 1) % n;
         let left = segment::project_part(skeleton, f, f, d, &splits[f].0).reversed();
-        let right = segment::project_part(skeleton, right_edge, f, d, &splits[right_edge].1).reversed();
+        let right =
+            segment::project_part(skeleton, right_edge, f, d, &splits[right_edge].1).reversed();
         let joined = join::join(&left, &right, params.t).map_err(|why| ComposeError::Invalid {
-            place: format!("face {f} (between {} and {})", labels[f], labels[right_edge]),
+            place: format!(
+                "face {f} (between {} and {})",
+                labels[f], labels[right_edge]
+            ),
             message: format!("cannot join the free ends of the two details (Fig. 6.7): {why}"),
         })?;
         let joined = features::merge_collinear(joined);
         // §5.3 on the projected section: the oblique projection can make angles sharper
-        let joined = repair::repair(joined, params.t, params.alpha_deg).map_err(|why| ComposeError::Internal(format!("face {f}: {why}")))?;
-        let joints = (skeleton.joint_direction(f, f), skeleton.joint_direction(f, right_edge));
-        collections.push(features::collection(f as u32, d, joints, joined, &mut next_id));
+        let joined = repair::repair(joined, params.t, params.alpha_deg)
+            .map_err(|why| ComposeError::Internal(format!("face {f}: {why}")))?;
+        let joints = (
+            skeleton.joint_direction(f, f),
+            skeleton.joint_direction(f, right_edge),
+        );
+        collections.push(features::collection(
+            f as u32,
+            d,
+            joints,
+            joined,
+            &mut next_id,
+        ));
     }
     Ok(Composition {
         skeleton: skeleton.clone(),
@@ -164,7 +245,10 @@ pub fn compose_split(skeleton: &CornerSkeleton, details: &[Detail], labels: &[St
         theta_deg: theta.iter().map(|t| t.to_degrees()).collect(),
         edge_composition: edge_comp,
         collections,
-        virtual_edges: (0..n).filter(|&i| virtual_edges[i]).map(|i| i as u32).collect(),
+        virtual_edges: (0..n)
+            .filter(|&i| virtual_edges[i])
+            .map(|i| i as u32)
+            .collect(),
     })
 }
 

@@ -57,8 +57,21 @@ pub(crate) fn segments_meet(a0: DVec2, a1: DVec2, b0: DVec2, b1: DVec2, eps: f64
     let o4 = cross2(d2, a1 - b0);
     let scale1 = d1.length().max(eps);
     let scale2 = d2.length().max(eps);
-    let side = |o: f64, s: f64| if o > eps * s { 1 } else if o < -eps * s { -1 } else { 0 };
-    let (s1, s2, s3, s4) = (side(o1, scale1), side(o2, scale1), side(o3, scale2), side(o4, scale2));
+    let side = |o: f64, s: f64| {
+        if o > eps * s {
+            1
+        } else if o < -eps * s {
+            -1
+        } else {
+            0
+        }
+    };
+    let (s1, s2, s3, s4) = (
+        side(o1, scale1),
+        side(o2, scale1),
+        side(o3, scale2),
+        side(o4, scale2),
+    );
     if s1 * s2 < 0 && s3 * s4 < 0 {
         return true;
     }
@@ -83,7 +96,9 @@ pub(crate) fn first_self_intersection(p: &Polyline, eps: f64) -> Option<(usize, 
         if a + 1 < m {
             let (_, b1) = p.segment(a + 1);
             let (d1, d2) = (a1 - a0, b1 - a1);
-            if crate::geom::cross2(d1, d2).abs() <= eps * d1.length() * d2.length() && d1.dot(d2) < 0.0 {
+            if crate::geom::cross2(d1, d2).abs() <= eps * d1.length() * d2.length()
+                && d1.dot(d2) < 0.0
+            {
                 return Some((a, a + 1));
             }
         }
@@ -104,9 +119,33 @@ mod tests {
     #[test]
     fn crossing_and_touching_segments_meet() {
         let v = |x, y| DVec2::new(x, y);
-        assert!(segments_meet(v(0., 0.), v(2., 2.), v(0., 2.), v(2., 0.), 1e-12));
-        assert!(segments_meet(v(0., 0.), v(2., 0.), v(1., 0.), v(1., 1.), 1e-12));
-        assert!(!segments_meet(v(0., 0.), v(2., 0.), v(0., 1.), v(2., 1.), 1e-12));
-        assert!(!segments_meet(v(0., 0.), v(1., 0.), v(2., 0.), v(3., 0.), 1e-12));
+        assert!(segments_meet(
+            v(0., 0.),
+            v(2., 2.),
+            v(0., 2.),
+            v(2., 0.),
+            1e-12
+        ));
+        assert!(segments_meet(
+            v(0., 0.),
+            v(2., 0.),
+            v(1., 0.),
+            v(1., 1.),
+            1e-12
+        ));
+        assert!(!segments_meet(
+            v(0., 0.),
+            v(2., 0.),
+            v(0., 1.),
+            v(2., 1.),
+            1e-12
+        ));
+        assert!(!segments_meet(
+            v(0., 0.),
+            v(1., 0.),
+            v(2., 0.),
+            v(3., 0.),
+            1e-12
+        ));
     }
 }

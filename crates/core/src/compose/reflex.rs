@@ -34,10 +34,19 @@ pub fn flat_detail(name: String, h: f64, reach: f64) -> Detail {
         theta_deg: 180.0,
         contours: vec![Contour {
             name: Some("envelope".into()),
-            points: vec![DVec2::new(reach, h), DVec2::new(0.0, h), DVec2::new(-reach, h)],
-            segments: vec![SegmentDescriptor::plain(Orientation::ParallelAxis1), SegmentDescriptor::plain(Orientation::ParallelAxis2)],
+            points: vec![
+                DVec2::new(reach, h),
+                DVec2::new(0.0, h),
+                DVec2::new(-reach, h),
+            ],
+            segments: vec![
+                SegmentDescriptor::plain(Orientation::ParallelAxis1),
+                SegmentDescriptor::plain(Orientation::ParallelAxis2),
+            ],
         }],
-        description: Some("virtual flat edge splitting a reflex face: the face's plain build-up".into()),
+        description: Some(
+            "virtual flat edge splitting a reflex face: the face's plain build-up".into(),
+        ),
         instances: Vec::new(),
     }
 }
@@ -59,8 +68,15 @@ mod tests {
             theta_deg: 90.0,
             contours: vec![Contour {
                 name: None,
-                points: vec![DVec2::new(1.0, 0.2), DVec2::new(-0.3, 0.2), DVec2::new(-0.3, -1.0)],
-                segments: vec![SegmentDescriptor::plain(Orientation::ParallelAxis1), SegmentDescriptor::plain(Orientation::ParallelAxis2)],
+                points: vec![
+                    DVec2::new(1.0, 0.2),
+                    DVec2::new(-0.3, 0.2),
+                    DVec2::new(-0.3, -1.0),
+                ],
+                segments: vec![
+                    SegmentDescriptor::plain(Orientation::ParallelAxis1),
+                    SegmentDescriptor::plain(Orientation::ParallelAxis2),
+                ],
             }],
             description: None,
             instances: Vec::new(),

@@ -50,7 +50,10 @@ fn len(p: &Polyline, k: usize) -> f64 {
 
 /// The angle (radians) at inner vertex `k` between segments `k − 1` and `k`.
 fn angle_at(p: &Polyline, k: usize) -> f64 {
-    angle_between2(p.vertices[k - 1] - p.vertices[k], p.vertices[k + 1] - p.vertices[k])
+    angle_between2(
+        p.vertices[k - 1] - p.vertices[k],
+        p.vertices[k + 1] - p.vertices[k],
+    )
 }
 
 /// The polyline with inner segment `k` (1 ≤ k ≤ m − 2) eliminated, if rule 1 allows it.
@@ -83,7 +86,11 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
     for s in [k - 1, k] {
         if len(p, s) - cut < lim.short {
             // an inner neighbour too short to take the cut goes first (rule 1's way)
-            return if s != 0 && s != m - 1 { eliminate(p, s, lim) } else { None };
+            return if s != 0 && s != m - 1 {
+                eliminate(p, s, lim)
+            } else {
+                None
+            };
         }
     }
     let v = p.vertices[k];
@@ -91,11 +98,19 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
     let b = v + (p.vertices[k + 1] - v).normalize() * cut;
     let (left, right) = (&p.segments[k - 1], &p.segments[k]);
     // the owner of the longer neighbour (ties: the left one), as the join's merged end
-    let owner = if len(p, k) > len(p, k - 1) { right.owner } else { left.owner };
+    let owner = if len(p, k) > len(p, k - 1) {
+        right.owner
+    } else {
+        left.owner
+    };
     let chamfer = SegmentInfo {
         owner,
         source: None,
-        fixed_shape: if left.fixed_shape == right.fixed_shape { left.fixed_shape } else { None },
+        fixed_shape: if left.fixed_shape == right.fixed_shape {
+            left.fixed_shape
+        } else {
+            None
+        },
         parent: None,
         child: None,
         significant: false,
@@ -110,13 +125,17 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
 }
 
 fn simple(q: Polyline, lim: &Limits) -> Option<Polyline> {
-    first_self_intersection(&q, lim.point).is_none().then_some(q)
+    first_self_intersection(&q, lim.point)
+        .is_none()
+        .then_some(q)
 }
 
 /// Inner segments shorter than T (not eliminated points), shortest first.
 fn short_segments(p: &Polyline, lim: &Limits) -> Vec<usize> {
     let m = p.segments.len();
-    let mut ks: Vec<usize> = (1..m.saturating_sub(1)).filter(|&k| len(p, k) > lim.point && len(p, k) < lim.short).collect();
+    let mut ks: Vec<usize> = (1..m.saturating_sub(1))
+        .filter(|&k| len(p, k) > lim.point && len(p, k) < lim.short)
+        .collect();
     ks.sort_by(|&a, &b| len(p, a).total_cmp(&len(p, b)).then(a.cmp(&b)));
     ks
 }
@@ -125,7 +144,11 @@ fn short_segments(p: &Polyline, lim: &Limits) -> Vec<usize> {
 /// point: the validator measures no angle at an eliminated segment).
 fn sharp_vertices(p: &Polyline, lim: &Limits) -> Vec<usize> {
     let m = p.segments.len();
-    let mut ks: Vec<usize> = (1..m).filter(|&k| len(p, k - 1) > lim.point && len(p, k) > lim.point && angle_at(p, k) < lim.alpha).collect();
+    let mut ks: Vec<usize> = (1..m)
+        .filter(|&k| {
+            len(p, k - 1) > lim.point && len(p, k) > lim.point && angle_at(p, k) < lim.alpha
+        })
+        .collect();
     ks.sort_by(|&a, &b| angle_at(p, a).total_cmp(&angle_at(p, b)).then(a.cmp(&b)));
     ks
 }
@@ -133,20 +156,31 @@ fn sharp_vertices(p: &Polyline, lim: &Limits) -> Vec<usize> {
 /// Apply the §5.3 rules to a face's joined polyline until none fires (module doc).
 pub(crate) fn repair(p: Polyline, t: f64, alpha_deg: f64) -> Result<Polyline, String> {
     let size = p.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
-    let lim = Limits { t, short: t * (1.0 - LENGTH_SLACK), alpha: alpha_deg.to_radians() - ANGLE_SLACK, point: crate::solution::weld_tolerance(size) };
+    let lim = Limits {
+        t,
+        short: t * (1.0 - LENGTH_SLACK),
+        alpha: alpha_deg.to_radians() - ANGLE_SLACK,
+        point: crate::solution::weld_tolerance(size),
+    };
     let mut p = p;
     let rounds = 2 * (p.segments.len() + p.vertices.len()) + 8;
     for _ in 0..rounds {
         let next = short_segments(&p, &lim)
             .into_iter()
             .find_map(|k| eliminate(&p, k, &lim))
-            .or_else(|| sharp_vertices(&p, &lim).into_iter().find_map(|k| chamfer(&p, k, &lim)));
+            .or_else(|| {
+                sharp_vertices(&p, &lim)
+                    .into_iter()
+                    .find_map(|k| chamfer(&p, k, &lim))
+            });
         match next {
             Some(q) => p = q,
             None => return Ok(p),
         }
     }
-    Err(format!("the buildability repair (§5.3) did not settle after {rounds} rounds"))
+    Err(format!(
+        "the buildability repair (§5.3) did not settle after {rounds} rounds"
+    ))
 }
 
 #[cfg(test)]

@@ -13,7 +13,10 @@ const ALPHA: f64 = 20.0;
 fn info(owner: u32, segment: u32) -> SegmentInfo {
     SegmentInfo {
         owner,
-        source: Some(FeatureSource { contour: 0, segment }),
+        source: Some(FeatureSource {
+            contour: 0,
+            segment,
+        }),
         fixed_shape: None,
         parent: None,
         child: None,
@@ -25,18 +28,28 @@ fn info(owner: u32, segment: u32) -> SegmentInfo {
 
 fn polyline(vertices: &[(f64, f64)]) -> Polyline {
     let vertices: Vec<DVec2> = vertices.iter().map(|&(x, y)| DVec2::new(x, y)).collect();
-    let segments = (0..vertices.len() - 1).map(|k| info(k as u32 % 2, k as u32)).collect();
+    let segments = (0..vertices.len() - 1)
+        .map(|k| info(k as u32 % 2, k as u32))
+        .collect();
     Polyline { vertices, segments }
 }
 
 fn angle_deg(p: &Polyline, k: usize) -> f64 {
-    crate::geom::angle_between2(p.vertices[k - 1] - p.vertices[k], p.vertices[k + 1] - p.vertices[k]).to_degrees()
+    crate::geom::angle_between2(
+        p.vertices[k - 1] - p.vertices[k],
+        p.vertices[k + 1] - p.vertices[k],
+    )
+    .to_degrees()
 }
 
 /// A horizontal run that turns back by φ = 10° into a joint-adjacent segment of length 0.1.
 fn sharp(last: f64) -> Polyline {
     let phi = 10f64.to_radians();
-    polyline(&[(-1.0, 0.2), (1.0, 0.2), (1.0 - last * phi.cos(), 0.2 - last * phi.sin())])
+    polyline(&[
+        (-1.0, 0.2),
+        (1.0, 0.2),
+        (1.0 - last * phi.cos(), 0.2 - last * phi.sin()),
+    ])
 }
 
 #[test]
@@ -49,7 +62,11 @@ fn a_sharp_angle_is_chamfered_by_t_with_equal_angles_and_fixed_joints() {
     assert_eq!(q.vertices[3], p.vertices[2]);
     // Fig. 5.6 right: the cut along each neighbour is T / (2 sin(φ/2)), φ = 10°
     let cut = T / (2.0 * 5f64.to_radians().sin());
-    assert!((q.vertices[1] - DVec2::new(1.0 - cut, 0.2)).length() < 1e-12, "{:?}", q.vertices);
+    assert!(
+        (q.vertices[1] - DVec2::new(1.0 - cut, 0.2)).length() < 1e-12,
+        "{:?}",
+        q.vertices
+    );
     assert!(((q.vertices[3] - q.vertices[2]).length() - (0.1 - cut)).abs() < 1e-12);
     assert!(((q.vertices[2] - q.vertices[1]).length() - T).abs() < 1e-12);
     // both new angles are 90° + φ/2 = 95°
@@ -73,9 +90,20 @@ fn a_joint_adjacent_neighbour_too_short_for_the_cut_is_left_alone() {
 #[test]
 fn an_inner_segment_shorter_than_t_is_eliminated_by_its_neighbours() {
     // a 45° piece of length 0.007 between a horizontal and a vertical: Fig. 5.6 left
-    let p = polyline(&[(-1.0, 0.1), (0.0, 0.1), (0.005, 0.105), (0.005, 0.5), (1.0, 0.5)]);
+    let p = polyline(&[
+        (-1.0, 0.1),
+        (0.0, 0.1),
+        (0.005, 0.105),
+        (0.005, 0.5),
+        (1.0, 0.5),
+    ]);
     let q = repair(p.clone(), T, ALPHA).unwrap();
-    let expected = [DVec2::new(-1.0, 0.1), DVec2::new(0.005, 0.1), DVec2::new(0.005, 0.5), DVec2::new(1.0, 0.5)];
+    let expected = [
+        DVec2::new(-1.0, 0.1),
+        DVec2::new(0.005, 0.1),
+        DVec2::new(0.005, 0.5),
+        DVec2::new(1.0, 0.5),
+    ];
     assert_eq!(q.vertices.len(), 4);
     for (a, b) in q.vertices.iter().zip(expected) {
         assert!((*a - b).length() < 1e-12, "{:?}", q.vertices);
@@ -93,9 +121,19 @@ fn a_short_segment_between_parallel_neighbours_has_no_rule() {
 #[test]
 fn thresholds_are_exactly_t_and_alpha() {
     let phi = ALPHA.to_radians();
-    let at_alpha = polyline(&[(-1.0, 0.2), (1.0, 0.2), (1.0 - 0.1 * phi.cos(), 0.2 - 0.1 * phi.sin())]);
+    let at_alpha = polyline(&[
+        (-1.0, 0.2),
+        (1.0, 0.2),
+        (1.0 - 0.1 * phi.cos(), 0.2 - 0.1 * phi.sin()),
+    ]);
     assert_eq!(repair(at_alpha.clone(), T, ALPHA).unwrap(), at_alpha);
-    let at_t = polyline(&[(-1.0, 0.1), (0.0, 0.1), (0.0, 0.1 + T), (1.0, 0.1 + T), (1.0, 0.5)]);
+    let at_t = polyline(&[
+        (-1.0, 0.1),
+        (0.0, 0.1),
+        (0.0, 0.1 + T),
+        (1.0, 0.1 + T),
+        (1.0, 0.5),
+    ]);
     assert_eq!(repair(at_t.clone(), T, ALPHA).unwrap(), at_t);
 }
 
@@ -106,12 +144,21 @@ fn a_chamfer_whose_inner_neighbour_is_too_short_eliminates_it_first() {
     // = 0.057 does not fit into the 45° piece, so it is eliminated: the horizontal and the
     // last segment meet at x = 1 − 0.03·cot 55°, at an angle of 55° ≥ α
     let down = 55f64.to_radians();
-    let p = polyline(&[(-1.0, 0.2), (0.97, 0.2), (1.0, 0.23), (1.0 - 0.2 * down.cos(), 0.23 - 0.2 * down.sin())]);
+    let p = polyline(&[
+        (-1.0, 0.2),
+        (0.97, 0.2),
+        (1.0, 0.23),
+        (1.0 - 0.2 * down.cos(), 0.23 - 0.2 * down.sin()),
+    ]);
     assert!((angle_deg(&p, 2) - 10.0).abs() < 1e-9);
     let q = repair(p.clone(), T, ALPHA).unwrap();
     assert_eq!(q.vertices.len(), 3, "{:?}", q.vertices);
     assert_eq!(q.vertices[0], p.vertices[0]);
     assert_eq!(q.vertices[2], p.vertices[3]);
-    assert!((q.vertices[1] - DVec2::new(1.0 - 0.03 / down.tan(), 0.2)).length() < 1e-12, "{:?}", q.vertices);
+    assert!(
+        (q.vertices[1] - DVec2::new(1.0 - 0.03 / down.tan(), 0.2)).length() < 1e-12,
+        "{:?}",
+        q.vertices
+    );
     assert!((angle_deg(&q, 1) - 55.0).abs() < 1e-9);
 }

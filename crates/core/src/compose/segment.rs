@@ -14,7 +14,13 @@ use crate::skeleton::CornerSkeleton;
 /// The detail point `p` of edge `edge`, placed at distance `d`, projected along the
 /// edge onto the segment plane of face `face` (one of the edge's two faces) at s = d,
 /// in that face's 2d coordinates.
-pub fn project_point(skeleton: &CornerSkeleton, edge: usize, face: usize, d: f64, p: DVec2) -> DVec2 {
+pub fn project_point(
+    skeleton: &CornerSkeleton,
+    edge: usize,
+    face: usize,
+    d: f64,
+    p: DVec2,
+) -> DVec2 {
     let frame = skeleton.face_frame(face);
     let e = skeleton.edges[edge % skeleton.n()];
     let q = place(skeleton, edge, d, p);
@@ -28,10 +34,24 @@ pub fn project_point(skeleton: &CornerSkeleton, edge: usize, face: usize, d: f64
 /// A part of edge `edge`'s envelope projected onto face `face`. Segments whose class
 /// makes them parallel to the face's structural axis (`=` in axis 1's face, `|` in
 /// axis 2's face) are marked horizontal exactly (§6.3).
-pub(crate) fn project_part(skeleton: &CornerSkeleton, edge: usize, face: usize, d: f64, part: &Polyline) -> Polyline {
+pub(crate) fn project_part(
+    skeleton: &CornerSkeleton,
+    edge: usize,
+    face: usize,
+    d: f64,
+    part: &Polyline,
+) -> Polyline {
     let n = skeleton.n();
-    let axis_class = if face % n == edge % n { Orientation::ParallelAxis1 } else { Orientation::ParallelAxis2 };
-    let vertices = part.vertices.iter().map(|p| project_point(skeleton, edge, face, d, *p)).collect();
+    let axis_class = if face % n == edge % n {
+        Orientation::ParallelAxis1
+    } else {
+        Orientation::ParallelAxis2
+    };
+    let vertices = part
+        .vertices
+        .iter()
+        .map(|p| project_point(skeleton, edge, face, d, *p))
+        .collect();
     let segments = part
         .segments
         .iter()

@@ -25,11 +25,17 @@ pub(crate) fn layer(name: &str, theta_deg: f64, t: f64, len: f64) -> Detail {
 }
 
 pub(crate) fn cube() -> CornerSkeleton {
-    CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] }
+    CornerSkeleton {
+        top: DVec3::ZERO,
+        edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+    }
 }
 
 fn params(d: f64) -> Params {
-    Params { d: Some(d), ..Params::default() }
+    Params {
+        d: Some(d),
+        ..Params::default()
+    }
 }
 
 #[test]
@@ -39,7 +45,11 @@ fn cube_with_uniform_layer_is_one_jc_feature_per_face() {
     let details: Vec<_> = (0..3).map(|_| layer("layer", 90.0, t, 0.5)).collect();
     let c = compose(&cube(), &details, &params(d)).unwrap();
     assert_eq!(c.collections.len(), 3);
-    let joints = [DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t)];
+    let joints = [
+        DVec3::new(-d - t, t, t),
+        DVec3::new(t, -d - t, t),
+        DVec3::new(t, t, -d - t),
+    ];
     for (f, col) in c.collections.iter().enumerate() {
         assert_eq!(col.features.len(), 1, "face {f}: {:?}", col.vertices);
         let feat = &col.features[0];
@@ -49,10 +59,22 @@ fn cube_with_uniform_layer_is_one_jc_feature_per_face() {
         assert!((a.y - t).abs() < 1e-12 && (b.y - t).abs() < 1e-12);
         assert!(((b - a).length() - 2f64.sqrt() * (d + 2.0 * t)).abs() < 1e-12);
         let frame = c.skeleton.face_frame(f);
-        assert!((frame.point(d, a) - joints[f]).length() < 1e-12, "face {f} left joint {}", frame.point(d, a));
-        assert!((frame.point(d, b) - joints[(f + 1) % 3]).length() < 1e-12, "face {f} right joint {}", frame.point(d, b));
+        assert!(
+            (frame.point(d, a) - joints[f]).length() < 1e-12,
+            "face {f} left joint {}",
+            frame.point(d, a)
+        );
+        assert!(
+            (frame.point(d, b) - joints[(f + 1) % 3]).length() < 1e-12,
+            "face {f} right joint {}",
+            frame.point(d, b)
+        );
     }
-    let ids: Vec<u32> = c.collections.iter().flat_map(|c| c.features.iter().map(|f| f.id)).collect();
+    let ids: Vec<u32> = c
+        .collections
+        .iter()
+        .flat_map(|c| c.features.iter().map(|f| f.id))
+        .collect();
     assert_eq!(ids, vec![0, 1, 2]);
     assert_eq!(c.theta_deg, vec![90.0; 3]);
 }
@@ -81,7 +103,11 @@ fn different_heights_get_a_step_on_the_higher_polyline() {
     // Face 0 gets edge 0's layer at 0.3 and edge 1's at 0.1: |Δh| > T, so a vertical
     // step at the higher (left) free end x = −a/2 + 0.5·√2 (Fig. 6.7 b).
     let d = 2.0;
-    let details = vec![layer("thick", 90.0, 0.3, 0.5), layer("thin", 90.0, 0.1, 0.5), layer("thick", 90.0, 0.3, 0.5)];
+    let details = vec![
+        layer("thick", 90.0, 0.3, 0.5),
+        layer("thin", 90.0, 0.1, 0.5),
+        layer("thick", 90.0, 0.3, 0.5),
+    ];
     let c = compose(&cube(), &details, &params(d)).unwrap();
     let col = &c.collections[0];
     let half_a = d * std::f64::consts::FRAC_1_SQRT_2;
@@ -97,11 +123,24 @@ fn different_heights_get_a_step_on_the_higher_polyline() {
     for (v, e) in col.vertices.iter().zip(expect) {
         assert!((*v - e).length() < 1e-12, "{v} vs {e}");
     }
-    let o: Vec<_> = col.features.iter().map(|f| f.descriptor.orientation).collect();
-    assert_eq!(o, vec![FeatureOrientation::Horizontal, FeatureOrientation::Vertical, FeatureOrientation::Horizontal]);
+    let o: Vec<_> = col
+        .features
+        .iter()
+        .map(|f| f.descriptor.orientation)
+        .collect();
+    assert_eq!(
+        o,
+        vec![
+            FeatureOrientation::Horizontal,
+            FeatureOrientation::Vertical,
+            FeatureOrientation::Horizontal
+        ]
+    );
     let owners: Vec<_> = col.features.iter().map(|f| f.owner_edge).collect();
     assert_eq!(owners, vec![0, 0, 1]);
-    assert!(col.features[0].descriptor.joint_continuity && col.features[2].descriptor.joint_continuity);
+    assert!(
+        col.features[0].descriptor.joint_continuity && col.features[2].descriptor.joint_continuity
+    );
     assert!(!col.features[1].descriptor.joint_continuity);
 }
 
@@ -111,22 +150,44 @@ fn heights_within_t_adopt_the_higher_one() {
     // Edge 0's end segment starts at its joint, so it cannot slide: its free end tilts up
     // to 0.305 and edge 1's horizontal meets it at x = −a/2 + 0.5·√2.
     let d = 2.0;
-    let details = vec![layer("a", 90.0, 0.3, 0.5), layer("b", 90.0, 0.305, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let details = vec![
+        layer("a", 90.0, 0.3, 0.5),
+        layer("b", 90.0, 0.305, 0.5),
+        layer("a", 90.0, 0.3, 0.5),
+    ];
     let c = compose(&cube(), &details, &params(d)).unwrap();
     let col = &c.collections[0];
     let half_a = d * std::f64::consts::FRAC_1_SQRT_2;
     let s2 = 2f64.sqrt();
-    let expect = [DVec2::new(-half_a - 0.3 * s2, 0.3), DVec2::new(-half_a + 0.5 * s2, 0.305), DVec2::new(half_a + 0.305 * s2, 0.305)];
+    let expect = [
+        DVec2::new(-half_a - 0.3 * s2, 0.3),
+        DVec2::new(-half_a + 0.5 * s2, 0.305),
+        DVec2::new(half_a + 0.305 * s2, 0.305),
+    ];
     assert_eq!(col.vertices.len(), 3, "{:?}", col.vertices);
     for (v, e) in col.vertices.iter().zip(expect) {
         assert!((*v - e).length() < 1e-12, "{v} vs {e}");
     }
-    let o: Vec<_> = col.features.iter().map(|f| f.descriptor.orientation).collect();
-    assert_eq!(o, vec![FeatureOrientation::Slanted, FeatureOrientation::Horizontal]);
+    let o: Vec<_> = col
+        .features
+        .iter()
+        .map(|f| f.descriptor.orientation)
+        .collect();
+    assert_eq!(
+        o,
+        vec![FeatureOrientation::Slanted, FeatureOrientation::Horizontal]
+    );
     // 0.300 and 0.315 differ by more than T: a step instead
-    let details = vec![layer("a", 90.0, 0.3, 0.5), layer("b", 90.0, 0.315, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let details = vec![
+        layer("a", 90.0, 0.3, 0.5),
+        layer("b", 90.0, 0.315, 0.5),
+        layer("a", 90.0, 0.3, 0.5),
+    ];
     let c = compose(&cube(), &details, &params(d)).unwrap();
-    assert_eq!(c.collections[0].features[1].descriptor.orientation, FeatureOrientation::Vertical);
+    assert_eq!(
+        c.collections[0].features[1].descriptor.orientation,
+        FeatureOrientation::Vertical
+    );
 }
 
 #[test]
@@ -137,10 +198,19 @@ fn mirroring_swaps_the_axes() {
     // free end (0.5, 0.3) becomes (−0.3, −0.5) and goes last; the axis-2 free end
     // (−0.3, −0.2) becomes (0.2, 0.3) and goes first.
     let pts = &m.contours[0].points;
-    assert!((pts[2] - DVec2::new(-0.3, -0.5)).length() < 1e-12, "{pts:?}");
+    assert!(
+        (pts[2] - DVec2::new(-0.3, -0.5)).length() < 1e-12,
+        "{pts:?}"
+    );
     assert!((pts[0] - DVec2::new(0.2, 0.3)).length() < 1e-12, "{pts:?}");
-    assert_eq!(m.contours[0].segments[0].orientation, crate::detail::Orientation::ParallelAxis1);
-    assert_eq!(m.contours[0].segments[1].orientation, crate::detail::Orientation::ParallelAxis2);
+    assert_eq!(
+        m.contours[0].segments[0].orientation,
+        crate::detail::Orientation::ParallelAxis1
+    );
+    assert_eq!(
+        m.contours[0].segments[1].orientation,
+        crate::detail::Orientation::ParallelAxis2
+    );
     let back = mirror_detail(&m);
     for (p, q) in back.contours[0].points.iter().zip(&det.contours[0].points) {
         assert!((*p - *q).length() < 1e-12);
@@ -156,12 +226,19 @@ fn a_detail_that_misses_the_bisector_is_named() {
     let details = vec![det, layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
     let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
     let s = e.to_string();
-    assert!(s.contains("edge 0 (detail \"short\"): contours[0]") && s.contains("0 times"), "{s}");
+    assert!(
+        s.contains("edge 0 (detail \"short\"): contours[0]") && s.contains("0 times"),
+        "{s}"
+    );
 }
 
 #[test]
 fn a_detail_for_another_theta_is_refused() {
-    let details = vec![layer("a", 60.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
+    let details = vec![
+        layer("a", 60.0, 0.3, 0.5),
+        layer("a", 90.0, 0.3, 0.5),
+        layer("a", 90.0, 0.3, 0.5),
+    ];
     let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
     assert!(e.to_string().contains("edge 0"), "{e}");
 }
@@ -172,13 +249,21 @@ fn a_free_end_below_the_base_line_cannot_be_joined() {
     // (free end at y = −0.05). Its line meets edge 1's layer (y = 0.3) only behind it, and
     // every step would keep a vertex below the base line: a typed error naming face 0.
     let mut det = layer("diving", 90.0, 0.3, 0.5);
-    det.contours[0].points = vec![DVec2::new(0.5, -0.05), DVec2::new(0.2, 0.3), DVec2::new(-0.3, 0.3), DVec2::new(-0.3, -0.5)];
+    det.contours[0].points = vec![
+        DVec2::new(0.5, -0.05),
+        DVec2::new(0.2, 0.3),
+        DVec2::new(-0.3, 0.3),
+        DVec2::new(-0.3, -0.5),
+    ];
     let mut angled = det.contours[0].segments[0].clone();
     angled.orientation = crate::detail::Orientation::Angled;
     det.contours[0].segments.insert(0, angled);
     let details = vec![det, layer("a", 90.0, 0.3, 0.5), layer("a", 90.0, 0.3, 0.5)];
     let e = compose(&cube(), &details, &params(2.0)).unwrap_err();
     let s = e.to_string();
-    assert!(s.starts_with("face 0 (between edge 0 (detail \"diving\")") && s.contains("base line"), "{s}");
+    assert!(
+        s.starts_with("face 0 (between edge 0 (detail \"diving\")") && s.contains("base line"),
+        "{s}"
+    );
     assert_eq!(e.kind(), ErrorKind::BadInput);
 }

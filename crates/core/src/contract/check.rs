@@ -2,7 +2,9 @@
 //! inside its joints), and the validation of the collections handed in.
 
 use super::ContractError;
-use crate::feature::analysis::{eps, left_joint_side, length, right_joint_side, self_intersection, vertex_angle};
+use crate::feature::analysis::{
+    eps, left_joint_side, length, right_joint_side, self_intersection, vertex_angle,
+};
 use crate::feature::FeatureCollection;
 use crate::skeleton::CornerSkeleton;
 
@@ -10,7 +12,10 @@ use crate::skeleton::CornerSkeleton;
 #[derive(Debug, Clone, PartialEq)]
 pub enum Refusal {
     /// An angle between new neighbours below α (§8.1, Fig. 8.3).
-    Angle { at_features: (u32, u32), degrees: f64 },
+    Angle {
+        at_features: (u32, u32),
+        degrees: f64,
+    },
     /// A feature in the reach shortened below T but not to zero (§8.1, §9.3.1).
     Short { feature: u32, length: f64 },
     /// The polyline would cross itself (what HBP/ILP guard against, §8.2).
@@ -22,14 +27,27 @@ pub enum Refusal {
 impl Refusal {
     pub fn describe(&self) -> String {
         match self {
-            Refusal::Angle { at_features, degrees } => {
-                format!("angle {degrees:.2}° < α between features {} and {}", at_features.0, at_features.1)
+            Refusal::Angle {
+                at_features,
+                degrees,
+            } => {
+                format!(
+                    "angle {degrees:.2}° < α between features {} and {}",
+                    at_features.0, at_features.1
+                )
             }
-            Refusal::Short { feature, length } => format!("feature {feature} would be {length:.4} < T"),
+            Refusal::Short { feature, length } => {
+                format!("feature {feature} would be {length:.4} < T")
+            }
             Refusal::SelfIntersection { features } => {
-                format!("features {} and {} would intersect (hole or integrity loss)", features.0, features.1)
+                format!(
+                    "features {} and {} would intersect (hole or integrity loss)",
+                    features.0, features.1
+                )
             }
-            Refusal::Overflow { feature } => format!("feature {feature} would cross a joint (overflow)"),
+            Refusal::Overflow { feature } => {
+                format!("feature {feature} would cross a joint (overflow)")
+            }
         }
     }
 }
@@ -37,34 +55,57 @@ impl Refusal {
 /// Check `after` against `before` for the thresholds T and α (radians). Only what the step
 /// changed is judged: an angle between a pair of features that were already neighbours, or
 /// a feature whose length did not change, was accepted before.
-pub fn judge(before: &FeatureCollection, after: &FeatureCollection, half_angle: f64, t: f64, alpha: f64) -> Result<(), Refusal> {
+pub fn judge(
+    before: &FeatureCollection,
+    after: &FeatureCollection,
+    half_angle: f64,
+    t: f64,
+    alpha: f64,
+) -> Result<(), Refusal> {
     let e = eps(before);
     for k in 0..after.features.len() {
         let id = after.features[k].id;
         let l = length(after, k);
-        let old = before.features.iter().position(|f| f.id == id).map(|i| length(before, i));
+        let old = before
+            .features
+            .iter()
+            .position(|f| f.id == id)
+            .map(|i| length(before, i));
         let changed = old.is_none_or(|o| (o - l).abs() > e);
         if changed && l < t - e {
-            return Err(Refusal::Short { feature: id, length: l });
+            return Err(Refusal::Short {
+                feature: id,
+                length: l,
+            });
         }
     }
     for j in 1..after.vertices.len().saturating_sub(1) {
         let pair = (after.features[j - 1].id, after.features[j].id);
-        let existed = (1..before.vertices.len().saturating_sub(1))
-            .any(|i| (before.features[i - 1].id, before.features[i].id) == pair && (vertex_angle(before, i) - vertex_angle(after, j)).abs() < 1e-9);
+        let existed = (1..before.vertices.len().saturating_sub(1)).any(|i| {
+            (before.features[i - 1].id, before.features[i].id) == pair
+                && (vertex_angle(before, i) - vertex_angle(after, j)).abs() < 1e-9
+        });
         let angle = vertex_angle(after, j);
         if !existed && angle < alpha - 1e-9 {
-            return Err(Refusal::Angle { at_features: pair, degrees: angle.to_degrees() });
+            return Err(Refusal::Angle {
+                at_features: pair,
+                degrees: angle.to_degrees(),
+            });
         }
     }
     if let Some((i, j)) = self_intersection(after) {
-        return Err(Refusal::SelfIntersection { features: (after.features[i].id, after.features[j].id) });
+        return Err(Refusal::SelfIntersection {
+            features: (after.features[i].id, after.features[j].id),
+        });
     }
     let m = after.vertices.len();
     for j in 1..m.saturating_sub(1) {
         let p = after.vertices[j];
-        if left_joint_side(after, half_angle, p) > -e || right_joint_side(after, half_angle, p) < e {
-            return Err(Refusal::Overflow { feature: after.features[j].id });
+        if left_joint_side(after, half_angle, p) > -e || right_joint_side(after, half_angle, p) < e
+        {
+            return Err(Refusal::Overflow {
+                feature: after.features[j].id,
+            });
         }
     }
     // The joint vertices lie on their own joint line by construction; beyond base line
@@ -73,26 +114,39 @@ pub fn judge(before: &FeatureCollection, after: &FeatureCollection, half_angle: 
     // crossed that edge's bisector plane into the neighbour face (its strips overlap).
     if m >= 2 {
         if right_joint_side(after, half_angle, after.vertices[0]) < -e {
-            return Err(Refusal::Overflow { feature: after.features[0].id });
+            return Err(Refusal::Overflow {
+                feature: after.features[0].id,
+            });
         }
         if left_joint_side(after, half_angle, after.vertices[m - 1]) > e {
-            return Err(Refusal::Overflow { feature: after.features[m - 2].id });
+            return Err(Refusal::Overflow {
+                feature: after.features[m - 2].id,
+            });
         }
         // Both ends clipped onto the *other* joint line (`close::clip_to_joints`) while the
         // face still has a positive width there: the section turned over during the step
         // (its first vertex now right of its last) and its two end strips cross in 3d.
         let (first, last) = (after.vertices[0], after.vertices[m - 1]);
-        let first_swapped = right_joint_side(after, half_angle, first).abs() <= e && left_joint_side(after, half_angle, first) < -e;
-        let last_swapped = left_joint_side(after, half_angle, last).abs() <= e && right_joint_side(after, half_angle, last) > e;
+        let first_swapped = right_joint_side(after, half_angle, first).abs() <= e
+            && left_joint_side(after, half_angle, first) < -e;
+        let last_swapped = left_joint_side(after, half_angle, last).abs() <= e
+            && right_joint_side(after, half_angle, last) > e;
         if first_swapped && last_swapped {
-            return Err(Refusal::SelfIntersection { features: (after.features[0].id, after.features[m - 2].id) });
+            return Err(Refusal::SelfIntersection {
+                features: (after.features[0].id, after.features[m - 2].id),
+            });
         }
     }
     Ok(())
 }
 
 fn bad(face: u32, feature: Option<u32>, message: String) -> ContractError {
-    ContractError::Unsolvable { face, feature, rule: "§7 feature collection (input)".into(), message }
+    ContractError::Unsolvable {
+        face,
+        feature,
+        rule: "§7 feature collection (input)".into(),
+        message,
+    }
 }
 
 /// Validate the collections handed to `contract`: one per face, finite numbers, the first
@@ -100,7 +154,11 @@ fn bad(face: u32, feature: Option<u32>, message: String) -> ContractError {
 pub fn validate_input(k: &CornerSkeleton, cs: &[FeatureCollection]) -> Result<(), ContractError> {
     let n = k.n();
     if cs.len() != n {
-        return Err(bad(0, None, format!("{} collections for {n} faces", cs.len())));
+        return Err(bad(
+            0,
+            None,
+            format!("{} collections for {n} faces", cs.len()),
+        ));
     }
     for (i, c) in cs.iter().enumerate() {
         let f = c.face;
@@ -108,31 +166,65 @@ pub fn validate_input(k: &CornerSkeleton, cs: &[FeatureCollection]) -> Result<()
             return Err(bad(f, None, format!("collection {i} names face {f}")));
         }
         if c.features.is_empty() || c.vertices.len() != c.features.len() + 1 {
-            return Err(bad(f, None, format!("{} vertices for {} features", c.vertices.len(), c.features.len())));
+            return Err(bad(
+                f,
+                None,
+                format!(
+                    "{} vertices for {} features",
+                    c.vertices.len(),
+                    c.features.len()
+                ),
+            ));
         }
         if !c.s.is_finite() || c.s <= 0.0 {
-            return Err(bad(f, None, format!("s = {} must be finite and positive", c.s)));
+            return Err(bad(
+                f,
+                None,
+                format!("s = {} must be finite and positive", c.s),
+            ));
         }
-        if c.vertices.iter().any(|v| !v.is_finite()) || !c.left_joint.is_finite() || !c.right_joint.is_finite() {
+        if c.vertices.iter().any(|v| !v.is_finite())
+            || !c.left_joint.is_finite()
+            || !c.right_joint.is_finite()
+        {
             return Err(bad(f, None, "a coordinate is NaN or infinite".into()));
         }
         let frame = k.face_frame(i);
         let jl = k.joint_direction(i, i);
         let jr = k.joint_direction(i, (i + 1) % n);
         if (jl - c.left_joint).length() > 1e-6 || (jr - c.right_joint).length() > 1e-6 {
-            return Err(bad(f, None, format!("joint directions {} / {} differ from the skeleton's {jl} / {jr}", c.left_joint, c.right_joint)));
+            return Err(bad(
+                f,
+                None,
+                format!(
+                    "joint directions {} / {} differ from the skeleton's {jl} / {jr}",
+                    c.left_joint, c.right_joint
+                ),
+            ));
         }
         let tol = 1e-6 * crate::feature::analysis::scale(c);
         let m = c.features.len();
         if left_joint_side(c, frame.half_angle, c.vertices[0]).abs() > tol {
-            return Err(bad(f, Some(c.features[0].id), "first vertex is not on the left joint line".into()));
+            return Err(bad(
+                f,
+                Some(c.features[0].id),
+                "first vertex is not on the left joint line".into(),
+            ));
         }
         if right_joint_side(c, frame.half_angle, c.vertices[m]).abs() > tol {
-            return Err(bad(f, Some(c.features[m - 1].id), "last vertex is not on the right joint line".into()));
+            return Err(bad(
+                f,
+                Some(c.features[m - 1].id),
+                "last vertex is not on the right joint line".into(),
+            ));
         }
         for kk in 0..m {
             if length(c, kk) <= eps(c) {
-                return Err(bad(f, Some(c.features[kk].id), "feature of length zero".into()));
+                return Err(bad(
+                    f,
+                    Some(c.features[kk].id),
+                    "feature of length zero".into(),
+                ));
             }
         }
         let mut ids: Vec<u32> = c.features.iter().map(|x| x.id).collect();

@@ -6,7 +6,9 @@
 use glam::DVec2;
 
 use super::{FacePoint, PieceKind, SweptPiece};
-use crate::feature::analysis::{close_vertices_at, eps, joints_intersection, left_joint_side, right_joint_side, Cut};
+use crate::feature::analysis::{
+    close_vertices_at, eps, joints_intersection, left_joint_side, right_joint_side, Cut,
+};
 use crate::feature::FeatureCollection;
 use crate::geom::{cross2, EPS_ANGLE};
 use crate::skeleton::FaceFrame;
@@ -39,10 +41,22 @@ pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -
     let pieces = (0..m)
         .map(|k| {
             let mut ring = vec![
-                FacePoint { s: c.s, p: c.vertices[k] },
-                FacePoint { s: c.s, p: c.vertices[k + 1] },
-                FacePoint { s: s_after, p: moved[k + 1] },
-                FacePoint { s: s_after, p: moved[k] },
+                FacePoint {
+                    s: c.s,
+                    p: c.vertices[k],
+                },
+                FacePoint {
+                    s: c.s,
+                    p: c.vertices[k + 1],
+                },
+                FacePoint {
+                    s: s_after,
+                    p: moved[k + 1],
+                },
+                FacePoint {
+                    s: s_after,
+                    p: moved[k],
+                },
             ];
             // a joint vertex that passed the joints' intersection point went through it
             if k + 1 == m {
@@ -68,7 +82,11 @@ pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -
     after.s = s_after;
     after.vertices = moved;
     let eliminated = eliminate_points(&mut after);
-    Some(Closed { after, pieces, eliminated })
+    Some(Closed {
+        after,
+        pieces,
+        eliminated,
+    })
 }
 
 /// Beyond base line length zero (Figs. 7.9–7.12) the joint lines cross at the joints'
@@ -82,7 +100,12 @@ pub fn close_at(c: &FeatureCollection, frame: &FaceFrame, cuts: &[(Cut, f64)]) -
 /// vertex met the other joint during this step (its track bends there: the swept piece gets
 /// that corner). An end whose neighbouring vertex is outside too is left unclipped (the
 /// checks refuse it: `check::judge`, Overflow).
-fn clip_to_joints(c: &FeatureCollection, frame: &FaceFrame, s_after: f64, moved: &mut [DVec2]) -> (Option<FacePoint>, Option<FacePoint>) {
+fn clip_to_joints(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    s_after: f64,
+    moved: &mut [DVec2],
+) -> (Option<FacePoint>, Option<FacePoint>) {
     let m = c.features.len();
     if s_after >= 0.0 || m < 2 {
         return (None, None);
@@ -123,7 +146,11 @@ fn clip_to_joints(c: &FeatureCollection, frame: &FaceFrame, s_after: f64, moved:
 /// The `s` at which the joints' intersection point M of `c`'s face has height `h`, and M
 /// there (M scales with s: both joint lines pass through (∓s·sin(λ/2), 0)); `None` when
 /// the joints are parallel or never reach that height.
-pub fn joints_meet_at_height(c: &FeatureCollection, frame: &FaceFrame, h: f64) -> Option<(f64, DVec2)> {
+pub fn joints_meet_at_height(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    h: f64,
+) -> Option<(f64, DVec2)> {
     let mut unit = c.clone();
     unit.s = 1.0;
     let m1 = joints_intersection(&unit, frame.half_angle)?;
@@ -139,7 +166,10 @@ pub fn drop_coincident(frame: &FaceFrame, ring: &[FacePoint], e: f64) -> Vec<Fac
     let mut out: Vec<FacePoint> = Vec::with_capacity(ring.len());
     for p in ring {
         let q = frame.point(p.s, p.p);
-        if out.last().is_none_or(|l| (frame.point(l.s, l.p) - q).length() > e) {
+        if out
+            .last()
+            .is_none_or(|l| (frame.point(l.s, l.p) - q).length() > e)
+        {
             out.push(*p);
         }
     }
@@ -202,9 +232,11 @@ pub fn merge_neighbours(c: &mut FeatureCollection) -> Vec<u32> {
         }
         if a.dot(b) > 0.0 {
             // collinear, same direction: one feature; the joint-adjacent or left one stays
-            let keep_right = c.features[j].descriptor.joint_continuity && !c.features[j - 1].descriptor.joint_continuity;
+            let keep_right = c.features[j].descriptor.joint_continuity
+                && !c.features[j - 1].descriptor.joint_continuity;
             let (stay, gone) = if keep_right { (j, j - 1) } else { (j - 1, j) };
-            let jc = c.features[j - 1].descriptor.joint_continuity || c.features[j].descriptor.joint_continuity;
+            let jc = c.features[j - 1].descriptor.joint_continuity
+                || c.features[j].descriptor.joint_continuity;
             c.features[stay].descriptor.joint_continuity = jc;
             removed.push(c.features[gone].id);
             c.features.remove(gone);
@@ -215,7 +247,11 @@ pub fn merge_neighbours(c: &mut FeatureCollection) -> Vec<u32> {
                 removed.push(c.features[j - 1].id);
                 removed.push(c.features[j].id);
                 let last = j + 1 == c.vertices.len() - 1;
-                let keep = if last { c.vertices[j + 1] } else { c.vertices[j - 1] };
+                let keep = if last {
+                    c.vertices[j + 1]
+                } else {
+                    c.vertices[j - 1]
+                };
                 c.features.drain(j - 1..=j);
                 c.vertices.drain(j..=j + 1);
                 c.vertices[j - 1] = keep;
@@ -246,8 +282,17 @@ pub fn same_point(c: &FeatureCollection, p: DVec2, q: DVec2) -> bool {
 /// eliminated and the one it ends on is clipped at the chord's end `Q`. The polygon between
 /// the chord and the eliminated features (in the polyline's order, from the left) is the
 /// hole-closing piece, flat in the segment plane at the current `s`.
-pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32) -> Result<(FeatureCollection, SweptPiece), String> {
-    let n = c.features.iter().position(|f| f.id == nid).ok_or(format!("feature {nid} vanished before hole closing"))?;
+pub fn hole_close(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    nid: u32,
+    g_id: u32,
+) -> Result<(FeatureCollection, SweptPiece), String> {
+    let n = c
+        .features
+        .iter()
+        .position(|f| f.id == nid)
+        .ok_or(format!("feature {nid} vanished before hole closing"))?;
     let m = c.features.len();
     let e = eps(c);
     let (a, b) = (c.vertices[n], c.vertices[n + 1]);
@@ -263,7 +308,9 @@ pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32)
         let mut i = n + 1;
         loop {
             if i >= m {
-                return Err(format!("feature {nid}: its chord meets only the right joint"));
+                return Err(format!(
+                    "feature {nid}: its chord meets only the right joint"
+                ));
             }
             if c.vertices[i + 1].y >= y - e {
                 break;
@@ -283,7 +330,9 @@ pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32)
         let mut i = n as isize - 1;
         loop {
             if i < 0 {
-                return Err(format!("feature {nid}: its chord meets only the left joint"));
+                return Err(format!(
+                    "feature {nid}: its chord meets only the left joint"
+                ));
             }
             if c.vertices[i as usize].y >= y - e {
                 break;
@@ -319,7 +368,13 @@ pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32)
     out.vertices[g_index].y = y;
     out.vertices[g_index + 1].y = y;
     let ring: Vec<FacePoint> = ring.iter().map(|&p| FacePoint { s: c.s, p }).collect();
-    let piece = SweptPiece { kind: PieceKind::HoleClosing, face: c.face, feature: Some(g_id), owner_edge: None, polygon: drop_coincident(frame, &ring, e) };
+    let piece = SweptPiece {
+        kind: PieceKind::HoleClosing,
+        face: c.face,
+        feature: Some(g_id),
+        owner_edge: None,
+        polygon: drop_coincident(frame, &ring, e),
+    };
     eliminate_points(&mut out);
     Ok((out, piece))
 }
@@ -329,9 +384,20 @@ pub fn hole_close(c: &FeatureCollection, frame: &FaceFrame, nid: u32, g_id: u32)
 /// the chord's end `Q`. HBP contraction closes the hole this way (`HoleClosing` piece); ILP
 /// shape extraction splits off the features within the vector's reach and caps them
 /// (`Capping` piece). The piece is the polygon between the chord and the replaced polyline.
-pub fn chord_replace(c: &FeatureCollection, frame: &FaceFrame, j: usize, sid: u32, g_id: u32, kind: PieceKind) -> Result<(FeatureCollection, SweptPiece), String> {
+pub fn chord_replace(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    j: usize,
+    sid: u32,
+    g_id: u32,
+    kind: PieceKind,
+) -> Result<(FeatureCollection, SweptPiece), String> {
     let m = c.features.len();
-    let si = c.features.iter().position(|f| f.id == sid).ok_or(format!("feature {sid} vanished"))?;
+    let si = c
+        .features
+        .iter()
+        .position(|f| f.id == sid)
+        .ok_or(format!("feature {sid} vanished"))?;
     if j == 0 || j >= m || si + 1 == j || si == j {
         return Err(format!("vertex {j} and feature {sid} do not span a chord"));
     }
@@ -358,7 +424,9 @@ pub fn chord_replace(c: &FeatureCollection, frame: &FaceFrame, j: usize, sid: u3
         (r, si + 1)
     };
     if out.vertices[g_index + 1].x - out.vertices[g_index].x <= e {
-        return Err(format!("the chord from vertex {j} to feature {sid} would run right to left"));
+        return Err(format!(
+            "the chord from vertex {j} to feature {sid} would run right to left"
+        ));
     }
     let g = &mut out.features[g_index];
     g.id = g_id;
@@ -373,7 +441,13 @@ pub fn chord_replace(c: &FeatureCollection, frame: &FaceFrame, j: usize, sid: u3
     };
     g.source = None;
     let ring: Vec<FacePoint> = ring.iter().map(|&p| FacePoint { s: c.s, p }).collect();
-    let piece = SweptPiece { kind, face: c.face, feature: Some(g_id), owner_edge: None, polygon: drop_coincident(frame, &ring, e) };
+    let piece = SweptPiece {
+        kind,
+        face: c.face,
+        feature: Some(g_id),
+        owner_edge: None,
+        polygon: drop_coincident(frame, &ring, e),
+    };
     eliminate_points(&mut out);
     Ok((out, piece))
 }

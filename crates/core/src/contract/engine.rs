@@ -3,7 +3,6 @@
 //! the base line, or the joints' intersection once the base line is zero), apply it, log it,
 //! repeat; then the cap.
 
-use crate::geom::DetMath;
 use super::check::{judge, validate_input};
 use super::close::{chord_replace, close_at, hole_close, merge_neighbours};
 use super::select::{candidates, Plan};
@@ -11,21 +10,40 @@ use super::{ContractError, Procedure, Step, StepLog};
 use crate::config::Params;
 use crate::feature::analysis::joints_intersection;
 use crate::feature::FeatureCollection;
+use crate::geom::DetMath;
 use crate::skeleton::{CornerSkeleton, FaceFrame};
 
 /// Contract every face's collection until the corner can be capped (§8, §9.3).
-pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &Params) -> Result<StepLog, ContractError> {
+pub fn contract(
+    k: &CornerSkeleton,
+    collections: &[FeatureCollection],
+    params: &Params,
+) -> Result<StepLog, ContractError> {
     if !(params.t.is_finite() && params.t > 0.0) {
-        return Err(ContractError::Unsolvable { face: 0, feature: None, rule: "parameters".into(), message: format!("T = {} must be positive", params.t) });
+        return Err(ContractError::Unsolvable {
+            face: 0,
+            feature: None,
+            rule: "parameters".into(),
+            message: format!("T = {} must be positive", params.t),
+        });
     }
     if !(params.alpha_deg.is_finite() && params.alpha_deg > 0.0 && params.alpha_deg < 180.0) {
-        return Err(ContractError::Unsolvable { face: 0, feature: None, rule: "parameters".into(), message: format!("α = {}° must lie in (0°, 180°)", params.alpha_deg) });
+        return Err(ContractError::Unsolvable {
+            face: 0,
+            feature: None,
+            rule: "parameters".into(),
+            message: format!("α = {}° must lie in (0°, 180°)", params.alpha_deg),
+        });
     }
     validate_input(k, collections)?;
     let frames: Vec<FaceFrame> = (0..k.n()).map(|i| k.face_frame(i)).collect();
     let mut faces: Vec<FeatureCollection> = collections.to_vec();
     let mut steps: Vec<Step> = Vec::new();
-    let mut next_id = faces.iter().flat_map(|c| c.features.iter().map(|f| f.id)).max().map_or(0, |m| m + 1);
+    let mut next_id = faces
+        .iter()
+        .flat_map(|c| c.features.iter().map(|f| f.id))
+        .max()
+        .map_or(0, |m| m + 1);
     // Termination (docs/ALGORITHM.md): every step removes a feature or brings a
     // joint-adjacent feature down to T, so the number of steps is bounded by this.
     let total: usize = faces.iter().map(|c| c.features.len()).sum();
@@ -48,31 +66,66 @@ pub fn contract(k: &CornerSkeleton, collections: &[FeatureCollection], params: &
         }
         let Some(mut plan) = best else { break };
         // §9.3.1: name the lower-scored features that were skipped for this one
-        let lower: Vec<&String> = skipped.iter().filter(|(sc, _)| *sc < plan.score).map(|(_, w)| w).collect();
+        let lower: Vec<&String> = skipped
+            .iter()
+            .filter(|(sc, _)| *sc < plan.score)
+            .map(|(_, w)| w)
+            .collect();
         if !lower.is_empty() {
-            plan.reason.push_str(&format!("; skipped lower scores: {}", lower.iter().map(|w| w.as_str()).collect::<Vec<_>>().join("; ")));
+            plan.reason.push_str(&format!(
+                "; skipped lower scores: {}",
+                lower
+                    .iter()
+                    .map(|w| w.as_str())
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            ));
         }
         apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
     }
     let last = faces.clone();
     let index = steps.len() as u32;
-    let face0 = last.first().cloned().ok_or_else(|| ContractError::Internal("no faces".into()))?;
-    let reason = format!("every face has reached its contraction limits: cap the corner ({:?} style, Fig. 9.28)", params.cap);
+    let face0 = last
+        .first()
+        .cloned()
+        .ok_or_else(|| ContractError::Internal("no faces".into()))?;
+    let reason = format!(
+        "every face has reached its contraction limits: cap the corner ({:?} style, Fig. 9.28)",
+        params.cap
+    );
     let s = face0.s;
-    steps.push(Step { index, ..Step::still(0, Procedure::Cap, Vec::new(), reason, s, face0) });
-    Ok(StepLog { initial: collections.to_vec(), steps, last })
+    steps.push(Step {
+        index,
+        ..Step::still(0, Procedure::Cap, Vec::new(), reason, s, face0)
+    });
+    Ok(StepLog {
+        initial: collections.to_vec(),
+        steps,
+        last,
+    })
 }
 
 /// Apply one plan to its face: the closing step (with its hole-closing piece when there is
 /// one), then a `Merge` step if neighbours became collinear or cancel.
-fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, params: &Params, steps: &mut Vec<Step>, next_id: &mut u32) -> Result<(), ContractError> {
+fn apply(
+    faces: &mut [FeatureCollection],
+    frames: &[FaceFrame],
+    plan: Plan,
+    params: &Params,
+    steps: &mut Vec<Step>,
+    next_id: &mut u32,
+) -> Result<(), ContractError> {
     let i = plan.face as usize;
     let frame = &frames[i];
     let before = plan.start.clone().unwrap_or_else(|| faces[i].clone());
     let mut cuts = vec![(plan.cut, plan.delta_a)];
     cuts.extend(plan.second_cut);
-    let closed = close_at(&before, frame, &cuts)
-        .ok_or_else(|| ContractError::Internal(format!("face {i}: planned cut {:?} has parallel lines", plan.cut)))?;
+    let closed = close_at(&before, frame, &cuts).ok_or_else(|| {
+        ContractError::Internal(format!(
+            "face {i}: planned cut {:?} has parallel lines",
+            plan.cut
+        ))
+    })?;
     let delta_a: f64 = cuts.iter().map(|x| x.1).sum();
     let mut after = closed.after;
     let mut pieces = plan.extra_pieces.clone();
@@ -80,20 +133,42 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     if plan.hole_close_with.is_none() && plan.chord.is_none() {
         let mut probe = after.clone();
         while !merge_neighbours(&mut probe).is_empty() {}
-        if let Err(r) = judge(&before, &probe, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
-            return Err(ContractError::Internal(format!("face {i}: a planned step was refused: {}", r.describe())));
+        if let Err(r) = judge(
+            &before,
+            &probe,
+            frame.half_angle,
+            params.t,
+            params.alpha_deg.to_radians(),
+        ) {
+            return Err(ContractError::Internal(format!(
+                "face {i}: a planned step was refused: {}",
+                r.describe()
+            )));
         }
     }
     let mut allowances = plan.allowances.clone();
     if plan.hole_close_with.is_none() && plan.chord.is_none() {
-        if let Err(r @ super::check::Refusal::Angle { .. }) = judge(&before, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()) {
-            allowances.push(format!("cancelling neighbours (issue 4): {}; removed by the Merge step that follows", r.describe()));
+        if let Err(r @ super::check::Refusal::Angle { .. }) = judge(
+            &before,
+            &after,
+            frame.half_angle,
+            params.t,
+            params.alpha_deg.to_radians(),
+        ) {
+            allowances.push(format!(
+                "cancelling neighbours (issue 4): {}; removed by the Merge step that follows",
+                r.describe()
+            ));
         }
     }
     let s_before = faces[i].s;
     let s_after = after.s;
     let mut procedure = plan.procedure;
-    if matches!(procedure, Procedure::FullHorizontal | Procedure::FullSlanted | Procedure::SideEffect) && s_after < 0.0 {
+    if matches!(
+        procedure,
+        Procedure::FullHorizontal | Procedure::FullSlanted | Procedure::SideEffect
+    ) && s_after < 0.0
+    {
         procedure = Procedure::BeyondZero;
     }
     let mut reason = plan.reason.clone();
@@ -122,31 +197,69 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
     if let Some(nid) = plan.hole_close_with {
         let g_id = *next_id;
         *next_id += 1;
-        let (closed_hole, piece) = hole_close(&after, frame, nid, g_id).map_err(|message| ContractError::Unsolvable {
-            face: plan.face,
-            feature: Some(nid),
-            rule: "§8.1 hole closing".into(),
-            message,
-        })?;
+        let (closed_hole, piece) =
+            hole_close(&after, frame, nid, g_id).map_err(|message| ContractError::Unsolvable {
+                face: plan.face,
+                feature: Some(nid),
+                rule: "§8.1 hole closing".into(),
+                message,
+            })?;
         after = closed_hole;
         let reason = format!("hole closing: the contraction chord of feature {nid} becomes generated feature {g_id} (score 0)");
-        let still = Step::still(plan.face, Procedure::HoleClosing, vec![nid], reason, s_after, after.clone());
-        steps.push(Step { index: steps.len() as u32, pieces: vec![piece], ..still });
+        let still = Step::still(
+            plan.face,
+            Procedure::HoleClosing,
+            vec![nid],
+            reason,
+            s_after,
+            after.clone(),
+        );
+        steps.push(Step {
+            index: steps.len() as u32,
+            pieces: vec![piece],
+            ..still
+        });
     }
     if let Some((j, sid, kind)) = plan.chord {
         let g_id = *next_id;
         *next_id += 1;
         let (pk, procedure, rule) = if kind == crate::feature::PotentialKind::Hbp {
-            (super::PieceKind::HoleClosing, Procedure::HoleClosing, "§8.2 HBP contraction")
+            (
+                super::PieceKind::HoleClosing,
+                Procedure::HoleClosing,
+                "§8.2 HBP contraction",
+            )
         } else {
-            (super::PieceKind::Capping, Procedure::IlpShapeExtraction, "§8.2 ILP shape extraction")
+            (
+                super::PieceKind::Capping,
+                Procedure::IlpShapeExtraction,
+                "§8.2 ILP shape extraction",
+            )
         };
-        let (replaced, piece) = chord_replace(&after, frame, j, sid, g_id, pk)
-            .map_err(|message| ContractError::Unsolvable { face: plan.face, feature: Some(sid), rule: rule.into(), message })?;
+        let (replaced, piece) =
+            chord_replace(&after, frame, j, sid, g_id, pk).map_err(|message| {
+                ContractError::Unsolvable {
+                    face: plan.face,
+                    feature: Some(sid),
+                    rule: rule.into(),
+                    message,
+                }
+            })?;
         after = replaced;
         let reason = format!("{rule}: the potential vector at T becomes generated feature {g_id} (score 0), ending on feature {sid}");
-        let still = Step::still(plan.face, procedure, vec![sid], reason, s_after, after.clone());
-        steps.push(Step { index: steps.len() as u32, pieces: vec![piece], ..still });
+        let still = Step::still(
+            plan.face,
+            procedure,
+            vec![sid],
+            reason,
+            s_after,
+            after.clone(),
+        );
+        steps.push(Step {
+            index: steps.len() as u32,
+            pieces: vec![piece],
+            ..still
+        });
     }
     let mut merged = Vec::new();
     loop {
@@ -173,9 +286,21 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
         }
     }
     if !merged.is_empty() {
-        let reason = format!("neighbours became collinear or antiparallel and overlapping: removed {merged:?}");
-        let still = Step::still(plan.face, Procedure::Merge, merged.clone(), reason, s_after, after.clone());
-        steps.push(Step { index: steps.len() as u32, ..still });
+        let reason = format!(
+            "neighbours became collinear or antiparallel and overlapping: removed {merged:?}"
+        );
+        let still = Step::still(
+            plan.face,
+            Procedure::Merge,
+            merged.clone(),
+            reason,
+            s_after,
+            after.clone(),
+        );
+        steps.push(Step {
+            index: steps.len() as u32,
+            ..still
+        });
     }
     faces[i] = after;
     Ok(())
@@ -188,33 +313,57 @@ fn apply(faces: &mut [FeatureCollection], frames: &[FaceFrame], plan: Plan, para
 /// `final_` and no angle below α that survives is left (otherwise `None`: the validator then
 /// reports them as unallowed). Only features the step changed count: an unchanged one was
 /// judged in the collection where it first appeared.
-fn resolved_short_features(before: &FeatureCollection, intermediate: &FeatureCollection, final_: &FeatureCollection, params: &Params, rule: &str) -> Option<String> {
+fn resolved_short_features(
+    before: &FeatureCollection,
+    intermediate: &FeatureCollection,
+    final_: &FeatureCollection,
+    params: &Params,
+    rule: &str,
+) -> Option<String> {
     use crate::feature::analysis::{length, vertex_angle};
     let t = params.t;
     let alpha = params.alpha_deg.to_radians();
     let ids = |c: &FeatureCollection, j: usize| (c.features[j - 1].id, c.features[j].id);
     let sharp_survives = (1..intermediate.vertices.len().saturating_sub(1)).any(|j| {
-        vertex_angle(intermediate, j) < alpha - 1e-9 && (1..final_.vertices.len().saturating_sub(1)).any(|i| ids(final_, i) == ids(intermediate, j))
+        vertex_angle(intermediate, j) < alpha - 1e-9
+            && (1..final_.vertices.len().saturating_sub(1))
+                .any(|i| ids(final_, i) == ids(intermediate, j))
     });
     if sharp_survives {
         return None;
     }
-    let size = intermediate.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
+    let size = intermediate
+        .vertices
+        .iter()
+        .map(|v| v.length())
+        .fold(1e-3, f64::max);
     let gone = crate::solution::weld_tolerance(size);
     let short: Vec<(u32, f64)> = (0..intermediate.features.len())
         .map(|k| (intermediate.features[k].id, length(intermediate, k)))
         .filter(|&(_, l)| l > gone && l < t * (1.0 - 1e-9))
         // a short feature this step did not change was there before (and judged there)
-        .filter(|&(id, l)| before.features.iter().position(|f| f.id == id).is_none_or(|k| (length(before, k) - l).abs() > gone))
+        .filter(|&(id, l)| {
+            before
+                .features
+                .iter()
+                .position(|f| f.id == id)
+                .is_none_or(|k| (length(before, k) - l).abs() > gone)
+        })
         .collect();
     if short.is_empty() {
         return None;
     }
-    let resolved = short.iter().all(|(id, _)| match final_.features.iter().position(|f| f.id == *id) {
-        None => true,
-        Some(k) => length(final_, k) >= t * (1.0 - 1e-9),
-    });
-    let list: Vec<String> = short.iter().map(|(id, l)| format!("feature {id} ({l:.4})")).collect();
+    let resolved =
+        short.iter().all(
+            |(id, _)| match final_.features.iter().position(|f| f.id == *id) {
+                None => true,
+                Some(k) => length(final_, k) >= t * (1.0 - 1e-9),
+            },
+        );
+    let list: Vec<String> = short
+        .iter()
+        .map(|(id, l)| format!("feature {id} ({l:.4})"))
+        .collect();
     resolved.then(|| format!("{rule}: {} shorter than T only until the generated feature of the next step eliminates or clips it", list.join(", ")))
 }
 

@@ -99,7 +99,14 @@ pub struct Step {
 impl Step {
     /// A step that moves no section (δa = δh = 0, s unchanged): hole closing, chord
     /// replacement, merge and cap. Its index and pieces are set by the caller.
-    fn still(face: u32, procedure: Procedure, chosen: Vec<u32>, reason: String, s: f64, after: FeatureCollection) -> Step {
+    fn still(
+        face: u32,
+        procedure: Procedure,
+        chosen: Vec<u32>,
+        reason: String,
+        s: f64,
+        after: FeatureCollection,
+    ) -> Step {
         Step {
             index: 0,
             face,
@@ -132,7 +139,12 @@ pub struct StepLog {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ContractError {
     #[error("face {face}, feature {feature:?}: rule {rule}: {message}")]
-    Unsolvable { face: u32, feature: Option<u32>, rule: String, message: String },
+    Unsolvable {
+        face: u32,
+        feature: Option<u32>,
+        rule: String,
+        message: String,
+    },
     #[error("contraction did not finish within {0} steps")]
     StepCap(usize),
     #[error("not implemented yet: {0}")]

@@ -55,15 +55,29 @@ pub fn seam_floor(faces: &[FeatureCollection], frames: &[FaceFrame], i: usize) -
     let prev = (i + n - 1) % n;
     let next = (i + 1) % n;
     let sides = [
-        (f.point(c.s, first), f.left, &faces[prev], &frames[prev], faces[prev].vertices.last().map(|v| v.y)),
-        (f.point(c.s, last), f.right, &faces[next], &frames[next], faces[next].vertices.first().map(|v| v.y)),
+        (
+            f.point(c.s, first),
+            f.left,
+            &faces[prev],
+            &frames[prev],
+            faces[prev].vertices.last().map(|v| v.y),
+        ),
+        (
+            f.point(c.s, last),
+            f.right,
+            &faces[next],
+            &frames[next],
+            faces[next].vertices.first().map(|v| v.y),
+        ),
     ];
     for (p, edge, nc, nf, ny) in sides {
         if n < 4 {
             break; // the bisector planes of a trihedral corner share one line (see above)
         }
         let Some(y) = ny else { continue };
-        let Some(q) = joints_meet_at_height(nc, nf, y) else { continue };
+        let Some(q) = joints_meet_at_height(nc, nf, y) else {
+            continue;
+        };
         // the joint point moves by −Δs·edge: it reaches q after Δs = (p − q)·edge
         let along = (p - q).dot(edge);
         let off = ((p - q) - edge * along).length();

@@ -1,13 +1,18 @@
 //! Selection (§8 intro, §8.1, §9.3.1): the candidates of one face with their scores,
 //! contraction lengths and the procedure that would apply.
 
-use crate::geom::DetMath;
 use super::check::{judge, Refusal};
 use super::close::{chord_replace, close, close_at, hole_close};
 use super::{ContractError, PieceKind, Procedure, SweptPiece};
 use crate::config::Params;
-use crate::feature::analysis::{close_vertices_at, contraction, eps, joints_intersection, length, length_rate, reach, Cut};
-use crate::feature::{potentials, preservation_scores, FeatureCollection, FieldFrame, Potential, PotentialEnd, PotentialKind};
+use crate::feature::analysis::{
+    close_vertices_at, contraction, eps, joints_intersection, length, length_rate, reach, Cut,
+};
+use crate::feature::{
+    potentials, preservation_scores, FeatureCollection, FieldFrame, Potential, PotentialEnd,
+    PotentialKind,
+};
+use crate::geom::DetMath;
 use crate::skeleton::FaceFrame;
 
 /// A candidate that was skipped: its score and why, in words (§9.3.1).
@@ -50,7 +55,9 @@ impl Plan {
     pub fn better_than(&self, other: &Plan) -> bool {
         // §8 intro: the HBP with the lowest score first, else the lowest-scored feature
         match (self.hbp_score, other.hbp_score) {
-            (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0) => return a < b,
+            (Some(a), Some(b)) if (a - b).abs() > 1e-9 * a.abs().max(b.abs()).max(1.0) => {
+                return a < b
+            }
             (Some(_), None) => return true,
             (None, Some(_)) => return false,
             _ => {}
@@ -59,7 +66,12 @@ impl Plan {
         if (self.score - other.score).abs() > tol {
             return self.score < other.score;
         }
-        let dt = 1e-9 * self.tie_distance.abs().max(other.tie_distance.abs()).max(1.0);
+        let dt = 1e-9
+            * self
+                .tie_distance
+                .abs()
+                .max(other.tie_distance.abs())
+                .max(1.0);
         if (self.tie_distance - other.tie_distance).abs() > dt {
             return self.tie_distance < other.tie_distance;
         }
@@ -81,7 +93,12 @@ fn tie_distance(c: &FeatureCollection, half_angle: f64, k: usize) -> f64 {
 /// joint-adjacent features to T (§8.1 end).
 #[allow(clippy::needless_range_loop)] // k indexes vertices, features and scores alike
 /// `floor`: the smallest `s` the face may reach (partial overlapping, `overlap::seam_floor`).
-pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, floor: Option<f64>) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
+pub fn candidates(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    floor: Option<f64>,
+) -> Result<(Vec<Plan>, Vec<Skipped>), ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
     if m == 0 {
@@ -98,12 +115,17 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
     let paired: Vec<usize> = (0..m)
         .filter(|&i| {
             let d = &c.features[i].descriptor;
-            let partner = |f: &dyn Fn(&crate::feature::Descriptor) -> Option<u32>, id: Option<u32>| id.is_some() && c.features.iter().any(|x| f(&x.descriptor) == id);
+            let partner = |f: &dyn Fn(&crate::feature::Descriptor) -> Option<u32>,
+                           id: Option<u32>| {
+                id.is_some() && c.features.iter().any(|x| f(&x.descriptor) == id)
+            };
             partner(&|x| x.parent, d.child) || partner(&|x| x.child, d.parent)
         })
         .collect();
     for k in 0..m {
-        let Some(con) = contraction(c, k) else { continue };
+        let Some(con) = contraction(c, k) else {
+            continue;
+        };
         let id = c.features[k].id;
         if reach(con.cut).iter().any(|x| paired.contains(x)) && !(m > 1 && (k == 0 || k + 1 == m)) {
             continue;
@@ -114,7 +136,11 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
             chosen: vec![id],
             cut: con.cut,
             delta_a: con.length,
-            procedure: if matches!(con.cut, Cut::Inside(_)) { Procedure::FullHorizontal } else { Procedure::FullSlanted },
+            procedure: if matches!(con.cut, Cut::Inside(_)) {
+                Procedure::FullHorizontal
+            } else {
+                Procedure::FullSlanted
+            },
             score: scores[k],
             contraction_length: con.length,
             limit: None,
@@ -166,8 +192,7 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
                             ),
                             ..base.clone()
                         });
-                    }
-                    else {
+                    } else {
                         // a reach that cannot be closed: skipped (§9.3.1)
                         skipped.push((scores[k], format!("face {} feature {id}: feature {oid} in its reach reaches T first and its hole cannot be closed", c.face)));
                     }
@@ -175,22 +200,34 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
                 }
             }
         }
-        let Some(cl) = close(c, frame, con.cut, con.length) else { continue };
+        let Some(cl) = close(c, frame, con.cut, con.length) else {
+            continue;
+        };
         let mut after = cl.after.clone();
         while !super::close::merge_neighbours(&mut after).is_empty() {}
         match judge(c, &after, frame.half_angle, t, alpha) {
             Ok(()) => {
                 let side = cl.eliminated.iter().any(|x| *x != id);
                 plans.push(Plan {
-                    procedure: if side { Procedure::SideEffect } else { base.procedure },
-                    reason: format!("feature {id}: score {:.4}, contraction length {:.4}: full contraction", scores[k], con.length),
+                    procedure: if side {
+                        Procedure::SideEffect
+                    } else {
+                        base.procedure
+                    },
+                    reason: format!(
+                        "feature {id}: score {:.4}, contraction length {:.4}: full contraction",
+                        scores[k], con.length
+                    ),
                     ..base.clone()
                 });
             }
             // §8.1, Fig. 8.3: an angle below α between the new neighbours: contract to T and
             // close the hole with the neighbour whose chord reaches across; when that is not
             // possible the feature is skipped for the next (§9.3.1, test 21C).
-            Err(Refusal::Angle { at_features, degrees }) => {
+            Err(Refusal::Angle {
+                at_features,
+                degrees,
+            }) => {
                 let d = (length(c, k) - t) / -con.rate;
                 let why = format!("face {} feature {id}: full contraction leaves {degrees:.2}° < α between {} and {}", c.face, at_features.0, at_features.1);
                 if d <= e {
@@ -198,7 +235,10 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
                     continue;
                 }
                 let before = plans.len();
-                let mut nbrs: Vec<usize> = [k.wrapping_sub(1), k + 1].into_iter().filter(|&i| i < m).collect();
+                let mut nbrs: Vec<usize> = [k.wrapping_sub(1), k + 1]
+                    .into_iter()
+                    .filter(|&i| i < m)
+                    .collect();
                 // the neighbour with the lower upper end first: its chord reaches the other side
                 nbrs.sort_by(|&x, &y| {
                     let top = |i: usize| c.vertices[i].y.max(c.vertices[i + 1].y);
@@ -228,7 +268,10 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
             // crossing itself or a joint: a potential may limit it (judged there)
             Err(_) => plans.push(Plan {
                 procedure: base.procedure,
-                reason: format!("feature {id}: score {:.4}, contraction length {:.4}", scores[k], con.length),
+                reason: format!(
+                    "feature {id}: score {:.4}, contraction length {:.4}",
+                    scores[k], con.length
+                ),
                 ..base.clone()
             }),
         }
@@ -256,7 +299,13 @@ pub fn candidates(c: &FeatureCollection, frame: &FaceFrame, params: &Params, flo
 
 /// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the
 /// line it ends on; both move with their groups, so the length is linear in δa).
-fn potential_length_after(c: &FeatureCollection, frame: &FaceFrame, p: &Potential, cut: Cut, d: f64) -> Option<f64> {
+fn potential_length_after(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    p: &Potential,
+    cut: Cut,
+    d: f64,
+) -> Option<f64> {
     let v = close_vertices_at(c, &[(cut, d)])?;
     let s = c.s - frame.delta_s(d);
     let at = v[p.vertex];
@@ -272,7 +321,11 @@ fn potential_length_after(c: &FeatureCollection, frame: &FaceFrame, p: &Potentia
         }
         PotentialEnd::LeftJoint | PotentialEnd::RightJoint => {
             let h = s * frame.half_angle.dsin();
-            let (o, jd) = if p.end == PotentialEnd::LeftJoint { (-h, c.left_joint) } else { (h, c.right_joint) };
+            let (o, jd) = if p.end == PotentialEnd::LeftJoint {
+                (-h, c.left_joint)
+            } else {
+                (h, c.right_joint)
+            };
             o + jd.x * at.y / jd.y
         }
     };
@@ -282,7 +335,14 @@ fn potential_length_after(c: &FeatureCollection, frame: &FaceFrame, p: &Potentia
 /// §8.2: no feature in the reach of a potential may be contracted so far that the potential
 /// drops below T. The plan is kept, limited (OFP: partial contraction; HBP: partial, then the
 /// vector becomes `g` closing the hole; ILP: partial, then shape extraction), or skipped.
-fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: Plan, out: &mut Vec<Plan>, skipped: &mut Vec<Skipped>) {
+fn limit_by_potentials(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plan: Plan,
+    out: &mut Vec<Plan>,
+    skipped: &mut Vec<Skipped>,
+) {
     let t = params.t;
     let e = eps(c);
     if plan.second_cut.is_some() {
@@ -293,17 +353,28 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         }
         return;
     }
-    let Some(plan) = limit_by_joints(c, frame, params, plan, skipped) else { return };
+    let Some(plan) = limit_by_joints(c, frame, params, plan, skipped) else {
+        return;
+    };
     let field = FieldFrame::new(c, frame.half_angle, params.score_field);
     let mut best: Option<(f64, Potential)> = None;
     for p in potentials(c, frame.half_angle, &field) {
-        let (Some(l0), Some(l1)) = (potential_length_after(c, frame, &p, plan.cut, 0.0), potential_length_after(c, frame, &p, plan.cut, 1.0)) else { continue };
+        let (Some(l0), Some(l1)) = (
+            potential_length_after(c, frame, &p, plan.cut, 0.0),
+            potential_length_after(c, frame, &p, plan.cut, 1.0),
+        ) else {
+            continue;
+        };
         let rate = l1 - l0;
         if rate >= -1e-12 {
             continue;
         }
         let d = ((l0 - t) / -rate).max(0.0);
-        if d < plan.delta_a - e && best.as_ref().is_none_or(|b| d < b.0 - e || ((d - b.0).abs() <= e && p.score < b.1.score)) {
+        if d < plan.delta_a - e
+            && best
+                .as_ref()
+                .is_none_or(|b| d < b.0 - e || ((d - b.0).abs() <= e && p.score < b.1.score))
+        {
             best = Some((d, p));
         }
     }
@@ -312,7 +383,10 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
             Ok(_) => out.push(plan),
             Err(w) => match limit_by_overflow(c, frame, params, &plan) {
                 Some(lim) => out.push(lim),
-                None => skipped.push((plan.score, format!("face {} feature {}: {w}", c.face, plan.chosen[0]))),
+                None => skipped.push((
+                    plan.score,
+                    format!("face {} feature {}: {w}", c.face, plan.chosen[0]),
+                )),
             },
         }
         return;
@@ -323,19 +397,40 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
         PotentialKind::Ofp => "OFP",
         PotentialKind::Ilp => "ILP",
     };
-    let what = format!("{name} from ({:.3}, {:.3}) of length {:.4}", p.from.x, p.from.y, p.length);
-    let mut lim = Plan { delta_a: d, limit: Some(d), hole_close_with: None, ..plan.clone() };
+    let what = format!(
+        "{name} from ({:.3}, {:.3}) of length {:.4}",
+        p.from.x, p.from.y, p.length
+    );
+    let mut lim = Plan {
+        delta_a: d,
+        limit: Some(d),
+        hole_close_with: None,
+        ..plan.clone()
+    };
     match (p.kind, p.end) {
         (PotentialKind::Ofp, _) => {
             if d <= e {
-                skipped.push((plan.score, format!("face {} feature {id}: in the reach of the {what}, already at T", c.face)));
+                skipped.push((
+                    plan.score,
+                    format!(
+                        "face {} feature {id}: in the reach of the {what}, already at T",
+                        c.face
+                    ),
+                ));
                 return;
             }
             lim.procedure = Procedure::OfpLimited;
-            lim.reason = format!("{}; limited by the {what}: contracted by {d:.4} until it is T", plan.reason);
+            lim.reason = format!(
+                "{}; limited by the {what}: contracted by {d:.4} until it is T",
+                plan.reason
+            );
         }
         (kind, PotentialEnd::Feature(sid)) => {
-            lim.procedure = if kind == PotentialKind::Hbp { Procedure::HbpContraction } else { Procedure::IlpShapeExtraction };
+            lim.procedure = if kind == PotentialKind::Hbp {
+                Procedure::HbpContraction
+            } else {
+                Procedure::IlpShapeExtraction
+            };
             lim.chord = Some((p.vertex, sid, kind));
             if kind == PotentialKind::Hbp {
                 lim.hbp_score = Some(p.score);
@@ -346,7 +441,13 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
     }
     match simulate(c, frame, params, &lim) {
         Ok(_) => out.push(lim),
-        Err(w) => skipped.push((plan.score, format!("face {} feature {id}: limited by the {what}, and then: {w}", c.face))),
+        Err(w) => skipped.push((
+            plan.score,
+            format!(
+                "face {} feature {id}: limited by the {what}, and then: {w}",
+                c.face
+            ),
+        )),
     }
 }
 
@@ -357,7 +458,13 @@ fn limit_by_potentials(c: &FeatureCollection, frame: &FaceFrame, params: &Params
 /// vertex meets the joints' intersection point, when it is shorter than T already); the
 /// overflow across the joint is what an OFP guards against, hence `OfpLimited` (a final
 /// partial contraction stays `FinalPartial`). `None`: the plan is skipped (already there).
-fn limit_by_joints(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: Plan, skipped: &mut Vec<Skipped>) -> Option<Plan> {
+fn limit_by_joints(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plan: Plan,
+    skipped: &mut Vec<Skipped>,
+) -> Option<Plan> {
     let m = c.features.len();
     if m < 2 {
         return Some(plan);
@@ -376,38 +483,69 @@ fn limit_by_joints(c: &FeatureCollection, frame: &FaceFrame, params: &Params, pl
     let mut best: Option<(f64, u32)> = None;
     for (k, v) in [(0usize, 0usize), (m - 1, m)] {
         let id = c.features[k].id;
-        let Some((s_meet, _)) = super::close::joints_meet_at_height(c, frame, c.vertices[v].y) else { continue };
+        let Some((s_meet, _)) = super::close::joints_meet_at_height(c, frame, c.vertices[v].y)
+        else {
+            continue;
+        };
         if !(s_meet < c.s && s_meet > s_full) {
             continue;
         }
-        let Some(l1) = end_length(plan.delta_a, id) else { continue };
+        let Some(l1) = end_length(plan.delta_a, id) else {
+            continue;
+        };
         if l1 >= t - e {
             continue;
         }
         // from the meeting on, both ends of the clipped feature move linearly in δa
         let d_meet = (c.s - s_meet) * 2.0 * frame.half_angle.dsin();
-        let Some(l0) = end_length(d_meet, id) else { continue };
-        let d = if l0 <= t + e || l0 - l1 <= e { d_meet } else { d_meet + (l0 - t) / (l0 - l1) * (plan.delta_a - d_meet) };
+        let Some(l0) = end_length(d_meet, id) else {
+            continue;
+        };
+        let d = if l0 <= t + e || l0 - l1 <= e {
+            d_meet
+        } else {
+            d_meet + (l0 - t) / (l0 - l1) * (plan.delta_a - d_meet)
+        };
         if best.is_none_or(|b| d < b.0) {
             best = Some((d, id));
         }
     }
-    let Some((d, id)) = best else { return Some(plan) };
+    let Some((d, id)) = best else {
+        return Some(plan);
+    };
     let chosen = plan.chosen[0];
     if d <= e {
         skipped.push((plan.score, format!("face {} feature {chosen}: end feature {id} is clipped by the other joint beyond zero and already at T", c.face)));
         return None;
     }
-    let procedure = if plan.procedure == Procedure::FinalPartial { Procedure::FinalPartial } else { Procedure::OfpLimited };
+    let procedure = if plan.procedure == Procedure::FinalPartial {
+        Procedure::FinalPartial
+    } else {
+        Procedure::OfpLimited
+    };
     let reason = format!("{}; limited by the joints beyond zero: end feature {id} is clipped by the other joint, contracted by {d:.4} until it is T", plan.reason);
-    Some(Plan { delta_a: d, limit: Some(d), procedure, reason, ..plan })
+    Some(Plan {
+        delta_a: d,
+        limit: Some(d),
+        procedure,
+        reason,
+        ..plan
+    })
 }
 
 /// Partial overlapping (§7.3, `overlap`): no contraction may carry the face's joint points
 /// below its seam floor. A plain contraction that would is limited to the floor
 /// (`OverlapLimited`); one with a hole closing, a chord or a second cut is skipped (its
 /// follow-up was planned for the full δa).
-fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, floor: Option<f64>, plan: Plan, out: &mut Vec<Plan>, skipped: &mut Vec<Skipped>) {
+fn limit_by_overlap(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    floor: Option<f64>,
+    plan: Plan,
+    out: &mut Vec<Plan>,
+    skipped: &mut Vec<Skipped>,
+) {
     let Some(floor) = floor else {
         out.push(plan);
         return;
@@ -420,7 +558,12 @@ fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, f
     }
     let id = plan.chosen[0];
     let why = format!("face {} feature {id}: its joint point would run past the neighbour's closing point on the seam (partial overlapping, §7.3)", c.face);
-    if max_da <= e || plan.hole_close_with.is_some() || plan.chord.is_some() || plan.second_cut.is_some() || plan.start.is_some() {
+    if max_da <= e
+        || plan.hole_close_with.is_some()
+        || plan.chord.is_some()
+        || plan.second_cut.is_some()
+        || plan.start.is_some()
+    {
         skipped.push((plan.score, why));
         return;
     }
@@ -436,7 +579,9 @@ fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, f
         return;
     }
     // at the floor a feature would be shorter than T: stop where the first one is T (§8.1)
-    let Some(moved) = close_vertices_at(c, &[(plan.cut, max_da)]) else { return };
+    let Some(moved) = close_vertices_at(c, &[(plan.cut, max_da)]) else {
+        return;
+    };
     let t = params.t;
     let to_t = (0..c.features.len())
         .filter_map(|k| {
@@ -456,7 +601,10 @@ fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, f
             return;
         }
     }
-    skipped.push((plan.score, format!("{why}, and no contraction up to it passes the checks")));
+    skipped.push((
+        plan.score,
+        format!("{why}, and no contraction up to it passes the checks"),
+    ));
 }
 
 /// A contraction that would carry an inner vertex across a joint (`check::judge`,
@@ -465,9 +613,19 @@ fn limit_by_overlap(c: &FeatureCollection, frame: &FaceFrame, params: &Params, f
 /// (§8.2 "potential ≥ T"; the distance is linear in δa for a vertex that does not slide).
 /// Tried only for a plan that no potential limits and that the checks refuse; `None` when
 /// no vertex overflows, it is at T already, or the limited plan is refused too.
-fn limit_by_overflow(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: &Plan) -> Option<Plan> {
+fn limit_by_overflow(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plan: &Plan,
+) -> Option<Plan> {
     let m = c.features.len();
-    if m < 2 || plan.second_cut.is_some() || plan.hole_close_with.is_some() || plan.chord.is_some() || plan.start.is_some() {
+    if m < 2
+        || plan.second_cut.is_some()
+        || plan.hole_close_with.is_some()
+        || plan.chord.is_some()
+        || plan.start.is_some()
+    {
         return None;
     }
     let t = params.t;
@@ -521,7 +679,12 @@ fn limit_by_overflow(c: &FeatureCollection, frame: &FaceFrame, params: &Params, 
 }
 
 /// Apply a plan to a copy and judge the result (merges included).
-pub fn simulate(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan: &Plan) -> Result<FeatureCollection, String> {
+pub fn simulate(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plan: &Plan,
+) -> Result<FeatureCollection, String> {
     let mut cuts = vec![(plan.cut, plan.delta_a)];
     cuts.extend(plan.second_cut);
     let cl = close_at(c, frame, &cuts).ok_or("parallel lines at the cut")?;
@@ -531,13 +694,27 @@ pub fn simulate(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan:
     }
     if let Some((j, sid, kind)) = plan.chord {
         if !cl.eliminated.is_empty() {
-            return Err(format!("the partial contraction eliminated {:?}", cl.eliminated));
+            return Err(format!(
+                "the partial contraction eliminated {:?}",
+                cl.eliminated
+            ));
         }
-        let pk = if kind == PotentialKind::Hbp { PieceKind::HoleClosing } else { PieceKind::Capping };
+        let pk = if kind == PotentialKind::Hbp {
+            PieceKind::HoleClosing
+        } else {
+            PieceKind::Capping
+        };
         after = chord_replace(&after, frame, j, sid, u32::MAX, pk)?.0;
     }
     while !super::close::merge_neighbours(&mut after).is_empty() {}
-    judge(c, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()).map_err(|r| r.describe())?;
+    judge(
+        c,
+        &after,
+        frame.half_angle,
+        params.t,
+        params.alpha_deg.to_radians(),
+    )
+    .map_err(|r| r.describe())?;
     Ok(after)
 }
 
@@ -546,13 +723,24 @@ pub fn simulate(c: &FeatureCollection, frame: &FaceFrame, params: &Params, plan:
 /// the parent by the same δa, both at once: the features between them keep their place in the
 /// face while both joints close in.
 #[allow(clippy::needless_range_loop)] // k indexes features and scores alike
-fn parent_child(c: &FeatureCollection, frame: &FaceFrame, params: &Params, scores: &[f64]) -> Vec<Plan> {
+fn parent_child(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    scores: &[f64],
+) -> Vec<Plan> {
     let m = c.features.len();
     let mut out = Vec::new();
     for k in 0..m {
-        let Some(pair) = c.features[k].descriptor.child else { continue };
-        let Some(p) = (0..m).find(|&i| c.features[i].descriptor.parent == Some(pair)) else { continue };
-        let (Some(ck), Some(cp)) = (contraction(c, k), contraction(c, p)) else { continue };
+        let Some(pair) = c.features[k].descriptor.child else {
+            continue;
+        };
+        let Some(p) = (0..m).find(|&i| c.features[i].descriptor.parent == Some(pair)) else {
+            continue;
+        };
+        let (Some(ck), Some(cp)) = (contraction(c, k), contraction(c, p)) else {
+            continue;
+        };
         if ck.length > cp.length + eps(c) {
             continue;
         }
@@ -590,13 +778,30 @@ fn parent_child(c: &FeatureCollection, frame: &FaceFrame, params: &Params, score
 
 /// Simulate a partial contraction followed by the hole closing procedure with `oid`, and
 /// judge the result (merges included). The id of the generated feature does not matter here.
-pub fn partial_then_hole_close(c: &FeatureCollection, frame: &FaceFrame, cut: Cut, d: f64, oid: u32, params: &Params) -> Result<FeatureCollection, String> {
+pub fn partial_then_hole_close(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    cut: Cut,
+    d: f64,
+    oid: u32,
+    params: &Params,
+) -> Result<FeatureCollection, String> {
     let cl = close(c, frame, cut, d).ok_or("parallel lines at the cut")?;
     if !cl.eliminated.is_empty() {
-        return Err(format!("partial contraction eliminated {:?}", cl.eliminated));
+        return Err(format!(
+            "partial contraction eliminated {:?}",
+            cl.eliminated
+        ));
     }
     let (mut after, _) = hole_close(&cl.after, frame, oid, u32::MAX)?;
     while !super::close::merge_neighbours(&mut after).is_empty() {}
-    judge(c, &after, frame.half_angle, params.t, params.alpha_deg.to_radians()).map_err(|r| r.describe())?;
+    judge(
+        c,
+        &after,
+        frame.half_angle,
+        params.t,
+        params.alpha_deg.to_radians(),
+    )
+    .map_err(|r| r.describe())?;
     Ok(after)
 }

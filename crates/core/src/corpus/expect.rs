@@ -119,13 +119,18 @@ impl Expectation {
 
 /// Parse an expectation; `file` names it in errors.
 pub fn parse_expectation(bytes: &[u8], file: &str) -> Result<Expectation, String> {
-    let e: Expectation =
-        serde_json::from_slice(bytes).map_err(|e| format!("{file}: line {}, column {}: {e}", e.line(), e.column()))?;
+    let e: Expectation = serde_json::from_slice(bytes)
+        .map_err(|e| format!("{file}: line {}, column {}: {e}", e.line(), e.column()))?;
     if e.format != EXPECT_FORMAT {
-        return Err(format!("{file}: format: expected \"{EXPECT_FORMAT}\", found \"{}\"", e.format));
+        return Err(format!(
+            "{file}: format: expected \"{EXPECT_FORMAT}\", found \"{}\"",
+            e.format
+        ));
     }
     if e.outcome == Outcome::Error && e.error_kinds.is_empty() {
-        return Err(format!("{file}: error_kinds: an expected error must name its admissible kinds"));
+        return Err(format!(
+            "{file}: error_kinds: an expected error must name its admissible kinds"
+        ));
     }
     Ok(e)
 }

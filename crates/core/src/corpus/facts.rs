@@ -28,7 +28,12 @@ pub fn boundary_vertex_count(mesh: &Mesh) -> usize {
 }
 
 fn triangle_area(mesh: &Mesh, t: &[u32; 3]) -> f64 {
-    let [a, b, c] = t.map(|i| mesh.positions.get(i as usize).copied().unwrap_or(DVec3::NAN));
+    let [a, b, c] = t.map(|i| {
+        mesh.positions
+            .get(i as usize)
+            .copied()
+            .unwrap_or(DVec3::NAN)
+    });
     0.5 * (b - a).cross(c - a).length()
 }
 
@@ -47,7 +52,9 @@ pub fn cap_share(mesh: &Mesh) -> f64 {
         .iter()
         .zip(&mesh.triangle_piece)
         .filter(|(_, &p)| {
-            mesh.pieces.get(p as usize).is_some_and(|piece| matches!(piece.kind, PieceKind::Cap | PieceKind::HoleClosing))
+            mesh.pieces
+                .get(p as usize)
+                .is_some_and(|piece| matches!(piece.kind, PieceKind::Cap | PieceKind::HoleClosing))
         })
         .map(|(t, _)| triangle_area(mesh, t))
         .sum();
@@ -64,7 +71,12 @@ pub fn triangles_off_planes(mesh: &Mesh, planes: &[[f64; 4]], tol: f64) -> Vec<u
         .iter()
         .enumerate()
         .filter(|(_, t)| {
-            let pts = t.map(|i| mesh.positions.get(i as usize).copied().unwrap_or(DVec3::NAN));
+            let pts = t.map(|i| {
+                mesh.positions
+                    .get(i as usize)
+                    .copied()
+                    .unwrap_or(DVec3::NAN)
+            });
             !planes.iter().any(|q| pts.iter().all(|&p| on(p, q)))
         })
         .map(|(k, _)| k)
@@ -88,11 +100,18 @@ pub fn procedures_used(log: &StepLog) -> Vec<Procedure> {
 
 /// Distinct faces with a step other than the cap.
 pub fn faces_contracted(log: &StepLog) -> usize {
-    log.steps.iter().filter(|s| s.procedure != Procedure::Cap).map(|s| s.face).collect::<BTreeSet<_>>().len()
+    log.steps
+        .iter()
+        .filter(|s| s.procedure != Procedure::Cap)
+        .map(|s| s.face)
+        .collect::<BTreeSet<_>>()
+        .len()
 }
 
 /// snake_case name of a procedure (as in the step log JSON).
 pub fn procedure_name(p: Procedure) -> String {
-    serde_json::to_value(p).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_else(|| format!("{p:?}"))
+    serde_json::to_value(p)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_else(|| format!("{p:?}"))
 }
-

@@ -39,7 +39,13 @@ impl GoldenEntry {
     }
 
     pub fn error(kind: &str) -> Self {
-        GoldenEntry { hash: None, vertices: None, triangles: None, steps: None, error: Some(kind.to_string()) }
+        GoldenEntry {
+            hash: None,
+            vertices: None,
+            triangles: None,
+            steps: None,
+            error: Some(kind.to_string()),
+        }
     }
 
     pub fn describe(&self) -> String {
@@ -77,10 +83,13 @@ impl Golden {
 }
 
 pub fn parse_golden(bytes: &[u8], file: &str) -> Result<Golden, String> {
-    let g: Golden =
-        serde_json::from_slice(bytes).map_err(|e| format!("{file}: line {}, column {}: {e}", e.line(), e.column()))?;
+    let g: Golden = serde_json::from_slice(bytes)
+        .map_err(|e| format!("{file}: line {}, column {}: {e}", e.line(), e.column()))?;
     if g.format != GOLDEN_FORMAT {
-        return Err(format!("{file}: format: expected \"{GOLDEN_FORMAT}\", found \"{}\"", g.format));
+        return Err(format!(
+            "{file}: format: expected \"{GOLDEN_FORMAT}\", found \"{}\"",
+            g.format
+        ));
     }
     Ok(g)
 }
@@ -91,7 +100,9 @@ pub fn golden_diff(old: &Golden, new: &Golden) -> Vec<String> {
     for (case, entry) in &old.cases {
         match new.cases.get(case) {
             None => lines.push(format!("- {case}: {}", entry.describe())),
-            Some(e) if e != entry => lines.push(format!("~ {case}: {} → {}", entry.describe(), e.describe())),
+            Some(e) if e != entry => {
+                lines.push(format!("~ {case}: {} → {}", entry.describe(), e.describe()))
+            }
             Some(_) => {}
         }
     }
@@ -110,12 +121,23 @@ mod tests {
     #[test]
     fn diff_names_added_removed_and_changed_cases() {
         let mut old = Golden::empty();
-        old.cases.insert("a".into(), GoldenEntry::error("unsolvable"));
-        old.cases.insert("b".into(), GoldenEntry::error("unsolvable"));
+        old.cases
+            .insert("a".into(), GoldenEntry::error("unsolvable"));
+        old.cases
+            .insert("b".into(), GoldenEntry::error("unsolvable"));
         let mut new = Golden::empty();
-        new.cases.insert("b".into(), GoldenEntry::error("not_implemented"));
-        new.cases.insert("c".into(), GoldenEntry::error("unsolvable"));
+        new.cases
+            .insert("b".into(), GoldenEntry::error("not_implemented"));
+        new.cases
+            .insert("c".into(), GoldenEntry::error("unsolvable"));
         let d = golden_diff(&old, &new);
-        assert_eq!(d, vec!["- a: error unsolvable", "~ b: error unsolvable → error not_implemented", "+ c: error unsolvable"]);
+        assert_eq!(
+            d,
+            vec![
+                "- a: error unsolvable",
+                "~ b: error unsolvable → error not_implemented",
+                "+ c: error unsolvable"
+            ]
+        );
     }
 }

@@ -14,8 +14,12 @@ mod tests;
 
 use serde::Serialize;
 
-pub use expect::{parse_expectation, CountRange, Expectation, MeshExpect, Outcome, ProcedureRule, EXPECT_FORMAT};
-pub use facts::{boundary_vertex_count, cap_share, faces_contracted, procedure_name, procedures_used, total_area};
+pub use expect::{
+    parse_expectation, CountRange, Expectation, MeshExpect, Outcome, ProcedureRule, EXPECT_FORMAT,
+};
+pub use facts::{
+    boundary_vertex_count, cap_share, faces_contracted, procedure_name, procedures_used, total_area,
+};
 pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry, GOLDEN_FORMAT};
 
 use crate::contract::StepLog;
@@ -64,17 +68,32 @@ impl CaseOutcome {
         if let Some(s) = &self.summary {
             return Some(GoldenEntry::solved(s));
         }
-        self.error.as_ref().map(|(kind, _)| GoldenEntry::error(kind))
+        self.error
+            .as_ref()
+            .map(|(kind, _)| GoldenEntry::error(kind))
     }
 }
 
 fn kind_name(kind: ErrorKind) -> String {
-    serde_json::to_value(kind).ok().and_then(|v| v.as_str().map(str::to_string)).unwrap_or_else(|| format!("{kind:?}"))
+    serde_json::to_value(kind)
+        .ok()
+        .and_then(|v| v.as_str().map(str::to_string))
+        .unwrap_or_else(|| format!("{kind:?}"))
 }
 
 /// Solve and check one case. `case` names it (its path relative to the corpus root).
-pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: Option<&GoldenEntry>) -> CaseOutcome {
-    let mut outcome = CaseOutcome { case: case.to_string(), status: Status::Pass, summary: None, error: None };
+pub fn run_case(
+    case: &str,
+    config_bytes: &[u8],
+    expect: &Expectation,
+    golden: Option<&GoldenEntry>,
+) -> CaseOutcome {
+    let mut outcome = CaseOutcome {
+        case: case.to_string(),
+        status: Status::Pass,
+        summary: None,
+        error: None,
+    };
     let config = match crate::config::parse_corner_config(config_bytes, case) {
         Ok(c) => c,
         Err(e) => {
@@ -93,29 +112,46 @@ pub fn run_case(case: &str, config_bytes: &[u8], expect: &Expectation, golden: O
             let message = e.to_string();
             outcome.error = Some((kind.clone(), message.clone()));
             let mentioned = expect.error_mentions.is_empty()
-                || expect.error_mentions.iter().any(|m| message.to_lowercase().contains(&m.to_lowercase()));
-            let admissible = expect.outcome == Outcome::Error && expect.error_kinds.contains(&kind) && mentioned;
+                || expect
+                    .error_mentions
+                    .iter()
+                    .any(|m| message.to_lowercase().contains(&m.to_lowercase()));
+            let admissible =
+                expect.outcome == Outcome::Error && expect.error_kinds.contains(&kind) && mentioned;
             if e.kind() == ErrorKind::NotImplemented && !admissible {
                 outcome.status = Status::Pending(message);
                 return outcome;
             }
             match expect.outcome {
-                Outcome::Valid => reasons.push(format!("expected a valid corner solution, got a {kind} error: {message}")),
-                Outcome::Error if !expect.error_kinds.contains(&kind) => {
-                    reasons.push(format!("expected an error of kind {:?}, got {kind}: {message}", expect.error_kinds))
-                }
-                Outcome::Error if !mentioned => {
-                    reasons.push(format!("the error does not name its rule (one of {:?}): {message}", expect.error_mentions))
-                }
+                Outcome::Valid => reasons.push(format!(
+                    "expected a valid corner solution, got a {kind} error: {message}"
+                )),
+                Outcome::Error if !expect.error_kinds.contains(&kind) => reasons.push(format!(
+                    "expected an error of kind {:?}, got {kind}: {message}",
+                    expect.error_kinds
+                )),
+                Outcome::Error if !mentioned => reasons.push(format!(
+                    "the error does not name its rule (one of {:?}): {message}",
+                    expect.error_mentions
+                )),
                 Outcome::Error => {}
             }
         }
         Ok(solved) => {
             let summary = summarise(&solved.log, &solved.mesh);
             match expect.outcome {
-                Outcome::Error => reasons.push(format!("expected a typed error {:?}, got a corner solution", expect.error_kinds)),
+                Outcome::Error => reasons.push(format!(
+                    "expected a typed error {:?}, got a corner solution",
+                    expect.error_kinds
+                )),
                 Outcome::Valid => {
-                    reasons.extend(solved.report.failures.iter().map(|f| format!("validator: {} ({f})", f.check())));
+                    reasons.extend(
+                        solved
+                            .report
+                            .failures
+                            .iter()
+                            .map(|f| format!("validator: {} ({f})", f.check())),
+                    );
                     reasons.extend(check_solved(expect, &solved.log, &solved.mesh, &summary));
                 }
             }
@@ -145,28 +181,50 @@ fn summarise(log: &StepLog, mesh: &Mesh) -> Summary {
         vertices: mesh.positions.len(),
         triangles: mesh.triangles.len(),
         steps: log.steps.len(),
-        procedures: procedures_used(log).into_iter().map(procedure_name).collect(),
+        procedures: procedures_used(log)
+            .into_iter()
+            .map(procedure_name)
+            .collect(),
         cap_share: cap_share(mesh),
     }
 }
 
 /// The expectation's checks on a solved case; each failure in words.
-fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summary) -> Vec<String> {
+fn check_solved(
+    expect: &Expectation,
+    log: &StepLog,
+    mesh: &Mesh,
+    summary: &Summary,
+) -> Vec<String> {
     let mut r = Vec::new();
     let tol = expect.tolerance();
     if let Some(range) = &expect.steps {
         if !range.contains(summary.steps) {
-            r.push(format!("steps: {} not in {:?}..={:?}", summary.steps, range.min, range.max));
+            r.push(format!(
+                "steps: {} not in {:?}..={:?}",
+                summary.steps, range.min, range.max
+            ));
         }
     }
     if let Some(range) = &expect.contraction_steps {
-        let n = log.steps.iter().filter(|s| s.procedure != crate::contract::Procedure::Cap).count();
+        let n = log
+            .steps
+            .iter()
+            .filter(|s| s.procedure != crate::contract::Procedure::Cap)
+            .count();
         if !range.contains(n) {
-            r.push(format!("contraction steps: {n} not in {:?}..={:?}", range.min, range.max));
+            r.push(format!(
+                "contraction steps: {n} not in {:?}..={:?}",
+                range.min, range.max
+            ));
         }
     }
     if let Some(max) = expect.cap_pieces_max {
-        let n = mesh.pieces.iter().filter(|p| p.kind == crate::contract::PieceKind::Cap).count();
+        let n = mesh
+            .pieces
+            .iter()
+            .filter(|p| p.kind == crate::contract::PieceKind::Cap)
+            .count();
         if n > max {
             r.push(format!("cap pieces: {n}, at most {max}"));
         }
@@ -175,7 +233,10 @@ fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summ
         let used = procedures_used(log);
         for p in &rule.required {
             if !used.contains(p) {
-                r.push(format!("procedure {} required but not in the step log", procedure_name(*p)));
+                r.push(format!(
+                    "procedure {} required but not in the step log",
+                    procedure_name(*p)
+                ));
             }
         }
         for p in &used {
@@ -192,7 +253,10 @@ fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summ
     }
     if let Some(max) = expect.cap_share_max {
         if summary.cap_share > max + 1e-12 {
-            r.push(format!("cap and hole-closing share {:.6} above {max}", summary.cap_share));
+            r.push(format!(
+                "cap and hole-closing share {:.6} above {max}",
+                summary.cap_share
+            ));
         }
     }
     if let Some(m) = &expect.mesh {
@@ -205,7 +269,12 @@ fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summ
         };
         count("vertices", summary.vertices, m.vertices, &mut r);
         count("triangles", summary.triangles, m.triangles, &mut r);
-        count("boundary vertices", boundary_vertex_count(mesh), m.boundary_vertices, &mut r);
+        count(
+            "boundary vertices",
+            boundary_vertex_count(mesh),
+            m.boundary_vertices,
+            &mut r,
+        );
         if let Some(a) = m.area {
             let found = total_area(mesh);
             if (found - a).abs() > tol * a.abs().max(1.0) {
@@ -220,7 +289,10 @@ fn check_solved(expect: &Expectation, log: &StepLog, mesh: &Mesh, summary: &Summ
         if !m.planes.is_empty() {
             let off = facts::triangles_off_planes(mesh, &m.planes, tol);
             if let Some(first) = off.first() {
-                r.push(format!("{} triangles off the expected planes (first {first})", off.len()));
+                r.push(format!(
+                    "{} triangles off the expected planes (first {first})",
+                    off.len()
+                ));
             }
         }
     }

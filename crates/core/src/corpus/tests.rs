@@ -12,7 +12,14 @@ use crate::solution::{Mesh, MeshPiece};
 const EXPECT: &[u8] = include_bytes!("../../../../tests/cases/corpus/ul-cube-t0.2-d1.expect.json");
 
 fn collection(face: u32) -> FeatureCollection {
-    FeatureCollection { face, s: 1.0, left_joint: DVec2::Y, right_joint: DVec2::Y, vertices: vec![], features: vec![] }
+    FeatureCollection {
+        face,
+        s: 1.0,
+        left_joint: DVec2::Y,
+        right_joint: DVec2::Y,
+        vertices: vec![],
+        features: vec![],
+    }
 }
 
 fn step(index: u32, face: u32, procedure: Procedure) -> Step {
@@ -42,7 +49,12 @@ struct Solved {
 }
 
 fn offset_cube(t: f64, d: f64) -> Solved {
-    let positions = vec![DVec3::splat(t), DVec3::new(-d - t, t, t), DVec3::new(t, -d - t, t), DVec3::new(t, t, -d - t)];
+    let positions = vec![
+        DVec3::splat(t),
+        DVec3::new(-d - t, t, t),
+        DVec3::new(t, -d - t, t),
+        DVec3::new(t, t, -d - t),
+    ];
     let normals = [DVec3::Z, DVec3::X, DVec3::Y];
     let pieces = (0..3)
         .map(|f| MeshPiece {
@@ -55,10 +67,17 @@ fn offset_cube(t: f64, d: f64) -> Solved {
             offset: t,
         })
         .collect();
-    let mesh = Mesh { positions, triangles: vec![[1, 2, 0], [2, 3, 0], [3, 1, 0]], triangle_piece: vec![0, 1, 2], pieces };
+    let mesh = Mesh {
+        positions,
+        triangles: vec![[1, 2, 0], [2, 3, 0], [3, 1, 0]],
+        triangle_piece: vec![0, 1, 2],
+        pieces,
+    };
     let log = StepLog {
         initial: (0..3).map(collection).collect(),
-        steps: (0..3).map(|f| step(f, f, Procedure::FullHorizontal)).collect(),
+        steps: (0..3)
+            .map(|f| step(f, f, Procedure::FullHorizontal))
+            .collect(),
         last: (0..3).map(collection).collect(),
     };
     Solved { log, mesh }
@@ -66,7 +85,12 @@ fn offset_cube(t: f64, d: f64) -> Solved {
 
 fn check(solved: &Solved) -> Vec<String> {
     let e = parse_expectation(EXPECT, "ul-cube-t0.2-d1.expect.json").unwrap();
-    check_solved(&e, &solved.log, &solved.mesh, &summarise(&solved.log, &solved.mesh))
+    check_solved(
+        &e,
+        &solved.log,
+        &solved.mesh,
+        &summarise(&solved.log, &solved.mesh),
+    )
 }
 
 #[test]
@@ -80,7 +104,10 @@ fn a_moved_apex_is_caught() {
     s.mesh.positions[0] = DVec3::new(0.2, 0.2, 0.25);
     let r = check(&s);
     assert!(r.iter().any(|m| m.starts_with("no vertex at")), "{r:?}");
-    assert!(r.iter().any(|m| m.contains("off the expected planes")), "{r:?}");
+    assert!(
+        r.iter().any(|m| m.contains("off the expected planes")),
+        "{r:?}"
+    );
     assert!(r.iter().any(|m| m.starts_with("area")), "{r:?}");
 }
 
@@ -97,10 +124,21 @@ fn wrong_thickness_an_extra_contraction_and_cap_geometry_are_caught() {
     s.log.steps.push(step(3, 0, Procedure::HoleClosing));
     s.mesh.pieces[2].kind = PieceKind::Cap;
     let r = check(&s);
-    assert!(r.iter().any(|m| m.starts_with("contraction steps: 4")), "{r:?}");
-    assert!(r.iter().any(|m| m == "procedure hole_closing must not appear"), "{r:?}");
+    assert!(
+        r.iter().any(|m| m.starts_with("contraction steps: 4")),
+        "{r:?}"
+    );
+    assert!(
+        r.iter()
+            .any(|m| m == "procedure hole_closing must not appear"),
+        "{r:?}"
+    );
     assert!(r.iter().any(|m| m == "cap pieces: 1, at most 0"), "{r:?}");
-    assert!(r.iter().any(|m| m.starts_with("cap and hole-closing share")), "{r:?}");
+    assert!(
+        r.iter()
+            .any(|m| m.starts_with("cap and hole-closing share")),
+        "{r:?}"
+    );
     assert!(r.iter().any(|m| m.starts_with("no vertex at")), "{r:?}");
 }
 

@@ -43,7 +43,12 @@ pub fn line_angle_deg(a: DVec2, b: DVec2) -> f64 {
 }
 
 /// Table 5.1 attributes of the segment `p → q` for the axes angle θ (radians).
-pub fn segment_attributes(p: DVec2, q: DVec2, theta: f64, orientation: Orientation) -> SegmentAttributes {
+pub fn segment_attributes(
+    p: DVec2,
+    q: DVec2,
+    theta: f64,
+    orientation: Orientation,
+) -> SegmentAttributes {
     let d = q - p;
     let a2 = axis2_direction(theta);
     let mid = 0.5 * (p + q);
@@ -99,8 +104,14 @@ mod tests {
     fn distance_to_axis2_is_outward_positive() {
         // At θ = 120° a point 0.2 outside the wall face: p = 0.2·n2 + t·a2.
         let theta = 120f64.to_radians();
-        let p = 0.2 * super::super::model::axis2_outward_normal(theta) + 3.0 * axis2_direction(theta);
-        let a = segment_attributes(p, p + axis2_direction(theta), theta, Orientation::ParallelAxis2);
+        let p =
+            0.2 * super::super::model::axis2_outward_normal(theta) + 3.0 * axis2_direction(theta);
+        let a = segment_attributes(
+            p,
+            p + axis2_direction(theta),
+            theta,
+            Orientation::ParallelAxis2,
+        );
         assert!((a.parallel_set_distance.unwrap() - 0.2).abs() < 1e-12);
         assert!(a.angle_axis2_deg.abs() < 1e-9);
         assert!((a.angle_axis1_deg - 60.0).abs() < 1e-9);

@@ -14,7 +14,11 @@ use super::model::{outward_bisector, Contour, Detail, Orientation};
 use super::DetailError;
 
 fn invalid(file: &str, place: String, message: impl Into<String>) -> DetailError {
-    DetailError::Invalid { file: file.to_string(), place, message: message.into() }
+    DetailError::Invalid {
+        file: file.to_string(),
+        place,
+        message: message.into(),
+    }
 }
 
 /// Where a contour crosses the edge's bisector line.
@@ -43,7 +47,11 @@ pub fn bisector_crossings(points: &[DVec2], theta: f64) -> Vec<BisectorCrossing>
         let (sp, sq) = (crate::geom::cross2(b, p), crate::geom::cross2(b, q));
         let t = if sp == sq { 0.0 } else { sp / (sp - sq) };
         let point = p + (q - p) * t;
-        crossings.push(BisectorCrossing { segment: k, point, outward: point.dot(b) > 0.0 });
+        crossings.push(BisectorCrossing {
+            segment: k,
+            point,
+            outward: point.dot(b) > 0.0,
+        });
     }
     crossings
 }
@@ -51,29 +59,53 @@ pub fn bisector_crossings(points: &[DVec2], theta: f64) -> Vec<BisectorCrossing>
 /// Well-formedness of one contour as read (before regularisation).
 pub fn check_contour_shape(contour: &Contour, c: usize, file: &str) -> Result<(), DetailError> {
     if contour.points.len() < 2 {
-        return Err(invalid(file, format!("contour {c}"), format!("a contour needs at least 2 points, found {}", contour.points.len())));
+        return Err(invalid(
+            file,
+            format!("contour {c}"),
+            format!(
+                "a contour needs at least 2 points, found {}",
+                contour.points.len()
+            ),
+        ));
     }
     for (k, p) in contour.points.iter().enumerate() {
         if !p.is_finite() {
-            return Err(invalid(file, format!("contour {c}, point {k}"), format!("coordinate is not a finite number: ({}, {})", p.x, p.y)));
+            return Err(invalid(
+                file,
+                format!("contour {c}, point {k}"),
+                format!("coordinate is not a finite number: ({}, {})", p.x, p.y),
+            ));
         }
     }
     if contour.segments.len() + 1 != contour.points.len() {
         return Err(invalid(
             file,
             format!("contour {c}"),
-            format!("{} points need {} segment descriptors, found {}", contour.points.len(), contour.points.len() - 1, contour.segments.len()),
+            format!(
+                "{} points need {} segment descriptors, found {}",
+                contour.points.len(),
+                contour.points.len() - 1,
+                contour.segments.len()
+            ),
         ));
     }
     for (k, w) in contour.points.windows(2).enumerate() {
         if (w[1] - w[0]).length() <= crate::geom::EPS_LEN {
-            return Err(invalid(file, format!("contour {c}, segment {k}"), "segment has zero length (repeated point)"));
+            return Err(invalid(
+                file,
+                format!("contour {c}, segment {k}"),
+                "segment has zero length (repeated point)",
+            ));
         }
     }
     for (k, s) in contour.segments.iter().enumerate() {
         if let Some(axis) = s.fixed_axis {
             if axis != 1 && axis != 2 {
-                return Err(invalid(file, format!("contour {c}, segment {k}"), format!("fixed_axis must be 1 or 2, found {axis}")));
+                return Err(invalid(
+                    file,
+                    format!("contour {c}, segment {k}"),
+                    format!("fixed_axis must be 1 or 2, found {axis}"),
+                ));
             }
         }
     }
@@ -85,7 +117,11 @@ pub fn check_contour_shape(contour: &Contour, c: usize, file: &str) -> Result<()
 /// (docs/ALGORITHM.md, "Re-entrant edges"): the rotation of Fig. 5.5 is the same rigid
 /// motion of the second parallel set about v0 for any θ.
 pub fn check_theta(theta_deg: f64, file: &str, place: &str) -> Result<(), DetailError> {
-    if !theta_deg.is_finite() || theta_deg <= 0.0 || theta_deg >= 360.0 || (theta_deg - 180.0).abs() < FLAT_THETA_DEG {
+    if !theta_deg.is_finite()
+        || theta_deg <= 0.0
+        || theta_deg >= 360.0
+        || (theta_deg - 180.0).abs() < FLAT_THETA_DEG
+    {
         return Err(invalid(
             file,
             place.to_string(),
@@ -101,14 +137,20 @@ pub const FLAT_THETA_DEG: f64 = 1e-6;
 /// Checks of a regular detail: free ends, fixed-shape axes, bisector crossings.
 pub fn check_regular_detail(detail: &Detail, file: &str) -> Result<(), DetailError> {
     if detail.contours.is_empty() {
-        return Err(invalid(file, "contours".into(), "a detail needs at least one contour"));
+        return Err(invalid(
+            file,
+            "contours".into(),
+            "a detail needs at least one contour",
+        ));
     }
     let theta = detail.theta_deg.to_radians();
     let mut group_axis: Vec<(u32, u8, usize, usize)> = Vec::new();
     for (c, contour) in detail.contours.iter().enumerate() {
         let last = contour.segments.len() - 1;
         let first_seg = &contour.segments[0];
-        if first_seg.orientation != Orientation::ParallelAxis1 || first_seg.fixed_to_axis() == Some(2) {
+        if first_seg.orientation != Orientation::ParallelAxis1
+            || first_seg.fixed_to_axis() == Some(2)
+        {
             return Err(invalid(
                 file,
                 format!("contour {c}, segment 0"),
@@ -117,7 +159,8 @@ pub fn check_regular_detail(detail: &Detail, file: &str) -> Result<(), DetailErr
             ));
         }
         let last_seg = &contour.segments[last];
-        if last_seg.orientation != Orientation::ParallelAxis2 || last_seg.fixed_to_axis() == Some(1) {
+        if last_seg.orientation != Orientation::ParallelAxis2 || last_seg.fixed_to_axis() == Some(1)
+        {
             return Err(invalid(
                 file,
                 format!("contour {c}, segment {last}"),
@@ -140,9 +183,17 @@ pub fn check_regular_detail(detail: &Detail, file: &str) -> Result<(), DetailErr
             }
         }
         let crossings = bisector_crossings(&contour.points, theta);
-        let wanted = if c == 0 { crossings.iter().filter(|x| x.outward).count() } else { crossings.len() };
+        let wanted = if c == 0 {
+            crossings.iter().filter(|x| x.outward).count()
+        } else {
+            crossings.len()
+        };
         if crossings.len() != 1 || wanted != 1 {
-            let half = if c == 0 { "the outward half of the bisector line of the structural axes" } else { "the bisector line of the structural axes" };
+            let half = if c == 0 {
+                "the outward half of the bisector line of the structural axes"
+            } else {
+                "the bisector line of the structural axes"
+            };
             return Err(invalid(
                 file,
                 format!("contour {c}"),
@@ -163,7 +214,11 @@ mod tests {
 
     #[test]
     fn layer_crosses_outward_bisector_once() {
-        let pts = [DVec2::new(1.0, 0.2), DVec2::new(-0.2, 0.2), DVec2::new(-0.2, -1.0)];
+        let pts = [
+            DVec2::new(1.0, 0.2),
+            DVec2::new(-0.2, 0.2),
+            DVec2::new(-0.2, -1.0),
+        ];
         let x = bisector_crossings(&pts, 90f64.to_radians());
         assert_eq!(x.len(), 1);
         // The crossing is the vertex between segments 0 and 1: either may hold it.
@@ -173,7 +228,13 @@ mod tests {
 
     #[test]
     fn vertex_on_line_counts_once() {
-        let pts = [DVec2::new(1.0, -0.1), DVec2::new(0.6, -0.1), DVec2::new(0.6, -0.6), DVec2::new(0.1, -0.6), DVec2::new(0.1, -1.0)];
+        let pts = [
+            DVec2::new(1.0, -0.1),
+            DVec2::new(0.6, -0.1),
+            DVec2::new(0.6, -0.6),
+            DVec2::new(0.1, -0.6),
+            DVec2::new(0.1, -1.0),
+        ];
         let x = bisector_crossings(&pts, 90f64.to_radians());
         assert_eq!(x.len(), 1);
         assert!(!x[0].outward);

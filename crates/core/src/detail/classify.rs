@@ -42,7 +42,10 @@ pub fn infer_orientation(p: DVec2, q: DVec2, theta: f64) -> Orientation {
 
 /// Descriptors with inferred classes for every segment of a bare polyline.
 pub fn infer_descriptors(points: &[DVec2], theta: f64) -> Vec<SegmentDescriptor> {
-    points.windows(2).map(|w| SegmentDescriptor::plain(infer_orientation(w[0], w[1], theta))).collect()
+    points
+        .windows(2)
+        .map(|w| SegmentDescriptor::plain(infer_orientation(w[0], w[1], theta)))
+        .collect()
 }
 
 /// The line (a point and a direction) a segment must lie on after regularisation.
@@ -72,7 +75,12 @@ pub fn regularise(contour: &Contour, theta: f64, contour_index: usize) -> Result
 
 /// `regularise`, but segment `k` goes onto `keep[k]` (a point and a direction) when given:
 /// an interpolated instance keeps its fixed shapes exactly in their pose (§5.3).
-pub fn regularise_keeping(contour: &Contour, theta: f64, contour_index: usize, keep: &[Option<(DVec2, DVec2)>]) -> Result<Contour, Problem> {
+pub fn regularise_keeping(
+    contour: &Contour,
+    theta: f64,
+    contour_index: usize,
+    keep: &[Option<(DVec2, DVec2)>],
+) -> Result<Contour, Problem> {
     let pts = &contour.points;
     let n = contour.segments.len();
     let lines: Vec<(DVec2, DVec2)> = (0..n)
@@ -121,24 +129,44 @@ pub fn regularise_keeping(contour: &Contour, theta: f64, contour_index: usize, k
             });
         }
     }
-    Ok(Contour { name: contour.name.clone(), points, segments })
+    Ok(Contour {
+        name: contour.name.clone(),
+        points,
+        segments,
+    })
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::geom::DetMath;
     use super::*;
+    use crate::geom::DetMath;
 
     #[test]
     fn tolerance_reproduces_table_5_1_expert_classes() {
         let theta = 90f64.to_radians();
         // F03 is drawn 1.78° off axis 1 (L1 = 100, L2 = 3.11): classed `=`.
-        assert_eq!(infer_orientation(DVec2::new(0.0, 73.445), DVec2::new(-100.0, 76.555), theta), Orientation::ParallelAxis1);
+        assert_eq!(
+            infer_orientation(DVec2::new(0.0, 73.445), DVec2::new(-100.0, 76.555), theta),
+            Orientation::ParallelAxis1
+        );
         // F05 at 45°: `<`; a wall face 1° off vertical: `|`.
-        assert_eq!(infer_orientation(DVec2::new(-100.0, 25.0), DVec2::new(-50.0, -25.0), theta), Orientation::Angled);
-        assert_eq!(infer_orientation(DVec2::ZERO, DVec2::new(1.0f64.to_radians().dtan(), -1.0), theta), Orientation::ParallelAxis2);
+        assert_eq!(
+            infer_orientation(DVec2::new(-100.0, 25.0), DVec2::new(-50.0, -25.0), theta),
+            Orientation::Angled
+        );
+        assert_eq!(
+            infer_orientation(
+                DVec2::ZERO,
+                DVec2::new(1.0f64.to_radians().dtan(), -1.0),
+                theta
+            ),
+            Orientation::ParallelAxis2
+        );
         // A 5% fall (2.86°) stays angled.
-        assert_eq!(infer_orientation(DVec2::ZERO, DVec2::new(1.0, 0.05), theta), Orientation::Angled);
+        assert_eq!(
+            infer_orientation(DVec2::ZERO, DVec2::new(1.0, 0.05), theta),
+            Orientation::Angled
+        );
     }
 
     #[test]
@@ -146,8 +174,15 @@ mod tests {
         // Roof drawn with a slope from (125, 49.375) to (0, 50.625), then up to (0, 60).
         let c = Contour {
             name: None,
-            points: vec![DVec2::new(125.0, 49.375), DVec2::new(0.0, 50.625), DVec2::new(0.0, 60.0)],
-            segments: vec![SegmentDescriptor::plain(Orientation::ParallelAxis1), SegmentDescriptor::plain(Orientation::ParallelAxis2)],
+            points: vec![
+                DVec2::new(125.0, 49.375),
+                DVec2::new(0.0, 50.625),
+                DVec2::new(0.0, 60.0),
+            ],
+            segments: vec![
+                SegmentDescriptor::plain(Orientation::ParallelAxis1),
+                SegmentDescriptor::plain(Orientation::ParallelAxis2),
+            ],
         };
         let r = regularise(&c, 90f64.to_radians(), 0).unwrap();
         assert_eq!(r.points[0], DVec2::new(125.0, 50.0));
@@ -160,8 +195,17 @@ mod tests {
         let plain = SegmentDescriptor::plain;
         let c = Contour {
             name: None,
-            points: vec![DVec2::new(2.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0), DVec2::new(0.0, -1.0)],
-            segments: vec![plain(Orientation::ParallelAxis1), plain(Orientation::ParallelAxis1), plain(Orientation::ParallelAxis2)],
+            points: vec![
+                DVec2::new(2.0, 1.0),
+                DVec2::new(1.0, 1.0),
+                DVec2::new(0.0, 1.0),
+                DVec2::new(0.0, -1.0),
+            ],
+            segments: vec![
+                plain(Orientation::ParallelAxis1),
+                plain(Orientation::ParallelAxis1),
+                plain(Orientation::ParallelAxis2),
+            ],
         };
         let r = regularise(&c, theta, 0).unwrap();
         assert_eq!(r.points.len(), 3);

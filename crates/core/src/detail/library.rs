@@ -6,17 +6,46 @@ use super::DetailError;
 
 /// Every built-in detail: (name, JSON text).
 const LIBRARY: &[(&str, &str)] = &[
-    ("parapet", include_str!("../../../../public/library/parapet.detail.json")),
-    ("eave", include_str!("../../../../public/library/eave.detail.json")),
-    ("insulated-wall-corner", include_str!("../../../../public/library/insulated-wall-corner.detail.json")),
-    ("plinth", include_str!("../../../../public/library/plinth.detail.json")),
-    ("ridge", include_str!("../../../../public/library/ridge.detail.json")),
-    ("uniform-layer", include_str!("../../../../public/library/uniform-layer.detail.json")),
-    ("inner-wall-corner", include_str!("../../../../public/library/inner-wall-corner.detail.json")),
+    (
+        "parapet",
+        include_str!("../../../../public/library/parapet.detail.json"),
+    ),
+    (
+        "eave",
+        include_str!("../../../../public/library/eave.detail.json"),
+    ),
+    (
+        "insulated-wall-corner",
+        include_str!("../../../../public/library/insulated-wall-corner.detail.json"),
+    ),
+    (
+        "plinth",
+        include_str!("../../../../public/library/plinth.detail.json"),
+    ),
+    (
+        "ridge",
+        include_str!("../../../../public/library/ridge.detail.json"),
+    ),
+    (
+        "uniform-layer",
+        include_str!("../../../../public/library/uniform-layer.detail.json"),
+    ),
+    (
+        "inner-wall-corner",
+        include_str!("../../../../public/library/inner-wall-corner.detail.json"),
+    ),
 ];
 
 /// The names of the built-in details, in library order.
-pub const LIBRARY_NAMES: &[&str] = &["parapet", "eave", "insulated-wall-corner", "plinth", "ridge", "uniform-layer", "inner-wall-corner"];
+pub const LIBRARY_NAMES: &[&str] = &[
+    "parapet",
+    "eave",
+    "insulated-wall-corner",
+    "plinth",
+    "ridge",
+    "uniform-layer",
+    "inner-wall-corner",
+];
 
 /// The names of the built-in details, in library order.
 pub fn library_names() -> Vec<&'static str> {
@@ -32,7 +61,10 @@ pub fn library_detail(name: &str) -> Result<Detail, DetailError> {
         None => Err(DetailError::Invalid {
             file,
             place: "name".into(),
-            message: format!("unknown library detail \"{bare}\"; known: {}", library_names().join(", ")),
+            message: format!(
+                "unknown library detail \"{bare}\"; known: {}",
+                library_names().join(", ")
+            ),
         }),
     }
 }

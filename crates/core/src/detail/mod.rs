@@ -29,8 +29,8 @@ pub use dxf::parse_detail_dxf;
 pub use json::{detail_to_json_value, write_detail_json, DETAIL_FORMAT};
 pub use library::{library_names, LIBRARY_NAMES};
 pub use model::{
-    axis2_direction, axis2_outward_normal, distance_to_axis1, distance_to_axis2, outward_bisector, Contour, Detail, Orientation,
-    SegmentDescriptor, StoredInstance,
+    axis2_direction, axis2_outward_normal, distance_to_axis1, distance_to_axis2, outward_bisector,
+    Contour, Detail, Orientation, SegmentDescriptor, StoredInstance,
 };
 pub use obj::parse_detail_obj;
 pub use template::{interpolate_stored, rotate, InterpolationVariable};
@@ -40,10 +40,19 @@ use crate::error::ErrorKind;
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum DetailError {
     #[error("{file}: {place}: {message}")]
-    Invalid { file: String, place: String, message: String },
+    Invalid {
+        file: String,
+        place: String,
+        message: String,
+    },
     /// A valid detail for which the template rules (Fig. 5.5, 5.6) find no instance.
     #[error("detail {detail} at θ = {theta_deg}°: {place}: {message}")]
-    Unbuildable { detail: String, theta_deg: f64, place: String, message: String },
+    Unbuildable {
+        detail: String,
+        theta_deg: f64,
+        place: String,
+        message: String,
+    },
     #[error("internal error in detail template (please file an issue): {0}")]
     Internal(String),
 }
@@ -70,23 +79,30 @@ pub struct Buildability {
 impl Default for Buildability {
     /// The defaults of `config::Params`: T = 0.01 m, α = 20°.
     fn default() -> Self {
-        Buildability { t: crate::config::default_t(), alpha_deg: crate::config::default_alpha() }
+        Buildability {
+            t: crate::config::default_t(),
+            alpha_deg: crate::config::default_alpha(),
+        }
     }
 }
 
 /// Parse a `cornerfold-detail/1` JSON document; `file` names it in errors.
 pub fn parse_detail_json(bytes: &[u8], file: &str) -> Result<Detail, DetailError> {
     crate::limits::check_detail_bytes(bytes, file)?;
-    let value: serde_json::Value = serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
-        file: file.into(),
-        place: format!("line {}, column {}", e.line(), e.column()),
-        message: e.to_string(),
-    })?;
+    let value: serde_json::Value =
+        serde_json::from_slice(bytes).map_err(|e| DetailError::Invalid {
+            file: file.into(),
+            place: format!("line {}, column {}", e.line(), e.column()),
+            message: e.to_string(),
+        })?;
     detail_from_json_value(&value, file)
 }
 
 /// Interpret an already parsed `cornerfold-detail/1` object (embedded in a configuration).
-pub fn detail_from_json_value(value: &serde_json::Value, file: &str) -> Result<Detail, DetailError> {
+pub fn detail_from_json_value(
+    value: &serde_json::Value,
+    file: &str,
+) -> Result<Detail, DetailError> {
     finish_detail(json::read_raw(value, file)?, file)
 }
 
@@ -96,21 +112,33 @@ pub fn finish_detail(raw: Detail, file: &str) -> Result<Detail, DetailError> {
     crate::limits::check_detail_size(&raw, file)?;
     check::check_theta(raw.theta_deg, file, "theta_deg")?;
     if raw.contours.is_empty() {
-        return Err(DetailError::Invalid { file: file.into(), place: "contours".into(), message: "a detail needs at least one contour".into() });
+        return Err(DetailError::Invalid {
+            file: file.into(),
+            place: "contours".into(),
+            message: "a detail needs at least one contour".into(),
+        });
     }
     let theta = raw.theta_deg.to_radians();
     let mut contours = Vec::with_capacity(raw.contours.len());
     for (c, contour) in raw.contours.iter().enumerate() {
         check::check_contour_shape(contour, c, file)?;
-        let regular = classify::regularise(contour, theta, c)
-            .map_err(|p| DetailError::Invalid { file: file.into(), place: p.place, message: p.message })?;
+        let regular =
+            classify::regularise(contour, theta, c).map_err(|p| DetailError::Invalid {
+                file: file.into(),
+                place: p.place,
+                message: p.message,
+            })?;
         contours.push(regular);
     }
     let detail = Detail { contours, ..raw };
     check::check_regular_detail(&detail, file)?;
     for (i, inst) in detail.instances.iter().enumerate() {
         let counts_match = inst.contours.len() == detail.contours.len()
-            && inst.contours.iter().zip(&detail.contours).all(|(a, b)| a.len() == b.points.len());
+            && inst
+                .contours
+                .iter()
+                .zip(&detail.contours)
+                .all(|(a, b)| a.len() == b.points.len());
         if !counts_match {
             return Err(DetailError::Invalid {
                 file: file.into(),
@@ -143,20 +171,30 @@ fn unrepaired_instance(detail: &Detail, theta_deg: f64) -> Result<Detail, Detail
 /// The result is regular and passes the same checks as a detail read from a file.
 pub fn instance(detail: &Detail, theta_deg: f64, b: &Buildability) -> Result<Detail, DetailError> {
     check::check_theta(theta_deg, &detail.name, "θ")?;
-    if !(b.t.is_finite() && b.t > 0.0 && b.alpha_deg.is_finite() && b.alpha_deg > 0.0 && b.alpha_deg < 90.0) {
+    if !(b.t.is_finite()
+        && b.t > 0.0
+        && b.alpha_deg.is_finite()
+        && b.alpha_deg > 0.0
+        && b.alpha_deg < 90.0)
+    {
         return Err(DetailError::Invalid {
             file: detail.name.clone(),
             place: "buildability".into(),
-            message: format!("need T > 0 and 0° < α < 90°, found T = {}, α = {}°", b.t, b.alpha_deg),
+            message: format!(
+                "need T > 0 and 0° < α < 90°, found T = {}, α = {}°",
+                b.t, b.alpha_deg
+            ),
         });
     }
     let raw = unrepaired_instance(detail, theta_deg)?;
     let repaired = repair::repair_detail(&raw, b)?;
-    check::check_regular_detail(&repaired, &repaired.name).map_err(|e| DetailError::Unbuildable {
-        detail: detail.name.clone(),
-        theta_deg,
-        place: "instance".into(),
-        message: format!("the instance no longer satisfies the detail rules: {e}"),
+    check::check_regular_detail(&repaired, &repaired.name).map_err(|e| {
+        DetailError::Unbuildable {
+            detail: detail.name.clone(),
+            theta_deg,
+            place: "instance".into(),
+            message: format!("the instance no longer satisfies the detail rules: {e}"),
+        }
     })?;
     Ok(repaired)
 }

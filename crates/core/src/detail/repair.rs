@@ -50,7 +50,11 @@ fn eliminate(points: &mut Vec<DVec2>, segments: &mut Vec<SegmentDescriptor>, k: 
 
 /// Eliminate the short inner segment `k`; with parallel neighbours, also its shorter inner
 /// neighbour. False when no rule applies.
-fn eliminate_short(points: &mut Vec<DVec2>, segments: &mut Vec<SegmentDescriptor>, k: usize) -> bool {
+fn eliminate_short(
+    points: &mut Vec<DVec2>,
+    segments: &mut Vec<SegmentDescriptor>,
+    k: usize,
+) -> bool {
     if eliminate(points, segments, k) {
         return true;
     }
@@ -70,7 +74,12 @@ fn eliminate_short(points: &mut Vec<DVec2>, segments: &mut Vec<SegmentDescriptor
     eliminate(points, segments, first)
 }
 
-fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail) -> Result<Contour, DetailError> {
+fn repair_contour(
+    contour: &Contour,
+    b: &Buildability,
+    c: usize,
+    detail: &Detail,
+) -> Result<Contour, DetailError> {
     let fail = |message: String| DetailError::Unbuildable {
         detail: detail.name.clone(),
         theta_deg: detail.theta_deg,
@@ -97,7 +106,9 @@ fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail
             .min_by(|&a, &b| seg_len(&points, a).total_cmp(&seg_len(&points, b)));
         if let Some(k) = shortest {
             if !eliminate_short(&mut points, &mut segments, k) {
-                return Err(fail(format!("segment {k} is shorter than T = {t} and no neighbour can take its place")));
+                return Err(fail(format!(
+                    "segment {k} is shorter than T = {t} and no neighbour can take its place"
+                )));
             }
             continue;
         }
@@ -106,7 +117,11 @@ fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail
             .filter(|&k| angle_at(&points, k) < b.alpha_deg)
             .min_by(|&a, &b| angle_at(&points, a).total_cmp(&angle_at(&points, b)));
         let Some(k) = sharpest else {
-            return Ok(Contour { name: contour.name.clone(), points, segments });
+            return Ok(Contour {
+                name: contour.name.clone(),
+                points,
+                segments,
+            });
         };
         let phi = angle_at(&points, k).to_radians();
         let cut = t / (2.0 * (0.5 * phi).dsin());
@@ -119,10 +134,14 @@ fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail
                 points[end] = points[inner] + d * (cut + t);
             }
         }
-        let too_short = [before, after].into_iter().find(|&s| s != 0 && s != n - 1 && seg_len(&points, s) < cut + t);
+        let too_short = [before, after]
+            .into_iter()
+            .find(|&s| s != 0 && s != n - 1 && seg_len(&points, s) < cut + t);
         if let Some(s) = too_short {
             if !eliminate_short(&mut points, &mut segments, s) {
-                return Err(fail(format!("the angle at point {k} is below α and segment {s} is too short to chamfer")));
+                return Err(fail(format!(
+                    "the angle at point {k} is below α and segment {s} is too short to chamfer"
+                )));
             }
             continue;
         }
@@ -135,11 +154,21 @@ fn repair_contour(contour: &Contour, b: &Buildability, c: usize, detail: &Detail
         chamfer.generated = true;
         segments.insert(k, chamfer);
     }
-    Err(fail(format!("buildability repair did not settle after {rounds} rounds")))
+    Err(fail(format!(
+        "buildability repair did not settle after {rounds} rounds"
+    )))
 }
 
 /// Every contour of an instance repaired for T and α.
 pub fn repair_detail(detail: &Detail, b: &Buildability) -> Result<Detail, DetailError> {
-    let contours = detail.contours.iter().enumerate().map(|(c, contour)| repair_contour(contour, b, c, detail)).collect::<Result<Vec<_>, _>>()?;
-    Ok(Detail { contours, ..detail.clone() })
+    let contours = detail
+        .contours
+        .iter()
+        .enumerate()
+        .map(|(c, contour)| repair_contour(contour, b, c, detail))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Detail {
+        contours,
+        ..detail.clone()
+    })
 }

@@ -52,7 +52,10 @@ fn apply(m: Motion, v: DVec2, delta: f64) -> DVec2 {
 /// fixed to axis 1 (F02, F04 of Table 5.2: "⊥ to axis 1") is no longer parallel to axis 2
 /// once θ ≠ θ0, and an `=` fixed to axis 2 no longer parallel to axis 1: both become `<`.
 fn instance_descriptor(s: &SegmentDescriptor, k: usize, delta: f64) -> SegmentDescriptor {
-    let mut d = SegmentDescriptor { origin: Some(k as u32), ..s.clone() };
+    let mut d = SegmentDescriptor {
+        origin: Some(k as u32),
+        ..s.clone()
+    };
     let off_axis = matches!(
         (s.fixed_to_axis(), s.orientation),
         (Some(1), Orientation::ParallelAxis2) | (Some(2), Orientation::ParallelAxis1)
@@ -78,15 +81,27 @@ fn motion_of(s: &SegmentDescriptor, k: usize, crossing: usize) -> Motion {
     }
 }
 
-pub(super) fn unbuildable(detail: &Detail, theta_deg: f64, place: String, message: impl Into<String>) -> DetailError {
-    DetailError::Unbuildable { detail: detail.name.clone(), theta_deg, place, message: message.into() }
+pub(super) fn unbuildable(
+    detail: &Detail,
+    theta_deg: f64,
+    place: String,
+    message: impl Into<String>,
+) -> DetailError {
+    DetailError::Unbuildable {
+        detail: detail.name.clone(),
+        theta_deg,
+        place,
+        message: message.into(),
+    }
 }
 
 /// Index of the segment where contour `c` crosses the bisector (outward half for the
 /// envelope), as `check` requires of every detail.
 fn crossing_segment(contour: &Contour, c: usize, theta: f64) -> Option<(usize, DVec2)> {
     let xs = bisector_crossings(&contour.points, theta);
-    xs.iter().find(|x| c != 0 || x.outward).map(|x| (x.segment, x.point))
+    xs.iter()
+        .find(|x| c != 0 || x.outward)
+        .map(|x| (x.segment, x.point))
 }
 
 /// The point with the same signed distances to both axes as `p` (at θ0) for the axes angle
@@ -102,17 +117,29 @@ fn rotate_contour(detail: &Detail, c: usize, theta_deg: f64) -> Result<Contour, 
     let contour = &detail.contours[c];
     let theta0 = detail.theta_deg.to_radians();
     let delta = (theta_deg - detail.theta_deg).to_radians();
-    let (crossing, crossing_point) = crossing_segment(contour, c, theta0)
-        .ok_or_else(|| DetailError::Internal(format!("contour {c} of {} does not cross its bisector", detail.name)))?;
+    let (crossing, crossing_point) = crossing_segment(contour, c, theta0).ok_or_else(|| {
+        DetailError::Internal(format!(
+            "contour {c} of {} does not cross its bisector",
+            detail.name
+        ))
+    })?;
     let pts = &contour.points;
     let n = contour.segments.len();
-    let motions: Vec<Motion> = contour.segments.iter().enumerate().map(|(k, s)| motion_of(s, k, crossing)).collect();
+    let motions: Vec<Motion> = contour
+        .segments
+        .iter()
+        .enumerate()
+        .map(|(k, s)| motion_of(s, k, crossing))
+        .collect();
     // Moved line of every segment: (point, direction).
     let lines: Vec<(DVec2, DVec2)> = (0..n)
         .map(|k| {
             let dir = apply(motions[k], pts[k + 1] - pts[k], delta);
             match motions[k] {
-                Motion::Half => (same_axis_distances(crossing_point, theta0, theta_deg.to_radians()), dir),
+                Motion::Half => (
+                    same_axis_distances(crossing_point, theta0, theta_deg.to_radians()),
+                    dir,
+                ),
                 m => (apply(m, pts[k], delta), dir),
             }
         })
@@ -165,21 +192,39 @@ fn rotate_contour(detail: &Detail, c: usize, theta_deg: f64) -> Result<Contour, 
                     .iter()
                     .map(|f| match f {
                         Some(k) => instance_descriptor(&contour.segments[*k], *k, delta),
-                        None => SegmentDescriptor { generated: true, ..SegmentDescriptor::plain(Orientation::Angled) },
+                        None => SegmentDescriptor {
+                            generated: true,
+                            ..SegmentDescriptor::plain(Orientation::Angled)
+                        },
                     })
                     .collect();
-                return Ok(Contour { name: contour.name.clone(), points, segments });
+                return Ok(Contour {
+                    name: contour.name.clone(),
+                    points,
+                    segments,
+                });
             }
         }
     }
-    Err(DetailError::Internal(format!("rotation of contour {c} of {} did not settle", detail.name)))
+    Err(DetailError::Internal(format!(
+        "rotation of contour {c} of {} did not settle",
+        detail.name
+    )))
 }
 
 /// The θ-instance by the rotation algorithm of Fig. 5.5 (before buildability repair).
 pub fn rotate(detail: &Detail, theta_deg: f64) -> Result<Detail, DetailError> {
     super::check::check_theta(theta_deg, &detail.name, "θ")?;
-    let contours = (0..detail.contours.len()).map(|c| rotate_contour(detail, c, theta_deg)).collect::<Result<Vec<_>, _>>()?;
-    Ok(Detail { name: detail.name.clone(), theta_deg, contours, description: detail.description.clone(), instances: Vec::new() })
+    let contours = (0..detail.contours.len())
+        .map(|c| rotate_contour(detail, c, theta_deg))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Detail {
+        name: detail.name.clone(),
+        theta_deg,
+        contours,
+        description: detail.description.clone(),
+        instances: Vec::new(),
+    })
 }
 
 /// The variable on which stored instances are interpolated linearly (Fig. 5.8).
@@ -205,7 +250,10 @@ impl InterpolationVariable {
 
 /// All stored angles of a detail, its own θ included, sorted, with the point lists.
 fn stored_angles(detail: &Detail) -> Vec<(f64, Vec<Vec<DVec2>>)> {
-    let mut all: Vec<(f64, Vec<Vec<DVec2>>)> = vec![(detail.theta_deg, detail.contours.iter().map(|c| c.points.clone()).collect())];
+    let mut all: Vec<(f64, Vec<Vec<DVec2>>)> = vec![(
+        detail.theta_deg,
+        detail.contours.iter().map(|c| c.points.clone()).collect(),
+    )];
     for inst in &detail.instances {
         all.push((inst.theta_deg, inst.contours.clone()));
     }
@@ -224,22 +272,49 @@ pub fn stored_instances_cover(detail: &Detail, theta_deg: f64) -> bool {
 
 /// The θ-instance interpolated between the two stored instances around θ (Fig. 5.8),
 /// then made regular with the detail's descriptors. Segments keep their index (`origin`).
-pub fn interpolate_stored(detail: &Detail, theta_deg: f64, variable: InterpolationVariable) -> Result<Detail, DetailError> {
+pub fn interpolate_stored(
+    detail: &Detail,
+    theta_deg: f64,
+    variable: InterpolationVariable,
+) -> Result<Detail, DetailError> {
     super::check::check_theta(theta_deg, &detail.name, "θ")?;
     let all = stored_angles(detail);
     let upper = all.iter().position(|s| s.0 >= theta_deg).ok_or_else(|| {
-        unbuildable(detail, theta_deg, "instances".into(), "θ lies outside the stored instances; use the rotation algorithm")
+        unbuildable(
+            detail,
+            theta_deg,
+            "instances".into(),
+            "θ lies outside the stored instances; use the rotation algorithm",
+        )
     })?;
-    let lower = if all[upper].0 == theta_deg || upper == 0 { upper } else { upper - 1 };
+    let lower = if all[upper].0 == theta_deg || upper == 0 {
+        upper
+    } else {
+        upper - 1
+    };
     let (ta, pa) = (&all[lower].0, &all[lower].1);
     let (tb, pb) = (&all[upper].0, &all[upper].1);
-    let w = if lower == upper { 0.0 } else { (variable.value(theta_deg) - variable.value(*ta)) / (variable.value(*tb) - variable.value(*ta)) };
+    let w = if lower == upper {
+        0.0
+    } else {
+        (variable.value(theta_deg) - variable.value(*ta))
+            / (variable.value(*tb) - variable.value(*ta))
+    };
     let theta = theta_deg.to_radians();
     let delta = (theta_deg - detail.theta_deg).to_radians();
     let mut contours = Vec::with_capacity(detail.contours.len());
     for (c, base) in detail.contours.iter().enumerate() {
-        let points: Vec<DVec2> = pa[c].iter().zip(&pb[c]).map(|(a, b)| *a + (*b - *a) * w).collect();
-        let segments = base.segments.iter().enumerate().map(|(k, s)| instance_descriptor(s, k, delta)).collect();
+        let points: Vec<DVec2> = pa[c]
+            .iter()
+            .zip(&pb[c])
+            .map(|(a, b)| *a + (*b - *a) * w)
+            .collect();
+        let segments = base
+            .segments
+            .iter()
+            .enumerate()
+            .map(|(k, s)| instance_descriptor(s, k, delta))
+            .collect();
         // The invariants of Table 5.2 hold exactly, whatever the stored drawings say: fixed
         // shapes keep their pose, parallel sets their distance to their axis. Only free `<`
         // segments and the free ends' lengths come from the interpolation.
@@ -253,12 +328,26 @@ pub fn interpolate_stored(detail: &Detail, theta_deg: f64, variable: Interpolati
                     (Some(_), _) | (None, Orientation::ParallelAxis2) => Motion::WithAxis2,
                     (None, Orientation::Angled) => return None,
                 };
-                Some((apply(m, base.points[k], delta), apply(m, base.points[k + 1] - base.points[k], delta)))
+                Some((
+                    apply(m, base.points[k], delta),
+                    apply(m, base.points[k + 1] - base.points[k], delta),
+                ))
             })
             .collect();
-        let raw = Contour { name: base.name.clone(), points, segments };
-        let regular = classify::regularise_keeping(&raw, theta, c, &keep).map_err(|p| unbuildable(detail, theta_deg, p.place, p.message))?;
+        let raw = Contour {
+            name: base.name.clone(),
+            points,
+            segments,
+        };
+        let regular = classify::regularise_keeping(&raw, theta, c, &keep)
+            .map_err(|p| unbuildable(detail, theta_deg, p.place, p.message))?;
         contours.push(regular);
     }
-    Ok(Detail { name: detail.name.clone(), theta_deg, contours, description: detail.description.clone(), instances: Vec::new() })
+    Ok(Detail {
+        name: detail.name.clone(),
+        theta_deg,
+        contours,
+        description: detail.description.clone(),
+        instances: Vec::new(),
+    })
 }

@@ -63,7 +63,12 @@ pub fn half_base(c: &FeatureCollection, half_angle: f64) -> f64 {
 /// The joints' intersection point in 2d (`None` when the joints are parallel).
 pub fn joints_intersection(c: &FeatureCollection, half_angle: f64) -> Option<DVec2> {
     let h = half_base(c, half_angle);
-    line_intersection(DVec2::new(-h, 0.0), c.left_joint, DVec2::new(h, 0.0), c.right_joint)
+    line_intersection(
+        DVec2::new(-h, 0.0),
+        c.left_joint,
+        DVec2::new(h, 0.0),
+        c.right_joint,
+    )
 }
 
 /// Signed side of `p` against the left joint line: negative inside the face.
@@ -96,10 +101,19 @@ fn cut_position(cut: Cut) -> f64 {
 pub fn close_vertices_at(c: &FeatureCollection, cuts: &[(Cut, f64)]) -> Option<Vec<DVec2>> {
     let total: f64 = cuts.iter().map(|x| x.1).sum();
     let shift = |i: usize| {
-        let left: f64 = cuts.iter().filter(|(cut, _)| cut_position(*cut) < i as f64).map(|x| x.1).sum();
+        let left: f64 = cuts
+            .iter()
+            .filter(|(cut, _)| cut_position(*cut) < i as f64)
+            .map(|x| x.1)
+            .sum();
         DVec2::new(0.5 * total - left, 0.0)
     };
-    let mut out: Vec<DVec2> = c.vertices.iter().enumerate().map(|(i, v)| *v + shift(i)).collect();
+    let mut out: Vec<DVec2> = c
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, v)| *v + shift(i))
+        .collect();
     for (cut, _) in cuts {
         if let Cut::Vertex(j) = *cut {
             if j == 0 || j + 1 >= c.vertices.len() {
@@ -107,7 +121,12 @@ pub fn close_vertices_at(c: &FeatureCollection, cuts: &[(Cut, f64)]) -> Option<V
             }
             let da = direction(c, j - 1);
             let db = direction(c, j);
-            out[j] = line_intersection(c.vertices[j - 1] + shift(j - 1), da, c.vertices[j + 1] + shift(j + 1), db)?;
+            out[j] = line_intersection(
+                c.vertices[j - 1] + shift(j - 1),
+                da,
+                c.vertices[j + 1] + shift(j + 1),
+                db,
+            )?;
         }
     }
     Some(out)
@@ -150,11 +169,19 @@ pub fn contraction(c: &FeatureCollection, k: usize) -> Option<Contraction> {
     let m = c.features.len();
     if is_horizontal(c, k) {
         if d.x > 0.0 {
-            return Some(Contraction { cut: Cut::Inside(k), length: d.x, rate: -1.0 });
+            return Some(Contraction {
+                cut: Cut::Inside(k),
+                length: d.x,
+                rate: -1.0,
+            });
         }
         return None;
     }
-    let lower = if c.vertices[k].y < c.vertices[k + 1].y { k } else { k + 1 };
+    let lower = if c.vertices[k].y < c.vertices[k + 1].y {
+        k
+    } else {
+        k + 1
+    };
     if lower == 0 || lower == m {
         return None;
     }
@@ -233,7 +260,10 @@ mod tests {
         // V notch: (−1,1) → (0,0.5) → (0.5,1): the right side's lower end (0,0.5) slides
         // along the left side (slope −1/2); the chord from (0.5,1) to the left side's line
         // y = 0.5 − 0.5x at height 1 is x = −1: length 1.5.
-        let c = collection(2.0, &[(-2.0, 1.0), (-1.0, 1.0), (0.0, 0.5), (0.5, 1.0), (2.0, 1.0)]);
+        let c = collection(
+            2.0,
+            &[(-2.0, 1.0), (-1.0, 1.0), (0.0, 0.5), (0.5, 1.0), (2.0, 1.0)],
+        );
         let k = contraction(&c, 2).unwrap();
         assert_eq!(k.cut, Cut::Vertex(2));
         assert!((k.length - 1.5).abs() < 1e-12, "{}", k.length);

@@ -11,13 +11,21 @@ use crate::skeleton::CornerSkeleton;
 
 /// JSON of one collection with its analysis merged in (`preservation_score`,
 /// `contraction_length` per feature, `null` = infinite; `potentials` on the collection).
-pub fn annotate_collection(skeleton: &CornerSkeleton, c: &FeatureCollection, field: ScoreField) -> Value {
+pub fn annotate_collection(
+    skeleton: &CornerSkeleton,
+    c: &FeatureCollection,
+    field: ScoreField,
+) -> Value {
     let analysis = analyse(skeleton, c, field);
     let mut value = serde_json::to_value(c).unwrap_or(Value::Null);
     if let Some(features) = value.get_mut("features").and_then(Value::as_array_mut) {
         for (feature, info) in features.iter_mut().zip(&analysis.features) {
             if let Some(obj) = feature.as_object_mut() {
-                let score = if info.score.is_finite() { json!(info.score) } else { Value::Null };
+                let score = if info.score.is_finite() {
+                    json!(info.score)
+                } else {
+                    Value::Null
+                };
                 obj.insert("preservation_score".into(), score);
                 obj.insert("contraction_length".into(), json!(info.contraction_length));
                 obj.insert("reach".into(), json!(info.reach));
@@ -46,7 +54,11 @@ pub fn annotate_collection(skeleton: &CornerSkeleton, c: &FeatureCollection, fie
 pub fn annotate_log(skeleton: &CornerSkeleton, log: &StepLog, field: ScoreField) -> Value {
     let mut value = serde_json::to_value(log).unwrap_or(Value::Null);
     let annotate_all = |cs: &[FeatureCollection]| -> Value {
-        Value::Array(cs.iter().map(|c| annotate_collection(skeleton, c, field)).collect())
+        Value::Array(
+            cs.iter()
+                .map(|c| annotate_collection(skeleton, c, field))
+                .collect(),
+        )
     };
     if let Some(obj) = value.as_object_mut() {
         obj.insert("initial".into(), annotate_all(&log.initial));
@@ -55,7 +67,10 @@ pub fn annotate_log(skeleton: &CornerSkeleton, log: &StepLog, field: ScoreField)
     if let Some(steps) = value.get_mut("steps").and_then(Value::as_array_mut) {
         for (step, s) in steps.iter_mut().zip(&log.steps) {
             if let Some(obj) = step.as_object_mut() {
-                obj.insert("after".into(), annotate_collection(skeleton, &s.after, field));
+                obj.insert(
+                    "after".into(),
+                    annotate_collection(skeleton, &s.after, field),
+                );
             }
         }
     }
@@ -72,7 +87,11 @@ mod tests {
         let bytes = include_bytes!("../../../../public/default.corner.json");
         let config = parse_corner_config(bytes, "default.corner.json").unwrap();
         let solved = crate::solve_config(&config, "default.corner.json").unwrap();
-        let v = annotate_log(&solved.composition.skeleton, &solved.log, ScoreField::XPlusYSquared);
+        let v = annotate_log(
+            &solved.composition.skeleton,
+            &solved.log,
+            ScoreField::XPlusYSquared,
+        );
         let initial = v["initial"].as_array().unwrap();
         assert_eq!(initial.len(), 3);
         let mut finite = 0;

@@ -83,9 +83,9 @@ pub struct FeatureCollection {
 }
 
 pub mod analysis;
+pub mod annotate;
 pub mod potential;
 pub mod score;
-pub mod annotate;
 
 pub use analysis::{contraction, Contraction, Cut};
 pub use potential::{potentials, Potential, PotentialEnd, PotentialKind};
@@ -103,7 +103,11 @@ pub(crate) mod test_support {
         let m = vertices.len() - 1;
         let dir = |from: DVec2, to: DVec2| {
             let d = to - from;
-            if d.length() > 1e-12 && d.y > 0.0 { d.normalize() } else { DVec2::Y }
+            if d.length() > 1e-12 && d.y > 0.0 {
+                d.normalize()
+            } else {
+                DVec2::Y
+            }
         };
         let features = (0..m)
             .map(|k| Feature {
@@ -153,7 +157,11 @@ pub struct CollectionAnalysis {
 }
 
 /// Analyse a collection of face `face` of `skeleton` as the contraction sees it before a step.
-pub fn analyse(skeleton: &crate::skeleton::CornerSkeleton, c: &FeatureCollection, field: crate::config::ScoreField) -> CollectionAnalysis {
+pub fn analyse(
+    skeleton: &crate::skeleton::CornerSkeleton,
+    c: &FeatureCollection,
+    field: crate::config::ScoreField,
+) -> CollectionAnalysis {
     let half = skeleton.face_frame(c.face as usize).half_angle;
     let scores = preservation_scores(c, half, field);
     let features = (0..c.features.len())
@@ -163,10 +171,19 @@ pub fn analyse(skeleton: &crate::skeleton::CornerSkeleton, c: &FeatureCollection
                 id: c.features[k].id,
                 contraction_length: con.map(|x| x.length),
                 score: scores[k],
-                reach: con.map_or(Vec::new(), |x| analysis::reach(x.cut).into_iter().map(|i| c.features[i].id).collect()),
+                reach: con.map_or(Vec::new(), |x| {
+                    analysis::reach(x.cut)
+                        .into_iter()
+                        .map(|i| c.features[i].id)
+                        .collect()
+                }),
             }
         })
         .collect();
     let frame = FieldFrame::new(c, half, field);
-    CollectionAnalysis { face: c.face, features, potentials: potentials(c, half, &frame) }
+    CollectionAnalysis {
+        face: c.face,
+        features,
+        potentials: potentials(c, half, &frame),
+    }
 }

@@ -117,8 +117,13 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
                     best = Some((t, jend, jd));
                 }
             }
-            let Some((t, end, s_dir)) = best else { continue };
-            let probe = v + d * (t * 1e-3).min(1e-6 * crate::feature::analysis::scale(c)).max(e);
+            let Some((t, end, s_dir)) = best else {
+                continue;
+            };
+            let probe = v + d
+                * (t * 1e-3)
+                    .min(1e-6 * crate::feature::analysis::scale(c))
+                    .max(e);
             let starts_inside = inside(c, half_angle, probe);
             // an ILP needs a neck at a covered pocket (air with construction above it next to
             // the vertex: the volume recedes, §8.2); the rim of an open notch only sees the
@@ -144,7 +149,15 @@ pub fn potentials(c: &FeatureCollection, half_angle: f64, field: &FieldFrame) ->
             if !(away(sa) && away(sb)) || (sa.abs() <= tol && sb.abs() <= tol) {
                 continue;
             }
-            out.push(Potential { kind, vertex: j, from: v, to, end, length: t, score: field.integrate(v, to) });
+            out.push(Potential {
+                kind,
+                vertex: j,
+                from: v,
+                to,
+                end,
+                length: t,
+                score: field.integrate(v, to),
+            });
         }
     }
     out
@@ -158,13 +171,27 @@ mod tests {
 
     fn pots(c: &FeatureCollection) -> Vec<Potential> {
         let half = std::f64::consts::FRAC_PI_2;
-        potentials(c, half, &FieldFrame::new(c, half, ScoreField::XPlusYSquared))
+        potentials(
+            c,
+            half,
+            &FieldFrame::new(c, half, ScoreField::XPlusYSquared),
+        )
     }
 
     #[test]
     fn parapet_has_an_hbp_through_its_body() {
         // roof at 0.2, parapet from x = 0 to 0.3 up to 1, outside at 0.5 (vertical joints)
-        let c = collection(2.0, &[(-2.0, 0.2), (0.0, 0.2), (0.0, 1.0), (0.3, 1.0), (0.3, 0.5), (2.0, 0.5)]);
+        let c = collection(
+            2.0,
+            &[
+                (-2.0, 0.2),
+                (0.0, 0.2),
+                (0.0, 1.0),
+                (0.3, 1.0),
+                (0.3, 0.5),
+                (2.0, 0.5),
+            ],
+        );
         let p = pots(&c);
         let hbp: Vec<_> = p.iter().filter(|x| x.kind == PotentialKind::Hbp).collect();
         assert_eq!(hbp.len(), 1, "{p:?}");
@@ -176,13 +203,27 @@ mod tests {
     #[test]
     fn overhang_tip_has_an_ilp_and_a_slot_bottom_ofps() {
         // a step down at x = −1 and a deeper one at x = 0
-        let c = collection(2.0, &[(-2.0, 0.5), (-1.0, 0.5), (-1.0, 0.9), (0.0, 0.9), (0.0, 0.3), (2.0, 0.3)]);
+        let c = collection(
+            2.0,
+            &[
+                (-2.0, 0.5),
+                (-1.0, 0.5),
+                (-1.0, 0.9),
+                (0.0, 0.9),
+                (0.0, 0.3),
+                (2.0, 0.3),
+            ],
+        );
         let p = pots(&c);
         // vertex 4 (0, 0.3) looks left through the material under the plateau to the wall at
         // x = −1 between 0.5 and 0.9? no: at y = 0.3 the ray passes below the wall and reaches
         // the left joint: an external nose, OFP of length 2.
         let ofp: Vec<_> = p.iter().filter(|x| x.kind == PotentialKind::Ofp).collect();
-        assert!(ofp.iter().any(|x| x.vertex == 4 && (x.length - 2.0).abs() < 1e-12), "{p:?}");
+        assert!(
+            ofp.iter()
+                .any(|x| x.vertex == 4 && (x.length - 2.0).abs() < 1e-12),
+            "{p:?}"
+        );
     }
 
     #[test]
@@ -190,7 +231,19 @@ mod tests {
         // a pocket under an overhang: wall at x = −1 from 1.2 down to 0.3, bottom to x = 0, up
         // to 1.0, the underside back to x = −0.5, up to 1.2: the tip (−0.5, 1.0) looks left
         // through the covered pocket to the wall, 0.5 away
-        let c = collection(2.0, &[(-2.0, 1.2), (-1.0, 1.2), (-1.0, 0.3), (0.0, 0.3), (0.0, 1.0), (-0.5, 1.0), (-0.5, 1.2), (2.0, 1.2)]);
+        let c = collection(
+            2.0,
+            &[
+                (-2.0, 1.2),
+                (-1.0, 1.2),
+                (-1.0, 0.3),
+                (0.0, 0.3),
+                (0.0, 1.0),
+                (-0.5, 1.0),
+                (-0.5, 1.2),
+                (2.0, 1.2),
+            ],
+        );
         let p = pots(&c);
         let ilp: Vec<_> = p.iter().filter(|x| x.kind == PotentialKind::Ilp).collect();
         assert_eq!(ilp.len(), 1, "{p:?}");
@@ -198,7 +251,21 @@ mod tests {
         assert!((ilp[0].length - 0.5).abs() < 1e-12);
         assert_eq!(ilp[0].end, PotentialEnd::Feature(1));
         // an open notch: no potential at its rims
-        let n = collection(2.0, &[(-2.0, 1.0), (-0.5, 1.0), (-0.5, 0.3), (0.2, 0.3), (0.2, 0.6), (2.0, 0.6)]);
-        assert!(pots(&n).iter().all(|x| x.kind != PotentialKind::Ilp), "{:?}", pots(&n));
+        let n = collection(
+            2.0,
+            &[
+                (-2.0, 1.0),
+                (-0.5, 1.0),
+                (-0.5, 0.3),
+                (0.2, 0.3),
+                (0.2, 0.6),
+                (2.0, 0.6),
+            ],
+        );
+        assert!(
+            pots(&n).iter().all(|x| x.kind != PotentialKind::Ilp),
+            "{:?}",
+            pots(&n)
+        );
     }
 }

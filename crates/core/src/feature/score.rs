@@ -37,7 +37,10 @@ impl FieldFrame {
         let h = c.s * half_angle.dsin();
         let y_max = c.vertices.iter().fold(0.0_f64, |m, v| m.max(v.y));
         let y_joints = joints_intersection(c, half_angle).map_or(0.0, |p| p.y);
-        let dist_max = c.vertices.iter().fold(0.0_f64, |m, v| m.max((v.y - y_joints).abs()));
+        let dist_max = c
+            .vertices
+            .iter()
+            .fold(0.0_f64, |m, v| m.max((v.y - y_joints).abs()));
         let tiny = 1e-12;
         FieldFrame {
             field,
@@ -94,7 +97,11 @@ pub fn preservation_scores(c: &FeatureCollection, half_angle: f64, field: ScoreF
                 0.0
             } else {
                 let s = frame.integrate(c.vertices[k], c.vertices[k + 1]);
-                if d.joint_continuity { 2.0 * s } else { s }
+                if d.joint_continuity {
+                    2.0 * s
+                } else {
+                    s
+                }
             }
         })
         .collect();
@@ -150,17 +157,26 @@ mod tests {
     fn fixed_shape_scores_are_summed() {
         // a bump (−0.5,0.5)→(0,1)→(0.5,0.5), both sides of fixed shape 7, field x:
         // each side ∫|x| = √0.5 · 0.25, the shape's score is their sum for both
-        let mut c = collection(1.0, &[(-1.0, 0.5), (-0.5, 0.5), (0.0, 1.0), (0.5, 0.5), (1.0, 0.5)]);
+        let mut c = collection(
+            1.0,
+            &[(-1.0, 0.5), (-0.5, 0.5), (0.0, 1.0), (0.5, 0.5), (1.0, 0.5)],
+        );
         c.features[1].descriptor.fixed_shape = Some(7);
         c.features[2].descriptor.fixed_shape = Some(7);
         // make the sides contractible is not needed: a bump's sides have infinite
         // contraction length, so check the raw sum through a V instead
-        let mut v = collection(1.0, &[(-1.0, 1.0), (-0.5, 1.0), (0.0, 0.5), (0.5, 1.0), (1.0, 1.0)]);
+        let mut v = collection(
+            1.0,
+            &[(-1.0, 1.0), (-0.5, 1.0), (0.0, 0.5), (0.5, 1.0), (1.0, 1.0)],
+        );
         v.features[1].descriptor.fixed_shape = Some(7);
         v.features[2].descriptor.fixed_shape = Some(7);
         let s = preservation_scores(&v, std::f64::consts::FRAC_PI_2, ScoreField::X);
         let side = 0.5_f64.sqrt() * 0.25;
-        assert!((s[1] - 2.0 * side).abs() < 1e-12 && (s[2] - 2.0 * side).abs() < 1e-12, "{s:?}");
+        assert!(
+            (s[1] - 2.0 * side).abs() < 1e-12 && (s[2] - 2.0 * side).abs() < 1e-12,
+            "{s:?}"
+        );
         let b = preservation_scores(&c, std::f64::consts::FRAC_PI_2, ScoreField::X);
         assert!(b[1].is_infinite() && b[2].is_infinite());
     }

@@ -20,12 +20,20 @@ const FLOAT: u32 = 5126;
 const UNSIGNED_INT: u32 = 5125;
 
 /// Distinct colours per group (linear RGB), cycled.
-const PALETTE: [[f64; 3]; 6] = [[0.85, 0.33, 0.10], [0.00, 0.45, 0.74], [0.47, 0.67, 0.19], [0.49, 0.18, 0.56], [0.93, 0.69, 0.13], [0.30, 0.75, 0.93]];
+const PALETTE: [[f64; 3]; 6] = [
+    [0.85, 0.33, 0.10],
+    [0.00, 0.45, 0.74],
+    [0.47, 0.67, 0.19],
+    [0.49, 0.18, 0.56],
+    [0.93, 0.69, 0.13],
+    [0.30, 0.75, 0.93],
+];
 
 /// The mesh as a .glb file.
 pub fn write_glb(mesh: &Mesh) -> Vec<u8> {
     let mut bin: Vec<u8> = Vec::new();
-    let (mut views, mut accessors, mut meshes, mut nodes, mut materials) = (vec![], vec![], vec![], vec![], vec![]);
+    let (mut views, mut accessors, mut meshes, mut nodes, mut materials) =
+        (vec![], vec![], vec![], vec![], vec![]);
     let mut children = vec![];
     for (g, (group, tris)) in grouped_triangles(mesh).into_iter().enumerate() {
         // the group's own vertices, in order of first use

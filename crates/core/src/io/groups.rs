@@ -31,7 +31,13 @@ impl Group {
 
 /// The group of triangle `t`.
 pub fn group_of(mesh: &Mesh, t: usize) -> Group {
-    let Some(piece) = mesh.triangle_piece.get(t).and_then(|&p| mesh.pieces.get(p as usize)) else { return Group::Unowned };
+    let Some(piece) = mesh
+        .triangle_piece
+        .get(t)
+        .and_then(|&p| mesh.pieces.get(p as usize))
+    else {
+        return Group::Unowned;
+    };
     match (piece.kind, piece.owner_edge) {
         (PieceKind::Cap, _) => Group::Cap,
         (_, Some(k)) => Group::Edge(k),

@@ -135,19 +135,34 @@ impl Step {
 }
 
 fn refs(ids: &[u32]) -> String {
-    ids.iter().map(|i| format!("#{i}")).collect::<Vec<_>>().join(",")
+    ids.iter()
+        .map(|i| format!("#{i}"))
+        .collect::<Vec<_>>()
+        .join(",")
 }
 
 fn index_list(local: &[u32], ids: &[u32]) -> String {
-    let inner: Vec<String> = ids.iter().map(|&v| (local[v as usize] + 1).to_string()).collect();
+    let inner: Vec<String> = ids
+        .iter()
+        .map(|&v| (local[v as usize] + 1).to_string())
+        .collect();
     format!("({})", inner.join(","))
 }
 
 /// The mesh as an IFC4 file named `file_name` (the header's FILE_NAME) with the project
 /// called `project`.
-pub fn write_ifc(mesh: &Mesh, table: &ElementTable, project: &str, file_name: &str) -> Result<(String, IfcSummary), IfcError> {
+pub fn write_ifc(
+    mesh: &Mesh,
+    table: &ElementTable,
+    project: &str,
+    file_name: &str,
+) -> Result<(String, IfcSummary), IfcError> {
     if table.piece_element.len() != mesh.pieces.len() {
-        return Err(IfcError::Table(format!("{} element entries for {} pieces", table.piece_element.len(), mesh.pieces.len())));
+        return Err(IfcError::Table(format!(
+            "{} element entries for {} pieces",
+            table.piece_element.len(),
+            mesh.pieces.len()
+        )));
     }
     if let Some(vertex) = mesh.positions.iter().position(|p| !p.is_finite()) {
         return Err(IfcError::NonFinite { vertex });
@@ -155,23 +170,39 @@ pub fn write_ifc(mesh: &Mesh, table: &ElementTable, project: &str, file_name: &s
     let mut tris_of: Vec<Vec<usize>> = vec![Vec::new(); table.elements.len()];
     for (t, tri) in mesh.triangles.iter().enumerate() {
         if tri.iter().any(|&v| v as usize >= mesh.positions.len()) {
-            return Err(IfcError::Table(format!("triangle {t} names a vertex that does not exist")));
+            return Err(IfcError::Table(format!(
+                "triangle {t} names a vertex that does not exist"
+            )));
         }
-        let element = mesh.triangle_piece.get(t).and_then(|&p| table.piece_element.get(p as usize));
+        let element = mesh
+            .triangle_piece
+            .get(t)
+            .and_then(|&p| table.piece_element.get(p as usize));
         match element.and_then(|&e| tris_of.get_mut(e as usize)) {
             Some(list) => list.push(t),
-            None => return Err(IfcError::Table(format!("triangle {t} has no piece or its piece no element"))),
+            None => {
+                return Err(IfcError::Table(format!(
+                    "triangle {t} has no piece or its piece no element"
+                )))
+            }
         }
     }
     let content = mesh.hash();
     let id = |role: &str| step_string(&global_id(&format!("cornerfold {content} {role}")));
-    let mut s = Step { data: String::new(), next: 1 };
+    let mut s = Step {
+        data: String::new(),
+        next: 1,
+    };
     let origin = s.add("IFCCARTESIANPOINT((0.,0.,0.))");
     let z = s.add("IFCDIRECTION((0.,0.,1.))");
     let x = s.add("IFCDIRECTION((1.,0.,0.))");
     let world = s.add(&format!("IFCAXIS2PLACEMENT3D(#{origin},#{z},#{x})"));
-    let context = s.add(&format!("IFCGEOMETRICREPRESENTATIONCONTEXT($,'Model',3,1.E-05,#{world},$)"));
-    let body = s.add(&format!("IFCGEOMETRICREPRESENTATIONSUBCONTEXT('Body','Model',*,*,*,*,#{context},$,.MODEL_VIEW.,$)"));
+    let context = s.add(&format!(
+        "IFCGEOMETRICREPRESENTATIONCONTEXT($,'Model',3,1.E-05,#{world},$)"
+    ));
+    let body = s.add(&format!(
+        "IFCGEOMETRICREPRESENTATIONSUBCONTEXT('Body','Model',*,*,*,*,#{context},$,.MODEL_VIEW.,$)"
+    ));
     let units = [
         s.add("IFCSIUNIT(*,.LENGTHUNIT.,$,.METRE.)"),
         s.add("IFCSIUNIT(*,.AREAUNIT.,$,.SQUARE_METRE.)"),
@@ -180,20 +211,41 @@ pub fn write_ifc(mesh: &Mesh, table: &ElementTable, project: &str, file_name: &s
     ];
     let unit_assignment = s.add(&format!("IFCUNITASSIGNMENT(({}))", refs(&units)));
     let name = step_string(project);
-    let project_id = s.add(&format!("IFCPROJECT({},$,{name},$,$,$,$,(#{context}),#{unit_assignment})", id("project")));
+    let project_id = s.add(&format!(
+        "IFCPROJECT({},$,{name},$,$,$,$,(#{context}),#{unit_assignment})",
+        id("project")
+    ));
     let place = |s: &mut Step, rel: Option<u32>| {
         let rel = rel.map_or("$".into(), |r| format!("#{r}"));
         s.add(&format!("IFCLOCALPLACEMENT({rel},#{world})"))
     };
     let site_place = place(&mut s, None);
-    let site = s.add(&format!("IFCSITE({},$,'Site',$,$,#{site_place},$,$,.ELEMENT.,$,$,$,$,$)", id("site")));
+    let site = s.add(&format!(
+        "IFCSITE({},$,'Site',$,$,#{site_place},$,$,.ELEMENT.,$,$,$,$,$)",
+        id("site")
+    ));
     let building_place = place(&mut s, Some(site_place));
-    let building = s.add(&format!("IFCBUILDING({},$,{name},$,$,#{building_place},$,$,.ELEMENT.,$,$,$)", id("building")));
+    let building = s.add(&format!(
+        "IFCBUILDING({},$,{name},$,$,#{building_place},$,$,.ELEMENT.,$,$,$)",
+        id("building")
+    ));
     let storey_place = place(&mut s, Some(building_place));
-    let storey = s.add(&format!("IFCBUILDINGSTOREY({},$,'Storey',$,$,#{storey_place},$,$,.ELEMENT.,0.)", id("storey")));
-    s.add(&format!("IFCRELAGGREGATES({},$,$,$,#{project_id},(#{site}))", id("project-site")));
-    s.add(&format!("IFCRELAGGREGATES({},$,$,$,#{site},(#{building}))", id("site-building")));
-    s.add(&format!("IFCRELAGGREGATES({},$,$,$,#{building},(#{storey}))", id("building-storey")));
+    let storey = s.add(&format!(
+        "IFCBUILDINGSTOREY({},$,'Storey',$,$,#{storey_place},$,$,.ELEMENT.,0.)",
+        id("storey")
+    ));
+    s.add(&format!(
+        "IFCRELAGGREGATES({},$,$,$,#{project_id},(#{site}))",
+        id("project-site")
+    ));
+    s.add(&format!(
+        "IFCRELAGGREGATES({},$,$,$,#{site},(#{building}))",
+        id("site-building")
+    ));
+    s.add(&format!(
+        "IFCRELAGGREGATES({},$,$,$,#{building},(#{storey}))",
+        id("building-storey")
+    ));
 
     let face_of = face_of_piece(mesh);
     let mut local = vec![u32::MAX; mesh.positions.len()];
@@ -229,16 +281,28 @@ pub fn write_ifc(mesh: &Mesh, table: &ElementTable, project: &str, file_name: &s
             } else {
                 summary.faces_with_voids += 1;
                 let inner: Vec<String> = f.inner.iter().map(|l| index_list(&local, l)).collect();
-                s.add(&format!("IFCINDEXEDPOLYGONALFACEWITHVOIDS({outer},({}))", inner.join(",")))
+                s.add(&format!(
+                    "IFCINDEXEDPOLYGONALFACEWITHVOIDS({outer},({}))",
+                    inner.join(",")
+                ))
             });
         }
         let closed = if is_closed(mesh, tris) { ".T." } else { ".F." };
-        let face_set = s.add(&format!("IFCPOLYGONALFACESET(#{points},{closed},({}),$)", refs(&face_ids)));
-        let shape = s.add(&format!("IFCSHAPEREPRESENTATION(#{body},'Body','Tessellation',(#{face_set}))"));
+        let face_set = s.add(&format!(
+            "IFCPOLYGONALFACESET(#{points},{closed},({}),$)",
+            refs(&face_ids)
+        ));
+        let shape = s.add(&format!(
+            "IFCSHAPEREPRESENTATION(#{body},'Body','Tessellation',(#{face_set}))"
+        ));
         let product_shape = s.add(&format!("IFCPRODUCTDEFINITIONSHAPE($,$,(#{shape}))"));
         let element_place = place(&mut s, Some(storey_place));
         let guid = id(&format!("element {e} {}", element.name));
-        let (n, d, o) = (step_string(&element.name), step_string(&element.description), step_string(&element.object_type));
+        let (n, d, o) = (
+            step_string(&element.name),
+            step_string(&element.description),
+            step_string(&element.object_type),
+        );
         products.push(s.add(&format!("IFCBUILDINGELEMENTPROXY({guid},$,{n},{d},{o},#{element_place},#{product_shape},$,.USERDEFINED.)")));
         summary.elements += 1;
         summary.faces += faces.len();
@@ -248,14 +312,22 @@ pub fn write_ifc(mesh: &Mesh, table: &ElementTable, project: &str, file_name: &s
         }
     }
     if !products.is_empty() {
-        s.add(&format!("IFCRELCONTAINEDINSPATIALSTRUCTURE({},$,$,$,({}),#{storey})", id("storey-contains"), refs(&products)));
+        s.add(&format!(
+            "IFCRELCONTAINEDINSPATIALSTRUCTURE({},$,$,$,({}),#{storey})",
+            id("storey-contains"),
+            refs(&products)
+        ));
     }
     let mut out = String::with_capacity(s.data.len() + 512);
     out.push_str("ISO-10303-21;\nHEADER;\n");
     out.push_str("FILE_DESCRIPTION(('ViewDefinition [ReferenceView]'),'2;1');\n");
     let generator = step_string(&format!("cornerfold {}", crate::VERSION));
     // Fixed time stamp: the same building gives the same file (docs/formats.md).
-    let _ = writeln!(out, "FILE_NAME({},'1970-01-01T00:00:00',(''),(''),{generator},{generator},'');", step_string(file_name));
+    let _ = writeln!(
+        out,
+        "FILE_NAME({},'1970-01-01T00:00:00',(''),(''),{generator},{generator},'');",
+        step_string(file_name)
+    );
     out.push_str("FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n");
     out.push_str(&s.data);
     out.push_str("ENDSEC;\nEND-ISO-10303-21;\n");

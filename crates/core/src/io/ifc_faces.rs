@@ -40,7 +40,10 @@ pub fn face_of_piece(mesh: &Mesh) -> Vec<usize> {
 fn loop_area(mesh: &Mesh, ids: &[u32]) -> DVec3 {
     let mut n = DVec3::ZERO;
     for k in 0..ids.len() {
-        let (a, b) = (mesh.positions[ids[k] as usize], mesh.positions[ids[(k + 1) % ids.len()] as usize]);
+        let (a, b) = (
+            mesh.positions[ids[k] as usize],
+            mesh.positions[ids[(k + 1) % ids.len()] as usize],
+        );
         n += a.cross(b);
     }
     n
@@ -55,7 +58,9 @@ fn patches(mesh: &Mesh, tris: &[usize], same: impl Fn(usize, usize) -> bool) -> 
         let tri = mesh.triangles[t];
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            uses.entry((a.min(b), a.max(b))).or_default().push((a, local));
+            uses.entry((a.min(b), a.max(b)))
+                .or_default()
+                .push((a, local));
         }
     }
     for list in uses.values() {
@@ -83,15 +88,22 @@ pub fn element_faces(mesh: &Mesh, tris: &[usize], face_of: &[usize]) -> Vec<Face
     let piece = |t: usize| mesh.triangle_piece.get(t).copied();
     let plane = |t: usize| piece(t).and_then(|p| face_of.get(p as usize)).copied();
     let mut out = Vec::new();
-    for patch in patches(mesh, tris, |s, u| plane(s).is_some() && plane(s) == plane(u)) {
+    for patch in patches(mesh, tris, |s, u| {
+        plane(s).is_some() && plane(s) == plane(u)
+    }) {
         if let Some(face) = polygon(mesh, &patch) {
             out.push(face);
             continue;
         }
-        for part in patches(mesh, &patch, |s, u| piece(s).is_some() && piece(s) == piece(u)) {
+        for part in patches(mesh, &patch, |s, u| {
+            piece(s).is_some() && piece(s) == piece(u)
+        }) {
             match polygon(mesh, &part) {
                 Some(face) => out.push(face),
-                None => out.extend(part.iter().map(|&t| FaceLoops { outer: mesh.triangles[t].to_vec(), inner: Vec::new() })),
+                None => out.extend(part.iter().map(|&t| FaceLoops {
+                    outer: mesh.triangles[t].to_vec(),
+                    inner: Vec::new(),
+                })),
             }
         }
     }
@@ -102,7 +114,10 @@ pub fn element_faces(mesh: &Mesh, tris: &[usize], face_of: &[usize]) -> Vec<Face
 /// interior vertices (see the module comment).
 fn polygon(mesh: &Mesh, patch: &[usize]) -> Option<FaceLoops> {
     if patch.len() == 1 {
-        return Some(FaceLoops { outer: mesh.triangles[patch[0]].to_vec(), inner: Vec::new() });
+        return Some(FaceLoops {
+            outer: mesh.triangles[patch[0]].to_vec(),
+            inner: Vec::new(),
+        });
     }
     let mut count: BTreeMap<(u32, u32), usize> = BTreeMap::new();
     let mut vertices = BTreeSet::new();
@@ -130,7 +145,10 @@ fn polygon(mesh: &Mesh, patch: &[usize]) -> Option<FaceLoops> {
     }
     let succ: BTreeMap<u32, u32> = next.iter().map(|(&a, v)| (a, v[0])).collect();
     let loops = chain_loops(next);
-    if loops.iter().any(|l| l.len() < 3 || succ.get(&l[l.len() - 1]) != Some(&l[0])) {
+    if loops
+        .iter()
+        .any(|l| l.len() < 3 || succ.get(&l[l.len() - 1]) != Some(&l[0]))
+    {
         return None;
     }
     let holes = loops.len() - 1;
@@ -138,11 +156,22 @@ fn polygon(mesh: &Mesh, patch: &[usize]) -> Option<FaceLoops> {
         return None;
     }
     let normal: DVec3 = patch.iter().map(|&t| mesh.triangle_cross(t)).sum();
-    let signed: Vec<f64> = loops.iter().map(|l| loop_area(mesh, l).dot(normal)).collect();
+    let signed: Vec<f64> = loops
+        .iter()
+        .map(|l| loop_area(mesh, l).dot(normal))
+        .collect();
     let positive: Vec<usize> = (0..loops.len()).filter(|&k| signed[k] > 0.0).collect();
-    let [outer] = positive.as_slice() else { return None };
-    let inner = (0..loops.len()).filter(|k| k != outer).map(|k| loops[k].clone()).collect();
-    Some(FaceLoops { outer: loops[*outer].clone(), inner })
+    let [outer] = positive.as_slice() else {
+        return None;
+    };
+    let inner = (0..loops.len())
+        .filter(|k| k != outer)
+        .map(|k| loops[k].clone())
+        .collect();
+    Some(FaceLoops {
+        outer: loops[*outer].clone(),
+        inner,
+    })
 }
 
 #[cfg(test)]
@@ -152,7 +181,15 @@ mod tests {
     use crate::solution::MeshPiece;
 
     fn piece(normal: DVec3, offset: f64) -> MeshPiece {
-        MeshPiece { kind: PieceKind::FeatureSweep, owner_edge: Some(0), face: None, step: 0, feature: None, normal, offset }
+        MeshPiece {
+            kind: PieceKind::FeatureSweep,
+            owner_edge: Some(0),
+            face: None,
+            step: 0,
+            feature: None,
+            normal,
+            offset,
+        }
     }
 
     /// A planar grid of (n+1)² vertices in z = 0, two triangles per cell, one piece per cell.
@@ -180,7 +217,13 @@ mod tests {
     fn one_cell_is_one_quad() {
         let m = grid(1);
         let faces = element_faces(&m, &[0, 1], &face_of_piece(&m));
-        assert_eq!(faces, vec![FaceLoops { outer: vec![0, 1, 3, 2], inner: vec![] }]);
+        assert_eq!(
+            faces,
+            vec![FaceLoops {
+                outer: vec![0, 1, 3, 2],
+                inner: vec![]
+            }]
+        );
     }
 
     #[test]
@@ -190,7 +233,9 @@ mod tests {
         let tris: Vec<usize> = (0..8).collect();
         let faces = element_faces(&m, &tris, &face_of_piece(&m));
         assert_eq!(faces.len(), 4);
-        assert!(faces.iter().all(|f| f.outer.len() == 4 && f.inner.is_empty()));
+        assert!(faces
+            .iter()
+            .all(|f| f.outer.len() == 4 && f.inner.is_empty()));
         // one piece with the interior vertex: its 8 triangles as they are
         m.pieces.truncate(1);
         m.triangle_piece = vec![0; 8];
@@ -221,7 +266,10 @@ mod tests {
         // (2, 1), touching itself at vertex (2, 2): a pinched boundary, written as triangles
         let m = grid(4);
         let cells = [(1, 1), (1, 0), (2, 0), (3, 0), (3, 1), (3, 2), (2, 2)];
-        let tris: Vec<usize> = cells.iter().flat_map(|&(i, j)| [2 * (j * 4 + i), 2 * (j * 4 + i) + 1]).collect();
+        let tris: Vec<usize> = cells
+            .iter()
+            .flat_map(|&(i, j)| [2 * (j * 4 + i), 2 * (j * 4 + i) + 1])
+            .collect();
         let faces = element_faces(&m, &tris, &face_of_piece(&m));
         assert_eq!(faces.len(), 7);
         assert!(faces.iter().all(|f| f.outer.len() == 4));
@@ -232,8 +280,10 @@ mod tests {
         assert!(faces.iter().all(|f| f.outer.len() == 4));
         // a fold: cell 1 tilted into another plane is another face
         let mut m = grid(1);
-        m.positions.extend([DVec3::new(2.0, 0.0, 1.0), DVec3::new(2.0, 1.0, 1.0)]);
-        m.pieces.push(piece(DVec3::new(-1.0, 0.0, 1.0).normalize(), 0.0));
+        m.positions
+            .extend([DVec3::new(2.0, 0.0, 1.0), DVec3::new(2.0, 1.0, 1.0)]);
+        m.pieces
+            .push(piece(DVec3::new(-1.0, 0.0, 1.0).normalize(), 0.0));
         m.triangles.extend([[1, 4, 5], [1, 5, 3]]);
         m.triangle_piece.extend([1, 1]);
         let faces = element_faces(&m, &[0, 1, 2, 3], &face_of_piece(&m));

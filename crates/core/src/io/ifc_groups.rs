@@ -26,11 +26,20 @@ pub fn corner_detail_names(config: &CornerConfig, file: &str) -> Result<Vec<Stri
     let normalised = CornerSkeleton::from_spec(explicit)?;
     let mut details = crate::config::resolve_details(config, file)?;
     let assign = crate::config::resolve_assign(config, &mut details, explicit.edges.len(), file)?;
-    let name = |given: usize| assign.get(given).and_then(|a| details.get(a.detail)).map_or_else(|| "detail".to_string(), |d| d.name.clone());
+    let name = |given: usize| {
+        assign
+            .get(given)
+            .and_then(|a| details.get(a.detail))
+            .map_or_else(|| "detail".to_string(), |d| d.name.clone())
+    };
     Ok(normalised.order.iter().map(|&given| name(given)).collect())
 }
 
-fn table<K: Ord + Copy>(mesh: &Mesh, key_of: impl Fn(usize) -> K, element: impl Fn(K) -> IfcElement) -> ElementTable {
+fn table<K: Ord + Copy>(
+    mesh: &Mesh,
+    key_of: impl Fn(usize) -> K,
+    element: impl Fn(K) -> IfcElement,
+) -> ElementTable {
     let keys: Vec<K> = (0..mesh.pieces.len()).map(key_of).collect();
     let mut index: BTreeMap<K, u32> = keys.iter().map(|&k| (k, 0)).collect();
     let mut elements = Vec::with_capacity(index.len());
@@ -38,7 +47,10 @@ fn table<K: Ord + Copy>(mesh: &Mesh, key_of: impl Fn(usize) -> K, element: impl 
         *slot = elements.len() as u32;
         elements.push(element(*k));
     }
-    ElementTable { elements, piece_element: keys.iter().map(|k| index[k]).collect() }
+    ElementTable {
+        elements,
+        piece_element: keys.iter().map(|k| index[k]).collect(),
+    }
 }
 
 /// A corner solution's elements; `detail_names[k]` names the detail of (normalised) edge k.
@@ -53,17 +65,26 @@ pub fn corner_table(mesh: &Mesh, detail_names: &[String]) -> ElementTable {
     let key_of = |p: usize| first_triangle[p].map_or(Group::Unowned, |t| group_of(mesh, t));
     table(mesh, key_of, |g| {
         let object_type = match g {
-            Group::Edge(k) => detail_names.get(k as usize).cloned().unwrap_or_else(|| "detail".into()),
+            Group::Edge(k) => detail_names
+                .get(k as usize)
+                .cloned()
+                .unwrap_or_else(|| "detail".into()),
             other => other.name(),
         };
         let description = match g {
-            Group::Edge(k) => format!("corner solution: the pieces swept from the detail of corner edge {k}"),
+            Group::Edge(k) => {
+                format!("corner solution: the pieces swept from the detail of corner edge {k}")
+            }
             Group::Cap => "corner solution: the cap (§7.3)".into(),
             Group::HoleClosing => "corner solution: hole closings (§7.2)".into(),
             Group::Capping => "corner solution: cappings (§7.2)".into(),
             Group::Unowned => "corner solution: pieces of no edge".into(),
         };
-        IfcElement { name: g.name(), object_type, description }
+        IfcElement {
+            name: g.name(),
+            object_type,
+            description,
+        }
     })
 }
 
@@ -79,8 +100,15 @@ enum Part {
 /// `name`.
 pub fn detail_source_name(source: &DetailSource) -> String {
     match source {
-        DetailSource::Library(r) => r.strip_prefix(crate::config::LIBRARY_PREFIX).unwrap_or(r).to_string(),
-        DetailSource::Embedded(v) => v.get("name").and_then(|n| n.as_str()).unwrap_or("embedded detail").to_string(),
+        DetailSource::Library(r) => r
+            .strip_prefix(crate::config::LIBRARY_PREFIX)
+            .unwrap_or(r)
+            .to_string(),
+        DetailSource::Embedded(v) => v
+            .get("name")
+            .and_then(|n| n.as_str())
+            .unwrap_or("embedded detail")
+            .to_string(),
     }
 }
 
@@ -96,11 +124,27 @@ pub fn building_table(solved: &BuildingSolved) -> ElementTable {
     };
     table(mesh, key_of, |part| match part {
         Part::Edge(e) => {
-            let detail = solved.assign.get(e as usize).and_then(|a| a.detail.as_ref()).map_or("no detail".into(), detail_source_name);
+            let detail = solved
+                .assign
+                .get(e as usize)
+                .and_then(|a| a.detail.as_ref())
+                .map_or("no detail".into(), detail_source_name);
             IfcElement { name: format!("edge {e}: {detail}"), object_type: detail, description: format!("building edge {e}: its corners' pieces of the detail and the edge sweep between them") }
         }
-        Part::Face(f) => IfcElement { name: format!("face {f}"), object_type: "face interior".into(), description: format!("building face {f}: the plain part between the corner and edge pieces") },
-        Part::Corner(c) => IfcElement { name: format!("corner {c}: cap"), object_type: "cap".into(), description: format!("building corner {c}: the cap, hole closings and cappings (§7.2, §7.3)") },
+        Part::Face(f) => IfcElement {
+            name: format!("face {f}"),
+            object_type: "face interior".into(),
+            description: format!(
+                "building face {f}: the plain part between the corner and edge pieces"
+            ),
+        },
+        Part::Corner(c) => IfcElement {
+            name: format!("corner {c}: cap"),
+            object_type: "cap".into(),
+            description: format!(
+                "building corner {c}: the cap, hole closings and cappings (§7.2, §7.3)"
+            ),
+        },
     })
 }
 
@@ -125,12 +169,31 @@ impl IfcExportError {
 
 /// The IFC file of a corner solution of `config` (`file` names the configuration; the
 /// header's FILE_NAME is `out_name`).
-pub fn corner_ifc(config: &CornerConfig, solved: &crate::Solved, file: &str, out_name: &str) -> Result<(String, IfcSummary), IfcExportError> {
+pub fn corner_ifc(
+    config: &CornerConfig,
+    solved: &crate::Solved,
+    file: &str,
+    out_name: &str,
+) -> Result<(String, IfcSummary), IfcExportError> {
     let names = corner_detail_names(config, file)?;
-    Ok(write_ifc(&solved.mesh, &corner_table(&solved.mesh, &names), &format!("cornerfold corner {file}"), out_name)?)
+    Ok(write_ifc(
+        &solved.mesh,
+        &corner_table(&solved.mesh, &names),
+        &format!("cornerfold corner {file}"),
+        out_name,
+    )?)
 }
 
 /// The IFC file of a solved building (`file` names its model).
-pub fn building_ifc(solved: &BuildingSolved, file: &str, out_name: &str) -> Result<(String, IfcSummary), IfcExportError> {
-    Ok(write_ifc(&solved.mesh, &building_table(solved), &format!("cornerfold building {file}"), out_name)?)
+pub fn building_ifc(
+    solved: &BuildingSolved,
+    file: &str,
+    out_name: &str,
+) -> Result<(String, IfcSummary), IfcExportError> {
+    Ok(write_ifc(
+        &solved.mesh,
+        &building_table(solved),
+        &format!("cornerfold building {file}"),
+        out_name,
+    )?)
 }

@@ -2,9 +2,9 @@
 //! No file system access: paths only appear in error messages.
 pub mod obj;
 
-pub mod groups;
-pub mod obj_write;
 pub mod glb;
+pub mod groups;
 pub mod ifc;
 pub mod ifc_faces;
 pub mod ifc_groups;
+pub mod obj_write;

@@ -85,7 +85,12 @@ pub struct PolygonSoup {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ObjError {
     #[error("{file}: line {line}, column {column}: {message}")]
-    Syntax { file: String, line: u32, column: u32, message: String },
+    Syntax {
+        file: String,
+        line: u32,
+        column: u32,
+        message: String,
+    },
     #[error("{file}: {message}")]
     Limit { file: String, message: String },
     #[error("{file}: {message}")]
@@ -109,10 +114,18 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
     if bytes.len() > MAX_OBJ_BYTES {
         return Err(ObjError::Limit {
             file: file.into(),
-            message: format!("file of {} bytes exceeds the limit of {MAX_OBJ_BYTES} bytes", bytes.len()),
+            message: format!(
+                "file of {} bytes exceeds the limit of {MAX_OBJ_BYTES} bytes",
+                bytes.len()
+            ),
         });
     }
-    let syntax = |line: u32, column: u32, message: String| ObjError::Syntax { file: file.into(), line, column, message };
+    let syntax = |line: u32, column: u32, message: String| ObjError::Syntax {
+        file: file.into(),
+        line,
+        column,
+        message,
+    };
     let mut soup = PolygonSoup::default();
     let mut faces: Vec<Face> = Vec::new();
     let mut current_object: Option<u32> = None;
@@ -122,15 +135,23 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
         let text = String::from_utf8_lossy(raw);
         let text = text.split('#').next().unwrap_or("");
         let mut tokens = tokens_with_columns(text);
-        let Some((keyword, key_col)) = tokens.next() else { continue };
+        let Some((keyword, key_col)) = tokens.next() else {
+            continue;
+        };
         match keyword {
             "v" => {
                 let mut xyz = [0.0; 3];
                 let mut count = 0;
                 for (tok, col) in tokens {
-                    let v: f64 = tok.parse().map_err(|_| syntax(line_no, col, format!("'{tok}' is not a number")))?;
+                    let v: f64 = tok
+                        .parse()
+                        .map_err(|_| syntax(line_no, col, format!("'{tok}' is not a number")))?;
                     if !v.is_finite() {
-                        return Err(syntax(line_no, col, format!("'{tok}' is not a finite number")));
+                        return Err(syntax(
+                            line_no,
+                            col,
+                            format!("'{tok}' is not a finite number"),
+                        ));
                     }
                     if count < 3 {
                         xyz[count] = v;
@@ -138,7 +159,11 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
                     count += 1;
                 }
                 if count < 3 {
-                    return Err(syntax(line_no, key_col, format!("a vertex needs x y z, found {count} numbers")));
+                    return Err(syntax(
+                        line_no,
+                        key_col,
+                        format!("a vertex needs x y z, found {count} numbers"),
+                    ));
                 }
                 if soup.positions.len() >= MAX_OBJ_VERTICES {
                     return Err(ObjError::Limit {
@@ -154,31 +179,57 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
                     let first = tok.split('/').next().unwrap_or("");
                     for part in tok.split('/').skip(1) {
                         if !part.is_empty() && part.parse::<i64>().is_err() {
-                            return Err(syntax(line_no, col, format!("'{tok}' is not a vertex reference (v, v/vt, v//vn, v/vt/vn)")));
+                            return Err(syntax(
+                                line_no,
+                                col,
+                                format!(
+                                    "'{tok}' is not a vertex reference (v, v/vt, v//vn, v/vt/vn)"
+                                ),
+                            ));
                         }
                     }
-                    let r: i64 = first
-                        .parse()
-                        .map_err(|_| syntax(line_no, col, format!("'{tok}' is not a vertex reference (v, v/vt, v//vn, v/vt/vn)")))?;
+                    let r: i64 = first.parse().map_err(|_| {
+                        syntax(
+                            line_no,
+                            col,
+                            format!("'{tok}' is not a vertex reference (v, v/vt, v//vn, v/vt/vn)"),
+                        )
+                    })?;
                     // OBJ indices are 1-based; negative ones count back from the latest vertex.
                     let absolute = match r {
-                        0 => return Err(syntax(line_no, col, "vertex index 0 (OBJ indices start at 1)".into())),
+                        0 => {
+                            return Err(syntax(
+                                line_no,
+                                col,
+                                "vertex index 0 (OBJ indices start at 1)".into(),
+                            ))
+                        }
                         r if r < 0 => soup.positions.len() as i64 + r,
                         r => r - 1,
                     };
                     if absolute < 0 {
-                        return Err(syntax(line_no, col, format!("relative index {r} reaches before the first vertex")));
+                        return Err(syntax(
+                            line_no,
+                            col,
+                            format!("relative index {r} reaches before the first vertex"),
+                        ));
                     }
                     refs.push((absolute, col));
                 }
                 if refs.len() > MAX_POLYGON_CORNERS {
                     return Err(ObjError::Limit {
                         file: file.into(),
-                        message: format!("line {line_no}: a polygon of {} corners exceeds {MAX_POLYGON_CORNERS}", refs.len()),
+                        message: format!(
+                            "line {line_no}: a polygon of {} corners exceeds {MAX_POLYGON_CORNERS}",
+                            refs.len()
+                        ),
                     });
                 }
                 if faces.len() >= MAX_OBJ_FACES {
-                    return Err(ObjError::Limit { file: file.into(), message: format!("line {line_no}: more than {MAX_OBJ_FACES} faces") });
+                    return Err(ObjError::Limit {
+                        file: file.into(),
+                        message: format!("line {line_no}: more than {MAX_OBJ_FACES} faces"),
+                    });
                 }
                 let object = match current_object {
                     Some(o) => o,
@@ -191,11 +242,18 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
                 };
                 soup.polygon_object.push(object);
                 soup.polygon_line.push(line_no);
-                faces.push(Face { line: line_no, refs });
+                faces.push(Face {
+                    line: line_no,
+                    refs,
+                });
             }
             "o" | "g" => {
                 let name: Vec<&str> = tokens.map(|(t, _)| t).collect();
-                let name = if name.is_empty() { "default".to_string() } else { name.join(" ") };
+                let name = if name.is_empty() {
+                    "default".to_string()
+                } else {
+                    name.join(" ")
+                };
                 soup.objects.push(name);
                 current_object = Some((soup.objects.len() - 1) as u32);
             }
@@ -208,7 +266,14 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
         let mut corners: Vec<u32> = Vec::with_capacity(face.refs.len());
         for &(r, col) in &face.refs {
             if r >= vertex_count {
-                return Err(syntax(face.line, col, format!("vertex {} does not exist (the file has {vertex_count})", r + 1)));
+                return Err(syntax(
+                    face.line,
+                    col,
+                    format!(
+                        "vertex {} does not exist (the file has {vertex_count})",
+                        r + 1
+                    ),
+                ));
             }
             let r = r as u32;
             if corners.last() != Some(&r) {
@@ -219,18 +284,31 @@ pub fn read_obj(bytes: &[u8], file: &str, unit: Unit) -> Result<PolygonSoup, Obj
             corners.pop();
         }
         if corners.len() < 3 {
-            warn(&mut soup, face.line, format!("face with {} distinct vertices ignored", corners.len()));
+            warn(
+                &mut soup,
+                face.line,
+                format!("face with {} distinct vertices ignored", corners.len()),
+            );
             continue;
         }
         let before = soup.triangles.len();
         if !triangulate(&soup.positions, &corners, &mut soup.triangles) {
-            warn(&mut soup, face.line, "polygon is degenerate or self-intersecting: triangulated as well as possible".into());
+            warn(
+                &mut soup,
+                face.line,
+                "polygon is degenerate or self-intersecting: triangulated as well as possible"
+                    .into(),
+            );
         }
         let added = soup.triangles.len() - before;
-        soup.triangle_polygon.extend(std::iter::repeat_n(polygon as u32, added));
+        soup.triangle_polygon
+            .extend(std::iter::repeat_n(polygon as u32, added));
     }
     if soup.triangles.is_empty() {
-        return Err(ObjError::Empty { file: file.into(), message: "no faces (f statements with 3 or more vertices)".into() });
+        return Err(ObjError::Empty {
+            file: file.into(),
+            message: "no faces (f statements with 3 or more vertices)".into(),
+        });
     }
     Ok(soup)
 }
@@ -262,7 +340,11 @@ pub fn triangulate(positions: &[DVec3], corners: &[u32], out: &mut Vec<[u32; 3]>
     let mut normal = DVec3::ZERO;
     for i in 0..p.len() {
         let (a, b) = (p[i], p[(i + 1) % p.len()]);
-        normal += DVec3::new((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+        normal += DVec3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
     }
     if normal.length_squared() == 0.0 || !normal.is_finite() {
         fan(corners, out);
@@ -278,23 +360,35 @@ pub fn triangulate(positions: &[DVec3], corners: &[u32], out: &mut Vec<[u32; 3]>
     let mut from = 0; // search on from the last ear: O(n²) for ordinary polygons
     while remaining.len() > 3 {
         let m = remaining.len();
-        let ear = (0..m).map(|k| (from + k) % m).find(|&i| is_ear(&q, &remaining, i));
+        let ear = (0..m)
+            .map(|k| (from + k) % m)
+            .find(|&i| is_ear(&q, &remaining, i));
         let i = match ear {
             Some(i) => i,
             None => {
                 proper = false;
                 // No proper ear (self-intersecting or degenerate): clip the most convex corner.
                 (0..m)
-                    .max_by(|&a, &b| corner_turn(&q, &remaining, a).total_cmp(&corner_turn(&q, &remaining, b)))
+                    .max_by(|&a, &b| {
+                        corner_turn(&q, &remaining, a).total_cmp(&corner_turn(&q, &remaining, b))
+                    })
                     .unwrap_or(0)
             }
         };
-        let (a, b, c) = (remaining[(i + m - 1) % m], remaining[i], remaining[(i + 1) % m]);
+        let (a, b, c) = (
+            remaining[(i + m - 1) % m],
+            remaining[i],
+            remaining[(i + 1) % m],
+        );
         out.push([corners[a], corners[b], corners[c]]);
         remaining.remove(i);
         from = if i == 0 { 0 } else { i - 1 };
     }
-    out.push([corners[remaining[0]], corners[remaining[1]], corners[remaining[2]]]);
+    out.push([
+        corners[remaining[0]],
+        corners[remaining[1]],
+        corners[remaining[2]],
+    ]);
     proper
 }
 
@@ -306,13 +400,21 @@ fn fan(corners: &[u32], out: &mut Vec<[u32; 3]>) {
 
 fn corner_turn(q: &[DVec2], remaining: &[usize], i: usize) -> f64 {
     let m = remaining.len();
-    let (a, b, c) = (q[remaining[(i + m - 1) % m]], q[remaining[i]], q[remaining[(i + 1) % m]]);
+    let (a, b, c) = (
+        q[remaining[(i + m - 1) % m]],
+        q[remaining[i]],
+        q[remaining[(i + 1) % m]],
+    );
     crate::geom::cross2(b - a, c - b)
 }
 
 fn is_ear(q: &[DVec2], remaining: &[usize], i: usize) -> bool {
     let m = remaining.len();
-    let (ia, ib, ic) = (remaining[(i + m - 1) % m], remaining[i], remaining[(i + 1) % m]);
+    let (ia, ib, ic) = (
+        remaining[(i + m - 1) % m],
+        remaining[i],
+        remaining[(i + 1) % m],
+    );
     let (a, b, c) = (q[ia], q[ib], q[ic]);
     let area2 = crate::geom::cross2(b - a, c - a);
     if area2 <= 0.0 {
@@ -353,7 +455,13 @@ mod tests {
         assert_eq!(s.triangles.len(), 2);
         assert_eq!(s.objects, vec!["wall".to_string()]);
         assert!((area_normal(&s) - DVec3::Z).length() < 1e-12);
-        assert_eq!(s.warnings, vec![ObjWarning { line: 12, message: "statement 'foo' ignored".into() }]);
+        assert_eq!(
+            s.warnings,
+            vec![ObjWarning {
+                line: 12,
+                message: "statement 'foo' ignored".into()
+            }]
+        );
     }
 
     #[test]
@@ -397,10 +505,13 @@ mod tests {
         assert!(s.warnings.is_empty());
         // The comb runs clockwise (east over the teeth, west along y = −1): every triangle
         // keeps that winding and the areas add up to the polygon's.
-        let shoelace: f64 = (0..pts.len()).map(|i| {
-            let (p, q) = (pts[i], pts[(i + 1) % pts.len()]);
-            p.0 * q.1 - q.0 * p.1
-        }).sum::<f64>() * 0.5;
+        let shoelace: f64 = (0..pts.len())
+            .map(|i| {
+                let (p, q) = (pts[i], pts[(i + 1) % pts.len()]);
+                p.0 * q.1 - q.0 * p.1
+            })
+            .sum::<f64>()
+            * 0.5;
         assert!(shoelace < 0.0);
         let mut area = 0.0;
         for t in &s.triangles {
@@ -414,23 +525,41 @@ mod tests {
 
     #[test]
     fn units_scale_to_metres() {
-        let s = read_obj(b"v 1000 0 0\nv 0 1000 0\nv 0 0 1000\nf 1 2 3", "mm.obj", Unit::Mm).unwrap();
+        let s = read_obj(
+            b"v 1000 0 0\nv 0 1000 0\nv 0 0 1000\nf 1 2 3",
+            "mm.obj",
+            Unit::Mm,
+        )
+        .unwrap();
         assert!((s.positions[0] - DVec3::X).length() < 1e-15);
     }
 
     #[test]
     fn errors_name_line_and_column() {
         let e = read_obj(b"v 0 0 0\nv 1 x 0\n", "bad.obj", Unit::M).unwrap_err();
-        assert_eq!(e.to_string(), "bad.obj: line 2, column 5: 'x' is not a number");
+        assert_eq!(
+            e.to_string(),
+            "bad.obj: line 2, column 5: 'x' is not a number"
+        );
         let e = read_obj(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n", "bad.obj", Unit::M).unwrap_err();
-        assert_eq!(e.to_string(), "bad.obj: line 4, column 7: vertex 7 does not exist (the file has 3)");
+        assert_eq!(
+            e.to_string(),
+            "bad.obj: line 4, column 7: vertex 7 does not exist (the file has 3)"
+        );
         let e = read_obj(b"v 0 0 nan\n", "bad.obj", Unit::M).unwrap_err();
         assert!(e.to_string().contains("line 1, column 7"), "{e}");
         let e = read_obj(b"v 0 0 0\nf 1 -3 1\n", "bad.obj", Unit::M).unwrap_err();
-        assert!(e.to_string().contains("line 2, column 5: relative index -3"), "{e}");
+        assert!(
+            e.to_string()
+                .contains("line 2, column 5: relative index -3"),
+            "{e}"
+        );
         let e = read_obj(b"v 0 0 0\nf 0 1 1\n", "bad.obj", Unit::M).unwrap_err();
         assert!(e.to_string().contains("index 0"), "{e}");
-        assert!(matches!(read_obj(b"v 0 0 0\n", "e.obj", Unit::M), Err(ObjError::Empty { .. })));
+        assert!(matches!(
+            read_obj(b"v 0 0 0\n", "e.obj", Unit::M),
+            Err(ObjError::Empty { .. })
+        ));
     }
 
     #[test]

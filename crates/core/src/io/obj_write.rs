@@ -11,7 +11,13 @@ use crate::solution::Mesh;
 /// The mesh as OBJ text.
 pub fn write_obj(mesh: &Mesh) -> String {
     let mut out = String::with_capacity(64 * (mesh.positions.len() + 2 * mesh.triangles.len()));
-    let _ = writeln!(out, "# cornerfold {} corner solution: {} vertices, {} triangles", crate::VERSION, mesh.positions.len(), mesh.triangles.len());
+    let _ = writeln!(
+        out,
+        "# cornerfold {} corner solution: {} vertices, {} triangles",
+        crate::VERSION,
+        mesh.positions.len(),
+        mesh.triangles.len()
+    );
     let _ = writeln!(out, "o corner");
     for p in &mesh.positions {
         let _ = writeln!(out, "v {} {} {}", p.x, p.y, p.z);

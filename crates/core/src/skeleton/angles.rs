@@ -52,7 +52,12 @@ impl CornerSkeleton {
         let before = self.edges[(i + n - 1) % n];
         let u1 = (after - e * after.dot(e)).normalize();
         let u2 = (before - e * before.dot(e)).normalize();
-        EdgeFrame { edge: e, u1, u2, normal: self.face_frame(i).normal }
+        EdgeFrame {
+            edge: e,
+            u1,
+            u2,
+            normal: self.face_frame(i).normal,
+        }
     }
 
     /// Convexity of edge `i`: the side of face `i` on which face `i−1` lies.
@@ -109,7 +114,10 @@ mod tests {
 
     #[test]
     fn cube_angles_by_hand() {
-        let k = CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] };
+        let k = CornerSkeleton {
+            top: DVec3::ZERO,
+            edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+        };
         let right = std::f64::consts::FRAC_PI_2;
         for i in 0..3 {
             assert!((k.face_angle(i) - right).abs() < 1e-15);
@@ -128,8 +136,16 @@ mod tests {
     fn notched_pyramid_has_one_reentrant_edge() {
         // A pyramid (apex up) whose edge 1 lies below the plane through edges 0 and 2
         // (normal (1, 1, 1), and e1·(1, 1, 1) = 2·0.2 − 1 < 0): the surface folds inward.
-        let e = [DVec3::new(1., 0., -1.), DVec3::new(0.2, 0.2, -1.), DVec3::new(0., 1., -1.), DVec3::new(-1., -1., -1.)];
-        let k = CornerSkeleton { top: DVec3::ZERO, edges: e.iter().map(|v| v.normalize()).collect() };
+        let e = [
+            DVec3::new(1., 0., -1.),
+            DVec3::new(0.2, 0.2, -1.),
+            DVec3::new(0., 1., -1.),
+            DVec3::new(-1., -1., -1.),
+        ];
+        let k = CornerSkeleton {
+            top: DVec3::ZERO,
+            edges: e.iter().map(|v| v.normalize()).collect(),
+        };
         assert_eq!(k.convexity(1), Convexity::Reentrant);
         assert_eq!(k.convexity(3), Convexity::Convex);
         let raw = k.theta_eq63(1);

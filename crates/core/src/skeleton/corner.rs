@@ -21,7 +21,10 @@ const ZERO_LENGTH: f64 = 1e-12;
 const COPLANAR: f64 = 1e-9;
 
 fn invalid(place: impl Into<String>, message: impl Into<String>) -> SkeletonError {
-    SkeletonError::Invalid { place: place.into(), message: message.into() }
+    SkeletonError::Invalid {
+        place: place.into(),
+        message: message.into(),
+    }
 }
 
 /// A validated skeleton and, for each of its edges, the index of that edge in the
@@ -65,14 +68,21 @@ impl CornerSkeleton {
     /// along the bisector of its angle, `v = −normalize(e_k + e_{k+1})`, into two faces of
     /// λ_k/2 < 180° each; then `e_i × e_{i+1}` is the outward normal of every face and
     /// every module works on the split skeleton unchanged.
-    pub fn split_reflex(top: DVec3, edges: &[DVec3], reflex_faces: &[u32]) -> Result<NormalisedSkeleton, SkeletonError> {
+    pub fn split_reflex(
+        top: DVec3,
+        edges: &[DVec3],
+        reflex_faces: &[u32],
+    ) -> Result<NormalisedSkeleton, SkeletonError> {
         let unit = unit_edges(top, edges)?;
         let n = unit.len();
         let mut reflex = vec![false; n];
         for (j, &k) in reflex_faces.iter().enumerate() {
             let k = k as usize;
             if k >= n || reflex[k] {
-                return Err(invalid(format!("skeleton.reflex_faces[{j}]"), format!("must name each face once, 0 ≤ face < {n}, found {k}")));
+                return Err(invalid(
+                    format!("skeleton.reflex_faces[{j}]"),
+                    format!("must name each face once, 0 ≤ face < {n}, found {k}"),
+                ));
             }
             reflex[k] = true;
         }
@@ -95,7 +105,11 @@ impl CornerSkeleton {
             }
         }
         for (i, v) in out.iter().enumerate().filter(|(i, _)| virtual_edges[*i]) {
-            if let Some(j) = out.iter().enumerate().position(|(j, e)| j != i && (*e - *v).length() < SAME_DIRECTION) {
+            if let Some(j) = out
+                .iter()
+                .enumerate()
+                .position(|(j, e)| j != i && (*e - *v).length() < SAME_DIRECTION)
+            {
                 return Err(invalid(
                     format!("skeleton.reflex_faces (face {})", order[i]),
                     format!("the bisector of the reflex face runs along skeleton.edges[{}]: the face is not reflex there", order[j]),
@@ -108,12 +122,23 @@ impl CornerSkeleton {
             let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % m]);
             if lambda.dsin() < COPLANAR {
                 return Err(invalid(
-                    format!("skeleton.edges[{}], skeleton.edges[{}]", order[i], order[(i + 1) % m]),
-                    format!("the face between these edges is degenerate (face angle {:.6}°)", lambda.to_degrees()),
+                    format!(
+                        "skeleton.edges[{}], skeleton.edges[{}]",
+                        order[i],
+                        order[(i + 1) % m]
+                    ),
+                    format!(
+                        "the face between these edges is degenerate (face angle {:.6}°)",
+                        lambda.to_degrees()
+                    ),
                 ));
             }
         }
-        Ok(NormalisedSkeleton { skeleton, order, virtual_edges })
+        Ok(NormalisedSkeleton {
+            skeleton,
+            order,
+            virtual_edges,
+        })
     }
 
     /// Validate and normalise: any positive lengths, either cyclic direction.
@@ -121,18 +146,32 @@ impl CornerSkeleton {
         let unit = unit_edges(top, edges)?;
         let n = unit.len();
         let order = cyclic_order(&unit)?;
-        let skeleton = CornerSkeleton { top, edges: order.iter().map(|&k| unit[k]).collect() };
+        let skeleton = CornerSkeleton {
+            top,
+            edges: order.iter().map(|&k| unit[k]).collect(),
+        };
         for i in 0..n {
             let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % n]);
             if lambda.dsin() < COPLANAR {
                 return Err(invalid(
-                    format!("skeleton.edges[{}], skeleton.edges[{}]", order[i], order[(i + 1) % n]),
-                    format!("the face between these edges is degenerate (face angle {:.6}°)", lambda.to_degrees()),
+                    format!(
+                        "skeleton.edges[{}], skeleton.edges[{}]",
+                        order[i],
+                        order[(i + 1) % n]
+                    ),
+                    format!(
+                        "the face between these edges is degenerate (face angle {:.6}°)",
+                        lambda.to_degrees()
+                    ),
                 ));
             }
         }
         let virtual_edges = vec![false; n];
-        Ok(NormalisedSkeleton { skeleton, order, virtual_edges })
+        Ok(NormalisedSkeleton {
+            skeleton,
+            order,
+            virtual_edges,
+        })
     }
 }
 
@@ -143,7 +182,13 @@ impl CornerSkeleton {
 pub fn reflex_faces_of(edges: &[DVec3], normals: &[Option<DVec3>]) -> Vec<u32> {
     let n = edges.len();
     (0..n)
-        .filter(|&k| normals.get(k).copied().flatten().is_some_and(|normal| normal.dot(edges[k].cross(edges[(k + 1) % n])) < 0.0))
+        .filter(|&k| {
+            normals
+                .get(k)
+                .copied()
+                .flatten()
+                .is_some_and(|normal| normal.dot(edges[k].cross(edges[(k + 1) % n])) < 0.0)
+        })
         .map(|k| k as u32)
         .collect()
 }
@@ -152,7 +197,14 @@ impl super::extract::BuildingCorner {
     /// The corner's reflex faces (for `ExplicitSkeleton::reflex_faces`), from the normals
     /// of the building faces round it.
     pub fn reflex_faces(&self, building: &super::extract::BuildingSkeleton) -> Vec<u32> {
-        let normals: Vec<Option<DVec3>> = self.faces.iter().map(|f| f.and_then(|f| building.faces.get(f as usize)).map(|face| face.normal)).collect();
+        let normals: Vec<Option<DVec3>> = self
+            .faces
+            .iter()
+            .map(|f| {
+                f.and_then(|f| building.faces.get(f as usize))
+                    .map(|face| face.normal)
+            })
+            .collect();
         reflex_faces_of(&self.skeleton.edges, &normals)
     }
 }
@@ -162,27 +214,42 @@ impl super::extract::BuildingCorner {
 /// directions as unit vectors in the written order.
 fn unit_edges(top: DVec3, edges: &[DVec3]) -> Result<Vec<DVec3>, SkeletonError> {
     if !top.is_finite() {
-        return Err(invalid("skeleton.top", "coordinates must be finite numbers (no NaN or infinity)"));
+        return Err(invalid(
+            "skeleton.top",
+            "coordinates must be finite numbers (no NaN or infinity)",
+        ));
     }
     let n = edges.len();
     if n < 3 {
-        return Err(invalid("skeleton.edges", format!("a corner needs at least 3 edges, found {n}")));
+        return Err(invalid(
+            "skeleton.edges",
+            format!("a corner needs at least 3 edges, found {n}"),
+        ));
     }
     let mut unit = Vec::with_capacity(n);
     for (k, e) in edges.iter().enumerate() {
         if !e.is_finite() {
-            return Err(invalid(format!("skeleton.edges[{k}]"), "coordinates must be finite numbers (no NaN or infinity)"));
+            return Err(invalid(
+                format!("skeleton.edges[{k}]"),
+                "coordinates must be finite numbers (no NaN or infinity)",
+            ));
         }
         let len = e.length();
         if len.is_nan() || len <= ZERO_LENGTH || !len.is_finite() {
-            return Err(invalid(format!("skeleton.edges[{k}]"), "the edge direction has zero length"));
+            return Err(invalid(
+                format!("skeleton.edges[{k}]"),
+                "the edge direction has zero length",
+            ));
         }
         unit.push(*e / len);
     }
     for a in 0..n {
         for b in a + 1..n {
             if (unit[a] - unit[b]).length() < SAME_DIRECTION {
-                return Err(invalid(format!("skeleton.edges[{b}]"), format!("has the same direction as skeleton.edges[{a}]")));
+                return Err(invalid(
+                    format!("skeleton.edges[{b}]"),
+                    format!("has the same direction as skeleton.edges[{a}]"),
+                ));
             }
         }
     }
@@ -203,11 +270,17 @@ fn check_not_coplanar(unit: &[DVec3]) -> Result<(), SkeletonError> {
         }
     }
     if best.2 < COPLANAR {
-        return Err(invalid("skeleton.edges", "all edges lie on one line: they span no corner"));
+        return Err(invalid(
+            "skeleton.edges",
+            "all edges lie on one line: they span no corner",
+        ));
     }
     let normal = unit[best.0].cross(unit[best.1]) / best.2;
     if unit.iter().all(|e| e.dot(normal).abs() < COPLANAR) {
-        return Err(invalid("skeleton.edges", "all edges lie in one plane: they span no corner"));
+        return Err(invalid(
+            "skeleton.edges",
+            "all edges lie in one plane: they span no corner",
+        ));
     }
     Ok(())
 }
@@ -218,13 +291,19 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
     let n = unit.len();
     let sum: DVec3 = unit.iter().copied().sum();
     if sum.length() < SAME_DIRECTION {
-        return Err(invalid("skeleton.edges", "the edges have no mean direction (they surround the top on all sides)"));
+        return Err(invalid(
+            "skeleton.edges",
+            "the edges have no mean direction (they surround the top on all sides)",
+        ));
     }
     let outward = -sum.normalize();
     let projected: Vec<_> = unit.iter().map(|e| *e - outward * e.dot(outward)).collect();
     for (k, p) in projected.iter().enumerate() {
         if p.length() < COPLANAR {
-            return Err(invalid(format!("skeleton.edges[{k}]"), "points along the corner's mean direction: the cyclic order is undefined"));
+            return Err(invalid(
+                format!("skeleton.edges[{k}]"),
+                "points along the corner's mean direction: the cyclic order is undefined",
+            ));
         }
     }
     let mut total = 0.0;
@@ -232,7 +311,10 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
     for k in 0..n {
         let (p, q) = (projected[k], projected[(k + 1) % n]);
         let step = p.cross(q).dot(outward).datan2(p.dot(q));
-        if step.abs() < COPLANAR || std::f64::consts::PI - step.abs() < COPLANAR || (sign != 0.0 && step.signum() != sign) {
+        if step.abs() < COPLANAR
+            || std::f64::consts::PI - step.abs() < COPLANAR
+            || (sign != 0.0 && step.signum() != sign)
+        {
             return Err(invalid(
                 format!("skeleton.edges[{}]", (k + 1) % n),
                 "edges not in cyclic order: seen from outside, the edges must wind once around the corner's mean direction",
@@ -260,15 +342,21 @@ mod tests {
     use super::*;
 
     fn spec(edges: &[[f64; 3]]) -> ExplicitSkeleton {
-        ExplicitSkeleton { top: [0.0; 3], edges: edges.to_vec(), reflex_faces: Vec::new() }
+        ExplicitSkeleton {
+            top: [0.0; 3],
+            edges: edges.to_vec(),
+            reflex_faces: Vec::new(),
+        }
     }
 
     #[test]
     fn cube_keeps_its_order_and_reversed_cube_is_normalised() {
-        let k = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -2., 0.], [0., 0., -3.]])).unwrap();
+        let k = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -2., 0.], [0., 0., -3.]]))
+            .unwrap();
         assert_eq!(k.order, vec![0, 1, 2]);
         assert!((k.skeleton.edges[1] + DVec3::Y).length() < 1e-15);
-        let r = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., -1.], [0., -1., 0.]])).unwrap();
+        let r = CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., -1.], [0., -1., 0.]]))
+            .unwrap();
         assert_eq!(r.order, vec![0, 2, 1]);
         assert_eq!(r.skeleton.edges, k.skeleton.edges);
     }
@@ -306,32 +394,86 @@ mod tests {
     fn bad_reflex_faces_are_named() {
         let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [1., 0., 0.]]);
         s.reflex_faces = vec![1, 1];
-        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces[1]");
+        assert_eq!(
+            place_of(CornerSkeleton::from_spec(&s).unwrap_err()),
+            "skeleton.reflex_faces[1]"
+        );
         s.reflex_faces = vec![5];
-        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces[0]");
+        assert_eq!(
+            place_of(CornerSkeleton::from_spec(&s).unwrap_err()),
+            "skeleton.reflex_faces[0]"
+        );
         // a reflex face between opposite edges has no bisector
         let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [0., -1., 0.], [1., 0., 0.]]);
         s.reflex_faces = vec![1];
-        assert!(CornerSkeleton::from_spec(&s).unwrap_err().to_string().contains("opposite"));
+        assert!(CornerSkeleton::from_spec(&s)
+            .unwrap_err()
+            .to_string()
+            .contains("opposite"));
         // a reflex face's bisector along another edge
         let mut s = spec(&[[0., 0., -1.], [0., 1., 0.], [1., 0., 0.], [-1., -1., 0.]]);
         s.reflex_faces = vec![1];
-        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.reflex_faces (face 1)");
+        assert_eq!(
+            place_of(CornerSkeleton::from_spec(&s).unwrap_err()),
+            "skeleton.reflex_faces (face 1)"
+        );
     }
 
     #[test]
     fn bad_skeletons_name_the_place() {
-        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.]])).unwrap_err()), "skeleton.edges");
-        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., f64::NAN, 0.], [0., 0., -1.]])).unwrap_err()), "skeleton.edges[1]");
-        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., 0.], [0., 0., -1.]])).unwrap_err()), "skeleton.edges[1]");
-        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [-2., 0., 0.]])).unwrap_err()), "skeleton.edges[2]");
+        assert_eq!(
+            place_of(
+                CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.]])).unwrap_err()
+            ),
+            "skeleton.edges"
+        );
+        assert_eq!(
+            place_of(
+                CornerSkeleton::from_spec(&spec(&[
+                    [-1., 0., 0.],
+                    [0., f64::NAN, 0.],
+                    [0., 0., -1.]
+                ]))
+                .unwrap_err()
+            ),
+            "skeleton.edges[1]"
+        );
+        assert_eq!(
+            place_of(
+                CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., 0., 0.], [0., 0., -1.]]))
+                    .unwrap_err()
+            ),
+            "skeleton.edges[1]"
+        );
+        assert_eq!(
+            place_of(
+                CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [-2., 0., 0.]]))
+                    .unwrap_err()
+            ),
+            "skeleton.edges[2]"
+        );
         // coplanar: three directions in the plane z = 0
-        assert_eq!(place_of(CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [1., 1., 0.]])).unwrap_err()), "skeleton.edges");
+        assert_eq!(
+            place_of(
+                CornerSkeleton::from_spec(&spec(&[[-1., 0., 0.], [0., -1., 0.], [1., 1., 0.]]))
+                    .unwrap_err()
+            ),
+            "skeleton.edges"
+        );
         // a square pyramid listed as 0, 2, 1, 3: crosses itself
-        let e = CornerSkeleton::from_spec(&spec(&[[1., 0., -1.], [-1., 0., -1.], [0., 1., -1.], [0., -1., -1.]])).unwrap_err();
+        let e = CornerSkeleton::from_spec(&spec(&[
+            [1., 0., -1.],
+            [-1., 0., -1.],
+            [0., 1., -1.],
+            [0., -1., -1.],
+        ]))
+        .unwrap_err();
         assert!(e.to_string().contains("cyclic order"), "{e}");
         let mut s = spec(&[[-1., 0., 0.], [0., -1., 0.], [0., 0., -1.]]);
         s.top[2] = f64::INFINITY;
-        assert_eq!(place_of(CornerSkeleton::from_spec(&s).unwrap_err()), "skeleton.top");
+        assert_eq!(
+            place_of(CornerSkeleton::from_spec(&s).unwrap_err()),
+            "skeleton.top"
+        );
     }
 }

@@ -67,7 +67,14 @@ impl FaceFrame {
         let x_axis = (right - left).normalize();
         let normal = left.cross(right).normalize();
         let half_angle = 0.5 * crate::geom::angle_between(left, right);
-        FaceFrame { top, left, right, x_axis, normal, half_angle }
+        FaceFrame {
+            top,
+            left,
+            right,
+            x_axis,
+            normal,
+            half_angle,
+        }
     }
 
     /// 3d position of the 2d point `p` in the segment plane at `s`.
@@ -132,7 +139,11 @@ impl CornerSkeleton {
         let m = self.bisector_normal(edge);
         let d = DVec2::new(m.dot(frame.normal), -m.dot(frame.x_axis));
         let d = d.normalize();
-        if d.y < 0.0 { -d } else { d }
+        if d.y < 0.0 {
+            -d
+        } else {
+            d
+        }
     }
 }
 
@@ -141,7 +152,10 @@ mod tests {
     use super::*;
 
     fn cube() -> CornerSkeleton {
-        CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] }
+        CornerSkeleton {
+            top: DVec3::ZERO,
+            edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+        }
     }
 
     #[test]

@@ -33,7 +33,11 @@ pub(crate) struct Welder {
 
 impl Welder {
     pub fn new(tol: f64) -> Self {
-        Welder { tol, cells: HashMap::new(), positions: Vec::new() }
+        Welder {
+            tol,
+            cells: HashMap::new(),
+            positions: Vec::new(),
+        }
     }
 
     fn cell(&self, p: DVec3) -> (i64, i64, i64) {
@@ -49,7 +53,9 @@ impl Welder {
                 for dz in -1..=1 {
                     if let Some(list) = self.cells.get(&(cx + dx, cy + dy, cz + dz)) {
                         for &i in list {
-                            if (self.positions[i as usize] - p).length() <= self.tol && best.is_none_or(|b| i < b) {
+                            if (self.positions[i as usize] - p).length() <= self.tol
+                                && best.is_none_or(|b| i < b)
+                            {
                                 best = Some(i);
                             }
                         }
@@ -99,7 +105,9 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
     let n = skeleton.n() as u32;
     let size = corner_size(skeleton, log);
     if !size.is_finite() {
-        return Err(SolutionError::Internal("a logged point is not finite".into()));
+        return Err(SolutionError::Internal(
+            "a logged point is not finite".into(),
+        ));
     }
     let tol = weld_tolerance(size);
     let mut welder = Welder::new(tol);
@@ -114,15 +122,23 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
     for step in &log.steps {
         for (k, piece) in step.pieces.iter().enumerate() {
             if piece.face >= n {
-                return Err(SolutionError::Internal(format!("step {} piece {k}: face {} of {n}", step.index, piece.face)));
+                return Err(SolutionError::Internal(format!(
+                    "step {} piece {k}: face {} of {n}",
+                    step.index, piece.face
+                )));
             }
-            let place = format!("step {}, face {}, piece {k} (feature {:?})", step.index, piece.face, piece.feature);
+            let place = format!(
+                "step {}, face {}, piece {k} (feature {:?})",
+                step.index, piece.face, piece.feature
+            );
             let f = skeleton.face_frame(piece.face as usize);
             let mut vertices: Vec<u32> = Vec::with_capacity(piece.polygon.len());
             for q in &piece.polygon {
                 let p = f.point(q.s, q.p);
                 if !p.is_finite() {
-                    return Err(SolutionError::Internal(format!("{place}: a vertex is not finite")));
+                    return Err(SolutionError::Internal(format!(
+                        "{place}: a vertex is not finite"
+                    )));
                 }
                 let i = welder.insert(p);
                 if vertices.last() != Some(&i) {
@@ -135,7 +151,10 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
             if vertices.len() < 3 {
                 continue; // a piece collapsed to a point or a segment sweeps no area
             }
-            let pts: Vec<DVec3> = vertices.iter().map(|&i| welder.positions[i as usize]).collect();
+            let pts: Vec<DVec3> = vertices
+                .iter()
+                .map(|&i| welder.positions[i as usize])
+                .collect();
             let area_vector = newell_normal(&pts);
             if area_vector.length() * 0.5 <= tol * size.max(1e-3) {
                 continue; // zero-area piece
@@ -151,21 +170,33 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
                 normal,
                 offset: normal.dot(centroid),
             };
-            polygons.push(Polygon { vertices, piece, place });
+            polygons.push(Polygon {
+                vertices,
+                piece,
+                place,
+            });
         }
     }
     let positions = welder.positions;
     for poly in &mut polygons {
         poly.vertices = split_at_vertices(&poly.vertices, &positions, tol);
     }
-    let mut mesh = Mesh { positions, ..Default::default() };
+    let mut mesh = Mesh {
+        positions,
+        ..Default::default()
+    };
     for poly in polygons {
-        let pts: Vec<DVec3> = poly.vertices.iter().map(|&i| mesh.positions[i as usize]).collect();
+        let pts: Vec<DVec3> = poly
+            .vertices
+            .iter()
+            .map(|&i| mesh.positions[i as usize])
+            .collect();
         // spade's CDT (issue 9: non-convex polygons by constrained Delaunay), ear clipping
         // when spade refuses the loop (a collapsed piece, vertices within the weld tolerance)
         let local = match triangulate_region(&pts, poly.piece.normal, &[(0..pts.len()).collect()]) {
             Ok(t) => t,
-            Err(_) => triangulate_polygon(&pts, poly.piece.normal, tol).map_err(|m| SolutionError::Internal(format!("{}: {m}", poly.place)))?,
+            Err(_) => triangulate_polygon(&pts, poly.piece.normal, tol)
+                .map_err(|m| SolutionError::Internal(format!("{}: {m}", poly.place)))?,
         };
         if local.is_empty() {
             continue;
@@ -173,7 +204,8 @@ pub(crate) fn assemble(skeleton: &CornerSkeleton, log: &StepLog) -> Result<Mesh,
         let piece_index = mesh.pieces.len() as u32;
         mesh.pieces.push(poly.piece);
         for [a, b, c] in local {
-            mesh.triangles.push([poly.vertices[a], poly.vertices[b], poly.vertices[c]]);
+            mesh.triangles
+                .push([poly.vertices[a], poly.vertices[b], poly.vertices[c]]);
             mesh.triangle_piece.push(piece_index);
         }
     }
@@ -259,7 +291,14 @@ mod tests {
 
     #[test]
     fn edge_split_inserts_points_in_order() {
-        let pos = vec![DVec3::ZERO, DVec3::new(4.0, 0.0, 0.0), DVec3::new(0.0, 4.0, 0.0), DVec3::new(3.0, 0.0, 0.0), DVec3::new(1.0, 0.0, 0.0), DVec3::new(2.0, 1.0, 0.0)];
+        let pos = vec![
+            DVec3::ZERO,
+            DVec3::new(4.0, 0.0, 0.0),
+            DVec3::new(0.0, 4.0, 0.0),
+            DVec3::new(3.0, 0.0, 0.0),
+            DVec3::new(1.0, 0.0, 0.0),
+            DVec3::new(2.0, 1.0, 0.0),
+        ];
         let out = split_at_vertices(&[0, 1, 2], &pos, 1e-9);
         assert_eq!(out, vec![0, 4, 3, 1, 2]);
     }

@@ -20,7 +20,10 @@ pub fn expected_boundary(skeleton: &CornerSkeleton, log: &StepLog) -> Vec<DVec3>
 
 /// Every face's section mapped to 3d, face after face (the seam segments between a face's
 /// last and the next face's first point are the straight joins of the returned loop).
-pub(crate) fn sections(skeleton: &CornerSkeleton, collections: &[crate::feature::FeatureCollection]) -> Vec<DVec3> {
+pub(crate) fn sections(
+    skeleton: &CornerSkeleton,
+    collections: &[crate::feature::FeatureCollection],
+) -> Vec<DVec3> {
     let mut by_face: BTreeMap<u32, &crate::feature::FeatureCollection> = BTreeMap::new();
     for c in collections {
         by_face.entry(c.face).or_insert(c);
@@ -30,12 +33,20 @@ pub(crate) fn sections(skeleton: &CornerSkeleton, collections: &[crate::feature:
         let f = skeleton.face_frame(face as usize);
         for v in &c.vertices {
             let p = f.point(c.s, *v);
-            if out.last().is_none_or(|q| (*q - p).length() > crate::geom::EPS_LEN) {
+            if out
+                .last()
+                .is_none_or(|q| (*q - p).length() > crate::geom::EPS_LEN)
+            {
                 out.push(p);
             }
         }
     }
-    while out.len() > 1 && out.first().zip(out.last()).is_some_and(|(a, b)| (*a - *b).length() <= crate::geom::EPS_LEN) {
+    while out.len() > 1
+        && out
+            .first()
+            .zip(out.last())
+            .is_some_and(|(a, b)| (*a - *b).length() <= crate::geom::EPS_LEN)
+    {
         out.pop();
     }
     out
@@ -71,7 +82,11 @@ pub fn distance_to_loop(p: DVec3, loop_points: &[DVec3]) -> f64 {
         .map(|k| {
             let (a, b) = (loop_points[k], loop_points[(k + 1) % m]);
             let ab = b - a;
-            let r = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+            let r = if ab.length_squared() > 0.0 {
+                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
             (a + ab * r - p).length()
         })
         .fold(f64::INFINITY, f64::min)

@@ -32,7 +32,13 @@ use crate::skeleton::CornerSkeleton;
 /// the top), the gap's edge joins the inner chains; the closed loops of inner and gap
 /// edges are the openings, each closed by the cap. The gap edges then become outer
 /// boundary edges of cap triangles.
-pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &CornerSkeleton, style: CapStyle, step: u32) -> Result<(), SolutionError> {
+pub(crate) fn close_openings(
+    mesh: &mut Mesh,
+    outer: &[DVec3],
+    skeleton: &CornerSkeleton,
+    style: CapStyle,
+    step: u32,
+) -> Result<(), SolutionError> {
     let tol = weld_tolerance(mesh.size_about(skeleton.top));
     let on_outer = 100.0 * tol;
     let boundary: Vec<(u32, u32)> = boundary_edges(&mesh.triangles);
@@ -50,13 +56,18 @@ pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &Corner
     }
     // expected points that no boundary edge passes through are added as vertices
     for &e in outer {
-        let covered = boundary.iter().any(|&(a, b)| segment_distance(e, mesh.positions[a as usize], mesh.positions[b as usize]) <= on_outer);
+        let covered = boundary.iter().any(|&(a, b)| {
+            segment_distance(e, mesh.positions[a as usize], mesh.positions[b as usize]) <= on_outer
+        });
         if !covered {
             mesh.positions.push(e);
             on_ring.insert((mesh.positions.len() - 1) as u32);
         }
     }
-    let mut ring: Vec<(f64, u32)> = on_ring.iter().map(|&v| (arc_parameter(mesh.positions[v as usize], outer), v)).collect();
+    let mut ring: Vec<(f64, u32)> = on_ring
+        .iter()
+        .map(|&v| (arc_parameter(mesh.positions[v as usize], outer), v))
+        .collect();
     ring.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
     let directed: BTreeSet<(u32, u32)> = boundary.iter().copied().collect();
     let r = ring.len();
@@ -79,15 +90,25 @@ pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &Corner
         }
     }
     // a gap edge runs against the outer boundary's direction (as an opening's edge does)
-    let gap_edges: Vec<(u32, u32)> = gaps.iter().map(|&(u, v)| if forward >= backward { (v, u) } else { (u, v) }).collect();
+    let gap_edges: Vec<(u32, u32)> = gaps
+        .iter()
+        .map(|&(u, v)| if forward >= backward { (v, u) } else { (u, v) })
+        .collect();
     let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
-    for &(a, b) in boundary.iter().filter(|e| !outer_edges.contains(e)).chain(gap_edges.iter()) {
+    for &(a, b) in boundary
+        .iter()
+        .filter(|e| !outer_edges.contains(e))
+        .chain(gap_edges.iter())
+    {
         next.entry(a).or_default().push(b);
     }
     let openings = super::topology::chain_loops(next);
     for opening in openings {
         if opening.len() < 3 {
-            return Err(SolutionError::Internal(format!("an open chain of {} vertices is left after the contraction", opening.len())));
+            return Err(SolutionError::Internal(format!(
+                "an open chain of {} vertices is left after the contraction",
+                opening.len()
+            )));
         }
         // The cap runs against the opening's edges: reverse its direction.
         let polygon: Vec<u32> = opening.iter().rev().copied().collect();
@@ -99,12 +120,25 @@ pub(crate) fn close_openings(mesh: &mut Mesh, outer: &[DVec3], skeleton: &Corner
 
 /// Directed boundary edges (used by one triangle), in edge order.
 fn boundary_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32)> {
-    edge_uses(triangles).values().filter_map(|u| if let [(a, b, _)] = u.as_slice() { Some((*a, *b)) } else { None }).collect()
+    edge_uses(triangles)
+        .values()
+        .filter_map(|u| {
+            if let [(a, b, _)] = u.as_slice() {
+                Some((*a, *b))
+            } else {
+                None
+            }
+        })
+        .collect()
 }
 
 fn segment_distance(p: DVec3, a: DVec3, b: DVec3) -> f64 {
     let ab = b - a;
-    let r = if ab.length_squared() > 0.0 { ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0) } else { 0.0 };
+    let r = if ab.length_squared() > 0.0 {
+        ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
     (a + ab * r - p).length()
 }
 
@@ -117,7 +151,11 @@ fn arc_parameter(p: DVec3, polyline: &[DVec3]) -> f64 {
         let (a, b) = (polyline[k], polyline[(k + 1) % m]);
         let ab = b - a;
         let len = ab.length();
-        let r = if len > 0.0 { ((p - a).dot(ab) / (len * len)).clamp(0.0, 1.0) } else { 0.0 };
+        let r = if len > 0.0 {
+            ((p - a).dot(ab) / (len * len)).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
         let d = (a + ab * r - p).length();
         if d < best_d {
             best_d = d;
@@ -150,12 +188,21 @@ enum Candidate {
 /// validator names the crossing).
 fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol: f64) {
     let mut order = match style {
-        CapStyle::Extend => vec![Candidate::Planar, Candidate::Extension, Candidate::Centroid, Candidate::Projected],
+        CapStyle::Extend => vec![
+            Candidate::Planar,
+            Candidate::Extension,
+            Candidate::Centroid,
+            Candidate::Projected,
+        ],
         CapStyle::Fan => vec![Candidate::Centroid, Candidate::Projected],
     };
     order.extend((0..polygon.len()).map(Candidate::FromVertex));
     order.push(Candidate::Ears);
-    let snapshot = (mesh.positions.len(), mesh.triangles.len(), mesh.pieces.len());
+    let snapshot = (
+        mesh.positions.len(),
+        mesh.triangles.len(),
+        mesh.pieces.len(),
+    );
     let mut first_applied = None;
     for &candidate in &order {
         if !apply(mesh, polygon, candidate, step, tol) {
@@ -199,7 +246,10 @@ fn crosses(mesh: &Mesh, first_new: usize, tol: f64) -> bool {
         let a = tri(t);
         let (lo, hi) = (a[0].min(a[1]).min(a[2]), a[0].max(a[1]).max(a[2]));
         (0..t).any(|u| {
-            if mesh.triangles[u].iter().any(|i| mesh.triangles[t].contains(i)) {
+            if mesh.triangles[u]
+                .iter()
+                .any(|i| mesh.triangles[t].contains(i))
+            {
                 return false;
             }
             let b = tri(u);
@@ -215,7 +265,10 @@ fn crosses(mesh: &Mesh, first_new: usize, tol: f64) -> bool {
 /// Add the candidate's triangles; false when it does not apply to this opening.
 fn apply(mesh: &mut Mesh, polygon: &[u32], candidate: Candidate, step: u32, tol: f64) -> bool {
     let before = mesh.triangles.len();
-    let pts: Vec<DVec3> = polygon.iter().map(|&i| mesh.positions[i as usize]).collect();
+    let pts: Vec<DVec3> = polygon
+        .iter()
+        .map(|&i| mesh.positions[i as usize])
+        .collect();
     let centroid = pts.iter().copied().sum::<DVec3>() / pts.len() as f64;
     let area_vector = newell_normal(&pts);
     match candidate {
@@ -228,7 +281,9 @@ fn apply(mesh: &mut Mesh, polygon: &[u32], candidate: Candidate, step: u32, tol:
             if candidate == Candidate::Planar && !planar {
                 return false;
             }
-            let Ok(tris) = triangulate_polygon(&pts, normal, tol) else { return false };
+            let Ok(tris) = triangulate_polygon(&pts, normal, tol) else {
+                return false;
+            };
             let shared = planar.then(|| push_piece(mesh, normal, normal.dot(centroid), step));
             for [a, b, c] in tris {
                 let tri = [polygon[a], polygon[b], polygon[c]];
@@ -245,7 +300,9 @@ fn apply(mesh: &mut Mesh, polygon: &[u32], candidate: Candidate, step: u32, tol:
             }
         }
         Candidate::Extension => {
-            let Some(apex) = extension_point(mesh, polygon, centroid) else { return false };
+            let Some(apex) = extension_point(mesh, polygon, centroid) else {
+                return false;
+            };
             fan(mesh, polygon, apex, step, tol);
         }
         Candidate::Centroid => fan(mesh, polygon, centroid, step, tol),
@@ -297,12 +354,24 @@ fn extension_point(mesh: &Mesh, polygon: &[u32], centroid: DVec3) -> Option<DVec
         }
         x
     };
-    let diameter = polygon.iter().map(|&i| (mesh.positions[i as usize] - centroid).length()).fold(0.0, f64::max) * 2.0;
+    let diameter = polygon
+        .iter()
+        .map(|&i| (mesh.positions[i as usize] - centroid).length())
+        .fold(0.0, f64::max)
+        * 2.0;
     (apex.is_finite() && (apex - centroid).length() <= diameter).then_some(apex)
 }
 
 fn push_piece(mesh: &mut Mesh, normal: DVec3, offset: f64, step: u32) -> u32 {
-    mesh.pieces.push(MeshPiece { kind: PieceKind::Cap, owner_edge: None, face: None, step, feature: None, normal, offset });
+    mesh.pieces.push(MeshPiece {
+        kind: PieceKind::Cap,
+        owner_edge: None,
+        face: None,
+        step,
+        feature: None,
+        normal,
+        offset,
+    });
     (mesh.pieces.len() - 1) as u32
 }
 
@@ -313,7 +382,10 @@ fn push_piece(mesh: &mut Mesh, normal: DVec3, offset: f64, step: u32) -> u32 {
 /// T-junction). When every edge lies in one plane the apex is inside: a plain fan.
 fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
     let m = polygon.len();
-    let apex_index = match polygon.iter().position(|&i| (mesh.positions[i as usize] - apex).length() <= tol) {
+    let apex_index = match polygon
+        .iter()
+        .position(|&i| (mesh.positions[i as usize] - apex).length() <= tol)
+    {
         Some(k) => polygon[k],
         None => {
             mesh.positions.push(apex);
@@ -335,12 +407,21 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
             })
         })
         .collect();
-    let same = |p: (DVec3, f64), q: (DVec3, f64)| p.0.dot(q.0) > 1.0 - 1e-9 && (p.1 - q.1).abs() <= tol;
+    let same =
+        |p: (DVec3, f64), q: (DVec3, f64)| p.0.dot(q.0) > 1.0 - 1e-9 && (p.1 - q.1).abs() <= tol;
     let defined: Vec<usize> = (0..m).filter(|&k| planes[k].is_some()).collect();
-    let Some(&first_defined) = defined.first() else { return };
+    let Some(&first_defined) = defined.first() else {
+        return;
+    };
     // a run starts at a defined edge whose previous defined edge lies in another plane
     let start = defined.iter().copied().find(|&k| {
-        let prev = defined.iter().rev().copied().find(|&j| j < k).or(defined.last().copied()).unwrap_or(k);
+        let prev = defined
+            .iter()
+            .rev()
+            .copied()
+            .find(|&j| j < k)
+            .or(defined.last().copied())
+            .unwrap_or(k);
         match (planes[prev], planes[k]) {
             (Some(p), Some(q)) => !same(p, q),
             _ => false,
@@ -351,7 +432,8 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
         let (n, d) = planes[first_defined].unwrap_or((DVec3::Z, 0.0));
         let piece = push_piece(mesh, n, d, step);
         for k in defined {
-            mesh.triangles.push([polygon[k], polygon[(k + 1) % m], apex_index]);
+            mesh.triangles
+                .push([polygon[k], polygon[(k + 1) % m], apex_index]);
             mesh.triangle_piece.push(piece);
         }
         return;

@@ -52,7 +52,10 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
             }
             let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
             let area = (pb - pa).cross(pc - pa).length() * 0.5;
-            let longest = (pb - pa).length().max((pc - pb).length()).max((pa - pc).length());
+            let longest = (pb - pa)
+                .length()
+                .max((pc - pb).length())
+                .max((pa - pc).length());
             if area <= tol * longest {
                 continue; // a sliver or a collinear triple: not an ear
             }
@@ -75,7 +78,15 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
         let (a, b, c) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
         let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
         let n = (pb - pa).cross(pc - pa).normalize();
-        mesh.pieces.push(MeshPiece { kind: PieceKind::Cap, owner_edge: None, face: None, step, feature: None, normal: n, offset: n.dot(pa) });
+        mesh.pieces.push(MeshPiece {
+            kind: PieceKind::Cap,
+            owner_edge: None,
+            face: None,
+            step,
+            feature: None,
+            normal: n,
+            offset: n.dot(pa),
+        });
         mesh.triangles.push([a, b, c]);
         mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
         ring.remove(k);

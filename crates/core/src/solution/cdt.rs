@@ -20,7 +20,11 @@ use spade::{ConstrainedDelaunayTriangulation, Point2, Triangulation};
 /// normal `normal`. Triangles are index triples into `points`, counter-clockwise about
 /// `normal`. An error (the loops cross, two vertices coincide in the plane, a loop
 /// touches another) leaves the choice of another triangulation to the caller.
-pub fn triangulate_region(points: &[DVec3], normal: DVec3, loops: &[Vec<usize>]) -> Result<Vec<[usize; 3]>, String> {
+pub fn triangulate_region(
+    points: &[DVec3],
+    normal: DVec3,
+    loops: &[Vec<usize>],
+) -> Result<Vec<[usize; 3]>, String> {
     let n = normal.normalize();
     if !n.is_finite() {
         return Err("the region has no plane".into());
@@ -28,18 +32,27 @@ pub fn triangulate_region(points: &[DVec3], normal: DVec3, loops: &[Vec<usize>])
     // (u, v, n) is right-handed, so counter-clockwise in (u, v) is counter-clockwise about n
     let u = n.any_orthonormal_vector();
     let v = n.cross(u);
-    let mut cdt: ConstrainedDelaunayTriangulation<Point2<f64>> = ConstrainedDelaunayTriangulation::new();
+    let mut cdt: ConstrainedDelaunayTriangulation<Point2<f64>> =
+        ConstrainedDelaunayTriangulation::new();
     let mut handle_of: Vec<Option<FixedVertexHandle>> = vec![None; points.len()];
     let mut index_of: Vec<usize> = Vec::new();
     for &i in loops.iter().flatten() {
-        let p = points.get(i).ok_or_else(|| format!("loop index {i} beyond {} points", points.len()))?;
+        let p = points
+            .get(i)
+            .ok_or_else(|| format!("loop index {i} beyond {} points", points.len()))?;
         if handle_of[i].is_some() {
-            return Err(format!("vertex {i} appears twice in the loops (a pinched region)"));
+            return Err(format!(
+                "vertex {i} appears twice in the loops (a pinched region)"
+            ));
         }
-        let h = cdt.insert(Point2::new(p.dot(u), p.dot(v))).map_err(|e| format!("vertex {i}: {e:?}"))?;
+        let h = cdt
+            .insert(Point2::new(p.dot(u), p.dot(v)))
+            .map_err(|e| format!("vertex {i}: {e:?}"))?;
         if h.index() != index_of.len() {
             let other = index_of.get(h.index()).copied().unwrap_or(usize::MAX);
-            return Err(format!("vertices {other} and {i} coincide in the face's plane"));
+            return Err(format!(
+                "vertices {other} and {i} coincide in the face's plane"
+            ));
         }
         index_of.push(i);
         handle_of[i] = Some(h);
@@ -50,7 +63,11 @@ pub fn triangulate_region(points: &[DVec3], normal: DVec3, loops: &[Vec<usize>])
                 return Err("a loop vertex was not inserted".into());
             };
             if !cdt.can_add_constraint(a, b) {
-                return Err(format!("the boundary crosses itself at its edge {} → {}", lp[k], lp[(k + 1) % lp.len()]));
+                return Err(format!(
+                    "the boundary crosses itself at its edge {} → {}",
+                    lp[k],
+                    lp[(k + 1) % lp.len()]
+                ));
             }
             cdt.add_constraint(a, b);
         }
@@ -67,7 +84,10 @@ pub fn triangulate_region(points: &[DVec3], normal: DVec3, loops: &[Vec<usize>])
     let holes = loops.len().saturating_sub(1);
     let expected = (index_of.len() + 2 * holes).saturating_sub(2);
     if out.len() != expected {
-        return Err(format!("{} triangles for a region that needs {expected}: its loops touch", out.len()));
+        return Err(format!(
+            "{} triangles for a region that needs {expected}: its loops touch",
+            out.len()
+        ));
     }
     Ok(out)
 }
@@ -77,7 +97,11 @@ pub fn triangulate_region(points: &[DVec3], normal: DVec3, loops: &[Vec<usize>])
 fn crossing_depth(cdt: &ConstrainedDelaunayTriangulation<Point2<f64>>) -> Vec<u32> {
     let mut depth = vec![u32::MAX; cdt.num_all_faces()];
     let mut queue: VecDeque<(FixedFaceHandle<InnerTag>, u32)> = VecDeque::new();
-    let relax = |queue: &mut VecDeque<_>, depth: &mut Vec<u32>, f: FixedFaceHandle<InnerTag>, d: u32, crossed: bool| {
+    let relax = |queue: &mut VecDeque<_>,
+                 depth: &mut Vec<u32>,
+                 f: FixedFaceHandle<InnerTag>,
+                 d: u32,
+                 crossed: bool| {
         let nd = d + u32::from(crossed);
         if nd < depth[f.index()] {
             depth[f.index()] = nd;
@@ -113,19 +137,37 @@ mod tests {
     use super::*;
 
     fn area(points: &[DVec3], tris: &[[usize; 3]]) -> f64 {
-        tris.iter().map(|t| 0.5 * (points[t[1]] - points[t[0]]).cross(points[t[2]] - points[t[0]]).z).sum()
+        tris.iter()
+            .map(|t| {
+                0.5 * (points[t[1]] - points[t[0]])
+                    .cross(points[t[2]] - points[t[0]])
+                    .z
+            })
+            .sum()
     }
 
     #[test]
     fn an_l_shaped_face_with_collinear_seam_points_keeps_every_vertex() {
         // an L of area 3 (2×2 minus the 1×1 corner), with two extra points on its long sides
-        let p: Vec<DVec3> = [(0.0, 0.0), (1.0, 0.0), (2.0, 0.0), (2.0, 1.0), (1.0, 1.0), (1.0, 2.0), (0.0, 2.0), (0.0, 1.0)]
-            .iter()
-            .map(|&(x, y)| DVec3::new(x, y, 0.0))
-            .collect();
+        let p: Vec<DVec3> = [
+            (0.0, 0.0),
+            (1.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+            (0.0, 1.0),
+        ]
+        .iter()
+        .map(|&(x, y)| DVec3::new(x, y, 0.0))
+        .collect();
         let t = triangulate_region(&p, DVec3::Z, &[(0..8).collect()]).unwrap();
         assert_eq!(t.len(), 6);
-        assert!((area(&p, &t) - 3.0).abs() < 1e-12, "every triangle counter-clockwise, the L covered once");
+        assert!(
+            (area(&p, &t) - 3.0).abs() < 1e-12,
+            "every triangle counter-clockwise, the L covered once"
+        );
         let mut used: Vec<usize> = t.iter().flatten().copied().collect();
         used.sort_unstable();
         used.dedup();
@@ -146,13 +188,21 @@ mod tests {
 
     #[test]
     fn a_crossing_boundary_is_refused() {
-        let p: Vec<DVec3> = [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)].iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect();
+        let p: Vec<DVec3> = [(0.0, 0.0), (1.0, 1.0), (1.0, 0.0), (0.0, 1.0)]
+            .iter()
+            .map(|&(x, y)| DVec3::new(x, y, 0.0))
+            .collect();
         assert!(triangulate_region(&p, DVec3::Z, &[(0..4).collect()]).is_err());
     }
 
     #[test]
     fn coincident_vertices_are_refused() {
-        let p: Vec<DVec3> = [(0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (0.0, 1.0)].iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect();
-        assert!(triangulate_region(&p, DVec3::Z, &[(0..4).collect()]).unwrap_err().contains("coincide"));
+        let p: Vec<DVec3> = [(0.0, 0.0), (1.0, 0.0), (1.0, 0.0), (0.0, 1.0)]
+            .iter()
+            .map(|&(x, y)| DVec3::new(x, y, 0.0))
+            .collect();
+        assert!(triangulate_region(&p, DVec3::Z, &[(0..4).collect()])
+            .unwrap_err()
+            .contains("coincide"));
     }
 }

@@ -30,15 +30,29 @@ impl Mesh {
         if self.triangle_piece.len() != self.triangles.len() || self.pieces.is_empty() {
             return Vec::new();
         }
-        let lo = self.positions.iter().copied().fold(DVec3::splat(f64::INFINITY), DVec3::min);
-        let hi = self.positions.iter().copied().fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
+        let lo = self
+            .positions
+            .iter()
+            .copied()
+            .fold(DVec3::splat(f64::INFINITY), DVec3::min);
+        let hi = self
+            .positions
+            .iter()
+            .copied()
+            .fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
         let tol = 100.0 * weld_tolerance(self.size_about((lo + hi) * 0.5));
         let mut parent: Vec<usize> = (0..self.pieces.len()).collect();
         for uses in edge_uses(&self.triangles).values() {
             if let [(_, _, t), (_, _, u)] = uses.as_slice() {
-                let (p, q) = (self.triangle_piece[*t as usize] as usize, self.triangle_piece[*u as usize] as usize);
+                let (p, q) = (
+                    self.triangle_piece[*t as usize] as usize,
+                    self.triangle_piece[*u as usize] as usize,
+                );
                 let (a, b) = (&self.pieces[p], &self.pieces[q]);
-                if p != q && a.normal.dot(b.normal) > 1.0 - 1e-9 && (a.offset - b.offset).abs() <= tol {
+                if p != q
+                    && a.normal.dot(b.normal) > 1.0 - 1e-9
+                    && (a.offset - b.offset).abs() <= tol
+                {
                     let (rp, rq) = (find(&mut parent, p), find(&mut parent, q));
                     parent[rp.max(rq)] = rp.min(rq);
                 }
@@ -57,8 +71,17 @@ impl Mesh {
             .into_iter()
             .map(|(root, (triangles, mut pieces))| {
                 pieces.sort_unstable();
-                let tris: Vec<[u32; 3]> = triangles.iter().map(|&t| self.triangles[t as usize]).collect();
-                PlanarFace { normal: self.pieces[root].normal, offset: self.pieces[root].offset, pieces, triangles, loops: boundary_loops(&tris) }
+                let tris: Vec<[u32; 3]> = triangles
+                    .iter()
+                    .map(|&t| self.triangles[t as usize])
+                    .collect();
+                PlanarFace {
+                    normal: self.pieces[root].normal,
+                    offset: self.pieces[root].offset,
+                    pieces,
+                    triangles,
+                    loops: boundary_loops(&tris),
+                }
             })
             .collect()
     }

@@ -24,9 +24,9 @@ pub mod topology;
 mod triangulate;
 
 pub use assemble::weld_tolerance;
-pub use faces::PlanarFace;
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
 pub use cdt::triangulate_region;
+pub use faces::PlanarFace;
 pub use triangulate::triangulate_polygon;
 
 /// The planar piece a triangle was swept from (faithfulness, SPEC invariants).
@@ -85,7 +85,10 @@ impl Mesh {
 
     /// Largest distance of a vertex from `center` (the corner's size for tolerances).
     pub fn size_about(&self, center: DVec3) -> f64 {
-        self.positions.iter().map(|p| (*p - center).length()).fold(0.0, f64::max)
+        self.positions
+            .iter()
+            .map(|p| (*p - center).length())
+            .fold(0.0, f64::max)
     }
 }
 
@@ -124,11 +127,18 @@ pub fn build(
     params: &crate::config::Params,
 ) -> Result<Mesh, SolutionError> {
     if skeleton.n() < 3 {
-        return Err(SolutionError::Internal(format!("corner skeleton with {} edges", skeleton.n())));
+        return Err(SolutionError::Internal(format!(
+            "corner skeleton with {} edges",
+            skeleton.n()
+        )));
     }
     let mut mesh = assemble::assemble(skeleton, log)?;
     let outer = expected_boundary(skeleton, log);
-    let cap_step = log.steps.iter().find(|s| s.procedure == crate::contract::Procedure::Cap).map(|s| s.index);
+    let cap_step = log
+        .steps
+        .iter()
+        .find(|s| s.procedure == crate::contract::Procedure::Cap)
+        .map(|s| s.index);
     let cap_step = cap_step.unwrap_or(log.steps.len() as u32);
     cap::close_openings(&mut mesh, &outer, skeleton, params.cap, cap_step)?;
     Ok(mesh)

@@ -13,7 +13,9 @@ pub fn edge_uses(triangles: &[[u32; 3]]) -> EdgeUses {
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            uses.entry((a.min(b), a.max(b))).or_default().push((a, b, t as u32));
+            uses.entry((a.min(b), a.max(b)))
+                .or_default()
+                .push((a, b, t as u32));
         }
     }
     uses

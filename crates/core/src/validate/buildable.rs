@@ -35,8 +35,19 @@ pub struct BuildabilityReport {
     pub alpha_deg: f64,
 }
 
-pub(super) fn check_buildability(skeleton: &CornerSkeleton, log: &StepLog, params: &Params, failures: &mut Vec<Failure>) -> BuildabilityReport {
-    let mut report = BuildabilityReport { min_feature_length: None, min_angle_deg: None, violations: Vec::new(), t: params.t, alpha_deg: params.alpha_deg };
+pub(super) fn check_buildability(
+    skeleton: &CornerSkeleton,
+    log: &StepLog,
+    params: &Params,
+    failures: &mut Vec<Failure>,
+) -> BuildabilityReport {
+    let mut report = BuildabilityReport {
+        min_feature_length: None,
+        min_angle_deg: None,
+        violations: Vec::new(),
+        t: params.t,
+        alpha_deg: params.alpha_deg,
+    };
     // every face's collection as it stands after each step (a step changes one face)
     let mut state: Vec<FeatureCollection> = log.initial.clone();
     for c in &log.initial {
@@ -44,13 +55,23 @@ pub(super) fn check_buildability(skeleton: &CornerSkeleton, log: &StepLog, param
     }
     allow_joint_continuations(skeleton, &state, None, params, &mut report);
     for step in &log.steps {
-        check_collection(&step.after, Some(step.index), &step.allowances, params, &mut report);
+        check_collection(
+            &step.after,
+            Some(step.index),
+            &step.allowances,
+            params,
+            &mut report,
+        );
         if let Some(slot) = state.get_mut(step.face as usize) {
             *slot = step.after.clone();
         }
         allow_joint_continuations(skeleton, &state, Some(step.index), params, &mut report);
     }
-    let unallowed = report.violations.iter().filter(|v| v.allowed_by.is_empty()).count();
+    let unallowed = report
+        .violations
+        .iter()
+        .filter(|v| v.allowed_by.is_empty())
+        .count();
     if unallowed > 0 {
         failures.push(Failure::Buildability { count: unallowed });
     }
@@ -63,15 +84,27 @@ pub(super) fn check_buildability(skeleton: &CornerSkeleton, log: &StepLog, param
 /// parts lie in one plane, the segment's sweep along the edge: one physical face. Its size
 /// is the segment's width across the edge — the sum of both parts' components normal to
 /// the edge — and a part shorter than T is allowed (named) when that sum is ≥ T.
-fn allow_joint_continuations(skeleton: &CornerSkeleton, faces: &[FeatureCollection], step: Option<u32>, params: &Params, report: &mut BuildabilityReport) {
+fn allow_joint_continuations(
+    skeleton: &CornerSkeleton,
+    faces: &[FeatureCollection],
+    step: Option<u32>,
+    params: &Params,
+    report: &mut BuildabilityReport,
+) {
     let n = faces.len();
     if n != skeleton.n() {
         return;
     }
-    for v in report.violations.iter_mut().filter(|v| v.step == step && v.what == "length" && v.allowed_by.is_empty()) {
+    for v in report
+        .violations
+        .iter_mut()
+        .filter(|v| v.step == step && v.what == "length" && v.allowed_by.is_empty())
+    {
         let i = v.face as usize;
         let Some(c) = faces.get(i) else { continue };
-        let Some(k) = c.features.iter().position(|f| f.id == v.feature) else { continue };
+        let Some(k) = c.features.iter().position(|f| f.id == v.feature) else {
+            continue;
+        };
         let m = c.features.len();
         // (this end's edge, the neighbour face, the neighbour's feature index at that joint)
         let mut ends = Vec::new();
@@ -83,8 +116,12 @@ fn allow_joint_continuations(skeleton: &CornerSkeleton, faces: &[FeatureCollecti
         }
         for (edge, j, at) in ends {
             let o = &faces[j];
-            let Some(kj) = at.or(o.features.len().checked_sub(1)) else { continue };
-            let (f, Some(g)) = (&c.features[k], o.features.get(kj)) else { continue };
+            let Some(kj) = at.or(o.features.len().checked_sub(1)) else {
+                continue;
+            };
+            let (f, Some(g)) = (&c.features[k], o.features.get(kj)) else {
+                continue;
+            };
             if o.vertices.len() != o.features.len() + 1 {
                 continue;
             }
@@ -115,20 +152,36 @@ fn allow_joint_continuations(skeleton: &CornerSkeleton, faces: &[FeatureCollecti
     }
 }
 
-fn check_collection(c: &FeatureCollection, step: Option<u32>, allowances: &[String], params: &Params, report: &mut BuildabilityReport) {
+fn check_collection(
+    c: &FeatureCollection,
+    step: Option<u32>,
+    allowances: &[String],
+    params: &Params,
+    report: &mut BuildabilityReport,
+) {
     let size = c.vertices.iter().map(|v| v.length()).fold(1e-3, f64::max);
     let eliminated = crate::solution::weld_tolerance(size);
     let alpha = params.alpha_deg.to_radians();
     let mut previous: Option<glam::DVec2> = None;
     for (k, feature) in c.features.iter().enumerate() {
-        let (Some(&a), Some(&b)) = (c.vertices.get(k), c.vertices.get(k + 1)) else { break };
+        let (Some(&a), Some(&b)) = (c.vertices.get(k), c.vertices.get(k + 1)) else {
+            break;
+        };
         let length = (b - a).length();
         if length <= eliminated {
             continue; // eliminated: a point
         }
-        report.min_feature_length = Some(report.min_feature_length.map_or(length, |m| m.min(length)));
+        report.min_feature_length =
+            Some(report.min_feature_length.map_or(length, |m| m.min(length)));
         let mut violation = |what: &'static str, value: f64| {
-            report.violations.push(Violation { step, face: c.face, feature: feature.id, what, value, allowed_by: allowances.to_vec() });
+            report.violations.push(Violation {
+                step,
+                face: c.face,
+                feature: feature.id,
+                what,
+                value,
+                allowed_by: allowances.to_vec(),
+            });
         };
         if length < params.t * (1.0 - 1e-9) {
             violation("length", length);

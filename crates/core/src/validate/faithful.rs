@@ -32,7 +32,12 @@ pub struct FaithfulnessReport {
 /// Sine below which a plane contains a direction.
 const CONTAINS_SIN: f64 = 1e-6;
 
-pub(super) fn check_faithfulness(mesh: &Mesh, context: Option<SolveContext<'_>>, tol: f64, failures: &mut Vec<Failure>) -> FaithfulnessReport {
+pub(super) fn check_faithfulness(
+    mesh: &Mesh,
+    context: Option<SolveContext<'_>>,
+    tol: f64,
+    failures: &mut Vec<Failure>,
+) -> FaithfulnessReport {
     let checked = !mesh.pieces.is_empty() && mesh.triangle_piece.len() == mesh.triangles.len();
     let mut report = FaithfulnessReport {
         checked,
@@ -55,7 +60,10 @@ pub(super) fn check_faithfulness(mesh: &Mesh, context: Option<SolveContext<'_>>,
             report.off_plane_triangles.push(t as u32);
             continue;
         };
-        let distance = mesh.triangles[t].iter().map(|&i| (piece.normal.dot(mesh.positions[i as usize]) - piece.offset).abs()).fold(0.0, f64::max);
+        let distance = mesh.triangles[t]
+            .iter()
+            .map(|&i| (piece.normal.dot(mesh.positions[i as usize]) - piece.offset).abs())
+            .fold(0.0, f64::max);
         report.max_plane_distance = report.max_plane_distance.max(distance);
         if distance > tol || !distance.is_finite() {
             report.off_plane_triangles.push(t as u32);
@@ -76,18 +84,26 @@ pub(super) fn check_faithfulness(mesh: &Mesh, context: Option<SolveContext<'_>>,
         report.wrong_sweep_planes = wrong_sweep_planes(mesh, c);
     }
     if let Some(&first) = report.off_plane_triangles.first() {
-        failures.push(Failure::OffPlane { count: report.off_plane_triangles.len(), first });
+        failures.push(Failure::OffPlane {
+            count: report.off_plane_triangles.len(),
+            first,
+        });
     }
     if let Some(&first) = report.wrong_sweep_planes.first() {
-        failures.push(Failure::SweepPlane { count: report.wrong_sweep_planes.len(), first });
+        failures.push(Failure::SweepPlane {
+            count: report.wrong_sweep_planes.len(),
+            first,
+        });
     }
     report
 }
 
 fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
     // the collection of every face before every step
-    let mut current: BTreeMap<u32, &FeatureCollection> = c.log.initial.iter().map(|f| (f.face, f)).collect();
-    let mut before: BTreeMap<(u32, u32), (&FeatureCollection, &FeatureCollection)> = BTreeMap::new();
+    let mut current: BTreeMap<u32, &FeatureCollection> =
+        c.log.initial.iter().map(|f| (f.face, f)).collect();
+    let mut before: BTreeMap<(u32, u32), (&FeatureCollection, &FeatureCollection)> =
+        BTreeMap::new();
     for step in &c.log.steps {
         if let Some(&b) = current.get(&step.face) {
             before.insert((step.index, step.face), (b, &step.after));
@@ -100,14 +116,19 @@ fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
         if piece.kind != PieceKind::FeatureSweep {
             continue;
         }
-        let (Some(face), Some(feature)) = (piece.face, piece.feature) else { continue };
+        let (Some(face), Some(feature)) = (piece.face, piece.feature) else {
+            continue;
+        };
         if face as usize >= n {
             wrong.push(p as u32);
             continue;
         }
         let frame = c.skeleton.face_frame(face as usize);
-        let edge_ok = piece.normal.dot(frame.left).abs() <= CONTAINS_SIN || piece.normal.dot(frame.right).abs() <= CONTAINS_SIN;
-        let segment = before.get(&(piece.step, face)).and_then(|(b, a)| segment_of(b, feature).or_else(|| segment_of(a, feature)));
+        let edge_ok = piece.normal.dot(frame.left).abs() <= CONTAINS_SIN
+            || piece.normal.dot(frame.right).abs() <= CONTAINS_SIN;
+        let segment = before
+            .get(&(piece.step, face))
+            .and_then(|(b, a)| segment_of(b, feature).or_else(|| segment_of(a, feature)));
         let segment_ok = match segment {
             Some(d) if d.length() > 0.0 => {
                 let dir = (frame.x_axis * d.x + frame.normal * d.y).normalize();

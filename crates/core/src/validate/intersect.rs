@@ -23,19 +23,41 @@ pub struct IntersectionReport {
 
 type Cell = (i64, i64, i64);
 
-pub(super) fn check_self_intersection(mesh: &Mesh, tol: f64, failures: &mut Vec<Failure>) -> IntersectionReport {
-    let tris: Vec<[DVec3; 3]> = mesh.triangles.iter().map(|t| t.map(|i| mesh.positions[i as usize])).collect();
+pub(super) fn check_self_intersection(
+    mesh: &Mesh,
+    tol: f64,
+    failures: &mut Vec<Failure>,
+) -> IntersectionReport {
+    let tris: Vec<[DVec3; 3]> = mesh
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| mesh.positions[i as usize]))
+        .collect();
     let boxes: Vec<(DVec3, DVec3)> = tris
         .iter()
-        .map(|t| (t[0].min(t[1]).min(t[2]) - DVec3::splat(tol), t[0].max(t[1]).max(t[2]) + DVec3::splat(tol)))
+        .map(|t| {
+            (
+                t[0].min(t[1]).min(t[2]) - DVec3::splat(tol),
+                t[0].max(t[1]).max(t[2]) + DVec3::splat(tol),
+            )
+        })
         .collect();
-    let mut report = IntersectionReport { tested_pairs: 0, pairs: Vec::new(), count: 0 };
+    let mut report = IntersectionReport {
+        tested_pairs: 0,
+        pairs: Vec::new(),
+        count: 0,
+    };
     if tris.len() < 2 {
         return report;
     }
-    let lo = boxes.iter().fold(DVec3::splat(f64::INFINITY), |a, b| a.min(b.0));
-    let hi = boxes.iter().fold(DVec3::splat(f64::NEG_INFINITY), |a, b| a.max(b.1));
-    let mean_extent = boxes.iter().map(|b| (b.1 - b.0).max_element()).sum::<f64>() / boxes.len() as f64;
+    let lo = boxes
+        .iter()
+        .fold(DVec3::splat(f64::INFINITY), |a, b| a.min(b.0));
+    let hi = boxes
+        .iter()
+        .fold(DVec3::splat(f64::NEG_INFINITY), |a, b| a.max(b.1));
+    let mean_extent =
+        boxes.iter().map(|b| (b.1 - b.0).max_element()).sum::<f64>() / boxes.len() as f64;
     let cell = mean_extent.max((hi - lo).max_element() / 64.0).max(tol);
     let to_cell = |p: DVec3| -> Cell {
         let q = (p - lo) / cell;
@@ -58,7 +80,9 @@ pub(super) fn check_self_intersection(mesh: &Mesh, tol: f64, failures: &mut Vec<
         for x in c0.0..=c1.0 {
             for y in c0.1..=c1.1 {
                 for z in c0.2..=c1.2 {
-                    let Some(list) = grid.get(&(x, y, z)) else { continue };
+                    let Some(list) = grid.get(&(x, y, z)) else {
+                        continue;
+                    };
                     for &u in list {
                         let u = u as usize;
                         if u <= t {
@@ -88,7 +112,10 @@ pub(super) fn check_self_intersection(mesh: &Mesh, tol: f64, failures: &mut Vec<
     crossing.sort_unstable();
     report.count = crossing.len();
     if let Some(&first) = crossing.first() {
-        failures.push(Failure::SelfIntersection { count: crossing.len(), first });
+        failures.push(Failure::SelfIntersection {
+            count: crossing.len(),
+            first,
+        });
     }
     crossing.truncate(100);
     report.pairs = crossing;
@@ -127,7 +154,9 @@ fn interval(t: &[DVec3; 3], d: [f64; 3], dir: DVec3, tol: f64) -> Option<(f64, f
 
 /// Do the triangles cross over more than `tol`?
 pub fn triangles_intersect(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> bool {
-    let (Some((na, db)), Some((nb, da))) = (distances(a, b), distances(b, a)) else { return false };
+    let (Some((na, db)), Some((nb, da))) = (distances(a, b), distances(b, a)) else {
+        return false;
+    };
     let side = |d: [f64; 3]| d.iter().all(|&x| x > tol) || d.iter().all(|&x| x < -tol);
     if side(db) || side(da) {
         return false;
@@ -147,7 +176,9 @@ pub fn triangles_intersect(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> bool {
         return false; // parallel planes farther apart than tol
     }
     let dir = dir.normalize();
-    let (Some(ia), Some(ib)) = (interval(a, da, dir, tol), interval(b, db, dir, tol)) else { return false };
+    let (Some(ia), Some(ib)) = (interval(a, da, dir, tol), interval(b, db, dir, tol)) else {
+        return false;
+    };
     ia.1.min(ib.1) - ia.0.max(ib.0) > tol
 }
 
@@ -194,7 +225,11 @@ mod tests {
         // sharing nothing in the plane
         let k = 2e-8;
         let a = tri([(0., 0.001, 0.), (1., 0.001, 0.), (1., 0.02, 0.)]);
-        let b = tri([(-0.01, -0.001, 0.), (1.2, -0.03, -1.2 * k), (0.0, -0.001, 0.)]);
+        let b = tri([
+            (-0.01, -0.001, 0.),
+            (1.2, -0.03, -1.2 * k),
+            (0.0, -0.001, 0.),
+        ]);
         let tol = 1e-7; // every vertex lies within tol of the other's plane
         assert!(!triangles_intersect(&a, &b, tol));
         assert!(!triangles_intersect(&b, &a, tol));

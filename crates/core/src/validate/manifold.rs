@@ -64,16 +64,28 @@ pub(super) fn check_manifold(mesh: &Mesh, failures: &mut Vec<Failure>) -> (Manif
     }
     report.non_manifold_vertices = non_manifold_vertices(mesh);
     if let Some(&first) = report.overused_edges.first() {
-        failures.push(Failure::EdgeIncidence { count: report.overused_edges.len(), first });
+        failures.push(Failure::EdgeIncidence {
+            count: report.overused_edges.len(),
+            first,
+        });
     }
     if let Some(&first) = report.misoriented_edges.first() {
-        failures.push(Failure::Orientation { count: report.misoriented_edges.len(), first });
+        failures.push(Failure::Orientation {
+            count: report.misoriented_edges.len(),
+            first,
+        });
     }
     if let Some(&first) = report.duplicate_triangles.first() {
-        failures.push(Failure::DuplicateTriangles { count: report.duplicate_triangles.len(), first });
+        failures.push(Failure::DuplicateTriangles {
+            count: report.duplicate_triangles.len(),
+            first,
+        });
     }
     if let Some(&first) = report.non_manifold_vertices.first() {
-        failures.push(Failure::NonManifoldVertex { count: report.non_manifold_vertices.len(), first });
+        failures.push(Failure::NonManifoldVertex {
+            count: report.non_manifold_vertices.len(),
+            first,
+        });
     }
     (report, uses.len())
 }
@@ -129,19 +141,50 @@ pub(super) fn check_disc(mesh: &Mesh, edges: usize, failures: &mut Vec<Failure>)
     if loops.len() != 1 {
         failures.push(Failure::BoundaryLoops { found: loops.len() });
     }
-    DiscReport { euler_characteristic: chi, boundary_loops: loops.len(), loop_lengths: loops.iter().map(Vec::len).collect() }
+    DiscReport {
+        euler_characteristic: chi,
+        boundary_loops: loops.len(),
+        loop_lengths: loops.iter().map(Vec::len).collect(),
+    }
 }
 
 /// Every boundary vertex lies on the expected closed polyline and every expected point
 /// is a boundary vertex (within `tol`).
-pub(super) fn check_boundary(mesh: &Mesh, expected: &[DVec3], tol: f64, failures: &mut Vec<Failure>) -> BoundaryReport {
+pub(super) fn check_boundary(
+    mesh: &Mesh,
+    expected: &[DVec3],
+    tol: f64,
+    failures: &mut Vec<Failure>,
+) -> BoundaryReport {
     let loops = boundary_loops(&mesh.triangles);
-    let boundary: Vec<DVec3> = loops.iter().flatten().map(|&i| mesh.positions[i as usize]).collect();
-    let max_deviation = boundary.iter().map(|&p| distance_to_loop(p, expected)).fold(0.0, f64::max);
-    let missing_points = expected.iter().filter(|&&e| !boundary.iter().any(|&b| (b - e).length() <= tol)).count();
-    let max_deviation = if boundary.is_empty() { f64::INFINITY } else { max_deviation };
+    let boundary: Vec<DVec3> = loops
+        .iter()
+        .flatten()
+        .map(|&i| mesh.positions[i as usize])
+        .collect();
+    let max_deviation = boundary
+        .iter()
+        .map(|&p| distance_to_loop(p, expected))
+        .fold(0.0, f64::max);
+    let missing_points = expected
+        .iter()
+        .filter(|&&e| !boundary.iter().any(|&b| (b - e).length() <= tol))
+        .count();
+    let max_deviation = if boundary.is_empty() {
+        f64::INFINITY
+    } else {
+        max_deviation
+    };
     if max_deviation > tol || missing_points > 0 {
-        failures.push(Failure::BoundaryMismatch { max_deviation, missing: missing_points });
+        failures.push(Failure::BoundaryMismatch {
+            max_deviation,
+            missing: missing_points,
+        });
     }
-    BoundaryReport { expected_points: expected.len(), max_deviation, missing_points, tolerance: tol }
+    BoundaryReport {
+        expected_points: expected.len(),
+        max_deviation,
+        missing_points,
+        tolerance: tol,
+    }
 }

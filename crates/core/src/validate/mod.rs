@@ -57,13 +57,19 @@ pub enum Failure {
     BoundaryLoops { found: usize },
     #[error("boundary mismatch: the boundary deviates by {max_deviation} from the segment composition at s = d ({missing} expected points missing)")]
     BoundaryMismatch { max_deviation: f64, missing: usize },
-    #[error("self-intersection: {count} pairs of triangles sharing no vertex cross (first {first:?})")]
+    #[error(
+        "self-intersection: {count} pairs of triangles sharing no vertex cross (first {first:?})"
+    )]
     SelfIntersection { count: usize, first: [u32; 2] },
     #[error("degenerate triangles: {count} (first {first})")]
     DegenerateTriangles { count: usize, first: u32 },
-    #[error("buildability: {count} features shorter than T or angles below α that no §8 rule allows")]
+    #[error(
+        "buildability: {count} features shorter than T or angles below α that no §8 rule allows"
+    )]
     Buildability { count: usize },
-    #[error("faithfulness: {count} triangles do not lie in the plane of their piece (first {first})")]
+    #[error(
+        "faithfulness: {count} triangles do not lie in the plane of their piece (first {first})"
+    )]
     OffPlane { count: usize, first: u32 },
     #[error("faithfulness: {count} feature-sweep pieces whose plane does not contain their feature and edge (first {first})")]
     SweepPlane { count: usize, first: u32 },
@@ -134,20 +140,36 @@ fn mesh_size(mesh: &Mesh) -> f64 {
     if mesh.positions.is_empty() {
         return 0.0;
     }
-    let lo = mesh.positions.iter().copied().fold(DVec3::splat(f64::INFINITY), DVec3::min);
-    let hi = mesh.positions.iter().copied().fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
+    let lo = mesh
+        .positions
+        .iter()
+        .copied()
+        .fold(DVec3::splat(f64::INFINITY), DVec3::min);
+    let hi = mesh
+        .positions
+        .iter()
+        .copied()
+        .fold(DVec3::splat(f64::NEG_INFINITY), DVec3::max);
     mesh.size_about((lo + hi) * 0.5)
 }
 
 /// Check every invariant of the SPEC on `mesh`. `expected_boundary` is the closed
 /// polyline of the segment composition at s = d (`solution::expected_boundary`); the
 /// context (skeleton and step log) enables buildability and the sweep-plane check.
-pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Option<SolveContext<'_>>, params: &Params) -> Report {
+pub fn validate(
+    mesh: &Mesh,
+    expected_boundary: Option<&[DVec3]>,
+    context: Option<SolveContext<'_>>,
+    params: &Params,
+) -> Report {
     let tol = crate::solution::weld_tolerance(mesh_size(mesh));
     let mut failures = Vec::new();
     let degenerate_triangles = degenerate(mesh, tol);
     if let Some(&first) = degenerate_triangles.first() {
-        failures.push(Failure::DegenerateTriangles { count: degenerate_triangles.len(), first });
+        failures.push(Failure::DegenerateTriangles {
+            count: degenerate_triangles.len(),
+            first,
+        });
     }
     // Geometric checks only see triangles whose indices exist.
     let nv = mesh.positions.len() as u32;
@@ -155,20 +177,27 @@ pub fn validate(mesh: &Mesh, expected_boundary: Option<&[DVec3]>, context: Optio
     let mesh = if mesh.triangles.iter().all(|t| t.iter().all(|&i| i < nv)) {
         mesh
     } else {
-        let keep: Vec<usize> = (0..mesh.triangles.len()).filter(|&t| mesh.triangles[t].iter().all(|&i| i < nv)).collect();
+        let keep: Vec<usize> = (0..mesh.triangles.len())
+            .filter(|&t| mesh.triangles[t].iter().all(|&i| i < nv))
+            .collect();
         sane = Mesh {
             positions: mesh.positions.clone(),
             triangles: keep.iter().map(|&t| mesh.triangles[t]).collect(),
-            triangle_piece: keep.iter().filter_map(|&t| mesh.triangle_piece.get(t).copied()).collect(),
+            triangle_piece: keep
+                .iter()
+                .filter_map(|&t| mesh.triangle_piece.get(t).copied())
+                .collect(),
             pieces: mesh.pieces.clone(),
         };
         &sane
     };
     let (manifold, edges) = manifold::check_manifold(mesh, &mut failures);
     let disc = manifold::check_disc(mesh, edges, &mut failures);
-    let boundary = expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
+    let boundary =
+        expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
     let self_intersection = intersect::check_self_intersection(mesh, tol, &mut failures);
-    let buildability = context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
+    let buildability =
+        context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
     let faithfulness = faithful::check_faithfulness(mesh, context, 100.0 * tol, &mut failures);
     Report {
         vertices: mesh.positions.len(),
@@ -196,7 +225,10 @@ fn degenerate(mesh: &Mesh, tol: f64) -> Vec<u32> {
                 return true;
             }
             let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
-            let longest = (pb - pa).length().max((pc - pb).length()).max((pa - pc).length());
+            let longest = (pb - pa)
+                .length()
+                .max((pc - pb).length())
+                .max((pa - pc).length());
             mesh.triangle_cross(t).length() <= tol * longest
         })
         .map(|t| t as u32)

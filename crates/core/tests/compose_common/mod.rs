@@ -37,18 +37,31 @@ pub fn random_corner(rng: &mut Rng, convex_only: bool) -> CornerSkeleton {
         let n = 3 + rng.pick(4);
         let mut steps: Vec<f64> = (0..n).map(|_| rng.range(0.3, 1.0)).collect();
         let sum: f64 = steps.iter().sum();
-        steps.iter_mut().for_each(|s| *s *= std::f64::consts::TAU / sum);
+        steps
+            .iter_mut()
+            .for_each(|s| *s *= std::f64::consts::TAU / sum);
         let mut azimuth = rng.range(0.0, std::f64::consts::TAU);
         let mut edges = Vec::with_capacity(n);
         for s in &steps {
             let elevation = rng.range(0.1, 1.4);
-            edges.push(DVec3::new(azimuth.cos() * elevation.cos(), azimuth.sin() * elevation.cos(), -elevation.sin()));
+            edges.push(DVec3::new(
+                azimuth.cos() * elevation.cos(),
+                azimuth.sin() * elevation.cos(),
+                -elevation.sin(),
+            ));
             azimuth += s;
         }
-        let top = DVec3::new(rng.range(-5.0, 5.0), rng.range(-5.0, 5.0), rng.range(-5.0, 5.0));
-        let Ok(k) = CornerSkeleton::normalised(top, &edges) else { continue };
+        let top = DVec3::new(
+            rng.range(-5.0, 5.0),
+            rng.range(-5.0, 5.0),
+            rng.range(-5.0, 5.0),
+        );
+        let Ok(k) = CornerSkeleton::normalised(top, &edges) else {
+            continue;
+        };
         let k = k.skeleton;
-        let angles_ok = (0..n).all(|i| (20f64.to_radians()..=160f64.to_radians()).contains(&k.face_angle(i)));
+        let angles_ok =
+            (0..n).all(|i| (20f64.to_radians()..=160f64.to_radians()).contains(&k.face_angle(i)));
         let convex_ok = !convex_only || (0..n).all(|i| k.convexity(i) == Convexity::Convex);
         if angles_ok && convex_ok {
             return k;
@@ -80,9 +93,14 @@ pub fn bumped_layer(name: &str, theta_deg: f64, t: f64, bump: f64, len: f64) -> 
     ];
     let right = (theta_deg - 90.0).abs() < 1e-12;
     let (across1, across2) = if right { ("|", "=") } else { ("<", "<") };
-    let classes = ["=", across1, "=", across1, "=", "|", across2, "|", across2, "|"];
+    let classes = [
+        "=", across1, "=", across1, "=", "|", across2, "|", across2, "|",
+    ];
     let points: Vec<[f64; 2]> = pts.iter().map(|p| [p.x, p.y]).collect();
-    let segments: Vec<_> = classes.iter().map(|c| serde_json::json!({ "orientation": c })).collect();
+    let segments: Vec<_> = classes
+        .iter()
+        .map(|c| serde_json::json!({ "orientation": c }))
+        .collect();
     serde_json::from_value(serde_json::json!({
         "name": name, "theta_deg": theta_deg,
         "contours": [{ "points": points, "segments": segments }]

@@ -8,7 +8,10 @@ use cornerfold::skeleton::CornerSkeleton;
 use glam::{DVec2, DVec3};
 
 pub fn cube() -> CornerSkeleton {
-    CornerSkeleton { top: DVec3::ZERO, edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z] }
+    CornerSkeleton {
+        top: DVec3::ZERO,
+        edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+    }
 }
 
 /// The point at height `y` on face `face`'s left (or right) joint line at `s`.
@@ -45,7 +48,10 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
     let mut initial = Vec::new();
     let mut steps = Vec::new();
     for face in 0..3usize {
-        let (l, r) = (joint_point(&k, face, false, d, t), joint_point(&k, face, true, d, t));
+        let (l, r) = (
+            joint_point(&k, face, false, d, t),
+            joint_point(&k, face, true, d, t),
+        );
         let feature = horizontal(face as u32, face as u32);
         let c = FeatureCollection {
             face: face as u32,
@@ -57,7 +63,12 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
         };
         let s_end = -2.0 * t;
         let apex = joint_point(&k, face, false, s_end, t);
-        let after = FeatureCollection { s: s_end, vertices: vec![apex], features: vec![], ..c.clone() };
+        let after = FeatureCollection {
+            s: s_end,
+            vertices: vec![apex],
+            features: vec![],
+            ..c.clone()
+        };
         let delta_a = (r - l).length();
         steps.push(Step {
             index: face as u32,
@@ -77,7 +88,11 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
                 face: face as u32,
                 feature: Some(face as u32),
                 owner_edge: Some(face as u32),
-                polygon: vec![FacePoint { s: d, p: l }, FacePoint { s: d, p: r }, FacePoint { s: s_end, p: apex }],
+                polygon: vec![
+                    FacePoint { s: d, p: l },
+                    FacePoint { s: d, p: r },
+                    FacePoint { s: s_end, p: apex },
+                ],
             }],
             after: after.clone(),
             allowances: vec![],
@@ -85,7 +100,14 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
         initial.push(c);
     }
     let last = steps.iter().map(|s| s.after.clone()).collect();
-    (k, StepLog { initial, steps, last })
+    (
+        k,
+        StepLog {
+            initial,
+            steps,
+            last,
+        },
+    )
 }
 
 /// The worked example stopped early: face `i` contracts only from s = d to `s_end[i]`
@@ -94,8 +116,14 @@ pub fn worked_example(d: f64, t: f64) -> (CornerSkeleton, StepLog) {
 pub fn partial_cube(d: f64, t: f64, s_end: [f64; 3]) -> (CornerSkeleton, StepLog) {
     let (k, mut log) = worked_example(d, t);
     for (face, &s1) in s_end.iter().enumerate() {
-        let (l0, r0) = (joint_point(&k, face, false, d, t), joint_point(&k, face, true, d, t));
-        let (l1, r1) = (joint_point(&k, face, false, s1, t), joint_point(&k, face, true, s1, t));
+        let (l0, r0) = (
+            joint_point(&k, face, false, d, t),
+            joint_point(&k, face, true, d, t),
+        );
+        let (l1, r1) = (
+            joint_point(&k, face, false, s1, t),
+            joint_point(&k, face, true, s1, t),
+        );
         let step = &mut log.steps[face];
         step.procedure = Procedure::FullHorizontal;
         step.s_after = s1;
@@ -105,7 +133,12 @@ pub fn partial_cube(d: f64, t: f64, s_end: [f64; 3]) -> (CornerSkeleton, StepLog
             FacePoint { s: s1, p: r1 },
             FacePoint { s: s1, p: l1 },
         ];
-        step.after = FeatureCollection { s: s1, vertices: vec![l1, r1], features: log.initial[face].features.clone(), ..log.initial[face].clone() };
+        step.after = FeatureCollection {
+            s: s1,
+            vertices: vec![l1, r1],
+            features: log.initial[face].features.clone(),
+            ..log.initial[face].clone()
+        };
     }
     log.last = log.steps.iter().map(|s| s.after.clone()).collect();
     let mut cap = log.steps[2].clone();

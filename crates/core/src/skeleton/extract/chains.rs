@@ -67,7 +67,13 @@ impl SharpGraph {
 }
 
 /// `collinear`: the largest distance of a piece's vertices from its chord (metres).
-pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_angle: f64, collinear: f64) -> Vec<Chain> {
+pub fn chains(
+    graph: &SharpGraph,
+    edge_count: usize,
+    positions: &[DVec3],
+    merge_angle: f64,
+    collinear: f64,
+) -> Vec<Chain> {
     let mut used = vec![false; edge_count];
     let mut out = Vec::new();
     let n = positions.len() as u32;
@@ -92,7 +98,11 @@ pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_
             }
         }
         let _ = cur;
-        Chain { vertices, edges, pieces: Vec::new() }
+        Chain {
+            vertices,
+            edges,
+            pieces: Vec::new(),
+        }
     };
     for v in 0..n {
         if graph.degree(v) == 2 || graph.degree(v) == 0 {
@@ -120,14 +130,19 @@ pub fn chains(graph: &SharpGraph, edge_count: usize, positions: &[DVec3], merge_
 
 fn pieces(vertices: &[u32], positions: &[DVec3], merge_angle: f64, collinear: f64) -> Vec<Piece> {
     let p: Vec<DVec3> = vertices.iter().map(|&v| positions[v as usize]).collect();
-    let dirs: Vec<DVec3> = p.windows(2).map(|w| (w[1] - w[0]).normalize_or_zero()).collect();
+    let dirs: Vec<DVec3> = p
+        .windows(2)
+        .map(|w| (w[1] - w[0]).normalize_or_zero())
+        .collect();
     let cos_merge = merge_angle.dcos();
     let mut out = Vec::new();
     let mut first = 0;
     while first < dirs.len() {
         let mut last = first + 1; // vertex index of the piece's end
         while last < dirs.len()
-            && dirs[first..last].iter().all(|d| d.dot(dirs[last]) >= cos_merge)
+            && dirs[first..last]
+                .iter()
+                .all(|d| d.dot(dirs[last]) >= cos_merge)
             && within_chord(&p[first..=last + 1], collinear)
         {
             last += 1;
@@ -160,15 +175,23 @@ mod tests {
     #[test]
     fn arc_is_cut_into_pieces_within_the_merge_angle() {
         // A quarter circle of 12 segments (7.5° turns): pieces of 4 segments (≤ 22.5°).
-        let pos: Vec<DVec3> = (0..=12).map(|k| {
-            let a = (k as f64) * 7.5f64.to_radians();
-            DVec3::new(a.dcos(), a.dsin(), 0.0)
-        }).collect();
+        let pos: Vec<DVec3> = (0..=12)
+            .map(|k| {
+                let a = (k as f64) * 7.5f64.to_radians();
+                DVec3::new(a.dcos(), a.dsin(), 0.0)
+            })
+            .collect();
         let verts: Vec<u32> = (0..=12).collect();
         let ps = pieces(&verts, &pos, 25f64.to_radians(), 1.0);
-        assert_eq!(ps.iter().map(|p| (p.first, p.last)).collect::<Vec<_>>(), vec![(0, 4), (4, 8), (8, 12)]);
+        assert_eq!(
+            ps.iter().map(|p| (p.first, p.last)).collect::<Vec<_>>(),
+            vec![(0, 4), (4, 8), (8, 12)]
+        );
         // A straight line with uneven vertices is one piece.
-        let pos: Vec<DVec3> = [0.0, 0.1, 0.5, 3.0].iter().map(|&x| DVec3::new(x, 0.0, 0.0)).collect();
+        let pos: Vec<DVec3> = [0.0, 0.1, 0.5, 3.0]
+            .iter()
+            .map(|&x| DVec3::new(x, 0.0, 0.0))
+            .collect();
         let ps = pieces(&[0, 1, 2, 3], &pos, 25f64.to_radians(), 1e-9);
         assert_eq!(ps.len(), 1);
         assert!((ps[0].line.axis - DVec3::X).length() < 1e-12);

@@ -44,7 +44,9 @@ pub fn find_corners(
 ) -> Vec<RawCorner> {
     let mut at_vertex: Vec<(u32, Incidence)> = Vec::new();
     for (ci, c) in chains.iter().enumerate() {
-        let (Some(first), Some(last)) = (c.pieces.first(), c.pieces.last()) else { continue };
+        let (Some(first), Some(last)) = (c.pieces.first(), c.pieces.last()) else {
+            continue;
+        };
         let edge_convex = |e: u32| nb.edges[e as usize].convex;
         at_vertex.push((
             c.vertices[0],
@@ -108,7 +110,13 @@ pub fn find_corners(
         incidences.rotate_left(start);
         let mut faces = faces;
         faces.rotate_left(start);
-        out.push(RawCorner { vertex: v, top, incidences, faces, fan_ordered });
+        out.push(RawCorner {
+            vertex: v,
+            top,
+            incidences,
+            faces,
+            fan_ordered,
+        });
     }
     out
 }
@@ -140,7 +148,11 @@ impl VertexFan {
                 fill[v as usize] += 1;
             }
         }
-        VertexFan { start, tris, triangles: mesh.triangles.clone() }
+        VertexFan {
+            start,
+            tris,
+            triangles: mesh.triangles.clone(),
+        }
     }
 
     fn around(&self, v: u32) -> &[u32] {
@@ -149,12 +161,21 @@ impl VertexFan {
 
     /// Area-weighted outward normal round `v`.
     pub fn outward(&self, v: u32, nb: &Neighbours) -> DVec3 {
-        self.around(v).iter().map(|&t| nb.normals[t as usize] * nb.areas[t as usize]).sum::<DVec3>().normalize_or_zero()
+        self.around(v)
+            .iter()
+            .map(|&t| nb.normals[t as usize] * nb.areas[t as usize])
+            .sum::<DVec3>()
+            .normalize_or_zero()
     }
 
     /// Walk the oriented fan: a triangle (v, x, y) in winding order leads from x to y, so
     /// the edge towards x comes before the edge towards y (their cross is outward).
-    fn cyclic_order(&self, v: u32, inc: &[Incidence], region_of: &[u32]) -> Option<(Vec<Incidence>, Vec<Option<u32>>)> {
+    fn cyclic_order(
+        &self,
+        v: u32,
+        inc: &[Incidence],
+        region_of: &[u32],
+    ) -> Option<(Vec<Incidence>, Vec<Option<u32>>)> {
         let mut step: Vec<(u32, u32, u32)> = Vec::new(); // (x, y, triangle)
         for &t in self.around(v) {
             let tri = self.triangles[t as usize];
@@ -190,7 +211,11 @@ impl VertexFan {
 
 /// Fallback for an open or non-manifold fan: counter-clockwise round the outward normal.
 fn geometric_order(inc: &[Incidence], outward: DVec3) -> Vec<Incidence> {
-    let axis = if outward == DVec3::ZERO { (-inc.iter().map(|x| x.direction).sum::<DVec3>()).normalize_or_zero() } else { outward };
+    let axis = if outward == DVec3::ZERO {
+        (-inc.iter().map(|x| x.direction).sum::<DVec3>()).normalize_or_zero()
+    } else {
+        outward
+    };
     let axis = if axis == DVec3::ZERO { DVec3::Z } else { axis };
     let u = axis.any_orthonormal_vector();
     let w = axis.cross(u);

@@ -7,7 +7,11 @@ use glam::DVec3;
 use super::neighbours::Neighbours;
 use super::BuildingFace;
 
-pub fn faces(nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_angle: f64) -> Vec<BuildingFace> {
+pub fn faces(
+    nb: &Neighbours,
+    corner_of: &dyn Fn(u32) -> Option<u32>,
+    planar_angle: f64,
+) -> Vec<BuildingFace> {
     let r = nb.region_count;
     let mut normal = vec![DVec3::ZERO; r];
     let mut area = vec![0.0; r];
@@ -38,7 +42,10 @@ pub fn faces(nb: &Neighbours, corner_of: &dyn Fn(u32) -> Option<u32>, planar_ang
         .collect()
 }
 
-fn corner_loop(boundary: &[(u32, u32)], corner_of: &dyn Fn(u32) -> Option<u32>) -> Option<Vec<u32>> {
+fn corner_loop(
+    boundary: &[(u32, u32)],
+    corner_of: &dyn Fn(u32) -> Option<u32>,
+) -> Option<Vec<u32>> {
     // `boundary` is sorted by start vertex; a vertex that starts two half-edges makes
     // the loop ambiguous.
     if boundary.is_empty() || boundary.windows(2).any(|w| w[0].0 == w[1].0) {

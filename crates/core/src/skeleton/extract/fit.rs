@@ -33,7 +33,8 @@ pub fn polar_rotation(a: DMat3) -> Option<DMat3> {
     if values[2] <= 1e-12 * values[0].max(1e-300) {
         return None;
     }
-    let inv_sqrt = DMat3::from_diagonal(DVec3::new(values[0], values[1], values[2]).map(|x| 1.0 / x.sqrt()));
+    let inv_sqrt =
+        DMat3::from_diagonal(DVec3::new(values[0], values[1], values[2]).map(|x| 1.0 / x.sqrt()));
     let r = a * (v * inv_sqrt * v.transpose());
     // A reflection (det < 0) is not a rigid placement of the model.
     (r.determinant() > 0.0).then_some(r)
@@ -50,9 +51,18 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     let half_apex = if axis == DVec3::ZERO {
         std::f64::consts::FRAC_PI_2
     } else {
-        edges.iter().map(|e| crate::geom::angle_between(*e, -axis)).sum::<f64>() / n as f64
+        edges
+            .iter()
+            .map(|e| crate::geom::angle_between(*e, -axis))
+            .sum::<f64>()
+            / n as f64
     };
-    let measured = PyramidFit { n, half_apex_deg: half_apex.to_degrees(), residual_deg: None, regular: false };
+    let measured = PyramidFit {
+        n,
+        half_apex_deg: half_apex.to_degrees(),
+        residual_deg: None,
+        regular: false,
+    };
     // Model pyramid: apex at the origin, axis +z, edges going down, counter-clockwise
     // seen from above (so e_i × e_{i+1} points outward, as in the skeleton's convention).
     let (s, c) = half_apex.dsin_cos();
@@ -71,10 +81,20 @@ pub fn fit_pyramid(edges: &[DVec3], snap_angle: f64) -> (Vec<DVec3>, PyramidFit)
     if mm.determinant().abs() < 1e-12 {
         return (edges.to_vec(), measured);
     }
-    let Some(r) = polar_rotation(em * mm.inverse()) else { return (edges.to_vec(), measured) };
+    let Some(r) = polar_rotation(em * mm.inverse()) else {
+        return (edges.to_vec(), measured);
+    };
     let fitted: Vec<DVec3> = model.iter().map(|m| (r * *m).normalize()).collect();
-    let residual = edges.iter().zip(&fitted).map(|(e, f)| crate::geom::angle_between(*e, *f)).fold(0.0, f64::max);
-    let fit = PyramidFit { residual_deg: Some(residual.to_degrees()), regular: residual <= snap_angle, ..measured };
+    let residual = edges
+        .iter()
+        .zip(&fitted)
+        .map(|(e, f)| crate::geom::angle_between(*e, *f))
+        .fold(0.0, f64::max);
+    let fit = PyramidFit {
+        residual_deg: Some(residual.to_degrees()),
+        regular: residual <= snap_angle,
+        ..measured
+    };
     // Edges that already are the model (to rounding) stay as measured: exact input keeps
     // its exact directions instead of the rotation's rounding.
     if fit.regular && residual > 1e-9 {
@@ -99,7 +119,11 @@ mod tests {
         assert!((fit.half_apex_deg - (1.0f64 / 3f64.sqrt()).dacos().to_degrees()).abs() < 0.1);
         for (d, e) in dirs.iter().zip(&cube) {
             // the shear of 0.001 (0.06°) is spread over the three edges
-            assert!(d.dot(r * *e) > (0.05f64.to_radians()).dcos(), "{d} vs {}", r * *e);
+            assert!(
+                d.dot(r * *e) > (0.05f64.to_radians()).dcos(),
+                "{d} vs {}",
+                r * *e
+            );
         }
     }
 
@@ -113,7 +137,12 @@ mod tests {
 
     #[test]
     fn an_irregular_corner_keeps_its_measured_edges() {
-        let measured = vec![-DVec3::Z, DVec3::X, DVec3::new(1.0, 1.0, 0.0).normalize(), DVec3::Y];
+        let measured = vec![
+            -DVec3::Z,
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 0.0).normalize(),
+            DVec3::Y,
+        ];
         let (dirs, fit) = fit_pyramid(&measured, 0.25f64.to_radians());
         assert!(!fit.regular);
         assert_eq!(dirs, measured);

@@ -153,56 +153,182 @@ pub struct BuildingFace {
     pub corners: Option<Vec<u32>>,
 }
 
+/// The origin of the local frame a model is worked in (docs/ALGORITHM.md, §9.1 "Local
+/// frame"): its bounding-box centre rounded to a multiple of the smallest power of two
+/// not below its size. A model near the origin (|centre| < half that step) keeps the
+/// origin, so its numbers are not touched; one in national grid coordinates (10⁵–10⁷ m)
+/// is moved next to it, where a float's spacing is that of its own size, not of its
+/// position. The step depends on the model's size only.
+pub fn local_origin(lo: DVec3, hi: DVec3) -> DVec3 {
+    let size = (hi - lo).length();
+    if !(size.is_finite() && size > 0.0) {
+        return DVec3::ZERO;
+    }
+    // Doubling and halving are exact (no platform log2/powi: native and WASM agree).
+    let mut step = 1.0f64;
+    while step < size {
+        step *= 2.0;
+    }
+    while 0.5 * step >= size {
+        step *= 0.5;
+    }
+    (0.5 * (lo + hi) / step).round() * step
+}
+
+impl BuildingSkeleton {
+    /// The skeleton moved by `by`: corner points, edge ends and pivots, face planes
+    /// (directions unchanged). `by = 0` gives the skeleton itself, bit for bit.
+    pub fn translated(&self, by: DVec3) -> BuildingSkeleton {
+        let mut out = self.clone();
+        if by == DVec3::ZERO {
+            return out;
+        }
+        for c in &mut out.corners {
+            c.skeleton.top += by;
+        }
+        for e in &mut out.edges {
+            e.start += by;
+            e.end += by;
+            for p in &mut e.pieces {
+                p.pivot += by;
+            }
+        }
+        for f in &mut out.faces {
+            f.offset += f.normal.dot(by);
+        }
+        out
+    }
+
+    /// The origin of the skeleton's local frame (`local_origin` of its corners and edge
+    /// ends): the building is solved there and its mesh moved back.
+    pub fn local_origin(&self) -> DVec3 {
+        let points = self
+            .corners
+            .iter()
+            .map(|c| c.skeleton.top)
+            .chain(self.edges.iter().flat_map(|e| [e.start, e.end]));
+        let (lo, hi) = points.fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(p), hi.max(p)),
+        );
+        if lo.is_finite() && hi.is_finite() {
+            local_origin(lo, hi)
+        } else {
+            DVec3::ZERO
+        }
+    }
+}
+
 fn invalid(place: &str, message: String) -> SkeletonError {
-    SkeletonError::Invalid { place: place.into(), message }
+    SkeletonError::Invalid {
+        place: place.into(),
+        message,
+    }
 }
 
 /// Extract the building skeleton of a polygon soup (§9.1).
-pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingSkeleton, SkeletonError> {
-    for (name, v) in [("sharp_angle_deg", options.sharp_angle_deg), ("merge_angle_deg", options.merge_angle_deg)] {
+pub fn extract(
+    soup: &PolygonSoup,
+    options: &ExtractOptions,
+) -> Result<BuildingSkeleton, SkeletonError> {
+    for (name, v) in [
+        ("sharp_angle_deg", options.sharp_angle_deg),
+        ("merge_angle_deg", options.merge_angle_deg),
+    ] {
         if !(v.is_finite() && v > 0.0 && v < 180.0) {
             return Err(invalid(name, format!("{v} is not an angle in (0°, 180°)")));
         }
     }
     if !(options.snap_angle_deg.is_finite() && options.snap_angle_deg >= 0.0) {
-        return Err(invalid("snap_angle_deg", format!("{} is not a non-negative angle", options.snap_angle_deg)));
+        return Err(invalid(
+            "snap_angle_deg",
+            format!("{} is not a non-negative angle", options.snap_angle_deg),
+        ));
     }
     if let Some(bad) = soup.positions.iter().position(|p| !p.is_finite()) {
-        return Err(invalid(&format!("vertex {}", bad + 1), "coordinate is not finite".into()));
+        return Err(invalid(
+            &format!("vertex {}", bad + 1),
+            "coordinate is not finite".into(),
+        ));
     }
-    if let Some(t) = soup.triangles.iter().position(|t| t.iter().any(|&v| v as usize >= soup.positions.len())) {
-        return Err(invalid(&format!("triangle {t}"), "vertex index out of range".into()));
+    if let Some(t) = soup
+        .triangles
+        .iter()
+        .position(|t| t.iter().any(|&v| v as usize >= soup.positions.len()))
+    {
+        return Err(invalid(
+            &format!("triangle {t}"),
+            "vertex index out of range".into(),
+        ));
     }
     if soup.triangles.is_empty() {
         return Err(invalid("model", "no faces".into()));
     }
     let (lo, hi) = neighbours::bounds(&soup.positions);
     let size = (hi - lo).length();
+    // Worked in the local frame, written back in the input's coordinates: no step below
+    // sees the model's absolute position (its tolerances are relative to its size).
+    let origin = local_origin(lo, hi);
+    let local: Vec<DVec3>;
+    let positions: &[DVec3] = if origin == DVec3::ZERO {
+        &soup.positions
+    } else {
+        local = soup.positions.iter().map(|p| *p - origin).collect();
+        &local
+    };
     let tolerance = match options.tolerance {
         Some(t) if t.is_finite() && t > 0.0 => t,
-        Some(t) => return Err(invalid("tolerance", format!("{t} is not a positive length"))),
+        Some(t) => {
+            return Err(invalid(
+                "tolerance",
+                format!("{t} is not a positive length"),
+            ))
+        }
         None => DEFAULT_TOLERANCE_FACTOR * size,
     };
     if tolerance > 0.1 * size && size > 0.0 {
         // Welding would merge whole walls (and the weld grid would degenerate).
-        return Err(invalid("tolerance", format!("{tolerance} m is not below a tenth of the model's size ({size} m)")));
+        return Err(invalid(
+            "tolerance",
+            format!("{tolerance} m is not below a tenth of the model's size ({size} m)"),
+        ));
     }
     if tolerance.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
-        return Err(SkeletonError::NoCorner("no corner: the model has no extent (all vertices coincide)".into()));
+        return Err(SkeletonError::NoCorner(
+            "no corner: the model has no extent (all vertices coincide)".into(),
+        ));
     }
-    let mut mesh = weld::repair(&soup.positions, &soup.triangles, &soup.triangle_polygon, tolerance);
+    let mut mesh = weld::repair(
+        positions,
+        &soup.triangles,
+        &soup.triangle_polygon,
+        tolerance,
+    );
     if mesh.triangles.is_empty() {
-        return Err(SkeletonError::NoCorner("no corner: every face is degenerate at the weld tolerance".into()));
+        return Err(SkeletonError::NoCorner(
+            "no corner: every face is degenerate at the weld tolerance".into(),
+        ));
     }
     neighbours::orient(&mut mesh);
     let nb = neighbours::neighbours(&mesh, options.sharp_angle_deg.to_radians());
     let graph = chains::SharpGraph::new(mesh.positions.len(), &nb.edges);
     let collinear = match options.collinear_tolerance {
         Some(c) if c.is_finite() && c > 0.0 => c,
-        Some(c) => return Err(invalid("collinear_tolerance", format!("{c} is not a positive length"))),
+        Some(c) => {
+            return Err(invalid(
+                "collinear_tolerance",
+                format!("{c} is not a positive length"),
+            ))
+        }
         None => DEFAULT_COLLINEAR_FACTOR * tolerance,
     };
-    let chain_list = chains::chains(&graph, nb.edges.len(), &mesh.positions, options.merge_angle_deg.to_radians(), collinear);
+    let chain_list = chains::chains(
+        &graph,
+        nb.edges.len(),
+        &mesh.positions,
+        options.merge_angle_deg.to_radians(),
+        collinear,
+    );
     let fan = corners::VertexFan::new(&mesh);
     let raw = corners::find_corners(&mesh, &nb, &graph, &chain_list, &fan);
     if raw.is_empty() {
@@ -214,7 +340,7 @@ pub fn extract(soup: &PolygonSoup, options: &ExtractOptions) -> Result<BuildingS
             chain_list.len()
         )));
     }
-    Ok(assemble(&mesh, &nb, &chain_list, raw, tolerance, size, options))
+    Ok(assemble(&mesh, &nb, &chain_list, raw, tolerance, size, options).translated(origin))
 }
 
 fn assemble(
@@ -229,9 +355,18 @@ fn assemble(
     // Corners sorted by position (quantised by the tolerance, so noise does not reorder ties).
     let key = |p: DVec3| (p / tolerance).round().to_array().map(|x| x as i64);
     raw.sort_by(|a, b| key(a.top).cmp(&key(b.top)).then(a.vertex.cmp(&b.vertex)));
-    let mut corner_at_vertex: Vec<(u32, u32)> = raw.iter().enumerate().map(|(i, c)| (c.vertex, i as u32)).collect();
+    let mut corner_at_vertex: Vec<(u32, u32)> = raw
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (c.vertex, i as u32))
+        .collect();
     corner_at_vertex.sort_unstable();
-    let corner_of = |v: u32| corner_at_vertex.binary_search_by_key(&v, |x| x.0).ok().map(|k| corner_at_vertex[k].1);
+    let corner_of = |v: u32| {
+        corner_at_vertex
+            .binary_search_by_key(&v, |x| x.0)
+            .ok()
+            .map(|k| corner_at_vertex[k].1)
+    };
 
     let mut edges: Vec<(BuildingEdge, u32)> = chain_list
         .iter()
@@ -242,7 +377,8 @@ fn assemble(
             let mut angle = 0.0;
             let mut convex_len = 0.0;
             for (k, &e) in c.edges.iter().enumerate() {
-                let l = mesh.positions[c.vertices[k] as usize].distance(mesh.positions[c.vertices[k + 1] as usize]);
+                let l = mesh.positions[c.vertices[k] as usize]
+                    .distance(mesh.positions[c.vertices[k + 1] as usize]);
                 let me = &nb.edges[e as usize];
                 length += l;
                 angle += l * corners::interior_angle(me);
@@ -251,15 +387,31 @@ fn assemble(
                 }
             }
             let e0 = &nb.edges[c.edges[0] as usize];
-            let mut faces = [nb.region_of[e0.tris[0] as usize], nb.region_of[e0.tris[1] as usize]];
+            let mut faces = [
+                nb.region_of[e0.tris[0] as usize],
+                nb.region_of[e0.tris[1] as usize],
+            ];
             faces.sort_unstable();
-            let pieces = c.pieces.iter().map(|p| EdgePiece { pivot: p.line.pivot, axis: p.line.axis, length: p.line.length, segments: (p.last - p.first) as u32 }).collect();
+            let pieces = c
+                .pieces
+                .iter()
+                .map(|p| EdgePiece {
+                    pivot: p.line.pivot,
+                    axis: p.line.axis,
+                    length: p.line.length,
+                    segments: (p.last - p.first) as u32,
+                })
+                .collect();
             let edge = BuildingEdge {
                 corners: [corner_of(first), corner_of(last)],
                 start: mesh.positions[first as usize],
                 end: mesh.positions[last as usize],
                 length,
-                dihedral_deg: if length > 0.0 { (angle / length).to_degrees() } else { f64::NAN },
+                dihedral_deg: if length > 0.0 {
+                    (angle / length).to_degrees()
+                } else {
+                    f64::NAN
+                },
                 convex: convex_len * 2.0 >= length,
                 faces,
                 pieces,
@@ -278,12 +430,23 @@ fn assemble(
     let corners = raw
         .iter()
         .map(|c| {
-            let measured: Vec<DVec3> = c.incidences.iter().map(|x| x.direction.normalize()).collect();
+            let measured: Vec<DVec3> = c
+                .incidences
+                .iter()
+                .map(|x| x.direction.normalize())
+                .collect();
             let (directions, fit) = fit::fit_pyramid(&measured, snap);
             let convex: Vec<bool> = c.incidences.iter().map(|x| x.convex).collect();
             BuildingCorner {
-                skeleton: CornerSkeleton { top: c.top, edges: directions },
-                edges: c.incidences.iter().map(|x| edge_of_chain[x.chain as usize]).collect(),
+                skeleton: CornerSkeleton {
+                    top: c.top,
+                    edges: directions,
+                },
+                edges: c
+                    .incidences
+                    .iter()
+                    .map(|x| edge_of_chain[x.chain as usize])
+                    .collect(),
                 re_entrant: convex.iter().any(|c| !c),
                 convex,
                 faces: c.faces.clone(),
@@ -294,9 +457,29 @@ fn assemble(
         })
         .collect::<Vec<_>>();
     let mut faces = faces::faces(nb, &corner_of, options.sharp_angle_deg.to_radians() * 0.1);
-    let fitted = planes::idealised_planes(mesh, nb, &corners, &faces, options.snap_angle_deg.to_radians());
+    let fitted = planes::idealised_planes(
+        mesh,
+        nb,
+        &corners,
+        &faces,
+        options.snap_angle_deg.to_radians(),
+    );
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
-    planes::idealise(&mut corners, &mut edges, &mut faces, &fitted, tolerance, size);
-    BuildingSkeleton { tolerance, size, corners, edges, faces, repair: mesh.stats.clone() }
+    planes::idealise(
+        &mut corners,
+        &mut edges,
+        &mut faces,
+        &fitted,
+        tolerance,
+        size,
+    );
+    BuildingSkeleton {
+        tolerance,
+        size,
+        corners,
+        edges,
+        faces,
+        repair: mesh.stats.clone(),
+    }
 }

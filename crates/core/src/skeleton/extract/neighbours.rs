@@ -52,7 +52,12 @@ fn half_edges(triangles: &[[u32; 3]]) -> Vec<HalfEdge> {
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            h.push(HalfEdge { lo: a.min(b), hi: a.max(b), tri: t as u32, forward: a < b });
+            h.push(HalfEdge {
+                lo: a.min(b),
+                hi: a.max(b),
+                tri: t as u32,
+                forward: a < b,
+            });
         }
     }
     h.sort_unstable_by_key(|e| (e.lo, e.hi, e.tri));
@@ -128,9 +133,14 @@ pub fn orient(mesh: &mut Welded) {
         let volume: f64 = members
             .iter()
             .map(|&t| {
-                let [a, b, c] = mesh.triangles[t as usize].map(|v| mesh.positions[v as usize] - centre);
+                let [a, b, c] =
+                    mesh.triangles[t as usize].map(|v| mesh.positions[v as usize] - centre);
                 let v = a.dot(b.cross(c));
-                if flip[t as usize] { -v } else { v }
+                if flip[t as usize] {
+                    -v
+                } else {
+                    v
+                }
             })
             .sum();
         if closed {
@@ -151,7 +161,10 @@ pub fn orient(mesh: &mut Welded) {
 }
 
 pub fn bounds(p: &[DVec3]) -> (DVec3, DVec3) {
-    p.iter().fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(lo, hi), &x| (lo.min(x), hi.max(x)))
+    p.iter().fold(
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), &x| (lo.min(x), hi.max(x)),
+    )
 }
 
 /// Normals, dihedral angles, sharp edges (turn above `sharp_angle`, radians) and regions.
@@ -170,7 +183,13 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
     let nt = mesh.triangles.len();
     let mut parent: Vec<u32> = (0..nt as u32).collect();
     let mut boundary_tri: Vec<(u32, u32, u32)> = Vec::new(); // (triangle, from, to)
-    let directed = |e: &HalfEdge| if e.forward { (e.tri, e.lo, e.hi) } else { (e.tri, e.hi, e.lo) };
+    let directed = |e: &HalfEdge| {
+        if e.forward {
+            (e.tri, e.lo, e.hi)
+        } else {
+            (e.tri, e.hi, e.lo)
+        }
+    };
     for (i, j) in groups(&h) {
         if j - i != 2 || h[i].forward == h[i + 1].forward {
             // open, non-manifold, or (Möbius-like) inconsistent
@@ -178,10 +197,18 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
             continue;
         }
         let (x, y) = (&h[i], &h[i + 1]);
-        let (t_ab, t_ba) = if x.forward { (x.tri, y.tri) } else { (y.tri, x.tri) };
+        let (t_ab, t_ba) = if x.forward {
+            (x.tri, y.tri)
+        } else {
+            (y.tri, x.tri)
+        };
         let (n1, n2) = (normals[t_ab as usize], normals[t_ba as usize]);
         let turn = crate::geom::angle_between(n1, n2);
-        let other = mesh.triangles[t_ba as usize].iter().copied().find(|&v| v != x.lo && v != x.hi).unwrap_or(x.lo);
+        let other = mesh.triangles[t_ba as usize]
+            .iter()
+            .copied()
+            .find(|&v| v != x.lo && v != x.hi)
+            .unwrap_or(x.lo);
         let convex = (p[other as usize] - p[x.lo as usize]).dot(n1) < 0.0;
         let sharp = turn > sharp_angle;
         if sharp {
@@ -193,7 +220,14 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
                 parent[ra.max(rb) as usize] = ra.min(rb);
             }
         }
-        edges.push(MeshEdge { a: x.lo, b: x.hi, tris: [t_ab, t_ba], turn, convex, sharp });
+        edges.push(MeshEdge {
+            a: x.lo,
+            b: x.hi,
+            tris: [t_ab, t_ba],
+            turn,
+            convex,
+            sharp,
+        });
     }
     let mut region_of = vec![u32::MAX; nt];
     let mut region_count = 0;
@@ -205,9 +239,19 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
         }
         region_of[t] = region_of[r];
     }
-    let mut boundary: Vec<(u32, u32, u32)> = boundary_tri.iter().map(|&(t, a, b)| (region_of[t as usize], a, b)).collect();
+    let mut boundary: Vec<(u32, u32, u32)> = boundary_tri
+        .iter()
+        .map(|&(t, a, b)| (region_of[t as usize], a, b))
+        .collect();
     boundary.sort_unstable();
-    Neighbours { normals, areas, edges, region_of, region_count, boundary }
+    Neighbours {
+        normals,
+        areas,
+        edges,
+        region_of,
+        region_count,
+        boundary,
+    }
 }
 
 fn find(parent: &mut [u32], mut i: u32) -> u32 {

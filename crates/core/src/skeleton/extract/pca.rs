@@ -85,7 +85,12 @@ pub fn fit_line(points: &[DVec3]) -> Option<LineFit> {
     let (values, vectors) = symmetric_eigen(second * (1.0 / length));
     let axis = vectors.x_axis;
     let rms = (values[1].max(0.0) + values[2].max(0.0)).sqrt();
-    Some(LineFit { pivot, axis, length, rms })
+    Some(LineFit {
+        pivot,
+        axis,
+        length,
+        rms,
+    })
 }
 
 pub fn outer(a: DVec3, b: DVec3) -> DMat3 {
@@ -120,7 +125,11 @@ mod tests {
         let r = DMat3::from_axis_angle(DVec3::new(1.0, 2.0, 3.0).normalize(), 0.7);
         let m = r * DMat3::from_diagonal(DVec3::new(5.0, 2.0, -1.0)) * r.transpose();
         let (values, vectors) = symmetric_eigen(m);
-        assert!((values[0] - 5.0).abs() < 1e-12 && (values[1] - 2.0).abs() < 1e-12 && (values[2] + 1.0).abs() < 1e-12);
+        assert!(
+            (values[0] - 5.0).abs() < 1e-12
+                && (values[1] - 2.0).abs() < 1e-12
+                && (values[2] + 1.0).abs() < 1e-12
+        );
         assert!(vectors.x_axis.dot(r.x_axis).abs() > 1.0 - 1e-12);
         assert!(vectors.z_axis.dot(r.z_axis).abs() > 1.0 - 1e-12);
     }
@@ -128,7 +137,13 @@ mod tests {
     #[test]
     fn line_fit_ignores_vertex_density() {
         // A straight polyline with many vertices at one end: pivot at the middle of the length.
-        let pts = [DVec3::ZERO, DVec3::X * 0.1, DVec3::X * 0.2, DVec3::X * 0.3, DVec3::X * 4.0];
+        let pts = [
+            DVec3::ZERO,
+            DVec3::X * 0.1,
+            DVec3::X * 0.2,
+            DVec3::X * 0.3,
+            DVec3::X * 4.0,
+        ];
         let f = fit_line(&pts).unwrap();
         assert!((f.pivot - DVec3::X * 2.0).length() < 1e-12);
         assert!(f.axis.dot(DVec3::X).abs() > 1.0 - 1e-12);
@@ -137,7 +152,11 @@ mod tests {
 
     #[test]
     fn three_axes_meet_at_the_origin() {
-        let lines = [(DVec3::X * 3.0, DVec3::X), (DVec3::Y * -2.0, DVec3::Y), (DVec3::new(0.0, 0.0, 5.0), DVec3::Z)];
+        let lines = [
+            (DVec3::X * 3.0, DVec3::X),
+            (DVec3::Y * -2.0, DVec3::Y),
+            (DVec3::new(0.0, 0.0, 5.0), DVec3::Z),
+        ];
         let p = closest_point_to_lines(&lines).unwrap();
         assert!(p.length() < 1e-12);
         assert!(closest_point_to_lines(&[(DVec3::ZERO, DVec3::X), (DVec3::Y, DVec3::X)]).is_none());

@@ -59,7 +59,11 @@ impl Moments {
         self.ss += super::pca::outer(p, p) * w;
     }
     fn scaled(self, k: f64) -> Moments {
-        Moments { w: self.w * k, s: self.s * k, ss: self.ss * k }
+        Moments {
+            w: self.w * k,
+            s: self.s * k,
+            ss: self.ss * k,
+        }
     }
     /// The least-squares plane (n, d) of the weighted points, n on the side of `towards`;
     /// a `Level` face keeps n = ±z, a `Plumb` face keeps n horizontal.
@@ -98,32 +102,62 @@ impl Moments {
 /// least-squares point of its faces' planes; μ grows from 10⁻² to 10¹² so the planes end
 /// passing through their corners (the corners of three faces meet them anyway). Curved
 /// faces (`planar: false`) keep their mean normal and take no part.
-pub fn idealised_planes(mesh: &Welded, nb: &Neighbours, corners: &[BuildingCorner], faces: &[BuildingFace], snap_angle: f64) -> Vec<(DVec3, f64)> {
-    let snaps: Vec<Snap> = faces.iter().map(|f| snap_of(f.normal, snap_angle)).collect();
+pub fn idealised_planes(
+    mesh: &Welded,
+    nb: &Neighbours,
+    corners: &[BuildingCorner],
+    faces: &[BuildingFace],
+    snap_angle: f64,
+) -> Vec<(DVec3, f64)> {
+    let snaps: Vec<Snap> = faces
+        .iter()
+        .map(|f| snap_of(f.normal, snap_angle))
+        .collect();
     let mut data = vec![Moments::default(); faces.len()];
     for (t, &reg) in nb.region_of.iter().enumerate() {
         for &v in &mesh.triangles[t] {
             data[reg as usize].add(mesh.positions[v as usize], nb.areas[t] / 3.0);
         }
     }
-    let mut planes: Vec<(DVec3, f64)> =
-        faces.iter().zip(&data).zip(&snaps).map(|((f, m), &snap)| if f.planar { m.plane(f.normal, snap).unwrap_or((f.normal, 0.0)) } else { (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE))) }).collect();
+    let mut planes: Vec<(DVec3, f64)> = faces
+        .iter()
+        .zip(&data)
+        .zip(&snaps)
+        .map(|((f, m), &snap)| {
+            if f.planar {
+                m.plane(f.normal, snap).unwrap_or((f.normal, 0.0))
+            } else {
+                (f.normal, f.normal.dot(m.s / m.w.max(f64::MIN_POSITIVE)))
+            }
+        })
+        .collect();
     // Corners whose faces are all known and planar, with their (deduplicated) faces.
     let members: Vec<(usize, Vec<usize>)> = corners
         .iter()
         .enumerate()
         .filter_map(|(i, c)| {
-            let mut f: Vec<usize> = c.faces.iter().map(|f| f.map(|f| f as usize)).collect::<Option<_>>()?;
+            let mut f: Vec<usize> = c
+                .faces
+                .iter()
+                .map(|f| f.map(|f| f as usize))
+                .collect::<Option<_>>()?;
             f.sort_unstable();
             f.dedup();
-            (f.len() >= 3 && f.iter().all(|&k| faces.get(k).is_some_and(|x| x.planar))).then_some((i, f))
+            (f.len() >= 3 && f.iter().all(|&k| faces.get(k).is_some_and(|x| x.planar)))
+                .then_some((i, f))
         })
         .collect();
     if !members.iter().any(|(_, f)| f.len() > 3) {
         return planes; // three planes always meet: nothing to reconcile
     }
-    let mut points: Vec<DVec3> = members.iter().map(|(i, _)| corners[*i].skeleton.top).collect();
-    let normalised: Vec<Moments> = data.iter().map(|m| m.scaled(1.0 / m.w.max(f64::MIN_POSITIVE))).collect();
+    let mut points: Vec<DVec3> = members
+        .iter()
+        .map(|(i, _)| corners[*i].skeleton.top)
+        .collect();
+    let normalised: Vec<Moments> = data
+        .iter()
+        .map(|m| m.scaled(1.0 / m.w.max(f64::MIN_POSITIVE)))
+        .collect();
     let mut mu = 1e-2;
     while mu <= 1e12 {
         for _ in 0..30 {
@@ -158,13 +192,20 @@ fn meet(planes: impl Iterator<Item = (DVec3, f64)>) -> Option<DVec3> {
         m += super::pca::outer(n, n);
         r += n * d;
     }
-    (m.determinant().abs() >= MIN_SINE * MIN_SINE).then(|| m.inverse() * r).filter(|x| x.is_finite())
+    (m.determinant().abs() >= MIN_SINE * MIN_SINE)
+        .then(|| m.inverse() * r)
+        .filter(|x| x.is_finite())
 }
 
 /// A corner's geometry from its faces' planes: (top, edge directions), or `None` when a
 /// face is unknown or curved, two neighbouring planes are near parallel, or the point
 /// lands farther than `reach` from the measured one.
-fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], fitted: &[(DVec3, f64)], reach: f64) -> Option<(DVec3, Vec<DVec3>)> {
+fn corner_from_planes(
+    c: &BuildingCorner,
+    faces: &[BuildingFace],
+    fitted: &[(DVec3, f64)],
+    reach: f64,
+) -> Option<(DVec3, Vec<DVec3>)> {
     let n = c.skeleton.edges.len();
     if c.faces.len() != n || n < 3 {
         return None;
@@ -187,26 +228,53 @@ fn corner_from_planes(c: &BuildingCorner, faces: &[BuildingFace], fitted: &[(DVe
             return None;
         }
         let line = line.normalize();
-        dirs.push(if line.dot(c.skeleton.edges[i]) >= 0.0 { line } else { -line });
+        dirs.push(if line.dot(c.skeleton.edges[i]) >= 0.0 {
+            line
+        } else {
+            -line
+        });
     }
     // The planes meet in one point (to rounding) when `idealised_planes` reconciled them.
     let top = meet(planes.iter().copied())?;
-    let off = planes.iter().map(|(n, d)| (n.dot(top) - d).abs()).fold(0.0, f64::max);
+    let off = planes
+        .iter()
+        .map(|(n, d)| (n.dot(top) - d).abs())
+        .fold(0.0, f64::max);
     (off <= 1e-9 * reach.max(1.0) && top.distance(c.skeleton.top) <= reach).then_some((top, dirs))
 }
 
 /// Make corners, straight edges and planar faces agree with the idealised planes
 /// (module doc); a model that already agrees keeps its measured geometry. Returns the
 /// number of corners changed.
-pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], faces: &mut [BuildingFace], fitted: &[(DVec3, f64)], tolerance: f64, size: f64) -> usize {
-    let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners.iter().map(|c| corner_from_planes(c, faces, fitted, 10.0 * tolerance)).collect();
+pub fn idealise(
+    corners: &mut [BuildingCorner],
+    edges: &mut [BuildingEdge],
+    faces: &mut [BuildingFace],
+    fitted: &[(DVec3, f64)],
+    tolerance: f64,
+    size: f64,
+) -> usize {
+    let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners
+        .iter()
+        .map(|c| corner_from_planes(c, faces, fitted, 10.0 * tolerance))
+        .collect();
     let exact = EXACT_RELATIVE * size;
     let deviates = corners.iter().zip(&ideal).any(|(c, i)| match i {
-        Some((top, dirs)) => top.distance(c.skeleton.top) > exact || dirs.iter().zip(&c.skeleton.edges).any(|(d, e)| d.distance(*e) > EXACT_RELATIVE),
+        Some((top, dirs)) => {
+            top.distance(c.skeleton.top) > exact
+                || dirs
+                    .iter()
+                    .zip(&c.skeleton.edges)
+                    .any(|(d, e)| d.distance(*e) > EXACT_RELATIVE)
+        }
         None => false,
     });
     for (f, p) in faces.iter_mut().zip(fitted) {
-        f.offset = if deviates && f.planar { p.1 } else { f.normal.dot(p.0) * p.1 };
+        f.offset = if deviates && f.planar {
+            p.1
+        } else {
+            f.normal.dot(p.0) * p.1
+        };
     }
     if !deviates {
         return 0;
@@ -228,12 +296,17 @@ pub fn idealise(corners: &mut [BuildingCorner], edges: &mut [BuildingEdge], face
     for e in edges.iter_mut() {
         // Its ends at corners are those corners' points.
         for (k, end) in [&mut e.start, &mut e.end].into_iter().enumerate() {
-            if let Some(c) = e.corners[k].and_then(|c| corners.get(c as usize)).filter(|c| c.from_face_planes) {
+            if let Some(c) = e.corners[k]
+                .and_then(|c| corners.get(c as usize))
+                .filter(|c| c.from_face_planes)
+            {
                 *end = c.skeleton.top;
             }
         }
         let [fa, fb] = e.faces.map(|f| faces.get(f as usize));
-        let (Some(fa), Some(fb)) = (fa, fb) else { continue };
+        let (Some(fa), Some(fb)) = (fa, fb) else {
+            continue;
+        };
         if e.pieces.len() != 1 || !fa.planar || !fb.planar {
             continue;
         }

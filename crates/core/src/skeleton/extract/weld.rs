@@ -40,7 +40,11 @@ impl Hasher for GridHasher {
 pub type GridMap<V> = HashMap<[i64; 3], V, BuildHasherDefault<GridHasher>>;
 
 pub fn cell_of(p: DVec3, size: f64) -> [i64; 3] {
-    [(p.x / size).floor() as i64, (p.y / size).floor() as i64, (p.z / size).floor() as i64]
+    [
+        (p.x / size).floor() as i64,
+        (p.y / size).floor() as i64,
+        (p.z / size).floor() as i64,
+    ]
 }
 
 /// The mesh after repair: welded vertices and triangles that share edges.
@@ -98,7 +102,10 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
         for dx in [0, s[0]] {
             for dy in [0, s[1]] {
                 for dz in [0, s[2]] {
-                    let mut j = head.get(&[c[0] + dx, c[1] + dy, c[2] + dz]).copied().unwrap_or(u32::MAX);
+                    let mut j = head
+                        .get(&[c[0] + dx, c[1] + dy, c[2] + dz])
+                        .copied()
+                        .unwrap_or(u32::MAX);
                     while j != u32::MAX {
                         if positions[j as usize].distance_squared(p) <= tol * tol {
                             let (ri, rj) = (find(&mut parent, i as u32), find(&mut parent, j));
@@ -144,7 +151,11 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
         sum[id] += positions[v];
         count[id] += 1;
     }
-    let welded_positions: Vec<DVec3> = sum.iter().zip(&count).map(|(s, &c)| *s / c as f64).collect();
+    let welded_positions: Vec<DVec3> = sum
+        .iter()
+        .zip(&count)
+        .map(|(s, &c)| *s / c as f64)
+        .collect();
     stats.vertices_welded = count.iter().map(|&c| c as usize - 1).sum();
 
     // 2. Degenerate (a repeated vertex, or no height above its longest edge) and duplicate
@@ -177,7 +188,11 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
         }
     }
     polygons.sort_unstable();
-    let mut duplicate_polygon: Vec<u32> = polygons.windows(2).filter(|w| w[0].0 == w[1].0).map(|w| w[1].1).collect();
+    let mut duplicate_polygon: Vec<u32> = polygons
+        .windows(2)
+        .filter(|w| w[0].0 == w[1].0)
+        .map(|w| w[1].1)
+        .collect();
     duplicate_polygon.sort_unstable();
     if !duplicate_polygon.is_empty() {
         let before = tris.len();
@@ -204,7 +219,10 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
             stats.duplicate_triangles += 1;
         }
     }
-    let mut out = Welded { positions: welded_positions, ..Welded::default() };
+    let mut out = Welded {
+        positions: welded_positions,
+        ..Welded::default()
+    };
     for (i, (t, k)) in tris.into_iter().enumerate() {
         if keep[i] {
             out.triangles.push(t);
@@ -237,7 +255,10 @@ pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
     for (t, tri) in triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
-            edges.push((((a.min(b) as u64) << 32) | a.max(b) as u64, (t * 3 + k) as u32));
+            edges.push((
+                ((a.min(b) as u64) << 32) | a.max(b) as u64,
+                (t * 3 + k) as u32,
+            ));
         }
     }
     edges.sort_unstable();
@@ -271,11 +292,17 @@ fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
     let mut vertices: Vec<u32> = open.iter().flat_map(|e| [e.0, e.1]).collect();
     vertices.sort_unstable();
     vertices.dedup();
-    let mean_len = open.iter().map(|e| p[e.0 as usize].distance(p[e.1 as usize])).sum::<f64>() / open.len() as f64;
+    let mean_len = open
+        .iter()
+        .map(|e| p[e.0 as usize].distance(p[e.1 as usize]))
+        .sum::<f64>()
+        / open.len() as f64;
     let cell = mean_len.max(tol * 4.0);
     let mut grid: GridMap<Vec<u32>> = GridMap::default();
     for &v in &vertices {
-        grid.entry(cell_of(p[v as usize], cell)).or_default().push(v);
+        grid.entry(cell_of(p[v as usize], cell))
+            .or_default()
+            .push(v);
     }
     // Per triangle: the edge (position k) to split and its inner vertices by parameter.
     let mut splits: Vec<EdgeSplit> = Vec::new();
@@ -293,7 +320,9 @@ fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
         for x in lo[0]..=hi[0] {
             for y in lo[1]..=hi[1] {
                 for z in lo[2]..=hi[2] {
-                    let Some(list) = grid.get(&[x, y, z]) else { continue };
+                    let Some(list) = grid.get(&[x, y, z]) else {
+                        continue;
+                    };
                     for &v in list {
                         if v == a || v == b {
                             continue;
@@ -352,7 +381,14 @@ mod tests {
 
     #[test]
     fn cracked_pair_is_welded_and_duplicates_removed() {
-        let p = [DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::new(1e-5, 0.0, 0.0), DVec3::new(1.0, 1e-5, 0.0), DVec3::new(1.0, 1.0, 0.0)];
+        let p = [
+            DVec3::ZERO,
+            DVec3::X,
+            DVec3::Y,
+            DVec3::new(1e-5, 0.0, 0.0),
+            DVec3::new(1.0, 1e-5, 0.0),
+            DVec3::new(1.0, 1.0, 0.0),
+        ];
         let t = [[0, 1, 2], [3, 5, 4], [2, 1, 0]];
         let w = repair(&p, &t, &[0, 1, 2], 1e-4);
         assert_eq!(w.positions.len(), 4);
@@ -364,11 +400,19 @@ mod tests {
     #[test]
     fn t_junction_splits_the_long_edge() {
         // Big triangle below y = 0 edge (0,0)-(2,0); two small ones above meeting at (1,0).
-        let p = [DVec3::ZERO, DVec3::X * 2.0, DVec3::new(1.0, -1.0, 0.0), DVec3::X, DVec3::new(1.0, 1.0, 0.0)];
+        let p = [
+            DVec3::ZERO,
+            DVec3::X * 2.0,
+            DVec3::new(1.0, -1.0, 0.0),
+            DVec3::X,
+            DVec3::new(1.0, 1.0, 0.0),
+        ];
         let t = [[0, 2, 1], [0, 3, 4], [3, 1, 4]];
         let w = repair(&p, &t, &[0, 1, 2], 1e-6);
         assert_eq!(w.stats.t_junctions, 1);
         assert_eq!(w.triangles.len(), 4);
-        assert!(!open_edges(&w.triangles).iter().any(|e| e.1 == 3 && e.0 <= 1));
+        assert!(!open_edges(&w.triangles)
+            .iter()
+            .any(|e| e.1 == 3 && e.0 <= 1));
     }
 }
