@@ -44,9 +44,10 @@ fn a_model_without_corners_says_so() {
 #[test]
 fn an_edge_too_short_names_the_edge_and_the_lengths() {
     // The box in centimetres: 0.10 × 0.08 × 0.06 m. The uniform layer without its free
-    // ends is its corner point (−0.2, 0.2): it needs d ≥ 2·√0.08 + T = 0.5757 m, and its
-    // pieces reach 0.2·tan 45° = 0.2 m beyond d (the layer outside the other face), far
-    // above 0.45 × any edge.
+    // ends is its corner point (−0.2, 0.2), outside both faces: it takes none of a face's
+    // base line, so it needs d ≥ T = 0.01 m, but its pieces reach 0.2·tan 45° = 0.2 m
+    // beyond d (the layer outside the other face): each corner asks 0.21 m of every edge,
+    // and two of them far more than any edge's length.
     let b = model("box.obj", Unit::Cm).unwrap();
     let mut c = config();
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
@@ -58,8 +59,8 @@ fn an_edge_too_short_names_the_edge_and_the_lengths() {
         assert!(
             m.contains(&format!("corner {}", o.corner))
                 && m.contains("too short")
-                && m.contains("needs d ≥ 0.5757 m")
-                && m.contains("reach 0.2000 m beyond d"),
+                && m.contains("asks 0.2100 m of it (d ≥ 0.0100 m")
+                && m.contains("reaching 0.2000 m beyond d"),
             "{m}"
         );
         let e = m

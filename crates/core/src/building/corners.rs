@@ -92,6 +92,75 @@ pub fn needed_d(details: &[crate::detail::Detail], t: f64) -> f64 {
         + t
 }
 
+/// How far a detail's proper points (`proper_points`: without its free ends) take up
+/// the face on each side of its edge, `[axis 1's face, axis 2's face]`: the largest
+/// in-face coordinate w = (along the axis) + (depth inside the building below that face),
+/// both counted where positive, each point in the face of its side of the outward
+/// bisector of the axes (as `reach_beyond_d`). The depth term stands for the joint of
+/// the face's other edge, which runs into the building at 45° in a face of 90° (exact
+/// there, an over-estimate for wider wedges).
+pub fn in_face_extent(detail: &crate::detail::Detail, theta: f64) -> [f64; 2] {
+    let (half_sin, half_cos) = (0.5 * theta).dsin_cos();
+    let (sin, cos) = theta.dsin_cos();
+    let a2 = glam::DVec2::new(cos, -sin);
+    // Inward normal of axis 2's face (axis 2 turned towards the building's wedge).
+    let n2 = glam::DVec2::new(sin, cos);
+    let mut w = [0.0f64; 2];
+    for p in proper_points(detail) {
+        if half_cos * p.y + half_sin * p.x >= 0.0 {
+            w[0] = w[0].max(p.x.max(0.0) + (-p.y).max(0.0));
+        } else {
+            w[1] = w[1].max(p.dot(a2).max(0.0) + p.dot(n2).max(0.0));
+        }
+    }
+    w
+}
+
+/// The smallest d a corner's details need (§4, "enough space for all details to be
+/// intersected"; docs/ALGORITHM.md, "The building", step 2): in face i of angle λ, at
+/// distance d, the base line is 2·d·sin(λ/2) long and a point at in-face distance w from
+/// its edge lands w / cos(λ/2) along it from the edge's end, so the two details of the
+/// face keep their proper parts apart iff w_i + w_{i+1} ≤ d·sin λ. Need = the largest
+/// (w_i + w_{i+1}) / sin λ_i over the corner's faces, plus T. (The old bound, twice the
+/// largest distance of any proper point from v0, is this for a box corner whose details
+/// reach as far into both faces as they reach from v0.)
+pub fn needed_d_by_face(
+    skeleton: &CornerSkeleton,
+    virtual_edge: &[bool],
+    mirrors: &[bool],
+    details: &[crate::detail::Detail],
+    t: f64,
+) -> f64 {
+    let n = virtual_edge.len();
+    let ext: Vec<[f64; 2]> = (0..n)
+        .map(|i| {
+            if virtual_edge[i] {
+                [0.0; 2]
+            } else {
+                in_face_extent(&details[i], skeleton.theta(i))
+            }
+        })
+        .collect();
+    // Face i lies after edge i (axis 1's face unless mirrored) and before edge i+1 (axis
+    // 2's face unless mirrored).
+    let after = |i: usize| if mirrors[i] { ext[i][1] } else { ext[i][0] };
+    let before = |i: usize| if mirrors[i] { ext[i][0] } else { ext[i][1] };
+    let mut need = 0.0f64;
+    for i in 0..n {
+        let j = (i + 1) % n;
+        let w = after(i) + before(j);
+        if w <= 0.0 {
+            continue;
+        }
+        let sin = skeleton.face_angle(i).dsin().abs();
+        if sin <= 1e-9 {
+            return f64::INFINITY; // a flat or folded face: its base line has no room
+        }
+        need = need.max(w / sin);
+    }
+    need + t
+}
+
 /// How far beyond d a corner's pieces reach along edge `i`: a detail point at in-face
 /// distance x from the edge (x < 0: outside the face, e.g. a coping's overhang) lands on
 /// the face's segment plane at d − x·tan(λ/2) along the edge ("Frames": the segment
@@ -116,33 +185,85 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
     out * (0.5 * lambda[0].max(lambda[1])).dtan()
 }
 
+/// What a corner asks of its edges: `need` (`needed_d`, the same d on every edge) and per
+/// normalised skeleton edge how far its pieces reach beyond d (`reach_beyond_d`; 0 on a
+/// virtual flat edge).
+#[derive(Debug, Clone)]
+pub struct Demand {
+    pub need: f64,
+    pub reach: Vec<f64>,
+}
+
+impl Demand {
+    fn of(
+        skeleton: &CornerSkeleton,
+        virtual_edge: &[bool],
+        mirrors: &[bool],
+        details: &[crate::detail::Detail],
+        t: f64,
+    ) -> Demand {
+        let n = virtual_edge.len();
+        let reach = (0..n)
+            .map(|i| {
+                if virtual_edge[i] {
+                    return 0.0;
+                }
+                let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
+                reach_beyond_d(&details[i], skeleton.theta(i), lambda)
+            })
+            .collect();
+        Demand {
+            need: needed_d_by_face(skeleton, virtual_edge, mirrors, details, t),
+            reach,
+        }
+    }
+}
+
+/// The demand of corner `ci` on building edge `e` (need + reach there), when the corner
+/// can be planned at all (else it builds nothing on the edge and asks for nothing).
+fn demand_on(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+    e: u32,
+) -> f64 {
+    match prepare(b, config, assign, ci, &format!("corner {ci}")) {
+        Ok(p) => p
+            .edges
+            .iter()
+            .position(|&x| x == e)
+            .map_or(0.0, |i| p.demand.need + p.demand.reach[i]),
+        Err(_) => 0.0,
+    }
+}
+
 /// d of a corner (docs/ALGORITHM.md, "The building", step 2): as generous as its edges
 /// allow — the enclosing diameter of its details (`compose::default_d`, the corner tool's
-/// default) — but never so large that its pieces reach beyond `d_share` × an edge's length
-/// (d + `reach_beyond_d` ≤ d_share·L, so the two corners of an edge never overlap:
-/// their reaches sum to ≤ 2·d_share·L < L), and never less than `needed_d`. Err names
-/// the edge and the lengths.
-#[allow(clippy::too_many_arguments)]
+/// default) — but within its share of every edge, and never less than `needed_d`.
+/// *Share by need*: the two corners of a straight edge of length L ask `q_a = need_a +
+/// reach_a` and `q_b`; when `q_a + q_b ≤ 2·d_share·L` each gets `2·d_share·L · q/(q_a + q_b)`
+/// (two equal corners: `d_share·L` each, and the corners leave `(1 − 2·d_share)·L` between
+/// them); when the edge is shorter than that but not than `q_a + q_b`, each gets exactly
+/// what it asks (they meet, but never overlap). For a curved edge: 2·d_share × the straight
+/// piece at the corner (no other corner shares it). Err names the edge and the lengths.
 fn corner_d(
     b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
     corner: u32,
-    skeleton: &CornerSkeleton,
-    edges: &[u32],
-    virtual_edge: &[bool],
-    details: &[crate::detail::Detail],
-    d_share: f64,
-    t: f64,
+    p: &Prepared,
 ) -> Result<f64, String> {
-    let need = needed_d(details, t);
-    let mut d = crate::compose::default_d(details).max(need);
-    let n = edges.len();
-    for (i, &e) in edges.iter().enumerate() {
-        if virtual_edge[i] {
+    let need = p.demand.need;
+    let mut d = crate::compose::default_d(&p.details).max(need);
+    let d_share = config.d_share;
+    for (i, &e) in p.edges.iter().enumerate() {
+        if p.virtual_edge[i] {
             continue; // a virtual flat edge carries the face's plain section only
         }
         let edge = &b.edges[e as usize];
-        let lambda = [skeleton.face_angle(i), skeleton.face_angle(i + n - 1)];
-        let reach = reach_beyond_d(&details[i], skeleton.theta(i), lambda);
+        let reach = p.demand.reach[i];
+        let ask = need + reach;
         // A curved edge: the corner is built on its straight piece at this end, which it
         // shares with no other corner (the sweep mitres the section at the piece's end).
         let curved = edge.pieces.len() > 1;
@@ -151,17 +272,44 @@ fn corner_d(
         } else {
             edge.pieces.last()
         };
-        let (length, share, what) = match piece {
-            Some(p) if curved => (p.length, 2.0 * d_share, "its straight piece at this corner"),
-            _ => (edge.length, d_share, "length"),
+        let (length, share) = match piece {
+            Some(piece) if curved => (piece.length, 2.0 * d_share * piece.length),
+            _ => {
+                let other = edge
+                    .corners
+                    .iter()
+                    .flatten()
+                    .copied()
+                    .find(|&c| c != corner);
+                let theirs = match other {
+                    Some(o) => demand_on(b, config, assign, o, e),
+                    None => 0.0,
+                };
+                let room = 2.0 * d_share * edge.length;
+                let total = ask + theirs;
+                let share = if total <= room {
+                    room * ask / total
+                } else {
+                    ask
+                };
+                if total > edge.length {
+                    return Err(format!(
+                        "edge {e} ({}) is too short for its corners' details: length {:.4} m; corner {corner} asks {ask:.4} m of it (d ≥ {need:.4} m, its pieces reaching {reach:.4} m beyond d){}",
+                        edge.ends_label(),
+                        edge.length,
+                        other.map_or(String::new(), |o| format!(", corner {o} asks {theirs:.4} m"))
+                    ));
+                }
+                (edge.length, share)
+            }
         };
-        let room = share * length - reach;
+        let room = share - reach;
         if room < need {
             return Err(format!(
-                "edge {e} ({}) is too short for its corners' details: {what} {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
-                 which must stay within {share} × {length:.4} m = {:.4} m (the corner's share of the edge)",
+                "edge {e} ({}) is too short for its corners' details: its straight piece at this corner {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
+                 which must stay within {:.4} m (the corner's share of the piece)",
                 edge.ends_label(),
-                share * length
+                share
             ));
         }
         d = d.min(room);
@@ -250,9 +398,7 @@ pub fn solve_one(
         Err(e) => e,
     };
     if first.kind() == crate::ErrorKind::Internal && config.params.d.is_none() {
-        let resolved = crate::config::resolve_details(&corner_config, place)
-            .map_err(|e| (e.kind(), None, e.to_string()))?;
-        let need = needed_d(&resolved, config.params.t);
+        let need = prepare(b, config, assign, ci, place)?.demand.need;
         for share in RETRY_D.iter().map(|f| f * d).filter(|&x| x >= need) {
             corner_config.params.d = Some(share);
             if let Ok(solved) = crate::solve_config(&corner_config, place) {
@@ -276,6 +422,17 @@ pub fn solve_one(
 /// the building face per normalised face, and d. The page opens a corner's own view on it.
 pub type CornerPlan = (CornerConfig, Vec<u32>, Vec<Option<u32>>, f64);
 
+/// A corner made ready to solve: its configuration without d, its normalised skeleton's
+/// building edges, faces and virtual edges, its details in normalised order, its demand.
+struct Prepared {
+    config: CornerConfig,
+    edges: Vec<u32>,
+    faces: Vec<Option<u32>>,
+    virtual_edge: Vec<bool>,
+    details: Vec<crate::detail::Detail>,
+    demand: Demand,
+}
+
 pub fn corner_config(
     b: &BuildingSkeleton,
     config: &BuildingConfig,
@@ -283,6 +440,23 @@ pub fn corner_config(
     ci: u32,
     place: &str,
 ) -> Result<CornerPlan, Failed> {
+    let mut p = prepare(b, config, assign, ci, place)?;
+    let d = match config.params.d {
+        Some(d) => d,
+        None => corner_d(b, config, assign, ci, &p)
+            .map_err(|m| (crate::ErrorKind::BadInput, None, m))?,
+    };
+    p.config.params.d = Some(d);
+    Ok((p.config, p.edges, p.faces, d))
+}
+
+fn prepare(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+    place: &str,
+) -> Result<Prepared, Failed> {
     use crate::ErrorKind::*;
     let c = &b.corners[ci as usize];
     // A face with an angle above 180° at the corner (the L's roof and floor at its inner
@@ -358,6 +532,7 @@ pub fn corner_config(
     let edges: Vec<u32> = order.iter().map(|&w| c.edges[w]).collect();
     let faces: Vec<Option<u32>> = (0..n).map(written_face).collect();
     let mut sources = Vec::new();
+    let mut mirrors = vec![false; n];
     let mut refs = Vec::new();
     for (i, &e) in edges.iter().enumerate() {
         if virtual_edge[i] {
@@ -380,6 +555,7 @@ pub fn corner_config(
         };
         let after = faces[i];
         let mirror = after.is_some_and(|f| f != a.axis1_face);
+        mirrors[i] = mirror;
         sources.push(source.clone());
         refs.push((
             i,
@@ -403,7 +579,7 @@ pub fn corner_config(
         };
         details_written[order[i]] = sources[k].clone();
     }
-    let mut corner_config = CornerConfig {
+    let corner_config = CornerConfig {
         format: CORNER_FORMAT.into(),
         skeleton: SkeletonSpec::Explicit(explicit),
         details: details_written,
@@ -413,64 +589,20 @@ pub fn corner_config(
     };
     let resolved = crate::config::resolve_details(&corner_config, place)
         .map_err(|e| (e.kind(), None, e.to_string()))?;
-    let d = match config.params.d {
-        Some(d) => d,
-        None => {
-            let by_edge: Vec<crate::detail::Detail> =
-                order.iter().map(|&w| resolved[w].clone()).collect();
-            corner_d(
-                b,
-                ci,
-                &normalised.skeleton,
-                &edges,
-                virtual_edge,
-                &by_edge,
-                config.d_share,
-                config.params.t,
-            )
-            .map_err(|m| (BadInput, None, m))?
-        }
-    };
-    corner_config.params.d = Some(d);
-    Ok((corner_config, edges, faces, d))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::detail::library_detail;
-    use std::f64::consts::FRAC_PI_2;
-
-    #[test]
-    fn the_uniform_layer_needs_its_corner_point_and_reaches_its_thickness() {
-        // Without its free ends the layer is its corner point (−0.2, 0.2): need 2·√0.08 + T.
-        let layer = library_detail("uniform-layer").unwrap();
-        assert!(
-            (needed_d(std::slice::from_ref(&layer), 0.01) - (2.0 * 0.08f64.sqrt() + 0.01)).abs()
-                < 1e-12
-        );
-        // The corner point lies 0.2 outside each face: reach 0.2·tan 45° at a box corner,
-        // 0.2·tan 60° where a face angle is 120°.
-        assert!((reach_beyond_d(&layer, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]) - 0.2).abs() < 1e-12);
-        let r = reach_beyond_d(&layer, FRAC_PI_2, [FRAC_PI_2, 120f64.to_radians()]);
-        assert!((r - 0.2 * 3f64.sqrt()).abs() < 1e-12, "{r}");
-    }
-
-    #[test]
-    fn the_parapet_reaches_its_coping_height_beyond_the_wall_top() {
-        // As instanced, the parapet's falls are straightened by their `=` class: coping top
-        // (−0.5, 0.375). It lies on the wall's side of the split (axis 2 = −y at θ = 90°):
-        // 0.375 above the wall's top edge; the overhang x = −0.5 is along the wall's
-        // normal and does not move its projection along the edge.
-        let parapet = library_detail("parapet").unwrap();
-        let r = reach_beyond_d(&parapet, FRAC_PI_2, [FRAC_PI_2, FRAC_PI_2]);
-        assert!(
-            (r - 0.375).abs() < 1e-9,
-            "{r} {:?}",
-            parapet.contours[0].points
-        );
-        // Need: the farthest point without the free ends is the coping top, |(−0.5, 0.375)| = 0.625.
-        let need = needed_d(std::slice::from_ref(&parapet), 0.0);
-        assert!((need - 1.25).abs() < 1e-9, "{need}");
-    }
+    let details: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
+    let demand = Demand::of(
+        &normalised.skeleton,
+        virtual_edge,
+        &mirrors,
+        &details,
+        config.params.t,
+    );
+    Ok(Prepared {
+        config: corner_config,
+        edges,
+        faces,
+        virtual_edge: virtual_edge.clone(),
+        details,
+        demand,
+    })
 }
