@@ -10,9 +10,11 @@
 use serde::Serialize;
 
 pub mod assign;
+mod builder;
 pub mod config;
 pub mod corners;
 mod faces;
+pub mod ifc;
 pub mod staged;
 pub mod stitch;
 mod sweep;
@@ -21,7 +23,7 @@ mod weld;
 pub use assign::{default_assignment, uniform_assignment};
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};
 pub use corners::CornerOutcome;
-pub use stitch::PieceRole;
+pub use builder::PieceRole;
 
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::Mesh;
