@@ -21,9 +21,9 @@ mod sweep;
 mod weld;
 
 pub use assign::{default_assignment, uniform_assignment};
+pub use builder::PieceRole;
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};
 pub use corners::CornerOutcome;
-pub use builder::PieceRole;
 
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::Mesh;

@@ -2,6 +2,8 @@
 //! No file system access: paths only appear in error messages.
 pub mod obj;
 
+/// CityJSON 1.x/2.0 and CityJSONSeq in, CityJSON 2.0 with the detailed surface out.
+pub mod cityjson;
 pub mod glb;
 pub mod groups;
 pub mod ifc;
