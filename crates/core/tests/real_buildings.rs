@@ -1,0 +1,92 @@
+//! Progress guard on real buildings: the two public city models of `../shared/realdata/`
+//! (cjio's test data, The Hague's LOD2 solids and Rotterdam's LOD2 houses), every city
+//! object with geometry read by the CityJSON reader, its skeleton extracted and built with
+//! the default details. The figures asserted are the ones reached (docs/ALGORITHM.md,
+//! "The building", "Real buildings"): the test fails when they regress. The targets (The
+//! Hague 9 of 9 closed, Rotterdam ≥ 14 of 16 built, ≥ 98 % of the corners solved) are
+//! asserted once they are met; until then they are printed next to the figures.
+
+use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
+use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
+use cornerfold::skeleton::extract::{extract, ExtractOptions};
+
+struct Figures {
+    objects: usize,
+    built: usize,
+    closed: usize,
+    corners: usize,
+    solved: usize,
+}
+
+fn measure(name: &str) -> Figures {
+    let dir = std::env::var("CORNERFOLD_REALDATA")
+        .unwrap_or_else(|_| format!("{}/../../../shared/realdata", env!("CARGO_MANIFEST_DIR")));
+    let path = format!("{dir}/{name}");
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| {
+        panic!("{path}: {e} (set CORNERFOLD_REALDATA to the folder of the real city models)")
+    });
+    let model = read_cityjson(&bytes, &path, &ReadOptions::default()).unwrap();
+    let mut f = Figures {
+        objects: 0,
+        built: 0,
+        closed: 0,
+        corners: 0,
+        solved: 0,
+    };
+    for o in model
+        .objects
+        .iter()
+        .filter(|o| !o.soup.triangles.is_empty())
+    {
+        f.objects += 1;
+        let place = format!("{name}#{}", o.id);
+        let Ok(b) = extract(&o.soup, &ExtractOptions::default()) else {
+            continue;
+        };
+        let config = BuildingConfig::new(ModelRef {
+            model: place.clone(),
+            scale: None,
+            tolerance: None,
+        });
+        let Ok(s) = solve_building(&b, &config, &place) else {
+            continue;
+        };
+        f.corners += s.corners.len();
+        f.solved += s.corners.iter().filter(|c| c.solved).count();
+        // Built: every corner, edge and face built and the validator content with the
+        // mesh (closed, or a 2-manifold with the input's own boundary: no failure).
+        let built = s.corners.iter().all(|c| c.solved)
+            && s.messages.is_empty()
+            && s.verdict.failures.is_empty();
+        f.built += built as usize;
+        f.closed += (built && s.verdict.closed_manifold) as usize;
+    }
+    eprintln!(
+        "{name}: {} objects, {} built, {} closed, corners {} of {}",
+        f.objects, f.built, f.closed, f.solved, f.corners
+    );
+    f
+}
+
+#[test]
+fn the_hague_lod2_parts() {
+    let f = measure("den-haag.city.json");
+    assert_eq!((f.objects, f.corners), (9, 92));
+    // Reached (target: 9 of 9 closed, every corner solved).
+    assert!(f.solved >= 47, "corners solved {} < 47", f.solved);
+    assert!(
+        f.built >= 1 && f.closed >= 1,
+        "built {} closed {}",
+        f.built,
+        f.closed
+    );
+}
+
+#[test]
+fn rotterdam_lod2_houses() {
+    let f = measure("rotterdam.city.json");
+    assert_eq!((f.objects, f.corners), (16, 153));
+    // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
+    // (24 when each house is written to OBJ first: the reader's soup differs in two corners.)
+    assert!(f.solved >= 22, "corners solved {} < 22", f.solved);
+}
