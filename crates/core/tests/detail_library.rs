@@ -11,8 +11,8 @@ fn every_library_detail_reads_and_is_usable_at_its_angle() {
     for name in library_names() {
         let d = library_detail(name).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(d.name, name);
-        // Drawn at 90°, except the inner corner of a re-entrant edge (270°).
-        let drawn = if name == "inner-wall-corner" {
+        // Drawn at 90°, except the details of re-entrant edges (270°).
+        let drawn = if name == "inner-wall-corner" || name == "roof-valley" {
             270.0
         } else {
             90.0
@@ -72,7 +72,9 @@ fn every_library_detail_reads_and_is_usable_at_its_angle() {
             );
         }
         let env = &d.contours[0];
-        if name != "uniform-layer" && name != "inner-wall-corner" {
+        // (The inside angles, wall corner and roof valley, meet in a plain angle: no
+        // fixed-shape segment.)
+        if name != "uniform-layer" && name != "inner-wall-corner" && name != "roof-valley" {
             assert!(
                 env.segments.iter().any(|s| s.fixed_shape.is_some()),
                 "{name} has a fixed shape"

@@ -87,6 +87,6 @@ fn rotterdam_lod2_houses() {
     let f = measure("rotterdam.city.json");
     assert_eq!((f.objects, f.corners), (16, 153));
     // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
-    // (24 when each house is written to OBJ first: the reader's soup differs in two corners.)
-    assert!(f.solved >= 22, "corners solved {} < 22", f.solved);
+    // (Through the reader; written to OBJ first, one house solves two corners fewer.)
+    assert!(f.solved >= 25, "corners solved {} < 25", f.solved);
 }

@@ -10,4 +10,4 @@ import type { CornerConfig } from "./types";
 export const EMBEDDED_DEFAULT: CornerConfig = normaliseConfig(defaultJson);
 
 /** Names of the built-in details (SPEC: at least parapet, eave, wall corner, plinth, ridge). */
-export const LIBRARY_NAMES = ["parapet", "eave", "insulated-wall-corner", "inner-wall-corner", "plinth", "ridge", "uniform-layer"];
+export const LIBRARY_NAMES = ["parapet", "eave", "insulated-wall-corner", "inner-wall-corner", "plinth", "ridge", "uniform-layer", "roof-valley"];

@@ -17,7 +17,9 @@ fn lib(name: &str) -> Option<DetailSource> {
 }
 
 /// The default detail of every building edge, in edge order:
-/// - re-entrant and vertical → inner-wall-corner (drawn at θ = 270°); other re-entrant → none;
+/// - re-entrant and vertical → inner-wall-corner (drawn at θ = 270°); re-entrant between two
+///   roof faces (n·z > 0.1 both: a valley) → roof-valley (drawn at θ = 270° too); other
+///   re-entrant → none;
 /// - vertical (|t·z| ≥ 0.99, t the direction of its first piece) → insulated-wall-corner;
 /// - straight and at the ground (both ends at the model's lowest height, within its
 ///   tolerance) → plinth;
@@ -59,11 +61,15 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
                     lower,
                     "vertical re-entrant edge (an inside corner of the walls)",
                 )
+            } else if !e.convex && n[0].z > WALL_SIN && n[1].z > WALL_SIN {
+                (lib("roof-valley"), lower, "re-entrant edge between two roof faces (a valley)")
+            } else if !e.convex && (n[0].z > WALL_SIN || n[1].z > WALL_SIN) {
+                (lib("roof-valley"), roof_of(&|v: DVec3| v.z > WALL_SIN), "re-entrant edge where a wall rises from a roof (an abutment): the valley's build-up, the covering turned up the wall")
             } else if !e.convex {
                 (
                     None,
                     lower,
-                    "re-entrant edge other than vertical: no default detail yet",
+                    "re-entrant edge other than vertical, under no roof face: no default detail yet",
                 )
             } else if t.z.abs() >= VERTICAL_COS {
                 (lib("insulated-wall-corner"), lower, "vertical convex edge")

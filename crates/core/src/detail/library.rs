@@ -34,6 +34,10 @@ const LIBRARY: &[(&str, &str)] = &[
         "inner-wall-corner",
         include_str!("../../../../public/library/inner-wall-corner.detail.json"),
     ),
+    (
+        "roof-valley",
+        include_str!("../../../../public/library/roof-valley.detail.json"),
+    ),
 ];
 
 /// The names of the built-in details, in library order.
@@ -45,6 +49,7 @@ pub const LIBRARY_NAMES: &[&str] = &[
     "ridge",
     "uniform-layer",
     "inner-wall-corner",
+    "roof-valley",
 ];
 
 /// The names of the built-in details, in library order.
