@@ -18,4 +18,5 @@ export const LIBRARY_NAMES = [
   "plinth",
   "ridge",
   "uniform-layer",
+  "roof-valley",
 ];

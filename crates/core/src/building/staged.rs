@@ -17,6 +17,10 @@ use crate::skeleton::extract::BuildingSkeleton;
 pub struct BuildingPlan {
     pub assign: Vec<EdgeAssign>,
     pub file: String,
+    /// The skeleton in its local frame and the frame's origin (`super::local_frame`): the
+    /// stages solve there; `finish` and `corner_config` give input coordinates back.
+    local: BuildingSkeleton,
+    origin: glam::DVec3,
 }
 
 /// Stage 1: refuse a model without corners, fix every edge's detail (default by edge
@@ -29,32 +33,25 @@ pub fn plan(
     if b.corners.is_empty() {
         return Err(BuildingError::NoCorners { file: file.into() });
     }
+    let (local, origin) = super::local_frame(b);
     Ok(BuildingPlan {
-        assign: corners::effective_assignment(config, &default_assignment(b)),
+        assign: corners::effective_assignment(config, &default_assignment(&local)),
         file: file.into(),
+        local,
+        origin,
     })
 }
 
-/// The place a corner's messages name (as `corners::solve_corners` writes it).
-fn place(b: &BuildingSkeleton, file: &str, ci: u32) -> String {
-    match b.corners.get(ci as usize) {
-        Some(c) => format!(
-            "{file}: corner {ci} at ({:.3}, {:.3}, {:.3})",
-            c.skeleton.top.x, c.skeleton.top.y, c.skeleton.top.z
-        ),
-        None => format!("{file}: corner {ci}"),
-    }
-}
-
 /// Stage 2: solve corner `ci`; a corner that cannot be solved gives its outcome with the
-/// message (the caller goes on with the next one).
+/// message (the caller goes on with the next one). `b` is the skeleton `plan` was made
+/// from; the corner is solved in the plan's local frame.
 pub fn corner(
     b: &BuildingSkeleton,
     config: &BuildingConfig,
     plan: &BuildingPlan,
     ci: u32,
 ) -> (Option<SolvedCorner>, CornerOutcome) {
-    let place = place(b, &plan.file, ci);
+    let place = corners::place(&plan.local, &plan.file, ci, plan.origin);
     if ci as usize >= b.corners.len() {
         let message = format!("{place}: the building has {} corners", b.corners.len());
         return (
@@ -70,7 +67,7 @@ pub fn corner(
             },
         );
     }
-    match corners::solve_one(b, config, &plan.assign, ci, &place) {
+    match corners::solve_one(&plan.local, config, &plan.assign, ci, &place) {
         Ok((s, d)) => {
             let outcome = CornerOutcome {
                 corner: ci,
@@ -99,35 +96,50 @@ pub fn corner(
 }
 
 /// The corner configuration corner `ci` is solved with (the page opens the corner's own
-/// 2d/3d contraction view on it). Err: the outcome's message (e.g. an edge too short).
+/// 2d/3d contraction view on it), its top in the input's coordinates. Err: the outcome's
+/// message (e.g. an edge too short).
 pub fn corner_config(
     b: &BuildingSkeleton,
     config: &BuildingConfig,
     plan: &BuildingPlan,
     ci: u32,
 ) -> Result<CornerConfig, (crate::ErrorKind, String)> {
-    let place = place(b, &plan.file, ci);
+    let place = corners::place(&plan.local, &plan.file, ci, plan.origin);
     if ci as usize >= b.corners.len() {
         return Err((
             crate::ErrorKind::BadInput,
             format!("{place}: the building has {} corners", b.corners.len()),
         ));
     }
-    corners::corner_config(b, config, &plan.assign, ci, &place)
+    let mut cc = corners::corner_config(&plan.local, config, &plan.assign, ci, &place)
         .map(|p| p.0)
-        .map_err(|(kind, _, m)| (kind, format!("{place}: {m}")))
+        .map_err(|(kind, _, m)| (kind, format!("{place}: {m}")))?;
+    if let crate::config::SkeletonSpec::Explicit(x) = &mut cc.skeleton {
+        if plan.origin != glam::DVec3::ZERO {
+            x.top = (glam::DVec3::from_array(x.top) + plan.origin).to_array();
+        }
+    }
+    Ok(cc)
 }
 
 /// Stage 3: the edge sweeps and face interiors between the solved corners, one mesh,
 /// validated as a whole (the verdict of `solve_building`). `solved` in corner order.
+/// `b` is the skeleton `plan` was made from; the mesh comes back in its coordinates.
 pub fn finish(
-    b: &BuildingSkeleton,
+    _b: &BuildingSkeleton,
     config: &BuildingConfig,
     plan: BuildingPlan,
     solved: &[SolvedCorner],
     outcomes: Vec<CornerOutcome>,
 ) -> BuildingSolved {
-    super::assemble(b, config, plan.assign, solved, outcomes)
+    super::assemble(
+        &plan.local,
+        config,
+        plan.assign,
+        solved,
+        outcomes,
+        plan.origin,
+    )
 }
 
 #[cfg(test)]

@@ -164,6 +164,72 @@ pub struct BuildingFace {
     pub corners: Option<Vec<u32>>,
 }
 
+/// The origin of the local frame a model is worked in (docs/ALGORITHM.md, §9.1 "Local
+/// frame"): its bounding-box centre rounded to a multiple of the smallest power of two
+/// not below its size. A model near the origin (|centre| < half that step) keeps the
+/// origin, so its numbers are not touched; one in national grid coordinates (10⁵–10⁷ m)
+/// is moved next to it, where a float's spacing is that of its own size, not of its
+/// position. The step depends on the model's size only.
+pub fn local_origin(lo: DVec3, hi: DVec3) -> DVec3 {
+    let size = (hi - lo).length();
+    if !(size.is_finite() && size > 0.0) {
+        return DVec3::ZERO;
+    }
+    // Doubling and halving are exact (no platform log2/powi: native and WASM agree).
+    let mut step = 1.0f64;
+    while step < size {
+        step *= 2.0;
+    }
+    while 0.5 * step >= size {
+        step *= 0.5;
+    }
+    (0.5 * (lo + hi) / step).round() * step
+}
+
+impl BuildingSkeleton {
+    /// The skeleton moved by `by`: corner points, edge ends and pivots, face planes
+    /// (directions unchanged). `by = 0` gives the skeleton itself, bit for bit.
+    pub fn translated(&self, by: DVec3) -> BuildingSkeleton {
+        let mut out = self.clone();
+        if by == DVec3::ZERO {
+            return out;
+        }
+        for c in &mut out.corners {
+            c.skeleton.top += by;
+        }
+        for e in &mut out.edges {
+            e.start += by;
+            e.end += by;
+            for p in &mut e.pieces {
+                p.pivot += by;
+            }
+        }
+        for f in &mut out.faces {
+            f.offset += f.normal.dot(by);
+        }
+        out
+    }
+
+    /// The origin of the skeleton's local frame (`local_origin` of its corners and edge
+    /// ends): the building is solved there and its mesh moved back.
+    pub fn local_origin(&self) -> DVec3 {
+        let points = self
+            .corners
+            .iter()
+            .map(|c| c.skeleton.top)
+            .chain(self.edges.iter().flat_map(|e| [e.start, e.end]));
+        let (lo, hi) = points.fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(lo, hi), p| (lo.min(p), hi.max(p)),
+        );
+        if lo.is_finite() && hi.is_finite() {
+            local_origin(lo, hi)
+        } else {
+            DVec3::ZERO
+        }
+    }
+}
+
 fn invalid(place: &str, message: String) -> SkeletonError {
     SkeletonError::Invalid {
         place: place.into(),
@@ -211,6 +277,16 @@ pub fn extract(
     }
     let (lo, hi) = neighbours::bounds(&soup.positions);
     let size = (hi - lo).length();
+    // Worked in the local frame, written back in the input's coordinates: no step below
+    // sees the model's absolute position (its tolerances are relative to its size).
+    let origin = local_origin(lo, hi);
+    let local: Vec<DVec3>;
+    let positions: &[DVec3] = if origin == DVec3::ZERO {
+        &soup.positions
+    } else {
+        local = soup.positions.iter().map(|p| *p - origin).collect();
+        &local
+    };
     let tolerance = match options.tolerance {
         Some(t) if t.is_finite() && t > 0.0 => t,
         Some(t) => {
@@ -234,7 +310,7 @@ pub fn extract(
         ));
     }
     let mut mesh = weld::repair(
-        &soup.positions,
+        positions,
         &soup.triangles,
         &soup.triangle_polygon,
         tolerance,
@@ -275,15 +351,7 @@ pub fn extract(
             chain_list.len()
         )));
     }
-    Ok(assemble(
-        &mesh,
-        &nb,
-        &chain_list,
-        raw,
-        tolerance,
-        size,
-        options,
-    ))
+    Ok(assemble(&mesh, &nb, &chain_list, raw, tolerance, size, options).translated(origin))
 }
 
 fn assemble(
