@@ -156,7 +156,7 @@ pub fn needed_d_by_face(
             continue;
         }
         let sin = skeleton.face_angle(i).dsin().abs();
-        if sin <= 1e-9 {
+        if sin <= crate::tolerance::EPS_ANGLE {
             return f64::INFINITY; // a flat or folded face: its base line has no room
         }
         need = need.max(w / sin);
