@@ -43,13 +43,23 @@ fn load(
             )
         })?,
     };
-    let soup = read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?;
+    // `FILE#ID`: object ID of a CityJSON file (city.rs), read in its local frame in metres
+    let (soup, place) = match crate::city::city_ref(file) {
+        Some((city, id)) => (
+            crate::city::object_soup(bytes, city, id)?,
+            format!("{city}: object \"{id}\""),
+        ),
+        None => (
+            read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?,
+            file.to_string(),
+        ),
+    };
     let options = ExtractOptions {
         tolerance: config.skeleton.tolerance,
         ..ExtractOptions::default()
     };
     let skeleton =
-        extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
+        extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{place}: {e}")))?;
     let warnings = Warnings {
         kept: soup.warnings,
         count: soup.warning_count,
@@ -92,7 +102,7 @@ pub struct BuildingSession {
     outcomes: Vec<CornerOutcome>,
 }
 
-/// Stage 1: read the OBJ model, extract its skeleton, fix every edge's detail. `config_json`
+/// Stage 1: read the OBJ model (or the city object `FILE#ID` names, city.rs), extract its skeleton, fix every edge's detail. `config_json`
 /// is a `cornerfold-building/1` configuration, or `""` for every default.
 #[wasm_bindgen(js_name = planBuilding)]
 pub fn plan_building(

@@ -38,6 +38,7 @@ fn export(dir: &Path) -> Result<(), ExportError> {
     cornerfold::detail::RuleFailure::export_all(&cfg)?;
     cornerfold::detail::MarkedInstance::export_all(&cfg)?;
     crate::building::BuildingPlanInfo::<'static>::export_all(&cfg)?;
+    crate::city::CityModelInfo::export_all(&cfg)?;
     write_index(dir)
 }
 

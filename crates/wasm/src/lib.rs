@@ -8,6 +8,7 @@
 //! pairs each binding with its type.
 
 mod building;
+mod city;
 #[cfg(all(test, feature = "ts"))]
 mod contract;
 mod corner;
@@ -25,6 +26,7 @@ pub use building::{
     export_building_glb, export_building_obj, parse_building, plan_building, BuildingSession,
     BuiltBuilding,
 };
+pub use city::city_model;
 pub use corner::{compose_corner, parse_corner_config, solve_corner, SolvedCorner};
 pub use corpus::corpus_case;
 pub use editor::{check_detail, detail_attributes, detail_instance, read_detail_drawing};

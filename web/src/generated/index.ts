@@ -17,6 +17,8 @@ export type { BuildingSolved } from "./BuildingSolved";
 export type { BuildingVerdict } from "./BuildingVerdict";
 export type { CapRecord } from "./CapRecord";
 export type { CapStyle } from "./CapStyle";
+export type { CityModelInfo } from "./CityModelInfo";
+export type { CityObjectInfo } from "./CityObjectInfo";
 export type { Composition } from "./Composition";
 export type { Contour } from "./Contour";
 export type { CornerConfig } from "./CornerConfig";
