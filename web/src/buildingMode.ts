@@ -20,6 +20,24 @@ import { el } from "./ui/dom";
 import { download, downloadJson, canvasPng } from "./io/export";
 import { decodeBuildingHash, encodeBuildingHash, isBuildingHash } from "./io/buildingShare";
 import { objPreview } from "./io/objPreview";
+import type { CityModelInfo } from "./core/core.js";
+import { CityPanel, type CityOutcome } from "./ui/cityPanel";
+
+/** A model name naming object ID of a CityJSON file: `FILE#ID` (as the core reads it). */
+export function cityRef(model: string): { file: string; id: string } | null {
+  const k = model.indexOf("#");
+  if (k < 0) return null;
+  const file = model.slice(0, k);
+  return /\.jsonl?$/i.test(file) ? { file, id: model.slice(k + 1) } : null;
+}
+
+/** The CityJSON model listed in the view: its text, its objects, what building each gave. */
+interface CityState {
+  file: string;
+  text: string;
+  info: CityModelInfo;
+  outcomes: Map<string, CityOutcome>;
+}
 
 export const SAMPLE_MODELS = ["box", "l-shape", "pentagon", "hipped", "hall"];
 
@@ -43,6 +61,11 @@ export class BuildingMode {
   readonly history = new History();
   /** Milliseconds of the last solve in the worker, and from request to answer in the page. */
   lastTimes: { worker: SolvedBuilding["ms"]; page: number } | null = null;
+  /** The CityJSON model whose buildings are listed (null for an OBJ model). */
+  city: CityState | null = null;
+  private cityPanel: CityPanel;
+  /** "Build all" in progress: a newer build of one object stops it. */
+  private buildAllRun = 0;
 
   constructor(private deps: BuildingModeDeps) {
     const canvas = el("canvas", { id: "building3d", "aria-label": "3d view of the building" });
@@ -73,10 +96,15 @@ export class BuildingMode {
       el("button", { id: "building-export-config", text: "config", onclick: () => this.exportConfig() }),
       el("button", { id: "building-export-png", text: "PNG", onclick: () => void this.exportPng(canvas) }),
     );
+    this.cityPanel = new CityPanel({
+      build: (id) => void this.buildObject(id),
+      buildAll: () => void this.buildAll(),
+    });
     const sidebar = el(
       "aside",
       { class: "sidebar" },
       statusPanel(panelDeps),
+      this.cityPanel.element,
       problemsPanel(this.store),
       buildingEdgesPanel(panelDeps),
       buildingCornersPanel(panelDeps),
@@ -91,6 +119,86 @@ export class BuildingMode {
     fit.addEventListener("click", () => this.view.fit());
     this.store.signals.configChanged.add(() => this.schedule());
     this.store.signals.planned.add(() => void this.planned());
+  }
+
+  /** A dropped CityJSON file or CityJSONSeq: its buildings listed, `object` (or the first
+   *  with corners) built. A reader error is shown with its file, object and place, and
+   *  the page stays where it was. */
+  async openCity(
+    file: string,
+    text: string,
+    object: string | null = null,
+    config: BuildingConfigInput | null = null,
+  ): Promise<void> {
+    let info: CityModelInfo;
+    try {
+      info = await this.deps.client.request("cityModel", { bytes: new TextEncoder().encode(text), file });
+    } catch (e) {
+      const err = errorOf(e);
+      this.report("error", file, `${err.kind.replace(/_/g, " ")}: ${err.message}`);
+      return;
+    }
+    this.city = { file, text, info, outcomes: new Map() };
+    const problems = info.objects.filter((o) => o.problem).length;
+    this.report(
+      info.objects.length ? "info" : "warning",
+      file,
+      info.objects.length
+        ? `${info.objects.length} buildings read (CityJSON ${info.version})${problems ? `, ${problems} with nothing to build (see the list)` : ""}`
+        : `no Building or BuildingPart in the file${info.notes.length ? ": " + info.notes.join("; ") : ""}`,
+    );
+    this.renderCity();
+    const first = info.objects.find((o) => o.id === object) ?? info.objects.find((o) => o.corners) ?? info.objects[0];
+    if (!first) return this.deps.setMode("building");
+    await this.buildObject(first.id, object === first.id ? config : null);
+  }
+
+  private renderCity(note = ""): void {
+    const c = this.city;
+    this.cityPanel.render(c?.info ?? null, c?.outcomes ?? new Map(), this.currentObject(), note);
+  }
+
+  /** The id of the city object in the view. */
+  currentObject(): string | null {
+    const m = this.store.model;
+    const ref = m ? cityRef(m.file) : null;
+    return ref && this.city && ref.file === this.city.file ? ref.id : null;
+  }
+
+  /** Build object `id` of the listed CityJSON model (a click in the list). */
+  async buildObject(id: string, config: BuildingConfigInput | null = null, fromAll = false): Promise<void> {
+    const c = this.city;
+    if (!c) return;
+    if (!fromAll) this.buildAllRun++;
+    await this.openModel(`${c.file}#${id}`, c.text, config);
+    // solve now rather than on the timer, so "Build all" can wait for each object
+    if (this.timer) clearTimeout(this.timer);
+    this.timer = null;
+    this.renderCity();
+    await this.solve();
+    this.renderCity();
+  }
+
+  /** Build every object of the listed CityJSON model in turn, each with the progress bar. */
+  async buildAll(): Promise<void> {
+    const c = this.city;
+    if (!c) return;
+    const run = ++this.buildAllRun;
+    c.outcomes.clear();
+    for (const o of c.info.objects) {
+      if (run !== this.buildAllRun || this.city !== c) return;
+      await this.buildObject(o.id, null, true);
+    }
+    if (run === this.buildAllRun) {
+      this.renderCity("Build all finished:");
+      this.element.dataset["buildAll"] = "done";
+    }
+  }
+
+  /** What the solve of a city object gave, for its row of the list. */
+  private cityOutcome(file: string, outcome: CityOutcome): void {
+    const ref = cityRef(file);
+    if (this.city && ref && ref.file === this.city.file) this.city.outcomes.set(ref.id, outcome);
   }
 
   /** The 3d view, made when first needed: a second WebGL context at load would slow the
@@ -125,6 +233,10 @@ export class BuildingMode {
     show: "now" | "when planned" = "now",
   ): Promise<void> {
     const model: BuildingModel = { file, text, positions: new Float32Array(0), triangles: new Uint32Array(0) };
+    if (!cityRef(file) && this.city) {
+      this.city = null;
+      this.renderCity();
+    }
     this.history.clear();
     this.showWhenPlanned = show === "when planned" ? model : null;
     if (show === "now") this.deps.setMode("building");
@@ -142,7 +254,8 @@ export class BuildingMode {
       this.showWhenPlanned = null;
       this.deps.setMode("building");
     }
-    if (model.positions.length === 0) {
+    // a city object's preview would be read from its CityJSON text: none is drawn
+    if (model.positions.length === 0 && !cityRef(model.file)) {
       const preview = await objPreview(model.text);
       if (this.store.model !== model) return;
       model.positions = preview.positions;
@@ -187,7 +300,10 @@ export class BuildingMode {
     if (!isBuildingHash(hash)) return false;
     try {
       const link = await decodeBuildingHash(hash);
-      await this.openModel(link.model.file, link.model.obj, link.config);
+      // a city object's link carries its whole CityJSON file: its list comes back too
+      const ref = cityRef(link.model.file);
+      if (ref) await this.openCity(ref.file, link.model.obj, ref.id, link.config);
+      else await this.openModel(link.model.file, link.model.obj, link.config);
     } catch (e) {
       this.report(
         "error",
@@ -236,6 +352,13 @@ export class BuildingMode {
       this.store.setSolved(solved);
       const { corners, messages, verdict } = solved.summary;
       const failed = corners.filter((c) => !c.solved).length;
+      const built = solved.triangles.length > 0;
+      this.cityOutcome(args.file, {
+        built,
+        closed: built && verdict.closed_manifold,
+        cornersSolved: corners.length - failed,
+        corners: corners.length,
+      });
       this.deps.cornerStore.clearMessages(`building: ${args.file}`);
       this.report(
         verdict.ok ? "info" : "warning",
@@ -248,6 +371,13 @@ export class BuildingMode {
       if (id !== this.seq) return;
       const err = errorOf(e);
       if (err.kind === "cancelled") return;
+      this.cityOutcome(args.file, {
+        built: false,
+        closed: false,
+        cornersSolved: 0,
+        corners: this.store.plan?.skeleton.corners.length ?? 0,
+        error: err.message,
+      });
       this.store.setFailed(err);
       this.deps.cornerStore.clearMessages(`building: ${args.file}`);
       this.report("error", args.file, `${err.kind.replace(/_/g, " ")}: ${err.message}`);

@@ -202,6 +202,7 @@ app.append(header, messageArea(store), main, building.element, editor.element, s
 const importDeps = {
   ...deps,
   onModel: (file: string, text: string) => void building.openModel(file, text, null, "when planned"),
+  onCityModel: (file: string, text: string) => void building.openCity(file, text),
   onBuildingConfig: (file: string, text: string) => void building.openConfig(file, text),
 };
 installDrop(document.body, (files) => void dropped(files));

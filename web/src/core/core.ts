@@ -9,6 +9,7 @@ import type {
   BuildingConfig,
   BuildingPlanInfo,
   BuildingSolved,
+  CityModelInfo,
   Composition,
   CornerOutcome,
   CornerConfig,
@@ -110,6 +111,9 @@ export interface Core {
   exportBuildingGlb(bytes: Uint8Array, file: string, configJson: string): Uint8Array;
   /** The building as IFC4 (docs/formats.md "IFC4 export"). */
   exportBuildingIfc(bytes: Uint8Array, file: string, configJson: string): string;
+  /** The Building and BuildingPart objects of a CityJSON file or CityJSONSeq; the building
+   *  bindings take object ID of FILE as the model name `FILE#ID`. */
+  cityModel(bytes: Uint8Array, file: string): CityModelInfo;
 }
 
 export function wrapCore(pkg: CorePackage): Core {
@@ -191,5 +195,6 @@ export function wrapCore(pkg: CorePackage): Core {
     exportBuildingObj: (bytes, file, configJson) => guard(() => pkg.exportBuildingObj(bytes, file, configJson)),
     exportBuildingGlb: (bytes, file, configJson) => guard(() => pkg.exportBuildingGlb(bytes, file, configJson)),
     exportBuildingIfc: (bytes, file, configJson) => guard(() => pkg.exportBuildingIfc(bytes, file, configJson)),
+    cityModel: (bytes, file) => guard(() => json<CityModelInfo>(pkg.cityModel(bytes, file))),
   };
 }

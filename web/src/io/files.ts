@@ -4,7 +4,7 @@
 
 export const MAX_FILE_BYTES = 64 * 1024 * 1024;
 
-export type FileKind = "model" | "detail" | "config" | "unknown";
+export type FileKind = "model" | "city" | "detail" | "config" | "unknown";
 
 export interface Classified {
   kind: FileKind;
@@ -22,6 +22,9 @@ export function classify(name: string, text: string): Classified {
     if (/^\s*l\s/m.test(text)) return { kind: "detail" };
     return { kind: "model" }; // the reader names what is missing
   }
+  // CityJSON (`.city.json`) and CityJSONSeq (`.city.jsonl`, `.jsonl`): a city model
+  if (lower.endsWith(".city.json") || lower.endsWith(".jsonl")) return { kind: "city" };
+  if (lower.endsWith(".json") && /"type"\s*:\s*"CityJSON"/.test(text.slice(0, 4096))) return { kind: "city" };
   if (lower.endsWith(".json")) {
     const m = /"format"\s*:\s*"(cornerfold-[a-z]+)\//.exec(text.slice(0, 4096));
     if (m?.[1] === "cornerfold-detail" || lower.endsWith(".detail.json")) return { kind: "detail" };
@@ -29,7 +32,8 @@ export function classify(name: string, text: string): Classified {
   }
   return {
     kind: "unknown",
-    reason: "cornerfold reads OBJ models, details (.detail.json, OBJ polylines, DXF) and configurations (.json)",
+    reason:
+      "cornerfold reads OBJ and CityJSON models, details (.detail.json, OBJ polylines, DXF) and configurations (.json)",
   };
 }
 

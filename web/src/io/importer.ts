@@ -17,6 +17,8 @@ export interface ImportDeps {
   api: CoreApi;
   /** An OBJ model was dropped: the building view opens on it. */
   onModel?(file: string, text: string): void;
+  /** A CityJSON file or CityJSONSeq was dropped: the building view lists its buildings. */
+  onCityModel?(file: string, text: string): void;
   /** A `cornerfold-building/1` configuration was dropped. */
   onBuildingConfig?(file: string, text: string): void;
 }
@@ -51,6 +53,9 @@ export async function importFile(file: File, deps: ImportDeps): Promise<void> {
       return importConfig(file.name, text, deps);
     case "detail":
       return importDetail(file.name, text, deps);
+    case "city":
+      if (deps.onCityModel) return deps.onCityModel(file.name, text);
+      return fail(store, file.name, "a CityJSON model opens in the building view");
     case "model":
       deps.onModel?.(file.name, text);
       return importModel(file.name, text, deps);

@@ -61,6 +61,8 @@ function call(core: Core, request: Request): unknown {
       return core.exportBuildingGlb(request.bytes, request.file, request.config);
     case "exportBuildingIfc":
       return core.exportBuildingIfc(request.bytes, request.file, request.config);
+    case "cityModel":
+      return core.cityModel(request.bytes, request.file);
   }
 }
 

@@ -6,6 +6,7 @@ import type {
   BuildingConfig,
   BuildingPlanInfo,
   BuiltBuilding,
+  CityModelInfo,
   Composition,
   CornerConfig,
   CornerOutcome,
@@ -55,6 +56,9 @@ export interface Calls {
   exportBuildingGlb: { args: BuildingArgs; result: Uint8Array };
   /** IFC4 of the building (one element per detail group). */
   exportBuildingIfc: { args: BuildingArgs; result: string };
+  /** The buildings of a CityJSON file or CityJSONSeq (a building request names one as
+   *  `file#id`). */
+  cityModel: { args: { bytes: Uint8Array; file: string }; result: CityModelInfo };
 }
 
 /** A building request: the model's OBJ bytes (copied: the page keeps them), its name, and
