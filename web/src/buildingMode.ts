@@ -31,6 +31,14 @@ export function cityRef(model: string): { file: string; id: string } | null {
   return /\.jsonl?$/i.test(file) ? { file, id: model.slice(k + 1) } : null;
 }
 
+/** Where the messages of a solve go: one source per OBJ model, and one per CityJSON file
+ *  for all its objects (each build replaces the last one's message, the list keeps every
+ *  outcome), the object named first. */
+function messageSource(model: string): { source: string; prefix: string } {
+  const ref = cityRef(model);
+  return ref ? { source: `${ref.file}, object`, prefix: `"${ref.id}": ` } : { source: model, prefix: "" };
+}
+
 /** The CityJSON model listed in the view: its text, its objects, what building each gave. */
 interface CityState {
   file: string;
@@ -135,7 +143,9 @@ export class BuildingMode {
       info = await this.deps.client.request("cityModel", { bytes: new TextEncoder().encode(text), file });
     } catch (e) {
       const err = errorOf(e);
-      this.report("error", file, `${err.kind.replace(/_/g, " ")}: ${err.message}`);
+      // the core's message starts with the file name: the source says it already
+      const text = err.message.startsWith(`${file}: `) ? err.message.slice(file.length + 2) : err.message;
+      this.report("error", file, `${err.kind.replace(/_/g, " ")}: ${text}`);
       return;
     }
     this.city = { file, text, info, outcomes: new Map() };
@@ -191,6 +201,17 @@ export class BuildingMode {
     }
     if (run === this.buildAllRun) {
       this.renderCity("Build all finished:");
+      const all = [...c.outcomes.values()];
+      const built = all.filter((o) => o.built).length;
+      const solved = all.reduce((s, o) => s + o.cornersSolved, 0);
+      const corners = all.reduce((s, o) => s + o.corners, 0);
+      this.deps.cornerStore.clearMessages(`building: ${c.file}, object`);
+      this.deps.cornerStore.clearMessages(`building: ${c.file}`);
+      this.report(
+        built === all.length ? "info" : "warning",
+        c.file,
+        `built all: ${built} of ${all.length} objects built (${all.filter((o) => o.closed).length} closed), ${solved} of ${corners} corners solved; the list says what each gave and why an object was not built`,
+      );
       this.element.dataset["buildAll"] = "done";
     }
   }
@@ -254,7 +275,7 @@ export class BuildingMode {
       this.showWhenPlanned = null;
       this.deps.setMode("building");
     }
-    // a city object's preview would be read from its CityJSON text: none is drawn
+    // a city object's input is not previewed (the view frames its built mesh instead)
     if (model.positions.length === 0 && !cityRef(model.file)) {
       const preview = await objPreview(model.text);
       if (this.store.model !== model) return;
@@ -359,13 +380,15 @@ export class BuildingMode {
         cornersSolved: corners.length - failed,
         corners: corners.length,
       });
-      this.deps.cornerStore.clearMessages(`building: ${args.file}`);
+      const { source, prefix } = messageSource(args.file);
+      this.deps.cornerStore.clearMessages(`building: ${source}`);
       this.report(
         verdict.ok ? "info" : "warning",
-        args.file,
-        verdict.ok
-          ? `building solved: ${corners.length} corners, one closed 2-manifold of ${verdict.triangles} triangles`
-          : `${corners.length - failed} of ${corners.length} corners solved, ${messages.length} edges or faces not built; the rest of the building is shown (see "Not built")`,
+        source,
+        prefix +
+          (verdict.ok
+            ? `building solved: ${corners.length} corners, one closed 2-manifold of ${verdict.triangles} triangles`
+            : `${corners.length - failed} of ${corners.length} corners solved, ${messages.length} edges or faces not built; the rest of the building is shown (see "Not built")`),
       );
     } catch (e) {
       if (id !== this.seq) return;
@@ -379,8 +402,13 @@ export class BuildingMode {
         error: err.message,
       });
       this.store.setFailed(err);
-      this.deps.cornerStore.clearMessages(`building: ${args.file}`);
-      this.report("error", args.file, `${err.kind.replace(/_/g, " ")}: ${err.message}`);
+      const { source, prefix } = messageSource(args.file);
+      this.deps.cornerStore.clearMessages(`building: ${source}`);
+      // the core's message names the file and object: the source and prefix say them already
+      const ref = cityRef(args.file);
+      const said = ref ? `${ref.file}: object "${ref.id}": ` : `${args.file}: `;
+      const text = err.message.startsWith(said) ? err.message.slice(said.length) : err.message;
+      this.report("error", source, `${prefix}${err.kind.replace(/_/g, " ")}: ${text}`);
     }
   }
 

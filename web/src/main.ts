@@ -472,6 +472,13 @@ declare global {
         screenPointOfCorner(i: number): [number, number] | null;
         screenPointOfEdge(i: number): [number, number] | null;
         link(): Promise<string>;
+        /** The listed CityJSON model: its objects, the one in the view, each outcome. */
+        city(): {
+          file: string;
+          current: string | null;
+          objects: { id: string; corners: number | null; lod: string | null }[];
+          outcomes: Record<string, unknown>;
+        } | null;
       };
     };
   }
@@ -515,6 +522,13 @@ window.cornerfold = {
     ),
   building: {
     mode: () => document.body.dataset["mode"] ?? "corner",
+    city: () =>
+      building.city && {
+        file: building.city.file,
+        current: building.currentObject(),
+        objects: building.city.info.objects.map((o) => ({ id: o.id, corners: o.corners, lod: o.lod })),
+        outcomes: Object.fromEntries(building.city.outcomes),
+      },
     state: () => building.store.state,
     idle: () => building.idle(),
     progress: () => ({ ...building.store.progress }),

@@ -66,6 +66,12 @@ export class BuildingView {
       this.rebuildEdges();
       this.rebuildMarkers();
       this.rebuildMesh();
+      // a model without a preview (a city object) is framed by its mesh
+      const model = this.store.model;
+      if (model && model.triangles.length === 0 && this.fitted !== model.file) {
+        this.fitted = model.file;
+        this.fit();
+      }
     });
     s.failed.add(() => this.rebuildMarkers());
     s.selectionChanged.add(() => this.rebuildEdges());
