@@ -404,10 +404,10 @@ export class BuildingMode {
       this.store.setFailed(err);
       const { source, prefix } = messageSource(args.file);
       this.deps.cornerStore.clearMessages(`building: ${source}`);
-      // the core's message names the file and object: the source and prefix say them already
+      // a city object's message names its file and object: the source and prefix say them
       const ref = cityRef(args.file);
-      const said = ref ? `${ref.file}: object "${ref.id}": ` : `${args.file}: `;
-      const text = err.message.startsWith(said) ? err.message.slice(said.length) : err.message;
+      const said = ref ? `${ref.file}: object "${ref.id}": ` : null;
+      const text = said && err.message.startsWith(said) ? err.message.slice(said.length) : err.message;
       this.report("error", source, `${prefix}${err.kind.replace(/_/g, " ")}: ${text}`);
     }
   }
