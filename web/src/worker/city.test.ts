@@ -80,6 +80,29 @@ describe("a CityJSON model", () => {
     expect(() => core.planBuilding(bytes(BOX), "box.city.json#empty", "")).toThrow(/no surface to build/);
   });
 
+  it("reads a CityJSONSeq (metadata line, then one feature a line) the same way", () => {
+    const doc = JSON.parse(BOX) as Record<string, unknown>;
+    const header = JSON.stringify({
+      type: "CityJSON",
+      version: "2.0",
+      transform: doc["transform"],
+      CityObjects: {},
+      vertices: [],
+    });
+    const feature = JSON.stringify({
+      type: "CityJSONFeature",
+      id: "box",
+      CityObjects: doc["CityObjects"],
+      vertices: doc["vertices"],
+    });
+    const seq = core.cityModel(bytes(`${header}\n${feature}\n`), "box.city.jsonl");
+    const file = core.cityModel(bytes(BOX), "box.city.json");
+    expect(seq.objects.map((o) => [o.id, o.corners, o.lod])).toEqual(file.objects.map((o) => [o.id, o.corners, o.lod]));
+    const session = core.planBuilding(bytes(`${header}\n${feature}\n`), "box.city.jsonl#box", "");
+    expect(session.cornerCount).toBe(8);
+    session.free();
+  });
+
   it("is routed by name or content", () => {
     expect(classify("a.city.json", "{}").kind).toBe("city");
     expect(classify("a.city.jsonl", "{}").kind).toBe("city");
