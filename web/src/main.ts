@@ -202,6 +202,7 @@ app.append(header, messageArea(store), main, building.element, editor.element, s
 const importDeps = {
   ...deps,
   onModel: (file: string, text: string) => void building.openModel(file, text, null, "when planned"),
+  onCityModel: (file: string, text: string) => void building.openCity(file, text),
   onBuildingConfig: (file: string, text: string) => void building.openConfig(file, text),
 };
 installDrop(document.body, (files) => void dropped(files));
@@ -471,6 +472,13 @@ declare global {
         screenPointOfCorner(i: number): [number, number] | null;
         screenPointOfEdge(i: number): [number, number] | null;
         link(): Promise<string>;
+        /** The listed CityJSON model: its objects, the one in the view, each outcome. */
+        city(): {
+          file: string;
+          current: string | null;
+          objects: { id: string; corners: number | null; lod: string | null }[];
+          outcomes: Record<string, unknown>;
+        } | null;
       };
     };
   }
@@ -514,6 +522,13 @@ window.cornerfold = {
     ),
   building: {
     mode: () => document.body.dataset["mode"] ?? "corner",
+    city: () =>
+      building.city && {
+        file: building.city.file,
+        current: building.currentObject(),
+        objects: building.city.info.objects.map((o) => ({ id: o.id, corners: o.corners, lod: o.lod })),
+        outcomes: Object.fromEntries(building.city.outcomes),
+      },
     state: () => building.store.state,
     idle: () => building.idle(),
     progress: () => ({ ...building.store.progress }),
