@@ -127,6 +127,19 @@ fn semantics_count(o: &CityObjectSoup) -> serde_json::Value {
 }
 
 /// Build one object: extract its skeleton from its soup (local frame) and solve it.
+/// The detailed surface of every built object, in file order (what the writer adds).
+fn detailed_surfaces(objects: &[CityObjectSoup], built: &[Built]) -> Vec<DetailedSurface> {
+    objects
+        .iter()
+        .zip(built)
+        .filter_map(|(obj, b)| {
+            b.solved
+                .as_ref()
+                .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
+        })
+        .collect()
+}
+
 fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&str>) -> Built {
     let mut entry = serde_json::json!({
         "id": o.id,
@@ -355,16 +368,7 @@ fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
     }
     write_single(o, &model.objects, &built, &model.frame, file)?;
     if let Some(out) = &o.cityjson {
-        let surfaces: Vec<DetailedSurface> = model
-            .objects
-            .iter()
-            .zip(&built)
-            .filter_map(|(obj, b)| {
-                b.solved
-                    .as_ref()
-                    .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
-            })
-            .collect();
+        let surfaces = detailed_surfaces(&model.objects, &built);
         let text = cityjson::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
         write_out(out, text.as_bytes())?;
     }
@@ -477,17 +481,7 @@ fn run_seq(
             summary.add(b)?;
         }
         if let Some(w) = out.as_mut() {
-            let surfaces: Vec<DetailedSurface> = header
-                .objects
-                .objects
-                .iter()
-                .zip(&built)
-                .filter_map(|(obj, b)| {
-                    b.solved
-                        .as_ref()
-                        .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
-                })
-                .collect();
+            let surfaces = detailed_surfaces(&header.objects.objects, &built);
             let line = cityjson::write_seq_feature(&header, &first, file, line_no, &surfaces)
                 .map_err(|e| e.to_string())?;
             writeln!(w, "{line}").map_err(io_err)?;
@@ -559,16 +553,7 @@ fn feature(
     let written = match &o.cityjson {
         None => None,
         Some(_) => {
-            let surfaces: Vec<DetailedSurface> = model
-                .objects
-                .iter()
-                .zip(&built)
-                .filter_map(|(obj, b)| {
-                    b.solved
-                        .as_ref()
-                        .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
-                })
-                .collect();
+            let surfaces = detailed_surfaces(&model.objects, &built);
             Some(
                 cityjson::write_seq_feature(header, line, file, line_no, &surfaces)
                     .map_err(|e| e.to_string())?,
