@@ -100,6 +100,34 @@ export function writeReport(r) {
   return L.join('\n') + '\n';
 }
 
+/**
+ * `doc` with its section titled `heading` (a `## ` line, up to the next one) replaced by
+ * `lines`, or `lines` inserted before the section titled `before` (else at the end).
+ */
+export function patchSection(doc, heading, lines, before = '## Test time') {
+  const parts = doc.split(/^(?=## )/m);
+  const at = parts.findIndex((p) => p.startsWith(heading));
+  const text = lines.join('\n') + '\n';
+  if (at >= 0) parts[at] = text;
+  else {
+    const b = parts.findIndex((p) => p.startsWith(before));
+    parts.splice(b >= 0 ? b : parts.length, 0, text);
+  }
+  return parts.join('');
+}
+
+/**
+ * The sections of `previous` that `writeReport` does not write (measured by hand or by a
+ * partial run: test time, CityJSON, real buildings), kept at the end of the new report.
+ */
+export function keptSections(previous, written) {
+  const titles = new Set(written.split('\n').filter((l) => l.startsWith('## ')));
+  return previous
+    .split(/^(?=## )/m)
+    .filter((p) => p.startsWith('## ') && !titles.has(p.split('\n')[0]))
+    .join('');
+}
+
 /** Where a target is missed: by how much, and why (from what this run measured). */
 function missesSection({ r, wasmMedian, nativeMedian, corpusTotal, ex, fp, fpMedian, wasmP95, wasmP95Max }) {
   const L = ['## Where we miss, and why', ''];
@@ -182,7 +210,9 @@ function baselineSection(rows) {
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   const root = join(dirname(fileURLToPath(import.meta.url)), '..');
   const report = JSON.parse(readFileSync(join(root, 'target', 'bench', 'bench.json'), 'utf8'));
-  writeFileSync(join(root, 'docs', 'BENCHMARKS.md'), writeReport(report));
+  const path = join(root, 'docs', 'BENCHMARKS.md');
+  const doc = writeReport(report);
+  writeFileSync(path, doc + keptSections(readFileSync(path, 'utf8'), doc));
   console.log('wrote docs/BENCHMARKS.md from target/bench/bench.json');
 }
 

@@ -37,6 +37,45 @@ window.__bench = {
     return out;
   },
 
+  /**
+   * Every city object of a CityJSON file built as the page's building view builds it: the
+   * session of `FILE#ID` (read the object from the file, extract its skeleton, assign the
+   * details), every corner, then stitching and the validator. Per object: median and p95
+   * of `repeat` builds after `warmup`, corners solved and whether it closed.
+   */
+  buildCity(text, file, repeat, warmup) {
+    const bytes = new TextEncoder().encode(text);
+    const info = JSON.parse(core.cityModel(bytes, file));
+    const out = [];
+    for (const o of info.objects) {
+      if (o.corners == null) continue;
+      let error = null;
+      let result = null;
+      const once = () => {
+        const t0 = performance.now();
+        try {
+          const session = core.planBuilding(bytes, o.model, '');
+          let solved = 0;
+          for (let i = 0; i < session.cornerCount; i++) solved += JSON.parse(session.solveCorner(i)).solved ? 1 : 0;
+          const built = session.finish();
+          const summary = JSON.parse(built.summary);
+          result = { solved, closed: summary.verdict.closed_manifold && built.triangles.length > 0, hash: built.hash };
+          built.free();
+          session.free();
+        } catch (e) {
+          error = String(e?.message ?? e).slice(0, 200);
+        }
+        return performance.now() - t0;
+      };
+      for (let k = 0; k < warmup; k++) once();
+      const samples = [];
+      for (let k = 0; k < repeat; k++) samples.push(once());
+      samples.sort((a, b) => a - b);
+      out.push({ id: o.id, corners: o.corners, ...result, error, median_ms: quantile(samples, 0.5), p95_ms: quantile(samples, 0.95) });
+    }
+    return out;
+  },
+
   /** The whole corpus solved once, `rounds` times: total milliseconds per round. */
   corpusTotal(cases, rounds) {
     const totals = [];

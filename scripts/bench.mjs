@@ -8,13 +8,15 @@
 //   node scripts/bench.mjs --building   (only the 100-corner building, patched into the doc)
 //   npm run bench -- --only-building   (rerun the 100-corner building in the browser only,
 //                                       into the last run's target/bench/bench.json)
+//   npm run bench -- --real   (only the real buildings of ../shared/realdata, natively and
+//                              in WASM, patched into the doc; the full run measures them too)
 
 import { existsSync, mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { cpus, totalmem } from 'node:os';
 import { join } from 'node:path';
 import { spawnSync } from 'node:child_process';
 
-import { BUILDING_HOW, buildingRows, wasmBuildingRows, writeReport } from '../bench/report.mjs';
+import { BUILDING_HOW, buildingRows, keptSections, patchSection, wasmBuildingRows, writeReport } from '../bench/report.mjs';
 import { ROOT, bin, log, probe, run } from './lib.mjs';
 
 const quick = process.argv.includes('--quick');
@@ -126,8 +128,38 @@ async function onlyBuilding() {
   log('patched the WASM building rows into docs/BENCHMARKS.md');
 }
 
+/** The real buildings natively and in WASM (web/pkg must be built), patched into `doc`. */
+async function realBuildings(doc) {
+  const { REAL_FILES, haveRealData, realNative, realSection, realWasm } = await import('../bench/real.mjs');
+  if (!haveRealData(ROOT)) {
+    log('real buildings: ../shared/realdata not found (set CORNERFOLD_REALDATA); not measured');
+    return doc;
+  }
+  run('nice', ['cargo', 'build', '--release', '--quiet', '-p', 'cornerfold-cli']);
+  const load = probe('cat', ['/proc/loadavg'])?.split(' ').slice(0, 3).join(' ') ?? 'unknown';
+  const native = Object.fromEntries(REAL_FILES.map((f) => [f, realNative(ROOT, f, REPEAT)]));
+  let wasm;
+  try {
+    wasm = await realWasm(ROOT, REAL_FILES, REPEAT);
+  } catch (e) {
+    wasm = { error: e.message };
+  }
+  writeFileSync(join(OUT, 'real.json'), JSON.stringify({ native, wasm }, null, 2));
+  const lines = realSection(native, wasm, { date: new Date().toISOString(), load, repeat: REPEAT });
+  for (const l of lines.filter((x) => x.startsWith('| ') && x.includes('.city.json'))) log(l);
+  return patchSection(doc, '## Real buildings, per building', lines);
+}
+
 async function main() {
   if (process.argv.includes('--only-building')) return onlyBuilding();
+  if (process.argv.includes('--real')) {
+    const { buildWasm } = await import('./build-wasm.mjs');
+    buildWasm();
+    const path = join(ROOT, 'docs', 'BENCHMARKS.md');
+    writeFileSync(path, await realBuildings(readFileSync(path, 'utf8')));
+    log('patched the real buildings into docs/BENCHMARKS.md');
+    return;
+  }
   const started = Date.now();
   const report = { machine: machine(), date: new Date().toISOString(), repeat: REPEAT };
   log(`machine: ${JSON.stringify(report.machine)}`);
@@ -175,8 +207,12 @@ async function main() {
   report.baseline = await baseline(report.native.records);
   report.seconds = (Date.now() - started) / 1000;
   writeFileSync(join(OUT, 'bench.json'), JSON.stringify(report, null, 2));
-  const doc = writeReport(report);
-  writeFileSync(join(ROOT, 'docs', 'BENCHMARKS.md'), doc);
+  const path = join(ROOT, 'docs', 'BENCHMARKS.md');
+  const written = writeReport(report);
+  // the sections this run does not write (test time, CityJSON) stay; the real buildings are
+  // measured now
+  const doc = await realBuildings(written + keptSections(readFileSync(path, 'utf8'), written));
+  writeFileSync(path, doc);
   log(`wrote docs/BENCHMARKS.md and target/bench/bench.json in ${report.seconds.toFixed(0)} s`);
 }
 

@@ -1,5 +1,5 @@
 //! `cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L]
-//! [--detail NAME] [--threads N] [--obj|--glb|--ifc OUT] [--cityjson OUT]`: every Building
+//! [--detail NAME] [--threads N] [--repeat N] [--obj|--glb|--ifc OUT] [--cityjson OUT]`: every Building
 //! and BuildingPart of a city model built like an OBJ model (soup → skeleton extraction →
 //! building), one JSON report `{"file", "objects": [...], "summary": {...}}`.
 //!
@@ -19,7 +19,7 @@ use cornerfold::io::cityjson::{
 };
 use cornerfold::skeleton::extract::{extract, ExtractOptions};
 
-const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--cityjson OUT|-]";
+const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--repeat N] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--cityjson OUT|-]";
 
 /// Features read and built together in a CityJSONSeq, per thread.
 const BATCH_PER_THREAD: usize = 4;
@@ -53,6 +53,8 @@ struct Options {
     read: ReadOptions,
     detail: Option<String>,
     threads: usize,
+    /// Build every object this many times and report its median time (the benchmark).
+    repeat: usize,
     obj: Option<String>,
     glb: Option<String>,
     ifc: Option<String>,
@@ -63,6 +65,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
     let mut path = None;
     let (mut object, mut lod, mut detail, mut threads, mut obj, mut glb, mut ifc, mut city) =
         (None, None, None, None, None, None, None, None);
+    let mut repeat = None;
     let mut it = args.iter();
     while let Some(a) = it.next() {
         let slot = match a.as_str() {
@@ -70,6 +73,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
             "--lod" => &mut lod,
             "--detail" => &mut detail,
             "--threads" => &mut threads,
+            "--repeat" => &mut repeat,
             "--obj" => &mut obj,
             "--glb" => &mut glb,
             "--ifc" => &mut ifc,
@@ -93,6 +97,14 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
             .ok_or(format!("--threads: \"{t}\" is not a count ≥ 1"))?,
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
+    let repeat = match repeat {
+        Some(r) => r
+            .parse()
+            .ok()
+            .filter(|&n: &usize| n >= 1)
+            .ok_or(format!("--repeat: \"{r}\" is not a count ≥ 1"))?,
+        None => 1,
+    };
     Ok(Options {
         path: path.ok_or(USAGE)?,
         read: ReadOptions {
@@ -102,6 +114,7 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
         },
         detail,
         threads,
+        repeat,
         obj,
         glb,
         ifc,
@@ -140,7 +153,14 @@ fn detailed_surfaces(objects: &[CityObjectSoup], built: &[Built]) -> Vec<Detaile
         .collect()
 }
 
-fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&str>) -> Built {
+fn build_object(
+    o: &CityObjectSoup,
+    frame: &Frame,
+    file: &str,
+    detail: Option<&str>,
+    repeat: usize,
+) -> Built {
+    let started = std::time::Instant::now();
     let mut entry = serde_json::json!({
         "id": o.id,
         "kind": o.kind,
@@ -195,7 +215,23 @@ fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&s
         config.assign = uniform_assignment(&skeleton, &source);
     }
     built.corners = skeleton.corners.len();
-    match solve_building(&skeleton, &config, &name) {
+    let first = solve_building(&skeleton, &config, &name);
+    if repeat > 1 {
+        entry["timing"] = timing(started.elapsed(), repeat, || {
+            let skeleton = extract(&o.soup, &ExtractOptions::default()).ok()?;
+            solve_building(&skeleton, &config, &name)
+                .ok()
+                .map(|s| s.mesh.hash())
+        });
+        // every run gave the first run's mesh: a build that is not deterministic is a bug
+        let hash = first.as_ref().ok().map(|s| s.mesh.hash());
+        let same = entry["timing"]["hashes"] == serde_json::json!([hash]);
+        entry["timing"]["deterministic"] = serde_json::json!(same);
+        if let Some(t) = entry["timing"].as_object_mut() {
+            t.remove("hashes");
+        }
+    }
+    match first {
         Ok(solved) => {
             let report = crate::cmd_building::report(&skeleton, &solved);
             if let (Some(e), Some(r)) = (entry.as_object_mut(), report.as_object()) {
@@ -215,6 +251,28 @@ fn build_object(o: &CityObjectSoup, frame: &Frame, file: &str, detail: Option<&s
         }
     }
     built
+}
+
+/// `--repeat N`: the object built N times in all (extraction and building, the first run's
+/// `first` included); the median, minimum and maximum in milliseconds, and the distinct mesh
+/// hashes the runs gave (one, unless the build is not deterministic).
+fn timing(
+    first: std::time::Duration,
+    repeat: usize,
+    mut again: impl FnMut() -> Option<String>,
+) -> serde_json::Value {
+    let mut ms = vec![first.as_secs_f64() * 1e3];
+    let mut hashes: Vec<Option<String>> = Vec::new();
+    for _ in 1..repeat {
+        let t = std::time::Instant::now();
+        let h = again();
+        ms.push(t.elapsed().as_secs_f64() * 1e3);
+        if !hashes.contains(&h) {
+            hashes.push(h);
+        }
+    }
+    ms.sort_by(f64::total_cmp);
+    serde_json::json!({"runs": ms.len(), "median_ms": ms[ms.len() / 2], "min_ms": ms[0], "max_ms": ms[ms.len() - 1], "hashes": hashes})
 }
 
 /// `f` over `items` on `threads` threads, results in the items' order.
@@ -361,7 +419,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
 fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
     let model = cityjson::read_cityjson(bytes, file, &o.read).map_err(|e| e.to_string())?;
     let built = par_map(&model.objects, o.threads, |obj| {
-        build_object(obj, &model.frame, file, o.detail.as_deref())
+        build_object(obj, &model.frame, file, o.detail.as_deref(), o.repeat)
     });
     if built.len() != model.objects.len() {
         return Err("internal error: a worker thread panicked (please file an issue)".into());
@@ -475,7 +533,7 @@ fn run_seq(
     // buildings on the metadata line itself (a one-line CityJSON file): a feature of their own
     if !header.objects.objects.is_empty() {
         let built = par_map(&header.objects.objects, o.threads, |obj| {
-            build_object(obj, &header.frame, file, o.detail.as_deref())
+            build_object(obj, &header.frame, file, o.detail.as_deref(), o.repeat)
         });
         for b in &built {
             summary.add(b)?;
@@ -548,7 +606,7 @@ fn feature(
     let built: Vec<Built> = model
         .objects
         .iter()
-        .map(|obj| build_object(obj, &header.frame, file, o.detail.as_deref()))
+        .map(|obj| build_object(obj, &header.frame, file, o.detail.as_deref(), o.repeat))
         .collect();
     let written = match &o.cityjson {
         None => None,

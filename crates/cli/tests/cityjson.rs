@@ -264,6 +264,40 @@ fn one_object_by_id_and_a_missing_one() {
     assert!(run.stderr.contains("object \"nope\""), "{}", run.stderr);
 }
 
+/// `--repeat N` (the benchmark's per-building time): every object with a skeleton is timed
+/// over N runs that all gave the first run's mesh, and the report is otherwise the same.
+#[test]
+fn repeat_times_every_object_and_changes_nothing_else() {
+    let path = realdata("den-haag.city.json");
+    let p = path.to_str().unwrap();
+    let once = report(&cli(&["building", p, "--threads", "1"], None));
+    let mut timed = report(&cli(
+        &["building", p, "--threads", "1", "--repeat", "3"],
+        None,
+    ));
+    let mut n = 0;
+    for o in timed["objects"].as_array_mut().unwrap() {
+        if o.get("corners").is_some() {
+            let t = o["timing"].clone();
+            assert_eq!(t["runs"], json!(3), "{t}");
+            assert_eq!(t["deterministic"], json!(true), "{t}");
+            let (lo, mid, hi) = (
+                t["min_ms"].as_f64().unwrap(),
+                t["median_ms"].as_f64().unwrap(),
+                t["max_ms"].as_f64().unwrap(),
+            );
+            assert!(0.0 < lo && lo <= mid && mid <= hi, "{t}");
+            n += 1;
+        }
+        o.as_object_mut().unwrap().remove("timing");
+    }
+    assert!(n > 0);
+    assert_eq!(timed["objects"], once["objects"]);
+    let bad = cli(&["building", p, "--repeat", "0"], None);
+    assert_eq!(bad.code, Some(2));
+    assert!(bad.stderr.contains("--repeat"), "{}", bad.stderr);
+}
+
 /// A small valid CityJSON 2.0 cube to spoil.
 fn cube() -> String {
     r#"{"type":"CityJSON","version":"2.0","transform":{"scale":[0.001,0.001,0.001],"translate":[85000.0,446000.0,0.0]},
