@@ -10,6 +10,7 @@
 
 use std::io::{BufRead, Write};
 
+use cornerfold::building::cityjson::object_skeleton;
 use cornerfold::building::{
     solve_building, uniform_assignment, BuildingConfig, BuildingSolved, ModelRef,
 };
@@ -17,7 +18,7 @@ use cornerfold::config::DetailSource;
 use cornerfold::io::cityjson::{
     self, CityObjectSoup, DetailedSurface, Frame, ReadOptions, SeqHeader,
 };
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::skeleton::extract::ExtractOptions;
 
 const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--repeat N] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--cityjson OUT|-]";
 
@@ -193,7 +194,7 @@ fn build_object(
         built.entry = entry;
         return built;
     }
-    let skeleton = match extract(&o.soup, &ExtractOptions::default()) {
+    let skeleton = match object_skeleton(o, &ExtractOptions::default()) {
         Ok(s) => s,
         Err(e) => {
             built.entry = fail(entry, e.kind(), format!("{file}: object \"{}\": {e}", o.id));
@@ -218,7 +219,7 @@ fn build_object(
     let first = solve_building(&skeleton, &config, &name);
     if repeat > 1 {
         entry["timing"] = timing(started.elapsed(), repeat, || {
-            let skeleton = extract(&o.soup, &ExtractOptions::default()).ok()?;
+            let skeleton = object_skeleton(o, &ExtractOptions::default()).ok()?;
             solve_building(&skeleton, &config, &name)
                 .ok()
                 .map(|s| s.mesh.hash())

@@ -5,6 +5,7 @@
 //! `exportBuildingIfc` solve the building again in one go (deterministic: the same mesh
 //! the page shows).
 
+use cornerfold::building::cityjson::object_skeleton;
 use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
 use cornerfold::building::staged::{self, BuildingPlan};
 use cornerfold::building::EdgeAssign;
@@ -43,23 +44,26 @@ fn load(
             )
         })?,
     };
-    // `FILE#ID`: object ID of a CityJSON file (city.rs), read in its local frame in metres
-    let (soup, place) = match crate::city::city_ref(file) {
-        Some((city, id)) => (
-            crate::city::object_soup(bytes, city, id)?,
-            format!("{city}: object \"{id}\""),
-        ),
-        None => (
-            read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?,
-            file.to_string(),
-        ),
-    };
     let options = ExtractOptions {
         tolerance: config.skeleton.tolerance,
         ..ExtractOptions::default()
     };
-    let skeleton =
-        extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{place}: {e}")))?;
+    // `FILE#ID`: object ID of a CityJSON file (city.rs), read in its local frame in metres,
+    // its faces labelled with the model's semantics
+    let (soup, skeleton) = match crate::city::city_ref(file) {
+        Some((city, id)) => {
+            let object = crate::city::city_object(bytes, city, id)?;
+            let skeleton = object_skeleton(&object, &options)
+                .map_err(|e| to_js(e.kind(), &format!("{city}: object \"{id}\": {e}")))?;
+            (object.soup, skeleton)
+        }
+        None => {
+            let soup = read_obj(bytes, file, unit).map_err(|e| to_js(e.kind(), &e))?;
+            let skeleton =
+                extract(&soup, &options).map_err(|e| to_js(e.kind(), &format!("{file}: {e}")))?;
+            (soup, skeleton)
+        }
+    };
     let warnings = Warnings {
         kept: soup.warnings,
         count: soup.warning_count,

@@ -3,9 +3,9 @@
 //! every export) of one object is asked for by the model name `FILE#ID`, the name the CLI
 //! gives it too, so the building bindings take a city object where they take an OBJ model.
 
+use cornerfold::building::cityjson::object_skeleton;
 use cornerfold::io::cityjson::{self, CityModel, CityObjectSoup, ObjectKind, ReadOptions};
-use cornerfold::io::obj::PolygonSoup;
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::skeleton::extract::ExtractOptions;
 use cornerfold::ErrorKind;
 use wasm_bindgen::prelude::*;
 
@@ -69,8 +69,9 @@ fn no_surface(o: &CityObjectSoup) -> String {
     format!("no surface to build: {}", o.notes.join("; "))
 }
 
-/// The soup of object `id` of a CityJSON file (local frame, docs/formats.md "CityJSON").
-pub fn object_soup(bytes: &[u8], file: &str, id: &str) -> Result<PolygonSoup, JsError> {
+/// Object `id` of a CityJSON file: its soup in its local frame (docs/formats.md "CityJSON")
+/// and its surfaces' semantics.
+pub fn city_object(bytes: &[u8], file: &str, id: &str) -> Result<CityObjectSoup, JsError> {
     let options = ReadOptions {
         object: Some(id.to_string()),
         ..ReadOptions::default()
@@ -88,7 +89,7 @@ pub fn object_soup(bytes: &[u8], file: &str, id: &str) -> Result<PolygonSoup, Js
             &format!("{file}: object \"{id}\": {}", no_surface(&o)),
         ));
     }
-    Ok(o.soup)
+    Ok(o)
 }
 
 /// Every Building and BuildingPart of a CityJSON file or CityJSONSeq, with its skeleton's
@@ -104,7 +105,7 @@ pub fn city_model(bytes: &[u8], file: &str) -> Result<String, JsError> {
             let (corners, problem) = if o.soup.triangles.is_empty() {
                 (None, Some(no_surface(o)))
             } else {
-                match extract(&o.soup, &ExtractOptions::default()) {
+                match object_skeleton(o, &ExtractOptions::default()) {
                     Ok(s) => (Some(s.corners.len()), None),
                     Err(e) => (None, Some(format!("{file}: object \"{}\": {e}", o.id))),
                 }

@@ -18,4 +18,10 @@ planar: boolean,
  * Its corners in boundary order (counter-clockwise seen from outside), when the face
  * has one boundary loop through three or more corners.
  */
-corners: Array<number> | null, };
+corners: Array<number> | null, 
+/**
+ * What the model says the face is, when it says it (a CityJSON semantic surface type:
+ * "WallSurface", "RoofSurface", "GroundSurface", …; `building::cityjson::label_faces`).
+ * The default assignment reads it before the face's slope.
+ */
+semantic?: string, };

@@ -55,7 +55,15 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
             let roof_of =
                 |pred: &dyn Fn(DVec3) -> bool| if pred(n[0]) { e.faces[0] } else { e.faces[1] };
             let wall = |v: DVec3| v.z.abs() < WALL_SIN;
-            let (detail, axis1, reason) = if !e.convex && t.z.abs() >= VERTICAL_COS {
+            let semantics = e.faces.map(|f| {
+                b.faces
+                    .get(f as usize)
+                    .and_then(|face| face.semantic.as_deref())
+            });
+            let by_model = by_semantics(e.convex, t.z.abs() >= VERTICAL_COS, e.faces, n, semantics);
+            let (detail, axis1, reason) = if let Some(rule) = by_model {
+                rule
+            } else if !e.convex && t.z.abs() >= VERTICAL_COS {
                 (
                     lib("inner-wall-corner"),
                     lower,
@@ -115,6 +123,92 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
             }
         })
         .collect()
+}
+
+/// The rule for an edge between two faces the model names (CityJSON semantics, read into
+/// `BuildingFace::semantic`): the model's word for what a face is wins over its slope — a
+/// ground surface on a sloping site still takes the plinth, a steep mansard roof face still
+/// meets its wall at an eave. `None` (the slope's rules decide) when either face is not
+/// named, names another type (a closure surface, an outer ceiling …), or the pair has no
+/// rule here (a sloped edge between two walls, a roof meeting the ground). Returns the
+/// detail, the axis-1 face and the reason, as the slope's rules do.
+fn by_semantics(
+    convex: bool,
+    vertical: bool,
+    faces: [u32; 2],
+    n: [DVec3; 2],
+    semantics: [Option<&str>; 2],
+) -> Option<(Option<DetailSource>, u32, &'static str)> {
+    let [a, b] = semantics;
+    let (a, b) = (a?, b?);
+    let face = |name: &str| if a == name { faces[0] } else { faces[1] };
+    let pair = |x: &str, y: &str| (a == x && b == y) || (a == y && b == x);
+    let lower = faces[0].min(faces[1]);
+    const WALL: &str = "WallSurface";
+    const ROOF: &str = "RoofSurface";
+    const GROUND: &str = "GroundSurface";
+    if pair(WALL, GROUND) && convex {
+        return Some((
+            lib("plinth"),
+            face(GROUND),
+            "wall on the ground (WallSurface | GroundSurface in the model)",
+        ));
+    }
+    if pair(WALL, ROOF) {
+        let roof = face(ROOF);
+        if !convex {
+            return Some((
+                lib("roof-valley"),
+                roof,
+                "wall rising from a roof (WallSurface | RoofSurface in the model, re-entrant): the valley's build-up, the covering turned up the wall",
+            ));
+        }
+        let flat = n[(roof != faces[0]) as usize].z >= VERTICAL_COS;
+        return Some(if flat {
+            (
+                lib("parapet"),
+                roof,
+                "flat roof at a wall (WallSurface | RoofSurface in the model)",
+            )
+        } else {
+            (
+                lib("eave"),
+                roof,
+                "sloped roof at a wall (WallSurface | RoofSurface in the model)",
+            )
+        });
+    }
+    if pair(ROOF, ROOF) {
+        return Some(if convex {
+            (
+                lib("ridge"),
+                lower,
+                "between two roof faces (RoofSurface | RoofSurface in the model: ridge, hip)",
+            )
+        } else {
+            (
+                lib("roof-valley"),
+                lower,
+                "valley between two roof faces (RoofSurface | RoofSurface in the model)",
+            )
+        });
+    }
+    if pair(WALL, WALL) && vertical {
+        return Some(if convex {
+            (
+                lib("insulated-wall-corner"),
+                lower,
+                "vertical corner of two walls (WallSurface | WallSurface in the model)",
+            )
+        } else {
+            (
+                lib("inner-wall-corner"),
+                lower,
+                "inside corner of two walls (WallSurface | WallSurface in the model)",
+            )
+        });
+    }
+    None
 }
 
 /// Every building edge with `detail` (e.g. `library:uniform-layer`), axis 1 on the

@@ -12,6 +12,7 @@ use crate::io::cityjson::{
     CityObjectSoup, DetailedSurface, SurfaceGroup, SurfaceSemantic, SEMANTIC_COS,
 };
 use crate::io::ifc_faces::{element_faces, face_of_piece};
+use crate::skeleton::extract::BuildingSkeleton;
 
 /// The detailed surface of a built object (`solved` from its soup in its local frame).
 pub fn detailed_surface(object: &CityObjectSoup, solved: &BuildingSolved) -> DetailedSurface {
@@ -112,5 +113,58 @@ pub fn detailed_surface(object: &CityObjectSoup, solved: &BuildingSolved) -> Det
         positions: mesh.positions.clone(),
         groups,
         details,
+    }
+}
+
+/// The skeleton of a city object (`extract` on its soup, in its local frame) with each face
+/// labelled by what the model says it is (`label_faces`), so the default assignment reads
+/// the model's semantics where it has them.
+pub fn object_skeleton(
+    object: &CityObjectSoup,
+    options: &crate::skeleton::extract::ExtractOptions,
+) -> Result<BuildingSkeleton, crate::skeleton::SkeletonError> {
+    let mut b = crate::skeleton::extract::extract(&object.soup, options)?;
+    label_faces(object, &mut b);
+    Ok(b)
+}
+
+/// Label every face of `b` (extracted from `object`'s soup) with the semantic surface type
+/// that covers most of its area: each input triangle lends its polygon's semantic to the
+/// face whose plane it lies nearest to among those facing within 45° of it (as the writer
+/// lends semantics to output triangles). A face no labelled triangle reaches stays `None`.
+pub fn label_faces(object: &CityObjectSoup, b: &mut BuildingSkeleton) {
+    let soup = &object.soup;
+    let mut area: Vec<BTreeMap<String, f64>> = vec![BTreeMap::new(); b.faces.len()];
+    for (t, &p) in soup.triangles.iter().zip(&soup.triangle_polygon) {
+        let Some(semantic) = object
+            .face_semantics
+            .get(p as usize)
+            .and_then(Option::as_ref)
+        else {
+            continue;
+        };
+        let [x, y, z] = t.map(|i| soup.positions[i as usize]);
+        let cross = (y - x).cross(z - x);
+        let (n, a) = (cross.normalize_or_zero(), cross.length() / 2.0);
+        if n == DVec3::ZERO {
+            continue;
+        }
+        let centroid = (x + y + z) / 3.0;
+        let nearest = b
+            .faces
+            .iter()
+            .enumerate()
+            .filter(|(_, f)| n.dot(f.normal) >= SEMANTIC_COS)
+            .map(|(k, f)| (k, (f.normal.dot(centroid) - f.offset).abs()))
+            .min_by(|p, q| p.1.total_cmp(&q.1));
+        if let Some((k, _)) = nearest {
+            *area[k].entry(semantic.type_name().to_string()).or_default() += a;
+        }
+    }
+    for (face, by_type) in b.faces.iter_mut().zip(area) {
+        face.semantic = by_type
+            .into_iter()
+            .max_by(|p, q| p.1.total_cmp(&q.1))
+            .map(|(name, _)| name);
     }
 }

@@ -6,3 +6,4 @@ mod local_frame;
 mod messages;
 mod models;
 mod real_buildings;
+mod semantics;

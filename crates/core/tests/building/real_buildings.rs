@@ -6,9 +6,10 @@
 //! Hague 9 of 9 closed, Rotterdam ≥ 14 of 16 built, ≥ 98 % of the corners solved) are
 //! asserted once they are met; until then they are printed next to the figures.
 
+use cornerfold::building::cityjson::object_skeleton;
 use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
 use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::skeleton::extract::ExtractOptions;
 
 struct Figures {
     objects: usize,
@@ -40,7 +41,7 @@ fn measure(name: &str) -> Figures {
     {
         f.objects += 1;
         let place = format!("{name}#{}", o.id);
-        let Ok(b) = extract(&o.soup, &ExtractOptions::default()) else {
+        let Ok(b) = object_skeleton(o, &ExtractOptions::default()) else {
             continue;
         };
         let config = BuildingConfig::new(ModelRef {

@@ -38,6 +38,7 @@ pub fn faces(
             offset: 0.0, // set by `planes::face_offsets`
             planar: planar[reg],
             corners: corner_loop(&boundary[reg], corner_of),
+            semantic: None,
         })
         .collect()
 }

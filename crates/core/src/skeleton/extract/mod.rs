@@ -162,6 +162,12 @@ pub struct BuildingFace {
     /// Its corners in boundary order (counter-clockwise seen from outside), when the face
     /// has one boundary loop through three or more corners.
     pub corners: Option<Vec<u32>>,
+    /// What the model says the face is, when it says it (a CityJSON semantic surface type:
+    /// "WallSurface", "RoofSurface", "GroundSurface", …; `building::cityjson::label_faces`).
+    /// The default assignment reads it before the face's slope.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[cfg_attr(feature = "ts", ts(optional))]
+    pub semantic: Option<String>,
 }
 
 /// The origin of the local frame a model is worked in (docs/ALGORITHM.md, §9.1 "Local
