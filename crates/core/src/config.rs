@@ -31,6 +31,27 @@ pub enum ScoreField {
     X,
 }
 
+/// Which join of a face's free ends wins (§6.3, Fig. 6.7; docs/ALGORITHM.md, "Composition").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+#[serde(rename_all = "kebab-case")]
+pub enum JoinRule {
+    /// The first valid candidate in Fig. 6.7's order, even one whose step cuts a detail
+    /// before its free end (overlapping details trimmed as deep as needed).
+    #[default]
+    FirstValid,
+    /// The first valid candidate that keeps both details' sections whole (a step in the
+    /// gap between them if need be); a cutting one only when none does. The building
+    /// solves its corners so: an edge's sweep joins the same section at both corners.
+    WholeSections,
+}
+
+impl JoinRule {
+    pub fn is_first_valid(&self) -> bool {
+        *self == JoinRule::FirstValid
+    }
+}
+
 /// How the corner is closed after the last contraction (Fig. 9.28).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
@@ -62,6 +83,10 @@ pub struct Params {
     pub d: Option<f64>,
     #[serde(default)]
     pub cap: CapStyle,
+    /// Which join of the free ends wins (`first-valid`, the default, or `whole-sections`).
+    #[serde(default, skip_serializing_if = "JoinRule::is_first_valid")]
+    #[cfg_attr(feature = "ts", ts(as = "Option<JoinRule>", optional))]
+    pub join: JoinRule,
 }
 
 impl Default for Params {
@@ -72,6 +97,7 @@ impl Default for Params {
             score_field: ScoreField::default(),
             d: None,
             cap: CapStyle::default(),
+            join: JoinRule::default(),
         }
     }
 }

@@ -1,7 +1,7 @@
 //! The whole corner pipeline on a configuration: resolve → compose → contract →
 //! solution → validate. The CLI, the WASM binding and the tests all call these.
 
-use crate::compose::{compose_split, mirror_detail, ComposeError, Composition};
+use crate::compose::{compose_split_fit, mirror_detail, ComposeError, Composition};
 use crate::config::{self, CornerConfig};
 use crate::detail::{self, Buildability, DetailError};
 use crate::error::ErrorKind;
@@ -73,6 +73,16 @@ pub struct Solved {
 /// `file` names the configuration in errors; places are `skeleton.edges[k]`,
 /// `details[k]…`, `assign[k]`, `params.…` with k as written in the file.
 pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, SolveError> {
+    compose_config_fit(config, file).map(|(c, _)| c)
+}
+
+/// `compose_config`, and the faces (normalised order) whose join had to cut a detail
+/// before its free end (`compose::compose_split_fit`): the building measures the d a
+/// corner needs on it.
+pub fn compose_config_fit(
+    config: &CornerConfig,
+    file: &str,
+) -> Result<(Composition, Vec<u32>), SolveError> {
     config::check_config_size(config, file)?;
     config::validate_params(&config.params, file)?;
     let explicit = config.skeleton.explicit(file)?;
@@ -146,7 +156,7 @@ pub fn compose_config(config: &CornerConfig, file: &str) -> Result<Composition, 
         labels.push(label);
     }
     let placed = virtual_sections(placed, &labels, config.params.t, file)?;
-    Ok(compose_split(
+    Ok(compose_split_fit(
         skeleton,
         &placed,
         &labels,

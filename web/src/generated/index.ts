@@ -43,6 +43,7 @@ export type { FeatureCollection } from "./FeatureCollection";
 export type { FeatureOrientation } from "./FeatureOrientation";
 export type { FeatureSource } from "./FeatureSource";
 export type { IntersectionReport } from "./IntersectionReport";
+export type { JoinRule } from "./JoinRule";
 export type { ManifoldReport } from "./ManifoldReport";
 export type { MarkedInstance } from "./MarkedInstance";
 export type { MeshPiece } from "./MeshPiece";

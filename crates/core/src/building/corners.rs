@@ -222,6 +222,158 @@ impl Demand {
     }
 }
 
+/// The composition of `config` at `d` when every face's join keeps both details' sections
+/// whole (`pipeline::compose_config_fit`: no face cut a detail before its free end).
+fn fit_at(config: &CornerConfig, d: f64) -> Option<crate::compose::Composition> {
+    let mut c = config.clone();
+    c.params.d = Some(d);
+    match crate::pipeline::compose_config_fit(&c, "") {
+        Ok((composition, cut)) if cut.is_empty() => Some(composition),
+        _ => None,
+    }
+}
+
+/// How far beyond d the composition's pieces reach along each edge, measured on its
+/// collections at s = d: the largest (p − top)·e_i − d over the vertices of the two faces
+/// of edge i (face i and face i−1), where p is the vertex in 3d (`FaceFrame::point`).
+fn measured_reach(c: &crate::compose::Composition, virtual_edge: &[bool]) -> Vec<f64> {
+    let k = &c.skeleton;
+    let n = k.n();
+    (0..n)
+        .map(|i| {
+            if virtual_edge[i] {
+                return 0.0;
+            }
+            let e = k.edges[i];
+            [i, (i + n - 1) % n]
+                .iter()
+                .filter_map(|&f| c.collections.get(f))
+                .flat_map(|col| {
+                    let frame = k.face_frame(col.face as usize);
+                    col.vertices
+                        .iter()
+                        .map(move |&v| (frame.point(col.s, v) - k.top).dot(e) - c.d)
+                })
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
+
+/// Bisection steps of the measured need: the bracket (at most `compose::default_d`, about
+/// 2 m for the library's details) shrinks to 1/1024 of itself, about 2 mm.
+const NEED_STEPS: usize = 10;
+
+/// The demand measured on the composition itself (docs/ALGORITHM.md, "Real buildings"):
+/// the smallest d at which the corner composes with every section whole (`fit_at`),
+/// found by bisection between T and the first of `analytic.need`, `upper` that fits, and
+/// the reach of its pieces beyond d measured on that composition (`measured_reach`). When
+/// neither bound fits, the analytic demand (the solve then names the failure).
+fn measured_demand(
+    config: &CornerConfig,
+    virtual_edge: &[bool],
+    analytic: &Demand,
+    upper: f64,
+) -> Demand {
+    // A pure function of the corner's configuration (its d unset): remembered, since every
+    // corner's d asks for its neighbours' demands too (`corner_d`).
+    thread_local! {
+        static MEMO: std::cell::RefCell<std::collections::HashMap<String, Demand>> =
+            std::cell::RefCell::new(std::collections::HashMap::new());
+    }
+    let Ok(key) = serde_json::to_string(config) else {
+        return measure_demand(config, virtual_edge, analytic, upper);
+    };
+    if let Some(d) = MEMO.with(|m| m.borrow().get(&key).cloned()) {
+        return d;
+    }
+    let d = measure_demand(config, virtual_edge, analytic, upper);
+    MEMO.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() >= MEMO_CORNERS {
+            m.clear();
+        }
+        m.insert(key, d.clone());
+    });
+    d
+}
+
+/// Corners whose measured demand is remembered (a few buildings' worth).
+const MEMO_CORNERS: usize = 4096;
+
+fn measure_demand(
+    config: &CornerConfig,
+    virtual_edge: &[bool],
+    analytic: &Demand,
+    upper: f64,
+) -> Demand {
+    let start = [analytic.need, upper]
+        .into_iter()
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .find_map(|d| fit_at(config, d).map(|c| (d, c)));
+    let Some((mut hi, mut best)) = start else {
+        return analytic.clone();
+    };
+    let top = hi;
+    // Below T the corner's own pieces along its edges (d long at the base line) are
+    // shorter than the shortest buildable segment.
+    let floor = config.params.t.min(hi);
+    if let Some(c) = fit_at(config, floor) {
+        return Demand {
+            need: floor,
+            reach: measured_reach(&c, virtual_edge),
+        };
+    }
+    let mut lo = floor;
+    // Fit is monotone in d where the two proper parts of a face are apart along its base
+    // line (they move apart by sin(λ/2) per unit of d, the joins only touch the free
+    // ends); where it is not, a d between the found one and the bracket's top is checked
+    // too, and the bisection is taken again above any that does not fit.
+    for _ in 0..3 {
+        for _ in 0..NEED_STEPS {
+            let mid = 0.5 * (lo + hi);
+            match fit_at(config, mid) {
+                Some(c) => {
+                    hi = mid;
+                    best = c;
+                }
+                None => lo = mid,
+            }
+        }
+        let unfit = (1..4)
+            .rev()
+            .map(|k| hi + (top - hi) * k as f64 / 4.0)
+            .find(|&d| fit_at(config, d).is_none());
+        match unfit {
+            Some(d) => {
+                lo = d;
+                hi = top;
+                best = match fit_at(config, top) {
+                    Some(c) => c,
+                    None => return analytic.clone(),
+                };
+            }
+            None => break,
+        }
+    }
+    Demand {
+        need: hi,
+        reach: measured_reach(&best, virtual_edge),
+    }
+}
+
+/// What corner `ci` asks of its edges (`Demand`, measured on its composition) and the
+/// corner configuration it is measured on (d unset), with its building edge per
+/// normalised skeleton edge.
+pub fn corner_demand(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+) -> Result<(Demand, CornerConfig, Vec<u32>), Failed> {
+    let p = prepare(b, config, assign, ci, &format!("corner {ci}"))?;
+    Ok((p.demand, p.config, p.edges))
+}
+
 /// The demand of corner `ci` on building edge `e` (need + reach there), when the corner
 /// can be planned at all (else it builds nothing on the edge and asks for nothing).
 fn demand_on(
@@ -582,23 +734,35 @@ fn prepare(
         };
         details_written[order[i]] = sources[k].clone();
     }
+    // An edge's sweep joins the same section at both corners: no join may cut a detail
+    // where another keeps it whole (docs/ALGORITHM.md, "Real buildings").
+    let params = crate::config::Params {
+        join: crate::config::JoinRule::WholeSections,
+        ..config.params.clone()
+    };
     let corner_config = CornerConfig {
         format: CORNER_FORMAT.into(),
         skeleton: SkeletonSpec::Explicit(explicit),
         details: details_written,
         assign: assign_written,
-        params: config.params.clone(),
+        params,
         step: None,
     };
     let resolved = crate::config::resolve_details(&corner_config, place)
         .map_err(|e| (e.kind(), None, e.to_string()))?;
     let details: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
-    let demand = Demand::of(
+    let analytic = Demand::of(
         &normalised.skeleton,
         virtual_edge,
         &mirrors,
         &details,
         config.params.t,
+    );
+    let demand = measured_demand(
+        &corner_config,
+        virtual_edge,
+        &analytic,
+        crate::compose::default_d(&details),
     );
     Ok(Prepared {
         config: corner_config,

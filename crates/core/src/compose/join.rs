@@ -17,9 +17,17 @@
 //!    (overlapping details are trimmed as deep as needed); details that overlap across
 //!    the whole face get the step midway between the free ends, else at the face's middle.
 //!
+//! 4. a vertical step in the gap between the two details' proper parts (the vertices
+//!    before the free ends): midway between the left's last and the right's first inner
+//!    vertex.
+//!
 //! A candidate is valid when every segment it touched is ≥ T and keeps its direction, the
 //! joined vertices lie above the base line (y > 0: Fig. 6.7 c/d's crossing of the base
-//! line is not buildable) and the whole polyline is simple.
+//! line is not buildable) and the whole polyline is simple. A step that cuts a polyline
+//! before its end segment (*deep*: part of the detail's section is lost) is taken only
+//! when no valid candidate keeps both sections whole: the free ends' drawn lengths carry
+//! no information (§6.3), so a step placed at a free end's tip must not decide that a
+//! detail is cut where a step in the gap between the details keeps both.
 
 use glam::DVec2;
 
@@ -36,42 +44,59 @@ fn is_horizontal(p: &Polyline, k: usize) -> bool {
         || (b - a).y.abs() <= HORIZONTAL_SIN * (b - a).length()
 }
 
-/// The joined polyline, or the reasons why every candidate failed.
-pub(crate) fn join(left: &Polyline, right: &Polyline, t: f64) -> Result<Polyline, String> {
+/// The joined polyline, or the reasons why every candidate failed; and whether it cut
+/// either detail before its end segment (`deep`: only when no valid candidate keeps both
+/// sections whole).
+pub(crate) fn join_reporting(
+    left: &Polyline,
+    right: &Polyline,
+    t: f64,
+    keep_sections: bool,
+) -> Result<(Polyline, bool), String> {
     let m = left.segments.len();
     let a = left.last();
     let b = right.vertices[0];
-    let mut tried: Vec<(Polyline, Vec<usize>, Vec<usize>)> = Vec::new();
+    let mut tried: Vec<(Polyline, Vec<usize>, Vec<usize>, bool)> = Vec::new();
     let mut reasons: Vec<String> = Vec::new();
     let both_horizontal = is_horizontal(left, m - 1) && is_horizontal(right, 0);
     if both_horizontal && (a.y - b.y).abs() <= t {
         for h in [a.y.max(b.y), a.y.min(b.y)] {
             match uniform(left, right, h) {
-                Ok(c) => tried.push(c),
+                Ok((p, touched, moved)) => tried.push((p, touched, moved, false)),
                 Err(r) => reasons.push(r),
             }
         }
     }
     match intersection(left, right) {
-        Ok(c) => tried.push(c),
+        Ok((p, touched, moved)) => tried.push((p, touched, moved, false)),
         Err(r) => reasons.push(r),
     }
     // the step goes at the higher free end's x first (Fig. 6.7: appended to the higher one);
     // details that overlap across the whole face need it in between
     let ends = if a.y >= b.y { [a.x, b.x] } else { [b.x, a.x] };
-    for x in [ends[0], ends[1], 0.5 * (a.x + b.x), 0.0] {
+    let gap = 0.5 * (left.vertices[m - 1].x + right.vertices[1].x);
+    for x in [ends[0], ends[1], 0.5 * (a.x + b.x), 0.0, gap] {
         match step(left, right, x) {
             Ok(c) => tried.push(c),
             Err(r) => reasons.push(r),
         }
     }
-    for (candidate, touched, moved) in tried {
+    let mut first_deep = None;
+    for (candidate, touched, moved, deep) in tried {
         match validate(&candidate, &touched, &moved, t) {
-            Ok(()) => return Ok(candidate),
+            Ok(()) if !deep || !keep_sections => return Ok((candidate, deep)),
+            Ok(()) => {
+                if first_deep.is_none() {
+                    first_deep = Some(candidate);
+                }
+            }
             Err(r) => reasons.push(r),
         }
     }
-    Err(reasons.join("; "))
+    match first_deep {
+        Some(candidate) => Ok((candidate, true)),
+        None => Err(reasons.join("; ")),
+    }
 }
 
 /// Point on the line through `p` with direction `dir` at height `h`.
@@ -194,8 +219,9 @@ fn intersection(
 }
 
 /// The part of `left` (joint first) up to its first crossing with the vertical line at
-/// `x`, counted from the joint; past the free end, the end segment extended to it.
-fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
+/// `x`, counted from the joint; past the free end, the end segment extended to it. The
+/// flag: cut before the end segment (`deep`).
+fn cut_at_x(left: &Polyline, x: f64) -> Option<(Polyline, bool)> {
     let m = left.segments.len();
     let param = |k: usize| {
         let (a, b) = left.segment(k);
@@ -217,12 +243,12 @@ fn cut_at_x(left: &Polyline, x: f64) -> Option<Polyline> {
     for k in 0..m {
         if let Some((tau, point)) = param(k) {
             if tau > crate::tolerance::NEAR_ZERO && tau <= 1.0 {
-                return Some(keep(k, point));
+                return Some((keep(k, point), k + 1 < m));
             }
         }
     }
     match param(m - 1) {
-        Some((tau, point)) if tau > 1.0 => Some(keep(m - 1, point)),
+        Some((tau, point)) if tau > 1.0 => Some((keep(m - 1, point), false)),
         _ => None,
     }
 }
@@ -234,12 +260,13 @@ fn step(
     left: &Polyline,
     right: &Polyline,
     x: f64,
-) -> Result<(Polyline, Vec<usize>, Vec<usize>), String> {
-    let l = cut_at_x(left, x)
+) -> Result<(Polyline, Vec<usize>, Vec<usize>, bool), String> {
+    let (l, deep_l) = cut_at_x(left, x)
         .ok_or_else(|| format!("step at x = {x:.6}: the left polyline does not reach it"))?;
-    let r = cut_at_x(&right.clone().reversed(), x)
-        .ok_or_else(|| format!("step at x = {x:.6}: the right polyline does not reach it"))?
-        .reversed();
+    let (r, deep_r) = cut_at_x(&right.clone().reversed(), x)
+        .ok_or_else(|| format!("step at x = {x:.6}: the right polyline does not reach it"))?;
+    let r = r.reversed();
+    let deep = deep_l || deep_r;
     let (pl, pr) = (l.last(), r.vertices[0]);
     let ml = l.segments.len();
     let mut vertices = l.vertices.clone();
@@ -247,7 +274,12 @@ fn step(
     if (pl - pr).length() <= EPS_LEN {
         vertices.extend_from_slice(&r.vertices[1..]);
         segments.extend_from_slice(&r.segments);
-        return Ok((Polyline { vertices, segments }, vec![ml - 1, ml], vec![ml]));
+        return Ok((
+            Polyline { vertices, segments },
+            vec![ml - 1, ml],
+            vec![ml],
+            deep,
+        ));
     }
     let higher = if pl.y > pr.y {
         &l.segments[ml - 1]
@@ -270,6 +302,7 @@ fn step(
         Polyline { vertices, segments },
         vec![ml - 1, ml, ml + 1],
         vec![ml, ml + 1],
+        deep,
     ))
 }
 

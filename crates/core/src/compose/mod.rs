@@ -132,6 +132,21 @@ pub fn compose_split(
     params: &Params,
     virtual_edges: &[bool],
 ) -> Result<Composition, ComposeError> {
+    compose_split_fit(skeleton, details, labels, params, virtual_edges).map(|(c, _)| c)
+}
+
+/// `compose_split`, and the faces whose join had to cut a detail before its free end
+/// (Fig. 6.7's step trimming overlapping details, `join`): at this d the details' proper
+/// parts overlap in those faces, so the section of the edge there is not the detail's
+/// (docs/ALGORITHM.md, "Real buildings": the need measured on the composition).
+pub fn compose_split_fit(
+    skeleton: &CornerSkeleton,
+    details: &[Detail],
+    labels: &[String],
+    params: &Params,
+    virtual_edges: &[bool],
+) -> Result<(Composition, Vec<u32>), ComposeError> {
+    let keep_sections = params.join == crate::config::JoinRule::WholeSections;
     let n = skeleton.n();
     if virtual_edges.len() != n {
         return Err(ComposeError::Internal(format!(
@@ -213,18 +228,27 @@ pub fn compose_split(
     }
     let mut next_id = 0;
     let mut collections = Vec::with_capacity(n);
+    let mut cut = Vec::new();
     for f in 0..n {
         let right_edge = (f + 1) % n;
         let left = segment::project_part(skeleton, f, f, d, &splits[f].0).reversed();
         let right =
             segment::project_part(skeleton, right_edge, f, d, &splits[right_edge].1).reversed();
-        let joined = join::join(&left, &right, params.t).map_err(|why| ComposeError::Invalid {
-            place: format!(
-                "face {f} (between {} and {})",
-                labels[f], labels[right_edge]
-            ),
-            message: format!("cannot join the free ends of the two details (Fig. 6.7): {why}"),
-        })?;
+        let (joined, deep) =
+            join::join_reporting(&left, &right, params.t, keep_sections).map_err(|why| {
+                ComposeError::Invalid {
+                    place: format!(
+                        "face {f} (between {} and {})",
+                        labels[f], labels[right_edge]
+                    ),
+                    message: format!(
+                        "cannot join the free ends of the two details (Fig. 6.7): {why}"
+                    ),
+                }
+            })?;
+        if deep {
+            cut.push(f as u32);
+        }
         let joined = features::merge_collinear(joined);
         // §5.3 on the projected section: the oblique projection can make angles sharper
         let joined = repair::repair(joined, params.t, params.alpha_deg)
@@ -241,7 +265,7 @@ pub fn compose_split(
             &mut next_id,
         ));
     }
-    Ok(Composition {
+    let composition = Composition {
         skeleton: skeleton.clone(),
         d,
         theta_deg: theta.iter().map(|t| t.to_degrees()).collect(),
@@ -251,7 +275,8 @@ pub fn compose_split(
             .filter(|&i| virtual_edges[i])
             .map(|i| i as u32)
             .collect(),
-    })
+    };
+    Ok((composition, cut))
 }
 
 #[cfg(test)]

@@ -73,7 +73,7 @@ fn the_hague_lod2_parts() {
     let f = measure("den-haag.city.json");
     assert_eq!((f.objects, f.corners), (9, 92));
     // Reached (target: 9 of 9 closed, every corner solved).
-    assert!(f.solved >= 47, "corners solved {} < 47", f.solved);
+    assert!(f.solved >= 62, "corners solved {} < 62", f.solved);
     assert!(
         f.built >= 1 && f.closed >= 1,
         "built {} closed {}",
@@ -88,5 +88,5 @@ fn rotterdam_lod2_houses() {
     assert_eq!((f.objects, f.corners), (16, 153));
     // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
-    assert!(f.solved >= 25, "corners solved {} < 25", f.solved);
+    assert!(f.solved >= 44, "corners solved {} < 44", f.solved);
 }

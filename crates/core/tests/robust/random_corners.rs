@@ -158,6 +158,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
         } else {
             CapStyle::Fan
         },
+        join: cornerfold::config::JoinRule::FirstValid,
     };
     CornerConfig {
         format: CORNER_FORMAT.into(),
