@@ -408,7 +408,7 @@ fn corner_d(
     assign: &[EdgeAssign],
     corner: u32,
     p: &Prepared,
-) -> Result<f64, String> {
+) -> Result<f64, (crate::ErrorKind, String)> {
     let need = p.demand.need;
     let mut d = crate::compose::default_d(&p.details).max(need);
     let d_share = config.d_share;
@@ -448,24 +448,36 @@ fn corner_d(
                     ask
                 };
                 if total > edge.length {
-                    return Err(format!(
+                    let message = format!(
                         "edge {e} ({}) is too short for its corners' details: length {:.4} m; corner {corner} asks {ask:.4} m of it (d ≥ {need:.4} m, its pieces reaching {reach:.4} m beyond d){}",
                         edge.ends_label(),
                         edge.length,
                         other.map_or(String::new(), |o| format!(", corner {o} asks {theirs:.4} m"))
-                    ));
+                    );
+                    return Err(match other {
+                        // Two corners joined by an edge shorter than both ask: one
+                        // construction problem (docs/ALGORITHM.md, "Compound corners").
+                        Some(o) => (
+                            crate::ErrorKind::NotImplemented,
+                            format!(
+                                "{message}; corners {corner} and {o} are one construction problem, a compound corner ({}): not solved (not implemented yet)",
+                                super::compound::classify(b, e, corner, o).describe()
+                            ),
+                        ),
+                        None => (crate::ErrorKind::BadInput, message),
+                    });
                 }
                 (edge.length, share)
             }
         };
         let room = share - reach;
         if room < need {
-            return Err(format!(
+            return Err((crate::ErrorKind::BadInput, format!(
                 "edge {e} ({}) is too short for its corners' details: its straight piece at this corner {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
                  which must stay within {:.4} m (the corner's share of the piece)",
                 edge.ends_label(),
                 share
-            ));
+            )));
         }
         d = d.min(room);
     }
@@ -598,8 +610,7 @@ pub fn corner_config(
     let mut p = prepare(b, config, assign, ci, place)?;
     let d = match config.params.d {
         Some(d) => d,
-        None => corner_d(b, config, assign, ci, &p)
-            .map_err(|m| (crate::ErrorKind::BadInput, None, m))?,
+        None => corner_d(b, config, assign, ci, &p).map_err(|(kind, m)| (kind, None, m))?,
     };
     p.config.params.d = Some(d);
     Ok((p.config, p.edges, p.faces, d))

@@ -2,6 +2,7 @@
 //! One test binary for the area, each file a module: one link instead of one per file.
 
 mod box_model;
+mod compound;
 mod local_frame;
 mod messages;
 mod models;
