@@ -4,6 +4,7 @@
 //! derivation distinguishes (§7.1's joints as the straight skeleton of the face polygon),
 //! so that a refused corner names its class.
 
+use crate::geom::DetMath;
 use crate::skeleton::extract::BuildingSkeleton;
 
 /// How one face of the short edge e (from corner A to corner B) reads near e, by its
@@ -67,7 +68,7 @@ fn interior_angle(b: &BuildingSkeleton, c: u32, f: u32) -> Option<f64> {
     let edges = &corner.skeleton.edges;
     let k = corner.faces.iter().position(|&x| x == Some(f))?;
     let (a, bb) = (*edges.get(k)?, *edges.get((k + 1) % edges.len())?);
-    let angle = n.dot(a.cross(bb)).atan2(a.dot(bb));
+    let angle = n.dot(a.cross(bb)).datan2(a.dot(bb));
     Some(if angle < 0.0 {
         angle + std::f64::consts::TAU
     } else {
@@ -85,7 +86,10 @@ pub fn classify(b: &BuildingSkeleton, e: u32, a: u32, o: u32) -> CompoundClass {
     for &f in &edge.faces {
         let reading = match (interior_angle(b, a, f), interior_angle(b, o, f)) {
             (Some(alpha_a), Some(alpha_b)) => {
-                let cot_half = |x: f64| (0.5 * x).cos() / (0.5 * x).sin();
+                let cot_half = |x: f64| {
+                    let (sin, cos) = (0.5 * x).dsin_cos();
+                    cos / sin
+                };
                 let rate = cot_half(alpha_a) + cot_half(alpha_b);
                 let pi = std::f64::consts::PI;
                 if alpha_a > pi && alpha_b > pi {
