@@ -669,6 +669,16 @@ fn prepare(
     // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
     // angle above 180° at the corner, the inner corner of an L), solving it would build
     // the other side's corner.
+    // Every edge re-entrant (a roof meeting two walls of a taller part, a room's inner
+    // corner): the air, not the material, fills the cone of the edges, and no face is
+    // reflex to split; the corner skeleton reads only corners whose material fills it.
+    if c.convex.len() == written && c.convex.iter().all(|&cv| !cv) {
+        return Err((
+            NotImplemented,
+            None,
+            format!("every edge of this corner is re-entrant in the model (edges {}): the air, not the material, fills the cone of its edges (a roof meeting two walls of a taller part, a room's inner corner); such a corner is not solved (not implemented yet)", c.edges.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", ")),
+        ));
+    }
     for (i, &w) in order.iter().enumerate() {
         if virtual_edge[i] {
             continue;
