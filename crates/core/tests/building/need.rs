@@ -106,3 +106,49 @@ fn the_box_ground_corner_needs_what_its_plinth_and_wall_corner_take_of_the_wall(
     }
     assert_eq!(seen, 4);
 }
+
+#[test]
+fn the_measured_reach_is_how_far_the_solved_pieces_reach_along_each_edge() {
+    // The reach is measured on the collections at s = d; the corner solution, contracted
+    // inwards from there, must reach exactly as far along each edge and never farther.
+    for name in ["box.obj", "hipped.obj"] {
+        let b = model(name);
+        let config = BuildingConfig::new(ModelRef {
+            model: name.into(),
+            scale: None,
+            tolerance: None,
+        });
+        let assign = default_assignment(&b);
+        let mut checked = 0;
+        for ci in 0..b.corners.len() as u32 {
+            let Ok((demand, corner, _)) = corner_demand(&b, &config, &assign, ci) else {
+                continue;
+            };
+            let Ok((solve, _, _, d)) =
+                cornerfold::building::corners::corner_config(&b, &config, &assign, ci, "c")
+            else {
+                continue;
+            };
+            assert_eq!(solve.params.join, corner.params.join);
+            let Ok(solved) = cornerfold::solve_config(&solve, "c.json") else {
+                continue;
+            };
+            let k = &solved.composition.skeleton;
+            for (i, &reach) in demand.reach.iter().enumerate() {
+                let e = k.edges[i].normalize();
+                let far = solved
+                    .mesh
+                    .positions
+                    .iter()
+                    .map(|p| (*p - k.top).dot(e) - d)
+                    .fold(0.0, f64::max);
+                assert!(
+                    (far - reach).abs() <= 1e-6,
+                    "{name} corner {ci} edge {i}: the pieces reach {far} beyond d, measured {reach}"
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked >= 4, "{name}: {checked}");
+    }
+}
