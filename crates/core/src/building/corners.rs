@@ -188,8 +188,9 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
     out * (0.5 * lambda[0].max(lambda[1])).dtan()
 }
 
-/// What a corner asks of its edges: `need` (`needed_d`, the same d on every edge) and per
-/// normalised skeleton edge how far its pieces reach beyond d (`reach_beyond_d`; 0 on a
+/// What a corner asks of its edges: `need` (the smallest d it needs, the same d on every
+/// edge: `Demand::of` bounds it per face, `measured_demand` measures it on the
+/// composition) and per normalised skeleton edge how far its pieces reach beyond d (0 on a
 /// virtual flat edge).
 #[derive(Debug, Clone)]
 pub struct Demand {
@@ -665,10 +666,6 @@ fn prepare(
     let virtual_edge = &normalised.virtual_edges;
     let n = order.len();
     let written = c.edges.len();
-    // The corner skeleton knows only its edge directions: it reads the outside as
-    // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
-    // angle above 180° at the corner, the inner corner of an L), solving it would build
-    // the other side's corner.
     // Every edge re-entrant (a roof meeting two walls of a taller part, a room's inner
     // corner): the air, not the material, fills the cone of the edges, and no face is
     // reflex to split; the corner skeleton reads only corners whose material fills it.
@@ -679,6 +676,10 @@ fn prepare(
             format!("every edge of this corner is re-entrant in the model (edges {}): the air, not the material, fills the cone of its edges (a roof meeting two walls of a taller part, a room's inner corner); such a corner is not solved (not implemented yet)", c.edges.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", ")),
         ));
     }
+    // The corner skeleton knows only its edge directions: it reads the outside as
+    // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
+    // angle above 180° at the corner, the inner corner of an L), solving it would build
+    // the other side's corner.
     for (i, &w) in order.iter().enumerate() {
         if virtual_edge[i] {
             continue;
