@@ -188,8 +188,9 @@ pub fn reach_beyond_d(detail: &crate::detail::Detail, theta: f64, lambda: [f64; 
     out * (0.5 * lambda[0].max(lambda[1])).dtan()
 }
 
-/// What a corner asks of its edges: `need` (`needed_d`, the same d on every edge) and per
-/// normalised skeleton edge how far its pieces reach beyond d (`reach_beyond_d`; 0 on a
+/// What a corner asks of its edges: `need` (the smallest d it needs, the same d on every
+/// edge: `Demand::of` bounds it per face, `measured_demand` measures it on the
+/// composition) and per normalised skeleton edge how far its pieces reach beyond d (0 on a
 /// virtual flat edge).
 #[derive(Debug, Clone)]
 pub struct Demand {
@@ -220,6 +221,158 @@ impl Demand {
             reach,
         }
     }
+}
+
+/// The composition of `config` at `d` when every face's join keeps both details' sections
+/// whole (`pipeline::compose_config_fit`: no face cut a detail before its free end).
+fn fit_at(config: &CornerConfig, d: f64) -> Option<crate::compose::Composition> {
+    let mut c = config.clone();
+    c.params.d = Some(d);
+    match crate::pipeline::compose_config_fit(&c, "") {
+        Ok((composition, cut)) if cut.is_empty() => Some(composition),
+        _ => None,
+    }
+}
+
+/// How far beyond d the composition's pieces reach along each edge, measured on its
+/// collections at s = d: the largest (p − top)·e_i − d over the vertices of the two faces
+/// of edge i (face i and face i−1), where p is the vertex in 3d (`FaceFrame::point`).
+fn measured_reach(c: &crate::compose::Composition, virtual_edge: &[bool]) -> Vec<f64> {
+    let k = &c.skeleton;
+    let n = k.n();
+    (0..n)
+        .map(|i| {
+            if virtual_edge[i] {
+                return 0.0;
+            }
+            let e = k.edges[i];
+            [i, (i + n - 1) % n]
+                .iter()
+                .filter_map(|&f| c.collections.get(f))
+                .flat_map(|col| {
+                    let frame = k.face_frame(col.face as usize);
+                    col.vertices
+                        .iter()
+                        .map(move |&v| (frame.point(col.s, v) - k.top).dot(e) - c.d)
+                })
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
+
+/// Bisection steps of the measured need: the bracket (at most `compose::default_d`, about
+/// 2 m for the library's details) shrinks to 1/1024 of itself, about 2 mm.
+const NEED_STEPS: usize = 10;
+
+/// The demand measured on the composition itself (docs/ALGORITHM.md, "Real buildings"):
+/// the smallest d at which the corner composes with every section whole (`fit_at`),
+/// found by bisection between T and the first of `analytic.need`, `upper` that fits, and
+/// the reach of its pieces beyond d measured on that composition (`measured_reach`). When
+/// neither bound fits, the analytic demand (the solve then names the failure).
+fn measured_demand(
+    config: &CornerConfig,
+    virtual_edge: &[bool],
+    analytic: &Demand,
+    upper: f64,
+) -> Demand {
+    // A pure function of the corner's configuration (its d unset): remembered, since every
+    // corner's d asks for its neighbours' demands too (`corner_d`).
+    thread_local! {
+        static MEMO: std::cell::RefCell<std::collections::HashMap<String, Demand>> =
+            std::cell::RefCell::new(std::collections::HashMap::new());
+    }
+    let Ok(key) = serde_json::to_string(config) else {
+        return measure_demand(config, virtual_edge, analytic, upper);
+    };
+    if let Some(d) = MEMO.with(|m| m.borrow().get(&key).cloned()) {
+        return d;
+    }
+    let d = measure_demand(config, virtual_edge, analytic, upper);
+    MEMO.with(|m| {
+        let mut m = m.borrow_mut();
+        if m.len() >= MEMO_CORNERS {
+            m.clear();
+        }
+        m.insert(key, d.clone());
+    });
+    d
+}
+
+/// Corners whose measured demand is remembered (a few buildings' worth).
+const MEMO_CORNERS: usize = 4096;
+
+fn measure_demand(
+    config: &CornerConfig,
+    virtual_edge: &[bool],
+    analytic: &Demand,
+    upper: f64,
+) -> Demand {
+    let start = [analytic.need, upper]
+        .into_iter()
+        .filter(|d| d.is_finite() && *d > 0.0)
+        .find_map(|d| fit_at(config, d).map(|c| (d, c)));
+    let Some((mut hi, mut best)) = start else {
+        return analytic.clone();
+    };
+    let top = hi;
+    // Below T the corner's own pieces along its edges (d long at the base line) are
+    // shorter than the shortest buildable segment.
+    let floor = config.params.t.min(hi);
+    if let Some(c) = fit_at(config, floor) {
+        return Demand {
+            need: floor,
+            reach: measured_reach(&c, virtual_edge),
+        };
+    }
+    let mut lo = floor;
+    // Fit is monotone in d where the two proper parts of a face are apart along its base
+    // line (they move apart by sin(λ/2) per unit of d, the joins only touch the free
+    // ends); where it is not, a d between the found one and the bracket's top is checked
+    // too, and the bisection is taken again above any that does not fit.
+    for _ in 0..3 {
+        for _ in 0..NEED_STEPS {
+            let mid = 0.5 * (lo + hi);
+            match fit_at(config, mid) {
+                Some(c) => {
+                    hi = mid;
+                    best = c;
+                }
+                None => lo = mid,
+            }
+        }
+        let unfit = (1..4)
+            .rev()
+            .map(|k| hi + (top - hi) * k as f64 / 4.0)
+            .find(|&d| fit_at(config, d).is_none());
+        match unfit {
+            Some(d) => {
+                lo = d;
+                hi = top;
+                best = match fit_at(config, top) {
+                    Some(c) => c,
+                    None => return analytic.clone(),
+                };
+            }
+            None => break,
+        }
+    }
+    Demand {
+        need: hi,
+        reach: measured_reach(&best, virtual_edge),
+    }
+}
+
+/// What corner `ci` asks of its edges (`Demand`, measured on its composition) and the
+/// corner configuration it is measured on (d unset), with its building edge per
+/// normalised skeleton edge.
+pub fn corner_demand(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    ci: u32,
+) -> Result<(Demand, CornerConfig, Vec<u32>), Failed> {
+    let p = prepare(b, config, assign, ci, &format!("corner {ci}"))?;
+    Ok((p.demand, p.config, p.edges))
 }
 
 /// The demand of corner `ci` on building edge `e` (need + reach there), when the corner
@@ -256,7 +409,7 @@ fn corner_d(
     assign: &[EdgeAssign],
     corner: u32,
     p: &Prepared,
-) -> Result<f64, String> {
+) -> Result<f64, (crate::ErrorKind, String)> {
     let need = p.demand.need;
     let mut d = crate::compose::default_d(&p.details).max(need);
     let d_share = config.d_share;
@@ -296,24 +449,36 @@ fn corner_d(
                     ask
                 };
                 if total > edge.length {
-                    return Err(format!(
+                    let message = format!(
                         "edge {e} ({}) is too short for its corners' details: length {:.4} m; corner {corner} asks {ask:.4} m of it (d ≥ {need:.4} m, its pieces reaching {reach:.4} m beyond d){}",
                         edge.ends_label(),
                         edge.length,
                         other.map_or(String::new(), |o| format!(", corner {o} asks {theirs:.4} m"))
-                    ));
+                    );
+                    return Err(match other {
+                        // Two corners joined by an edge shorter than both ask: one
+                        // construction problem (docs/ALGORITHM.md, "Compound corners").
+                        Some(o) => (
+                            crate::ErrorKind::NotImplemented,
+                            format!(
+                                "{message}; corners {corner} and {o} are one construction problem, a compound corner ({}): not solved (not implemented yet)",
+                                super::compound::classify(b, e, corner, o).describe()
+                            ),
+                        ),
+                        None => (crate::ErrorKind::BadInput, message),
+                    });
                 }
                 (edge.length, share)
             }
         };
         let room = share - reach;
         if room < need {
-            return Err(format!(
+            return Err((crate::ErrorKind::BadInput, format!(
                 "edge {e} ({}) is too short for its corners' details: its straight piece at this corner {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
                  which must stay within {:.4} m (the corner's share of the piece)",
                 edge.ends_label(),
                 share
-            ));
+            )));
         }
         d = d.min(room);
     }
@@ -446,8 +611,7 @@ pub fn corner_config(
     let mut p = prepare(b, config, assign, ci, place)?;
     let d = match config.params.d {
         Some(d) => d,
-        None => corner_d(b, config, assign, ci, &p)
-            .map_err(|m| (crate::ErrorKind::BadInput, None, m))?,
+        None => corner_d(b, config, assign, ci, &p).map_err(|(kind, m)| (kind, None, m))?,
     };
     p.config.params.d = Some(d);
     Ok((p.config, p.edges, p.faces, d))
@@ -502,6 +666,16 @@ fn prepare(
     let virtual_edge = &normalised.virtual_edges;
     let n = order.len();
     let written = c.edges.len();
+    // Every edge re-entrant (a roof meeting two walls of a taller part, a room's inner
+    // corner): the air, not the material, fills the cone of the edges, and no face is
+    // reflex to split; the corner skeleton reads only corners whose material fills it.
+    if c.convex.len() == written && c.convex.iter().all(|&cv| !cv) {
+        return Err((
+            NotImplemented,
+            None,
+            format!("every edge of this corner is re-entrant in the model (edges {}): the air, not the material, fills the cone of its edges (a roof meeting two walls of a taller part, a room's inner corner); such a corner is not solved (not implemented yet)", c.edges.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", ")),
+        ));
+    }
     // The corner skeleton knows only its edge directions: it reads the outside as
     // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
     // angle above 180° at the corner, the inner corner of an L), solving it would build
@@ -582,23 +756,35 @@ fn prepare(
         };
         details_written[order[i]] = sources[k].clone();
     }
+    // An edge's sweep joins the same section at both corners: no join may cut a detail
+    // where another keeps it whole (docs/ALGORITHM.md, "Real buildings").
+    let params = crate::config::Params {
+        join: crate::config::JoinRule::WholeSections,
+        ..config.params.clone()
+    };
     let corner_config = CornerConfig {
         format: CORNER_FORMAT.into(),
         skeleton: SkeletonSpec::Explicit(explicit),
         details: details_written,
         assign: assign_written,
-        params: config.params.clone(),
+        params,
         step: None,
     };
     let resolved = crate::config::resolve_details(&corner_config, place)
         .map_err(|e| (e.kind(), None, e.to_string()))?;
     let details: Vec<crate::detail::Detail> = order.iter().map(|&w| resolved[w].clone()).collect();
-    let demand = Demand::of(
+    let analytic = Demand::of(
         &normalised.skeleton,
         virtual_edge,
         &mirrors,
         &details,
         config.params.t,
+    );
+    let demand = measured_demand(
+        &corner_config,
+        virtual_edge,
+        &analytic,
+        crate::compose::default_d(&details),
     );
     Ok(Prepared {
         config: corner_config,

@@ -2,8 +2,10 @@
 //! One test binary for the area, each file a module: one link instead of one per file.
 
 mod box_model;
+mod compound;
 mod local_frame;
 mod messages;
 mod models;
+mod need;
 mod real_buildings;
 mod semantics;
