@@ -199,7 +199,7 @@ pub(super) fn face_interior(
         }
         return curved_facets(builder, ids, &curved, role);
     }
-    let (ids, curved) = stepped(builder, &legs, role, &same)?;
+    let (ids, curved) = stepped(builder, b, fi, &legs, role, &same)?;
     if b.faces[fi as usize].planar {
         let reverse = builder.reversal(&ids).unwrap_or(false);
         return builder.polygon_as(ids, role, reverse);
@@ -208,16 +208,25 @@ pub(super) fn face_interior(
 }
 
 /// A planar face whose edges' free ends lie at different heights (the joins put steps at
-/// its corners, Fig. 6.7): the main interior at the height H that every corner touches,
-/// and along each edge of another height a band at its height, joined to the main
-/// interior by a step strip from the step at one end corner to the step at the other.
-/// Both steps are the join's segments normal to the face, so every strip is a planar
-/// trapezoid; the band and the main interior lie in the face's offset planes (for a
-/// curved face: the bands lie along straight edges, in one facet; the main interior is
-/// cut into facets by the caller). Builds the bands and strips; returns the main loop and
-/// the positions of its curved edges' mitre points.
+/// some of its corners, Fig. 6.7): the face's *field* at one height H, and along each
+/// chain of consecutive edges at another height h a *band* at h, joined to the field by
+/// a *step strip* (docs/ALGORITHM.md, "The building", step 6, and "Real buildings", "A
+/// face between several heights"). A chain runs from the step at its first corner A
+/// (H → h) through corners with no step (both edges at h) to the step at its last
+/// corner B (h → H); at each corner inside it the band's inner line turns at a new
+/// vertex, where the lines parallel to its two edges at one width meet (the width
+/// interpolated along the chain between the step's distances from the edge at A and at
+/// B). H is a height at which no corner has a step between two other heights, so each
+/// chain has one height; among those, the one every corner touches, then a curved
+/// edge's, then the one most corners have on both sides, then the longest edges'. Every
+/// step is the join's segment normal to the face, so every strip is planar (two
+/// parallel segments); the band and the field lie in the face's offset planes. Builds
+/// the bands and strips; returns the field's loop and the positions of its curved
+/// edges' mitre points.
 fn stepped(
     builder: &mut Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
     legs: &[Leg],
     role: PieceRole,
     same: &dyn Fn(f64, f64) -> bool,
@@ -228,47 +237,65 @@ fn stepped(
         .collect();
     heights.sort_by(f64::total_cmp);
     heights.dedup_by(|a, b| same(*a, *b));
-    let touches = |h: f64| {
-        legs.iter()
-            .filter(|l| same(l.visit.h_in, h) || same(l.visit.h_out, h))
-            .count()
-    };
-    let Some(&main) = heights
-        .iter()
-        .filter(|&&h| touches(h) == legs.len())
-        .max_by_key(|&&h| {
-            // The main height: where a curved edge's free end lies (a band must be planar), then
-            // the one most corners have on both sides.
-            let curved = legs
-                .iter()
-                .filter(|l| !l.mitres.is_empty() && same(l.visit.h_out, h))
-                .count();
-            (
-                curved,
-                legs.iter()
-                    .filter(|l| same(l.visit.h_in, h) && same(l.visit.h_out, h))
-                    .count(),
-            )
-        })
-    else {
-        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
-        return Err(format!("its edges' free ends lie at heights {} and no one height reaches every corner: a face interior with steps between two other heights is not implemented yet", list.join(", ")));
-    };
     let n = legs.len();
+    let edge_length = |l: &Leg| b.edges[l.edge as usize].length;
+    let candidates: Vec<f64> = heights
+        .iter()
+        .copied()
+        .filter(|&h| {
+            legs.iter().all(|l| {
+                let v = &l.visit;
+                same(v.h_in, h) || same(v.h_out, h) || same(v.h_in, v.h_out)
+            })
+        })
+        .collect();
+    let key = |h: f64| {
+        let touches = legs
+            .iter()
+            .filter(|l| same(l.visit.h_in, h) || same(l.visit.h_out, h))
+            .count();
+        // Where a curved edge's free end lies (a band must be planar), then the height
+        // most corners have on both sides, then the one of the longest edges (in mm).
+        let curved = legs
+            .iter()
+            .filter(|l| !l.mitres.is_empty() && same(l.visit.h_out, h))
+            .count();
+        let both = legs
+            .iter()
+            .filter(|l| same(l.visit.h_in, h) && same(l.visit.h_out, h))
+            .count();
+        let length: f64 = legs
+            .iter()
+            .filter(|l| same(l.visit.h_out, h))
+            .map(edge_length)
+            .sum();
+        (touches == n, curved, both, (length * 1e3).round() as i64)
+    };
+    let Some(main) = candidates.iter().copied().max_by_key(|&h| key(h)) else {
+        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
+        return Err(format!("its edges' free ends lie at heights {} and at every one of them some corner has a step between two others: a face interior with such steps is not implemented yet", list.join(", ")));
+    };
+    let on_main = |l: &Leg| same(l.visit.h_out, main);
+    for (i, l) in legs.iter().enumerate() {
+        let w = &legs[(i + 1) % n].visit;
+        if !same(w.h_in, l.visit.h_out) {
+            return Err(format!("edge {}: its free ends lie at {:.4} m at corner {} and {:.4} m at corner {}: not built", l.edge, l.visit.h_out, l.visit.corner, w.h_in, w.corner));
+        }
+    }
     let mut main_ids = Vec::new();
     let mut curved = Vec::new();
     let mut pieces = Vec::new();
     for (i, l) in legs.iter().enumerate() {
         let v = &l.visit;
-        let (h_in, h_out) = (same(v.h_in, main), same(v.h_out, main));
-        match (h_in, h_out) {
+        let came_main = on_main(&legs[(i + n - 1) % n]);
+        match (came_main, on_main(l)) {
             (true, true) if v.single => main_ids.extend(v.inp.iter()),
             (true, true) => main_ids.extend(v.inp.iter().chain(&v.step).chain(&v.out)),
             (true, false) => main_ids.extend(v.inp.iter()),
             (false, true) => main_ids.extend(v.out.iter()),
-            (false, false) => return Err(format!("at corner {} both edges' free ends differ from the main height {main:.4} m: not implemented yet", v.corner)),
+            (false, false) => {}
         }
-        if h_out {
+        if on_main(l) {
             if !l.mitres.is_empty() {
                 curved.push(
                     (main_ids.len()..main_ids.len() + l.mitres.len()).collect::<Vec<usize>>(),
@@ -277,27 +304,162 @@ fn stepped(
             main_ids.extend(l.mitres.iter());
             continue;
         }
-        // The band along this leg's edge, and its step strip.
-        let w = &legs[(i + 1) % n].visit;
-        if !same(w.h_in, v.h_out) {
-            return Err(format!("edge {}: its free ends lie at {:.4} m at corner {} and {:.4} m at corner {}: not built", l.edge, v.h_out, v.corner, w.h_in, w.corner));
+        if !came_main {
+            continue; // inside a chain: built with the chain from its first corner
         }
-        let band: Vec<u32> = v
-            .out
-            .iter()
-            .chain(&l.mitres)
-            .chain(&w.inp)
-            .copied()
-            .collect();
-        let strip: Vec<u32> = v.step.iter().chain(&w.step).copied().collect();
+        // The chain from this corner A to its last corner B: legs i..=j.
+        let mut j = i;
+        while !on_main(&legs[(j + 1) % n]) {
+            j = (j + 1) % n;
+            if j == i {
+                return Err("no edge at the main height: not built".into());
+            }
+        }
+        let chain: Vec<&Leg> = (0..=(j + n - i) % n).map(|k| &legs[(i + k) % n]).collect();
+        let end = &legs[(j + 1) % n].visit;
+        let inner = band_inner_line(builder, b, fi, &chain, end)?;
+        let mut band: Vec<u32> = v.out.clone();
+        band.extend(chain[0].mitres.iter());
+        for l in &chain[1..] {
+            band.extend(l.visit.inp.iter());
+        }
+        band.extend(end.inp.iter());
+        let mut strips = Vec::new();
+        let mut prev: Vec<u32> = v.step.clone();
+        for &(xh, xm) in &inner {
+            let mut strip = prev.clone();
+            strip.extend([xh, xm]);
+            strips.push(strip);
+            prev = vec![xm, xh];
+        }
+        // The band's inner line back from B's step to A's, through the new vertices.
+        band.extend(inner.iter().rev().map(|&(xh, _)| xh));
+        let mut last = prev;
+        last.extend(end.step.iter());
+        strips.push(last);
+        main_ids.extend(inner.iter().map(|&(_, xm)| xm));
         pieces.push(band);
-        pieces.push(strip);
+        pieces.extend(strips);
     }
     let reverse = builder.reversal(&main_ids).unwrap_or(false);
     for p in pieces {
         builder.polygon_as(p, role, reverse)?;
     }
     Ok((main_ids, curved))
+}
+
+/// The new vertices of a band's inner line at the corners inside its chain (`stepped`):
+/// per inner corner, (at the band's height, at the field's height). The chain's first
+/// corner A has its step (field point first, band point last) and so has `end` (band
+/// point first); at an inner corner the lines parallel to its two edges, at the width
+/// interpolated by length along the chain between A's and B's, meet in the band's plane.
+fn band_inner_line(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    chain: &[&Leg],
+    end: &Visit,
+) -> Result<Vec<(u32, u32)>, String> {
+    if chain.len() < 2 {
+        return Ok(Vec::new());
+    }
+    if chain.iter().any(|l| !l.mitres.is_empty()) {
+        return Err(
+            "a band of one height along several edges, one of them curved: not implemented yet"
+                .into(),
+        );
+    }
+    let a = &chain[0].visit;
+    let (Some(&a_main), Some(&a_band), Some(&b_band)) =
+        (a.step.first(), a.step.last(), end.step.first())
+    else {
+        return Err(format!(
+            "corner {} or {}: a step of the join has no point",
+            a.corner, end.corner
+        ));
+    };
+    let pos = |v: u32| builder.mesh.positions[v as usize];
+    let normal = b.faces[fi as usize].normal.normalize_or_zero();
+    let lift = pos(a_main) - pos(a_band);
+    // The band's plane: through A's band point, normal to the face.
+    let origin = pos(a_band);
+    let flat = |p: glam::DVec3| p - normal * (p - origin).dot(normal);
+    let u = normal.any_orthonormal_vector();
+    let w = normal.cross(u);
+    let two = |p: glam::DVec3| glam::DVec2::new((p - origin).dot(u), (p - origin).dot(w));
+    // The chain's corners A, C1…Ck, B and per edge: a point on it, its direction and its
+    // inward normal (to the side of the runs at its ends), all in the band's plane.
+    let mut tops: Vec<u32> = chain.iter().map(|l| l.visit.corner).collect();
+    tops.push(end.corner);
+    let top = |c: u32| two(flat(b.corners[c as usize].skeleton.top));
+    let mut lines = Vec::new();
+    for (k, l) in chain.iter().enumerate() {
+        let (p, q) = (top(tops[k]), top(tops[k + 1]));
+        let dir = (q - p).normalize_or_zero();
+        if dir == glam::DVec2::ZERO {
+            return Err(format!("edge {}: its corners coincide in the face", l.edge));
+        }
+        let next = if k + 1 < chain.len() {
+            &chain[k + 1].visit.inp
+        } else {
+            &end.inp
+        };
+        let runs: Vec<glam::DVec2> = l
+            .visit
+            .out
+            .iter()
+            .chain(next)
+            .map(|&v| two(flat(pos(v))))
+            .collect();
+        let mid = runs.iter().copied().sum::<glam::DVec2>() / runs.len().max(1) as f64;
+        let mut m = glam::DVec2::new(-dir.y, dir.x);
+        if (mid - p).dot(m) < 0.0 {
+            m = -m;
+        }
+        lines.push((p, dir, m, l.edge));
+    }
+    let width =
+        |x: glam::DVec2, (p, _, m, _): (glam::DVec2, glam::DVec2, glam::DVec2, u32)| (x - p).dot(m);
+    let (w_a, w_b) = (
+        width(two(pos(a_band)), lines[0]),
+        width(two(flat(pos(b_band))), lines[lines.len() - 1]),
+    );
+    let lengths: Vec<f64> = chain
+        .iter()
+        .map(|l| b.edges[l.edge as usize].length)
+        .collect();
+    let total: f64 = lengths.iter().sum();
+    let mut along = 0.0;
+    let mut out = Vec::new();
+    for k in 1..chain.len() {
+        along += lengths[k - 1];
+        let wk = w_a + (w_b - w_a) * along / total.max(f64::MIN_POSITIVE);
+        let (p0, d0, m0, _) = lines[k - 1];
+        let (p1, d1, m1, e1) = lines[k];
+        // p0 + m0·wk + s·d0 = p1 + m1·wk + t·d1
+        let den = d0.perp_dot(d1);
+        if den.abs() <= crate::tolerance::SUB_TOLERANCE {
+            return Err(format!(
+                "corner {}: its edges in the face are parallel: the band cannot turn there",
+                tops[k]
+            ));
+        }
+        let r = (p1 + m1 * wk) - (p0 + m0 * wk);
+        let s = r.perp_dot(d1) / den;
+        let x = p0 + m0 * wk + d0 * s;
+        if !(width(x, lines[k - 1]) > 0.0 && width(x, (p1, d1, m1, e1)) > 0.0) {
+            return Err(format!(
+                "corner {}: the band's inner line turns outside the face",
+                tops[k]
+            ));
+        }
+        let at = origin + u * x.x + w * x.y;
+        let id = builder.mesh.positions.len() as u32;
+        builder.mesh.positions.push(at);
+        builder.mesh.positions.push(at + lift);
+        out.push((id, id + 1));
+    }
+    Ok(out)
 }
 
 /// A curved face between two curved edges of as many pieces (a vault, a shell swept along
