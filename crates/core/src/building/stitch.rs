@@ -75,6 +75,41 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
             right: at(r.right),
         }));
     }
+    // A slightly irregular corner's boundary can step back 10⁻⁶ m at a run's outer end:
+    // a ring vertex that is no key point, next to the end inside the run. Left in the
+    // run, the face's loop would turn back there (a spike: "not simple"); the run ends at
+    // it instead, and the edge sweep's section starts there, where `sweep::units` takes
+    // it into the end key point's unit and `sweep::cuts` gives it to the strip or the
+    // face like any seam.
+    let near = |a: usize, b: usize| {
+        mesh.positions[ring[a] as usize].distance(mesh.positions[ring[b] as usize]) <= 100.0 * tol
+    };
+    for run in runs.iter_mut().flatten() {
+        let single = run.single();
+        let (mut a0, a1) = (run.left.0, run.left.1);
+        let (b0, mut b1) = (run.right.0, run.right.1);
+        loop {
+            let next = (a0 + 1) % m;
+            if next == a1 || is_key[next] || !near(a0, next) {
+                break;
+            }
+            a0 = next;
+        }
+        loop {
+            let prev = (b1 + m - 1) % m;
+            if prev == b0 || prev == a0 || is_key[prev] || !near(b1, prev) {
+                break;
+            }
+            b1 = prev;
+        }
+        if single {
+            run.left = (a0, b1, run.left.2);
+            run.right = run.left;
+        } else {
+            run.left.0 = a0;
+            run.right.1 = b1;
+        }
+    }
     // Every section point in the expected order must follow the ring once round.
     let mut turn = 0;
     for w in order.windows(2) {
