@@ -74,8 +74,9 @@ fn the_hague_lod2_parts() {
     assert_eq!((f.objects, f.corners), (9, 92));
     // Reached (target: 9 of 9 closed, every corner solved).
     assert!(f.solved >= 47, "corners solved {} < 47", f.solved);
+    // Every part whose corners all solve is closed (χ = 2, validator content): four.
     assert!(
-        f.built >= 1 && f.closed >= 1,
+        f.built >= 4 && f.closed >= 4,
         "built {} closed {}",
         f.built,
         f.closed

@@ -475,6 +475,7 @@ fn assemble(
         &faces,
         options.snap_angle_deg.to_radians(),
     );
+    let residuals = planes::plane_residuals(mesh, nb, &faces, &fitted);
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
     planes::idealise(
@@ -482,6 +483,7 @@ fn assemble(
         &mut edges,
         &mut faces,
         &fitted,
+        &residuals,
         tolerance,
         size,
     );

@@ -185,6 +185,29 @@ pub fn idealised_planes(
     planes
 }
 
+/// Per face, how far its own vertices lie from its fitted plane (0 for a curved face):
+/// the face's unevenness, which `idealise` lets a corner move by (amplified by how
+/// sharply its planes meet).
+pub fn plane_residuals(
+    mesh: &Welded,
+    nb: &Neighbours,
+    faces: &[BuildingFace],
+    fitted: &[(DVec3, f64)],
+) -> Vec<f64> {
+    let mut out = vec![0.0f64; faces.len()];
+    for (t, &reg) in nb.region_of.iter().enumerate() {
+        let f = reg as usize;
+        if !faces.get(f).is_some_and(|x| x.planar) {
+            continue;
+        }
+        let (n, d) = fitted[f];
+        for &v in &mesh.triangles[t] {
+            out[f] = out[f].max((n.dot(mesh.positions[v as usize]) - d).abs());
+        }
+    }
+    out
+}
+
 /// Least-squares point of planes: (Σ n nᵀ) x = Σ n d.
 fn meet(planes: impl Iterator<Item = (DVec3, f64)>) -> Option<DVec3> {
     let (mut m, mut r) = (DMat3::ZERO, DVec3::ZERO);
@@ -199,11 +222,16 @@ fn meet(planes: impl Iterator<Item = (DVec3, f64)>) -> Option<DVec3> {
 
 /// A corner's geometry from its faces' planes: (top, edge directions), or `None` when a
 /// face is unknown or curved, two neighbouring planes are near parallel, or the point
-/// lands farther than `reach` from the measured one.
+/// lands farther from the measured one than `reach` or than its faces' unevenness can
+/// account for: each face's vertices lie up to ρ from its plane, so a point that close to
+/// each of k planes lies up to √k·ρ / σ from where they meet, σ the smallest singular
+/// value of their normals (how sharply they meet: 1 for a box corner, small for the
+/// shallow ridge of a hipped roof).
 fn corner_from_planes(
     c: &BuildingCorner,
     faces: &[BuildingFace],
     fitted: &[(DVec3, f64)],
+    residuals: &[f64],
     reach: f64,
 ) -> Option<(DVec3, Vec<DVec3>)> {
     let n = c.skeleton.edges.len();
@@ -240,7 +268,21 @@ fn corner_from_planes(
         .iter()
         .map(|(n, d)| (n.dot(top) - d).abs())
         .fold(0.0, f64::max);
-    (off <= EXACT_RELATIVE * reach.max(1.0) && top.distance(c.skeleton.top) <= reach)
+    let uneven = c
+        .faces
+        .iter()
+        .filter_map(|f| residuals.get((*f)? as usize))
+        .fold(0.0, |a: f64, &b| a.max(b));
+    let normals = planes
+        .iter()
+        .fold(DMat3::ZERO, |m, (n, _)| m + super::pca::outer(*n, *n));
+    let sigma = super::pca::symmetric_eigen(normals).0[2].max(0.0).sqrt();
+    let allowed = if sigma >= MIN_SINE {
+        reach.max((planes.len() as f64).sqrt() * uneven / sigma)
+    } else {
+        reach
+    };
+    (off <= EXACT_RELATIVE * reach.max(1.0) && top.distance(c.skeleton.top) <= allowed)
         .then_some((top, dirs))
 }
 
@@ -252,12 +294,13 @@ pub fn idealise(
     edges: &mut [BuildingEdge],
     faces: &mut [BuildingFace],
     fitted: &[(DVec3, f64)],
+    residuals: &[f64],
     tolerance: f64,
     size: f64,
 ) -> usize {
     let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners
         .iter()
-        .map(|c| corner_from_planes(c, faces, fitted, 10.0 * tolerance))
+        .map(|c| corner_from_planes(c, faces, fitted, residuals, 10.0 * tolerance))
         .collect();
     let exact = EXACT_RELATIVE * size;
     let deviates = corners.iter().zip(&ideal).any(|(c, i)| match i {
