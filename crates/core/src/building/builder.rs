@@ -84,6 +84,12 @@ pub(super) struct Builder {
     /// Seams a face interior passes through (`sweep::cuts`): keyed by the end of a face's
     /// run at a corner, the seam's points from it outward.
     pub(super) seams: BTreeMap<u32, Vec<u32>>,
+    /// Per edge with one open end: the plane of the model's open boundary there (a point
+    /// and its unit normal; `stitch::open_planes`), or why there is none.
+    pub(super) open: BTreeMap<u32, Result<(DVec3, DVec3), String>>,
+    /// Per (edge, face) of an edge swept to the open boundary: its section's point there on
+    /// the face's side (the face's loop runs through it along the boundary).
+    pub(super) open_ends: BTreeMap<(u32, u32), u32>,
 }
 
 impl Builder {

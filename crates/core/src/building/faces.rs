@@ -29,6 +29,9 @@ struct Leg {
     visit: Visit,
     edge: u32,
     mitres: Vec<u32>,
+    /// The leg runs to the open boundary, along it and back by the face's other edge that
+    /// ends open (this one; `mitres`: the two edges' ends on the boundary).
+    open: Option<u32>,
 }
 
 fn walk(
@@ -139,25 +142,50 @@ fn walk(
             visit.inp = both.clone();
             visit.out = both;
         }
-        came_by = Some(edge);
         let ends = b.edges[edge as usize].corners;
-        let next = match ends {
-            [Some(x), Some(y)] if x == corner => y,
-            [Some(x), Some(y)] if y == corner => x,
-            _ => return Err(format!("edge {edge} does not end in two corners")),
-        };
-        let mitres = match builder.mitres.get(&(edge, fi)) {
-            Some(m) if ends[0] == Some(corner) => m.clone(),
-            Some(m) => m.iter().rev().copied().collect(),
-            None if b.edges[edge as usize].pieces.len() > 1 => {
-                return Err(format!("its curved edge {edge} was not swept: not built"))
+        let (next, mitres, open) = match ends {
+            [Some(x), Some(y)] if x == corner || y == corner => {
+                let mitres = match builder.mitres.get(&(edge, fi)) {
+                    Some(m) if ends[0] == Some(corner) => m.clone(),
+                    Some(m) => m.iter().rev().copied().collect(),
+                    None if b.edges[edge as usize].pieces.len() > 1 => {
+                        return Err(format!("its curved edge {edge} was not swept: not built"))
+                    }
+                    None => Vec::new(),
+                };
+                came_by = Some(edge);
+                (if x == corner { y } else { x }, mitres, None)
             }
-            None => Vec::new(),
+            // The edge ends at the open boundary: the face's loop follows the boundary
+            // to the end of its other edge that ends open, and that edge to its corner.
+            [Some(_), None] | [None, Some(_)] => {
+                let others: Vec<u32> = (0..b.edges.len() as u32)
+                    .filter(|&k| {
+                        k != edge
+                            && b.edges[k as usize].faces.contains(&fi)
+                            && super::stitch::open_end(&b.edges[k as usize]).is_some()
+                    })
+                    .collect();
+                let [other] = others[..] else {
+                    return Err(format!("its edge {edge} ends open and {} other edges of the face do: a face along several open boundaries is not built (not implemented yet)", others.len()));
+                };
+                let swept = |k: u32| {
+                    builder.open_ends.get(&(k, fi)).copied().ok_or(format!(
+                        "its edge {k} was not swept to the open boundary: not built"
+                    ))
+                };
+                let mitres = vec![swept(edge)?, swept(other)?];
+                let back = b.edges[other as usize].corners;
+                came_by = Some(other);
+                (back[0].or(back[1]).unwrap_or(corner), mitres, Some(other))
+            }
+            _ => return Err(format!("edge {edge} does not end in two corners")),
         };
         legs.push(Leg {
             visit,
             edge,
             mitres,
+            open,
         });
         corner = next;
         if corner == first {
@@ -189,10 +217,10 @@ pub(super) fn face_interior(
         let mut curved = Vec::new();
         for l in &legs {
             ids.extend(l.visit.inp.iter());
-            if !l.mitres.is_empty() {
+            if !l.mitres.is_empty() && l.open.is_none() {
                 curved.push((ids.len()..ids.len() + l.mitres.len()).collect::<Vec<usize>>());
-                ids.extend(l.mitres.iter());
             }
+            ids.extend(l.mitres.iter());
         }
         if b.faces[fi as usize].planar {
             return builder.polygon(ids, role);
@@ -275,10 +303,19 @@ fn stepped(
         let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
         return Err(format!("its edges' free ends lie at heights {} and at every one of them some corner has a step between two others: a face interior with such steps is not implemented yet", list.join(", ")));
     };
+    // Whether a leg leaves its corner at the main height, and whether it arrives at the
+    // next corner at it (a leg along the open boundary arrives by another edge).
     let on_main = |l: &Leg| same(l.visit.h_out, main);
+    let arrives = |i: usize| {
+        if legs[i].open.is_some() {
+            same(legs[(i + 1) % n].visit.h_in, main)
+        } else {
+            on_main(&legs[i])
+        }
+    };
     for (i, l) in legs.iter().enumerate() {
         let w = &legs[(i + 1) % n].visit;
-        if !same(w.h_in, l.visit.h_out) {
+        if l.open.is_none() && !same(w.h_in, l.visit.h_out) {
             return Err(format!("edge {}: its free ends lie at {:.4} m at corner {} and {:.4} m at corner {}: not built", l.edge, l.visit.h_out, l.visit.corner, w.h_in, w.corner));
         }
     }
@@ -287,13 +324,30 @@ fn stepped(
     let mut pieces = Vec::new();
     for (i, l) in legs.iter().enumerate() {
         let v = &l.visit;
-        let came_main = on_main(&legs[(i + n - 1) % n]);
+        let came_main = arrives((i + n - 1) % n);
         match (came_main, on_main(l)) {
             (true, true) if v.single => main_ids.extend(v.inp.iter()),
             (true, true) => main_ids.extend(v.inp.iter().chain(&v.step).chain(&v.out)),
             (true, false) => main_ids.extend(v.inp.iter()),
             (false, true) => main_ids.extend(v.out.iter()),
             (false, false) => {}
+        }
+        if l.open.is_some() {
+            let w = &legs[(i + 1) % n].visit;
+            let at_boundary = open_leg(
+                builder,
+                b,
+                l,
+                w,
+                came_main,
+                on_main(l),
+                arrives(i),
+                same,
+                main,
+                &mut pieces,
+            )?;
+            main_ids.extend(at_boundary);
+            continue;
         }
         if on_main(l) {
             if !l.mitres.is_empty() {
@@ -316,6 +370,9 @@ fn stepped(
             }
         }
         let chain: Vec<&Leg> = (0..=(j + n - i) % n).map(|k| &legs[(i + k) % n]).collect();
+        if chain.iter().any(|l| l.open.is_some()) {
+            return Err("a band of one height along several edges up to the open boundary: not built (not implemented yet)".into());
+        }
         let end = &legs[(j + 1) % n].visit;
         let inner = band_inner_line(builder, b, fi, &chain, end)?;
         let mut band: Vec<u32> = v.out.clone();
@@ -346,6 +403,105 @@ fn stepped(
         builder.polygon_as(p, role, reverse)?;
     }
     Ok((main_ids, curved))
+}
+
+/// A leg of a face with steps that runs from corner A (`l`) along its edge e to the open
+/// boundary, along the boundary and back along the face's other edge e' ending open to
+/// corner C (`w`). Each of the two edges is at the main height (the field reaches the
+/// boundary at its end point there) or is a band from the step at its corner to the
+/// boundary: its inner line, through the step's band point parallel to the edge, is cut
+/// by the boundary's plane, and its step strip ends there. Adds the bands and strips to
+/// `pieces`; returns the field's points on the boundary, in walking order.
+#[allow(clippy::too_many_arguments)]
+fn open_leg(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    l: &Leg,
+    w: &Visit,
+    came_main: bool,
+    leaves_main: bool,
+    arrives_main: bool,
+    same: &dyn Fn(f64, f64) -> bool,
+    main: f64,
+    pieces: &mut Vec<Vec<u32>>,
+) -> Result<Vec<u32>, String> {
+    let v = &l.visit;
+    let [p_e, p_other] = l.mitres[..] else {
+        return Err("a leg along the open boundary without its two ends: not built".into());
+    };
+    let other = l.open;
+    let plane = builder
+        .open
+        .get(&l.edge)
+        .cloned()
+        .unwrap_or_else(|| Err("no open boundary".into()))?;
+    let pos = |builder: &Builder, id: u32| builder.mesh.positions[id as usize];
+    // The point where the line through `q` along the edge from `corner` to its open end
+    // meets the boundary's plane.
+    let cut = |builder: &mut Builder,
+               edge: u32,
+               corner: u32,
+               q: u32,
+               lift: glam::DVec3|
+     -> Result<(u32, u32), String> {
+        let e = &b.edges[edge as usize];
+        let end = super::stitch::open_end(e).ok_or("no open end")?;
+        let u = (end - b.corners[corner as usize].skeleton.top).normalize_or_zero();
+        let (p0, n) = plane;
+        let along = u.dot(n);
+        if along.abs() <= crate::tolerance::EPS_LEN {
+            return Err(format!(
+                "edge {edge} runs in the open boundary's plane: not built"
+            ));
+        }
+        let q = pos(builder, q);
+        let x = q + u * ((p0 - q).dot(n) / along);
+        let id = builder.mesh.positions.len() as u32;
+        builder.mesh.positions.push(x);
+        builder.mesh.positions.push(x + lift);
+        Ok((id, id + 1))
+    };
+    let mut field = Vec::new();
+    if leaves_main {
+        field.push(p_e);
+    } else {
+        if !came_main || v.step.len() < 2 {
+            return Err(format!("corner {}: a band along several edges up to the open boundary: not built (not implemented yet)", v.corner));
+        }
+        let (a_main, a_band) = (v.step[0], v.step[v.step.len() - 1]);
+        let lift = pos(builder, a_main) - pos(builder, a_band);
+        let (xh, xm) = cut(builder, l.edge, v.corner, a_band, lift)?;
+        let mut band = v.out.clone();
+        band.extend([p_e, xh]);
+        pieces.push(band);
+        let mut strip = v.step.clone();
+        strip.extend([xh, xm]);
+        pieces.push(strip);
+        field.push(xm);
+    }
+    if arrives_main {
+        field.push(p_other);
+    } else {
+        let Some(other) = other else {
+            return Err("the face's other edge at the open boundary is unknown: not built".into());
+        };
+        if !same(w.h_out, main) || w.step.len() < 2 {
+            return Err(format!("corner {}: a band along several edges from the open boundary: not built (not implemented yet)", w.corner));
+        }
+        let (c_band, c_main) = (w.step[0], w.step[w.step.len() - 1]);
+        let lift = pos(builder, c_main) - pos(builder, c_band);
+        let (yh, ym) = cut(builder, other, w.corner, c_band, lift)?;
+        let mut band = vec![p_other];
+        band.extend(w.inp.iter());
+        band.push(yh);
+        pieces.push(band);
+        let mut strip = vec![yh];
+        strip.extend(w.step.iter());
+        strip.push(ym);
+        pieces.push(strip);
+        field.push(ym);
+    }
+    Ok(field)
 }
 
 /// The new vertices of a band's inner line at the corners inside its chain (`stepped`):

@@ -188,6 +188,82 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
     }
 }
 
+/// The open end of an edge with exactly one corner (where the model stops: a wall shared
+/// with a neighbour left out).
+pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
+    match e.corners {
+        [Some(_), None] => Some(e.end),
+        [None, Some(_)] => Some(e.start),
+        _ => None,
+    }
+}
+
+/// The plane of the open boundary at each edge's open end (docs/ALGORITHM.md, "Real
+/// buildings", "Open boundaries"). A face with two edges ending open runs along the
+/// boundary between their ends, so those ends lie on one open loop; the loop's ends are
+/// joined over all faces, and the plane is their least-squares plane (a wall left out is
+/// one plane: its loop must be planar to 10 × the tolerance, and hold three ends not on a
+/// line).
+fn open_planes(b: &BuildingSkeleton, tol: f64) -> BTreeMap<u32, Result<(DVec3, DVec3), String>> {
+    let open: Vec<u32> = (0..b.edges.len() as u32)
+        .filter(|&e| open_end(&b.edges[e as usize]).is_some())
+        .collect();
+    let mut parent: BTreeMap<u32, u32> = open.iter().map(|&e| (e, e)).collect();
+    fn root(parent: &mut BTreeMap<u32, u32>, mut e: u32) -> u32 {
+        while parent[&e] != e {
+            e = parent[&e];
+        }
+        e
+    }
+    for f in 0..b.faces.len() as u32 {
+        let on: Vec<u32> = open
+            .iter()
+            .copied()
+            .filter(|&e| b.edges[e as usize].faces.contains(&f))
+            .collect();
+        if let [x, y] = on[..] {
+            let (rx, ry) = (root(&mut parent, x), root(&mut parent, y));
+            parent.insert(rx.max(ry), rx.min(ry));
+        }
+    }
+    let mut groups: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+    for &e in &open {
+        let r = root(&mut parent, e);
+        groups.entry(r).or_default().push(e);
+    }
+    let mut out = BTreeMap::new();
+    for members in groups.values() {
+        let points: Vec<DVec3> = members
+            .iter()
+            .filter_map(|&e| open_end(&b.edges[e as usize]))
+            .collect();
+        let c = points.iter().copied().sum::<DVec3>() / points.len() as f64;
+        let cov = points.iter().fold(glam::DMat3::ZERO, |m, p| {
+            m + crate::skeleton::extract::pca::outer(*p - c, *p - c)
+        });
+        let (values, vectors) = crate::skeleton::extract::pca::symmetric_eigen(cov);
+        let n = vectors.col(2).normalize_or_zero();
+        let off = points
+            .iter()
+            .map(|p| (*p - c).dot(n).abs())
+            .fold(0.0, f64::max);
+        let plane = if points.len() < 3
+            || values[1].max(0.0).sqrt() <= 10.0 * tol
+            || n == DVec3::ZERO
+        {
+            Err(format!("the open boundary at its end has {} edge end(s) on a line: its plane is unknown; not swept (not implemented yet)", points.len()))
+        } else if off > 10.0 * tol {
+            Err(format!("the open boundary at its end is not planar ({off:.4} m off its plane): not swept (not implemented yet)"))
+        } else {
+            Ok((c, n))
+        };
+        for &e in members {
+            out.insert(e, plane.clone());
+        }
+    }
+    out
+}
+
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
 pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let tol = crate::tolerance::weld_tolerance(b.size);
@@ -198,6 +274,8 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         tol,
         mitres: BTreeMap::new(),
         seams: BTreeMap::new(),
+        open: open_planes(b, tol),
+        open_ends: BTreeMap::new(),
     };
     let mut messages = Vec::new();
     let mut rings: Vec<Option<Ring>> = Vec::new();

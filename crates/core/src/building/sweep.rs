@@ -37,8 +37,16 @@ pub(super) fn edge_sweep(
     at: &At,
 ) -> Result<(), String> {
     let e = &b.edges[ei as usize];
-    let [Some(ca), Some(cb)] = e.corners else {
-        return Err("an end of the edge is no corner: not swept (not implemented yet)".into());
+    let (ca, cb) = match e.corners {
+        [Some(ca), Some(cb)] => (ca, cb),
+        [Some(c), None] | [None, Some(c)] => {
+            return open_sweep(builder, b, corners, rings, ei, c, at)
+        }
+        [None, None] => {
+            return Err(
+                "neither end of the edge is a corner: not swept (not implemented yet)".into(),
+            )
+        }
     };
     let (Some(ka), Some(kb)) = (at(ca), at(cb)) else {
         return Err("a corner of the edge was not solved: not swept".into());
@@ -46,45 +54,14 @@ pub(super) fn edge_sweep(
     let (Some(ra), Some(rb)) = (&rings[ka], &rings[kb]) else {
         return Err("a corner's boundary is unknown: not swept".into());
     };
-    let chain = |c: &SolvedCorner, r: &Ring| -> Result<Chain, String> {
-        let n = c.edges.len();
-        let i = c
-            .edges
-            .iter()
-            .position(|&x| x == ei)
-            .ok_or("the corner does not list the edge")?;
-        let before = (i + n - 1) % n;
-        let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else {
-            return Err(format!("corner {}: a face has no plain part", c.corner));
-        };
-        // From the edge's own free end in the face before (that face's right piece) to
-        // its own free end in the face after (that face's left piece): a step between two
-        // edges' free ends belongs to the face (`faces`), not to either edge's sweep.
-        let pos = range(r.ids.len(), rb.right.1, ra.left.0);
-        Ok((
-            pos.iter().map(|&k| r.ids[k]).collect(),
-            pos.iter().map(|&k| r.is_key[k]).collect(),
-            c.faces[before],
-        ))
-    };
+    let chain = |c: &SolvedCorner, r: &Ring| chain_of(c, r, ei);
     let (va, key_a, from_a) = chain(&corners[ka], ra)?;
     let (mut vb, mut key_b, from_b) = chain(&corners[kb], rb)?;
     if from_a != from_b {
         vb.reverse();
         key_b.reverse();
     }
-    // Each corner's seam runs along its own skeleton edge (the fitted direction, which
-    // differs from the chord of the building edge by the fit's residual).
-    let dir_of = |c: &SolvedCorner| -> DVec3 {
-        let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
-        c.solved
-            .composition
-            .skeleton
-            .edges
-            .get(i)
-            .copied()
-            .unwrap_or(DVec3::ZERO)
-    };
+    let dir_of = |c: &SolvedCorner| dir_of(c, ei);
     let (dir_a, dir_b) = (dir_of(&corners[ka]), dir_of(&corners[kb]));
     let tol = builder.tol;
     let positions = &builder.mesh.positions;
@@ -187,6 +164,132 @@ pub(super) fn edge_sweep(
             ids.extend(pair[1].side(u).iter().rev());
             strips.push(ids);
         }
+    }
+    let reverse = strips
+        .iter()
+        .find_map(|s| builder.reversal(s))
+        .unwrap_or(false);
+    for ids in strips {
+        builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
+    }
+    Ok(())
+}
+
+/// A corner's section of edge `ei`: from the edge's own free end in the face before (that
+/// face's right piece) to its own free end in the face after (that face's left piece) — a
+/// step between two edges' free ends belongs to the face (`faces`), not to either edge's
+/// sweep.
+fn chain_of(c: &SolvedCorner, r: &Ring, ei: u32) -> Result<Chain, String> {
+    let n = c.edges.len();
+    let i = c
+        .edges
+        .iter()
+        .position(|&x| x == ei)
+        .ok_or("the corner does not list the edge")?;
+    let before = (i + n - 1) % n;
+    let (Some(rb), Some(ra)) = (r.runs[before], r.runs[i]) else {
+        return Err(format!("corner {}: a face has no plain part", c.corner));
+    };
+    let pos = range(r.ids.len(), rb.right.1, ra.left.0);
+    Ok((
+        pos.iter().map(|&k| r.ids[k]).collect(),
+        pos.iter().map(|&k| r.is_key[k]).collect(),
+        c.faces[before],
+    ))
+}
+
+/// Each corner's seam runs along its own skeleton edge (the fitted direction, which
+/// differs from the chord of the building edge by the fit's residual), away from it.
+fn dir_of(c: &SolvedCorner, ei: u32) -> DVec3 {
+    let i = c.edges.iter().position(|&x| x == ei).unwrap_or(0);
+    c.solved
+        .composition
+        .skeleton
+        .edges
+        .get(i)
+        .copied()
+        .unwrap_or(DVec3::ZERO)
+}
+
+/// An edge with one corner, ending at the model's open boundary (a wall shared with a
+/// neighbour left out): its detail swept from the corner's section to the boundary's
+/// plane (`Builder::open`), where it is cut — every unit's point carried along the
+/// corner's own edge direction onto the plane, one strip per detail segment between the
+/// two sections (each joins a section and its translate: planar). The cut section stays
+/// the mesh's boundary. Its end units' points on the plane are kept per (edge, face) for
+/// the faces' loops (`Builder::open_ends`).
+fn open_sweep(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    corners: &[SolvedCorner],
+    rings: &[Option<Ring>],
+    ei: u32,
+    ca: u32,
+    at: &At,
+) -> Result<(), String> {
+    let e = &b.edges[ei as usize];
+    let (point, normal) = builder
+        .open
+        .get(&ei)
+        .cloned()
+        .unwrap_or_else(|| Err("its open end lies on no open boundary: not swept".into()))?;
+    if e.pieces.len() > 1 {
+        return Err("a curved edge ending open: not swept (not implemented yet)".into());
+    }
+    let ka = at(ca).ok_or("its corner was not solved: not swept")?;
+    let ra = rings[ka]
+        .as_ref()
+        .ok_or("its corner's boundary is unknown: not swept")?;
+    let c = &corners[ka];
+    let (va, key_a, from_a) = chain_of(c, ra, ei)?;
+    let dir = dir_of(c, ei);
+    let tol = builder.tol;
+    let positions = &builder.mesh.positions;
+    let ua = units(&va, &key_a, positions, dir, tol);
+    let m = ua.len();
+    if m == 0 {
+        return Err("the section has no point: nothing to sweep".into());
+    }
+    let (cuts_a, seams_a) = cuts(&va, &ua, positions, c.solved.composition.skeleton.top, dir);
+    let along = dir.dot(normal);
+    if along.abs() <= crate::tolerance::EPS_LEN {
+        return Err("the edge runs in the open boundary's plane: not swept".into());
+    }
+    let mut carried = Vec::with_capacity(m);
+    for &(first, _) in &ua {
+        let p = builder.mesh.positions[va[first] as usize];
+        let t = (point - p).dot(normal) / along;
+        if t <= tol {
+            return Err(format!("corner {ca}'s section reaches {:.4} m past the open boundary: not swept (the corner's pieces would have to be cut there; not implemented yet)", -t));
+        }
+        carried.push(p + dir * t);
+    }
+    for seam in seams_a {
+        builder.seams.insert(seam[0], seam);
+    }
+    let start = builder.mesh.positions.len() as u32;
+    builder.mesh.positions.extend(carried);
+    let sections = [
+        Section {
+            ids: va,
+            cuts: cuts_a,
+        },
+        Section {
+            ids: (start..start + m as u32).collect(),
+            cuts: (0..m).collect(),
+        },
+    ];
+    let face_last = e.faces.iter().copied().find(|f| Some(*f) != from_a);
+    for (unit, face) in [(0, from_a), (m - 1, face_last)] {
+        if let Some(f) = face {
+            builder.open_ends.insert((ei, f), start + unit as u32);
+        }
+    }
+    let mut strips = Vec::new();
+    for u in 0..m - 1 {
+        let mut ids: Vec<u32> = sections[0].side(u).to_vec();
+        ids.extend(sections[1].side(u).iter().rev());
+        strips.push(ids);
     }
     let reverse = strips
         .iter()
