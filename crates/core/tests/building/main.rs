@@ -5,4 +5,5 @@ mod box_model;
 mod local_frame;
 mod messages;
 mod models;
+mod open_boundary;
 mod real_buildings;

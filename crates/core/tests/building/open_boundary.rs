@@ -1,0 +1,81 @@
+//! A model that stops at an open boundary (a wall shared with a neighbour left out): the
+//! edges ending there are swept to the boundary's plane and cut by it, the faces touching
+//! it are built up to it, and the building is a 2-manifold with that boundary
+//! (docs/ALGORITHM.md, "Real buildings", "Open boundaries").
+
+use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
+use cornerfold::io::obj::{read_obj, Unit};
+use cornerfold::skeleton::extract::{extract, ExtractOptions};
+
+/// The sample box (10 × 8 × 6 m) without its wall at x = 0.
+fn box_without_a_wall() -> String {
+    let path = format!("{}/../../public/models/box.obj", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap();
+    let mut out = String::new();
+    let mut skip = false;
+    for line in text.lines() {
+        if line.starts_with("o ") {
+            skip = line == "o wall3";
+        }
+        if !skip {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    assert!(out.contains("o wall2") && !out.contains("o wall3"));
+    out
+}
+
+#[test]
+fn a_box_without_a_wall_is_built_up_to_its_open_boundary() {
+    let soup = read_obj(box_without_a_wall().as_bytes(), "open-box.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!(b.corners.len(), 4);
+    let open = b
+        .edges
+        .iter()
+        .filter(|e| e.corners.iter().filter(|c| c.is_none()).count() == 1)
+        .count();
+    assert_eq!(open, 4, "the four edges along x end open at x = 0");
+    let config = BuildingConfig::new(ModelRef {
+        model: "open-box.obj".into(),
+        scale: None,
+        tolerance: None,
+    });
+    let s = solve_building(&b, &config, "open-box.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved));
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert!(!v.closed_manifold);
+    // A box without one face is a disc: χ = 1, one boundary loop, and that loop is the cut
+    // of every detail by the missing wall's plane x = 0.
+    assert_eq!(
+        (v.euler_characteristic, v.boundary_loops, v.components),
+        (1, 1, 1)
+    );
+    let loops = cornerfold::solution::topology::boundary_loops(&s.mesh.triangles);
+    assert_eq!(loops.len(), 1);
+    for &p in &loops[0] {
+        let x = s.mesh.positions[p as usize].x;
+        assert!(
+            x.abs() <= 1e-9,
+            "boundary vertex off the open plane: x = {x}"
+        );
+    }
+    // The details reach the boundary: the cut runs round the whole offset outline (the
+    // wall corner's and eave's layers stand out of the walls and roof).
+    let ys: Vec<f64> = loops[0]
+        .iter()
+        .map(|&p| s.mesh.positions[p as usize].y)
+        .collect();
+    let (lo, hi) = ys
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &y| {
+            (a.min(y), b.max(y))
+        });
+    assert!(
+        lo < 0.0 && hi > 8.0,
+        "the cut spans the offset walls: {lo} … {hi}"
+    );
+}
