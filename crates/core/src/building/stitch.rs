@@ -199,67 +199,46 @@ pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVe
 }
 
 /// The plane of the open boundary at each edge's open end (docs/ALGORITHM.md, "Real
-/// buildings", "Open boundaries"). A face with two edges ending open runs along the
-/// boundary between their ends, so those ends lie on one open loop; the loop's ends are
-/// joined over all faces, and the plane is their least-squares plane (a wall left out is
-/// one plane: its loop must be planar to 10 × the tolerance, and hold three ends not on a
-/// line).
+/// buildings", "Open boundaries"). In each of the edge's two faces the boundary runs from
+/// its end to the end of the face's other edge that ends open, so those three ends lie on
+/// the open loop one after the other; where a wall was left out the loop is that wall's
+/// outline, and the plane through the three is the wall's plane. Measured at each end
+/// alone, so a house whose walls on both sides were left out gets each wall's plane.
 fn open_planes(b: &BuildingSkeleton, tol: f64) -> BTreeMap<u32, Result<(DVec3, DVec3), String>> {
-    let open: Vec<u32> = (0..b.edges.len() as u32)
-        .filter(|&e| open_end(&b.edges[e as usize]).is_some())
-        .collect();
-    let mut parent: BTreeMap<u32, u32> = open.iter().map(|&e| (e, e)).collect();
-    fn root(parent: &mut BTreeMap<u32, u32>, mut e: u32) -> u32 {
-        while parent[&e] != e {
-            e = parent[&e];
-        }
-        e
-    }
-    for f in 0..b.faces.len() as u32 {
-        let on: Vec<u32> = open
-            .iter()
-            .copied()
-            .filter(|&e| b.edges[e as usize].faces.contains(&f))
-            .collect();
-        if let [x, y] = on[..] {
-            let (rx, ry) = (root(&mut parent, x), root(&mut parent, y));
-            parent.insert(rx.max(ry), rx.min(ry));
-        }
-    }
-    let mut groups: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
-    for &e in &open {
-        let r = root(&mut parent, e);
-        groups.entry(r).or_default().push(e);
-    }
     let mut out = BTreeMap::new();
-    for members in groups.values() {
-        let points: Vec<DVec3> = members
-            .iter()
-            .filter_map(|&e| open_end(&b.edges[e as usize]))
-            .collect();
-        let c = points.iter().copied().sum::<DVec3>() / points.len() as f64;
-        let cov = points.iter().fold(glam::DMat3::ZERO, |m, p| {
-            m + crate::skeleton::extract::pca::outer(*p - c, *p - c)
-        });
-        let (values, vectors) = crate::skeleton::extract::pca::symmetric_eigen(cov);
-        let n = vectors.col(2).normalize_or_zero();
-        let off = points
-            .iter()
-            .map(|p| (*p - c).dot(n).abs())
-            .fold(0.0, f64::max);
-        let plane = if points.len() < 3
-            || values[1].max(0.0).sqrt() <= 10.0 * tol
-            || n == DVec3::ZERO
-        {
-            Err(format!("the open boundary at its end has {} edge end(s) on a line: its plane is unknown; not swept (not implemented yet)", points.len()))
-        } else if off > 10.0 * tol {
-            Err(format!("the open boundary at its end is not planar ({off:.4} m off its plane): not swept (not implemented yet)"))
-        } else {
-            Ok((c, n))
+    for (ei, e) in b.edges.iter().enumerate() {
+        let Some(end) = open_end(e) else {
+            continue;
         };
-        for &e in members {
-            out.insert(e, plane.clone());
-        }
+        let neighbours: Vec<Result<DVec3, String>> = e
+            .faces
+            .iter()
+            .map(|&f| {
+                let others: Vec<DVec3> = b
+                    .edges
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, x)| *k != ei && x.faces.contains(&f))
+                    .filter_map(|(_, x)| open_end(x))
+                    .collect();
+                match others[..] {
+                    [p] => Ok(p),
+                    _ => Err(format!("face {f} has {} other edges ending open: the open boundary's plane at this end is unknown; not swept (not implemented yet)", others.len())),
+                }
+            })
+            .collect();
+        let plane = match (&neighbours[0], &neighbours[1]) {
+            (Ok(p), Ok(q)) => {
+                let n = (*p - end).cross(*q - end);
+                if n.length() <= 10.0 * tol * (*p - end).length().max((*q - end).length()) {
+                    Err("the open boundary's next ends on either side lie on a line with this one: its plane is unknown; not swept (not implemented yet)".to_string())
+                } else {
+                    Ok((end, n.normalize()))
+                }
+            }
+            (Err(m), _) | (_, Err(m)) => Err(m.clone()),
+        };
+        out.insert(ei as u32, plane);
     }
     out
 }
