@@ -167,7 +167,11 @@ fn walk(
                     })
                     .collect();
                 let [other] = others[..] else {
-                    return Err(format!("its edge {edge} ends open and {} other edges of the face do: a face along several open boundaries is not built (not implemented yet)", others.len()));
+                    return Err(if others.is_empty() {
+                        format!("its edge {edge} ends open and no other edge of the face does (its boundary runs on along edges without corners): not built (not implemented yet)")
+                    } else {
+                        format!("its edge {edge} ends open and {} other edges of the face do: a face along several open boundaries is not built (not implemented yet)", others.len())
+                    });
                 };
                 let swept = |k: u32| {
                     builder.open_ends.get(&(k, fi)).copied().ok_or(format!(
