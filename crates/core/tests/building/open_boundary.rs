@@ -7,28 +7,64 @@ use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
 use cornerfold::io::obj::{read_obj, Unit};
 use cornerfold::skeleton::extract::{extract, ExtractOptions};
 
-/// The sample box (10 × 8 × 6 m) without its wall at x = 0.
-fn box_without_a_wall() -> String {
+/// The sample box (10 × 8 × 6 m) without one of its faces (its `o` group's face lines;
+/// the vertices stay).
+fn box_without(group: &str) -> String {
     let path = format!("{}/../../public/models/box.obj", env!("CARGO_MANIFEST_DIR"));
     let text = std::fs::read_to_string(&path).unwrap();
     let mut out = String::new();
     let mut skip = false;
     for line in text.lines() {
         if line.starts_with("o ") {
-            skip = line == "o wall3";
+            skip = line == format!("o {group}");
         }
-        if !skip {
+        if !(skip && line.starts_with("f ")) {
             out.push_str(line);
             out.push('\n');
         }
     }
-    assert!(out.contains("o wall2") && !out.contains("o wall3"));
+    assert_eq!(out.matches("\nf ").count(), 5);
     out
+}
+
+fn config(name: &str) -> BuildingConfig {
+    BuildingConfig::new(ModelRef {
+        model: name.into(),
+        scale: None,
+        tolerance: None,
+    })
+}
+
+#[test]
+fn a_missing_ground_is_closed_as_a_repair_and_the_box_is_closed() {
+    let soup = read_obj(box_without("floor").as_bytes(), "no-floor.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!(b.repair.grounds_closed, 1);
+    assert_eq!((b.corners.len(), b.faces.len()), (8, 6));
+    let s = solve_building(&b, &config("no-floor.obj"), "no-floor.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved));
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.closed_manifold && s.verdict.ok, "{:?}", s.verdict);
+    // The new floor's edges take the plinth, as the sample box's do: the same details.
+    let path = format!("{}/../../public/models/box.obj", env!("CARGO_MANIFEST_DIR"));
+    let boxed = extract(
+        &read_obj(&std::fs::read(&path).unwrap(), &path, Unit::M).unwrap(),
+        &ExtractOptions::default(),
+    )
+    .unwrap();
+    let details = |a: &[cornerfold::building::EdgeAssign]| {
+        let mut d: Vec<String> = a.iter().map(|x| format!("{:?}", x.detail)).collect();
+        d.sort();
+        d
+    };
+    let sb = solve_building(&boxed, &config("box.obj"), "box.obj").unwrap();
+    assert_eq!(details(&s.assign), details(&sb.assign));
+    assert_eq!(boxed.repair.grounds_closed, 0);
 }
 
 #[test]
 fn a_box_without_a_wall_is_built_up_to_its_open_boundary() {
-    let soup = read_obj(box_without_a_wall().as_bytes(), "open-box.obj", Unit::M).unwrap();
+    let soup = read_obj(box_without("wall3").as_bytes(), "open-box.obj", Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
     assert_eq!(b.corners.len(), 4);
     let open = b
@@ -37,12 +73,9 @@ fn a_box_without_a_wall_is_built_up_to_its_open_boundary() {
         .filter(|e| e.corners.iter().filter(|c| c.is_none()).count() == 1)
         .count();
     assert_eq!(open, 4, "the four edges along x end open at x = 0");
-    let config = BuildingConfig::new(ModelRef {
-        model: "open-box.obj".into(),
-        scale: None,
-        tolerance: None,
-    });
-    let s = solve_building(&b, &config, "open-box.obj").unwrap();
+    // Not closed as a ground: the open loop is the wall's outline, not at the lowest level.
+    assert_eq!(b.repair.grounds_closed, 0);
+    let s = solve_building(&b, &config("open-box.obj"), "open-box.obj").unwrap();
     assert!(s.corners.iter().all(|c| c.solved));
     assert!(s.messages.is_empty(), "{:?}", s.messages);
     let v = &s.verdict;

@@ -16,6 +16,7 @@ mod chains;
 mod corners;
 mod faces;
 pub mod fit;
+mod ground;
 mod neighbours;
 pub mod pca;
 mod planes;
@@ -320,6 +321,7 @@ pub fn extract(
             "no corner: every face is degenerate at the weld tolerance".into(),
         ));
     }
+    mesh.stats.grounds_closed = ground::close_ground(&mut mesh, tolerance);
     neighbours::orient(&mut mesh);
     let nb = neighbours::neighbours(&mesh, options.sharp_angle_deg.to_radians());
     let graph = chains::SharpGraph::new(mesh.positions.len(), &nb.edges);

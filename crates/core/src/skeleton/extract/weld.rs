@@ -72,6 +72,9 @@ pub struct RepairStats {
     pub closed_pieces: usize,
     /// Edges with more than two triangles (not used for orientation or sharp edges).
     pub non_manifold_edges: usize,
+    /// Open loops at the model's lowest level closed by a ground polygon (a model without
+    /// its ground surface).
+    pub grounds_closed: usize,
 }
 
 fn find(parent: &mut [u32], mut i: u32) -> u32 {
