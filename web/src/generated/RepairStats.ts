@@ -16,4 +16,9 @@ triangles_flipped: number, pieces: number, closed_pieces: number,
 /**
  * Edges with more than two triangles (not used for orientation or sharp edges).
  */
-non_manifold_edges: number, };
+non_manifold_edges: number, 
+/**
+ * Open loops at the model's lowest level closed by a ground polygon (a model without
+ * its ground surface).
+ */
+grounds_closed: number, };
