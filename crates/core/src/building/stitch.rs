@@ -75,6 +75,41 @@ fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String>
             right: at(r.right),
         }));
     }
+    // A slightly irregular corner's boundary can step back 10⁻⁶ m at a run's outer end:
+    // a ring vertex that is no key point, next to the end inside the run. Left in the
+    // run, the face's loop would turn back there (a spike: "not simple"); the run ends at
+    // it instead, and the edge sweep's section starts there, where `sweep::units` takes
+    // it into the end key point's unit and `sweep::cuts` gives it to the strip or the
+    // face like any seam.
+    let near = |a: usize, b: usize| {
+        mesh.positions[ring[a] as usize].distance(mesh.positions[ring[b] as usize]) <= 100.0 * tol
+    };
+    for run in runs.iter_mut().flatten() {
+        let single = run.single();
+        let (mut a0, a1) = (run.left.0, run.left.1);
+        let (b0, mut b1) = (run.right.0, run.right.1);
+        loop {
+            let next = (a0 + 1) % m;
+            if next == a1 || is_key[next] || !near(a0, next) {
+                break;
+            }
+            a0 = next;
+        }
+        loop {
+            let prev = (b1 + m - 1) % m;
+            if prev == b0 || prev == a0 || is_key[prev] || !near(b1, prev) {
+                break;
+            }
+            b1 = prev;
+        }
+        if single {
+            run.left = (a0, b1, run.left.2);
+            run.right = run.left;
+        } else {
+            run.left.0 = a0;
+            run.right.1 = b1;
+        }
+    }
     // Every section point in the expected order must follow the ring once round.
     let mut turn = 0;
     for w in order.windows(2) {
@@ -153,6 +188,61 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
     }
 }
 
+/// The open end of an edge with exactly one corner (where the model stops: a wall shared
+/// with a neighbour left out).
+pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
+    match e.corners {
+        [Some(_), None] => Some(e.end),
+        [None, Some(_)] => Some(e.start),
+        _ => None,
+    }
+}
+
+/// The plane of the open boundary at each edge's open end (docs/ALGORITHM.md, "Real
+/// buildings", "Open boundaries"). In each of the edge's two faces the boundary runs from
+/// its end to the end of the face's other edge that ends open, so those three ends lie on
+/// the open loop one after the other; where a wall was left out the loop is that wall's
+/// outline, and the plane through the three is the wall's plane. Measured at each end
+/// alone, so a house whose walls on both sides were left out gets each wall's plane.
+fn open_planes(b: &BuildingSkeleton, tol: f64) -> BTreeMap<u32, Result<(DVec3, DVec3), String>> {
+    let mut out = BTreeMap::new();
+    for (ei, e) in b.edges.iter().enumerate() {
+        let Some(end) = open_end(e) else {
+            continue;
+        };
+        let neighbours: Vec<Result<DVec3, String>> = e
+            .faces
+            .iter()
+            .map(|&f| {
+                let others: Vec<DVec3> = b
+                    .edges
+                    .iter()
+                    .enumerate()
+                    .filter(|(k, x)| *k != ei && x.faces.contains(&f))
+                    .filter_map(|(_, x)| open_end(x))
+                    .collect();
+                match others[..] {
+                    [p] => Ok(p),
+                    _ => Err(format!("face {f} has {} other edges ending open: the open boundary's plane at this end is unknown; not swept (not implemented yet)", others.len())),
+                }
+            })
+            .collect();
+        let plane = match (&neighbours[0], &neighbours[1]) {
+            (Ok(p), Ok(q)) => {
+                let n = (*p - end).cross(*q - end);
+                if n.length() <= 10.0 * tol * (*p - end).length().max((*q - end).length()) {
+                    Err("the open boundary's next ends on either side lie on a line with this one: its plane is unknown; not swept (not implemented yet)".to_string())
+                } else {
+                    Ok((end, n.normalize()))
+                }
+            }
+            (Err(m), _) | (_, Err(m)) => Err(m.clone()),
+        };
+        out.insert(ei as u32, plane);
+    }
+    out
+}
+
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
 pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let tol = crate::tolerance::weld_tolerance(b.size);
@@ -163,6 +253,8 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         tol,
         mitres: BTreeMap::new(),
         seams: BTreeMap::new(),
+        open: open_planes(b, tol),
+        open_ends: BTreeMap::new(),
     };
     let mut messages = Vec::new();
     let mut rings: Vec<Option<Ring>> = Vec::new();

@@ -7,5 +7,6 @@ mod local_frame;
 mod messages;
 mod models;
 mod need;
+mod open_boundary;
 mod real_buildings;
 mod semantics;

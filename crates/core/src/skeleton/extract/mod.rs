@@ -16,6 +16,7 @@ mod chains;
 mod corners;
 mod faces;
 pub mod fit;
+mod ground;
 mod neighbours;
 pub mod pca;
 mod planes;
@@ -326,6 +327,7 @@ pub fn extract(
             "no corner: every face is degenerate at the weld tolerance".into(),
         ));
     }
+    mesh.stats.grounds_closed = ground::close_ground(&mut mesh, tolerance);
     neighbours::orient(&mut mesh);
     let nb = neighbours::neighbours(&mesh, options.sharp_angle_deg.to_radians());
     let graph = chains::SharpGraph::new(mesh.positions.len(), &nb.edges);
@@ -481,6 +483,7 @@ fn assemble(
         &faces,
         options.snap_angle_deg.to_radians(),
     );
+    let residuals = planes::plane_residuals(mesh, nb, &faces, &fitted);
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
     planes::idealise(
@@ -488,6 +491,7 @@ fn assemble(
         &mut edges,
         &mut faces,
         &fitted,
+        &residuals,
         tolerance,
         size,
     );
