@@ -41,7 +41,9 @@ pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
 pub use intersect::IntersectionReport;
 pub use manifold::{DiscReport, ManifoldReport};
-pub use surface::{measure_surface, PieceRef, SharpCorner, ShortArris, SurfaceReport};
+pub use surface::{
+    arris_origin, measure_surface, PieceRef, SharpCorner, ShortArris, SurfaceReport,
+};
 
 /// What the validator needs from the solve besides the mesh (absent for a bare OBJ mesh).
 #[derive(Debug, Clone, Copy)]

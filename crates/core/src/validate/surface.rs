@@ -342,6 +342,37 @@ pub fn measure_surface(
     report
 }
 
+/// Where a short arris comes from, read from the pieces on its two sides (the census of
+/// docs/ALGORITHM.md, "Surface buildability"): `cap` (cap on both sides), `cap_strip` (a
+/// strip ending beside the cap), `hole_closing` (a hole-closing or capping polygon),
+/// `across_faces` (two faces' strips meeting near their shared seam), `one_step` (one face,
+/// both sides swept in the same step: a vertex's track over a step thinner than T),
+/// `one_face` (one face, several steps).
+pub fn arris_origin(a: &ShortArris) -> &'static str {
+    let has = |side: &[PieceRef], k: PieceKind| side.iter().any(|r| r.kind == k);
+    let (l, r) = (&a.sides[0], &a.sides[1]);
+    if has(l, PieceKind::Cap) && has(r, PieceKind::Cap) {
+        return "cap";
+    }
+    if has(l, PieceKind::Cap) || has(r, PieceKind::Cap) {
+        return "cap_strip";
+    }
+    let special = |s: &[PieceRef]| has(s, PieceKind::HoleClosing) || has(s, PieceKind::Capping);
+    if special(l) || special(r) {
+        return "hole_closing";
+    }
+    let faces = |s: &[PieceRef]| s.iter().filter_map(|p| p.face).collect::<BTreeSet<u32>>();
+    if faces(l) != faces(r) {
+        return "across_faces";
+    }
+    let steps: BTreeSet<u32> = l.iter().chain(r.iter()).map(|p| p.step).collect();
+    if steps.len() == 1 {
+        "one_step"
+    } else {
+        "one_face"
+    }
+}
+
 /// Area share of the pieces of kind `cap`.
 fn cap_share(mesh: &Mesh) -> f64 {
     let mut total = 0.0;
