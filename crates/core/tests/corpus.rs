@@ -21,10 +21,19 @@ use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Stat
 /// to 0.260 at most).
 /// The hand-made library-like cases in tests/cases/details/ add two (the recessed gutter's
 /// lip on the cube and on the θ = 120° corner): 39.
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 39;
-const MAX_CORNERS_WITH_SHARP_CORNER: usize = 99;
-const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 23;
-const MAX_CAP_SHARE: f64 = 0.261;
+/// 9 since seam stops (neighbouring faces' joint points stopping within T of each other on
+/// their seam become one point) and potentials read in 3d (a potential limited to the
+/// length whose later contraction sweeps tracks of T): 104 short arrises → 15. The same
+/// change left 5 more cases with a face corner below α (99 → 104; 784 such corners → 772):
+/// where a face cannot stop exactly at its neighbour's stop (a feature would be < T there)
+/// it stops where the feature is T, and the small cap left between the nearly meeting
+/// faces has sharp corners (mix-hip-end-*, lib-ridge-tri-th120, ul-jit4-keuw); and the
+/// largest cap share rose from 0.260 to 0.263 (lib-eave-tri-th120, one face stopping at its
+/// neighbour's stop).
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 9;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 104;
+const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 22;
+const MAX_CAP_SHARE: f64 = 0.263;
 
 fn cases_root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/cases")

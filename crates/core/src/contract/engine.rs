@@ -14,10 +14,42 @@ use crate::geom::DetMath;
 use crate::skeleton::{CornerSkeleton, FaceFrame};
 
 /// Contract every face's collection until the corner can be capped (§8, §9.3).
+///
+/// Seam stops (`overlap::seam_stops`): where two neighbouring faces end with their joint
+/// points on the shared seam closer than T apart, the face that ran further is given a
+/// floor at the other's stop and the contraction runs again, so the two are one point. The
+/// floors only rise, and a pass that adds none ends it: at most one pass per edge more.
 pub fn contract(
     k: &CornerSkeleton,
     collections: &[FeatureCollection],
     params: &Params,
+) -> Result<StepLog, ContractError> {
+    let frames: Vec<FaceFrame> = (0..k.n()).map(|i| k.face_frame(i)).collect();
+    let mut floors: Vec<Option<super::overlap::Floor>> = vec![None; k.n()];
+    let mut log = run(k, collections, params, &floors)?;
+    for _ in 0..k.n() {
+        let mut added = false;
+        let snaps = super::overlap::seam_stops(&log.last, &frames, params.t);
+        for (face, s) in snaps {
+            if floors[face].is_none_or(|f| s > f.s) {
+                floors[face] = Some(super::overlap::Floor { s, seam_stop: true });
+                added = true;
+            }
+        }
+        if !added {
+            break;
+        }
+        log = run(k, collections, params, &floors)?;
+    }
+    Ok(log)
+}
+
+/// One run of the global loop with the given seam-stop floors per face.
+fn run(
+    k: &CornerSkeleton,
+    collections: &[FeatureCollection],
+    params: &Params,
+    stops: &[Option<super::overlap::Floor>],
 ) -> Result<StepLog, ContractError> {
     if !(params.t.is_finite() && params.t > 0.0) {
         return Err(ContractError::Unsolvable {
@@ -57,7 +89,13 @@ pub fn contract(
         let mut stalled: Option<Plan> = None;
         let mut skipped: Vec<(f64, String)> = Vec::new();
         for (i, c) in faces.iter().enumerate() {
-            let floor = super::overlap::seam_floor(&faces, &frames, i);
+            let floor = super::overlap::higher(
+                super::overlap::seam_floor(&faces, &frames, i).map(|s| super::overlap::Floor {
+                    s,
+                    seam_stop: false,
+                }),
+                stops.get(i).copied().flatten(),
+            );
             let offer = candidates(c, &frames[i], params, floor)?;
             skipped.extend(offer.skipped);
             for p in offer.plans {

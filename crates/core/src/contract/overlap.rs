@@ -89,3 +89,65 @@ pub fn seam_floor(faces: &[FeatureCollection], frames: &[FaceFrame], i: usize) -
     }
     floor
 }
+
+/// A lower bound on a face's `s` and what it guards.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Floor {
+    pub s: f64,
+    /// The floor makes the face's joint point stop where its neighbour's stops on their
+    /// shared seam (`seam_stops`), rather than partial overlapping's closing point.
+    pub seam_stop: bool,
+}
+
+/// The higher of two floors (the one that binds).
+pub fn higher(a: Option<Floor>, b: Option<Floor>) -> Option<Floor> {
+    match (a, b) {
+        (Some(x), Some(y)) => Some(if y.s > x.s { y } else { x }),
+        (x, None) => x,
+        (None, y) => y,
+    }
+}
+
+/// Seam points of neighbouring faces that nearly coincide become one point. Where the two
+/// faces sharing edge `i` stop with their joint points on the seam closer than T apart (and
+/// not at the same point), the face whose joint point ran further swept the seam between the
+/// two stops, and the cap closes the gap beside it: an arris shorter than T in 3d, although
+/// every feature of both collections is ≥ T (docs/ALGORITHM.md, "Surface buildability").
+/// Returns `(face, s)`: the face that ran further and the `s` at which its joint point is at
+/// the other's stop — a floor for that face, so that the two stops are one point.
+pub fn seam_stops(faces: &[FeatureCollection], frames: &[FaceFrame], t: f64) -> Vec<(usize, f64)> {
+    let n = faces.len();
+    let mut out = Vec::new();
+    for i in 0..n {
+        let prev = (i + n - 1) % n;
+        let (Some(first), Some(last)) = (faces[i].vertices.first(), faces[prev].vertices.last())
+        else {
+            continue;
+        };
+        // face i's left joint point and face i−1's right joint point, both on seam i
+        let p = frames[i].point(faces[i].s, *first);
+        let q = frames[prev].point(faces[prev].s, *last);
+        let edge = frames[i].left;
+        let scale = crate::feature::analysis::scale(&faces[i])
+            .max(crate::feature::analysis::scale(&faces[prev]));
+        let gap = (p - q).dot(edge);
+        let off = ((p - q) - edge * gap).length();
+        if off > crate::tolerance::LOOSE_RELATIVE * scale {
+            continue; // the details' joint points are not on one seam line
+        }
+        let size = crate::tolerance::size_of([(p - frames[i].top).length()]);
+        if crate::tolerance::same_point(p, q, crate::tolerance::weld_tolerance(size))
+            || !crate::tolerance::is_short(gap.abs(), t)
+        {
+            continue;
+        }
+        // a joint point moves by −Δs·edge: the one with the smaller `·edge` ran further and
+        // meets the other's stop at s + |gap|
+        if gap > 0.0 {
+            out.push((prev, faces[prev].s + gap));
+        } else {
+            out.push((i, faces[i].s - gap));
+        }
+    }
+    out
+}

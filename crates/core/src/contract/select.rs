@@ -110,7 +110,7 @@ pub fn candidates(
     c: &FeatureCollection,
     frame: &FaceFrame,
     params: &Params,
-    floor: Option<f64>,
+    floor: Option<super::overlap::Floor>,
 ) -> Result<Offer, ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
@@ -381,6 +381,23 @@ fn potential_length_after(
     Some((x_end - at.x) * dir)
 }
 
+/// The length a potential is limited to (§8.2: "potential ≥ T"), read in 3d. The feature
+/// the potential leaves behind — the remaining gap, or the generated feature that replaces
+/// the vector — is contracted later, and its contraction of δa moves its end vertices by
+/// Δs = δa / (2 sin(λ/2)) along the face's edges: those tracks are arrises of the surface.
+/// Left at T it would sweep tracks shorter than T wherever λ > 60° (7.07 mm for T = 1 cm
+/// at a right-angled face). So the limit is the length whose contraction sweeps T,
+/// T·max(1, 2 sin(λ/2)), where the potential still has that much (or is there already);
+/// otherwise T (§8.2).
+fn swept_t(frame: &FaceFrame, t: f64, length_now: f64, e: f64) -> f64 {
+    let sweeps_t = t * (2.0 * frame.half_angle.dsin()).max(1.0);
+    if length_now > sweeps_t - e {
+        sweeps_t
+    } else {
+        t
+    }
+}
+
 /// §8.2: no feature in the reach of a potential may be contracted so far that the potential
 /// drops below T. The plan is kept, limited (OFP: partial contraction; HBP: partial, then the
 /// vector becomes `g` closing the hole; ILP: partial, then shape extraction), or skipped.
@@ -418,7 +435,7 @@ fn limit_by_potentials(
         if rate >= -crate::tolerance::NEAR_ZERO {
             continue;
         }
-        let d = ((l0 - t) / -rate).max(0.0);
+        let d = ((l0 - swept_t(frame, t, l0, e)) / -rate).max(0.0);
         if d < plan.delta_a - e
             && best
                 .as_ref()
@@ -591,12 +608,16 @@ fn limit_by_overlap(
     c: &FeatureCollection,
     frame: &FaceFrame,
     params: &Params,
-    floor: Option<f64>,
+    floor: Option<super::overlap::Floor>,
     plan: Plan,
     out: &mut Vec<Plan>,
     skipped: &mut Vec<Skipped>,
 ) {
-    let Some(floor) = floor else {
+    let Some(super::overlap::Floor {
+        s: floor,
+        seam_stop,
+    }) = floor
+    else {
         out.push(plan);
         return;
     };
@@ -607,7 +628,17 @@ fn limit_by_overlap(
         return;
     }
     let id = plan.chosen[0];
-    let why = format!("face {} feature {id}: its joint point would run past the neighbour's closing point on the seam (partial overlapping, §7.3)", c.face);
+    let (why, limited) = if seam_stop {
+        (
+            format!("face {} feature {id}: its joint point would run past the neighbour's stop on the seam by less than T (one point, not a gap shorter than T)", c.face),
+            "limited at the neighbour's stop on the seam",
+        )
+    } else {
+        (
+            format!("face {} feature {id}: its joint point would run past the neighbour's closing point on the seam (partial overlapping, §7.3)", c.face),
+            "limited by partial overlapping (§7.3)",
+        )
+    };
     if max_da <= e
         || plan.hole_close_with.is_some()
         || plan.chord.is_some()
@@ -620,8 +651,12 @@ fn limit_by_overlap(
     let lim = Plan {
         delta_a: max_da,
         limit: Some(plan.limit.map_or(max_da, |l| l.min(max_da))),
-        procedure: Procedure::OverlapLimited,
-        reason: format!("{}; limited by partial overlapping (§7.3): contracted by {max_da:.4} until its joint point meets the neighbour's closing point on the seam", plan.reason),
+        procedure: if seam_stop {
+            Procedure::SeamStopLimited
+        } else {
+            Procedure::OverlapLimited
+        },
+        reason: format!("{}; {limited}: contracted by {max_da:.4} until its joint point meets the neighbour's point on the seam", plan.reason),
         ..plan.clone()
     };
     if simulate(c, frame, params, &lim).is_ok() {
@@ -643,7 +678,10 @@ fn limit_by_overlap(
         let lim = Plan {
             delta_a: to_t,
             limit: Some(to_t),
-            reason: format!("{}; limited by partial overlapping (§7.3) to {max_da:.4}, and to {to_t:.4} where a feature is T", plan.reason),
+            reason: format!(
+                "{}; {limited} to {max_da:.4}, and to {to_t:.4} where a feature is T",
+                plan.reason
+            ),
             ..lim
         };
         if simulate(c, frame, params, &lim).is_ok() {

@@ -35,6 +35,10 @@ pub enum Procedure {
     /// A contraction limited so the face's joint points stop where the neighbour's joints
     /// meet on the seam (partial overlapping beyond base line length zero, §7.3).
     OverlapLimited,
+    /// A contraction limited so the face's joint point stops at its neighbour's stop on
+    /// their shared seam, where it would otherwise run past it by less than T (an arris
+    /// shorter than T beside the cap in 3d; docs/ALGORITHM.md, "Seam stops").
+    SeamStopLimited,
     ParentChild,
     Merge,
     BeyondZero,

@@ -108,20 +108,26 @@ uniform_case!(
 
 #[test]
 fn ul_jit4_keuw_limits_two_faces_at_the_seam_floor() {
-    // faces 0 and 2 close at valid vertices of the offset solid (their joints' meeting
-    // point lies inside the other faces' half-spaces); faces 1 and 3 would close outside
-    // it and stop where a joint point meets the neighbour's closing point
+    // faces 1 and 3 would close outside the offset solid: they stop where a joint point
+    // meets the neighbour's point on the seam — the neighbour's closing point (partial
+    // overlapping) or, higher, the neighbour's stop (seam stops: the four faces of this
+    // near-regular corner stop within T of each other on their seams)
     let json = include_str!("../../../../tests/cases/corpus/ul-jit4-keuw.corner.json");
     let log = solve(json, "ul-jit4-keuw").log;
     let limited: Vec<u32> = log
         .steps
         .iter()
-        .filter(|s| s.procedure == Procedure::OverlapLimited)
+        .filter(|s| {
+            matches!(
+                s.procedure,
+                Procedure::OverlapLimited | Procedure::SeamStopLimited
+            )
+        })
         .map(|s| s.face)
         .collect();
-    let mut sorted = limited.clone();
-    sorted.sort_unstable();
-    assert_eq!(sorted, vec![1, 3], "{limited:?}");
+    assert!(limited.contains(&1) && limited.contains(&3), "{limited:?}");
+    let out = strips_outside_offset_solid(json, "ul-jit4-keuw.corner.json", 0.15);
+    assert!(out < 1e-9, "a strip leaves the offset solid by {out:.3e} m");
 }
 
 /// Three corpus cases whose strips of two faces are coplanar across a seam (the plinth's

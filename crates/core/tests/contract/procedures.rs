@@ -10,6 +10,13 @@ use cornerfold::contract::{PieceKind, Procedure, StepLog};
 
 const SQRT2: f64 = std::f64::consts::SQRT_2;
 
+/// The length a potential is limited to at a cube corner: the one whose contraction moves
+/// its end vertices by Δs = T along the edges (δa = 2 sin(λ/2)·Δs = √2·T), so that no
+/// track of the surface is shorter than T (docs/ALGORITHM.md, "Potentials read in 3d").
+fn swept(t: f64) -> f64 {
+    SQRT2 * t
+}
+
 fn close_to(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-9
 }
@@ -347,7 +354,7 @@ fn final_partial_brings_joint_adjacent_features_to_t() {
     let a = &st[2].after;
     let joint_x = a.s * std::f64::consts::FRAC_1_SQRT_2 + SQRT2 * 1.0;
     assert!(
-        close_to(joint_x - a.vertices[1].x, 0.01),
+        close_to(joint_x - a.vertices[1].x, swept(0.01)),
         "{}",
         joint_x - a.vertices[1].x
     );
@@ -387,7 +394,7 @@ fn like_21c() {
 
 /// A slot of width T: the plateaus are final-partial candidates, limited by the OFPs from the
 /// slot's bottom corners to the joints: at height b the left joint is at x = −(a/2 + √2·b),
-/// so the left OFP from x_l is x_l + a/2 + √2·b long and may shrink to T.
+/// so the left OFP from x_l is x_l + a/2 + √2·b long and may shrink to √2·T (`swept`).
 fn check_ofp_slot(name: &str, half: f64, b: f64, x_l: f64, x_r: f64) {
     let log = run_case(name);
     let t = 0.05;
@@ -405,12 +412,12 @@ fn check_ofp_slot(name: &str, half: f64, b: f64, x_l: f64, x_r: f64) {
     let left = ofp.iter().find(|s| s.chosen == vec![0]).unwrap();
     let right = ofp.iter().find(|s| s.chosen == vec![4]).unwrap();
     assert!(
-        close_to(left.delta_a, x_l + half + SQRT2 * b - t),
+        close_to(left.delta_a, x_l + half + SQRT2 * b - swept(t)),
         "{name}: {}",
         left.delta_a
     );
     assert!(
-        close_to(right.delta_a, half + SQRT2 * b - x_r - t),
+        close_to(right.delta_a, half + SQRT2 * b - x_r - swept(t)),
         "{name}: {}",
         right.delta_a
     );
@@ -437,7 +444,7 @@ fn ofp_slot_off_axis() {
 // ---- HBP contraction (§8.2, Fig. 8.4) ----
 
 /// An upstand of thickness w: its top (id 2) is the only contractible feature; the HBP through
-/// the body (length w) limits it to δa = w − T; the vector becomes g (the section of the thin
+/// the body (length w) limits it to δa = w − √2·T (`swept`); the vector becomes g (the section of the thin
 /// fin is the hole-closing polygon, 4 corners), g is contracted next by T. The chord step
 /// is the second half of the HBP contraction (Fig. 8.4), logged as such — not as §8.1's
 /// hole closing, although its piece is a hole-closing polygon.
@@ -450,7 +457,7 @@ fn check_hbp(name: &str, w: f64, inner_face: u32) {
         "{name}"
     );
     assert!(
-        close_to(st[0].delta_a, w - 0.01),
+        close_to(st[0].delta_a, w - swept(0.01)),
         "{name}: {}",
         st[0].delta_a
     );
@@ -466,7 +473,7 @@ fn check_hbp(name: &str, w: f64, inner_face: u32) {
         (Procedure::FullHorizontal, vec![21]),
         "{name}"
     );
-    assert!(close_to(st[2].delta_a, 0.01));
+    assert!(close_to(st[2].delta_a, swept(0.01)));
 }
 
 #[test]
@@ -487,7 +494,7 @@ fn hbp_upstand_mirror() {
 // ---- ILP contraction with shape extraction (§8.2, Fig. 8.5) ----
 
 /// A pocket under an overhang: the bottom is the only contractible feature; the ILP from the
-/// overhang's tip across the pocket's mouth (width w) limits it to δa = w − T; the vector
+/// overhang's tip across the pocket's mouth (width w) limits it to δa = w − √2·T; the vector
 /// becomes g and the pocket is capped (5 corners); g is contracted next.
 fn check_ilp(name: &str, w: f64, bottom: u32, wall: u32) {
     let log = run_case(name);
@@ -498,7 +505,7 @@ fn check_ilp(name: &str, w: f64, bottom: u32, wall: u32) {
         "{name}"
     );
     assert!(
-        close_to(st[0].delta_a, w - 0.01),
+        close_to(st[0].delta_a, w - swept(0.01)),
         "{name}: {}",
         st[0].delta_a
     );
@@ -514,7 +521,7 @@ fn check_ilp(name: &str, w: f64, bottom: u32, wall: u32) {
         (Procedure::FullHorizontal, vec![21]),
         "{name}"
     );
-    assert!(close_to(st[2].delta_a, 0.01));
+    assert!(close_to(st[2].delta_a, swept(0.01)));
 }
 
 #[test]
@@ -586,12 +593,12 @@ fn like_31h() {
     let t = 0.05;
     check_hole_reach(&log, 1, 2, t);
     let f1 = face_steps(&log, 1);
-    // the ILP (mouth 0.5) limits the pocket's bottom to 0.5 − T, then shape extraction
+    // the ILP (mouth 0.5) limits the pocket's bottom to 0.5 − √2·T, then shape extraction
     assert_eq!(
         (f1[0].procedure, f1[0].chosen.clone()),
         (Procedure::IlpShapeExtraction, vec![12])
     );
-    assert!(close_to(f1[0].delta_a, 0.5 - t));
+    assert!(close_to(f1[0].delta_a, 0.5 - swept(t)));
     assert_eq!(f1[1].procedure, Procedure::IlpShapeExtraction);
     assert_eq!(f1[1].pieces[0].kind, PieceKind::Capping);
     // the OFPs of face 2's slot limit its plateaus

@@ -8,6 +8,8 @@
 //! Fixed seed, a small PRNG written here (no new crate). `CORNERFOLD_SOAK=N` runs N cases
 //! instead of the default (`npm run soak` runs 100,000). `CORNERFOLD_ROBUST_REPORT=path`
 //! writes the typed-error share and reasons as Markdown (docs/ROBUSTNESS.md quotes it).
+//! `CORNERFOLD_ROBUST_DUMP=dir` writes each solved corner with an arris below T there as
+//! `case-N.corner.json` (for `cargo run --example arris_census -- dir`).
 
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -28,9 +30,11 @@ const DEFAULT_CASES: usize = 2_000;
 /// 898 before a feature failing α with no hole closing was brought to T instead of being
 /// skipped for good: the faces that now run on stop nearer each other beside the cap in
 /// 14 more corners (while 31 fewer caps close more than 2 % and 2 internal errors went).
-const MAX_SHORT_ARRIS: usize = 912;
-const MAX_CAP_ABOVE_2PCT: usize = 553;
-const MAX_INTERNAL: usize = 28;
+/// 670 since seam stops and potentials read in 3d (docs/ALGORITHM.md, "Surface
+/// buildability"): the seam gaps between two faces' stops were the largest class.
+const MAX_SHORT_ARRIS: usize = 670;
+const MAX_CAP_ABOVE_2PCT: usize = 548;
+const MAX_INTERNAL: usize = 26;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -209,6 +213,8 @@ struct Tally {
     sharp_corner: usize,
     cap_share_max: f64,
     cap_above_2pct: usize,
+    /// Short arrises by origin (`validate::arris_origin`): arrises, corners.
+    arris_origins: BTreeMap<&'static str, (usize, usize)>,
 }
 
 /// One case: what went wrong, if anything (a panic, a hang, an invalid Ok, an Internal).
@@ -254,6 +260,20 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 tally.solved += 1;
                 let surface = &solved.report.surface;
                 tally.short_arris += usize::from(!surface.short_arrises.is_empty());
+                if let (Ok(dir), false) = (
+                    std::env::var("CORNERFOLD_ROBUST_DUMP"),
+                    surface.short_arrises.is_empty(),
+                ) {
+                    // the corners with a short arris, for `examples/arris_census`
+                    let _ = std::fs::write(format!("{dir}/case-{case:05}.corner.json"), json());
+                }
+                let mut seen = std::collections::BTreeSet::new();
+                for a in &surface.short_arrises {
+                    let origin = cornerfold::validate::arris_origin(a);
+                    let e = tally.arris_origins.entry(origin).or_default();
+                    e.0 += 1;
+                    e.1 += usize::from(seen.insert(origin));
+                }
                 tally.sharp_corner += usize::from(!surface.sharp_corners.is_empty());
                 tally.cap_share_max = tally.cap_share_max.max(surface.cap_share);
                 tally.cap_above_2pct += usize::from(surface.cap_share > 0.02);
@@ -301,6 +321,12 @@ fn markdown(t: &Tally, seed: u64) -> String {
         t.cap_above_2pct,
         t.cap_share_max
     );
+    let origins: Vec<String> = t
+        .arris_origins
+        .iter()
+        .map(|(o, (n, c))| format!("{o} {n} arrises in {c} corners"))
+        .collect();
+    s += &format!("Short arrises by origin: {}.\n\n", origins.join(", "));
     s += "| kind | corners | share |\n|---|---:|---:|\n";
     for (k, n) in &t.by_kind {
         s += &format!("| {k} | {n} | {:.1} % |\n", pct(*n));
