@@ -152,3 +152,48 @@ fn mixed_random_corners_with_coplanar_seams_validate() {
         assert!(solved.report.ok(), "{name}");
     }
 }
+
+/// Seam stops: in these corpus cases two neighbouring faces stopped with their joint points
+/// on the shared seam closer than T apart (a short arris between the cap and the strip that
+/// ran on); the face that ran further is now limited at the other's stop, so no seam is left
+/// with two stops closer than T (and not one point).
+#[test]
+fn seam_stops_make_nearly_coincident_stops_one_point() {
+    let cases = [
+        (
+            "lib-plinth-tri-th060",
+            include_str!("../../../../tests/cases/corpus/lib-plinth-tri-th060.corner.json"),
+        ),
+        (
+            "mix-rand-n4-4lyr",
+            include_str!("../../../../tests/cases/corpus/mix-rand-n4-4lyr.corner.json"),
+        ),
+    ];
+    for (name, json) in cases {
+        let solved = solve(json, name);
+        let sk = &solved.composition.skeleton;
+        let frames: Vec<_> = (0..sk.n()).map(|i| sk.face_frame(i)).collect();
+        let t = cornerfold::config::parse_corner_config(json.as_bytes(), name)
+            .unwrap()
+            .params
+            .t;
+        assert!(
+            solved
+                .log
+                .steps
+                .iter()
+                .any(|s| s.procedure == Procedure::SeamStopLimited),
+            "{name}: no seam stop"
+        );
+        let left = cornerfold::contract::overlap::seam_stops(&solved.log.last, &frames, t);
+        assert!(
+            left.is_empty(),
+            "{name}: seam gaps shorter than T: {left:?}"
+        );
+        assert!(
+            solved.report.surface.short_arrises.is_empty(),
+            "{name}: {:?}",
+            solved.report.surface.short_arrises
+        );
+    }
+}
