@@ -275,3 +275,13 @@ mod fan_tests {
         assert!((area.abs() - 2.0 * 0.04).abs() < 1e-12, "{area}"); // in the polygon's own winding
     }
 }
+
+/// The open end of an edge with exactly one corner (where the model stops: a wall shared
+/// with a neighbour left out).
+pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
+    match e.corners {
+        [Some(_), None] => Some(e.end),
+        [None, Some(_)] => Some(e.start),
+        _ => None,
+    }
+}

@@ -163,7 +163,7 @@ fn walk(
                     .filter(|&k| {
                         k != edge
                             && b.edges[k as usize].faces.contains(&fi)
-                            && super::stitch::open_end(&b.edges[k as usize]).is_some()
+                            && super::builder::open_end(&b.edges[k as usize]).is_some()
                     })
                     .collect();
                 let [other] = others[..] else {
@@ -449,7 +449,7 @@ fn open_leg(
                lift: glam::DVec3|
      -> Result<(u32, u32), String> {
         let e = &b.edges[edge as usize];
-        let end = super::stitch::open_end(e).ok_or("no open end")?;
+        let end = super::builder::open_end(e).ok_or("no open end")?;
         let u = (end - b.corners[corner as usize].skeleton.top).normalize_or_zero();
         let (p0, n) = plane;
         let along = u.dot(n);

@@ -7,7 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
 
-use super::builder::{Builder, Piece, PieceRole, Ring, Run};
+use super::builder::{open_end, Builder, Piece, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::{Mesh, MeshPiece};
@@ -185,16 +185,6 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
             right: piece(k),
         }),
         (None, None) => None,
-    }
-}
-
-/// The open end of an edge with exactly one corner (where the model stops: a wall shared
-/// with a neighbour left out).
-pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
-    match e.corners {
-        [Some(_), None] => Some(e.end),
-        [None, Some(_)] => Some(e.start),
-        _ => None,
     }
 }
 

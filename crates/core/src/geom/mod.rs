@@ -6,6 +6,7 @@
 use glam::{DVec2, DVec3};
 
 mod triangles;
+pub mod triangulate;
 
 pub use crate::tolerance::{EPS_ANGLE, EPS_LEN};
 pub use triangles::triangles_intersect;

@@ -7,8 +7,8 @@ use std::collections::HashMap;
 use glam::DVec3;
 
 use super::cdt::triangulate_region;
-use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{Mesh, MeshPiece, SolutionError};
+use crate::geom::triangulate::{newell_normal, triangulate_polygon};
 use crate::skeleton::CornerSkeleton;
 use crate::steplog::StepLog;
 use crate::tolerance::weld_tolerance;

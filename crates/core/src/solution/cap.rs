@@ -18,9 +18,9 @@ use glam::{DMat3, DVec3};
 
 use super::boundary::distance_to_loop;
 use super::topology::edge_uses;
-use super::triangulate::{newell_normal, triangulate_polygon};
 use super::{weld_tolerance, Mesh, MeshPiece, SolutionError};
 use crate::config::CapStyle;
+use crate::geom::triangulate::{newell_normal, triangulate_polygon};
 use crate::skeleton::CornerSkeleton;
 use crate::steplog::PieceKind;
 

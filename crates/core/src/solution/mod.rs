@@ -21,13 +21,12 @@ mod cap_ears;
 mod cdt;
 mod faces;
 pub mod topology;
-mod triangulate;
 
+pub use crate::geom::triangulate::triangulate_polygon;
 pub use crate::tolerance::{weld_tolerance, WELD_RELATIVE};
 pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
 pub use cdt::triangulate_region;
 pub use faces::PlanarFace;
-pub use triangulate::triangulate_polygon;
 
 /// The planar piece a triangle was swept from (faithfulness, SPEC invariants).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

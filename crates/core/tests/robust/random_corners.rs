@@ -32,8 +32,11 @@ const DEFAULT_CASES: usize = 2_000;
 /// 14 more corners (while 31 fewer caps close more than 2 % and 2 internal errors went).
 /// 670 since seam stops and potentials read in 3d (docs/ALGORITHM.md, "Surface
 /// buildability"): the seam gaps between two faces' stops were the largest class.
-const MAX_SHORT_ARRIS: usize = 670;
-const MAX_CAP_ABOVE_2PCT: usize = 548;
+/// 674 (and 553 caps above 2 %) since the composition's join keeps a detail's sections
+/// whole (a step in the gap between two details, docs/ALGORITHM.md §13): 5 more of the
+/// 2,000 corners solve (1,330), the share with a short arris is the same (50.7 %).
+const MAX_SHORT_ARRIS: usize = 674;
+const MAX_CAP_ABOVE_2PCT: usize = 553;
 const MAX_INTERNAL: usize = 26;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);

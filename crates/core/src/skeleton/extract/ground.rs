@@ -74,7 +74,7 @@ pub fn close_ground(mesh: &mut Welded, tol: f64) -> usize {
             })
             .sum();
         let normal = if area2 >= 0.0 { DVec3::Z } else { -DVec3::Z };
-        let Ok(tris) = crate::solution::triangulate_polygon(&pts, normal, tol) else {
+        let Ok(tris) = crate::geom::triangulate::triangulate_polygon(&pts, normal, tol) else {
             continue;
         };
         if tris.len() != ring.len() - 2 {
