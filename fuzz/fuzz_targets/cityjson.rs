@@ -2,8 +2,9 @@
 //! when a file reads, the writer on it (nothing built) and skeleton extraction of every
 //! object's soup.
 #![no_main]
-use cornerfold::io::cityjson::{read_cityjson, read_cityjson_seq, write_cityjson, ReadOptions};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{
+    extract, read_cityjson, read_cityjson_seq, write_cityjson, ExtractOptions, ReadOptions,
+};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -1,7 +1,6 @@
 //! The configuration reader (`cornerfold-corner/1`) and compose (§6).
 #![no_main]
-use cornerfold::compose_config;
-use cornerfold::config::parse_corner_config;
+use cornerfold::{compose_config, parse_corner_config};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -1,7 +1,6 @@
 //! The OBJ reader (`io::obj::read_obj`) and, when it reads, skeleton extraction.
 #![no_main]
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{extract, read_obj, ExtractOptions, Unit};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -2,8 +2,7 @@
 //! (`MAX_CONFIG_BYTES` of web/src/io/share.ts, 1 MiB), then the configuration reader and
 //! the whole solve (the worker does the same with what a link carries).
 #![no_main]
-use cornerfold::config::parse_corner_config;
-use cornerfold::solve_config;
+use cornerfold::{parse_corner_config, solve_config};
 use libfuzzer_sys::fuzz_target;
 use miniz_oxide::inflate::decompress_to_vec_with_limit;
 

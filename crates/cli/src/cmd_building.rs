@@ -3,13 +3,10 @@
 //! sweeps, the face interiors) and print a JSON summary: corners solved / failed with
 //! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
 
-use cornerfold::building::{
-    parse_building_config, solve_building, uniform_assignment, BuildingConfig, BuildingSolved,
-    ModelRef,
+use cornerfold::{
+    parse_building_config, solve_building, uniform_assignment, BuildingConfig, BuildingSkeleton,
+    BuildingSolved, DetailSource, ExtractOptions, ModelRef, Unit,
 };
-use cornerfold::config::DetailSource;
-use cornerfold::io::obj::Unit;
-use cornerfold::skeleton::extract::{BuildingSkeleton, ExtractOptions};
 
 const USAGE: &str = "usage: cornerfold building MODEL.obj|FILE.city.json|FILE.city.jsonl|- [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]";
 
@@ -137,18 +134,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
         &config_out,
         json(serde_json::to_string_pretty(&written))?.as_bytes(),
     )?;
-    write(
-        &obj,
-        cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes(),
-    )?;
-    write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+    write(&obj, cornerfold::write_obj(&solved.mesh).as_bytes())?;
+    write(&glb, &cornerfold::write_glb(&solved.mesh))?;
     if let Some(out) = &ifc {
-        let (text, _) = cornerfold::building::ifc::building_ifc(
-            &solved,
-            &path,
-            &crate::cmd_solve::out_name(out),
-        )
-        .map_err(|e| e.to_string())?;
+        let (text, _) = cornerfold::building_ifc(&solved, &path, &crate::cmd_solve::out_name(out))
+            .map_err(|e| e.to_string())?;
         write(&ifc, text.as_bytes())?;
     }
     let mut summary = report(&skeleton, &solved);

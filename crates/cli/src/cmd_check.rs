@@ -3,7 +3,7 @@
 //! An OBJ mesh has no step log: boundary, buildability and sweep-plane checks are left
 //! out (the report says `null` / `checked: false`).
 
-use cornerfold::solution::Mesh;
+use cornerfold::Mesh;
 
 const USAGE: &str = "usage: cornerfold check FILE [--log LOG.json] [--obj OUT.obj] (FILE: a corner configuration .json or a mesh .obj; --log/--obj write what a configuration gave, also when it fails, for diagnosis)";
 
@@ -19,17 +19,16 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let is_obj = path.to_ascii_lowercase().ends_with(".obj")
         || bytes.iter().find(|b| !b.is_ascii_whitespace()) != Some(&b'{');
     let report = if is_obj {
-        let soup = cornerfold::io::obj::read_obj(&bytes, path, cornerfold::io::obj::Unit::M)
-            .map_err(|e| e.to_string())?;
+        let soup =
+            cornerfold::read_obj(&bytes, path, cornerfold::Unit::M).map_err(|e| e.to_string())?;
         let mesh = Mesh {
             positions: soup.positions,
             triangles: soup.triangles,
             ..Mesh::default()
         };
-        cornerfold::validate::validate(&mesh, None, None, &cornerfold::config::Params::default())
+        cornerfold::validate(&mesh, None, None, &cornerfold::Params::default())
     } else {
-        let config =
-            cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+        let config = cornerfold::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
         let config = crate::cmd_skeleton::resolve_config(config, path)?;
         let solved = cornerfold::solve_config_unchecked(&config, path)
             .map_err(|e| format!("{path}: {e}"))?;
@@ -39,7 +38,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
             std::fs::write(out, text).map_err(|e| format!("{out}: {e}"))?;
         }
         if let Some(out) = obj_out {
-            std::fs::write(out, cornerfold::io::obj_write::write_obj(&solved.mesh))
+            std::fs::write(out, cornerfold::write_obj(&solved.mesh))
                 .map_err(|e| format!("{out}: {e}"))?;
         }
         solved.report

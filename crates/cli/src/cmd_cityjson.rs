@@ -10,15 +10,11 @@
 
 use std::io::{BufRead, Write};
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::building::{
-    solve_building, uniform_assignment, BuildingConfig, BuildingSolved, ModelRef,
+use cornerfold::{
+    object_skeleton, solve_building, uniform_assignment, BuildingConfig, BuildingSolved,
+    CityObjectSoup, DetailSource, DetailedSurface, ExtractOptions, Frame, ModelRef, ReadOptions,
+    SeqHeader,
 };
-use cornerfold::config::DetailSource;
-use cornerfold::io::cityjson::{
-    self, CityObjectSoup, DetailedSurface, Frame, ReadOptions, SeqHeader,
-};
-use cornerfold::skeleton::extract::ExtractOptions;
 
 const USAGE: &str = "usage: cornerfold building FILE.city.json|FILE.city.jsonl|- [--object ID] [--lod L] [--detail NAME] [--threads N] [--repeat N] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc] [--cityjson OUT|-]";
 
@@ -34,7 +30,7 @@ fn read_line_capped(
     line_no: usize,
 ) -> Result<usize, String> {
     line.clear();
-    let limit = cityjson::MAX_CITYJSON_BYTES;
+    let limit = cornerfold::MAX_CITYJSON_BYTES;
     let n = std::io::Read::take(&mut *input, limit as u64 + 1)
         .read_until(b'\n', line)
         .map_err(|e| format!("{file}: {e}"))?;
@@ -149,7 +145,7 @@ fn detailed_surfaces(objects: &[CityObjectSoup], built: &[Built]) -> Vec<Detaile
         .filter_map(|(obj, b)| {
             b.solved
                 .as_ref()
-                .map(|s| cornerfold::building::cityjson::detailed_surface(obj, s))
+                .map(|s| cornerfold::detailed_surface(obj, s))
         })
         .collect()
 }
@@ -387,11 +383,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
             }
             skipped += 1;
         }
-        if cityjson::is_cityjson_seq(&first) {
+        if cornerfold::is_cityjson_seq(&first) {
             return run_seq(&o, "-", first, skipped, &mut input);
         }
         let mut all = first;
-        let limit = cityjson::MAX_CITYJSON_BYTES as u64;
+        let limit = cornerfold::MAX_CITYJSON_BYTES as u64;
         std::io::Read::read_to_end(&mut std::io::Read::take(&mut input, limit + 1), &mut all)
             .map_err(|e| format!("-: {e}"))?;
         if all.len() as u64 > limit {
@@ -410,15 +406,15 @@ pub fn run(args: &[String]) -> Result<(), String> {
     let size = std::fs::metadata(&o.path)
         .map_err(|e| format!("{}: {e}", o.path))?
         .len();
-    if size > cityjson::MAX_CITYJSON_BYTES as u64 {
-        return Err(format!("{}: file: {size} bytes exceed the limit of {} bytes (docs/formats.md \"Limits\"; stream a city as CityJSONSeq)", o.path, cityjson::MAX_CITYJSON_BYTES));
+    if size > cornerfold::MAX_CITYJSON_BYTES as u64 {
+        return Err(format!("{}: file: {size} bytes exceed the limit of {} bytes (docs/formats.md \"Limits\"; stream a city as CityJSONSeq)", o.path, cornerfold::MAX_CITYJSON_BYTES));
     }
     let bytes = std::fs::read(&o.path).map_err(|e| format!("{}: {e}", o.path))?;
     run_file(&o, &o.path.clone(), &bytes)
 }
 
 fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
-    let model = cityjson::read_cityjson(bytes, file, &o.read).map_err(|e| e.to_string())?;
+    let model = cornerfold::read_cityjson(bytes, file, &o.read).map_err(|e| e.to_string())?;
     let built = par_map(&model.objects, o.threads, |obj| {
         build_object(obj, &model.frame, file, o.detail.as_deref(), o.repeat)
     });
@@ -428,7 +424,7 @@ fn run_file(o: &Options, file: &str, bytes: &[u8]) -> Result<(), String> {
     write_single(o, &model.objects, &built, &model.frame, file)?;
     if let Some(out) = &o.cityjson {
         let surfaces = detailed_surfaces(&model.objects, &built);
-        let text = cityjson::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
+        let text = cornerfold::write_cityjson(bytes, file, &surfaces).map_err(|e| e.to_string())?;
         write_out(out, text.as_bytes())?;
     }
     let mut summary = Summary::start(file, o.cityjson.as_deref() == Some("-"))?;
@@ -459,7 +455,7 @@ fn write_single(
         return Err(format!("--obj/--glb/--ifc write one building, and {} were built: choose one with --object ID (--cityjson writes them all)", solved.len()));
     };
     if let Some(out) = &o.glb {
-        write_out(out, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+        write_out(out, &cornerfold::write_glb(&solved.mesh))?;
         eprintln!("cornerfold: {out}: in the local frame of object \"{}\", whose origin is {:?} in {file}'s coordinates", obj.id, obj.to_world(frame, glam::DVec3::ZERO).to_array());
     }
     let mut world = (*solved).clone();
@@ -467,13 +463,10 @@ fn write_single(
         *p = obj.to_world(frame, *p);
     }
     if let Some(out) = &o.obj {
-        write_out(
-            out,
-            cornerfold::io::obj_write::write_obj(&world.mesh).as_bytes(),
-        )?;
+        write_out(out, cornerfold::write_obj(&world.mesh).as_bytes())?;
     }
     if let Some(out) = &o.ifc {
-        let (text, _) = cornerfold::building::ifc::building_ifc(
+        let (text, _) = cornerfold::building_ifc(
             &world,
             &format!("{file}#{}", obj.id),
             &crate::cmd_solve::out_name(out),
@@ -515,7 +508,7 @@ fn run_seq(
     }
     let mut line_no = skipped + 1;
     let header =
-        cityjson::read_seq_header(&first, file, line_no, &o.read).map_err(|e| e.to_string())?;
+        cornerfold::read_seq_header(&first, file, line_no, &o.read).map_err(|e| e.to_string())?;
     let mut out: Option<Box<dyn Write>> = match &o.cityjson {
         None => None,
         Some(p) if p == "-" => Some(Box::new(std::io::BufWriter::new(std::io::stdout()))),
@@ -528,7 +521,8 @@ fn run_seq(
     let mut summary = Summary::start(file, o.cityjson.as_deref() == Some("-"))?;
     let mut notes: Vec<String> = header.objects.notes.clone();
     if let Some(w) = out.as_mut() {
-        let line = cityjson::write_seq_header(&first, file, &header).map_err(|e| e.to_string())?;
+        let line =
+            cornerfold::write_seq_header(&first, file, &header).map_err(|e| e.to_string())?;
         writeln!(w, "{line}").map_err(io_err)?;
     }
     // buildings on the metadata line itself (a one-line CityJSON file): a feature of their own
@@ -541,7 +535,7 @@ fn run_seq(
         }
         if let Some(w) = out.as_mut() {
             let surfaces = detailed_surfaces(&header.objects.objects, &built);
-            let line = cityjson::write_seq_feature(&header, &first, file, line_no, &surfaces)
+            let line = cornerfold::write_seq_feature(&header, &first, file, line_no, &surfaces)
                 .map_err(|e| e.to_string())?;
             writeln!(w, "{line}").map_err(io_err)?;
         }
@@ -602,7 +596,7 @@ fn feature(
     line_no: usize,
     line: &[u8],
 ) -> Result<FeatureDone, String> {
-    let model = cityjson::read_seq_feature(header, line, file, line_no, &o.read)
+    let model = cornerfold::read_seq_feature(header, line, file, line_no, &o.read)
         .map_err(|e| e.to_string())?;
     let built: Vec<Built> = model
         .objects
@@ -614,7 +608,7 @@ fn feature(
         Some(_) => {
             let surfaces = detailed_surfaces(&model.objects, &built);
             Some(
-                cityjson::write_seq_feature(header, line, file, line_no, &surfaces)
+                cornerfold::write_seq_feature(header, line, file, line_no, &surfaces)
                     .map_err(|e| e.to_string())?,
             )
         }

@@ -6,8 +6,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
         .first()
         .ok_or("usage: cornerfold compose CONFIG.json")?;
     let bytes = std::fs::read(path).map_err(|e| format!("{path}: {e}"))?;
-    let config =
-        cornerfold::config::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
+    let config = cornerfold::parse_corner_config(&bytes, path).map_err(|e| e.to_string())?;
     let config = crate::cmd_skeleton::resolve_config(config, path)?;
     let composition = cornerfold::compose_config(&config, path).map_err(|e| e.to_string())?;
     let json = serde_json::to_string_pretty(&composition)

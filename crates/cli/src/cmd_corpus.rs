@@ -10,7 +10,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use cornerfold::corpus::{
+use cornerfold::{
     golden_diff, parse_expectation, parse_golden, run_case, CaseOutcome, Golden, Status,
     SurfaceTally,
 };
@@ -105,7 +105,7 @@ fn median_ms(mut samples: Vec<f64>) -> Option<f64> {
 /// Time `solve_config_unchecked` `repeat` times (milliseconds each, the validator not
 /// included); also returns what the baseline of `npm run bench` needs from the last solve.
 fn time_solve(bytes: &[u8], case: &str, repeat: usize) -> (Vec<f64>, Option<serde_json::Value>) {
-    let Ok(config) = cornerfold::config::parse_corner_config(bytes, case) else {
+    let Ok(config) = cornerfold::parse_corner_config(bytes, case) else {
         return (vec![], None);
     };
     let mut samples = Vec::with_capacity(repeat);

@@ -4,7 +4,7 @@
 //! it as `cornerfold-detail/1` JSON; `--attributes` prints Table 5.1 per segment instead.
 //! `cornerfold detail --list` prints the library's names.
 
-use cornerfold::detail::{self, Buildability};
+use cornerfold::Buildability;
 
 const USAGE: &str = "usage: cornerfold detail SOURCE [--theta DEG] [--T METRES] [--alpha DEG] [--attributes] | detail --list (SOURCE: FILE.json, FILE.obj, FILE.dxf or library:NAME)";
 
@@ -23,20 +23,20 @@ fn number(args: &[String], name: &str) -> Result<Option<f64>, String> {
 pub fn run(args: &[String]) -> Result<(), String> {
     let source = args.first().ok_or(USAGE)?;
     if source == "--list" {
-        println!("{}", detail::library_names().join("\n"));
+        println!("{}", cornerfold::library_names().join("\n"));
         return Ok(());
     }
     let d = if source.starts_with("library:") {
-        detail::library_detail(source)
+        cornerfold::library_detail(source)
     } else {
         let bytes = std::fs::read(source).map_err(|e| format!("{source}: {e}"))?;
         let lower = source.to_ascii_lowercase();
         if lower.ends_with(".obj") {
-            detail::parse_detail_obj(&bytes, source)
+            cornerfold::parse_detail_obj(&bytes, source)
         } else if lower.ends_with(".dxf") {
-            detail::parse_detail_dxf(&bytes, source)
+            cornerfold::parse_detail_dxf(&bytes, source)
         } else {
-            detail::parse_detail_json(&bytes, source)
+            cornerfold::parse_detail_json(&bytes, source)
         }
     }
     .map_err(|e| e.to_string())?;
@@ -46,19 +46,19 @@ pub fn run(args: &[String]) -> Result<(), String> {
         alpha_deg: number(args, "--alpha")?.unwrap_or(defaults.alpha_deg),
     };
     let theta = number(args, "--theta")?.unwrap_or(d.theta_deg);
-    let inst = detail::instance(&d, theta, &b).map_err(|e| e.to_string())?;
+    let inst = cornerfold::instance(&d, theta, &b).map_err(|e| e.to_string())?;
     if args.iter().any(|a| a == "--attributes") {
         let table: Vec<_> = inst
             .contours
             .iter()
-            .map(|c| detail::contour_attributes(c, theta))
+            .map(|c| cornerfold::contour_attributes(c, theta))
             .collect();
         println!(
             "{}",
             serde_json::to_string_pretty(&table).map_err(|e| format!("JSON: {e}"))?
         );
     } else {
-        println!("{}", detail::write_detail_json(&inst));
+        println!("{}", cornerfold::write_detail_json(&inst));
     }
     Ok(())
 }

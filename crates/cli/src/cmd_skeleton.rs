@@ -2,9 +2,9 @@
 //! skeleton of a conceptual model as JSON (§9.1), and the model form of a configuration's
 //! skeleton (`{"model": ..., "corner": k}`) resolved to its explicit form for `solve`.
 
-use cornerfold::config::{ExplicitSkeleton, ModelCorner};
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::{
+    extract, read_obj, BuildingSkeleton, ExplicitSkeleton, ExtractOptions, ModelCorner, Unit,
+};
 
 pub const USAGE: &str = "skeleton MODEL.obj [--scale m|cm|mm] [--tolerance METRES] [--timing]";
 
@@ -125,15 +125,15 @@ pub fn resolve(
 /// A configuration whose skeleton names a model corner, with that corner made explicit
 /// (the model path is relative to the configuration file's directory).
 pub fn resolve_config(
-    mut config: cornerfold::config::CornerConfig,
+    mut config: cornerfold::CornerConfig,
     config_file: &str,
-) -> Result<cornerfold::config::CornerConfig, String> {
-    if let cornerfold::config::SkeletonSpec::Model(corner) = &config.skeleton {
+) -> Result<cornerfold::CornerConfig, String> {
+    if let cornerfold::SkeletonSpec::Model(corner) = &config.skeleton {
         let base = std::path::Path::new(config_file)
             .parent()
             .unwrap_or(std::path::Path::new("."));
         let explicit = resolve(corner, base, config_file)?;
-        config.skeleton = cornerfold::config::SkeletonSpec::Explicit(explicit);
+        config.skeleton = cornerfold::SkeletonSpec::Explicit(explicit);
     }
     Ok(config)
 }

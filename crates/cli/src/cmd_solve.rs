@@ -26,8 +26,7 @@ pub fn run(args: &[String]) -> Result<(), String> {
     }
     let path = config_path.ok_or(USAGE)?;
     let bytes = std::fs::read(&path).map_err(|e| format!("{path}: {e}"))?;
-    let config =
-        cornerfold::config::parse_corner_config(&bytes, &path).map_err(|e| e.to_string())?;
+    let config = cornerfold::parse_corner_config(&bytes, &path).map_err(|e| e.to_string())?;
     let config = crate::cmd_skeleton::resolve_config(config, &path)?;
     let solved = cornerfold::solve_config(&config, &path).map_err(|e| format!("{path}: {e}"))?;
     let write = |out: &Option<String>, bytes: &[u8]| -> Result<(), String> {
@@ -36,15 +35,11 @@ pub fn run(args: &[String]) -> Result<(), String> {
             None => Ok(()),
         }
     };
-    write(
-        &obj,
-        cornerfold::io::obj_write::write_obj(&solved.mesh).as_bytes(),
-    )?;
-    write(&glb, &cornerfold::io::glb::write_glb(&solved.mesh))?;
+    write(&obj, cornerfold::write_obj(&solved.mesh).as_bytes())?;
+    write(&glb, &cornerfold::write_glb(&solved.mesh))?;
     if let Some(out) = &ifc {
-        let (text, _) =
-            cornerfold::io::ifc_groups::corner_ifc(&config, &solved, &path, &out_name(out))
-                .map_err(|e| format!("{path}: {e}"))?;
+        let (text, _) = cornerfold::corner_ifc(&config, &solved, &path, &out_name(out))
+            .map_err(|e| format!("{path}: {e}"))?;
         write(&ifc, text.as_bytes())?;
     }
     let pretty = |r: serde_json::Result<String>| r.map_err(|e| format!("JSON: {e}"));

@@ -8,9 +8,7 @@ use std::path::PathBuf;
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
 
-use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
-use cornerfold::io::cityjson::{self, ReadOptions};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{extract, solve_building, BuildingConfig, ExtractOptions, ModelRef, ReadOptions};
 use serde_json::{json, Value};
 
 fn realdata(name: &str) -> PathBuf {
@@ -343,7 +341,8 @@ fn hostile_files_end_with_a_message_and_a_non_zero_exit() {
     // over the size limit: a sparse file, refused before it is read
     let path = scratch("big.city.json");
     let f = std::fs::File::create(&path).unwrap();
-    f.set_len(cityjson::MAX_CITYJSON_BYTES as u64 + 1).unwrap();
+    f.set_len(cornerfold::MAX_CITYJSON_BYTES as u64 + 1)
+        .unwrap();
     drop(f);
     let run = cli(&["building", path.to_str().unwrap()], None);
     assert_eq!(run.code, Some(2), "{}", run.stderr);
@@ -392,7 +391,7 @@ fn written_cityjson_validates_and_reads_back_with_the_same_surfaces() {
     for name in ["den-haag.city.json", "rotterdam.city.json"] {
         let path = realdata(name);
         let bytes = std::fs::read(&path).unwrap();
-        let model = cityjson::read_cityjson(&bytes, name, &ReadOptions::default()).unwrap();
+        let model = cornerfold::read_cityjson(&bytes, name, &ReadOptions::default()).unwrap();
         let mut written = Vec::new();
         for o in &model.objects {
             let Ok(skeleton) = extract(&o.soup, &ExtractOptions::default()) else {
@@ -409,15 +408,15 @@ fn written_cityjson_validates_and_reads_back_with_the_same_surfaces() {
             if solved.mesh.triangles.is_empty() {
                 continue;
             }
-            written.push(cornerfold::building::cityjson::detailed_surface(o, &solved));
+            written.push(cornerfold::detailed_surface(o, &solved));
         }
         assert!(
             !written.is_empty(),
             "{name}: some building is built (else there is nothing to write back)"
         );
-        let text = cityjson::write_cityjson(&bytes, name, &written).unwrap();
+        let text = cornerfold::write_cityjson(&bytes, name, &written).unwrap();
         assert_valid(&text, &format!("{name} written"));
-        let back = cityjson::read_cityjson(
+        let back = cornerfold::read_cityjson(
             text.as_bytes(),
             "back.city.json",
             &ReadOptions {
@@ -459,7 +458,7 @@ fn written_cityjson_validates_and_reads_back_with_the_same_surfaces() {
         }
         // the input geometry is still there and still read by default, exactly
         let again =
-            cityjson::read_cityjson(text.as_bytes(), "back.city.json", &ReadOptions::default())
+            cornerfold::read_cityjson(text.as_bytes(), "back.city.json", &ReadOptions::default())
                 .unwrap();
         assert_eq!(again.objects.len(), model.objects.len());
         for (a, b) in model.objects.iter().zip(&again.objects) {
@@ -494,7 +493,7 @@ fn the_cli_writes_cityjson_and_cityjsonseq_that_validate() {
             .as_object()
             .unwrap()
             .values()
-            .filter(|o| o["attributes"][cityjson::DETAILED_GEOMETRY_ATTRIBUTE].is_u64())
+            .filter(|o| o["attributes"][cornerfold::DETAILED_GEOMETRY_ATTRIBUTE].is_u64())
             .count();
         assert_eq!(added, built, "{name}: one added geometry per built object");
         // CityJSONSeq in, CityJSONSeq out (on stdout; the report then goes to stderr)
@@ -532,15 +531,15 @@ fn a_one_point_zero_file_without_transform_is_written_as_valid_two_point_zero() 
     let seed = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
         .join("../../fuzz/seeds/cityjson/hole-multisurface-1.0.city.json");
     let bytes = std::fs::read(&seed).unwrap();
-    let text = cityjson::write_cityjson(&bytes, "hole.city.json", &[]).unwrap();
+    let text = cornerfold::write_cityjson(&bytes, "hole.city.json", &[]).unwrap();
     assert_valid(&text, "the 1.0 seed written as 2.0");
     let doc: Value = serde_json::from_str(&text).unwrap();
     assert_eq!(doc["CityObjects"]["p"]["geometry"][0]["lod"], json!("1"));
     assert_eq!(doc["transform"]["scale"], json!([0.0001, 0.0001, 0.0001]));
     // 4 m → 40000 grid units of 0.1 mm
     assert_eq!(doc["vertices"][2], json!([40000, 40000, 0]));
-    let back = cityjson::read_cityjson(text.as_bytes(), "back", &ReadOptions::default()).unwrap();
-    let first = cityjson::read_cityjson(&bytes, "hole", &ReadOptions::default()).unwrap();
+    let back = cornerfold::read_cityjson(text.as_bytes(), "back", &ReadOptions::default()).unwrap();
+    let first = cornerfold::read_cityjson(&bytes, "hole", &ReadOptions::default()).unwrap();
     assert_eq!(
         back.objects[0].semantic_areas(),
         first.objects[0].semantic_areas()

@@ -9,9 +9,7 @@ use crate::error::ErrorKind;
 
 mod resolve;
 
-pub use resolve::{
-    resolve_assign, resolve_details, validate_params, ResolvedAssign, LIBRARY_PREFIX,
-};
+pub use resolve::{resolve_assign, resolve_details, validate_params, LIBRARY_PREFIX};
 
 pub const CORNER_FORMAT: &str = "cornerfold-corner/1";
 

@@ -9,7 +9,7 @@
 
 use std::path::{Path, PathBuf};
 
-use cornerfold::corpus::{parse_expectation, parse_golden, run_case, Golden, Status, SurfaceTally};
+use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, SurfaceTally};
 
 /// The validator's surface check over the corpus (docs/ALGORITHM.md "Surface
 /// buildability"), a progress guard: the figures reached so far may not get worse. The

@@ -1,21 +1,15 @@
-//! Bindings for the whole building, in the stages of
-//! `cornerfold::building::staged`: `planBuilding` (extract + assign) → `solveCorner(i)` for
-//! every corner (the worker posts a progress notice after each) → `finish` (edge sweeps,
-//! face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` /
+//! Bindings for the whole building, in the core's stages (`cornerfold::plan_building`,
+//! `solve_building_corner`, `finish_building`): `planBuilding` (extract + assign) →
+//! `solveCorner(i)` for every corner (the worker posts a progress notice after each) →
+//! `finish` (edge sweeps, face interiors, one mesh, verdict). `exportBuildingObj` / `exportBuildingGlb` /
 //! `exportBuildingIfc` solve the building again in one go (deterministic: the same mesh
 //! the page shows).
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::building::corners::{CornerOutcome, SolvedCorner};
-use cornerfold::building::staged::{self, BuildingPlan};
-use cornerfold::building::EdgeAssign;
-use cornerfold::building::{
-    parse_building_config, solve_building, BuildingConfig, BuildingSolved, ModelRef,
+use cornerfold::{
+    extract, object_skeleton, parse_building_config, read_obj, solve_building, BuildingConfig,
+    BuildingPlan, BuildingSkeleton, BuildingSolved, CornerOutcome, EdgeAssign, ErrorKind,
+    ExtractOptions, ModelRef, ObjWarning, SolvedCorner, Unit,
 };
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
-use cornerfold::soup::ObjWarning;
-use cornerfold::ErrorKind;
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
@@ -90,7 +84,7 @@ pub struct BuildingPlanInfo<'a> {
     pub warning_count: usize,
 }
 
-fn building_error(e: &cornerfold::building::BuildingError) -> JsError {
+fn building_error(e: &cornerfold::BuildingError) -> JsError {
     // A model without corners is the user's input, not a bug.
     to_js(ErrorKind::BadInput, e)
 }
@@ -115,7 +109,8 @@ pub fn plan_building(
     config_json: &str,
 ) -> Result<BuildingSession, JsError> {
     let (config, skeleton, warnings) = load(bytes, file, config_json)?;
-    let plan = staged::plan(&skeleton, &config, file).map_err(|e| building_error(&e))?;
+    let plan =
+        cornerfold::plan_building(&skeleton, &config, file).map_err(|e| building_error(&e))?;
     Ok(BuildingSession {
         skeleton,
         config,
@@ -150,7 +145,8 @@ impl BuildingSession {
     /// outcome with its message, not an exception).
     #[wasm_bindgen(js_name = solveCorner)]
     pub fn solve_corner(&mut self, i: u32) -> Result<String, JsError> {
-        let (solved, outcome) = staged::corner(&self.skeleton, &self.config, &self.plan, i);
+        let (solved, outcome) =
+            cornerfold::solve_building_corner(&self.skeleton, &self.config, &self.plan, i);
         let json = to_json(&outcome, "corner outcome")?;
         self.solved.extend(solved);
         self.outcomes.push(outcome);
@@ -160,8 +156,9 @@ impl BuildingSession {
     /// The `cornerfold-corner/1` configuration corner `i` is solved with (its own view).
     #[wasm_bindgen(js_name = cornerConfig)]
     pub fn corner_config(&self, i: u32) -> Result<String, JsError> {
-        let config = staged::corner_config(&self.skeleton, &self.config, &self.plan, i)
-            .map_err(|(kind, m)| to_js(kind, &m))?;
+        let config =
+            cornerfold::building_corner_config(&self.skeleton, &self.config, &self.plan, i)
+                .map_err(|(kind, m)| to_js(kind, &m))?;
         to_json(&config, "corner configuration")
     }
 
@@ -169,7 +166,7 @@ impl BuildingSession {
     pub fn finish(&mut self) -> Result<BuiltBuilding, JsError> {
         let solved = std::mem::take(&mut self.solved);
         let outcomes = std::mem::take(&mut self.outcomes);
-        built(staged::finish(
+        built(cornerfold::finish_building(
             &self.skeleton,
             &self.config,
             self.plan.clone(),
@@ -179,7 +176,7 @@ impl BuildingSession {
     }
 }
 
-/// The building mesh (layout of `cornerfold::solution::Mesh`, as `SolvedCorner`'s) and
+/// The building mesh (layout of `cornerfold::Mesh`, as `SolvedCorner`'s) and
 /// its summary.
 #[wasm_bindgen]
 pub struct BuiltBuilding {
@@ -241,7 +238,7 @@ fn solve_whole(bytes: &[u8], file: &str, config_json: &str) -> Result<BuildingSo
 /// The building mesh as OBJ text (groups per owner edge, as the corner's export).
 #[wasm_bindgen(js_name = exportBuildingObj)]
 pub fn export_building_obj(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
-    Ok(cornerfold::io::obj_write::write_obj(
+    Ok(cornerfold::write_obj(
         &solve_whole(bytes, file, config_json)?.mesh,
     ))
 }
@@ -253,7 +250,7 @@ pub fn export_building_glb(
     file: &str,
     config_json: &str,
 ) -> Result<Vec<u8>, JsError> {
-    Ok(cornerfold::io::glb::write_glb(
+    Ok(cornerfold::write_glb(
         &solve_whole(bytes, file, config_json)?.mesh,
     ))
 }
@@ -263,9 +260,8 @@ pub fn export_building_glb(
 #[wasm_bindgen(js_name = exportBuildingIfc)]
 pub fn export_building_ifc(bytes: &[u8], file: &str, config_json: &str) -> Result<String, JsError> {
     let solved = solve_whole(bytes, file, config_json)?;
-    let (text, _) =
-        cornerfold::building::ifc::building_ifc(&solved, file, &crate::export::ifc_name(file))
-            .map_err(|e| to_js(e.kind(), &e))?;
+    let (text, _) = cornerfold::building_ifc(&solved, file, &crate::export::ifc_name(file))
+        .map_err(|e| to_js(e.kind(), &e))?;
     Ok(text)
 }
 

@@ -3,10 +3,9 @@
 //! every export) of one object is asked for by the model name `FILE#ID`, the name the CLI
 //! gives it too, so the building bindings take a city object where they take an OBJ model.
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::io::cityjson::{self, CityModel, CityObjectSoup, ObjectKind, ReadOptions};
-use cornerfold::skeleton::extract::ExtractOptions;
-use cornerfold::ErrorKind;
+use cornerfold::{
+    object_skeleton, CityModel, CityObjectSoup, ErrorKind, ExtractOptions, ObjectKind, ReadOptions,
+};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
@@ -57,10 +56,10 @@ pub fn city_ref(model: &str) -> Option<(&str, &str)> {
 
 /// Read a CityJSON file or CityJSONSeq (told apart by its first line).
 fn read(bytes: &[u8], file: &str, options: &ReadOptions) -> Result<CityModel, JsError> {
-    let model = if cityjson::is_cityjson_seq(bytes) {
-        cityjson::read_cityjson_seq(bytes, file, options)
+    let model = if cornerfold::is_cityjson_seq(bytes) {
+        cornerfold::read_cityjson_seq(bytes, file, options)
     } else {
-        cityjson::read_cityjson(bytes, file, options)
+        cornerfold::read_cityjson(bytes, file, options)
     };
     model.map_err(|e| to_js(e.kind(), &e))
 }

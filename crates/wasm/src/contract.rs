@@ -11,19 +11,19 @@ use ts_rs::{Config, ExportError, TS};
 /// Every type whose JSON crosses the WASM boundary (the roots: what they use is exported
 /// with them).
 fn export(dir: &Path) -> Result<(), ExportError> {
-    use cornerfold::building::{
+    use cornerfold::{
         BuildingConfig, BuildingSolved, BuildingVerdict, CornerOutcome, EdgeAssign, PieceRole,
     };
-    use cornerfold::skeleton::extract::{BuildingSkeleton, ExtractOptions};
+    use cornerfold::{BuildingSkeleton, ExtractOptions};
     // i64 counts (the Euler characteristic) are small: JSON numbers, not bigint
     let cfg = Config::new().with_out_dir(dir).with_large_int("number");
-    cornerfold::config::CornerConfig::export_all(&cfg)?;
-    cornerfold::detail::Detail::export_all(&cfg)?;
-    cornerfold::compose::Composition::export_all(&cfg)?;
-    cornerfold::steplog::StepLog::export_all(&cfg)?;
-    cornerfold::steplog::annotate::AnnotatedLog::export_all(&cfg)?;
-    cornerfold::solution::MeshPiece::export_all(&cfg)?;
-    cornerfold::validate::Report::export_all(&cfg)?;
+    cornerfold::CornerConfig::export_all(&cfg)?;
+    cornerfold::Detail::export_all(&cfg)?;
+    cornerfold::Composition::export_all(&cfg)?;
+    cornerfold::StepLog::export_all(&cfg)?;
+    cornerfold::AnnotatedLog::export_all(&cfg)?;
+    cornerfold::MeshPiece::export_all(&cfg)?;
+    cornerfold::Report::export_all(&cfg)?;
     cornerfold::ErrorKind::export_all(&cfg)?;
     ExtractOptions::export_all(&cfg)?;
     BuildingSkeleton::export_all(&cfg)?;
@@ -35,8 +35,8 @@ fn export(dir: &Path) -> Result<(), ExportError> {
     BuildingSolved::export_all(&cfg)?;
     crate::model::Extraction::export_all(&cfg)?;
     crate::editor::SegmentRow::<'static>::export_all(&cfg)?;
-    cornerfold::detail::RuleFailure::export_all(&cfg)?;
-    cornerfold::detail::MarkedInstance::export_all(&cfg)?;
+    cornerfold::RuleFailure::export_all(&cfg)?;
+    cornerfold::MarkedInstance::export_all(&cfg)?;
     crate::building::BuildingPlanInfo::<'static>::export_all(&cfg)?;
     crate::city::CityModelInfo::export_all(&cfg)?;
     write_index(dir)

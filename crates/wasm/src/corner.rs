@@ -1,6 +1,6 @@
 //! Bindings for a whole corner configuration: parse, compose (§6), solve (§6–§8).
 
-use cornerfold::config::{parse_corner_config as parse_config, CornerConfig};
+use cornerfold::{parse_corner_config as parse_config, CornerConfig};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
@@ -24,7 +24,7 @@ pub fn compose_corner(config_json: &str, file: &str) -> Result<String, JsError> 
     to_json(&composition, "composition")
 }
 
-/// A solved corner. The mesh crosses as typed arrays (layout of `cornerfold::solution::Mesh`:
+/// A solved corner. The mesh crosses as typed arrays (layout of `cornerfold::Mesh`:
 /// `positions` xyz per vertex, `triangles` three vertex indices each, counter-clockwise seen
 /// from outside, `trianglePiece[t]` indexes `pieces`); the rest as JSON strings.
 #[wasm_bindgen]
@@ -93,7 +93,7 @@ pub fn solve_corner(config_json: &str, file: &str) -> Result<SolvedCorner, JsErr
         pieces: to_json(&mesh.pieces, "mesh pieces")?,
         // every collection annotated with scores, contraction lengths and potentials (Fig. 9.25)
         log: to_json(
-            &cornerfold::steplog::annotate::annotate_log(
+            &cornerfold::annotate_log(
                 &solved.composition.skeleton,
                 &solved.log,
                 config.params.score_field,

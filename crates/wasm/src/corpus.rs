@@ -1,9 +1,8 @@
 //! The corpus check in the browser (tests/e2e/corpus.test.mjs): the very same
-//! `cornerfold::corpus::run_case` that `cornerfold corpus` and `cargo test` run, so a
+//! `cornerfold::run_case` that `cornerfold corpus` and `cargo test` run, so a
 //! hash computed here must equal the native one in tests/cases/golden.json.
 
-use cornerfold::corpus::{parse_expectation, run_case, GoldenEntry};
-use cornerfold::ErrorKind;
+use cornerfold::{parse_expectation, run_case, ErrorKind, GoldenEntry};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};

@@ -2,10 +2,9 @@
 //! segment with its classes, the §5.1 rule failures with their places, the θ-instance with
 //! the Fig. 5.6 repairs marked. The editor's document is a `Detail` as drawn (JSON).
 
-use cornerfold::detail::{
-    self, contour_attributes, Buildability, Detail, SegmentAttributes, SegmentDescriptor,
+use cornerfold::{
+    contour_attributes, Buildability, Detail, ErrorKind, SegmentAttributes, SegmentDescriptor,
 };
-use cornerfold::ErrorKind;
 use serde::Serialize;
 use wasm_bindgen::prelude::*;
 
@@ -23,7 +22,8 @@ fn read_detail(detail_json: &str) -> Result<Detail, JsError> {
 /// A `cornerfold-detail/1` document as drawn (not made regular): `Detail` JSON.
 #[wasm_bindgen(js_name = readDetailDrawing)]
 pub fn read_detail_drawing(text: &str, file: &str) -> Result<String, JsError> {
-    let d = detail::read_detail_drawing(text.as_bytes(), file).map_err(|e| to_js(e.kind(), &e))?;
+    let d =
+        cornerfold::read_detail_drawing(text.as_bytes(), file).map_err(|e| to_js(e.kind(), &e))?;
     to_json(&d, "detail")
 }
 
@@ -46,7 +46,7 @@ pub(crate) struct SegmentRow<'a> {
 #[wasm_bindgen(js_name = detailAttributes)]
 pub fn detail_attributes(detail_json: &str) -> Result<String, JsError> {
     let raw = read_detail(detail_json)?;
-    let regular = detail::finish_detail(raw.clone(), &raw.name).ok();
+    let regular = cornerfold::finish_detail(raw.clone(), &raw.name).ok();
     let mut rows = Vec::new();
     for (c, contour) in raw.contours.iter().enumerate() {
         let same_count = regular
@@ -78,7 +78,7 @@ pub fn detail_attributes(detail_json: &str) -> Result<String, JsError> {
 #[wasm_bindgen(js_name = checkDetail)]
 pub fn check_detail(detail_json: &str) -> Result<String, JsError> {
     let raw = read_detail(detail_json)?;
-    to_json(&detail::rule_failures(&raw), "rule failures")
+    to_json(&cornerfold::rule_failures(&raw), "rule failures")
 }
 
 /// The θ-instance of a drawn `Detail` (made regular first) with the repairs of Fig. 5.6
@@ -92,8 +92,9 @@ pub fn detail_instance(
 ) -> Result<String, JsError> {
     let raw = read_detail(detail_json)?;
     let name = raw.name.clone();
-    let regular = detail::finish_detail(raw, &name).map_err(|e| to_js(e.kind(), &e))?;
-    let marked = detail::instance_with_repairs(&regular, theta_deg, &Buildability { t, alpha_deg })
-        .map_err(|e| to_js(e.kind(), &e))?;
+    let regular = cornerfold::finish_detail(raw, &name).map_err(|e| to_js(e.kind(), &e))?;
+    let marked =
+        cornerfold::instance_with_repairs(&regular, theta_deg, &Buildability { t, alpha_deg })
+            .map_err(|e| to_js(e.kind(), &e))?;
     to_json(&marked, "instance")
 }

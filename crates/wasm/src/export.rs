@@ -7,7 +7,7 @@ use wasm_bindgen::prelude::*;
 use crate::error::to_js;
 
 fn solve(config_json: &str, file: &str) -> Result<cornerfold::Solved, JsError> {
-    let config = cornerfold::config::parse_corner_config(config_json.as_bytes(), file)
+    let config = cornerfold::parse_corner_config(config_json.as_bytes(), file)
         .map_err(|e| to_js(e.kind(), &e))?;
     cornerfold::solve_config(&config, file).map_err(|e| to_js(e.kind(), &e))
 }
@@ -15,17 +15,13 @@ fn solve(config_json: &str, file: &str) -> Result<cornerfold::Solved, JsError> {
 /// The corner solution of a configuration as OBJ text.
 #[wasm_bindgen(js_name = exportObj)]
 pub fn export_obj(config_json: &str, file: &str) -> Result<String, JsError> {
-    Ok(cornerfold::io::obj_write::write_obj(
-        &solve(config_json, file)?.mesh,
-    ))
+    Ok(cornerfold::write_obj(&solve(config_json, file)?.mesh))
 }
 
 /// The corner solution of a configuration as a glTF binary (.glb).
 #[wasm_bindgen(js_name = exportGlb)]
 pub fn export_glb(config_json: &str, file: &str) -> Result<Vec<u8>, JsError> {
-    Ok(cornerfold::io::glb::write_glb(
-        &solve(config_json, file)?.mesh,
-    ))
+    Ok(cornerfold::write_glb(&solve(config_json, file)?.mesh))
 }
 
 /// `file` with its extension replaced by `.ifc` (the IFC header's FILE_NAME).
@@ -40,10 +36,10 @@ pub(crate) fn ifc_name(file: &str) -> String {
 /// "IFC4 export"): one IfcBuildingElementProxy per export group.
 #[wasm_bindgen(js_name = exportIfc)]
 pub fn export_ifc(config_json: &str, file: &str) -> Result<String, JsError> {
-    let config = cornerfold::config::parse_corner_config(config_json.as_bytes(), file)
+    let config = cornerfold::parse_corner_config(config_json.as_bytes(), file)
         .map_err(|e| to_js(e.kind(), &e))?;
     let solved = cornerfold::solve_config(&config, file).map_err(|e| to_js(e.kind(), &e))?;
-    let (text, _) = cornerfold::io::ifc_groups::corner_ifc(&config, &solved, file, &ifc_name(file))
+    let (text, _) = cornerfold::corner_ifc(&config, &solved, file, &ifc_name(file))
         .map_err(|e| to_js(e.kind(), &e))?;
     Ok(text)
 }

@@ -1,7 +1,6 @@
 //! Bindings for detail descriptions (§5): the built-in library and user detail files.
 
-use cornerfold::detail::{self, Detail};
-use cornerfold::ErrorKind;
+use cornerfold::{Detail, ErrorKind};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};
@@ -9,7 +8,7 @@ use crate::error::{to_js, to_json};
 /// Names of the built-in library details (`public/library/*.detail.json`, compiled in).
 #[wasm_bindgen(js_name = libraryNames)]
 pub fn library_names() -> Vec<String> {
-    detail::library_names()
+    cornerfold::library_names()
         .into_iter()
         .map(String::from)
         .collect()
@@ -18,7 +17,7 @@ pub fn library_names() -> Vec<String> {
 /// A built-in library detail by name; returns `Detail` JSON.
 #[wasm_bindgen(js_name = libraryDetail)]
 pub fn library_detail(name: &str) -> Result<String, JsError> {
-    let detail = detail::library_detail(name).map_err(|e| to_js(e.kind(), &e))?;
+    let detail = cornerfold::library_detail(name).map_err(|e| to_js(e.kind(), &e))?;
     to_json(&detail, "detail")
 }
 
@@ -28,11 +27,11 @@ pub fn library_detail(name: &str) -> Result<String, JsError> {
 pub fn parse_detail(text: &str, file: &str) -> Result<String, JsError> {
     let lower = file.to_ascii_lowercase();
     let read = if lower.ends_with(".obj") {
-        detail::parse_detail_obj
+        cornerfold::parse_detail_obj
     } else if lower.ends_with(".dxf") {
-        detail::parse_detail_dxf
+        cornerfold::parse_detail_dxf
     } else {
-        detail::parse_detail_json
+        cornerfold::parse_detail_json
     };
     let detail = read(text.as_bytes(), file).map_err(|e| to_js(e.kind(), &e))?;
     to_json(&detail, "detail")
@@ -47,5 +46,5 @@ pub fn write_detail(detail_json: &str) -> Result<String, JsError> {
             &format!("detail: line {}, column {}: {e}", e.line(), e.column()),
         )
     })?;
-    Ok(detail::write_detail_json(&detail))
+    Ok(cornerfold::write_detail_json(&detail))
 }

@@ -1,10 +1,9 @@
 //! Binding for skeleton extraction from a conceptual model (§9.1): OBJ bytes in, the
 //! building skeleton (its corners are what a configuration's model skeleton indexes) out.
 
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
-use cornerfold::soup::ObjWarning;
-use cornerfold::ErrorKind;
+use cornerfold::{
+    extract, read_obj, BuildingSkeleton, ErrorKind, ExtractOptions, ObjWarning, Unit,
+};
 use wasm_bindgen::prelude::*;
 
 use crate::error::{to_js, to_json};

@@ -33,7 +33,7 @@ export type BuildingSummary = BuildingSolved;
 export type ExtractOptionsInput = Partial<ExtractOptions>;
 
 /**
- * A solved corner. Mesh layout of `cornerfold::solution::Mesh`: `positions` xyz per
+ * A solved corner. Mesh layout of `cornerfold::Mesh`: `positions` xyz per
  * vertex, `triangles` three vertex indices per triangle (counter-clockwise seen from
  * outside), `trianglePiece[t]` indexes `pieces`.
  */

@@ -76,7 +76,7 @@ export type Potential = AnnotatedCollection["potentials"][number];
 
 // ---- the corner's mesh (typed arrays across the worker boundary) -------------------
 
-/** The mesh as the page holds it: `cornerfold::solution::Mesh`'s layout in typed arrays
+/** The mesh as the page holds it: `cornerfold::Mesh`'s layout in typed arrays
  *  (`SolvedCorner` in core/core.ts), its pieces the core's JSON. */
 export interface Mesh {
   /** xyz per vertex. */

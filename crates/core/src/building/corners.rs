@@ -82,19 +82,6 @@ fn proper_points(detail: &crate::detail::Detail) -> impl Iterator<Item = glam::D
     })
 }
 
-/// What a corner's details need (§4: "enough space for all details to be intersected"):
-/// the diameter of the smallest circle round v0 that encloses the details without their
-/// free ends, plus T. At that d every face's two details meet at its bisector only with
-/// their free ends (for face angles ≥ 90°; a sharper face is checked by the composition).
-pub fn needed_d(details: &[crate::detail::Detail], t: f64) -> f64 {
-    2.0 * details
-        .iter()
-        .flat_map(proper_points)
-        .map(|p| p.length())
-        .fold(0.0, f64::max)
-        + t
-}
-
 /// How far a detail's proper points (`proper_points`: without its free ends) take up
 /// the face on each side of its edge, `[axis 1's face, axis 2's face]`: the largest
 /// in-face coordinate w = (along the axis) + (depth inside the building below that face),
@@ -396,7 +383,7 @@ fn demand_on(
 
 /// d of a corner (docs/ALGORITHM.md, "The building", step 2): as generous as its edges
 /// allow — the enclosing diameter of its details (`compose::default_d`, the corner tool's
-/// default) — but within its share of every edge, and never less than `needed_d`.
+/// default) — but within its share of every edge, and never less than its need (`needed_d_by_face`).
 /// *Share by need*: the two corners of a straight edge of length L ask `q_a = need_a +
 /// reach_a` and `q_b`; when `q_a + q_b ≤ 2·d_share·L` each gets `2·d_share·L · q/(q_a + q_b)`
 /// (two equal corners: `d_share·L` each, and the corners leave `(1 − 2·d_share)·L` between
@@ -537,7 +524,7 @@ pub fn solve_corners(
 pub type Failed = (crate::ErrorKind, Option<f64>, String);
 
 /// Smaller d tried, as shares of the chosen d, when the corner solution at the chosen d is
-/// refused by the validator (an `Internal` error): any d between `needed_d` and the
+/// refused by the validator (an `Internal` error): any d between the need (`needed_d_by_face`) and the
 /// chosen one gives the same detail sections along the edges (translated), so the building
 /// may take another (docs/ALGORITHM.md, "The building", step 3).
 const RETRY_D: [f64; 4] = [0.95, 0.9, 0.85, 0.8];

@@ -24,7 +24,7 @@ mod weld;
 
 pub use assign::{default_assignment, uniform_assignment};
 pub use builder::PieceRole;
-pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef, BUILDING_FORMAT};
+pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef};
 pub use corners::CornerOutcome;
 
 use crate::skeleton::extract::BuildingSkeleton;

@@ -26,7 +26,6 @@ mod repair;
 mod segment;
 
 pub use edge::{default_d, edge_composition, mirror_detail, outward_bisector, place};
-pub use features::{classify, ORIENTATION_TOLERANCE};
 pub use segment::project_point;
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

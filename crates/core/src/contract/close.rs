@@ -270,11 +270,6 @@ pub fn merge_neighbours(c: &mut FeatureCollection) -> Vec<u32> {
     removed
 }
 
-/// Is `p` the same point as `q` within this collection's tolerance?
-pub fn same_point(c: &FeatureCollection, p: DVec2, q: DVec2) -> bool {
-    (p - q).length() <= eps(c)
-}
-
 /// The hole closing procedure (§8.1, Fig. 8.3, §9.3.1): feature `nid` (just brought down
 /// to T) has a contraction chord — the horizontal line from its upper end `U` towards its
 /// lower end's side, up to the first feature that reaches `U`'s height again. The chord

@@ -4,7 +4,7 @@
 
 use crate::error::ErrorKind;
 use crate::feature::FeatureCollection;
-pub use crate::steplog::{CapRecord, FacePoint, PieceKind, Procedure, Step, StepLog, SweptPiece};
+pub use crate::steplog::{FacePoint, PieceKind, Procedure, Step, StepLog, SweptPiece};
 
 pub mod check;
 pub mod close;

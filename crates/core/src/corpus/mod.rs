@@ -14,13 +14,11 @@ mod tests;
 
 use serde::Serialize;
 
-pub use expect::{
-    parse_expectation, CountRange, Expectation, MeshExpect, Outcome, ProcedureRule, EXPECT_FORMAT,
-};
+pub use expect::{parse_expectation, CountRange, Expectation, MeshExpect, Outcome, ProcedureRule};
 pub use facts::{
     boundary_vertex_count, cap_share, faces_contracted, procedure_name, procedures_used, total_area,
 };
-pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry, GOLDEN_FORMAT};
+pub use golden::{golden_diff, parse_golden, Golden, GoldenEntry};
 
 use crate::error::ErrorKind;
 use crate::solution::Mesh;

@@ -23,15 +23,14 @@ mod repair;
 mod review;
 mod template;
 
-pub use attributes::{contour_attributes, segment_attributes, SegmentAttributes};
+pub use attributes::{contour_attributes, SegmentAttributes};
 pub use check::{bisector_crossings, BisectorCrossing};
-pub use classify::{infer_orientation, CLASSIFY_TOLERANCE_DEG};
 pub use dxf::parse_detail_dxf;
-pub use json::{detail_to_json_value, write_detail_json, DETAIL_FORMAT};
+pub use json::write_detail_json;
 pub use library::{library_names, LIBRARY_NAMES};
 pub use model::{
-    axis2_direction, axis2_outward_normal, distance_to_axis1, distance_to_axis2, outward_bisector,
-    Contour, Detail, Orientation, SegmentDescriptor, StoredInstance,
+    axis2_direction, distance_to_axis1, distance_to_axis2, outward_bisector, Contour, Detail,
+    Orientation, SegmentDescriptor, StoredInstance,
 };
 pub use obj::parse_detail_obj;
 pub use review::{

@@ -94,7 +94,7 @@ pub mod analysis;
 pub mod potential;
 pub mod score;
 
-pub use analysis::{contraction, Contraction, Cut};
+pub use analysis::contraction;
 pub use potential::{potentials, Potential, PotentialEnd, PotentialKind};
 pub use score::{preservation_scores, FieldFrame};
 

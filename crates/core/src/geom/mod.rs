@@ -36,11 +36,6 @@ pub fn angle_between2(a: DVec2, b: DVec2) -> f64 {
     cross2(a, b).abs().datan2(a.dot(b))
 }
 
-/// True when every component is finite (no NaN, no infinity).
-pub fn finite3(v: DVec3) -> bool {
-    v.is_finite()
-}
-
 /// Elementary functions that give the same bits natively and in WASM (SPEC invariant
 /// "Deterministic"). `f64::sin` and friends call the platform's libm — glibc natively, a
 /// port of musl's in wasm32 — whose last bits differ, and those bits reach the mesh hash.
@@ -51,7 +46,6 @@ pub trait DetMath: Sized {
     fn dcos(self) -> f64;
     fn dtan(self) -> f64;
     fn dacos(self) -> f64;
-    fn dasin(self) -> f64;
     fn datan(self) -> f64;
     fn datan2(self, x: f64) -> f64;
     fn dsin_cos(self) -> (f64, f64);
@@ -71,9 +65,6 @@ impl DetMath for f64 {
     }
     fn dacos(self) -> f64 {
         libm::acos(self)
-    }
-    fn dasin(self) -> f64 {
-        libm::asin(self)
     }
     fn datan(self) -> f64 {
         libm::atan(self)

@@ -17,7 +17,7 @@ mod angles;
 mod corner;
 
 pub use angles::{Convexity, EdgeFrame, FLAT_SIN};
-pub use corner::{reflex_faces_of, NormalisedSkeleton};
+pub use corner::NormalisedSkeleton;
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]

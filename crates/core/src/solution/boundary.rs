@@ -52,26 +52,6 @@ pub(crate) fn sections(
     out
 }
 
-/// The seam segments of the boundary: per edge `i`, face `i−1`'s last point and face
-/// `i`'s first point (equal for a symmetric corner).
-pub fn seam_segments(skeleton: &CornerSkeleton, log: &StepLog) -> Vec<(u32, DVec3, DVec3)> {
-    let n = skeleton.n() as u32;
-    let mut ends: BTreeMap<u32, (DVec3, DVec3)> = BTreeMap::new();
-    for c in &log.initial {
-        if let (Some(first), Some(last)) = (c.vertices.first(), c.vertices.last()) {
-            let f = skeleton.face_frame(c.face as usize);
-            ends.insert(c.face, (f.point(c.s, *first), f.point(c.s, *last)));
-        }
-    }
-    (0..n)
-        .filter_map(|i| {
-            let before = ends.get(&((i + n - 1) % n))?.1;
-            let after = ends.get(&i)?.0;
-            Some((i, before, after))
-        })
-        .collect()
-}
-
 /// Distance from `p` to the closed polyline `loop_points`.
 pub fn distance_to_loop(p: DVec3, loop_points: &[DVec3]) -> f64 {
     let m = loop_points.len();

@@ -23,8 +23,8 @@ mod faces;
 pub mod topology;
 mod triangulate;
 
-pub use crate::tolerance::{weld_tolerance, WELD_RELATIVE};
-pub use boundary::{distance_to_loop, expected_boundary, seam_segments};
+pub use crate::tolerance::weld_tolerance;
+pub use boundary::{distance_to_loop, expected_boundary};
 pub use cdt::triangulate_region;
 pub use faces::PlanarFace;
 pub use triangulate::triangulate_polygon;

@@ -36,12 +36,14 @@ mod intersect;
 mod manifold;
 mod surface;
 
-pub use crate::geom::triangles_intersect;
 pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
 pub use intersect::IntersectionReport;
 pub use manifold::{DiscReport, ManifoldReport};
-pub use surface::{measure_surface, PieceRef, SharpCorner, ShortArris, SurfaceReport};
+/// The corpus' unit tests measure a mesh's surface directly.
+#[cfg(test)]
+pub(crate) use surface::measure_surface;
+pub use surface::{PieceRef, SharpCorner, ShortArris, SurfaceReport};
 
 /// What the validator needs from the solve besides the mesh (absent for a bare OBJ mesh).
 #[derive(Debug, Clone, Copy)]

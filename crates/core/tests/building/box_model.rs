@@ -3,10 +3,10 @@
 //! example at every corner, plain faces between) — checked against that offset box
 //! constructed independently (its planes, corners, area and volume).
 
-use cornerfold::building::{solve_building, uniform_assignment, BuildingConfig, ModelRef};
-use cornerfold::config::DetailSource;
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::{
+    extract, read_obj, solve_building, uniform_assignment, BuildingConfig, BuildingSkeleton,
+    DetailSource, ExtractOptions, ModelRef, Unit,
+};
 use glam::DVec3;
 
 fn model(name: &str) -> BuildingSkeleton {
@@ -155,7 +155,7 @@ fn box_with_parapets_wall_corners_and_a_ground_layer_is_one_closed_manifold() {
     // see the test above).
     let b = model("box.obj");
     let mut c = config("box.obj");
-    c.assign = cornerfold::building::default_assignment(&b);
+    c.assign = cornerfold::default_assignment(&b);
     for a in c.assign.iter_mut() {
         if matches!(&a.detail, Some(DetailSource::Library(n)) if n == "library:plinth") {
             a.detail = Some(DetailSource::Library("library:uniform-layer".into()));

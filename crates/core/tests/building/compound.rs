@@ -2,11 +2,10 @@
 //! implemented yet) naming how each face of the edge reads (docs/ALGORITHM.md, "Compound
 //! corners"), checked against the faces' geometry.
 
-use cornerfold::building::compound::{classify, FaceReading};
-use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
-use cornerfold::ErrorKind;
+use cornerfold::{
+    classify_compound, extract, read_obj, solve_building, BuildingConfig, BuildingSkeleton,
+    ErrorKind, ExtractOptions, FaceReading, ModelRef, Unit,
+};
 
 fn model(name: &str, unit: Unit) -> BuildingSkeleton {
     let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -32,7 +31,7 @@ fn a_box_edge_vanishes_at_half_its_length_in_both_faces() {
         let [Some(a), Some(o)] = e.corners else {
             panic!("a box edge has two corners")
         };
-        let class = classify(&b, k as u32, a, o);
+        let class = classify_compound(&b, k as u32, a, o);
         assert_eq!(class.faces.len(), 2);
         for (_, r) in &class.faces {
             let FaceReading::Event { depth } = r else {
@@ -66,7 +65,7 @@ fn the_l_shapes_floor_steps_at_its_inner_corner() {
             continue;
         };
         let ends = [&b.corners[a as usize], &b.corners[o as usize]];
-        let class = classify(&b, k as u32, a, o);
+        let class = classify_compound(&b, k as u32, a, o);
         let horizontal = (e.end - e.start).normalize().z.abs() < 0.5;
         if horizontal && ends.iter().filter(|c| c.re_entrant).count() == 1 {
             let readings: Vec<_> = class.faces.iter().map(|(_, r)| *r).collect();
@@ -91,7 +90,7 @@ fn the_l_shapes_floor_steps_at_its_inner_corner() {
 fn a_corner_whose_edges_are_all_re_entrant_is_named_as_such() {
     // Rotterdam's houses: where a lower roof meets two walls of a taller part, all three
     // edges of the corner are re-entrant (the air fills the cone of the edges).
-    use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
+    use cornerfold::{read_cityjson, ReadOptions};
     let dir = std::env::var("CORNERFOLD_REALDATA")
         .unwrap_or_else(|_| format!("{}/../../../shared/realdata", env!("CARGO_MANIFEST_DIR")));
     let path = format!("{dir}/rotterdam.city.json");

@@ -3,15 +3,12 @@
 //! north, as the Dutch city models) builds the same closed mesh, moved, and the mesh comes
 //! back in the input's coordinates.
 
-use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{
+    extract, read_obj, solve_building, BuildingConfig, ExtractOptions, ModelRef, Unit,
+};
 use glam::DVec3;
 
-fn built(
-    soup: &cornerfold::io::obj::PolygonSoup,
-    name: &str,
-) -> cornerfold::building::BuildingSolved {
+fn built(soup: &cornerfold::PolygonSoup, name: &str) -> cornerfold::BuildingSolved {
     let b = extract(soup, &ExtractOptions::default()).unwrap();
     let c = BuildingConfig::new(ModelRef {
         model: name.into(),

@@ -1,12 +1,10 @@
 //! Clear messages for what a building cannot give: a model without corners, an edge too
 //! short for its corners' details; the rest of the building still comes out.
 
-use cornerfold::building::{
-    solve_building, uniform_assignment, BuildingConfig, BuildingError, ModelRef,
+use cornerfold::{
+    extract, read_obj, solve_building, uniform_assignment, BuildingConfig, BuildingError,
+    BuildingSkeleton, DetailSource, ExtractOptions, ModelRef, Unit,
 };
-use cornerfold::config::DetailSource;
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
 
 fn model(name: &str, unit: Unit) -> Result<BuildingSkeleton, String> {
     let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -117,15 +115,15 @@ fn a_re_entrant_edge_is_named_and_the_rest_is_built() {
 fn the_building_configuration_round_trips_and_refuses_another_format() {
     let b = model("box.obj", Unit::M).unwrap();
     let mut c = config();
-    c.assign = cornerfold::building::default_assignment(&b);
+    c.assign = cornerfold::default_assignment(&b);
     let json = serde_json::to_string(&c).unwrap();
-    let back = cornerfold::building::parse_building_config(json.as_bytes(), "b.json").unwrap();
+    let back = cornerfold::parse_building_config(json.as_bytes(), "b.json").unwrap();
     assert_eq!(back, c);
     let other = json.replace("cornerfold-building/1", "cornerfold-corner/1");
-    let e = cornerfold::building::parse_building_config(other.as_bytes(), "b.json").unwrap_err();
+    let e = cornerfold::parse_building_config(other.as_bytes(), "b.json").unwrap_err();
     assert!(e.to_string().starts_with("b.json: format:"), "{e}");
     let bad = json.replace("\"d_share\":0.45", "\"d_share\":0.7");
-    let e = cornerfold::building::parse_building_config(bad.as_bytes(), "b.json").unwrap_err();
+    let e = cornerfold::parse_building_config(bad.as_bytes(), "b.json").unwrap_err();
     assert!(e.to_string().contains("d_share"), "{e}");
 }
 
@@ -136,7 +134,7 @@ fn a_corner_that_cannot_be_solved_is_named_and_the_rest_is_built() {
     let b = model("box.obj", Unit::M).unwrap();
     let mut c = config();
     c.assign = uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
-    c.overrides.push(cornerfold::building::EdgeAssign {
+    c.overrides.push(cornerfold::EdgeAssign {
         edge: 0,
         detail: None,
         axis1_face: c.assign[0].axis1_face,

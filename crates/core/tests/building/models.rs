@@ -2,12 +2,10 @@
 //! the validator as one closed 2-manifold (χ = 2); what is not built yet is listed here
 //! explicitly, so that a regression fails and progress shows as a list to shorten.
 
-use cornerfold::building::{
-    default_assignment, solve_building, BuildingConfig, BuildingSolved, ModelRef,
+use cornerfold::{
+    default_assignment, extract, read_obj, solve_building, BuildingConfig, BuildingSkeleton,
+    BuildingSolved, DetailSource, ExtractOptions, ModelRef, Unit,
 };
-use cornerfold::config::DetailSource;
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
 
 fn model(name: &str) -> BuildingSkeleton {
     let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -149,7 +147,7 @@ fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
         let strips = s
             .roles
             .iter()
-            .filter(|r| **r == cornerfold::building::PieceRole::EdgeSweep { edge: e as u32 })
+            .filter(|r| **r == cornerfold::PieceRole::EdgeSweep { edge: e as u32 })
             .count();
         assert!(strips > 0 && strips % 26 == 0, "edge {e}: {strips} strips");
     }
@@ -160,13 +158,13 @@ fn the_hall_is_swept_along_its_curved_edges_and_built_facet_by_facet() {
     let facets = s
         .roles
         .iter()
-        .filter(|r| **r == cornerfold::building::PieceRole::FaceInterior { face: vault as u32 })
+        .filter(|r| **r == cornerfold::PieceRole::FaceInterior { face: vault as u32 })
         .count();
     assert_eq!(facets, 26 + 2 * 2);
     for f in (0..b.faces.len()).filter(|&f| b.faces[f].corners.is_none()) {
         assert!(
             s.roles
-                .contains(&cornerfold::building::PieceRole::FaceInterior { face: f as u32 }),
+                .contains(&cornerfold::PieceRole::FaceInterior { face: f as u32 }),
             "gable {f} not built"
         );
     }
@@ -216,10 +214,8 @@ fn the_l_shape_builds_all_but_its_inner_corners() {
         scale: None,
         tolerance: None,
     });
-    c.assign = cornerfold::building::uniform_assignment(
-        &b,
-        &DetailSource::Library("library:uniform-layer".into()),
-    );
+    c.assign =
+        cornerfold::uniform_assignment(&b, &DetailSource::Library("library:uniform-layer".into()));
     let s = solve_building(&b, &c, "l-shape.obj").unwrap();
     let failed: Vec<u32> = s
         .corners

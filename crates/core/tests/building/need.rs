@@ -3,12 +3,10 @@
 //! details' sections whole and a little below it some face cuts one; at the box's ground
 //! corner it is what the plinth and the wall corner take of the wall.
 
-use cornerfold::building::corners::corner_demand;
-use cornerfold::building::{default_assignment, BuildingConfig, ModelRef};
-use cornerfold::config::{CornerConfig, JoinRule};
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::pipeline::compose_config_fit;
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::{
+    compose_config_fit, corner_demand, default_assignment, extract, read_obj, BuildingConfig,
+    BuildingSkeleton, CornerConfig, ExtractOptions, JoinRule, ModelRef, Unit,
+};
 
 fn model(name: &str) -> BuildingSkeleton {
     let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
@@ -124,8 +122,7 @@ fn the_measured_reach_is_how_far_the_solved_pieces_reach_along_each_edge() {
             let Ok((demand, corner, _)) = corner_demand(&b, &config, &assign, ci) else {
                 continue;
             };
-            let Ok((solve, _, _, d)) =
-                cornerfold::building::corners::corner_config(&b, &config, &assign, ci, "c")
+            let Ok((solve, _, _, d)) = cornerfold::corner_config(&b, &config, &assign, ci, "c")
             else {
                 continue;
             };

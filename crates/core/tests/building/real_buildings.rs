@@ -6,10 +6,10 @@
 //! Hague 9 of 9 closed, Rotterdam ≥ 14 of 16 built, ≥ 98 % of the corners solved) are
 //! asserted once they are met; until then they are printed next to the figures.
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
-use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
-use cornerfold::skeleton::extract::ExtractOptions;
+use cornerfold::{
+    object_skeleton, read_cityjson, solve_building, BuildingConfig, ExtractOptions, ModelRef,
+    ReadOptions,
+};
 
 struct Figures {
     objects: usize,

@@ -4,11 +4,10 @@
 //! the model (`object_skeleton`), every edge of the ground surface takes the plinth and the
 //! reason says the model decided it.
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::building::default_assignment;
-use cornerfold::config::DetailSource;
-use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{
+    default_assignment, extract, object_skeleton, read_cityjson, DetailSource, ExtractOptions,
+    ReadOptions,
+};
 
 /// A 4 × 3 m box, 3 m to its flat roof; its ground rises 0.5 m from x = 0 to x = 4.
 fn sloped_box() -> String {
@@ -20,7 +19,7 @@ fn sloped_box() -> String {
         .to_string()
 }
 
-fn detail(a: &cornerfold::building::EdgeAssign) -> Option<&str> {
+fn detail(a: &cornerfold::EdgeAssign) -> Option<&str> {
     match &a.detail {
         Some(DetailSource::Library(n)) => Some(n.as_str()),
         _ => None,
@@ -64,9 +63,16 @@ fn a_tilted_ground_surface_takes_the_plinth_by_the_models_word() {
     assert_eq!(on_ground.len(), 4);
     for &k in &on_ground {
         assert_eq!(detail(&by_model[k]), Some("library:plinth"), "edge {k}");
-        assert_eq!(by_model[k].axis1_face, ground, "edge {k}: axis 1 on the slab");
+        assert_eq!(
+            by_model[k].axis1_face, ground,
+            "edge {k}: axis 1 on the slab"
+        );
         assert!(
-            by_model[k].reason.as_deref().unwrap_or("").contains("in the model"),
+            by_model[k]
+                .reason
+                .as_deref()
+                .unwrap_or("")
+                .contains("in the model"),
             "{:?}",
             by_model[k].reason
         );
@@ -76,7 +82,10 @@ fn a_tilted_ground_surface_takes_the_plinth_by_the_models_word() {
         .iter()
         .filter(|&&k| detail(&by_slope[k]) != Some("library:plinth"))
         .count();
-    assert!(missed >= 1, "the slope rule already gave every ground edge its plinth");
+    assert!(
+        missed >= 1,
+        "the slope rule already gave every ground edge its plinth"
+    );
     // the walls' corners and the roof's edges are what the slope says too
     for (k, e) in labelled.edges.iter().enumerate() {
         if !e.faces.contains(&ground) {

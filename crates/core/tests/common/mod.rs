@@ -4,10 +4,10 @@
 //! every step log must pass.
 #![allow(dead_code)]
 
-use cornerfold::config::Params;
-use cornerfold::contract::{PieceKind, Procedure, StepLog};
-use cornerfold::feature::{Descriptor, Feature, FeatureCollection, FeatureOrientation};
-use cornerfold::skeleton::CornerSkeleton;
+use cornerfold::{
+    CornerSkeleton, Descriptor, Feature, FeatureCollection, FeatureOrientation, Params, PieceKind,
+    Procedure, StepLog,
+};
 use glam::{DVec2, DVec3};
 
 pub fn cube() -> CornerSkeleton {
@@ -280,14 +280,14 @@ pub fn load_case(name: &str) -> Case {
 /// Run a case, check the invariants, return the log.
 pub fn run_case(name: &str) -> StepLog {
     let c = load_case(name);
-    let log = cornerfold::contract::contract(&c.skeleton, &c.collections, &c.params)
+    let log = cornerfold::contract(&c.skeleton, &c.collections, &c.params)
         .unwrap_or_else(|e| panic!("{}: {e}", c.name));
     check_log(&c.skeleton, &log, &c.params);
     log
 }
 
 /// The steps of one face.
-pub fn face_steps(log: &StepLog, face: u32) -> Vec<&cornerfold::contract::Step> {
+pub fn face_steps(log: &StepLog, face: u32) -> Vec<&cornerfold::Step> {
     log.steps
         .iter()
         .filter(|s| s.face == face && s.procedure != Procedure::Cap)

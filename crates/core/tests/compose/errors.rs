@@ -1,7 +1,6 @@
 //! Bad input to `compose_config`: every error is typed and names the file and the place.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::{compose_config, ErrorKind};
+use cornerfold::{compose_config, parse_corner_config, ErrorKind};
 
 const CUBE: &str = r#"[[-1,0,0],[0,-1,0],[0,0,-1]]"#;
 
@@ -110,7 +109,7 @@ fn nan_and_infinity() {
         "c.json",
     )
     .unwrap();
-    if let cornerfold::config::SkeletonSpec::Explicit(e) = &mut c.skeleton {
+    if let cornerfold::SkeletonSpec::Explicit(e) = &mut c.skeleton {
         e.edges[1][2] = f64::NAN;
     }
     let message = compose_config(&c, "c.json").unwrap_err().to_string();

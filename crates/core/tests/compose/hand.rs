@@ -5,10 +5,7 @@
 use crate::compose_common;
 
 use compose_common::{bumped_layer, layer};
-use cornerfold::compose::compose;
-use cornerfold::config::{ExplicitSkeleton, Params};
-use cornerfold::feature::FeatureOrientation;
-use cornerfold::skeleton::CornerSkeleton;
+use cornerfold::{compose, CornerSkeleton, ExplicitSkeleton, FeatureOrientation, Params};
 use glam::{DVec2, DVec3};
 
 fn skeleton(edges: &[[f64; 3]]) -> CornerSkeleton {

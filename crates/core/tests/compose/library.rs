@@ -2,9 +2,7 @@
 //! The built-in library composed on the hand-checked corners through the whole
 //! configuration path: the invariants every feature collection must keep.
 
-use cornerfold::compose::Composition;
-use cornerfold::compose_config;
-use cornerfold::config::parse_corner_config;
+use cornerfold::{compose_config, parse_corner_config, Composition};
 use glam::DVec2;
 
 const LIBRARY: [&str; 5] = [

@@ -16,15 +16,14 @@
 //! - the chamfer (Fig. 5.6 right) cuts T/(2 sin(φ/2)) off both neighbours, is T long and
 //!   makes 90° + φ/2 with both.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::{compose_config, solve_config};
+use cornerfold::{compose_config, parse_corner_config, solve_config};
 use glam::DVec2;
 
 const CASE: &str = "corpus/lib-plinth-tri-th030.corner.json";
 const T: f64 = 0.01; // the case's params are the defaults: T = 0.01 m, α = 20°
 const ALPHA: f64 = 20.0;
 
-fn config() -> (cornerfold::config::CornerConfig, String) {
+fn config() -> (cornerfold::CornerConfig, String) {
     let path = format!("{}/../../tests/cases/{CASE}", env!("CARGO_MANIFEST_DIR"));
     let bytes = std::fs::read(&path).unwrap();
     (parse_corner_config(&bytes, &path).unwrap(), path)

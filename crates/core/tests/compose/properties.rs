@@ -6,9 +6,10 @@
 use crate::compose_common;
 
 use compose_common::{bumped_layer, cross2, random_corner, Rng};
-use cornerfold::compose::{compose, outward_bisector, project_point, Composition};
-use cornerfold::config::Params;
-use cornerfold::skeleton::{Convexity, CornerSkeleton};
+use cornerfold::{
+    compose, compose_outward_bisector, project_point, Composition, Convexity, CornerSkeleton,
+    Params,
+};
 use glam::{DVec2, DVec3};
 
 const CASES: usize = 200;
@@ -55,8 +56,8 @@ fn axis_2_lands_on_u2_in_the_face_before_the_edge() {
         let d = rng.range(0.5, 3.0);
         for i in 0..n {
             // axis 2 at the θ of eq. 6.3, placed by the edge composition
-            let a2 = cornerfold::detail::axis2_direction(k.theta_eq63(i));
-            let v = cornerfold::compose::place(&k, i, d, a2) - (k.top + k.edges[i] * d);
+            let a2 = cornerfold::axis2_direction(k.theta_eq63(i));
+            let v = cornerfold::place(&k, i, d, a2) - (k.top + k.edges[i] * d);
             // …is the unit vector in face i−1 normal to e_i, pointing into the face
             let before = k.edges[(i + n - 1) % n];
             let u2 = (before - k.edges[i] * before.dot(k.edges[i])).normalize();
@@ -78,7 +79,7 @@ fn phi_by_eq_6_4_agrees_with_the_projected_bisector() {
         for i in 0..n {
             // A point on the outward bisector of edge i's axes, projected into both faces,
             // lies on their joint lines at the angle φ from the base line.
-            let b = outward_bisector(k.theta(i)) * rng.range(0.05, 0.5);
+            let b = compose_outward_bisector(k.theta(i)) * rng.range(0.05, 0.5);
             for (face, left_end) in [(i, true), ((i + n - 1) % n, false)] {
                 let p = project_point(&k, i, face, d, b);
                 let half = k.face_frame(face).half_base(d);

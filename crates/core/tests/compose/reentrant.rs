@@ -6,8 +6,7 @@
 //! in one point, (5+t, 5+t, 7+t); every other vertex follows from the segment planes at
 //! s = d (Def. 7.1) by hand, below.
 
-use cornerfold::config::{parse_corner_config, CornerConfig};
-use cornerfold::{solve_config, ErrorKind};
+use cornerfold::{parse_corner_config, solve_config, CornerConfig, ErrorKind};
 use glam::{DMat3, DVec3};
 
 const T: f64 = 0.3;
@@ -152,7 +151,7 @@ fn a_reflex_face_needs_its_flag_and_bad_flags_are_named() {
     // Without the flag the same edges are the convex corner of the notch: composed, but
     // with θ = 90° everywhere (a different solid); with a wrong index: a typed error.
     let mut c = l_corner(DMat3::IDENTITY, serde_json::json!([layer(T)]));
-    if let cornerfold::config::SkeletonSpec::Explicit(e) = &mut c.skeleton {
+    if let cornerfold::SkeletonSpec::Explicit(e) = &mut c.skeleton {
         e.reflex_faces = vec![3];
     }
     let e = solve_config(&c, "l.json").unwrap_err();
@@ -172,7 +171,7 @@ fn random_reflex_corners_solve_or_fail_typed() {
         state ^= state >> 27;
         (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
     };
-    let names = cornerfold::detail::LIBRARY_NAMES;
+    let names = cornerfold::LIBRARY_NAMES;
     let (mut solved, mut typed) = (0, std::collections::BTreeMap::<String, usize>::new());
     let cases = 150;
     for _ in 0..cases {
@@ -223,18 +222,14 @@ fn random_reflex_corners_solve_or_fail_typed() {
 /// finds nothing wrong with what is built.
 #[test]
 fn the_l_shapes_inner_corners_solve_in_the_building() {
-    use cornerfold::building::{default_assignment, solve_building, BuildingConfig, ModelRef};
+    use cornerfold::{default_assignment, solve_building, BuildingConfig, ModelRef};
     let path = format!(
         "{}/../../public/models/l-shape.obj",
         env!("CARGO_MANIFEST_DIR")
     );
-    let soup = cornerfold::io::obj::read_obj(
-        &std::fs::read(&path).unwrap(),
-        &path,
-        cornerfold::io::obj::Unit::M,
-    )
-    .unwrap();
-    let b = cornerfold::skeleton::extract::extract(&soup, &Default::default()).unwrap();
+    let soup =
+        cornerfold::read_obj(&std::fs::read(&path).unwrap(), &path, cornerfold::Unit::M).unwrap();
+    let b = cornerfold::extract(&soup, &Default::default()).unwrap();
     let inner: Vec<usize> = (0..b.corners.len())
         .filter(|&k| b.corners[k].re_entrant)
         .collect();
@@ -257,7 +252,7 @@ fn the_l_shapes_inner_corners_solve_in_the_building() {
         .iter()
         .filter(|a| !b.edges[a.edge as usize].convex)
         .collect();
-    assert!(!reentrant.is_empty() && reentrant.iter().all(|a| matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:inner-wall-corner")));
+    assert!(!reentrant.is_empty() && reentrant.iter().all(|a| matches!(&a.detail, Some(cornerfold::DetailSource::Library(n)) if n == "library:inner-wall-corner")));
     let s = solve_building(&b, &c, "l-shape.obj").unwrap();
     for &k in &inner {
         let o = &s.corners[k];
@@ -267,9 +262,9 @@ fn the_l_shapes_inner_corners_solve_in_the_building() {
     // With a ground layer instead of the plinth (as the box, pentagon and hipped house in
     // building_models.rs) the whole L is one closed 2-manifold: χ = 2, no boundary.
     for a in c.assign.iter_mut() {
-        if matches!(&a.detail, Some(cornerfold::config::DetailSource::Library(n)) if n == "library:plinth")
+        if matches!(&a.detail, Some(cornerfold::DetailSource::Library(n)) if n == "library:plinth")
         {
-            a.detail = Some(cornerfold::config::DetailSource::Library(
+            a.detail = Some(cornerfold::DetailSource::Library(
                 "library:uniform-layer".into(),
             ));
         }

@@ -3,8 +3,7 @@
 //! built in code for any θ.
 #![allow(dead_code)]
 
-use cornerfold::detail::Detail;
-use cornerfold::skeleton::{Convexity, CornerSkeleton};
+use cornerfold::{Convexity, CornerSkeleton, Detail};
 use glam::{DVec2, DVec3};
 
 /// splitmix64: small, fixed-seed, good enough for property tests.

@@ -5,8 +5,7 @@
 
 use crate::common;
 
-use cornerfold::config::Params;
-use cornerfold::contract::{contract, PieceKind, Procedure};
+use cornerfold::{contract, Params, PieceKind, Procedure};
 use glam::DVec3;
 
 #[test]
@@ -81,7 +80,7 @@ fn bad_collections_are_named() {
 
 #[test]
 fn unsolvable_errors_name_face_feature_and_rule() {
-    use cornerfold::contract::ContractError;
+    use cornerfold::ContractError;
     let (k, mut cs) = common::cube_layer(2.0, 0.3);
     cs[1].vertices[0].x += 0.5;
     match contract(&k, &cs, &Params::default()) {
@@ -125,7 +124,7 @@ fn step_log_round_trips_through_json() {
     let (k, cs) = common::cube_layer(2.0, 0.3);
     let log = contract(&k, &cs, &Params::default()).unwrap();
     let text = serde_json::to_string(&log).unwrap();
-    let back: cornerfold::contract::StepLog = serde_json::from_str(&text).unwrap();
+    let back: cornerfold::StepLog = serde_json::from_str(&text).unwrap();
     assert_eq!(back, log);
 }
 
@@ -134,7 +133,7 @@ fn analysis_of_the_cube_layer() {
     // one feature from joint to joint: contraction length √2·(d + 2t), its own reach, no potential
     let (d, t) = (2.0, 0.3);
     let (k, cs) = common::cube_layer(d, t);
-    let a = cornerfold::feature::analyse(&k, &cs[0], cornerfold::config::ScoreField::XPlusYSquared);
+    let a = cornerfold::analyse(&k, &cs[0], cornerfold::ScoreField::XPlusYSquared);
     assert_eq!(a.features.len(), 1);
     let l = a.features[0].contraction_length.unwrap();
     assert!((l - 2.0_f64.sqrt() * (d + 2.0 * t)).abs() < 1e-12);

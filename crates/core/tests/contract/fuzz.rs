@@ -3,8 +3,7 @@
 
 use crate::common;
 
-use cornerfold::config::Params;
-use cornerfold::contract::{contract, ContractError};
+use cornerfold::{contract, ContractError, Params};
 
 struct Lcg(u64);
 impl Lcg {

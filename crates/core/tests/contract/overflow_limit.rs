@@ -7,9 +7,7 @@
 //! nearly flat (tan φ = tan 15°·cos(λ/2), eq. 6.4), its final partial contraction was
 //! refused, the face stopped before the top and the cap over the gap crossed the strips.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::contract::Procedure;
-use cornerfold::solve_config;
+use cornerfold::{parse_corner_config, solve_config, Procedure};
 
 #[test]
 fn acute_eave_corner_solves_and_the_limited_vertex_stops_t_from_its_joint() {

@@ -10,12 +10,10 @@
 //! strip lies in the solid (the normals come from the configuration's edges here, not from
 //! the core's frames). The cap is the designer's (Fig. 9.28) and is only validated.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::contract::{PieceKind, Procedure};
-use cornerfold::solve_config;
+use cornerfold::{parse_corner_config, solve_config, PieceKind, Procedure};
 use glam::DVec3;
 
-fn solve(json: &str, name: &str) -> cornerfold::pipeline::Solved {
+fn solve(json: &str, name: &str) -> cornerfold::Solved {
     let config = parse_corner_config(json.as_bytes(), name).expect("the case parses");
     match solve_config(&config, name) {
         Ok(s) => s,

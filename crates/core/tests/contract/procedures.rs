@@ -6,7 +6,7 @@
 use crate::common;
 
 use common::{face_steps, run_case};
-use cornerfold::contract::{PieceKind, Procedure, StepLog};
+use cornerfold::{PieceKind, Procedure, StepLog};
 
 const SQRT2: f64 = std::f64::consts::SQRT_2;
 
@@ -14,15 +14,15 @@ fn close_to(a: f64, b: f64) -> bool {
     (a - b).abs() < 1e-9
 }
 
-fn first(log: &StepLog) -> &cornerfold::contract::Step {
+fn first(log: &StepLog) -> &cornerfold::Step {
     &log.steps[0]
 }
 
-fn ids(c: &cornerfold::feature::FeatureCollection) -> Vec<u32> {
+fn ids(c: &cornerfold::FeatureCollection) -> Vec<u32> {
     c.features.iter().map(|f| f.id).collect()
 }
 
-fn len(c: &cornerfold::feature::FeatureCollection, id: u32) -> f64 {
+fn len(c: &cornerfold::FeatureCollection, id: u32) -> f64 {
     let k = c.features.iter().position(|f| f.id == id).unwrap();
     (c.vertices[k + 1] - c.vertices[k]).length()
 }

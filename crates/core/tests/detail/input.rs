@@ -1,7 +1,10 @@
 //! Reading details: JSON, OBJ and DXF, and the typed errors for bad input (file + place).
 
-use cornerfold::detail::*;
-use cornerfold::ErrorKind;
+use cornerfold::{
+    contour_attributes, finish_detail, instance, library_detail, library_names, parse_detail_dxf,
+    parse_detail_json, parse_detail_obj, write_detail_json, Buildability, Contour, Detail,
+    DetailError, ErrorKind, Orientation, SegmentDescriptor,
+};
 use glam::DVec2;
 
 fn invalid_place(e: &DetailError) -> (String, String) {

@@ -2,7 +2,10 @@
 //! The built-in library (Fig. 5.7): every detail reads, is regular, and meets the rules
 //! the later stages rely on; the parapet reproduces Tables 5.1 and 5.2.
 
-use cornerfold::detail::*;
+use cornerfold::{
+    axis2_direction, bisector_crossings, contour_attributes, instance, library_detail,
+    library_names, Buildability, Orientation,
+};
 use glam::DVec2;
 
 #[test]

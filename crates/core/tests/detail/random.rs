@@ -3,8 +3,7 @@
 //! buildable, regular result or fail with a typed error — never a panic, never an
 //! internal error.
 
-use cornerfold::detail::*;
-use cornerfold::ErrorKind;
+use cornerfold::{instance, parse_detail_json, Buildability, ErrorKind};
 use glam::DVec2;
 
 /// xorshift64*: a fixed-seed PRNG (no dependency, deterministic).

@@ -2,7 +2,11 @@
 //! Template instances (§5.3): the rotation algorithm of Fig. 5.5, the buildability repair
 //! of Fig. 5.6 and the interpolation of Fig. 5.8, on every library detail.
 
-use cornerfold::detail::*;
+use cornerfold::{
+    axis2_direction, bisector_crossings, distance_to_axis1, distance_to_axis2, instance,
+    interpolate_stored, library_detail, library_names, outward_bisector, parse_detail_json, rotate,
+    Buildability, Contour, Detail, InterpolationVariable, Orientation, StoredInstance,
+};
 use glam::DVec2;
 
 const THETAS: [f64; 7] = [30.0, 45.0, 60.0, 90.0, 120.0, 138.19, 150.0];

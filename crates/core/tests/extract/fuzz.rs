@@ -1,8 +1,7 @@
 //! Fixed-seed random soups and random OBJ text: the reader and the extractor return a
 //! value or a typed error, never panic, and are deterministic.
 
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{extract, read_obj, ExtractOptions, Unit};
 
 struct Lcg(u64);
 impl Lcg {

@@ -8,8 +8,7 @@
 
 use std::f64::consts::PI;
 
-use cornerfold::io::obj::{read_obj, PolygonSoup, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::{extract, read_obj, BuildingSkeleton, ExtractOptions, PolygonSoup, Unit};
 use glam::DVec3;
 
 const NOISE: f64 = 1e-3; // scripts/gen-models.mjs NOISE, per axis

@@ -1,10 +1,7 @@
 //! Models without corners get a clear "no corner" error, never a fake corner; bad
 //! options are named.
 
-use cornerfold::io::obj::{read_obj, PolygonSoup, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
-use cornerfold::skeleton::SkeletonError;
-use cornerfold::ErrorKind;
+use cornerfold::{extract, read_obj, ErrorKind, ExtractOptions, PolygonSoup, SkeletonError, Unit};
 
 fn load(name: &str) -> PolygonSoup {
     let path = format!(

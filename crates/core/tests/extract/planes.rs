@@ -6,8 +6,7 @@
 //! building checked against the planes, not copied from the output. The clean models keep
 //! their measured skeleton bit for bit (no corner is re-derived from planes).
 
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, BuildingSkeleton, ExtractOptions};
+use cornerfold::{extract, read_obj, BuildingSkeleton, ExtractOptions, Unit};
 use glam::DVec3;
 
 fn model(name: &str) -> BuildingSkeleton {

@@ -1,8 +1,7 @@
 //! Soups as §9.1 describes them: several meshes, each a (part of a) wall, meeting in one
 //! point; and a model in an arbitrary position and unit.
 
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{extract, read_obj, ExtractOptions, Unit};
 use glam::{DMat3, DVec3};
 
 #[test]

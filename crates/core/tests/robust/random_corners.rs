@@ -13,12 +13,11 @@ use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
-use cornerfold::config::{
-    AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ExplicitSkeleton, MirroredAssign,
-    Params, ScoreField, SkeletonSpec, CORNER_FORMAT,
+use cornerfold::{
+    solve_config, AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ErrorKind,
+    ExplicitSkeleton, MirroredAssign, Params, ScoreField, SkeletonSpec, CORNER_FORMAT,
+    LIBRARY_NAMES,
 };
-use cornerfold::detail::LIBRARY_NAMES;
-use cornerfold::{solve_config, ErrorKind};
 
 /// Default number of random corners in `cargo test`.
 const DEFAULT_CASES: usize = 2_000;
@@ -158,7 +157,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
         } else {
             CapStyle::Fan
         },
-        join: cornerfold::config::JoinRule::FirstValid,
+        join: cornerfold::JoinRule::FirstValid,
     };
     CornerConfig {
         format: CORNER_FORMAT.into(),

@@ -3,9 +3,7 @@
 //! bar — a validated mesh or a BadInput/Unsolvable/NotImplemented error, not Internal — is
 //! `#[ignore]`d until the contraction engine meets it (listed in docs/ROBUSTNESS.md).
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::contract::Procedure;
-use cornerfold::{solve_config, ErrorKind};
+use cornerfold::{parse_corner_config, solve_config, ErrorKind, Procedure};
 
 fn solve_kind(json: &str) -> Option<ErrorKind> {
     let config = parse_corner_config(json.as_bytes(), "shrunk.json").expect("the literal parses");
@@ -153,7 +151,7 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             .buildability
             .as_ref()
             .expect("a buildability report");
-        let closing = |v: &&cornerfold::validate::Violation| {
+        let closing = |v: &&cornerfold::Violation| {
             v.step.is_some_and(|i| {
                 let next = solved.log.steps.get(i as usize + 1).map(|s| s.procedure);
                 matches!(

@@ -3,12 +3,9 @@
 
 use crate::solution_support;
 
-use cornerfold::config::{CapStyle, Params};
-use cornerfold::contract::PieceKind;
-use cornerfold::solution::{build, expected_boundary};
-use cornerfold::validate::{validate, SolveContext};
+use cornerfold::{build, expected_boundary, validate, CapStyle, Params, PieceKind, SolveContext};
 
-fn area(mesh: &cornerfold::solution::Mesh) -> f64 {
+fn area(mesh: &cornerfold::Mesh) -> f64 {
     (0..mesh.triangles.len())
         .map(|t| mesh.triangle_cross(t).length() * 0.5)
         .sum()

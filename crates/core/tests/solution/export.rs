@@ -4,9 +4,7 @@ use crate::solution_support;
 
 use std::collections::BTreeSet;
 
-use cornerfold::config::Params;
-use cornerfold::io::{glb::write_glb, obj_write::write_obj};
-use cornerfold::solution::{build, Mesh};
+use cornerfold::{build, write_glb, write_obj, Mesh, Params};
 use glam::DVec3;
 
 fn capped() -> Mesh {

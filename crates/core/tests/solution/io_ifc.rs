@@ -6,13 +6,10 @@
 
 use std::collections::BTreeMap;
 
-use cornerfold::building::ifc::building_ifc;
-use cornerfold::building::{
-    solve_building, uniform_assignment, BuildingConfig, ModelRef, PieceRole,
+use cornerfold::{
+    building_ifc, extract, read_obj, solve_building, uniform_assignment, BuildingConfig,
+    DetailSource, ExtractOptions, ModelRef, PieceRole, Unit,
 };
-use cornerfold::config::DetailSource;
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
 use glam::DVec3;
 
 /// id → (entity type, arguments) of the DATA section.

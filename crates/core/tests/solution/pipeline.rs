@@ -1,11 +1,10 @@
 //! The corner solution through the real pipeline (compose → contract → solution →
 //! validate) on configurations with library details.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::{solve_config, solve_config_unchecked};
+use cornerfold::{parse_corner_config, solve_config, solve_config_unchecked};
 use glam::DVec3;
 
-fn config(edges: &str, detail: &str, n: usize) -> cornerfold::config::CornerConfig {
+fn config(edges: &str, detail: &str, n: usize) -> cornerfold::CornerConfig {
     let assign = vec!["0"; n].join(",");
     let text = format!(
         r#"{{"format":"cornerfold-corner/1","skeleton":{{"top":[0,0,0],"edges":{edges}}},"details":["library:{detail}"],"assign":[{assign}]}}"#

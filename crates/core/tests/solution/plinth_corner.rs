@@ -10,9 +10,7 @@
 //!   are the walls x = 0 (face 0) and y = 0 (face 2) and the underside z = 0 (face 1); the
 //!   bisector planes of the edges are x = y (edge 0), x + z = 0 (edge 1), y + z = 0 (edge 2).
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::contract::PieceKind;
-use cornerfold::solve_config;
+use cornerfold::{parse_corner_config, solve_config, PieceKind};
 use glam::DVec3;
 
 fn box_bottom() -> cornerfold::Solved {

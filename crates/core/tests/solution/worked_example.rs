@@ -2,9 +2,7 @@
 
 use crate::solution_support;
 
-use cornerfold::config::Params;
-use cornerfold::solution::{build, expected_boundary};
-use cornerfold::validate::{validate, SolveContext};
+use cornerfold::{build, expected_boundary, validate, Params, SolveContext};
 use glam::DVec3;
 
 fn close(a: DVec3, b: DVec3) -> bool {

@@ -2,9 +2,10 @@
 //! contraction engine): the SPEC's first worked example, built from the frames alone.
 #![allow(dead_code)]
 
-use cornerfold::contract::{FacePoint, PieceKind, Procedure, Step, StepLog, SweptPiece};
-use cornerfold::feature::{Descriptor, Feature, FeatureCollection, FeatureOrientation};
-use cornerfold::skeleton::CornerSkeleton;
+use cornerfold::{
+    CornerSkeleton, Descriptor, FacePoint, Feature, FeatureCollection, FeatureOrientation,
+    PieceKind, Procedure, Step, StepLog, SweptPiece,
+};
 use glam::{DVec2, DVec3};
 
 pub fn cube() -> CornerSkeleton {

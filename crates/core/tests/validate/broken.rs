@@ -2,17 +2,16 @@
 
 use crate::solution_support;
 
-use cornerfold::config::Params;
-use cornerfold::solution::topology::edge_uses;
-use cornerfold::solution::{build, expected_boundary, Mesh};
-use cornerfold::validate::{validate, Report, SolveContext};
+use cornerfold::{
+    build, edge_uses, expected_boundary, validate, Mesh, Params, Report, SolveContext,
+};
 use glam::DVec3;
 
 fn solved() -> (
     Mesh,
     Vec<DVec3>,
-    cornerfold::skeleton::CornerSkeleton,
-    cornerfold::contract::StepLog,
+    cornerfold::CornerSkeleton,
+    cornerfold::StepLog,
 ) {
     let (k, log) = solution_support::partial_cube(2.0, 0.3, [0.5, 0.8, 1.1]);
     let mesh = build(&k, &log, &Params::default()).unwrap();
@@ -23,8 +22,8 @@ fn solved() -> (
 fn check(
     mesh: &Mesh,
     boundary: &[DVec3],
-    k: &cornerfold::skeleton::CornerSkeleton,
-    log: &cornerfold::contract::StepLog,
+    k: &cornerfold::CornerSkeleton,
+    log: &cornerfold::StepLog,
 ) -> Report {
     validate(
         mesh,

@@ -3,9 +3,7 @@
 //! (no false crossing between neighbours of the grid), and one folded-over triangle in
 //! its middle is found among them.
 
-use cornerfold::config::Params;
-use cornerfold::solution::Mesh;
-use cornerfold::validate::validate;
+use cornerfold::{validate, Mesh, Params};
 use glam::DVec3;
 
 fn height_field(n: u32) -> Mesh {

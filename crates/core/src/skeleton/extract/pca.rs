@@ -58,7 +58,9 @@ pub struct LineFit {
     /// Unit main axis.
     pub axis: DVec3,
     pub length: f64,
-    /// RMS distance of the polyline from the line.
+    /// RMS distance of the polyline from the line: the fit's residual, which the unit test
+    /// checks; no stage reads it yet.
+    #[allow(dead_code)]
     pub rms: f64,
 }
 
