@@ -17,6 +17,8 @@
 //!
 //! The core is pure: no I/O except parsing bytes that the caller hands in.
 
+// A public type that a re-exported item's signature names but that is not re-exported
+// itself would leave callers unable to name it: warn (clippy's -D warnings makes it fail).
 #![warn(unnameable_types)]
 
 mod building;
@@ -38,7 +40,7 @@ mod steplog;
 mod tolerance;
 mod validate;
 
-// Errors: the kind every stage's error reports (bad input / unsolvable / not implemented / internal).
+// Errors: the kind every stage's error reports (bad input, unsolvable, not implemented, internal).
 pub use error::ErrorKind;
 
 // Input and output (§9.1's polygon soup; OBJ, GLB, IFC4, CityJSON bytes in and out).
@@ -55,8 +57,7 @@ pub use io::obj::{read_obj, ObjError, Unit};
 pub use io::obj_write::write_obj;
 pub use soup::{ObjWarning, PolygonSoup};
 
-// Detail descriptions (§5): model, Table 5.1 attributes, templates (Fig. 5.5, 5.8), repair
-// (Fig. 5.6), readers, the library (Fig. 5.7).
+// Detail descriptions (§5): Table 5.1 attributes, templates, repair (Fig. 5.6), readers, library.
 pub use detail::{
     axis2_direction, bisector_crossings, contour_attributes, distance_to_axis1, distance_to_axis2,
     finish_detail, instance, instance_with_repairs, interpolate_stored, library_detail,
@@ -120,8 +121,7 @@ pub use pipeline::{
     solve_config_unchecked, SolveError, Solved,
 };
 
-// The whole building (Abstract, §4, Fig. 1.1 d): every corner, edge sweeps, face interiors,
-// one mesh; solved at once or in stages (plan → corner i → finish) for a progress bar.
+// The whole building (Abstract, §4, Fig. 1.1 d): at once, or staged (plan, corner i, finish).
 pub use building::cityjson::{detailed_surface, object_skeleton};
 pub use building::compound::{classify as classify_compound, CompoundClass, FaceReading};
 pub use building::corners::{corner_config, corner_demand, Demand, SolvedCorner};
