@@ -6,8 +6,8 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
-use cornerfold::steplog::PieceKind;
-use cornerfold::validate::ShortArris;
+use cornerfold::PieceKind;
+use cornerfold::ShortArris;
 
 fn cases(dir: &Path, out: &mut Vec<PathBuf>) {
     let Ok(rd) = std::fs::read_dir(dir) else {
@@ -70,7 +70,7 @@ fn class(a: &ShortArris, solved: &cornerfold::Solved) -> String {
     {
         return "hole_closing/capping".into();
     }
-    let faces = |s: &Vec<cornerfold::validate::PieceRef>| -> Vec<u32> {
+    let faces = |s: &Vec<cornerfold::PieceRef>| -> Vec<u32> {
         let mut f: Vec<u32> = s.iter().filter_map(|r| r.face).collect();
         f.dedup();
         f
@@ -114,7 +114,7 @@ fn main() {
         let Ok(bytes) = std::fs::read(p) else {
             continue;
         };
-        let Ok(config) = cornerfold::config::parse_corner_config(&bytes, &name) else {
+        let Ok(config) = cornerfold::parse_corner_config(&bytes, &name) else {
             continue;
         };
         let Ok(solved) = cornerfold::solve_config_unchecked(&config, &name) else {

@@ -249,6 +249,16 @@ fn star_fan(pts: &[DVec3], n: DVec3, tol: f64) -> Option<Vec<[usize; 3]>> {
 
 pub(super) type At<'a> = dyn Fn(u32) -> Option<usize> + 'a;
 
+/// The open end of an edge with exactly one corner (where the model stops: a wall shared
+/// with a neighbour left out).
+pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
+    match e.corners {
+        [Some(_), None] => Some(e.end),
+        [None, Some(_)] => Some(e.start),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod fan_tests {
     use super::*;
@@ -273,15 +283,5 @@ mod fan_tests {
             .map(|&[a, b, c]| 0.5 * (pts[b] - pts[a]).cross(pts[c] - pts[a]).z)
             .sum();
         assert!((area.abs() - 2.0 * 0.04).abs() < 1e-12, "{area}"); // in the polygon's own winding
-    }
-}
-
-/// The open end of an edge with exactly one corner (where the model stops: a wall shared
-/// with a neighbour left out).
-pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVec3> {
-    match e.corners {
-        [Some(_), None] => Some(e.end),
-        [None, Some(_)] => Some(e.start),
-        _ => None,
     }
 }

@@ -36,7 +36,6 @@ mod intersect;
 mod manifold;
 mod surface;
 
-pub use crate::geom::triangles_intersect;
 pub use buildable::{BuildabilityReport, Violation};
 pub use faithful::FaithfulnessReport;
 pub use intersect::IntersectionReport;

@@ -3,9 +3,9 @@
 //! it are built up to it, and the building is a 2-manifold with that boundary
 //! (docs/ALGORITHM.md, "Real buildings", "Open boundaries").
 
-use cornerfold::building::{solve_building, BuildingConfig, ModelRef};
-use cornerfold::io::obj::{read_obj, Unit};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{extract, ExtractOptions};
+use cornerfold::{read_obj, Unit};
+use cornerfold::{solve_building, BuildingConfig, ModelRef};
 
 /// The sample box (10 × 8 × 6 m) without one of its faces (its `o` group's face lines;
 /// the vertices stay).
@@ -52,7 +52,7 @@ fn a_missing_ground_is_closed_as_a_repair_and_the_box_is_closed() {
         &ExtractOptions::default(),
     )
     .unwrap();
-    let details = |a: &[cornerfold::building::EdgeAssign]| {
+    let details = |a: &[cornerfold::EdgeAssign]| {
         let mut d: Vec<String> = a.iter().map(|x| format!("{:?}", x.detail)).collect();
         d.sort();
         d
@@ -87,7 +87,7 @@ fn a_box_without_a_wall_is_built_up_to_its_open_boundary() {
         (v.euler_characteristic, v.boundary_loops, v.components),
         (1, 1, 1)
     );
-    let loops = cornerfold::solution::topology::boundary_loops(&s.mesh.triangles);
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
     assert_eq!(loops.len(), 1);
     for &p in &loops[0] {
         let x = s.mesh.positions[p as usize].x;

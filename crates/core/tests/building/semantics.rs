@@ -4,11 +4,10 @@
 //! the model (`object_skeleton`), every edge of the ground surface takes the plinth and the
 //! reason says the model decided it.
 
-use cornerfold::building::cityjson::object_skeleton;
-use cornerfold::building::default_assignment;
-use cornerfold::config::DetailSource;
-use cornerfold::io::cityjson::{read_cityjson, ReadOptions};
-use cornerfold::skeleton::extract::{extract, ExtractOptions};
+use cornerfold::{
+    default_assignment, extract, object_skeleton, read_cityjson, DetailSource, ExtractOptions,
+    ReadOptions,
+};
 
 /// A 4 × 3 m box, 3 m to its flat roof; its ground rises 0.5 m from x = 0 to x = 4.
 fn sloped_box() -> String {
@@ -20,7 +19,7 @@ fn sloped_box() -> String {
         .to_string()
 }
 
-fn detail(a: &cornerfold::building::EdgeAssign) -> Option<&str> {
+fn detail(a: &cornerfold::EdgeAssign) -> Option<&str> {
     match &a.detail {
         Some(DetailSource::Library(n)) => Some(n.as_str()),
         _ => None,

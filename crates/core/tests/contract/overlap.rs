@@ -10,12 +10,10 @@
 //! strip lies in the solid (the normals come from the configuration's edges here, not from
 //! the core's frames). The cap is the designer's (Fig. 9.28) and is only validated.
 
-use cornerfold::config::parse_corner_config;
-use cornerfold::contract::{PieceKind, Procedure};
-use cornerfold::solve_config;
+use cornerfold::{parse_corner_config, solve_config, PieceKind, Procedure};
 use glam::DVec3;
 
-fn solve(json: &str, name: &str) -> cornerfold::pipeline::Solved {
+fn solve(json: &str, name: &str) -> cornerfold::Solved {
     let config = parse_corner_config(json.as_bytes(), name).expect("the case parses");
     match solve_config(&config, name) {
         Ok(s) => s,
@@ -173,7 +171,7 @@ fn seam_stops_make_nearly_coincident_stops_one_point() {
         let solved = solve(json, name);
         let sk = &solved.composition.skeleton;
         let frames: Vec<_> = (0..sk.n()).map(|i| sk.face_frame(i)).collect();
-        let t = cornerfold::config::parse_corner_config(json.as_bytes(), name)
+        let t = cornerfold::parse_corner_config(json.as_bytes(), name)
             .unwrap()
             .params
             .t;
@@ -185,7 +183,7 @@ fn seam_stops_make_nearly_coincident_stops_one_point() {
                 .any(|s| s.procedure == Procedure::SeamStopLimited),
             "{name}: no seam stop"
         );
-        let left = cornerfold::contract::overlap::seam_stops(&solved.log.last, &frames, t);
+        let left = cornerfold::seam_stops(&solved.log.last, &frames, t);
         assert!(
             left.is_empty(),
             "{name}: seam gaps shorter than T: {left:?}"

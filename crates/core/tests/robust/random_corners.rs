@@ -15,12 +15,11 @@ use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::time::{Duration, Instant};
 
-use cornerfold::config::{
-    AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ExplicitSkeleton, MirroredAssign,
-    Params, ScoreField, SkeletonSpec, CORNER_FORMAT,
+use cornerfold::{
+    solve_config, AssignRef, CapStyle, CornerConfig, DetailKey, DetailSource, ErrorKind,
+    ExplicitSkeleton, MirroredAssign, Params, ScoreField, SkeletonSpec, CORNER_FORMAT,
+    LIBRARY_NAMES,
 };
-use cornerfold::detail::LIBRARY_NAMES;
-use cornerfold::{solve_config, ErrorKind};
 
 /// Default number of random corners in `cargo test`.
 const DEFAULT_CASES: usize = 2_000;
@@ -165,7 +164,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
         } else {
             CapStyle::Fan
         },
-        join: cornerfold::config::JoinRule::FirstValid,
+        join: cornerfold::JoinRule::FirstValid,
     };
     CornerConfig {
         format: CORNER_FORMAT.into(),
@@ -273,7 +272,7 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 }
                 let mut seen = std::collections::BTreeSet::new();
                 for a in &surface.short_arrises {
-                    let origin = cornerfold::validate::arris_origin(a);
+                    let origin = cornerfold::arris_origin(a);
                     let e = tally.arris_origins.entry(origin).or_default();
                     e.0 += 1;
                     e.1 += usize::from(seen.insert(origin));
