@@ -41,8 +41,9 @@ if (smoke) process.exit(runSmoke());
 /**
  * Build every target in one cargo invocation and replay each one's committed seeds. Built
  * with the stable toolchain into the workspace's own target dir, with the workspace's dev
- * profile (root Cargo.toml, mirrored by the --config flags below), so the dependencies are
- * the ones `cargo test` already built; no cargo-fuzz, no nightly and no coverage
+ * profile (.cargo/config.toml, which cargo reads in fuzz/ too) and the same dependency
+ * features as `cargo build -p cornerfold-cli`, so the dependencies are the ones the CLI
+ * build of `npm test` already compiled; no cargo-fuzz, no nightly and no coverage
  * instrumentation, which a replay does not need (the long runs below build their own,
  * instrumented, release targets). The binaries land in target/debug/<target>.
  */
@@ -52,9 +53,6 @@ function runSmoke() {
     "nice",
     [
       "cargo", "build", "--bins",
-      "--config", 'profile.dev.debug="line-tables-only"',
-      "--config", 'profile.dev.package."*".opt-level=2',
-      "--config", "profile.dev.package.cornerfold.opt-level=0",
       ...(only ? targets.flatMap((t) => ["--bin", t]) : []),
     ],
     { cwd: fuzzDir, stdio: "inherit", env: { ...process.env, CARGO_TARGET_DIR: target } },

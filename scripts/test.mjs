@@ -46,14 +46,18 @@ const steps = [
   // but the documented exceptions (scripts/tolerances-allowed.txt).
   { name: 'source check', cmd: process.execPath, args: [join('scripts', 'check-source.mjs')] },
   // `ts`: the TypeScript contract test (crates/wasm/src/contract.rs) fails when
-  // web/src/generated differs from the Rust types. The CLI build below asks for the same
-  // feature so that cargo reuses the core it built here.
+  // web/src/generated differs from the Rust types.
   { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace', '--no-fail-fast', '--features', 'cornerfold-wasm/ts'], count: counters.cargo },
-  { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
-  // The native CLI, built once here: vitest and the browser tests compare the page's core
-  // with it through `cargo run`, which is then a freshness check, not a build racing a test's
-  // timeout.
-  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli', '--features', 'cornerfold/ts'] },
+  // The same features as the tests: cargo then reuses the build scripts and proc-macros
+  // the test build compiled (a different feature set rebuilds syn and every derive), and
+  // the `ts` derives are linted too.
+  { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--features', 'cornerfold-wasm/ts', '--', '-D', 'warnings'] },
+  // The native CLI, built once here exactly as vitest and the browser tests ask for it
+  // (`cargo run -p cornerfold-cli`, no features), so that their `cargo run` is a freshness
+  // check, not a build racing a test's timeout. It cannot reuse the test build's core:
+  // there, the dev-dependency cjval and the `ts` feature change the features of serde,
+  // memchr, smallvec and num-traits. The fuzz smoke reuses its dependencies.
+  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli'] },
   { name: 'wasm build', fn: () => buildWasm() },
   { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
