@@ -16,7 +16,8 @@ use serde::{Deserialize, Serialize};
 use super::analysis::{eps, left_joint_side, right_joint_side};
 use super::score::FieldFrame;
 use super::FeatureCollection;
-use crate::geom::cross2;
+use crate::geom::{cross2, orient2d};
+use std::cmp::Ordering;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
@@ -69,8 +70,11 @@ pub fn crossings_above(c: &FeatureCollection, p: DVec2) -> usize {
     for k in 0..c.features.len() {
         let (a, b) = (c.vertices[k], c.vertices[k + 1]);
         if (a.x <= p.x) != (b.x <= p.x) {
-            let y = a.y + (b.y - a.y) * (p.x - a.x) / (b.x - a.x);
-            if y > p.y {
+            // the feature passes above p when p lies right of it walked left to right;
+            // decided exactly, so that the parity of a point near a vertex is the same
+            // whichever of the vertex's features is asked
+            let (l, r) = if a.x < b.x { (a, b) } else { (b, a) };
+            if orient2d(l, r, p) == Ordering::Less {
                 crossings += 1;
             }
         }

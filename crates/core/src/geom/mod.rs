@@ -5,9 +5,11 @@
 
 use glam::{DVec2, DVec3};
 
+mod predicates;
 mod triangles;
 
 pub use crate::tolerance::{EPS_ANGLE, EPS_LEN};
+pub use predicates::{cross2_sign, orient2d, plane_side, triple_sign};
 pub use triangles::triangles_intersect;
 
 /// z-component of the 2d cross product.

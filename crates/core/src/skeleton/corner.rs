@@ -183,11 +183,10 @@ pub fn reflex_faces_of(edges: &[DVec3], normals: &[Option<DVec3>]) -> Vec<u32> {
     let n = edges.len();
     (0..n)
         .filter(|&k| {
-            normals
-                .get(k)
-                .copied()
-                .flatten()
-                .is_some_and(|normal| normal.dot(edges[k].cross(edges[(k + 1) % n])) < 0.0)
+            normals.get(k).copied().flatten().is_some_and(|normal| {
+                crate::geom::triple_sign(normal, edges[k], edges[(k + 1) % n])
+                    == std::cmp::Ordering::Less
+            })
         })
         .map(|k| k as u32)
         .collect()

@@ -209,7 +209,11 @@ pub fn neighbours(mesh: &Welded, sharp_angle: f64) -> Neighbours {
             .copied()
             .find(|&v| v != x.lo && v != x.hi)
             .unwrap_or(x.lo);
-        let convex = (p[other as usize] - p[x.lo as usize]).dot(n1) < 0.0;
+        // convex when the far vertex of the other triangle lies below this one's plane,
+        // decided exactly (a nearly flat edge gets one answer however it is rounded)
+        let [a, b, c] = mesh.triangles[t_ab as usize].map(|v| p[v as usize]);
+        let convex =
+            crate::geom::plane_side(a, b, c, p[other as usize]) == std::cmp::Ordering::Less;
         let sharp = turn > sharp_angle;
         if sharp {
             boundary_tri.push(directed(x));
