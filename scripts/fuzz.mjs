@@ -12,7 +12,7 @@
 //   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--smoke]
 //   npm run fuzz -- --seconds 600
 import { spawnSync } from "node:child_process";
-import { mkdirSync, readdirSync } from "node:fs";
+import { copyFileSync, existsSync, mkdirSync, readdirSync, statSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -36,6 +36,17 @@ const only = opt("only", "");
 const targets = only ? only.split(",").filter((t) => all.includes(t)) : all;
 
 const smoke = args.includes("--smoke");
+
+// fuzz/ is its own workspace and its Cargo.lock is not committed: resolved afresh, it would
+// take whatever versions the registry has today, and the smoke would rebuild every
+// dependency instead of reusing the workspace's. Starting from the workspace's lock (when
+// it is missing or older) pins the shared crates to the same versions; cargo adds the
+// fuzz-only ones.
+const rootLock = join(root, "Cargo.lock");
+const fuzzLock = join(fuzzDir, "Cargo.lock");
+if (!existsSync(fuzzLock) || statSync(fuzzLock).mtimeMs < statSync(rootLock).mtimeMs) {
+  copyFileSync(rootLock, fuzzLock);
+}
 if (smoke) process.exit(runSmoke());
 
 /**
