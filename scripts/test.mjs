@@ -1,11 +1,12 @@
 // `npm test`: set up what is missing, then run every check in order, each runner
 // printing its own summary: rustfmt and prettier (formatting), cargo test, clippy, the
 // wasm build (the core must build for wasm32), tsc (strict), vitest, vite build, the
-// browser tests, the fuzz smoke. Ends with one line
+// browser tests, the fuzz smoke. The wasm build runs alongside the others from the start
+// (`background`): its output is shown when its turn comes. Ends with one line
 // "total: N passed, M failed" over all runners' tests; exits non-zero on any failure.
+import { spawn } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildWasm } from './build-wasm.mjs';
 import { ROOT, bin, log, runCaptured } from './lib.mjs';
 import { setup } from './setup.mjs';
 
@@ -31,6 +32,18 @@ const counters = {
     return { passed: Number(/^# pass (\d+)/m.exec(output)?.[1] ?? 0), failed: Number(/^# fail (\d+)/m.exec(output)?.[1] ?? 0) };
   },
 };
+
+/** Start a command now, keeping its output to show later: resolves to { code, output, end }. */
+function runBuffered(cmd, args) {
+  return new Promise((resolvePromise) => {
+    const child = spawn(cmd, args, { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+    let output = '';
+    child.stdout.on('data', (chunk) => (output += chunk));
+    child.stderr.on('data', (chunk) => (output += chunk));
+    child.on('error', (e) => resolvePromise({ code: 127, output: `${output}\n${e.message}`, end: Date.now() }));
+    child.on('close', (code, signal) => resolvePromise({ code: code ?? (signal ? 128 : 1), output, end: Date.now() }));
+  });
+}
 
 const e2eFiles = () =>
   readdirSync(join(ROOT, 'tests', 'e2e'))
@@ -58,7 +71,11 @@ const steps = [
   // there, the dev-dependency cjval and the `ts` feature change the features of serde,
   // memchr, smallvec and num-traits. The fuzz smoke reuses its dependencies.
   { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli'] },
-  { name: 'wasm build', fn: () => buildWasm() },
+  // Started with the run, beside cargo test: a release wasm32 build takes cargo's locks on
+  // target/release and target/wasm32-unknown-unknown, the dev builds on target/debug, so
+  // neither waits for the other, and on 2 cores each fills the core the other leaves idle
+  // (one crate compiling alone, linking, single-threaded tests).
+  { name: 'wasm build', cmd: process.execPath, args: [join('scripts', 'build-wasm.mjs')], background: true },
   { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
@@ -77,8 +94,11 @@ async function main() {
     process.exit(1);
   }
   const results = new Map();
+  const background = new Map(
+    steps.filter((s) => s.background).map((s) => [s.name, { t0: Date.now(), run: runBuffered(s.cmd, s.args) }]),
+  );
   for (const step of steps) {
-    const t0 = Date.now();
+    const t0 = background.get(step.name)?.t0 ?? Date.now();
     const blocked = (step.needs ?? []).filter((n) => results.get(n)?.ok !== true);
     if (blocked.length > 0) {
       results.set(step.name, { ok: false, skipped: true, seconds: 0, note: `skipped: ${blocked.join(', ')} failed` });
@@ -87,7 +107,13 @@ async function main() {
     log(`── ${step.name}`);
     let ok;
     let counts = null;
-    if (step.fn) {
+    let end = null;
+    if (step.background) {
+      const r = await background.get(step.name).run;
+      process.stdout.write(r.output);
+      ok = r.code === 0;
+      end = r.end;
+    } else if (step.fn) {
       try {
         step.fn();
         ok = true;
@@ -106,7 +132,8 @@ async function main() {
         ok = false;
       }
     }
-    results.set(step.name, { ok, seconds: (Date.now() - t0) / 1000, counts });
+    const note = step.background ? 'alongside the steps before it' : undefined;
+    results.set(step.name, { ok, seconds: ((end ?? Date.now()) - t0) / 1000, counts, note });
   }
 
   let passed = 0;
