@@ -12,7 +12,7 @@
 //   node scripts/fuzz.mjs [--seconds 60] [--only obj,config] [--smoke]
 //   npm run fuzz -- --seconds 600
 import { spawnSync } from "node:child_process";
-import { mkdirSync, readdirSync } from "node:fs";
+import { copyFileSync, existsSync, mkdirSync, readdirSync, statSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 
@@ -36,13 +36,25 @@ const only = opt("only", "");
 const targets = only ? only.split(",").filter((t) => all.includes(t)) : all;
 
 const smoke = args.includes("--smoke");
+
+// fuzz/ is its own workspace and its Cargo.lock is not committed: resolved afresh, it would
+// take whatever versions the registry has today, and the smoke would rebuild every
+// dependency instead of reusing the workspace's. Starting from the workspace's lock (when
+// it is missing or older) pins the shared crates to the same versions; cargo adds the
+// fuzz-only ones.
+const rootLock = join(root, "Cargo.lock");
+const fuzzLock = join(fuzzDir, "Cargo.lock");
+if (!existsSync(fuzzLock) || statSync(fuzzLock).mtimeMs < statSync(rootLock).mtimeMs) {
+  copyFileSync(rootLock, fuzzLock);
+}
 if (smoke) process.exit(runSmoke());
 
 /**
  * Build every target in one cargo invocation and replay each one's committed seeds. Built
  * with the stable toolchain into the workspace's own target dir, with the workspace's dev
- * profile (root Cargo.toml, mirrored by the --config flags below), so the dependencies are
- * the ones `cargo test` already built; no cargo-fuzz, no nightly and no coverage
+ * profile (.cargo/config.toml, which cargo reads in fuzz/ too) and the same dependency
+ * features as `cargo build -p cornerfold-cli`, so the dependencies are the ones the CLI
+ * build of `npm test` already compiled; no cargo-fuzz, no nightly and no coverage
  * instrumentation, which a replay does not need (the long runs below build their own,
  * instrumented, release targets). The binaries land in target/debug/<target>.
  */
@@ -52,9 +64,6 @@ function runSmoke() {
     "nice",
     [
       "cargo", "build", "--bins",
-      "--config", 'profile.dev.debug="line-tables-only"',
-      "--config", 'profile.dev.package."*".opt-level=2',
-      "--config", "profile.dev.package.cornerfold.opt-level=0",
       ...(only ? targets.flatMap((t) => ["--bin", t]) : []),
     ],
     { cwd: fuzzDir, stdio: "inherit", env: { ...process.env, CARGO_TARGET_DIR: target } },

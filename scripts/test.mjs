@@ -1,11 +1,12 @@
 // `npm test`: set up what is missing, then run every check in order, each runner
 // printing its own summary: rustfmt and prettier (formatting), cargo test, clippy, the
 // wasm build (the core must build for wasm32), tsc (strict), vitest, vite build, the
-// browser tests, the fuzz smoke. Ends with one line
+// browser tests, the fuzz smoke. The wasm build runs alongside the others from the start
+// (`background`): its output is shown when its turn comes. Ends with one line
 // "total: N passed, M failed" over all runners' tests; exits non-zero on any failure.
+import { spawn } from 'node:child_process';
 import { readdirSync } from 'node:fs';
 import { join } from 'node:path';
-import { buildWasm } from './build-wasm.mjs';
 import { ROOT, bin, log, runCaptured } from './lib.mjs';
 import { setup } from './setup.mjs';
 
@@ -32,6 +33,18 @@ const counters = {
   },
 };
 
+/** Start a command now, keeping its output to show later: resolves to { code, output, end }. */
+function runBuffered(cmd, args) {
+  return new Promise((resolvePromise) => {
+    const child = spawn(cmd, args, { cwd: ROOT, stdio: ['ignore', 'pipe', 'pipe'] });
+    let output = '';
+    child.stdout.on('data', (chunk) => (output += chunk));
+    child.stderr.on('data', (chunk) => (output += chunk));
+    child.on('error', (e) => resolvePromise({ code: 127, output: `${output}\n${e.message}`, end: Date.now() }));
+    child.on('close', (code, signal) => resolvePromise({ code: code ?? (signal ? 128 : 1), output, end: Date.now() }));
+  });
+}
+
 const e2eFiles = () =>
   readdirSync(join(ROOT, 'tests', 'e2e'))
     .filter((f) => f.endsWith('.test.mjs'))
@@ -46,15 +59,23 @@ const steps = [
   // but the documented exceptions (scripts/tolerances-allowed.txt).
   { name: 'source check', cmd: process.execPath, args: [join('scripts', 'check-source.mjs')] },
   // `ts`: the TypeScript contract test (crates/wasm/src/contract.rs) fails when
-  // web/src/generated differs from the Rust types. The CLI build below asks for the same
-  // feature so that cargo reuses the core it built here.
+  // web/src/generated differs from the Rust types.
   { name: 'cargo test', cmd: 'cargo', args: ['test', '--workspace', '--no-fail-fast', '--features', 'cornerfold-wasm/ts'], count: counters.cargo },
-  { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--', '-D', 'warnings'] },
-  // The native CLI, built once here: vitest and the browser tests compare the page's core
-  // with it through `cargo run`, which is then a freshness check, not a build racing a test's
-  // timeout.
-  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli', '--features', 'cornerfold/ts'] },
-  { name: 'wasm build', fn: () => buildWasm() },
+  // The same features as the tests: cargo then reuses the build scripts and proc-macros
+  // the test build compiled (a different feature set rebuilds syn and every derive), and
+  // the `ts` derives are linted too.
+  { name: 'clippy', cmd: 'cargo', args: ['clippy', '--workspace', '--all-targets', '--features', 'cornerfold-wasm/ts', '--', '-D', 'warnings'] },
+  // The native CLI, built once here exactly as vitest and the browser tests ask for it
+  // (`cargo run -p cornerfold-cli`, no features), so that their `cargo run` is a freshness
+  // check, not a build racing a test's timeout. It cannot reuse the test build's core:
+  // there, the dev-dependency cjval and the `ts` feature change the features of serde,
+  // memchr, smallvec and num-traits. The fuzz smoke reuses its dependencies.
+  { name: 'cli build', cmd: 'cargo', args: ['build', '-p', 'cornerfold-cli'] },
+  // Started with the run, beside cargo test: a release wasm32 build takes cargo's locks on
+  // target/release and target/wasm32-unknown-unknown, the dev builds on target/debug, so
+  // neither waits for the other, and on 2 cores each fills the core the other leaves idle
+  // (one crate compiling alone, linking, single-threaded tests).
+  { name: 'wasm build', cmd: process.execPath, args: [join('scripts', 'build-wasm.mjs')], background: true },
   { name: 'tsc', cmd: bin('tsc'), args: ['--noEmit', '-p', 'web/tsconfig.json'], needs: ['wasm build'] },
   { name: 'vitest', cmd: bin('vitest'), args: ['run', '--config', 'web/vite.config.ts'], needs: ['wasm build', 'cli build'], count: counters.vitest },
   { name: 'vite build', cmd: bin('vite'), args: ['build', '--config', 'web/vite.config.ts'], needs: ['wasm build'] },
@@ -73,8 +94,11 @@ async function main() {
     process.exit(1);
   }
   const results = new Map();
+  const background = new Map(
+    steps.filter((s) => s.background).map((s) => [s.name, { t0: Date.now(), run: runBuffered(s.cmd, s.args) }]),
+  );
   for (const step of steps) {
-    const t0 = Date.now();
+    const t0 = background.get(step.name)?.t0 ?? Date.now();
     const blocked = (step.needs ?? []).filter((n) => results.get(n)?.ok !== true);
     if (blocked.length > 0) {
       results.set(step.name, { ok: false, skipped: true, seconds: 0, note: `skipped: ${blocked.join(', ')} failed` });
@@ -83,7 +107,13 @@ async function main() {
     log(`── ${step.name}`);
     let ok;
     let counts = null;
-    if (step.fn) {
+    let end = null;
+    if (step.background) {
+      const r = await background.get(step.name).run;
+      process.stdout.write(r.output);
+      ok = r.code === 0;
+      end = r.end;
+    } else if (step.fn) {
       try {
         step.fn();
         ok = true;
@@ -102,7 +132,8 @@ async function main() {
         ok = false;
       }
     }
-    results.set(step.name, { ok, seconds: (Date.now() - t0) / 1000, counts });
+    const note = step.background ? 'alongside the steps before it' : undefined;
+    results.set(step.name, { ok, seconds: ((end ?? Date.now()) - t0) / 1000, counts, note });
   }
 
   let passed = 0;
