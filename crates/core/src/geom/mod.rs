@@ -10,7 +10,7 @@ mod triangles;
 pub mod triangulate;
 
 pub use crate::tolerance::{EPS_ANGLE, EPS_LEN};
-pub use predicates::{cross2_sign, orient2d, plane_side, triple_sign};
+pub use predicates::{orient2d, plane_side, triple_sign};
 pub use triangles::triangles_intersect;
 
 /// z-component of the 2d cross product.

@@ -45,11 +45,6 @@ pub fn orient2d(a: DVec2, b: DVec2, c: DVec2) -> Ordering {
     sign(robust::orient2d(c2(a), c2(b), c2(c)))
 }
 
-/// The exact sign of `cross2(u, v)` (the line through the origin along `u`, and `v`).
-pub fn cross2_sign(u: DVec2, v: DVec2) -> Ordering {
-    orient2d(DVec2::ZERO, u, v)
-}
-
 /// The exact sign of the triple product `u · (v × w)`.
 pub fn triple_sign(u: DVec3, v: DVec3, w: DVec3) -> Ordering {
     // robust's orient3d is det(a − d, b − d, c − d); with d the origin the differences
@@ -75,7 +70,6 @@ mod tests {
         assert_eq!(orient2d(a, b, DVec2::Y), Ordering::Greater);
         assert_eq!(orient2d(a, b, -DVec2::Y), Ordering::Less);
         assert_eq!(orient2d(a, b, DVec2::new(3.0, 0.0)), Ordering::Equal);
-        assert_eq!(cross2_sign(DVec2::X, DVec2::Y), Ordering::Greater);
         assert_eq!(triple_sign(DVec3::X, DVec3::Y, DVec3::Z), Ordering::Greater);
         assert_eq!(triple_sign(DVec3::Y, DVec3::X, DVec3::Z), Ordering::Less);
         let (p, q, r) = (DVec3::ZERO, DVec3::X, DVec3::Y); // normal +z
