@@ -219,12 +219,13 @@ test('an edge too short for its details and a model without corners: clear messa
   const page = await app.browser.context.newPage();
   const errors = collectErrors(page);
   await openApp(page, app.server.url);
-  // Teeth 3 m wide: their edges cannot carry two corners' details (d ≤ 0.45 × 3 m).
-  await dropFiles(page, { 'short-teeth.obj': combObj(2, 6, { width: 3, gap: 8, depth: 10, reach: 3 }) });
+  // Teeth 1 m wide: shorter than the two corners at their ends ask (about 0.85 m each at a box
+  // corner with the library's details, measured on the composition).
+  await dropFiles(page, { 'short-teeth.obj': combObj(2, 6, { width: 1, gap: 8, depth: 10, reach: 3 }) });
   await page.waitForFunction(() => window.cornerfold.building.mode() === 'building');
   await buildingSettled(page);
   const problems = await page.locator('#building-problems li.problem[data-kind="corner"]').allTextContents();
-  const short = problems.filter((t) => /edge \d+ \(corners .*\) is too short for its corners' details: length 3\.0000 m/.test(t));
+  const short = problems.filter((t) => /edge \d+ \(corners .*\) is too short for its corners' details: length 1\.0000 m/.test(t));
   assert.ok(short.length > 0, problems.join('\n'));
   // The other corners are still solved and shown.
   const corners = await b.corners(page);

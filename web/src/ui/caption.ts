@@ -15,7 +15,8 @@ const PROCEDURE_WORDS: Record<Procedure, string> = {
   joint_limited: "contraction limited beyond the top where an end feature clipped by the other joint is T",
   overflow_limited: "contraction limited where a vertex would cross a joint (no OFP at it)",
   overlap_limited: "contraction limited by partial overlapping beyond the top (§7.3)",
-  seam_stop_limited: "contraction limited where the joint point meets the neighbour's stop on the seam (no arris shorter than T)",
+  seam_stop_limited:
+    "contraction limited where the joint point meets the neighbour's stop on the seam (no arris shorter than T)",
   parent_child: "parent–child procedure",
   merge: "merge of collinear features",
   beyond_zero: "contraction beyond base line length zero",
