@@ -441,6 +441,15 @@ fn corner_d(
                     Some(o) => demand_on(b, config, assign, o, e),
                     None => 0.0,
                 };
+                // An edge ending at the open boundary and shorter than the corner asks:
+                // nothing competes for it. The corner is solved on its edges as lines from
+                // its top, so it takes the d it needs (its segment plane may lie past the
+                // open end) and the assembly cuts its pieces by the boundary's plane
+                // (docs/ALGORITHM.md, "Open boundaries", "Corners past the open end").
+                if other.is_none() && super::stitch::open_end(edge).is_some() && ask > edge.length {
+                    d = d.min(need);
+                    continue;
+                }
                 let room = 2.0 * d_share * edge.length;
                 let total = ask + theirs;
                 let share = if total <= room {

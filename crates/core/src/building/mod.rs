@@ -12,6 +12,7 @@ use serde::Serialize;
 pub mod assign;
 mod builder;
 pub mod cityjson;
+mod clip;
 pub mod compound;
 pub mod config;
 pub mod corners;

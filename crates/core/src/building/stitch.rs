@@ -309,6 +309,9 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         }
     }
     let at = |corner: u32| corners.iter().position(|c| c.corner == corner);
+    // The boundary's own planes (an edge swept past its corner's section moves its entry
+    // to the sweep's end plane; the cut below is by these).
+    let planes = builder.open.clone();
     for (ei, e) in b.edges.iter().enumerate() {
         if let Err(m) = super::sweep::edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
             messages.push(format!("edge {ei} ({}): {m}", e.ends_label()));
@@ -324,6 +327,41 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     // Ten times the tolerance: a noisy corner's micro-steps along an edge reach 5·10⁻⁷ m on
     // the 14 m box (docs/ALGORITHM.md, "The building"); no clean model has such pairs.
     super::weld::weld(&mut builder.mesh, 10.0 * tol);
+    // Every corner with an edge ending open is cut by that end's plane, its model side
+    // kept (the side of its top): a no-op unless the corner's d runs past the open end
+    // (docs/ALGORITHM.md, "Corners past the open end").
+    let mut clipped = 0;
+    let mut made = BTreeMap::new();
+    for c in corners {
+        for &ei in &c.edges {
+            let Some(Ok((point, normal))) = planes.get(&ei) else {
+                continue;
+            };
+            let top = b.corners[c.corner as usize].skeleton.top;
+            let side = (top - *point).dot(*normal);
+            if crate::tolerance::same_point(top, top - *normal * side, tol) {
+                messages.push(format!(
+                    "edge {ei}: corner {} lies on the open boundary's plane: not cut",
+                    c.corner
+                ));
+                continue;
+            }
+            let inward = *normal * side.signum();
+            clipped += super::clip::clip(
+                &mut builder.mesh,
+                &builder.roles,
+                &|r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r),
+                *point,
+                inward,
+                tol,
+                &mut made,
+            );
+        }
+    }
+    if clipped > 0 {
+        // The cut leaves the vertices past the plane unused: they are no part of the mesh.
+        super::clip::drop_unused(&mut builder.mesh);
+    }
     // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
     let centre = builder.mesh.positions.iter().fold(
         (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),

@@ -255,14 +255,42 @@ fn open_sweep(
     if along.abs() <= crate::tolerance::EPS_LEN {
         return Err("the edge runs in the open boundary's plane: not swept".into());
     }
+    let starts: Vec<DVec3> = ua
+        .iter()
+        .map(|&(first, _)| builder.mesh.positions[va[first] as usize])
+        .collect();
+    let ts: Vec<f64> = starts
+        .iter()
+        .map(|p| (point - *p).dot(normal) / along)
+        .collect();
+    // A corner solved at the d it needs next to the open boundary (its segment plane past
+    // the open end): the sweep runs on to a parallel plane beyond the section, by the
+    // section's own extent, and the stitch cuts it, the corner's pieces and the faces by
+    // the boundary's plane (`clip`; docs/ALGORITHM.md, "Corners past the open end"). The
+    // faces' loops follow the sweep's end there.
+    let past = ts.iter().copied().fold(f64::INFINITY, f64::min);
+    let ts = if past <= tol {
+        let extent = starts
+            .iter()
+            .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
+            .fold(0.0, f64::max);
+        let shift = extent.max((-past).max(0.0)) + (-past).max(0.0);
+        let moved = point + dir * shift;
+        builder.open.insert(ei, Ok((moved, normal)));
+        // (moved − p)·n / (dir·n) = t + shift: every unit now lies before the plane.
+        ts.iter().map(|t| t + shift).collect::<Vec<_>>()
+    } else {
+        ts
+    };
     let mut carried = Vec::with_capacity(m);
-    for &(first, _) in &ua {
-        let p = builder.mesh.positions[va[first] as usize];
-        let t = (point - p).dot(normal) / along;
-        if t <= tol {
-            return Err(format!("corner {ca}'s section reaches {:.4} m past the open boundary: not swept (the corner's pieces would have to be cut there; not implemented yet)", -t));
+    for (p, t) in starts.iter().zip(&ts) {
+        if *t <= tol {
+            return Err(format!(
+                "corner {ca}'s section reaches {:.4} m past the open boundary: not swept",
+                -t
+            ));
         }
-        carried.push(p + dir * t);
+        carried.push(*p + dir * *t);
     }
     for seam in seams_a {
         builder.seams.insert(seam[0], seam);

@@ -112,3 +112,63 @@ fn a_box_without_a_wall_is_built_up_to_its_open_boundary() {
         "the cut spans the offset walls: {lo} … {hi}"
     );
 }
+
+/// The box without its wall at x = 0, its other end moved to x = `depth`: every corner a
+/// few centimetres from the open boundary, each edge along x far shorter than its corner
+/// asks (about 1.2 m with the library's eave, wall corner and plinth).
+fn slab(depth: f64) -> String {
+    box_without("wall3")
+        .lines()
+        .map(|l| match l.strip_prefix("v 10 ") {
+            Some(rest) => format!("v {depth} {rest}\n"),
+            None => format!("{l}\n"),
+        })
+        .collect()
+}
+
+#[test]
+fn corners_a_few_centimetres_from_the_open_boundary_are_cut_by_its_plane() {
+    let soup = read_obj(slab(0.05).as_bytes(), "slab.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!(b.corners.len(), 4);
+    let short: Vec<f64> = b
+        .edges
+        .iter()
+        .filter(|e| e.corners.iter().filter(|c| c.is_none()).count() == 1)
+        .map(|e| e.length)
+        .collect();
+    assert_eq!(short.len(), 4);
+    assert!(short.iter().all(|&l| (l - 0.05).abs() < 1e-9), "{short:?}");
+    let s = solve_building(&b, &config("slab.obj"), "slab.obj").unwrap();
+    // Every corner solved at the d it needs, though each runs past the open end.
+    for c in &s.corners {
+        assert!(c.solved, "{:?}", c.message);
+        assert!(c.d.unwrap() > 0.05, "{c:?}");
+    }
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert!(!v.closed_manifold);
+    assert_eq!(
+        (v.euler_characteristic, v.boundary_loops, v.components),
+        (1, 1, 1),
+        "{v:?}"
+    );
+    let loops = cornerfold::solution::topology::boundary_loops(&s.mesh.triangles);
+    assert_eq!(loops.len(), 1);
+    let tol = cornerfold::tolerance::weld_tolerance(14.0);
+    for &p in &loops[0] {
+        let x = s.mesh.positions[p as usize].x;
+        assert!(
+            x.abs() <= tol,
+            "boundary vertex off the open plane: x = {x}"
+        );
+    }
+    // Nothing of the building lies past the boundary.
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for &p in &used {
+        let x = s.mesh.positions[p as usize].x;
+        assert!(x >= -tol, "a vertex past the open boundary: x = {x}");
+    }
+}

@@ -64,9 +64,16 @@ fn a_tilted_ground_surface_takes_the_plinth_by_the_models_word() {
     assert_eq!(on_ground.len(), 4);
     for &k in &on_ground {
         assert_eq!(detail(&by_model[k]), Some("library:plinth"), "edge {k}");
-        assert_eq!(by_model[k].axis1_face, ground, "edge {k}: axis 1 on the slab");
+        assert_eq!(
+            by_model[k].axis1_face, ground,
+            "edge {k}: axis 1 on the slab"
+        );
         assert!(
-            by_model[k].reason.as_deref().unwrap_or("").contains("in the model"),
+            by_model[k]
+                .reason
+                .as_deref()
+                .unwrap_or("")
+                .contains("in the model"),
             "{:?}",
             by_model[k].reason
         );
@@ -76,7 +83,10 @@ fn a_tilted_ground_surface_takes_the_plinth_by_the_models_word() {
         .iter()
         .filter(|&&k| detail(&by_slope[k]) != Some("library:plinth"))
         .count();
-    assert!(missed >= 1, "the slope rule already gave every ground edge its plinth");
+    assert!(
+        missed >= 1,
+        "the slope rule already gave every ground edge its plinth"
+    );
     // the walls' corners and the roof's edges are what the slope says too
     for (k, e) in labelled.edges.iter().enumerate() {
         if !e.faces.contains(&ground) {
