@@ -103,8 +103,33 @@ pub(super) fn clip(
             }
         }
         // The kept part is convex (a triangle less a triangle): a fan keeps the winding.
-        for k in 1..poly.len().saturating_sub(1) {
-            triangles.push([poly[0], poly[k], poly[k + 1]]);
+        // A quad is split by the diagonal whose thinner triangle is the less thin (a kept
+        // vertex near the plane leaves a thin one on the other diagonal).
+        let start = if poly.len() == 4 {
+            let thinness = |t: [u32; 3]| {
+                let [a, b, c] = t.map(|v| mesh.positions[v as usize]);
+                let longest = a.distance(b).max(b.distance(c)).max(c.distance(a));
+                (b - a).cross(c - a).length() / longest.max(f64::MIN_POSITIVE)
+            };
+            let worst = |k: usize| {
+                let q = |i: usize| poly[(k + i) % 4];
+                thinness([q(0), q(1), q(2)]).min(thinness([q(0), q(2), q(3)]))
+            };
+            if worst(1) > worst(0) {
+                1
+            } else {
+                0
+            }
+        } else {
+            0
+        };
+        let m = poly.len();
+        for k in 1..m.saturating_sub(1) {
+            triangles.push([
+                poly[start],
+                poly[(start + k) % m],
+                poly[(start + k + 1) % m],
+            ]);
             pieces.push(piece);
         }
     }

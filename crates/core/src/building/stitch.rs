@@ -353,7 +353,9 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
                 &|r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r),
                 *point,
                 inward,
-                tol,
+                // Closer than the weld's distance a vertex is on the plane (one point with
+                // its cut for the building's weld), so no cut leaves a sliver by it.
+                10.0 * tol,
                 &mut made,
             );
         }
