@@ -90,5 +90,5 @@ fn rotterdam_lod2_houses() {
     assert_eq!((f.objects, f.corners), (16, 153));
     // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
-    assert!(f.solved >= 44, "corners solved {} < 44", f.solved);
+    assert!(f.solved >= 89, "corners solved {} < 89", f.solved);
 }
