@@ -109,6 +109,9 @@ pub use steplog::{CapRecord, FacePoint, PieceKind, Procedure, Step, StepLog, Swe
 pub use solution::topology::{boundary_loops, edge_uses};
 pub use solution::{build, expected_boundary, Mesh, MeshPiece, PlanarFace, SolutionError};
 
+// The tolerance model: the weld distance a model of a given size is welded at.
+pub use tolerance::weld_tolerance;
+
 // Validation: the invariants of SPEC (manifold, disc, self-intersection, faithful, buildable).
 pub use validate::{
     arris_origin, measure_surface, validate, BoundaryReport, BuildabilityReport, DiscReport,

@@ -433,7 +433,8 @@ fn corner_d(
                 // its top, so it takes the d it needs (its segment plane may lie past the
                 // open end) and the assembly cuts its pieces by the boundary's plane
                 // (docs/ALGORITHM.md, "Open boundaries", "Corners past the open end").
-                if other.is_none() && super::stitch::open_end(edge).is_some() && ask > edge.length {
+                if other.is_none() && super::builder::open_end(edge).is_some() && ask > edge.length
+                {
                     d = d.min(need);
                     continue;
                 }

@@ -154,9 +154,9 @@ fn corners_a_few_centimetres_from_the_open_boundary_are_cut_by_its_plane() {
         (1, 1, 1),
         "{v:?}"
     );
-    let loops = cornerfold::solution::topology::boundary_loops(&s.mesh.triangles);
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
     assert_eq!(loops.len(), 1);
-    let tol = cornerfold::tolerance::weld_tolerance(14.0);
+    let tol = cornerfold::weld_tolerance(14.0);
     for &p in &loops[0] {
         let x = s.mesh.positions[p as usize].x;
         assert!(
