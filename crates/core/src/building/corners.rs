@@ -550,6 +550,10 @@ pub fn solve_one(
     let (mut corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
     let first = match crate::solve_config(&corner_config, place) {
         Ok(solved) => {
+            let p = prepare(b, config, assign, ci, place)?;
+            if let Some(m) = beyond_region(&solved, d, &p.details, &p.demand, config.params.t) {
+                return Err((crate::ErrorKind::NotImplemented, Some(d), m));
+            }
             return Ok((
                 SolvedCorner {
                     corner: ci,
@@ -558,7 +562,7 @@ pub fn solve_one(
                     faces,
                 },
                 d,
-            ))
+            ));
         }
         Err(e) => e,
     };
@@ -567,6 +571,10 @@ pub fn solve_one(
         for share in RETRY_D.iter().map(|f| f * d).filter(|&x| x >= need) {
             corner_config.params.d = Some(share);
             if let Ok(solved) = crate::solve_config(&corner_config, place) {
+                let p = prepare(b, config, assign, ci, place)?;
+                if beyond_region(&solved, share, &p.details, &p.demand, config.params.t).is_some() {
+                    continue;
+                }
                 return Ok((
                     SolvedCorner {
                         corner: ci,
@@ -580,6 +588,43 @@ pub fn solve_one(
         }
     }
     Err((first.kind(), Some(d), first.to_string()))
+}
+
+/// Where a corner's solution leaves the corner's region (docs/ALGORITHM.md §13, "A corner
+/// stays in its region"): its composition lies within d + r of the top along its edges (r
+/// its pieces' measured reach beyond d, `Demand::reach`) and within ρ of them (ρ the
+/// farthest proper point of its details from their edge), and contraction moves the
+/// features from there towards the top, past it by what beyond-zero steps take (T-sized).
+/// A point farther than d + r + ρ + T from the top belongs to no part of the building this
+/// corner was given: it would run through its neighbours' pieces. Seen where a face of the
+/// model is a sliver at the corner (two edges a few degrees apart) and the details' layers
+/// meet metres away; such a corner is refused, naming how far its solution reached.
+fn beyond_region(
+    solved: &Solved,
+    d: f64,
+    details: &[crate::detail::Detail],
+    demand: &Demand,
+    t: f64,
+) -> Option<String> {
+    let top = solved.composition.skeleton.top;
+    let rho = details
+        .iter()
+        .flat_map(proper_points)
+        .map(|p| p.length())
+        .fold(0.0, f64::max);
+    let r = demand.reach.iter().copied().fold(0.0, f64::max);
+    let region = d + r + rho + t;
+    let reach = solved
+        .mesh
+        .positions
+        .iter()
+        .map(|p| p.distance(top))
+        .fold(0.0, f64::max);
+    (reach > region).then(|| {
+        format!(
+            "its solution reaches {reach:.3} m from its top, beyond its region of {region:.3} m (d {d:.3} m, its pieces {r:.3} m beyond d, its details {rho:.3} m from their edges, T): not built (not implemented yet: a sliver face of the model at the corner)"
+        )
+    })
 }
 
 /// The corner configuration of corner `ci` (explicit skeleton, its edges' details and

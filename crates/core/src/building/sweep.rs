@@ -268,12 +268,29 @@ fn open_sweep(
     // section's own extent, and the stitch cuts it, the corner's pieces and the faces by
     // the boundary's plane (`clip`; docs/ALGORITHM.md, "Corners past the open end"). The
     // faces' loops follow the sweep's end there.
+    // A section swept to the boundary's plane lands where a cut square to the edge would,
+    // give or take what the plane's slant takes over the section's width: the slant of
+    // each point, (plane's distance) − (square cut's distance), stays within the section's
+    // extent and the edge's length unless the plane meets the edge at a glancing angle
+    // (read through the open ends, it then hardly bounds this edge) — its cut would carry
+    // the sweep along the plane far past the model instead of closing the edge there.
+    let slant = starts
+        .iter()
+        .zip(&ts)
+        .map(|(p, t)| (t - (point - *p).dot(dir)).abs())
+        .fold(0.0, f64::max);
+    let extent = starts
+        .iter()
+        .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
+        .fold(0.0, f64::max);
+    if slant > e.length + extent {
+        return Err(format!(
+            "the open boundary's plane meets the edge at {:.1}° (a glancing cut, {slant:.3} m along the edge past a square one): not swept (not implemented yet)",
+            along.abs().clamp(0.0, 1.0).asin().to_degrees()
+        ));
+    }
     let past = ts.iter().copied().fold(f64::INFINITY, f64::min);
     let ts = if past <= tol {
-        let extent = starts
-            .iter()
-            .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
-            .fold(0.0, f64::max);
         let shift = extent.max((-past).max(0.0)) + (-past).max(0.0);
         let moved = point + dir * shift;
         builder.open.insert(ei, Ok((moved, normal)));

@@ -90,5 +90,7 @@ fn rotterdam_lod2_houses() {
     assert_eq!((f.objects, f.corners), (16, 153));
     // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
-    assert!(f.solved >= 89, "corners solved {} < 89", f.solved);
+    // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
+    // solution 12 m long, refused since corners stay in their region (ALGORITHM.md §13).
+    assert!(f.solved >= 88, "corners solved {} < 88", f.solved);
 }
