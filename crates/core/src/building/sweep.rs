@@ -6,6 +6,7 @@
 //! joins two sections whose points differ by one translation along its piece, so it stays
 //! planar (docs/ALGORITHM.md, "The building", step 5).
 
+use crate::geom::DetMath;
 use glam::DVec3;
 
 use super::builder::{range, At, Builder, PieceRole, Ring};
@@ -286,7 +287,7 @@ fn open_sweep(
     if slant > e.length + extent {
         return Err(format!(
             "the open boundary's plane meets the edge at {:.1}° (a glancing cut, {slant:.3} m along the edge past a square one): not swept (not implemented yet)",
-            along.abs().clamp(0.0, 1.0).asin().to_degrees()
+            90.0 - along.abs().clamp(0.0, 1.0).dacos().to_degrees()
         ));
     }
     let past = ts.iter().copied().fold(f64::INFINITY, f64::min);
