@@ -24,6 +24,32 @@ async function openEditor(page, hash) {
   await editor.idle(page);
 }
 
+/**
+ * Page coordinates of drawing point (x, y) once the drawing's view has settled: the same
+ * over three animation frames. Entering draw mode changes the panel's layout, and the
+ * canvas refits its view when its size changes; a point read before that lands a grid
+ * step off where a person, who looks before clicking, would click.
+ */
+async function settledPoint(page, x, y) {
+  return page.evaluate(
+    ([a, b]) =>
+      new Promise((resolve) => {
+        let last = null;
+        let same = 0;
+        let frames = 0;
+        const step = () => {
+          const p = window.cornerfold.editor.screenPoint(a, b);
+          same = last && p[0] === last[0] && p[1] === last[1] ? same + 1 : 0;
+          last = p;
+          if (same >= 3 || ++frames > 120) resolve(p);
+          else requestAnimationFrame(step);
+        };
+        step();
+      }),
+    [x, y],
+  );
+}
+
 /** Set a table input and fire its change event as a user leaving the field does. */
 async function setCell(page, label, selector, value) {
   const input = page.locator(`#editor-table tr[data-label="${label}"] ${selector}`);
@@ -76,7 +102,7 @@ test('draw, classify, see 120°, save, assign, solve; reload; share to a fresh p
   // Roof at 0.2, a chamfer across the bisector, wall at 0.2 from axis 2 (snapped to the
   // axes, their parallels and the 5 cm grid).
   for (const [x, y] of [[0.8, 0.2], [0.0, 0.2], [-0.2, 0.0], [-0.2, -0.8]]) {
-    const [u, v] = await page.evaluate(([a, b]) => window.cornerfold.editor.screenPoint(a, b), [x + 0.004, y - 0.003]);
+    const [u, v] = await settledPoint(page, x + 0.004, y - 0.003);
     await page.mouse.click(u, v);
   }
   await page.click('#editor-finish');
@@ -242,7 +268,7 @@ test('a dropped DXF opens in the editor with its inferred classes; bad input is 
   // Move a point by dragging it (snapped to the parallel of axis 1 through its neighbour and
   // to the grid), insert one by double-clicking a segment; both undo.
   const opened = await editor.doc(page);
-  const at = (x, y) => page.evaluate(([a, b]) => window.cornerfold.editor.screenPoint(a, b), [x, y]);
+  const at = (x, y) => settledPoint(page, x, y);
   let [u0, v0] = await at(0.05, 0.25);
   const [u1, v1] = await at(0.2, 0.253);
   await page.mouse.move(u0, v0);
@@ -265,13 +291,13 @@ test('a dropped DXF opens in the editor with its inferred classes; bad input is 
 
   // An impossible edit: a contour of two points cannot lose one.
   for (const [x, y] of [[-0.25, -0.05], [0.05, 0.25]]) {
-    const [u, v] = await page.evaluate(([a, b]) => window.cornerfold.editor.screenPoint(a, b), [x, y]);
+    const [u, v] = await settledPoint(page, x, y);
     await page.mouse.click(u, v);
     await page.click('#editor-delete-point');
     await editor.idle(page);
   }
   assert.equal((await editor.doc(page)).contours[0].points.length, 2);
-  const [u, v] = await page.evaluate(() => window.cornerfold.editor.screenPoint(-0.25, -0.9));
+  const [u, v] = await settledPoint(page, -0.25, -0.9);
   await page.mouse.click(u, v);
   await page.click('#editor-delete-point');
   assert.match(await editor.status(page), /fewer than 2 points/);
