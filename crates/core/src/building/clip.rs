@@ -147,26 +147,3 @@ pub(super) fn near_corner(corner: u32, edges: &[u32], faces: &[Option<u32>], r: 
         PieceRole::FaceInterior { face } => faces.contains(&Some(face)),
     }
 }
-
-/// Drop the vertices no triangle uses (those the cut left past the plane), keeping the
-/// order of the rest (as the corner solution's assembly does).
-pub(super) fn drop_unused(mesh: &mut Mesh) {
-    let mut used = vec![false; mesh.positions.len()];
-    for t in &mesh.triangles {
-        for &i in t {
-            used[i as usize] = true;
-        }
-    }
-    let mut remap = vec![u32::MAX; mesh.positions.len()];
-    let mut positions = Vec::new();
-    for (i, p) in mesh.positions.iter().enumerate() {
-        if used[i] {
-            remap[i] = positions.len() as u32;
-            positions.push(*p);
-        }
-    }
-    for t in &mut mesh.triangles {
-        *t = t.map(|i| remap[i as usize]);
-    }
-    mesh.positions = positions;
-}

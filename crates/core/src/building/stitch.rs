@@ -352,7 +352,8 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     }
     if clipped > 0 {
         // The cut leaves the vertices past the plane unused: they are no part of the mesh.
-        super::clip::drop_unused(&mut builder.mesh);
+        // the vertices the cut left past the plane
+        crate::solution::compact(&mut builder.mesh);
     }
     // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
     let centre = builder.mesh.positions.iter().fold(

@@ -24,6 +24,8 @@ pub mod topology;
 
 pub use crate::geom::triangulate::triangulate_polygon;
 pub use crate::tolerance::weld_tolerance;
+/// Vertices no triangle uses dropped, the rest in order (also after the building's plane cut).
+pub(crate) use assemble::compact;
 pub use boundary::{distance_to_loop, expected_boundary};
 pub use cdt::triangulate_region;
 pub use faces::PlanarFace;
