@@ -567,11 +567,14 @@ pub fn solve_one(
         Err(e) => e,
     };
     if first.kind() == crate::ErrorKind::Internal && config.params.d.is_none() {
-        let need = prepare(b, config, assign, ci, place)?.demand.need;
-        for share in RETRY_D.iter().map(|f| f * d).filter(|&x| x >= need) {
+        let p = prepare(b, config, assign, ci, place)?;
+        for share in RETRY_D
+            .iter()
+            .map(|f| f * d)
+            .filter(|&x| x >= p.demand.need)
+        {
             corner_config.params.d = Some(share);
             if let Ok(solved) = crate::solve_config(&corner_config, place) {
-                let p = prepare(b, config, assign, ci, place)?;
                 if beyond_region(&solved, share, &p.details, &p.demand, config.params.t).is_some() {
                     continue;
                 }

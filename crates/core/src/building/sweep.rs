@@ -155,9 +155,13 @@ pub(super) fn edge_sweep(
             }
         }
     }
-    // One planar polygon per detail segment and piece: section k's side forward, section
-    // k+1's reversed. All of one edge turn the same way: the first that meets a corner
-    // boundary decides.
+    strips(builder, &sections, m, ei)
+}
+
+/// The sweep's planar polygons, one per detail segment and piece: section k's side forward,
+/// section k+1's reversed. All of one edge turn the same way: the first that meets a
+/// corner boundary decides.
+fn strips(builder: &mut Builder, sections: &[Section], m: usize, ei: u32) -> Result<(), String> {
     let mut strips = Vec::new();
     for pair in sections.windows(2) {
         for u in 0..m - 1 {
@@ -331,20 +335,7 @@ fn open_sweep(
             builder.open_ends.insert((ei, f), start + unit as u32);
         }
     }
-    let mut strips = Vec::new();
-    for u in 0..m - 1 {
-        let mut ids: Vec<u32> = sections[0].side(u).to_vec();
-        ids.extend(sections[1].side(u).iter().rev());
-        strips.push(ids);
-    }
-    let reverse = strips
-        .iter()
-        .find_map(|s| builder.reversal(s))
-        .unwrap_or(false);
-    for ids in strips {
-        builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
-    }
-    Ok(())
+    strips(builder, &sections, m, ei)
 }
 
 /// The direction of piece k of a curved edge with `inner` intermediate vertices, oriented
