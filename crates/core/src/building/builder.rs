@@ -7,6 +7,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use glam::DVec3;
 use serde::Serialize;
 
+use super::boundary::{End, OpenBoundary};
 use crate::solution::{Mesh, MeshPiece};
 use crate::steplog::PieceKind;
 
@@ -84,12 +85,14 @@ pub(super) struct Builder {
     /// Seams a face interior passes through (`sweep::cuts`): keyed by the end of a face's
     /// run at a corner, the seam's points from it outward.
     pub(super) seams: BTreeMap<u32, Vec<u32>>,
-    /// Per edge with one open end: the plane of the model's open boundary there (a point
+    /// Per open end of an edge: the plane of the model's open boundary there (a point
     /// and its unit normal; `stitch::open_planes`), or why there is none.
-    pub(super) open: BTreeMap<u32, Result<(DVec3, DVec3), String>>,
-    /// Per (edge, face) of an edge swept to the open boundary: its section's point there on
-    /// the face's side (the face's loop runs through it along the boundary).
-    pub(super) open_ends: BTreeMap<(u32, u32), u32>,
+    pub(super) open: BTreeMap<End, Result<(DVec3, DVec3), String>>,
+    /// Per (open end, face) of an edge swept to the open boundary: its section's point
+    /// there on the face's side (the face's loop runs through it along the boundary).
+    pub(super) open_ends: BTreeMap<(End, u32), u32>,
+    /// The open boundary's loops read per face (`stitch::OpenBoundary`).
+    pub(super) boundary: OpenBoundary,
 }
 
 impl Builder {

@@ -6,6 +6,7 @@
 //! into its planar facets between the mitre points of its two curved edges
 //! (docs/ALGORITHM.md, "The building", step 6).
 
+use super::boundary::End;
 use super::builder::{range, At, Builder, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
 use crate::skeleton::extract::BuildingSkeleton;
@@ -157,29 +158,19 @@ fn walk(
                 (if x == corner { y } else { x }, mitres, None)
             }
             // The edge ends at the open boundary: the face's loop follows the boundary
-            // to the end of its other edge that ends open, and that edge to its corner.
+            // to the next open end of an edge of the face, past edges with no corner
+            // (through their sections' ends), to an edge with a corner and back by it.
             [Some(_), None] | [None, Some(_)] => {
-                let others: Vec<u32> = (0..b.edges.len() as u32)
-                    .filter(|&k| {
-                        k != edge
-                            && b.edges[k as usize].faces.contains(&fi)
-                            && super::builder::open_end(&b.edges[k as usize]).is_some()
-                    })
-                    .collect();
-                let [other] = others[..] else {
-                    return Err(if others.is_empty() {
-                        format!("its edge {edge} ends open and no other edge of the face does (its boundary runs on along edges without corners): not built (not implemented yet)")
-                    } else {
-                        format!("its edge {edge} ends open and {} other edges of the face do: a face along several open boundaries is not built (not implemented yet)", others.len())
-                    });
+                let start = (edge, if ends[0].is_some() { 1 } else { 0 });
+                let (mitres, arrival) = match builder.boundary.next.get(&(start, fi)) {
+                    Some(Ok(_)) => along_boundary(builder, b, fi, start)?,
+                    _ => by_faces(builder, b, fi, start)?,
                 };
-                let swept = |k: u32| {
-                    builder.open_ends.get(&(k, fi)).copied().ok_or(format!(
-                        "its edge {k} was not swept to the open boundary: not built"
-                    ))
-                };
-                let mitres = vec![swept(edge)?, swept(other)?];
+                let other = arrival.0;
                 let back = b.edges[other as usize].corners;
+                if arrival == start || back[1 - arrival.1 as usize].is_none() {
+                    return Err(format!("the open boundary from edge {edge} comes to no edge of the face with a corner: not built"));
+                }
                 came_by = Some(other);
                 (back[0].or(back[1]).unwrap_or(corner), mitres, Some(other))
             }
@@ -197,6 +188,104 @@ fn walk(
         }
     }
     Err("walking its corners did not come back to the first one".into())
+}
+
+/// Where the open loop does not say which way it runs into the face (a "T": the face
+/// goes on past the end along the edge's line), the rule before the loops: the face's
+/// only other edge with one corner that ends open.
+fn by_faces(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    start: End,
+) -> Result<(Vec<u32>, End), String> {
+    let edge = start.0;
+    let others: Vec<u32> = (0..b.edges.len() as u32)
+        .filter(|&k| {
+            k != edge
+                && b.edges[k as usize].faces.contains(&fi)
+                && super::builder::open_end(&b.edges[k as usize]).is_some()
+        })
+        .collect();
+    let [other] = others[..] else {
+        return Err(if others.is_empty() {
+            format!("its edge {edge} ends open and no other edge of the face does (its boundary runs on along edges without corners): not built (not implemented yet)")
+        } else {
+            format!("its edge {edge} ends open and {} other edges of the face do: a face along several open boundaries is not built (not implemented yet)", others.len())
+        });
+    };
+    let arrival = (
+        other,
+        super::boundary::open_index(&b.edges[other as usize]).ok_or("no open end")?,
+    );
+    let swept = |end: End| {
+        builder.open_ends.get(&(end, fi)).copied().ok_or(format!(
+            "its edge {} was not swept to the open boundary: not built",
+            end.0
+        ))
+    };
+    Ok((vec![swept(start)?, swept(arrival)?], arrival))
+}
+
+/// From the open end `start` of an edge of face `fi`, the face's way along the open
+/// boundary (`OpenBoundary::next`): the sections' points on the face's side at every open
+/// end met — `start`'s, then both ends of every edge with no corner crossed — and the
+/// open end it arrives at (an edge with a corner, or `start` again round a face with no
+/// corner). The boundary between two ends must run straight in the face (one missing
+/// wall), so the face's loop goes straight from one section's point to the next.
+fn along_boundary(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    start: End,
+) -> Result<(Vec<u32>, End), String> {
+    let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
+    let point = |end: End| {
+        builder.open_ends.get(&(end, fi)).copied().ok_or(format!(
+            "its edge {} was not swept to the open boundary: not built",
+            end.0
+        ))
+    };
+    let at = |end: End| {
+        let e = &b.edges[end.0 as usize];
+        if end.1 == 0 {
+            e.start
+        } else {
+            e.end
+        }
+    };
+    let mut points = vec![point(start)?];
+    let mut end = start;
+    for _ in 0..=b.edges.len() {
+        let (next, path) = builder
+            .boundary
+            .next
+            .get(&(end, fi))
+            .cloned()
+            .unwrap_or_else(|| Err(format!("edge {}'s open end is on no open loop", end.0)))
+            .map_err(|m| format!("{m}: not built"))?;
+        let (p, q) = (at(end), at(next));
+        let u = (q - p).normalize_or_zero();
+        if path.iter().any(|x| (*x - p).cross(u).length() > line_tol) {
+            return Err(format!("the open boundary bends inside the face between edges {} and {}: not built (not implemented yet)", end.0, next.0));
+        }
+        if next == start {
+            return Ok((points, next));
+        }
+        points.push(point(next)?);
+        let e = &b.edges[next.0 as usize];
+        let far = 1 - next.1;
+        if e.corners[far as usize].is_some() {
+            return Ok((points, next));
+        }
+        // An edge with no corner: along it to its other end, on along the boundary.
+        end = (next.0, far);
+        points.push(point(end)?);
+        if end == start {
+            return Ok((points, end));
+        }
+    }
+    Err("its way along the open boundary does not end: not built".into())
 }
 
 pub(super) fn face_interior(
@@ -434,9 +523,13 @@ fn open_leg(
         return Err("a leg along the open boundary without its two ends: not built".into());
     };
     let other = l.open;
+    let end = (
+        l.edge,
+        super::boundary::open_index(&b.edges[l.edge as usize]).ok_or("no open end")?,
+    );
     let plane = builder
         .open
-        .get(&l.edge)
+        .get(&end)
         .cloned()
         .unwrap_or_else(|| Err("no open boundary".into()))?;
     let pos = |builder: &Builder, id: u32| builder.mesh.positions[id as usize];

@@ -10,6 +10,7 @@
 use serde::Serialize;
 
 pub mod assign;
+mod boundary;
 mod builder;
 pub mod cityjson;
 mod clip;

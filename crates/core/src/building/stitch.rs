@@ -7,7 +7,8 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use glam::DVec3;
 
-use super::builder::{open_end, Builder, Piece, PieceRole, Ring, Run};
+use super::boundary::{open_index, End, OpenBoundary};
+use super::builder::{Builder, Piece, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::{Mesh, MeshPiece};
@@ -188,47 +189,116 @@ fn plain_run(c: &crate::feature::FeatureCollection, n: usize, tol: f64) -> Optio
     }
 }
 
-/// The plane of the open boundary at each edge's open end (docs/ALGORITHM.md, "Real
-/// buildings", "Open boundaries"). In each of the edge's two faces the boundary runs from
-/// its end to the end of the face's other edge that ends open, so those three ends lie on
-/// the open loop one after the other; where a wall was left out the loop is that wall's
-/// outline, and the plane through the three is the wall's plane. Measured at each end
-/// alone, so a house whose walls on both sides were left out gets each wall's plane.
-fn open_planes(b: &BuildingSkeleton, tol: f64) -> BTreeMap<u32, Result<(DVec3, DVec3), String>> {
+/// The plane at a one-corner edge's open end read from the faces' other open edges (the
+/// rule before the open loops, kept where a loop does not say which way it runs into a
+/// face: a face going on past the end along the edge's own line, a "T" in the boundary):
+/// in each of the edge's two faces the boundary runs from its end to the end of the face's
+/// only other edge that ends open, and the plane through the three is the missing wall's.
+fn plane_by_faces(b: &BuildingSkeleton, ei: usize, tol: f64) -> Result<(DVec3, DVec3), String> {
+    let e = &b.edges[ei];
+    let end = super::builder::open_end(e).ok_or("no open end")?;
+    let neighbours: Vec<Result<DVec3, String>> = e
+        .faces
+        .iter()
+        .map(|&f| {
+            let others: Vec<DVec3> = b
+                .edges
+                .iter()
+                .enumerate()
+                .filter(|(k, x)| *k != ei && x.faces.contains(&f))
+                .filter_map(|(_, x)| super::builder::open_end(x))
+                .collect();
+            match others[..] {
+                [p] => Ok(p),
+                _ => Err(format!("face {f} has {} other edges ending open: the open boundary's plane at this end is unknown; not swept (not implemented yet)", others.len())),
+            }
+        })
+        .collect();
+    match (&neighbours[0], &neighbours[1]) {
+        (Ok(p), Ok(q)) => {
+            let n = (*p - end).cross(*q - end);
+            if n.length() <= 10.0 * tol * (*p - end).length().max((*q - end).length()) {
+                Err("the open boundary's next ends on either side lie on a line with this one: its plane is unknown; not swept (not implemented yet)".to_string())
+            } else {
+                Ok((end, n.normalize()))
+            }
+        }
+        (Err(m), _) | (_, Err(m)) => Err(m.clone()),
+    }
+}
+
+/// The plane of the open boundary at each open end (docs/ALGORITHM.md, "Real buildings",
+/// "Open boundaries"). In each of the edge's two faces the boundary leaves the end along
+/// a line (the face's plane meets the missing wall's); the plane through the end and
+/// the farthest boundary point of each face still on that line (up to the next open end
+/// of the face, within the extraction's collinearity) is the missing wall's plane.
+/// Measured at each end alone, so a house whose walls on both sides were left out gets
+/// each wall's plane.
+fn open_planes(
+    b: &BuildingSkeleton,
+    boundary: &OpenBoundary,
+    tol: f64,
+) -> BTreeMap<End, Result<(DVec3, DVec3), String>> {
+    let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
     let mut out = BTreeMap::new();
     for (ei, e) in b.edges.iter().enumerate() {
-        let Some(end) = open_end(e) else {
-            continue;
-        };
-        let neighbours: Vec<Result<DVec3, String>> = e
-            .faces
-            .iter()
-            .map(|&f| {
-                let others: Vec<DVec3> = b
-                    .edges
-                    .iter()
-                    .enumerate()
-                    .filter(|(k, x)| *k != ei && x.faces.contains(&f))
-                    .filter_map(|(_, x)| open_end(x))
-                    .collect();
-                match others[..] {
-                    [p] => Ok(p),
-                    _ => Err(format!("face {f} has {} other edges ending open: the open boundary's plane at this end is unknown; not swept (not implemented yet)", others.len())),
-                }
-            })
-            .collect();
-        let plane = match (&neighbours[0], &neighbours[1]) {
-            (Ok(p), Ok(q)) => {
-                let n = (*p - end).cross(*q - end);
-                if n.length() <= 10.0 * tol * (*p - end).length().max((*q - end).length()) {
-                    Err("the open boundary's next ends on either side lie on a line with this one: its plane is unknown; not swept (not implemented yet)".to_string())
-                } else {
-                    Ok((end, n.normalize()))
-                }
+        for (k, end) in [(0u8, e.start), (1u8, e.end)] {
+            if e.corners[k as usize].is_some() {
+                continue;
             }
-            (Err(m), _) | (_, Err(m)) => Err(m.clone()),
-        };
-        out.insert(ei as u32, plane);
+            let key = (ei as u32, k);
+            let read = e
+                .faces
+                .iter()
+                .all(|&f| matches!(boundary.next.get(&(key, f)), Some(Ok(_))));
+            if !read {
+                let fallback = if open_index(e).is_some() {
+                    plane_by_faces(b, ei, tol)
+                } else {
+                    Err(
+                        "its open end's way along the open boundary is unknown: not swept"
+                            .to_string(),
+                    )
+                };
+                out.insert(key, fallback);
+                continue;
+            }
+            let far = |f: u32| -> Result<DVec3, String> {
+                let (other, path) = boundary.next[&(key, f)]
+                    .as_ref()
+                    .map_err(|m| format!("{m}: not swept"))?;
+                let o = &b.edges[other.0 as usize];
+                let last = if other.1 == 0 { o.start } else { o.end };
+                let mut pts: Vec<DVec3> = path.clone();
+                pts.push(last);
+                // The farthest point such that every point before it lies on the line to it.
+                let mut best = pts[0];
+                for (j, q) in pts.iter().enumerate() {
+                    let u = (*q - end).normalize_or_zero();
+                    if pts[..j]
+                        .iter()
+                        .all(|x| (*x - end).cross(u).length() <= line_tol)
+                    {
+                        best = *q;
+                    } else {
+                        break;
+                    }
+                }
+                Ok(best)
+            };
+            let plane = match (far(e.faces[0]), far(e.faces[1])) {
+                (Ok(p), Ok(q)) => {
+                    let n = (p - end).cross(q - end);
+                    if n.length() <= 10.0 * tol * (p - end).length().max((q - end).length()) {
+                        Err("the open boundary's next points on either side lie on a line with this end: its plane is unknown; not swept (not implemented yet)".to_string())
+                    } else {
+                        Ok((end, n.normalize()))
+                    }
+                }
+                (Err(m), _) | (_, Err(m)) => Err(m),
+            };
+            out.insert(key, plane);
+        }
     }
     out
 }
@@ -243,9 +313,11 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         tol,
         mitres: BTreeMap::new(),
         seams: BTreeMap::new(),
-        open: open_planes(b, tol),
+        open: BTreeMap::new(),
         open_ends: BTreeMap::new(),
+        boundary: OpenBoundary::new(b),
     };
+    builder.open = open_planes(b, &builder.boundary, tol);
     let mut messages = Vec::new();
     let mut rings: Vec<Option<Ring>> = Vec::new();
     for c in corners {
@@ -324,7 +396,10 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     let mut made = BTreeMap::new();
     for c in corners {
         for &ei in &c.edges {
-            let Some(Ok((point, normal))) = planes.get(&ei) else {
+            let Some(k) = open_index(&b.edges[ei as usize]) else {
+                continue;
+            };
+            let Some(Ok((point, normal))) = planes.get(&(ei, k)) else {
                 continue;
             };
             let top = b.corners[c.corner as usize].skeleton.top;

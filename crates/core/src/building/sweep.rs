@@ -233,9 +233,10 @@ fn open_sweep(
     at: &At,
 ) -> Result<(), String> {
     let e = &b.edges[ei as usize];
+    let end = (ei, if e.corners[0] == Some(ca) { 1 } else { 0 });
     let (point, normal) = builder
         .open
-        .get(&ei)
+        .get(&end)
         .cloned()
         .unwrap_or_else(|| Err("its open end lies on no open boundary: not swept".into()))?;
     if e.pieces.len() > 1 {
@@ -298,7 +299,7 @@ fn open_sweep(
     let ts = if past <= tol {
         let shift = extent.max((-past).max(0.0)) + (-past).max(0.0);
         let moved = point + dir * shift;
-        builder.open.insert(ei, Ok((moved, normal)));
+        builder.open.insert(end, Ok((moved, normal)));
         // (moved − p)·n / (dir·n) = t + shift: every unit now lies before the plane.
         ts.iter().map(|t| t + shift).collect::<Vec<_>>()
     } else {
@@ -332,7 +333,7 @@ fn open_sweep(
     let face_last = e.faces.iter().copied().find(|f| Some(*f) != from_a);
     for (unit, face) in [(0, from_a), (m - 1, face_last)] {
         if let Some(f) = face {
-            builder.open_ends.insert((ei, f), start + unit as u32);
+            builder.open_ends.insert((end, f), start + unit as u32);
         }
     }
     strips(builder, &sections, m, ei)

@@ -18,6 +18,7 @@ mod faces;
 pub mod fit;
 mod ground;
 mod neighbours;
+mod open;
 pub mod pca;
 mod planes;
 mod weld;
@@ -79,6 +80,11 @@ pub struct BuildingSkeleton {
     pub edges: Vec<BuildingEdge>,
     pub faces: Vec<BuildingFace>,
     pub repair: RepairStats,
+    /// The model's open boundary (`open::open_loops`): each loop of mesh edges used by
+    /// one triangle, its vertices in order. Empty for a closed model.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[cfg_attr(feature = "ts", ts(skip))]
+    pub open_loops: Vec<Vec<DVec3>>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -213,6 +219,9 @@ impl BuildingSkeleton {
         }
         for f in &mut out.faces {
             f.offset += f.normal.dot(by);
+        }
+        for p in out.open_loops.iter_mut().flatten() {
+            *p += by;
         }
         out
     }
@@ -502,5 +511,6 @@ fn assemble(
         edges,
         faces,
         repair: mesh.stats.clone(),
+        open_loops: open::open_loops(mesh),
     }
 }
