@@ -91,6 +91,9 @@ pub(super) struct Builder {
     /// Per (open end, face) of an edge swept to the open boundary: its section's point
     /// there on the face's side (the face's loop runs through it along the boundary).
     pub(super) open_ends: BTreeMap<(End, u32), u32>,
+    /// Per (edge, face) of an edge with no corner (`sweep::free_sweep`): the height of its
+    /// detail's free end in the face, above the face's plane.
+    pub(super) free_heights: BTreeMap<(u32, u32), f64>,
     /// The open boundary's loops read per face (`stitch::OpenBoundary`).
     pub(super) boundary: OpenBoundary,
 }

@@ -33,6 +33,9 @@ struct Leg {
     /// The leg runs to the open boundary, along it and back by the face's other edge that
     /// ends open (this one; `mitres`: the two edges' ends on the boundary).
     open: Option<u32>,
+    /// The edges with no corner that the way along the boundary crosses (their sections'
+    /// ends are in `mitres`, between the two edges' ends).
+    free: Vec<u32>,
 }
 
 fn walk(
@@ -144,6 +147,7 @@ fn walk(
             visit.out = both;
         }
         let ends = b.edges[edge as usize].corners;
+        let mut free = Vec::new();
         let (next, mitres, open) = match ends {
             [Some(x), Some(y)] if x == corner || y == corner => {
                 let mitres = match builder.mitres.get(&(edge, fi)) {
@@ -162,7 +166,7 @@ fn walk(
             // (through their sections' ends), to an edge with a corner and back by it.
             [Some(_), None] | [None, Some(_)] => {
                 let start = (edge, if ends[0].is_some() { 1 } else { 0 });
-                let (mitres, arrival) = match builder.boundary.next.get(&(start, fi)) {
+                let (mitres, arrival, crossed) = match builder.boundary.next.get(&(start, fi)) {
                     Some(Ok(_)) => along_boundary(builder, b, fi, start)?,
                     _ => by_faces(builder, b, fi, start)?,
                 };
@@ -172,6 +176,7 @@ fn walk(
                     return Err(format!("the open boundary from edge {edge} comes to no edge of the face with a corner: not built"));
                 }
                 came_by = Some(other);
+                free = crossed;
                 (back[0].or(back[1]).unwrap_or(corner), mitres, Some(other))
             }
             _ => return Err(format!("edge {edge} does not end in two corners")),
@@ -181,6 +186,7 @@ fn walk(
             edge,
             mitres,
             open,
+            free,
         });
         corner = next;
         if corner == first {
@@ -198,7 +204,7 @@ fn by_faces(
     b: &BuildingSkeleton,
     fi: u32,
     start: End,
-) -> Result<(Vec<u32>, End), String> {
+) -> Result<(Vec<u32>, End, Vec<u32>), String> {
     let edge = start.0;
     let others: Vec<u32> = (0..b.edges.len() as u32)
         .filter(|&k| {
@@ -224,7 +230,7 @@ fn by_faces(
             end.0
         ))
     };
-    Ok((vec![swept(start)?, swept(arrival)?], arrival))
+    Ok((vec![swept(start)?, swept(arrival)?], arrival, Vec::new()))
 }
 
 /// From the open end `start` of an edge of face `fi`, the face's way along the open
@@ -238,7 +244,7 @@ fn along_boundary(
     b: &BuildingSkeleton,
     fi: u32,
     start: End,
-) -> Result<(Vec<u32>, End), String> {
+) -> Result<(Vec<u32>, End, Vec<u32>), String> {
     let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
     let point = |end: End| {
         builder.open_ends.get(&(end, fi)).copied().ok_or(format!(
@@ -255,6 +261,7 @@ fn along_boundary(
         }
     };
     let mut points = vec![point(start)?];
+    let mut free = Vec::new();
     let mut end = start;
     for _ in 0..=b.edges.len() {
         let (next, path) = builder
@@ -270,22 +277,69 @@ fn along_boundary(
             return Err(format!("the open boundary bends inside the face between edges {} and {}: not built (not implemented yet)", end.0, next.0));
         }
         if next == start {
-            return Ok((points, next));
+            return Ok((points, next, free));
         }
         points.push(point(next)?);
         let e = &b.edges[next.0 as usize];
         let far = 1 - next.1;
         if e.corners[far as usize].is_some() {
-            return Ok((points, next));
+            return Ok((points, next, free));
         }
         // An edge with no corner: along it to its other end, on along the boundary.
         end = (next.0, far);
+        free.push(next.0);
         points.push(point(end)?);
         if end == start {
-            return Ok((points, end));
+            return Ok((points, end, free));
         }
     }
     Err("its way along the open boundary does not end: not built".into())
+}
+
+/// A face on which no corner lies (a roof face between an eave and a ridge that both run
+/// from one missing wall to another): its loop is its way along the open boundary
+/// (`along_boundary`) from an end of one of its edges back to it, through the cut
+/// sections' ends of every edge, all of which have no corner. With one free-end height
+/// it is one polygon in the face's offset plane, turned along the face's outward normal.
+fn cornerless(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    same: &dyn Fn(f64, f64) -> bool,
+) -> Result<(), String> {
+    let Some(first) = (0..b.edges.len() as u32).find(|&k| {
+        let e = &b.edges[k as usize];
+        e.faces.contains(&fi) && e.corners == [None, None]
+    }) else {
+        return Err("no corner lies on it and none of its edges ends open at both ends: its interior is not built (not implemented yet)".into());
+    };
+    let (ids, arrival, mut crossed) = along_boundary(builder, b, fi, (first, 0))?;
+    if arrival != (first, 0) {
+        return Err(
+            "its way along the open boundary does not come back round it: not built".into(),
+        );
+    }
+    crossed.push(first);
+    let heights: Vec<f64> = crossed
+        .iter()
+        .map(|&k| {
+            builder
+                .free_heights
+                .get(&(k, fi))
+                .copied()
+                .ok_or(format!("its edge {k} was not swept: not built"))
+        })
+        .collect::<Result<_, _>>()?;
+    if heights.iter().any(|&h| !same(h, heights[0])) {
+        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
+        return Err(format!("no corner lies on it and its edges' details end at heights {}: a step between them is not built (not implemented yet)", list.join(", ")));
+    }
+    let pts: Vec<glam::DVec3> = ids
+        .iter()
+        .map(|&v| builder.mesh.positions[v as usize])
+        .collect();
+    let reverse = super::builder::newell(&pts).dot(b.faces[fi as usize].normal) < 0.0;
+    builder.polygon_as(ids, PieceRole::FaceInterior { face: fi }, reverse)
 }
 
 pub(super) fn face_interior(
@@ -296,11 +350,24 @@ pub(super) fn face_interior(
     fi: u32,
     at: &At,
 ) -> Result<(), String> {
-    let legs = walk(builder, b, corners, rings, fi, at)?;
     let role = PieceRole::FaceInterior { face: fi };
     let tol = builder.tol;
     let same = move |a: f64, b: f64| (a - b).abs() <= 100.0 * tol;
+    if !b.corners.iter().any(|c| c.faces.contains(&Some(fi))) {
+        return cornerless(builder, b, fi, &same);
+    }
+    let legs = walk(builder, b, corners, rings, fi, at)?;
     let h0 = legs[0].visit.h_in;
+    let free_height = |k: u32| builder.free_heights.get(&(k, fi)).copied();
+    for l in &legs {
+        for &k in &l.free {
+            match free_height(k) {
+                Some(h) if same(h, h0) => {}
+                Some(h) => return Err(format!("its edge {k} (no corner) ends its detail at {h:.4} m, the face's corners at {h0:.4} m: a face with such a step is not built (not implemented yet)")),
+                None => return Err(format!("its edge {k} was not swept: not built")),
+            }
+        }
+    }
     if legs
         .iter()
         .all(|l| l.visit.single && same(l.visit.h_in, h0))
@@ -319,6 +386,9 @@ pub(super) fn face_interior(
             return builder.polygon(ids, role);
         }
         return curved_facets(builder, ids, &curved, role);
+    }
+    if legs.iter().any(|l| !l.free.is_empty()) {
+        return Err("a face with steps whose way along the open boundary crosses edges with no corner: not built (not implemented yet)".into());
     }
     let (ids, curved) = stepped(builder, b, fi, &legs, role, &same)?;
     if b.faces[fi as usize].planar {

@@ -124,7 +124,7 @@ pub(crate) fn assemble(
     outcomes: Vec<CornerOutcome>,
     origin: glam::DVec3,
 ) -> BuildingSolved {
-    let mut stitched = stitch::stitch(b, solved);
+    let mut stitched = stitch::stitch(b, solved, &assign, &config.params);
     let report = crate::validate::validate(&stitched.mesh, None, None, &config.params);
     let failures: Vec<Failure> = report
         .failures

@@ -304,7 +304,12 @@ fn open_planes(
 }
 
 /// Put the corner meshes together and span the edge sweeps and face interiors between them.
-pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
+pub fn stitch(
+    b: &BuildingSkeleton,
+    corners: &[SolvedCorner],
+    assign: &[super::config::EdgeAssign],
+    params: &crate::config::Params,
+) -> Stitched {
     let tol = crate::tolerance::weld_tolerance(b.size);
     let mut builder = Builder {
         mesh: Mesh::default(),
@@ -315,6 +320,7 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
         seams: BTreeMap::new(),
         open: BTreeMap::new(),
         open_ends: BTreeMap::new(),
+        free_heights: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
@@ -375,7 +381,12 @@ pub fn stitch(b: &BuildingSkeleton, corners: &[SolvedCorner]) -> Stitched {
     // to the sweep's end plane; the cut below is by these).
     let planes = builder.open.clone();
     for (ei, e) in b.edges.iter().enumerate() {
-        if let Err(m) = super::sweep::edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at) {
+        let swept = if e.corners == [None, None] {
+            super::sweep::free_sweep(&mut builder, b, ei as u32, assign.get(ei), params)
+        } else {
+            super::sweep::edge_sweep(&mut builder, b, corners, &rings, ei as u32, &at)
+        };
+        if let Err(m) = swept {
             messages.push(format!("edge {ei} ({}): {m}", e.ends_label()));
         }
     }

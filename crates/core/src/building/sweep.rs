@@ -339,6 +339,179 @@ fn open_sweep(
     strips(builder, &sections, m, ei)
 }
 
+/// An edge with no corner at either end (an eave or a ridge running from one
+/// neighbour's missing wall to the other's; docs/ALGORITHM.md, "Real buildings", "Open
+/// boundaries"): nothing was solved along it, so its section is its detail's θ-instance
+/// itself, placed in the plane normal to the line where its two faces' planes meet —
+/// axis 1 in the assignment's `axis1_face` (x → u1 into that face, y → its outward
+/// normal, the detail frame of §2), without the free ends' outer points, as a corner's
+/// section is (`chain_of`). Every point is carried along that line to the open
+/// boundary's plane at each end; one planar strip per detail segment between the two
+/// cut sections (a section and its translate), turned to the envelope's outside (the
+/// contour runs from axis 1's free end to axis 2's with the outside on its right). The
+/// free ends' heights in the two faces are kept for the face interiors
+/// (`Builder::free_heights`), the cut sections' end points per (end, face)
+/// (`Builder::open_ends`).
+pub(super) fn free_sweep(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    ei: u32,
+    assign: Option<&super::config::EdgeAssign>,
+    params: &crate::config::Params,
+) -> Result<(), String> {
+    let e = &b.edges[ei as usize];
+    if e.pieces.len() > 1 {
+        return Err(
+            "a curved edge with no corner at either end: not swept (not implemented yet)".into(),
+        );
+    }
+    let a = assign.ok_or("no assignment for the edge: not swept")?;
+    let source = a.detail.as_ref().ok_or_else(|| {
+        format!(
+            "the edge has no detail ({}): not swept",
+            a.reason.as_deref().unwrap_or("none assigned")
+        )
+    })?;
+    let face_a = a.axis1_face;
+    let Some(&face_b) = e.faces.iter().find(|&&f| f != face_a) else {
+        return Err("the detail's axis-1 face is not a face of the edge: not swept".into());
+    };
+    let plane = |f: u32| {
+        let face = &b.faces[f as usize];
+        let len = face.normal.length();
+        (face.normal / len, face.offset / len)
+    };
+    let ((na, oa), (nb, ob)) = (plane(face_a), plane(face_b));
+    let mut t = na.cross(nb).normalize_or_zero();
+    if t == DVec3::ZERO {
+        return Err("its two faces are parallel: not swept".into());
+    }
+    if t.dot(e.end - e.start) < 0.0 {
+        t = -t;
+    }
+    // The point of the planes' line nearest to the edge's middle.
+    let mid = 0.5 * (e.start + e.end);
+    let c = na.dot(nb);
+    let (ra, rb) = (oa - na.dot(mid), ob - nb.dot(mid));
+    let den = 1.0 - c * c;
+    let origin = mid + na * ((ra - c * rb) / den) + nb * ((rb - c * ra) / den);
+    // Into each face from the edge: away from the other face's outside at a convex edge,
+    // towards it at a re-entrant one.
+    let into = |n: DVec3, other: DVec3| {
+        let u = t.cross(n).normalize();
+        if (u.dot(other) < 0.0) == e.convex {
+            u
+        } else {
+            -u
+        }
+    };
+    let (u1, u2) = (into(na, nb), into(nb, na));
+    let theta = (-u2.dot(na)).datan2(u2.dot(u1)).to_degrees();
+    let theta = if theta < 0.0 { theta + 360.0 } else { theta };
+    let detail = match source {
+        crate::config::DetailSource::Library(r) => crate::detail::library_detail(r),
+        crate::config::DetailSource::Embedded(v) => {
+            crate::detail::detail_from_json_value(v, &format!("edge {ei}"))
+        }
+    }
+    .map_err(|x| format!("its detail: {x}: not swept"))?;
+    let buildability = crate::detail::Buildability {
+        t: params.t,
+        alpha_deg: params.alpha_deg,
+    };
+    let instance = crate::detail::instance(&detail, theta, &buildability)
+        .map_err(|x| format!("its detail at θ = {theta:.2}°: {x}: not swept"))?;
+    let contour = &instance
+        .contours
+        .first()
+        .ok_or("its detail has no contour: not swept")?
+        .points;
+    let k = contour.len();
+    if k < 3 {
+        return Err("its detail has no point besides its free ends: not swept".into());
+    }
+    let place = |p: glam::DVec2| origin + u1 * p.x + na * p.y;
+    let proper = &contour[1..k - 1];
+    let heights = [
+        (place(contour[0]) - origin).dot(na),
+        (place(contour[k - 1]) - origin).dot(nb),
+    ];
+    let starts: Vec<DVec3> = proper.iter().map(|p| place(*p)).collect();
+    let extent = starts
+        .iter()
+        .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
+        .fold(0.0, f64::max);
+    let tol = builder.tol;
+    let mut sections = Vec::new();
+    for (end, at) in [(0u8, e.start), (1u8, e.end)] {
+        let (point, normal) =
+            builder.open.get(&(ei, end)).cloned().unwrap_or_else(|| {
+                Err("its open end lies on no open boundary: not swept".into())
+            })?;
+        let along = t.dot(normal);
+        if along.abs() <= crate::tolerance::EPS_LEN {
+            return Err("the edge runs in the open boundary's plane: not swept".into());
+        }
+        let cut: Vec<DVec3> = starts
+            .iter()
+            .map(|q| *q + t * ((point - *q).dot(normal) / along))
+            .collect();
+        // As for an edge with one corner: a plane meeting the edge at a glancing angle
+        // carries the cut along itself, far from where the edge ends.
+        let slant = cut
+            .iter()
+            .map(|q| (*q - at).dot(t).abs())
+            .fold(0.0, f64::max);
+        if slant > e.length + extent {
+            return Err(format!(
+                "the open boundary's plane meets the edge at {:.1}° (a glancing cut, {slant:.3} m along the edge from its end): not swept (not implemented yet)",
+                90.0 - along.abs().clamp(0.0, 1.0).dacos().to_degrees()
+            ));
+        }
+        sections.push(cut);
+    }
+    if sections[0]
+        .iter()
+        .zip(&sections[1])
+        .any(|(p, q)| (*q - *p).dot(t) <= tol)
+    {
+        return Err(
+            "the open boundary's planes at its two ends cross inside its section: not swept".into(),
+        );
+    }
+    let m = proper.len();
+    let start = builder.mesh.positions.len() as u32;
+    for s in &sections {
+        builder.mesh.positions.extend(s.iter().copied());
+    }
+    let (first, second) = (start, start + m as u32);
+    for (end, base) in [(0u8, first), (1u8, second)] {
+        builder.open_ends.insert(((ei, end), face_a), base);
+        builder
+            .open_ends
+            .insert(((ei, end), face_b), base + m as u32 - 1);
+    }
+    builder.free_heights.insert((ei, face_a), heights[0]);
+    builder.free_heights.insert((ei, face_b), heights[1]);
+    for j in 0..m - 1 {
+        let ids = vec![
+            first + j as u32,
+            first + j as u32 + 1,
+            second + j as u32 + 1,
+            second + j as u32,
+        ];
+        let d = proper[j + 1] - proper[j];
+        let outside = u1 * d.y - na * d.x;
+        let pts: Vec<DVec3> = ids
+            .iter()
+            .map(|&v| builder.mesh.positions[v as usize])
+            .collect();
+        let reverse = super::builder::newell(&pts).dot(outside) < 0.0;
+        builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
+    }
+    Ok(())
+}
+
 /// The direction of piece k of a curved edge with `inner` intermediate vertices, oriented
 /// from corner A to corner B: the corners' own edge directions at both ends.
 fn piece_dir(e: &BuildingEdge, k: usize, inner: usize, first: DVec3, last: DVec3) -> DVec3 {

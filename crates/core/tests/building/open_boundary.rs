@@ -172,3 +172,132 @@ fn corners_a_few_centimetres_from_the_open_boundary_are_cut_by_its_plane() {
         assert!(x >= -tol, "a vertex past the open boundary: x = {x}");
     }
 }
+
+/// A terraced block between two neighbours: the sample box without its walls at x = 0
+/// and x = 10 (floor, roof and the walls at y = 0 and y = 8 run from one missing wall to
+/// the other: four edges with no corner at either end, four faces with no corner), and
+/// a closed 2 m shed beside it (the building needs a corner).
+fn block_and_shed() -> String {
+    let block = box_without("wall3");
+    let mut out = String::new();
+    let mut skip = false;
+    for line in block.lines() {
+        if line.starts_with("o ") {
+            skip = line == "o wall1";
+        }
+        if !(skip && line.starts_with("f ")) {
+            out.push_str(line);
+            out.push('\n');
+        }
+    }
+    assert_eq!(out.matches("\nf ").count(), 4);
+    out.push_str("o shed\n");
+    for (x, y, z) in [
+        (20, 0, 0),
+        (22, 0, 0),
+        (22, 2, 0),
+        (20, 2, 0),
+        (20, 0, 2),
+        (22, 0, 2),
+        (22, 2, 2),
+        (20, 2, 2),
+    ] {
+        out.push_str(&format!("v {x} {y} {z}\n"));
+    }
+    // Vertices 9–16; every face counter-clockwise seen from outside.
+    for f in [
+        "9 12 11 10",
+        "13 14 15 16",
+        "9 10 14 13",
+        "10 11 15 14",
+        "11 12 16 15",
+        "12 9 13 16",
+    ] {
+        out.push_str(&format!("f {f}\n"));
+    }
+    out
+}
+
+#[test]
+fn edges_and_faces_with_no_corner_are_swept_and_built_between_the_open_boundaries() {
+    let soup = read_obj(block_and_shed().as_bytes(), "block.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let free: Vec<usize> = (0..b.edges.len())
+        .filter(|&k| b.edges[k].corners == [None, None])
+        .collect();
+    assert_eq!(free.len(), 4, "the block's four edges along x");
+    assert_eq!(b.corners.len(), 8, "the shed's corners only");
+    let mut c = config("block.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let s = solve_building(&b, &c, "block.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    // The shed is closed (χ = 2); the block is a tube open at both ends (χ = 0, two loops).
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (2, 2, 2),
+        "{v:?}"
+    );
+    let tol = 1e-9;
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
+    for l in &loops {
+        let xs: Vec<f64> = l.iter().map(|&p| s.mesh.positions[p as usize].x).collect();
+        let on = |x0: f64| xs.iter().all(|x| (x - x0).abs() <= tol);
+        assert!(
+            on(0.0) || on(10.0),
+            "a loop off the missing walls' planes: {xs:?}"
+        );
+    }
+    // The block is the offset block: every vertex on the outline of [−t, 8 + t] ×
+    // [−t, 6 + t] (t = 0.2, the layer), between the two planes; its area 10 m × that
+    // outline's length.
+    let t = 0.2;
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for &k in &used {
+        let p = s.mesh.positions[k as usize];
+        if p.x > 15.0 {
+            continue; // the shed
+        }
+        let (y_side, z_side) = (
+            (p.y + t).abs() <= tol || (p.y - 8.0 - t).abs() <= tol,
+            (p.z + t).abs() <= tol || (p.z - 6.0 - t).abs() <= tol,
+        );
+        assert!(
+            (y_side || z_side)
+                && (-t - tol..=8.0 + t + tol).contains(&p.y)
+                && (-t - tol..=6.0 + t + tol).contains(&p.z)
+                && (-tol..=10.0 + tol).contains(&p.x),
+            "a vertex off the offset block: {p}"
+        );
+    }
+    let area: f64 = s
+        .mesh
+        .triangles
+        .iter()
+        .map(|t| t.map(|v| s.mesh.positions[v as usize]))
+        .filter(|p| p[0].x < 15.0)
+        .map(|p| 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).length())
+        .sum();
+    let expected = 10.0 * 2.0 * ((8.0 + 2.0 * t) + (6.0 + 2.0 * t));
+    assert!(
+        (area - expected).abs() < 1e-6,
+        "area {area}, expected {expected}"
+    );
+    // Every triangle of the block faces out, away from its axis (y = 4, z = 3).
+    for tri in &s.mesh.triangles {
+        let p = tri.map(|v| s.mesh.positions[v as usize]);
+        if p[0].x > 15.0 {
+            continue;
+        }
+        let n = (p[1] - p[0]).cross(p[2] - p[0]);
+        let mid = (p[0] + p[1] + p[2]) / 3.0;
+        let out = glam::DVec3::new(0.0, mid.y - 4.0, mid.z - 3.0);
+        assert!(n.dot(out) > 0.0, "a triangle of the block faces in: {p:?}");
+    }
+}
