@@ -50,6 +50,31 @@ pub(super) type Way = (End, Vec<DVec3>);
 /// an edge of the same face, and that end.
 pub(super) struct OpenBoundary {
     pub(super) next: BTreeMap<(End, u32), Result<Way, String>>,
+    /// The open ends where one face stops and the other goes on past the end along the
+    /// edge's own line (a "T" in the boundary): (the face that stops, the face that goes
+    /// on).
+    pub(super) tees: BTreeMap<End, (u32, u32)>,
+}
+
+/// The direction of an edge at one of its ends, pointing out of the edge (its end piece's
+/// axis).
+pub(super) fn out_of(e: &crate::skeleton::extract::BuildingEdge, k: u8) -> DVec3 {
+    let piece = if k == 0 {
+        e.pieces.first()
+    } else {
+        e.pieces.last()
+    };
+    let chord = if k == 0 {
+        e.start - e.end
+    } else {
+        e.end - e.start
+    };
+    let axis = piece.map(|p| p.axis).unwrap_or(chord).normalize_or_zero();
+    if axis.dot(chord) < 0.0 {
+        -axis
+    } else {
+        axis
+    }
 }
 
 impl OpenBoundary {
@@ -60,21 +85,51 @@ impl OpenBoundary {
             at_vertex.entry(place).or_default().push(end);
         }
         let unit = |f: u32| b.faces[f as usize].normal.normalize_or_zero();
+        let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
         let mut next = BTreeMap::new();
+        let mut tees = BTreeMap::new();
         for (&(ei, k), &(l, i)) in &places {
             let e = &b.edges[ei as usize];
             let ring = &b.open_loops[l];
             let m = ring.len();
             let p = ring[i];
+            // A neighbour of the end on the edge's own line, beyond the end: the face
+            // that owns that boundary edge goes on past the end (a "T"); the other
+            // neighbour tells which face stops.
+            let t = out_of(e, k);
+            let beyond = |q: DVec3| (q - p).cross(t).length() <= line_tol && (q - p).dot(t) > 0.0;
+            let (ahead, behind) = (ring[(i + 1) % m], ring[(i + m - 1) % m]);
+            let tee = match (beyond(ahead), beyond(behind)) {
+                (true, false) => Some((behind, true)),
+                (false, true) => Some((ahead, false)),
+                _ => None,
+            };
+            let tee_faces = tee.map(|(q, _)| {
+                let u = (q - p).normalize_or_zero();
+                let [f, g] = e.faces;
+                if u.dot(unit(f)).abs() < u.dot(unit(g)).abs() {
+                    (f, g)
+                } else {
+                    (g, f)
+                }
+            });
+            if let Some(faces) = tee_faces {
+                tees.insert((ei, k), faces);
+            }
             for (side, &f) in e.faces.iter().enumerate() {
                 let g = e.faces[1 - side];
                 // The loop leaves the end in face f on the side whose first step lies in
-                // f's plane rather than in g's (the edge is where the two planes meet).
+                // f's plane rather than in g's (the edge is where the two planes meet);
+                // at a "T", the face that goes on takes the step along the edge's line.
                 let in_f = |q: DVec3| {
+                    if let (Some((_, on_ahead)), Some((stops, _))) = (tee, tee_faces) {
+                        let along = if on_ahead { q == ahead } else { q == behind };
+                        return along != (f == stops);
+                    }
                     let u = (q - p).normalize_or_zero();
                     u.dot(unit(f)).abs() < u.dot(unit(g)).abs()
                 };
-                let (fwd, back) = (in_f(ring[(i + 1) % m]), in_f(ring[(i + m - 1) % m]));
+                let (fwd, back) = (in_f(ahead), in_f(behind));
                 let step = match (fwd, back) {
                     (true, false) => 1,
                     (false, true) => m - 1,
@@ -109,7 +164,7 @@ impl OpenBoundary {
                 next.insert(((ei, k), f), entry);
             }
         }
-        OpenBoundary { next }
+        OpenBoundary { next, tees }
     }
 }
 

@@ -94,6 +94,9 @@ pub(super) struct Builder {
     /// Per (edge, face) of an edge with no corner (`sweep::free_sweep`): the height of its
     /// detail's free end in the face, above the face's plane.
     pub(super) free_heights: BTreeMap<(u32, u32), f64>,
+    /// Per (open end, face) at a "T" (`OpenBoundary::tees`, the face going on past the
+    /// end): the corner of the face's loop beside the cut (`sweep::tee_point`).
+    pub(super) tee_points: BTreeMap<(End, u32), u32>,
     /// The open boundary's loops read per face (`stitch::OpenBoundary`).
     pub(super) boundary: OpenBoundary,
 }

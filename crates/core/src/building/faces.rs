@@ -260,7 +260,11 @@ fn along_boundary(
             e.end
         }
     };
+    // Beside a "T" cut the face's loop turns at its tee point: after the section's
+    // point when it leaves the edge for the boundary, before it when it arrives.
+    let tee = |end: End| builder.tee_points.get(&(end, fi)).copied();
     let mut points = vec![point(start)?];
+    points.extend(tee(start));
     let mut free = Vec::new();
     let mut end = start;
     for _ in 0..=b.edges.len() {
@@ -279,6 +283,7 @@ fn along_boundary(
         if next == start {
             return Ok((points, next, free));
         }
+        points.extend(tee(next));
         points.push(point(next)?);
         let e = &b.edges[next.0 as usize];
         let far = 1 - next.1;
@@ -289,6 +294,7 @@ fn along_boundary(
         end = (next.0, far);
         free.push(next.0);
         points.push(point(end)?);
+        points.extend(tee(end));
         if end == start {
             return Ok((points, end, free));
         }

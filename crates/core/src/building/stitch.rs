@@ -286,6 +286,24 @@ fn open_planes(
                 }
                 Ok(best)
             };
+            if let Some(&(stops, goes_on)) = boundary.tees.get(&key) {
+                // A "T": the face that goes on does so along the edge's line, so its way
+                // says nothing of the cut. The detail is cut along the line where the
+                // other face stops, square to the face that goes on (through that line
+                // and the direction in it normal to the edge).
+                let t = super::boundary::out_of(e, k);
+                let n_on = b.faces[goes_on as usize].normal.normalize_or_zero();
+                let plane = far(stops).and_then(|p| {
+                    let n = (p - end).cross(t.cross(n_on));
+                    if n.length() <= 10.0 * tol * (p - end).length() {
+                        Err("the face that stops at this end does so along the edge: the cut's plane is unknown; not swept (not implemented yet)".to_string())
+                    } else {
+                        Ok((end, n.normalize()))
+                    }
+                });
+                out.insert(key, plane);
+                continue;
+            }
             let plane = match (far(e.faces[0]), far(e.faces[1])) {
                 (Ok(p), Ok(q)) => {
                     let n = (p - end).cross(q - end);
@@ -321,6 +339,7 @@ pub fn stitch(
         open: BTreeMap::new(),
         open_ends: BTreeMap::new(),
         free_heights: BTreeMap::new(),
+        tee_points: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
@@ -415,6 +434,25 @@ pub fn stitch(
             };
             let top = b.corners[c.corner as usize].skeleton.top;
             let side = (top - *point).dot(*normal);
+            // Only a corner whose own pieces reach past the plane is cut: elsewhere its
+            // faces may rightly go on past that end's plane (a "T": the side wall's layer
+            // round a party wall that stops higher up).
+            let reaches_past = builder
+                .mesh
+                .triangles
+                .iter()
+                .zip(&builder.mesh.triangle_piece)
+                .filter(|(_, &p)| {
+                    builder.roles[p as usize] == PieceRole::Corner { corner: c.corner }
+                })
+                .flat_map(|(t, _)| t.iter())
+                .any(|&v| {
+                    (builder.mesh.positions[v as usize] - *point).dot(*normal) * side.signum()
+                        < -10.0 * tol
+                });
+            if !reaches_past {
+                continue;
+            }
             if crate::tolerance::same_point(top, top - *normal * side, tol) {
                 messages.push(format!(
                     "edge {ei}: corner {} lies on the open boundary's plane: not cut",

@@ -9,6 +9,7 @@
 use crate::geom::DetMath;
 use glam::DVec3;
 
+use super::boundary::End;
 use super::builder::{range, At, Builder, PieceRole, Ring};
 use super::corners::SolvedCorner;
 use crate::skeleton::extract::{BuildingEdge, BuildingSkeleton};
@@ -336,6 +337,7 @@ fn open_sweep(
             builder.open_ends.insert((end, f), start + unit as u32);
         }
     }
+    tee_point(builder, b, end)?;
     strips(builder, &sections, m, ei)
 }
 
@@ -493,6 +495,8 @@ pub(super) fn free_sweep(
     }
     builder.free_heights.insert((ei, face_a), heights[0]);
     builder.free_heights.insert((ei, face_b), heights[1]);
+    tee_point(builder, b, (ei, 0))?;
+    tee_point(builder, b, (ei, 1))?;
     for j in 0..m - 1 {
         let ids = vec![
             first + j as u32,
@@ -509,6 +513,39 @@ pub(super) fn free_sweep(
         let reverse = super::builder::newell(&pts).dot(outside) < 0.0;
         builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
     }
+    Ok(())
+}
+
+/// At a "T" end (`OpenBoundary::tees`: one face of the edge stops, the other goes on
+/// past the end along the edge's line) the face that goes on is not cut with the
+/// detail: its layer runs on beside the cut up to the missing part of the face that
+/// stops, which continues that face's plane. The corner of its loop there is where its
+/// offset plane (through its section point), the stopping face's plane and the cut's
+/// plane meet (`Builder::tee_points`).
+fn tee_point(builder: &mut Builder, b: &BuildingSkeleton, end: End) -> Result<(), String> {
+    let Some(&(stops, goes_on)) = builder.boundary.tees.get(&end) else {
+        return Ok(());
+    };
+    let Some(&section) = builder.open_ends.get(&(end, goes_on)) else {
+        return Ok(());
+    };
+    let Some(Ok((point, cut))) = builder.open.get(&end).cloned() else {
+        return Ok(());
+    };
+    let e = &b.edges[end.0 as usize];
+    let at = if end.1 == 0 { e.start } else { e.end };
+    let n_on = b.faces[goes_on as usize].normal.normalize_or_zero();
+    let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
+    let s = builder.mesh.positions[section as usize];
+    let (d1, d2, d3) = (n_on.dot(s), n_stop.dot(at), cut.dot(point));
+    let det = n_on.dot(n_stop.cross(cut));
+    if det.abs() <= crate::tolerance::EPS_ANGLE {
+        return Err("at its open end one face stops and the other goes on, and their planes and the cut's meet in no point: not swept".into());
+    }
+    let x = (n_stop.cross(cut) * d1 + cut.cross(n_on) * d2 + n_on.cross(n_stop) * d3) / det;
+    let id = builder.mesh.positions.len() as u32;
+    builder.mesh.positions.push(x);
+    builder.tee_points.insert((end, goes_on), id);
     Ok(())
 }
 

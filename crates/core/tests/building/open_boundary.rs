@@ -301,3 +301,83 @@ fn edges_and_faces_with_no_corner_are_swept_and_built_between_the_open_boundarie
         assert!(n.dot(out) > 0.0, "a triangle of the block faces in: {p:?}");
     }
 }
+
+/// The sample box whose wall at x = 0 is there only above z = 4 (below, a neighbour's
+/// lower house was built against it and the shared part left out): the vertical edges at
+/// x = 0 run from the roof corners down to z = 4, where that wall stops while the side
+/// walls go on down along the edges' own lines — a "T" in the open boundary.
+fn box_with_a_high_party_wall() -> String {
+    [
+        "v 0 8 0",
+        "v 10 8 0",
+        "v 10 0 0",
+        "v 0 0 0", // 1–4 floor
+        "v 0 0 6",
+        "v 10 0 6",
+        "v 10 8 6",
+        "v 0 8 6", // 5–8 roof
+        "v 0 0 4",
+        "v 0 8 4",      // 9, 10: where the party wall stops
+        "f 1 2 3 4",    // floor
+        "f 5 6 7 8",    // roof
+        "f 4 3 6 5 9",  // wall at y = 0, through (0, 0, 4)
+        "f 3 2 7 6",    // wall at x = 10
+        "f 2 1 10 8 7", // wall at y = 8, through (0, 8, 4)
+        "f 10 9 5 8",   // the party wall's exposed part, z from 4 to 6
+    ]
+    .iter()
+    .map(|l| format!("{l}\n"))
+    .collect()
+}
+
+#[test]
+fn where_one_face_stops_and_the_other_goes_on_the_detail_is_cut_along_the_stop() {
+    let soup = read_obj(box_with_a_high_party_wall().as_bytes(), "tee.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!(
+        b.corners.len(),
+        6,
+        "the four at x = 10 and the two roof corners at x = 0"
+    );
+    let mut c = config("tee.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let s = solve_building(&b, &c, "tee.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (1, 1, 1),
+        "{v:?}"
+    );
+    // The boundary: the missing wall's outline on x = 0 below z = 4, and along z = 4 the
+    // cut of the party wall's layer (x from −0.2 to 0) with the side walls' layers
+    // stepping back to x = 0 there.
+    let t = 0.2;
+    let tol = 1e-9;
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
+    let mut on_stop = 0;
+    for &k in &loops[0] {
+        let p = s.mesh.positions[k as usize];
+        let below = p.x.abs() <= tol && p.z <= 4.0 + tol;
+        let stop = (p.z - 4.0).abs() <= tol && (-t - tol..=tol).contains(&p.x);
+        assert!(below || stop, "a boundary vertex off the open outline: {p}");
+        on_stop += (stop && p.x < -tol) as usize;
+    }
+    assert!(on_stop >= 2, "the party wall's layer is cut along z = 4");
+    // The side walls' layers reach x = −0.2 above the stop (round the party wall's
+    // layer) and x = 0 below it (the missing wall's plane).
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for &k in &used {
+        let p = s.mesh.positions[k as usize];
+        assert!(
+            p.x >= -t - tol && (p.z >= 4.0 - tol || p.x >= -tol),
+            "a vertex past the open boundary: {p}"
+        );
+    }
+}

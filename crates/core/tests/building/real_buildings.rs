@@ -17,6 +17,8 @@ struct Figures {
     closed: usize,
     corners: usize,
     solved: usize,
+    /// Edges and faces not built (the building's messages), over every object solved.
+    unbuilt: usize,
 }
 
 fn measure(name: &str) -> Figures {
@@ -33,6 +35,7 @@ fn measure(name: &str) -> Figures {
         closed: 0,
         corners: 0,
         solved: 0,
+        unbuilt: 0,
     };
     for o in model
         .objects
@@ -54,6 +57,7 @@ fn measure(name: &str) -> Figures {
         };
         f.corners += s.corners.len();
         f.solved += s.corners.iter().filter(|c| c.solved).count();
+        f.unbuilt += s.messages.len();
         // Built: every corner, edge and face built and the validator content with the
         // mesh (closed, or a 2-manifold with the input's own boundary: no failure).
         let built = s.corners.iter().all(|c| c.solved)
@@ -63,8 +67,8 @@ fn measure(name: &str) -> Figures {
         f.closed += (built && s.verdict.closed_manifold) as usize;
     }
     eprintln!(
-        "{name}: {} objects, {} built, {} closed, corners {} of {}",
-        f.objects, f.built, f.closed, f.solved, f.corners
+        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built",
+        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt
     );
     f
 }
@@ -75,6 +79,11 @@ fn the_hague_lod2_parts() {
     assert_eq!((f.objects, f.corners), (9, 92));
     // Reached (target: 9 of 9 closed, every corner solved).
     assert!(f.solved >= 62, "corners solved {} < 62", f.solved);
+    assert!(
+        f.unbuilt <= 79,
+        "edges and faces not built {} > 79",
+        f.unbuilt
+    );
     // Every part whose corners all solve is closed (χ = 2, validator content).
     assert!(
         f.built >= 4 && f.closed >= 4,
@@ -92,5 +101,14 @@ fn rotterdam_lod2_houses() {
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
     // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
     // solution 12 m long, refused since corners stay in their region (ALGORITHM.md §13).
-    assert!(f.solved >= 88, "corners solved {} < 88", f.solved);
+    // 90: a chain now ends where the faces beside it change at the open boundary; two
+    // corners whose edge ran on past the boundary to another corner (a "curved" edge
+    // whose piece at the corner was too short) now end open there and take their need.
+    assert!(f.solved >= 90, "corners solved {} < 90", f.solved);
+    // 394 before the open loops were read (ALGORITHM.md §13, "Open boundaries").
+    assert!(
+        f.unbuilt <= 335,
+        "edges and faces not built {} > 335",
+        f.unbuilt
+    );
 }

@@ -1,7 +1,10 @@
 //! Edge chains (§9.1 Fig. 9.4) and their straight pieces (Fig. 9.5).
 //!
 //! The sharp edges form a graph on the welded vertices. A *chain* runs between two
-//! *nodes* — vertices where the number of sharp edges is not two — or round a loop.
+//! *nodes* — vertices where the number of sharp edges is not two, or where the two faces
+//! beside the sharp edges change (only possible at a vertex of the model's open
+//! boundary: elsewhere a third face would meet there, and a third sharp edge) — or round
+//! a loop.
 //! (Welding has already turned the thesis' "double edge chains" of two meshes into
 //! single ones.) Each chain is cut into *pieces*: maximal runs of segments whose
 //! directions are all within the merge angle (thesis: 25°) of one another; each piece gets
@@ -66,14 +69,23 @@ impl SharpGraph {
     }
 }
 
-/// `collinear`: the largest distance of a piece's vertices from its chord (metres).
+/// `sides`: per mesh edge, the two faces beside it (sorted). `collinear`: the largest
+/// distance of a piece's vertices from its chord (metres).
 pub fn chains(
     graph: &SharpGraph,
-    edge_count: usize,
+    sides: &[(u32, u32)],
     positions: &[DVec3],
     merge_angle: f64,
     collinear: f64,
 ) -> Vec<Chain> {
+    let edge_count = sides.len();
+    // A vertex of two sharp edges whose faces differ (the open boundary passes there: an
+    // edge between a roof and a small wall going on between the roof and another wall)
+    // ends both: each is its own building edge, between its own two faces.
+    let node = |v: u32| match graph.at(v) {
+        [a, b] => sides[a.2 as usize] != sides[b.2 as usize],
+        _ => true,
+    };
     let mut used = vec![false; edge_count];
     let mut out = Vec::new();
     let n = positions.len() as u32;
@@ -86,7 +98,7 @@ pub fn chains(
             edges.push(step.2);
             let next = step.1;
             vertices.push(next);
-            if graph.degree(next) != 2 || next == start {
+            if node(next) || next == start {
                 break;
             }
             match graph.at(next).iter().find(|e| !used[e.2 as usize]) {
@@ -105,7 +117,7 @@ pub fn chains(
         }
     };
     for v in 0..n {
-        if graph.degree(v) == 2 || graph.degree(v) == 0 {
+        if graph.degree(v) == 0 || !node(v) {
             continue;
         }
         for &e in graph.at(v) {

@@ -350,9 +350,21 @@ pub fn extract(
         }
         None => DEFAULT_COLLINEAR_FACTOR * tolerance,
     };
+    // The two faces beside each sharp mesh edge: a chain ends where they change.
+    let sides: Vec<(u32, u32)> = nb
+        .edges
+        .iter()
+        .map(|e| {
+            let (a, b) = (
+                nb.region_of[e.tris[0] as usize],
+                nb.region_of[e.tris[1] as usize],
+            );
+            (a.min(b), a.max(b))
+        })
+        .collect();
     let chain_list = chains::chains(
         &graph,
-        nb.edges.len(),
+        &sides,
         &mesh.positions,
         options.merge_angle_deg.to_radians(),
         collinear,
