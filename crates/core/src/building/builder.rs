@@ -94,6 +94,9 @@ pub(super) struct Builder {
     /// Per (edge, face) of an edge with no corner (`sweep::free_sweep`): the height of its
     /// detail's free end in the face, above the face's plane.
     pub(super) free_heights: BTreeMap<(u32, u32), f64>,
+    /// Per (open end, face) of an edge with no corner: its section's point next to the one
+    /// in `open_ends` (the section's last point but one on that face's side).
+    pub(super) free_inner: BTreeMap<(End, u32), u32>,
     /// Per (open end, face) at a "T" (`OpenBoundary::tees`, the face going on past the
     /// end): the corner of the face's loop beside the cut (`sweep::tee_point`).
     pub(super) tee_points: BTreeMap<(End, u32), u32>,
@@ -115,13 +118,6 @@ impl Builder {
         } else {
             None
         }
-    }
-
-    /// Add a planar polygon of existing vertices, oriented against the corner boundaries
-    /// it shares an edge with, triangulated in its own plane.
-    pub(super) fn polygon(&mut self, ids: Vec<u32>, role: PieceRole) -> Result<(), String> {
-        let reverse = self.reversal(&ids).unwrap_or(false);
-        self.polygon_as(ids, role, reverse)
     }
 
     /// Add a planar polygon, reversed when `reverse` (the caller knows its orientation).

@@ -35,8 +35,13 @@ struct Leg {
     open: Option<u32>,
     /// The edges with no corner that the way along the boundary crosses (their sections'
     /// ends are in `mitres`, between the two edges' ends).
-    free: Vec<u32>,
+    free: Vec<Crossed>,
 }
+
+/// An edge with no corner crossed on a face's way along the open boundary: the end it is
+/// reached at, and the position of its section's point there in the way's points (its
+/// other end's point follows).
+type Crossed = (End, usize);
 
 fn walk(
     builder: &Builder,
@@ -204,7 +209,7 @@ fn by_faces(
     b: &BuildingSkeleton,
     fi: u32,
     start: End,
-) -> Result<(Vec<u32>, End, Vec<u32>), String> {
+) -> Result<(Vec<u32>, End, Vec<Crossed>), String> {
     let edge = start.0;
     let others: Vec<u32> = (0..b.edges.len() as u32)
         .filter(|&k| {
@@ -244,7 +249,7 @@ fn along_boundary(
     b: &BuildingSkeleton,
     fi: u32,
     start: End,
-) -> Result<(Vec<u32>, End, Vec<u32>), String> {
+) -> Result<(Vec<u32>, End, Vec<Crossed>), String> {
     let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
     let point = |end: End| {
         builder.open_ends.get(&(end, fi)).copied().ok_or(format!(
@@ -291,8 +296,8 @@ fn along_boundary(
             return Ok((points, next, free));
         }
         // An edge with no corner: along it to its other end, on along the boundary.
+        free.push((next, points.len() - 1));
         end = (next.0, far);
-        free.push(next.0);
         points.push(point(end)?);
         points.extend(tee(end));
         if end == start {
@@ -319,33 +324,174 @@ fn cornerless(
     }) else {
         return Err("no corner lies on it and none of its edges ends open at both ends: its interior is not built (not implemented yet)".into());
     };
-    let (ids, arrival, mut crossed) = along_boundary(builder, b, fi, (first, 0))?;
+    let (ids, arrival, crossed) = along_boundary(builder, b, fi, (first, 0))?;
     if arrival != (first, 0) {
         return Err(
             "its way along the open boundary does not come back round it: not built".into(),
         );
     }
-    crossed.push(first);
-    let heights: Vec<f64> = crossed
+    // The starting edge is crossed last: its point at end 1, then end 0 again (the first
+    // point, repeated at the end of the way until the steps are made).
+    let mut ids = ids;
+    let heights: Vec<(Crossed, f64, f64)> = crossed
         .iter()
-        .map(|&k| {
-            builder
+        .map(|&(end, at)| {
+            let h = builder
                 .free_heights
-                .get(&(k, fi))
+                .get(&(end.0, fi))
                 .copied()
-                .ok_or(format!("its edge {k} was not swept: not built"))
+                .ok_or(format!("its edge {} was not swept: not built", end.0))?;
+            Ok(((end, at), h, b.edges[end.0 as usize].length))
         })
-        .collect::<Result<_, _>>()?;
-    if heights.iter().any(|&h| !same(h, heights[0])) {
-        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
-        return Err(format!("no corner lies on it and its edges' details end at heights {}: a step between them is not built (not implemented yet)", list.join(", ")));
+        .collect::<Result<_, String>>()?;
+    // The field at the height its edges have along the greatest length; the others
+    // step to it at their own section's end (`step_to_field`).
+    let mut by_height: Vec<(f64, f64)> = Vec::new();
+    for &(_, h, len) in &heights {
+        match by_height.iter_mut().find(|(x, _)| same(*x, h)) {
+            Some(slot) => slot.1 += len,
+            None => by_height.push((h, len)),
+        }
+    }
+    let field = by_height
+        .iter()
+        .copied()
+        .fold(None, |best: Option<(f64, f64)>, x| match best {
+            Some(b) if b.1 >= x.1 => Some(b),
+            _ => Some(x),
+        })
+        .map(|x| x.0)
+        .ok_or("no edge: not built")?;
+    let mut steps = Vec::new();
+    for &(crossed, h, _) in &heights {
+        if !same(h, field) {
+            steps.extend(step_to_field(builder, b, fi, crossed, &mut ids, h, field)?);
+        }
+    }
+    if let Some(last) = ids.pop() {
+        if let Some(first) = ids.first_mut() {
+            *first = last;
+        }
     }
     let pts: Vec<glam::DVec3> = ids
         .iter()
         .map(|&v| builder.mesh.positions[v as usize])
         .collect();
     let reverse = super::builder::newell(&pts).dot(b.faces[fi as usize].normal) < 0.0;
-    builder.polygon_as(ids, PieceRole::FaceInterior { face: fi }, reverse)
+    finish_with_steps(
+        builder,
+        ids,
+        steps,
+        PieceRole::FaceInterior { face: fi },
+        reverse,
+    )
+}
+
+/// An edge with no corner whose detail ends at height h in a face whose field lies at
+/// another height H: with no corner there is no join to put the step elsewhere, so the
+/// detail's layer steps to the field where its section ends — a strip normal to the face
+/// along the whole edge, from the section's end points to their copies at H, each slid
+/// along the edge onto its end's boundary plane (both copies differ from the points by
+/// one lift and a slide along the edge: the strip is planar). The field's loop takes the
+/// copies (`ids` patched); returns the strip (section points, then copies, in the loop's
+/// order).
+fn step_to_field(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    (end, at): Crossed,
+    ids: &mut [u32],
+    h: f64,
+    field: f64,
+) -> Result<Option<[u32; 4]>, String> {
+    let far = (end.0, 1 - end.1);
+    let (sa, sb) = (ids[at], ids[at + 1]);
+    let t = (builder.mesh.positions[sb as usize] - builder.mesh.positions[sa as usize])
+        .normalize_or_zero();
+    let lift = b.faces[fi as usize].normal.normalize_or_zero() * (field - h);
+    let mut copy = |v: u32, end: End| -> Result<u32, String> {
+        let (point, normal) = builder
+            .open
+            .get(&end)
+            .cloned()
+            .unwrap_or_else(|| Err("no open boundary".into()))?;
+        let q = builder.mesh.positions[v as usize] + lift;
+        let along = t.dot(normal);
+        if along.abs() <= crate::tolerance::EPS_LEN {
+            return Err(format!(
+                "edge {}: its step to the field runs in the open boundary's plane: not built",
+                end.0
+            ));
+        }
+        let id = builder.mesh.positions.len() as u32;
+        builder
+            .mesh
+            .positions
+            .push(q + t * ((point - q).dot(normal) / along));
+        Ok(id)
+    };
+    let (la, lb) = (copy(sa, end)?, copy(sb, far)?);
+    // Where the detail's own last segment before its free end is that step (it runs
+    // normal to the face from h to H), the field meets the section there: the segment's
+    // strip and the step would be one surface twice, so the strip goes and the field's
+    // loop takes the section's points before the end.
+    let inner = |end: End| builder.free_inner.get(&(end, fi)).copied();
+    if let (Some(ia), Some(ib)) = (inner(end), inner(far)) {
+        let weld = 10.0 * builder.tol;
+        let pos = |v: u32| builder.mesh.positions[v as usize];
+        let near = |x: u32, y: u32| crate::tolerance::same_point(pos(x), pos(y), weld);
+        if near(la, ia) && near(lb, ib) {
+            builder
+                .mesh
+                .positions
+                .truncate(builder.mesh.positions.len() - 2);
+            let quad = [ia, sa, sb, ib];
+            let strip = |t: &[u32; 3], p: u32| {
+                builder.roles[p as usize] == PieceRole::EdgeSweep { edge: end.0 }
+                    && t.iter().all(|v| quad.contains(v))
+            };
+            let keep: Vec<bool> = builder
+                .mesh
+                .triangles
+                .iter()
+                .zip(&builder.mesh.triangle_piece)
+                .map(|(t, &p)| !strip(t, p))
+                .collect();
+            let mut k = keep.iter();
+            builder
+                .mesh
+                .triangles
+                .retain(|_| *k.next().unwrap_or(&true));
+            let mut k = keep.iter();
+            builder
+                .mesh
+                .triangle_piece
+                .retain(|_| *k.next().unwrap_or(&true));
+            ids[at] = ia;
+            ids[at + 1] = ib;
+            return Ok(None);
+        }
+    }
+    ids[at] = la;
+    ids[at + 1] = lb;
+    Ok(Some([sa, sb, lb, la]))
+}
+
+/// The field polygon and the step strips that join it to the sections of edges at other
+/// heights: each strip turned against the field along their shared side (the field runs
+/// from the first copy to the second unless reversed).
+fn finish_with_steps(
+    builder: &mut Builder,
+    ids: Vec<u32>,
+    steps: Vec<[u32; 4]>,
+    role: PieceRole,
+    reverse: bool,
+) -> Result<(), String> {
+    builder.polygon_as(ids, role, reverse)?;
+    for strip in steps {
+        builder.polygon_as(strip.to_vec(), role, reverse)?;
+    }
+    Ok(())
 }
 
 pub(super) fn face_interior(
@@ -364,13 +510,10 @@ pub(super) fn face_interior(
     }
     let legs = walk(builder, b, corners, rings, fi, at)?;
     let h0 = legs[0].visit.h_in;
-    let free_height = |k: u32| builder.free_heights.get(&(k, fi)).copied();
     for l in &legs {
-        for &k in &l.free {
-            match free_height(k) {
-                Some(h) if same(h, h0) => {}
-                Some(h) => return Err(format!("its edge {k} (no corner) ends its detail at {h:.4} m, the face's corners at {h0:.4} m: a face with such a step is not built (not implemented yet)")),
-                None => return Err(format!("its edge {k} was not swept: not built")),
+        for &(end, _) in &l.free {
+            if !builder.free_heights.contains_key(&(end.0, fi)) {
+                return Err(format!("its edge {} was not swept: not built", end.0));
             }
         }
     }
@@ -378,23 +521,34 @@ pub(super) fn face_interior(
         .iter()
         .all(|l| l.visit.single && same(l.visit.h_in, h0))
     {
-        // One height: one loop through every corner's run and the edges' mitre points.
+        // One height: one loop through every corner's run and the edges' mitre points;
+        // an edge with no corner whose detail ends at another height steps to it.
         let mut ids = Vec::new();
         let mut curved = Vec::new();
+        let mut crossed = Vec::new();
         for l in &legs {
             ids.extend(l.visit.inp.iter());
             if !l.mitres.is_empty() && l.open.is_none() {
                 curved.push((ids.len()..ids.len() + l.mitres.len()).collect::<Vec<usize>>());
             }
+            crossed.extend(l.free.iter().map(|&(end, at)| (end, ids.len() + at)));
             ids.extend(l.mitres.iter());
         }
+        let mut steps = Vec::new();
+        for c in crossed {
+            let h = builder.free_heights[&(c.0 .0, fi)];
+            if !same(h, h0) {
+                steps.extend(step_to_field(builder, b, fi, c, &mut ids, h, h0)?);
+            }
+        }
         if b.faces[fi as usize].planar {
-            return builder.polygon(ids, role);
+            let reverse = builder.reversal(&ids).unwrap_or(false);
+            return finish_with_steps(builder, ids, steps, role, reverse);
+        }
+        if !steps.is_empty() {
+            return Err("a curved face with an edge with no corner at another height: not built (not implemented yet)".into());
         }
         return curved_facets(builder, ids, &curved, role);
-    }
-    if legs.iter().any(|l| !l.free.is_empty()) {
-        return Err("a face with steps whose way along the open boundary crosses edges with no corner: not built (not implemented yet)".into());
     }
     let (ids, curved) = stepped(builder, b, fi, &legs, role, &same)?;
     if b.faces[fi as usize].planar {
@@ -506,6 +660,7 @@ fn stepped(
             let at_boundary = open_leg(
                 builder,
                 b,
+                fi,
                 l,
                 w,
                 came_main,
@@ -585,6 +740,7 @@ fn stepped(
 fn open_leg(
     builder: &mut Builder,
     b: &BuildingSkeleton,
+    fi: u32,
     l: &Leg,
     w: &Visit,
     came_main: bool,
@@ -595,19 +751,45 @@ fn open_leg(
     pieces: &mut Vec<Vec<u32>>,
 ) -> Result<Vec<u32>, String> {
     let v = &l.visit;
-    let [p_e, p_other] = l.mitres[..] else {
+    let k = l.mitres.len();
+    if k < 2 {
         return Err("a leg along the open boundary without its two ends: not built".into());
-    };
+    }
+    let (p_e, p_other) = (l.mitres[0], l.mitres[k - 1]);
+    // Between them: tee points, and the sections' ends of the edges with no corner that
+    // the way crosses, each stepping to the field when its detail ends at another height.
+    let mut middle: Vec<u32> = l.mitres[1..k - 1].to_vec();
+    for &(crossed, at) in &l.free {
+        let h = builder
+            .free_heights
+            .get(&(crossed.0, fi))
+            .copied()
+            .ok_or(format!("its edge {} was not swept: not built", crossed.0))?;
+        if !same(h, main) {
+            let strip = step_to_field(builder, b, fi, (crossed, at - 1), &mut middle, h, main)?;
+            pieces.extend(strip.map(|s| s.to_vec()));
+        }
+    }
     let other = l.open;
-    let end = (
-        l.edge,
-        super::boundary::open_index(&b.edges[l.edge as usize]).ok_or("no open end")?,
-    );
-    let plane = builder
-        .open
-        .get(&end)
-        .cloned()
-        .unwrap_or_else(|| Err("no open boundary".into()))?;
+    let end_of = |edge: u32| -> Result<End, String> {
+        Ok((
+            edge,
+            super::boundary::open_index(&b.edges[edge as usize]).ok_or("no open end")?,
+        ))
+    };
+    let end = end_of(l.edge)?;
+    let plane_at = |builder: &Builder, end: End| {
+        builder
+            .open
+            .get(&end)
+            .cloned()
+            .unwrap_or_else(|| Err("no open boundary".into()))
+    };
+    let plane = plane_at(builder, end)?;
+    let tee = |builder: &Builder, end: End| builder.tee_points.contains_key(&(end, fi));
+    if !leaves_main && tee(builder, end) {
+        return Err(format!("edge {}: a band ending where one face stops and this one goes on: not built (not implemented yet)", l.edge));
+    }
     let pos = |builder: &Builder, id: u32| builder.mesh.positions[id as usize];
     // The point where the line through `q` along the edge from `corner` to its open end
     // meets the boundary's plane.
@@ -615,7 +797,8 @@ fn open_leg(
                edge: u32,
                corner: u32,
                q: u32,
-               lift: glam::DVec3|
+               lift: glam::DVec3,
+               plane: (glam::DVec3, glam::DVec3)|
      -> Result<(u32, u32), String> {
         let e = &b.edges[edge as usize];
         let end = super::builder::open_end(e).ok_or("no open end")?;
@@ -643,7 +826,7 @@ fn open_leg(
         }
         let (a_main, a_band) = (v.step[0], v.step[v.step.len() - 1]);
         let lift = pos(builder, a_main) - pos(builder, a_band);
-        let (xh, xm) = cut(builder, l.edge, v.corner, a_band, lift)?;
+        let (xh, xm) = cut(builder, l.edge, v.corner, a_band, lift, plane)?;
         let mut band = v.out.clone();
         band.extend([p_e, xh]);
         pieces.push(band);
@@ -652,6 +835,7 @@ fn open_leg(
         pieces.push(strip);
         field.push(xm);
     }
+    field.extend(middle);
     if arrives_main {
         field.push(p_other);
     } else {
@@ -661,9 +845,20 @@ fn open_leg(
         if !same(w.h_out, main) || w.step.len() < 2 {
             return Err(format!("corner {}: a band along several edges from the open boundary: not built (not implemented yet)", w.corner));
         }
+        let arrival = end_of(other)?;
+        if tee(builder, arrival) {
+            return Err(format!("edge {other}: a band ending where one face stops and this one goes on: not built (not implemented yet)"));
+        }
         let (c_band, c_main) = (w.step[0], w.step[w.step.len() - 1]);
         let lift = pos(builder, c_main) - pos(builder, c_band);
-        let (yh, ym) = cut(builder, other, w.corner, c_band, lift)?;
+        let (yh, ym) = cut(
+            builder,
+            other,
+            w.corner,
+            c_band,
+            lift,
+            plane_at(builder, arrival)?,
+        )?;
         let mut band = vec![p_other];
         band.extend(w.inp.iter());
         band.push(yh);

@@ -340,6 +340,7 @@ pub fn stitch(
         open_ends: BTreeMap::new(),
         free_heights: BTreeMap::new(),
         tee_points: BTreeMap::new(),
+        free_inner: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);

@@ -492,6 +492,12 @@ pub(super) fn free_sweep(
         builder
             .open_ends
             .insert(((ei, end), face_b), base + m as u32 - 1);
+        if m >= 2 {
+            builder.free_inner.insert(((ei, end), face_a), base + 1);
+            builder
+                .free_inner
+                .insert(((ei, end), face_b), base + m as u32 - 2);
+        }
     }
     builder.free_heights.insert((ei, face_a), heights[0]);
     builder.free_heights.insert((ei, face_b), heights[1]);

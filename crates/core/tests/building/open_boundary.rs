@@ -381,3 +381,69 @@ fn where_one_face_stops_and_the_other_goes_on_the_detail_is_cut_along_the_stop()
         );
     }
 }
+
+#[test]
+fn with_the_default_details_the_blocks_layers_step_to_each_faces_field() {
+    // The default details end at different heights: the plinth (0.12 m) along the
+    // ground, the parapet (0.25 m) along the roof; with no corner on the block, each wall's
+    // field takes one of them and the other's layer steps to it where its section ends.
+    let soup = read_obj(block_and_shed().as_bytes(), "block.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let s = solve_building(&b, &config("block.obj"), "block.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (2, 2, 2),
+        "{v:?}"
+    );
+    let tol = 1e-9;
+    for l in cornerfold::boundary_loops(&s.mesh.triangles) {
+        let xs: Vec<f64> = l.iter().map(|&p| s.mesh.positions[p as usize].x).collect();
+        let on = |x0: f64| xs.iter().all(|x| (x - x0).abs() <= tol);
+        assert!(
+            on(0.0) || on(10.0),
+            "a loop off the missing walls' planes: {xs:?}"
+        );
+    }
+    // Every face interior of the block lies at the free-end heights of its two edges'
+    // details, nothing between: its field at one, the step strip from the other.
+    let mut heights: std::collections::BTreeMap<u32, Vec<f64>> = Default::default();
+    for (k, &p) in s.mesh.triangle_piece.iter().enumerate() {
+        let cornerfold::PieceRole::FaceInterior { face } = s.roles[p as usize] else {
+            continue;
+        };
+        let f = &b.faces[face as usize];
+        let (n, off) = (f.normal.normalize(), f.offset / f.normal.length());
+        for &q in &s.mesh.triangles[k] {
+            let p = s.mesh.positions[q as usize];
+            if p.x > 15.0 {
+                continue;
+            }
+            let h = heights.entry(face).or_default();
+            let x = p.dot(n) - off;
+            if !h.iter().any(|y| (y - x).abs() < 1e-6) {
+                h.push(x);
+            }
+        }
+    }
+    assert_eq!(heights.len(), 4, "the block's four faces: {heights:?}");
+    for (face, h) in &heights {
+        let mut h = h.clone();
+        h.sort_by(f64::total_cmp);
+        let z = b.faces[*face as usize].normal.normalize().z;
+        // The floor between two plinths, the roof between two parapets, each wall between
+        // a plinth and a parapet.
+        let expected: &[f64] = match z {
+            z if z < -0.9 => &[0.12],
+            z if z > 0.9 => &[0.25],
+            _ => &[0.12, 0.25],
+        };
+        assert!(
+            h.len() == expected.len() && h.iter().zip(expected).all(|(a, b)| (a - b).abs() < 1e-6),
+            "face {face}: heights {h:?}, expected {expected:?}"
+        );
+    }
+}
