@@ -78,7 +78,7 @@ pub use config::{
 // The corner skeleton (§6.1) and its extraction from a polygon soup (§9.1).
 pub use skeleton::extract::{
     extract, BuildingCorner, BuildingEdge, BuildingFace, BuildingSkeleton, EdgePiece,
-    ExtractOptions, PyramidFit, RepairStats,
+    ExtractOptions, OpenLoop, PyramidFit, RepairStats,
 };
 pub use skeleton::{
     Convexity, CornerSkeleton, EdgeFrame, FaceFrame, NormalisedSkeleton, SkeletonError,

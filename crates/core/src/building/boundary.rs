@@ -8,6 +8,8 @@ use std::collections::BTreeMap;
 
 use glam::DVec3;
 
+use crate::geom::DetMath;
+
 use crate::skeleton::extract::BuildingSkeleton;
 
 /// An end of an edge: (edge, 0 at its start, 1 at its end).
@@ -27,7 +29,7 @@ fn open_end_places(b: &BuildingSkeleton) -> BTreeMap<End, (usize, usize)> {
                 .open_loops
                 .iter()
                 .enumerate()
-                .flat_map(|(l, ring)| ring.iter().enumerate().map(move |(i, q)| (l, i, *q)))
+                .flat_map(|(l, ring)| ring.points.iter().enumerate().map(move |(i, q)| (l, i, *q)))
                 .map(|(l, i, q)| (q.distance(p), l, i))
                 .min_by(|x, y| x.0.total_cmp(&y.0));
             if let Some((dist, l, i)) = nearest {
@@ -84,55 +86,57 @@ impl OpenBoundary {
         for (&end, &place) in &places {
             at_vertex.entry(place).or_default().push(end);
         }
-        let unit = |f: u32| b.faces[f as usize].normal.normalize_or_zero();
-        let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
+        let cos_merge = crate::skeleton::extract::DEFAULT_MERGE_ANGLE_DEG
+            .to_radians()
+            .dcos();
         let mut next = BTreeMap::new();
         let mut tees = BTreeMap::new();
         for (&(ei, k), &(l, i)) in &places {
             let e = &b.edges[ei as usize];
             let ring = &b.open_loops[l];
-            let m = ring.len();
-            let p = ring[i];
-            // A neighbour of the end on the edge's own line, beyond the end: the face
-            // that owns that boundary edge goes on past the end (a "T"); the other
-            // neighbour tells which face stops.
+            let m = ring.points.len();
+            let p = ring.points[i];
+            let (ahead, behind) = (ring.points[(i + 1) % m], ring.points[(i + m - 1) % m]);
+            // The faces of the loop's two edges at the end: the one leaving it and the one
+            // arriving.
+            let (f_ahead, f_behind) = (ring.faces[i], ring.faces[(i + m - 1) % m]);
+            // A "T": the loop's edge in one of the edge's faces runs on along the edge's
+            // own line beyond the end (within the angle inside which the extraction reads
+            // two segments as one straight piece, §9.1 Fig. 9.5): that face goes on past
+            // the end, the other stops there.
             let t = out_of(e, k);
-            let beyond = |q: DVec3| (q - p).cross(t).length() <= line_tol && (q - p).dot(t) > 0.0;
-            let (ahead, behind) = (ring[(i + 1) % m], ring[(i + m - 1) % m]);
-            let tee = match (beyond(ahead), beyond(behind)) {
-                (true, false) => Some((behind, true)),
-                (false, true) => Some((ahead, false)),
-                _ => None,
-            };
-            let tee_faces = tee.map(|(q, _)| {
-                let u = (q - p).normalize_or_zero();
-                let [f, g] = e.faces;
-                if u.dot(unit(f)).abs() < u.dot(unit(g)).abs() {
-                    (f, g)
-                } else {
-                    (g, f)
-                }
-            });
-            if let Some(faces) = tee_faces {
+            let along = |q: DVec3| (q - p).normalize_or_zero().dot(t) >= cos_merge;
+            let tee = [(ahead, f_ahead), (behind, f_behind)]
+                .into_iter()
+                .find(|&(q, f)| along(q) && e.faces.contains(&f))
+                .map(|(_, f)| {
+                    (
+                        if e.faces[0] == f {
+                            e.faces[1]
+                        } else {
+                            e.faces[0]
+                        },
+                        f,
+                    )
+                });
+            if let Some(faces) = tee {
                 tees.insert((ei, k), faces);
             }
-            for (side, &f) in e.faces.iter().enumerate() {
-                let g = e.faces[1 - side];
-                // The loop leaves the end in face f on the side whose first step lies in
-                // f's plane rather than in g's (the edge is where the two planes meet);
-                // at a "T", the face that goes on takes the step along the edge's line.
-                let in_f = |q: DVec3| {
-                    if let (Some((_, on_ahead)), Some((stops, _))) = (tee, tee_faces) {
-                        let along = if on_ahead { q == ahead } else { q == behind };
-                        return along != (f == stops);
-                    }
-                    let u = (q - p).normalize_or_zero();
-                    u.dot(unit(f)).abs() < u.dot(unit(g)).abs()
-                };
-                let (fwd, back) = (in_f(ahead), in_f(behind));
-                let step = match (fwd, back) {
-                    (true, false) => 1,
-                    (false, true) => m - 1,
+            for &f in &e.faces {
+                // Another edge of the face ending at the same vertex: the face's outline
+                // turns there from one edge to the other and its way is empty.
+                let here = at_vertex.get(&(l, i)).map(Vec::as_slice).unwrap_or(&[]);
+                if let Some(&other) = here
+                    .iter()
+                    .find(|&&x| x != (ei, k) && b.edges[x.0 as usize].faces.contains(&f))
+                {
+                    next.insert(((ei, k), f), Ok((other, Vec::new())));
+                    continue;
+                }
+                // The loop leaves the end in face f along the loop edge that bounds f.
+                let forward = match (f_ahead == f, f_behind == f) {
+                    (true, false) => true,
+                    (false, true) => false,
                     _ => {
                         next.insert(((ei, k), f), Err(format!("the open boundary at its end does not run into face {f} on one side: the face's way along it is unknown")));
                         continue;
@@ -141,16 +145,29 @@ impl OpenBoundary {
                 let mut path = Vec::new();
                 let mut j = i;
                 let found = loop {
-                    j = (j + step) % m;
+                    // The loop edge to the next vertex must still bound face f.
+                    let face = if forward {
+                        ring.faces[j]
+                    } else {
+                        ring.faces[(j + m - 1) % m]
+                    };
+                    if face != f {
+                        break None;
+                    }
+                    j = if forward {
+                        (j + 1) % m
+                    } else {
+                        (j + m - 1) % m
+                    };
                     if j == i {
                         break None;
                     }
-                    path.push(ring[j]);
+                    path.push(ring.points[j]);
                     let ends = at_vertex.get(&(l, j)).map(Vec::as_slice).unwrap_or(&[]);
-                    let mut of_face = ends
+                    if let Some(&other) = ends
                         .iter()
-                        .filter(|&&(x, _)| b.edges[x as usize].faces.contains(&f));
-                    if let Some(&other) = of_face.next() {
+                        .find(|&&(x, _)| b.edges[x as usize].faces.contains(&f))
+                    {
                         break Some(other);
                     }
                 };

@@ -44,7 +44,7 @@ struct Leg {
 type Crossed = (End, usize);
 
 fn walk(
-    builder: &Builder,
+    builder: &mut Builder,
     b: &BuildingSkeleton,
     corners: &[SolvedCorner],
     rings: &[Option<Ring>],
@@ -245,12 +245,17 @@ fn by_faces(
 /// corner). The boundary between two ends must run straight in the face (one missing
 /// wall), so the face's loop goes straight from one section's point to the next.
 fn along_boundary(
-    builder: &Builder,
+    builder: &mut Builder,
     b: &BuildingSkeleton,
     fi: u32,
     start: End,
 ) -> Result<(Vec<u32>, End, Vec<Crossed>), String> {
     let line_tol = crate::skeleton::extract::DEFAULT_COLLINEAR_FACTOR * b.tolerance;
+    let face = &b.faces[fi as usize];
+    let (unit, offset) = (
+        face.normal / face.normal.length(),
+        face.offset / face.normal.length(),
+    );
     let point = |end: End| {
         builder.open_ends.get(&(end, fi)).copied().ok_or(format!(
             "its edge {} was not swept to the open boundary: not built",
@@ -280,10 +285,24 @@ fn along_boundary(
             .cloned()
             .unwrap_or_else(|| Err(format!("edge {}'s open end is on no open loop", end.0)))
             .map_err(|m| format!("{m}: not built"))?;
-        let (p, q) = (at(end), at(next));
-        let u = (q - p).normalize_or_zero();
-        if path.iter().any(|x| (*x - p).cross(u).length() > line_tol) {
-            return Err(format!("the open boundary bends inside the face between edges {} and {}: not built (not implemented yet)", end.0, next.0));
+        // Where the boundary bends inside the face (a notch of the ground where a back
+        // extension was left out), the loop turns there too: at the bend lifted along the
+        // face's normal to the height of the loop's point before it — the missing walls
+        // taken square to the face, the model saying nothing of them.
+        let mut kept = at(end);
+        for (j, x) in path.iter().enumerate() {
+            let after = path.get(j + 1).copied().unwrap_or(at(next));
+            let u = (after - kept).normalize_or_zero();
+            if (*x - kept).cross(u).length() <= line_tol {
+                continue;
+            }
+            kept = *x;
+            let last = *points.last().ok_or("no point")?;
+            let q = builder.mesh.positions[last as usize];
+            let h = q.dot(unit) - offset;
+            let id = builder.mesh.positions.len() as u32;
+            builder.mesh.positions.push(*x + unit * h);
+            points.push(id);
         }
         if next == start {
             return Ok((points, next, free));

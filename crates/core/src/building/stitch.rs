@@ -268,7 +268,12 @@ fn open_planes(
                     .as_ref()
                     .map_err(|m| format!("{m}: not swept"))?;
                 let o = &b.edges[other.0 as usize];
-                let last = if other.1 == 0 { o.start } else { o.end };
+                let mut last = if other.1 == 0 { o.start } else { o.end };
+                // The face's next edge ends at the same vertex (its outline turns there
+                // from this edge to that one): the boundary runs on along that edge.
+                if path.is_empty() && last.distance(end) <= b.tolerance {
+                    last = if other.1 == 0 { o.end } else { o.start };
+                }
                 let mut pts: Vec<DVec3> = path.clone();
                 pts.push(last);
                 // The farthest point such that every point before it lies on the line to it.

@@ -82,9 +82,17 @@ pub struct BuildingSkeleton {
     pub repair: RepairStats,
     /// The model's open boundary (`open::open_loops`): each loop of mesh edges used by
     /// one triangle, its vertices in order. Empty for a closed model.
-    #[serde(skip_serializing_if = "Vec::is_empty")]
+    #[serde(skip)]
     #[cfg_attr(feature = "ts", ts(skip))]
-    pub open_loops: Vec<Vec<DVec3>>,
+    pub open_loops: Vec<OpenLoop>,
+}
+
+/// One loop of the model's open boundary: its vertices in order, and per edge (from
+/// vertex i to i + 1) the building face whose triangle it bounds.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OpenLoop {
+    pub points: Vec<DVec3>,
+    pub faces: Vec<u32>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -220,7 +228,7 @@ impl BuildingSkeleton {
         for f in &mut out.faces {
             f.offset += f.normal.dot(by);
         }
-        for p in out.open_loops.iter_mut().flatten() {
+        for p in out.open_loops.iter_mut().flat_map(|l| l.points.iter_mut()) {
             *p += by;
         }
         out
@@ -523,6 +531,6 @@ fn assemble(
         edges,
         faces,
         repair: mesh.stats.clone(),
-        open_loops: open::open_loops(mesh),
+        open_loops: open::open_loops(mesh, &nb.region_of),
     }
 }

@@ -5,26 +5,29 @@
 
 use std::collections::BTreeMap;
 
-use glam::DVec3;
-
 use super::weld::Welded;
 
 /// Every open loop of the (oriented) mesh, each as its vertices' positions in the order
-/// of its triangles' edges. A loop through a vertex with more than one open edge leaving
-/// it cannot be followed without a choice and is left out.
-pub fn open_loops(mesh: &Welded) -> Vec<Vec<DVec3>> {
-    let mut uses: BTreeMap<(u32, u32), (u32, u32, u32)> = BTreeMap::new();
-    for t in &mesh.triangles {
+/// of its triangles' edges, with the building face (`region_of` its triangle) of each of
+/// its edges. A loop through a vertex with more than one open edge leaving it cannot be
+/// followed without a choice and is left out.
+pub fn open_loops(mesh: &Welded, region_of: &[u32]) -> Vec<super::OpenLoop> {
+    let mut uses: BTreeMap<(u32, u32), (u32, u32, u32, u32)> = BTreeMap::new();
+    for (ti, t) in mesh.triangles.iter().enumerate() {
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
-            let e = uses.entry((a.min(b), a.max(b))).or_insert((a, b, 0));
+            let e = uses
+                .entry((a.min(b), a.max(b)))
+                .or_insert((a, b, 0, ti as u32));
             e.2 += 1;
         }
     }
-    let mut next: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
-    for &(a, b, n) in uses.values() {
+    let mut next: BTreeMap<u32, Vec<(u32, u32)>> = BTreeMap::new();
+    for &(a, b, n, t) in uses.values() {
         if n == 1 {
-            next.entry(a).or_default().push(b);
+            next.entry(a)
+                .or_default()
+                .push((b, region_of.get(t as usize).copied().unwrap_or(u32::MAX)));
         }
     }
     let mut seen: BTreeMap<u32, bool> = BTreeMap::new();
@@ -35,6 +38,7 @@ pub fn open_loops(mesh: &Welded) -> Vec<Vec<DVec3>> {
             continue;
         }
         let mut ring = Vec::new();
+        let mut faces = Vec::new();
         let mut at = start;
         let simple = loop {
             if seen.insert(at, true).is_some() {
@@ -42,12 +46,18 @@ pub fn open_loops(mesh: &Welded) -> Vec<Vec<DVec3>> {
             }
             ring.push(at);
             match next.get(&at).map(Vec::as_slice) {
-                Some([b]) => at = *b,
+                Some(&[(b, face)]) => {
+                    faces.push(face);
+                    at = b;
+                }
                 _ => break false,
             }
         };
         if simple && ring.len() >= 3 {
-            out.push(ring.iter().map(|&v| mesh.positions[v as usize]).collect());
+            out.push(super::OpenLoop {
+                points: ring.iter().map(|&v| mesh.positions[v as usize]).collect(),
+                faces,
+            });
         }
     }
     out
