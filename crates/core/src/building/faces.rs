@@ -308,7 +308,21 @@ fn along_boundary(
             return Ok((points, next, free));
         }
         points.extend(tee(next));
-        points.push(point(next)?);
+        // Across an empty way (the face's outline turning from one edge to the next at a
+        // vertex of the boundary) the two sections meet at one point: the later one is
+        // the same vertex for the weld, and kept out of the loop.
+        let arriving = point(next)?;
+        let coincide = path.is_empty()
+            && points.last().is_some_and(|&v| {
+                crate::tolerance::same_point(
+                    builder.mesh.positions[v as usize],
+                    builder.mesh.positions[arriving as usize],
+                    10.0 * builder.tol,
+                )
+            });
+        if !coincide {
+            points.push(arriving);
+        }
         let e = &b.edges[next.0 as usize];
         let far = 1 - next.1;
         if e.corners[far as usize].is_some() {

@@ -403,8 +403,43 @@ pub fn stitch(
     }
     let at = |corner: u32| corners.iter().position(|c| c.corner == corner);
     // The boundary's own planes (an edge swept past its corner's section moves its entry
-    // to the sweep's end plane; the cut below is by these).
+    // to the sweep's end plane, one meeting another edge at a vertex of the boundary to
+    // where the other's section ends; the cut below is by these).
     let planes = builder.open.clone();
+    // Where a face's outline turns at the open boundary from one edge to another with no
+    // corner there (an empty way), each edge is cut where the other's section ends in
+    // that face, so the two details meet instead of crossing (docs/ALGORITHM.md, "Open
+    // boundaries").
+    let pinches: Vec<(End, u32, End)> = builder
+        .boundary
+        .next
+        .iter()
+        .filter_map(|(&(end, f), way)| match way {
+            Ok((other, path)) if path.is_empty() => Some((end, f, *other)),
+            _ => None,
+        })
+        .collect();
+    for (end, f, other) in pinches {
+        let e = &b.edges[end.0 as usize];
+        let p = if end.1 == 0 { e.start } else { e.end };
+        let Some(s) = super::sweep::section_end(
+            &builder, b, corners, &rings, &at, assign, params, other.0, f,
+        ) else {
+            continue;
+        };
+        let o = &b.edges[other.0 as usize];
+        let q = if other.1 == 0 { o.start } else { o.end };
+        if !crate::tolerance::same_point(p, q, b.tolerance) {
+            continue;
+        }
+        let t = super::boundary::out_of(o, other.1);
+        let n = b.faces[f as usize].normal.normalize_or_zero();
+        let r = s - p;
+        let u = r - t * r.dot(t) - n * r.dot(n);
+        if u.length() > 10.0 * tol {
+            builder.open.insert(end, Ok((p + u, u.normalize())));
+        }
+    }
     for (ei, e) in b.edges.iter().enumerate() {
         let swept = if e.corners == [None, None] {
             super::sweep::free_sweep(&mut builder, b, ei as u32, assign.get(ei), params)
@@ -457,6 +492,15 @@ pub fn stitch(
                         < -10.0 * tol
                 });
             if !reaches_past {
+                continue;
+            }
+            // At a "T" the face that goes on does so past the plane: cutting the corner's
+            // faces there would take that face away below the stop.
+            if builder.boundary.tees.contains_key(&(ei, k)) {
+                messages.push(format!(
+                    "edge {ei}: corner {} reaches past the end where one face stops and the other goes on: not cut (not implemented yet)",
+                    c.corner
+                ));
                 continue;
             }
             if crate::tolerance::same_point(top, top - *normal * side, tol) {

@@ -341,26 +341,26 @@ fn open_sweep(
     strips(builder, &sections, m, ei)
 }
 
-/// An edge with no corner at either end (an eave or a ridge running from one
-/// neighbour's missing wall to the other's; docs/ALGORITHM.md, "Real buildings", "Open
-/// boundaries"): nothing was solved along it, so its section is its detail's θ-instance
-/// itself, placed in the plane normal to the line where its two faces' planes meet —
-/// axis 1 in the assignment's `axis1_face` (x → u1 into that face, y → its outward
-/// normal, the detail frame of §2), without the free ends' outer points, as a corner's
-/// section is (`chain_of`). Every point is carried along that line to the open
-/// boundary's plane at each end; one planar strip per detail segment between the two
-/// cut sections (a section and its translate), turned to the envelope's outside (the
-/// contour runs from axis 1's free end to axis 2's with the outside on its right). The
-/// free ends' heights in the two faces are kept for the face interiors
-/// (`Builder::free_heights`), the cut sections' end points per (end, face)
-/// (`Builder::open_ends`).
-pub(super) fn free_sweep(
-    builder: &mut Builder,
+/// The section of an edge with no corner (`free_sweep`): its points (the detail's
+/// proper points placed at the edge), the line's direction, the two faces (axis 1's
+/// first), the free ends' heights in them, and the detail's proper points in 2d with the
+/// frame (u1, the axis-1 face's normal) that places them.
+pub(super) struct FreeSection {
+    pub(super) starts: Vec<DVec3>,
+    pub(super) t: DVec3,
+    pub(super) faces: [u32; 2],
+    pub(super) heights: [f64; 2],
+    proper: Vec<glam::DVec2>,
+    u1: DVec3,
+    na: DVec3,
+}
+
+pub(super) fn free_section(
     b: &BuildingSkeleton,
     ei: u32,
     assign: Option<&super::config::EdgeAssign>,
     params: &crate::config::Params,
-) -> Result<(), String> {
+) -> Result<FreeSection, String> {
     let e = &b.edges[ei as usize];
     if e.pieces.len() > 1 {
         return Err(
@@ -439,6 +439,47 @@ pub(super) fn free_sweep(
         (place(contour[k - 1]) - origin).dot(nb),
     ];
     let starts: Vec<DVec3> = proper.iter().map(|p| place(*p)).collect();
+    Ok(FreeSection {
+        starts,
+        t,
+        faces: [face_a, face_b],
+        heights,
+        proper: proper.to_vec(),
+        u1,
+        na,
+    })
+}
+
+/// An edge with no corner at either end (an eave or a ridge running from one
+/// neighbour's missing wall to the other's; docs/ALGORITHM.md, "Real buildings", "Open
+/// boundaries"): nothing was solved along it, so its section is its detail's θ-instance
+/// itself, placed in the plane normal to the line where its two faces' planes meet —
+/// axis 1 in the assignment's `axis1_face` (x → u1 into that face, y → its outward
+/// normal, the detail frame of §2), without the free ends' outer points, as a corner's
+/// section is (`chain_of`). Every point is carried along that line to the open
+/// boundary's plane at each end; one planar strip per detail segment between the two
+/// cut sections (a section and its translate), turned to the envelope's outside (the
+/// contour runs from axis 1's free end to axis 2's with the outside on its right). The
+/// free ends' heights in the two faces are kept for the face interiors
+/// (`Builder::free_heights`), the cut sections' end points per (end, face)
+/// (`Builder::open_ends`).
+pub(super) fn free_sweep(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    ei: u32,
+    assign: Option<&super::config::EdgeAssign>,
+    params: &crate::config::Params,
+) -> Result<(), String> {
+    let e = &b.edges[ei as usize];
+    let FreeSection {
+        starts,
+        t,
+        faces: [face_a, face_b],
+        heights,
+        proper,
+        u1,
+        na,
+    } = free_section(b, ei, assign, params)?;
     let extent = starts
         .iter()
         .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
@@ -553,6 +594,46 @@ fn tee_point(builder: &mut Builder, b: &BuildingSkeleton, end: End) -> Result<()
     builder.mesh.positions.push(x);
     builder.tee_points.insert((end, goes_on), id);
     Ok(())
+}
+
+/// Where an edge's section ends in one of its faces (before any cut: the section is
+/// carried along the edge, so its distance from the edge does not depend on where it is
+/// cut): at its corner's ring for an edge with a corner, from its detail for one with
+/// none.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn section_end(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    corners: &[SolvedCorner],
+    rings: &[Option<Ring>],
+    at: &At,
+    assign: &[super::config::EdgeAssign],
+    params: &crate::config::Params,
+    ei: u32,
+    face: u32,
+) -> Option<DVec3> {
+    let e = &b.edges[ei as usize];
+    match e.corners {
+        [None, None] => {
+            let s = free_section(b, ei, assign.get(ei as usize), params).ok()?;
+            if s.faces[0] == face {
+                s.starts.first().copied()
+            } else {
+                s.starts.last().copied()
+            }
+        }
+        [Some(c), _] | [None, Some(c)] => {
+            let k = at(c)?;
+            let ring = rings[k].as_ref()?;
+            let (ids, _, from) = chain_of(&corners[k], ring, ei).ok()?;
+            let v = if from == Some(face) {
+                ids.first()
+            } else {
+                ids.last()
+            }?;
+            Some(builder.mesh.positions[*v as usize])
+        }
+    }
 }
 
 /// The direction of piece k of a curved edge with `inner` intermediate vertices, oriented

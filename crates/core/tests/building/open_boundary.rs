@@ -447,3 +447,111 @@ fn with_the_default_details_the_blocks_layers_step_to_each_faces_field() {
         );
     }
 }
+
+/// A taller block (y from 0 to 4, 8 m high) beside a lower one (y from 4 to 8, 4 m high),
+/// both against a neighbour at x = 0 whose house is lower still: the party wall is
+/// there only as a strip below the lower roof (z from 2.5 to 4). At (0, 4, 4) the lower
+/// roof's outline turns from its edge along the strip to its edge against the taller
+/// wall with no corner there (three faces meet and the boundary passes): each of the two
+/// edges is cut where the other's section ends in the roof.
+fn blocks_against_a_lower_neighbour() -> String {
+    [
+        "v 0 0 0",
+        "v 10 0 0",
+        "v 10 8 0",
+        "v 0 8 0",
+        "v 0 0 8",
+        "v 10 0 8",
+        "v 10 4 8",
+        "v 0 4 8",
+        "v 0 4 4",
+        "v 10 4 4",
+        "v 10 8 4",
+        "v 0 8 4",
+        "v 0 8 2.5",
+        "v 0 4 2.5",
+        "f 1 4 3 2",       // ground
+        "f 1 2 6 5",       // front wall, y = 0
+        "f 5 6 7 8",       // high roof
+        "f 9 8 7 10",      // the taller wall rising from the lower roof, y = 4
+        "f 9 10 11 12",    // lower roof
+        "f 4 13 12 11 3",  // back wall, y = 8, through the strip's foot
+        "f 2 3 11 10 7 6", // end wall at x = 10
+        "f 14 9 12 13",    // the strip of party wall, x = 0
+    ]
+    .iter()
+    .map(|l| format!("{l}\n"))
+    .collect()
+}
+
+#[test]
+fn where_a_faces_outline_turns_at_the_open_boundary_its_two_edges_are_cut_to_meet() {
+    let soup = read_obj(
+        blocks_against_a_lower_neighbour().as_bytes(),
+        "pinch.obj",
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    // The two edges of the lower roof that end at (0, 4, 4), with no corner there.
+    let at_pinch: Vec<usize> = (0..b.edges.len())
+        .filter(|&k| {
+            let e = &b.edges[k];
+            let p = glam::DVec3::new(0.0, 4.0, 4.0);
+            (e.corners[0].is_none() && e.start.distance(p) < 1e-9)
+                || (e.corners[1].is_none() && e.end.distance(p) < 1e-9)
+        })
+        .collect();
+    assert_eq!(at_pinch.len(), 2, "{:?}", b.edges);
+    let mut c = config("pinch.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let s = solve_building(&b, &c, "pinch.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (1, 1, 1),
+        "{v:?}"
+    );
+    // Nothing reaches past the party wall's layer.
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for &k in &used {
+        let p = s.mesh.positions[k as usize];
+        assert!(p.x >= -0.2 - 1e-9, "a vertex past the open boundary: {p}");
+    }
+    // The roof's, the strip's and the taller wall's layers (each 0.2 m) meet at one point
+    // of the boundary, the turn (0, 4, 4) moved out by each: the two edges' cut sections
+    // end there instead of crossing.
+    let meet = glam::DVec3::new(-0.2, 4.2, 4.2);
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
+    assert!(
+        loops[0]
+            .iter()
+            .any(|&k| s.mesh.positions[k as usize].distance(meet) < 1e-9),
+        "the layers do not meet at {meet}"
+    );
+}
+
+#[test]
+fn a_corner_reaching_past_a_stop_where_the_other_face_goes_on_is_named() {
+    // The party wall only 5 cm high (z from 5.95 to 6): the roof corners at x = 0 need
+    // more than that of the vertical edges below them, past the stop, where the side
+    // walls go on. Cutting there would take the side walls away: not cut, and said so.
+    let text =
+        box_with_a_high_party_wall().replace("v 0 0 4\nv 0 8 4\n", "v 0 0 5.95\nv 0 8 5.95\n");
+    let soup = read_obj(text.as_bytes(), "low-tee.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let s = solve_building(&b, &config("low-tee.obj"), "low-tee.obj").unwrap();
+    let named = s
+        .messages
+        .iter()
+        .filter(|m| m.contains("reaches past the end where one face stops and the other goes on"))
+        .count();
+    assert_eq!(named, 2, "{:?}", s.messages);
+}

@@ -105,10 +105,15 @@ fn rotterdam_lod2_houses() {
     // corners whose edge ran on past the boundary to another corner (a "curved" edge
     // whose piece at the corner was too short) now end open there and take their need.
     assert!(f.solved >= 90, "corners solved {} < 90", f.solved);
-    // 394 before the open loops were read (ALGORITHM.md §13, "Open boundaries").
+    // 394 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
+    // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
+    // of a face's outline at the boundary are built — of which 38 were not: at a "T"
+    // whose corner reaches past the stop, the cut took the going face away below it
+    // without a word (found by the output's parts: three discs where the input is one
+    // surface), now named: 298.
     assert!(
-        f.unbuilt <= 335,
-        "edges and faces not built {} > 335",
+        f.unbuilt <= 298,
+        "edges and faces not built {} > 298",
         f.unbuilt
     );
 }
