@@ -820,9 +820,6 @@ fn open_leg(
     };
     let plane = plane_at(builder, end)?;
     let tee = |builder: &Builder, end: End| builder.tee_points.contains_key(&(end, fi));
-    if !leaves_main && tee(builder, end) {
-        return Err(format!("edge {}: a band ending where one face stops and this one goes on: not built (not implemented yet)", l.edge));
-    }
     let pos = |builder: &Builder, id: u32| builder.mesh.positions[id as usize];
     // The point where the line through `q` along the edge from `corner` to its open end
     // meets the boundary's plane.
@@ -867,6 +864,14 @@ fn open_leg(
         strip.extend([xh, xm]);
         pieces.push(strip);
         field.push(xm);
+        if tee(builder, end) {
+            let (pe_main, x_main, band_tee) = band_at_tee(builder, b, end, p_e, lift)?;
+            if middle.first() == Some(&band_tee) {
+                middle.remove(0);
+            }
+            pieces.push(vec![p_e, pe_main, xm, xh]);
+            field.extend([pe_main, x_main]);
+        }
     }
     field.extend(middle);
     if arrives_main {
@@ -879,9 +884,6 @@ fn open_leg(
             return Err(format!("corner {}: a band along several edges from the open boundary: not built (not implemented yet)", w.corner));
         }
         let arrival = end_of(other)?;
-        if tee(builder, arrival) {
-            return Err(format!("edge {other}: a band ending where one face stops and this one goes on: not built (not implemented yet)"));
-        }
         let (c_band, c_main) = (w.step[0], w.step[w.step.len() - 1]);
         let lift = pos(builder, c_main) - pos(builder, c_band);
         let (yh, ym) = cut(
@@ -900,9 +902,55 @@ fn open_leg(
         strip.extend(w.step.iter());
         strip.push(ym);
         pieces.push(strip);
+        if tee(builder, arrival) {
+            // Arriving, the tee point at the band's height is the way's last point.
+            let (po_main, x_main, band_tee) = band_at_tee(builder, b, arrival, p_other, lift)?;
+            if field.last() == Some(&band_tee) {
+                field.pop();
+            }
+            pieces.push(vec![p_other, yh, ym, po_main]);
+            field.extend([x_main, po_main]);
+        }
         field.push(ym);
     }
     Ok(field)
+}
+
+/// A band (an edge's layer at another height than the field) ending at a "T": its layer
+/// stops at the cut while the field goes on past it to the missing part. The band's cut
+/// end is joined to the field by a strip in the cut (the band's section end and the
+/// inner line's cut point, both lifted to the field's height: a parallelogram), and the
+/// field's loop turns at the tee point at its own height instead of the band's. Returns
+/// (the section end lifted, the tee point at the field's height, the one at the band's
+/// that it replaces in the way along the boundary).
+fn band_at_tee(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    end: End,
+    section: u32,
+    lift: glam::DVec3,
+) -> Result<(u32, u32, u32), String> {
+    let faces = *builder
+        .boundary
+        .tees
+        .get(&end)
+        .ok_or("no T at the band's end")?;
+    let plane = builder
+        .open
+        .get(&end)
+        .cloned()
+        .unwrap_or_else(|| Err("no open boundary".into()))?;
+    let band_tee = builder
+        .tee_points
+        .get(&(end, faces.1))
+        .copied()
+        .ok_or("no tee point at the band's end")?;
+    let lifted = builder.mesh.positions[section as usize] + lift;
+    let x = super::sweep::tee_corner(b, end, faces, plane, lifted)?;
+    let id = builder.mesh.positions.len() as u32;
+    builder.mesh.positions.push(lifted);
+    builder.mesh.positions.push(x);
+    Ok((id, id + 1, band_tee))
 }
 
 /// The new vertices of a band's inner line at the corners inside its chain (`stepped`):

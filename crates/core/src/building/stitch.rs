@@ -524,11 +524,11 @@ pub fn stitch(
             );
         }
     }
-    if clipped > 0 {
-        // The cut leaves the vertices past the plane unused: they are no part of the mesh.
-        // the vertices the cut left past the plane
-        crate::solution::compact(&mut builder.mesh);
-    }
+    let _ = clipped;
+    // The cut leaves the vertices past the plane unused, and so does a face that was not
+    // built after its edges' cut points were made (a tee point, a step's copies): they
+    // are no part of the mesh (and would count in its Euler characteristic).
+    crate::solution::compact(&mut builder.mesh);
     // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
     let centre = builder.mesh.positions.iter().fold(
         (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),

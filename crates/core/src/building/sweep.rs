@@ -563,6 +563,27 @@ pub(super) fn free_sweep(
     Ok(())
 }
 
+/// Where the going face's offset plane through `through`, the stopping face's plane and
+/// the cut's plane meet at a "T" end (`tee_point`).
+pub(super) fn tee_corner(
+    b: &BuildingSkeleton,
+    end: End,
+    (stops, goes_on): (u32, u32),
+    (point, cut): (DVec3, DVec3),
+    through: DVec3,
+) -> Result<DVec3, String> {
+    let e = &b.edges[end.0 as usize];
+    let at = if end.1 == 0 { e.start } else { e.end };
+    let n_on = b.faces[goes_on as usize].normal.normalize_or_zero();
+    let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
+    let (d1, d2, d3) = (n_on.dot(through), n_stop.dot(at), cut.dot(point));
+    let det = n_on.dot(n_stop.cross(cut));
+    if det.abs() <= crate::tolerance::EPS_ANGLE {
+        return Err("at its open end one face stops and the other goes on, and their planes and the cut's meet in no point: not swept".into());
+    }
+    Ok((n_stop.cross(cut) * d1 + cut.cross(n_on) * d2 + n_on.cross(n_stop) * d3) / det)
+}
+
 /// At a "T" end (`OpenBoundary::tees`: one face of the edge stops, the other goes on
 /// past the end along the edge's line) the face that goes on is not cut with the
 /// detail: its layer runs on beside the cut up to the missing part of the face that
@@ -579,17 +600,8 @@ fn tee_point(builder: &mut Builder, b: &BuildingSkeleton, end: End) -> Result<()
     let Some(Ok((point, cut))) = builder.open.get(&end).cloned() else {
         return Ok(());
     };
-    let e = &b.edges[end.0 as usize];
-    let at = if end.1 == 0 { e.start } else { e.end };
-    let n_on = b.faces[goes_on as usize].normal.normalize_or_zero();
-    let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
     let s = builder.mesh.positions[section as usize];
-    let (d1, d2, d3) = (n_on.dot(s), n_stop.dot(at), cut.dot(point));
-    let det = n_on.dot(n_stop.cross(cut));
-    if det.abs() <= crate::tolerance::EPS_ANGLE {
-        return Err("at its open end one face stops and the other goes on, and their planes and the cut's meet in no point: not swept".into());
-    }
-    let x = (n_stop.cross(cut) * d1 + cut.cross(n_on) * d2 + n_on.cross(n_stop) * d3) / det;
+    let x = tee_corner(b, end, (stops, goes_on), (point, cut), s)?;
     let id = builder.mesh.positions.len() as u32;
     builder.mesh.positions.push(x);
     builder.tee_points.insert((end, goes_on), id);

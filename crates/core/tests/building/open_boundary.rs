@@ -555,3 +555,58 @@ fn a_corner_reaching_past_a_stop_where_the_other_face_goes_on_is_named() {
         .count();
     assert_eq!(named, 2, "{:?}", s.messages);
 }
+
+#[test]
+fn a_band_ending_where_its_face_goes_on_is_joined_to_the_field_in_the_cut() {
+    // The box whose party wall stands above z = 4, the uniform layer (0.2 m) on every edge
+    // but the two vertical ones at x = 0, which take the plinth (0.12 m): in each side wall
+    // that edge's layer is a band (the field lies at 0.2 m) from the roof corner down to
+    // the stop, where the side wall goes on to the missing wall's plane.
+    let soup = read_obj(
+        box_with_a_high_party_wall().as_bytes(),
+        "band-tee.obj",
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let mut c = config("band-tee.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let stopped: Vec<usize> = (0..b.edges.len())
+        .filter(|&k| {
+            let e = &b.edges[k];
+            e.corners.iter().any(|c| c.is_none())
+                && (e.start.z - 4.0).abs().min((e.end.z - 4.0).abs()) < 1e-9
+        })
+        .collect();
+    assert_eq!(stopped.len(), 2, "the vertical edges at x = 0");
+    for &k in &stopped {
+        c.assign[k].detail = Some(cornerfold::DetailSource::Library("library:plinth".into()));
+    }
+    let s = solve_building(&b, &c, "band-tee.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (1, 1, 1),
+        "{v:?}"
+    );
+    // Each side wall's field turns at the stop on the missing wall's plane at its own
+    // height (0.2 m out), not at the band's.
+    let loops = cornerfold::boundary_loops(&s.mesh.triangles);
+    let on_loop = |q: glam::DVec3| {
+        loops[0]
+            .iter()
+            .any(|&k| s.mesh.positions[k as usize].distance(q) < 1e-9)
+    };
+    for y in [-0.2, 8.2] {
+        assert!(
+            on_loop(glam::DVec3::new(0.0, y, 4.0)),
+            "no field corner at (0, {y}, 4)"
+        );
+    }
+}

@@ -110,10 +110,10 @@ fn rotterdam_lod2_houses() {
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
     // whose corner reaches past the stop, the cut took the going face away below it
     // without a word (found by the output's parts: three discs where the input is one
-    // surface), now named: 298.
+    // surface), now named: 298; 294 with bands ending at a "T".
     assert!(
-        f.unbuilt <= 298,
-        "edges and faces not built {} > 298",
+        f.unbuilt <= 294,
+        "edges and faces not built {} > 294",
         f.unbuilt
     );
 }
