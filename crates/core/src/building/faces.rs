@@ -36,6 +36,9 @@ struct Leg {
     /// The edges with no corner that the way along the boundary crosses (their sections'
     /// ends are in `mitres`, between the two edges' ends).
     free: Vec<Crossed>,
+    /// The leg's edges to the open boundary are curved: `mitres` begins (or ends) with
+    /// their mitre points.
+    curved_open: bool,
 }
 
 /// An edge with no corner crossed on a face's way along the open boundary: the end it is
@@ -153,6 +156,7 @@ fn walk(
         }
         let ends = b.edges[edge as usize].corners;
         let mut free = Vec::new();
+        let mut curved_open = false;
         let (next, mitres, open) = match ends {
             [Some(x), Some(y)] if x == corner || y == corner => {
                 let mitres = match builder.mitres.get(&(edge, fi)) {
@@ -171,11 +175,29 @@ fn walk(
             // (through their sections' ends), to an edge with a corner and back by it.
             [Some(_), None] | [None, Some(_)] => {
                 let start = (edge, if ends[0].is_some() { 1 } else { 0 });
-                let (mitres, arrival, crossed) = match builder.boundary.next.get(&(start, fi)) {
+                let (way, arrival, crossed) = match builder.boundary.next.get(&(start, fi)) {
                     Some(Ok(_)) => along_boundary(builder, b, fi, start)?,
                     _ => by_faces(builder, b, fi, start)?,
                 };
                 let other = arrival.0;
+                // A curved edge's mitre points (from its corner outward) lie on the
+                // face's loop before its open end, and the arriving edge's after it.
+                let before = builder.mitres.get(&(edge, fi)).cloned().unwrap_or_default();
+                let after: Vec<u32> = builder
+                    .mitres
+                    .get(&(other, fi))
+                    .map(|m| m.iter().rev().copied().collect())
+                    .unwrap_or_default();
+                if b.edges[edge as usize].pieces.len() > 1 && before.is_empty() {
+                    return Err(format!("its curved edge {edge} was not swept: not built"));
+                }
+                curved_open = !before.is_empty() || !after.is_empty();
+                let shift = before.len();
+                let crossed: Vec<Crossed> =
+                    crossed.into_iter().map(|(e, at)| (e, at + shift)).collect();
+                let mut mitres = before;
+                mitres.extend(way);
+                mitres.extend(after);
                 let back = b.edges[other as usize].corners;
                 if arrival == start || back[1 - arrival.1 as usize].is_none() {
                     return Err(format!("the open boundary from edge {edge} comes to no edge of the face with a corner: not built"));
@@ -192,6 +214,7 @@ fn walk(
             mitres,
             open,
             free,
+            curved_open,
         });
         corner = next;
         if corner == first {
@@ -582,6 +605,12 @@ pub(super) fn face_interior(
             return Err("a curved face with an edge with no corner at another height: not built (not implemented yet)".into());
         }
         return curved_facets(builder, ids, &curved, role);
+    }
+    if legs.iter().any(|l| l.curved_open) {
+        return Err(
+            "a face with steps along a curved edge ending open: not built (not implemented yet)"
+                .into(),
+        );
     }
     let (ids, curved) = stepped(builder, b, fi, &legs, role, &same)?;
     if b.faces[fi as usize].planar {

@@ -240,9 +240,6 @@ fn open_sweep(
         .get(&end)
         .cloned()
         .unwrap_or_else(|| Err("its open end lies on no open boundary: not swept".into()))?;
-    if e.pieces.len() > 1 {
-        return Err("a curved edge ending open: not swept (not implemented yet)".into());
-    }
     let ka = at(ca).ok_or("its corner was not solved: not swept")?;
     let ra = rings[ka]
         .as_ref()
@@ -266,6 +263,14 @@ fn open_sweep(
         .iter()
         .map(|&(first, _)| builder.mesh.positions[va[first] as usize])
         .collect();
+    // A curved edge (§9.1 Fig. 9.5): the section carried from the corner through each
+    // vertex's mitre plane, piece by piece, as between two corners (`edge_sweep`), then
+    // along its last piece to the boundary's plane.
+    let (starts, dir, mid) = carry_through_mitres(builder, e, ca, starts, dir, m)?;
+    let along = dir.dot(normal);
+    if along.abs() <= crate::tolerance::EPS_LEN {
+        return Err("the edge runs in the open boundary's plane: not swept".into());
+    }
     let ts: Vec<f64> = starts
         .iter()
         .map(|p| (point - *p).dot(normal) / along)
@@ -321,17 +326,24 @@ fn open_sweep(
     }
     let start = builder.mesh.positions.len() as u32;
     builder.mesh.positions.extend(carried);
-    let sections = [
-        Section {
-            ids: va,
-            cuts: cuts_a,
-        },
-        Section {
-            ids: (start..start + m as u32).collect(),
-            cuts: (0..m).collect(),
-        },
-    ];
     let face_last = e.faces.iter().copied().find(|f| Some(*f) != from_a);
+    // The mitre points of the end units, from the corner outward, for the faces' loops.
+    for (unit, face) in [(0, from_a), (m - 1, face_last)] {
+        if let (Some(f), false) = (face, mid.is_empty()) {
+            builder
+                .mitres
+                .insert((ei, f), mid.iter().map(|s| s.ids[unit]).collect());
+        }
+    }
+    let mut sections = vec![Section {
+        ids: va,
+        cuts: cuts_a,
+    }];
+    sections.extend(mid);
+    sections.push(Section {
+        ids: (start..start + m as u32).collect(),
+        cuts: (0..m).collect(),
+    });
     for (unit, face) in [(0, from_a), (m - 1, face_last)] {
         if let Some(f) = face {
             builder.open_ends.insert((end, f), start + unit as u32);
@@ -646,6 +658,76 @@ pub(super) fn section_end(
             Some(builder.mesh.positions[*v as usize])
         }
     }
+}
+
+/// The section of an edge with one corner carried through the mitre planes of its
+/// curved edge (nothing for a straight one): every unit's point moved along its piece
+/// onto each vertex's mitre plane (through the vertex where the two pieces meet, normal
+/// to the bisector of their directions, oriented away from the corner), one new section
+/// per vertex. Returns the points and the direction of the last piece, and the sections.
+fn carry_through_mitres(
+    builder: &mut Builder,
+    e: &BuildingEdge,
+    corner: u32,
+    starts: Vec<DVec3>,
+    dir: DVec3,
+    m: usize,
+) -> Result<(Vec<DVec3>, DVec3, Vec<Section>), String> {
+    let n = e.pieces.len();
+    if n < 2 {
+        return Ok((starts, dir, Vec::new()));
+    }
+    let from_start = e.corners[0] == Some(corner);
+    // The vertices between consecutive pieces, in the edge's own order.
+    let mut vertices: Vec<DVec3> = (1..n)
+        .map(|k| {
+            let (p, q) = (&e.pieces[k - 1], &e.pieces[k]);
+            meet(p.pivot, p.axis, q.pivot, q.axis).unwrap_or(
+                0.5 * (p.pivot + p.axis * (0.5 * p.length) + q.pivot - q.axis * (0.5 * q.length)),
+            )
+        })
+        .collect();
+    let mut axes: Vec<DVec3> = e.pieces.iter().map(|p| p.axis).collect();
+    if !from_start {
+        vertices.reverse();
+        axes.reverse();
+        for a in &mut axes {
+            *a = -*a;
+        }
+    }
+    let tol = builder.tol;
+    let mut points = starts;
+    let mut d = dir;
+    let mut sections = Vec::new();
+    for (k, vertex) in vertices.iter().enumerate() {
+        let next = axes[k + 1];
+        let normal = (d + next).normalize_or_zero();
+        let along = d.dot(normal);
+        if normal == DVec3::ZERO || along.abs() <= crate::tolerance::EPS_LEN {
+            return Err(format!(
+                "the edge turns back on itself at its vertex {}: not swept",
+                k + 1
+            ));
+        }
+        let start = builder.mesh.positions.len() as u32;
+        for p in points.iter_mut() {
+            let t = (*vertex - *p).dot(normal) / along;
+            if t <= tol {
+                return Err(format!(
+                    "the section reaches beyond the edge's vertex {} from its corner: not swept",
+                    k + 1
+                ));
+            }
+            *p += d * t;
+            builder.mesh.positions.push(*p);
+        }
+        sections.push(Section {
+            ids: (start..start + m as u32).collect(),
+            cuts: (0..m).collect(),
+        });
+        d = next;
+    }
+    Ok((points, d, sections))
 }
 
 /// The direction of piece k of a curved edge with `inner` intermediate vertices, oriented

@@ -610,3 +610,65 @@ fn a_band_ending_where_its_face_goes_on_is_joined_to_the_field_in_the_cut() {
         );
     }
 }
+
+#[test]
+fn a_curved_edge_ending_open_is_swept_through_its_mitre_to_the_boundary() {
+    // The box without its wall at x = 0 whose front wall bends by 10° at x = 5 (two
+    // facets, one face): its top and ground edges are curved (two pieces each) and end
+    // open at x = 0.
+    let obj = [
+        "v 0 0 0",
+        "v 5 0 0",
+        "v 10 0.8816 0",
+        "v 10 8 0",
+        "v 0 8 0",
+        "v 0 0 6",
+        "v 5 0 6",
+        "v 10 0.8816 6",
+        "v 10 8 6",
+        "v 0 8 6",
+        "f 1 5 4 3 2",
+        "f 6 7 8 9 10",
+        "f 1 2 7 6",
+        "f 2 3 8 7",
+        "f 3 4 9 8",
+        "f 4 5 10 9",
+    ]
+    .iter()
+    .map(|l| format!("{l}\n"))
+    .collect::<String>();
+    let soup = read_obj(obj.as_bytes(), "bent.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let curved_open: Vec<usize> = (0..b.edges.len())
+        .filter(|&k| b.edges[k].pieces.len() == 2 && b.edges[k].corners.contains(&None))
+        .collect();
+    assert_eq!(curved_open.len(), 2, "{:?}", b.edges);
+    let mut c = config("bent.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let s = solve_building(&b, &c, "bent.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    // Every edge is swept and every planar face built; the bent wall itself is a curved
+    // face between two curved edges that both end open, which is not built yet.
+    assert_eq!(s.messages.len(), 1, "{:?}", s.messages);
+    assert!(s.messages[0].contains("curved face"), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    // The uniform layer's section of each curved edge is one point (the offset corner,
+    // 0.2 m out of both faces), carried onto the mitre plane at the bend (through x = 5,
+    // normal to the bisector of the two pieces, half the bend off x): x = 5 + 0.2·tan(β/2)
+    // with tan β = 0.8816 / 5. The roof's and the floor's loops pass through it.
+    // tan(β/2) = sin β / (1 + cos β) = 0.8816 / (√(5² + 0.8816²) + 5).
+    let x = 5.0 + 0.2 * 0.8816 / ((25.0f64 + 0.8816 * 0.8816).sqrt() + 5.0);
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for z in [-0.2, 6.2] {
+        let mitre = glam::DVec3::new(x, -0.2, z);
+        assert!(
+            used.iter()
+                .any(|&k| s.mesh.positions[k as usize].distance(mitre) < 1e-9),
+            "no mitre point at {mitre}"
+        );
+    }
+}

@@ -110,10 +110,11 @@ fn rotterdam_lod2_houses() {
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
     // whose corner reaches past the stop, the cut took the going face away below it
     // without a word (found by the output's parts: three discs where the input is one
-    // surface), now named: 298; 294 with bands ending at a "T".
+    // surface), now named: 298; 294 with bands ending at a "T"; 287 with curved edges
+    // ending open.
     assert!(
-        f.unbuilt <= 294,
-        "edges and faces not built {} > 294",
+        f.unbuilt <= 287,
+        "edges and faces not built {} > 287",
         f.unbuilt
     );
 }
