@@ -29,9 +29,13 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// it stops where the feature is T, and the small cap left between the nearly meeting
 /// faces has sharp corners (mix-hip-end-*, lib-ridge-tri-th120, ul-jit4-keuw); and the
 /// largest cap share rose from 0.260 to 0.263 (lib-eave-tri-th120, one face stopping at its
-/// neighbour's stop).
+/// neighbour's stop). 105 since the parent–child cases (tests/cases/details/twin-drip-*):
+/// at the 5-edge pyramid (face angle λ = 34°) the grooves' flanks close onto the plateau
+/// between the pair's cuts, which moves between the face's two edges (λ/2 = 17° from
+/// each), so the flanks' swept triangles have that angle: the pyramid's own, halved, below
+/// α = 20° (the other three shapes have λ/2 ≥ 45°); no case that existed changed.
 const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 9;
-const MAX_CORNERS_WITH_SHARP_CORNER: usize = 104;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 105;
 const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 22;
 const MAX_CAP_SHARE: f64 = 0.263;
 
@@ -142,8 +146,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     println!("{}", surface.procedures_line());
     println!("{}", surface.line());
     // §8's procedures each shown by at least 3 cases through the real pipeline, as far as
-    // reached: the others (parent–child, the reach-triggered hole closing) not yet
+    // reached: the reach-triggered hole closing is not told apart in the step log yet
     for p in [
+        "parent_child",
         "full_horizontal",
         "full_slanted",
         "side_effect",

@@ -1,7 +1,7 @@
 //! Faithfulness (SPEC invariants): every triangle lies in the plane of the piece it was
 //! swept from, and every feature sweep's plane contains its feature's segment (in the
 //! collection before its step) and the edge its side moved along (the face's left or
-//! right edge). Reports the share of the surface area from cap, capping and hole-closing
+//! right edge; between the two for the group a parent–child step moves off both joints). Reports the share of the surface area from cap, capping and hole-closing
 //! pieces: a triangulated boundary loop is a disc too, this is what tells a corner
 //! solution from a patch.
 
@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::{Failure, SolveContext};
 use crate::feature::FeatureCollection;
 use crate::solution::Mesh;
-use crate::steplog::PieceKind;
+use crate::steplog::{PieceKind, Procedure};
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[cfg_attr(feature = "ts", derive(ts_rs::TS))]
@@ -105,11 +105,13 @@ fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
         c.log.initial.iter().map(|f| (f.face, f)).collect();
     let mut before: BTreeMap<(u32, u32), (&FeatureCollection, &FeatureCollection)> =
         BTreeMap::new();
+    let mut procedure: BTreeMap<u32, Procedure> = BTreeMap::new();
     for step in &c.log.steps {
         if let Some(&b) = current.get(&step.face) {
             before.insert((step.index, step.face), (b, &step.after));
         }
         current.insert(step.face, &step.after);
+        procedure.insert(step.index, step.procedure);
     }
     let n = c.skeleton.n();
     let mut wrong = Vec::new();
@@ -125,8 +127,15 @@ fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
             continue;
         }
         let frame = c.skeleton.face_frame(face as usize);
-        let edge_ok = piece.normal.dot(frame.left).abs() <= CONTAINS_SIN
-            || piece.normal.dot(frame.right).abs() <= CONTAINS_SIN;
+        let (on_left, on_right) = (piece.normal.dot(frame.left), piece.normal.dot(frame.right));
+        let edge_ok = on_left.abs() <= CONTAINS_SIN
+            || on_right.abs() <= CONTAINS_SIN
+            // the parent–child procedure (§8.2, Fig. 8.6): the features between the child's
+            // and the parent's cut move relative to both joints, their group translating by
+            // a convex combination of the two edges (`feature::close_vertices_at`), so the
+            // plane holds a direction between the face's left and right edge
+            || (procedure.get(&piece.step) == Some(&Procedure::ParentChild)
+                && on_left * on_right <= 0.0);
         let segment = before
             .get(&(piece.step, face))
             .and_then(|(b, a)| segment_of(b, feature).or_else(|| segment_of(a, feature)));
