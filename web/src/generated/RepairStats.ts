@@ -4,7 +4,12 @@ export type RepairStats = {
 /**
  * Soup vertices merged into another within the tolerance (§9.1 Fig. 9.2).
  */
-vertices_welded: number, degenerate_triangles: number, duplicate_triangles: number, 
+vertices_welded: number, 
+/**
+ * Vertex clusters on open edges of different polygons welded across a crack wider
+ * than the tolerance (up to `CRACK_FACTOR` × it).
+ */
+cracks_closed: number, degenerate_triangles: number, duplicate_triangles: number, 
 /**
  * Open edges split at a vertex of another triangle lying on them.
  */

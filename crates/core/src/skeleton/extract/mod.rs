@@ -38,6 +38,10 @@ pub const DEFAULT_SHARP_ANGLE_DEG: f64 = 30.0;
 pub const DEFAULT_MERGE_ANGLE_DEG: f64 = 25.0;
 /// Default collinearity tolerance of a piece relative to the weld tolerance.
 pub const DEFAULT_COLLINEAR_FACTOR: f64 = 3.0;
+/// Cracks between different polygons' open edges up to this × the weld tolerance are
+/// closed (`weld::close_cracks`): an exporter's or a modeller's gaps of a few millimetres
+/// on a 10 m building (the weld tolerance is 1.4 mm there), far below any buildable length.
+pub const CRACK_FACTOR: f64 = 5.0;
 /// Default snap angle of the pyramid fit (below building tolerances).
 pub const DEFAULT_SNAP_ANGLE_DEG: f64 = 0.25;
 

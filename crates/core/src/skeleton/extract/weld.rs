@@ -8,6 +8,8 @@ use std::hash::{BuildHasherDefault, Hasher};
 
 use glam::DVec3;
 
+use super::CRACK_FACTOR;
+
 /// A small multiplicative hasher for integer grid keys (lookups only; nothing is ever
 /// iterated in hash order, so output stays deterministic).
 #[derive(Default)]
@@ -62,6 +64,9 @@ pub struct Welded {
 pub struct RepairStats {
     /// Soup vertices merged into another within the tolerance (§9.1 Fig. 9.2).
     pub vertices_welded: usize,
+    /// Vertex clusters on open edges of different polygons welded across a crack wider
+    /// than the tolerance (up to `CRACK_FACTOR` × it).
+    pub cracks_closed: usize,
     pub degenerate_triangles: usize,
     pub duplicate_triangles: usize,
     /// Open edges split at a vertex of another triangle lying on them.
@@ -90,44 +95,11 @@ fn find(parent: &mut [u32], mut i: u32) -> u32 {
 /// polygon `polygon_of`) with tolerance `tol` (metres).
 pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], tol: f64) -> Welded {
     let mut stats = RepairStats::default();
-    // 1. Weld: union of vertex pairs closer than tol. Grid of cell size 2·tol: a point's
-    //    partners lie in the 2×2×2 cells on its side of its own cell. Cells hold linked
-    //    lists (`head` per cell, `next` per vertex) so that no cell allocates.
+    // 1. Weld: union of vertex pairs closer than tol, then across cracks (below).
     let n = positions.len();
     let mut parent: Vec<u32> = (0..n as u32).collect();
-    let cell = 2.0 * tol;
-    let mut head: GridMap<u32> = GridMap::default();
-    head.reserve(n);
-    let mut next = vec![u32::MAX; n];
-    for (i, &p) in positions.iter().enumerate() {
-        let c = cell_of(p, cell);
-        let side = |k: usize, x: f64| if x - c[k] as f64 * cell < tol { -1 } else { 1 };
-        let s = [side(0, p.x), side(1, p.y), side(2, p.z)];
-        for dx in [0, s[0]] {
-            for dy in [0, s[1]] {
-                for dz in [0, s[2]] {
-                    let mut j = head
-                        .get(&[c[0] + dx, c[1] + dy, c[2] + dz])
-                        .copied()
-                        .unwrap_or(u32::MAX);
-                    while j != u32::MAX {
-                        if positions[j as usize].distance_squared(p) <= tol * tol {
-                            let (ri, rj) = (find(&mut parent, i as u32), find(&mut parent, j));
-                            if ri != rj {
-                                let (lo, hi) = (ri.min(rj), ri.max(rj));
-                                parent[hi as usize] = lo;
-                            }
-                        }
-                        j = next[j as usize];
-                    }
-                }
-            }
-        }
-        let h = head.entry(c).or_insert(u32::MAX);
-        next[i] = *h;
-        *h = i as u32;
-    }
-    drop(head);
+    union_within(positions, 0..n as u32, tol, &mut parent, |_, _, _| true);
+    stats.cracks_closed = close_cracks(positions, triangles, polygon_of, tol, &mut parent);
     // New vertex ids in order of first use by a triangle; position = mean of the cluster.
     let mut new_id = vec![u32::MAX; n];
     let mut sum: Vec<DVec3> = Vec::new();
@@ -233,16 +205,142 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
             out.source.push(k);
         }
     }
-    // 3. T-junctions, a few passes (a triangle with vertices on two edges needs two).
-    for _pass in 0..3 {
-        let split = split_t_junctions(&mut out, tol);
-        stats.t_junctions += split;
-        if split == 0 {
-            break;
+    // 3. T-junctions, a few passes (a triangle with vertices on two edges needs two); then
+    //    across cracks, a vertex of one polygon within `CRACK_FACTOR` × tol of another
+    //    polygon's open edge (the crack's other side has no vertex there to weld to).
+    for (radius, across) in [(tol, None), (CRACK_FACTOR * tol, Some(polygon_of))] {
+        for _pass in 0..3 {
+            let split = split_t_junctions(&mut out, radius, across);
+            stats.t_junctions += split;
+            if split == 0 {
+                break;
+            }
         }
     }
     out.stats = stats;
     out
+}
+
+/// Union every pair of the vertices `which` closer than `radius` for which `allow(parent,
+/// i, j)` holds (called with the two vertices' current roots' context). Grid of cell size
+/// 2·radius: a point's partners lie in the 2×2×2 cells on its side of its own cell. Cells
+/// hold linked lists (`head` per cell, `next` per vertex) so that no cell allocates.
+fn union_within(
+    positions: &[DVec3],
+    which: impl Iterator<Item = u32> + Clone,
+    radius: f64,
+    parent: &mut [u32],
+    mut allow: impl FnMut(&mut [u32], u32, u32) -> bool,
+) {
+    let cell = 2.0 * radius;
+    let mut head: GridMap<u32> = GridMap::default();
+    head.reserve(which.clone().count());
+    let mut next = vec![u32::MAX; positions.len()];
+    for i in which {
+        let p = positions[i as usize];
+        let c = cell_of(p, cell);
+        let side = |k: usize, x: f64| {
+            if x - c[k] as f64 * cell < radius {
+                -1
+            } else {
+                1
+            }
+        };
+        let s = [side(0, p.x), side(1, p.y), side(2, p.z)];
+        for dx in [0, s[0]] {
+            for dy in [0, s[1]] {
+                for dz in [0, s[2]] {
+                    let mut j = head
+                        .get(&[c[0] + dx, c[1] + dy, c[2] + dz])
+                        .copied()
+                        .unwrap_or(u32::MAX);
+                    while j != u32::MAX {
+                        if positions[j as usize].distance_squared(p) <= radius * radius {
+                            let (ri, rj) = (find(parent, i), find(parent, j));
+                            if ri != rj && allow(parent, ri, rj) {
+                                let (lo, hi) = (ri.min(rj), ri.max(rj));
+                                parent[hi as usize] = lo;
+                            }
+                        }
+                        j = next[j as usize];
+                    }
+                }
+            }
+        }
+        let h = head.entry(c).or_insert(u32::MAX);
+        next[i as usize] = *h;
+        *h = i;
+    }
+}
+
+/// Close cracks (our reading of §9.1 Fig. 9.2's "vertex pairs, belonging to different
+/// meshes, within a predefined threshold" for a soup whose patches were moved apart by more
+/// than the weld tolerance): after the weld, a cluster with an open edge is welded to any
+/// other within `CRACK_FACTOR` × the tolerance, but only where the two share no source
+/// polygon, so no polygon loses an edge of its own and a real boundary's short edges stay;
+/// two clusters that are both closed already stay apart.
+/// Returns the number of unions made.
+fn close_cracks(
+    positions: &[DVec3],
+    triangles: &[[u32; 3]],
+    polygon_of: &[u32],
+    tol: f64,
+    parent: &mut [u32],
+) -> usize {
+    let welded: Vec<[u32; 3]> = triangles
+        .iter()
+        .map(|t| t.map(|v| find(parent, v)))
+        .filter(|t| t[0] != t[1] && t[1] != t[2] && t[0] != t[2])
+        .collect();
+    let mut open_root = vec![false; positions.len()];
+    for (a, b, _, _) in open_edges(&welded) {
+        open_root[a as usize] = true;
+        open_root[b as usize] = true;
+    }
+    if !open_root.iter().any(|&o| o) {
+        return 0;
+    }
+    // per root: its source polygons (sorted, small)
+    let mut polygons: Vec<Vec<u32>> = vec![Vec::new(); positions.len()];
+    for (k, t) in triangles.iter().enumerate() {
+        let poly = polygon_of.get(k).copied().unwrap_or(k as u32);
+        for &v in t {
+            let r = find(parent, v) as usize;
+            if let Err(at) = polygons[r].binary_search(&poly) {
+                polygons[r].insert(at, poly);
+            }
+        }
+    }
+    // a cluster on an open edge may take any vertex of another polygon: the crack's other
+    // side can be closed already elsewhere (a duplicated patch welded along three sides)
+    let mut unions = 0;
+    union_within(
+        positions,
+        0..positions.len() as u32,
+        CRACK_FACTOR * tol,
+        parent,
+        |_, ri, rj| {
+            let (ri, rj) = (ri as usize, rj as usize);
+            if !(open_root[ri] || open_root[rj]) {
+                return false;
+            }
+            let (a, b) = (&polygons[ri], &polygons[rj]);
+            if a.iter().any(|p| b.binary_search(p).is_ok()) {
+                return false;
+            }
+            let (lo, hi) = (ri.min(rj), ri.max(rj));
+            let moved = std::mem::take(&mut polygons[hi]);
+            for p in moved {
+                if let Err(at) = polygons[lo].binary_search(&p) {
+                    polygons[lo].insert(at, p);
+                }
+            }
+            open_root[lo] = true;
+            unions += 1;
+            true
+        },
+    );
+    unions
 }
 
 fn too_thin(p: &[DVec3], t: [u32; 3], tol: f64) -> bool {
@@ -286,11 +384,30 @@ pub fn open_edges(triangles: &[[u32; 3]]) -> Vec<(u32, u32, u32, u8)> {
 type EdgeSplit = (u32, u8, Vec<(f64, u32)>);
 
 /// Split every open edge at the open-edge vertices that lie on it (within tol, strictly
-/// inside). Returns the number of vertices inserted.
-fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
+/// inside). With `across` (the soup triangles' polygons), only at vertices of no polygon of
+/// the edge's own triangle. Returns the number of vertices inserted.
+fn split_t_junctions(mesh: &mut Welded, tol: f64, across: Option<&[u32]>) -> usize {
     let open = open_edges(&mesh.triangles);
     if open.is_empty() {
         return 0;
+    }
+    let polygon = |t: usize| {
+        let src = mesh.source[t] as usize;
+        across.map(|a| a.get(src).copied().unwrap_or(src as u32))
+    };
+    // per vertex its polygons, when asked
+    let mut polygons_of: HashMap<u32, Vec<u32>> = HashMap::new();
+    if across.is_some() {
+        for (t, tri) in mesh.triangles.iter().enumerate() {
+            for &v in tri {
+                if let Some(poly) = polygon(t) {
+                    let list = polygons_of.entry(v).or_default();
+                    if !list.contains(&poly) {
+                        list.push(poly);
+                    }
+                }
+            }
+        }
     }
     let p = &mesh.positions;
     let mut vertices: Vec<u32> = open.iter().flat_map(|e| [e.0, e.1]).collect();
@@ -330,6 +447,11 @@ fn split_t_junctions(mesh: &mut Welded, tol: f64) -> usize {
                     for &v in list {
                         if v == a || v == b {
                             continue;
+                        }
+                        if let Some(own) = polygon(t as usize) {
+                            if polygons_of.get(&v).is_some_and(|l| l.contains(&own)) {
+                                continue;
+                            }
                         }
                         let q = p[v as usize];
                         let s = (q - pa).dot(d) / len2;
