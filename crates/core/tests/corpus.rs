@@ -34,8 +34,12 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// between the pair's cuts, which moves between the face's two edges (λ/2 = 17° from
 /// each), so the flanks' swept triangles have that angle: the pyramid's own, halved, below
 /// α = 20° (the other three shapes have λ/2 ≥ 45°); no case that existed changed.
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 9;
-const MAX_CORNERS_WITH_SHARP_CORNER: usize = 105;
+/// 12 and 108 since the reach-triggered hole closing cases (tests/cases/details/
+/// weathered-throat-*): the partial contraction stops where the throat's floor is T and
+/// the hole closing's chord then leaves arrises of 0.3–6 mm and sharp corners beside it
+/// (the class the 3d check exists to show; the cases are new, no case that existed changed).
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 12;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 108;
 const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 22;
 const MAX_CAP_SHARE: f64 = 0.263;
 
@@ -145,14 +149,14 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     );
     println!("{}", surface.procedures_line());
     println!("{}", surface.line());
-    // §8's procedures each shown by at least 3 cases through the real pipeline, as far as
-    // reached: the reach-triggered hole closing is not told apart in the step log yet
+    // §8's procedures each shown by at least 3 cases through the real pipeline
     for p in [
         "parent_child",
         "full_horizontal",
         "full_slanted",
         "side_effect",
         "partial_to_t",
+        "reach_limited",
         "hole_closing",
         "hbp_contraction",
         "ilp_shape_extraction",

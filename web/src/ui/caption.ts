@@ -8,6 +8,7 @@ const PROCEDURE_WORDS: Record<Procedure, string> = {
   full_slanted: "full contraction of a slanted feature",
   side_effect: "elimination as a side effect",
   partial_to_t: "partial contraction to T",
+  reach_limited: "partial contraction until the feature in its reach is T (then hole closing)",
   hole_closing: "hole closing",
   hbp_contraction: "contraction of a hole building potential (HBP)",
   ilp_shape_extraction: "shape extraction at an integrity loss potential (ILP)",

@@ -201,7 +201,7 @@ pub fn candidates(
                     if d > e && partial_then_hole_close(c, frame, con.cut, d, oid, params).is_ok() {
                         plans.push(Plan {
                             delta_a: d,
-                            procedure: Procedure::PartialToT,
+                            procedure: Procedure::ReachLimited,
                             limit: Some(d),
                             hole_close_with: Some(oid),
                             reason: format!(

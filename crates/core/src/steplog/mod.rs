@@ -20,7 +20,13 @@ pub enum Procedure {
     FullSlanted,
     /// A vertical feature or one of infinite contraction length eliminated as a side effect.
     SideEffect,
+    /// A partial contraction to T: a full one would leave an angle below α between the new
+    /// neighbours (§8.1, Fig. 8.3), or, as the last resort, nothing else is left.
     PartialToT,
+    /// A partial contraction limited where the feature in its reach (the neighbour its
+    /// lower end slides along) is T, which would vanish first (§9.3.1, tests 21C and 31H):
+    /// the reach-triggered hole closing follows.
+    ReachLimited,
     HoleClosing,
     HbpContraction,
     IlpShapeExtraction,

@@ -189,7 +189,7 @@ fn check_hole_reach(log: &StepLog, f: u32, n: u32, t: f64) {
     let st = face_steps(log, 0);
     assert_eq!(
         (st[0].procedure, st[0].chosen.clone()),
-        (Procedure::PartialToT, vec![f])
+        (Procedure::ReachLimited, vec![f])
     );
     let chord = 14.0 / 15.0;
     let l = 0.8_f64.sqrt();
