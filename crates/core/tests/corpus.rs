@@ -40,7 +40,12 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// (the class the 3d check exists to show; the cases are new, no case that existed changed).
 const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 12;
 const MAX_CORNERS_WITH_SHARP_CORNER: usize = 108;
-const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 22;
+/// 26 since the parameter cases vary corners where the parameter acts (`differs_from`):
+/// the fan cap on three corners that leave a cap (5–24 %), α = 10° on the 5-edge parapet
+/// pyramid (3 %) and α = 30°/45° on the 4-edge one (1.9 % → 2.1 %: a feature refused for α
+/// is taken to T and the cap closes the rest); the flat-roof cases they replace had
+/// nothing to cap or decide.
+const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 26;
 const MAX_CAP_SHARE: f64 = 0.263;
 
 fn cases_root() -> PathBuf {
@@ -100,6 +105,9 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
     );
     let (mut passed, mut tolerated, mut failures, mut fixed) = (0, 0, Vec::new(), Vec::new());
     let mut surface = SurfaceTally::default();
+    // (case, other, must differ): checked on the golden hashes, which every case's mesh
+    // matches (below), so a parameter case shows its parameter's effect or fails
+    let mut comparisons: Vec<(String, String, bool)> = Vec::new();
     for path in &cases {
         let case = path
             .strip_prefix(&root)
@@ -115,6 +123,11 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         let expect = parse_expectation(&expect_bytes, &case).unwrap_or_else(|e| panic!("{e}"));
         let config = std::fs::read(path).unwrap_or_else(|e| panic!("{case}: {e}"));
         let entry = golden.cases.get(&case);
+        for (others, must_differ) in [(&expect.differs_from, true), (&expect.same_as, false)] {
+            for other in others {
+                comparisons.push((case.clone(), other.clone(), must_differ));
+            }
+        }
         let outcome = run_case(&case, &config, &expect, entry);
         let listed = known.iter().any(|k| k == &case);
         if let Some(s) = &outcome.summary {
@@ -147,6 +160,20 @@ fn the_corpus_solves_validates_and_matches_its_golden_hashes() {
         failures.len(),
         failures.join("\n")
     );
+    for (case, other, must_differ) in &comparisons {
+        let hash = |c: &str| golden.cases.get(c).and_then(|g| g.hash.clone());
+        let (a, b) = (hash(case), hash(other));
+        assert!(
+            a.is_some() && b.is_some(),
+            "{case}: it and {other} must both be pinned in golden.json"
+        );
+        assert_eq!(
+            a != b,
+            *must_differ,
+            "{case}: its mesh must {} that of {other} (hash {a:?})",
+            if *must_differ { "differ from" } else { "equal" }
+        );
+    }
     println!("{}", surface.procedures_line());
     println!("{}", surface.line());
     // §8's procedures each shown by at least 3 cases through the real pipeline

@@ -104,6 +104,14 @@ pub struct Expectation {
     pub cap_share_max: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub mesh: Option<MeshExpect>,
+    /// Cases (paths under the corpus root) whose mesh this case must change: a parameter
+    /// case names the case it varies, so a parameter that changes nothing is a failure.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub differs_from: Vec<String>,
+    /// Cases whose mesh this case must equal: an invariance the case claims (a parameter
+    /// that cannot matter there, a default written out).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub same_as: Vec<String>,
     /// Absolute length tolerance (metres) of the mesh checks; relative for the area.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub tolerance: Option<f64>,
