@@ -778,6 +778,9 @@ pub fn simulate(
     let mut cuts = vec![(plan.cut, plan.delta_a)];
     cuts.extend(plan.second_cut);
     let cl = close_at(c, frame, &cuts).ok_or("parallel lines at the cut")?;
+    if plan.hole_close_with.is_some() || plan.chord.is_some() {
+        simple_before_follow_up(&cl.after)?;
+    }
     let mut after = cl.after;
     if let Some(oid) = plan.hole_close_with {
         after = hole_close(&after, frame, oid, u32::MAX)?.0;
@@ -866,6 +869,24 @@ fn parent_child(
     out
 }
 
+/// The partial contraction before a hole closing or a chord (Figs. 8.3–8.5) is a step of its
+/// own: its collection is logged and swept, and the follow-up closes the hole from it. Only
+/// its features below T or its angle below α are the follow-up's to resolve; a polyline that
+/// crosses itself there (a wall of the closing notch swept past an overhang of the other
+/// side, which no potential guards because the ray from the overhang's vertex crosses the
+/// open notch) is the "uncontrolled intersection of features" of §8.2: its swept pieces
+/// and the hole-closing polygon cut from it overlap in 3d. Refused.
+fn simple_before_follow_up(partial: &FeatureCollection) -> Result<(), String> {
+    match crate::feature::analysis::self_intersection(partial) {
+        Some((i, j)) => Err(Refusal::SelfIntersection {
+            features: (partial.features[i].id, partial.features[j].id),
+        }
+        .describe()
+            + " before the follow-up"),
+        None => Ok(()),
+    }
+}
+
 /// Simulate a partial contraction followed by the hole closing procedure with `oid`, and
 /// judge the result (merges included). The id of the generated feature does not matter here.
 pub fn partial_then_hole_close(
@@ -883,6 +904,7 @@ pub fn partial_then_hole_close(
             cl.eliminated
         ));
     }
+    simple_before_follow_up(&cl.after)?;
     let (mut after, _) = hole_close(&cl.after, frame, oid, u32::MAX)?;
     while !super::close::merge_neighbours(&mut after).is_empty() {}
     judge(

@@ -183,9 +183,9 @@ enum Candidate {
     Ears,
 }
 
-/// Close one opening with the first candidate whose triangles cross neither the
-/// corner nor each other; when none is clean, the style's own choice stays (and the
-/// validator names the crossing).
+/// Close one opening with the first candidate whose triangles close it (no hole left where
+/// a fan's run could not be triangulated) and cross neither the corner nor each other; when
+/// none is clean, the style's own choice stays (and the validator names the crossing).
 fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol: f64) {
     let mut order = match style {
         CapStyle::Extend => vec![
@@ -209,7 +209,10 @@ fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol
             continue;
         }
         first_applied.get_or_insert(candidate);
-        if !crosses(mesh, snapshot.1, tol) && !overuses_edges(mesh, snapshot.1) {
+        if closes(mesh, polygon, snapshot.1)
+            && !crosses(mesh, snapshot.1, tol)
+            && !overuses_edges(mesh, snapshot.1)
+        {
             return;
         }
         restore(mesh, snapshot);
@@ -237,6 +240,31 @@ fn overuses_edges(mesh: &Mesh, first_new: usize) -> bool {
             list.len() > 2 || (list.len() == 2 && list[0].0 == list[1].0)
         })
     })
+}
+
+/// Do the triangles from `first_new` on close the opening `polygon`: every opening edge
+/// used by one of them, and every other edge they add shared by two triangles (no slit, no
+/// hole left inside the cap)?
+fn closes(mesh: &Mesh, polygon: &[u32], first_new: usize) -> bool {
+    let m = polygon.len();
+    let opening: BTreeSet<(u32, u32)> = (0..m)
+        .map(|k| {
+            let (a, b) = (polygon[k], polygon[(k + 1) % m]);
+            (a.min(b), a.max(b))
+        })
+        .collect();
+    let uses = edge_uses(&mesh.triangles);
+    let new = |list: &[(u32, u32, u32)]| list.iter().any(|&(_, _, t)| t as usize >= first_new);
+    opening
+        .iter()
+        .all(|key| uses.get(key).is_some_and(|list| new(list)))
+        && mesh.triangles[first_new..].iter().all(|tri| {
+            (0..3).all(|k| {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                let key = (a.min(b), a.max(b));
+                opening.contains(&key) || uses[&key].len() == 2
+            })
+        })
 }
 
 /// Does a triangle from `first_new` on cross another triangle sharing no vertex with it?

@@ -1,11 +1,14 @@
-//! The last cap candidate (Fig. 9.28; `cap::cap_opening`): ear clipping of the opening in
+//! The last cap candidate (Fig. 9.28; `cap::cap_opening`): a triangulation of the opening in
 //! 3d, guided by the corner around it. When no fan and no projection closes an opening
 //! cleanly (an opening that winds round the top beyond base line length zero, or one whose
-//! projection on its mean plane is not simple), the opening is cut ear by ear: at each step
-//! the ear (three consecutive opening vertices) whose triangle crosses no triangle of the
-//! corner or of the cap so far, and whose new diagonal is no edge of the mesh yet, is cut —
-//! the one with the largest smallest angle (the same quality rule as
-//! `triangulate_polygon`). Each cap triangle is its own planar piece.
+//! projection on its mean plane is not simple), the opening is triangulated with its own
+//! vertices only, each triangle crossing no triangle of the corner and adding no diagonal
+//! that is an edge of the mesh already. Among all such triangulations the one whose worst
+//! triangle has the largest smallest angle is taken (the same quality rule as
+//! `triangulate_polygon`), found by the interval recursion over the polygon's diagonals
+//! (`best_triangulation`): it finds a clean triangulation whenever one exists, where cutting
+//! the best ear first could end on a last ear that crosses a strip. Openings too large for
+//! the cubic recursion are cut ear by ear. Each cap triangle is its own planar piece.
 
 use glam::DVec3;
 
@@ -35,9 +38,197 @@ fn crosses_mesh(mesh: &Mesh, t: [u32; 3], tol: f64) -> bool {
     })
 }
 
-/// Close `polygon` (opening vertices in the order whose edges the cap triangles use) by
-/// guided ear clipping; false (and the mesh unchanged) when some step finds no clean ear.
+/// Openings with more vertices than this are cut ear by ear (the recursion tests ~m³/6
+/// triangles against the corner).
+const MAX_RECURSION_VERTICES: usize = 96;
+
+/// Close `polygon` (opening vertices in the order whose edges the cap triangles use) by the
+/// best clean triangulation; false (and the mesh unchanged) when there is none.
 pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
+    if polygon.len() > MAX_RECURSION_VERTICES {
+        return cut_ears(mesh, polygon, step, tol);
+    }
+    let Some(triangles) = best_triangulation(mesh, polygon, tol) else {
+        return false;
+    };
+    // the recursion tests each triangle against the corner, not against its siblings: a
+    // non-planar opening's triangulation can fold onto itself; then ear by ear (each ear is
+    // tested against the ones cut before it)
+    let folds = triangles.iter().enumerate().any(|(x, &t)| {
+        let a = t.map(|i| mesh.positions[i as usize]);
+        triangles[..x].iter().any(|u| {
+            !u.iter().any(|i| t.contains(i))
+                && crate::geom::triangles_intersect(&a, &u.map(|i| mesh.positions[i as usize]), tol)
+        })
+    });
+    if folds {
+        return cut_ears(mesh, polygon, step, tol);
+    }
+    for [a, b, c] in triangles {
+        push_triangle(mesh, [a, b, c], step);
+    }
+    true
+}
+
+/// The corner's triangles that can meet a cap triangle: every cap triangle lies in the
+/// opening's bounding box, so only the triangles whose boxes reach into it are kept, with
+/// their corners and boxes (the recursion tests each candidate triangle against them).
+struct Near {
+    triangles: Vec<([u32; 3], [DVec3; 3], DVec3, DVec3)>,
+}
+
+impl Near {
+    fn new(mesh: &Mesh, polygon: &[u32], tol: f64) -> Near {
+        let pad = DVec3::splat(tol);
+        let (lo, hi) = polygon.iter().fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(lo, hi), &i| {
+                let p = mesh.positions[i as usize];
+                (lo.min(p), hi.max(p))
+            },
+        );
+        let triangles = mesh
+            .triangles
+            .iter()
+            .filter_map(|&u| {
+                let b = u.map(|i| mesh.positions[i as usize]);
+                let (blo, bhi) = (b[0].min(b[1]).min(b[2]), b[0].max(b[1]).max(b[2]));
+                let apart = blo.cmpgt(hi + pad).any() || lo.cmpgt(bhi + pad).any();
+                (!apart).then_some((u, b, blo, bhi))
+            })
+            .collect();
+        Near { triangles }
+    }
+
+    /// Does the triangle `t` cross one of them sharing no vertex with it?
+    fn crossed_by(&self, mesh: &Mesh, t: [u32; 3], tol: f64) -> bool {
+        let pad = DVec3::splat(tol);
+        let a = t.map(|i| mesh.positions[i as usize]);
+        let (lo, hi) = (a[0].min(a[1]).min(a[2]), a[0].max(a[1]).max(a[2]));
+        self.triangles.iter().any(|(u, b, blo, bhi)| {
+            !(u.iter().any(|i| t.contains(i))
+                || lo.cmpgt(*bhi + pad).any()
+                || blo.cmpgt(hi + pad).any())
+                && crate::geom::triangles_intersect(&a, b, tol)
+        })
+    }
+}
+
+/// Is the triangle `[a, b, c]` (a, b, c in opening order) a clean cap triangle: not a
+/// sliver, no side that is a mesh edge unless it is an opening edge (`opening_edges` for
+/// the sides ab, bc, ca), crossing no triangle of the corner? Its smallest angle if so.
+fn clean_triangle(
+    mesh: &Mesh,
+    near: &Near,
+    uses: &super::topology::EdgeUses,
+    t: [u32; 3],
+    opening_edges: [bool; 3],
+    tol: f64,
+) -> Option<f64> {
+    let [a, b, c] = t;
+    if a == b || b == c || a == c {
+        return None;
+    }
+    let [pa, pb, pc] = t.map(|i| mesh.positions[i as usize]);
+    let area = (pb - pa).cross(pc - pa).length() * 0.5;
+    let longest = (pb - pa)
+        .length()
+        .max((pc - pb).length())
+        .max((pa - pc).length());
+    if area <= tol * longest {
+        return None; // a sliver or a collinear triple
+    }
+    for ((u, v), opening) in [(a, b), (b, c), (c, a)].into_iter().zip(opening_edges) {
+        if !opening && uses.contains_key(&(u.min(v), u.max(v))) {
+            return None;
+        }
+    }
+    if near.crossed_by(mesh, t, tol) {
+        return None;
+    }
+    Some(smallest_angle(pa, pb, pc))
+}
+
+/// The clean triangulation of `polygon` with the largest smallest angle, by the interval
+/// recursion: `best[i][j]` is the best worst-angle of the sub-polygon `i..=j` closed by the
+/// diagonal (i, j), over the apex k of the triangle on that diagonal. `None` when no
+/// triangulation of the opening's own vertices avoids the corner.
+fn best_triangulation(mesh: &Mesh, polygon: &[u32], tol: f64) -> Option<Vec<[u32; 3]>> {
+    let m = polygon.len();
+    if m < 3 {
+        return None;
+    }
+    let uses = edge_uses(&mesh.triangles);
+    let near = Near::new(mesh, polygon, tol);
+    // best[i][j] for j ≥ i + 1; an edge of the polygon (j = i + 1) costs nothing
+    let mut best = vec![vec![None::<f64>; m]; m];
+    let mut apex = vec![vec![usize::MAX; m]; m];
+    for i in 0..m - 1 {
+        best[i][i + 1] = Some(f64::INFINITY);
+    }
+    for len in 2..m {
+        for i in 0..m - len {
+            let j = i + len;
+            let mut here: Option<(f64, usize)> = None;
+            for k in i + 1..j {
+                let (Some(left), Some(right)) = (best[i][k], best[k][j]) else {
+                    continue;
+                };
+                let Some(q) = clean_triangle(
+                    mesh,
+                    &near,
+                    &uses,
+                    [polygon[i], polygon[k], polygon[j]],
+                    [k == i + 1, j == k + 1, i == 0 && j == m - 1],
+                    tol,
+                ) else {
+                    continue;
+                };
+                let worst = q.min(left).min(right);
+                if here.is_none_or(|(b, _)| worst > b + crate::tolerance::NEAR_ZERO) {
+                    here = Some((worst, k));
+                }
+            }
+            if let Some((b, k)) = here {
+                best[i][j] = Some(b);
+                apex[i][j] = k;
+            }
+        }
+    }
+    best[0][m - 1]?;
+    let mut out = Vec::with_capacity(m - 2);
+    let mut stack = vec![(0, m - 1)];
+    while let Some((i, j)) = stack.pop() {
+        if j < i + 2 {
+            continue;
+        }
+        let k = apex[i][j];
+        out.push([polygon[i], polygon[k], polygon[j]]);
+        stack.push((i, k));
+        stack.push((k, j));
+    }
+    Some(out)
+}
+
+fn push_triangle(mesh: &mut Mesh, [a, b, c]: [u32; 3], step: u32) {
+    let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
+    let n = (pb - pa).cross(pc - pa).normalize();
+    mesh.pieces.push(MeshPiece {
+        kind: PieceKind::Cap,
+        owner_edge: None,
+        face: None,
+        step,
+        feature: None,
+        normal: n,
+        offset: n.dot(pa),
+    });
+    mesh.triangles.push([a, b, c]);
+    mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
+}
+
+/// Guided ear clipping: at each step the clean ear with the largest smallest angle is cut;
+/// false (and the mesh unchanged) when some step finds no clean ear.
+fn cut_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
     let snapshot = (mesh.triangles.len(), mesh.pieces.len());
     let mut ring: Vec<u32> = polygon.to_vec();
     let mut ok = true;
@@ -76,19 +267,7 @@ pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -
             break;
         };
         let (a, b, c) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
-        let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
-        let n = (pb - pa).cross(pc - pa).normalize();
-        mesh.pieces.push(MeshPiece {
-            kind: PieceKind::Cap,
-            owner_edge: None,
-            face: None,
-            step,
-            feature: None,
-            normal: n,
-            offset: n.dot(pa),
-        });
-        mesh.triangles.push([a, b, c]);
-        mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
+        push_triangle(mesh, [a, b, c], step);
         ring.remove(k);
     }
     if !ok {

@@ -34,9 +34,15 @@ const DEFAULT_CASES: usize = 2_000;
 /// 674 (and 553 caps above 2 %) since the composition's join keeps a detail's sections
 /// whole (a step in the gap between two details, docs/ALGORITHM.md §13): 5 more of the
 /// 2,000 corners solve (1,330), the share with a short arris is the same (50.7 %).
-const MAX_SHORT_ARRIS: usize = 674;
-const MAX_CAP_ABOVE_2PCT: usize = 553;
-const MAX_INTERNAL: usize = 26;
+/// 692 (and 582 caps above 2 %) since 15 of the 26 internal errors went (the cap's guided
+/// triangulation by interval recursion finds a clean one where cutting the best ear first
+/// did not, a cap candidate must close its opening, a partial contraction before a hole
+/// closing may not cross itself): 39 more corners solve (1,369), the share with a short
+/// arris is 50.5 % (50.7 % before), with a cap above 2 % 42.5 % (41.6 %): the corners that
+/// now solve are the harder ones, capped beyond zero.
+const MAX_SHORT_ARRIS: usize = 692;
+const MAX_CAP_ABOVE_2PCT: usize = 582;
+const MAX_INTERNAL: usize = 11;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -210,6 +216,7 @@ struct Tally {
     failures: Vec<String>,
     internal: Vec<String>,
     slowest: Duration,
+    slowest_case: usize,
     /// The validator's surface check over the solved corners (advisory until met):
     /// corners with an arris shorter than T, with a face corner below α, largest cap share.
     short_arris: usize,
@@ -225,7 +232,10 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| solve_config(config, "random.json")));
     let took = start.elapsed();
-    tally.slowest = tally.slowest.max(took);
+    if took > tally.slowest {
+        tally.slowest = took;
+        tally.slowest_case = case;
+    }
     tally.cases += 1;
     let json = || serde_json::to_string(config).unwrap_or_default();
     if took > SLOW_CASE {
@@ -291,6 +301,9 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
                 // Counted and listed; `random_corners_have_no_internal_errors` (ignored)
                 // holds the stricter bar until the contraction engine meets it.
                 tally.internal.push(format!("case {case}: {e}: {}", json()));
+                if let Ok(dir) = std::env::var("CORNERFOLD_ROBUST_DUMP") {
+                    let _ = std::fs::write(format!("{dir}/internal-{case:05}.corner.json"), json());
+                }
             }
             *tally
                 .typed
@@ -305,14 +318,15 @@ fn markdown(t: &Tally, seed: u64) -> String {
     let pct = |x: usize| 100.0 * x as f64 / t.cases.max(1) as f64;
     let mut s = format!(
         "Seed `{seed:#x}`, {} random corners: {} solved and validated ({:.1} %), {} typed errors ({:.1} %), \
-         {} failures (panic, hang, NaN or invalid mesh returned as Ok); slowest case {:.2} s (debug build).\n\n",
+         {} failures (panic, hang, NaN or invalid mesh returned as Ok); slowest case {:.2} s (case {}, debug build).\n\n",
         t.cases,
         t.solved,
         pct(t.solved),
         typed,
         pct(typed),
         t.failures.len(),
-        t.slowest.as_secs_f64()
+        t.slowest.as_secs_f64(),
+        t.slowest_case
     );
     s += &format!(
         "Surface (validator's surface check, advisory): of the {} solved corners {} have an arris shorter than T ({:.1} %), \
@@ -403,7 +417,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine (issue owner `contract`/`solution`): ~2 % of random corners (36 of 2000) end in a typed Internal error (validator-rejected mesh: features below T or α left — mostly detail angles below the random α in the oblique segment plane — and a cap crossing a strip); run with --ignored to list them"]
+#[ignore = "contraction engine / composition: 11 of 2000 random corners end in a typed Internal error (validator-rejected mesh: jC parts or composed features below T or α with no §8 rule, strips crossing beyond zero, an opening pinched at a vertex); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

@@ -1,7 +1,7 @@
 //! Literal corners found by `robust_random_corners` (seed 0x7c0a2ee25), kept as named
-//! cases. Each must end typed (never a panic, never an invalid mesh as Ok); the stricter
-//! bar — a validated mesh or a BadInput/Unsolvable/NotImplemented error, not Internal — is
-//! `#[ignore]`d until the contraction engine meets it (listed in docs/ROBUSTNESS.md).
+//! cases. Each must end typed (never a panic, never an invalid mesh as Ok); those named for
+//! a fixed cause must solve to a validated mesh (or end in a BadInput/Unsolvable/
+//! NotImplemented error, not Internal).
 
 use cornerfold::{parse_corner_config, solve_config, ErrorKind, Procedure};
 
@@ -26,7 +26,9 @@ const SELF_INTERSECTION_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":
 /// Three edges, eave + insulated wall corner: features below T/α that no §8 rule allows remain.
 const UNBUILDABLE_LEFT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-4.108329041005334,4.342288632166525,-4.019769190264104],"edges":[[-0.06845951830737182,0.7868099806909487,-0.613386785509952],[-0.9133359869381679,0.2300958005705876,-0.3359662148542072],[-0.1430415982982079,-0.8444130756212199,-0.5162418608328909]]},"details":["library:insulated-wall-corner","library:eave"],"assign":[{"detail":1,"mirror":false},0,{"detail":1,"mirror":false}],"params":{"T":0.09209538746910102,"alpha_deg":32.291960816446554,"score_field":"x","cap":"extend"}}"#;
 
-/// Five edges, parapet only: the solution's triangulation meets a non-simple polygon.
+/// Five edges, parapet only: the solution's triangulation met a non-simple polygon (face 0's
+/// partial contraction before a hole closing crossed itself), then a fan from an opening
+/// vertex left a hole where one of its runs could not be triangulated.
 const NON_SIMPLE_PIECE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.30601025044841,5.9230108674773945,1.404744188642649],"edges":[[-0.5339863633486776,-0.6114297216437645,-0.5839625495254664],[0.021597881625101213,-0.17005578641808797,-0.9851977268624983],[0.12305029901298488,-0.036630686739458046,-0.9917241636169861],[0.17275900372028274,0.981647625943118,-0.08076054181229558],[-0.8043799016668174,0.002119237408197858,-0.5941115068968861]]},"details":["library:parapet"],"assign":[0,0,"library:parapet","library:parapet",0],"params":{"T":0.02623914322658248,"alpha_deg":37.878929483163866,"score_field":"x","cap":"extend"}}"#;
 
 /// Random case 2: eave on edge 1 cut by its joint into a 0.157 m part in face 0 and a 0.025 m
@@ -57,7 +59,37 @@ const CAP_BY_EARS_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top"
 /// (first vertex right of the last) and the two end strips crossed; `check::judge` refuses it.
 const TURNED_OVER_SECTION_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-8.646303534795344,-2.6652002912647044,4.8593907122219715],"edges":[[-0.5991233717787655,0.674409801774371,-0.43153517198381014],[0.28729195896884396,-0.7098317878937476,-0.6431190894441012],[0.20908807281900693,0.8596906874067547,0.17784375018588722]]},"details":["library:eave"],"assign":[0,{"detail":0,"mirror":true},{"detail":0,"mirror":false}],"params":{"T":0.05385858380337902,"alpha_deg":15.907097293799048,"score_field":"x","cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 9] = [
+/// Random case 1302: three edges, plinth + insulated wall corner, fan cap. No fan closes the
+/// 18-vertex opening cleanly, and cutting the best ear first ended on a last ear through face
+/// 1's strips; the best clean triangulation (`solution::cap_ears`, by interval recursion)
+/// exists and is taken.
+const CAP_LAST_EAR_CROSSES_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[7.03497415784318,-8.815850064918171,1.9890057101005318],"edges":[[-0.8917359203362193,-0.21969991281278406,-0.39565009375984106],[0.20949859295700232,-0.15490650309607293,-0.9654606749358478],[0.7140215840529212,0.6255747044106079,-0.3143715424591382]]},"details":["library:ridge","library:insulated-wall-corner","library:plinth"],"assign":["library:plinth",1,1],"params":{"T":0.025751458676793904,"alpha_deg":21.594551262859962,"score_field":"x","cap":"fan"}}"#;
+
+/// Random case 299: three edges, eave, extend cap, the faces stopped beyond zero at different
+/// s: neither the extension point nor any fan nor the greedy ears clear face 0's strips.
+const CAP_EXTEND_AROUND_STRIPS_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-9.763674654997246,-5.305157478282327,2.6332539923096725],"edges":[[0.31491340068790385,0.24590045353068937,-0.9167128869065717],[-0.05533603203358115,0.3199494923922102,-0.9458172370372331],[-0.5186735866967045,-0.1780962025658067,-0.11100200310294414]]},"details":["library:eave"],"assign":["library:eave","library:eave",0],"params":{"T":0.06526055392968881,"alpha_deg":43.26738146451967,"score_field":"xy2","cap":"extend"}}"#;
+
+/// Random case 174: four edges, ridge + eave + parapet, fan cap. Face 3's feature 25 was
+/// contracted to T before a hole closing with feature 24, which leans over the notch: on the
+/// way feature 26 swept past 24's lower end, so the logged collection crossed itself and the
+/// hole-closing polygon cut from it was not simple (no ear). The partial step is now judged
+/// as a polyline of its own (`select::simple_before_follow_up`).
+const PARTIAL_CROSSES_BEFORE_HOLE_CLOSE_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[3.7446674784295126,-1.0318657895321408,5.835316807898799],"edges":[[0.0007666429120275955,-0.2942881352883907,-0.9557164358151048],[0.4431348724850807,0.03428879383620443,-0.895798952558491],[-0.32598413805729365,0.9376761990399297,-0.12040634322606696],[-0.8883867859760403,0.40975220189837047,-0.20705567256802737]]},"details":["library:ridge","library:eave","library:parapet"],"assign":[{"detail":2,"mirror":false},{"detail":0,"mirror":false},{"detail":1,"mirror":true},{"detail":1,"mirror":true}],"params":{"T":0.03910205760682476,"alpha_deg":23.586051748366486,"score_field":"x","cap":"fan"}}"#;
+
+/// Random case 1716: three edges, roof valley + eave, fan cap. The centroid's fan crosses a
+/// strip; the fan from an opening vertex crossed nothing but left part of the opening open
+/// (a run with no triangulation): three boundary loops. A cap candidate must close its
+/// opening (`cap::closes`); the guided triangulation does.
+const FAN_LEFT_OPEN_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.96025098058642,-5.666243921152024,-2.8080177207973005],"edges":[[-0.1712543404796251,0.02403579739987645,-0.9849336177175804],[0.5134209908106057,-0.8055179462632659,-0.29587112809949256],[0.08755925981718758,0.054686478323785835,-0.9946571093139627]]},"details":["library:roof-valley","library:eave"],"assign":[{"detail":1,"mirror":true},{"detail":1,"mirror":false},"library:eave"],"params":{"T":0.004162523653801453,"alpha_deg":9.91269116885675,"score_field":"xy2","cap":"fan"}}"#;
+
+const ALL: [(&str, &str); 13] = [
+    (
+        "partial_crosses_before_hole_close_4",
+        PARTIAL_CROSSES_BEFORE_HOLE_CLOSE_4,
+    ),
+    ("fan_left_open_3", FAN_LEFT_OPEN_3),
+    ("cap_last_ear_crosses_3", CAP_LAST_EAR_CROSSES_3),
+    ("cap_extend_around_strips_3", CAP_EXTEND_AROUND_STRIPS_3),
     ("turned_over_section_3", TURNED_OVER_SECTION_3),
     ("cap_by_ears_3", CAP_BY_EARS_3),
     ("short_then_merged_5", SHORT_THEN_MERGED_5),
@@ -92,9 +124,22 @@ fn unbuildable_left_3_is_not_internal() {
 }
 
 #[test]
-#[ignore = "solution: a piece polygon is not simple (no ear) — owner `solution`"]
-fn non_simple_piece_5_is_not_internal() {
-    assert_ne!(solve_kind(NON_SIMPLE_PIECE_5), Some(ErrorKind::Internal));
+fn non_simple_piece_5_solves() {
+    assert_eq!(solve_kind(NON_SIMPLE_PIECE_5), None, "a validated mesh");
+}
+
+#[test]
+fn partial_crosses_before_hole_close_4_solves() {
+    assert_eq!(
+        solve_kind(PARTIAL_CROSSES_BEFORE_HOLE_CLOSE_4),
+        None,
+        "a validated mesh"
+    );
+}
+
+#[test]
+fn fan_left_open_3_solves() {
+    assert_eq!(solve_kind(FAN_LEFT_OPEN_3), None, "a validated mesh");
 }
 
 #[test]
@@ -201,6 +246,16 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
 #[test]
 fn cap_by_ears_3_solves() {
     assert_eq!(solve_kind(CAP_BY_EARS_3), None, "a validated mesh");
+}
+
+#[test]
+fn caps_triangulated_clear_of_the_strips_solve() {
+    for (name, json) in [
+        ("cap_last_ear_crosses_3", CAP_LAST_EAR_CROSSES_3),
+        ("cap_extend_around_strips_3", CAP_EXTEND_AROUND_STRIPS_3),
+    ] {
+        assert_eq!(solve_kind(json), None, "{name}: a validated mesh");
+    }
 }
 
 #[test]
