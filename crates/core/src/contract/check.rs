@@ -132,7 +132,22 @@ pub fn judge(
             && left_joint_side(after, half_angle, first) < -e;
         let last_swapped = left_joint_side(after, half_angle, last).abs() <= e
             && right_joint_side(after, half_angle, last) > e;
-        if first_swapped && last_swapped {
+        // One end clipped onto the joint line the other end lies on: the section has turned
+        // over too when the clipped end passed the other along that line (the clipped end
+        // slides away from the joints' intersection point, so it must stay nearer to it).
+        let along = |joint: glam::DVec2, origin_x: f64, p: glam::DVec2| {
+            (p - glam::DVec2::new(origin_x, 0.0)).dot(joint.normalize_or_zero())
+        };
+        let h = crate::feature::analysis::half_base(after, half_angle);
+        let last_on_right = right_joint_side(after, half_angle, last).abs() <= e;
+        let first_on_left = left_joint_side(after, half_angle, first).abs() <= e;
+        let passed_on_right = first_swapped
+            && last_on_right
+            && along(after.right_joint, h, first) > along(after.right_joint, h, last) + e;
+        let passed_on_left = last_swapped
+            && first_on_left
+            && along(after.left_joint, -h, last) > along(after.left_joint, -h, first) + e;
+        if (first_swapped && last_swapped) || passed_on_right || passed_on_left {
             return Err(Refusal::SelfIntersection {
                 features: (after.features[0].id, after.features[m - 2].id),
             });

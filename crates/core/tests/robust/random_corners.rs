@@ -40,9 +40,11 @@ const DEFAULT_CASES: usize = 2_000;
 /// closing may not cross itself): 39 more corners solve (1,369), the share with a short
 /// arris is 50.5 % (50.7 % before), with a cap above 2 % 42.5 % (41.6 %): the corners that
 /// now solve are the harder ones, capped beyond zero.
-const MAX_SHORT_ARRIS: usize = 692;
-const MAX_CAP_ABOVE_2PCT: usize = 582;
-const MAX_INTERNAL: usize = 11;
+/// 693 (and 584 caps above 2 %) since a section turned over with one end clipped is
+/// refused too: 3 more corners solve (1,372; 50.5 % with a short arris).
+const MAX_SHORT_ARRIS: usize = 693;
+const MAX_CAP_ABOVE_2PCT: usize = 584;
+const MAX_INTERNAL: usize = 8;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -417,7 +419,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine / composition: 11 of 2000 random corners end in a typed Internal error (validator-rejected mesh: jC parts or composed features below T or α with no §8 rule, strips crossing beyond zero, an opening pinched at a vertex); run with --ignored to list them"]
+#[ignore = "contraction engine / composition: 8 of 2000 random corners end in a typed Internal error (validator-rejected mesh: jC parts or composed features below T or α with no §8 rule, caps with no clean triangulation, an opening pinched at a vertex); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

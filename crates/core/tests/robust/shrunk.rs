@@ -82,7 +82,14 @@ const PARTIAL_CROSSES_BEFORE_HOLE_CLOSE_4: &str = r#"{"format":"cornerfold-corne
 /// opening (`cap::closes`); the guided triangulation does.
 const FAN_LEFT_OPEN_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.96025098058642,-5.666243921152024,-2.8080177207973005],"edges":[[-0.1712543404796251,0.02403579739987645,-0.9849336177175804],[0.5134209908106057,-0.8055179462632659,-0.29587112809949256],[0.08755925981718758,0.054686478323785835,-0.9946571093139627]]},"details":["library:roof-valley","library:eave"],"assign":[{"detail":1,"mirror":true},{"detail":1,"mirror":false},"library:eave"],"params":{"T":0.004162523653801453,"alpha_deg":9.91269116885675,"score_field":"xy2","cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 13] = [
+/// Random case 1007: three edges, parapet, fan cap, d = 1.12. Beyond zero face 2's full
+/// contraction of feature 15 clipped its first vertex onto the right joint line, on which its
+/// last vertex lies too, and past it: the section turned over (first vertex right of the
+/// last) with only one end clipped, and its two end strips crossed in 3d.
+const TURNED_OVER_ONE_END_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-4.716769669928125,1.2614105071390256,5.420850311459926],"edges":[[0.8573137195086064,-0.4201248992848277,-0.29750337030566865],[0.11771392339800041,0.08999117109011709,-0.9889615874057389],[-0.48488696687326804,-0.780043842896535,-0.395494920973264]]},"details":["library:parapet"],"assign":[0,{"detail":0,"mirror":false},0],"params":{"T":0.04358737318726323,"alpha_deg":11.720194708915631,"score_field":"x+y2","d":1.1163716615384913,"cap":"fan"}}"#;
+
+const ALL: [(&str, &str); 14] = [
+    ("turned_over_one_end_3", TURNED_OVER_ONE_END_3),
     (
         "partial_crosses_before_hole_close_4",
         PARTIAL_CROSSES_BEFORE_HOLE_CLOSE_4,
@@ -256,6 +263,11 @@ fn caps_triangulated_clear_of_the_strips_solve() {
     ] {
         assert_eq!(solve_kind(json), None, "{name}: a validated mesh");
     }
+}
+
+#[test]
+fn turned_over_one_end_3_solves() {
+    assert_eq!(solve_kind(TURNED_OVER_ONE_END_3), None, "a validated mesh");
 }
 
 #[test]
