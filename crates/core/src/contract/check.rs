@@ -251,3 +251,68 @@ pub fn validate_input(k: &CornerSkeleton, cs: &[FeatureCollection]) -> Result<()
     }
     Ok(())
 }
+
+/// jC (§6.3, `feature::joint`): a neighbour's end part shorter than T is buildable while,
+/// with its continuation in face `i`, the detail segment is ≥ T wide across their edge. A
+/// step of face `i` that takes that width below T (shortens or eliminates the continuation —
+/// say the face collapsing to its joints' intersection point) leaves the neighbour's part a
+/// strip thinner than T in 3d from there on, which no §8 rule allows: refused. `after` is
+/// face `i`'s collection after the step; `Ok` when no neighbour relies on face `i`.
+pub fn keeps_joint_continuations<'a>(
+    k: &CornerSkeleton,
+    faces: &'a [FeatureCollection],
+    i: usize,
+    after: &'a FeatureCollection,
+    t: f64,
+) -> Result<(), String> {
+    for (j, kj) in relying_neighbours(k, faces, i, t) {
+        let o = &faces[j];
+        let width = |face_of: &dyn Fn(usize) -> Option<&'a FeatureCollection>| {
+            crate::feature::joint::joint_continuations(k, j, o, kj, face_of)
+                .iter()
+                .filter(|c| c.face == i)
+                .map(|c| c.own + c.other)
+                .fold(0.0, f64::max)
+        };
+        let now = width(&|f| faces.get(f));
+        let then = width(&|f| if f == i { Some(after) } else { faces.get(f) });
+        if crate::tolerance::long_enough(now, t) && !crate::tolerance::long_enough(then, t) {
+            return Err(format!(
+                "feature {} of face {j} (jC, {:.4} < T) would lose its continuation here: the detail segment would be {then:.4} < T wide across their edge",
+                o.features[kj].id,
+                length(o, kj)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The neighbours of face `i` whose end feature at the joint shared with it is a part
+/// shorter than T (face, feature index): the ones a step of face `i` may leave too thin.
+pub fn relying_neighbours(
+    k: &CornerSkeleton,
+    faces: &[FeatureCollection],
+    i: usize,
+    t: f64,
+) -> Vec<(usize, usize)> {
+    let n = k.n();
+    if faces.len() != n || n < 3 {
+        return Vec::new();
+    }
+    [((i + n - 1) % n, true), ((i + 1) % n, false)]
+        .into_iter()
+        .filter_map(|(j, last)| {
+            let o = &faces[j];
+            let m = o.features.len();
+            if m == 0 || o.vertices.len() != m + 1 {
+                return None;
+            }
+            let kj = if last { m - 1 } else { 0 };
+            let l = length(o, kj);
+            (o.features[kj].descriptor.joint_continuity
+                && l > eps(o)
+                && crate::tolerance::is_short(l, t))
+            .then_some((j, kj))
+        })
+        .collect()
+}

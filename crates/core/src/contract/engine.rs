@@ -96,8 +96,28 @@ fn run(
                 }),
                 stops.get(i).copied().flatten(),
             );
-            let offer = candidates(c, &frames[i], params, floor)?;
+            let mut offer = candidates(c, &frames[i], params, floor)?;
             skipped.extend(offer.skipped);
+            // jC (§6.3): a neighbour's part shorter than T relies on its continuation here
+            if !super::check::relying_neighbours(k, &faces, i, params.t).is_empty() {
+                let keeps = |p: &Plan, skipped: &mut Vec<(f64, String)>| {
+                    let Ok(after) = super::select::simulate(c, &frames[i], params, p) else {
+                        return true;
+                    };
+                    match super::check::keeps_joint_continuations(k, &faces, i, &after, params.t) {
+                        Ok(()) => true,
+                        Err(why) => {
+                            skipped.push((
+                                p.score,
+                                format!("face {i} feature {}: {why}", p.chosen[0]),
+                            ));
+                            false
+                        }
+                    }
+                };
+                offer.plans.retain(|p| keeps(p, &mut skipped));
+                offer.stalled.retain(|p| keeps(p, &mut skipped));
+            }
             for p in offer.plans {
                 if best.as_ref().is_none_or(|b| p.better_than(b)) {
                     best = Some(p);

@@ -91,6 +91,7 @@ pub struct FeatureCollection {
 }
 
 pub mod analysis;
+pub mod joint;
 pub mod potential;
 pub mod score;
 

@@ -80,12 +80,9 @@ pub(super) fn check_buildability(
     report
 }
 
-/// jC (§6.3, "the polyline segment continues in the neighboring segment"): a joint-adjacent
-/// feature that the joint cut from one detail segment continues in the neighbour face as
-/// the rest of that segment (same owner edge, same source segment, both jC). In 3d both
-/// parts lie in one plane, the segment's sweep along the edge: one physical face. Its size
-/// is the segment's width across the edge — the sum of both parts' components normal to
-/// the edge — and a part shorter than T is allowed (named) when that sum is ≥ T.
+/// jC (§6.3): a joint-adjacent part shorter than T is allowed (named) when, with its
+/// continuation in the neighbour face, the detail segment is ≥ T wide across the edge
+/// (`feature::joint`).
 fn allow_joint_continuations(
     skeleton: &CornerSkeleton,
     faces: &[FeatureCollection],
@@ -107,46 +104,14 @@ fn allow_joint_continuations(
         let Some(k) = c.features.iter().position(|f| f.id == v.feature) else {
             continue;
         };
-        let m = c.features.len();
-        // (this end's edge, the neighbour face, the neighbour's feature index at that joint)
-        let mut ends = Vec::new();
-        if k == 0 {
-            ends.push((i, (i + n - 1) % n, None));
-        }
-        if k + 1 == m {
-            ends.push(((i + 1) % n, (i + 1) % n, Some(0)));
-        }
-        for (edge, j, at) in ends {
-            let o = &faces[j];
-            let Some(kj) = at.or(o.features.len().checked_sub(1)) else {
-                continue;
-            };
-            let (f, Some(g)) = (&c.features[k], o.features.get(kj)) else {
-                continue;
-            };
-            if o.vertices.len() != o.features.len() + 1 {
-                continue;
-            }
-            let same = f.owner_edge as usize == edge
-                && g.owner_edge as usize == edge
-                && f.descriptor.joint_continuity
-                && g.descriptor.joint_continuity
-                && f.source.is_some()
-                && f.source == g.source;
-            if !same {
-                continue;
-            }
-            let e = skeleton.edges[edge].normalize();
-            let across = |cc: &FeatureCollection, face: usize, idx: usize| -> f64 {
-                let fr = skeleton.face_frame(face);
-                let d = fr.point(cc.s, cc.vertices[idx + 1]) - fr.point(cc.s, cc.vertices[idx]);
-                (d - e * d.dot(e)).length()
-            };
-            let width = across(c, i, k) + across(o, j, kj);
+        let face_of = |j: usize| faces.get(j);
+        let continuations = crate::feature::joint::joint_continuations(skeleton, i, c, k, &face_of);
+        for cont in continuations {
+            let width = cont.own + cont.other;
             if crate::tolerance::long_enough(width, params.t) {
                 v.allowed_by.push(format!(
-                    "jC (§6.3): continues across edge {edge} as feature {} of face {j}; the detail segment is {width:.4} ≥ T wide across the edge",
-                    g.id
+                    "jC (§6.3): continues across edge {} as feature {} of face {}; the detail segment is {width:.4} ≥ T wide across the edge",
+                    cont.edge, faces[cont.face].features[cont.feature].id, cont.face
                 ));
                 break;
             }

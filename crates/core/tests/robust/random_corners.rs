@@ -41,10 +41,12 @@ const DEFAULT_CASES: usize = 2_000;
 /// arris is 50.5 % (50.7 % before), with a cap above 2 % 42.5 % (41.6 %): the corners that
 /// now solve are the harder ones, capped beyond zero.
 /// 693 (and 584 caps above 2 %) since a section turned over with one end clipped is
-/// refused too: 3 more corners solve (1,372; 50.5 % with a short arris).
-const MAX_SHORT_ARRIS: usize = 693;
-const MAX_CAP_ABOVE_2PCT: usize = 584;
-const MAX_INTERNAL: usize = 8;
+/// refused too: 3 more corners solve (1,372; 50.5 % with a short arris). 699 (and 589) since
+/// a step may not take a neighbour's jC part below T off its continuation: 6 more solve
+/// (1,378; 50.7 %).
+const MAX_SHORT_ARRIS: usize = 699;
+const MAX_CAP_ABOVE_2PCT: usize = 589;
+const MAX_INTERNAL: usize = 5;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -419,7 +421,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine / composition: 8 of 2000 random corners end in a typed Internal error (validator-rejected mesh: jC parts or composed features below T or α with no §8 rule, caps with no clean triangulation, an opening pinched at a vertex); run with --ignored to list them"]
+#[ignore = "contraction engine / composition: 5 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d, caps with no clean triangulation, an opening pinched at a vertex); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

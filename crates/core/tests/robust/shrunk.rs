@@ -88,7 +88,18 @@ const FAN_LEFT_OPEN_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"to
 /// last) with only one end clipped, and its two end strips crossed in 3d.
 const TURNED_OVER_ONE_END_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-4.716769669928125,1.2614105071390256,5.420850311459926],"edges":[[0.8573137195086064,-0.4201248992848277,-0.29750337030566865],[0.11771392339800041,0.08999117109011709,-0.9889615874057389],[-0.48488696687326804,-0.780043842896535,-0.395494920973264]]},"details":["library:parapet"],"assign":[0,{"detail":0,"mirror":false},0],"params":{"T":0.04358737318726323,"alpha_deg":11.720194708915631,"score_field":"x+y2","d":1.1163716615384913,"cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 14] = [
+/// Random case 1264: three edges, parapet, extend cap. Face 1's last feature (0.059 m,
+/// T = 0.099) is the part of edge 2's detail segment that the joint cut off; it is buildable
+/// with its continuation in face 2 (jC). Face 2 then collapsed to its joints' intersection
+/// point, taking the continuation with it, and face 1's part was left a strip thinner than T.
+/// Such a step is refused now (`check::keeps_joint_continuations`).
+const JC_CONTINUATION_CONTRACTED_AWAY_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[1.5562853395112697,-3.981099175885716,-5.575247956950706],"edges":[[0.7256757627737558,0.6039898575482646,-0.3295313934992456],[-0.6196296146757059,0.7775810992987622,-0.10689609267959534],[0.2607976676024628,-0.32163540756413556,-0.9102391120876798]]},"details":["library:parapet"],"assign":[{"detail":0,"mirror":true},{"detail":0,"mirror":true},{"detail":0,"mirror":false}],"params":{"T":0.09890290472923592,"alpha_deg":11.887327742307667,"score_field":"x+y2","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 15] = [
+    (
+        "jc_continuation_contracted_away_3",
+        JC_CONTINUATION_CONTRACTED_AWAY_3,
+    ),
     ("turned_over_one_end_3", TURNED_OVER_ONE_END_3),
     (
         "partial_crosses_before_hole_close_4",
@@ -268,6 +279,15 @@ fn caps_triangulated_clear_of_the_strips_solve() {
 #[test]
 fn turned_over_one_end_3_solves() {
     assert_eq!(solve_kind(TURNED_OVER_ONE_END_3), None, "a validated mesh");
+}
+
+#[test]
+fn jc_continuation_contracted_away_3_solves() {
+    assert_eq!(
+        solve_kind(JC_CONTINUATION_CONTRACTED_AWAY_3),
+        None,
+        "a validated mesh"
+    );
 }
 
 #[test]
