@@ -91,6 +91,16 @@ fn main() {
             pairs.len(),
             config.params.cap
         );
+        let uses = cornerfold::edge_uses(&mesh.triangles);
+        for (key, list) in &uses {
+            if list.len() > 2 || (list.len() == 2 && list[0].0 == list[1].0) {
+                let who: Vec<String> = list
+                    .iter()
+                    .map(|&(a, b, t)| format!("{a}->{b} t{t}: {}", piece(t)))
+                    .collect();
+                println!("   edge {key:?} used {}: {}", list.len(), who.join(" | "));
+            }
+        }
         for [a, b] in pairs.iter().take(8) {
             println!("   cross {a}: {}  x  {b}: {}", piece(*a), piece(*b));
         }

@@ -102,7 +102,10 @@ pub(crate) fn close_openings(
     {
         next.entry(a).or_default().push(b);
     }
-    let openings = super::topology::chain_loops(next);
+    let openings: Vec<Vec<u32>> = super::topology::chain_loops(next)
+        .into_iter()
+        .flat_map(split_at_pinches)
+        .collect();
     for opening in openings {
         if opening.len() < 3 {
             return Err(SolutionError::Internal(format!(
@@ -116,6 +119,40 @@ pub(crate) fn close_openings(
     }
     super::assemble::compact(mesh);
     Ok(())
+}
+
+/// An opening that passes through one vertex twice (two openings touching at a point: the
+/// strips around it meet there from four sides) is split there into its two loops, each
+/// capped on its own; capped as one polygon its triangles met the pinch vertex from both
+/// sides and used an edge there three or four times (random corners 1110, 1271, 1293).
+fn split_at_pinches(opening: Vec<u32>) -> Vec<Vec<u32>> {
+    let mut out = Vec::new();
+    let mut todo = vec![opening];
+    while let Some(lp) = todo.pop() {
+        let mut first: BTreeMap<u32, usize> = BTreeMap::new();
+        let pinch = lp
+            .iter()
+            .enumerate()
+            .find_map(|(q, &v)| match first.get(&v) {
+                Some(&p) => Some((p, q)),
+                None => {
+                    first.insert(v, q);
+                    None
+                }
+            });
+        match pinch {
+            Some((p, q)) => {
+                // v = lp[p] = lp[q]: the loop v … (before the second v), and v … (round to p)
+                todo.push(lp[p..q].to_vec());
+                let mut rest = lp[q..].to_vec();
+                rest.extend_from_slice(&lp[..p]);
+                todo.push(rest);
+            }
+            None => out.push(lp),
+        }
+    }
+    out.reverse();
+    out
 }
 
 /// Directed boundary edges (used by one triangle), in edge order.

@@ -43,10 +43,11 @@ const DEFAULT_CASES: usize = 2_000;
 /// 693 (and 584 caps above 2 %) since a section turned over with one end clipped is
 /// refused too: 3 more corners solve (1,372; 50.5 % with a short arris). 699 (and 589) since
 /// a step may not take a neighbour's jC part below T off its continuation: 6 more solve
-/// (1,378; 50.7 %).
-const MAX_SHORT_ARRIS: usize = 699;
-const MAX_CAP_ABOVE_2PCT: usize = 589;
-const MAX_INTERNAL: usize = 5;
+/// (1,378; 50.7 %). 700 (and 591) since an opening pinched at a vertex is capped as its two
+/// loops: 4 more solve (1,382; 50.7 %).
+const MAX_SHORT_ARRIS: usize = 700;
+const MAX_CAP_ABOVE_2PCT: usize = 591;
+const MAX_INTERNAL: usize = 3;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -421,7 +422,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine / composition: 5 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d, caps with no clean triangulation, an opening pinched at a vertex); run with --ignored to list them"]
+#[ignore = "contraction engine / composition: 3 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d that no §8 rule allows — the composition's); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

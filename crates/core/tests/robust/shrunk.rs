@@ -95,7 +95,14 @@ const TURNED_OVER_ONE_END_3: &str = r#"{"format":"cornerfold-corner/1","skeleton
 /// Such a step is refused now (`check::keeps_joint_continuations`).
 const JC_CONTINUATION_CONTRACTED_AWAY_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[1.5562853395112697,-3.981099175885716,-5.575247956950706],"edges":[[0.7256757627737558,0.6039898575482646,-0.3295313934992456],[-0.6196296146757059,0.7775810992987622,-0.10689609267959534],[0.2607976676024628,-0.32163540756413556,-0.9102391120876798]]},"details":["library:parapet"],"assign":[{"detail":0,"mirror":true},{"detail":0,"mirror":true},{"detail":0,"mirror":false}],"params":{"T":0.09890290472923592,"alpha_deg":11.887327742307667,"score_field":"x+y2","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 15] = [
+/// Random case 1293: four edges, plinth + eave, extend cap. The opening passed twice through
+/// one vertex (two openings touching at a point); capped as one polygon its triangles used an
+/// edge there four times. Split at the pinch, each loop is capped on its own
+/// (`cap::split_at_pinches`).
+const PINCHED_OPENING_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-2.4422058120194645,-7.34120306958348,-3.8787302021601233],"edges":[[0.22840195523621937,-0.7984159560255099,-0.5571036779703966],[0.8283063236722216,0.09067856075605334,-0.5528888068896128],[-0.17004536701187573,0.09549760480105181,-0.9807980325403689],[-0.23573843820929474,-0.3908982269686011,-0.8897336482922553]]},"details":["library:plinth","library:eave","library:eave"],"assign":[0,"library:eave",0,{"detail":0,"mirror":true}],"params":{"T":0.01192454353774891,"alpha_deg":34.71927744585109,"score_field":"xy2","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 16] = [
+    ("pinched_opening_4", PINCHED_OPENING_4),
     (
         "jc_continuation_contracted_away_3",
         JC_CONTINUATION_CONTRACTED_AWAY_3,
@@ -288,6 +295,11 @@ fn jc_continuation_contracted_away_3_solves() {
         None,
         "a validated mesh"
     );
+}
+
+#[test]
+fn pinched_opening_4_solves() {
+    assert_eq!(solve_kind(PINCHED_OPENING_4), None, "a validated mesh");
 }
 
 #[test]
