@@ -92,5 +92,8 @@ fn rotterdam_lod2_houses() {
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
     // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
     // solution 12 m long, refused since corners stay in their region (ALGORITHM.md §13).
-    assert!(f.solved >= 88, "corners solved {} < 88", f.solved);
+    // 89 since the corner solution's internal errors were fixed at their causes (the cap's
+    // clean triangulation, pinched openings, the contraction's jC and turned-over checks:
+    // docs/ROBUSTNESS.md): one more corner solves.
+    assert!(f.solved >= 89, "corners solved {} < 89", f.solved);
 }
