@@ -1,7 +1,11 @@
 //! Why a corner ends in an Internal error: solves each configuration given without the
-//! final check and prints, for each crossing triangle pair, the two pieces (kind, face,
-//! step, feature) and the steps' procedures, and the buildability violations no rule
-//! allows (`cargo run --example internal_probe -- FILE.corner.json …`). A diagnostic.
+//! final check and prints the validator's failures, for each crossing triangle pair the two
+//! pieces (kind, face, step, feature, procedure), the edges used more than twice, the
+//! buildability violations no rule allows and the step log (the contraction's alone when the
+//! solution fails). `PROBE_FACE=i` adds face i's collections, `PROBE_SVG=dir` writes the mesh
+//! seen along the corner's mean edge, zoomed on the crossing (or the cap) triangles.
+//! `cargo run -p cornerfold --example internal_probe -- FILE.corner.json …` (the soak writes
+//! its internal cases with `CORNERFOLD_ROBUST_DUMP=dir`). A diagnostic, not a test.
 
 fn main() {
     for path in std::env::args().skip(1) {

@@ -9,7 +9,8 @@
 //! instead of the default (`npm run soak` runs 100,000). `CORNERFOLD_ROBUST_REPORT=path`
 //! writes the typed-error share and reasons as Markdown (docs/ROBUSTNESS.md quotes it).
 //! `CORNERFOLD_ROBUST_DUMP=dir` writes each solved corner with an arris below T there as
-//! `case-N.corner.json` (for `cargo run --example arris_census -- dir`).
+//! `case-N.corner.json` (for `cargo run --example arris_census -- dir`), and each corner
+//! ending in an Internal error as `internal-N.corner.json` (for `--example internal_probe`).
 
 use std::collections::BTreeMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
