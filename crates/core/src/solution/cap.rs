@@ -557,3 +557,40 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pinched_opening_splits_into_its_loops() {
+        // 1 → 2 → 3 → 1 → 4 → 5 → (1): two triangles touching at vertex 1
+        let loops = split_at_pinches(vec![1, 2, 3, 1, 4, 5]);
+        assert_eq!(loops, vec![vec![1, 2, 3], vec![1, 4, 5]]);
+        // pinched twice: three loops, every vertex once in each
+        let loops = split_at_pinches(vec![0, 1, 2, 0, 3, 4, 0, 5, 6]);
+        assert_eq!(loops.len(), 3);
+        for l in &loops {
+            let mut v = l.clone();
+            v.sort_unstable();
+            v.dedup();
+            assert_eq!(v.len(), l.len(), "{l:?}");
+            assert_eq!(l.len(), 3, "{l:?}");
+        }
+        // a simple loop stays as it is
+        assert_eq!(split_at_pinches(vec![7, 8, 9, 10]), vec![vec![7, 8, 9, 10]]);
+    }
+
+    #[test]
+    fn a_cap_that_leaves_a_run_open_does_not_close() {
+        // a square opening 0-1-2-3 (a mesh of nothing else), one triangle of two added
+        let mut mesh = Mesh {
+            positions: vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y],
+            ..Default::default()
+        };
+        mesh.triangles.push([0, 1, 2]);
+        assert!(!closes(&mesh, &[0, 1, 2, 3], 0), "edges 2-3, 3-0 open");
+        mesh.triangles.push([0, 2, 3]);
+        assert!(closes(&mesh, &[0, 1, 2, 3], 0));
+    }
+}
