@@ -101,20 +101,23 @@ fn rotterdam_lod2_houses() {
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
     // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
     // solution 12 m long, refused since corners stay in their region (ALGORITHM.md §13).
-    // 90: a chain now ends where the faces beside it change at the open boundary; two
+    // 89 since the corner solution's internal errors were fixed at their causes (the cap's
+    // clean triangulation, pinched openings, the contraction's jC and turned-over checks:
+    // docs/ROBUSTNESS.md): one more corner solves.
+    // 91 (+2): a chain now ends where the faces beside it change at the open boundary; two
     // corners whose edge ran on past the boundary to another corner (a "curved" edge
     // whose piece at the corner was too short) now end open there and take their need.
-    assert!(f.solved >= 90, "corners solved {} < 90", f.solved);
+    assert!(f.solved >= 91, "corners solved {} < 91", f.solved);
     // 394 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
     // whose corner reaches past the stop, the cut took the going face away below it
     // without a word (found by the output's parts: three discs where the input is one
     // surface), now named: 298; 294 with bands ending at a "T"; 287 with curved edges
-    // ending open.
+    // ending open; 286 with the 91st corner.
     assert!(
-        f.unbuilt <= 287,
-        "edges and faces not built {} > 287",
+        f.unbuilt <= 286,
+        "edges and faces not built {} > 286",
         f.unbuilt
     );
 }
