@@ -108,7 +108,7 @@ fn rotterdam_lod2_houses() {
     // corners whose edge ran on past the boundary to another corner (a "curved" edge
     // whose piece at the corner was too short) now end open there and take their need.
     assert!(f.solved >= 91, "corners solved {} < 91", f.solved);
-    // 394 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
+    // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
     // whose corner reaches past the stop, the cut took the going face away below it
