@@ -81,6 +81,8 @@ fn run(
     let total: usize = faces.iter().map(|c| c.features.len()).sum();
     let cap = 8 * total + 8 * k.n() + 16;
     let convex = (0..k.n()).all(|i| k.convexity(i) != crate::skeleton::Convexity::Reentrant);
+    // faces that had Fig. 9.28's step: only their joint-adjacent features go on, to T
+    let mut ended = vec![false; k.n()];
     loop {
         if steps.len() > cap {
             return Err(ContractError::StepCap(cap));
@@ -96,7 +98,7 @@ fn run(
                 }),
                 stops.get(i).copied().flatten(),
             );
-            let mut offer = candidates(c, &frames[i], params, floor)?;
+            let mut offer = candidates(c, &frames[i], params, floor, ended[i])?;
             skipped.extend(offer.skipped);
             // jC (§6.3): a neighbour's part shorter than T relies on its continuation here
             if !super::check::relying_neighbours(k, &faces, i, params.t).is_empty() {
@@ -152,6 +154,9 @@ fn run(
                     .collect::<Vec<_>>()
                     .join("; ")
             ));
+        }
+        if plan.procedure == Procedure::LowerJointAdjacentFull {
+            ended[plan.face as usize] = true;
         }
         apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
     }

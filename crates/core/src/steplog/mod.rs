@@ -49,6 +49,9 @@ pub enum Procedure {
     Merge,
     BeyondZero,
     FinalPartial,
+    /// Fig. 9.28 (§9.3): nothing between the two joint-adjacent features can contract, so
+    /// the lower one is contracted fully, and the cap extends the higher.
+    LowerJointAdjacentFull,
     Cap,
 }
 
