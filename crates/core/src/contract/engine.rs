@@ -87,8 +87,8 @@ fn run(
         if steps.len() > cap {
             return Err(ContractError::StepCap(cap));
         }
-        let mut best: Option<Plan> = None;
-        let mut stalled: Option<Plan> = None;
+        let mut best: Vec<Plan> = Vec::new();
+        let mut stalled: Vec<Plan> = Vec::new();
         let mut skipped: Vec<(f64, String)> = Vec::new();
         for (i, c) in faces.iter().enumerate() {
             let floor = super::overlap::higher(
@@ -120,45 +120,66 @@ fn run(
                 offer.plans.retain(|p| keeps(p, &mut skipped));
                 offer.stalled.retain(|p| keeps(p, &mut skipped));
             }
-            for p in offer.plans {
-                if best.as_ref().is_none_or(|b| p.better_than(b)) {
-                    best = Some(p);
-                }
-            }
-            for p in offer.stalled {
-                if stalled.as_ref().is_none_or(|b| p.better_than(b)) {
-                    stalled = Some(p);
-                }
-            }
+            best.extend(offer.plans);
+            stalled.extend(offer.stalled);
         }
         // a feature skipped for α with no hole closing is not skipped for good: when nothing
         // else is left it is brought to T (§8.1) before the cap closes the corner. Not at a
         // corner with a re-entrant edge (our extension, docs/ALGORITHM.md "Re-entrant
         // edges"): there the faces running on made caps that cross the strips.
-        let stalled = if convex { stalled } else { None };
-        let Some(mut plan) = best.or(stalled) else {
-            break;
+        let order = |a: &Plan, b: &Plan| {
+            if a.better_than(b) {
+                std::cmp::Ordering::Less
+            } else if b.better_than(a) {
+                std::cmp::Ordering::Greater
+            } else {
+                std::cmp::Ordering::Equal
+            }
         };
-        // §9.3.1: name the lower-scored features that were skipped for this one
-        let lower: Vec<&String> = skipped
-            .iter()
-            .filter(|(sc, _)| *sc < plan.score)
-            .map(|(_, w)| w)
-            .collect();
-        if !lower.is_empty() {
-            plan.reason.push_str(&format!(
-                "; skipped lower scores: {}",
-                lower
-                    .iter()
-                    .map(|w| w.as_str())
-                    .collect::<Vec<_>>()
-                    .join("; ")
-            ));
+        best.sort_by(order);
+        stalled.sort_by(order);
+        if !convex {
+            stalled.clear();
         }
-        if plan.procedure == Procedure::LowerJointAdjacentFull {
-            ended[plan.face as usize] = true;
+        let mut applied = false;
+        for mut plan in best.into_iter().chain(stalled) {
+            // §9.3.1: name the lower-scored features that were skipped for this one
+            let lower: Vec<&String> = skipped
+                .iter()
+                .filter(|(sc, _)| *sc < plan.score)
+                .map(|(_, w)| w)
+                .collect();
+            if !lower.is_empty() {
+                plan.reason.push_str(&format!(
+                    "; skipped lower scores: {}",
+                    lower
+                        .iter()
+                        .map(|w| w.as_str())
+                        .collect::<Vec<_>>()
+                        .join("; ")
+                ));
+            }
+            let (face, score) = (plan.face as usize, plan.score);
+            let lower_full = plan.procedure == Procedure::LowerJointAdjacentFull;
+            let (base, kept_faces, kept_id) = (steps.len(), faces[face].clone(), next_id);
+            apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
+            // §7.3 for faces that are not neighbours: no seam floor guards them
+            if let Some(why) = super::overlap::crosses_apart(k.n(), &frames, &steps, base) {
+                steps.truncate(base);
+                faces[face] = kept_faces;
+                next_id = kept_id;
+                skipped.push((score, why));
+                continue;
+            }
+            if lower_full {
+                ended[face] = true;
+            }
+            applied = true;
+            break;
         }
-        apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
+        if !applied {
+            break;
+        }
     }
     let last = faces.clone();
     let index = steps.len() as u32;

@@ -151,3 +151,88 @@ pub fn seam_stops(faces: &[FeatureCollection], frames: &[FaceFrame], t: f64) -> 
     }
     out
 }
+
+/// The 3d triangles of a swept piece of face `frame`'s contraction.
+fn piece_triangles(
+    frame: &FaceFrame,
+    piece: &crate::steplog::SweptPiece,
+    tol: f64,
+) -> Vec<[glam::DVec3; 3]> {
+    let pts: Vec<glam::DVec3> = piece
+        .polygon
+        .iter()
+        .map(|q| frame.point(q.s, q.p))
+        .collect();
+    if pts.len() < 3 {
+        return Vec::new();
+    }
+    // Newell's normal of the planar polygon
+    let mut normal = glam::DVec3::ZERO;
+    for (k, a) in pts.iter().enumerate() {
+        normal += a.cross(pts[(k + 1) % pts.len()]);
+    }
+    if normal.length() <= crate::tolerance::NEAR_ZERO {
+        return Vec::new();
+    }
+    let ids = crate::geom::triangulate::triangulate_polygon(&pts, normal, tol)
+        .unwrap_or_else(|_| (1..pts.len() - 1).map(|k| [0, k, k + 1]).collect());
+    ids.into_iter().map(|t| t.map(|k| pts[k])).collect()
+}
+
+/// Partial overlapping of faces that are not neighbours (§7.3, Figs. 7.11–7.12). Beyond
+/// base line length zero each face's joints meet on the intersection line of its two
+/// bisector planes; for n ≥ 4 those lines differ, and a face running far past zero reaches
+/// into the wedge of a face that is not its neighbour. No seam is shared there, so
+/// `seam_floor` does not guard it: the strips of opposite faces of a 4-edge corner cross.
+/// The steps from `base` on (one plan's, all of one face) are refused when one of their
+/// swept pieces crosses (more than touches) a piece an earlier step swept on a face that
+/// is not that face's neighbour. Returns why, in words.
+pub fn crosses_apart(
+    n: usize,
+    frames: &[FaceFrame],
+    steps: &[crate::steplog::Step],
+    base: usize,
+) -> Option<String> {
+    if n < 4 {
+        return None; // a trihedral corner's faces are all neighbours
+    }
+    let (old, new) = steps.split_at(base.min(steps.len()));
+    let face = new.first()?.face as usize;
+    let near = |j: usize| j == face || j == (face + 1) % n || (j + 1) % n == face;
+    let size = crate::tolerance::size_of(
+        new.iter()
+            .chain(old)
+            .flat_map(|st| st.pieces.iter())
+            .flat_map(|pc| pc.polygon.iter().map(|q| q.p.length() + q.s.abs())),
+    );
+    let tol = crate::tolerance::weld_tolerance(size);
+    let mine: Vec<[glam::DVec3; 3]> = new
+        .iter()
+        .flat_map(|st| st.pieces.iter())
+        .filter(|pc| (pc.face as usize) < n && pc.face as usize == face)
+        .flat_map(|pc| piece_triangles(&frames[face], pc, tol))
+        .collect();
+    if mine.is_empty() {
+        return None;
+    }
+    for st in old {
+        for pc in &st.pieces {
+            let j = pc.face as usize;
+            if j >= n || near(j) {
+                continue;
+            }
+            for b in piece_triangles(&frames[j], pc, tol) {
+                if mine
+                    .iter()
+                    .any(|a| crate::geom::triangles_intersect(a, &b, tol))
+                {
+                    return Some(format!(
+                        "face {face}: its step would cross step {}'s strip of face {j}, not its neighbour (§7.3)",
+                        st.index
+                    ));
+                }
+            }
+        }
+    }
+    None
+}
