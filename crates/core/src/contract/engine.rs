@@ -161,10 +161,19 @@ fn run(
             }
             let (face, score) = (plan.face as usize, plan.score);
             let lower_full = plan.procedure == Procedure::LowerJointAdjacentFull;
+            let full = !matches!(
+                plan.procedure,
+                Procedure::OverlapLimited | Procedure::SeamStopLimited
+            );
             let (base, kept_faces, kept_id) = (steps.len(), faces[face].clone(), next_id);
             apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
             // §7.3 for faces that are not neighbours: no seam floor guards them
-            if let Some(why) = super::overlap::crosses_apart(k.n(), &frames, &steps, base) {
+            if let Some(why) =
+                super::overlap::crosses_apart(k.n(), &frames, &steps, base).or_else(|| {
+                    full.then(|| super::check::short_track(&frames, &steps, base, params.t))
+                        .flatten()
+                })
+            {
                 steps.truncate(base);
                 faces[face] = kept_faces;
                 next_id = kept_id;
