@@ -12,7 +12,7 @@ const SCORE_FIELDS = ['x2+y2', 'xy2', 'x+y2', 'x'];
 const CAPS = ['extend', 'fan'];
 const ALL_PROCEDURES = [
   'full_horizontal', 'full_slanted', 'side_effect', 'partial_to_t', 'reach_limited', 'hole_closing', 'hbp_contraction',
-  'ilp_shape_extraction', 'ofp_limited', 'joint_limited', 'overflow_limited', 'overlap_limited', 'seam_stop_limited', 'parent_child', 'merge', 'beyond_zero', 'final_partial', 'lower_joint_adjacent_full', 'cap',
+  'ilp_shape_extraction', 'ofp_limited', 'joint_limited', 'overflow_limited', 'overlap_limited', 'seam_stop_limited', 'parent_child', 'merge', 'beyond_zero', 'final_partial', 'cap',
 ];
 
 function config(skeleton, details, assign, params) {

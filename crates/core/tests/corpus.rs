@@ -38,22 +38,14 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// weathered-throat-*): the partial contraction stops where the throat's floor is T and
 /// the hole closing's chord then leaves arrises of 0.3–6 mm and sharp corners beside it
 /// (the class the 3d check exists to show; the cases are new, no case that existed changed).
-/// 15 and 97 since Fig. 9.28's rule (the lower joint-adjacent feature contracted fully,
-/// docs/ALGORITHM.md): sharp face corners fall in 31 corners (821 → 713), but after the rule
-/// a feature an OFP left at the swept T is contracted fully beyond base line length zero,
-/// where its end slides along the other joint slightly less than T (9.89 mm for T = 1 cm:
-/// lib-eave-pyr3, mix-rand-n6-mjyc, mix-rand-tri-09). A trade the lead decides on.
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 15;
-const MAX_CORNERS_WITH_SHARP_CORNER: usize = 97;
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 12;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 108;
 /// 26 since the parameter cases vary corners where the parameter acts (`differs_from`):
 /// the fan cap on three corners that leave a cap (5–24 %), α = 10° on the 5-edge parapet
 /// pyramid (3 %) and α = 30°/45° on the 4-edge one (1.9 % → 2.1 %: a feature refused for α
 /// is taken to T and the cap closes the rest); the flat-roof cases they replace had
-/// nothing to cap or decide. 25 since Fig. 9.28's rule: the cap's share falls in 15 cases
-/// (mix-rand-tri-01 2.1 % → 1.1 %, param-roof-T0.05-a20 2.2 % → 0.4 %, the α = 30°/45°
-/// 4-edge parapet pyramids 2.1 % → 1.9 %) and rises in lib-eave-tri-th060 (11.0 % → 15.7 %)
-/// and, by a rounding, mix-rand-n6-mjyc (2.0 % → 2.1 %).
-const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 25;
+/// nothing to cap or decide.
+const MAX_CORNERS_WITH_CAP_ABOVE_2PCT: usize = 26;
 const MAX_CAP_SHARE: f64 = 0.263;
 
 fn cases_root() -> PathBuf {

@@ -3,4 +3,4 @@
 /**
  * The procedure a step applied (§8.1, §8.2, §9.3).
  */
-export type Procedure = "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "reach_limited" | "hole_closing" | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "joint_limited" | "overflow_limited" | "overlap_limited" | "seam_stop_limited" | "parent_child" | "merge" | "beyond_zero" | "final_partial" | "lower_joint_adjacent_full" | "cap";
+export type Procedure = "full_horizontal" | "full_slanted" | "side_effect" | "partial_to_t" | "reach_limited" | "hole_closing" | "hbp_contraction" | "ilp_shape_extraction" | "ofp_limited" | "joint_limited" | "overflow_limited" | "overlap_limited" | "seam_stop_limited" | "parent_child" | "merge" | "beyond_zero" | "final_partial" | "cap";

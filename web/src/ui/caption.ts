@@ -22,7 +22,6 @@ const PROCEDURE_WORDS: Record<Procedure, string> = {
   merge: "merge of collinear features",
   beyond_zero: "contraction beyond base line length zero",
   final_partial: "final partial contraction",
-  lower_joint_adjacent_full: "full contraction of the lower joint-adjacent feature (the cap extends the higher, Fig. 9.28)",
   cap: "the cap closes the corner",
 };
 

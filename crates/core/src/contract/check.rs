@@ -6,7 +6,7 @@ use crate::feature::analysis::{
     eps, left_joint_side, length, right_joint_side, self_intersection, vertex_angle,
 };
 use crate::feature::FeatureCollection;
-use crate::skeleton::{CornerSkeleton, FaceFrame};
+use crate::skeleton::CornerSkeleton;
 
 /// Why a simulated step was refused.
 #[derive(Debug, Clone, PartialEq)]
@@ -315,48 +315,4 @@ pub fn relying_neighbours(
             .then_some((j, kj))
         })
         .collect()
-}
-
-/// A track shorter than T (docs/ALGORITHM.md, "Surface buildability"): the steps from
-/// `base` on (one plan's) are refused when one of their swept pieces has a side running
-/// from one section to the next (a vertex's track, an arris of the surface in 3d) that is
-/// shorter than T but not a point. Beyond base line length zero only: there a feature that
-/// an OFP left at T and is then contracted fully has its clipped end slide along the other
-/// joint by slightly less than T (Figs. 7.9–7.12), an arris the cap leaves standing.
-pub fn short_track(
-    frames: &[FaceFrame],
-    steps: &[crate::steplog::Step],
-    base: usize,
-    t: f64,
-) -> Option<String> {
-    let new = steps.get(base..)?;
-    for st in new {
-        if st.s_after >= 0.0 {
-            continue;
-        }
-        for pc in &st.pieces {
-            let Some(f) = frames.get(pc.face as usize) else {
-                continue;
-            };
-            let pts: Vec<(f64, glam::DVec3)> = pc
-                .polygon
-                .iter()
-                .map(|q| (q.s, f.point(q.s, q.p)))
-                .collect();
-            let size =
-                crate::tolerance::size_of(pts.iter().map(|(s, p)| s.abs() + (*p - f.top).length()));
-            let tol = crate::tolerance::weld_tolerance(size);
-            for k in 0..pts.len() {
-                let ((sa, a), (sb, b)) = (pts[k], pts[(k + 1) % pts.len()]);
-                let len = (a - b).length();
-                if (sa - sb).abs() > tol && len > tol && crate::tolerance::is_short(len, t) {
-                    return Some(format!(
-                        "face {}: step {} would sweep a track {len:.4} long, shorter than T",
-                        pc.face, st.index
-                    ));
-                }
-            }
-        }
-    }
-    None
 }

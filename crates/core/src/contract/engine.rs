@@ -81,8 +81,6 @@ fn run(
     let total: usize = faces.iter().map(|c| c.features.len()).sum();
     let cap = 8 * total + 8 * k.n() + 16;
     let convex = (0..k.n()).all(|i| k.convexity(i) != crate::skeleton::Convexity::Reentrant);
-    // faces that had Fig. 9.28's step: only their joint-adjacent features go on, to T
-    let mut ended = vec![false; k.n()];
     loop {
         if steps.len() > cap {
             return Err(ContractError::StepCap(cap));
@@ -98,7 +96,7 @@ fn run(
                 }),
                 stops.get(i).copied().flatten(),
             );
-            let mut offer = candidates(c, &frames[i], params, floor, ended[i])?;
+            let mut offer = candidates(c, &frames[i], params, floor)?;
             skipped.extend(offer.skipped);
             // jC (§6.3): a neighbour's part shorter than T relies on its continuation here
             if !super::check::relying_neighbours(k, &faces, i, params.t).is_empty() {
@@ -160,28 +158,15 @@ fn run(
                 ));
             }
             let (face, score) = (plan.face as usize, plan.score);
-            let lower_full = plan.procedure == Procedure::LowerJointAdjacentFull;
-            let full = !matches!(
-                plan.procedure,
-                Procedure::OverlapLimited | Procedure::SeamStopLimited
-            );
             let (base, kept_faces, kept_id) = (steps.len(), faces[face].clone(), next_id);
             apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
             // §7.3 for faces that are not neighbours: no seam floor guards them
-            if let Some(why) =
-                super::overlap::crosses_apart(k.n(), &frames, &steps, base).or_else(|| {
-                    full.then(|| super::check::short_track(&frames, &steps, base, params.t))
-                        .flatten()
-                })
-            {
+            if let Some(why) = super::overlap::crosses_apart(k.n(), &frames, &steps, base) {
                 steps.truncate(base);
                 faces[face] = kept_faces;
                 next_id = kept_id;
                 skipped.push((score, why));
                 continue;
-            }
-            if lower_full {
-                ended[face] = true;
             }
             applied = true;
             break;

@@ -185,8 +185,8 @@ fn piece_triangles(
 /// into the wedge of a face that is not its neighbour. No seam is shared there, so
 /// `seam_floor` does not guard it: the strips of opposite faces of a 4-edge corner cross.
 /// The steps from `base` on (one plan's, all of one face) are refused when one of their
-/// swept pieces crosses (more than touches) a piece an earlier step swept on a face that
-/// is not that face's neighbour. Returns why, in words.
+/// swept pieces crosses (more than touches; triangles sharing a vertex are not tested, as in
+/// the validator) a piece an earlier step swept on a face that is not that face's neighbour. Returns why, in words.
 pub fn crosses_apart(
     n: usize,
     frames: &[FaceFrame],
@@ -222,9 +222,14 @@ pub fn crosses_apart(
                 continue;
             }
             for b in piece_triangles(&frames[j], pc, tol) {
+                // as the validator: triangles sharing a vertex (welded in the mesh) touch
+                let shares = |a: &[glam::DVec3; 3]| {
+                    a.iter()
+                        .any(|p| b.iter().any(|q| crate::tolerance::same_point(*p, *q, tol)))
+                };
                 if mine
                     .iter()
-                    .any(|a| crate::geom::triangles_intersect(a, &b, tol))
+                    .any(|a| !shares(a) && crate::geom::triangles_intersect(a, &b, tol))
                 {
                     return Some(format!(
                         "face {face}: its step would cross step {}'s strip of face {j}, not its neighbour (§7.3)",

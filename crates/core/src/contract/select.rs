@@ -102,10 +102,8 @@ fn tie_distance(c: &FeatureCollection, half_angle: f64, k: usize) -> f64 {
 }
 
 /// Every admissible step of face `c`: full contractions, reach-limited partial contractions
-/// with hole closing; when there are none, the full contraction of the lower joint-adjacent
-/// feature (Fig. 9.28), else the final partial contractions of the joint-adjacent features
-/// to T (§8.1 end). `ended`: the face has had Fig. 9.28's step, only the final partial
-/// contractions are left.
+/// with hole closing; when there are none, the final partial contractions of the
+/// joint-adjacent features to T (§8.1 end).
 #[allow(clippy::needless_range_loop)] // k indexes vertices, features and scores alike
 /// `floor`: the smallest `s` the face may reach (partial overlapping, `overlap::seam_floor`).
 pub fn candidates(
@@ -113,7 +111,6 @@ pub fn candidates(
     frame: &FaceFrame,
     params: &Params,
     floor: Option<super::overlap::Floor>,
-    ended: bool,
 ) -> Result<Offer, ContractError> {
     let m = c.features.len();
     let mut skipped = Vec::new();
@@ -313,27 +310,14 @@ pub fn candidates(
             }),
         }
     }
-    plans.extend(parent_child(c, frame, params, &scores));
     let mut limited = Vec::new();
+    plans.extend(parent_child(c, frame, params, &scores));
     for p in plans {
         limit_by_potentials(c, frame, params, p, &mut limited, &mut skipped);
     }
     let mut kept = Vec::new();
     for p in limited {
         limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
-    }
-    // after Fig. 9.28's step a contraction whose tracks in 3d (Δs along the face's edges)
-    // are shorter than T would sweep arrises shorter than T beside the cap
-    let ended_keeps = |p: &Plan| crate::tolerance::long_enough(frame.delta_s(p.delta_a), t);
-    if ended {
-        kept.retain(ended_keeps);
-    }
-    if kept.is_empty() {
-        // Fig. 9.28 (§9.3): nothing between the joint-adjacent features can contract — the
-        // lower one is contracted fully, and the higher is extended by the cap
-        if let Some(p) = lower_joint_adjacent_full(c, frame, params, &scores, floor) {
-            kept.push(p);
-        }
     }
     if kept.is_empty() {
         let mut limited = Vec::new();
@@ -342,9 +326,6 @@ pub fn candidates(
         }
         for p in limited {
             limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
-        }
-        if ended {
-            kept.retain(ended_keeps);
         }
     }
     let mut stalled_kept = Vec::new();
@@ -357,111 +338,12 @@ pub fn candidates(
         for p in limited {
             limit_by_overlap(c, frame, params, floor, p, &mut stalled_kept, &mut ignored);
         }
-        if ended {
-            stalled_kept.retain(ended_keeps);
-        }
     }
     Ok(Offer {
         plans: kept,
         skipped,
         stalled: stalled_kept,
     })
-}
-
-/// Fig. 9.28's rule (§9.3, Figs. 9.27–9.28 and 9.34): when nothing between the two
-/// joint-adjacent features can contract, "the lower joint-adjacent feature was contracted
-/// fully, and the higher feature was extended to cap the corner". The lower feature (by its
-/// midpoint's height; equal heights: the lower score, then the left) is offered for its
-/// full contraction when the result passes the checks and no potential (§8.2) or seam floor
-/// (§7.3) would limit it and its tracks are at least T; otherwise `None` and the final
-/// partial contractions follow. After it the face is `ended`: only its joint-adjacent
-/// features are brought to T (§8.1 end), then the cap extends the higher one.
-fn lower_joint_adjacent_full(
-    c: &FeatureCollection,
-    frame: &FaceFrame,
-    params: &Params,
-    scores: &[f64],
-    floor: Option<super::overlap::Floor>,
-) -> Option<Plan> {
-    let m = c.features.len();
-    if m < 2 {
-        return None;
-    }
-    let mid = |k: usize| (c.vertices[k].y + c.vertices[k + 1].y) * 0.5;
-    let size = crate::tolerance::size_of(c.vertices.iter().map(|v| v.length()));
-    let same = (mid(0) - mid(m - 1)).abs() <= crate::tolerance::weld_tolerance(size);
-    let k = if same {
-        if scores[m - 1] < scores[0] {
-            m - 1
-        } else {
-            0
-        }
-    } else if mid(m - 1) < mid(0) {
-        m - 1
-    } else {
-        0
-    };
-    let con = contraction(c, k)?;
-    // its end vertices' tracks in 3d run Δs = δa / (2 sin(λ/2)) along the face's edges:
-    // arrises of the surface, so never shorter than T ("Potentials read in 3d")
-    if !con.length.is_finite()
-        || !crate::tolerance::long_enough(frame.delta_s(con.length), params.t)
-    {
-        return None;
-    }
-    let cl = close(c, frame, con.cut, con.length)?;
-    let mut after = cl.after.clone();
-    while !super::close::merge_neighbours(&mut after).is_empty() {}
-    judge(
-        c,
-        &after,
-        frame.half_angle,
-        params.t,
-        params.alpha_deg.to_radians(),
-    )
-    .ok()?;
-    let id = c.features[k].id;
-    let other = c.features[if k == 0 { m - 1 } else { 0 }].id;
-    let plan = Plan {
-        face: c.face,
-        chosen: vec![id],
-        cut: con.cut,
-        delta_a: con.length,
-        procedure: Procedure::LowerJointAdjacentFull,
-        score: scores[k],
-        contraction_length: con.length,
-        limit: None,
-        reason: format!(
-            "nothing between the joint-adjacent features can contract: the lower one, feature {id} (score {:.4}, contraction length {:.4}), is contracted fully, and the higher, feature {other}, is extended by the cap (Fig. 9.28)",
-            scores[k], con.length
-        ),
-        allowances: Vec::new(),
-        tie_distance: tie_distance(c, frame.half_angle, k),
-        index: k,
-        hole_close_with: None,
-        start: None,
-        extra_pieces: Vec::new(),
-        chord: None,
-        second_cut: None,
-        hbp_score: None,
-    };
-    let e = eps(c);
-    let unchanged = |p: &Plan| {
-        p.procedure == Procedure::LowerJointAdjacentFull
-            && p.hole_close_with.is_none()
-            && p.chord.is_none()
-            && (p.delta_a - con.length).abs() <= e
-    };
-    let mut limited = Vec::new();
-    limit_by_potentials(c, frame, params, plan, &mut limited, &mut Vec::new());
-    let [p] = <[Plan; 1]>::try_from(limited).ok()?;
-    if !unchanged(&p) {
-        return None;
-    }
-    let mut kept = Vec::new();
-    limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut Vec::new());
-    let [p] = <[Plan; 1]>::try_from(kept).ok()?;
-    unchanged(&p).then_some(p)
 }
 
 /// Length of potential `p` after closing `c` at `cuts` (the vector keeps its vertex and the

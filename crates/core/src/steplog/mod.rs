@@ -49,9 +49,6 @@ pub enum Procedure {
     Merge,
     BeyondZero,
     FinalPartial,
-    /// Fig. 9.28 (§9.3): nothing between the two joint-adjacent features can contract, so
-    /// the lower one is contracted fully, and the cap extends the higher.
-    LowerJointAdjacentFull,
     Cap,
 }
 

@@ -185,11 +185,7 @@ fn side_effect_vertical_left() {
 /// hole_reach by hand: F = (−0.1, 0.9)→(0.1, 0.3), N = (0.1, 0.3)→(0.9, 0.7). N's chord at
 /// y = 0.7 to F's line (x = −0.1 + (0.9 − y)/3) is 0.9 + 1/30 = 14/15 < F's 1.4, so N reaches
 /// T first: δa = (√0.8 − T)·(14/15)/√0.8; the chord left is T·(14/15)/√0.8 = the g feature.
-/// Then nothing between the plateaus (y = 0.9 and 0.7, `low` the lower) can contract — F's
-/// rest is slanted with its lower end on the lower plateau — so the lower plateau is
-/// contracted fully (Fig. 9.28): it runs from (0.9, 0.7) to the right joint at
-/// x = a/2 + 0.7·√2 (a/2 = 0.5) and every cut so far lies to its left, so δa = 0.7√2 − 0.4.
-fn check_hole_reach(log: &StepLog, f: u32, n: u32, low: u32, t: f64) {
+fn check_hole_reach(log: &StepLog, f: u32, n: u32, t: f64) {
     let st = face_steps(log, 0);
     assert_eq!(
         (st[0].procedure, st[0].chosen.clone()),
@@ -230,20 +226,9 @@ fn check_hole_reach(log: &StepLog, f: u32, n: u32, low: u32, t: f64) {
     );
     assert!(close_to(next.delta_a, t * chord / l), "{}", next.delta_a);
     assert_eq!(next.score, 0.0);
-    // the two steps took δa = 14/15 in all: a/2 = 0.5 − 7/15 = 1/30 before the lower plateau
-    // goes, −(0.7√2 − 0.4)/2 + 1/30 < 0 after it (s = a/2·√2: past base line length zero)
-    assert_eq!(
-        (st[3].procedure, st[3].chosen.clone()),
-        (Procedure::LowerJointAdjacentFull, vec![low])
-    );
-    let da = 0.7 * SQRT2 - 0.4;
-    assert!(close_to(st[3].delta_a, da), "{}", st[3].delta_a);
-    assert!(close_to(st[3].s_before, SQRT2 / 30.0), "{}", st[3].s_before);
-    assert!(close_to(st[3].s_after, (1.0 / 30.0 - da / 2.0) * SQRT2));
-    assert!(st[3].after.features.iter().all(|x| x.id != low));
     // then only the joint-adjacent features are brought down to T
     assert!(
-        st[4..]
+        st[3..]
             .iter()
             .all(|s| matches!(s.procedure, Procedure::FinalPartial | Procedure::OfpLimited)),
         "{:?}",
@@ -253,12 +238,12 @@ fn check_hole_reach(log: &StepLog, f: u32, n: u32, low: u32, t: f64) {
 
 #[test]
 fn hole_reach() {
-    check_hole_reach(&run_case("hole_reach"), 1, 2, 3, 0.01);
+    check_hole_reach(&run_case("hole_reach"), 1, 2, 0.01);
 }
 
 #[test]
 fn hole_reach_mirror() {
-    check_hole_reach(&run_case("hole_reach_mirror"), 2, 1, 0, 0.01);
+    check_hole_reach(&run_case("hole_reach_mirror"), 2, 1, 0.01);
 }
 
 #[test]
@@ -350,30 +335,29 @@ fn final_partial_brings_joint_adjacent_features_to_t() {
             assert!(close_to(len(c, id), 0.01), "{name}");
         }
     }
-    // slanted_v_left by hand (the configuration of Fig. 9.27: two plateaus and the slanted
-    // rest of the V between, whose lower end lies on the lower plateau, so it cannot
-    // contract): after the first step a/2 = 2 − 1/2, so the left plateau (y = 1) runs from
-    // x = −(1.5 + √2) to 0: it is the lower joint-adjacent feature and is contracted fully
-    // (Fig. 9.28), δa = 1.5 + √2, s = 1.5·√2 − δa/√2 = 1.5/√2 − 1. The right plateau
-    // (y = 1.2) then runs from the slanted feature's top, x = −(a/2 + √2) + 0.2, to the right
-    // joint at x = a/2 + 1.2·√2 (a/2 = s/√2 = 0.75 − 1/√2): 1.3 + 1.2·√2 long, and is brought
-    // to T (its OFP from the V's bottom is gone: that vertex is now on the left joint).
+    // slanted_v_left by hand: after the first step a/2 = 2 − 1/2, so the left plateau runs
+    // from x = −(1.5 + √2) to 0 at y = 1: it is brought to T by δa = 1.5 + √2 − T. The right
+    // plateau (y = 1.2) cannot reach T: the vertex at y = 1 looks right under it to the right
+    // joint (an OFP); the plateau is contracted until that OFP is T: then the right joint at
+    // y = 1, x = a/2 + √2 (a/2 = s·sin 45°), is T to the right of the vertex.
     let log = run_case("slanted_v_left");
     let st = face_steps(&log, 0);
     assert_eq!(
         (st[1].procedure, st[1].chosen.clone()),
-        (Procedure::LowerJointAdjacentFull, vec![0])
+        (Procedure::FinalPartial, vec![0])
     );
-    assert!(close_to(st[1].delta_a, 1.5 + SQRT2));
-    assert!(close_to(st[1].s_after, 1.5 / SQRT2 - 1.0));
-    assert_eq!(ids(&st[1].after), vec![2, 3]);
-    assert!(close_to(len(&st[1].after, 2), 0.2 * SQRT2));
-    assert!(close_to(len(&st[1].after, 3), 1.3 + 1.2 * SQRT2));
+    assert!(close_to(st[1].delta_a, 1.5 + SQRT2 - 0.01));
     assert_eq!(
         (st[2].procedure, st[2].chosen.clone()),
-        (Procedure::FinalPartial, vec![3])
+        (Procedure::OfpLimited, vec![3])
     );
-    assert!(close_to(st[2].delta_a, 1.3 + 1.2 * SQRT2 - 0.01));
+    let a = &st[2].after;
+    let joint_x = a.s * std::f64::consts::FRAC_1_SQRT_2 + SQRT2 * 1.0;
+    assert!(
+        close_to(joint_x - a.vertices[1].x, swept(0.01)),
+        "{}",
+        joint_x - a.vertices[1].x
+    );
     assert_eq!(st.len(), 3);
 }
 
@@ -393,14 +377,11 @@ fn like_21c() {
         "{}",
         s0.reason
     );
-    check_hole_reach(&log, 1, 2, 3, t);
-    // face 0's base line (a/2 = 0.5) goes past zero when its lower plateau is contracted
-    // fully (a/2 = 1/30 − (0.7√2 − 0.4)/2 < 0, `check_hole_reach`)
+    check_hole_reach(&log, 1, 2, t);
+    // face 0's base line (a/2 = 0.5) goes past zero during the final partial contractions
     assert!(face_steps(&log, 0)
         .iter()
-        .any(|s| s.procedure == Procedure::LowerJointAdjacentFull
-            && s.s_after < 0.0
-            && s.s_before > 0.0));
+        .any(|s| s.procedure == Procedure::FinalPartial && s.s_after < 0.0 && s.s_before > 0.0));
     // face 1: its slot stays; only its joint-adjacent features move, as far as the OFPs from
     // the slot's bottom corners allow
     assert!(face_steps(&log, 1)
@@ -610,7 +591,7 @@ fn pc_child_right() {
 fn like_31h() {
     let log = run_case("like_31h");
     let t = 0.05;
-    check_hole_reach(&log, 1, 2, 3, t);
+    check_hole_reach(&log, 1, 2, t);
     let f1 = face_steps(&log, 1);
     // the ILP (mouth 0.5) limits the pocket's bottom to 0.5 − √2·T, then shape extraction
     assert_eq!(

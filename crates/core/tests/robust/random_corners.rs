@@ -45,9 +45,12 @@ const DEFAULT_CASES: usize = 2_000;
 /// refused too: 3 more corners solve (1,372; 50.5 % with a short arris). 699 (and 589) since
 /// a step may not take a neighbour's jC part below T off its continuation: 6 more solve
 /// (1,378; 50.7 %). 700 (and 591) since an opening pinched at a vertex is capped as its two
-/// loops: 4 more solve (1,382; 50.7 %).
+/// loops: 4 more solve (1,382; 50.7 %). 597 caps above 2 % (short arrises 700) since a step
+/// whose strips would cross a non-neighbouring face's beyond zero is refused (§7.3): 5
+/// corners with a re-entrant edge that failed inside (NotImplemented) solve (1,387; 50.5 %
+/// with a short arris), and those capped beyond zero bring their caps.
 const MAX_SHORT_ARRIS: usize = 700;
-const MAX_CAP_ABOVE_2PCT: usize = 591;
+const MAX_CAP_ABOVE_2PCT: usize = 597;
 const MAX_INTERNAL: usize = 3;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
