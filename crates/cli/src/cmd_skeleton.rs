@@ -119,6 +119,7 @@ pub fn resolve(
         top: found.skeleton.top.to_array(),
         edges: found.skeleton.edges.iter().map(|e| e.to_array()).collect(),
         reflex_faces: found.reflex_faces(&building),
+        scales: Vec::new(),
     })
 }
 

@@ -126,6 +126,12 @@ pub struct ExplicitSkeleton {
     /// (docs/ALGORITHM.md, "Re-entrant edges").
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub reflex_faces: Vec<u32>,
+    /// Per edge as written, the factor k ∈ (0, 1] of d along it (a *per-edge d*: the
+    /// corner's segment planes pass through top + k·d·e on each edge). Empty: one d on
+    /// every edge, the thesis' corner. The building writes it for a corner whose edge to
+    /// another corner is too short for one d (docs/ALGORITHM.md, "Compound corners").
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub scales: Vec<f64>,
 }
 
 /// A corner of a conceptual model file: `corner` indexes the building skeleton's corners

@@ -4,4 +4,11 @@ export type CornerSkeleton = { top: [number, number, number],
 /**
  * Unit directions from the top along each edge, in cyclic order.
  */
-edges: Array<[number, number, number]>, };
+edges: Array<[number, number, number]>, 
+/**
+ * Per edge, the factor k_i ∈ (0, 1] of the segment planes' distance along it: the
+ * segment plane of face i at s passes through `top + s·k_i·e_i` and
+ * `top + s·k_{i+1}·e_{i+1}`, so the corner's d on edge i is k_i·d (a *per-edge d*,
+ * docs/ALGORITHM.md, "Compound corners"). Empty: 1 on every edge (the thesis' one d).
+ */
+scales?: Array<number>, };

@@ -10,4 +10,11 @@ export type ExplicitSkeleton = { top: [number, number, number], edges: Array<[nu
  * reflex faces the written order decides the outside and is not reversed
  * (docs/ALGORITHM.md, "Re-entrant edges").
  */
-reflex_faces?: Array<number>, };
+reflex_faces?: Array<number>, 
+/**
+ * Per edge as written, the factor k ∈ (0, 1] of d along it (a *per-edge d*: the
+ * corner's segment planes pass through top + k·d·e on each edge). Empty: one d on
+ * every edge, the thesis' corner. The building writes it for a corner whose edge to
+ * another corner is too short for one d (docs/ALGORITHM.md, "Compound corners").
+ */
+scales?: Array<number>, };

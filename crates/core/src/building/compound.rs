@@ -108,3 +108,121 @@ pub fn classify(b: &BuildingSkeleton, e: u32, a: u32, o: u32) -> CompoundClass {
     }
     CompoundClass { edge: e, faces }
 }
+
+/// Rounds of the per-edge d: each measures the pieces' reach on the composition at the
+/// current d's and takes back each edge's d that overran its share.
+const REACH_ROUNDS: usize = 16;
+
+/// The share of an edge a settling round aims at (what the reach's small growth between
+/// rounds may take up).
+const SETTLE: f64 = 0.98;
+
+/// What limits a compound corner's d on one of its edges.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Limit {
+    /// The corner's share of the edge (d + the pieces' reach beyond it stay within it).
+    Share(f64),
+    /// An edge ending open, shorter than the corner asks: d is the corner's need there
+    /// (its segment plane past the open end, docs/ALGORITHM.md "Corners past the open end").
+    Pinned(f64),
+    /// A virtual flat edge: no limit of its own.
+    Free,
+}
+
+/// A corner's d and, for a compound corner (an edge to another corner shorter than both
+/// ask), its per-edge factors of d in normalised order (empty: one d on every edge).
+#[derive(Debug, Clone)]
+pub struct CornerD {
+    pub d: f64,
+    pub scales: Vec<f64>,
+}
+
+/// The corner a per-edge d is sought for, as `per_edge_d` reads it: per normalised edge
+/// its building edge, whether it is virtual and what limits d on it; `short` names each
+/// short edge (normalised index, the refusal that stands if no per-edge d fits); `most` is
+/// the corner tool's generous d; `fit` composes the corner at per-edge factors and d and
+/// gives the reach of its pieces beyond each edge's d when every section stays whole.
+pub(super) struct Compound<'a, F: Fn(&[f64], f64) -> Option<Vec<f64>>> {
+    pub(super) edges: &'a [u32],
+    pub(super) virtual_edge: &'a [bool],
+    pub(super) limits: &'a [Limit],
+    pub(super) short: &'a [(usize, String)],
+    pub(super) most: f64,
+    pub(super) t: f64,
+    pub(super) fit: F,
+}
+
+/// The per-edge d of a compound corner (docs/ALGORITHM.md, "Compound corners"): on every
+/// edge as much as its share allows (at most `most`), the share less the reach of the
+/// pieces beyond it, measured on the composition at those d and taken back until every
+/// edge's pieces stay within its share. Solved when that composition keeps every section
+/// whole (the check of the measured need); else the compound's refusal with the per-edge
+/// d tried and why it does not fit. Larger d on the other edges only help: in a face, the
+/// proper parts of its two details stay apart iff w_i/d_j + w_j/d_i ≤ sin λ.
+pub(super) fn per_edge_d<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
+    c: &Compound<'_, F>,
+) -> Result<CornerD, String> {
+    let n = c.edges.len();
+    // The first guess fills each share: the reach measured at one d does not hold here
+    // (a smaller d on a short edge shrinks it: a point outside the face lands about
+    // |x|·d_i/d_j beyond d_i, not |x|·tan(λ/2) beyond d), so it is measured at these d
+    // and each d taken back by it.
+    let mut d_i: Vec<f64> = (0..n)
+        .map(|i| match c.limits[i] {
+            Limit::Share(share) => c.most.min(SETTLE * share),
+            Limit::Pinned(need) => need,
+            Limit::Free => c.most,
+        })
+        .collect();
+    let refusal = c
+        .short
+        .iter()
+        .map(|(_, m)| m.as_str())
+        .collect::<Vec<_>>()
+        .join("; ");
+    let refuse = |d_i: &[f64], why: &str| {
+        let tried = (0..n)
+            .filter(|&i| !c.virtual_edge[i])
+            .map(|i| format!("{:.4} m on edge {}", d_i[i], c.edges[i]))
+            .collect::<Vec<_>>()
+            .join(", ");
+        format!("{refusal}; a per-edge d ({tried}) {why}: not solved (not implemented yet)")
+    };
+    for _ in 0..REACH_ROUNDS {
+        if let Some(i) = (0..n).find(|&i| !crate::tolerance::long_enough(d_i[i], c.t)) {
+            return Err(refuse(
+                &d_i,
+                &format!(
+                    "leaves less than T on edge {} once its pieces' reach is taken",
+                    c.edges[i]
+                ),
+            ));
+        }
+        let d = d_i.iter().copied().fold(0.0, f64::max);
+        let scales: Vec<f64> = d_i.iter().map(|x| x / d).collect();
+        let Some(reach) = (c.fit)(&scales, d) else {
+            return Err(refuse(
+                &d_i,
+                "does not compose with every detail's section whole (the details' proper parts overlap in a face of the short edge)",
+            ));
+        };
+        let mut settled = true;
+        for i in 0..n {
+            if let Limit::Share(share) = c.limits[i] {
+                if d_i[i] + reach[i] > share + crate::tolerance::weld_tolerance(share.max(d)) {
+                    // The reach grows about as the edge's d does: take d back so that
+                    // d + reach would fill the share at the measured ratio.
+                    d_i[i] *= share / (d_i[i] + reach[i]) * SETTLE;
+                    settled = false;
+                }
+            }
+        }
+        if settled {
+            return Ok(CornerD { d, scales });
+        }
+    }
+    Err(refuse(
+        &d_i,
+        "does not settle: its pieces' reach keeps moving past an edge's share",
+    ))
+}

@@ -223,7 +223,8 @@ fn fit_at(config: &CornerConfig, d: f64) -> Option<crate::compose::Composition> 
 
 /// How far beyond d the composition's pieces reach along each edge, measured on its
 /// collections at s = d: the largest (p − top)·e_i − d over the vertices of the two faces
-/// of edge i (face i and face i−1), where p is the vertex in 3d (`FaceFrame::point`).
+/// of edge i (face i and face i−1), where p is the vertex in 3d (`FaceFrame::point`); with
+/// a per-edge d (`CornerSkeleton::scales`) beyond that edge's own d, k_i·d.
 fn measured_reach(c: &crate::compose::Composition, virtual_edge: &[bool]) -> Vec<f64> {
     let k = &c.skeleton;
     let n = k.n();
@@ -233,6 +234,7 @@ fn measured_reach(c: &crate::compose::Composition, virtual_edge: &[bool]) -> Vec
                 return 0.0;
             }
             let e = k.edges[i];
+            let d_i = c.d * k.scale(i);
             [i, (i + n - 1) % n]
                 .iter()
                 .filter_map(|&f| c.collections.get(f))
@@ -240,7 +242,7 @@ fn measured_reach(c: &crate::compose::Composition, virtual_edge: &[bool]) -> Vec
                     let frame = k.face_frame(col.face as usize);
                     col.vertices
                         .iter()
-                        .map(move |&v| (frame.point(col.s, v) - k.top).dot(e) - c.d)
+                        .map(move |&v| (frame.point(col.s, v) - k.top).dot(e) - d_i)
                 })
                 .fold(0.0, f64::max)
         })
@@ -396,10 +398,15 @@ fn corner_d(
     assign: &[EdgeAssign],
     corner: u32,
     p: &Prepared,
-) -> Result<f64, (crate::ErrorKind, String)> {
+) -> Result<super::compound::CornerD, (crate::ErrorKind, String)> {
     let need = p.demand.need;
     let mut d = crate::compose::default_d(&p.details).max(need);
     let d_share = config.d_share;
+    // Edges shorter than both their corners ask (compound): (normalised index, the
+    // corner's share of it, the refusal that stands if the per-edge d does not fit).
+    let mut short: Vec<(usize, String)> = Vec::new();
+    // Per normalised edge, what limits the corner's d on it.
+    let mut limits = vec![super::compound::Limit::Free; p.edges.len()];
     for (i, &e) in p.edges.iter().enumerate() {
         if p.virtual_edge[i] {
             continue; // a virtual flat edge carries the face's plain section only
@@ -436,6 +443,7 @@ fn corner_d(
                 if other.is_none() && super::builder::open_end(edge).is_some() && ask > edge.length
                 {
                     d = d.min(need);
+                    limits[i] = super::compound::Limit::Pinned(need);
                     continue;
                 }
                 let room = 2.0 * d_share * edge.length;
@@ -452,22 +460,31 @@ fn corner_d(
                         edge.length,
                         other.map_or(String::new(), |o| format!(", corner {o} asks {theirs:.4} m"))
                     );
-                    return Err(match other {
+                    match other {
                         // Two corners joined by an edge shorter than both ask: one
-                        // construction problem (docs/ALGORITHM.md, "Compound corners").
-                        Some(o) => (
-                            crate::ErrorKind::NotImplemented,
-                            format!(
-                                "{message}; corners {corner} and {o} are one construction problem, a compound corner ({}): not solved (not implemented yet)",
+                        // construction problem (docs/ALGORITHM.md, "Compound corners"),
+                        // solved by a per-edge d when its composition fits: the edge is
+                        // shared by the asks (`room · ask / total`, the same split point
+                        // seen from both corners) and this corner's d on it is its share
+                        // less its reach.
+                        Some(o) => {
+                            let refusal = format!(
+                                "{message}; corners {corner} and {o} are one construction problem, a compound corner ({})",
                                 super::compound::classify(b, e, corner, o).describe()
-                            ),
-                        ),
-                        None => (crate::ErrorKind::BadInput, message),
-                    });
+                            );
+                            // The whole edge, shared by the asks: the same split point
+                            // seen from both corners.
+                            limits[i] = super::compound::Limit::Share(edge.length * ask / total);
+                            short.push((i, refusal));
+                            continue;
+                        }
+                        None => return Err((crate::ErrorKind::BadInput, message)),
+                    }
                 }
                 (edge.length, share)
             }
         };
+        limits[i] = super::compound::Limit::Share(share);
         let room = share - reach;
         if room < need {
             return Err((crate::ErrorKind::BadInput, format!(
@@ -479,7 +496,24 @@ fn corner_d(
         }
         d = d.min(room);
     }
-    Ok(d)
+    if short.is_empty() {
+        return Ok(super::compound::CornerD {
+            d,
+            scales: Vec::new(),
+        });
+    }
+    let compound = super::compound::Compound {
+        edges: &p.edges,
+        virtual_edge: &p.virtual_edge,
+        limits: &limits,
+        short: &short,
+        most: crate::compose::default_d(&p.details).max(need),
+        t: config.params.t,
+        fit: |scales: &[f64], d: f64| {
+            fit_at(&with_scales(p, scales), d).map(|c| measured_reach(&c, &p.virtual_edge))
+        },
+    };
+    super::compound::per_edge_d(&compound).map_err(|m| (crate::ErrorKind::NotImplemented, m))
 }
 
 /// How a message names corner `ci` of `b` (in its local frame): by its point in the
@@ -551,7 +585,7 @@ pub fn solve_one(
     let first = match crate::solve_config(&corner_config, place) {
         Ok(solved) => {
             let p = prepare(b, config, assign, ci, place)?;
-            if let Some(m) = beyond_region(&solved, d, &p.details, &p.demand, config.params.t) {
+            if let Some(m) = beyond_region(&solved, d, &p, config.params.t) {
                 return Err((crate::ErrorKind::NotImplemented, Some(d), m));
             }
             return Ok((
@@ -575,7 +609,7 @@ pub fn solve_one(
         {
             corner_config.params.d = Some(share);
             if let Ok(solved) = crate::solve_config(&corner_config, place) {
-                if beyond_region(&solved, share, &p.details, &p.demand, config.params.t).is_some() {
+                if beyond_region(&solved, share, &p, config.params.t).is_some() {
                     continue;
                 }
                 return Ok((
@@ -602,20 +636,21 @@ pub fn solve_one(
 /// corner was given: it would run through its neighbours' pieces. Seen where a face of the
 /// model is a sliver at the corner (two edges a few degrees apart) and the details' layers
 /// meet metres away; such a corner is refused, naming how far its solution reached.
-fn beyond_region(
-    solved: &Solved,
-    d: f64,
-    details: &[crate::detail::Detail],
-    demand: &Demand,
-    t: f64,
-) -> Option<String> {
+fn beyond_region(solved: &Solved, d: f64, p: &Prepared, t: f64) -> Option<String> {
     let top = solved.composition.skeleton.top;
-    let rho = details
+    let rho = p
+        .details
         .iter()
         .flat_map(proper_points)
         .map(|p| p.length())
         .fold(0.0, f64::max);
-    let r = demand.reach.iter().copied().fold(0.0, f64::max);
+    // With a per-edge d the pieces' reach is the one measured on this composition.
+    let beyond = if solved.composition.skeleton.scales.is_empty() {
+        p.demand.reach.clone()
+    } else {
+        measured_reach(&solved.composition, &p.virtual_edge)
+    };
+    let r = beyond.iter().copied().fold(0.0, f64::max);
     let region = d + r + rho + t;
     let reach = solved
         .mesh
@@ -641,9 +676,27 @@ struct Prepared {
     config: CornerConfig,
     edges: Vec<u32>,
     faces: Vec<Option<u32>>,
+    /// Per normalised edge, its written index (for a virtual edge, its reflex face's).
+    order: Vec<usize>,
     virtual_edge: Vec<bool>,
     details: Vec<crate::detail::Detail>,
     demand: Demand,
+}
+
+/// The corner's configuration with per-edge factors of d (`scales`, normalised order)
+/// written in the explicit skeleton's edge order.
+fn with_scales(p: &Prepared, scales: &[f64]) -> CornerConfig {
+    let mut config = p.config.clone();
+    if let SkeletonSpec::Explicit(explicit) = &mut config.skeleton {
+        let mut written = vec![1.0; explicit.edges.len()];
+        for (i, &k) in scales.iter().enumerate() {
+            if !p.virtual_edge[i] {
+                written[p.order[i]] = k;
+            }
+        }
+        explicit.scales = written;
+    }
+    config
 }
 
 pub fn corner_config(
@@ -656,7 +709,13 @@ pub fn corner_config(
     let mut p = prepare(b, config, assign, ci, place)?;
     let d = match config.params.d {
         Some(d) => d,
-        None => corner_d(b, config, assign, ci, &p).map_err(|(kind, m)| (kind, None, m))?,
+        None => {
+            let plan = corner_d(b, config, assign, ci, &p).map_err(|(kind, m)| (kind, None, m))?;
+            if !plan.scales.is_empty() {
+                p.config = with_scales(&p, &plan.scales);
+            }
+            plan.d
+        }
     };
     p.config.params.d = Some(d);
     Ok((p.config, p.edges, p.faces, d))
@@ -681,6 +740,7 @@ fn prepare(
         top: c.skeleton.top.to_array(),
         edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(),
         reflex_faces: Vec::new(),
+        scales: Vec::new(),
     };
     let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
         k.order.iter().enumerate().all(|(i, &w)| {
@@ -835,6 +895,7 @@ fn prepare(
         config: corner_config,
         edges,
         faces,
+        order: order.clone(),
         virtual_edge: virtual_edge.clone(),
         details,
         demand,

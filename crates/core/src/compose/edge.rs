@@ -51,7 +51,7 @@ pub fn mirror_detail(detail: &Detail) -> Detail {
 /// "Frames": x → u1, y → N_i).
 pub fn place(skeleton: &CornerSkeleton, i: usize, d: f64, p: DVec2) -> DVec3 {
     let f = skeleton.edge_frame(i);
-    skeleton.top + f.edge * d + f.u1 * p.x + f.normal * p.y
+    skeleton.top + f.edge * (d * skeleton.scale(i)) + f.u1 * p.x + f.normal * p.y
 }
 
 /// Every contour of edge `i`'s detail as a 3d polyline in the edge's normal plane.

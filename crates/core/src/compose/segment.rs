@@ -26,7 +26,7 @@ pub fn project_point(
     let q = place(skeleton, edge, d, p);
     let c = frame.plane_normal();
     // The segment plane passes through top + d·e (the base line's end on this edge).
-    let on_plane = skeleton.top + e * d;
+    let on_plane = skeleton.top + e * (d * skeleton.scale(edge));
     let t = -(q - on_plane).dot(c) / e.dot(c);
     frame.coords(d, q + e * t)
 }

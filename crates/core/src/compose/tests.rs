@@ -28,6 +28,7 @@ pub(crate) fn cube() -> CornerSkeleton {
     CornerSkeleton {
         top: DVec3::ZERO,
         edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+        scales: Vec::new(),
     }
 }
 

@@ -10,7 +10,6 @@ use super::{ContractError, Procedure, Step, StepLog};
 use crate::config::Params;
 use crate::feature::analysis::joints_intersection;
 use crate::feature::FeatureCollection;
-use crate::geom::DetMath;
 use crate::skeleton::{CornerSkeleton, FaceFrame};
 
 /// Contract every face's collection until the corner can be capped (§8, §9.3).
@@ -434,7 +433,7 @@ fn resolved_short_features(
 /// 3d along the intersection line of the two bisector planes (Figs. 7.9–7.12).
 fn delta_h(frame: &FaceFrame, c: &FeatureCollection, s_before: f64, s_after: f64) -> f64 {
     let positive = s_before.max(0.0) - s_after.max(0.0);
-    let mut dh = positive * frame.half_angle.dcos();
+    let mut dh = positive * frame.advance();
     let (nb, na) = (s_before.min(0.0), s_after.min(0.0));
     if nb > na {
         let at = |s: f64| {

@@ -117,6 +117,7 @@ mod tests {
         let k = CornerSkeleton {
             top: DVec3::ZERO,
             edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+            scales: Vec::new(),
         };
         let right = std::f64::consts::FRAC_PI_2;
         for i in 0..3 {
@@ -145,6 +146,7 @@ mod tests {
         let k = CornerSkeleton {
             top: DVec3::ZERO,
             edges: e.iter().map(|v| v.normalize()).collect(),
+            scales: Vec::new(),
         };
         assert_eq!(k.convexity(1), Convexity::Reentrant);
         assert_eq!(k.convexity(3), Convexity::Convex);

@@ -48,17 +48,56 @@ impl NormalisedSkeleton {
     }
 }
 
+/// The per-edge scales of a written skeleton (`ExplicitSkeleton::scales`, one per written
+/// edge, each in (0, 1]) in the normalised order; a virtual edge takes the larger of its
+/// two neighbours' (it carries the reflex face's plain section only, so any d fits it).
+fn normalised_scales(scales: &[f64], k: &NormalisedSkeleton) -> Result<Vec<f64>, SkeletonError> {
+    let written = scales.len();
+    let real = k.virtual_edges.iter().filter(|v| !**v).count();
+    if written != real {
+        return Err(invalid(
+            "skeleton.scales",
+            format!("{written} scales for {real} edges: one per edge"),
+        ));
+    }
+    if let Some((j, s)) = scales
+        .iter()
+        .enumerate()
+        .find(|(_, s)| !(s.is_finite() && **s > 0.0 && **s <= 1.0))
+    {
+        return Err(invalid(
+            format!("skeleton.scales[{j}]"),
+            format!("must lie in (0, 1], found {s}"),
+        ));
+    }
+    let n = k.order.len();
+    let own = |i: usize| (!k.virtual_edges[i]).then(|| scales[k.order[i]]);
+    Ok((0..n)
+        .map(|i| {
+            own(i).unwrap_or_else(|| {
+                let before = own((i + n - 1) % n).unwrap_or(1.0);
+                let after = own((i + 1) % n).unwrap_or(1.0);
+                before.max(after)
+            })
+        })
+        .collect())
+}
+
 impl CornerSkeleton {
     /// Validate and normalise a skeleton written in a configuration. Places are named
     /// `skeleton.top`, `skeleton.edges`, `skeleton.edges[k]` (k as given).
     pub fn from_spec(spec: &ExplicitSkeleton) -> Result<NormalisedSkeleton, SkeletonError> {
         let top = DVec3::from_array(spec.top);
         let edges: Vec<DVec3> = spec.edges.iter().map(|e| DVec3::from_array(*e)).collect();
-        if spec.reflex_faces.is_empty() {
+        let mut k = if spec.reflex_faces.is_empty() {
             CornerSkeleton::normalised(top, &edges)
         } else {
             CornerSkeleton::split_reflex(top, &edges, &spec.reflex_faces)
+        }?;
+        if !spec.scales.is_empty() {
+            k.skeleton.scales = normalised_scales(&spec.scales, &k)?;
         }
+        Ok(k)
     }
 
     /// A corner with reflex faces (angle at the top > 180°), written in its own cyclic
@@ -116,7 +155,11 @@ impl CornerSkeleton {
                 ));
             }
         }
-        let skeleton = CornerSkeleton { top, edges: out };
+        let skeleton = CornerSkeleton {
+            top,
+            edges: out,
+            scales: Vec::new(),
+        };
         let m = skeleton.n();
         for i in 0..m {
             let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % m]);
@@ -149,6 +192,7 @@ impl CornerSkeleton {
         let skeleton = CornerSkeleton {
             top,
             edges: order.iter().map(|&k| unit[k]).collect(),
+            scales: Vec::new(),
         };
         for i in 0..n {
             let lambda = crate::geom::angle_between(skeleton.edges[i], skeleton.edges[(i + 1) % n]);
@@ -345,6 +389,7 @@ mod tests {
             top: [0.0; 3],
             edges: edges.to_vec(),
             reflex_faces: Vec::new(),
+            scales: Vec::new(),
         }
     }
 

@@ -27,6 +27,12 @@ pub struct CornerSkeleton {
     /// Unit directions from the top along each edge, in cyclic order.
     #[cfg_attr(feature = "ts", ts(as = "Vec<[f64; 3]>"))]
     pub edges: Vec<DVec3>,
+    /// Per edge, the factor k_i ∈ (0, 1] of the segment planes' distance along it: the
+    /// segment plane of face i at s passes through `top + s·k_i·e_i` and
+    /// `top + s·k_{i+1}·e_{i+1}`, so the corner's d on edge i is k_i·d (a *per-edge d*,
+    /// docs/ALGORITHM.md, "Compound corners"). Empty: 1 on every edge (the thesis' one d).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub scales: Vec<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -61,8 +67,14 @@ pub struct FaceFrame {
     pub right: DVec3,
     pub x_axis: DVec3,
     pub normal: DVec3,
-    /// λ/2, half the face angle at the top.
+    /// λ/2, half the face angle at the top. With per-edge scales (`CornerSkeleton::scales`)
+    /// the angle whose sine is half the base line per unit s, |right − left|/2, so that
+    /// every 2d rule (half base s·sin, Δs = δa / 2·sin) holds as written.
     pub half_angle: f64,
+    /// Whether `left` and `right` are scaled edge directions (per-edge d): the segment
+    /// planes are then normal to the base line, not to the face's bisector.
+    #[serde(default)]
+    pub skewed: bool,
 }
 
 impl FaceFrame {
@@ -77,6 +89,38 @@ impl FaceFrame {
             x_axis,
             normal,
             half_angle,
+            skewed: false,
+        }
+    }
+
+    /// The frame of a face whose segment planes pass through `top + s·left` and
+    /// `top + s·right` for scaled edge directions (|left|, |right| ≤ 1: per-edge d). A
+    /// left-group point moved by −Δs·left lands in the plane at s − Δs shifted by
+    /// +Δs·|right − left|/2 along the base line (its height kept), a right-group point
+    /// by the opposite: the 2d dynamics of §7.3 with sin(λ/2) replaced by |right − left|/2.
+    pub fn scaled(top: DVec3, left: DVec3, right: DVec3) -> Self {
+        let x_axis = (right - left).normalize();
+        let normal = left.cross(right).normalize();
+        let h = (0.5 * (right - left).length()).min(1.0);
+        let half_angle = h.datan2((1.0 - h * h).max(0.0).sqrt());
+        FaceFrame {
+            top,
+            left,
+            right,
+            x_axis,
+            normal,
+            half_angle,
+            skewed: true,
+        }
+    }
+
+    /// How far the segment plane advances along its normal per unit of s (cos(λ/2) for
+    /// the thesis' one d).
+    pub fn advance(&self) -> f64 {
+        if self.skewed {
+            (0.5 * (self.left + self.right)).dot(self.plane_normal())
+        } else {
+            self.half_angle.dcos()
         }
     }
 
@@ -87,7 +131,17 @@ impl FaceFrame {
 
     /// Unit normal of the segment planes: the in-face direction of the face's bisector.
     pub fn plane_normal(&self) -> DVec3 {
-        (self.left + self.right).normalize()
+        if self.skewed {
+            // in the face, normal to the base line, towards the base line from the top
+            let c = self.normal.cross(self.x_axis).normalize();
+            if c.dot(self.left + self.right) < 0.0 {
+                -c
+            } else {
+                c
+            }
+        } else {
+            (self.left + self.right).normalize()
+        }
     }
 
     /// 2d coordinates of a 3d point `q` of the segment plane at `s` (inverse of `point`).
@@ -115,7 +169,24 @@ impl CornerSkeleton {
     /// Frame of face `i` (between edge i and edge i+1).
     pub fn face_frame(&self, i: usize) -> FaceFrame {
         let n = self.n();
-        FaceFrame::new(self.top, self.edges[i % n], self.edges[(i + 1) % n])
+        if self.scales.is_empty() {
+            FaceFrame::new(self.top, self.edges[i % n], self.edges[(i + 1) % n])
+        } else {
+            FaceFrame::scaled(
+                self.top,
+                self.edges[i % n] * self.scale(i),
+                self.edges[(i + 1) % n] * self.scale(i + 1),
+            )
+        }
+    }
+
+    /// The factor of the segment planes' distance along edge `i` (`scales`; 1 without).
+    pub fn scale(&self, i: usize) -> f64 {
+        if self.scales.is_empty() {
+            1.0
+        } else {
+            self.scales[i % self.scales.len()]
+        }
     }
 
     /// Unit normal of the bisector plane of edge `i` (the plane through the edge that
@@ -158,7 +229,46 @@ mod tests {
         CornerSkeleton {
             top: DVec3::ZERO,
             edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+            scales: Vec::new(),
         }
+    }
+
+    #[test]
+    fn a_per_edge_d_keeps_the_2d_rules_of_a_face() {
+        // The cube corner with d halved on edge 1 (−y): face 0's segment plane at s runs
+        // through (−s, 0, 0) and (0, −s/2, 0), the line −x − 2y = s of the z = 0 face, at
+        // s/√5 from the top; its base line is s·√(1 + 1/4) long.
+        let k = CornerSkeleton {
+            scales: vec![1.0, 0.5, 1.0],
+            ..cube()
+        };
+        let f = k.face_frame(0);
+        let s = 0.8;
+        assert!((f.half_base(s) - 0.5 * s * 1.25f64.sqrt()).abs() < 1e-15);
+        assert!((f.advance() - 1.0 / 5f64.sqrt()).abs() < 1e-15);
+        let n = f.plane_normal();
+        assert!(n.dot(f.x_axis).abs() < 1e-15 && n.z.abs() < 1e-15);
+        assert!((n - DVec3::new(-1.0, -2.0, 0.0) / 5f64.sqrt()).length() < 1e-15);
+        // the base line's ends are the plane's points on the two edges
+        let ends = [
+            f.point(s, DVec2::new(-f.half_base(s), 0.0)),
+            f.point(s, DVec2::new(f.half_base(s), 0.0)),
+        ];
+        assert!((ends[0] - DVec3::new(-s, 0.0, 0.0)).length() < 1e-15);
+        assert!((ends[1] - DVec3::new(0.0, -0.5 * s, 0.0)).length() < 1e-15);
+        // a left-group point moved by −Δs·(its edge's scaled direction) lies in the plane
+        // at s − Δs, shifted by +δa/2 along the base line at the same height (§7.3)
+        let p = DVec2::new(-0.1, 0.07);
+        let ds = 0.3;
+        let moved = f.point(s, p) - f.left * ds;
+        let q = f.coords(s - ds, moved);
+        let half_da = f.half_base(s) - f.half_base(s - ds);
+        assert!((q - DVec2::new(p.x + half_da, p.y)).length() < 1e-15);
+        assert!((f.point(s - ds, q) - moved).length() < 1e-15);
+        assert!((f.delta_s(2.0 * half_da) - ds).abs() < 1e-15);
+        // without scales the frame is the thesis' one
+        assert!(!cube().face_frame(0).skewed);
+        assert!((cube().face_frame(0).advance() - 0.5f64.sqrt()).abs() < 1e-15);
     }
 
     #[test]

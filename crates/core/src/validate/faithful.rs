@@ -125,8 +125,13 @@ fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
             continue;
         }
         let frame = c.skeleton.face_frame(face as usize);
-        let edge_ok = piece.normal.dot(frame.left).abs() <= CONTAINS_SIN
-            || piece.normal.dot(frame.right).abs() <= CONTAINS_SIN;
+        let (left, right) = if frame.skewed {
+            (frame.left.normalize(), frame.right.normalize())
+        } else {
+            (frame.left, frame.right)
+        };
+        let edge_ok = piece.normal.dot(left).abs() <= CONTAINS_SIN
+            || piece.normal.dot(right).abs() <= CONTAINS_SIN;
         let segment = before
             .get(&(piece.step, face))
             .and_then(|(b, a)| segment_of(b, feature).or_else(|| segment_of(a, feature)));

@@ -1,10 +1,13 @@
-//! Corners joined by an edge shorter than both ask: refused as a compound corner (not
-//! implemented yet) naming how each face of the edge reads (docs/ALGORITHM.md, "Compound
-//! corners"), checked against the faces' geometry.
+//! Corners joined by an edge shorter than both ask (docs/ALGORITHM.md, "Compound
+//! corners"): how each face of the edge reads, checked against the faces' geometry; the
+//! compound solved by a per-edge d where its composition fits (a façade step, a narrow
+//! part of 1.5 m), and refused by name where the derivation says no per-edge d can fit (a
+//! part narrower than its two wall corners' details).
 
 use cornerfold::{
-    classify_compound, extract, read_obj, solve_building, BuildingConfig, BuildingSkeleton,
-    ErrorKind, ExtractOptions, FaceReading, ModelRef, Unit,
+    building_corner_config, classify_compound, corner_demand, default_assignment, extract,
+    library_detail, plan_building, read_obj, solve_building, BuildingConfig, BuildingSkeleton,
+    BuildingSolved, ErrorKind, ExtractOptions, FaceReading, ModelRef, SkeletonSpec, Unit,
 };
 
 fn model(name: &str, unit: Unit) -> BuildingSkeleton {
@@ -131,4 +134,227 @@ fn a_corner_whose_edges_are_all_re_entrant_is_named_as_such() {
         named >= 1 && named == all_reentrant,
         "{named} of {all_reentrant}"
     );
+}
+
+/// A prism of height `h` over a footprint polygon (counter-clockwise seen from above), as
+/// OBJ text: floor, roof, one wall per footprint edge.
+fn prism(footprint: &[(f64, f64)], h: f64) -> String {
+    let n = footprint.len();
+    let mut s = String::new();
+    for z in [0.0, h] {
+        for (x, y) in footprint {
+            s.push_str(&format!("v {x} {y} {z}\n"));
+        }
+    }
+    // the floor seen from below (clockwise from above), the roof counter-clockwise
+    s.push('f');
+    for k in (0..n).rev() {
+        s.push_str(&format!(" {}", k + 1));
+    }
+    s.push_str("\nf");
+    for k in 0..n {
+        s.push_str(&format!(" {}", n + k + 1));
+    }
+    s.push('\n');
+    for k in 0..n {
+        let j = (k + 1) % n;
+        s.push_str(&format!(
+            "f {} {} {} {}\n",
+            k + 1,
+            j + 1,
+            n + j + 1,
+            n + k + 1
+        ));
+    }
+    s
+}
+
+fn solve_prism(footprint: &[(f64, f64)], h: f64, name: &str) -> (BuildingSkeleton, BuildingSolved) {
+    let soup = read_obj(prism(footprint, h).as_bytes(), name, Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let s = solve_building(&b, &config(), name).unwrap();
+    (b, s)
+}
+
+/// The edges whose two corners ask more of them than their length (need + reach each,
+/// measured on the corners' compositions): where one d per corner cannot serve.
+fn compound_edges(b: &BuildingSkeleton) -> Vec<u32> {
+    let c = config();
+    let assign = default_assignment(b);
+    let ask = |ci: u32, e: u32| {
+        let (demand, _, edges) = corner_demand(b, &c, &assign, ci).unwrap();
+        let i = edges.iter().position(|&x| x == e).unwrap();
+        demand.need + demand.reach[i]
+    };
+    (0..b.edges.len() as u32)
+        .filter(|&e| {
+            let edge = &b.edges[e as usize];
+            let [Some(a), Some(o)] = edge.corners else {
+                return false;
+            };
+            ask(a, e) + ask(o, e) > edge.length
+        })
+        .collect()
+}
+
+/// Every vertex of the mesh lies within `rho` of the model's box (the details' proper
+/// parts reach no farther from their edges; the free ends are joined or clipped).
+fn within_box(s: &BuildingSolved, lo: [f64; 3], hi: [f64; 3], rho: f64) {
+    for p in &s.mesh.positions {
+        for k in 0..3 {
+            assert!(
+                p[k] >= lo[k] - rho && p[k] <= hi[k] + rho,
+                "vertex {p:?} beyond the box by more than {rho}"
+            );
+        }
+    }
+}
+
+/// The farthest proper point (every contour point but the free ends' outer points) of the
+/// library details the default assignment gives these prisms.
+fn rho() -> f64 {
+    [
+        "plinth",
+        "parapet",
+        "insulated-wall-corner",
+        "inner-wall-corner",
+    ]
+    .iter()
+    .flat_map(|name| library_detail(name).unwrap().contours)
+    .flat_map(|c| {
+        let n = c.points.len();
+        c.points[1..n - 1].to_vec()
+    })
+    .map(|p| p.length())
+    .fold(0.0, f64::max)
+}
+
+/// Per compound corner on edge `e`: d on `e` (d × its factor in the corner configuration).
+fn d_on(b: &BuildingSkeleton, ci: u32, e: u32) -> f64 {
+    let plan = plan_building(b, &config(), "m.obj").unwrap();
+    let cfg = building_corner_config(b, &config(), &plan, ci).unwrap();
+    let SkeletonSpec::Explicit(x) = &cfg.skeleton else {
+        panic!("explicit skeleton")
+    };
+    let k = b.corners[ci as usize]
+        .edges
+        .iter()
+        .position(|&w| w == e)
+        .unwrap();
+    assert_eq!(x.scales.len(), x.edges.len(), "corner {ci}: per-edge d");
+    cfg.params.d.unwrap() * x.scales[k]
+}
+
+#[test]
+fn a_facade_step_is_solved_by_a_per_edge_d_and_closes() {
+    // Rotterdam's commonest compound: the façade steps back by 1.5 m at x = 4 (an inner
+    // wall corner at (4, 0), an outer one at (4, −1.5)). Its plinth and parapet edges along
+    // the step are shorter than their two corners ask at one d each (the plinth's 0.52 m up
+    // the wall and the wall corner's 0.3 m into it need d ≈ 0.83 m on every edge of a
+    // ground corner); in the step's wall both corners are 90° (an event at 0.75 m), in the
+    // ground and the roof one is 90° and one 270° (a step).
+    let footprint = [
+        (0.0, 6.0),
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, -1.5),
+        (8.0, -1.5),
+        (8.0, 6.0),
+    ];
+    let (b, s) = solve_prism(&footprint, 3.0, "step.obj");
+    let short = compound_edges(&b);
+    assert_eq!(
+        short.len(),
+        2,
+        "the step's plinth and parapet edges: {short:?}"
+    );
+    for &e in &short {
+        let edge = &b.edges[e as usize];
+        assert!((edge.length - 1.5).abs() < 1e-9);
+        let class = classify_compound(&b, e, edge.corners[0].unwrap(), edge.corners[1].unwrap());
+        let readings: Vec<_> = class.faces.iter().map(|(_, r)| *r).collect();
+        assert!(readings.contains(&FaceReading::Step), "{readings:?}");
+        assert!(
+            readings
+                .iter()
+                .any(|r| matches!(r, FaceReading::Event { depth } if (depth - 0.75).abs() < 1e-9)),
+            "{readings:?}"
+        );
+        // each corner takes its own d on the short edge; together they stay within it
+        let [Some(a), Some(o)] = edge.corners else {
+            unreachable!()
+        };
+        let (da, db) = (d_on(&b, a, e), d_on(&b, o, e));
+        assert!(
+            da > 0.0 && db > 0.0 && da + db <= edge.length,
+            "{da} + {db}"
+        );
+    }
+    // every corner solved, every edge swept and face built, one closed 2-manifold the
+    // validator accepts
+    assert!(
+        s.corners.iter().all(|c| c.solved),
+        "{:?}",
+        s.corners
+            .iter()
+            .filter_map(|c| c.message.clone())
+            .collect::<Vec<_>>()
+    );
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    assert!(s.verdict.closed_manifold && s.verdict.ok);
+    assert_eq!(
+        (s.verdict.euler_characteristic, s.verdict.components),
+        (2, 1)
+    );
+    within_box(&s, [0.0, -1.5, 0.0], [8.0, 6.0, 3.0], rho());
+}
+
+#[test]
+fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_is_refused_where_not() {
+    // A part 1.5 m wide: its plinth and parapet edges across the narrow walls are shorter
+    // than their corners ask (about 0.95 m each), but a narrow wall holds both wall
+    // corners' details (0.3 m each into it) with room: per face, the proper parts of its
+    // two details stay apart iff w_i/d_j + w_j/d_i ≤ sin λ, so the short edge's d need only
+    // exceed w_wall-corner / (1 − w_plinth / d_wall).
+    let (b, s) = solve_prism(
+        &[(0.0, 0.0), (1.5, 0.0), (1.5, 6.0), (0.0, 6.0)],
+        3.0,
+        "n15.obj",
+    );
+    assert_eq!(compound_edges(&b).len(), 4);
+    assert!(s.corners.iter().all(|c| c.solved));
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty() && s.verdict.closed_manifold && s.verdict.ok);
+    assert_eq!(s.verdict.euler_characteristic, 2);
+    within_box(&s, [0.0, 0.0, 0.0], [1.5, 6.0, 3.0], rho());
+
+    // 0.5 m wide (the Hague's tiny building parts): the condition asks d > w / sin λ on the
+    // short edge at both its ends, w the wall corner's reach into the narrow wall (its
+    // board, 0.3 m), so 2·w > |e| leaves no per-edge d: the two corners' boards overlap
+    // across the whole wall — a face narrower than its edges' details (the band form, not
+    // built). Every corner is refused by name.
+    let wall = library_detail("insulated-wall-corner").unwrap();
+    let n = wall.contours[0].points.len();
+    let w = wall.contours[0].points[1..n - 1]
+        .iter()
+        .map(|p| p.x)
+        .fold(0.0, f64::max);
+    assert!(2.0 * w > 0.5, "the board is {w} m");
+    let (b, s) = solve_prism(
+        &[(0.0, 0.0), (0.5, 0.0), (0.5, 6.0), (0.0, 6.0)],
+        3.0,
+        "n05.obj",
+    );
+    assert_eq!(compound_edges(&b).len(), 4);
+    for c in &s.corners {
+        assert_eq!(c.kind, Some(ErrorKind::NotImplemented), "{:?}", c.message);
+        let m = c.message.as_deref().unwrap();
+        assert!(
+            m.contains("a compound corner (in face")
+                && m.contains("a per-edge d (")
+                && m.contains("does not compose with every detail's section whole"),
+            "{m}"
+        );
+    }
 }

@@ -74,10 +74,11 @@ fn the_hague_lod2_parts() {
     let f = measure("den-haag.city.json");
     assert_eq!((f.objects, f.corners), (9, 92));
     // Reached (target: 9 of 9 closed, every corner solved).
-    assert!(f.solved >= 62, "corners solved {} < 62", f.solved);
+    // 74: compound corners solved by a per-edge d (ALGORITHM.md §13, "Compound corners").
+    assert!(f.solved >= 74, "corners solved {} < 74", f.solved);
     // Every part whose corners all solve is closed (χ = 2, validator content).
     assert!(
-        f.built >= 4 && f.closed >= 4,
+        f.built >= 5 && f.closed >= 5,
         "built {} closed {}",
         f.built,
         f.closed
@@ -92,5 +93,6 @@ fn rotterdam_lod2_houses() {
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
     // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
     // solution 12 m long, refused since corners stay in their region (ALGORITHM.md §13).
-    assert!(f.solved >= 88, "corners solved {} < 88", f.solved);
+    // 108: compound corners (the façade steps) solved by a per-edge d (ALGORITHM.md §13).
+    assert!(f.solved >= 108, "corners solved {} < 108", f.solved);
 }

@@ -14,6 +14,7 @@ pub fn cube() -> CornerSkeleton {
     CornerSkeleton {
         top: DVec3::ZERO,
         edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+        scales: Vec::new(),
     }
 }
 
@@ -233,6 +234,7 @@ pub fn load_case(name: &str) -> Case {
             .iter()
             .map(|e| vec3(e).normalize())
             .collect(),
+        scales: Vec::new(),
     };
     let params: Params = serde_json::from_value(v["params"].clone()).unwrap();
     let collections = v["faces"]

@@ -13,6 +13,7 @@ fn skeleton(edges: &[[f64; 3]]) -> CornerSkeleton {
         top: [0.0; 3],
         edges: edges.to_vec(),
         reflex_faces: Vec::new(),
+        scales: Vec::new(),
     })
     .unwrap()
     .skeleton

@@ -172,6 +172,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
             top,
             edges,
             reflex_faces: Vec::new(),
+            scales: Vec::new(),
         }),
         details,
         assign,

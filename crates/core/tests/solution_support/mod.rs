@@ -12,6 +12,7 @@ pub fn cube() -> CornerSkeleton {
     CornerSkeleton {
         top: DVec3::ZERO,
         edges: vec![-DVec3::X, -DVec3::Y, -DVec3::Z],
+        scales: Vec::new(),
     }
 }
 

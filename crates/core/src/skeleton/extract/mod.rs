@@ -460,6 +460,7 @@ fn assemble(
                 skeleton: CornerSkeleton {
                     top: c.top,
                     edges: directions,
+                    scales: Vec::new(),
                 },
                 edges: c
                     .incidences
