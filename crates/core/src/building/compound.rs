@@ -1,8 +1,9 @@
 //! Compound corners (docs/ALGORITHM.md, "Real buildings", "Compound corners"): two
-//! corners joined by an edge shorter than both ask are one construction problem. Not
-//! solved yet; what is built here is the reading of each face of the short edge that the
-//! derivation distinguishes (§7.1's joints as the straight skeleton of the face polygon),
-//! so that a refused corner names its class.
+//! corners joined by an edge shorter than both ask are one construction problem. Solved
+//! by a *per-edge d* (§7.3's segment planes through T + d_i·e_i, `CornerSkeleton::scales`)
+//! where the corner's composition then keeps every section whole (`per_edge_d`); the
+//! reading of each face of the short edge (§7.1's joints as the straight skeleton of the
+//! face polygon, `classify`) names the class of those that are still refused.
 
 use crate::geom::DetMath;
 use crate::skeleton::extract::BuildingSkeleton;
