@@ -102,7 +102,10 @@ pub(crate) fn close_openings(
     {
         next.entry(a).or_default().push(b);
     }
-    let openings = super::topology::chain_loops(next);
+    let openings: Vec<Vec<u32>> = super::topology::chain_loops(next)
+        .into_iter()
+        .flat_map(split_at_pinches)
+        .collect();
     for opening in openings {
         if opening.len() < 3 {
             return Err(SolutionError::Internal(format!(
@@ -116,6 +119,40 @@ pub(crate) fn close_openings(
     }
     super::assemble::compact(mesh);
     Ok(())
+}
+
+/// An opening that passes through one vertex twice (two openings touching at a point: the
+/// strips around it meet there from four sides) is split there into its two loops, each
+/// capped on its own; capped as one polygon its triangles met the pinch vertex from both
+/// sides and used an edge there three or four times (random corners 1110, 1271, 1293).
+fn split_at_pinches(opening: Vec<u32>) -> Vec<Vec<u32>> {
+    let mut out = Vec::new();
+    let mut todo = vec![opening];
+    while let Some(lp) = todo.pop() {
+        let mut first: BTreeMap<u32, usize> = BTreeMap::new();
+        let pinch = lp
+            .iter()
+            .enumerate()
+            .find_map(|(q, &v)| match first.get(&v) {
+                Some(&p) => Some((p, q)),
+                None => {
+                    first.insert(v, q);
+                    None
+                }
+            });
+        match pinch {
+            Some((p, q)) => {
+                // v = lp[p] = lp[q]: the loop v … (before the second v), and v … (round to p)
+                todo.push(lp[p..q].to_vec());
+                let mut rest = lp[q..].to_vec();
+                rest.extend_from_slice(&lp[..p]);
+                todo.push(rest);
+            }
+            None => out.push(lp),
+        }
+    }
+    out.reverse();
+    out
 }
 
 /// Directed boundary edges (used by one triangle), in edge order.
@@ -183,9 +220,9 @@ enum Candidate {
     Ears,
 }
 
-/// Close one opening with the first candidate whose triangles cross neither the
-/// corner nor each other; when none is clean, the style's own choice stays (and the
-/// validator names the crossing).
+/// Close one opening with the first candidate whose triangles close it (no hole left where
+/// a fan's run could not be triangulated) and cross neither the corner nor each other; when
+/// none is clean, the style's own choice stays (and the validator names the crossing).
 fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol: f64) {
     let mut order = match style {
         CapStyle::Extend => vec![
@@ -209,7 +246,10 @@ fn cap_opening(mesh: &mut Mesh, polygon: &[u32], style: CapStyle, step: u32, tol
             continue;
         }
         first_applied.get_or_insert(candidate);
-        if !crosses(mesh, snapshot.1, tol) && !overuses_edges(mesh, snapshot.1) {
+        if closes(mesh, polygon, snapshot.1)
+            && !crosses(mesh, snapshot.1, tol)
+            && !overuses_edges(mesh, snapshot.1)
+        {
             return;
         }
         restore(mesh, snapshot);
@@ -237,6 +277,31 @@ fn overuses_edges(mesh: &Mesh, first_new: usize) -> bool {
             list.len() > 2 || (list.len() == 2 && list[0].0 == list[1].0)
         })
     })
+}
+
+/// Do the triangles from `first_new` on close the opening `polygon`: every opening edge
+/// used by one of them, and every other edge they add shared by two triangles (no slit, no
+/// hole left inside the cap)?
+fn closes(mesh: &Mesh, polygon: &[u32], first_new: usize) -> bool {
+    let m = polygon.len();
+    let opening: BTreeSet<(u32, u32)> = (0..m)
+        .map(|k| {
+            let (a, b) = (polygon[k], polygon[(k + 1) % m]);
+            (a.min(b), a.max(b))
+        })
+        .collect();
+    let uses = edge_uses(&mesh.triangles);
+    let new = |list: &[(u32, u32, u32)]| list.iter().any(|&(_, _, t)| t as usize >= first_new);
+    opening
+        .iter()
+        .all(|key| uses.get(key).is_some_and(|list| new(list)))
+        && mesh.triangles[first_new..].iter().all(|tri| {
+            (0..3).all(|k| {
+                let (a, b) = (tri[k], tri[(k + 1) % 3]);
+                let key = (a.min(b), a.max(b));
+                opening.contains(&key) || uses[&key].len() == 2
+            })
+        })
 }
 
 /// Does a triangle from `first_new` on cross another triangle sharing no vertex with it?
@@ -490,5 +555,42 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
             mesh.triangles.push([ring[a], ring[b], ring[c]]);
             mesh.triangle_piece.push(piece);
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_pinched_opening_splits_into_its_loops() {
+        // 1 → 2 → 3 → 1 → 4 → 5 → (1): two triangles touching at vertex 1
+        let loops = split_at_pinches(vec![1, 2, 3, 1, 4, 5]);
+        assert_eq!(loops, vec![vec![1, 2, 3], vec![1, 4, 5]]);
+        // pinched twice: three loops, every vertex once in each
+        let loops = split_at_pinches(vec![0, 1, 2, 0, 3, 4, 0, 5, 6]);
+        assert_eq!(loops.len(), 3);
+        for l in &loops {
+            let mut v = l.clone();
+            v.sort_unstable();
+            v.dedup();
+            assert_eq!(v.len(), l.len(), "{l:?}");
+            assert_eq!(l.len(), 3, "{l:?}");
+        }
+        // a simple loop stays as it is
+        assert_eq!(split_at_pinches(vec![7, 8, 9, 10]), vec![vec![7, 8, 9, 10]]);
+    }
+
+    #[test]
+    fn a_cap_that_leaves_a_run_open_does_not_close() {
+        // a square opening 0-1-2-3 (a mesh of nothing else), one triangle of two added
+        let mut mesh = Mesh {
+            positions: vec![DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y],
+            ..Default::default()
+        };
+        mesh.triangles.push([0, 1, 2]);
+        assert!(!closes(&mesh, &[0, 1, 2, 3], 0), "edges 2-3, 3-0 open");
+        mesh.triangles.push([0, 2, 3]);
+        assert!(closes(&mesh, &[0, 1, 2, 3], 0));
     }
 }
