@@ -127,7 +127,13 @@ fn wrong_sweep_planes(mesh: &Mesh, c: SolveContext<'_>) -> Vec<u32> {
             continue;
         }
         let frame = c.skeleton.face_frame(face as usize);
-        let (on_left, on_right) = (piece.normal.dot(frame.left), piece.normal.dot(frame.right));
+        // with a per-edge d the frame's edges are scaled directions
+        let (left, right) = if frame.skewed {
+            (frame.left.normalize(), frame.right.normalize())
+        } else {
+            (frame.left, frame.right)
+        };
+        let (on_left, on_right) = (piece.normal.dot(left), piece.normal.dot(right));
         let edge_ok = on_left.abs() <= CONTAINS_SIN
             || on_right.abs() <= CONTAINS_SIN
             // the parent–child procedure (§8.2, Fig. 8.6): the features between the child's
