@@ -80,9 +80,10 @@ fn the_hague_lod2_parts() {
     // Reached (target: 9 of 9 closed, every corner solved).
     // 74: compound corners solved by a per-edge d (ALGORITHM.md §13, "Compound corners").
     assert!(f.solved >= 74, "corners solved {} < 74", f.solved);
+    // 79 before, 48 with the compound corners.
     assert!(
-        f.unbuilt <= 9999,
-        "edges and faces not built {} > 9999",
+        f.unbuilt <= 48,
+        "edges and faces not built {} > 48",
         f.unbuilt
     );
     // Every part whose corners all solve is closed (χ = 2, validator content).
@@ -108,18 +109,18 @@ fn rotterdam_lod2_houses() {
     // 91 (+2): a chain now ends where the faces beside it change at the open boundary; two
     // corners whose edge ran on past the boundary to another corner (a "curved" edge
     // whose piece at the corner was too short) now end open there and take their need.
-    // 109 with the compound corners (the façade steps) solved by a per-edge d (§13).
-    assert!(f.solved >= 0, "corners solved {} < 0", f.solved);
+    // 111 with the compound corners (the façade steps) solved by a per-edge d (§13).
+    assert!(f.solved >= 111, "corners solved {} < 111", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
     // whose corner reaches past the stop, the cut took the going face away below it
     // without a word (found by the output's parts: three discs where the input is one
     // surface), now named: 298; 294 with bands ending at a "T"; 287 with curved edges
-    // ending open; 286 with the 91st corner.
+    // ending open; 286 with the 91st corner; 246 with the compound corners.
     assert!(
-        f.unbuilt <= 9999,
-        "edges and faces not built {} > 9999",
+        f.unbuilt <= 246,
+        "edges and faces not built {} > 246",
         f.unbuilt
     );
 }
