@@ -78,9 +78,16 @@ pub fn outward_bisector(theta: f64) -> DVec2 {
 /// bisector ray: `(axis-1 part, axis-2 part)`, both in detail coordinates, both running
 /// in the contour's direction; the crossing is the last point of the first part and the
 /// first point of the second.
+///
+/// The crossing is the joint point the two faces share, and each part's segment at it is
+/// a joint-adjacent feature that can never be contracted: a part shorter than T there is
+/// an arris shorter than T on the corner's surface (beside whatever closes the corner).
+/// So when the crossing splits a chamfer or bevel into a part shorter than T (`t`), that
+/// segment is cut deeper, parallel to itself, until both parts are T (`snap_crossing`).
 pub(crate) fn split_envelope(
     detail: &Detail,
     theta: f64,
+    t: f64,
     owner: u32,
     label: &str,
 ) -> Result<(Polyline, Polyline), ComposeError> {
@@ -130,18 +137,40 @@ pub(crate) fn split_envelope(
         });
     }
     let (k, x) = crossings[0];
-    let info = |j: usize| SegmentInfo {
-        owner,
-        source: Some(FeatureSource {
-            contour: 0,
-            segment: j as u32,
-        }),
-        fixed_shape: contour.segments[j].fixed_shape,
-        parent: contour.segments[j].parent,
-        child: contour.segments[j].child,
-        significant: contour.segments[j].significant,
-        exact: None,
-        detail_class: Some(contour.segments[j].orientation),
+    // `source[j]`: the detail segment that segment j of `pts` comes from (`None`: a chamfer
+    // cut at the crossing)
+    let mut pts = pts.clone();
+    let mut source: Vec<Option<usize>> = (0..pts.len() - 1).map(Some).collect();
+    let (mut k, mut x) = (k, x);
+    if let Some(snap) = snap_crossing(&pts, contour, b, k, x, t) {
+        (pts[k], pts[k + 1], x) = (snap.from, snap.to, snap.crossing);
+    } else if let Some(cut) = chamfer_corner(&pts, contour, b, k, x, t) {
+        (pts, source, k, x) = cut;
+    }
+    let info = |j: usize| match source[j] {
+        Some(j) => SegmentInfo {
+            owner,
+            source: Some(FeatureSource {
+                contour: 0,
+                segment: j as u32,
+            }),
+            fixed_shape: contour.segments[j].fixed_shape,
+            parent: contour.segments[j].parent,
+            child: contour.segments[j].child,
+            significant: contour.segments[j].significant,
+            exact: None,
+            detail_class: Some(contour.segments[j].orientation),
+        },
+        None => SegmentInfo {
+            owner,
+            source: None,
+            fixed_shape: None,
+            parent: None,
+            child: None,
+            significant: false,
+            exact: None,
+            detail_class: Some(Orientation::Angled),
+        },
     };
     let mut first = Polyline {
         vertices: pts[..=k].to_vec(),
@@ -173,4 +202,236 @@ pub(crate) fn split_envelope(
         }
     }
     Ok((first, second))
+}
+
+/// A split segment moved parallel to itself: its ends slid along their neighbours' lines.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Snap {
+    /// New `pts[k]`, `pts[k + 1]`, and the crossing with the bisector ray between them.
+    from: DVec2,
+    to: DVec2,
+    crossing: DVec2,
+}
+
+/// Where the bisector crosses the segment `k` = A→B (drawn at an angle, `<`: a chamfer or
+/// a bevel, not a fixed shape's) at `x` and a part is shorter than T (`t`), the segment is
+/// moved parallel to itself, its ends sliding along their neighbours' lines, until both
+/// parts are T: the least move that does it. Its angle with both neighbours, and their
+/// lines, stay; only how deep it cuts changes. Taken only when both neighbours keep their
+/// direction and do not become newly shorter than T, the crossing stays on the outward
+/// ray and the only one, and the envelope stays simple; otherwise `None` and the part is
+/// left as it is (docs/ALGORITHM.md, "Composition").
+fn snap_crossing(
+    pts: &[DVec2],
+    contour: &crate::detail::Contour,
+    b: DVec2,
+    k: usize,
+    x: DVec2,
+    t: f64,
+) -> Option<Snap> {
+    let short = crate::tolerance::short_below(t);
+    let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
+    let point = crate::tolerance::weld_tolerance(size);
+    let n = pts.len();
+    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
+    if !parts.iter().any(|&l| l > point && l < short) || k == 0 || k + 2 >= n {
+        return None;
+    }
+    let touched = [k - 1, k, k + 1];
+    if contour.segments[k].orientation != Orientation::Angled
+        || touched
+            .iter()
+            .any(|&j| contour.segments[j].fixed_shape.is_some())
+    {
+        return None;
+    }
+    let (a, bb) = (pts[k], pts[k + 1]);
+    let u = (bb - a).normalize();
+    // the lines of S moved by h: the points Y with cross2(u, Y − A) = h
+    let (da, db) = (a - pts[k - 1], bb - pts[k + 2]);
+    let (ca, cb, cr) = (cross2(u, da), cross2(u, db), cross2(u, b));
+    let tiny = crate::tolerance::NEAR_ZERO;
+    if ca.abs() <= tiny * da.length() || cb.abs() <= tiny * db.length() || cr.abs() <= tiny {
+        return None;
+    }
+    let moved = |h: f64| {
+        let from = a + da * (h / ca);
+        let to = bb + db * (h / cb);
+        let crossing = b * ((h + cross2(u, a)) / cr);
+        (from, to, crossing)
+    };
+    // both parts are affine in h: part(h) = part(0) + rate·h
+    let part = |h: f64| {
+        let (from, to, crossing) = moved(h);
+        [(crossing - from).dot(u), (to - crossing).dot(u)]
+    };
+    let (p0, p1) = (part(0.0), part(1.0));
+    let mut h = 0.0f64;
+    for e in 0..2 {
+        let rate = p1[e] - p0[e];
+        if p0[e] >= t {
+            continue;
+        }
+        if rate.abs() <= tiny {
+            return None;
+        }
+        let need = (t - p0[e]) / rate;
+        if h != 0.0 && need.signum() != h.signum() {
+            return None;
+        }
+        h = if need.abs() > h.abs() { need } else { h };
+    }
+    let (from, to, crossing) = moved(h);
+    let now = part(h);
+    if now.iter().any(|&l| l < short) || crossing.dot(b) <= 0.0 {
+        return None;
+    }
+    let mut q = pts.to_vec();
+    q[k] = from;
+    q[k + 1] = to;
+    // the neighbours keep their direction and do not become newly short
+    let keeps = [(k - 1, k), (k + 1, k + 2)].iter().all(|&(i, j)| {
+        let (old, new) = (pts[j] - pts[i], q[j] - q[i]);
+        old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+    });
+    // the bisector ray still crosses the envelope once, in S
+    let side: Vec<f64> = q.iter().map(|p| cross2(b, *p)).collect();
+    let once = (0..n - 1)
+        .filter(|&j| j != k && (side[j] >= 0.0) != (side[j + 1] >= 0.0))
+        .all(|j| {
+            let r = side[j] / (side[j] - side[j + 1]);
+            (q[j] + (q[j + 1] - q[j]) * r).dot(b) <= 0.0
+        });
+    (keeps && once && simple(&q, point)).then_some(Snap { from, to, crossing })
+}
+
+/// Where the bisector crosses segment `k` at `x` within T (`t`) of its end vertex P — a
+/// corner of the envelope that bulges out along the bisector (P further out than `x`), its
+/// two segments not a fixed shape's — the corner is cut off by a chamfer normal to the
+/// bisector, its ends on P's two segments, as deep as makes each face's part of it T: the
+/// corner's mitre runs through the detail within T of its corner, and without the chamfer
+/// one face would get a part shorter than T there. Taken only when both segments keep their
+/// direction and do not become newly shorter than T and the envelope stays simple.
+/// Returns the new points, each segment's source (`None`: the chamfer), the chamfer's index
+/// and the crossing on it.
+#[allow(clippy::type_complexity)]
+fn chamfer_corner(
+    pts: &[DVec2],
+    contour: &crate::detail::Contour,
+    b: DVec2,
+    k: usize,
+    x: DVec2,
+    t: f64,
+) -> Option<(Vec<DVec2>, Vec<Option<usize>>, usize, DVec2)> {
+    let short = crate::tolerance::short_below(t);
+    let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
+    let point = crate::tolerance::weld_tolerance(size);
+    let n = pts.len();
+    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
+    // e: the short part's end (0: P = pts[k], 1: P = pts[k + 1]); the shorter first
+    let mut order: Vec<usize> = (0..2)
+        .filter(|&e| parts[e] > point && parts[e] < short)
+        .collect();
+    order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
+    for e in order {
+        // P, its far end F along the split segment, its other neighbour O and segment
+        let (p, f, o, other) = if e == 0 {
+            (k, k + 1, k.checked_sub(1)?, k.checked_sub(1)?)
+        } else {
+            (k + 1, k, k + 2, k + 1)
+        };
+        if o >= n
+            || contour.segments[k].fixed_shape.is_some()
+            || contour.segments[other].fixed_shape.is_some()
+            || pts[p].dot(b) <= x.dot(b)
+        {
+            continue;
+        }
+        let (pp, ds, dobj) = (pts[p], pts[f] - pts[p], pts[o] - pts[p]);
+        let (sb, ob) = (ds.dot(b), dobj.dot(b));
+        if sb >= 0.0 || ob >= 0.0 {
+            continue; // both segments must run inward from the corner
+        }
+        // the chamfer line {Y · b = h}: its ends on the two segments, the crossing at h·b;
+        // each end's distance from the bisector is affine in h
+        let ends = |h: f64| {
+            let a = pp + ds * ((h - pp.dot(b)) / sb);
+            let c = pp + dobj * ((h - pp.dot(b)) / ob);
+            (a, c)
+        };
+        let side = |q: DVec2| cross2(b, q);
+        let (sf, sp) = (side(pts[f]).signum(), side(pp).signum());
+        let h0 = pp.dot(b);
+        let (a0, c0) = ends(h0);
+        let (a1, c1) = ends(h0 - 1.0);
+        // sf·side(a(h)) ≥ T and sp·side(c(h)) ≥ T, h below h0
+        let need = |v0: f64, v1: f64| {
+            let rate = v1 - v0; // per unit of depth
+            if v0 >= t {
+                Some(0.0)
+            } else {
+                (rate > crate::tolerance::NEAR_ZERO).then(|| (t - v0) / rate)
+            }
+        };
+        let (Some(da), Some(dc)) = (
+            need(sf * side(a0), sf * side(a1)),
+            need(sp * side(c0), sp * side(c1)),
+        ) else {
+            continue;
+        };
+        let depth = da.max(dc);
+        if depth <= 0.0 {
+            continue;
+        }
+        let h = h0 - depth;
+        let (a, c) = ends(h);
+        let crossing = b * h;
+        if crossing.dot(b) <= 0.0
+            || sf * side(a) < short
+            || sp * side(c) < short
+            || (a - pp).dot(ds) <= 0.0
+            || (c - pp).dot(dobj) <= 0.0
+        {
+            continue;
+        }
+        // the two segments keep their direction and do not become newly short
+        let keeps = [(a, pts[f]), (c, pts[o])].iter().all(|&(from, to)| {
+            let (old, new) = (to - pp, to - from);
+            old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+        });
+        if !keeps {
+            continue;
+        }
+        // P becomes the chamfer's two ends, in the envelope's order
+        let mut q = pts.to_vec();
+        let mut source: Vec<Option<usize>> = (0..n - 1).map(Some).collect();
+        let chamfer = if e == 0 {
+            q.splice(p..=p, [c, a]);
+            source.insert(p, None);
+            p
+        } else {
+            q.splice(p..=p, [a, c]);
+            source.insert(p, None);
+            p
+        };
+        if !simple(&q, point) {
+            continue;
+        }
+        return Some((q, source, chamfer, crossing));
+    }
+    None
+}
+
+/// True when no two non-neighbouring segments of the open polyline `v` meet and no two
+/// neighbours fold back onto each other.
+fn simple(v: &[DVec2], eps: f64) -> bool {
+    let m = v.len().saturating_sub(1);
+    (0..m).all(|a| {
+        let (a0, a1) = (v[a], v[a + 1]);
+        let fold = a + 1 < m && {
+            let (d1, d2) = (a1 - a0, v[a + 2] - a1);
+            cross2(d1, d2).abs() <= eps * d1.length() * d2.length() && d1.dot(d2) < 0.0
+        };
+        !fold && (a + 2..m).all(|c| !super::polyline::segments_meet(a0, a1, v[c], v[c + 1], eps))
+    })
 }

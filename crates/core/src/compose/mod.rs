@@ -221,6 +221,7 @@ pub fn compose_split_fit(
         splits.push(edge::split_envelope(
             &details[i],
             theta[i],
+            params.t,
             i as u32,
             &labels[i],
         )?);

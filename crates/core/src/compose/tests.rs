@@ -267,3 +267,45 @@ fn a_free_end_below_the_base_line_cannot_be_joined() {
     );
     assert_eq!(e.kind(), ErrorKind::BadInput);
 }
+
+/// A uniform layer at θ = 90° whose corner (on the bisector) is chamfered by a segment of
+/// exactly T (what the §5.3 repair of a sharp instance cuts): the bisector would split the
+/// chamfer into two halves of T/2, two joint-adjacent features shorter than T whose last
+/// sections border the cap. The split cuts the chamfer deeper, parallel to itself, until
+/// each face gets T of it; the layer's faces keep their lines.
+#[test]
+fn a_chamfer_the_bisector_splits_is_cut_deep_enough_for_t_in_each_face() {
+    let (t_layer, len, tt) = (0.3, 2.0, 0.05);
+    let c = tt / 2f64.sqrt();
+    let detail: Detail = serde_json::from_value(serde_json::json!({
+        "name": "chamfered",
+        "theta_deg": 90.0,
+        "contours": [{
+            "points": [[len, t_layer], [-t_layer + c, t_layer], [-t_layer, t_layer - c], [-t_layer, -len]],
+            "segments": [{"orientation": "="}, {"orientation": "<"}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail");
+    let theta = 90f64.to_radians();
+    let (a1, a2) = edge::split_envelope(&detail, theta, tt, 0, "edge 0").unwrap();
+    let crossing = a1.last();
+    assert_eq!(crossing, a2.vertices[0]);
+    // on the outward bisector ray
+    let b = outward_bisector(theta);
+    assert!(crate::geom::cross2(b, crossing).abs() < 1e-12 && crossing.dot(b) > 0.0);
+    // each part of the chamfer is T, the chamfer keeps its direction (45°)
+    let first = a1.vertices[a1.vertices.len() - 2];
+    let second = a2.vertices[1];
+    for part in [crossing - first, second - crossing] {
+        assert!((part.length() - tt).abs() < 1e-12, "{part:?}");
+        assert!((part.x - part.y).abs() < 1e-12, "45° chamfer: {part:?}");
+    }
+    // the neighbours keep their lines: the top at y = t, the side at x = −t
+    assert!((first.y - t_layer).abs() < 1e-12);
+    assert!((second.x + t_layer).abs() < 1e-12);
+    // with T below half the chamfer nothing moves
+    let (b1, _) = edge::split_envelope(&detail, theta, 0.4 * tt, 0, "edge 0").unwrap();
+    assert!(
+        (b1.vertices[b1.vertices.len() - 2] - DVec2::new(-t_layer + c, t_layer)).length() < 1e-15
+    );
+}

@@ -34,9 +34,17 @@ const DEFAULT_CASES: usize = 2_000;
 /// 674 (and 553 caps above 2 %) since the composition's join keeps a detail's sections
 /// whole (a step in the gap between two details, docs/ALGORITHM.md §13): 5 more of the
 /// 2,000 corners solve (1,330), the share with a short arris is the same (50.7 %).
-const MAX_SHORT_ARRIS: usize = 674;
-const MAX_CAP_ABOVE_2PCT: usize = 553;
-const MAX_INTERNAL: usize = 26;
+/// 568 of 1,350 (42.1 %) since the crossing with the bisector gives each face T of the
+/// segment it splits (a chamfer or bevel cut deeper, a corner within T of the crossing
+/// chamfered; docs/ALGORITHM.md §5, "A split segment gives each face T"): the two halves
+/// of a T chamfer were the largest class. Over the 1,328 corners solved before and after:
+/// 673 → 563 with a short arris, 552 → 545 with a cap above 2 %. 22 corners that failed
+/// (mostly joining their free ends) now solve, 16 of them with a cap above 2 % (560 in
+/// all); one that solved and one that failed to join now end in an Internal error (a cap
+/// crossing a strip), one Internal now solves: 27.
+const MAX_SHORT_ARRIS: usize = 568;
+const MAX_CAP_ABOVE_2PCT: usize = 560;
+const MAX_INTERNAL: usize = 27;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 

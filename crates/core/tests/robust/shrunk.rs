@@ -43,8 +43,15 @@ const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"t
 
 /// Random case 760 (seed 0x7c0a2ee25, generator with the inner wall corner): face 0's
 /// plateau is contracted to the seam floor next to a collinear neighbour and is 0.020 m < T
-/// until the Merge step that follows joins the two.
+/// until the Merge step that follows joins the two — until the split of a chamfer at the
+/// bisector gave each face T of it (docs/ALGORITHM.md §5); kept as an input that must end
+/// typed.
 const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.699444273123554,-6.069740582517936,-4.134928407122538],"edges":[[-0.046094435043400696,-0.07283940644772088,-0.9962779350795506],[0.4218318639488735,-0.5308503850970795,-0.7350209161647724],[0.3235731235439717,0.4644500978838403,-0.8243703902346862],[-0.8707616984772361,0.16439246808618266,-0.4634103806579786],[-0.1989087914991176,-0.08615344595713675,-0.9762237839829919]]},"details":["library:ridge"],"assign":["library:ridge","library:ridge",{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:ridge"],"params":{"T":0.08075159241818576,"alpha_deg":50.29941608228364,"score_field":"x+y2","cap":"extend"}}"#;
+
+/// Random case 6,386 of `CORNERFOLD_SOAK=12000` (seed 0x7c0a2ee25): a face's feature is
+/// contracted next to a collinear neighbour and is shorter than T until the Merge step
+/// that follows joins the two.
+const SHORT_THEN_MERGED_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[6.398540900008971,9.693304409265373,2.019709098570761],"edges":[[0.07027384412966925,0.5461015209250736,-0.8347662640970587],[-0.9557023859882712,-0.06469301294526184,-0.28713718584047915],[-0.49259035168226895,-0.7926044832967004,-0.3593506344609804]]},"details":["library:plinth","library:parapet","library:plinth"],"assign":[{"detail":1,"mirror":true},{"detail":2,"mirror":true},{"detail":1,"mirror":false}],"params":{"T":0.037180093629901816,"alpha_deg":41.945785816233034,"score_field":"x","cap":"fan"}}"#;
 
 /// Random case 173 (generator with the inner wall corner): three convex edges, plinth +
 /// insulated wall corner + uniform layer, extend cap; no fan and no projection closes the
@@ -57,10 +64,11 @@ const CAP_BY_EARS_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top"
 /// (first vertex right of the last) and the two end strips crossed; `check::judge` refuses it.
 const TURNED_OVER_SECTION_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-8.646303534795344,-2.6652002912647044,4.8593907122219715],"edges":[[-0.5991233717787655,0.674409801774371,-0.43153517198381014],[0.28729195896884396,-0.7098317878937476,-0.6431190894441012],[0.20908807281900693,0.8596906874067547,0.17784375018588722]]},"details":["library:eave"],"assign":[0,{"detail":0,"mirror":true},{"detail":0,"mirror":false}],"params":{"T":0.05385858380337902,"alpha_deg":15.907097293799048,"score_field":"x","cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 9] = [
+const ALL: [(&str, &str); 10] = [
     ("turned_over_section_3", TURNED_OVER_SECTION_3),
     ("cap_by_ears_3", CAP_BY_EARS_3),
     ("short_then_merged_5", SHORT_THEN_MERGED_5),
+    ("short_then_merged_3", SHORT_THEN_MERGED_3),
     ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
     ("hbp_then_chord_3", HBP_THEN_CHORD_3),
     ("self_intersection_3", SELF_INTERSECTION_3),
@@ -136,8 +144,8 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
         ),
         ("hbp_then_chord_3", HBP_THEN_CHORD_3, "§8.2 HBP contraction"),
         (
-            "short_then_merged_5",
-            SHORT_THEN_MERGED_5,
+            "short_then_merged_3",
+            SHORT_THEN_MERGED_3,
             "collinear neighbours: merged",
         ),
     ] {
@@ -172,12 +180,19 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             .filter(closing)
             .collect();
         assert!(
-            !short.is_empty(),
-            "{name}: the intermediate collection has a feature < T"
+            short
+                .iter()
+                .any(|v| v.allowed_by.iter().any(|a| a.starts_with(rule))),
+            "{name}: the intermediate collection has a feature < T named by {rule}"
         );
+        // every one is named by its follow-up's rule (a Merge step also removes cancelling
+        // neighbours, the other rule it names)
+        let merge_rule = |a: &String| rule.starts_with("collinear") && a.starts_with("cancelling");
         for v in short {
             assert!(
-                v.allowed_by.iter().any(|a| a.starts_with(rule)),
+                v.allowed_by
+                    .iter()
+                    .any(|a| a.starts_with(rule) || merge_rule(a)),
                 "{name}: {:?}",
                 v.allowed_by
             );
