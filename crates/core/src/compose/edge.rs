@@ -144,9 +144,18 @@ pub(crate) fn split_envelope(
     let (mut k, mut x) = (k, x);
     if let Some(snap) = snap_crossing(&pts, contour, b, k, x, t) {
         (pts[k], pts[k + 1], x) = (snap.from, snap.to, snap.crossing);
-    } else if let Some(cut) = chamfer_corner(&pts, contour, b, k, x, t) {
+    } else if let Some(cut) = chamfer_corner(&pts, b, k, x, t) {
         (pts, source, k, x) = cut;
     }
+    // a chamfer cut into a fixed shape belongs to it (as the §5.3 repair's chamfer does)
+    let group = |j: Option<usize>| j.and_then(|j| contour.segments[j].fixed_shape);
+    let chamfer_group = source.iter().position(Option::is_none).and_then(|c| {
+        let (l, r) = (
+            group(source[c - 1]),
+            group(source.get(c + 1).copied().flatten()),
+        );
+        (l == r).then_some(l).flatten()
+    });
     let info = |j: usize| match source[j] {
         Some(j) => SegmentInfo {
             owner,
@@ -164,7 +173,7 @@ pub(crate) fn split_envelope(
         None => SegmentInfo {
             owner,
             source: None,
-            fixed_shape: None,
+            fixed_shape: chamfer_group,
             parent: None,
             child: None,
             significant: false,
@@ -214,13 +223,14 @@ struct Snap {
 }
 
 /// Where the bisector crosses the segment `k` = A→B (drawn at an angle, `<`: a chamfer or
-/// a bevel, not a fixed shape's) at `x` and a part is shorter than T (`t`), the segment is
+/// a bevel) at `x` and a part is shorter than T (`t`), the segment is
 /// moved parallel to itself, its ends sliding along their neighbours' lines, until both
 /// parts are T: the least move that does it. Its angle with both neighbours, and their
 /// lines, stay; only how deep it cuts changes. Taken only when both neighbours keep their
 /// direction and do not become newly shorter than T, the crossing stays on the outward
 /// ray and the only one, and the envelope stays simple; otherwise `None` and the part is
-/// left as it is (docs/ALGORITHM.md, "Composition").
+/// left as it is (docs/ALGORITHM.md, "Composition"). A fixed shape's segments move too, as
+/// the §5.3 repairs' do: buildability before pose.
 fn snap_crossing(
     pts: &[DVec2],
     contour: &crate::detail::Contour,
@@ -237,12 +247,7 @@ fn snap_crossing(
     if !parts.iter().any(|&l| l > point && l < short) || k == 0 || k + 2 >= n {
         return None;
     }
-    let touched = [k - 1, k, k + 1];
-    if contour.segments[k].orientation != Orientation::Angled
-        || touched
-            .iter()
-            .any(|&j| contour.segments[j].fixed_shape.is_some())
-    {
+    if contour.segments[k].orientation != Orientation::Angled {
         return None;
     }
     let (a, bb) = (pts[k], pts[k + 1]);
@@ -306,18 +311,18 @@ fn snap_crossing(
 }
 
 /// Where the bisector crosses segment `k` at `x` within T (`t`) of its end vertex P — a
-/// corner of the envelope that bulges out along the bisector (P further out than `x`), its
-/// two segments not a fixed shape's — the corner is cut off by a chamfer normal to the
+/// corner of the envelope that bulges out along the bisector (P further out than `x`) —
+/// the corner is cut off by a chamfer normal to the
 /// bisector, its ends on P's two segments, as deep as makes each face's part of it T: the
 /// corner's mitre runs through the detail within T of its corner, and without the chamfer
 /// one face would get a part shorter than T there. Taken only when both segments keep their
 /// direction and do not become newly shorter than T and the envelope stays simple.
-/// Returns the new points, each segment's source (`None`: the chamfer), the chamfer's index
-/// and the crossing on it.
+/// The chamfer belongs to the fixed shape both its neighbours belong to, if any. Returns the
+/// new points, each segment's source (`None`: the chamfer), the chamfer's index and the
+/// crossing on it.
 #[allow(clippy::type_complexity)]
 fn chamfer_corner(
     pts: &[DVec2],
-    contour: &crate::detail::Contour,
     b: DVec2,
     k: usize,
     x: DVec2,
@@ -334,17 +339,13 @@ fn chamfer_corner(
         .collect();
     order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
     for e in order {
-        // P, its far end F along the split segment, its other neighbour O and segment
-        let (p, f, o, other) = if e == 0 {
-            (k, k + 1, k.checked_sub(1)?, k.checked_sub(1)?)
+        // P, its far end F along the split segment, its other neighbour O
+        let (p, f, o) = if e == 0 {
+            (k, k + 1, k.checked_sub(1)?)
         } else {
-            (k + 1, k, k + 2, k + 1)
+            (k + 1, k, k + 2)
         };
-        if o >= n
-            || contour.segments[k].fixed_shape.is_some()
-            || contour.segments[other].fixed_shape.is_some()
-            || pts[p].dot(b) <= x.dot(b)
-        {
+        if o >= n || pts[p].dot(b) <= x.dot(b) {
             continue;
         }
         let (pp, ds, dobj) = (pts[p], pts[f] - pts[p], pts[o] - pts[p]);

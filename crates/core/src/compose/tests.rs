@@ -309,3 +309,43 @@ fn a_chamfer_the_bisector_splits_is_cut_deep_enough_for_t_in_each_face() {
         (b1.vertices[b1.vertices.len() - 2] - DVec2::new(-t_layer + c, t_layer)).length() < 1e-15
     );
 }
+
+/// A layer 0.30 thick over axis 1 and 0.32 over axis 2 at θ = 90°: its outer corner lies
+/// 0.02 from the bisector's crossing with the top, so the split would give face i−1 a
+/// 0.02 part of the top (< T = 0.05). The corner is cut off by a chamfer normal to the
+/// bisector whose parts in both faces are at least T; the top and the side keep their lines.
+#[test]
+fn a_corner_next_to_the_bisector_is_chamfered_for_t_in_each_face() {
+    let (top, side, len, tt) = (0.30, 0.32, 2.0, 0.05);
+    let detail: Detail = serde_json::from_value(serde_json::json!({
+        "name": "unequal",
+        "theta_deg": 90.0,
+        "contours": [{
+            "points": [[len, top], [-side, top], [-side, -len]],
+            "segments": [{"orientation": "="}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail");
+    let theta = 90f64.to_radians();
+    let (a1, a2) = edge::split_envelope(&detail, theta, tt, 0, "edge 0").unwrap();
+    let crossing = a1.last();
+    let b = outward_bisector(theta);
+    assert!(crate::geom::cross2(b, crossing).abs() < 1e-12 && crossing.dot(b) > 0.0);
+    // the segments at the crossing are the chamfer's two parts (no source), normal to b
+    let (m1, m2) = (a1.segments.len(), a2.segments.len());
+    assert!(a1.segments[m1 - 1].source.is_none() && a2.segments[0].source.is_none());
+    let (from, to) = (a1.vertices[m1 - 1], a2.vertices[1]);
+    for part in [crossing - from, to - crossing] {
+        assert!(part.length() >= tt * (1.0 - 1e-9), "{part:?}");
+        assert!(
+            part.dot(b).abs() < 1e-12,
+            "normal to the bisector: {part:?}"
+        );
+    }
+    assert!((from.y - top).abs() < 1e-12, "on the top: {from:?}");
+    assert!((to.x + side).abs() < 1e-12, "on the side: {to:?}");
+    // the rest of the detail is unchanged
+    assert_eq!(a1.vertices[0], DVec2::new(len, top));
+    assert_eq!(a2.last(), DVec2::new(-side, -len));
+    assert_eq!(m2, 2);
+}

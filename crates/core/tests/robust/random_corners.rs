@@ -42,9 +42,12 @@ const DEFAULT_CASES: usize = 2_000;
 /// (mostly joining their free ends) now solve, 16 of them with a cap above 2 % (560 in
 /// all); one that solved and one that failed to join now end in an Internal error (a cap
 /// crossing a strip), one Internal now solves: 27.
-const MAX_SHORT_ARRIS: usize = 568;
-const MAX_CAP_ABOVE_2PCT: usize = 560;
-const MAX_INTERNAL: usize = 27;
+/// 535 of 1,354 (39.5 %), 559 caps above 2 %, 25 Internal since a fixed shape's segments
+/// at the crossing are moved or cut too (as the §5.3 repairs do): 35 fewer corners with a
+/// short arris over the corners solved before and after, 5 more corners solve.
+const MAX_SHORT_ARRIS: usize = 535;
+const MAX_CAP_ABOVE_2PCT: usize = 559;
+const MAX_INTERNAL: usize = 25;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 

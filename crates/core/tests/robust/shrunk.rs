@@ -48,10 +48,10 @@ const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"t
 /// typed.
 const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.699444273123554,-6.069740582517936,-4.134928407122538],"edges":[[-0.046094435043400696,-0.07283940644772088,-0.9962779350795506],[0.4218318639488735,-0.5308503850970795,-0.7350209161647724],[0.3235731235439717,0.4644500978838403,-0.8243703902346862],[-0.8707616984772361,0.16439246808618266,-0.4634103806579786],[-0.1989087914991176,-0.08615344595713675,-0.9762237839829919]]},"details":["library:ridge"],"assign":["library:ridge","library:ridge",{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:ridge"],"params":{"T":0.08075159241818576,"alpha_deg":50.29941608228364,"score_field":"x+y2","cap":"extend"}}"#;
 
-/// Random case 6,386 of `CORNERFOLD_SOAK=12000` (seed 0x7c0a2ee25): a face's feature is
+/// Random case 13,539 of `CORNERFOLD_SOAK=40000` (seed 0x7c0a2ee25): a face's feature is
 /// contracted next to a collinear neighbour and is shorter than T until the Merge step
 /// that follows joins the two.
-const SHORT_THEN_MERGED_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[6.398540900008971,9.693304409265373,2.019709098570761],"edges":[[0.07027384412966925,0.5461015209250736,-0.8347662640970587],[-0.9557023859882712,-0.06469301294526184,-0.28713718584047915],[-0.49259035168226895,-0.7926044832967004,-0.3593506344609804]]},"details":["library:plinth","library:parapet","library:plinth"],"assign":[{"detail":1,"mirror":true},{"detail":2,"mirror":true},{"detail":1,"mirror":false}],"params":{"T":0.037180093629901816,"alpha_deg":41.945785816233034,"score_field":"x","cap":"fan"}}"#;
+const SHORT_THEN_MERGED_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.18342320366503,-5.356071880651094,6.220754162493943],"edges":[[-0.46315171912952635,0.25749664038882963,-0.5781332633261274],[0.574077666260496,-0.5966914392155742,-0.25177798076640096],[0.810793185410083,-0.13278271676137868,-0.5700729432467728]]},"details":["library:eave","library:parapet"],"assign":["library:parapet",{"detail":1,"mirror":true},{"detail":1,"mirror":true}],"params":{"T":0.03669145970314672,"alpha_deg":41.094263182940125,"score_field":"x+y2","cap":"fan"}}"#;
 
 /// Random case 173 (generator with the inner wall corner): three convex edges, plinth +
 /// insulated wall corner + uniform layer, extend cap; no fan and no projection closes the
