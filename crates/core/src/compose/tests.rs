@@ -268,3 +268,85 @@ fn a_free_end_below_the_base_line_cannot_be_joined() {
     );
     assert_eq!(e.kind(), ErrorKind::BadInput);
 }
+
+/// A uniform layer at θ = 90° whose corner (on the bisector) is chamfered by a segment of
+/// exactly T (what the §5.3 repair of a sharp instance cuts): the bisector would split the
+/// chamfer into two halves of T/2, two joint-adjacent features shorter than T whose last
+/// sections border the cap. The split cuts the chamfer deeper, parallel to itself, until
+/// each face gets T of it; the layer's faces keep their lines.
+#[test]
+fn a_chamfer_the_bisector_splits_is_cut_deep_enough_for_t_in_each_face() {
+    let (t_layer, len, tt) = (0.3, 2.0, 0.05);
+    let c = tt / 2f64.sqrt();
+    let detail: Detail = serde_json::from_value(serde_json::json!({
+        "name": "chamfered",
+        "theta_deg": 90.0,
+        "contours": [{
+            "points": [[len, t_layer], [-t_layer + c, t_layer], [-t_layer, t_layer - c], [-t_layer, -len]],
+            "segments": [{"orientation": "="}, {"orientation": "<"}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail");
+    let theta = 90f64.to_radians();
+    let (a1, a2) = edge::split_envelope(&detail, theta, tt, 0, "edge 0").unwrap();
+    let crossing = a1.last();
+    assert_eq!(crossing, a2.vertices[0]);
+    // on the outward bisector ray
+    let b = outward_bisector(theta);
+    assert!(crate::geom::cross2(b, crossing).abs() < 1e-12 && crossing.dot(b) > 0.0);
+    // each part of the chamfer is T, the chamfer keeps its direction (45°)
+    let first = a1.vertices[a1.vertices.len() - 2];
+    let second = a2.vertices[1];
+    for part in [crossing - first, second - crossing] {
+        assert!((part.length() - tt).abs() < 1e-12, "{part:?}");
+        assert!((part.x - part.y).abs() < 1e-12, "45° chamfer: {part:?}");
+    }
+    // the neighbours keep their lines: the top at y = t, the side at x = −t
+    assert!((first.y - t_layer).abs() < 1e-12);
+    assert!((second.x + t_layer).abs() < 1e-12);
+    // with T below half the chamfer nothing moves
+    let (b1, _) = edge::split_envelope(&detail, theta, 0.4 * tt, 0, "edge 0").unwrap();
+    assert!(
+        (b1.vertices[b1.vertices.len() - 2] - DVec2::new(-t_layer + c, t_layer)).length() < 1e-15
+    );
+}
+
+/// A layer 0.30 thick over axis 1 and 0.32 over axis 2 at θ = 90°: its outer corner lies
+/// 0.02 from the bisector's crossing with the top, so the split would give face i−1 a
+/// 0.02 part of the top (< T = 0.05). The corner is cut off by a chamfer normal to the
+/// bisector whose parts in both faces are at least T; the top and the side keep their lines.
+#[test]
+fn a_corner_next_to_the_bisector_is_chamfered_for_t_in_each_face() {
+    let (top, side, len, tt) = (0.30, 0.32, 2.0, 0.05);
+    let detail: Detail = serde_json::from_value(serde_json::json!({
+        "name": "unequal",
+        "theta_deg": 90.0,
+        "contours": [{
+            "points": [[len, top], [-side, top], [-side, -len]],
+            "segments": [{"orientation": "="}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail");
+    let theta = 90f64.to_radians();
+    let (a1, a2) = edge::split_envelope(&detail, theta, tt, 0, "edge 0").unwrap();
+    let crossing = a1.last();
+    let b = outward_bisector(theta);
+    assert!(crate::geom::cross2(b, crossing).abs() < 1e-12 && crossing.dot(b) > 0.0);
+    // the segments at the crossing are the chamfer's two parts (no source), normal to b
+    let (m1, m2) = (a1.segments.len(), a2.segments.len());
+    assert!(a1.segments[m1 - 1].source.is_none() && a2.segments[0].source.is_none());
+    let (from, to) = (a1.vertices[m1 - 1], a2.vertices[1]);
+    for part in [crossing - from, to - crossing] {
+        assert!(part.length() >= tt * (1.0 - 1e-9), "{part:?}");
+        assert!(
+            part.dot(b).abs() < 1e-12,
+            "normal to the bisector: {part:?}"
+        );
+    }
+    assert!((from.y - top).abs() < 1e-12, "on the top: {from:?}");
+    assert!((to.x + side).abs() < 1e-12, "on the side: {to:?}");
+    // the rest of the detail is unchanged
+    assert_eq!(a1.vertices[0], DVec2::new(len, top));
+    assert_eq!(a2.last(), DVec2::new(-side, -len));
+    assert_eq!(m2, 2);
+}

@@ -45,8 +45,15 @@ const HBP_THEN_CHORD_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"t
 
 /// Random case 760 (seed 0x7c0a2ee25, generator with the inner wall corner): face 0's
 /// plateau is contracted to the seam floor next to a collinear neighbour and is 0.020 m < T
-/// until the Merge step that follows joins the two.
+/// until the Merge step that follows joins the two — until the split of a chamfer at the
+/// bisector gave each face T of it (docs/ALGORITHM.md §5); kept as an input that must end
+/// typed.
 const SHORT_THEN_MERGED_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.699444273123554,-6.069740582517936,-4.134928407122538],"edges":[[-0.046094435043400696,-0.07283940644772088,-0.9962779350795506],[0.4218318639488735,-0.5308503850970795,-0.7350209161647724],[0.3235731235439717,0.4644500978838403,-0.8243703902346862],[-0.8707616984772361,0.16439246808618266,-0.4634103806579786],[-0.1989087914991176,-0.08615344595713675,-0.9762237839829919]]},"details":["library:ridge"],"assign":["library:ridge","library:ridge",{"detail":0,"mirror":true},{"detail":0,"mirror":false},"library:ridge"],"params":{"T":0.08075159241818576,"alpha_deg":50.29941608228364,"score_field":"x+y2","cap":"extend"}}"#;
+
+/// Random case 13,539 of `CORNERFOLD_SOAK=40000` (seed 0x7c0a2ee25): a face's feature is
+/// contracted next to a collinear neighbour and is shorter than T until the Merge step
+/// that follows joins the two.
+const SHORT_THEN_MERGED_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.18342320366503,-5.356071880651094,6.220754162493943],"edges":[[-0.46315171912952635,0.25749664038882963,-0.5781332633261274],[0.574077666260496,-0.5966914392155742,-0.25177798076640096],[0.810793185410083,-0.13278271676137868,-0.5700729432467728]]},"details":["library:eave","library:parapet"],"assign":["library:parapet",{"detail":1,"mirror":true},{"detail":1,"mirror":true}],"params":{"T":0.03669145970314672,"alpha_deg":41.094263182940125,"score_field":"x+y2","cap":"fan"}}"#;
 
 /// Random case 173 (generator with the inner wall corner): three convex edges, plinth +
 /// insulated wall corner + uniform layer, extend cap; no fan and no projection closes the
@@ -101,7 +108,7 @@ const JC_CONTINUATION_CONTRACTED_AWAY_3: &str = r#"{"format":"cornerfold-corner/
 /// (`cap::split_at_pinches`).
 const PINCHED_OPENING_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-2.4422058120194645,-7.34120306958348,-3.8787302021601233],"edges":[[0.22840195523621937,-0.7984159560255099,-0.5571036779703966],[0.8283063236722216,0.09067856075605334,-0.5528888068896128],[-0.17004536701187573,0.09549760480105181,-0.9807980325403689],[-0.23573843820929474,-0.3908982269686011,-0.8897336482922553]]},"details":["library:plinth","library:eave","library:eave"],"assign":[0,"library:eave",0,{"detail":0,"mirror":true}],"params":{"T":0.01192454353774891,"alpha_deg":34.71927744585109,"score_field":"xy2","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 16] = [
+const ALL: [(&str, &str); 17] = [
     ("pinched_opening_4", PINCHED_OPENING_4),
     (
         "jc_continuation_contracted_away_3",
@@ -118,6 +125,7 @@ const ALL: [(&str, &str); 16] = [
     ("turned_over_section_3", TURNED_OVER_SECTION_3),
     ("cap_by_ears_3", CAP_BY_EARS_3),
     ("short_then_merged_5", SHORT_THEN_MERGED_5),
+    ("short_then_merged_3", SHORT_THEN_MERGED_3),
     ("partial_then_hole_close_5", PARTIAL_THEN_HOLE_CLOSE_5),
     ("hbp_then_chord_3", HBP_THEN_CHORD_3),
     ("self_intersection_3", SELF_INTERSECTION_3),
@@ -206,8 +214,8 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
         ),
         ("hbp_then_chord_3", HBP_THEN_CHORD_3, "§8.2 HBP contraction"),
         (
-            "short_then_merged_5",
-            SHORT_THEN_MERGED_5,
+            "short_then_merged_3",
+            SHORT_THEN_MERGED_3,
             "collinear neighbours: merged",
         ),
     ] {
@@ -242,12 +250,19 @@ fn short_features_before_a_hole_closing_or_merge_are_named() {
             .filter(closing)
             .collect();
         assert!(
-            !short.is_empty(),
-            "{name}: the intermediate collection has a feature < T"
+            short
+                .iter()
+                .any(|v| v.allowed_by.iter().any(|a| a.starts_with(rule))),
+            "{name}: the intermediate collection has a feature < T named by {rule}"
         );
+        // every one is named by its follow-up's rule (a Merge step also removes cancelling
+        // neighbours, the other rule it names)
+        let merge_rule = |a: &String| rule.starts_with("collinear") && a.starts_with("cancelling");
         for v in short {
             assert!(
-                v.allowed_by.iter().any(|a| a.starts_with(rule)),
+                v.allowed_by
+                    .iter()
+                    .any(|a| a.starts_with(rule) || merge_rule(a)),
                 "{name}: {:?}",
                 v.allowed_by
             );
