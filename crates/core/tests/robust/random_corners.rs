@@ -58,10 +58,12 @@ const DEFAULT_CASES: usize = 2_000;
 /// 535 of 1,354 (39.5 %), 559 caps above 2 %, 25 Internal since a fixed shape's segments
 /// at the crossing are moved or cut too (as the §5.3 repairs do): 35 fewer corners with a
 /// short arris over the corners solved before and after, 5 more corners solve.
-/// MERGED
-const MAX_SHORT_ARRIS: usize = 9999;
-const MAX_CAP_ABOVE_2PCT: usize = 9999;
-const MAX_INTERNAL: usize = 9999;
+/// Both together: 1,400 of 2,000 solve (70.0 %), 550 with a short arris (39.3 %), 593 with
+/// a cap above 2 %, 5 Internal (the 3 the fixes above leave, in the composition, and 2
+/// where the moved chamfer gives the cap a strip to cross: cases 825 and one more).
+const MAX_SHORT_ARRIS: usize = 550;
+const MAX_CAP_ABOVE_2PCT: usize = 593;
+const MAX_INTERNAL: usize = 5;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
