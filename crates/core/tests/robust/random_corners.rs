@@ -59,8 +59,8 @@ const DEFAULT_CASES: usize = 2_000;
 /// at the crossing are moved or cut too (as the §5.3 repairs do): 35 fewer corners with a
 /// short arris over the corners solved before and after, 5 more corners solve.
 /// Both together: 1,400 of 2,000 solve (70.0 %), 550 with a short arris (39.3 %), 593 with
-/// a cap above 2 %, 5 Internal (the 3 the fixes above leave, in the composition, and 2
-/// where the moved chamfer gives the cap a strip to cross: cases 825 and one more).
+/// a cap above 2 %, 5 Internal (the fixes above left 3, in the composition; with the
+/// composition's rule 2 more, e.g. case 825, where the cap crosses a strip).
 const MAX_SHORT_ARRIS: usize = 550;
 const MAX_CAP_ABOVE_2PCT: usize = 593;
 const MAX_INTERNAL: usize = 5;
