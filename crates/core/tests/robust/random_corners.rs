@@ -45,13 +45,29 @@ const DEFAULT_CASES: usize = 2_000;
 /// refused too: 3 more corners solve (1,372; 50.5 % with a short arris). 699 (and 589) since
 /// a step may not take a neighbour's jC part below T off its continuation: 6 more solve
 /// (1,378; 50.7 %). 700 (and 591) since an opening pinched at a vertex is capped as its two
-/// loops: 4 more solve (1,382; 50.7 %). 597 caps above 2 % (short arrises 700) since a step
-/// whose strips would cross a non-neighbouring face's beyond zero is refused (§7.3): 5
-/// corners with a re-entrant edge that failed inside (NotImplemented) solve (1,387; 50.5 %
-/// with a short arris), and those capped beyond zero bring their caps.
-const MAX_SHORT_ARRIS: usize = 700;
-const MAX_CAP_ABOVE_2PCT: usize = 597;
-const MAX_INTERNAL: usize = 3;
+/// loops: 4 more solve (1,382; 50.7 %).
+/// (The composition's rule below was measured on a base without the fixes above.)
+/// 568 of 1,350 (42.1 %) since the crossing with the bisector gives each face T of the
+/// segment it splits (a chamfer or bevel cut deeper, a corner within T of the crossing
+/// chamfered; docs/ALGORITHM.md §5, "A split segment gives each face T"): the two halves
+/// of a T chamfer were the largest class. Over the 1,328 corners solved before and after:
+/// 673 → 563 with a short arris, 552 → 545 with a cap above 2 %. 22 corners that failed
+/// (mostly joining their free ends) now solve, 16 of them with a cap above 2 % (560 in
+/// all); one that solved and one that failed to join now end in an Internal error (a cap
+/// crossing a strip), one Internal now solves: 27.
+/// 535 of 1,354 (39.5 %), 559 caps above 2 %, 25 Internal since a fixed shape's segments
+/// at the crossing are moved or cut too (as the §5.3 repairs do): 35 fewer corners with a
+/// short arris over the corners solved before and after, 5 more corners solve.
+/// Both together: 1,400 of 2,000 solve (70.0 %), 550 with a short arris (39.3 %), 593 with
+/// a cap above 2 %, 5 Internal (the fixes above left 3, in the composition; with the
+/// composition's rule 2 more, e.g. case 825, where the cap crosses a strip).
+/// 600 caps above 2 % and 4 Internal (short arrises 550) since a step whose strips would
+/// cross a non-neighbouring face's beyond zero is refused (§7.3, `overlap::crosses_apart`):
+/// 1,406 solve (39.1 % with a short arris) — corners with a re-entrant edge that failed
+/// inside (NotImplemented) and one Internal now solve, those capped beyond zero with their caps.
+const MAX_SHORT_ARRIS: usize = 550;
+const MAX_CAP_ABOVE_2PCT: usize = 600;
+const MAX_INTERNAL: usize = 4;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -187,6 +203,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
             top,
             edges,
             reflex_faces: Vec::new(),
+            scales: Vec::new(),
         }),
         details,
         assign,
@@ -426,7 +443,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine / composition: 3 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d that no §8 rule allows — the composition's); run with --ignored to list them"]
+#[ignore = "contraction engine / composition: 4 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d that no §8 rule allows — the composition's); run with --ignored to list them"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(
