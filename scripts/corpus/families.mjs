@@ -22,7 +22,7 @@ function config(skeleton, details, assign, params) {
 const fmtTheta = (edges) => thetas(edges).map((t) => t.toFixed(1)).join(', ');
 
 /** A uniform layer on every edge: the analytic offset corner (scripts/corpus/offset.mjs). */
-function uniformLayerCase(name, skeleton, t, d, extraParams = {}, shows = '', mirrorEdges = []) {
+function uniformLayerCase(name, skeleton, t, d, extraParams = {}, shows = '', mirrorEdges = [], extraExpect = {}) {
   const n = skeleton.edges.length;
   const lambdaMin = Math.min(...faceAngles(skeleton.edges));
   // Free ends stop short of the face's middle (a perpendicular offset x from the edge
@@ -48,6 +48,7 @@ function uniformLayerCase(name, skeleton, t, d, extraParams = {}, shows = '', mi
       procedures: { allowed: ['full_horizontal', 'beyond_zero', 'cap'], forbidden: ['hole_closing'] },
       faces_contracted: n,
       cap_share_max: 0,
+      ...extraExpect,
       mesh: {
         vertices: sol.vertices,
         triangles: sol.triangles,
@@ -78,18 +79,21 @@ function validCase(name, skeleton, details, assign, params, shows, derivation, e
 }
 
 function* uniformLayerFamilies() {
+  // T, α, the score field and the cap cannot matter at the cube's offset corner: each such
+  // case claims the mesh of the plain one (`same_as`, checked on the golden hashes)
+  const same = { same_as: ['corpus/ul-cube-t0.2-d1.corner.json'] };
   for (const t of [0.05, 0.1, 0.2, 0.3]) {
     for (const d of [1, 1.5]) yield uniformLayerCase(`ul-cube-t${t}-d${d}`, CUBE, t, d);
   }
   for (const sf of SCORE_FIELDS) {
     yield uniformLayerCase(`ul-cube-score-${sf.replace('+', 'p')}`, CUBE, 0.2, 1, { score_field: sf },
-      `the score field (${sf}) cannot change a corner with one feature per face`);
+      `the score field (${sf}) cannot change a corner with one feature per face`, [], same);
   }
   for (const cap of CAPS) {
-    yield uniformLayerCase(`ul-cube-cap-${cap}`, CUBE, 0.2, 1, { cap }, `cap style ${cap} is unused: the offset corner needs no cap`);
+    yield uniformLayerCase(`ul-cube-cap-${cap}`, CUBE, 0.2, 1, { cap }, `cap style ${cap} is unused: the offset corner needs no cap`, [], same);
   }
   for (const [T, a] of [[0.001, 10], [0.02, 30], [0.05, 45], [0.005, 5]]) {
-    yield uniformLayerCase(`ul-cube-T${T}-a${a}`, CUBE, 0.2, 1, { T, alpha_deg: a }, `thresholds T = ${T}, α = ${a}° do not bind on the offset corner`);
+    yield uniformLayerCase(`ul-cube-T${T}-a${a}`, CUBE, 0.2, 1, { T, alpha_deg: a }, `thresholds T = ${T}, α = ${a}° do not bind on the offset corner`, [], same);
   }
   yield uniformLayerCase('ul-cube-mirror-1', CUBE, 0.2, 1, {}, 'a symmetric detail mirrored on one edge is the same detail', [1]);
   yield uniformLayerCase('ul-cube-mirror-all', CUBE, 0.2, 1, {}, 'a symmetric detail mirrored on every edge is the same detail', [0, 1, 2]);

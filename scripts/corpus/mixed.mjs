@@ -4,7 +4,7 @@
 import { LIBRARY, uniformLayer } from './details.mjs';
 import { CUBE, convexAt, faceNormals, jitteredPyramid, randomRotation, reentrantPyramid, rotate, splitReflex, thetas, trihedral } from './corners.mjs';
 import { offsetCorner } from './offset.mjs';
-import { ALL_PROCEDURES, CAPS, SCORE_FIELDS, config, validCase } from './families.mjs';
+import { ALL_PROCEDURES, SCORE_FIELDS, config, libraryFamilies, validCase } from './families.mjs';
 import { prng, r12, r12v, uniform, unit } from './vec.mjs';
 
 /** What a face is, from its outward normal (z up). */
@@ -102,19 +102,54 @@ export function* mixedFamilies() {
 export function* paramFamilies() {
   const [, sk] = BUILDING_CORNERS[0];
   const { details, assign } = buildingAssign(sk, 'parapet');
+  // each case names the case it varies and must change its mesh (`differs_from`), or claims
+  // its mesh (`same_as`): a parameter that changes nothing shows nothing
+  const base = 'corpus/mix-box-top-parapet.corner.json';
+  const differs = { differs_from: [base] };
   for (const sf of SCORE_FIELDS) {
-    for (const cap of CAPS) {
-      yield validCase(`param-roof-${sf.replace('+', 'p')}-${cap}`, sk, details, assign, { score_field: sf, cap },
-        `the flat-roof parapet corner with score field ${sf} and cap style ${cap}`);
+    if (sf === 'x+y2') {
+      yield validCase('param-roof-xpy2-extend', sk, details, assign, { score_field: sf, cap: 'extend' },
+        'the flat-roof parapet corner with the score field x + y² and the extend cap written out: the defaults (config::Params), so the same mesh as the corner without parameters',
+        undefined, { same_as: [base] });
+    } else {
+      yield validCase(`param-roof-${sf.replace('+', 'p')}-extend`, sk, details, assign, { score_field: sf, cap: 'extend' },
+        `the flat-roof parapet corner with score field ${sf} and cap style extend`, undefined, differs);
     }
   }
-  for (const [T, a] of [[0.005, 20], [0.02, 20], [0.05, 20], [0.01, 10], [0.01, 30], [0.01, 45]]) {
-    yield validCase(`param-roof-T${T}-a${a}`, sk, details, assign, { T, alpha_deg: a }, `the flat-roof parapet corner with T = ${T}, α = ${a}°`);
+  for (const [T, a] of [[0.005, 20], [0.02, 20], [0.05, 20]]) {
+    yield validCase(`param-roof-T${T}-a${a}`, sk, details, assign, { T, alpha_deg: a }, `the flat-roof parapet corner with T = ${T}, α = ${a}°`, undefined, differs);
   }
   // d above the default (the diameter of the circle enclosing the details, §4): a smaller
   // d can leave no room to join the details' free ends (Fig. 6.7), a bad input.
   for (const d of [2.5, 3, 4]) {
-    yield validCase(`param-roof-d${d}`, sk, details, assign, { d }, `the flat-roof parapet corner composed at d = ${d} m`);
+    yield validCase(`param-roof-d${d}`, sk, details, assign, { d }, `the flat-roof parapet corner composed at d = ${d} m`, undefined, differs);
+  }
+  // α and the fan cap act only where a full contraction would leave an angle near α, or
+  // where something is left to cap: the flat roof has neither, so these vary corners that do
+  const sources = new Map();
+  for (const c of [...libraryFamilies(), ...mixedFamilies()]) sources.set(c.name, c);
+  const variants = [
+    ['param-alpha10-parapet-pyr5', 'lib-parapet-pyr5', { alpha_deg: 10 }, 'α = 10° (below the default 20°)',
+      'a feature whose full contraction leaves an angle between 10° and 20° is contracted fully instead of to T with a hole closing'],
+    ['param-alpha30-parapet-pyr4', 'lib-parapet-pyr4', { alpha_deg: 30 }, 'α = 30°',
+      'a full contraction that leaves an angle between 20° and 30° is refused and taken partially to T instead'],
+    ['param-alpha45-parapet-pyr4', 'lib-parapet-pyr4', { alpha_deg: 45 }, 'α = 45°',
+      'a full contraction that leaves an angle between 20° and 45° is refused and taken partially to T instead'],
+    ['param-fan-parapet-pyr6', 'lib-parapet-pyr6', { cap: 'fan' }, 'the fan cap',
+      "the cap over what the rules leave (7 % of the area with extend) is a fan from the leftover polygon's centre instead of the extended features"],
+    ['param-fan-eave-tri-th120', 'lib-eave-tri-th120', { cap: 'fan' }, 'the fan cap',
+      "the cap over what the rules leave is a fan from the leftover polygon's centre instead of the extended features"],
+    ['param-fan-eave-corner-eave', 'mix-eave-corner-eave', { cap: 'fan' }, 'the fan cap',
+      "the cap over what the rules leave is a fan from the leftover polygon's centre instead of the extended features"],
+  ];
+  for (const [name, from, params, what, why] of variants) {
+    const src = sources.get(from);
+    if (!src) throw new Error(`${name}: no case ${from}`);
+    const { skeleton, details: ds, assign: as } = src.config;
+    yield validCase(name, skeleton, ds, as, { ...src.config.params, ...params },
+      `${what} on ${from}: the parameter's effect on a corner where it acts`,
+      `the same corner as ${from} with only ${Object.keys(params).join(', ')} changed; ${why}, so the mesh must differ from ${from}'s (checked on the golden hashes); validity as for any library corner (SPEC invariants, validator)`,
+      { differs_from: [`corpus/${from}.corner.json`] });
   }
 }
 
