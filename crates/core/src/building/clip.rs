@@ -38,8 +38,7 @@ fn side(s: f64, tol: f64) -> Side {
 /// mesh: a triangle cut by one corner's plane and its neighbour by another's). Returns how many triangles changed.
 pub(super) fn clip(
     mesh: &mut Mesh,
-    roles: &[PieceRole],
-    cut: &dyn Fn(PieceRole) -> bool,
+    cut: &dyn Fn(u32) -> bool,
     point: DVec3,
     normal: DVec3,
     tol: f64,
@@ -52,7 +51,7 @@ pub(super) fn clip(
     let old_t = std::mem::take(&mut mesh.triangles);
     let old_p = std::mem::take(&mut mesh.triangle_piece);
     for (t, piece) in old_t.into_iter().zip(old_p) {
-        let selected = roles.get(piece as usize).is_some_and(|&r| cut(r));
+        let selected = cut(piece);
         let s = t.map(|v| dist(mesh.positions[v as usize]));
         let sides = s.map(|x| side(x, tol));
         if !selected || !sides.contains(&Side::Gone) {
@@ -145,5 +144,192 @@ pub(super) fn near_corner(corner: u32, edges: &[u32], faces: &[Option<u32>], r: 
         PieceRole::Corner { corner: c } => c == corner,
         PieceRole::EdgeSweep { edge } => edges.contains(&edge),
         PieceRole::FaceInterior { face } => faces.contains(&Some(face)),
+    }
+}
+
+/// Cut the triangles of the pieces `cut` selects by a *wedge*: what lies past both planes
+/// (`(point, normal)` each, the normals pointing to the kept side) goes, what lies on the
+/// kept side of either stays. Used at a "T" end (docs/ALGORITHM.md, "Open boundaries",
+/// "A corner past a T"): the going face's layer is kept above the stop (the first plane,
+/// the cut along the stopping face's line) and, below it, on the model's side of the
+/// missing wall (the second, the stopping face's own plane). A triangle the wedge reaches
+/// is split by the first plane into its kept side and its far side, the far side cut by the
+/// second plane; the points where the second plane crosses a first-plane cut inside a
+/// triangle are put on every triangle edge they lie on (`split_at`), so no edge of the
+/// mesh ends inside another. Returns the vertices made.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn clip_wedge(
+    mesh: &mut Mesh,
+    cut: &dyn Fn(u32) -> bool,
+    (p1, n1): (DVec3, DVec3),
+    (p2, n2): (DVec3, DVec3),
+    tol: f64,
+    made: &mut BTreeMap<(u32, u32), u32>,
+) -> Vec<u32> {
+    let first = mesh.positions.len() as u32;
+    let d1 = |p: DVec3| (p - p1).dot(n1);
+    let d2 = |p: DVec3| (p - p2).dot(n2);
+    let old_t = std::mem::take(&mut mesh.triangles);
+    let old_p = std::mem::take(&mut mesh.triangle_piece);
+    let mut triangles = Vec::with_capacity(old_t.len());
+    let mut pieces = Vec::with_capacity(old_t.len());
+    for (t, piece) in old_t.into_iter().zip(old_p) {
+        let selected = cut(piece);
+        let pts = t.map(|v| mesh.positions[v as usize]);
+        let gone = |d: &dyn Fn(DVec3) -> f64| pts.iter().any(|&p| side(d(p), tol) == Side::Gone);
+        if !selected || !gone(&d1) || !gone(&d2) {
+            triangles.push(t);
+            pieces.push(piece);
+            continue;
+        }
+        // The far side of the first plane, then cut by the second.
+        let far = half_poly(mesh, &t, &|p| -d1(p), -n1, tol, made);
+        let kept_far = half_poly(mesh, &far, &d2, n2, tol, made);
+        if kept_far == far {
+            triangles.push(t);
+            pieces.push(piece);
+            continue;
+        }
+        let near = half_poly(mesh, &t, &d1, n1, tol, made);
+        for poly in [near, kept_far] {
+            for tri in fan(mesh, &poly) {
+                triangles.push(tri);
+                pieces.push(piece);
+            }
+        }
+    }
+    mesh.triangles = triangles;
+    mesh.triangle_piece = pieces;
+    split_made(mesh, first, tol)
+}
+
+/// Put each vertex made since `first` and used by a triangle (a cut point of a triangle
+/// left whole is not) on every triangle edge it lies inside (`split_at`). Returns them.
+pub(super) fn split_made(mesh: &mut Mesh, first: u32, tol: f64) -> Vec<u32> {
+    let used: std::collections::BTreeSet<u32> = mesh.triangles.iter().flatten().copied().collect();
+    let new: Vec<u32> = (first..mesh.positions.len() as u32)
+        .filter(|v| used.contains(v))
+        .collect();
+    split_at(mesh, &new, tol);
+    new
+}
+
+/// The part of convex polygon `poly` on the kept side of a plane (Sutherland–Hodgman), each
+/// cut edge's vertex shared through `made` (keyed by the edge's two vertices).
+fn half_poly(
+    mesh: &mut Mesh,
+    poly: &[u32],
+    d: &dyn Fn(DVec3) -> f64,
+    normal: DVec3,
+    tol: f64,
+    made: &mut BTreeMap<(u32, u32), u32>,
+) -> Vec<u32> {
+    let m = poly.len();
+    let s: Vec<f64> = poly
+        .iter()
+        .map(|&v| d(mesh.positions[v as usize]))
+        .collect();
+    let sides: Vec<Side> = s.iter().map(|&x| side(x, tol)).collect();
+    if !sides.contains(&Side::Kept) {
+        return Vec::new(); // wholly past the plane or on it
+    }
+    let mut out = Vec::with_capacity(m + 1);
+    for k in 0..m {
+        let (a, b) = (poly[k], poly[(k + 1) % m]);
+        let (sa, sb) = (sides[k], sides[(k + 1) % m]);
+        if sa != Side::Gone {
+            out.push(a);
+        }
+        if matches!(
+            (sa, sb),
+            (Side::Kept, Side::Gone) | (Side::Gone, Side::Kept)
+        ) {
+            let key = (a.min(b), a.max(b));
+            let known = made
+                .get(&key)
+                .copied()
+                .filter(|&id| side(d(mesh.positions[id as usize]), tol) == Side::On);
+            let id = match known {
+                Some(id) => id,
+                None => {
+                    let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
+                    let (da, db) = (s[k], s[(k + 1) % m]);
+                    let x = pa + (pb - pa) * (da / (da - db));
+                    let x = x - normal * d(x);
+                    mesh.positions.push(x);
+                    let id = mesh.positions.len() as u32 - 1;
+                    made.insert(key, id);
+                    id
+                }
+            };
+            out.push(id);
+        }
+    }
+    out
+}
+
+/// Triangles of a convex polygon, in its winding, fanned from the vertex whose worst
+/// triangle is the least thin (a vertex between two collinear neighbours, a cut point on
+/// an edge, is never the fan's start when another will do).
+fn fan(mesh: &Mesh, poly: &[u32]) -> Vec<[u32; 3]> {
+    let m = poly.len();
+    if m < 3 {
+        return Vec::new();
+    }
+    let thinness = |t: [u32; 3]| {
+        let [a, b, c] = t.map(|v| mesh.positions[v as usize]);
+        let longest = a.distance(b).max(b.distance(c)).max(c.distance(a));
+        (b - a).cross(c - a).length() / longest.max(f64::MIN_POSITIVE)
+    };
+    let tris = |s: usize| -> Vec<[u32; 3]> {
+        (1..m - 1)
+            .map(|k| [poly[s], poly[(s + k) % m], poly[(s + k + 1) % m]])
+            .collect()
+    };
+    let worst = |s: usize| {
+        tris(s)
+            .into_iter()
+            .map(thinness)
+            .fold(f64::INFINITY, f64::min)
+    };
+    let best = (0..m)
+        .max_by(|&a, &b| worst(a).total_cmp(&worst(b)))
+        .unwrap_or(0);
+    tris(best)
+}
+
+/// Put each vertex of `points` on every triangle edge whose inside it lies on (within
+/// `tol`): the triangle is split in two there, so no edge of the mesh ends inside another.
+fn split_at(mesh: &mut Mesh, points: &[u32], tol: f64) {
+    for &v in points {
+        let x = mesh.positions[v as usize];
+        let mut k = 0;
+        while k < mesh.triangles.len() {
+            let t = mesh.triangles[k];
+            let mut split = None;
+            for j in (0..3).filter(|_| !t.contains(&v)) {
+                let (a, b) = (t[j], t[(j + 1) % 3]);
+                let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
+                let ab = pb - pa;
+                let u = (x - pa).dot(ab) / ab.length_squared().max(f64::MIN_POSITIVE);
+                if u > 0.0
+                    && u < 1.0
+                    && crate::tolerance::same_point(pa + ab * u, x, tol)
+                    && !crate::tolerance::same_point(pa, x, tol)
+                    && !crate::tolerance::same_point(pb, x, tol)
+                {
+                    split = Some(j);
+                }
+            }
+            if let Some(j) = split {
+                let (a, b, c) = (t[j], t[(j + 1) % 3], t[(j + 2) % 3]);
+                let piece = mesh.triangle_piece[k];
+                mesh.triangles[k] = [a, v, c];
+                mesh.triangles.push([v, b, c]);
+                mesh.triangle_piece.push(piece);
+                continue; // the same slot again: it may hold the point on another edge
+            }
+            k += 1;
+        }
     }
 }

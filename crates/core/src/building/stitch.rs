@@ -494,15 +494,6 @@ pub fn stitch(
             if !reaches_past {
                 continue;
             }
-            // At a "T" the face that goes on does so past the plane: cutting the corner's
-            // faces there would take that face away below the stop.
-            if builder.boundary.tees.contains_key(&(ei, k)) {
-                messages.push(format!(
-                    "edge {ei}: corner {} reaches past the end where one face stops and the other goes on: not cut (not implemented yet)",
-                    c.corner
-                ));
-                continue;
-            }
             if crate::tolerance::same_point(top, top - *normal * side, tol) {
                 messages.push(format!(
                     "edge {ei}: corner {} lies on the open boundary's plane: not cut",
@@ -511,10 +502,70 @@ pub fn stitch(
                 continue;
             }
             let inward = *normal * side.signum();
+            let near = |p: u32| {
+                builder
+                    .roles
+                    .get(p as usize)
+                    .is_some_and(|&r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r))
+            };
+            // At a "T" the face that goes on does so past the plane: the corner's pieces
+            // on the stopping face's side (its layer, the edge's own detail and sweep) are
+            // cut by the plane; the rest (the going face's layer, the other edges' details
+            // on it) only where they lie past the plane *and* past the stopping face's
+            // plane, where the missing wall was (docs/ALGORITHM.md, "A corner past a T").
+            if let Some(&(stops, goes_on)) = builder.boundary.tees.get(&(ei, k)) {
+                // A corner's piece is on the stopping side when it lies in the stopping
+                // face's layer, or belongs to the edge's own detail and not to the going
+                // face's layer (the corner solution names each piece's face and edge).
+                let of_stop: Vec<bool> = builder
+                    .roles
+                    .iter()
+                    .zip(&builder.mesh.pieces)
+                    .map(|(&r, mp)| match r {
+                        PieceRole::Corner { corner } => {
+                            corner == c.corner
+                                && (mp.face == Some(stops)
+                                    || (mp.owner_edge == Some(ei) && mp.face != Some(goes_on)))
+                        }
+                        PieceRole::EdgeSweep { edge } => edge == ei,
+                        PieceRole::FaceInterior { face } => face == stops,
+                    })
+                    .collect();
+                let stop_side = |p: u32| near(p) && of_stop[p as usize];
+                let before = builder.mesh.positions.len() as u32;
+                clipped += super::clip::clip(
+                    &mut builder.mesh,
+                    &stop_side,
+                    *point,
+                    inward,
+                    10.0 * tol,
+                    &mut made,
+                );
+                // Its cut points are put on the going side's edges they lie on (the seam
+                // between the edge's detail and the going face's layer).
+                super::clip::split_made(&mut builder.mesh, before, 10.0 * tol);
+                // The stopping face's plane, its normal into the model.
+                let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
+                let end = if k == 0 {
+                    b.edges[ei as usize].start
+                } else {
+                    b.edges[ei as usize].end
+                };
+                let going_side = |p: u32| near(p) && !of_stop[p as usize];
+                clipped += super::clip::clip_wedge(
+                    &mut builder.mesh,
+                    &going_side,
+                    (*point, inward),
+                    (end, -n_stop),
+                    10.0 * tol,
+                    &mut made,
+                )
+                .len();
+                continue;
+            }
             clipped += super::clip::clip(
                 &mut builder.mesh,
-                &builder.roles,
-                &|r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r),
+                &near,
                 *point,
                 inward,
                 // Closer than the weld's distance a vertex is on the plane (one point with

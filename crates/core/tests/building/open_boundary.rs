@@ -538,22 +538,94 @@ fn where_a_faces_outline_turns_at_the_open_boundary_its_two_edges_are_cut_to_mee
     );
 }
 
+/// The box whose party wall stands only 5 cm (z from 5.95 to 6, a strip above the
+/// neighbour's roof line): the roof corners at x = 0 reach down their vertical edges past
+/// the stop, where the side walls go on.
+fn box_with_a_low_party_wall_strip() -> String {
+    box_with_a_high_party_wall().replace("v 0 0 4\nv 0 8 4\n", "v 0 0 5.95\nv 0 8 5.95\n")
+}
+
 #[test]
-fn a_corner_reaching_past_a_stop_where_the_other_face_goes_on_is_named() {
-    // The party wall only 5 cm high (z from 5.95 to 6): the roof corners at x = 0 need
-    // more than that of the vertical edges below them, past the stop, where the side
-    // walls go on. Cutting there would take the side walls away: not cut, and said so.
-    let text =
-        box_with_a_high_party_wall().replace("v 0 0 4\nv 0 8 4\n", "v 0 0 5.95\nv 0 8 5.95\n");
-    let soup = read_obj(text.as_bytes(), "low-tee.obj", Unit::M).unwrap();
+fn a_corner_reaching_past_a_stop_is_cut_at_the_stop_on_its_stopping_side_only() {
+    let soup = read_obj(
+        box_with_a_low_party_wall_strip().as_bytes(),
+        "low-tee.obj",
+        Unit::M,
+    )
+    .unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let stop = 5.95;
+    let tol = 1e-9;
+    // The default details: the parapet's corners need more of the 5 cm edges than they
+    // have (the premise), and are cut.
     let s = solve_building(&b, &config("low-tee.obj"), "low-tee.obj").unwrap();
-    let named = s
-        .messages
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    let at_strip: Vec<f64> = s
+        .corners
         .iter()
-        .filter(|m| m.contains("reaches past the end where one face stops and the other goes on"))
+        .filter(|c| c.d.is_some_and(|d| d < 6.0 - stop))
+        .map(|c| c.d.unwrap())
+        .collect();
+    assert!(
+        at_strip.is_empty(),
+        "every corner's d runs past the strip: {at_strip:?}"
+    );
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    // With the uniform layer (0.2 m), the boundary and every vertex are placed exactly.
+    let mut c = config("low-tee.obj");
+    c.assign = cornerfold::uniform_assignment(
+        &b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let u = solve_building(&b, &c, "low-tee.obj").unwrap();
+    for s in [&s, &u] {
+        let v = &s.verdict;
+        assert!(v.failures.is_empty(), "{:?}", v.failures);
+        assert_eq!(
+            (v.components, v.euler_characteristic, v.boundary_loops),
+            (1, 1, 1),
+            "{v:?}"
+        );
+        // Nothing where the missing wall was: past the party wall's plane below the stop.
+        let used: std::collections::BTreeSet<u32> =
+            s.mesh.triangles.iter().flatten().copied().collect();
+        for &k in &used {
+            let p = s.mesh.positions[k as usize];
+            assert!(
+                p.z >= stop - tol || p.x >= -tol,
+                "a vertex past the open boundary: {p}"
+            );
+        }
+    }
+    assert!(u.messages.is_empty(), "{:?}", u.messages);
+    assert!(u.corners.iter().all(|c| c.solved), "{:?}", u.corners);
+    // The boundary: the missing wall's outline on x = 0 below the stop, and along it the
+    // cut of the party wall's layer (x from −0.2 to 0), the side walls' layers turning
+    // from x = −0.2 (round the strip's layer) to x = 0 there, at y = −0.2 and 8.2.
+    let t = 0.2;
+    let loops = cornerfold::boundary_loops(&u.mesh.triangles);
+    let mut on_stop = 0;
+    let mut tees = 0;
+    for &k in &loops[0] {
+        let p = u.mesh.positions[k as usize];
+        let below = p.x.abs() <= tol && p.z <= stop + tol;
+        let cut = (p.z - stop).abs() <= tol && (-t - tol..=tol).contains(&p.x);
+        assert!(below || cut, "a boundary vertex off the open outline: {p}");
+        on_stop += (cut && p.x < -tol) as usize;
+        let tee = |y: f64| p.distance(glam::DVec3::new(0.0, y, stop)) <= tol;
+        tees += (tee(-t) || tee(8.0 + t)) as usize;
+    }
+    assert!(on_stop >= 2, "the party wall's layer is cut along the stop");
+    assert_eq!(tees, 2, "the side walls' layers turn at their tee points");
+    // Above the stop the side walls' layers still reach round the strip's layer.
+    let used: std::collections::BTreeSet<u32> =
+        u.mesh.triangles.iter().flatten().copied().collect();
+    let round = used
+        .iter()
+        .map(|&k| u.mesh.positions[k as usize])
+        .filter(|p| (p.x + t).abs() <= tol && (p.y + t).abs() <= tol && p.z >= stop - tol)
         .count();
-    assert_eq!(named, 2, "{:?}", s.messages);
+    assert!(round >= 1, "the layers meet at (−0.2, −0.2) above the stop");
 }
 
 #[test]
