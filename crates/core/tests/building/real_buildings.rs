@@ -114,10 +114,12 @@ fn rotterdam_lod2_houses() {
     // whose corner reaches past the stop, the cut took the going face away below it
     // without a word (found by the output's parts: three discs where the input is one
     // surface), now named: 298; 294 with bands ending at a "T"; 287 with curved edges
-    // ending open; 286 with the 91st corner.
+    // ending open; 286 with the 91st corner; 248 with those 38 "T" corners cut on their
+    // stopping side (the validator now refuses them by edges used thrice and slivers at the
+    // cut in six houses instead of by their uncut pieces: not yet built).
     assert!(
-        f.unbuilt <= 286,
-        "edges and faces not built {} > 286",
+        f.unbuilt <= 248,
+        "edges and faces not built {} > 248",
         f.unbuilt
     );
 }
