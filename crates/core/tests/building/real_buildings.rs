@@ -120,10 +120,10 @@ fn rotterdam_lod2_houses() {
     // ending open; 286 with the 91st corner; 246 with the compound corners; then with
     // the "T" corners cut on their stopping side (the validator now refuses them by edges
     // used thrice and slivers at the cut in six houses instead of by their uncut pieces:
-    // not yet built): MERGED.
+    // not yet built): 208.
     assert!(
-        f.unbuilt <= 9999,
-        "edges and faces not built {} > 9999",
+        f.unbuilt <= 208,
+        "edges and faces not built {} > 208",
         f.unbuilt
     );
 }
