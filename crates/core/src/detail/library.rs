@@ -58,11 +58,31 @@ pub fn library_names() -> Vec<&'static str> {
 }
 
 /// A built-in detail by `NAME` or `library:NAME`.
+/// The library's details parsed once per process: the building composes each corner a
+/// dozen times while it measures its need (docs/ALGORITHM.md §13), and reading the JSON
+/// text again each time was a sixth of a real building's time. A pure function of
+/// constant text, so the memo changes no result; an entry that does not parse is read
+/// again where it is asked for, so its error names the place.
+fn parsed() -> &'static [Option<Detail>] {
+    static PARSED: std::sync::OnceLock<Vec<Option<Detail>>> = std::sync::OnceLock::new();
+    PARSED.get_or_init(|| {
+        LIBRARY
+            .iter()
+            .map(|(n, text)| {
+                super::parse_detail_json(text.as_bytes(), &format!("library:{n}")).ok()
+            })
+            .collect()
+    })
+}
+
 pub fn library_detail(name: &str) -> Result<Detail, DetailError> {
     let bare = name.strip_prefix("library:").unwrap_or(name);
     let file = format!("library:{bare}");
-    match LIBRARY.iter().find(|(n, _)| *n == bare) {
-        Some((_, text)) => super::parse_detail_json(text.as_bytes(), &file),
+    match LIBRARY.iter().position(|(n, _)| *n == bare) {
+        Some(i) => match &parsed()[i] {
+            Some(detail) => Ok(detail.clone()),
+            None => super::parse_detail_json(LIBRARY[i].1.as_bytes(), &file),
+        },
         None => Err(DetailError::Invalid {
             file,
             place: "name".into(),

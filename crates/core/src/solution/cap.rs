@@ -17,7 +17,7 @@ use std::collections::{BTreeMap, BTreeSet};
 use glam::{DMat3, DVec3};
 
 use super::boundary::distance_to_loop;
-use super::topology::edge_uses;
+use super::topology::{edge_uses, uses_of};
 use super::{weld_tolerance, Mesh, MeshPiece, SolutionError};
 use crate::config::CapStyle;
 use crate::geom::triangulate::{newell_normal, triangulate_polygon};
@@ -269,12 +269,22 @@ fn restore(mesh: &mut Mesh, (positions, triangles, pieces): (usize, usize, usize
 /// Does a triangle from `first_new` on use an edge a third time, or in the direction a
 /// neighbour already uses it (a cap folded back onto a strip)?
 fn overuses_edges(mesh: &Mesh, first_new: usize) -> bool {
-    let uses = edge_uses(&mesh.triangles);
+    let uses = uses_of(&mesh.triangles, new_edges(mesh, first_new));
     mesh.triangles[first_new..].iter().any(|tri| {
         (0..3).any(|k| {
             let (a, b) = (tri[k], tri[(k + 1) % 3]);
             let list = &uses[&(a.min(b), a.max(b))];
             list.len() > 2 || (list.len() == 2 && list[0].0 == list[1].0)
+        })
+    })
+}
+
+/// The edge keys of the triangles from `first_new` on.
+fn new_edges(mesh: &Mesh, first_new: usize) -> impl Iterator<Item = (u32, u32)> + '_ {
+    mesh.triangles[first_new..].iter().flat_map(|tri| {
+        (0..3).map(move |k| {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            (a.min(b), a.max(b))
         })
     })
 }
@@ -290,7 +300,10 @@ fn closes(mesh: &Mesh, polygon: &[u32], first_new: usize) -> bool {
             (a.min(b), a.max(b))
         })
         .collect();
-    let uses = edge_uses(&mesh.triangles);
+    let uses = uses_of(
+        &mesh.triangles,
+        new_edges(mesh, first_new).chain(opening.iter().copied()),
+    );
     let new = |list: &[(u32, u32, u32)]| list.iter().any(|&(_, _, t)| t as usize >= first_new);
     opening
         .iter()

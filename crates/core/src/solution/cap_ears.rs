@@ -232,9 +232,12 @@ fn cut_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
     let snapshot = (mesh.triangles.len(), mesh.pieces.len());
     let mut ring: Vec<u32> = polygon.to_vec();
     let mut ok = true;
+    // the edges in use, kept up to date as ears are cut (rebuilding the map of the whole
+    // mesh for every ear was the cap's largest cost)
+    let mut uses: std::collections::BTreeSet<(u32, u32)> =
+        edge_uses(&mesh.triangles).into_keys().collect();
     while ring.len() >= 3 {
         let m = ring.len();
-        let uses = edge_uses(&mesh.triangles);
         let mut best: Option<(f64, usize)> = None;
         for k in 0..m {
             let (a, b, c) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
@@ -251,7 +254,7 @@ fn cut_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
                 continue; // a sliver or a collinear triple: not an ear
             }
             // the diagonal closes the last triangle's own edge when m == 3
-            if m > 3 && uses.contains_key(&(a.min(c), a.max(c))) {
+            if m > 3 && uses.contains(&(a.min(c), a.max(c))) {
                 continue;
             }
             if crosses_mesh(mesh, [a, b, c], tol) {
@@ -268,6 +271,9 @@ fn cut_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
         };
         let (a, b, c) = (ring[(k + m - 1) % m], ring[k], ring[(k + 1) % m]);
         push_triangle(mesh, [a, b, c], step);
+        for (x, y) in [(a, b), (b, c), (c, a)] {
+            uses.insert((x.min(y), x.max(y)));
+        }
         ring.remove(k);
     }
     if !ok {

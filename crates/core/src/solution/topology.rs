@@ -8,6 +8,22 @@ use std::collections::BTreeMap;
 pub type EdgeUses = BTreeMap<(u32, u32), Vec<(u32, u32, u32)>>;
 
 /// The directed uses of every undirected edge.
+/// The uses of the given edges only (keys `(min, max)`), in triangle order: what
+/// `edge_uses` gives for them, without building the map of every edge (a cap candidate
+/// asks about its own few triangles' edges against the whole corner mesh).
+pub fn uses_of(triangles: &[[u32; 3]], keys: impl IntoIterator<Item = (u32, u32)>) -> EdgeUses {
+    let mut uses: EdgeUses = keys.into_iter().map(|k| (k, Vec::new())).collect();
+    for (t, tri) in triangles.iter().enumerate() {
+        for k in 0..3 {
+            let (a, b) = (tri[k], tri[(k + 1) % 3]);
+            if let Some(list) = uses.get_mut(&(a.min(b), a.max(b))) {
+                list.push((a, b, t as u32));
+            }
+        }
+    }
+    uses
+}
+
 pub fn edge_uses(triangles: &[[u32; 3]]) -> EdgeUses {
     let mut uses = EdgeUses::new();
     for (t, tri) in triangles.iter().enumerate() {
