@@ -5,7 +5,9 @@
 
 use cornerfold::{extract, ExtractOptions};
 use cornerfold::{read_obj, Unit};
-use cornerfold::{solve_building, BuildingConfig, ModelRef};
+use cornerfold::{
+    solve_building, BuildingConfig, BuildingSkeleton, BuildingSolved, BuildingVerdict, ModelRef,
+};
 
 /// The sample box (10 × 8 × 6 m) without one of its faces (its `o` group's face lines;
 /// the vertices stay).
@@ -33,6 +35,31 @@ fn config(name: &str) -> BuildingConfig {
         scale: None,
         tolerance: None,
     })
+}
+
+/// The building with the uniform layer on every edge, every corner solved, no message.
+fn solved_with_uniform_layer(b: &BuildingSkeleton, name: &str) -> BuildingSolved {
+    let mut c = config(name);
+    c.assign = cornerfold::uniform_assignment(
+        b,
+        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
+    );
+    let s = solve_building(b, &c, name).unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    s
+}
+
+/// The validator content and the result one disc: one part, χ = 1, one boundary loop.
+fn one_disc(s: &BuildingSolved) -> &BuildingVerdict {
+    let v = &s.verdict;
+    assert!(v.failures.is_empty(), "{:?}", v.failures);
+    assert_eq!(
+        (v.components, v.euler_characteristic, v.boundary_loops),
+        (1, 1, 1),
+        "{v:?}"
+    );
+    v
 }
 
 #[test]
@@ -227,14 +254,7 @@ fn edges_and_faces_with_no_corner_are_swept_and_built_between_the_open_boundarie
         .collect();
     assert_eq!(free.len(), 4, "the block's four edges along x");
     assert_eq!(b.corners.len(), 8, "the shed's corners only");
-    let mut c = config("block.obj");
-    c.assign = cornerfold::uniform_assignment(
-        &b,
-        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
-    );
-    let s = solve_building(&b, &c, "block.obj").unwrap();
-    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    let s = solved_with_uniform_layer(&b, "block.obj");
     let v = &s.verdict;
     assert!(v.failures.is_empty(), "{:?}", v.failures);
     // The shed is closed (χ = 2); the block is a tube open at both ends (χ = 0, two loops).
@@ -339,21 +359,8 @@ fn where_one_face_stops_and_the_other_goes_on_the_detail_is_cut_along_the_stop()
         6,
         "the four at x = 10 and the two roof corners at x = 0"
     );
-    let mut c = config("tee.obj");
-    c.assign = cornerfold::uniform_assignment(
-        &b,
-        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
-    );
-    let s = solve_building(&b, &c, "tee.obj").unwrap();
-    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    let v = &s.verdict;
-    assert!(v.failures.is_empty(), "{:?}", v.failures);
-    assert_eq!(
-        (v.components, v.euler_characteristic, v.boundary_loops),
-        (1, 1, 1),
-        "{v:?}"
-    );
+    let s = solved_with_uniform_layer(&b, "tee.obj");
+    one_disc(&s);
     // The boundary: the missing wall's outline on x = 0 below z = 4, and along z = 4 the
     // cut of the party wall's layer (x from −0.2 to 0) with the side walls' layers
     // stepping back to x = 0 there.
@@ -503,21 +510,8 @@ fn where_a_faces_outline_turns_at_the_open_boundary_its_two_edges_are_cut_to_mee
         })
         .collect();
     assert_eq!(at_pinch.len(), 2, "{:?}", b.edges);
-    let mut c = config("pinch.obj");
-    c.assign = cornerfold::uniform_assignment(
-        &b,
-        &cornerfold::DetailSource::Library("library:uniform-layer".into()),
-    );
-    let s = solve_building(&b, &c, "pinch.obj").unwrap();
-    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    let v = &s.verdict;
-    assert!(v.failures.is_empty(), "{:?}", v.failures);
-    assert_eq!(
-        (v.components, v.euler_characteristic, v.boundary_loops),
-        (1, 1, 1),
-        "{v:?}"
-    );
+    let s = solved_with_uniform_layer(&b, "pinch.obj");
+    one_disc(&s);
     // Nothing reaches past the party wall's layer.
     let used: std::collections::BTreeSet<u32> =
         s.mesh.triangles.iter().flatten().copied().collect();
@@ -660,13 +654,7 @@ fn a_band_ending_where_its_face_goes_on_is_joined_to_the_field_in_the_cut() {
     let s = solve_building(&b, &c, "band-tee.obj").unwrap();
     assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
     assert!(s.messages.is_empty(), "{:?}", s.messages);
-    let v = &s.verdict;
-    assert!(v.failures.is_empty(), "{:?}", v.failures);
-    assert_eq!(
-        (v.components, v.euler_characteristic, v.boundary_loops),
-        (1, 1, 1),
-        "{v:?}"
-    );
+    one_disc(&s);
     // Each side wall's field turns at the stop on the missing wall's plane at its own
     // height (0.2 m out), not at the band's.
     let loops = cornerfold::boundary_loops(&s.mesh.triangles);
