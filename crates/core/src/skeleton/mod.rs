@@ -99,18 +99,11 @@ impl FaceFrame {
     /// +Δs·|right − left|/2 along the base line (its height kept), a right-group point
     /// by the opposite: the 2d dynamics of §7.3 with sin(λ/2) replaced by |right − left|/2.
     pub fn scaled(top: DVec3, left: DVec3, right: DVec3) -> Self {
-        let x_axis = (right - left).normalize();
-        let normal = left.cross(right).normalize();
         let h = (0.5 * (right - left).length()).min(1.0);
-        let half_angle = h.datan2((1.0 - h * h).max(0.0).sqrt());
         FaceFrame {
-            top,
-            left,
-            right,
-            x_axis,
-            normal,
-            half_angle,
+            half_angle: h.datan2((1.0 - h * h).max(0.0).sqrt()),
             skewed: true,
+            ..FaceFrame::new(top, left, right)
         }
     }
 

@@ -13,8 +13,7 @@
 use glam::DVec3;
 
 use super::topology::edge_uses;
-use super::{Mesh, MeshPiece};
-use crate::steplog::PieceKind;
+use super::Mesh;
 
 fn smallest_angle(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let angle = |p: DVec3, q: DVec3, r: DVec3| crate::geom::angle_between(q - p, r - p);
@@ -130,12 +129,7 @@ fn clean_triangle(
         return None;
     }
     let [pa, pb, pc] = t.map(|i| mesh.positions[i as usize]);
-    let area = (pb - pa).cross(pc - pa).length() * 0.5;
-    let longest = (pb - pa)
-        .length()
-        .max((pc - pb).length())
-        .max((pa - pc).length());
-    if area <= tol * longest {
+    if is_sliver(pa, pb, pc, tol) {
         return None; // a sliver or a collinear triple
     }
     for ((u, v), opening) in [(a, b), (b, c), (c, a)].into_iter().zip(opening_edges) {
@@ -210,20 +204,23 @@ fn best_triangulation(mesh: &Mesh, polygon: &[u32], tol: f64) -> Option<Vec<[u32
     Some(out)
 }
 
+/// A triangle whose area is within `tol` × its longest side of zero: a sliver, or three
+/// points on a line.
+fn is_sliver(pa: DVec3, pb: DVec3, pc: DVec3, tol: f64) -> bool {
+    let area = (pb - pa).cross(pc - pa).length() * 0.5;
+    let longest = (pb - pa)
+        .length()
+        .max((pc - pb).length())
+        .max((pa - pc).length());
+    area <= tol * longest
+}
+
 fn push_triangle(mesh: &mut Mesh, [a, b, c]: [u32; 3], step: u32) {
     let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
     let n = (pb - pa).cross(pc - pa).normalize();
-    mesh.pieces.push(MeshPiece {
-        kind: PieceKind::Cap,
-        owner_edge: None,
-        face: None,
-        step,
-        feature: None,
-        normal: n,
-        offset: n.dot(pa),
-    });
+    let piece = super::cap::push_piece(mesh, n, n.dot(pa), step);
     mesh.triangles.push([a, b, c]);
-    mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
+    mesh.triangle_piece.push(piece);
 }
 
 /// Guided ear clipping: at each step the clean ear with the largest smallest angle is cut;
@@ -245,12 +242,7 @@ fn cut_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
                 continue;
             }
             let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
-            let area = (pb - pa).cross(pc - pa).length() * 0.5;
-            let longest = (pb - pa)
-                .length()
-                .max((pc - pb).length())
-                .max((pa - pc).length());
-            if area <= tol * longest {
+            if is_sliver(pa, pb, pc, tol) {
                 continue; // a sliver or a collinear triple: not an ear
             }
             // the diagonal closes the last triangle's own edge when m == 3

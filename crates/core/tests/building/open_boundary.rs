@@ -37,6 +37,14 @@ fn config(name: &str) -> BuildingConfig {
     })
 }
 
+/// The building with the default details, every corner solved, no message.
+fn solved_with_defaults(b: &BuildingSkeleton, name: &str) -> BuildingSolved {
+    let s = solve_building(b, &config(name), name).unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    s
+}
+
 /// The building with the uniform layer on every edge, every corner solved, no message.
 fn solved_with_uniform_layer(b: &BuildingSkeleton, name: &str) -> BuildingSolved {
     let mut c = config(name);
@@ -50,16 +58,21 @@ fn solved_with_uniform_layer(b: &BuildingSkeleton, name: &str) -> BuildingSolved
     s
 }
 
-/// The validator content and the result one disc: one part, χ = 1, one boundary loop.
-fn one_disc(s: &BuildingSolved) -> &BuildingVerdict {
+/// The validator content and the result's (parts, χ, boundary loops).
+fn verdict_is(s: &BuildingSolved, parts_chi_loops: (usize, i64, usize)) -> &BuildingVerdict {
     let v = &s.verdict;
     assert!(v.failures.is_empty(), "{:?}", v.failures);
     assert_eq!(
         (v.components, v.euler_characteristic, v.boundary_loops),
-        (1, 1, 1),
+        parts_chi_loops,
         "{v:?}"
     );
     v
+}
+
+/// The validator content and the result one disc: one part, χ = 1, one boundary loop.
+fn one_disc(s: &BuildingSolved) -> &BuildingVerdict {
+    verdict_is(s, (1, 1, 1))
 }
 
 #[test]
@@ -255,14 +268,8 @@ fn edges_and_faces_with_no_corner_are_swept_and_built_between_the_open_boundarie
     assert_eq!(free.len(), 4, "the block's four edges along x");
     assert_eq!(b.corners.len(), 8, "the shed's corners only");
     let s = solved_with_uniform_layer(&b, "block.obj");
-    let v = &s.verdict;
-    assert!(v.failures.is_empty(), "{:?}", v.failures);
     // The shed is closed (χ = 2); the block is a tube open at both ends (χ = 0, two loops).
-    assert_eq!(
-        (v.components, v.euler_characteristic, v.boundary_loops),
-        (2, 2, 2),
-        "{v:?}"
-    );
+    verdict_is(&s, (2, 2, 2));
     let tol = 1e-9;
     let loops = cornerfold::boundary_loops(&s.mesh.triangles);
     for l in &loops {
@@ -396,16 +403,8 @@ fn with_the_default_details_the_blocks_layers_step_to_each_faces_field() {
     // field takes one of them and the other's layer steps to it where its section ends.
     let soup = read_obj(block_and_shed().as_bytes(), "block.obj", Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let s = solve_building(&b, &config("block.obj"), "block.obj").unwrap();
-    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    let v = &s.verdict;
-    assert!(v.failures.is_empty(), "{:?}", v.failures);
-    assert_eq!(
-        (v.components, v.euler_characteristic, v.boundary_loops),
-        (2, 2, 2),
-        "{v:?}"
-    );
+    let s = solved_with_defaults(&b, "block.obj");
+    verdict_is(&s, (2, 2, 2));
     let tol = 1e-9;
     for l in cornerfold::boundary_loops(&s.mesh.triangles) {
         let xs: Vec<f64> = l.iter().map(|&p| s.mesh.positions[p as usize].x).collect();

@@ -98,7 +98,7 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
     // 1. Weld: union of vertex pairs closer than tol, then across cracks (below).
     let n = positions.len();
     let mut parent: Vec<u32> = (0..n as u32).collect();
-    union_within(positions, 0..n as u32, tol, &mut parent, |_, _, _| true);
+    union_within(positions, 0..n as u32, tol, &mut parent, |_, _| true);
     stats.cracks_closed = close_cracks(positions, triangles, polygon_of, tol, &mut parent);
     // New vertex ids in order of first use by a triangle; position = mean of the cluster.
     let mut new_id = vec![u32::MAX; n];
@@ -221,8 +221,8 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
     out
 }
 
-/// Union every pair of the vertices `which` closer than `radius` for which `allow(parent,
-/// i, j)` holds (called with the two vertices' current roots' context). Grid of cell size
+/// Union every pair of the vertices `which` closer than `radius` for which `allow(ri, rj)`
+/// holds (called with the two vertices' current roots). Grid of cell size
 /// 2·radius: a point's partners lie in the 2×2×2 cells on its side of its own cell. Cells
 /// hold linked lists (`head` per cell, `next` per vertex) so that no cell allocates.
 fn union_within(
@@ -230,7 +230,7 @@ fn union_within(
     which: impl Iterator<Item = u32> + Clone,
     radius: f64,
     parent: &mut [u32],
-    mut allow: impl FnMut(&mut [u32], u32, u32) -> bool,
+    mut allow: impl FnMut(u32, u32) -> bool,
 ) {
     let cell = 2.0 * radius;
     let mut head: GridMap<u32> = GridMap::default();
@@ -257,7 +257,7 @@ fn union_within(
                     while j != u32::MAX {
                         if positions[j as usize].distance_squared(p) <= radius * radius {
                             let (ri, rj) = (find(parent, i), find(parent, j));
-                            if ri != rj && allow(parent, ri, rj) {
+                            if ri != rj && allow(ri, rj) {
                                 let (lo, hi) = (ri.min(rj), ri.max(rj));
                                 parent[hi as usize] = lo;
                             }
@@ -319,7 +319,7 @@ fn close_cracks(
         0..positions.len() as u32,
         CRACK_FACTOR * tol,
         parent,
-        |_, ri, rj| {
+        |ri, rj| {
             let (ri, rj) = (ri as usize, rj as usize);
             if !(open_root[ri] || open_root[rj]) {
                 return false;
