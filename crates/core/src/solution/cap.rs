@@ -440,7 +440,7 @@ fn extension_point(mesh: &Mesh, polygon: &[u32], centroid: DVec3) -> Option<DVec
     (apex.is_finite() && (apex - centroid).length() <= diameter).then_some(apex)
 }
 
-pub(super) fn push_piece(mesh: &mut Mesh, normal: DVec3, offset: f64, step: u32) -> u32 {
+fn push_piece(mesh: &mut Mesh, normal: DVec3, offset: f64, step: u32) -> u32 {
     mesh.pieces.push(MeshPiece {
         kind: PieceKind::Cap,
         owner_edge: None,

@@ -13,7 +13,8 @@
 use glam::DVec3;
 
 use super::topology::edge_uses;
-use super::Mesh;
+use super::{Mesh, MeshPiece};
+use crate::steplog::PieceKind;
 
 fn smallest_angle(a: DVec3, b: DVec3, c: DVec3) -> f64 {
     let angle = |p: DVec3, q: DVec3, r: DVec3| crate::geom::angle_between(q - p, r - p);
@@ -218,9 +219,17 @@ fn is_sliver(pa: DVec3, pb: DVec3, pc: DVec3, tol: f64) -> bool {
 fn push_triangle(mesh: &mut Mesh, [a, b, c]: [u32; 3], step: u32) {
     let [pa, pb, pc] = [a, b, c].map(|i| mesh.positions[i as usize]);
     let n = (pb - pa).cross(pc - pa).normalize();
-    let piece = super::cap::push_piece(mesh, n, n.dot(pa), step);
+    mesh.pieces.push(MeshPiece {
+        kind: PieceKind::Cap,
+        owner_edge: None,
+        face: None,
+        step,
+        feature: None,
+        normal: n,
+        offset: n.dot(pa),
+    });
     mesh.triangles.push([a, b, c]);
-    mesh.triangle_piece.push(piece);
+    mesh.triangle_piece.push((mesh.pieces.len() - 1) as u32);
 }
 
 /// Guided ear clipping: at each step the clean ear with the largest smallest angle is cut;
