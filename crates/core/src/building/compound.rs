@@ -138,16 +138,29 @@ pub struct CornerD {
     pub scales: Vec<f64>,
 }
 
+/// An edge from the corner to another corner, shorter than both ask at one d each.
+#[derive(Debug, Clone)]
+pub(super) struct Short {
+    /// Its normalised index at the corner.
+    pub(super) index: usize,
+    /// The building edge and the corner at its other end.
+    pub(super) edge: u32,
+    pub(super) other: u32,
+    pub(super) length: f64,
+    /// The refusal that stands if no per-edge d fits.
+    pub(super) refusal: String,
+}
+
 /// The corner a per-edge d is sought for, as `per_edge_d` reads it: per normalised edge
 /// its building edge, whether it is virtual and what limits d on it; `short` names each
-/// short edge (normalised index, the refusal that stands if no per-edge d fits); `most` is
-/// the corner tool's generous d; `fit` composes the corner at per-edge factors and d and
-/// gives the reach of its pieces beyond each edge's d when every section stays whole.
+/// short edge; `most` is the corner tool's generous d; `fit` composes the corner at per-edge
+/// factors and d and gives the reach of its pieces beyond each edge's d when every
+/// section stays whole.
 pub(super) struct Compound<'a, F: Fn(&[f64], f64) -> Option<Vec<f64>>> {
     pub(super) edges: &'a [u32],
     pub(super) virtual_edge: &'a [bool],
     pub(super) limits: &'a [Limit],
-    pub(super) short: &'a [(usize, String)],
+    pub(super) short: &'a [Short],
     pub(super) most: f64,
     pub(super) t: f64,
     pub(super) fit: F,
@@ -164,21 +177,10 @@ pub(super) fn per_edge_d<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
     c: &Compound<'_, F>,
 ) -> Result<CornerD, String> {
     let n = c.edges.len();
-    // The first guess fills each share: the reach measured at one d does not hold here
-    // (a smaller d on a short edge shrinks it: a point outside the face lands about
-    // |x|·d_i/d_j beyond d_i, not |x|·tan(λ/2) beyond d), so it is measured at these d
-    // and each d taken back by it.
-    let mut d_i: Vec<f64> = (0..n)
-        .map(|i| match c.limits[i] {
-            Limit::Share(share) => c.most.min(SETTLE * share),
-            Limit::Pinned(need) => need,
-            Limit::Free => c.most,
-        })
-        .collect();
     let refusal = c
         .short
         .iter()
-        .map(|(_, m)| m.as_str())
+        .map(|s| s.refusal.as_str())
         .collect::<Vec<_>>()
         .join("; ");
     let refuse = |d_i: &[f64], why: &str| {
@@ -189,26 +191,37 @@ pub(super) fn per_edge_d<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
             .join(", ");
         format!("{refusal}; a per-edge d ({tried}) {why}: not solved (not implemented yet)")
     };
+    settle(c, first_guess(c), None)
+        .map(|(plan, _)| plan)
+        .map_err(|(d_i, why)| refuse(&d_i, &why))
+}
+
+/// The rounds of `per_edge_d` from the per-edge d `d_i`: compose, measure the pieces'
+/// reach and take back each edge's d that overran its share (`held`, whose share is being
+/// measured, is not taken back). The plan and the reach beyond each edge's d; else the d
+/// last tried and why they do not fit.
+fn settle<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
+    c: &Compound<'_, F>,
+    mut d_i: Vec<f64>,
+    held: Option<usize>,
+) -> Result<(CornerD, Vec<f64>), (Vec<f64>, String)> {
+    let n = c.edges.len();
     for _ in 0..REACH_ROUNDS {
         if let Some(i) = (0..n).find(|&i| !crate::tolerance::long_enough(d_i[i], c.t)) {
-            return Err(refuse(
-                &d_i,
-                &format!(
-                    "leaves less than T on edge {} once its pieces' reach is taken",
-                    c.edges[i]
-                ),
-            ));
+            let why = format!(
+                "leaves less than T on edge {} once its pieces' reach is taken",
+                c.edges[i]
+            );
+            return Err((d_i, why));
         }
         let d = d_i.iter().copied().fold(0.0, f64::max);
         let scales: Vec<f64> = d_i.iter().map(|x| x / d).collect();
         let Some(reach) = (c.fit)(&scales, d) else {
-            return Err(refuse(
-                &d_i,
-                "does not compose with every detail's section whole (the details' proper parts overlap in a face of the short edge)",
-            ));
+            let why = "does not compose with every detail's section whole (the details' proper parts overlap in a face of the short edge)".to_string();
+            return Err((d_i, why));
         };
         let mut settled = true;
-        for i in 0..n {
+        for i in (0..n).filter(|&i| Some(i) != held) {
             if let Limit::Share(share) = c.limits[i] {
                 if d_i[i] + reach[i] > share + crate::tolerance::weld_tolerance(share.max(d)) {
                     // The reach grows about as the edge's d does: take d back so that
@@ -219,11 +232,95 @@ pub(super) fn per_edge_d<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
             }
         }
         if settled {
-            return Ok(CornerD { d, scales });
+            return Ok((CornerD { d, scales }, reach));
         }
     }
-    Err(refuse(
-        &d_i,
-        "does not settle: its pieces' reach keeps moving past an edge's share",
-    ))
+    let why = "does not settle: its pieces' reach keeps moving past an edge's share".to_string();
+    Err((d_i, why))
+}
+
+/// The first guess of the per-edge d: each share filled. The reach measured at one d does
+/// not hold here (a smaller d on a short edge shrinks it: a point outside the face lands
+/// about |x|·d_i/d_j beyond d_i, not |x|·tan(λ/2) beyond d), so it is measured at these d
+/// and each d taken back by it (`per_edge_d`).
+fn first_guess<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(c: &Compound<'_, F>) -> Vec<f64> {
+    (0..c.edges.len())
+        .map(|i| match c.limits[i] {
+            Limit::Share(share) => c.most.min(SETTLE * share),
+            Limit::Pinned(need) => need,
+            Limit::Free => c.most,
+        })
+        .collect()
+}
+
+/// Bisection steps of the least share: the short edge's length shrinks to 1/1024 of itself.
+const LEAST_STEPS: usize = 10;
+
+/// What the corner needs of its short edge `i` (of length `length`) at a per-edge d, its
+/// other edges at their first guess (docs/ALGORITHM.md, "Compound corners", "The split by
+/// need"): the least d_i at which the composition keeps every section whole, found by
+/// bisection between T and the whole edge (fit is monotone in d_i: in each face of the
+/// edge the details' proper parts stay apart iff w_i/d_j + w_j/d_i ≤ sin λ, and a larger
+/// d_i only widens that gap), and d_i + the pieces' reach beyond it there, the share of the
+/// edge it takes. None when even the whole edge does not fit.
+pub(super) fn least_share<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
+    c: &Compound<'_, F>,
+    i: usize,
+    length: f64,
+) -> Option<(f64, f64)> {
+    let guess = first_guess(c);
+    // The corner settled with d_i = x on the short edge: its other edges taken back as far
+    // as their pieces' reach asks, as `per_edge_d` will.
+    let at = |x: f64| {
+        let mut d_i = guess.clone();
+        d_i[i] = x;
+        settle(c, d_i, Some(i)).ok().map(|(_, reach)| reach[i])
+    };
+    let (mut lo, mut hi) = (c.t, c.most.min(SETTLE * length));
+    if lo >= hi || hi.is_nan() {
+        return None;
+    }
+    let mut reach = at(hi)?;
+    if let Some(r) = at(lo) {
+        return Some((lo, lo + r));
+    }
+    for _ in 0..LEAST_STEPS {
+        let mid = 0.5 * (lo + hi);
+        match at(mid) {
+            Some(r) => {
+                hi = mid;
+                reach = r;
+            }
+            None => lo = mid,
+        }
+    }
+    Some((hi, hi + reach))
+}
+
+/// What the least shares of short edge `s` (`least_share` of this corner and of the other:
+/// (least d, least share)) say of why no per-edge d fits (docs/ALGORITHM.md, "Compound
+/// corners", "The split by need"): a corner that does not compose with every section
+/// whole even with the whole edge (where the edge is narrower than its neighbours' details
+/// reach into its faces: a face narrower than its edges' details), or two least shares
+/// that exceed the edge's length together; None when they would fit.
+pub(super) fn least_shares_say(
+    s: &Short,
+    mine: Option<(f64, f64)>,
+    theirs: Option<(f64, f64)>,
+) -> Option<String> {
+    let whole = |who: String| {
+        format!(
+            "{who} does not compose with every section whole even with the whole of edge {} ({:.4} m; its other edges as the asks share them)",
+            s.edge, s.length
+        )
+    };
+    match (mine, theirs) {
+        (Some((_, a)), Some((_, b))) if a + b <= s.length => None,
+        (Some((_, a)), Some((_, b))) => Some(format!(
+            "at a per-edge d this corner takes at least {a:.4} m of edge {} and corner {} at least {b:.4} m, together more than its {:.4} m",
+            s.edge, s.other, s.length
+        )),
+        (None, _) => Some(whole("this corner".to_string())),
+        (_, None) => Some(whole(format!("corner {}", s.other))),
+    }
 }

@@ -399,12 +399,94 @@ fn corner_d(
     corner: u32,
     p: &Prepared,
 ) -> Result<super::compound::CornerD, (crate::ErrorKind, String)> {
+    let own = corner_limits(b, config, assign, corner, p)?;
+    if own.short.is_empty() {
+        return Ok(super::compound::CornerD {
+            d: own.d,
+            scales: Vec::new(),
+        });
+    }
+    // The split by the asks (the edge shared by the asks at one d each, `corner_limits`).
+    // Where it does not fit, what each corner needs of the short edge at a per-edge d is
+    // measured (`compound::least_share`, the same figures from both corners) and the
+    // refusal says which limit of docs/ALGORITHM.md "Compound corners" it meets: no fit
+    // even on the whole edge (a face of the edge narrower than its edges' details, where
+    // the edge is shorter than their reach into it) or two least shares beyond its length. The split by those shares is not applied:
+    // measured, it left the re-entrant corner solutions crossing themselves or their
+    // neighbours' pieces (docs/ALGORITHM.md, "The split by need").
+    let t = config.params.t;
+    let c = compound_of(p, &own, t);
+    let by_asks = super::compound::per_edge_d(&c);
+    let Err(refused) = by_asks else {
+        return by_asks.map_err(|m| (crate::ErrorKind::NotImplemented, m));
+    };
+    let least: Vec<_> = own
+        .short
+        .iter()
+        .map(|s| super::compound::least_share(&c, s.index, s.length))
+        .collect();
+    let mut why = Vec::new();
+    for (s, mine) in own.short.iter().zip(least) {
+        let theirs = prepare(b, config, assign, s.other, &format!("corner {}", s.other))
+            .ok()
+            .and_then(|po| {
+                let lo = corner_limits(b, config, assign, s.other, &po).ok()?;
+                let j = po.edges.iter().position(|&x| x == s.edge)?;
+                let theirs = compound_of(&po, &lo, t);
+                let least = super::compound::least_share(&theirs, j, s.length);
+                Some(least)
+            })
+            .flatten();
+        why.extend(super::compound::least_shares_say(s, mine, theirs));
+    }
+    let refused = if why.is_empty() {
+        refused
+    } else {
+        format!("{refused}; {}", why.join("; "))
+    };
+    Err((crate::ErrorKind::NotImplemented, refused))
+}
+
+/// The compound corner `per_edge_d` solves for corner `p` with limits `l`.
+fn compound_of<'a>(
+    p: &'a Prepared,
+    l: &'a CornerLimits,
+    t: f64,
+) -> super::compound::Compound<'a, impl Fn(&[f64], f64) -> Option<Vec<f64>> + 'a> {
+    super::compound::Compound {
+        edges: &p.edges,
+        virtual_edge: &p.virtual_edge,
+        limits: &l.limits,
+        short: &l.short,
+        most: crate::compose::default_d(&p.details).max(p.demand.need),
+        t,
+        fit: move |scales: &[f64], d: f64| {
+            fit_at(&with_scales(p, scales), d).map(|c| measured_reach(&c, &p.virtual_edge))
+        },
+    }
+}
+
+/// What limits a corner's d on each of its edges (`corner_d`'s first step): `d` the one d
+/// when no edge is short; per normalised edge its limit; the short edges to other corners.
+struct CornerLimits {
+    d: f64,
+    limits: Vec<super::compound::Limit>,
+    short: Vec<super::compound::Short>,
+}
+
+fn corner_limits(
+    b: &BuildingSkeleton,
+    config: &BuildingConfig,
+    assign: &[EdgeAssign],
+    corner: u32,
+    p: &Prepared,
+) -> Result<CornerLimits, (crate::ErrorKind, String)> {
     let need = p.demand.need;
     let mut d = crate::compose::default_d(&p.details).max(need);
     let d_share = config.d_share;
     // Edges shorter than both their corners ask (compound): (normalised index, the
     // corner's share of it, the refusal that stands if the per-edge d does not fit).
-    let mut short: Vec<(usize, String)> = Vec::new();
+    let mut short: Vec<super::compound::Short> = Vec::new();
     // Per normalised edge, what limits the corner's d on it.
     let mut limits = vec![super::compound::Limit::Free; p.edges.len()];
     for (i, &e) in p.edges.iter().enumerate() {
@@ -475,7 +557,13 @@ fn corner_d(
                             // The whole edge, shared by the asks: the same split point
                             // seen from both corners.
                             limits[i] = super::compound::Limit::Share(edge.length * ask / total);
-                            short.push((i, refusal));
+                            short.push(super::compound::Short {
+                                index: i,
+                                edge: e,
+                                other: o,
+                                length: edge.length,
+                                refusal,
+                            });
                             continue;
                         }
                         None => return Err((crate::ErrorKind::BadInput, message)),
@@ -496,24 +584,7 @@ fn corner_d(
         }
         d = d.min(room);
     }
-    if short.is_empty() {
-        return Ok(super::compound::CornerD {
-            d,
-            scales: Vec::new(),
-        });
-    }
-    let compound = super::compound::Compound {
-        edges: &p.edges,
-        virtual_edge: &p.virtual_edge,
-        limits: &limits,
-        short: &short,
-        most: crate::compose::default_d(&p.details).max(need),
-        t: config.params.t,
-        fit: |scales: &[f64], d: f64| {
-            fit_at(&with_scales(p, scales), d).map(|c| measured_reach(&c, &p.virtual_edge))
-        },
-    };
-    super::compound::per_edge_d(&compound).map_err(|m| (crate::ErrorKind::NotImplemented, m))
+    Ok(CornerLimits { d, limits, short })
 }
 
 /// How a message names corner `ci` of `b` (in its local frame): by its point in the

@@ -356,5 +356,120 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_is_refused_wh
                 && m.contains("does not compose with every detail's section whole"),
             "{m}"
         );
+        // and says which limit it meets: the wall too narrow for its details even with
+        // the whole edge, or the two corners' least shares beyond it
+        assert!(
+            m.contains("even with the whole of edge") || least_shares(m).is_some(),
+            "{m}"
+        );
     }
+}
+
+/// The façade of `solve_prism`'s step footprint, stepping back by `depth` at x = 4.
+fn step_footprint(depth: f64) -> [(f64, f64); 6] {
+    [
+        (0.0, 6.0),
+        (0.0, 0.0),
+        (4.0, 0.0),
+        (4.0, -depth),
+        (8.0, -depth),
+        (8.0, 6.0),
+    ]
+}
+
+/// The corners at the ends of the edges along the step (the plinth's and the parapet's
+/// edges between the step's two vertical corners).
+fn step_corners(b: &BuildingSkeleton, short: &[u32]) -> Vec<u32> {
+    let mut corners: Vec<u32> = short
+        .iter()
+        .flat_map(|&e| b.edges[e as usize].corners.iter().flatten().copied())
+        .collect();
+    corners.sort_unstable();
+    corners.dedup();
+    corners
+}
+
+#[test]
+fn a_step_a_few_centimetres_deep_is_refused_since_its_wall_is_narrower_than_its_details() {
+    // The façade steps back by 5 cm. The step's own wall W is a strip 5 cm wide between two
+    // parallel vertical corners, for the whole height of the wall; the outer corner's band
+    // reaches w = 0.30 m into W (read from the library detail), the inner corner's offset
+    // vertex 0.18 m. The two verticals' sections cross along their whole length, which no
+    // corner construction changes (§7–§8 contract inside a corner's segments only): the
+    // corners at the ends of the step's plinth and parapet edges are refused by name, as a
+    // face narrower than its edges' details; every other corner solves.
+    let depth = 0.05;
+    let wall = library_detail("insulated-wall-corner").unwrap();
+    let n = wall.contours[0].points.len();
+    let band = wall.contours[0].points[1..n - 1]
+        .iter()
+        .map(|p| p.x)
+        .fold(0.0, f64::max);
+    assert!(band > depth, "the band is {band} m");
+    let (b, s) = solve_prism(&step_footprint(depth), 3.0, "step5cm.obj");
+    let short = compound_edges(&b);
+    assert_eq!(
+        short.len(),
+        2,
+        "the step's plinth and parapet edges: {short:?}"
+    );
+    let at_step = step_corners(&b, &short);
+    assert_eq!(at_step.len(), 4);
+    for c in &s.corners {
+        if !at_step.contains(&c.corner) {
+            assert!(c.solved, "corner {}: {:?}", c.corner, c.message);
+            continue;
+        }
+        assert_eq!(c.kind, Some(ErrorKind::NotImplemented), "{:?}", c.message);
+        let m = c.message.as_deref().unwrap();
+        assert!(
+            m.contains("is a step (one corner convex, one re-entrant in the face)")
+                && m.contains("vanishes at the edge event 0.0250 m deep")
+                && m.contains(
+                    "does not compose with every section whole even with the whole of edge"
+                ),
+            "corner {}: {m}",
+            c.corner
+        );
+    }
+}
+
+/// The least shares a refusal names: (this corner's, the other's, the edge's length).
+fn least_shares(m: &str) -> Option<(f64, f64, f64)> {
+    let (_, rest) = m.split_once("at a per-edge d this corner takes at least ")?;
+    let num = |s: &str| s.split(' ').next()?.parse::<f64>().ok();
+    let a = num(rest)?;
+    let (_, rest) = rest.split_once(" at least ")?;
+    let b = num(rest)?;
+    let (_, rest) = rest.split_once("together more than its ")?;
+    Some((a, b, num(rest)?))
+}
+
+#[test]
+fn a_step_one_metre_deep_is_refused_by_the_least_shares_of_its_corners() {
+    // 1 m deep the step's wall holds both vertical corners' sections (0.30 + 0.18 m), but
+    // the corners of the step's edges do not fit with the edge shared by their asks. What
+    // each needs of the edge at a per-edge d (the least d at which its composition keeps
+    // every section whole, and its pieces' reach beyond it) is measured and named: at the
+    // top, the parapet corners' least shares together exceed the metre. Each figure is a
+    // share of the edge (0 < m ≤ |e|, the bisection runs up to the whole edge) and the two
+    // corners of an edge name the same pair.
+    let (b, s) = solve_prism(&step_footprint(1.0), 3.0, "step1m.obj");
+    let short = compound_edges(&b);
+    assert_eq!(short.len(), 2);
+    let mut named = 0;
+    for c in s.corners.iter().filter(|c| !c.solved) {
+        let m = c.message.as_deref().unwrap();
+        assert_eq!(c.kind, Some(ErrorKind::NotImplemented), "{m}");
+        let Some((a, o, length)) = least_shares(m) else {
+            continue;
+        };
+        assert!((length - 1.0).abs() < 1e-4, "{m}");
+        assert!(
+            a > 0.0 && o > 0.0 && a <= length && o <= length && a + o > length,
+            "{m}"
+        );
+        named += 1;
+    }
+    assert!(named >= 2, "{:?}", s.corners);
 }
