@@ -567,12 +567,6 @@ pub fn solve_corners(
 
 pub type Failed = (crate::ErrorKind, Option<f64>, String);
 
-/// Smaller d tried, as shares of the chosen d, when the corner solution at the chosen d is
-/// refused by the validator (an `Internal` error): any d between the need (`needed_d_by_face`) and the
-/// chosen one gives the same detail sections along the edges (translated), so the building
-/// may take another (docs/ALGORITHM.md, "The building", step 3).
-const RETRY_D: [f64; 4] = [0.95, 0.9, 0.85, 0.8];
-
 /// Solve corner `ci` (`corner_config`, then `pipeline::solve_config`).
 pub fn solve_one(
     b: &BuildingSkeleton,
@@ -581,50 +575,25 @@ pub fn solve_one(
     ci: u32,
     place: &str,
 ) -> Result<(SolvedCorner, f64), Failed> {
-    let (mut corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
-    let first = match crate::solve_config(&corner_config, place) {
-        Ok(solved) => {
-            let p = prepare(b, config, assign, ci, place)?;
-            if let Some(m) = beyond_region(&solved, d, &p, config.params.t) {
-                return Err((crate::ErrorKind::NotImplemented, Some(d), m));
-            }
-            return Ok((
-                SolvedCorner {
-                    corner: ci,
-                    solved,
-                    edges,
-                    faces,
-                },
-                d,
-            ));
-        }
-        Err(e) => e,
-    };
-    if first.kind() == crate::ErrorKind::Internal && config.params.d.is_none() {
-        let p = prepare(b, config, assign, ci, place)?;
-        for share in RETRY_D
-            .iter()
-            .map(|f| f * d)
-            .filter(|&x| x >= p.demand.need)
-        {
-            corner_config.params.d = Some(share);
-            if let Ok(solved) = crate::solve_config(&corner_config, place) {
-                if beyond_region(&solved, share, &p, config.params.t).is_some() {
-                    continue;
-                }
-                return Ok((
-                    SolvedCorner {
-                        corner: ci,
-                        solved,
-                        edges,
-                        faces,
-                    },
-                    share,
-                ));
-            }
-        }
+    let (corner_config, edges, faces, d) = corner_config(b, config, assign, ci, place)?;
+    // The corner solution is taken as it is at its d: a refusal (of the validator or of a
+    // rule) is the corner's error, never retried at another d (docs/ALGORITHM.md, "The
+    // building", step 3).
+    let solved = crate::solve_config(&corner_config, place)
+        .map_err(|e| (e.kind(), Some(d), e.to_string()))?;
+    let p = prepare(b, config, assign, ci, place)?;
+    if let Some(m) = beyond_region(&solved, d, &p, config.params.t) {
+        return Err((crate::ErrorKind::NotImplemented, Some(d), m));
     }
-    Err((first.kind(), Some(d), first.to_string()))
+    Ok((
+        SolvedCorner {
+            corner: ci,
+            solved,
+            edges,
+            faces,
+        },
+        d,
+    ))
 }
 
 /// Where a corner's solution leaves the corner's region (docs/ALGORITHM.md §13, "A corner
