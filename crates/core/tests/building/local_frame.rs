@@ -72,9 +72,8 @@ fn a_model_in_national_grid_coordinates_builds_as_at_the_origin() {
             let size = extract(&soup, &ExtractOptions::default()).unwrap().size;
             if name == "pentagon.obj" {
                 // The pentagon's ground corner 7 moves a feature sweep by about 1 cm for a
-                // 10⁻¹⁴ m change of its skeleton: the corner solution's own sensitivity
-                // (a near-tie in the selection of §8). Its d and triangle
-                // counts agree (checked above) and the building is closed.
+                // 10⁻¹⁴ m change of its skeleton: the corner solution's own sensitivity.
+                // Its d and triangle counts agree (checked above) and the building is closed.
             } else if exact {
                 assert!(worst < 1e-9, "{name}: {worst}");
             } else {
