@@ -120,6 +120,7 @@ pub fn resolve(
         edges: found.skeleton.edges.iter().map(|e| e.to_array()).collect(),
         reflex_faces: found.reflex_faces(&building),
         scales: Vec::new(),
+        keep_order: found.all_reentrant(),
     })
 }
 

@@ -132,6 +132,13 @@ pub struct ExplicitSkeleton {
     /// another corner is too short for one d (docs/ALGORITHM.md, "Compound corners").
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub scales: Vec<f64>,
+    /// The written order is the outside's counter-clockwise order and is kept, not
+    /// normalised (as with reflex faces): the corner whose every edge is re-entrant (a
+    /// lower roof meeting two walls of a taller part), where the air, not the material,
+    /// fills the cone of the edges and the normalisation would read the complement
+    /// (docs/ALGORITHM.md, "Corners whose edges are all re-entrant").
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub keep_order: bool,
 }
 
 /// A corner of a conceptual model file: `corner` indexes the building skeleton's corners

@@ -17,4 +17,12 @@ reflex_faces?: Array<number>,
  * every edge, the thesis' corner. The building writes it for a corner whose edge to
  * another corner is too short for one d (docs/ALGORITHM.md, "Compound corners").
  */
-scales?: Array<number>, };
+scales?: Array<number>, 
+/**
+ * The written order is the outside's counter-clockwise order and is kept, not
+ * normalised (as with reflex faces): the corner whose every edge is re-entrant (a
+ * lower roof meeting two walls of a taller part), where the air, not the material,
+ * fills the cone of the edges and the normalisation would read the complement
+ * (docs/ALGORITHM.md, "Corners whose edges are all re-entrant").
+ */
+keep_order?: boolean, };

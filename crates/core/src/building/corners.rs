@@ -741,6 +741,11 @@ fn prepare(
         edges: c.skeleton.edges.iter().map(|e| e.to_array()).collect(),
         reflex_faces: Vec::new(),
         scales: Vec::new(),
+        // Every edge re-entrant: the air fills the cone of the edges, the written order
+        // (the outside's counter-clockwise order) is kept and each edge read at θ > 180°
+        // in the material's frame (docs/ALGORITHM.md §13, "Corners whose edges are all
+        // re-entrant").
+        keep_order: c.all_reentrant(),
     };
     let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
         k.order.iter().enumerate().all(|(i, &w)| {
@@ -771,16 +776,6 @@ fn prepare(
     let virtual_edge = &normalised.virtual_edges;
     let n = order.len();
     let written = c.edges.len();
-    // Every edge re-entrant (a roof meeting two walls of a taller part, a room's inner
-    // corner): the air, not the material, fills the cone of the edges, and no face is
-    // reflex to split; the corner skeleton reads only corners whose material fills it.
-    if c.convex.len() == written && c.convex.iter().all(|&cv| !cv) {
-        return Err((
-            NotImplemented,
-            None,
-            format!("every edge of this corner is re-entrant in the model (edges {}): the air, not the material, fills the cone of its edges (a roof meeting two walls of a taller part, a room's inner corner); such a corner is not solved (not implemented yet)", c.edges.iter().map(|e| e.to_string()).collect::<Vec<_>>().join(", ")),
-        ));
-    }
     // The corner skeleton knows only its edge directions: it reads the outside as
     // −Σ e_k. Where the model says otherwise (a re-entrant edge read as convex: a face
     // angle above 180° at the corner, the inner corner of an L), solving it would build

@@ -89,7 +89,10 @@ impl CornerSkeleton {
     pub fn from_spec(spec: &ExplicitSkeleton) -> Result<NormalisedSkeleton, SkeletonError> {
         let top = DVec3::from_array(spec.top);
         let edges: Vec<DVec3> = spec.edges.iter().map(|e| DVec3::from_array(*e)).collect();
-        let mut k = if spec.reflex_faces.is_empty() {
+        // A kept order (reflex faces, or every edge re-entrant) is the outside's
+        // counter-clockwise order as written; `split_reflex` with no reflex face keeps it
+        // and splits nothing.
+        let mut k = if spec.reflex_faces.is_empty() && !spec.keep_order {
             CornerSkeleton::normalised(top, &edges)
         } else {
             CornerSkeleton::split_reflex(top, &edges, &spec.reflex_faces)
@@ -237,6 +240,16 @@ pub fn reflex_faces_of(edges: &[DVec3], normals: &[Option<DVec3>]) -> Vec<u32> {
 }
 
 impl super::extract::BuildingCorner {
+    /// Whether the model says every edge of the corner is re-entrant (a lower roof meeting
+    /// two walls of a taller part, a room's inner corner): the air, not the material,
+    /// fills the cone of its edges, so the cyclic-order normalisation (outside = −Σe)
+    /// would read the air's corner; its written order, the outside's counter-clockwise
+    /// order, is kept instead (`ExplicitSkeleton::keep_order`, docs/ALGORITHM.md §13,
+    /// "Corners whose edges are all re-entrant"). False where a convexity is unknown.
+    pub fn all_reentrant(&self) -> bool {
+        self.convex.len() == self.edges.len() && self.convex.iter().all(|&cv| !cv)
+    }
+
     /// The corner's reflex faces (for `ExplicitSkeleton::reflex_faces`), from the normals
     /// of the building faces round it.
     pub fn reflex_faces(&self, building: &super::extract::BuildingSkeleton) -> Vec<u32> {
@@ -390,6 +403,7 @@ mod tests {
             edges: edges.to_vec(),
             reflex_faces: Vec::new(),
             scales: Vec::new(),
+            keep_order: false,
         }
     }
 
@@ -432,6 +446,32 @@ mod tests {
         // the flat edge's bisector plane contains the edge and the roof normal
         let m = k.skeleton.bisector_normal(2);
         assert!(m.dot(v).abs() < 1e-12 && m.dot(DVec3::Z).abs() < 1e-12 && m.is_normalized());
+    }
+
+    #[test]
+    fn a_kept_order_reads_every_edge_re_entrant() {
+        // A lower roof meeting two walls of a taller part: edges +x, +y, +z written in the
+        // outside's counter-clockwise order (e_0 × e_1 = +z, the roof's outward normal).
+        let mut s = spec(&[[1., 0., 0.], [0., 1., 0.], [0., 0., 1.]]);
+        let plain = CornerSkeleton::from_spec(&s).unwrap();
+        // normalised: the air's octant read as the material, every edge at 90°
+        assert_eq!(plain.order, vec![0, 2, 1]);
+        s.keep_order = true;
+        let kept = CornerSkeleton::from_spec(&s).unwrap();
+        assert_eq!(kept.order, vec![0, 1, 2]);
+        assert!(!kept.has_virtual_edges());
+        for i in 0..3 {
+            assert!((plain.skeleton.theta(i).to_degrees() - 90.0).abs() < 1e-9);
+            assert!((kept.skeleton.theta(i).to_degrees() - 270.0).abs() < 1e-9);
+            assert_eq!(
+                kept.skeleton.convexity(i),
+                super::super::Convexity::Reentrant
+            );
+        }
+        let normals: Vec<DVec3> = (0..3).map(|i| kept.skeleton.face_frame(i).normal).collect();
+        for (n, want) in normals.iter().zip([DVec3::Z, DVec3::X, DVec3::Y]) {
+            assert!((*n - want).length() < 1e-12, "{normals:?}");
+        }
     }
 
     #[test]

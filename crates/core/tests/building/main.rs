@@ -1,6 +1,7 @@
 //! Integration tests of the whole building: sample models, messages, the box.
 //! One test binary for the area, each file a module: one link instead of one per file.
 
+mod all_reentrant;
 mod box_model;
 mod compound;
 mod local_frame;

@@ -110,7 +110,9 @@ fn rotterdam_lod2_houses() {
     // corners whose edge ran on past the boundary to another corner (a "curved" edge
     // whose piece at the corner was too short) now end open there and take their need.
     // 111 with the compound corners (the façade steps) solved by a per-edge d (§13).
-    assert!(f.solved >= 111, "corners solved {} < 111", f.solved);
+    // 122 with the 11 corners whose edges are all re-entrant (a lower roof meeting two
+    // walls of a taller part) solved in the material's frame (§13).
+    assert!(f.solved >= 122, "corners solved {} < 122", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
@@ -120,10 +122,11 @@ fn rotterdam_lod2_houses() {
     // ending open; 286 with the 91st corner; 246 with the compound corners; then with
     // the "T" corners cut on their stopping side (the validator now refuses them by edges
     // used thrice and slivers at the cut in six houses instead of by their uncut pieces:
-    // not yet built): 208.
+    // not yet built): 208; 169 with the all-re-entrant corners (their edges and faces
+    // now built).
     assert!(
-        f.unbuilt <= 208,
-        "edges and faces not built {} > 208",
+        f.unbuilt <= 169,
+        "edges and faces not built {} > 169",
         f.unbuilt
     );
 }

@@ -14,6 +14,7 @@ fn skeleton(edges: &[[f64; 3]]) -> CornerSkeleton {
         edges: edges.to_vec(),
         reflex_faces: Vec::new(),
         scales: Vec::new(),
+        keep_order: false,
     })
     .unwrap()
     .skeleton

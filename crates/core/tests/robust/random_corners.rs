@@ -204,6 +204,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
             edges,
             reflex_faces: Vec::new(),
             scales: Vec::new(),
+            keep_order: false,
         }),
         details,
         assign,
