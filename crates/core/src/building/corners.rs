@@ -755,8 +755,12 @@ fn prepare(
                 })
         })
     };
-    let mut normalised =
-        CornerSkeleton::from_spec(&explicit).map_err(|e| (e.kind(), None, e.to_string()))?;
+    let mut normalised = CornerSkeleton::from_spec(&explicit).map_err(|e| {
+        let sliver = c.twin_edges(b).map(|(p, q, f)| {
+            format!(" (edges {p} and {q} both join the same two corners: the face between them{} is a sliver of the model)", f.map(|f| format!(", face {f},")).unwrap_or_default())
+        });
+        (e.kind(), None, format!("{e}{}", sliver.unwrap_or_default()))
+    })?;
     if !reads_model(&normalised) {
         let reflex_faces = c.reflex_faces(b);
         if !reflex_faces.is_empty() {

@@ -250,6 +250,32 @@ impl super::extract::BuildingCorner {
         self.convex.len() == self.edges.len() && self.convex.iter().all(|&cv| !cv)
     }
 
+    /// Two neighbouring edges of the corner (written k and k+1) that join the same two
+    /// corners, with the face between them: that face is a sliver of the model, no wider
+    /// at this corner than the two edges' directions differ (a ledge of zero width between
+    /// a wall's foot and the ground's outline). Named where the corner is refused.
+    pub fn twin_edges(
+        &self,
+        building: &super::extract::BuildingSkeleton,
+    ) -> Option<(u32, u32, Option<u32>)> {
+        let n = self.edges.len();
+        let ends = |k: usize| {
+            let mut c = building.edges.get(self.edges[k] as usize)?.corners;
+            c.sort();
+            c.iter().all(|x| x.is_some()).then_some(c)
+        };
+        (0..n).find_map(|k| {
+            let j = (k + 1) % n;
+            (ends(k).is_some() && ends(k) == ends(j)).then(|| {
+                (
+                    self.edges[k],
+                    self.edges[j],
+                    self.faces.get(k).copied().flatten(),
+                )
+            })
+        })
+    }
+
     /// The corner's reflex faces (for `ExplicitSkeleton::reflex_faces`), from the normals
     /// of the building faces round it.
     pub fn reflex_faces(&self, building: &super::extract::BuildingSkeleton) -> Vec<u32> {
@@ -367,13 +393,21 @@ fn cyclic_order(unit: &[DVec3]) -> Result<Vec<usize>, SkeletonError> {
     for k in 0..n {
         let (p, q) = (projected[k], projected[(k + 1) % n]);
         let step = p.cross(q).dot(outward).datan2(p.dot(q));
-        if step.abs() < COPLANAR
-            || std::f64::consts::PI - step.abs() < COPLANAR
-            || (sign != 0.0 && step.signum() != sign)
-        {
+        // Why the order fails, named: a model corner refused here is most often a sliver
+        // of the model, not a saddle (docs/ALGORITHM.md §13, "What remains").
+        let why = if step.abs() < COPLANAR {
+            Some(format!("seen from outside, skeleton.edges[{k}] and skeleton.edges[{}] point the same way ({:.4}° apart): a face of no width between them (a sliver of the model)", (k + 1) % n, step.abs().to_degrees()))
+        } else if std::f64::consts::PI - step.abs() < COPLANAR {
+            Some(format!("seen from outside, skeleton.edges[{k}] and skeleton.edges[{}] are opposite ({:.4}° apart): a face of 180° between them as written (the corner on one straight line of edges, or the edges out of order)", (k + 1) % n, step.abs().to_degrees()))
+        } else if sign != 0.0 && step.signum() != sign {
+            Some(format!("the edges turn back at skeleton.edges[{}]: they do not wind once around the corner's mean direction (a saddle, or a self-crossing order)", (k + 1) % n))
+        } else {
+            None
+        };
+        if let Some(why) = why {
             return Err(invalid(
                 format!("skeleton.edges[{}]", (k + 1) % n),
-                "edges not in cyclic order: seen from outside, the edges must wind once around the corner's mean direction",
+                format!("edges not in cyclic order: {why}"),
             ));
         }
         sign = step.signum();
@@ -553,6 +587,24 @@ mod tests {
         ]))
         .unwrap_err();
         assert!(e.to_string().contains("cyclic order"), "{e}");
+        assert!(e.to_string().contains("are opposite"), "{e}");
+        // a regular pentagon pyramid listed 0, 1, 3, 2, 4: its order turns back at edge 3
+        let p = |k: f64| {
+            let a = k * std::f64::consts::TAU / 5.0;
+            [a.dcos(), a.dsin(), -1.0]
+        };
+        let e = CornerSkeleton::from_spec(&spec(&[p(0.), p(1.), p(3.), p(2.), p(4.)])).unwrap_err();
+        assert!(e.to_string().contains("turn back"), "{e}");
+        // a straight line of edges through the corner (a face of 180° at it), named so
+        let e = CornerSkeleton::from_spec(&spec(&[
+            [0., 0., -1.],
+            [0., 0., 1.],
+            [1., 0., 0.],
+            [0., 1., 0.],
+        ]))
+        .unwrap_err();
+        assert_eq!(place_of(e.clone()), "skeleton.edges[1]");
+        assert!(e.to_string().contains("are opposite"), "{e}");
         let mut s = spec(&[[-1., 0., 0.], [0., -1., 0.], [0., 0., -1.]]);
         s.top[2] = f64::INFINITY;
         assert_eq!(

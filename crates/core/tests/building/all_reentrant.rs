@@ -289,3 +289,35 @@ fn a_lower_roof_meeting_two_walls_of_a_taller_part_solves_in_the_building() {
     let grown = (a + b + 2.0 * t).powi(2) * (high + 2.0 * t) - b * b * (high - low);
     assert!((volume - grown).abs() < 1e-6, "volume {volume} vs {grown}");
 }
+
+#[test]
+fn rotterdams_all_reentrant_corners_solve() {
+    // Rotterdam's houses: where a lower roof meets two walls of a taller part, all three
+    // edges of the corner are re-entrant. Refused by name before; each now solves.
+    use cornerfold::{read_cityjson, ReadOptions};
+    let dir = std::env::var("CORNERFOLD_REALDATA")
+        .unwrap_or_else(|_| format!("{}/../../../shared/realdata", env!("CARGO_MANIFEST_DIR")));
+    let path = format!("{dir}/rotterdam.city.json");
+    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let model = read_cityjson(&bytes, &path, &ReadOptions::default()).unwrap();
+    let mut all = 0;
+    for o in model
+        .objects
+        .iter()
+        .filter(|o| !o.soup.triangles.is_empty())
+    {
+        let Ok(b) = extract(&o.soup, &Default::default()) else {
+            continue;
+        };
+        let Ok(s) = solve_building(&b, &config(), &o.id) else {
+            continue;
+        };
+        for c in &s.corners {
+            if b.corners[c.corner as usize].all_reentrant() {
+                all += 1;
+                assert!(c.solved, "{}: corner {}: {:?}", o.id, c.corner, c.message);
+            }
+        }
+    }
+    assert_eq!(all, 11);
+}

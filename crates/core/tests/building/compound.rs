@@ -89,53 +89,6 @@ fn the_l_shapes_floor_steps_at_its_inner_corner() {
     assert_eq!(steps, 4);
 }
 
-#[test]
-fn a_corner_whose_edges_are_all_re_entrant_is_named_as_such() {
-    // Rotterdam's houses: where a lower roof meets two walls of a taller part, all three
-    // edges of the corner are re-entrant (the air fills the cone of the edges).
-    use cornerfold::{read_cityjson, ReadOptions};
-    let dir = std::env::var("CORNERFOLD_REALDATA")
-        .unwrap_or_else(|_| format!("{}/../../../shared/realdata", env!("CARGO_MANIFEST_DIR")));
-    let path = format!("{dir}/rotterdam.city.json");
-    let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
-    let model = read_cityjson(&bytes, &path, &ReadOptions::default()).unwrap();
-    let (mut named, mut all_reentrant) = (0, 0);
-    for o in model
-        .objects
-        .iter()
-        .filter(|o| !o.soup.triangles.is_empty())
-    {
-        let Ok(b) = extract(&o.soup, &ExtractOptions::default()) else {
-            continue;
-        };
-        let Ok(s) = solve_building(&b, &config(), &o.id) else {
-            continue;
-        };
-        for c in &s.corners {
-            let corner = &b.corners[c.corner as usize];
-            let every = !corner.convex.is_empty() && corner.convex.iter().all(|&cv| !cv);
-            all_reentrant += every as usize;
-            let says = c
-                .message
-                .as_deref()
-                .is_some_and(|m| m.contains("every edge of this corner is re-entrant"));
-            assert_eq!(
-                every, says,
-                "{}: corner {}: {:?}",
-                o.id, c.corner, c.message
-            );
-            if says {
-                assert_eq!(c.kind, Some(ErrorKind::NotImplemented));
-            }
-            named += says as usize;
-        }
-    }
-    assert!(
-        named >= 1 && named == all_reentrant,
-        "{named} of {all_reentrant}"
-    );
-}
-
 /// A prism of height `h` over a footprint polygon (counter-clockwise seen from above), as
 /// OBJ text: floor, roof, one wall per footprint edge.
 fn prism(footprint: &[(f64, f64)], h: f64) -> String {
