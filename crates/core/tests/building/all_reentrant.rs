@@ -300,7 +300,7 @@ fn rotterdams_all_reentrant_corners_solve() {
     let path = format!("{dir}/rotterdam.city.json");
     let bytes = std::fs::read(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let model = read_cityjson(&bytes, &path, &ReadOptions::default()).unwrap();
-    let mut all = 0;
+    let (mut all, mut slivers) = (0, 0);
     for o in model
         .objects
         .iter()
@@ -317,7 +317,20 @@ fn rotterdams_all_reentrant_corners_solve() {
                 all += 1;
                 assert!(c.solved, "{}: corner {}: {:?}", o.id, c.corner, c.message);
             }
+            // A corner refused for its order with two edges joining the same two corners
+            // is named a sliver (ALGORITHM.md §13, the two "saddles").
+            let m = c.message.as_deref().unwrap_or("");
+            if m.contains("not in cyclic order") {
+                let twin = b.corners[c.corner as usize].twin_edges(&b);
+                assert_eq!(
+                    twin.is_some(),
+                    m.contains("both join the same two corners"),
+                    "{m}"
+                );
+                slivers += twin.is_some() as usize;
+            }
         }
     }
     assert_eq!(all, 11);
+    assert_eq!(slivers, 1);
 }
