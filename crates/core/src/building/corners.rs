@@ -629,7 +629,13 @@ pub fn solve_corners(
                 solved.push(s);
             }
             Err((kind, d, message)) => {
-                outcomes.push(failed(ci, d, kind, format!("{place}: {message}")))
+                // The pipeline's own errors already begin with the place they were given.
+                let message = if message.starts_with(&place) {
+                    message
+                } else {
+                    format!("{place}: {message}")
+                };
+                outcomes.push(failed(ci, d, kind, message))
             }
         }
     }

@@ -55,6 +55,12 @@ fn measure(name: &str) -> Figures {
         let Ok(s) = solve_building(&b, &config, &place) else {
             continue;
         };
+        // A refused corner's message names its place once (the pipeline's errors carry
+        // it already; the building adds it only to its own).
+        for c in s.corners.iter().filter(|c| !c.solved) {
+            let m = c.message.as_deref().unwrap_or("");
+            assert_eq!(m.matches(place.as_str()).count(), 1, "{m}");
+        }
         f.corners += s.corners.len();
         f.solved += s.corners.iter().filter(|c| c.solved).count();
         f.unbuilt += s.messages.len();
