@@ -12,6 +12,10 @@ use glam::DVec3;
 use super::builder::PieceRole;
 use crate::solution::Mesh;
 
+/// The cut points made so far, per mesh edge (its two vertices, the lower first): one per
+/// plane that cut it (an edge crossing both planes of a wedge has two).
+pub(super) type Made = BTreeMap<(u32, u32), Vec<u32>>;
+
 /// Which side of the plane a vertex is on, within `tol` (the weld tolerance: a vertex that
 /// close is on the plane and kept as it is).
 #[derive(Clone, Copy, PartialEq, Eq)]
@@ -42,7 +46,7 @@ pub(super) fn clip(
     point: DVec3,
     normal: DVec3,
     tol: f64,
-    made: &mut BTreeMap<(u32, u32), u32>,
+    made: &mut Made,
 ) -> usize {
     let dist = |p: DVec3| (p - point).dot(normal);
     let mut triangles = Vec::with_capacity(mesh.triangles.len());
@@ -68,7 +72,7 @@ pub(super) fn clip(
         for k in 0..3 {
             let (a, b) = (t[k], t[(k + 1) % 3]);
             let (sa, sb) = (sides[k], sides[(k + 1) % 3]);
-            if sa != Side::Gone {
+            if sa != Side::Gone && poly.last() != Some(&a) {
                 poly.push(a);
             }
             let crosses = matches!(
@@ -76,29 +80,12 @@ pub(super) fn clip(
                 (Side::Kept, Side::Gone) | (Side::Gone, Side::Kept)
             );
             if crosses {
-                let key = (a.min(b), a.max(b));
-                // The same cut of the same edge, by this plane or one within `tol` of it
-                // (another corner's cut by the same missing wall), is the same vertex:
-                // the two triangles on the edge stay joined.
-                let known = made
-                    .get(&key)
-                    .copied()
-                    .filter(|&id| side(dist(mesh.positions[id as usize]), tol) == Side::On);
-                let id = match known {
-                    Some(id) => id,
-                    None => {
-                        let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
-                        let (da, db) = (s[k], s[(k + 1) % 3]);
-                        let x = pa + (pb - pa) * (da / (da - db));
-                        // On the plane exactly (the line's point, then projected).
-                        let x = x - normal * dist(x);
-                        mesh.positions.push(x);
-                        let id = mesh.positions.len() as u32 - 1;
-                        made.insert(key, id);
-                        id
-                    }
-                };
-                poly.push(id);
+                let (da, db) = (s[k], s[(k + 1) % 3]);
+                let id = cut_point(mesh, (a, da), (b, db), &dist, normal, tol, made);
+                if poly.last() != Some(&id) && poly.first() != Some(&id) {
+                    poly.push(id);
+                }
+                continue;
             }
         }
         // The kept part is convex (a triangle less a triangle): a fan keeps the winding.
@@ -164,42 +151,83 @@ pub(super) fn clip_wedge(
     (p1, n1): (DVec3, DVec3),
     (p2, n2): (DVec3, DVec3),
     tol: f64,
-    made: &mut BTreeMap<(u32, u32), u32>,
+    made: &mut Made,
 ) -> Vec<u32> {
     let first = mesh.positions.len() as u32;
     let d1 = |p: DVec3| (p - p1).dot(n1);
     let d2 = |p: DVec3| (p - p2).dot(n2);
-    let old_t = std::mem::take(&mut mesh.triangles);
-    let old_p = std::mem::take(&mut mesh.triangle_piece);
-    let mut triangles = Vec::with_capacity(old_t.len());
-    let mut pieces = Vec::with_capacity(old_t.len());
-    for (t, piece) in old_t.into_iter().zip(old_p) {
-        let selected = cut(piece);
-        let pts = t.map(|v| mesh.positions[v as usize]);
-        let gone = |d: &dyn Fn(DVec3) -> f64| pts.iter().any(|&p| side(d(p), tol) == Side::Gone);
-        if !selected || !gone(&d1) || !gone(&d2) {
-            triangles.push(t);
-            pieces.push(piece);
-            continue;
-        }
-        // The far side of the first plane, then cut by the second.
-        let far = half_poly(mesh, &t, &|p| -d1(p), -n1, tol, made);
-        let kept_far = half_poly(mesh, &far, &d2, n2, tol, made);
-        if kept_far == far {
-            triangles.push(t);
-            pieces.push(piece);
-            continue;
-        }
-        let near = half_poly(mesh, &t, &d1, n1, tol, made);
-        for poly in [near, kept_far] {
-            for tri in fan(mesh, &poly) {
-                triangles.push(tri);
+    // The triangles cut besides the selected pieces: a cut that crosses an edge crosses
+    // the triangle on its other side too, whatever piece it is of (a face's step strip
+    // beside the going face's band, both a few 10⁻⁵ m past the stopping face's plane) —
+    // cut on one side only, the mesh would tear along that edge (the one side's cut point
+    // on the other's edge, edges used thrice). So the cut spreads across every edge it
+    // crosses to the triangles the wedge reaches there, until none is left.
+    let mut forced: std::collections::BTreeSet<[u32; 3]> = std::collections::BTreeSet::new();
+    for _ in 0..=mesh.triangles.len() {
+        let old_t = std::mem::take(&mut mesh.triangles);
+        let old_p = std::mem::take(&mut mesh.triangle_piece);
+        let mut triangles = Vec::with_capacity(old_t.len());
+        let mut pieces = Vec::with_capacity(old_t.len());
+        let mut crossed: std::collections::BTreeSet<(u32, u32)> = Default::default();
+        let reached = |mesh: &Mesh, t: &[u32; 3]| {
+            let pts = t.map(|v| mesh.positions[v as usize]);
+            let gone =
+                |d: &dyn Fn(DVec3) -> f64| pts.iter().any(|&p| side(d(p), tol) == Side::Gone);
+            gone(&d1) && gone(&d2)
+        };
+        for (t, piece) in old_t.into_iter().zip(old_p) {
+            let selected = cut(piece) || forced.contains(&t);
+            if !selected || !reached(mesh, &t) {
+                triangles.push(t);
                 pieces.push(piece);
+                continue;
+            }
+            // The far side of the first plane, then cut by the second.
+            let far = half_poly(mesh, &t, &|p| -d1(p), -n1, tol, made);
+            let kept_far = half_poly(mesh, &far, &d2, n2, tol, made);
+            if kept_far == far {
+                triangles.push(t);
+                pieces.push(piece);
+                continue;
+            }
+            crossed.extend(
+                (0..3)
+                    .map(|k| (t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3])))
+                    .filter(|key| {
+                        made.get(key).into_iter().flatten().any(|&id| {
+                            let p = mesh.positions[id as usize];
+                            side(d1(p), tol) == Side::On || side(d2(p), tol) == Side::On
+                        })
+                    }),
+            );
+            let near = half_poly(mesh, &t, &d1, n1, tol, made);
+            for poly in [near, kept_far] {
+                for tri in fan(mesh, &poly) {
+                    triangles.push(tri);
+                    pieces.push(piece);
+                }
             }
         }
+        mesh.triangles = triangles;
+        mesh.triangle_piece = pieces;
+        let more: Vec<[u32; 3]> = mesh
+            .triangles
+            .iter()
+            .zip(&mesh.triangle_piece)
+            .filter(|(t, &p)| !cut(p) && !forced.contains(*t))
+            .filter(|(t, _)| {
+                (0..3).any(|k| {
+                    crossed.contains(&(t[k].min(t[(k + 1) % 3]), t[k].max(t[(k + 1) % 3])))
+                })
+            })
+            .filter(|(t, _)| reached(mesh, t))
+            .map(|(t, _)| *t)
+            .collect();
+        if more.is_empty() {
+            break;
+        }
+        forced.extend(more);
     }
-    mesh.triangles = triangles;
-    mesh.triangle_piece = pieces;
     split_made(mesh, first, tol)
 }
 
@@ -222,7 +250,7 @@ fn half_poly(
     d: &dyn Fn(DVec3) -> f64,
     normal: DVec3,
     tol: f64,
-    made: &mut BTreeMap<(u32, u32), u32>,
+    made: &mut Made,
 ) -> Vec<u32> {
     let m = poly.len();
     let s: Vec<f64> = poly
@@ -237,35 +265,68 @@ fn half_poly(
     for k in 0..m {
         let (a, b) = (poly[k], poly[(k + 1) % m]);
         let (sa, sb) = (sides[k], sides[(k + 1) % m]);
-        if sa != Side::Gone {
+        if sa != Side::Gone && out.last() != Some(&a) {
             out.push(a);
         }
         if matches!(
             (sa, sb),
             (Side::Kept, Side::Gone) | (Side::Gone, Side::Kept)
         ) {
-            let key = (a.min(b), a.max(b));
-            let known = made
-                .get(&key)
-                .copied()
-                .filter(|&id| side(d(mesh.positions[id as usize]), tol) == Side::On);
-            let id = match known {
-                Some(id) => id,
-                None => {
-                    let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
-                    let (da, db) = (s[k], s[(k + 1) % m]);
-                    let x = pa + (pb - pa) * (da / (da - db));
-                    let x = x - normal * d(x);
-                    mesh.positions.push(x);
-                    let id = mesh.positions.len() as u32 - 1;
-                    made.insert(key, id);
-                    id
-                }
-            };
-            out.push(id);
+            let id = cut_point(mesh, (a, s[k]), (b, s[(k + 1) % m]), d, normal, tol, made);
+            if out.last() != Some(&id) {
+                out.push(id);
+            }
         }
     }
+    // A cut point that is an earlier vertex (one within the weld's distance) can close
+    // the loop on its first vertex.
+    while out.len() > 1 && out.first() == out.last() {
+        out.pop();
+    }
     out
+}
+
+/// The vertex where the plane (`d` its signed distance, `normal` its unit normal) cuts the
+/// mesh edge from `a` to `b` (`da`, `db`: their distances, on opposite sides). The same
+/// cut of the same edge, by this plane or one within `tol` of it (another corner's cut by
+/// the same missing wall), is the same vertex, so the two triangles on the edge stay
+/// joined; so is a cut point within the weld's distance of one made before on the same
+/// plane (the cuts of two edges leaving one vertex just past the plane, at a small angle
+/// to each other and to the plane — a thin fan of a face along the missing wall's line —
+/// fall within 10⁻⁷ m of each other: two points would leave a sliver between them and
+/// the neighbouring triangles' edges crossing it, where the weld makes one point).
+fn cut_point(
+    mesh: &mut Mesh,
+    (a, da): (u32, f64),
+    (b, db): (u32, f64),
+    d: &dyn Fn(DVec3) -> f64,
+    normal: DVec3,
+    tol: f64,
+    made: &mut Made,
+) -> u32 {
+    let key = (a.min(b), a.max(b));
+    let on = |mesh: &Mesh, id: u32| side(d(mesh.positions[id as usize]), tol) == Side::On;
+    if let Some(&id) = made
+        .get(&key)
+        .into_iter()
+        .flatten()
+        .find(|&&id| on(mesh, id))
+    {
+        return id;
+    }
+    let (pa, pb) = (mesh.positions[a as usize], mesh.positions[b as usize]);
+    let x = pa + (pb - pa) * (da / (da - db));
+    // On the plane exactly (the line's point, then projected).
+    let x = x - normal * d(x);
+    let near = made.values().flatten().copied().find(|&id| {
+        on(mesh, id) && crate::tolerance::same_point(mesh.positions[id as usize], x, tol)
+    });
+    let id = near.unwrap_or_else(|| {
+        mesh.positions.push(x);
+        mesh.positions.len() as u32 - 1
+    });
+    made.entry(key).or_default().push(id);
+    id
 }
 
 /// Triangles of a convex polygon, in its winding, fanned from the vertex whose worst
@@ -331,5 +392,99 @@ fn split_at(mesh: &mut Mesh, points: &[u32], tol: f64) {
             }
             k += 1;
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn mesh(positions: Vec<DVec3>, triangles: Vec<[u32; 3]>, pieces: Vec<u32>) -> Mesh {
+        Mesh {
+            positions,
+            triangles,
+            triangle_piece: pieces,
+            ..Default::default()
+        }
+    }
+
+    /// Every edge used at most twice, twice only in opposite directions.
+    fn manifold(m: &Mesh) -> bool {
+        let mut uses: BTreeMap<(u32, u32), Vec<bool>> = BTreeMap::new();
+        for t in &m.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                uses.entry((a.min(b), a.max(b))).or_default().push(a < b);
+            }
+        }
+        uses.values()
+            .all(|u| u.len() == 1 || (u.len() == 2 && u[0] != u[1]))
+    }
+
+    fn thinnest(m: &Mesh) -> f64 {
+        m.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|v| m.positions[v as usize]);
+                let longest = a.distance(b).max(b.distance(c)).max(c.distance(a));
+                (b - a).cross(c - a).length() / longest
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// A vertex just past the plane with two edges leaving it nearly in one direction (a
+    /// thin fan along the missing wall's line): their cut points fall within the weld's
+    /// distance of each other and are one vertex — two would leave a sliver between them.
+    #[test]
+    fn cut_points_within_the_weld_distance_are_one_vertex() {
+        let tol = 1e-6;
+        let b = DVec3::new(0.0, 0.0, -5e-6);
+        let a1 = DVec3::new(10.0, 0.0, 1.0);
+        let a2 = DVec3::new(10.0, 1e-3, 1.0);
+        let a3 = DVec3::new(-10.0, 10.0, 1.0);
+        let mut m = mesh(vec![b, a1, a2, a3], vec![[0, 1, 2], [0, 2, 3]], vec![0, 0]);
+        let mut made = Made::new();
+        clip(&mut m, &|_| true, DVec3::ZERO, DVec3::Z, tol, &mut made);
+        assert!(manifold(&m));
+        assert!(thinnest(&m) > tol, "a sliver is left: {}", thinnest(&m));
+        // Three cut points would be made by a plain Sutherland–Hodgman: two of them are one.
+        assert_eq!(m.positions.len(), 4 + 2, "{:?}", m.positions);
+        assert!(m.triangles.iter().flatten().all(|&v| v != 0));
+    }
+
+    /// A wedge cut of one piece that crosses the edge it shares with another piece's
+    /// triangle cuts that triangle too: otherwise the mesh tears along the edge (the cut
+    /// points of one side on the other's edge) and the other keeps what lies past both
+    /// planes.
+    #[test]
+    fn a_wedge_cut_crosses_every_edge_it_cuts() {
+        let tol = 1e-6;
+        let p = DVec3::new(-1.0, 0.0, -1.0); // past both planes
+        let q = DVec3::new(1.0, 0.0, 1.0);
+        let s1 = DVec3::new(1.0, -1.0, -1.0);
+        let s2 = DVec3::new(1.0, 1.0, -1.0);
+        let mut m = mesh(vec![p, q, s1, s2], vec![[0, 1, 2], [1, 0, 3]], vec![0, 1]);
+        let mut made = Made::new();
+        // Only piece 0 is selected; piece 1 shares the edge p–q with it.
+        clip_wedge(
+            &mut m,
+            &|piece| piece == 0,
+            (DVec3::ZERO, DVec3::Z),
+            (DVec3::ZERO, DVec3::X),
+            tol,
+            &mut made,
+        );
+        assert!(manifold(&m));
+        let past_both = |v: u32| {
+            let x = m.positions[v as usize];
+            x.z < -tol && x.x < -tol
+        };
+        assert!(
+            !m.triangles.iter().flatten().any(|&v| past_both(v)),
+            "a triangle keeps a vertex past both planes: {:?}",
+            m.triangles
+        );
+        // Both pieces keep their part outside the wedge.
+        assert!(m.triangle_piece.contains(&0) && m.triangle_piece.contains(&1));
     }
 }

@@ -7,8 +7,8 @@
 //! asserted once they are met; until then they are printed next to the figures.
 
 use cornerfold::{
-    object_skeleton, read_cityjson, solve_building, BuildingConfig, ExtractOptions, ModelRef,
-    ReadOptions,
+    object_skeleton, read_cityjson, solve_building, BuildingConfig, ExtractOptions, Failure,
+    ModelRef, ReadOptions,
 };
 
 struct Figures {
@@ -19,6 +19,10 @@ struct Figures {
     solved: usize,
     /// Edges and faces not built (the building's messages), over every object solved.
     unbuilt: usize,
+    /// Objects the validator refuses by something other than self-intersection (edges
+    /// used thrice, misoriented edges, non-manifold vertices, degenerate or duplicate
+    /// triangles: the mesh's own topology, where the open boundary's cuts tore it).
+    torn: usize,
 }
 
 fn measure(name: &str) -> Figures {
@@ -36,6 +40,7 @@ fn measure(name: &str) -> Figures {
         corners: 0,
         solved: 0,
         unbuilt: 0,
+        torn: 0,
     };
     for o in model
         .objects
@@ -64,11 +69,16 @@ fn measure(name: &str) -> Figures {
             && s.messages.is_empty()
             && s.verdict.failures.is_empty();
         f.built += built as usize;
+        f.torn += s
+            .verdict
+            .failures
+            .iter()
+            .any(|x| !matches!(x, Failure::SelfIntersection { .. })) as usize;
         f.closed += (built && s.verdict.closed_manifold) as usize;
     }
     eprintln!(
-        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built",
-        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt
+        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by more than self-intersection",
+        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.torn
     );
     f
 }
@@ -125,5 +135,14 @@ fn rotterdam_lod2_houses() {
         f.unbuilt <= 208,
         "edges and faces not built {} > 208",
         f.unbuilt
+    );
+    // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
+    // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
+    // within the weld's distance of another is that vertex and a wedge cut crosses every
+    // edge it cuts (ALGORITHM.md §13, "A corner past a T").
+    assert!(
+        f.torn <= 2,
+        "houses refused by more than self-intersection {} > 2",
+        f.torn
     );
 }
