@@ -100,6 +100,10 @@ pub(super) struct Builder {
     /// Per (open end, face) at a "T" (`OpenBoundary::tees`, the face going on past the
     /// end): the corner of the face's loop beside the cut (`sweep::tee_point`).
     pub(super) tee_points: BTreeMap<(End, u32), u32>,
+    /// Per (open end, face) of an edge with no corner whose detail steps to the face's
+    /// field (`faces::step_to_field`): the field's copy of the section's end point there
+    /// and the field's height above the face's plane (`faces::meet_fields` reads them).
+    pub(super) field_steps: BTreeMap<(End, u32), (u32, f64)>,
     /// The open boundary's loops read per face (`stitch::OpenBoundary`).
     pub(super) boundary: OpenBoundary,
 }

@@ -361,7 +361,7 @@ fn fan(mesh: &Mesh, poly: &[u32]) -> Vec<[u32; 3]> {
 
 /// Put each vertex of `points` on every triangle edge whose inside it lies on (within
 /// `tol`): the triangle is split in two there, so no edge of the mesh ends inside another.
-fn split_at(mesh: &mut Mesh, points: &[u32], tol: f64) {
+pub(super) fn split_at(mesh: &mut Mesh, points: &[u32], tol: f64) {
     for &v in points {
         let x = mesh.positions[v as usize];
         let mut k = 0;

@@ -530,7 +530,175 @@ fn step_to_field(
     }
     ids[at] = la;
     ids[at + 1] = lb;
+    builder.field_steps.insert((end, fi), (la, field));
+    builder.field_steps.insert((far, fi), (lb, field));
     Ok(Some([sa, sb, lb, la]))
+}
+
+/// At a re-entrant edge with no corner whose detail's section is one point (the roof
+/// valley's covering turned up a wall rising from a lower roof: its two free ends meet in
+/// the valley angle), a face whose field stands out farther than the section's end steps
+/// up to it there (`step_to_field`) — towards the other face, whose field it then crosses
+/// when that stands out farther too (the roof's field, 0.25 m up, runs on to 0.16 m from
+/// the wall, past the wall's field 0.25 m out: the two fields intersect, and each step
+/// strip lies inside the other face's layer). Both layers' outer surfaces meet where the
+/// two fields' planes do, and the section lies inside the material there (within its
+/// free ends' 0.16 m of one face or the other, so within that face's layer). So both
+/// faces' loops meet at that line: at each open end the section's point and the fields'
+/// copies of it are moved to where the two fields' planes meet on the boundary's plane,
+/// and the weld makes them one vertex (the step strips, collapsed, go with it). Only
+/// where neither field lies below the section's end (a step down is no crossing) and no
+/// "T" is at the end; otherwise nothing changes.
+pub(super) fn meet_fields(builder: &mut Builder, b: &BuildingSkeleton) {
+    use glam::DVec3;
+    use std::collections::BTreeSet;
+    for (ei, e) in b.edges.iter().enumerate() {
+        let ei = ei as u32;
+        if e.convex || e.corners != [None, None] {
+            continue;
+        }
+        let [fa, fb] = e.faces;
+        let n = |f: u32| b.faces[f as usize].normal.normalize_or_zero();
+        let (na, nb) = (n(fa), n(fb));
+        let c = na.dot(nb);
+        let den = 1.0 - c * c;
+        if den <= crate::tolerance::EPS_ANGLE {
+            continue;
+        }
+        let t = na.cross(nb).normalize_or_zero();
+        let mut moves = Vec::new();
+        let mut slides: Vec<(u32, DVec3)> = Vec::new();
+        let mut replans: Vec<(End, (DVec3, DVec3))> = Vec::new();
+        let end_point = |(k, i): End| {
+            let e = &b.edges[k as usize];
+            if i == 0 {
+                e.start
+            } else {
+                e.end
+            }
+        };
+        for k in 0..2u8 {
+            let end = (ei, k);
+            let (Some(&p), Some(&q)) = (
+                builder.open_ends.get(&(end, fa)),
+                builder.open_ends.get(&(end, fb)),
+            ) else {
+                break;
+            };
+            let tee = builder.boundary.tees.contains_key(&end)
+                || builder.tee_points.contains_key(&(end, fa))
+                || builder.tee_points.contains_key(&(end, fb));
+            let (Some(&ha), Some(&hb), Some(Ok((point, normal)))) = (
+                builder.free_heights.get(&(ei, fa)),
+                builder.free_heights.get(&(ei, fb)),
+                builder.open.get(&end),
+            ) else {
+                break;
+            };
+            if p != q || tee {
+                break; // a section of more than one point, or a "T" at the end
+            }
+            // Where the face's outline turns at the end to another edge with no corner
+            // there (an empty way), that edge was cut where this one's section ends in
+            // the face (`stitch`'s pinches), before the fields were known: its cut is
+            // moved to the fields' meeting line too (below).
+            let partners: Vec<End> = builder
+                .boundary
+                .next
+                .iter()
+                .filter_map(|(&(from, f), way)| match way {
+                    Ok((to, path)) if path.is_empty() && (f == fa || f == fb) => {
+                        if from == end {
+                            Some(*to)
+                        } else if *to == end {
+                            Some(from)
+                        } else {
+                            None
+                        }
+                    }
+                    _ => None,
+                })
+                .filter(|&o| {
+                    o != end
+                        && crate::tolerance::same_point(end_point(o), end_point(end), b.tolerance)
+                })
+                .collect();
+            if partners.iter().any(|o| {
+                builder.boundary.tees.contains_key(o) || !matches!(builder.open.get(o), Some(Ok(_)))
+            }) {
+                break;
+            }
+            let step = |f: u32, h: f64| match builder.field_steps.get(&(end, f)) {
+                Some(&(copy, field)) => (Some(copy), field - h),
+                None => (None, 0.0),
+            };
+            let ((ca, da), (cb, db)) = (step(fa, ha), step(fb, hb));
+            if da < 0.0 || db < 0.0 || (ca.is_none() && cb.is_none()) {
+                break;
+            }
+            // n_a·(x − p) = da, n_b·(x − p) = db, x − p normal to the edge; then slid
+            // along the edge onto the boundary's plane.
+            let p0 = builder.mesh.positions[p as usize];
+            let x = p0 + na * ((da - c * db) / den) + nb * ((db - c * da) / den);
+            let along = t.dot(*normal);
+            if along.abs() <= crate::tolerance::EPS_LEN {
+                break;
+            }
+            let x = x + t * ((*point - x).dot(*normal) / along);
+            moves.push((x, [Some(p), ca, cb]));
+            // The partner's cut section slides along its edge onto the plane through the
+            // meeting line parallel to its cut (a section slid along its edge: its strips
+            // stay planar).
+            for o in partners {
+                let Some(Ok((po, no))) = builder.open.get(&o).cloned() else {
+                    continue;
+                };
+                let to = super::boundary::out_of(&b.edges[o.0 as usize], o.1);
+                let along = to.dot(no);
+                if along.abs() <= crate::tolerance::EPS_LEN {
+                    continue;
+                }
+                let on_cut: BTreeSet<u32> = builder
+                    .mesh
+                    .triangles
+                    .iter()
+                    .zip(&builder.mesh.triangle_piece)
+                    .filter(|(_, &pc)| {
+                        builder.roles[pc as usize] == PieceRole::EdgeSweep { edge: o.0 }
+                    })
+                    .flat_map(|(tri, _)| tri.iter().copied())
+                    .filter(|&v| {
+                        ((builder.mesh.positions[v as usize] - po).dot(no)).abs()
+                            <= 10.0 * builder.tol
+                    })
+                    .collect();
+                for v in on_cut {
+                    let y = builder.mesh.positions[v as usize];
+                    slides.push((v, y + to * ((x - y).dot(no) / along)));
+                }
+                replans.push((o, (x, no)));
+            }
+        }
+        // Both ends or neither: the loops meet along one line.
+        if moves.len() == 2 {
+            for (x, ids) in moves {
+                for v in ids.into_iter().flatten() {
+                    builder.mesh.positions[v as usize] = x;
+                }
+            }
+            let slid: Vec<u32> = slides.iter().map(|&(v, _)| v).collect();
+            for (v, y) in slides {
+                builder.mesh.positions[v as usize] = y;
+            }
+            // The slid section now lies in the other face's field plane, beside that
+            // field's edge along the boundary: a point of it on that edge is put on it,
+            // so the two meet at vertices (no edge ends inside another).
+            super::clip::split_at(&mut builder.mesh, &slid, 10.0 * builder.tol);
+            for (o, plane) in replans {
+                builder.open.insert(o, Ok(plane));
+            }
+        }
+    }
 }
 
 /// The field polygon and the step strips that join it to the sections of edges at other

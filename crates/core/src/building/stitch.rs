@@ -346,6 +346,7 @@ pub fn stitch(
         free_heights: BTreeMap::new(),
         tee_points: BTreeMap::new(),
         free_inner: BTreeMap::new(),
+        field_steps: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
@@ -457,6 +458,7 @@ pub fn stitch(
             messages.push(format!("face {fi}: {m}"));
         }
     }
+    super::faces::meet_fields(&mut builder, b);
     // Ten times the tolerance: a noisy corner's micro-steps along an edge reach 5·10⁻⁷ m on
     // the 14 m box (docs/ALGORITHM.md, "The building"); no clean model has such pairs.
     super::weld::weld(&mut builder.mesh, 10.0 * tol);

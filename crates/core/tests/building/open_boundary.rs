@@ -731,3 +731,81 @@ fn a_curved_edge_ending_open_is_swept_through_its_mitre_to_the_boundary() {
         );
     }
 }
+
+/// A stepped terraced block between two neighbours (its walls at x = 0 and x = 10 left
+/// out): a low front part (roof at z = 3, y from 0 to 4) and a taller back part (roof at
+/// z = 6, y from 4 to 8), so the upper wall rises from the low roof along x with no corner
+/// (a re-entrant edge from one missing wall to the other), and a closed shed beside it
+/// (the building needs a corner).
+fn stepped_block_and_shed() -> String {
+    let profile = [(0, 0), (0, 3), (4, 3), (4, 6), (8, 6), (8, 0)];
+    let mut out = String::from("o block\n");
+    for x in [0, 10] {
+        for (y, z) in profile {
+            out.push_str(&format!("v {x} {y} {z}\n"));
+        }
+    }
+    // Vertex of profile point i at x = 0: i + 1, at x = 10: i + 7; each quad faces out
+    // (the profile runs clockwise in (y, z)).
+    for i in 0..6 {
+        let j = (i + 1) % 6;
+        out.push_str(&format!("f {} {} {} {}\n", i + 1, i + 7, j + 7, j + 1));
+    }
+    out.push_str("o shed\n");
+    for (x, y, z) in [
+        (20, 0, 0),
+        (22, 0, 0),
+        (22, 2, 0),
+        (20, 2, 0),
+        (20, 0, 2),
+        (22, 0, 2),
+        (22, 2, 2),
+        (20, 2, 2),
+    ] {
+        out.push_str(&format!("v {x} {y} {z}\n"));
+    }
+    for f in [
+        "13 16 15 14",
+        "17 18 19 20",
+        "13 14 18 17",
+        "14 15 19 18",
+        "15 16 20 19",
+        "16 13 17 20",
+    ] {
+        out.push_str(&format!("f {f}\n"));
+    }
+    out
+}
+
+/// Where a wall rises from a lower roof along an edge with no corner (the roof valley's
+/// covering, one point of section: the valley angle 0.16 m out from both faces) and a
+/// face's field stands out farther (the upper wall's 0.25 m, from its parapet and wall
+/// corners), the field's step to the section's end would lie inside the other face's
+/// layer, and the two fields would cross. The two layers' outer surfaces meet instead
+/// where the fields' planes do (docs/ALGORITHM.md, "Open boundaries", "Two fields at a
+/// re-entrant edge with no corner").
+#[test]
+fn at_a_wall_rising_from_a_lower_roof_with_no_corner_the_two_fields_meet() {
+    let soup = read_obj(stepped_block_and_shed().as_bytes(), "stepped.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let valley: Vec<usize> = (0..b.edges.len())
+        .filter(|&k| b.edges[k].corners == [None, None] && !b.edges[k].convex)
+        .collect();
+    assert_eq!(valley.len(), 1, "the one re-entrant edge along x");
+    let s = solved_with_defaults(&b, "stepped.obj");
+    // The shed closed, the block a tube open at x = 0 and x = 10.
+    verdict_is(&s, (2, 2, 2));
+    // The upper wall's field lies 0.25 m out (y = 3.75) and meets the low roof's field:
+    // no vertex of the block is left between it and the wall's plane (y = 4) below the
+    // upper roof — the valley point (y = 3.84, z = 3.16) is inside the material.
+    let tol = 1e-9;
+    let used: std::collections::BTreeSet<u32> =
+        s.mesh.triangles.iter().flatten().copied().collect();
+    for &k in &used {
+        let p = s.mesh.positions[k as usize];
+        assert!(
+            p.x > 15.0 || p.z > 6.0 || !(3.75 + tol..4.0 - tol).contains(&p.y),
+            "a vertex inside the upper wall's layer: {p}"
+        );
+    }
+}

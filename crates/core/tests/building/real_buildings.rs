@@ -23,6 +23,8 @@ struct Figures {
     /// used thrice, misoriented edges, non-manifold vertices, degenerate or duplicate
     /// triangles: the mesh's own topology, where the open boundary's cuts tore it).
     torn: usize,
+    /// Objects the validator refuses (any failure).
+    refused: usize,
 }
 
 fn measure(name: &str) -> Figures {
@@ -41,6 +43,7 @@ fn measure(name: &str) -> Figures {
         solved: 0,
         unbuilt: 0,
         torn: 0,
+        refused: 0,
     };
     for o in model
         .objects
@@ -69,6 +72,7 @@ fn measure(name: &str) -> Figures {
             && s.messages.is_empty()
             && s.verdict.failures.is_empty();
         f.built += built as usize;
+        f.refused += !s.verdict.failures.is_empty() as usize;
         f.torn += s
             .verdict
             .failures
@@ -77,8 +81,8 @@ fn measure(name: &str) -> Figures {
         f.closed += (built && s.verdict.closed_manifold) as usize;
     }
     eprintln!(
-        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by more than self-intersection",
-        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.torn
+        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by the validator ({} by more than self-intersection)",
+        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.refused, f.torn
     );
     f
 }
@@ -140,6 +144,14 @@ fn rotterdam_lod2_houses() {
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
     // edge it cuts (ALGORITHM.md §13, "A corner past a T").
+    // 9 houses refused by the validator; 6 once two fields meet at a wall rising from a
+    // lower roof along an edge with no corner (ALGORITHM.md §13, "Two fields at a
+    // re-entrant edge with no corner"): houses 2, 7 and 13 refused no more.
+    assert!(
+        f.refused <= 6,
+        "houses refused by the validator {} > 6",
+        f.refused
+    );
     assert!(
         f.torn <= 2,
         "houses refused by more than self-intersection {} > 2",
