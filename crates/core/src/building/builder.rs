@@ -104,6 +104,10 @@ pub(super) struct Builder {
     /// field (`faces::step_to_field`): the field's copy of the section's end point there
     /// and the field's height above the face's plane (`faces::meet_fields` reads them).
     pub(super) field_steps: BTreeMap<(End, u32), (u32, f64)>,
+    /// Per edge with one corner swept to the open boundary (`sweep::open_sweep`): the
+    /// direction its section was carried along to the boundary's plane (the corner's own
+    /// edge direction, or a curved edge's last piece), for the bands cut there too.
+    pub(super) open_dirs: BTreeMap<u32, DVec3>,
     /// The open boundary's loops read per face (`stitch::OpenBoundary`).
     pub(super) boundary: OpenBoundary,
 }

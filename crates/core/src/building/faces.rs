@@ -1029,7 +1029,14 @@ fn open_leg(
      -> Result<(u32, u32), String> {
         let e = &b.edges[edge as usize];
         let end = super::builder::open_end(e).ok_or("no open end")?;
-        let u = (end - b.corners[corner as usize].skeleton.top).normalize_or_zero();
+        // Along the direction the edge's section was carried to the plane (the corner's
+        // own edge direction): the chord from the corner's top to the open end differs
+        // from it by the fit's residual, and a band cut along the chord would part from
+        // the section it runs beside (its step strip twisted by 10⁻⁵ m over 10 m).
+        let u =
+            builder.open_dirs.get(&edge).copied().unwrap_or_else(|| {
+                (end - b.corners[corner as usize].skeleton.top).normalize_or_zero()
+            });
         let (p0, n) = plane;
         let along = u.dot(n);
         if along.abs() <= crate::tolerance::EPS_LEN {

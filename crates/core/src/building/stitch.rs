@@ -347,6 +347,7 @@ pub fn stitch(
         tee_points: BTreeMap::new(),
         free_inner: BTreeMap::new(),
         field_steps: BTreeMap::new(),
+        open_dirs: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);

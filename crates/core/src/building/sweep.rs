@@ -267,6 +267,7 @@ fn open_sweep(
     // vertex's mitre plane, piece by piece, as between two corners (`edge_sweep`), then
     // along its last piece to the boundary's plane.
     let (starts, dir, mid) = carry_through_mitres(builder, e, ca, starts, dir, m)?;
+    builder.open_dirs.insert(ei, dir);
     let along = dir.dot(normal);
     if along.abs() <= crate::tolerance::EPS_LEN {
         return Err("the edge runs in the open boundary's plane: not swept".into());

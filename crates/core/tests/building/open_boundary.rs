@@ -12,7 +12,15 @@ use cornerfold::{
 /// The sample box (10 × 8 × 6 m) without one of its faces (its `o` group's face lines;
 /// the vertices stay).
 fn box_without(group: &str) -> String {
-    let path = format!("{}/../../public/models/box.obj", env!("CARGO_MANIFEST_DIR"));
+    model_without("box", group)
+}
+
+/// A sample model (public/models/NAME.obj) without one of its faces.
+fn model_without(name: &str, group: &str) -> String {
+    let path = format!(
+        "{}/../../public/models/{name}.obj",
+        env!("CARGO_MANIFEST_DIR")
+    );
     let text = std::fs::read_to_string(&path).unwrap();
     let mut out = String::new();
     let mut skip = false;
@@ -807,5 +815,22 @@ fn at_a_wall_rising_from_a_lower_roof_with_no_corner_the_two_fields_meet() {
             p.x > 15.0 || p.z > 6.0 || !(3.75 + tol..4.0 - tol).contains(&p.y),
             "a vertex inside the upper wall's layer: {p}"
         );
+    }
+}
+
+/// The noisy box (every vertex moved by up to a few millimetres) without one of its walls:
+/// each corner's fitted edge direction differs from the chord from its top to the open end
+/// by the fit's residual. The bands of the faces with steps (the wall corners' layers
+/// beside the plinth and the parapet) are cut at the boundary along the direction the
+/// edge's section was carried there, so their step strips stay planar beside it (cut along
+/// the chord, 8 of them were 10⁻⁵–10⁻⁴ m off planar and not built).
+#[test]
+fn a_noisy_box_without_a_wall_cuts_its_bands_along_the_sections_direction() {
+    for wall in ["wall0", "wall1", "wall2", "wall3"] {
+        let name = format!("noisy-box-without-{wall}.obj");
+        let soup = read_obj(model_without("box-noise", wall).as_bytes(), &name, Unit::M).unwrap();
+        let b = extract(&soup, &ExtractOptions::default()).unwrap();
+        let s = solved_with_defaults(&b, &name);
+        one_disc(&s);
     }
 }

@@ -134,12 +134,17 @@ fn rotterdam_lod2_houses() {
     // ending open; 286 with the 91st corner; 246 with the compound corners; then with
     // the "T" corners cut on their stopping side (the validator now refuses them by edges
     // used thrice and slivers at the cut in six houses instead of by their uncut pieces:
-    // not yet built): 208.
+    // not yet built): 208; 198 with the bands at the open boundary cut along the
+    // direction their edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m).
     assert!(
-        f.unbuilt <= 208,
-        "edges and faces not built {} > 208",
+        f.unbuilt <= 198,
+        "edges and faces not built {} > 198",
         f.unbuilt
     );
+    // Strictly built (every corner, edge and face, the validator content): 0 before; 2
+    // (houses 2 and 7) with the two fields meeting at a wall rising from a lower roof and
+    // the bands cut along their sections' direction (ALGORITHM.md §13).
+    assert!(f.built >= 2, "houses built {} < 2", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
