@@ -535,6 +535,65 @@ fn step_to_field(
     Ok(Some([sa, sb, lb, la]))
 }
 
+/// A slid section's point that lies in another piece's plane (within `tol`) and inside
+/// one of its triangles, next to that triangle's edge on the mesh's boundary: the field's
+/// outline along the boundary and the section's cut were made from two readings of the
+/// missing wall (the loop's line and the plane through the fields' meeting line, 0.6°
+/// apart on a model whose walls are that far off square), so the section's corner pokes
+/// 10⁻⁵ m into the field. The field's outline passes that point instead: the triangle
+/// is split there as if the point were on that edge (what lies between goes to the open
+/// boundary), so the two meet at a vertex and do not cross. Only across a boundary edge
+/// (used by that triangle alone): an inner edge would tear.
+fn outline_through(mesh: &mut crate::solution::Mesh, points: &[u32], tol: f64) {
+    use std::collections::BTreeMap;
+    for &v in points {
+        let x = mesh.positions[v as usize];
+        let mut uses: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+        for t in &mesh.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                *uses.entry((a.min(b), a.max(b))).or_default() += 1;
+            }
+        }
+        let found = mesh.triangles.iter().enumerate().find_map(|(k, t)| {
+            if t.contains(&v) {
+                return None;
+            }
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            let n = (b - a).cross(c - a);
+            let len = n.length();
+            if len <= f64::MIN_POSITIVE || ((x - a).dot(n) / len).abs() > tol {
+                return None;
+            }
+            // Inside: on the inner side of each edge; the nearest edge, if on the boundary.
+            let mut nearest = None;
+            for j in 0..3 {
+                let (p, q) = (t[j], t[(j + 1) % 3]);
+                let (pp, pq) = (mesh.positions[p as usize], mesh.positions[q as usize]);
+                let side = (pq - pp).cross(x - pp).dot(n) / len;
+                let dist = side / pp.distance(pq).max(f64::MIN_POSITIVE);
+                if side <= 0.0 {
+                    return None;
+                }
+                if nearest.is_none_or(|(_, d)| dist < d) {
+                    nearest = Some((j, dist));
+                }
+            }
+            let (j, _) = nearest?;
+            let (p, q) = (t[j], t[(j + 1) % 3]);
+            (uses.get(&(p.min(q), p.max(q))) == Some(&1)).then_some((k, j))
+        });
+        if let Some((k, j)) = found {
+            let t = mesh.triangles[k];
+            let (a, b, c) = (t[j], t[(j + 1) % 3], t[(j + 2) % 3]);
+            let piece = mesh.triangle_piece[k];
+            mesh.triangles[k] = [a, v, c];
+            mesh.triangles.push([v, b, c]);
+            mesh.triangle_piece.push(piece);
+        }
+    }
+}
+
 /// At a re-entrant edge with no corner whose detail's section is one point (the roof
 /// valley's covering turned up a wall rising from a lower roof: its two free ends meet in
 /// the valley angle), a face whose field stands out farther than the section's end steps
@@ -694,6 +753,7 @@ pub(super) fn meet_fields(builder: &mut Builder, b: &BuildingSkeleton) {
             // field's edge along the boundary: a point of it on that edge is put on it,
             // so the two meet at vertices (no edge ends inside another).
             super::clip::split_at(&mut builder.mesh, &slid, 10.0 * builder.tol);
+            outline_through(&mut builder.mesh, &slid, 10.0 * builder.tol);
             for (o, plane) in replans {
                 builder.open.insert(o, Ok(plane));
             }
@@ -1306,4 +1366,52 @@ fn curved_facets(
         builder.polygon_as(f, role, reverse)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    /// A field's triangle along the open boundary (its edge from (0, 0) to (0, 3) used by
+    /// it alone) and an abutting section's corner 2·10⁻⁵ m inside it, in its plane: the
+    /// outline passes the corner (two triangles, both using it, the boundary edge gone),
+    /// so the section's strip at the corner meets the field at a vertex. The same point
+    /// behind an inner edge (one shared with another triangle) is left alone: splitting
+    /// there would tear the mesh.
+    #[test]
+    fn a_section_corner_just_inside_a_field_along_the_boundary_is_on_its_outline() {
+        let tol = 1e-6;
+        let mut m = crate::solution::Mesh {
+            positions: vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(0.0, 3.0, 0.0),
+                DVec3::new(-2.0, 1.0, 0.0),
+                DVec3::new(-2e-5, 0.5, 0.0), // the section's corner
+            ],
+            triangles: vec![[0, 1, 2]],
+            triangle_piece: vec![0],
+            ..Default::default()
+        };
+        // (0, 1, 2) turns clockwise seen from +z: the point lies inside it.
+        outline_through(&mut m, &[3], tol);
+        assert_eq!(m.triangles.len(), 2, "{:?}", m.triangles);
+        assert!(m.triangles.iter().all(|t| t.contains(&3)));
+        assert!(!m
+            .triangles
+            .iter()
+            .any(|t| (0..3).any(|k| (t[k], t[(k + 1) % 3]) == (0, 1))));
+        // Behind an inner edge: nothing changes.
+        let mut shared = crate::solution::Mesh {
+            positions: m.positions.clone(),
+            triangles: vec![[0, 1, 2], [1, 0, 3]],
+            triangle_piece: vec![0, 1],
+            ..Default::default()
+        };
+        shared.positions.push(DVec3::new(1.0, 1.0, 0.0));
+        shared.triangles[1] = [1, 0, 4];
+        let before = shared.triangles.clone();
+        outline_through(&mut shared, &[3], tol);
+        assert_eq!(shared.triangles, before);
+    }
 }

@@ -144,7 +144,9 @@ fn rotterdam_lod2_houses() {
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
     // (houses 2 and 7) with the two fields meeting at a wall rising from a lower roof and
     // the bands cut along their sections' direction (ALGORITHM.md §13).
-    assert!(f.built >= 2, "houses built {} < 2", f.built);
+    // 3 (house 8 too) once a slid section's corner just inside the field along the
+    // boundary is put on the field's outline.
+    assert!(f.built >= 3, "houses built {} < 3", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
@@ -152,9 +154,10 @@ fn rotterdam_lod2_houses() {
     // 9 houses refused by the validator; 6 once two fields meet at a wall rising from a
     // lower roof along an edge with no corner (ALGORITHM.md §13, "Two fields at a
     // re-entrant edge with no corner"): houses 2, 7 and 13 refused no more.
+    // 5 with house 8.
     assert!(
-        f.refused <= 6,
-        "houses refused by the validator {} > 6",
+        f.refused <= 5,
+        "houses refused by the validator {} > 5",
         f.refused
     );
     assert!(
