@@ -231,6 +231,28 @@ pub(super) fn clip_wedge(
     split_made(mesh, first, tol)
 }
 
+/// The stopping face's plane of a wedge cut (`(point, normal)`), or the plane of an earlier
+/// wedge cut of the building (`known`) that is the same wall to the input's precision:
+/// parallel (`tolerance::same_normal`) and within `tol` (the extraction's weld tolerance)
+/// of it. Two faces of one missing wall (a party wall's strips above two lower roofs, two
+/// faces of the model fitted 1.3·10⁻⁴ m apart) were cut by their own planes: the second
+/// cut, spreading across the edges it crossed, cut the first one's triangles again along
+/// it and left slivers, edges used thrice and duplicate triangles there. The plane
+/// returned is remembered in `known`.
+pub(super) fn one_wall(
+    known: &mut Vec<(DVec3, DVec3)>,
+    (point, normal): (DVec3, DVec3),
+    tol: f64,
+) -> (DVec3, DVec3) {
+    let plane = known
+        .iter()
+        .copied()
+        .find(|&(p, n)| crate::tolerance::same_normal(n, normal) && (point - p).dot(n).abs() <= tol)
+        .unwrap_or((point, normal));
+    known.push(plane);
+    plane
+}
+
 /// Put each vertex made since `first` and used by a triangle (a cut point of a triangle
 /// left whole is not) on every triangle edge it lies inside (`split_at`). Returns them.
 pub(super) fn split_made(mesh: &mut Mesh, first: u32, tol: f64) -> Vec<u32> {
@@ -450,6 +472,28 @@ mod tests {
         // Three cut points would be made by a plain Sutherland–Hodgman: two of them are one.
         assert_eq!(m.positions.len(), 4 + 2, "{:?}", m.positions);
         assert!(m.triangles.iter().flatten().all(|&v| v != 0));
+    }
+
+    /// A face's plane parallel to an earlier cut's and within the input's precision of it
+    /// is that wall; one farther off, or turned, is its own.
+    #[test]
+    fn two_faces_of_one_missing_wall_are_cut_by_one_plane() {
+        let tol = 1e-3;
+        let mut known = Vec::new();
+        let first = (DVec3::new(0.0, 0.0, 4.0), DVec3::X);
+        assert_eq!(one_wall(&mut known, first, tol), first);
+        // 1.3·10⁻⁴ m off, elsewhere on the wall: the first plane.
+        let near = (DVec3::new(1.3e-4, 6.0, 2.0), DVec3::X);
+        assert_eq!(one_wall(&mut known, near, tol), first);
+        // 1 cm off: another wall.
+        let far = (DVec3::new(1e-2, 6.0, 2.0), DVec3::X);
+        assert_eq!(one_wall(&mut known, far, tol), far);
+        // Turned by about 1°: another wall.
+        let turned = (
+            DVec3::new(0.0, 6.0, 2.0),
+            DVec3::new(1.0, 0.0175, 0.0).normalize(),
+        );
+        assert_eq!(one_wall(&mut known, turned, tol), turned);
     }
 
     /// A wedge cut of one piece that crosses the edge it shares with another piece's

@@ -468,6 +468,7 @@ pub fn stitch(
     // (docs/ALGORITHM.md, "Corners past the open end").
     let mut clipped = 0;
     let mut made = BTreeMap::new();
+    let mut stop_planes: Vec<(DVec3, DVec3)> = Vec::new();
     for c in corners {
         for &ei in &c.edges {
             let Some(k) = open_index(&b.edges[ei as usize]) else {
@@ -554,6 +555,9 @@ pub fn stitch(
                 } else {
                     b.edges[ei as usize].end
                 };
+                // Two faces of one missing wall are one plane to the input's precision.
+                let (end, n_stop) =
+                    super::clip::one_wall(&mut stop_planes, (end, n_stop), b.tolerance);
                 let going_side = |p: u32| near(p) && !of_stop[p as usize];
                 clipped += super::clip::clip_wedge(
                     &mut builder.mesh,

@@ -146,7 +146,8 @@ fn rotterdam_lod2_houses() {
     // the bands cut along their sections' direction (ALGORITHM.md §13).
     // 3 (house 8 too) once a slid section's corner just inside the field along the
     // boundary is put on the field's outline.
-    assert!(f.built >= 3, "houses built {} < 3", f.built);
+    // 4 (house 14 too) once two faces of one missing wall are cut by one plane.
+    assert!(f.built >= 4, "houses built {} < 4", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
@@ -154,15 +155,16 @@ fn rotterdam_lod2_houses() {
     // 9 houses refused by the validator; 6 once two fields meet at a wall rising from a
     // lower roof along an edge with no corner (ALGORITHM.md §13, "Two fields at a
     // re-entrant edge with no corner"): houses 2, 7 and 13 refused no more.
-    // 5 with house 8.
+    // 5 with house 8; 4 with house 14.
     assert!(
-        f.refused <= 5,
-        "houses refused by the validator {} > 5",
+        f.refused <= 4,
+        "houses refused by the validator {} > 4",
         f.refused
     );
+    // 1 once two faces of one missing wall are cut by one plane (house 14).
     assert!(
-        f.torn <= 2,
-        "houses refused by more than self-intersection {} > 2",
+        f.torn <= 1,
+        "houses refused by more than self-intersection {} > 1",
         f.torn
     );
 }
