@@ -605,9 +605,14 @@ fn outline_through(mesh: &mut crate::solution::Mesh, points: &[u32], tol: f64) {
 /// free ends' 0.16 m of one face or the other, so within that face's layer). So both
 /// faces' loops meet at that line: at each open end the section's point and the fields'
 /// copies of it are moved to where the two fields' planes meet on the boundary's plane,
-/// and the weld makes them one vertex (the step strips, collapsed, go with it). Only
-/// where neither field lies below the section's end (a step down is no crossing) and no
-/// "T" is at the end; otherwise nothing changes.
+/// and the weld makes them one vertex (the step strips, collapsed, go with it). Where
+/// the face's outline turns at the end to another edge with no corner there (a pinch:
+/// that edge was cut where this one's section ended in the face), that edge's cut
+/// section slides along it onto the plane through the meeting line, and its points on
+/// or just inside the other field's boundary edge are put on that field's outline
+/// (`clip::split_at`, `outline_through`). Only where neither field lies below the
+/// section's end (a step down is no crossing), at both ends, and no "T" is at either;
+/// otherwise nothing changes.
 pub(super) fn meet_fields(builder: &mut Builder, b: &BuildingSkeleton) {
     use glam::DVec3;
     use std::collections::BTreeSet;
