@@ -530,7 +530,240 @@ fn step_to_field(
     }
     ids[at] = la;
     ids[at + 1] = lb;
+    builder.field_steps.insert((end, fi), (la, field));
+    builder.field_steps.insert((far, fi), (lb, field));
     Ok(Some([sa, sb, lb, la]))
+}
+
+/// A slid section's point that lies in another piece's plane (within `tol`) and inside
+/// one of its triangles, next to that triangle's edge on the mesh's boundary: the field's
+/// outline along the boundary and the section's cut were made from two readings of the
+/// missing wall (the loop's line and the plane through the fields' meeting line, 0.6°
+/// apart on a model whose walls are that far off square), so the section's corner pokes
+/// 10⁻⁵ m into the field. The field's outline passes that point instead: the triangle
+/// is split there as if the point were on that edge (what lies between goes to the open
+/// boundary), so the two meet at a vertex and do not cross. Only across a boundary edge
+/// (used by that triangle alone): an inner edge would tear.
+fn outline_through(mesh: &mut crate::solution::Mesh, points: &[u32], tol: f64) {
+    use std::collections::BTreeMap;
+    for &v in points {
+        let x = mesh.positions[v as usize];
+        let mut uses: BTreeMap<(u32, u32), usize> = BTreeMap::new();
+        for t in &mesh.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                *uses.entry((a.min(b), a.max(b))).or_default() += 1;
+            }
+        }
+        let found = mesh.triangles.iter().enumerate().find_map(|(k, t)| {
+            if t.contains(&v) {
+                return None;
+            }
+            let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+            let n = (b - a).cross(c - a);
+            let len = n.length();
+            if len <= f64::MIN_POSITIVE || ((x - a).dot(n) / len).abs() > tol {
+                return None;
+            }
+            // Inside: on the inner side of each edge; the nearest edge, if on the boundary.
+            let mut nearest = None;
+            for j in 0..3 {
+                let (p, q) = (t[j], t[(j + 1) % 3]);
+                let (pp, pq) = (mesh.positions[p as usize], mesh.positions[q as usize]);
+                let side = (pq - pp).cross(x - pp).dot(n) / len;
+                let dist = side / pp.distance(pq).max(f64::MIN_POSITIVE);
+                if side <= 0.0 {
+                    return None;
+                }
+                if nearest.is_none_or(|(_, d)| dist < d) {
+                    nearest = Some((j, dist));
+                }
+            }
+            let (j, _) = nearest?;
+            let (p, q) = (t[j], t[(j + 1) % 3]);
+            (uses.get(&(p.min(q), p.max(q))) == Some(&1)).then_some((k, j))
+        });
+        if let Some((k, j)) = found {
+            let t = mesh.triangles[k];
+            let (a, b, c) = (t[j], t[(j + 1) % 3], t[(j + 2) % 3]);
+            let piece = mesh.triangle_piece[k];
+            mesh.triangles[k] = [a, v, c];
+            mesh.triangles.push([v, b, c]);
+            mesh.triangle_piece.push(piece);
+        }
+    }
+}
+
+/// At a re-entrant edge with no corner whose detail's section is one point (the roof
+/// valley's covering turned up a wall rising from a lower roof: its two free ends meet in
+/// the valley angle), a face whose field stands out farther than the section's end steps
+/// up to it there (`step_to_field`) — towards the other face, whose field it then crosses
+/// when that stands out farther too (the roof's field, 0.25 m up, runs on to 0.16 m from
+/// the wall, past the wall's field 0.25 m out: the two fields intersect, and each step
+/// strip lies inside the other face's layer). Both layers' outer surfaces meet where the
+/// two fields' planes do, and the section lies inside the material there (within its
+/// free ends' 0.16 m of one face or the other, so within that face's layer). So both
+/// faces' loops meet at that line: at each open end the section's point and the fields'
+/// copies of it are moved to where the two fields' planes meet on the boundary's plane,
+/// and the weld makes them one vertex (the step strips, collapsed, go with it). Where
+/// the face's outline turns at the end to another edge with no corner there (a pinch:
+/// that edge was cut where this one's section ended in the face), that edge's cut
+/// section slides along it onto the plane through the meeting line, and its points on
+/// or just inside the other field's boundary edge are put on that field's outline
+/// (`clip::split_at`, `outline_through`). Only where neither field lies below the
+/// section's end (a step down is no crossing), at both ends, and no "T" is at either;
+/// otherwise nothing changes.
+pub(super) fn meet_fields(builder: &mut Builder, b: &BuildingSkeleton) {
+    use glam::DVec3;
+    use std::collections::BTreeSet;
+    for (ei, e) in b.edges.iter().enumerate() {
+        let ei = ei as u32;
+        if e.convex || e.corners != [None, None] {
+            continue;
+        }
+        let [fa, fb] = e.faces;
+        let n = |f: u32| b.faces[f as usize].normal.normalize_or_zero();
+        let (na, nb) = (n(fa), n(fb));
+        let c = na.dot(nb);
+        let den = 1.0 - c * c;
+        if den <= crate::tolerance::EPS_ANGLE {
+            continue;
+        }
+        let t = na.cross(nb).normalize_or_zero();
+        let mut moves = Vec::new();
+        let mut slides: Vec<(u32, DVec3)> = Vec::new();
+        let mut replans: Vec<(End, (DVec3, DVec3))> = Vec::new();
+        let end_point = |(k, i): End| {
+            let e = &b.edges[k as usize];
+            if i == 0 {
+                e.start
+            } else {
+                e.end
+            }
+        };
+        for k in 0..2u8 {
+            let end = (ei, k);
+            let (Some(&p), Some(&q)) = (
+                builder.open_ends.get(&(end, fa)),
+                builder.open_ends.get(&(end, fb)),
+            ) else {
+                break;
+            };
+            let tee = builder.boundary.tees.contains_key(&end)
+                || builder.tee_points.contains_key(&(end, fa))
+                || builder.tee_points.contains_key(&(end, fb));
+            let (Some(&ha), Some(&hb), Some(Ok((point, normal)))) = (
+                builder.free_heights.get(&(ei, fa)),
+                builder.free_heights.get(&(ei, fb)),
+                builder.open.get(&end),
+            ) else {
+                break;
+            };
+            if p != q || tee {
+                break; // a section of more than one point, or a "T" at the end
+            }
+            // Where the face's outline turns at the end to another edge with no corner
+            // there (an empty way), that edge was cut where this one's section ends in
+            // the face (`stitch`'s pinches), before the fields were known: its cut is
+            // moved to the fields' meeting line too (below).
+            let partners: Vec<End> = builder
+                .boundary
+                .next
+                .iter()
+                .filter_map(|(&(from, f), way)| match way {
+                    Ok((to, path)) if path.is_empty() && (f == fa || f == fb) => {
+                        if from == end {
+                            Some(*to)
+                        } else if *to == end {
+                            Some(from)
+                        } else {
+                            None
+                        }
+                    }
+                    _ => None,
+                })
+                .filter(|&o| {
+                    o != end
+                        && crate::tolerance::same_point(end_point(o), end_point(end), b.tolerance)
+                })
+                .collect();
+            if partners.iter().any(|o| {
+                builder.boundary.tees.contains_key(o) || !matches!(builder.open.get(o), Some(Ok(_)))
+            }) {
+                break;
+            }
+            let step = |f: u32, h: f64| match builder.field_steps.get(&(end, f)) {
+                Some(&(copy, field)) => (Some(copy), field - h),
+                None => (None, 0.0),
+            };
+            let ((ca, da), (cb, db)) = (step(fa, ha), step(fb, hb));
+            if da < 0.0 || db < 0.0 || (ca.is_none() && cb.is_none()) {
+                break;
+            }
+            // n_a·(x − p) = da, n_b·(x − p) = db, x − p normal to the edge; then slid
+            // along the edge onto the boundary's plane.
+            let p0 = builder.mesh.positions[p as usize];
+            let x = p0 + na * ((da - c * db) / den) + nb * ((db - c * da) / den);
+            let along = t.dot(*normal);
+            if along.abs() <= crate::tolerance::EPS_LEN {
+                break;
+            }
+            let x = x + t * ((*point - x).dot(*normal) / along);
+            moves.push((x, [Some(p), ca, cb]));
+            // The partner's cut section slides along its edge onto the plane through the
+            // meeting line parallel to its cut (a section slid along its edge: its strips
+            // stay planar).
+            for o in partners {
+                let Some(Ok((po, no))) = builder.open.get(&o).cloned() else {
+                    continue;
+                };
+                let to = super::boundary::out_of(&b.edges[o.0 as usize], o.1);
+                let along = to.dot(no);
+                if along.abs() <= crate::tolerance::EPS_LEN {
+                    continue;
+                }
+                let on_cut: BTreeSet<u32> = builder
+                    .mesh
+                    .triangles
+                    .iter()
+                    .zip(&builder.mesh.triangle_piece)
+                    .filter(|(_, &pc)| {
+                        builder.roles[pc as usize] == PieceRole::EdgeSweep { edge: o.0 }
+                    })
+                    .flat_map(|(tri, _)| tri.iter().copied())
+                    .filter(|&v| {
+                        ((builder.mesh.positions[v as usize] - po).dot(no)).abs()
+                            <= 10.0 * builder.tol
+                    })
+                    .collect();
+                for v in on_cut {
+                    let y = builder.mesh.positions[v as usize];
+                    slides.push((v, y + to * ((x - y).dot(no) / along)));
+                }
+                replans.push((o, (x, no)));
+            }
+        }
+        // Both ends or neither: the loops meet along one line.
+        if moves.len() == 2 {
+            for (x, ids) in moves {
+                for v in ids.into_iter().flatten() {
+                    builder.mesh.positions[v as usize] = x;
+                }
+            }
+            let slid: Vec<u32> = slides.iter().map(|&(v, _)| v).collect();
+            for (v, y) in slides {
+                builder.mesh.positions[v as usize] = y;
+            }
+            // The slid section now lies in the other face's field plane, beside that
+            // field's edge along the boundary: a point of it on that edge is put on it,
+            // so the two meet at vertices (no edge ends inside another).
+            super::clip::split_at(&mut builder.mesh, &slid, 10.0 * builder.tol);
+            outline_through(&mut builder.mesh, &slid, 10.0 * builder.tol);
+            for (o, plane) in replans {
+                builder.open.insert(o, Ok(plane));
+            }
+        }
+    }
 }
 
 /// The field polygon and the step strips that join it to the sections of edges at other
@@ -861,7 +1094,14 @@ fn open_leg(
      -> Result<(u32, u32), String> {
         let e = &b.edges[edge as usize];
         let end = super::builder::open_end(e).ok_or("no open end")?;
-        let u = (end - b.corners[corner as usize].skeleton.top).normalize_or_zero();
+        // Along the direction the edge's section was carried to the plane (the corner's
+        // own edge direction): the chord from the corner's top to the open end differs
+        // from it by the fit's residual, and a band cut along the chord would part from
+        // the section it runs beside (its step strip twisted by 10⁻⁵ m over 10 m).
+        let u =
+            builder.open_dirs.get(&edge).copied().unwrap_or_else(|| {
+                (end - b.corners[corner as usize].skeleton.top).normalize_or_zero()
+            });
         let (p0, n) = plane;
         let along = u.dot(n);
         if along.abs() <= crate::tolerance::EPS_LEN {
@@ -1131,4 +1371,52 @@ fn curved_facets(
         builder.polygon_as(f, role, reverse)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::DVec3;
+
+    /// A field's triangle along the open boundary (its edge from (0, 0) to (0, 3) used by
+    /// it alone) and an abutting section's corner 2·10⁻⁵ m inside it, in its plane: the
+    /// outline passes the corner (two triangles, both using it, the boundary edge gone),
+    /// so the section's strip at the corner meets the field at a vertex. The same point
+    /// behind an inner edge (one shared with another triangle) is left alone: splitting
+    /// there would tear the mesh.
+    #[test]
+    fn a_section_corner_just_inside_a_field_along_the_boundary_is_on_its_outline() {
+        let tol = 1e-6;
+        let mut m = crate::solution::Mesh {
+            positions: vec![
+                DVec3::new(0.0, 0.0, 0.0),
+                DVec3::new(0.0, 3.0, 0.0),
+                DVec3::new(-2.0, 1.0, 0.0),
+                DVec3::new(-2e-5, 0.5, 0.0), // the section's corner
+            ],
+            triangles: vec![[0, 1, 2]],
+            triangle_piece: vec![0],
+            ..Default::default()
+        };
+        // (0, 1, 2) turns clockwise seen from +z: the point lies inside it.
+        outline_through(&mut m, &[3], tol);
+        assert_eq!(m.triangles.len(), 2, "{:?}", m.triangles);
+        assert!(m.triangles.iter().all(|t| t.contains(&3)));
+        assert!(!m
+            .triangles
+            .iter()
+            .any(|t| (0..3).any(|k| (t[k], t[(k + 1) % 3]) == (0, 1))));
+        // Behind an inner edge: nothing changes.
+        let mut shared = crate::solution::Mesh {
+            positions: m.positions.clone(),
+            triangles: vec![[0, 1, 2], [1, 0, 3]],
+            triangle_piece: vec![0, 1],
+            ..Default::default()
+        };
+        shared.positions.push(DVec3::new(1.0, 1.0, 0.0));
+        shared.triangles[1] = [1, 0, 4];
+        let before = shared.triangles.clone();
+        outline_through(&mut shared, &[3], tol);
+        assert_eq!(shared.triangles, before);
+    }
 }

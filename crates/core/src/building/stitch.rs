@@ -346,6 +346,8 @@ pub fn stitch(
         free_heights: BTreeMap::new(),
         tee_points: BTreeMap::new(),
         free_inner: BTreeMap::new(),
+        field_steps: BTreeMap::new(),
+        open_dirs: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
@@ -457,6 +459,7 @@ pub fn stitch(
             messages.push(format!("face {fi}: {m}"));
         }
     }
+    super::faces::meet_fields(&mut builder, b);
     // Ten times the tolerance: a noisy corner's micro-steps along an edge reach 5·10⁻⁷ m on
     // the 14 m box (docs/ALGORITHM.md, "The building"); no clean model has such pairs.
     super::weld::weld(&mut builder.mesh, 10.0 * tol);
@@ -465,6 +468,7 @@ pub fn stitch(
     // (docs/ALGORITHM.md, "Corners past the open end").
     let mut clipped = 0;
     let mut made = BTreeMap::new();
+    let mut stop_planes: Vec<(DVec3, DVec3)> = Vec::new();
     for c in corners {
         for &ei in &c.edges {
             let Some(k) = open_index(&b.edges[ei as usize]) else {
@@ -551,6 +555,9 @@ pub fn stitch(
                 } else {
                     b.edges[ei as usize].end
                 };
+                // Two faces of one missing wall are one plane to the input's precision.
+                let (end, n_stop) =
+                    super::clip::one_wall(&mut stop_planes, (end, n_stop), b.tolerance);
                 let going_side = |p: u32| near(p) && !of_stop[p as usize];
                 clipped += super::clip::clip_wedge(
                     &mut builder.mesh,

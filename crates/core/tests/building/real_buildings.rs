@@ -7,8 +7,8 @@
 //! asserted once they are met; until then they are printed next to the figures.
 
 use cornerfold::{
-    object_skeleton, read_cityjson, solve_building, BuildingConfig, ExtractOptions, ModelRef,
-    ReadOptions,
+    object_skeleton, read_cityjson, solve_building, BuildingConfig, ExtractOptions, Failure,
+    ModelRef, ReadOptions,
 };
 
 struct Figures {
@@ -19,6 +19,12 @@ struct Figures {
     solved: usize,
     /// Edges and faces not built (the building's messages), over every object solved.
     unbuilt: usize,
+    /// Objects the validator refuses by something other than self-intersection (edges
+    /// used thrice, misoriented edges, non-manifold vertices, degenerate or duplicate
+    /// triangles: the mesh's own topology, where the open boundary's cuts tore it).
+    torn: usize,
+    /// Objects the validator refuses (any failure).
+    refused: usize,
 }
 
 fn measure(name: &str) -> Figures {
@@ -36,6 +42,8 @@ fn measure(name: &str) -> Figures {
         corners: 0,
         solved: 0,
         unbuilt: 0,
+        torn: 0,
+        refused: 0,
     };
     for o in model
         .objects
@@ -70,11 +78,17 @@ fn measure(name: &str) -> Figures {
             && s.messages.is_empty()
             && s.verdict.failures.is_empty();
         f.built += built as usize;
+        f.refused += !s.verdict.failures.is_empty() as usize;
+        f.torn += s
+            .verdict
+            .failures
+            .iter()
+            .any(|x| !matches!(x, Failure::SelfIntersection { .. })) as usize;
         f.closed += (built && s.verdict.closed_manifold) as usize;
     }
     eprintln!(
-        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built",
-        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt
+        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by the validator ({} by more than self-intersection)",
+        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.refused, f.torn
     );
     f
 }
@@ -129,10 +143,37 @@ fn rotterdam_lod2_houses() {
     // the "T" corners cut on their stopping side (the validator now refuses them by edges
     // used thrice and slivers at the cut in six houses instead of by their uncut pieces:
     // not yet built): 208; 169 with the all-re-entrant corners (their edges and faces
-    // now built).
+    // now built); 198 with the bands at the open boundary cut along the direction their
+    // edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m); 159 together.
     assert!(
-        f.unbuilt <= 169,
-        "edges and faces not built {} > 169",
+        f.unbuilt <= 159,
+        "edges and faces not built {} > 159",
         f.unbuilt
+    );
+    // Strictly built (every corner, edge and face, the validator content): 0 before; 2
+    // (houses 2 and 7) with the two fields meeting at a wall rising from a lower roof and
+    // the bands cut along their sections' direction (ALGORITHM.md §13).
+    // 3 (house 8 too) once a slid section's corner just inside the field along the
+    // boundary is put on the field's outline.
+    // 4 (house 14 too) once two faces of one missing wall are cut by one plane.
+    assert!(f.built >= 4, "houses built {} < 4", f.built);
+    // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
+    // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
+    // within the weld's distance of another is that vertex and a wedge cut crosses every
+    // edge it cuts (ALGORITHM.md §13, "A corner past a T").
+    // 9 houses refused by the validator; 6 once two fields meet at a wall rising from a
+    // lower roof along an edge with no corner (ALGORITHM.md §13, "Two fields at a
+    // re-entrant edge with no corner"): houses 2, 7 and 13 refused no more.
+    // 5 with house 8; 4 with house 14.
+    assert!(
+        f.refused <= 4,
+        "houses refused by the validator {} > 4",
+        f.refused
+    );
+    // 1 once two faces of one missing wall are cut by one plane (house 14).
+    assert!(
+        f.torn <= 1,
+        "houses refused by more than self-intersection {} > 1",
+        f.torn
     );
 }
