@@ -146,6 +146,10 @@ pub(crate) fn split_envelope(
         (pts[k], pts[k + 1], x) = (snap.from, snap.to, snap.crossing);
     } else if let Some(cut) = chamfer_corner(&pts, b, k, x, t) {
         (pts, source, k, x) = cut;
+    } else if let Some((moved, crossing)) =
+        shift_corner(&pts, contour, b, k, x, t).filter(|_| theta < std::f64::consts::PI)
+    {
+        (pts, x) = (moved, crossing);
     }
     // a chamfer cut into a fixed shape belongs to it (as the §5.3 repair's chamfer does)
     let group = |j: Option<usize>| j.and_then(|j| contour.segments[j].fixed_shape);
@@ -419,6 +423,97 @@ fn chamfer_corner(
             continue;
         }
         return Some((q, source, chamfer, crossing));
+    }
+    None
+}
+
+/// Where the bisector crosses segment `k` at `x` within T (`t`) of its end vertex P and
+/// neither the move of a chamfer (`snap_crossing`) nor a chamfer of the corner
+/// (`chamfer_corner`) gives both faces T — a segment drawn parallel to an axis (a layer's
+/// top) whose corner P is cut off by the bisector by millimetres, next to a segment that
+/// runs almost normal to the bisector (so that a chamfer normal to it would eat that
+/// segment) — P's *other* segment O, when it is drawn at an angle (`<`: a bevel, a
+/// fascia; one drawn parallel to an axis is a layer's face and stays), is moved parallel to itself until P lies on the
+/// crossing: P slides along the split segment's line to `x`, O's far end Q along the line of
+/// its own other neighbour (a free end moves with P). The split segment then goes whole to
+/// one face, O keeps its direction and its angles, and no face gets a part shorter than T
+/// there: such a part is the first feature of its face, joint-adjacent and never contracted,
+/// whose continuation across the joint the other face's join may have merged into another
+/// edge's feature (random corners 960, 1989: an arris of millimetres no rule allows). Taken
+/// only when the segments that change keep their direction and do not become newly shorter
+/// than T, the two segments at P lie on the two sides of the bisector, no other segment
+/// crosses the outward ray and the envelope stays simple. Returns the new points and the
+/// crossing (= the moved P). Asked at convex edges only (the caller): at re-entrant ones
+/// the move made two random corners' joins take a deeper step that left an angle below α
+/// or a cap through a strip (192, 1696), and none of the corners it repairs was re-entrant.
+fn shift_corner(
+    pts: &[DVec2],
+    contour: &crate::detail::Contour,
+    b: DVec2,
+    k: usize,
+    x: DVec2,
+    t: f64,
+) -> Option<(Vec<DVec2>, DVec2)> {
+    let short = crate::tolerance::short_below(t);
+    let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
+    let point = crate::tolerance::weld_tolerance(size);
+    let n = pts.len();
+    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
+    let mut order: Vec<usize> = (0..2)
+        .filter(|&e| parts[e] > point && parts[e] < short)
+        .collect();
+    order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
+    let side = |q: DVec2| cross2(b, q);
+    for e in order {
+        // P, the split segment's far end F, O's far end Q and Q's other neighbour R
+        let (p, f) = if e == 0 { (k, k + 1) } else { (k + 1, k) };
+        let (o, r) = if e == 0 {
+            let Some(o) = k.checked_sub(1) else { continue };
+            (o, o.checked_sub(1))
+        } else {
+            if k + 2 >= n {
+                continue;
+            }
+            (k + 2, (k + 3 < n).then_some(k + 3))
+        };
+        // O drawn parallel to an axis is a layer's face: moving it would change the layer
+        if contour.segments[p.min(o)].orientation != Orientation::Angled {
+            continue;
+        }
+        let (pp, q0) = (pts[p], pts[o]);
+        let dq = q0 - pp;
+        let q1 = match r {
+            Some(r) => crate::geom::line_intersection(x, dq, pts[r], q0 - pts[r])?,
+            None => q0 + (x - pp),
+        };
+        let mut q = pts.to_vec();
+        q[p] = x;
+        q[o] = q1;
+        // the changed segments keep their direction and do not become newly short
+        let mut changed = vec![(p.min(f), p.max(f)), (p.min(o), p.max(o))];
+        if let Some(r) = r {
+            changed.push((o.min(r), o.max(r)));
+        }
+        let keeps = changed.iter().all(|&(i, j)| {
+            let (old, new) = (pts[j] - pts[i], q[j] - q[i]);
+            old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+        });
+        // the two segments at P run to the two sides of the bisector, no other one crosses
+        // the outward ray
+        let apart =
+            side(q[f]) * side(q[o]) < 0.0 && side(q[f]).abs() > point && side(q[o]).abs() > point;
+        let s: Vec<f64> = q.iter().map(|v| side(*v)).collect();
+        let once = (0..n - 1)
+            .filter(|&j| j != p.min(f) && j != p.min(o))
+            .all(|j| {
+                (s[j] >= 0.0) == (s[j + 1] >= 0.0) || {
+                    let w = s[j] / (s[j] - s[j + 1]);
+                    (q[j] + (q[j + 1] - q[j]) * w).dot(b) <= 0.0
+                }
+            });
+        if keeps && apart && once && simple(&q, point) {
+            return Some((q, x));
+        }
     }
     None
 }

@@ -16,7 +16,8 @@
 //!    exactly T forming the same angle, 90° + φ/2, with both neighbours; each neighbour
 //!    must keep ≥ T after the cut (a joint-adjacent neighbour cannot be lengthened: its
 //!    joint end is fixed); an inner neighbour too short for the cut is eliminated first
-//!    (rule 1's way).
+//!    (rule 1's way), a joint-adjacent one is cut off whole by a chamfer from its joint
+//!    point (`chamfer_from_joint`).
 //!
 //! A violation no rule can repair is left as it is: the validator names it.
 //!
@@ -80,11 +81,12 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
     let cut = lim.t / (2.0 * (0.5 * phi).dsin());
     for s in [k - 1, k] {
         if len(p, s) - cut < lim.short {
-            // an inner neighbour too short to take the cut goes first (rule 1's way)
+            // an inner neighbour too short to take the cut goes first (rule 1's way); a
+            // joint-adjacent one is cut off whole, from its joint point
             return if s != 0 && s != m - 1 {
                 eliminate(p, s, lim)
             } else {
-                None
+                chamfer_from_joint(p, k, s, lim)
             };
         }
     }
@@ -116,6 +118,43 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
     q.vertices[k] = a;
     q.vertices.insert(k + 1, b);
     q.segments.insert(k, chamfer);
+    simple(q, lim)
+}
+
+/// Rule 2 at vertex `k` whose joint-adjacent neighbour `s` (segment 0 or m − 1) is too
+/// short for the cut of T: that neighbour is cut off whole, by a chamfer from its joint
+/// point (which stays) to the point of the other neighbour as far from the vertex, so the
+/// chamfer forms 90° + φ/2 > α with the other neighbour, as rule 2's does. Taken when the
+/// chamfer is ≥ T, the other neighbour keeps ≥ T and the polyline stays simple. The
+/// chamfer is the face's new joint-adjacent feature, of the joint's edge and no detail
+/// segment (it no longer continues the neighbour face's part of one: an arris at the
+/// seam). The projection along the edge sharpens the angle at a corner of the envelope
+/// that the bisector cut near it (random corner 1110: the plinth's 62.8° corner at 58.1° in
+/// the face, α = 59.3°, its joint-adjacent part 0.024 m, T = 0.015).
+fn chamfer_from_joint(p: &Polyline, k: usize, s: usize, lim: &Limits) -> Option<Polyline> {
+    let other = if s == k - 1 { k } else { k - 1 };
+    let phi = angle_at(p, k);
+    let cut = len(p, s);
+    if 2.0 * cut * (0.5 * phi).dsin() < lim.short || len(p, other) - cut < lim.short {
+        return None;
+    }
+    let v = p.vertices[k];
+    let far = if other == k { k + 1 } else { k - 1 };
+    let end = v + (p.vertices[far] - v).normalize() * cut;
+    let info = &p.segments[s];
+    let chamfer = SegmentInfo {
+        owner: info.owner,
+        source: None,
+        fixed_shape: None,
+        parent: None,
+        child: None,
+        significant: false,
+        exact: None,
+        detail_class: None,
+    };
+    let mut q = p.clone();
+    q.vertices[k] = end;
+    q.segments[s] = chamfer;
     simple(q, lim)
 }
 

@@ -81,9 +81,29 @@ fn a_sharp_angle_is_chamfered_by_t_with_equal_angles_and_fixed_joints() {
 }
 
 #[test]
-fn a_joint_adjacent_neighbour_too_short_for_the_cut_is_left_alone() {
-    // cut + T = 0.0574 + 0.01 > 0.06, and the joint end cannot move: no rule applies
+fn a_joint_adjacent_neighbour_too_short_for_the_cut_is_cut_off_from_its_joint() {
+    // cut + T = 0.0574 + 0.01 > 0.06: rule 2's cut would leave the joint-adjacent segment
+    // shorter than T, so it is cut off whole, by a chamfer from the joint point to the
+    // point of the other neighbour 0.06 from the vertex: 2 · 0.06 · sin 5° = 0.01046 ≥ T
     let p = sharp(0.06);
+    let q = repair(p.clone(), T, ALPHA).unwrap();
+    assert_eq!(q.vertices.len(), 3);
+    assert_eq!(q.vertices[0], p.vertices[0]);
+    assert_eq!(q.vertices[2], p.vertices[2], "the joint point stays");
+    assert!((q.vertices[1] - DVec2::new(1.0 - 0.06, 0.2)).length() < 1e-12);
+    let chamfer = (q.vertices[2] - q.vertices[1]).length();
+    assert!((chamfer - 0.12 * 5f64.to_radians().sin()).abs() < 1e-12 && chamfer >= T);
+    // 90° + φ/2 with the other neighbour, as rule 2's chamfer
+    assert!((angle_deg(&q, 1) - 95.0).abs() < 1e-9);
+    // no detail segment: it no longer continues the neighbour face's part of one
+    assert_eq!(q.segments[1].source, None);
+    assert_eq!(q.segments[1].owner, p.segments[1].owner);
+}
+
+#[test]
+fn a_joint_adjacent_neighbour_too_short_for_either_chamfer_is_left_alone() {
+    // 2 · 0.05 · sin 5° = 0.0087 < T: the chamfer from the joint would be short itself
+    let p = sharp(0.05);
     assert_eq!(repair(p.clone(), T, ALPHA).unwrap(), p);
 }
 

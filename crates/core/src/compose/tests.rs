@@ -350,3 +350,51 @@ fn a_corner_next_to_the_bisector_is_chamfered_for_t_in_each_face() {
     assert_eq!(a2.last(), DVec2::new(-side, -len));
     assert_eq!(m2, 2);
 }
+
+/// The eave mirrored at θ = 57.5° (random corner 960): the bisector crosses the roof's
+/// line (drawn parallel to axis 2) 3 mm past its corner with the fascia (P), which runs
+/// almost normal to the bisector, so no chamfer normal to it keeps the fascia ≥ T. The
+/// fascia is moved parallel to itself until P lies on the crossing: face i gets the fascia
+/// as its joint-adjacent segment, face i−1 the roof whole; no part shorter than T.
+#[test]
+fn a_corner_millimetres_off_the_bisector_is_moved_onto_it() {
+    let tt = 0.036488483243782184;
+    let points = [
+        [0.75771, 0.20000],
+        [-0.22229, 0.20000],
+        [-0.33615, 0.37869],
+        [-0.39675, 0.39936],
+        [-0.54855, 0.30263],
+        [0.23062, -0.92022],
+    ];
+    let detail: Detail = serde_json::from_value(serde_json::json!({
+        "name": "eave-mirrored",
+        "theta_deg": 57.49572456217362,
+        "contours": [{
+            "points": points,
+            "segments": [{"orientation": "="}, {"orientation": "<"}, {"orientation": "<"},
+                         {"orientation": "<"}, {"orientation": "|"}]
+        }]
+    }))
+    .expect("test detail");
+    let theta = 57.49572456217362f64.to_radians();
+    let (a1, a2) = edge::split_envelope(&detail, theta, tt, 0, "edge 0").unwrap();
+    let crossing = a1.last();
+    assert_eq!(crossing, a2.vertices[0]);
+    let b = outward_bisector(theta);
+    assert!(crate::geom::cross2(b, crossing).abs() < 1e-12 && crossing.dot(b) > 0.0);
+    // face i ends with the fascia (segment 3), face i−1 starts with the roof (segment 4)
+    let (m1, m2) = (a1.segments.len(), a2.segments.len());
+    let source = |s: &polyline::SegmentInfo| s.source.map(|s| s.segment);
+    assert_eq!(source(&a1.segments[m1 - 1]), Some(3));
+    assert_eq!((m2, source(&a2.segments[0])), (1, Some(4)));
+    for part in [crossing - a1.vertices[m1 - 1], a2.vertices[1] - crossing] {
+        assert!(part.length() >= tt, "{part:?}");
+    }
+    // the fascia keeps its direction; the roof its line
+    let p = |k: usize| DVec2::new(points[k][0], points[k][1]);
+    let fascia = crossing - a1.vertices[m1 - 1];
+    assert!(crate::geom::cross2(fascia, p(4) - p(3)).abs() < 1e-9 * fascia.length());
+    assert!(crate::geom::cross2(crossing - p(5), p(4) - p(5)).abs() < 1e-9);
+    assert!((crossing - p(4)).length() < tt);
+}

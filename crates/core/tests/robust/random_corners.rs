@@ -65,9 +65,17 @@ const DEFAULT_CASES: usize = 2_000;
 /// cross a non-neighbouring face's beyond zero is refused (§7.3, `overlap::crosses_apart`):
 /// 1,406 solve (39.1 % with a short arris) — corners with a re-entrant edge that failed
 /// inside (NotImplemented) and one Internal now solve, those capped beyond zero with their caps.
-const MAX_SHORT_ARRIS: usize = 550;
-const MAX_CAP_ABOVE_2PCT: usize = 600;
-const MAX_INTERNAL: usize = 4;
+/// 542 (and 603 caps above 2 %, 1 Internal) since a corner millimetres off the bisector is
+/// moved onto it (`compose::edge::shift_corner`) and a sharp angle next to a short
+/// joint-adjacent part is chamfered from its joint point (`compose::repair`): 1,410 solve
+/// (960, 1110, 1989 were Internal, 1744 NotImplemented), 8 fewer with a short arris (38.4 %).
+/// The cap ceiling rises by 3: two of the corners that now solve close more than 2 % (960:
+/// 23 %, 1989: 3.3 %, capped beyond zero), and over the corners solved before and after three
+/// caps went above 2 % (75, 1189, 1264: the moved fascia is a joint-adjacent feature, never
+/// contracted, so those faces stop earlier) and two below (299, 1083): 600 → 601.
+const MAX_SHORT_ARRIS: usize = 542;
+const MAX_CAP_ABOVE_2PCT: usize = 603;
+const MAX_INTERNAL: usize = 1;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -443,7 +451,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "contraction engine / composition: 4 of 2000 random corners end in a typed Internal error (validator-rejected mesh: composed features below T or α at s = d that no §8 rule allows — the composition's); run with --ignored to list them"]
+#[ignore = "solution / cap: 1 of 2000 random corners (1574) ends in a typed Internal error (its cap crosses a strip of face 0 swept beyond zero); run with --ignored to list it"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

@@ -32,7 +32,9 @@ const UNBUILDABLE_LEFT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{
 const NON_SIMPLE_PIECE_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[9.30601025044841,5.9230108674773945,1.404744188642649],"edges":[[-0.5339863633486776,-0.6114297216437645,-0.5839625495254664],[0.021597881625101213,-0.17005578641808797,-0.9851977268624983],[0.12305029901298488,-0.036630686739458046,-0.9917241636169861],[0.17275900372028274,0.981647625943118,-0.08076054181229558],[-0.8043799016668174,0.002119237408197858,-0.5941115068968861]]},"details":["library:parapet"],"assign":[0,0,"library:parapet","library:parapet",0],"params":{"T":0.02623914322658248,"alpha_deg":37.878929483163866,"score_field":"x","cap":"extend"}}"#;
 
 /// Random case 2: eave on edge 1 cut by its joint into a 0.157 m part in face 0 and a 0.025 m
-/// part in face 1 (T = 0.087): one detail segment, one plane in 3d (jC, §6.3).
+/// part in face 1 (T = 0.087): one detail segment, one plane in 3d (jC, §6.3). Since a
+/// corner millimetres off the bisector is moved onto it (`compose::edge::shift_corner`) the
+/// segment goes whole to face 0 and face 1 starts with the fascia.
 const JC_SPLIT_AT_JOINT_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-3.3384476617169305,8.981273826658942,8.957150130176036],"edges":[[0.03120301435607479,-0.1569123493614797,-0.9871194894808609],[0.1249935234468702,0.2339793725191604,-0.952875858934241],[-0.6538726350220373,-0.7017695808932597,-0.2827897319604022]]},"details":["library:plinth","library:eave"],"assign":[{"detail":1,"mirror":true},{"detail":1,"mirror":true},1],"params":{"T":0.08662982738050407,"alpha_deg":38.37624089990572,"score_field":"xy2","cap":"extend"}}"#;
 
 /// Random case 950: face 1's feature 7 is contracted until feature 9 in its reach is T, and
@@ -108,7 +110,39 @@ const JC_CONTINUATION_CONTRACTED_AWAY_3: &str = r#"{"format":"cornerfold-corner/
 /// (`cap::split_at_pinches`).
 const PINCHED_OPENING_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-2.4422058120194645,-7.34120306958348,-3.8787302021601233],"edges":[[0.22840195523621937,-0.7984159560255099,-0.5571036779703966],[0.8283063236722216,0.09067856075605334,-0.5528888068896128],[-0.17004536701187573,0.09549760480105181,-0.9807980325403689],[-0.23573843820929474,-0.3908982269686011,-0.8897336482922553]]},"details":["library:plinth","library:eave","library:eave"],"assign":[0,"library:eave",0,{"detail":0,"mirror":true}],"params":{"T":0.01192454353774891,"alpha_deg":34.71927744585109,"score_field":"xy2","cap":"extend"}}"#;
 
-const ALL: [(&str, &str); 17] = [
+/// Random case 93: three edges, roof valley, extend cap. A chamfer of exactly T split by the
+/// joint into two halves of T/2: one detail segment, one plane in 3d (jC, §6.3), named by
+/// the validator with its continuation.
+const JC_HALVES_OF_T_3: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-5.567314326193027,2.5304937312153513,-5.61967086548689],"edges":[[-0.050620844318450486,-0.10970983194056858,-0.9926738048805657],[0.38879624767920257,-0.4136731934308845,-0.8232326322657929],[-0.2647080429761069,0.20610971578485582,-0.9420448168971822]]},"details":["library:roof-valley","library:roof-valley"],"assign":["library:roof-valley",{"detail":1,"mirror":false},"library:roof-valley"],"params":{"T":0.05965464156114712,"alpha_deg":34.34834998254511,"score_field":"x","cap":"extend"}}"#;
+
+/// Random case 960: four edges, roof valley + eave, extend cap. The bisector of edge 0
+/// (eave mirrored, θ = 57.5°) cut the roof 3 mm past its corner with the fascia, which runs
+/// almost normal to the bisector (no chamfer keeps it ≥ T); face 3's join merged the roof's
+/// rest into edge 3's, so face 0's 3 mm part had no continuation the validator could name:
+/// Internal. The fascia is moved onto the crossing now (`compose::edge::shift_corner`).
+const CORNER_OFF_THE_BISECTOR_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-3.624154531804475,-6.384199242912647,-8.629815792614473],"edges":[[-0.20906935893097817,-0.6615461810002063,-0.7201712668249353],[0.21973373175861075,-0.23268008688361358,-0.9474054381811775],[0.2941132456570751,0.9003386788174639,-0.32076106707997587],[-0.35179090708794847,0.4372761624326745,-0.8276670317575732]]},"details":["library:roof-valley","library:eave"],"assign":[{"detail":1,"mirror":true},1,{"detail":0,"mirror":false},{"detail":1,"mirror":false}],"params":{"T":0.036488483243782184,"alpha_deg":46.20510845401605,"score_field":"x+y2","cap":"extend"}}"#;
+
+/// Random case 1989: four edges, eave + plinth + uniform layer, fan cap: the same as 960 at
+/// edge 3 (eave mirrored, θ = 57.8°, a 6 mm part of the roof in face 3, T = 0.054).
+const CORNER_OFF_THE_BISECTOR_FAN_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-1.9508286969897508,-0.7779274071899742,-2.6014481061338106],"edges":[[0.2629973693379508,-0.04110595608641912,-0.9639204760225497],[0.085569078925211,0.2962414162918437,-0.9512722827904183],[-0.36645356359151204,0.3601662185677145,-0.8578998080974928],[-0.527066303851703,-0.421788016043604,-0.7377641770010961]]},"details":["library:eave","library:plinth","library:uniform-layer"],"assign":[{"detail":2,"mirror":false},{"detail":1,"mirror":true},{"detail":0,"mirror":false},{"detail":0,"mirror":true}],"params":{"T":0.05417402789910226,"alpha_deg":33.362674453383356,"score_field":"x","cap":"fan"}}"#;
+
+/// Random case 1110: four edges, plinth, fan cap, α = 59.3°. The projection onto face 3
+/// sharpened edge 0's 62.8° corner to 58.1°, next to its 0.024 m joint-adjacent part
+/// (T = 0.015): too short for rule 2's cut, so no §5.3 rule fired: Internal. It is cut off
+/// whole from its joint point now (`compose::repair`, `chamfer_from_joint`).
+const SHARP_NEXT_TO_SHORT_JOINT_PART_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.831417684052955,-9.003093970902933,1.2963972795115275],"edges":[[-0.3126295321962351,-0.43568808106717705,-0.8440608222247755],[0.49416764616793085,0.05424729221101072,-0.8676725008715096],[0.18156518514434627,0.7379254410852895,-0.6500000976481313],[-0.19286950155003244,0.6816129515248766,-0.7058364822573203]]},"details":["library:plinth"],"assign":[0,0,0,"library:plinth"],"params":{"T":0.01524719185429579,"alpha_deg":59.30298765759033,"score_field":"x","cap":"fan"}}"#;
+
+const ALL: [(&str, &str); 21] = [
+    ("jc_halves_of_t_3", JC_HALVES_OF_T_3),
+    ("corner_off_the_bisector_4", CORNER_OFF_THE_BISECTOR_4),
+    (
+        "corner_off_the_bisector_fan_4",
+        CORNER_OFF_THE_BISECTOR_FAN_4,
+    ),
+    (
+        "sharp_next_to_short_joint_part_4",
+        SHARP_NEXT_TO_SHORT_JOINT_PART_4,
+    ),
     ("pinched_opening_4", PINCHED_OPENING_4),
     (
         "jc_continuation_contracted_away_3",
@@ -176,8 +210,43 @@ fn fan_left_open_3_solves() {
 }
 
 #[test]
-fn jc_split_at_joint_3_names_the_continuation() {
+fn jc_split_at_joint_3_leaves_no_part_below_t() {
     let config = parse_corner_config(JC_SPLIT_AT_JOINT_3.as_bytes(), "shrunk.json")
+        .expect("the literal parses");
+    let solved = match solve_config(&config, "shrunk.json") {
+        Ok(s) => s,
+        Err(e) => panic!("{e}"),
+    };
+    let b = solved.report.buildability.as_ref().expect("a report");
+    // no feature of the initial collections is shorter than T any more
+    let short: Vec<_> = b
+        .violations
+        .iter()
+        .filter(|v| v.step.is_none() && v.what == "length")
+        .collect();
+    assert!(short.is_empty(), "{short:?}");
+}
+
+#[test]
+fn corners_off_the_bisector_and_sharp_next_to_a_short_joint_part_solve() {
+    for (name, json) in [
+        ("corner_off_the_bisector_4", CORNER_OFF_THE_BISECTOR_4),
+        (
+            "corner_off_the_bisector_fan_4",
+            CORNER_OFF_THE_BISECTOR_FAN_4,
+        ),
+        (
+            "sharp_next_to_short_joint_part_4",
+            SHARP_NEXT_TO_SHORT_JOINT_PART_4,
+        ),
+    ] {
+        assert_eq!(solve_kind(json), None, "{name}: a validated mesh");
+    }
+}
+
+#[test]
+fn jc_halves_of_t_3_names_the_continuation() {
+    let config = parse_corner_config(JC_HALVES_OF_T_3.as_bytes(), "shrunk.json")
         .expect("the literal parses");
     let solved = match solve_config(&config, "shrunk.json") {
         Ok(s) => s,
@@ -188,17 +257,17 @@ fn jc_split_at_joint_3_names_the_continuation() {
         .buildability
         .as_ref()
         .expect("a solve has a buildability report");
-    // the 0.025 m part of face 1 (feature 8) is listed, allowed by jC with face 0's feature 7
+    // the T/2 half of face 0 (feature 2) is listed, allowed by jC with face 1's feature 3
     let v = b
         .violations
         .iter()
-        .find(|v| v.step.is_none() && v.face == 1 && v.feature == 8)
+        .find(|v| v.step.is_none() && v.face == 0 && v.feature == 2)
         .expect("listed");
     assert!(v.value < solved.report.buildability.as_ref().unwrap().t);
     assert!(
         v.allowed_by
             .iter()
-            .any(|a| a.starts_with("jC") && a.contains("feature 7 of face 0")),
+            .any(|a| a.starts_with("jC") && a.contains("feature 3 of face 1")),
         "{:?}",
         v.allowed_by
     );
