@@ -160,7 +160,7 @@ fn run(
             let (base, kept_faces, kept_id) = (steps.len(), faces[face].clone(), next_id);
             apply(&mut faces, &frames, plan, params, &mut steps, &mut next_id)?;
             // §7.3 for faces that are not neighbours: no seam floor guards them
-            if let Some(why) = super::overlap::crosses_apart(k.n(), &frames, &steps, base) {
+            if let Some(why) = super::overlap::crosses_apart(k.n(), &frames, &faces, &steps, base) {
                 steps.truncate(base);
                 faces[face] = kept_faces;
                 next_id = kept_id;

@@ -190,6 +190,7 @@ fn piece_triangles(
 pub fn crosses_apart(
     n: usize,
     frames: &[FaceFrame],
+    faces: &[FeatureCollection],
     steps: &[crate::steplog::Step],
     base: usize,
 ) -> Option<String> {
@@ -236,6 +237,35 @@ pub fn crosses_apart(
                         st.index
                     ));
                 }
+            }
+        }
+    }
+    // A face that has not swept yet has no strip, but its standing section is part of the
+    // surface all the same (the boundary at s = d, where the cap meets it): a strip running
+    // over it crosses whatever closes that face (seen at an inner wall corner under a
+    // parapet, θ ≈ 271°: a roof half's parapet top swept beyond zero over the wall's section).
+    for c in faces
+        .iter()
+        .filter(|c| (c.face as usize) < n && !near(c.face as usize))
+    {
+        let j = c.face as usize;
+        let pts: Vec<glam::DVec3> = c
+            .vertices
+            .iter()
+            .map(|&p| frames[j].point(c.s, p))
+            .collect();
+        for w in pts.windows(2) {
+            let shares = |t: &[glam::DVec3; 3]| {
+                t.iter()
+                    .any(|q| w.iter().any(|p| crate::tolerance::same_point(*p, *q, tol)))
+            };
+            if mine
+                .iter()
+                .any(|t| !shares(t) && crate::geom::segment_crosses_triangle(w[0], w[1], t, tol))
+            {
+                return Some(format!(
+                    "face {face}: its step would cross the section of face {j}, not its neighbour (§7.3)"
+                ));
             }
         }
     }

@@ -11,7 +11,7 @@ pub mod triangulate;
 
 pub use crate::tolerance::{EPS_ANGLE, EPS_LEN};
 pub use predicates::{orient2d, plane_side, triple_sign};
-pub use triangles::triangles_intersect;
+pub use triangles::{segment_crosses_triangle, triangles_intersect};
 
 /// z-component of the 2d cross product.
 #[inline]

@@ -65,6 +65,66 @@ pub fn triangles_intersect(a: &[DVec3; 3], b: &[DVec3; 3], tol: f64) -> bool {
     ia.1.min(ib.1) - ia.0.max(ib.0) > tol
 }
 
+/// Does the segment `a`–`b` cross triangle `t` over more than `tol`? Through its plane at a
+/// point inside it by more than `tol` (an end on the plane is touching), or lying in its
+/// plane with a part longer than `tol` inside it by more than `tol` (along an edge is
+/// touching). The contraction asks it of a face's standing section against another face's
+/// new strip (`contract::overlap::crosses_apart`).
+pub fn segment_crosses_triangle(a: DVec3, b: DVec3, t: &[DVec3; 3], tol: f64) -> bool {
+    let n = (t[1] - t[0]).cross(t[2] - t[0]);
+    if n.length() == 0.0 {
+        return false;
+    }
+    let n = n.normalize();
+    let (da, db) = (n.dot(a - t[0]), n.dot(b - t[0]));
+    let u = n.any_orthonormal_vector();
+    let v = n.cross(u);
+    let flat = |p: DVec3| DVec2::new(p.dot(u), p.dot(v));
+    let tri = t.map(flat);
+    // inward edge normals (the triangle's winding either way) and their offsets, shrunk by tol
+    let ccw = crate::geom::cross2(tri[1] - tri[0], tri[2] - tri[0]) > 0.0;
+    let halves: Vec<(DVec2, f64)> = (0..3)
+        .filter_map(|k| {
+            let e = tri[(k + 1) % 3] - tri[k];
+            let m = if ccw {
+                DVec2::new(-e.y, e.x)
+            } else {
+                DVec2::new(e.y, -e.x)
+            };
+            (m.length() > 0.0).then(|| {
+                let m = m.normalize();
+                (m, m.dot(tri[k]) + tol)
+            })
+        })
+        .collect();
+    if (da > tol && db < -tol) || (da < -tol && db > tol) {
+        let q = flat(a + (b - a) * (da / (da - db)));
+        return halves.iter().all(|(m, o)| m.dot(q) > *o);
+    }
+    if da.abs() > tol || db.abs() > tol {
+        return false;
+    }
+    // in the plane: clip the segment by the shrunk half-planes
+    let (p, d) = (flat(a), flat(b) - flat(a));
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    for (m, o) in &halves {
+        let (at, rate) = (m.dot(p) - o, m.dot(d));
+        if rate == 0.0 {
+            if at <= 0.0 {
+                return false;
+            }
+            continue;
+        }
+        let r = -at / rate;
+        if rate > 0.0 {
+            lo = lo.max(r);
+        } else {
+            hi = hi.min(r);
+        }
+    }
+    (hi - lo) * d.length() > tol
+}
+
 /// Coplanar triangles overlap with more than `tol` (separating axis test in the plane).
 fn coplanar_overlap(a: &[DVec3; 3], b: &[DVec3; 3], n: DVec3, tol: f64) -> bool {
     let u = n.any_orthonormal_vector();
@@ -131,6 +191,65 @@ mod tests {
         // touching at one point only: not a crossing
         let d = tri([(0.5, 0.5, 0.), (0.5, 0.5, 1.), (1.0, 0.0, 1.)]);
         assert!(!triangles_intersect(&a, &d, 1e-9));
+    }
+
+    #[test]
+    fn a_segment_crosses_a_triangle_through_it_or_along_its_inside() {
+        let a = tri([(0., 0., 0.), (2., 0., 0.), (0., 2., 0.)]);
+        let p = |x, y, z| DVec3::new(x, y, z);
+        // through the inside, and beside it
+        assert!(segment_crosses_triangle(
+            p(0.5, 0.5, -1.),
+            p(0.5, 0.5, 1.),
+            &a,
+            1e-9
+        ));
+        assert!(!segment_crosses_triangle(
+            p(1.5, 1.5, -1.),
+            p(1.5, 1.5, 1.),
+            &a,
+            1e-9
+        ));
+        // ending on the plane inside: touching
+        assert!(!segment_crosses_triangle(
+            p(0.5, 0.5, 0.),
+            p(0.5, 0.5, 1.),
+            &a,
+            1e-9
+        ));
+        // in the plane: across the inside crosses, along an edge or outside does not
+        assert!(segment_crosses_triangle(
+            p(-1., 0.5, 0.),
+            p(3., 0.5, 0.),
+            &a,
+            1e-9
+        ));
+        assert!(!segment_crosses_triangle(
+            p(-1., 0., 0.),
+            p(3., 0., 0.),
+            &a,
+            1e-9
+        ));
+        assert!(!segment_crosses_triangle(
+            p(-1., -0.5, 0.),
+            p(3., -0.5, 0.),
+            &a,
+            1e-9
+        ));
+        // the same with the triangle wound the other way
+        let b = tri([(0., 0., 0.), (0., 2., 0.), (2., 0., 0.)]);
+        assert!(segment_crosses_triangle(
+            p(-1., 0.5, 0.),
+            p(3., 0.5, 0.),
+            &b,
+            1e-9
+        ));
+        assert!(!segment_crosses_triangle(
+            p(-1., 0., 0.),
+            p(3., 0., 0.),
+            &b,
+            1e-9
+        ));
     }
 
     #[test]

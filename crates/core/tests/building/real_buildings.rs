@@ -79,11 +79,14 @@ fn the_hague_lod2_parts() {
     assert_eq!((f.objects, f.corners), (9, 92));
     // Reached (target: 9 of 9 closed, every corner solved).
     // 74: compound corners solved by a per-edge d (ALGORITHM.md §13, "Compound corners").
-    assert!(f.solved >= 74, "corners solved {} < 74", f.solved);
-    // 79 before, 48 with the compound corners.
+    // 75 since a strip beyond zero may not run over the standing section of a face that is
+    // not its neighbour (ALGORITHM.md §7, "Partial overlapping"): an inner wall corner under
+    // parapets (θ ≈ 271°) whose cap crossed a roof half's strip.
+    assert!(f.solved >= 75, "corners solved {} < 75", f.solved);
+    // 79 before, 48 with the compound corners, 42 with that inner wall corner.
     assert!(
-        f.unbuilt <= 48,
-        "edges and faces not built {} > 48",
+        f.unbuilt <= 42,
+        "edges and faces not built {} > 42",
         f.unbuilt
     );
     // Every part whose corners all solve is closed (χ = 2, validator content).

@@ -195,3 +195,50 @@ fn seam_stops_make_nearly_coincident_stops_one_point() {
         );
     }
 }
+
+/// An inner wall corner under a parapet (θ ≈ 271° re-entrant vertical edge, the roof reflex,
+/// parapets on both roof edges, per-edge d as the building gives it). The roof halves'
+/// parapet tops contract beyond zero across the notch; before the standing sections of the
+/// faces that are not their neighbours were guarded, one swept over the wall's section at
+/// s = d (its parapet top, in the same plane), and the cap that meets that section crossed
+/// the strip. Each corner must solve and pass the validator (`solve_config`). Edge values are
+/// set in Rust, not through JSON: the first one is exactly a corner that crossed, whose
+/// crossing showed only at its last bits (its JSON reading, a bit off, solved by luck); the
+/// wall turned by 0.1° and 0.3° towards the notch (#3, #4: θ = 270.90°, 270.70°) crossed as
+/// well before the guard.
+#[test]
+fn inner_wall_corner_under_parapets_beyond_zero_stays_clear_of_the_walls_section() {
+    let json = r#"{
+      "format": "cornerfold-corner/1",
+      "skeleton": {"top": [-0.244, -0.361, 2.799], "edges": [[0,0,-1],[0,-1,0],[-1,0,0]],
+                   "reflex_faces": [1], "scales": [0.7428015358575949, 0.10622285295372562, 0.1721439988031056]},
+      "details": ["library:inner-wall-corner", "library:parapet", "library:parapet"],
+      "assign": [{"detail": 0, "mirror": false}, {"detail": 1, "mirror": false}, {"detail": 2, "mirror": true}],
+      "params": {"T": 0.01, "alpha_deg": 20.0, "score_field": "x+y2", "d": 2.064000968992021, "cap": "extend", "join": "whole-sections"}
+    }"#;
+    let base = parse_corner_config(json.as_bytes(), "inner271.json").expect("the case parses");
+    // the crossing corner's edges, then the same wall turned by a few tenths of a degree
+    let mut cases = vec![(
+        [-0.21658816292684, -0.9762630627448613, 0.0],
+        [-0.9799042674466779, 0.19946835999674123, -0.0],
+    )];
+    for k in [-3.0, -1.0, 1.0, 3.0] {
+        let turn = glam::DMat3::from_rotation_z(k * 0.1f64.to_radians());
+        let (a, b) = cases[0];
+        cases.push((
+            (turn * DVec3::from_array(a)).to_array(),
+            DVec3::from_array(b).to_array(),
+        ));
+    }
+    for (i, (e1, e2)) in cases.into_iter().enumerate() {
+        let mut config = base.clone();
+        if let cornerfold::SkeletonSpec::Explicit(x) = &mut config.skeleton {
+            x.top = [-0.244, -0.36099999999999993, 2.798999999999999];
+            x.edges = vec![[0.0, 0.0, -1.0], e1, e2];
+        }
+        let name = format!("inner-wall-corner-271 #{i}");
+        if let Err(e) = solve_config(&config, &name) {
+            panic!("{name}: {e}");
+        }
+    }
+}
