@@ -2,13 +2,11 @@
 //! consistent orientation, no duplicated triangle, every vertex's fan one disc or
 //! half-disc; V − E + F = 1 and one boundary loop equal to the segment composition.
 
-use std::collections::{BTreeMap, BTreeSet};
-
 use glam::DVec3;
 use serde::Serialize;
 
+use super::edges::EdgeTable;
 use super::{BoundaryReport, Failure};
-use crate::solution::topology::{boundary_loops, edge_uses};
 use crate::solution::{distance_to_loop, Mesh};
 
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -34,8 +32,11 @@ pub struct DiscReport {
     pub loop_lengths: Vec<usize>,
 }
 
-pub(super) fn check_manifold(mesh: &Mesh, failures: &mut Vec<Failure>) -> (ManifoldReport, usize) {
-    let uses = edge_uses(&mesh.triangles);
+pub(super) fn check_manifold(
+    mesh: &Mesh,
+    uses: &EdgeTable,
+    failures: &mut Vec<Failure>,
+) -> (ManifoldReport, usize) {
     let mut report = ManifoldReport {
         boundary_edges: 0,
         interior_edges: 0,
@@ -44,7 +45,7 @@ pub(super) fn check_manifold(mesh: &Mesh, failures: &mut Vec<Failure>) -> (Manif
         duplicate_triangles: Vec::new(),
         non_manifold_vertices: Vec::new(),
     };
-    for (&(a, b), list) in &uses {
+    for ((a, b), list) in uses.iter() {
         match list.len() {
             1 => report.boundary_edges += 1,
             2 => {
@@ -56,14 +57,7 @@ pub(super) fn check_manifold(mesh: &Mesh, failures: &mut Vec<Failure>) -> (Manif
             _ => report.overused_edges.push([a, b]),
         }
     }
-    let mut seen: BTreeMap<[u32; 3], u32> = BTreeMap::new();
-    for (t, tri) in mesh.triangles.iter().enumerate() {
-        let mut key = *tri;
-        key.sort_unstable();
-        if seen.insert(key, t as u32).is_some() {
-            report.duplicate_triangles.push(t as u32);
-        }
-    }
+    report.duplicate_triangles = duplicate_triangles(&mesh.triangles);
     report.non_manifold_vertices = non_manifold_vertices(mesh);
     if let Some(&first) = report.overused_edges.first() {
         failures.push(Failure::EdgeIncidence {
@@ -92,51 +86,101 @@ pub(super) fn check_manifold(mesh: &Mesh, failures: &mut Vec<Failure>) -> (Manif
     (report, uses.len())
 }
 
+/// Triangles whose vertex set an earlier triangle already has, ascending.
+fn duplicate_triangles(triangles: &[[u32; 3]]) -> Vec<u32> {
+    // sorted by (vertex set, index): every entry after the first of its set repeats it
+    let mut keyed: Vec<([u32; 3], u32)> = triangles
+        .iter()
+        .enumerate()
+        .map(|(t, tri)| {
+            let mut key = *tri;
+            key.sort_unstable();
+            (key, t as u32)
+        })
+        .collect();
+    keyed.sort_unstable();
+    let mut out: Vec<u32> = keyed
+        .windows(2)
+        .filter(|w| w[0].0 == w[1].0)
+        .map(|w| w[1].1)
+        .collect();
+    out.sort_unstable();
+    out
+}
+
 /// A vertex is manifold when the triangles around it form one edge-connected fan.
+/// Ascending; `mesh`'s indices are all in range (the validator's sane mesh).
 fn non_manifold_vertices(mesh: &Mesh) -> Vec<u32> {
-    let mut around: BTreeMap<u32, Vec<u32>> = BTreeMap::new();
+    // the triangles around each vertex, in triangle order (a vertex twice in a triangle
+    // has it twice), as one array indexed by vertex
+    let nv = mesh.positions.len();
+    let mut start = vec![0usize; nv + 1];
+    for tri in &mesh.triangles {
+        for &v in tri {
+            start[v as usize + 1] += 1;
+        }
+    }
+    for v in 0..nv {
+        start[v + 1] += start[v];
+    }
+    let mut fill = start.clone();
+    let mut around = vec![0u32; start[nv]];
     for (t, tri) in mesh.triangles.iter().enumerate() {
         for &v in tri {
-            around.entry(v).or_default().push(t as u32);
+            around[fill[v as usize]] = t as u32;
+            fill[v as usize] += 1;
         }
     }
     let mut bad = Vec::new();
-    for (&v, tris) in &around {
-        // union-find over the fan: triangles sharing an edge (v, w) are connected
-        let mut parent: Vec<usize> = (0..tris.len()).collect();
-        fn find(p: &mut [usize], i: usize) -> usize {
-            let mut r = i;
-            while p[r] != r {
-                r = p[r];
-            }
-            p[i] = r;
-            r
+    let mut parent: Vec<usize> = Vec::new();
+    let mut by_other: Vec<(u32, usize)> = Vec::new();
+    for v in 0..nv {
+        let tris = &around[start[v]..start[v + 1]];
+        if tris.is_empty() {
+            continue;
         }
-        let mut by_other: BTreeMap<u32, Vec<usize>> = BTreeMap::new();
+        // union-find over the fan: triangles sharing an edge (v, w) are connected
+        parent.clear();
+        parent.extend(0..tris.len());
+        by_other.clear();
         for (k, &t) in tris.iter().enumerate() {
             for &w in &mesh.triangles[t as usize] {
-                if w != v {
-                    by_other.entry(w).or_default().push(k);
+                if w as usize != v {
+                    by_other.push((w, k));
                 }
             }
         }
-        for ks in by_other.values() {
-            for pair in ks.windows(2) {
-                let (a, b) = (find(&mut parent, pair[0]), find(&mut parent, pair[1]));
+        by_other.sort_unstable();
+        for pair in by_other.windows(2) {
+            if pair[0].0 == pair[1].0 {
+                let (a, b) = (find(&mut parent, pair[0].1), find(&mut parent, pair[1].1));
                 parent[a] = b;
             }
         }
-        let roots: BTreeSet<usize> = (0..tris.len()).map(|k| find(&mut parent, k)).collect();
-        if roots.len() > 1 {
-            bad.push(v);
+        let one = (0..tris.len()).all(|k| find(&mut parent, k) == find(&mut parent, 0));
+        if !one {
+            bad.push(v as u32);
         }
     }
     bad
 }
 
-pub(super) fn check_disc(mesh: &Mesh, edges: usize, failures: &mut Vec<Failure>) -> DiscReport {
+fn find(p: &mut [usize], i: usize) -> usize {
+    let mut r = i;
+    while p[r] != r {
+        r = p[r];
+    }
+    p[i] = r;
+    r
+}
+
+pub(super) fn check_disc(
+    mesh: &Mesh,
+    edges: usize,
+    loops: &[Vec<u32>],
+    failures: &mut Vec<Failure>,
+) -> DiscReport {
     let chi = mesh.positions.len() as i64 - edges as i64 + mesh.triangles.len() as i64;
-    let loops = boundary_loops(&mesh.triangles);
     if chi != 1 {
         failures.push(Failure::EulerCharacteristic { found: chi });
     }
@@ -151,14 +195,14 @@ pub(super) fn check_disc(mesh: &Mesh, edges: usize, failures: &mut Vec<Failure>)
 }
 
 /// Every boundary vertex lies on the expected closed polyline and every expected point
-/// is a boundary vertex (within `tol`).
+/// is a boundary vertex (within `tol`). `loops`: the mesh's boundary loops.
 pub(super) fn check_boundary(
     mesh: &Mesh,
+    loops: &[Vec<u32>],
     expected: &[DVec3],
     tol: f64,
     failures: &mut Vec<Failure>,
 ) -> BoundaryReport {
-    let loops = boundary_loops(&mesh.triangles);
     let boundary: Vec<DVec3> = loops
         .iter()
         .flatten()

@@ -31,6 +31,7 @@ use crate::solution::Mesh;
 use crate::steplog::StepLog;
 
 mod buildable;
+mod edges;
 mod faithful;
 mod intersect;
 mod manifold;
@@ -225,15 +226,19 @@ pub fn validate(
         };
         &sane
     };
-    let (manifold, edges) = manifold::check_manifold(mesh, &mut failures);
-    let disc = manifold::check_disc(mesh, edges, &mut failures);
-    let boundary =
-        expected_boundary.map(|e| manifold::check_boundary(mesh, e, 100.0 * tol, &mut failures));
+    // one edge table and one set of boundary loops for every check that reads them
+    let table = edges::EdgeTable::new(&mesh.triangles);
+    let loops = table.boundary_loops();
+    let (manifold, edges) = manifold::check_manifold(mesh, &table, &mut failures);
+    let disc = manifold::check_disc(mesh, edges, &loops, &mut failures);
+    let boundary = expected_boundary
+        .map(|e| manifold::check_boundary(mesh, &loops, e, 100.0 * tol, &mut failures));
     let self_intersection = intersect::check_self_intersection(mesh, tol, &mut failures);
     let buildability =
         context.map(|c| buildable::check_buildability(c.skeleton, c.log, params, &mut failures));
     let faithfulness = faithful::check_faithfulness(mesh, context, 100.0 * tol, &mut failures);
-    let surface = surface::measure_surface(mesh, context.map(|c| c.skeleton), params, tol);
+    let surface =
+        surface::measure_surface_with(mesh, &table, context.map(|c| c.skeleton), params, tol);
     let advisory = surface_failures(&surface);
     Report {
         vertices: mesh.positions.len(),

@@ -21,10 +21,11 @@ use std::collections::{BTreeMap, BTreeSet};
 use glam::DVec3;
 use serde::Serialize;
 
+use super::edges::EdgeTable;
 use crate::config::Params;
 use crate::geom::DetMath;
 use crate::skeleton::CornerSkeleton;
-use crate::solution::topology::{boundary_loops, edge_uses, union_find_root as find};
+use crate::solution::topology::union_find_root as find;
 use crate::solution::Mesh;
 use crate::steplog::PieceKind;
 
@@ -92,13 +93,13 @@ impl SurfaceReport {
 
 /// Group triangles into planar faces by their geometry: two triangles across an interior
 /// edge are coplanar when each one's apex lies within `plane_tol` of the other's plane.
-fn planar_groups(mesh: &Mesh, plane_tol: f64) -> Vec<usize> {
+fn planar_groups(mesh: &Mesh, uses: &EdgeTable, plane_tol: f64) -> Vec<usize> {
     let n = mesh.triangles.len();
     let mut parent: Vec<usize> = (0..n).collect();
     let pos = |i: u32| mesh.positions[i as usize];
     let unit = |t: usize| mesh.triangle_cross(t).normalize_or_zero();
-    for ((a, b), uses) in edge_uses(&mesh.triangles) {
-        let [(_, _, t), (_, _, u)] = uses.as_slice() else {
+    for ((a, b), uses) in uses.iter() {
+        let [(_, _, t), (_, _, u)] = uses else {
             continue;
         };
         let (t, u) = (*t as usize, *u as usize);
@@ -149,47 +150,54 @@ pub fn measure_surface(
     params: &Params,
     tol: f64,
 ) -> SurfaceReport {
+    measure_surface_with(
+        mesh,
+        &EdgeTable::new(&mesh.triangles),
+        skeleton,
+        params,
+        tol,
+    )
+}
+
+/// `measure_surface` with the mesh's edge table (the validator's, built once).
+pub(super) fn measure_surface_with(
+    mesh: &Mesh,
+    uses: &EdgeTable,
+    skeleton: Option<&CornerSkeleton>,
+    params: &Params,
+    tol: f64,
+) -> SurfaceReport {
     let t_min = crate::tolerance::short_below(params.t);
     let alpha = params.alpha_deg.to_radians();
-    let group = planar_groups(mesh, 100.0 * tol);
-    let uses = edge_uses(&mesh.triangles);
+    let group = planar_groups(mesh, uses, 100.0 * tol);
     let pos = |i: u32| mesh.positions[i as usize];
 
     // Arrises: interior edges between two groups, chained per group pair.
     let mut by_pair: BTreeMap<(usize, usize), Vec<ArrisEdge>> = BTreeMap::new();
-    let mut boundary_edge: BTreeSet<(u32, u32)> = BTreeSet::new();
-    let mut arris_edge: BTreeSet<(u32, u32)> = BTreeSet::new();
     let mut short_edges = 0;
-    for (&(a, b), u) in &uses {
-        match u.as_slice() {
-            [_] => {
-                boundary_edge.insert((a, b));
-            }
-            [(_, _, t), (_, _, s)] => {
-                let (gt, gs) = (group[*t as usize], group[*s as usize]);
-                if gt != gs {
-                    arris_edge.insert((a, b));
-                    short_edges += usize::from((pos(b) - pos(a)).length() < t_min);
-                    let (lo, hi) = if gt < gs {
-                        ((gt, *t), (gs, *s))
-                    } else {
-                        ((gs, *s), (gt, *t))
-                    };
-                    by_pair.entry((lo.0, hi.0)).or_default().push((
-                        a,
-                        b,
-                        lo.1 as usize,
-                        hi.1 as usize,
-                    ));
-                }
-            }
-            _ => {}
+    for ((a, b), u) in uses.iter() {
+        let [(_, _, t), (_, _, s)] = u else {
+            continue;
+        };
+        let (gt, gs) = (group[*t as usize], group[*s as usize]);
+        if gt != gs {
+            short_edges += usize::from((pos(b) - pos(a)).length() < t_min);
+            let (lo, hi) = if gt < gs {
+                ((gt, *t), (gs, *s))
+            } else {
+                ((gs, *s), (gt, *t))
+            };
+            by_pair
+                .entry((lo.0, hi.0))
+                .or_default()
+                .push((a, b, lo.1 as usize, hi.1 as usize));
         }
     }
     let mut report = SurfaceReport {
         t: params.t,
         alpha_deg: params.alpha_deg,
-        planar_faces: group.iter().collect::<BTreeSet<_>>().len(),
+        // each group is named by its root, the one triangle that is its own group
+        planar_faces: group.iter().enumerate().filter(|&(t, &g)| g == t).count(),
         arrises: 0,
         min_arris: None,
         short_arris_edges: short_edges,
@@ -261,7 +269,12 @@ pub fn measure_surface(
     for (t, &g) in group.iter().enumerate() {
         members.entry(g).or_default().push(t);
     }
-    let key = |a: u32, b: u32| (a.min(b), a.max(b));
+    // an edge used once, and an arris edge (interior, between two groups)
+    let boundary_edge = |a: u32, b: u32| uses.uses_of((a.min(b), a.max(b))).len() == 1;
+    let arris_edge = |a: u32, b: u32| match uses.uses_of((a.min(b), a.max(b))) {
+        [(_, _, t), (_, _, s)] => group[*t as usize] != group[*s as usize],
+        _ => false,
+    };
     for tris in members.values() {
         let normal = tris
             .iter()
@@ -278,7 +291,7 @@ pub fn measure_surface(
             .filter_map(|&t| piece_ref(mesh, t).and_then(|r| r.face))
             .filter_map(|f| face_angles.get(f as usize).copied())
             .fold(f64::INFINITY, f64::min);
-        for lp in boundary_loops(&list) {
+        for lp in EdgeTable::new(&list).boundary_loops() {
             // drop repeated points (a loop through a welded pair)
             let mut ring: Vec<u32> = Vec::with_capacity(lp.len());
             for &v in &lp {
@@ -310,10 +323,8 @@ pub fn measure_surface(
                 if (angle - std::f64::consts::PI).abs() < crate::tolerance::EPS_ANGLE {
                     continue; // straight: no corner
                 }
-                let interior = arris_edge.contains(&key(u, v)) || arris_edge.contains(&key(v, w));
-                if !interior
-                    && (boundary_edge.contains(&key(u, v)) && boundary_edge.contains(&key(v, w)))
-                {
+                let interior = arris_edge(u, v) || arris_edge(v, w);
+                if !interior && (boundary_edge(u, v) && boundary_edge(v, w)) {
                     continue; // the detail's own profile at s = d
                 }
                 let deg = angle.to_degrees();
