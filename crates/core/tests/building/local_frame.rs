@@ -4,7 +4,8 @@
 //! back in the input's coordinates.
 
 use cornerfold::{
-    extract, read_obj, solve_building, BuildingConfig, ExtractOptions, ModelRef, Unit,
+    building_corner_config, extract, parse_corner_config, plan_building, read_obj, solve_building,
+    BuildingConfig, ExtractOptions, ModelRef, Unit,
 };
 use glam::DVec3;
 
@@ -81,4 +82,35 @@ fn a_model_in_national_grid_coordinates_builds_as_at_the_origin() {
             }
         }
     }
+}
+
+/// A building corner's own configuration (what the page opens a corner's contraction view
+/// on, and what a user saves to replay it with `cornerfold solve`) reads back from its JSON
+/// bit for bit: serde_json parses floats correctly rounded (`float_roundtrip`), so the
+/// replayed corner is the building's corner, not one a last digit away (which can solve
+/// differently: a corner solution can be that sensitive, see the pentagon above).
+#[test]
+fn a_building_corners_configuration_reads_back_bit_for_bit() {
+    let mut compared = 0;
+    for name in ["box-noise.obj", "pentagon-noise.obj", "l-shape-noise.obj"] {
+        let path = format!("{}/../../public/models/{name}", env!("CARGO_MANIFEST_DIR"));
+        let soup = read_obj(&std::fs::read(&path).unwrap(), &path, Unit::M).unwrap();
+        let b = extract(&soup, &ExtractOptions::default()).unwrap();
+        let config = BuildingConfig::new(ModelRef {
+            model: name.into(),
+            scale: None,
+            tolerance: None,
+        });
+        let plan = plan_building(&b, &config, name).unwrap();
+        for ci in 0..b.corners.len() as u32 {
+            let Ok(cc) = building_corner_config(&b, &config, &plan, ci) else {
+                continue;
+            };
+            let json = serde_json::to_string(&cc).unwrap();
+            let back = parse_corner_config(json.as_bytes(), name).unwrap();
+            assert_eq!(back, cc, "{name} corner {ci}: {json}");
+            compared += 1;
+        }
+    }
+    assert!(compared >= 20, "only {compared} corners compared");
 }
