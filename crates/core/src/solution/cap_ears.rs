@@ -42,32 +42,77 @@ fn crosses_mesh(mesh: &Mesh, t: [u32; 3], tol: f64) -> bool {
 /// triangles against the corner).
 const MAX_RECURSION_VERTICES: usize = 96;
 
+/// Fold-free triangulations tried before falling back to ear cutting: each fold found
+/// bans one of its two triangles and asks the recursion again (`clip_ears`).
+const MAX_FOLD_BANS: usize = 32;
+
 /// Close `polygon` (opening vertices in the order whose edges the cap triangles use) by the
 /// best clean triangulation; false (and the mesh unchanged) when there is none.
+///
+/// The recursion tests each triangle against the corner, not against its siblings: a
+/// non-planar opening's best triangulation can fold onto itself (two of its triangles
+/// cross). A fold-free triangulation lacks at least one of the two, so the search branches
+/// on the fold: the recursion is asked again with the one or the other triangle banned,
+/// fewest bans first (a long tongue of an opening down the wedge of a face that stopped
+/// early, beside a neighbour's strip beyond zero, §7.3: its best triangulation fanned from
+/// the tongue's foot up across the section that ends the neighbour's strip). Only when no
+/// fold-free one is found within `MAX_FOLD_BANS` recursions is the opening cut ear by ear.
 pub(super) fn clip_ears(mesh: &mut Mesh, polygon: &[u32], step: u32, tol: f64) -> bool {
     if polygon.len() > MAX_RECURSION_VERTICES {
         return cut_ears(mesh, polygon, step, tol);
     }
-    let Some(triangles) = best_triangulation(mesh, polygon, tol) else {
-        return false;
-    };
-    // the recursion tests each triangle against the corner, not against its siblings: a
-    // non-planar opening's triangulation can fold onto itself; then ear by ear (each ear is
-    // tested against the ones cut before it)
-    let folds = triangles.iter().enumerate().any(|(x, &t)| {
-        let a = t.map(|i| mesh.positions[i as usize]);
-        triangles[..x].iter().any(|u| {
-            !u.iter().any(|i| t.contains(i))
-                && crate::geom::triangles_intersect(&a, &u.map(|i| mesh.positions[i as usize]), tol)
-        })
-    });
-    if folds {
-        return cut_ears(mesh, polygon, step, tol);
+    let mut clean = Clean::new(mesh, polygon, tol);
+    let mut queue: std::collections::VecDeque<Vec<[usize; 3]>> = vec![Vec::new()].into();
+    let mut seen = std::collections::BTreeSet::new();
+    let mut asked = 0;
+    while let Some(banned) = queue.pop_front() {
+        if asked == MAX_FOLD_BANS {
+            break;
+        }
+        asked += 1;
+        let Some(triangles) = best_triangulation(mesh, polygon, &mut clean, &banned) else {
+            if banned.is_empty() {
+                return false; // no clean triangulation at all: ear cutting finds none either
+            }
+            continue;
+        };
+        let Some((x, y)) = first_fold(mesh, polygon, &triangles, tol) else {
+            for t in triangles {
+                push_triangle(mesh, t.map(|k| polygon[k]), step);
+            }
+            return true;
+        };
+        for t in [x, y] {
+            let mut more = banned.clone();
+            more.push(t);
+            more.sort_unstable();
+            if seen.insert(more.clone()) {
+                queue.push_back(more);
+            }
+        }
     }
-    for [a, b, c] in triangles {
-        push_triangle(mesh, [a, b, c], step);
-    }
-    true
+    cut_ears(mesh, polygon, step, tol)
+}
+
+/// The first two triangles of a triangulation (polygon positions) that share no vertex
+/// and cross each other.
+fn first_fold(
+    mesh: &Mesh,
+    polygon: &[u32],
+    triangles: &[[usize; 3]],
+    tol: f64,
+) -> Option<([usize; 3], [usize; 3])> {
+    let corners = |t: &[usize; 3]| t.map(|k| mesh.positions[polygon[k] as usize]);
+    triangles.iter().enumerate().find_map(|(x, t)| {
+        let a = corners(t);
+        triangles[..x]
+            .iter()
+            .find(|u| {
+                !u.iter().any(|i| t.contains(i))
+                    && crate::geom::triangles_intersect(&a, &corners(u), tol)
+            })
+            .map(|u| (*t, *u))
+    })
 }
 
 /// The corner's triangles that can meet a cap triangle: every cap triangle lies in the
@@ -144,17 +189,59 @@ fn clean_triangle(
     Some(smallest_angle(pa, pb, pc))
 }
 
+/// Which triangles of an opening's own vertices are clean (`clean_triangle`), each judged
+/// once however often the recursion asks (it is asked again after a fold, `clip_ears`).
+struct Clean {
+    near: Near,
+    uses: super::topology::EdgeUses,
+    known: std::collections::HashMap<[usize; 3], Option<f64>>,
+    tol: f64,
+}
+
+impl Clean {
+    fn new(mesh: &Mesh, polygon: &[u32], tol: f64) -> Clean {
+        Clean {
+            near: Near::new(mesh, polygon, tol),
+            uses: edge_uses(&mesh.triangles),
+            known: std::collections::HashMap::new(),
+            tol,
+        }
+    }
+
+    /// The smallest angle of the triangle on polygon positions `i < k < j` if it is clean.
+    fn quality(&mut self, mesh: &Mesh, polygon: &[u32], [i, k, j]: [usize; 3]) -> Option<f64> {
+        if let Some(&q) = self.known.get(&[i, k, j]) {
+            return q;
+        }
+        let m = polygon.len();
+        let q = clean_triangle(
+            mesh,
+            &self.near,
+            &self.uses,
+            [polygon[i], polygon[k], polygon[j]],
+            [k == i + 1, j == k + 1, i == 0 && j == m - 1],
+            self.tol,
+        );
+        self.known.insert([i, k, j], q);
+        q
+    }
+}
+
 /// The clean triangulation of `polygon` with the largest smallest angle, by the interval
 /// recursion: `best[i][j]` is the best worst-angle of the sub-polygon `i..=j` closed by the
 /// diagonal (i, j), over the apex k of the triangle on that diagonal. `None` when no
-/// triangulation of the opening's own vertices avoids the corner.
-fn best_triangulation(mesh: &Mesh, polygon: &[u32], tol: f64) -> Option<Vec<[u32; 3]>> {
+/// triangulation of the opening's own vertices avoids the corner (and the `banned`
+/// triangles). Triangles as polygon positions `[i, k, j]`, `i < k < j`.
+fn best_triangulation(
+    mesh: &Mesh,
+    polygon: &[u32],
+    clean: &mut Clean,
+    banned: &[[usize; 3]],
+) -> Option<Vec<[usize; 3]>> {
     let m = polygon.len();
     if m < 3 {
         return None;
     }
-    let uses = edge_uses(&mesh.triangles);
-    let near = Near::new(mesh, polygon, tol);
     // best[i][j] for j ≥ i + 1; an edge of the polygon (j = i + 1) costs nothing
     let mut best = vec![vec![None::<f64>; m]; m];
     let mut apex = vec![vec![usize::MAX; m]; m];
@@ -165,18 +252,14 @@ fn best_triangulation(mesh: &Mesh, polygon: &[u32], tol: f64) -> Option<Vec<[u32
         for i in 0..m - len {
             let j = i + len;
             let mut here: Option<(f64, usize)> = None;
-            for k in i + 1..j {
-                let (Some(left), Some(right)) = (best[i][k], best[k][j]) else {
+            for (k, row) in best.iter().enumerate().take(j).skip(i + 1) {
+                let (Some(left), Some(right)) = (best[i][k], row[j]) else {
                     continue;
                 };
-                let Some(q) = clean_triangle(
-                    mesh,
-                    &near,
-                    &uses,
-                    [polygon[i], polygon[k], polygon[j]],
-                    [k == i + 1, j == k + 1, i == 0 && j == m - 1],
-                    tol,
-                ) else {
+                if banned.contains(&[i, k, j]) {
+                    continue;
+                }
+                let Some(q) = clean.quality(mesh, polygon, [i, k, j]) else {
                     continue;
                 };
                 let worst = q.min(left).min(right);
@@ -198,7 +281,7 @@ fn best_triangulation(mesh: &Mesh, polygon: &[u32], tol: f64) -> Option<Vec<[u32
             continue;
         }
         let k = apex[i][j];
-        out.push([polygon[i], polygon[k], polygon[j]]);
+        out.push([i, k, j]);
         stack.push((i, k));
         stack.push((k, j));
     }

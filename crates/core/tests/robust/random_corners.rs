@@ -73,9 +73,17 @@ const DEFAULT_CASES: usize = 2_000;
 /// 23 %, 1989: 3.3 %, capped beyond zero), and over the corners solved before and after three
 /// caps went above 2 % (75, 1189, 1264: the moved fascia is a joint-adjacent feature, never
 /// contracted, so those faces stop earlier) and two below (299, 1083): 600 → 601.
-const MAX_SHORT_ARRIS: usize = 542;
-const MAX_CAP_ABOVE_2PCT: usize = 603;
-const MAX_INTERNAL: usize = 1;
+/// 545 (and 612 caps above 2 %, 0 Internal) since the cap's guided triangulation, when its
+/// best one folds onto itself, bans one of the two crossing triangles and asks again
+/// (`solution::cap_ears`): 1,421 solve, the last Internal (1574: a tongue of the opening
+/// beside a strip beyond zero) and 10 corners with a re-entrant edge that failed inside
+/// (NotImplemented). Both ceilings rise by the newly solved alone: over the 1,410 corners
+/// solved before and after one fewer has a short arris (595) and the caps above 2 % are the
+/// same ones; of the 11, 4 have a short arris (1058, 1068, 1574, 1620) and 9 a cap above
+/// 2 % (220, 622, 752, 1058, 1068, 1536, 1574, 1620, 1993: 3.7–33 % of their area).
+const MAX_SHORT_ARRIS: usize = 545;
+const MAX_CAP_ABOVE_2PCT: usize = 612;
+const MAX_INTERNAL: usize = 0;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
 
@@ -333,8 +341,7 @@ fn run_case(case: usize, config: &CornerConfig, tally: &mut Tally) {
             if kind == ErrorKind::Internal {
                 // A mesh the validator rejected (`Invalid`) or an internal invariant of
                 // the engine: typed, never shown as a result, but a bug of the engine.
-                // Counted and listed; `random_corners_have_no_internal_errors` (ignored)
-                // holds the stricter bar until the contraction engine meets it.
+                // Counted and listed (`MAX_INTERNAL` is 0; the assertion names them).
                 tally.internal.push(format!("case {case}: {e}: {}", json()));
                 if let Ok(dir) = std::env::var("CORNERFOLD_ROBUST_DUMP") {
                     let _ = std::fs::write(format!("{dir}/internal-{case:05}.corner.json"), json());
@@ -412,6 +419,8 @@ fn run_all() -> (Tally, u64, usize) {
 }
 
 #[test]
+// the ceilings are compared with `<=` whatever they are (MAX_INTERNAL is 0 now)
+#[allow(clippy::absurd_extreme_comparisons)]
 fn random_corners_solve_or_fail_typed() {
     let (tally, seed, cases) = run_all();
     let report = markdown(&tally, seed);
@@ -433,8 +442,15 @@ fn random_corners_solve_or_fail_typed() {
         );
         assert!(
             tally.internal.len() <= MAX_INTERNAL,
-            "regressed: {} internal errors",
-            tally.internal.len()
+            "regressed: {} internal errors:\n{}",
+            tally.internal.len(),
+            tally
+                .internal
+                .iter()
+                .take(5)
+                .cloned()
+                .collect::<Vec<_>>()
+                .join("\n")
         );
     }
     assert!(
@@ -452,7 +468,7 @@ fn random_corners_solve_or_fail_typed() {
 }
 
 #[test]
-#[ignore = "solution / cap: 1 of 2000 random corners (1574) ends in a typed Internal error (its cap crosses a strip of face 0 swept beyond zero); run with --ignored to list it"]
+#[ignore = "the default run's bar is MAX_INTERNAL = 0 already; for CORNERFOLD_SOAK=N runs: run with --ignored to list their Internal errors"]
 fn random_corners_have_no_internal_errors() {
     let (tally, _, cases) = run_all();
     assert!(

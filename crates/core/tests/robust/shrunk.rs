@@ -132,7 +132,16 @@ const CORNER_OFF_THE_BISECTOR_FAN_4: &str = r#"{"format":"cornerfold-corner/1","
 /// whole from its joint point now (`compose::repair`, `chamfer_from_joint`).
 const SHARP_NEXT_TO_SHORT_JOINT_PART_4: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[8.831417684052955,-9.003093970902933,1.2963972795115275],"edges":[[-0.3126295321962351,-0.43568808106717705,-0.8440608222247755],[0.49416764616793085,0.05424729221101072,-0.8676725008715096],[0.18156518514434627,0.7379254410852895,-0.6500000976481313],[-0.19286950155003244,0.6816129515248766,-0.7058364822573203]]},"details":["library:plinth"],"assign":[0,0,0,"library:plinth"],"params":{"T":0.01524719185429579,"alpha_deg":59.30298765759033,"score_field":"x","cap":"fan"}}"#;
 
-const ALL: [(&str, &str); 21] = [
+/// Random case 1574: five edges, parapet + ridge, extend cap. Face 0 ran beyond zero to the
+/// seam floor (§7.3) while face 1 stopped early (s = 1.35): the opening has a long tongue
+/// down face 1's wedge, beside face 0's strip. No fan clears that strip; the best clean
+/// triangulation (`solution::cap_ears`) did, but one of its triangles, from the tongue's
+/// foot up to the top, crossed its sibling closing face 0's section end, and cutting ears
+/// found none: Internal. The search bans one triangle of a fold and asks again.
+const CAP_FOLDS_ON_ITSELF_5: &str = r#"{"format":"cornerfold-corner/1","skeleton":{"top":[-5.684065566575967,5.101146184452476,-4.551440956277466],"edges":[[-0.8433569657853468,-0.025749061946280072,-0.5367364474956213],[-0.044767804000439365,-0.16879030565177114,-0.9846347934350888],[0.28982459256878834,-0.1043051780305562,-0.9513790702860505],[0.9184290695665459,0.3056702875104481,-0.2511049969801648],[-0.21885814881593935,0.7069175766924121,-0.6725835639236123]]},"details":["library:parapet","library:ridge"],"assign":[{"detail":0,"mirror":false},{"detail":1,"mirror":true},0,{"detail":0,"mirror":true},1],"params":{"T":0.05887969157610922,"alpha_deg":41.99683985796723,"score_field":"x2+y2","cap":"extend"}}"#;
+
+const ALL: [(&str, &str); 22] = [
+    ("cap_folds_on_itself_5", CAP_FOLDS_ON_ITSELF_5),
     ("jc_halves_of_t_3", JC_HALVES_OF_T_3),
     ("corner_off_the_bisector_4", CORNER_OFF_THE_BISECTOR_4),
     (
@@ -365,6 +374,12 @@ fn caps_triangulated_clear_of_the_strips_solve() {
     ] {
         assert_eq!(solve_kind(json), None, "{name}: a validated mesh");
     }
+}
+
+#[test]
+fn cap_folds_on_itself_5_solves() {
+    // main before the fold search: Internal, 4 pairs of cap × face 0's strip crossing
+    assert_eq!(solve_kind(CAP_FOLDS_ON_ITSELF_5), None, "a validated mesh");
 }
 
 #[test]
