@@ -78,7 +78,7 @@ const DEFAULT_CASES: usize = 2_000;
 /// (`solution::cap_ears`): 1,421 solve, the last Internal (1574: a tongue of the opening
 /// beside a strip beyond zero) and 10 corners with a re-entrant edge that failed inside
 /// (NotImplemented). Both ceilings rise by the newly solved alone: over the 1,410 corners
-/// solved before and after one fewer has a short arris (595) and the caps above 2 % are the
+/// solved before and after one fewer has a short arris (541) and the caps above 2 % are the
 /// same ones; of the 11, 4 have a short arris (1058, 1068, 1574, 1620) and 9 a cap above
 /// 2 % (220, 622, 752, 1058, 1068, 1536, 1574, 1620, 1993: 3.7–33 % of their area).
 const MAX_SHORT_ARRIS: usize = 545;
