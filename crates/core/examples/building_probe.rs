@@ -1,0 +1,78 @@
+//! Which stage of a building makes its crossing triangles: solves one city object (the
+//! default details, as `cornerfold building` does) and prints the validator's failures,
+//! for each crossing pair of triangles the two pieces (their role: a corner's piece, an
+//! edge's sweep or a face's interior; the piece's kind, face and step), the pairs counted
+//! by role, and each corner's d and outcome. With a third argument, a folder, every
+//! corner's own configuration is written there as `corner<i>.json`, to be replayed with
+//! `cornerfold solve` or the `internal_probe` example.
+//! `cargo run -p cornerfold --example building_probe -- FILE.city.json OBJECT_ID [DIR]`.
+//! A diagnostic, not a test.
+
+use std::collections::BTreeMap;
+
+use cornerfold::{
+    building_corner_config, object_skeleton, plan_building, read_cityjson, solve_building,
+    BuildingConfig, ExtractOptions, ModelRef, ReadOptions,
+};
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let [path, id, rest @ ..] = args.as_slice() else {
+        eprintln!("usage: building_probe FILE.city.json OBJECT_ID [DIR]");
+        std::process::exit(2);
+    };
+    let bytes = std::fs::read(path).expect("read the file");
+    let model = read_cityjson(&bytes, path, &ReadOptions::default()).expect("read CityJSON");
+    let object = model
+        .objects
+        .iter()
+        .find(|o| &o.id == id)
+        .expect("the object is in the file");
+    let b = object_skeleton(object, &ExtractOptions::default()).expect("skeleton");
+    let config = BuildingConfig::new(ModelRef {
+        model: path.clone(),
+        scale: None,
+        tolerance: None,
+    });
+    let s = solve_building(&b, &config, path).expect("solve");
+    println!("failures {:?}", s.verdict.failures);
+    let m = &s.mesh;
+    let piece = |t: u32| {
+        let k = m.triangle_piece[t as usize] as usize;
+        let p = &m.pieces[k];
+        (
+            format!("{:?}", s.roles[k]),
+            format!(
+                "{:?} piece {k} {:?} face {:?} step {}",
+                s.roles[k], p.kind, p.face, p.step
+            ),
+        )
+    };
+    let mut by_role: BTreeMap<(String, String), usize> = BTreeMap::new();
+    for pair in &s.report.self_intersection.pairs {
+        let (a, b) = (piece(pair[0]), piece(pair[1]));
+        println!("{pair:?}: {} || {}", a.1, b.1);
+        *by_role.entry((a.0, b.0)).or_insert(0) += 1;
+    }
+    for ((a, b), count) in by_role {
+        println!("{count} pairs: {a} x {b}");
+    }
+    for c in &s.corners {
+        println!(
+            "corner {} solved {} d {:?} {}",
+            c.corner,
+            c.solved,
+            c.d,
+            c.message.as_deref().unwrap_or("")
+        );
+    }
+    if let Some(dir) = rest.first() {
+        let plan = plan_building(&b, &config, path).expect("plan");
+        for ci in 0..b.corners.len() as u32 {
+            if let Ok(cc) = building_corner_config(&b, &config, &plan, ci) {
+                let json = serde_json::to_string_pretty(&cc).expect("serialise");
+                std::fs::write(format!("{dir}/corner{ci}.json"), json).expect("write");
+            }
+        }
+    }
+}
