@@ -121,6 +121,9 @@ pub fn resolve(
         reflex_faces: found.reflex_faces(&building),
         scales: Vec::new(),
         keep_order: found.all_reentrant(),
+        // The corner tool's split of a reflex face (its bisector); the building's corners
+        // carry their own (`building_corner_config`).
+        reflex_along_edges: false,
     })
 }
 

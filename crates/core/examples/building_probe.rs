@@ -4,7 +4,8 @@
 //! edge's sweep or a face's interior; the piece's kind, face and step), the pairs counted
 //! by role, and each corner's d and outcome. With a third argument, a folder, every
 //! corner's own configuration is written there as `corner<i>.json`, to be replayed with
-//! `cornerfold solve` or the `internal_probe` example.
+//! `cornerfold solve` or the `internal_probe` example. `PROBE_XYZ=1` adds each crossing
+//! triangle's vertices (in the building's local frame).
 //! `cargo run -p cornerfold --example building_probe -- FILE.city.json OBJECT_ID [DIR]`.
 //! A diagnostic, not a test.
 
@@ -37,6 +38,7 @@ fn main() {
     let s = solve_building(&b, &config, path).expect("solve");
     println!("failures {:?}", s.verdict.failures);
     let m = &s.mesh;
+    let b_origin = b.local_origin();
     let piece = |t: u32| {
         let k = m.triangle_piece[t as usize] as usize;
         let p = &m.pieces[k];
@@ -52,6 +54,15 @@ fn main() {
     for pair in &s.report.self_intersection.pairs {
         let (a, b) = (piece(pair[0]), piece(pair[1]));
         println!("{pair:?}: {} || {}", a.1, b.1);
+        if std::env::var("PROBE_XYZ").is_ok() {
+            for &t in pair {
+                let tri = m.triangles[t as usize];
+                println!(
+                    "   T{t} {:?}",
+                    tri.map(|i| m.positions[i as usize] - b_origin)
+                );
+            }
+        }
         *by_role.entry((a.0, b.0)).or_insert(0) += 1;
     }
     for ((a, b), count) in by_role {

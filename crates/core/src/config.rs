@@ -139,6 +139,13 @@ pub struct ExplicitSkeleton {
     /// (docs/ALGORITHM.md, "Corners whose edges are all re-entrant").
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub keep_order: bool,
+    /// Split a reflex face wider than 240° along its two edges' lines through the top
+    /// (three parts of λ − 180°, 360° − λ, λ − 180°) instead of at its bisector (two
+    /// halves of λ/2): the split whose widest part is narrower. The building writes it for
+    /// every corner (docs/ALGORITHM.md, "Re-entrant edges", "Three parts"); the corner
+    /// tool's default, and the corpus, keep the bisector.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub reflex_along_edges: bool,
 }
 
 /// A corner of a conceptual model file: `corner` indexes the building skeleton's corners

@@ -128,7 +128,7 @@ pub use pipeline::{
 // The whole building (Abstract, §4, Fig. 1.1 d): at once, or staged (plan, corner i, finish).
 pub use building::cityjson::{detailed_surface, object_skeleton};
 pub use building::compound::{classify as classify_compound, CompoundClass, FaceReading};
-pub use building::corners::{corner_config, corner_demand, Demand, SolvedCorner};
+pub use building::corners::{corner_config, corner_demand, corner_fits, Demand, SolvedCorner};
 pub use building::ifc::building_ifc;
 pub use building::staged::{
     corner as solve_building_corner, corner_config as building_corner_config,

@@ -166,9 +166,10 @@ pub fn compose_config_fit(
     .map_err(|e| e.in_file(file))?)
 }
 
-/// The detail of every virtual edge (a reflex face split in two, docs/ALGORITHM.md
-/// "Re-entrant edges"): the face's plain section at the higher of the free ends of the
-/// two real edges beside it (axis 2 of the edge after it, axis 1 of the edge before it).
+/// The detail of every virtual edge (a reflex face split in two or three parts,
+/// docs/ALGORITHM.md "Re-entrant edges"): the face's plain section at the higher of the
+/// free ends of the two nearest real edges (axis 2 of the one after it, axis 1 of the one
+/// before it).
 fn virtual_sections(
     placed: Vec<Option<detail::Detail>>,
     labels: &[String],
@@ -183,9 +184,10 @@ fn virtual_sections(
             out.push(d.clone());
             continue;
         }
+        let virtual_edges: Vec<bool> = placed.iter().map(|p| p.is_none()).collect();
         let (before, after) = (
-            placed[(i + n - 1) % n].as_ref(),
-            placed[(i + 1) % n].as_ref(),
+            placed[crate::skeleton::nearest_real(&virtual_edges, i, n - 1)].as_ref(),
+            placed[crate::skeleton::nearest_real(&virtual_edges, i, 1)].as_ref(),
         );
         let (Some(h1), Some(h2)) = (
             before.and_then(free_end_height_axis1),

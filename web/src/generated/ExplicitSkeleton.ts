@@ -25,4 +25,12 @@ scales?: Array<number>,
  * fills the cone of the edges and the normalisation would read the complement
  * (docs/ALGORITHM.md, "Corners whose edges are all re-entrant").
  */
-keep_order?: boolean, };
+keep_order?: boolean, 
+/**
+ * Split a reflex face wider than 240° along its two edges' lines through the top
+ * (three parts of λ − 180°, 360° − λ, λ − 180°) instead of at its bisector (two
+ * halves of λ/2): the split whose widest part is narrower. The building writes it for
+ * every corner (docs/ALGORITHM.md, "Re-entrant edges", "Three parts"); the corner
+ * tool's default, and the corpus, keep the bisector.
+ */
+reflex_along_edges?: boolean, };

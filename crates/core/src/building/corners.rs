@@ -211,14 +211,27 @@ impl Demand {
 }
 
 /// The composition of `config` at `d` when every face's join keeps both details' sections
-/// whole (`pipeline::compose_config_fit`: no face cut a detail before its free end).
+/// whole (`pipeline::compose_config_fit`: no face cut a detail before its free end) and
+/// no edge's section lies inside another edge's sweep (`sections::sections_clear`: at an
+/// inner corner, each wall's section beyond the other edge's overhang into the notch).
 fn fit_at(config: &CornerConfig, d: f64) -> Option<crate::compose::Composition> {
     let mut c = config.clone();
     c.params.d = Some(d);
     match crate::pipeline::compose_config_fit(&c, "") {
-        Ok((composition, cut)) if cut.is_empty() => Some(composition),
+        // A crossing shallower than T is not counted: the corner's pieces inside it are
+        // only approximated (`sections_clear`), and T is the shortest feature the
+        // contraction builds (§7.3).
+        Ok((composition, cut)) if cut.is_empty() => {
+            super::sections::sections_clear(&composition, c.params.t).then_some(composition)
+        }
         _ => None,
     }
+}
+
+/// Does the corner fit at `d` (`fit_at`: every section whole and clear of the other
+/// edges' sweeps)? What the measured need is the least of (`corner_demand`).
+pub fn corner_fits(config: &CornerConfig, d: f64) -> bool {
+    fit_at(config, d).is_some()
 }
 
 /// How far beyond d the composition's pieces reach along each edge, measured on its
@@ -792,6 +805,11 @@ fn prepare(
         // in the material's frame (docs/ALGORITHM.md §13, "Corners whose edges are all
         // re-entrant").
         keep_order: c.all_reentrant(),
+        // A building corner's reflex face wider than 240° is split in three parts along
+        // its edges' lines: its edges' overhangs then reach about their offset beyond d,
+        // not 2.4 times it, within their shares of short edges (docs/ALGORITHM.md,
+        // "Re-entrant edges", "Three parts").
+        reflex_along_edges: true,
     };
     let reads_model = |k: &crate::skeleton::NormalisedSkeleton| {
         k.order.iter().enumerate().all(|(i, &w)| {

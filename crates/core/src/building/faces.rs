@@ -75,33 +75,44 @@ fn walk(
             .position(|f| *f == Some(fi))
             .ok_or(format!("corner {corner} does not list the face"))?;
         let n = c.edges.len();
-        // A reflex face (angle above 180° at the corner) is split by a virtual flat edge
-        // into faces j and j+1 (docs/ALGORITHM.md "Re-entrant edges"): one run through both
-        // halves and the virtual joint point between them; the face's edges are j and j+2.
-        let split = c
-            .solved
-            .composition
-            .virtual_edges
-            .contains(&(((j + 1) % n) as u32));
-        let first_half = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
-        let (run, far) = if split {
-            let second = r.runs[(j + 1) % n].ok_or(format!(
-                "corner {corner}: no plain part on this face's second half"
-            ))?;
-            let (h, h2) = (first_half.left.2, second.right.2);
-            if !first_half.single() || !second.single() || (h2 - h).abs() > 100.0 * builder.tol {
-                return Err(format!("corner {corner}: the halves of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+        // A reflex face (angle above 180° at the corner) is split by one or two virtual
+        // flat edges into faces j..=last (docs/ALGORITHM.md "Re-entrant edges"): one run
+        // through every part and the virtual joint points between them; the face's edges
+        // are j and last + 1.
+        let virtual_after = |k: usize| {
+            c.solved
+                .composition
+                .virtual_edges
+                .contains(&(((k + 1) % n) as u32))
+        };
+        let mut last = j;
+        while virtual_after(last) && (last + 1) % n != j {
+            last = (last + 1) % n;
+        }
+        let here = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let (run, far) = if last != j {
+            let h = here.left.2;
+            let (mut k, mut end) = (j, here);
+            while k != last {
+                k = (k + 1) % n;
+                end = r.runs[k].ok_or(format!(
+                    "corner {corner}: no plain part on a part of this reflex face"
+                ))?;
+                let h2 = end.right.2;
+                if !here.single() || !end.single() || (h2 - h).abs() > 100.0 * builder.tol {
+                    return Err(format!("corner {corner}: the parts of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+                }
             }
-            let whole = (first_half.left.0, second.right.1, h);
+            let whole = (here.left.0, end.right.1, h);
             (
                 Run {
                     left: whole,
                     right: whole,
                 },
-                (j + 2) % n,
+                (last + 1) % n,
             )
         } else {
-            (first_half, (j + 1) % n)
+            (here, (j + 1) % n)
         };
         // Leave by the face's edge we did not come by: its right edge at the first corner
         // (the run then goes left to right); at a corner whose cyclic order runs the other

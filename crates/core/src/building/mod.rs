@@ -19,6 +19,7 @@ pub mod config;
 pub mod corners;
 mod faces;
 pub mod ifc;
+mod sections;
 pub mod staged;
 pub mod stitch;
 mod sweep;

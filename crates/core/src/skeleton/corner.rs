@@ -50,7 +50,8 @@ impl NormalisedSkeleton {
 
 /// The per-edge scales of a written skeleton (`ExplicitSkeleton::scales`, one per written
 /// edge, each in (0, 1]) in the normalised order; a virtual edge takes the larger of its
-/// two neighbours' (it carries the reflex face's plain section only, so any d fits it).
+/// two nearest real edges' (it carries the reflex face's plain section only, so any d fits
+/// it).
 fn normalised_scales(scales: &[f64], k: &NormalisedSkeleton) -> Result<Vec<f64>, SkeletonError> {
     let written = scales.len();
     let real = k.virtual_edges.iter().filter(|v| !**v).count();
@@ -75,13 +76,31 @@ fn normalised_scales(scales: &[f64], k: &NormalisedSkeleton) -> Result<Vec<f64>,
     Ok((0..n)
         .map(|i| {
             own(i).unwrap_or_else(|| {
-                let before = own((i + n - 1) % n).unwrap_or(1.0);
-                let after = own((i + 1) % n).unwrap_or(1.0);
+                let before = own(nearest_real(&k.virtual_edges, i, n - 1)).unwrap_or(1.0);
+                let after = own(nearest_real(&k.virtual_edges, i, 1)).unwrap_or(1.0);
                 before.max(after)
             })
         })
         .collect())
 }
+
+/// The first real edge from `i` stepping by `step` (1: forward, n − 1: backward) round the
+/// normalised edges (`i` itself when every other edge is virtual): a reflex face split in
+/// three parts has two virtual edges side by side.
+pub(crate) fn nearest_real(virtual_edges: &[bool], i: usize, step: usize) -> usize {
+    let n = virtual_edges.len();
+    let mut j = (i + step) % n;
+    while virtual_edges[j] && j != i {
+        j = (j + step) % n;
+    }
+    j
+}
+
+/// A reflex face wider than this (radians) is split in three parts along its edges' lines
+/// through the top when the skeleton asks for it (`ExplicitSkeleton::reflex_along_edges`):
+/// above it the three parts' widest, max(λ − 180°, 360° − λ), is narrower than the
+/// bisector's halves, λ/2.
+const THREE_PARTS_ABOVE: f64 = 4.0 * std::f64::consts::FRAC_PI_3;
 
 impl CornerSkeleton {
     /// Validate and normalise a skeleton written in a configuration. Places are named
@@ -95,7 +114,12 @@ impl CornerSkeleton {
         let mut k = if spec.reflex_faces.is_empty() && !spec.keep_order {
             CornerSkeleton::normalised(top, &edges)
         } else {
-            CornerSkeleton::split_reflex(top, &edges, &spec.reflex_faces)
+            CornerSkeleton::split_reflex_by(
+                top,
+                &edges,
+                &spec.reflex_faces,
+                spec.reflex_along_edges,
+            )
         }?;
         if !spec.scales.is_empty() {
             k.skeleton.scales = normalised_scales(&spec.scales, &k)?;
@@ -114,6 +138,22 @@ impl CornerSkeleton {
         top: DVec3,
         edges: &[DVec3],
         reflex_faces: &[u32],
+    ) -> Result<NormalisedSkeleton, SkeletonError> {
+        CornerSkeleton::split_reflex_by(top, edges, reflex_faces, false)
+    }
+
+    /// `split_reflex`, and with `along_edges` a reflex face wider than 240° split in three
+    /// parts by virtual edges along −e_{k+1} and −e_k (its edges' lines carried through the
+    /// top) instead of at its bisector: at the inner corner of an L (λ ≈ 270°) three parts
+    /// of about 90° instead of two of 135°. A detail's overhang beyond its edge (a coping,
+    /// an eave) lands tan(λ_part/2) times its offset beyond d along that edge in the part
+    /// beside it (2.4 times at 135°, once at 90°), and the corner's pieces must stay within
+    /// the edge's share (docs/ALGORITHM.md, "Re-entrant edges", "Three parts").
+    pub fn split_reflex_by(
+        top: DVec3,
+        edges: &[DVec3],
+        reflex_faces: &[u32],
+        along_edges: bool,
     ) -> Result<NormalisedSkeleton, SkeletonError> {
         let unit = unit_edges(top, edges)?;
         let n = unit.len();
@@ -141,9 +181,18 @@ impl CornerSkeleton {
                         "a reflex face whose edges are opposite (angle 180°) has no bisector to split it",
                     ));
                 }
-                out.push(-sum.normalize());
-                order.push(k);
-                virtual_edges.push(true);
+                let lambda =
+                    std::f64::consts::TAU - crate::geom::angle_between(unit[k], unit[(k + 1) % n]);
+                let splits: Vec<DVec3> = if along_edges && lambda > THREE_PARTS_ABOVE {
+                    vec![-unit[(k + 1) % n], -unit[k]]
+                } else {
+                    vec![-sum.normalize()]
+                };
+                for v in splits {
+                    out.push(v);
+                    order.push(k);
+                    virtual_edges.push(true);
+                }
             }
         }
         for (i, v) in out.iter().enumerate().filter(|(i, _)| virtual_edges[*i]) {
@@ -438,6 +487,7 @@ mod tests {
             reflex_faces: Vec::new(),
             scales: Vec::new(),
             keep_order: false,
+            reflex_along_edges: false,
         }
     }
 

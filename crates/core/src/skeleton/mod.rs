@@ -15,6 +15,7 @@ use crate::error::ErrorKind;
 
 mod angles;
 mod corner;
+pub(crate) use corner::nearest_real;
 
 pub use angles::{Convexity, EdgeFrame, FLAT_SIN};
 pub use corner::NormalisedSkeleton;

@@ -8,6 +8,7 @@ mod local_frame;
 mod messages;
 mod models;
 mod need;
+mod notch;
 mod open_boundary;
 mod real_buildings;
 mod semantics;

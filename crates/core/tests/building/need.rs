@@ -1,11 +1,12 @@
 //! The d a corner needs, measured on its composition (docs/ALGORITHM.md, "Real
 //! buildings", "d per corner"): at the measured need every face's join keeps both
-//! details' sections whole and a little below it some face cuts one; at the box's ground
-//! corner it is what the plinth and the wall corner take of the wall.
+//! details' sections whole and no edge's section lies in another's sweep, and a little
+//! below it one of the two fails; at the box's ground corner it is what the plinth and
+//! the wall corner take of the wall.
 
 use cornerfold::{
-    compose_config_fit, corner_demand, default_assignment, extract, read_obj, BuildingConfig,
-    BuildingSkeleton, CornerConfig, ExtractOptions, JoinRule, ModelRef, Unit,
+    compose_config_fit, corner_demand, corner_fits, default_assignment, extract, read_obj,
+    BuildingConfig, BuildingSkeleton, CornerConfig, ExtractOptions, JoinRule, ModelRef, Unit,
 };
 
 fn model(name: &str) -> BuildingSkeleton {
@@ -46,12 +47,15 @@ fn the_measured_need_is_the_smallest_d_whose_sections_stay_whole() {
             );
             if demand.need > t {
                 // 1 % below (the bisection's step is 1/1024 of the bracket, ≤ 2 mm here)
-                let below = cut_at(&corner, demand.need * 0.99 - 0.002);
+                let below = demand.need * 0.99 - 0.002;
                 assert!(
-                    below.is_none_or(|cut| !cut.is_empty()),
-                    "{name} corner {ci}: d = {} fits already",
-                    demand.need * 0.99 - 0.002
+                    !corner_fits(&corner, below),
+                    "{name} corner {ci}: d = {below} fits already"
                 );
+                // At the need the corner fits; below it either a section is cut or (the
+                // L's inner corners, whose parapets overhang the notch) a section lies in
+                // the other edge's sweep.
+                assert!(corner_fits(&corner, demand.need), "{name} corner {ci}");
             }
             checked += 1;
         }

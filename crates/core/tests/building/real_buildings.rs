@@ -102,20 +102,29 @@ fn the_hague_lod2_parts() {
     // 75 since a strip beyond zero may not run over the standing section of a face that is
     // not its neighbour (ALGORITHM.md §7, "Partial overlapping"): an inner wall corner under
     // parapets (θ ≈ 271°) whose cap crossed a roof half's strip.
-    assert!(f.solved >= 75, "corners solved {} < 75", f.solved);
-    // 79 before, 48 with the compound corners, 42 with that inner wall corner.
+    // 76 since a building corner's reflex face wider than 240° is split in three parts
+    // along its edges' lines and a corner's d keeps each edge's section clear of the
+    // sweep of the edge across the notch (ALGORITHM.md §10 "Three parts", §13 "A notch's
+    // overhangs at a per-edge d").
+    assert!(f.solved >= 76, "corners solved {} < 76", f.solved);
+    // 79 before, 48 with the compound corners, 42 with that inner wall corner, 36 with
+    // the three parts.
     assert!(
-        f.unbuilt <= 42,
-        "edges and faces not built {} > 42",
+        f.unbuilt <= 36,
+        "edges and faces not built {} > 36",
         f.unbuilt
     );
-    // Every part whose corners all solve is closed (χ = 2, validator content).
+    // Every part whose corners all solve is closed (χ = 2, validator content): 5, then 7
+    // with the three parts (among them the part whose inner wall corner's cap and copings
+    // crossed the parapet edges' sweeps, `notch.rs`).
     assert!(
-        f.built >= 5 && f.closed >= 5,
+        f.built >= 7 && f.closed >= 7,
         "built {} closed {}",
         f.built,
         f.closed
     );
+    // 1 before the three parts (that part's 32 crossing pairs), none since.
+    assert_eq!(f.refused, 0, "parts refused by the validator");
 }
 
 #[test]
@@ -135,7 +144,8 @@ fn rotterdam_lod2_houses() {
     // 111 with the compound corners (the façade steps) solved by a per-edge d (§13).
     // 122 with the 11 corners whose edges are all re-entrant (a lower roof meeting two
     // walls of a taller part) solved in the material's frame (§13).
-    assert!(f.solved >= 122, "corners solved {} < 122", f.solved);
+    // 125 with the three parts of a reflex face and the notch's sections clear.
+    assert!(f.solved >= 125, "corners solved {} < 125", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
@@ -147,10 +157,11 @@ fn rotterdam_lod2_houses() {
     // used thrice and slivers at the cut in six houses instead of by their uncut pieces:
     // not yet built): 208; 169 with the all-re-entrant corners (their edges and faces
     // now built); 198 with the bands at the open boundary cut along the direction their
-    // edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m); 159 together.
+    // edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m); 159 together;
+    // 150 with the three parts of a reflex face and the notch's sections clear.
     assert!(
-        f.unbuilt <= 159,
-        "edges and faces not built {} > 159",
+        f.unbuilt <= 150,
+        "edges and faces not built {} > 150",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -167,10 +178,11 @@ fn rotterdam_lod2_houses() {
     // 9 houses refused by the validator; 6 once two fields meet at a wall rising from a
     // lower roof along an edge with no corner (ALGORITHM.md §13, "Two fields at a
     // re-entrant edge with no corner"): houses 2, 7 and 13 refused no more.
-    // 5 with house 8; 4 with house 14.
+    // 5 with house 8; 4 with house 14; 3 with the three parts of a reflex face and the
+    // notch's sections clear.
     assert!(
-        f.refused <= 4,
-        "houses refused by the validator {} > 4",
+        f.refused <= 3,
+        "houses refused by the validator {} > 3",
         f.refused
     );
     // 1 once two faces of one missing wall are cut by one plane (house 14).

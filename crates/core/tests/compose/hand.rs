@@ -15,6 +15,7 @@ fn skeleton(edges: &[[f64; 3]]) -> CornerSkeleton {
         reflex_faces: Vec::new(),
         scales: Vec::new(),
         keep_order: false,
+        reflex_along_edges: false,
     })
     .unwrap()
     .skeleton

@@ -213,6 +213,7 @@ fn random_config(rng: &mut Rng) -> CornerConfig {
             reflex_faces: Vec::new(),
             scales: Vec::new(),
             keep_order: false,
+            reflex_along_edges: false,
         }),
         details,
         assign,
