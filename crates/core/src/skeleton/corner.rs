@@ -183,8 +183,15 @@ impl CornerSkeleton {
                 }
                 let lambda =
                     std::f64::consts::TAU - crate::geom::angle_between(unit[k], unit[(k + 1) % n]);
-                let splits: Vec<DVec3> = if along_edges && lambda > THREE_PARTS_ABOVE {
-                    vec![-unit[(k + 1) % n], -unit[k]]
+                // Along the edges' lines only where no other edge runs there (an edge
+                // carried straight on through the top would be a virtual edge's twin).
+                let free = |v: DVec3| unit.iter().all(|e| (*e - v).length() >= SAME_DIRECTION);
+                let lines = [-unit[(k + 1) % n], -unit[k]];
+                let splits: Vec<DVec3> = if along_edges
+                    && lambda > THREE_PARTS_ABOVE
+                    && lines.iter().all(|v| free(*v))
+                {
+                    lines.to_vec()
                 } else {
                     vec![-sum.normalize()]
                 };
