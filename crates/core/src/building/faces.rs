@@ -335,7 +335,16 @@ fn along_boundary(
             let q = builder.mesh.positions[last as usize];
             let h = q.dot(unit) - offset;
             let id = builder.mesh.positions.len() as u32;
-            builder.mesh.positions.push(*x + unit * h);
+            // Lifted from the face's plane, not from the model's vertex: a real face's
+            // vertices lie off its fitted plane by the input's precision (millimetres on
+            // a wall given in millimetres), which lifting the vertex itself carries into
+            // the face's offset plane, so the loop was not planar. Within that precision
+            // (the extraction's collinearity, as the straight test above) the vertex is
+            // on the face; farther off, the model's face bends there and stays as it is
+            // (docs/ALGORITHM.md §13, "A bend of the boundary inside a face").
+            let off = x.dot(unit) - offset;
+            let off = if off.abs() <= line_tol { off } else { 0.0 };
+            builder.mesh.positions.push(*x + unit * (h - off));
             points.push(id);
         }
         if next == start {

@@ -834,3 +834,73 @@ fn a_noisy_box_without_a_wall_cuts_its_bands_along_the_sections_direction() {
         one_disc(&s);
     }
 }
+
+/// The box without its wall at x = 0 whose floor's outline bends inside the floor at the
+/// missing side: a notch to (0.6, 4) between (0, 0) and (0, 8), the notch's vertex given
+/// `lift` above the floor (a model in millimetres: its vertices off their face's plane by
+/// its precision).
+fn box_with_a_notched_floor(lift: f64) -> String {
+    box_without("wall3").replace("f 1 2 3 4\n", "f 1 2 3 4 9\n") + &format!("v 0.6 4 {lift}\n")
+}
+
+#[test]
+fn a_bend_of_the_boundary_a_few_millimetres_off_its_face_is_built_in_the_faces_plane() {
+    // 3 mm: below the extraction's collinearity (3 × 1.4 mm on this 14 m box), the input's
+    // precision. The floor's loop turns at the notch lifted from the floor's plane to its
+    // layer's height; lifted from the vertex itself it stood 3 mm off the layer's plane and
+    // the floor was refused as not planar.
+    let soup = read_obj(
+        box_with_a_notched_floor(0.003).as_bytes(),
+        "notched-box.obj",
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let floor = b
+        .faces
+        .iter()
+        .position(|f| f.normal.z < -0.9)
+        .expect("a floor") as u32;
+    assert!(b.faces[floor as usize].planar);
+    let s = solved_with_defaults(&b, "notched-box.obj");
+    one_disc(&s);
+    // The floor's interior is one piece in the floor's offset plane, through the notch.
+    let pieces: Vec<usize> = s
+        .roles
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| **r == cornerfold::PieceRole::FaceInterior { face: floor })
+        .map(|(k, _)| k)
+        .collect();
+    let [piece] = pieces[..] else {
+        panic!("floor pieces {pieces:?}")
+    };
+    let vertices: Vec<glam::DVec3> = s
+        .mesh
+        .triangles
+        .iter()
+        .zip(&s.mesh.triangle_piece)
+        .filter(|(_, &p)| p as usize == piece)
+        .flat_map(|(t, _)| t.iter())
+        .map(|&v| s.mesh.positions[v as usize])
+        .collect();
+    assert!(
+        vertices
+            .iter()
+            .any(|p| (p.x - 0.6).abs() < 0.05 && (p.y - 4.0).abs() < 0.05),
+        "the floor's loop turns at the notch"
+    );
+    // Every vertex at one height from the floor's plane (the plinth's free end), the
+    // notch's too.
+    let f = &b.faces[floor as usize];
+    let heights: Vec<f64> = vertices
+        .iter()
+        .map(|p| f.normal.dot(*p) - f.offset)
+        .collect();
+    let (lo, hi) = heights
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &h| {
+            (a.min(h), b.max(h))
+        });
+    assert!(hi - lo <= 1e-9, "floor heights {lo} … {hi}");
+}
