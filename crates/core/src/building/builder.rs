@@ -110,6 +110,10 @@ pub(super) struct Builder {
     pub(super) open_dirs: BTreeMap<u32, DVec3>,
     /// The open boundary's loops read per face (`stitch::OpenBoundary`).
     pub(super) boundary: OpenBoundary,
+    /// The vertices where a face's way along the open boundary turns inside the face
+    /// (`faces::along_boundary`): points of the face's field, put at its height once the
+    /// field's height is known (`faces::bends_to_field`).
+    pub(super) bends: BTreeSet<u32>,
 }
 
 impl Builder {

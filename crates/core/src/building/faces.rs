@@ -36,9 +36,9 @@ struct Leg {
     /// The edges with no corner that the way along the boundary crosses (their sections'
     /// ends are in `mitres`, between the two edges' ends).
     free: Vec<Crossed>,
-    /// The leg's edges to the open boundary are curved: `mitres` begins (or ends) with
-    /// their mitre points.
-    curved_open: bool,
+    /// The leg's edges to the open boundary are curved: `mitres` begins with the leaving
+    /// edge's mitre points (this many) and ends with the arriving edge's (this many).
+    curved_open: (usize, usize),
 }
 
 /// An edge with no corner crossed on a face's way along the open boundary: the end it is
@@ -167,7 +167,7 @@ fn walk(
         }
         let ends = b.edges[edge as usize].corners;
         let mut free = Vec::new();
-        let mut curved_open = false;
+        let mut curved_open = (0, 0);
         let (next, mitres, open) = match ends {
             [Some(x), Some(y)] if x == corner || y == corner => {
                 let mitres = match builder.mitres.get(&(edge, fi)) {
@@ -202,7 +202,7 @@ fn walk(
                 if b.edges[edge as usize].pieces.len() > 1 && before.is_empty() {
                     return Err(format!("its curved edge {edge} was not swept: not built"));
                 }
-                curved_open = !before.is_empty() || !after.is_empty();
+                curved_open = (before.len(), after.len());
                 let shift = before.len();
                 let crossed: Vec<Crossed> =
                     crossed.into_iter().map(|(e, at)| (e, at + shift)).collect();
@@ -345,6 +345,7 @@ fn along_boundary(
             let off = x.dot(unit) - offset;
             let off = if off.abs() <= line_tol { off } else { 0.0 };
             builder.mesh.positions.push(*x + unit * (h - off));
+            builder.bends.insert(id);
             points.push(id);
         }
         if next == start {
@@ -381,6 +382,28 @@ fn along_boundary(
         }
     }
     Err("its way along the open boundary does not end: not built".into())
+}
+
+/// The bends of a face's way along the open boundary among `ids`, put at the field's
+/// height `h` above the face's plane. `along_boundary` lifts a bend to the height of the
+/// loop's point before it, which is the field's where the way leaves an edge at the
+/// field's height; where it leaves a band (an edge whose detail ends at another height,
+/// the band cut at the boundary) or an edge with no corner stepping to the field, that
+/// point is at the band's or the edge's height, and the bend would stand off the field
+/// by the step. The boundary beyond the cut section is the field's (docs/ALGORITHM.md
+/// §13, "Open boundaries", "The face").
+fn bends_to_field(builder: &mut Builder, b: &BuildingSkeleton, fi: u32, ids: &[u32], h: f64) {
+    let face = &b.faces[fi as usize];
+    let len = face.normal.length();
+    let (unit, offset) = (face.normal / len, face.offset / len);
+    for &id in ids {
+        let p = builder.mesh.positions[id as usize];
+        let off = h - (p.dot(unit) - offset);
+        // Already there (the way left an edge at the field's height): kept as it is.
+        if builder.bends.contains(&id) && off.abs() > builder.tol {
+            builder.mesh.positions[id as usize] = p + unit * off;
+        }
+    }
 }
 
 /// A face on which no corner lies (a roof face between an eave and a ridge that both run
@@ -850,6 +873,7 @@ pub(super) fn face_interior(
                 steps.extend(step_to_field(builder, b, fi, c, &mut ids, h, h0)?);
             }
         }
+        bends_to_field(builder, b, fi, &ids, h0);
         if b.faces[fi as usize].planar {
             let reverse = builder.reversal(&ids).unwrap_or(false);
             return finish_with_steps(builder, ids, steps, role, reverse);
@@ -859,7 +883,7 @@ pub(super) fn face_interior(
         }
         return curved_facets(builder, ids, &curved, role);
     }
-    if legs.iter().any(|l| l.curved_open) {
+    if !b.faces[fi as usize].planar && legs.iter().any(|l| l.curved_open != (0, 0)) {
         return Err(
             "a face with steps along a curved edge ending open: not built (not implemented yet)"
                 .into(),
@@ -1070,6 +1094,17 @@ fn open_leg(
     if k < 2 {
         return Err("a leg along the open boundary without its two ends: not built".into());
     }
+    // A curved edge's mitre points lie on the face's loop between its corner's run and
+    // its cut point: where the edge is at the field's height the field passes them in
+    // walking order, as a straight edge's cut point; a band along a curved edge would
+    // need its inner line carried through the mitre planes.
+    let (before, after) = l.curved_open;
+    if (before > 0 && !leaves_main) || (after > 0 && !arrives_main) {
+        return Err(
+            "a face with a band along a curved edge ending open: not built (not implemented yet)"
+                .into(),
+        );
+    }
     let (p_e, p_other) = (l.mitres[0], l.mitres[k - 1]);
     // Between them: tee points, and the sections' ends of the edges with no corner that
     // the way crosses, each stepping to the field when its detail ends at another height.
@@ -1085,6 +1120,7 @@ fn open_leg(
             pieces.extend(strip.map(|s| s.to_vec()));
         }
     }
+    bends_to_field(builder, b, fi, &middle, main);
     let other = l.open;
     let end_of = |edge: u32| -> Result<End, String> {
         Ok((

@@ -349,6 +349,7 @@ pub fn stitch(
         field_steps: BTreeMap::new(),
         open_dirs: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
+        bends: BTreeSet::new(),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
     let mut messages = Vec::new();

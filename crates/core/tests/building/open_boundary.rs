@@ -678,12 +678,11 @@ fn a_band_ending_where_its_face_goes_on_is_joined_to_the_field_in_the_cut() {
     }
 }
 
-#[test]
-fn a_curved_edge_ending_open_is_swept_through_its_mitre_to_the_boundary() {
-    // The box without its wall at x = 0 whose front wall bends by 10° at x = 5 (two
-    // facets, one face): its top and ground edges are curved (two pieces each) and end
-    // open at x = 0.
-    let obj = [
+/// The box without its wall at x = 0 whose front wall bends by 10° at x = 5 (two
+/// facets, one face): its top and ground edges are curved (two pieces each) and end open
+/// at x = 0.
+fn bent_box() -> String {
+    [
         "v 0 0 0",
         "v 5 0 0",
         "v 10 0.8816 0",
@@ -703,8 +702,12 @@ fn a_curved_edge_ending_open_is_swept_through_its_mitre_to_the_boundary() {
     ]
     .iter()
     .map(|l| format!("{l}\n"))
-    .collect::<String>();
-    let soup = read_obj(obj.as_bytes(), "bent.obj", Unit::M).unwrap();
+    .collect::<String>()
+}
+
+#[test]
+fn a_curved_edge_ending_open_is_swept_through_its_mitre_to_the_boundary() {
+    let soup = read_obj(bent_box().as_bytes(), "bent.obj", Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
     let curved_open: Vec<usize> = (0..b.edges.len())
         .filter(|&k| b.edges[k].pieces.len() == 2 && b.edges[k].corners.contains(&None))
@@ -903,4 +906,139 @@ fn a_bend_of_the_boundary_a_few_millimetres_off_its_face_is_built_in_the_faces_p
             (a.min(h), b.max(h))
         });
     assert!(hi - lo <= 1e-9, "floor heights {lo} … {hi}");
+}
+
+#[test]
+fn a_bend_of_the_boundary_beyond_a_band_is_at_the_fields_height() {
+    // The notched floor (exactly at z = 0) with the uniform layer (0.2 m) on one of its
+    // edges along x (y = 0 or y = 8) and the plinth (0.12 m) on the others: the floor has a
+    // band along that edge from its corner at x = 10 to the open boundary, and the field's
+    // way along the boundary turns at the notch. The notch is the field's: at the plinth's
+    // height, not the band's (whichever way the face's walk meets the band).
+    let soup = read_obj(
+        box_with_a_notched_floor(0.0).as_bytes(),
+        "notched-box.obj",
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let floor = b
+        .faces
+        .iter()
+        .position(|f| f.normal.z < -0.9)
+        .expect("a floor") as u32;
+    for y in [0.0, 8.0] {
+        let band = b
+            .edges
+            .iter()
+            .position(|e| {
+                e.faces.contains(&floor)
+                    && (e.start.y - y).abs() < 1e-9
+                    && (e.end.y - y).abs() < 1e-9
+            })
+            .expect("the floor's edge along x") as u32;
+        let mut c = config("notched-box.obj");
+        c.overrides.push(cornerfold::EdgeAssign {
+            edge: band,
+            detail: Some(cornerfold::DetailSource::Library(
+                "library:uniform-layer".into(),
+            )),
+            axis1_face: b.edges[band as usize].faces[0],
+            reason: None,
+        });
+        let s = solve_building(&b, &c, "notched-box.obj").unwrap();
+        assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+        assert!(s.messages.is_empty(), "band at y = {y}: {:?}", s.messages);
+        one_disc(&s);
+        let notch: Vec<glam::DVec3> = s
+            .mesh
+            .triangles
+            .iter()
+            .flatten()
+            .map(|&v| s.mesh.positions[v as usize])
+            .filter(|p| (p.x - 0.6).abs() < 0.05 && (p.y - 4.0).abs() < 0.05)
+            .collect();
+        assert!(!notch.is_empty(), "the floor's loop turns at the notch");
+        for p in notch {
+            assert!(
+                (p.z + 0.12).abs() <= 1e-9,
+                "band at y = {y}: {p:?} not at the plinth's height"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_height() {
+    // The bent box's floor with the uniform layer (0.2 m) on its back edge: its curved
+    // front edge and its back edge end at 0.2 m, its edge at x = 10 (the plinth) at 0.12 m.
+    // The field is at the curved edge's height and runs along it through its mitre point
+    // to the open boundary, and back along the back edge; the plinth is a band between the
+    // steps at the two corners. Before, any face with steps along a curved edge ending
+    // open was refused.
+    let soup = read_obj(bent_box().as_bytes(), "bent.obj", Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let floor = b
+        .faces
+        .iter()
+        .position(|f| f.normal.z < -0.9)
+        .expect("a floor") as u32;
+    let back = b
+        .edges
+        .iter()
+        .position(|e| {
+            e.faces.contains(&floor)
+                && (e.start.y - 8.0).abs() < 1e-9
+                && (e.end.y - 8.0).abs() < 1e-9
+        })
+        .expect("the floor's back edge") as u32;
+    let mut c = config("bent.obj");
+    c.overrides.push(cornerfold::EdgeAssign {
+        edge: back,
+        detail: Some(cornerfold::DetailSource::Library(
+            "library:uniform-layer".into(),
+        )),
+        axis1_face: b.edges[back as usize].faces[0],
+        reason: None,
+    });
+    let s = solve_building(&b, &c, "bent.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(
+        !s.messages
+            .iter()
+            .any(|m| m.starts_with(&format!("face {floor}:"))),
+        "{:?}",
+        s.messages
+    );
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    // The field passes the curved edge's mitre point: a vertex of the floor's interior on
+    // the mitre plane (through (5, 0), normal to the bisector of the two pieces'
+    // directions), in the layer outside the bent wall, at the field's height.
+    let d2 = glam::DVec3::new(5.0, 0.8816, 0.0).normalize();
+    let mitre = (glam::DVec3::X + d2).normalize();
+    let interior: Vec<usize> = s
+        .roles
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| **r == cornerfold::PieceRole::FaceInterior { face: floor })
+        .map(|(k, _)| k)
+        .collect();
+    assert!(
+        s.mesh
+            .triangles
+            .iter()
+            .zip(&s.mesh.triangle_piece)
+            .filter(|(_, p)| interior.contains(&(**p as usize)))
+            .flat_map(|(t, _)| t.iter())
+            .any(|&k| {
+                let p = s.mesh.positions[k as usize];
+                (p - glam::DVec3::new(5.0, 0.0, p.z)).dot(mitre).abs() < 1e-9
+                    && (p.y + 0.2).abs() < 1e-9
+                    && (p.z + 0.2).abs() < 1e-9
+            }),
+        "no field point on the mitre plane"
+    );
+    assert!(s
+        .roles
+        .contains(&cornerfold::PieceRole::FaceInterior { face: floor }));
 }
