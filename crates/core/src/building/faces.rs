@@ -18,6 +18,9 @@ use crate::skeleton::extract::BuildingSkeleton;
 struct Visit {
     corner: u32,
     single: bool,
+    /// A reflex face's virtual joint points (its parts' runs meet there), when the corner
+    /// splits the face.
+    joints: Vec<u32>,
     inp: Vec<u32>,
     step: Vec<u32>,
     out: Vec<u32>,
@@ -90,27 +93,52 @@ fn walk(
             last = (last + 1) % n;
         }
         let here = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let mut joints: Vec<u32> = Vec::new();
         let (run, far) = if last != j {
-            let h = here.left.2;
-            let (mut k, mut end) = (j, here);
+            let mut parts = vec![here];
+            let mut k = j;
             while k != last {
                 k = (k + 1) % n;
-                end = r.runs[k].ok_or(format!(
+                parts.push(r.runs[k].ok_or(format!(
                     "corner {corner}: no plain part on a part of this reflex face"
-                ))?;
-                let h2 = end.right.2;
-                if !here.single() || !end.single() || (h2 - h).abs() > 100.0 * builder.tol {
-                    return Err(format!("corner {corner}: the parts of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+                ))?);
+            }
+            // The parts meet across each virtual edge at its joint point: a part's right
+            // piece and the next part's left piece are one flat piece when they end at one
+            // height there. One part of two may have its own step (its two edges' details
+            // at different heights, Fig. 6.7): the run keeps that step.
+            for w in parts.windows(2) {
+                let (h, h2) = (w[0].right.2, w[1].left.2);
+                if (h2 - h).abs() > 100.0 * builder.tol {
+                    return Err(format!("corner {corner}: the parts of the reflex face end at different heights where they meet ({h:.4} m and {h2:.4} m): not implemented yet"));
                 }
             }
-            let whole = (here.left.0, end.right.1, h);
-            (
-                Run {
-                    left: whole,
-                    right: whole,
+            // Between the parts' runs, the virtual joint points (on the ring, in order).
+            joints = parts[..parts.len() - 1]
+                .iter()
+                .map(|p| r.ids[p.right.1])
+                .collect();
+            let end = parts[parts.len() - 1];
+            let stepped: Vec<usize> = (0..parts.len()).filter(|&k| !parts[k].single()).collect();
+            let run = match stepped[..] {
+                [] => {
+                    let whole = (here.left.0, end.right.1, here.left.2);
+                    Run {
+                        left: whole,
+                        right: whole,
+                    }
+                }
+                // The run before the step spans the parts before it, the run after it the
+                // parts after it (their ring ranges are contiguous through the joints).
+                [s] => Run {
+                    left: (here.left.0, parts[s].left.1, parts[s].left.2),
+                    right: (parts[s].right.0, end.right.1, parts[s].right.2),
                 },
-                (last + 1) % n,
-            )
+                _ => {
+                    return Err(format!("corner {corner}: {} parts of the reflex face have a step: not implemented yet", stepped.len()));
+                }
+            };
+            (run, (last + 1) % n)
         } else {
             (here, (j + 1) % n)
         };
@@ -133,6 +161,7 @@ fn walk(
         let mut visit = Visit {
             corner,
             single: run.single(),
+            joints,
             inp: pl,
             step,
             out: pr,
@@ -1037,13 +1066,22 @@ fn stepped(
             return Err("a band of one height along several edges up to the open boundary: not built (not implemented yet)".into());
         }
         let end = &legs[(j + 1) % n].visit;
-        let inner = band_inner_line(builder, b, fi, &chain, end)?;
-        let mut band: Vec<u32> = v.out.clone();
+        let mut inner = band_inner_line(builder, b, fi, &chain, end)?;
+        // At a reflex corner whose step lies in one half of the face, the band's run
+        // there bends at the virtual joint (the two halves' segment planes meet there) and
+        // the step lies past the bend: a straight inner line to the step would cross the
+        // run. The inner line turns at the joint instead (a new vertex of the inner line,
+        // as at a corner inside the chain, on the ring itself): the run from the step to
+        // the joint is the step strip's top (docs/ALGORITHM.md §13, "A face between
+        // several heights").
+        let (out_a, turns_a) = band_from_joint(builder, v, false, &mut inner);
+        let (in_b, turns_b) = band_from_joint(builder, end, true, &mut inner);
+        let mut band: Vec<u32> = out_a;
         band.extend(chain[0].mitres.iter());
         for l in &chain[1..] {
             band.extend(l.visit.inp.iter());
         }
-        band.extend(end.inp.iter());
+        band.extend(in_b);
         let mut strips = Vec::new();
         let mut prev: Vec<u32> = v.step.clone();
         for &(xh, xm) in &inner {
@@ -1052,8 +1090,11 @@ fn stepped(
             strips.push(strip);
             prev = vec![xm, xh];
         }
-        // The band's inner line back from B's step to A's, through the new vertices.
-        band.extend(inner.iter().rev().map(|&(xh, _)| xh));
+        // The band's inner line back from B's step to A's, through the new vertices; of
+        // the points it follows along a run bent at a reflex corner's joints, only the
+        // farthest joint bounds the band (the rest lie on the run, under the strips).
+        let line = &inner[turns_a.saturating_sub(1)..inner.len() - turns_b.saturating_sub(1)];
+        band.extend(line.iter().rev().map(|&(xh, _)| xh));
         let mut last = prev;
         last.extend(end.step.iter());
         strips.push(last);
@@ -1066,6 +1107,65 @@ fn stepped(
         builder.polygon_as(p, role, reverse)?;
     }
     Ok((main_ids, curved))
+}
+
+/// The band's run at a chain's end corner (`v.out` at its first corner A, `v.inp` at its
+/// last corner B when `arriving`) where a reflex corner's virtual joints lie inside it:
+/// the run bends at them, so the band's inner line follows the run from the step to the
+/// joint farthest from it (each point added to `inner` with its copy at the field's
+/// height: the step moved along the run, one planar quad per segment), and the band
+/// begins (ends) there. Otherwise the whole run. Returns the run and how many points
+/// were added to `inner` (at its front for A, its back for B).
+fn band_from_joint(
+    builder: &mut Builder,
+    v: &Visit,
+    arriving: bool,
+    inner: &mut Vec<(u32, u32)>,
+) -> (Vec<u32>, usize) {
+    let run = if arriving { &v.inp } else { &v.out };
+    let at: Vec<usize> = v
+        .joints
+        .iter()
+        .filter_map(|x| run.iter().position(|y| y == x))
+        .collect();
+    // The joint farthest from the step along the run (the step's band point is the run's
+    // first point at A, its last at B).
+    let far = if arriving {
+        at.iter().copied().min().filter(|&k| k + 1 < run.len())
+    } else {
+        at.iter().copied().max().filter(|&k| k > 0)
+    };
+    let (Some(k), false, true) = (far, v.single, v.step.len() >= 2) else {
+        return (run.clone(), 0);
+    };
+    // The step runs from the field to the band at A, from the band to the field at B.
+    let (field, band) = if arriving {
+        (v.step[v.step.len() - 1], v.step[0])
+    } else {
+        (v.step[0], v.step[v.step.len() - 1])
+    };
+    let pos = |id: u32| builder.mesh.positions[id as usize];
+    let lift = pos(field) - pos(band);
+    let followed: Vec<u32> = if arriving {
+        run[k..run.len() - 1].to_vec()
+    } else {
+        run[1..=k].to_vec()
+    };
+    let mut turns = Vec::with_capacity(followed.len());
+    for q in followed {
+        let copy = builder.mesh.positions.len() as u32;
+        let lifted = builder.mesh.positions[q as usize] + lift;
+        builder.mesh.positions.push(lifted);
+        turns.push((q, copy));
+    }
+    let count = turns.len();
+    if arriving {
+        inner.extend(turns);
+        (run[..=k].to_vec(), count)
+    } else {
+        inner.splice(0..0, turns);
+        (run[k..].to_vec(), count)
+    }
 }
 
 /// A leg of a face with steps that runs from corner A (`l`) along its edge e to the open

@@ -11,4 +11,5 @@ mod need;
 mod notch;
 mod open_boundary;
 mod real_buildings;
+mod reflex_steps;
 mod semantics;

@@ -158,10 +158,12 @@ fn rotterdam_lod2_houses() {
     // not yet built): 208; 169 with the all-re-entrant corners (their edges and faces
     // now built); 198 with the bands at the open boundary cut along the direction their
     // edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m); 159 together;
-    // 150 with the three parts of a reflex face and the notch's sections clear.
+    // 150 with the three parts of a reflex face and the notch's sections clear; 146 with
+    // the open boundary's bends lifted from the face's plane to the field's height, steps
+    // along a curved edge ending open and a reflex face with a step (ALGORITHM.md §13).
     assert!(
-        f.unbuilt <= 150,
-        "edges and faces not built {} > 150",
+        f.unbuilt <= 146,
+        "edges and faces not built {} > 146",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
