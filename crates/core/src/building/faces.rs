@@ -18,6 +18,9 @@ use crate::skeleton::extract::BuildingSkeleton;
 struct Visit {
     corner: u32,
     single: bool,
+    /// A reflex face's virtual joint points (its parts' runs meet there), when the corner
+    /// splits the face.
+    joints: Vec<u32>,
     inp: Vec<u32>,
     step: Vec<u32>,
     out: Vec<u32>,
@@ -36,9 +39,9 @@ struct Leg {
     /// The edges with no corner that the way along the boundary crosses (their sections'
     /// ends are in `mitres`, between the two edges' ends).
     free: Vec<Crossed>,
-    /// The leg's edges to the open boundary are curved: `mitres` begins (or ends) with
-    /// their mitre points.
-    curved_open: bool,
+    /// The leg's edges to the open boundary are curved: `mitres` begins with the leaving
+    /// edge's mitre points (this many) and ends with the arriving edge's (this many).
+    curved_open: (usize, usize),
 }
 
 /// An edge with no corner crossed on a face's way along the open boundary: the end it is
@@ -90,27 +93,52 @@ fn walk(
             last = (last + 1) % n;
         }
         let here = r.runs[j].ok_or(format!("corner {corner}: no plain part on this face"))?;
+        let mut joints: Vec<u32> = Vec::new();
         let (run, far) = if last != j {
-            let h = here.left.2;
-            let (mut k, mut end) = (j, here);
+            let mut parts = vec![here];
+            let mut k = j;
             while k != last {
                 k = (k + 1) % n;
-                end = r.runs[k].ok_or(format!(
+                parts.push(r.runs[k].ok_or(format!(
                     "corner {corner}: no plain part on a part of this reflex face"
-                ))?;
-                let h2 = end.right.2;
-                if !here.single() || !end.single() || (h2 - h).abs() > 100.0 * builder.tol {
-                    return Err(format!("corner {corner}: the parts of the reflex face end at different heights ({h:.4} m and {h2:.4} m): not implemented yet"));
+                ))?);
+            }
+            // The parts meet across each virtual edge at its joint point: a part's right
+            // piece and the next part's left piece are one flat piece when they end at one
+            // height there. One part of two may have its own step (its two edges' details
+            // at different heights, Fig. 6.7): the run keeps that step.
+            for w in parts.windows(2) {
+                let (h, h2) = (w[0].right.2, w[1].left.2);
+                if (h2 - h).abs() > 100.0 * builder.tol {
+                    return Err(format!("corner {corner}: the parts of the reflex face end at different heights where they meet ({h:.4} m and {h2:.4} m): not implemented yet"));
                 }
             }
-            let whole = (here.left.0, end.right.1, h);
-            (
-                Run {
-                    left: whole,
-                    right: whole,
+            // Between the parts' runs, the virtual joint points (on the ring, in order).
+            joints = parts[..parts.len() - 1]
+                .iter()
+                .map(|p| r.ids[p.right.1])
+                .collect();
+            let end = parts[parts.len() - 1];
+            let stepped: Vec<usize> = (0..parts.len()).filter(|&k| !parts[k].single()).collect();
+            let run = match stepped[..] {
+                [] => {
+                    let whole = (here.left.0, end.right.1, here.left.2);
+                    Run {
+                        left: whole,
+                        right: whole,
+                    }
+                }
+                // The run before the step spans the parts before it, the run after it the
+                // parts after it (their ring ranges are contiguous through the joints).
+                [s] => Run {
+                    left: (here.left.0, parts[s].left.1, parts[s].left.2),
+                    right: (parts[s].right.0, end.right.1, parts[s].right.2),
                 },
-                (last + 1) % n,
-            )
+                _ => {
+                    return Err(format!("corner {corner}: {} parts of the reflex face have a step: not implemented yet", stepped.len()));
+                }
+            };
+            (run, (last + 1) % n)
         } else {
             (here, (j + 1) % n)
         };
@@ -133,6 +161,7 @@ fn walk(
         let mut visit = Visit {
             corner,
             single: run.single(),
+            joints,
             inp: pl,
             step,
             out: pr,
@@ -167,7 +196,7 @@ fn walk(
         }
         let ends = b.edges[edge as usize].corners;
         let mut free = Vec::new();
-        let mut curved_open = false;
+        let mut curved_open = (0, 0);
         let (next, mitres, open) = match ends {
             [Some(x), Some(y)] if x == corner || y == corner => {
                 let mitres = match builder.mitres.get(&(edge, fi)) {
@@ -202,7 +231,7 @@ fn walk(
                 if b.edges[edge as usize].pieces.len() > 1 && before.is_empty() {
                     return Err(format!("its curved edge {edge} was not swept: not built"));
                 }
-                curved_open = !before.is_empty() || !after.is_empty();
+                curved_open = (before.len(), after.len());
                 let shift = before.len();
                 let crossed: Vec<Crossed> =
                     crossed.into_iter().map(|(e, at)| (e, at + shift)).collect();
@@ -335,7 +364,17 @@ fn along_boundary(
             let q = builder.mesh.positions[last as usize];
             let h = q.dot(unit) - offset;
             let id = builder.mesh.positions.len() as u32;
-            builder.mesh.positions.push(*x + unit * h);
+            // Lifted from the face's plane, not from the model's vertex: a real face's
+            // vertices lie off its fitted plane by the input's precision (millimetres on
+            // a wall given in millimetres), which lifting the vertex itself carries into
+            // the face's offset plane, so the loop was not planar. Within that precision
+            // (the extraction's collinearity, as the straight test above) the vertex is
+            // on the face; farther off, the model's face bends there and stays as it is
+            // (docs/ALGORITHM.md §13, "A bend of the boundary inside a face").
+            let off = x.dot(unit) - offset;
+            let off = if off.abs() <= line_tol { off } else { 0.0 };
+            builder.mesh.positions.push(*x + unit * (h - off));
+            builder.bends.insert(id);
             points.push(id);
         }
         if next == start {
@@ -372,6 +411,28 @@ fn along_boundary(
         }
     }
     Err("its way along the open boundary does not end: not built".into())
+}
+
+/// The bends of a face's way along the open boundary among `ids`, put at the field's
+/// height `h` above the face's plane. `along_boundary` lifts a bend to the height of the
+/// loop's point before it, which is the field's where the way leaves an edge at the
+/// field's height; where it leaves a band (an edge whose detail ends at another height,
+/// the band cut at the boundary) or an edge with no corner stepping to the field, that
+/// point is at the band's or the edge's height, and the bend would stand off the field
+/// by the step. The boundary beyond the cut section is the field's (docs/ALGORITHM.md
+/// §13, "Open boundaries", "The face").
+fn bends_to_field(builder: &mut Builder, b: &BuildingSkeleton, fi: u32, ids: &[u32], h: f64) {
+    let face = &b.faces[fi as usize];
+    let len = face.normal.length();
+    let (unit, offset) = (face.normal / len, face.offset / len);
+    for &id in ids {
+        let p = builder.mesh.positions[id as usize];
+        let off = h - (p.dot(unit) - offset);
+        // Already there (the way left an edge at the field's height): kept as it is.
+        if builder.bends.contains(&id) && off.abs() > builder.tol {
+            builder.mesh.positions[id as usize] = p + unit * off;
+        }
+    }
 }
 
 /// A face on which no corner lies (a roof face between an eave and a ridge that both run
@@ -841,6 +902,7 @@ pub(super) fn face_interior(
                 steps.extend(step_to_field(builder, b, fi, c, &mut ids, h, h0)?);
             }
         }
+        bends_to_field(builder, b, fi, &ids, h0);
         if b.faces[fi as usize].planar {
             let reverse = builder.reversal(&ids).unwrap_or(false);
             return finish_with_steps(builder, ids, steps, role, reverse);
@@ -850,7 +912,7 @@ pub(super) fn face_interior(
         }
         return curved_facets(builder, ids, &curved, role);
     }
-    if legs.iter().any(|l| l.curved_open) {
+    if !b.faces[fi as usize].planar && legs.iter().any(|l| l.curved_open != (0, 0)) {
         return Err(
             "a face with steps along a curved edge ending open: not built (not implemented yet)"
                 .into(),
@@ -1004,13 +1066,22 @@ fn stepped(
             return Err("a band of one height along several edges up to the open boundary: not built (not implemented yet)".into());
         }
         let end = &legs[(j + 1) % n].visit;
-        let inner = band_inner_line(builder, b, fi, &chain, end)?;
-        let mut band: Vec<u32> = v.out.clone();
+        let mut inner = band_inner_line(builder, b, fi, &chain, end)?;
+        // At a reflex corner whose step lies in one half of the face, the band's run
+        // there bends at the virtual joint (the two halves' segment planes meet there) and
+        // the step lies past the bend: a straight inner line to the step would cross the
+        // run. The inner line turns at the joint instead (a new vertex of the inner line,
+        // as at a corner inside the chain, on the ring itself): the run from the step to
+        // the joint is the step strip's top (docs/ALGORITHM.md §13, "A face between
+        // several heights").
+        let (out_a, turns_a) = band_from_joint(builder, v, false, &mut inner);
+        let (in_b, turns_b) = band_from_joint(builder, end, true, &mut inner);
+        let mut band: Vec<u32> = out_a;
         band.extend(chain[0].mitres.iter());
         for l in &chain[1..] {
             band.extend(l.visit.inp.iter());
         }
-        band.extend(end.inp.iter());
+        band.extend(in_b);
         let mut strips = Vec::new();
         let mut prev: Vec<u32> = v.step.clone();
         for &(xh, xm) in &inner {
@@ -1019,8 +1090,11 @@ fn stepped(
             strips.push(strip);
             prev = vec![xm, xh];
         }
-        // The band's inner line back from B's step to A's, through the new vertices.
-        band.extend(inner.iter().rev().map(|&(xh, _)| xh));
+        // The band's inner line back from B's step to A's, through the new vertices; of
+        // the points it follows along a run bent at a reflex corner's joints, only the
+        // farthest joint bounds the band (the rest lie on the run, under the strips).
+        let line = &inner[turns_a.saturating_sub(1)..inner.len() - turns_b.saturating_sub(1)];
+        band.extend(line.iter().rev().map(|&(xh, _)| xh));
         let mut last = prev;
         last.extend(end.step.iter());
         strips.push(last);
@@ -1033,6 +1107,65 @@ fn stepped(
         builder.polygon_as(p, role, reverse)?;
     }
     Ok((main_ids, curved))
+}
+
+/// The band's run at a chain's end corner (`v.out` at its first corner A, `v.inp` at its
+/// last corner B when `arriving`) where a reflex corner's virtual joints lie inside it:
+/// the run bends at them, so the band's inner line follows the run from the step to the
+/// joint farthest from it (each point added to `inner` with its copy at the field's
+/// height: the step moved along the run, one planar quad per segment), and the band
+/// begins (ends) there. Otherwise the whole run. Returns the run and how many points
+/// were added to `inner` (at its front for A, its back for B).
+fn band_from_joint(
+    builder: &mut Builder,
+    v: &Visit,
+    arriving: bool,
+    inner: &mut Vec<(u32, u32)>,
+) -> (Vec<u32>, usize) {
+    let run = if arriving { &v.inp } else { &v.out };
+    let at: Vec<usize> = v
+        .joints
+        .iter()
+        .filter_map(|x| run.iter().position(|y| y == x))
+        .collect();
+    // The joint farthest from the step along the run (the step's band point is the run's
+    // first point at A, its last at B).
+    let far = if arriving {
+        at.iter().copied().min().filter(|&k| k + 1 < run.len())
+    } else {
+        at.iter().copied().max().filter(|&k| k > 0)
+    };
+    let (Some(k), false, true) = (far, v.single, v.step.len() >= 2) else {
+        return (run.clone(), 0);
+    };
+    // The step runs from the field to the band at A, from the band to the field at B.
+    let (field, band) = if arriving {
+        (v.step[v.step.len() - 1], v.step[0])
+    } else {
+        (v.step[0], v.step[v.step.len() - 1])
+    };
+    let pos = |id: u32| builder.mesh.positions[id as usize];
+    let lift = pos(field) - pos(band);
+    let followed: Vec<u32> = if arriving {
+        run[k..run.len() - 1].to_vec()
+    } else {
+        run[1..=k].to_vec()
+    };
+    let mut turns = Vec::with_capacity(followed.len());
+    for q in followed {
+        let copy = builder.mesh.positions.len() as u32;
+        let lifted = builder.mesh.positions[q as usize] + lift;
+        builder.mesh.positions.push(lifted);
+        turns.push((q, copy));
+    }
+    let count = turns.len();
+    if arriving {
+        inner.extend(turns);
+        (run[..=k].to_vec(), count)
+    } else {
+        inner.splice(0..0, turns);
+        (run[k..].to_vec(), count)
+    }
 }
 
 /// A leg of a face with steps that runs from corner A (`l`) along its edge e to the open
@@ -1061,6 +1194,17 @@ fn open_leg(
     if k < 2 {
         return Err("a leg along the open boundary without its two ends: not built".into());
     }
+    // A curved edge's mitre points lie on the face's loop between its corner's run and
+    // its cut point: where the edge is at the field's height the field passes them in
+    // walking order, as a straight edge's cut point; a band along a curved edge would
+    // need its inner line carried through the mitre planes.
+    let (before, after) = l.curved_open;
+    if (before > 0 && !leaves_main) || (after > 0 && !arrives_main) {
+        return Err(
+            "a face with a band along a curved edge ending open: not built (not implemented yet)"
+                .into(),
+        );
+    }
     let (p_e, p_other) = (l.mitres[0], l.mitres[k - 1]);
     // Between them: tee points, and the sections' ends of the edges with no corner that
     // the way crosses, each stepping to the field when its detail ends at another height.
@@ -1076,6 +1220,7 @@ fn open_leg(
             pieces.extend(strip.map(|s| s.to_vec()));
         }
     }
+    bends_to_field(builder, b, fi, &middle, main);
     let other = l.open;
     let end_of = |edge: u32| -> Result<End, String> {
         Ok((
