@@ -160,10 +160,13 @@ fn rotterdam_lod2_houses() {
     // edge's section was carried (ten pieces off planar by 10⁻⁶–10⁻⁴ m); 159 together;
     // 150 with the three parts of a reflex face and the notch's sections clear; 146 with
     // the open boundary's bends lifted from the face's plane to the field's height, steps
-    // along a curved edge ending open and a reflex face with a step (ALGORITHM.md §13).
+    // along a curved edge ending open and a reflex face with a step (ALGORITHM.md §13);
+    // 143 once an edge of several pieces between two planar faces, its pieces within ten
+    // weld tolerances of their planes' line, is that line (ALGORITHM.md §11, "One plane
+    // per building face"): edges read as curved are swept with their faces.
     assert!(
-        f.unbuilt <= 146,
-        "edges and faces not built {} > 146",
+        f.unbuilt <= 143,
+        "edges and faces not built {} > 143",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

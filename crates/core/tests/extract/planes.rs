@@ -98,3 +98,90 @@ fn clean_models_keep_their_measured_corners() {
         assert!(b.corners.iter().all(|c| !c.from_face_planes), "{name}");
     }
 }
+
+/// A box whose roof eave has a vertex `kink` metres out of line halfway, toward the outside.
+fn kinked_eave_box(kink: f64) -> cornerfold::BuildingSkeleton {
+    let obj = format!(
+        "\
+v 0 0 0\nv 10 0 0\nv 10 6 0\nv 0 6 0\n\
+v 0 0 4\nv 10 0 4\nv 10 6 4\nv 0 6 4\n\
+v 5 {} 4\n\
+f 1 2 9\nf 2 6 9\nf 1 9 5\n\
+f 5 9 8\nf 9 6 7\nf 9 7 8\n\
+f 3 4 8\nf 3 8 7\n\
+f 4 1 5\nf 4 5 8\n\
+f 2 3 7\nf 2 7 6\n\
+f 1 4 3\nf 1 3 2\n",
+        -kink
+    );
+    let b = extract(
+        &read_obj(obj.as_bytes(), "kinked-eave.obj", Unit::M).unwrap(),
+        &ExtractOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(b.corners.len(), 8);
+    b
+}
+
+/// The eave of `kinked_eave_box(kink)`: the edge between two planar faces whose measured
+/// line passes near the kinked vertex.
+fn kinked_eave(b: &cornerfold::BuildingSkeleton, kink: f64) -> usize {
+    let at = DVec3::new(5.0, -kink, 4.0);
+    b.edges
+        .iter()
+        .position(|e| {
+            e.faces.iter().all(|&f| b.faces[f as usize].planar) && {
+                let (s, t) = (e.start, e.end);
+                let d = (t - s).normalize();
+                let r = at - s;
+                (r - d * d.dot(r)).length() < 2.0 * kink + 0.01
+            }
+        })
+        .expect("the eave")
+}
+
+/// The kink 8 mm out of line: beyond the extraction's collinearity (three weld tolerances,
+/// 3.7 mm on this box), so the eave is read as two pieces, but within ten weld tolerances
+/// of the planes' line. Its wall and roof are still planar faces, and two planes meet in
+/// one line, so the eave is one straight piece of the idealised building, on both faces'
+/// planes (docs/ALGORITHM.md §11).
+#[test]
+fn a_kinked_edge_between_two_planar_faces_is_their_planes_line() {
+    let b = kinked_eave_box(0.008);
+    assert!(
+        3.0 * b.tolerance < 0.008 && 0.008 < 10.0 * b.tolerance,
+        "{}",
+        b.tolerance
+    );
+    let ei = kinked_eave(&b, 0.008);
+    let e = &b.edges[ei];
+    assert_eq!(e.pieces.len(), 1, "edge {ei}: {:?}", e.pieces);
+    let p = &e.pieces[0];
+    for f in e.faces {
+        let face = &b.faces[f as usize];
+        assert!(
+            face.normal.dot(p.axis).abs() <= 1e-12,
+            "edge {ei} not in face {f}"
+        );
+        assert!(
+            off_plane(&b, f, p.pivot) <= 1e-9 * b.size,
+            "edge {ei}'s pivot off face {f}'s plane by {}",
+            off_plane(&b, f, p.pivot)
+        );
+    }
+}
+
+/// The kink 5 cm out of line, farther from the planes' line than ten weld tolerances: the
+/// bend is the model's, not noise, and the eave keeps its measured pieces.
+#[test]
+fn a_kink_beyond_ten_weld_tolerances_stays_in_the_edge() {
+    let b = kinked_eave_box(0.05);
+    assert!(0.05 > 10.0 * b.tolerance, "{}", b.tolerance);
+    let ei = kinked_eave(&b, 0.05);
+    assert_eq!(
+        b.edges[ei].pieces.len(),
+        2,
+        "edge {ei}: {:?}",
+        b.edges[ei].pieces
+    );
+}

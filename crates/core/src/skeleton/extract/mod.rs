@@ -520,14 +520,19 @@ fn assemble(
     let residuals = planes::plane_residuals(mesh, nb, &faces, &fitted);
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
+    let mut open_loops = open::open_loops(mesh, &nb.region_of);
     planes::idealise(
         &mut corners,
         &mut edges,
         &mut faces,
         &fitted,
         &residuals,
-        tolerance,
-        size,
+        planes::Limits {
+            tolerance,
+            size,
+            planar_angle: options.sharp_angle_deg.to_radians() * 0.1,
+        },
+        &mut open_loops,
     );
     BuildingSkeleton {
         tolerance,
@@ -536,6 +541,6 @@ fn assemble(
         edges,
         faces,
         repair: mesh.stats.clone(),
-        open_loops: open::open_loops(mesh, &nb.region_of),
+        open_loops,
     }
 }

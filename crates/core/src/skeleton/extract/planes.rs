@@ -15,7 +15,7 @@ use glam::{DMat3, DVec3};
 
 use super::neighbours::Neighbours;
 use super::weld::Welded;
-use super::{BuildingCorner, BuildingEdge, BuildingFace};
+use super::{BuildingCorner, BuildingEdge, BuildingFace, OpenLoop};
 
 /// Agreement (relative to the model's size) below which the measured geometry stands.
 pub use crate::tolerance::EXACT_RELATIVE;
@@ -286,6 +286,18 @@ fn corner_from_planes(
         .then_some((top, dirs))
 }
 
+/// The model's scales `idealise` works to.
+#[derive(Debug, Clone, Copy)]
+pub struct Limits {
+    /// The extraction's weld tolerance.
+    pub tolerance: f64,
+    /// The model's size (`BuildingSkeleton::size`).
+    pub size: f64,
+    /// The largest angle between a planar face's triangles and its mean normal (a tenth
+    /// of the sharp angle): the pieces of an edge between two planar faces may turn by it.
+    pub planar_angle: f64,
+}
+
 /// Make corners, straight edges and planar faces agree with the idealised planes
 /// (module doc); a model that already agrees keeps its measured geometry. Returns the
 /// number of corners changed.
@@ -295,9 +307,14 @@ pub fn idealise(
     faces: &mut [BuildingFace],
     fitted: &[(DVec3, f64)],
     residuals: &[f64],
-    tolerance: f64,
-    size: f64,
+    limits: Limits,
+    open_loops: &mut [OpenLoop],
 ) -> usize {
+    let Limits {
+        tolerance,
+        size,
+        planar_angle,
+    } = limits;
     let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners
         .iter()
         .map(|c| corner_from_planes(c, faces, fitted, residuals, 10.0 * tolerance))
@@ -329,6 +346,8 @@ pub fn idealise(
         }
     }
     let mut changed = 0;
+    // The open ends of merged edges: (measured end, the edge's pivot and axis).
+    let mut lines: Vec<(DVec3, DVec3, DVec3)> = Vec::new();
     for (c, i) in corners.iter_mut().zip(ideal) {
         if let Some((top, dirs)) = i {
             c.skeleton.top = top;
@@ -351,7 +370,7 @@ pub fn idealise(
         let (Some(fa), Some(fb)) = (fa, fb) else {
             continue;
         };
-        if e.pieces.len() != 1 || !fa.planar || !fb.planar {
+        if !fa.planar || !fb.planar {
             continue;
         }
         let line = fa.normal.cross(fb.normal);
@@ -359,6 +378,55 @@ pub fn idealise(
             continue;
         }
         let line = line.normalize();
+        // Two planes meet in one line: an edge of several pieces between two planar faces
+        // (its pieces a few degrees apart, within what the faces' planarity allows) is one
+        // straight piece of the idealised building. Kept as measured, the section carried
+        // along each piece's own fitted line left the faces' planes (6 mm over 3 m on a
+        // Rotterdam eave) and the faces' loops were not planar.
+        let merged = e.pieces.len() > 1;
+        if merged {
+            let cos = planar_angle.dcos();
+            if !e.pieces.iter().all(|p| p.axis.dot(line).abs() >= cos) {
+                continue;
+            }
+            // The measured chain moves onto the line only as far as a corner's point may
+            // (`corner_from_planes`' reach, ten weld tolerances), not as far as its faces'
+            // unevenness: the chain's vertices are its faces' vertices, so their unevenness
+            // always accounts for the bend. Farther, the bend is the model's and the edge
+            // stays curved (on a Rotterdam house a chain 9 cm off the planes' line at its
+            // open end ran nearly along the open boundary, and moving the end bent it).
+            let allowed = 10.0 * tolerance;
+            let m = DMat3::from_cols(fa.normal, fb.normal, line).transpose();
+            let Some(inv) = (m.determinant().abs() > MIN_SINE).then(|| m.inverse()) else {
+                continue;
+            };
+            let off_line =
+                |q: DVec3| q.distance(inv * DVec3::new(fa.offset, fb.offset, line.dot(q)));
+            let open_ends = (0..2).filter(|&k| e.corners[k].is_none()).map(|k| {
+                if k == 0 {
+                    e.start
+                } else {
+                    e.end
+                }
+            });
+            let chain = e.pieces.iter().flat_map(|p| {
+                let h = p.axis * (0.5 * p.length);
+                [p.pivot - h, p.pivot + h]
+            });
+            if !chain.chain(open_ends).all(|q| off_line(q) <= allowed) {
+                continue;
+            }
+            let length: f64 = e.pieces.iter().map(|p| p.length).sum();
+            let pivot = e.pieces.iter().map(|p| p.pivot * p.length).sum::<DVec3>()
+                / length.max(f64::MIN_POSITIVE);
+            let merged = super::EdgePiece {
+                pivot,
+                axis: e.pieces[0].axis,
+                length,
+                segments: e.pieces.iter().map(|p| p.segments).sum(),
+            };
+            e.pieces = vec![merged];
+        }
         let p = &mut e.pieces[0];
         let axis = if line.dot(p.axis) >= 0.0 { line } else { -line };
         // The pivot moves onto the planes' line: the point of both planes nearest to it.
@@ -367,6 +435,54 @@ pub fn idealise(
             p.pivot = m.inverse() * DVec3::new(fa.offset, fb.offset, axis.dot(p.pivot));
         }
         p.axis = axis;
+        if merged {
+            lines.extend(
+                (0..2)
+                    .filter(|&k| e.corners[k].is_none())
+                    .map(|k| (if k == 0 { e.start } else { e.end }, p.pivot, p.axis)),
+            );
+        }
+    }
+    // A merged edge's open end was the measured vertex, off the planes' line by the pieces'
+    // bend (up to ten weld tolerances, above): it moves to the point nearest to the lines of the
+    // merged edges ending there, and every edge end and open loop vertex at that vertex
+    // moves with it, so the building reads one point from the edge's sweep and the loop's
+    // way round the boundary alike.
+    let mut ends: Vec<(DVec3, DMat3, DVec3, f64)> = Vec::new();
+    for (at, pivot, axis) in lines {
+        // Least squares over the lines: Σ (I − a aᵀ) x = Σ (I − a aᵀ) p.
+        let m = DMat3::IDENTITY - super::pca::outer(axis, axis);
+        match ends.iter_mut().find(|x| x.0 == at) {
+            Some(x) => {
+                x.1 += m;
+                x.2 += m * pivot;
+                x.3 += 1.0;
+            }
+            None => ends.push((at, m, m * pivot, 1.0)),
+        }
+    }
+    for (at, m, rhs, count) in ends {
+        let onto = if count > 1.0 && m.determinant().abs() > MIN_SINE {
+            m.inverse() * rhs
+        } else {
+            // One line (or parallel ones): the point nearest to the measured end.
+            at - (m * at - rhs) / count
+        };
+        for q in open_loops
+            .iter_mut()
+            .flat_map(|l| l.points.iter_mut())
+            .filter(|q| **q == at)
+        {
+            *q = onto;
+        }
+        for e in edges.iter_mut() {
+            for k in 0..2 {
+                let end = if k == 0 { &mut e.start } else { &mut e.end };
+                if e.corners[k].is_none() && *end == at {
+                    *end = onto;
+                }
+            }
+        }
     }
     changed
 }
