@@ -4,8 +4,8 @@
 //! reasons, edges and faces not built, vertices, triangles, χ, the validator's verdict.
 
 use cornerfold::{
-    parse_building_config, solve_building, uniform_assignment, BuildingConfig, BuildingSkeleton,
-    BuildingSolved, DetailSource, ExtractOptions, ModelRef, Unit,
+    is_narrow_part, parse_building_config, solve_building, uniform_assignment, BuildingConfig,
+    BuildingSkeleton, BuildingSolved, DetailSource, ExtractOptions, ModelRef, Unit,
 };
 
 const USAGE: &str = "usage: cornerfold building MODEL.obj|FILE.city.json|FILE.city.jsonl|- [--scale m|cm|mm] [--use CONFIG.json] [--detail NAME] [--config OUT.json] [--obj OUT.obj] [--glb OUT.glb] [--ifc OUT.ifc]";
@@ -18,6 +18,9 @@ pub fn report(skeleton: &BuildingSkeleton, solved: &BuildingSolved) -> serde_jso
         "corners_solved": solved.corners.iter().filter(|o| o.solved).count(),
         "corners_failed": solved.corners.iter().filter(|o| !o.solved).map(|o| serde_json::json!({"corner": o.corner, "kind": o.kind, "message": o.message})).collect::<Vec<_>>(),
         "not_built": solved.messages,
+        // Edges the default gave the plain layer because a face beside them is narrower
+        // than their details side by side (docs/ALGORITHM.md §13, "A narrow part").
+        "narrow_parts": solved.assign.iter().filter(|a| is_narrow_part(a)).map(|a| serde_json::json!({"edge": a.edge, "reason": a.reason})).collect::<Vec<_>>(),
         "vertices": solved.verdict.vertices,
         "triangles": solved.verdict.triangles,
         "euler_characteristic": solved.verdict.euler_characteristic,

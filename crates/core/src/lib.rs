@@ -135,8 +135,9 @@ pub use building::staged::{
     finish as finish_building, plan as plan_building, BuildingPlan,
 };
 pub use building::{
-    default_assignment, parse_building_config, solve_building, uniform_assignment, BuildingConfig,
-    BuildingError, BuildingSolved, BuildingVerdict, CornerOutcome, EdgeAssign, ModelRef, PieceRole,
+    default_assignment, is_narrow_part, parse_building_config, solve_building, uniform_assignment,
+    BuildingConfig, BuildingError, BuildingSolved, BuildingVerdict, CornerOutcome, EdgeAssign,
+    ModelRef, PieceRole,
 };
 
 // The corner corpus (tests/cases): runner, expectations, golden hashes.

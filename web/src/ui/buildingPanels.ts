@@ -211,7 +211,11 @@ export function buildingEdgesPanel(deps: BuildingPanelDeps): HTMLElement {
         el("span", { class: "edge-name", text: `e${i}` }),
         el("span", {
           class: "edge-kind",
-          text: `${e.convex ? "" : "re-entrant · "}${e.length.toFixed(2)} m · ${e.dihedral_deg.toFixed(0)}°`,
+          // The default's plain layer beside a face too narrow for the edge's detail is
+          // said on the row, not only in the reason (core: `building::narrow`).
+          text: `${e.convex ? "" : "re-entrant · "}${e.length.toFixed(2)} m · ${e.dihedral_deg.toFixed(0)}°${
+            a.reason?.startsWith("a narrow part: ") ? " · narrow part" : ""
+          }`,
           title: a.reason ?? "",
         }),
         el("span", { class: `detail-name${a.detail === null ? " none" : ""}`, text: detailLabel(a.detail) }),

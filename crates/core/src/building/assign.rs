@@ -35,7 +35,8 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
         .iter()
         .map(|c| c.skeleton.top.z)
         .fold(f64::INFINITY, f64::min);
-    b.edges
+    let mut assign: Vec<EdgeAssign> = b
+        .edges
         .iter()
         .enumerate()
         .map(|(k, e)| {
@@ -122,7 +123,9 @@ pub fn default_assignment(b: &BuildingSkeleton) -> Vec<EdgeAssign> {
                 reason: Some(reason.into()),
             }
         })
-        .collect()
+        .collect();
+    super::narrow::plain_where_narrow(b, &mut assign);
+    assign
 }
 
 /// The rule for an edge between two faces the model names (CityJSON semantics, read into

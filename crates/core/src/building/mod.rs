@@ -19,6 +19,7 @@ pub mod config;
 pub mod corners;
 mod faces;
 pub mod ifc;
+mod narrow;
 mod sections;
 pub mod staged;
 pub mod stitch;
@@ -29,6 +30,7 @@ pub use assign::{default_assignment, uniform_assignment};
 pub use builder::PieceRole;
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef};
 pub use corners::CornerOutcome;
+pub use narrow::is_narrow_part;
 
 use crate::skeleton::extract::BuildingSkeleton;
 use crate::solution::Mesh;

@@ -6,8 +6,9 @@
 
 use cornerfold::{
     building_corner_config, classify_compound, corner_demand, default_assignment, extract,
-    library_detail, plan_building, read_obj, solve_building, BuildingConfig, BuildingSkeleton,
-    BuildingSolved, ErrorKind, ExtractOptions, FaceReading, ModelRef, SkeletonSpec, Unit,
+    is_narrow_part, library_detail, plan_building, read_obj, solve_building, BuildingConfig,
+    BuildingSkeleton, BuildingSolved, DetailSource, EdgeAssign, ErrorKind, ExtractOptions,
+    FaceReading, ModelRef, SkeletonSpec, Unit,
 };
 
 fn model(name: &str, unit: Unit) -> BuildingSkeleton {
@@ -264,7 +265,8 @@ fn a_facade_step_is_solved_by_a_per_edge_d_and_closes() {
 }
 
 #[test]
-fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_is_refused_where_not() {
+fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_plain_layer_where_not()
+{
     // A part 1.5 m wide: its plinth and parapet edges across the narrow walls are shorter
     // than their corners ask (about 0.95 m each), but a narrow wall holds both wall
     // corners' details (0.3 m each into it) with room: per face, the proper parts of its
@@ -285,8 +287,7 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_is_refused_wh
     // 0.5 m wide (the Hague's tiny building parts): the condition asks d > w / sin λ on the
     // short edge at both its ends, w the wall corner's reach into the narrow wall (its
     // board, 0.3 m), so 2·w > |e| leaves no per-edge d: the two corners' boards overlap
-    // across the whole wall — a face narrower than its edges' details (the band form, not
-    // built). Every corner is refused by name.
+    // across the whole wall — a face narrower than its edges' details.
     let wall = library_detail("insulated-wall-corner").unwrap();
     let n = wall.contours[0].points.len();
     let w = wall.contours[0].points[1..n - 1]
@@ -294,12 +295,66 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_is_refused_wh
         .map(|p| p.x)
         .fold(0.0, f64::max);
     assert!(2.0 * w > 0.5, "the board is {w} m");
-    let (b, s) = solve_prism(
-        &[(0.0, 0.0), (0.5, 0.0), (0.5, 6.0), (0.0, 6.0)],
-        3.0,
-        "n05.obj",
+    let narrow = [(0.0, 0.0), (0.5, 0.0), (0.5, 6.0), (0.0, 6.0)];
+    // The default gives the four vertical edges the plain layer, each named as a narrow
+    // part (docs/ALGORITHM.md §13, "A narrow part"), and the part is built whole.
+    let (b, s) = solve_prism(&narrow, 3.0, "n05.obj");
+    let vertical: Vec<u32> = (0..b.edges.len() as u32)
+        .filter(|&e| {
+            let edge = &b.edges[e as usize];
+            (edge.end - edge.start).normalize().z.abs() > 0.99
+        })
+        .collect();
+    assert_eq!(vertical.len(), 4);
+    let plain: Vec<u32> = s
+        .assign
+        .iter()
+        .filter(|a| is_narrow_part(a))
+        .map(|a| a.edge)
+        .collect();
+    assert_eq!(plain, vertical, "{:?}", s.assign);
+    for &e in &vertical {
+        let a = &s.assign[e as usize];
+        assert_eq!(
+            a.detail,
+            Some(DetailSource::Library("library:uniform-layer".into()))
+        );
+        let why = a.reason.as_deref().unwrap();
+        assert!(
+            why.contains("insulated-wall-corner → uniform-layer")
+                && why.contains("0.500 m across edge"),
+            "{why}"
+        );
+    }
+    assert!(
+        s.corners.iter().all(|c| c.solved),
+        "{:?}",
+        s.corners
+            .iter()
+            .filter_map(|c| c.message.clone())
+            .collect::<Vec<_>>()
     );
-    assert_eq!(compound_edges(&b).len(), 4);
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty() && s.verdict.closed_manifold && s.verdict.ok);
+    assert_eq!(s.verdict.euler_characteristic, 2);
+    within_box(&s, [0.0, 0.0, 0.0], [0.5, 6.0, 3.0], rho());
+
+    // The designer's own choice stands: with the insulated wall corner kept on those
+    // edges by overrides, every corner is refused by name, as the derivation says.
+    let mut keep = config();
+    keep.overrides = vertical
+        .iter()
+        .map(|&e| EdgeAssign {
+            edge: e,
+            detail: Some(DetailSource::Library(
+                "library:insulated-wall-corner".into(),
+            )),
+            axis1_face: s.assign[e as usize].axis1_face,
+            reason: None,
+        })
+        .collect();
+    let s = solve_building(&b, &keep, "n05.obj").unwrap();
+    assert!(!s.assign.iter().any(is_narrow_part));
     for c in &s.corners {
         assert_eq!(c.kind, Some(ErrorKind::NotImplemented), "{:?}", c.message);
         let m = c.message.as_deref().unwrap();
