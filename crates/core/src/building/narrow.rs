@@ -44,8 +44,8 @@ fn reach(source: &DetailSource, theta_deg: f64, t: f64, alpha_deg: f64) -> Optio
     let points = &inst.contours.first()?.points;
     let proper = points.get(1..points.len().checked_sub(1)?)?;
     let theta = theta_deg.to_radians();
-    // Axis 2 of the detail frame leaves the corner at θ from axis 1, turning clockwise
-    // (§2: the outside of both axes lies between them, at +y of axis 1).
+    // Axis 2 of the detail frame leaves the edge at θ from axis 1, on the side of −y
+    // (the outside is +y of axis 1), as `corners::reach_beyond_d` places it.
     let axis2 = glam::DVec2::new(theta.dcos(), -theta.dsin());
     let along = |dir: glam::DVec2| proper.iter().map(|p| p.dot(dir)).fold(0.0, f64::max);
     Some([along(glam::DVec2::X), along(axis2)])
