@@ -136,3 +136,39 @@ pub(super) fn plain_where_narrow(b: &BuildingSkeleton, assign: &mut [EdgeAssign]
         a.reason = Some(format!("{NARROW_PART}{was} → {PLAIN}: {why}"));
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn lib(name: &str) -> DetailSource {
+        DetailSource::Library(format!("library:{name}"))
+    }
+
+    /// The reaches at the drawn θ (90°), read off the library's drawings: the insulated
+    /// wall corner's band is 0.30 m wide on both walls (its description), the parapet
+    /// reaches nothing into the roof (its coping and upstand stand outside it) and 0.125 m
+    /// down the wall (the coping's front meets the insulation there), the plain layer
+    /// stays outside both faces.
+    #[test]
+    fn reach_is_the_proper_part_along_each_axis() {
+        let at = |name: &str| reach(&lib(name), 90.0, 0.01, 5.0).unwrap();
+        let close =
+            |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() < 1e-9 && (a[1] - b[1]).abs() < 1e-9;
+        assert!(
+            close(at("insulated-wall-corner"), [0.30, 0.30]),
+            "{:?}",
+            at("insulated-wall-corner")
+        );
+        assert!(close(at("parapet"), [0.0, 0.125]), "{:?}", at("parapet"));
+        assert!(close(at(PLAIN), [0.0, 0.0]), "{:?}", at(PLAIN));
+        // an embedded (the designer's own) detail is not read: never narrowed
+        assert!(reach(
+            &DetailSource::Embedded(serde_json::json!({})),
+            90.0,
+            0.01,
+            5.0
+        )
+        .is_none());
+    }
+}

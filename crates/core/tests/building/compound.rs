@@ -278,6 +278,8 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_pla
         "n15.obj",
     );
     assert_eq!(compound_edges(&b).len(), 4);
+    // wide enough for both wall corners' boards: the default keeps them
+    assert!(!s.assign.iter().any(is_narrow_part), "{:?}", s.assign);
     assert!(s.corners.iter().all(|c| c.solved));
     assert!(s.messages.is_empty(), "{:?}", s.messages);
     assert!(s.verdict.failures.is_empty() && s.verdict.closed_manifold && s.verdict.ok);
