@@ -151,6 +151,26 @@ fn compound_edges(b: &BuildingSkeleton) -> Vec<u32> {
         .collect()
 }
 
+/// Every corner solved, every edge swept and face built, one closed 2-manifold the
+/// validator accepts.
+fn assert_whole(s: &BuildingSolved) {
+    assert!(
+        s.corners.iter().all(|c| c.solved),
+        "{:?}",
+        s.corners
+            .iter()
+            .filter_map(|c| c.message.clone())
+            .collect::<Vec<_>>()
+    );
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
+    assert!(s.verdict.closed_manifold && s.verdict.ok);
+    assert_eq!(
+        (s.verdict.euler_characteristic, s.verdict.components),
+        (2, 1)
+    );
+}
+
 /// Every vertex of the mesh lies within `rho` of the model's box (the details' proper
 /// parts reach no farther from their edges; the free ends are joined or clipped).
 fn within_box(s: &BuildingSolved, lo: [f64; 3], hi: [f64; 3], rho: f64) {
@@ -244,23 +264,7 @@ fn a_facade_step_is_solved_by_a_per_edge_d_and_closes() {
             "{da} + {db}"
         );
     }
-    // every corner solved, every edge swept and face built, one closed 2-manifold the
-    // validator accepts
-    assert!(
-        s.corners.iter().all(|c| c.solved),
-        "{:?}",
-        s.corners
-            .iter()
-            .filter_map(|c| c.message.clone())
-            .collect::<Vec<_>>()
-    );
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    assert!(s.verdict.failures.is_empty(), "{:?}", s.verdict.failures);
-    assert!(s.verdict.closed_manifold && s.verdict.ok);
-    assert_eq!(
-        (s.verdict.euler_characteristic, s.verdict.components),
-        (2, 1)
-    );
+    assert_whole(&s);
     within_box(&s, [0.0, -1.5, 0.0], [8.0, 6.0, 3.0], rho());
 }
 
@@ -280,10 +284,7 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_pla
     assert_eq!(compound_edges(&b).len(), 4);
     // wide enough for both wall corners' boards: the default keeps them
     assert!(!s.assign.iter().any(is_narrow_part), "{:?}", s.assign);
-    assert!(s.corners.iter().all(|c| c.solved));
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    assert!(s.verdict.failures.is_empty() && s.verdict.closed_manifold && s.verdict.ok);
-    assert_eq!(s.verdict.euler_characteristic, 2);
+    assert_whole(&s);
     within_box(&s, [0.0, 0.0, 0.0], [1.5, 6.0, 3.0], rho());
 
     // 0.5 m wide (the Hague's tiny building parts): the condition asks d > w / sin λ on the
@@ -328,17 +329,7 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_pla
             "{why}"
         );
     }
-    assert!(
-        s.corners.iter().all(|c| c.solved),
-        "{:?}",
-        s.corners
-            .iter()
-            .filter_map(|c| c.message.clone())
-            .collect::<Vec<_>>()
-    );
-    assert!(s.messages.is_empty(), "{:?}", s.messages);
-    assert!(s.verdict.failures.is_empty() && s.verdict.closed_manifold && s.verdict.ok);
-    assert_eq!(s.verdict.euler_characteristic, 2);
+    assert_whole(&s);
     within_box(&s, [0.0, 0.0, 0.0], [0.5, 6.0, 3.0], rho());
 
     // The designer's own choice stands: with the insulated wall corner kept on those
