@@ -13,3 +13,4 @@ mod open_boundary;
 mod real_buildings;
 mod reflex_steps;
 mod semantics;
+mod support;

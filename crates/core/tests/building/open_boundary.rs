@@ -9,6 +9,8 @@ use cornerfold::{
     solve_building, BuildingConfig, BuildingSkeleton, BuildingSolved, BuildingVerdict, ModelRef,
 };
 
+use crate::support::{floor_of, override_detail};
+
 /// The sample box (10 × 8 × 6 m) without one of its faces (its `o` group's face lines;
 /// the vertices stay).
 fn box_without(group: &str) -> String {
@@ -859,11 +861,7 @@ fn a_bend_of_the_boundary_a_few_millimetres_off_its_face_is_built_in_the_faces_p
     )
     .unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = b
-        .faces
-        .iter()
-        .position(|f| f.normal.z < -0.9)
-        .expect("a floor") as u32;
+    let floor = floor_of(&b);
     assert!(b.faces[floor as usize].planar);
     let s = solved_with_defaults(&b, "notched-box.obj");
     one_disc(&s);
@@ -922,11 +920,7 @@ fn a_bend_of_the_boundary_beyond_a_band_is_at_the_fields_height() {
     )
     .unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = b
-        .faces
-        .iter()
-        .position(|f| f.normal.z < -0.9)
-        .expect("a floor") as u32;
+    let floor = floor_of(&b);
     for y in [0.0, 8.0] {
         let band = b
             .edges
@@ -938,14 +932,7 @@ fn a_bend_of_the_boundary_beyond_a_band_is_at_the_fields_height() {
             })
             .expect("the floor's edge along x") as u32;
         let mut c = config("notched-box.obj");
-        c.overrides.push(cornerfold::EdgeAssign {
-            edge: band,
-            detail: Some(cornerfold::DetailSource::Library(
-                "library:uniform-layer".into(),
-            )),
-            axis1_face: b.edges[band as usize].faces[0],
-            reason: None,
-        });
+        override_detail(&mut c, &b, band, "uniform-layer");
         let s = solve_building(&b, &c, "notched-box.obj").unwrap();
         assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
         assert!(s.messages.is_empty(), "band at y = {y}: {:?}", s.messages);
@@ -978,11 +965,7 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
     // open was refused.
     let soup = read_obj(bent_box().as_bytes(), "bent.obj", Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = b
-        .faces
-        .iter()
-        .position(|f| f.normal.z < -0.9)
-        .expect("a floor") as u32;
+    let floor = floor_of(&b);
     let back = b
         .edges
         .iter()
@@ -993,14 +976,7 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
         })
         .expect("the floor's back edge") as u32;
     let mut c = config("bent.obj");
-    c.overrides.push(cornerfold::EdgeAssign {
-        edge: back,
-        detail: Some(cornerfold::DetailSource::Library(
-            "library:uniform-layer".into(),
-        )),
-        axis1_face: b.edges[back as usize].faces[0],
-        reason: None,
-    });
+    override_detail(&mut c, &b, back, "uniform-layer");
     let s = solve_building(&b, &c, "bent.obj").unwrap();
     assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
     assert!(

@@ -3,8 +3,10 @@
 //! the halves meet at one height across the virtual edge (docs/ALGORITHM.md, "The
 //! building", step 3 "Reflex faces", and §13 "A face between several heights").
 
+use cornerfold::Unit;
 use cornerfold::{extract, read_obj, solve_building, BuildingConfig, ExtractOptions, ModelRef};
-use cornerfold::{DetailSource, EdgeAssign, Unit};
+
+use crate::support::{floor_of, override_detail};
 
 #[test]
 fn a_reflex_face_whose_edges_end_at_different_heights_is_built_with_its_step() {
@@ -14,11 +16,7 @@ fn a_reflex_face_whose_edges_end_at_different_heights_is_built_with_its_step() {
     );
     let soup = read_obj(&std::fs::read(&path).unwrap(), &path, Unit::M).unwrap();
     let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = b
-        .faces
-        .iter()
-        .position(|f| f.normal.z < -0.9)
-        .expect("a floor") as u32;
+    let floor = floor_of(&b);
     // One of the floor's two edges at the inner corner (5, 5, 0) — to (12, 5, 0) or to
     // (5, 10, 0): the face's walk meets the step leaving the corner or arriving at it —
     // with the uniform layer (0.2 m) instead of the plinth (0.12 m) of the others.
@@ -38,13 +36,7 @@ fn a_reflex_face_whose_edges_end_at_different_heights_is_built_with_its_step() {
             scale: None,
             tolerance: None,
         });
-        let axis1_face = b.edges[edge as usize].faces[0];
-        c.overrides.push(EdgeAssign {
-            edge,
-            detail: Some(DetailSource::Library("library:uniform-layer".into())),
-            axis1_face,
-            reason: None,
-        });
+        override_detail(&mut c, &b, edge, "uniform-layer");
         let s = solve_building(&b, &c, "l-shape.obj").unwrap();
         assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
         assert!(s.messages.is_empty(), "edge to {y}: {:?}", s.messages);
