@@ -226,6 +226,23 @@ struct Snap {
     crossing: DVec2,
 }
 
+/// The ends of segment k (0: pts[k], 1: pts[k + 1]) whose part up to the crossing `x` is
+/// shorter than T but more than a point, the shorter first.
+fn short_ends(pts: &[DVec2], k: usize, x: DVec2, short: f64, point: f64) -> Vec<usize> {
+    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
+    let mut order: Vec<usize> = (0..2)
+        .filter(|&e| parts[e] > point && parts[e] < short)
+        .collect();
+    order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
+    order
+}
+
+/// A segment moved from `old` to `new` keeps its direction and does not become newly
+/// shorter than T (`short`).
+fn keeps_segment(old: DVec2, new: DVec2, short: f64) -> bool {
+    old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+}
+
 /// Where the bisector crosses the segment `k` = A→B (drawn at an angle, `<`: a chamfer or
 /// a bevel) at `x` and a part is shorter than T (`t`), the segment is
 /// moved parallel to itself, its ends sliding along their neighbours' lines, until both
@@ -247,8 +264,7 @@ fn snap_crossing(
     let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
     let point = crate::tolerance::weld_tolerance(size);
     let n = pts.len();
-    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
-    if !parts.iter().any(|&l| l > point && l < short) || k == 0 || k + 2 >= n {
+    if short_ends(pts, k, x, short, point).is_empty() || k == 0 || k + 2 >= n {
         return None;
     }
     if contour.segments[k].orientation != Orientation::Angled {
@@ -301,7 +317,7 @@ fn snap_crossing(
     // the neighbours keep their direction and do not become newly short
     let keeps = [(k - 1, k), (k + 1, k + 2)].iter().all(|&(i, j)| {
         let (old, new) = (pts[j] - pts[i], q[j] - q[i]);
-        old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+        keeps_segment(old, new, short)
     });
     // the bisector ray still crosses the envelope once, in S
     let side: Vec<f64> = q.iter().map(|p| cross2(b, *p)).collect();
@@ -336,12 +352,8 @@ fn chamfer_corner(
     let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
     let point = crate::tolerance::weld_tolerance(size);
     let n = pts.len();
-    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
     // e: the short part's end (0: P = pts[k], 1: P = pts[k + 1]); the shorter first
-    let mut order: Vec<usize> = (0..2)
-        .filter(|&e| parts[e] > point && parts[e] < short)
-        .collect();
-    order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
+    let order = short_ends(pts, k, x, short, point);
     for e in order {
         // P, its far end F along the split segment, its other neighbour O
         let (p, f, o) = if e == 0 {
@@ -402,7 +414,7 @@ fn chamfer_corner(
         // the two segments keep their direction and do not become newly short
         let keeps = [(a, pts[f]), (c, pts[o])].iter().all(|&(from, to)| {
             let (old, new) = (to - pp, to - from);
-            old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+            keeps_segment(old, new, short)
         });
         if !keeps {
             continue;
@@ -458,11 +470,7 @@ fn shift_corner(
     let size = crate::tolerance::size_of(pts.iter().map(|p| p.length()));
     let point = crate::tolerance::weld_tolerance(size);
     let n = pts.len();
-    let parts = [(x - pts[k]).length(), (pts[k + 1] - x).length()];
-    let mut order: Vec<usize> = (0..2)
-        .filter(|&e| parts[e] > point && parts[e] < short)
-        .collect();
-    order.sort_by(|&a, &c| parts[a].total_cmp(&parts[c]));
+    let order = short_ends(pts, k, x, short, point);
     let side = |q: DVec2| cross2(b, q);
     for e in order {
         // P, the split segment's far end F, O's far end Q and Q's other neighbour R
@@ -496,7 +504,7 @@ fn shift_corner(
         }
         let keeps = changed.iter().all(|&(i, j)| {
             let (old, new) = (pts[j] - pts[i], q[j] - q[i]);
-            old.dot(new) > 0.0 && (new.length() >= short || new.length() >= old.length())
+            keeps_segment(old, new, short)
         });
         // the two segments at P run to the two sides of the bisector, no other one crosses
         // the outward ray
