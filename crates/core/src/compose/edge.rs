@@ -175,14 +175,8 @@ pub(crate) fn split_envelope(
             detail_class: Some(contour.segments[j].orientation),
         },
         None => SegmentInfo {
-            owner,
-            source: None,
-            fixed_shape: chamfer_group,
-            parent: None,
-            child: None,
-            significant: false,
-            exact: None,
             detail_class: Some(Orientation::Angled),
+            ..SegmentInfo::made(owner, chamfer_group)
         },
     };
     let mut first = Polyline {

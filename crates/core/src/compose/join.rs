@@ -287,14 +287,8 @@ fn step(
         &r.segments[0]
     };
     segments.push(SegmentInfo {
-        owner: higher.owner,
-        source: None,
-        fixed_shape: None,
-        parent: None,
-        child: None,
-        significant: false,
         exact: Some(FeatureOrientation::Vertical),
-        detail_class: None,
+        ..SegmentInfo::made(higher.owner, None)
     });
     vertices.extend_from_slice(&r.vertices);
     segments.extend_from_slice(&r.segments);

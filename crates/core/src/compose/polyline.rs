@@ -23,6 +23,23 @@ pub(crate) struct SegmentInfo {
     pub detail_class: Option<crate::detail::Orientation>,
 }
 
+impl SegmentInfo {
+    /// A segment the composition made (a chamfer, a join's jog), of edge `owner` and no
+    /// detail segment: no source, parent or child, not significant, no class.
+    pub fn made(owner: u32, fixed_shape: Option<u32>) -> SegmentInfo {
+        SegmentInfo {
+            owner,
+            source: None,
+            fixed_shape,
+            parent: None,
+            child: None,
+            significant: false,
+            exact: None,
+            detail_class: None,
+        }
+    }
+}
+
 /// `segments[k]` joins `vertices[k]` and `vertices[k+1]`.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub(crate) struct Polyline {

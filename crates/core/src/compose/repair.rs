@@ -100,20 +100,12 @@ fn chamfer(p: &Polyline, k: usize, lim: &Limits) -> Option<Polyline> {
     } else {
         left.owner
     };
-    let chamfer = SegmentInfo {
-        owner,
-        source: None,
-        fixed_shape: if left.fixed_shape == right.fixed_shape {
-            left.fixed_shape
-        } else {
-            None
-        },
-        parent: None,
-        child: None,
-        significant: false,
-        exact: None,
-        detail_class: None,
+    let fixed_shape = if left.fixed_shape == right.fixed_shape {
+        left.fixed_shape
+    } else {
+        None
     };
+    let chamfer = SegmentInfo::made(owner, fixed_shape);
     let mut q = p.clone();
     q.vertices[k] = a;
     q.vertices.insert(k + 1, b);
@@ -142,16 +134,7 @@ fn chamfer_from_joint(p: &Polyline, k: usize, s: usize, lim: &Limits) -> Option<
     let far = if other == k { k + 1 } else { k - 1 };
     let end = v + (p.vertices[far] - v).normalize() * cut;
     let info = &p.segments[s];
-    let chamfer = SegmentInfo {
-        owner: info.owner,
-        source: None,
-        fixed_shape: None,
-        parent: None,
-        child: None,
-        significant: false,
-        exact: None,
-        detail_class: None,
-    };
+    let chamfer = SegmentInfo::made(info.owner, None);
     let mut q = p.clone();
     q.vertices[k] = end;
     q.segments[s] = chamfer;
