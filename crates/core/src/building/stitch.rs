@@ -588,14 +588,6 @@ pub fn stitch(
     // built after its edges' cut points were made (a tee point, a step's copies): they
     // are no part of the mesh (and would count in its Euler characteristic).
     crate::solution::compact(&mut builder.mesh);
-    // The validator's tolerance: 10⁻⁸ × the mesh's size about its box centre.
-    let centre = builder.mesh.positions.iter().fold(
-        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
-        |(lo, hi), p| (lo.min(*p), hi.max(*p)),
-    );
-    let check_tol =
-        crate::tolerance::weld_tolerance(builder.mesh.size_about((centre.0 + centre.1) * 0.5));
-    super::weld::flip_slivers(&mut builder.mesh, check_tol);
     Stitched {
         mesh: builder.mesh,
         roles: builder.roles,

@@ -456,8 +456,8 @@ fn push_piece(mesh: &mut Mesh, normal: DVec3, offset: f64, step: u32) -> u32 {
 /// Planar pieces from `apex` over the opening edges. Consecutive edges whose triangles
 /// with the apex are coplanar form one planar polygon (with the apex), and so do edges
 /// whose line passes through the apex (a seam running into it): such a polygon is
-/// triangulated by ear clipping, so vertices on the apex's lines stay corners (no
-/// T-junction). When every edge lies in one plane the apex is inside: a plain fan.
+/// triangulated (constrained Delaunay) on its own vertices, so vertices on the apex's lines
+/// stay corners (no T-junction). When every edge lies in one plane the apex is inside: a plain fan.
 fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
     let m = polygon.len();
     let apex_index = match polygon
@@ -479,7 +479,11 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
             let [pa, pb, pc] = [a, b, apex_index].map(|i| mesh.positions[i as usize]);
             let cross = (pb - pa).cross(pc - pa);
             let longest = (pb - pa).length().max((pc - pa).length());
-            (cross.length() > tol * longest).then(|| {
+            // On the edge's line within ten tolerances (the building's edge weld): the apex
+            // is met from the bordering pieces' planes, each true to the tolerance, so
+            // where it should lie on an edge's line it misses it by a few; a triangle that
+            // thin is a sliver to the building's larger tolerance.
+            (cross.length() > 10.0 * tol * longest).then(|| {
                 let n = cross.normalize();
                 (n, n.dot(pa))
             })
@@ -563,7 +567,14 @@ fn fan(mesh: &mut Mesh, polygon: &[u32], apex: DVec3, step: u32, tol: f64) {
         }
         let pts: Vec<DVec3> = ring.iter().map(|&i| mesh.positions[i as usize]).collect();
         let piece = push_piece(mesh, n, d, step);
-        let tris = triangulate_polygon(&pts, n, tol).unwrap_or_default();
+        // The run's ring by constrained Delaunay (as the pieces, `assemble`): the apex may
+        // lie on the ring's first or last edge to a few tolerances (on the seam between two
+        // runs' planes), where ear clipping cuts the ear at the apex — a sliver no larger
+        // tolerance (a building's) accepts — and Delaunay takes the diagonal from the apex.
+        // Ear clipping where spade refuses the ring.
+        let tris = super::cdt::triangulate_region(&pts, n, &[(0..pts.len()).collect()])
+            .or_else(|_| triangulate_polygon(&pts, n, tol))
+            .unwrap_or_default();
         for [a, b, c] in tris {
             mesh.triangles.push([ring[a], ring[b], ring[c]]);
             mesh.triangle_piece.push(piece);
@@ -605,5 +616,41 @@ mod tests {
         assert!(!closes(&mesh, &[0, 1, 2, 3], 0), "edges 2-3, 3-0 open");
         mesh.triangles.push([0, 2, 3]);
         assert!(closes(&mesh, &[0, 1, 2, 3], 0));
+    }
+
+    /// The smallest height of the mesh's triangles over their longest sides.
+    fn thinnest(mesh: &Mesh) -> f64 {
+        mesh.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| mesh.positions[i as usize]);
+                let longest = (b - a).length().max((c - b).length()).max((a - c).length());
+                (b - a).cross(c - a).length() / longest
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    #[test]
+    fn an_apex_a_few_tolerances_off_the_crease_of_two_runs_leaves_no_sliver() {
+        // The opening B → C → A → P: B, C, A on the floor, P over the middle of A–B, so
+        // two runs meet on the line A–B (the floor's and the wall's), and the apex lies on
+        // it but for 3 tolerances (planes met to their accuracy). The floor's run A, M, B, C
+        // must not be cut at M (the ear B, A, M: 3·10⁻⁸ high).
+        let tol = 1e-8;
+        let (a, b) = (DVec3::ZERO, DVec3::new(0.05, 0.0, 0.0));
+        let c = DVec3::new(0.035, -0.04, 0.0);
+        let p = DVec3::new(0.02, 0.0, 0.02);
+        let apex = DVec3::new(0.02, 3.0 * tol, 0.0);
+        let mut mesh = Mesh {
+            positions: vec![b, c, a, p],
+            ..Default::default()
+        };
+        fan(&mut mesh, &[0, 1, 2, 3], apex, 0, tol);
+        assert!(closes(&mesh, &[0, 1, 2, 3], 0));
+        assert!(
+            thinnest(&mesh) > 10.0 * tol,
+            "a sliver: {}",
+            thinnest(&mesh)
+        );
     }
 }

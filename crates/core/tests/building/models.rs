@@ -243,9 +243,8 @@ fn the_l_shape_builds_all_but_its_inner_corners() {
 }
 
 /// The defect variants of the sample models (scripts/gen-models.mjs): one object per
-/// polygon, duplicated and flipped faces, T-junctions give the same closed building
-/// (pentagon-tjunctions since the building flips the slivers a corner solution leaves,
-/// `building::weld::flip_slivers`). The -noise and -cracks variants: the next test.
+/// polygon, duplicated and flipped faces, T-junctions give the same closed building. The
+/// -noise and -cracks variants: the next test.
 #[test]
 fn the_defect_variants_with_clean_geometry_are_closed() {
     for base in ["box", "l-shape", "pentagon", "hipped", "hall"] {
