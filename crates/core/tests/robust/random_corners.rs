@@ -81,7 +81,10 @@ const DEFAULT_CASES: usize = 2_000;
 /// solved before and after one fewer has a short arris (541) and the caps above 2 % are the
 /// same ones; of the 11, 4 have a short arris (1058, 1068, 1574, 1620) and 9 a cap above
 /// 2 % (220, 622, 752, 1058, 1068, 1536, 1574, 1620, 1993: 3.7–33 % of their area).
-const MAX_SHORT_ARRIS: usize = 545;
+/// 543 since the cap's runs are triangulated by constrained Delaunay (`solution::cap`,
+/// "the apex on a crease"): the same 1,421 solve, two fewer keep a sliver-thin arris at a
+/// fan's apex; the caps above 2 % are unchanged.
+const MAX_SHORT_ARRIS: usize = 543;
 const MAX_CAP_ABOVE_2PCT: usize = 612;
 const MAX_INTERNAL: usize = 0;
 /// A single solve slower than this is reported as a (near-)hang.
