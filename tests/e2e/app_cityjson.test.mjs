@@ -152,6 +152,16 @@ for (const [name, count] of FILES) {
       }
       await screenshot(page, `cityjson-${name}-narrow`);
     }
+
+    // an object with a face built as the model warps it: the verdict line names its faces
+    const warped = report.objects.find((e) => e.built && (e.faceted_faces ?? []).length > 0);
+    if (warped) {
+      await page.locator(`#city-objects button[data-object="${warped.id}"]`).click();
+      await objectBuilt(page, warped.id);
+      const said = await page.locator("#building-verdict").textContent();
+      const faces = warped.faceted_faces.map((f) => f.face).join(", ");
+      assert.match(said, new RegExp(`faces? ${faces} built faceted, as the model warps`), said);
+    }
     assert.deepEqual(errors, []);
     await page.close();
   });

@@ -21,6 +21,9 @@ pub fn report(skeleton: &BuildingSkeleton, solved: &BuildingSolved) -> serde_jso
         // Edges the default gave the plain layer because a face beside them is narrower
         // than their details side by side (docs/ALGORITHM.md §13, "A narrow part").
         "narrow_parts": solved.assign.iter().filter(|a| is_narrow_part(a)).map(|a| serde_json::json!({"edge": a.edge, "reason": a.reason})).collect::<Vec<_>>(),
+        // Face interiors built as the model warps them, one planar triangle each
+        // (docs/ALGORITHM.md, "A warped face").
+        "faceted_faces": solved.faceted,
         "vertices": solved.verdict.vertices,
         "triangles": solved.verdict.triangles,
         "euler_characteristic": solved.verdict.euler_characteristic,

@@ -137,7 +137,7 @@ pub use building::staged::{
 pub use building::{
     default_assignment, is_narrow_part, parse_building_config, solve_building, uniform_assignment,
     BuildingConfig, BuildingError, BuildingSolved, BuildingVerdict, CornerOutcome, EdgeAssign,
-    ModelRef, PieceRole,
+    Faceted, ModelRef, PieceRole,
 };
 
 // The corner corpus (tests/cases): runner, expectations, golden hashes.

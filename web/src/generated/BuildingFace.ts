@@ -15,6 +15,13 @@ offset: number,
  */
 planar: boolean, 
 /**
+ * How far the model's own vertices of a planar face lie from its plane (metres; 0
+ * for a curved face): the model's warp. A face interior whose vertices all lie within
+ * it (and the tolerance) of the plane is built as the model has it, faceted
+ * (docs/ALGORITHM.md, "A warped face").
+ */
+unevenness: number, 
+/**
  * Its corners in boundary order (counter-clockwise seen from outside), when the face
  * has one boundary loop through three or more corners.
  */

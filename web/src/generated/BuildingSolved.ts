@@ -2,10 +2,16 @@
 import type { BuildingVerdict } from "./BuildingVerdict";
 import type { CornerOutcome } from "./CornerOutcome";
 import type { EdgeAssign } from "./EdgeAssign";
+import type { Faceted } from "./Faceted";
 import type { PieceRole } from "./PieceRole";
 
 export type BuildingSolved = { assign: Array<EdgeAssign>, corners: Array<CornerOutcome>, 
 /**
  * Edges not swept and faces not built, with the reason.
  */
-messages: Array<string>, roles: Array<PieceRole>, verdict: BuildingVerdict, };
+messages: Array<string>, 
+/**
+ * Face interiors built faceted, as the model warps them (docs/ALGORITHM.md, "A
+ * warped face").
+ */
+faceted: Array<Faceted>, roles: Array<PieceRole>, verdict: BuildingVerdict, };

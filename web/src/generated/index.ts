@@ -36,6 +36,7 @@ export type { ExplicitSkeleton } from "./ExplicitSkeleton";
 export type { ExtractOptions } from "./ExtractOptions";
 export type { Extraction } from "./Extraction";
 export type { FacePoint } from "./FacePoint";
+export type { Faceted } from "./Faceted";
 export type { Failure } from "./Failure";
 export type { FaithfulnessReport } from "./FaithfulnessReport";
 export type { Feature } from "./Feature";

@@ -90,11 +90,18 @@ export function statusPanel(deps: BuildingPanelDeps): HTMLElement {
     else if (store.state === "solved" && store.solved) {
       const v = store.solved.summary.verdict;
       status.textContent = `${total - failed} of ${total} corners solved · ${v.triangles} triangles`;
-      verdict.textContent = v.ok
-        ? `one closed 2-manifold (χ = ${v.euler_characteristic}), every corner, edge and face built; the validator accepts it`
-        : `${v.closed_manifold ? "closed 2-manifold" : `not closed: ${v.boundary_edges} boundary edges in ${v.boundary_loops} loops`}, χ = ${v.euler_characteristic}` +
-          (v.failures.length ? `; validator: ${v.failures.map((f) => f.check.replace(/_/g, " ")).join(", ")}` : "") +
-          (failed || store.solved.summary.messages.length ? " — what was not built is listed below" : "");
+      // A face built as the model warps it is said, never followed silently (core:
+      // `building::builder::Faceted`).
+      const faceted = store.solved.summary.faceted ?? [];
+      const warped = faceted.length
+        ? `; ${faceted.length === 1 ? "face" : "faces"} ${faceted.map((f) => f.face).join(", ")} built faceted, as the model warps ${faceted.length === 1 ? "it" : "them"} (up to ${(Math.max(...faceted.map((f) => f.off_plane)) * 1000).toFixed(1)} mm off plane)`
+        : "";
+      verdict.textContent =
+        (v.ok
+          ? `one closed 2-manifold (χ = ${v.euler_characteristic}), every corner, edge and face built; the validator accepts it`
+          : `${v.closed_manifold ? "closed 2-manifold" : `not closed: ${v.boundary_edges} boundary edges in ${v.boundary_loops} loops`}, χ = ${v.euler_characteristic}` +
+            (v.failures.length ? `; validator: ${v.failures.map((f) => f.check.replace(/_/g, " ")).join(", ")}` : "") +
+            (failed || store.solved.summary.messages.length ? " — what was not built is listed below" : "")) + warped;
     } else status.textContent = "drop an OBJ model, or open a sample";
     if (store.state !== "solved") verdict.textContent = "";
   };

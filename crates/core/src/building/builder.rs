@@ -114,6 +114,35 @@ pub(super) struct Builder {
     /// (`faces::along_boundary`): points of the face's field, put at its height once the
     /// field's height is known (`faces::bends_to_field`).
     pub(super) bends: BTreeSet<u32>,
+    /// Per face: its plane and the model's warp (`BuildingFace::unevenness`), for a planar
+    /// face; a face interior off its plane within the warp is built faceted.
+    pub(super) warps: Vec<Option<Warp>>,
+    /// The face interiors built faceted, and their pieces (one per triangle: their planes
+    /// are refitted once the mesh is welded, `refit_faceted`).
+    pub(super) faceted: Vec<Faceted>,
+}
+
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Warp {
+    pub(super) normal: DVec3,
+    pub(super) offset: f64,
+    pub(super) unevenness: f64,
+}
+
+/// A face interior built as the model has it, warped: one planar triangle per piece
+/// (docs/ALGORITHM.md, "A warped face"). Reported, so the warp is never followed silently.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[cfg_attr(feature = "ts", derive(ts_rs::TS))]
+pub struct Faceted {
+    pub face: u32,
+    /// How far its vertices lie from one plane parallel to the face's (half their spread
+    /// across it; metres): the interior stands at its details' field height above the face.
+    pub off_plane: f64,
+    /// The model's own warp of the face (metres), which bounds `off_plane`.
+    pub unevenness: f64,
+    pub triangles: u32,
+    #[serde(skip)]
+    pub(super) pieces: Vec<u32>,
 }
 
 impl Builder {
@@ -171,6 +200,12 @@ impl Builder {
             .map(|p| (p.dot(n) - offset).abs())
             .fold(0.0, f64::max);
         if off_plane > 10.0 * self.tol {
+            if let PieceRole::FaceInterior { face } = role {
+                let warp = self.warps.get(face as usize).copied().flatten();
+                if let Some(off) = warp.and_then(|w| within_warp(w, self.tol, &pts)) {
+                    return self.faceted_polygon(&ids, &pts, n, face, off);
+                }
+            }
             return Err(format!(
                 "a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built",
                 pts.len()
@@ -227,6 +262,107 @@ impl Builder {
     }
 }
 
+impl Builder {
+    /// A warped face interior: triangulated in its mean plane (spade's constrained
+    /// Delaunay; ear clipping where spade refuses it), each triangle its own planar piece.
+    fn faceted_polygon(
+        &mut self,
+        ids: &[u32],
+        pts: &[DVec3],
+        n: DVec3,
+        face: u32,
+        off_plane: f64,
+    ) -> Result<(), String> {
+        let tris = crate::solution::triangulate_region(pts, n, &[(0..pts.len()).collect()])
+            .or_else(|_| crate::solution::triangulate_polygon(pts, n, self.tol))?;
+        let mut pieces = Vec::with_capacity(tris.len());
+        for [a, b, c] in tris {
+            let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
+            let (t, normal) = if cross.dot(n) >= 0.0 {
+                ([ids[a], ids[b], ids[c]], cross.normalize())
+            } else {
+                ([ids[a], ids[c], ids[b]], -cross.normalize())
+            };
+            if !normal.is_finite() {
+                return Err(format!(
+                    "a warped piece of {} points has a degenerate triangle: not built",
+                    pts.len()
+                ));
+            }
+            let piece = self.mesh.pieces.len() as u32;
+            self.mesh.pieces.push(MeshPiece {
+                kind: PieceKind::FeatureSweep,
+                owner_edge: None,
+                face: Some(face),
+                step: 0,
+                feature: None,
+                normal,
+                offset: normal.dot(pts[a]),
+            });
+            self.roles.push(PieceRole::FaceInterior { face });
+            self.mesh.triangles.push(t);
+            self.mesh.triangle_piece.push(piece);
+            pieces.push(piece);
+        }
+        let w = self.warps[face as usize].map_or(0.0, |w| w.unevenness);
+        self.faceted.push(Faceted {
+            face,
+            off_plane,
+            unevenness: w,
+            triangles: pieces.len() as u32,
+            pieces,
+        });
+        Ok(())
+    }
+
+    /// Each faceted piece's plane from its triangle as it stands after the weld and the
+    /// cuts at the open boundary (which move vertices by up to their tolerance and cut
+    /// triangles in their own planes): a piece of one triangle is that triangle's plane.
+    pub(super) fn refit_faceted(&mut self) {
+        let pieces: BTreeSet<u32> = self
+            .faceted
+            .iter()
+            .flat_map(|f| f.pieces.iter().copied())
+            .collect();
+        // per piece its largest triangle (a cut leaves thin ones beside it)
+        let mut largest: BTreeMap<u32, (f64, DVec3, DVec3)> = BTreeMap::new();
+        for (t, tri) in self.mesh.triangles.iter().enumerate() {
+            let p = self.mesh.triangle_piece[t];
+            if !pieces.contains(&p) {
+                continue;
+            }
+            let [a, b, c] = tri.map(|i| self.mesh.positions[i as usize]);
+            let cross = (b - a).cross(c - a);
+            if largest.get(&p).is_none_or(|l| cross.length() > l.0) {
+                largest.insert(p, (cross.length(), cross, a));
+            }
+        }
+        for (p, (_, cross, a)) in largest {
+            let normal = cross.normalize();
+            if normal.is_finite() {
+                let piece = &mut self.mesh.pieces[p as usize];
+                piece.normal = normal;
+                piece.offset = normal.dot(a);
+            }
+        }
+    }
+}
+
+/// How far a face interior's points lie from one plane parallel to its face's (the
+/// interior stands at its details' field height above the face), when every one lies
+/// within the model's own warp of that face (and ten tolerances): the piece follows the
+/// model, not a defect of ours. None for a face the model has flat to the tolerance.
+fn within_warp(w: Warp, tol: f64, pts: &[DVec3]) -> Option<f64> {
+    let (lo, hi) = pts
+        .iter()
+        .map(|p| w.normal.dot(*p) - w.offset)
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), h| {
+            (lo.min(h), hi.max(h))
+        });
+    let off = (hi - lo) * 0.5;
+    (w.unevenness > 10.0 * tol && off <= w.unevenness + 10.0 * tol).then_some(off)
+}
+
 /// Every side (k, k+1) of a polygon of `m` points is a side of one of the triangles.
 fn covers_boundary(tris: &[[usize; 3]], m: usize) -> bool {
     let mut sides: Vec<(usize, usize)> = tris
@@ -279,6 +415,36 @@ pub(super) fn open_end(e: &crate::skeleton::extract::BuildingEdge) -> Option<DVe
 #[cfg(test)]
 mod fan_tests {
     use super::*;
+
+    #[test]
+    fn a_face_interior_is_faceted_only_within_the_models_own_warp() {
+        // A face z = 0 whose model vertices stand up to 4 cm off it; its interior at the
+        // field height 0.25 m above it.
+        let w = Warp {
+            normal: DVec3::Z,
+            offset: 0.0,
+            unevenness: 0.04,
+        };
+        let tol = 1e-7;
+        let at = |z: [f64; 4]| {
+            [(0.0, 0.0), (5.0, 0.0), (5.0, 4.0), (0.0, 4.0)]
+                .iter()
+                .zip(z)
+                .map(|(&(x, y), z)| DVec3::new(x, y, 0.25 + z))
+                .collect::<Vec<_>>()
+        };
+        // 3 cm between its highest and lowest point: 1.5 cm off the plane between them
+        let off = within_warp(w, tol, &at([0.0, 0.03, 0.0, 0.01])).unwrap();
+        assert!((off - 0.015).abs() < 1e-12, "{off}");
+        // 10 cm: more than the model's warp, a defect of ours: not faceted
+        assert_eq!(within_warp(w, tol, &at([0.0, 0.1, 0.0, 0.0])), None);
+        // a face the model has flat: never faceted
+        let flat = Warp {
+            unevenness: 0.0,
+            ..w
+        };
+        assert_eq!(within_warp(flat, tol, &at([0.0, 1e-5, 0.0, 0.0])), None);
+    }
 
     #[test]
     fn a_polygon_whose_triangles_miss_a_side_is_spanned_by_a_star_fan() {

@@ -27,7 +27,7 @@ mod sweep;
 mod weld;
 
 pub use assign::{default_assignment, uniform_assignment};
-pub use builder::PieceRole;
+pub use builder::{Faceted, PieceRole};
 pub use config::{parse_building_config, BuildingConfig, EdgeAssign, ModelRef};
 pub use corners::CornerOutcome;
 pub use narrow::is_narrow_part;
@@ -64,6 +64,9 @@ pub struct BuildingSolved {
     pub corners: Vec<CornerOutcome>,
     /// Edges not swept and faces not built, with the reason.
     pub messages: Vec<String>,
+    /// Face interiors built faceted, as the model warps them (docs/ALGORITHM.md, "A
+    /// warped face").
+    pub faceted: Vec<Faceted>,
     #[serde(skip)]
     pub mesh: Mesh,
     pub roles: Vec<PieceRole>,
@@ -161,6 +164,7 @@ pub(crate) fn assemble(
         assign,
         corners: outcomes,
         messages: stitched.messages,
+        faceted: stitched.faceted,
         mesh: stitched.mesh,
         roles: stitched.roles,
         report,

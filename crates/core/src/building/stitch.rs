@@ -17,6 +17,7 @@ pub struct Stitched {
     pub mesh: Mesh,
     pub roles: Vec<PieceRole>,
     pub messages: Vec<String>,
+    pub faceted: Vec<super::builder::Faceted>,
 }
 
 fn ring_of(corner: &SolvedCorner, offset: u32, tol: f64) -> Result<Ring, String> {
@@ -350,6 +351,18 @@ pub fn stitch(
         open_dirs: BTreeMap::new(),
         boundary: OpenBoundary::new(b),
         bends: BTreeSet::new(),
+        warps: b
+            .faces
+            .iter()
+            .map(|f| {
+                f.planar.then_some(super::builder::Warp {
+                    normal: f.normal,
+                    offset: f.offset,
+                    unevenness: f.unevenness,
+                })
+            })
+            .collect(),
+        faceted: Vec::new(),
     };
     builder.open = open_planes(b, &builder.boundary, tol);
     let mut messages = Vec::new();
@@ -588,9 +601,11 @@ pub fn stitch(
     // built after its edges' cut points were made (a tee point, a step's copies): they
     // are no part of the mesh (and would count in its Euler characteristic).
     crate::solution::compact(&mut builder.mesh);
+    builder.refit_faceted();
     Stitched {
         mesh: builder.mesh,
         roles: builder.roles,
         messages,
+        faceted: builder.faceted,
     }
 }

@@ -25,6 +25,8 @@ struct Figures {
     torn: usize,
     /// Objects the validator refuses (any failure).
     refused: usize,
+    /// Face interiors built faceted, as the model warps them.
+    faceted: usize,
 }
 
 fn measure(name: &str) -> Figures {
@@ -44,6 +46,7 @@ fn measure(name: &str) -> Figures {
         unbuilt: 0,
         torn: 0,
         refused: 0,
+        faceted: 0,
     };
     for o in model
         .objects
@@ -72,6 +75,20 @@ fn measure(name: &str) -> Figures {
         f.corners += s.corners.len();
         f.solved += s.corners.iter().filter(|c| c.solved).count();
         f.unbuilt += s.messages.len();
+        // A faceted face follows the model's own warp, never more (ALGORITHM.md §13, "A
+        // warped face"); the face is the model's planar one.
+        for w in &s.faceted {
+            let face = &b.faces[w.face as usize];
+            assert!(
+                face.planar && w.unevenness == face.unevenness,
+                "{place}: {w:?}"
+            );
+            assert!(
+                w.off_plane <= w.unevenness * (1.0 + 1e-9) + 1e-5,
+                "{place}: {w:?}"
+            );
+        }
+        f.faceted += s.faceted.len();
         // Built: every corner, edge and face built and the validator content with the
         // mesh (closed, or a 2-manifold with the input's own boundary: no failure).
         let built = s.corners.iter().all(|c| c.solved)
@@ -87,8 +104,8 @@ fn measure(name: &str) -> Figures {
         f.closed += (built && s.verdict.closed_manifold) as usize;
     }
     eprintln!(
-        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by the validator ({} by more than self-intersection)",
-        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.refused, f.torn
+        "{name}: {} objects, {} built, {} closed, corners {} of {}, {} edges and faces not built, {} refused by the validator ({} by more than self-intersection), {} faces faceted",
+        f.objects, f.built, f.closed, f.solved, f.corners, f.unbuilt, f.refused, f.torn, f.faceted
     );
     f
 }
@@ -169,10 +186,11 @@ fn rotterdam_lod2_houses() {
     // 143 once an edge of several pieces between two planar faces, its pieces within ten
     // weld tolerances of their planes' line, is that line (ALGORITHM.md §11, "One plane
     // per building face"): edges read as curved are swept with their faces; 139 with the
-    // narrow parts' plain layer.
+    // narrow parts' plain layer; 137 with the two warped faces of house 23D8CA22 built
+    // faceted as the model has them (ALGORITHM.md §13, "A warped face").
     assert!(
-        f.unbuilt <= 139,
-        "edges and faces not built {} > 139",
+        f.unbuilt <= 137,
+        "edges and faces not built {} > 137",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -181,7 +199,10 @@ fn rotterdam_lod2_houses() {
     // 3 (house 8 too) once a slid section's corner just inside the field along the
     // boundary is put on the field's outline.
     // 4 (house 14 too) once two faces of one missing wall are cut by one plane.
-    assert!(f.built >= 4, "houses built {} < 4", f.built);
+    // 5 (house 23D8CA22 too) once a face interior within its face's own warp is built
+    // faceted (two faces, 2.6·10⁻⁵ and 3.2·10⁻³ m off their planes, warped 2·10⁻⁴ and
+    // 4·10⁻² m in the model).
+    assert!(f.built >= 5, "houses built {} < 5", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every

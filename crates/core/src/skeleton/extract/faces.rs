@@ -37,6 +37,7 @@ pub fn faces(
             area: area[reg],
             offset: 0.0, // set by `planes::face_offsets`
             planar: planar[reg],
+            unevenness: 0.0, // set from the final planes (`extract`)
             corners: corner_loop(&boundary[reg], corner_of),
             semantic: None,
         })

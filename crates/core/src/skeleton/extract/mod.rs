@@ -178,6 +178,11 @@ pub struct BuildingFace {
     pub offset: f64,
     /// True when every triangle is within the sharp angle's tenth of the mean normal.
     pub planar: bool,
+    /// How far the model's own vertices of a planar face lie from its plane (metres; 0
+    /// for a curved face): the model's warp. A face interior whose vertices all lie within
+    /// it (and the tolerance) of the plane is built as the model has it, faceted
+    /// (docs/ALGORITHM.md, "A warped face").
+    pub unevenness: f64,
     /// Its corners in boundary order (counter-clockwise seen from outside), when the face
     /// has one boundary loop through three or more corners.
     pub corners: Option<Vec<u32>>,
@@ -534,6 +539,12 @@ fn assemble(
         },
         &mut open_loops,
     );
+    // The warp against the face's plane as idealised (the one its pieces are built in).
+    let planes: Vec<(DVec3, f64)> = faces.iter().map(|f| (f.normal, f.offset)).collect();
+    let warp = planes::plane_residuals(mesh, nb, &faces, &planes);
+    for (f, w) in faces.iter_mut().zip(warp) {
+        f.unevenness = w;
+    }
     BuildingSkeleton {
         tolerance,
         size,
