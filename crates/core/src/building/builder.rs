@@ -199,17 +199,22 @@ impl Builder {
             .iter()
             .map(|p| (p.dot(n) - offset).abs())
             .fold(0.0, f64::max);
+        // Off its plane: built faceted when its face's warp in the model explains it
+        // (`within_warp`), else refused.
+        let mut warped = None;
         if off_plane > 10.0 * self.tol {
             if let PieceRole::FaceInterior { face } = role {
                 let warp = self.warps.get(face as usize).copied().flatten();
-                if let Some(off) = warp.and_then(|w| within_warp(w, self.tol, &pts)) {
-                    return self.faceted_polygon(&ids, &pts, n, face, off);
-                }
+                warped = warp
+                    .and_then(|w| within_warp(w, self.tol, &pts))
+                    .map(|off| (face, off));
             }
-            return Err(format!(
-                "a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built",
-                pts.len()
-            ));
+            if warped.is_none() {
+                return Err(format!(
+                    "a piece of {} points is not planar ({off_plane:.2e} m off its plane): not built",
+                    pts.len()
+                ));
+            }
         }
         // Face interiors: spade's constrained Delaunay triangulation (SPEC stage 7) — their
         // boundaries carry every event point of the pieces round them, where ear clipping
@@ -232,6 +237,9 @@ impl Builder {
         } else {
             star_fan(&pts, n, self.tol).unwrap_or(tris)
         };
+        if let Some((face, off)) = warped {
+            return self.faceted_polygon(&ids, &pts, &tris, n, face, off);
+        }
         let piece = self.mesh.pieces.len() as u32;
         let (owner_edge, face) = match role {
             PieceRole::EdgeSweep { edge } => (Some(edge), None),
@@ -263,20 +271,21 @@ impl Builder {
 }
 
 impl Builder {
-    /// A warped face interior: triangulated in its mean plane (spade's constrained
-    /// Delaunay; ear clipping where spade refuses it), each triangle its own planar piece.
+    /// A warped face interior, triangulated in its mean plane as a flat one is
+    /// (`polygon_as`): each triangle its own planar piece.
     fn faceted_polygon(
         &mut self,
         ids: &[u32],
         pts: &[DVec3],
+        tris: &[[usize; 3]],
         n: DVec3,
         face: u32,
         off_plane: f64,
     ) -> Result<(), String> {
-        let tris = crate::solution::triangulate_region(pts, n, &[(0..pts.len()).collect()])
-            .or_else(|_| crate::solution::triangulate_polygon(pts, n, self.tol))?;
-        let mut pieces = Vec::with_capacity(tris.len());
-        for [a, b, c] in tris {
+        // Every triangle oriented and planed first: a degenerate one refuses the piece
+        // before any of its triangles is in the mesh.
+        let mut planed = Vec::with_capacity(tris.len());
+        for &[a, b, c] in tris {
             let cross = (pts[b] - pts[a]).cross(pts[c] - pts[a]);
             let (t, normal) = if cross.dot(n) >= 0.0 {
                 ([ids[a], ids[b], ids[c]], cross.normalize())
@@ -289,6 +298,10 @@ impl Builder {
                     pts.len()
                 ));
             }
+            planed.push((t, normal, normal.dot(pts[a])));
+        }
+        let mut pieces = Vec::with_capacity(planed.len());
+        for (t, normal, offset) in planed {
             let piece = self.mesh.pieces.len() as u32;
             self.mesh.pieces.push(MeshPiece {
                 kind: PieceKind::FeatureSweep,
@@ -297,7 +310,7 @@ impl Builder {
                 step: 0,
                 feature: None,
                 normal,
-                offset: normal.dot(pts[a]),
+                offset,
             });
             self.roles.push(PieceRole::FaceInterior { face });
             self.mesh.triangles.push(t);
