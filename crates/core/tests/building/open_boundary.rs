@@ -848,31 +848,46 @@ fn box_with_a_notched_floor(lift: f64) -> String {
     box_without("wall3").replace("f 1 2 3 4\n", "f 1 2 3 4 9\n") + &format!("v 0.6 4 {lift}\n")
 }
 
+/// A model's skeleton (OBJ text, metres) and its floor.
+fn skeleton_and_floor(text: &str, name: &str) -> (BuildingSkeleton, u32) {
+    let soup = read_obj(text.as_bytes(), name, Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let floor = floor_of(&b);
+    (b, floor)
+}
+
+/// The pieces of a face's interior in the building mesh.
+fn interior_pieces(s: &BuildingSolved, face: u32) -> Vec<usize> {
+    s.roles
+        .iter()
+        .enumerate()
+        .filter(|(_, r)| **r == cornerfold::PieceRole::FaceInterior { face })
+        .map(|(k, _)| k)
+        .collect()
+}
+
+/// The floor's edge along x at `y` (both its ends there).
+fn floor_edge_at_y(b: &BuildingSkeleton, floor: u32, y: f64) -> u32 {
+    b.edges
+        .iter()
+        .position(|e| {
+            e.faces.contains(&floor) && (e.start.y - y).abs() < 1e-9 && (e.end.y - y).abs() < 1e-9
+        })
+        .expect("the floor's edge along x") as u32
+}
+
 #[test]
 fn a_bend_of_the_boundary_a_few_millimetres_off_its_face_is_built_in_the_faces_plane() {
     // 3 mm: below the extraction's collinearity (3 × 1.4 mm on this 14 m box), the input's
     // precision. The floor's loop turns at the notch lifted from the floor's plane to its
     // layer's height; lifted from the vertex itself it stood 3 mm off the layer's plane and
     // the floor was refused as not planar.
-    let soup = read_obj(
-        box_with_a_notched_floor(0.003).as_bytes(),
-        "notched-box.obj",
-        Unit::M,
-    )
-    .unwrap();
-    let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = floor_of(&b);
+    let (b, floor) = skeleton_and_floor(&box_with_a_notched_floor(0.003), "notched-box.obj");
     assert!(b.faces[floor as usize].planar);
     let s = solved_with_defaults(&b, "notched-box.obj");
     one_disc(&s);
     // The floor's interior is one piece in the floor's offset plane, through the notch.
-    let pieces: Vec<usize> = s
-        .roles
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| **r == cornerfold::PieceRole::FaceInterior { face: floor })
-        .map(|(k, _)| k)
-        .collect();
+    let pieces = interior_pieces(&s, floor);
     let [piece] = pieces[..] else {
         panic!("floor pieces {pieces:?}")
     };
@@ -913,24 +928,9 @@ fn a_bend_of_the_boundary_beyond_a_band_is_at_the_fields_height() {
     // band along that edge from its corner at x = 10 to the open boundary, and the field's
     // way along the boundary turns at the notch. The notch is the field's: at the plinth's
     // height, not the band's (whichever way the face's walk meets the band).
-    let soup = read_obj(
-        box_with_a_notched_floor(0.0).as_bytes(),
-        "notched-box.obj",
-        Unit::M,
-    )
-    .unwrap();
-    let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = floor_of(&b);
+    let (b, floor) = skeleton_and_floor(&box_with_a_notched_floor(0.0), "notched-box.obj");
     for y in [0.0, 8.0] {
-        let band = b
-            .edges
-            .iter()
-            .position(|e| {
-                e.faces.contains(&floor)
-                    && (e.start.y - y).abs() < 1e-9
-                    && (e.end.y - y).abs() < 1e-9
-            })
-            .expect("the floor's edge along x") as u32;
+        let band = floor_edge_at_y(&b, floor, y);
         let mut c = config("notched-box.obj");
         override_detail(&mut c, &b, band, "uniform-layer");
         let s = solve_building(&b, &c, "notched-box.obj").unwrap();
@@ -963,18 +963,8 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
     // to the open boundary, and back along the back edge; the plinth is a band between the
     // steps at the two corners. Before, any face with steps along a curved edge ending
     // open was refused.
-    let soup = read_obj(bent_box().as_bytes(), "bent.obj", Unit::M).unwrap();
-    let b = extract(&soup, &ExtractOptions::default()).unwrap();
-    let floor = floor_of(&b);
-    let back = b
-        .edges
-        .iter()
-        .position(|e| {
-            e.faces.contains(&floor)
-                && (e.start.y - 8.0).abs() < 1e-9
-                && (e.end.y - 8.0).abs() < 1e-9
-        })
-        .expect("the floor's back edge") as u32;
+    let (b, floor) = skeleton_and_floor(&bent_box(), "bent.obj");
+    let back = floor_edge_at_y(&b, floor, 8.0);
     let mut c = config("bent.obj");
     override_detail(&mut c, &b, back, "uniform-layer");
     let s = solve_building(&b, &c, "bent.obj").unwrap();
@@ -992,13 +982,7 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
     // directions), in the layer outside the bent wall, at the field's height.
     let d2 = glam::DVec3::new(5.0, 0.8816, 0.0).normalize();
     let mitre = (glam::DVec3::X + d2).normalize();
-    let interior: Vec<usize> = s
-        .roles
-        .iter()
-        .enumerate()
-        .filter(|(_, r)| **r == cornerfold::PieceRole::FaceInterior { face: floor })
-        .map(|(k, _)| k)
-        .collect();
+    let interior = interior_pieces(&s, floor);
     assert!(
         s.mesh
             .triangles
