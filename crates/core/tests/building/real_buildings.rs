@@ -83,8 +83,10 @@ fn measure(name: &str) -> Figures {
                 face.planar && w.unevenness == face.unevenness,
                 "{place}: {w:?}"
             );
+            // the builder's bound: the warp and ten weld tolerances of the building
+            let slack = 10.0 * cornerfold::weld_tolerance(b.size);
             assert!(
-                w.off_plane <= w.unevenness * (1.0 + 1e-9) + 1e-5,
+                w.unevenness > slack && w.off_plane <= w.unevenness + slack,
                 "{place}: {w:?}"
             );
         }
