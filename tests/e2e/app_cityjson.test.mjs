@@ -153,6 +153,25 @@ for (const [name, count] of FILES) {
       await screenshot(page, `cityjson-${name}-narrow`);
     }
 
+    // an object with an edge too short even for the plain layer: it is built, and its row
+    // names the thinned layer the default gave it
+    const thinned = report.objects.find(
+      (e) => e.built && (e.narrow_parts ?? []).some((n) => / thinned to /.test(n.reason)),
+    );
+    if (thinned) {
+      await page.locator(`#city-objects button[data-object="${thinned.id}"]`).click();
+      await objectBuilt(page, thinned.id);
+      for (const n of thinned.narrow_parts.filter((n) => / thinned to /.test(n.reason))) {
+        const row = page.locator(`li.bedge[data-edge="${n.edge}"]`);
+        assert.match(
+          await row.locator(".detail-name").textContent(),
+          /^uniform-layer-0\.\d\dm$/,
+          `${thinned.id} edge ${n.edge}`,
+        );
+      }
+      await screenshot(page, `cityjson-${name}-thinned`);
+    }
+
     // an object with a face built as the model warps it: the verdict line names its faces
     const warped = report.objects.find((e) => e.built && (e.faceted_faces ?? []).length > 0);
     if (warped) {

@@ -586,8 +586,10 @@ fn corner_limits(
             }
         };
         limits[i] = super::compound::Limit::Share(share);
-        let room = share - reach;
-        if room < need {
+        // Compared on the ask itself: where the share is exactly the ask (an edge shorter
+        // than the d_share split but not than the two asks), (need + reach) − reach may
+        // round to below need.
+        if share < ask {
             return Err((crate::ErrorKind::BadInput, format!(
                 "edge {e} ({}) is too short for its corners' details: its straight piece at this corner {length:.4} m; corner {corner} needs d ≥ {need:.4} m and its pieces reach {reach:.4} m beyond d, \
                  which must stay within {:.4} m (the corner's share of the piece)",
@@ -595,7 +597,7 @@ fn corner_limits(
                 share
             )));
         }
-        d = d.min(room);
+        d = d.min((share - reach).max(need));
     }
     Ok(CornerLimits { d, limits, short })
 }

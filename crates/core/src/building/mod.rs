@@ -92,9 +92,19 @@ pub fn solve_building(
         return Err(BuildingError::NoCorners { file: file.into() });
     }
     let (local, origin) = local_frame(b);
-    let assign = corners::effective_assignment(config, &default_assignment(&local));
+    let assign = assignment(&local, config);
     let (solved, outcomes) = corners::solve_corners(&local, config, &assign, file, origin);
     Ok(assemble(&local, config, assign, &solved, outcomes, origin))
+}
+
+/// Every edge's detail (docs/ALGORITHM.md, "The building", step 1): the default by edge
+/// type, then the configuration's `assign` and `overrides`, then the edges too short for
+/// their default detail at any per-edge d given the plain layer (`narrow::plain_where_short`:
+/// it measures the corners with the user's choices in place and never changes them).
+pub(crate) fn assignment(local: &BuildingSkeleton, config: &BuildingConfig) -> Vec<EdgeAssign> {
+    let mut assign = corners::effective_assignment(config, &default_assignment(local));
+    narrow::plain_where_short(local, config, &mut assign);
+    assign
 }
 
 /// The building in its local frame (docs/ALGORITHM.md, "The building", "Local frame"):

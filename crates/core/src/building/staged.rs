@@ -8,7 +8,7 @@
 //! the sample models.
 
 use super::corners::{self, CornerOutcome, SolvedCorner};
-use super::{default_assignment, BuildingConfig, BuildingError, BuildingSolved, EdgeAssign};
+use super::{BuildingConfig, BuildingError, BuildingSolved, EdgeAssign};
 use crate::config::CornerConfig;
 use crate::skeleton::extract::BuildingSkeleton;
 
@@ -35,7 +35,7 @@ pub fn plan(
     }
     let (local, origin) = super::local_frame(b);
     Ok(BuildingPlan {
-        assign: corners::effective_assignment(config, &default_assignment(&local)),
+        assign: super::assignment(&local, config),
         file: file.into(),
         local,
         origin,

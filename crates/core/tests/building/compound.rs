@@ -26,6 +26,17 @@ fn config() -> BuildingConfig {
     })
 }
 
+/// The configuration that keeps every edge's detail by edge type (the default before an
+/// edge too short for its detail is given the plain layer): each written as the user's.
+fn keeping_the_details(b: &BuildingSkeleton) -> BuildingConfig {
+    let mut c = config();
+    c.overrides = default_assignment(b)
+        .into_iter()
+        .map(|a| EdgeAssign { reason: None, ..a })
+        .collect();
+    c
+}
+
 #[test]
 fn a_box_edge_vanishes_at_half_its_length_in_both_faces() {
     // Every face of a box is a rectangle: moving its edges inwards by h, an edge between
@@ -44,8 +55,23 @@ fn a_box_edge_vanishes_at_half_its_length_in_both_faces() {
             assert!((depth - 0.5 * e.length).abs() <= 1e-9, "edge {k}: {depth}");
         }
     }
-    // and the building names it so, as not implemented
+    // By default its edges, too short for their details at any per-edge d, take the plain
+    // layer thinned to what they hold, one thickness around (ALGORITHM.md §13, "An edge too
+    // short for its own detail"), and the box is built whole.
     let s = solve_building(&b, &config(), "box-cm.obj").unwrap();
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert!(
+        s.assign.iter().any(|a| is_narrow_part(a)
+            && a.reason
+                .as_deref()
+                .is_some_and(|r| r.contains(" thinned to "))),
+        "{:?}",
+        s.assign
+    );
+    assert_whole(&s);
+    // With the library's details kept by the user, the building names each corner as a
+    // compound corner, not implemented.
+    let s = solve_building(&b, &keeping_the_details(&b), "box-cm.obj").unwrap();
     for o in &s.corners {
         assert_eq!(o.kind, Some(ErrorKind::NotImplemented), "{:?}", o.message);
         let m = o.message.as_deref().unwrap();
@@ -391,14 +417,19 @@ fn step_corners(b: &BuildingSkeleton, short: &[u32]) -> Vec<u32> {
 }
 
 #[test]
-fn a_step_a_few_centimetres_deep_is_refused_since_its_wall_is_narrower_than_its_details() {
+fn a_step_a_few_centimetres_deep_takes_thin_layers_and_with_the_designers_details_is_refused() {
     // The façade steps back by 5 cm. The step's own wall W is a strip 5 cm wide between two
     // parallel vertical corners, for the whole height of the wall; the outer corner's band
     // reaches w = 0.30 m into W (read from the library detail), the inner corner's offset
     // vertex 0.18 m. The two verticals' sections cross along their whole length, which no
-    // corner construction changes (§7–§8 contract inside a corner's segments only): the
-    // corners at the ends of the step's plinth and parapet edges are refused by name, as a
-    // face narrower than its edges' details; every other corner solves.
+    // corner construction changes (§7–§8 contract inside a corner's segments only): with
+    // the library's details kept by the user, the corners at the ends of the step's plinth
+    // and parapet edges are refused by name, as a face narrower than its edges' details;
+    // every other corner solves. By default the step's edges take the plain layer thinned
+    // to what 5 cm hold (ALGORITHM.md §13, "An edge too short for its own detail") and every
+    // corner solves; the floor and the roof then meet the layers' free ends at four heights
+    // (the thinned layer, the plinth, the wall corners, the parapet), a face interior with
+    // steps at each that is not built yet, and named.
     let depth = 0.05;
     let wall = library_detail("insulated-wall-corner").unwrap();
     let n = wall.contours[0].points.len();
@@ -408,6 +439,16 @@ fn a_step_a_few_centimetres_deep_is_refused_since_its_wall_is_narrower_than_its_
         .fold(0.0, f64::max);
     assert!(band > depth, "the band is {band} m");
     let (b, s) = solve_prism(&step_footprint(depth), 3.0, "step5cm.obj");
+    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
+    assert_eq!(s.messages.len(), 2, "{:?}", s.messages);
+    assert!(
+        s.messages.iter().all(|m| m.contains(
+            "some corner has a step between two others: a face interior with such steps is not implemented yet"
+        )),
+        "{:?}",
+        s.messages
+    );
+    let s = solve_building(&b, &keeping_the_details(&b), "step5cm.obj").unwrap();
     let short = compound_edges(&b);
     assert_eq!(
         short.len(),

@@ -128,23 +128,18 @@ fn the_hague_lod2_parts() {
     // 88 since the default gives the plain layer to the edges beside a face narrower than
     // their details side by side (ALGORITHM.md §13, "A narrow part"): one tiny part whole,
     // the other's four corners under its parapets left.
-    assert!(f.solved >= 88, "corners solved {} < 88", f.solved);
+    // 92 once an edge too short for its own detail at any per-edge d takes the plain layer,
+    // thinned to what it holds, one thickness per part (ALGORITHM.md §13, "An edge too
+    // short for its own detail"): the pier 0.28 × 0.55 m under its parapets.
+    assert_eq!(f.solved, 92, "corners solved");
     // 79 before, 48 with the compound corners, 42 with that inner wall corner, 36 with
-    // the three parts, 13 with the narrow parts' plain layer.
-    assert!(
-        f.unbuilt <= 13,
-        "edges and faces not built {} > 13",
-        f.unbuilt
-    );
+    // the three parts, 13 with the narrow parts' plain layer, 0 with the thinned layer.
+    assert_eq!(f.unbuilt, 0, "edges and faces not built");
     // Every part whose corners all solve is closed (χ = 2, validator content): 5, then 7
     // with the three parts (among them the part whose inner wall corner's cap and copings
-    // crossed the parapet edges' sweeps, `notch.rs`); 8 with the narrow parts' plain layer.
-    assert!(
-        f.built >= 8 && f.closed >= 8,
-        "built {} closed {}",
-        f.built,
-        f.closed
-    );
+    // crossed the parapet edges' sweeps, `notch.rs`); 8 with the narrow parts' plain layer;
+    // 9 with the thinned layer.
+    assert_eq!((f.built, f.closed), (9, 9), "built, closed");
     // 1 before the three parts (that part's 32 crossing pairs), none since.
     assert_eq!(f.refused, 0, "parts refused by the validator");
 }
@@ -168,8 +163,9 @@ fn rotterdam_lod2_houses() {
     // walls of a taller part) solved in the material's frame (§13).
     // 125 with the three parts of a reflex face and the notch's sections clear; 127 with
     // the narrow parts' plain layer (house DE77E78F, whose step's wall is 0.23 m wide between
-    // its two wall corners).
-    assert!(f.solved >= 127, "corners solved {} < 127", f.solved);
+    // its two wall corners); 137 with the thinned layer on edges too short for their own
+    // detail (§13): façade steps of 0.05–0.75 m in four houses.
+    assert!(f.solved >= 137, "corners solved {} < 137", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
@@ -189,10 +185,11 @@ fn rotterdam_lod2_houses() {
     // weld tolerances of their planes' line, is that line (ALGORITHM.md §11, "One plane
     // per building face"): edges read as curved are swept with their faces; 139 with the
     // narrow parts' plain layer; 137 with the two warped faces of house 23D8CA22 built
-    // faceted as the model has them (ALGORITHM.md §13, "A warped face").
+    // faceted as the model has them (ALGORITHM.md §13, "A warped face"); 108 with the
+    // thinned layer on edges too short for their own detail (§13).
     assert!(
-        f.unbuilt <= 137,
-        "edges and faces not built {} > 137",
+        f.unbuilt <= 108,
+        "edges and faces not built {} > 108",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -216,16 +213,20 @@ fn rotterdam_lod2_houses() {
     // notch's sections clear. 4 with the narrow parts' plain layer: house 8244B286 (not
     // built before either: four of its corners are not solved) has one crossing pair, a
     // piece of corner 2 with edge 8's sweep, once its step's wall corners take the plain
-    // layer (not traced).
+    // layer (not traced). 6 with the thinned layer: two houses not built before either
+    // (C9D4A5CF, DE77E78F: corners and faces unsolved beside their façade steps) now solve
+    // those corners and show three crossing pairs each; house 8244B286 adds a non-manifold
+    // vertex (not traced). No house built before is refused.
     assert!(
-        f.refused <= 4,
-        "houses refused by the validator {} > 4",
+        f.refused <= 6,
+        "houses refused by the validator {} > 6",
         f.refused
     );
-    // 1 once two faces of one missing wall are cut by one plane (house 14).
+    // 1 once two faces of one missing wall are cut by one plane (house 14); 2 with house
+    // 8244B286's non-manifold vertex.
     assert!(
-        f.torn <= 1,
-        "houses refused by more than self-intersection {} > 1",
+        f.torn <= 2,
+        "houses refused by more than self-intersection {} > 2",
         f.torn
     );
 }
