@@ -4,13 +4,18 @@
 //!
 //! Why: an edge e of face F between corners A and B, with neighbours n_A and n_B in F whose
 //! details' proper parts reach w_A and w_B into F (measured square to the neighbour), holds
-//! both only when |e| ≥ w_A / sin λ_A + w_B / sin λ_B, λ the angle of F at the corner. Below
+//! both only when |e| ≥ w_A / sin λ_A + w_B / sin λ_B + 2T, λ the angle of F at the corner
+//! (each corner's d on e at least its need, w / sin λ + T, as `corners::needed_d_by_face`). Below
 //! it the two sections overlap along the whole of the neighbours, not only near the
 //! corners, and §7–§8 contract only inside a corner's segments: no d, no compound corner,
 //! keeps both sections whole (§13 derives it). A designer's detail with a band wider than
 //! the part it wraps is not what the designer drew for that part, so the default gives
 //! such edges the plain layer of the library (no band, no step) and says why in the
 //! edge's reason; an assignment or override the user wrote is never changed.
+//!
+//! And an edge too short for its own detail (`plain_where_short`): where the detail's points
+//! outside its faces reach along the edge beyond d by more than it holds and no per-edge d
+//! plans its corners, the plain layer, thinned where even that does not fit.
 
 use super::config::EdgeAssign;
 use crate::config::DetailSource;
@@ -107,7 +112,9 @@ pub(super) fn plain_where_narrow(b: &BuildingSkeleton, assign: &mut [EdgeAssign]
             let (Some(wa), Some(wb)) = (reach_into(na, f), reach_into(nb, f)) else {
                 continue;
             };
-            let need = wa / sa + wb / sb;
+            // Each corner's d on e is at least its need there, w / sin λ + T
+            // (`corners::needed_d_by_face`): the two needs side by side.
+            let need = wa / sa + wb / sb + 2.0 * params.t;
             if e.length < need {
                 for (n, w) in [(na, wa), (nb, wb)] {
                     narrow.push((

@@ -392,6 +392,36 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_pla
     }
 }
 
+#[test]
+fn a_part_as_wide_as_its_two_wall_corner_bands_is_narrow_by_their_corners_t() {
+    // 0.61 m wide: the two wall corners' bands (0.30 m each into the narrow wall) fit side
+    // by side, but not with each corner's d at least its need, band + T: the narrow part's
+    // test counts the 2T, the vertical edges take the plain layer and the part closes.
+    let (b, s) = solve_prism(
+        &[(0.0, 0.0), (0.61, 0.0), (0.61, 6.0), (0.0, 6.0)],
+        3.0,
+        "n061.obj",
+    );
+    let narrowed: Vec<u32> = s
+        .assign
+        .iter()
+        .filter(|a| is_narrow_part(a))
+        .map(|a| a.edge)
+        .collect();
+    assert_eq!(narrowed.len(), 4, "{:?}", s.assign);
+    for &e in &narrowed {
+        let edge = &b.edges[e as usize];
+        assert!(
+            (edge.end - edge.start).normalize().z.abs() > 0.99,
+            "edge {e}"
+        );
+        let why = s.assign[e as usize].reason.as_deref().unwrap();
+        assert!(why.contains("(0.620 m;"), "{why}");
+    }
+    assert_whole(&s);
+    within_box(&s, [0.0, 0.0, 0.0], [0.61, 6.0, 3.0], rho());
+}
+
 /// The façade of `solve_prism`'s step footprint, stepping back by `depth` at x = 4.
 fn step_footprint(depth: f64) -> [(f64, f64); 6] {
     [

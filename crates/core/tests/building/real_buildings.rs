@@ -164,8 +164,9 @@ fn rotterdam_lod2_houses() {
     // 125 with the three parts of a reflex face and the notch's sections clear; 127 with
     // the narrow parts' plain layer (house DE77E78F, whose step's wall is 0.23 m wide between
     // its two wall corners); 137 with the thinned layer on edges too short for their own
-    // detail (§13): façade steps of 0.05–0.75 m in four houses.
-    assert!(f.solved >= 137, "corners solved {} < 137", f.solved);
+    // detail (§13): façade steps of 0.05–0.75 m in four houses; 139 once a narrow part
+    // counts each corner's T too (house CD98680D's 0.604 m wall between two 0.30 m bands).
+    assert!(f.solved >= 139, "corners solved {} < 139", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
@@ -186,10 +187,11 @@ fn rotterdam_lod2_houses() {
     // per building face"): edges read as curved are swept with their faces; 139 with the
     // narrow parts' plain layer; 137 with the two warped faces of house 23D8CA22 built
     // faceted as the model has them (ALGORITHM.md §13, "A warped face"); 108 with the
-    // thinned layer on edges too short for their own detail (§13).
+    // thinned layer on edges too short for their own detail (§13); 100 with the narrow
+    // part's T.
     assert!(
-        f.unbuilt <= 108,
-        "edges and faces not built {} > 108",
+        f.unbuilt <= 100,
+        "edges and faces not built {} > 100",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
