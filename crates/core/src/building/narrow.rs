@@ -313,13 +313,20 @@ pub(super) fn plain_where_short(
     if candidates.is_empty() {
         return;
     }
-    // Which corners of edge e can be planned with the assignment as it stands.
+    // Which corners of edge e can be planned with the assignment as it stands; each corner
+    // planned once per round (`known` is cleared whenever the assignment changes): a corner
+    // is shared by several edges.
+    let known = std::cell::RefCell::new(std::collections::BTreeMap::<u32, bool>::new());
     let planned = |assign: &[EdgeAssign], e: u32| -> Vec<bool> {
         b.edges[e as usize]
             .corners
             .iter()
             .flatten()
-            .map(|&c| super::corners::corner_config(b, config, assign, c, "").is_ok())
+            .map(|&c| {
+                *known.borrow_mut().entry(c).or_insert_with(|| {
+                    super::corners::corner_config(b, config, assign, c, "").is_ok()
+                })
+            })
             .collect()
     };
     let held = |assign: &[EdgeAssign], e: u32| planned(assign, e).iter().all(|&p| p);
@@ -348,6 +355,7 @@ pub(super) fn plain_where_short(
             a.reason = Some(format!("{NARROW_PART}{was} → {PLAIN}: {}", why(e)));
         }
     }
+    known.borrow_mut().clear();
     // The plain layer's points scale with its thickness (0.2 m drawn), and so does its
     // reach: the thickest whole centimetre the edge holds at one d.
     let thin: Vec<(u32, f64)> = failing
@@ -396,6 +404,7 @@ pub(super) fn plain_where_short(
             why(e)
         ));
     }
+    known.borrow_mut().clear();
     // A change after which neither corner of the edge can be planned is not made: they
     // fail for another reason (a detail the user chose beside it), and the edge keeps its
     // detail.
