@@ -371,6 +371,10 @@ pub(super) fn plain_where_short(
         .collect();
     let mut before = before;
     let thin = one_thickness_per_part(b, assign, &user, thin, &mut before);
+    let joined: Vec<(u32, u32)> = thin
+        .iter()
+        .filter_map(|&(e, _, from)| Some((e, from?)))
+        .collect();
     for (e, t, from) in thin {
         let a = &mut assign[e as usize];
         if let Some(from) = from {
@@ -409,9 +413,21 @@ pub(super) fn plain_where_short(
     // fail for another reason (a detail the user chose beside it), and the edge keeps its
     // detail.
     let plans = |assign: &[EdgeAssign], e: u32| planned(assign, e).iter().any(|&p| p);
-    let unheld: Vec<&(u32, EdgeAssign)> =
-        before.iter().filter(|(e, _)| !plans(assign, *e)).collect();
-    for (e, a) in unheld {
+    let mut unheld: std::collections::BTreeSet<u32> = before
+        .iter()
+        .filter(|(e, _)| !plans(assign, *e))
+        .map(|(e, _)| *e)
+        .collect();
+    // An edge joined to a thinned edge that is taken back goes back too: its thickness
+    // was that edge's.
+    unheld.extend(
+        joined
+            .iter()
+            .filter(|(_, from)| unheld.contains(from))
+            .map(|(e, _)| *e)
+            .collect::<Vec<_>>(),
+    );
+    for (e, a) in before.iter().filter(|(e, _)| unheld.contains(e)) {
         assign[*e as usize] = a.clone();
     }
 }
