@@ -21,6 +21,7 @@ mod faces;
 pub mod ifc;
 mod narrow;
 mod sections;
+mod short_edge;
 pub mod staged;
 pub mod stitch;
 mod sweep;
@@ -99,11 +100,11 @@ pub fn solve_building(
 
 /// Every edge's detail (docs/ALGORITHM.md, "The building", step 1): the default by edge
 /// type, then the configuration's `assign` and `overrides`, then the edges too short for
-/// their default detail at any per-edge d given the plain layer (`narrow::plain_where_short`:
+/// their default detail at any per-edge d given the plain layer (`short_edge::plain_where_short`:
 /// it measures the corners with the user's choices in place and never changes them).
 pub(crate) fn assignment(local: &BuildingSkeleton, config: &BuildingConfig) -> Vec<EdgeAssign> {
     let mut assign = corners::effective_assignment(config, &default_assignment(local));
-    narrow::plain_where_short(local, config, &mut assign);
+    short_edge::plain_where_short(local, config, &mut assign);
     assign
 }
 

@@ -1,0 +1,325 @@
+//! An edge too short for its own detail in the default assignment (docs/ALGORITHM.md §13,
+//! "An edge too short for its own detail"): a detail whose points stand outside a face
+//! reaches along its own edge beyond d at both corners; where an edge cannot hold that at
+//! one d and no per-edge d plans its corners, the default gives it the plain layer, thinned
+//! to what the edge holds where even that does not fit, one thickness per part. The
+//! across-the-face rule beside it is `narrow`'s; both name their edges as narrow parts.
+
+use super::config::EdgeAssign;
+use super::narrow::{NARROW_PART, PLAIN};
+use crate::config::DetailSource;
+use crate::detail::library_detail;
+use crate::skeleton::extract::BuildingSkeleton;
+
+/// The plain layer of thickness `t` as a detail document: the library's `uniform-layer`
+/// is this at its drawn 0.2 m (a test keeps the two the same shape), thinned for an edge
+/// too short for it (`plain_where_short`).
+fn thin_layer(t: f64) -> serde_json::Value {
+    serde_json::json!({
+        "format": "cornerfold-detail/1",
+        "name": format!("{PLAIN}-{t:.2}m"),
+        "description": format!(
+            "The library's plain layer ({PLAIN}, 0.2 m) thinned to {t:.2} m for an edge too short for it (docs/ALGORITHM.md §13, \"An edge too short for its own detail\")."
+        ),
+        "units": "m",
+        "theta_deg": 90,
+        "contours": [{
+            "name": "layer",
+            "points": [[1.0, t], [-t, t], [-t, -1.0]],
+            "segments": [{ "orientation": "=" }, { "orientation": "|" }]
+        }]
+    })
+}
+
+/// How far beyond d the pieces of edge `e`'s own detail reach along it at corner `c`
+/// (`corners::reach_beyond_d`, the part of a corner's ask that no one d can shrink), with the
+/// corner's face angles on the two sides of `e`.
+fn own_reach(
+    b: &BuildingSkeleton,
+    detail: &crate::detail::Detail,
+    theta: f64,
+    c: u32,
+    e: u32,
+) -> Option<f64> {
+    let corner = b.corners.get(c as usize)?;
+    let n = corner.edges.len();
+    let i = corner.edges.iter().position(|&x| x == e)?;
+    let sk = &corner.skeleton;
+    let lambda = [sk.face_angle(i), sk.face_angle(i + n - 1)];
+    Some(super::corners::reach_beyond_d(detail, theta, lambda))
+}
+
+/// The edges whose own detail, at one d on every edge, reaches along them beyond d by more
+/// than they hold with d ≥ T at each end (`corners::reach_beyond_d` at both corners), with
+/// that reach of the plain layer there: the candidates of `plain_where_short`. A detail
+/// whose points stand outside a face (a parapet's upstand, a coping's overhang, a layer
+/// outside the wall) meets the face's segment plane beyond d; only a per-edge d (a larger
+/// d on the neighbours tilts the plane) can take that back.
+fn too_long_at_one_d(
+    b: &BuildingSkeleton,
+    assign: &[EdgeAssign],
+    user: &std::collections::BTreeSet<u32>,
+    t_min: f64,
+) -> Vec<(u32, f64)> {
+    let plain = library_detail(PLAIN).ok();
+    let mut out = Vec::new();
+    for (ei, e) in b.edges.iter().enumerate() {
+        let ([Some(ca), Some(cb)], true) = (e.corners, e.pieces.len() <= 1) else {
+            continue;
+        };
+        if user.contains(&(ei as u32)) {
+            continue;
+        }
+        let Some(DetailSource::Library(name)) = assign.get(ei).and_then(|a| a.detail.as_ref())
+        else {
+            continue;
+        };
+        let theta = e.dihedral_deg.to_radians();
+        let ends = |d: &crate::detail::Detail| -> Option<f64> {
+            Some(own_reach(b, d, theta, ca, ei as u32)? + own_reach(b, d, theta, cb, ei as u32)?)
+        };
+        let (Some(own), Some(plain_reach)) = (
+            library_detail(name).ok().as_ref().and_then(ends),
+            plain.as_ref().and_then(ends),
+        ) else {
+            continue;
+        };
+        if own > e.length - 2.0 * t_min {
+            out.push((ei as u32, plain_reach));
+        }
+    }
+    out
+}
+
+/// The thinned edges `thin` (edge, thickness) and with them every edge of the plain layer
+/// joined to one of them through corners (edges of the plain layer meeting at a corner,
+/// and so on), each at the least thickness of its part, with the thinned edge it takes
+/// it from (None for the thinned edges themselves): a layer that changes thickness at
+/// a corner makes a step there that no one drew. Edges the user assigned are not joined;
+/// `before` gains each joined edge's assignment.
+fn one_thickness_per_part(
+    b: &BuildingSkeleton,
+    assign: &[EdgeAssign],
+    user: &std::collections::BTreeSet<u32>,
+    thin: Vec<(u32, f64)>,
+    before: &mut Vec<(u32, EdgeAssign)>,
+) -> Vec<(u32, f64, Option<u32>)> {
+    let plain = Some(DetailSource::Library(format!("library:{PLAIN}")));
+    let thinned: std::collections::BTreeMap<u32, f64> = thin.iter().copied().collect();
+    let joins = |e: u32| {
+        thinned.contains_key(&e)
+            || (!user.contains(&e) && assign.get(e as usize).map(|a| &a.detail) == Some(&plain))
+    };
+    let mut part_of: std::collections::BTreeMap<u32, usize> = Default::default();
+    let mut parts: Vec<Vec<u32>> = Vec::new();
+    for &(start, _) in &thin {
+        if part_of.contains_key(&start) {
+            continue;
+        }
+        let k = parts.len();
+        let mut part = vec![start];
+        part_of.insert(start, k);
+        let mut next = 0;
+        while let Some(&e) = part.get(next) {
+            next += 1;
+            for c in b.edges[e as usize].corners.iter().flatten() {
+                for &n in &b.corners[*c as usize].edges {
+                    if !part_of.contains_key(&n) && joins(n) {
+                        part_of.insert(n, k);
+                        part.push(n);
+                    }
+                }
+            }
+        }
+        parts.push(part);
+    }
+    let mut out = Vec::new();
+    for part in parts {
+        let Some((from, t)) = part
+            .iter()
+            .filter_map(|e| thinned.get(e).map(|t| (*e, *t)))
+            .min_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)))
+        else {
+            continue;
+        };
+        for e in part {
+            if thinned.contains_key(&e) {
+                out.push((e, t, None));
+            } else {
+                before.push((e, assign[e as usize].clone()));
+                out.push((e, t, Some(from)));
+            }
+        }
+    }
+    out
+}
+
+/// An edge too short for its own detail (docs/ALGORITHM.md §13, "An edge too short for its
+/// own detail"): where an edge's detail reaches along it beyond d by more than it holds at
+/// one d (`too_long_at_one_d`) and a corner of the edge cannot be planned even at a
+/// per-edge d (`corners::corner_config`, composition only), the default gives it the plain
+/// layer; where its corners still cannot be planned and the plain layer's own reach does
+/// not fit either, the plain layer thinned to what the edge holds (to the whole
+/// centimetre, never below T). All such edges change together in each of the two rounds,
+/// so the result does not depend on the order of the edges, and a change after which
+/// neither corner of the edge can be planned is taken back. Edges the user assigned or
+/// overrode, curved edges and edges with an open end are never changed.
+pub(super) fn plain_where_short(
+    b: &BuildingSkeleton,
+    config: &super::config::BuildingConfig,
+    assign: &mut [EdgeAssign],
+) {
+    let t_min = config.params.t;
+    let user: std::collections::BTreeSet<u32> = config
+        .assign
+        .iter()
+        .chain(config.overrides.iter())
+        .map(|a| a.edge)
+        .collect();
+    let candidates = too_long_at_one_d(b, assign, &user, t_min);
+    if candidates.is_empty() {
+        return;
+    }
+    // Which corners of edge e can be planned with the assignment as it stands; each corner
+    // planned once per round (`known` is cleared whenever the assignment changes): a corner
+    // is shared by several edges.
+    let known = std::cell::RefCell::new(std::collections::BTreeMap::<u32, bool>::new());
+    let planned = |assign: &[EdgeAssign], e: u32| -> Vec<bool> {
+        b.edges[e as usize]
+            .corners
+            .iter()
+            .flatten()
+            .map(|&c| {
+                *known.borrow_mut().entry(c).or_insert_with(|| {
+                    super::corners::corner_config(b, config, assign, c, "").is_ok()
+                })
+            })
+            .collect()
+    };
+    let held = |assign: &[EdgeAssign], e: u32| planned(assign, e).iter().all(|&p| p);
+    let why = |e: u32| {
+        format!(
+            "edge {e} is {:.3} m long, shorter than its detail's pieces reach along it beyond d at its two corners, and no per-edge d holds them (docs/ALGORITHM.md §13)",
+            b.edges[e as usize].length
+        )
+    };
+    let failing: Vec<(u32, f64)> = candidates
+        .into_iter()
+        .filter(|&(e, _)| !held(assign, e))
+        .collect();
+    let before: Vec<(u32, EdgeAssign)> = failing
+        .iter()
+        .map(|&(e, _)| (e, assign[e as usize].clone()))
+        .collect();
+    for &(e, _) in &failing {
+        let a = &mut assign[e as usize];
+        let was = match &a.detail {
+            Some(DetailSource::Library(n)) => n.trim_start_matches("library:").to_string(),
+            _ => continue,
+        };
+        if was != PLAIN {
+            a.detail = Some(DetailSource::Library(format!("library:{PLAIN}")));
+            a.reason = Some(format!("{NARROW_PART}{was} → {PLAIN}: {}", why(e)));
+        }
+    }
+    known.borrow_mut().clear();
+    // The plain layer's points scale with its thickness (0.2 m drawn), and so does its
+    // reach: the thickest whole centimetre the edge holds at one d.
+    let thin: Vec<(u32, f64)> = failing
+        .into_iter()
+        .filter(|&(e, plain_reach)| {
+            plain_reach > b.edges[e as usize].length - 2.0 * t_min && !held(assign, e)
+        })
+        .filter_map(|(e, plain_reach)| {
+            let room = b.edges[e as usize].length - 2.0 * t_min;
+            let t = (0.2 * room / plain_reach * 100.0).floor() / 100.0;
+            (t >= t_min).then_some((e, t))
+        })
+        .collect();
+    let mut before = before;
+    let thin = one_thickness_per_part(b, assign, &user, thin, &mut before);
+    let joined: Vec<(u32, u32)> = thin
+        .iter()
+        .filter_map(|&(e, _, from)| Some((e, from?)))
+        .collect();
+    for (e, t, from) in thin {
+        let a = &mut assign[e as usize];
+        if let Some(from) = from {
+            let was = if a.detail == Some(DetailSource::Library(format!("library:{PLAIN}"))) {
+                PLAIN.to_string()
+            } else {
+                "its detail".to_string()
+            };
+            let keep = a
+                .reason
+                .as_deref()
+                .and_then(|r| r.strip_prefix(NARROW_PART))
+                .map(|r| format!("; {r}"))
+                .unwrap_or_default();
+            a.detail = Some(DetailSource::Embedded(thin_layer(t)));
+            a.reason = Some(format!(
+                "{NARROW_PART}{was} thinned to {t:.2} m: the plain layer of one part is one thickness, that of edge {from} (docs/ALGORITHM.md §13){keep}"
+            ));
+            continue;
+        }
+        let was = a
+            .reason
+            .as_deref()
+            .and_then(|r| r.strip_prefix(NARROW_PART))
+            .and_then(|r| r.split(" → ").next())
+            .unwrap_or(PLAIN)
+            .to_string();
+        a.detail = Some(DetailSource::Embedded(thin_layer(t)));
+        a.reason = Some(format!(
+            "{NARROW_PART}{was} → {PLAIN} thinned to {t:.2} m: {}",
+            why(e)
+        ));
+    }
+    known.borrow_mut().clear();
+    // A change after which neither corner of the edge can be planned is not made: they
+    // fail for another reason (a detail the user chose beside it), and the edge keeps its
+    // detail.
+    let plans = |assign: &[EdgeAssign], e: u32| planned(assign, e).iter().any(|&p| p);
+    let mut unheld: std::collections::BTreeSet<u32> = before
+        .iter()
+        .filter(|(e, _)| !plans(assign, *e))
+        .map(|(e, _)| *e)
+        .collect();
+    // An edge joined to a thinned edge that is taken back goes back too: its thickness
+    // was that edge's.
+    unheld.extend(
+        joined
+            .iter()
+            .filter(|(_, from)| unheld.contains(from))
+            .map(|(e, _)| *e)
+            .collect::<Vec<_>>(),
+    );
+    for (e, a) in before.iter().filter(|(e, _)| unheld.contains(e)) {
+        assign[*e as usize] = a.clone();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The thinned layer is the library's plain layer at another thickness: at 0.2 m the
+    /// two are one shape (points, segments, θ), so thinning changes nothing else.
+    #[test]
+    fn the_thinned_layer_at_the_drawn_thickness_is_the_plain_layer() {
+        let plain = library_detail(PLAIN).unwrap();
+        let thin = crate::detail::detail_from_json_value(&thin_layer(0.2), "thin").unwrap();
+        assert_eq!(plain.theta_deg, thin.theta_deg);
+        assert_eq!(plain.contours.len(), thin.contours.len());
+        for (a, b) in plain.contours.iter().zip(&thin.contours) {
+            assert_eq!(a.points, b.points);
+            assert_eq!(a.segments, b.segments);
+        }
+        let half = crate::detail::detail_from_json_value(&thin_layer(0.1), "thin").unwrap();
+        let corner = half.contours[0].points[1];
+        assert!(
+            corner.distance(glam::DVec2::new(-0.1, 0.1)) < 1e-12,
+            "{corner}"
+        );
+    }
+}
