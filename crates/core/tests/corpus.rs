@@ -38,8 +38,13 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// weathered-throat-*): the partial contraction stops where the throat's floor is T and
 /// the hole closing's chord then leaves arrises of 0.3–6 mm and sharp corners beside it
 /// (the class the 3d check exists to show; the cases are new, no case that existed changed).
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 12;
-const MAX_CORNERS_WITH_SHARP_CORNER: usize = 108;
+/// 8 and 104 since a face stopped short of its neighbour's stop (where a feature is T)
+/// stops at least T short of it on the seam (docs/ALGORITHM.md, "Seam stops"): the gap of
+/// 0.2–3 mm it left to the cap was the arris (ul-jit4/5/6, mix-rand-n6-v2ek; 12 golden
+/// meshes changed, among them the sharp-cornered small caps of mix-hip-end-*,
+/// lib-ridge-tri-th120 and ul-jit4-keuw).
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 8;
+const MAX_CORNERS_WITH_SHARP_CORNER: usize = 104;
 /// 26 since the parameter cases vary corners where the parameter acts (`differs_from`):
 /// the fan cap on three corners that leave a cap (5–24 %), α = 10° on the 5-edge parapet
 /// pyramid (3 %) and α = 30°/45° on the 4-edge one (1.9 % → 2.1 %: a feature refused for α

@@ -674,6 +674,22 @@ fn limit_by_overlap(
             (l1 < t - e && l1 < l0 && l0 > t).then(|| max_da * (l0 - t) / (l0 - l1))
         })
         .fold(f64::INFINITY, f64::min);
+    // Stopping short of the neighbour's stop, the joint point leaves the seam between the
+    // two stops to the cap: an arris of that length. Two stops on a seam are one point or
+    // at least T apart (docs/ALGORITHM.md, "Seam stops"), so a gap below T is widened to T:
+    // the joint point moves along the seam by at least min(|left|, |right|) per unit s
+    // (edge directions, scaled at a per-edge d).
+    let per_s = frame.left.length().min(frame.right.length());
+    let to_t = if seam_stop && to_t.is_finite() && per_s > 0.0 {
+        let gap = (max_da - to_t) * frame.delta_s(1.0) * per_s;
+        if gap < t - e {
+            max_da - t / per_s / frame.delta_s(1.0)
+        } else {
+            to_t
+        }
+    } else {
+        to_t
+    };
     if to_t.is_finite() && to_t > e {
         let lim = Plan {
             delta_a: to_t,

@@ -84,8 +84,11 @@ const DEFAULT_CASES: usize = 2_000;
 /// 543 since the cap's runs are triangulated by constrained Delaunay (`solution::cap`,
 /// "the apex on a crease"): the same 1,421 solve, two fewer keep a sliver-thin arris at a
 /// fan's apex; the caps above 2 % are unchanged.
-const MAX_SHORT_ARRIS: usize = 543;
-const MAX_CAP_ABOVE_2PCT: usize = 612;
+/// 519 (and 609 caps above 2 %) since a face stopped short of its neighbour's stop on the
+/// seam stops at least T short of it (docs/ALGORITHM.md, "Seam stops"): the same 1,421
+/// solve and validate.
+const MAX_SHORT_ARRIS: usize = 519;
+const MAX_CAP_ABOVE_2PCT: usize = 609;
 const MAX_INTERNAL: usize = 0;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
