@@ -42,8 +42,10 @@ use cornerfold::{parse_expectation, parse_golden, run_case, Golden, Status, Surf
 /// stops at least T short of it on the seam (docs/ALGORITHM.md, "Seam stops"): the gap of
 /// 0.2–3 mm it left to the cap was the arris (ul-jit4/5/6, mix-rand-n6-v2ek; 12 golden
 /// meshes changed, among them the sharp-cornered small caps of mix-hip-end-*,
-/// lib-ridge-tri-th120 and ul-jit4-keuw).
-const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 8;
+/// lib-ridge-tri-th120 and ul-jit4-keuw). 7 since a contraction limited by an OFP is not
+/// taken where it would move a vertex by less than T (param-roof-T0.05-a20: two 5 mm
+/// tracks at T = 5 cm).
+const MAX_CORNERS_WITH_SHORT_ARRIS: usize = 7;
 const MAX_CORNERS_WITH_SHARP_CORNER: usize = 104;
 /// 26 since the parameter cases vary corners where the parameter acts (`differs_from`):
 /// the fan cap on three corners that leave a cap (5–24 %), α = 10° on the 5-edge parapet

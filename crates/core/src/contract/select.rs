@@ -485,6 +485,16 @@ fn limit_by_potentials(
                 ));
                 return;
             }
+            if let Some(track) = short_track(c, frame, params, &lim) {
+                skipped.push((
+                    plan.score,
+                    format!(
+                        "face {} feature {id}: in the reach of the {what}, within a track of T of it (a vertex would move {track:.4}, an arris below T)",
+                        c.face
+                    ),
+                ));
+                return;
+            }
             lim.procedure = Procedure::OfpLimited;
             lim.reason = format!(
                 "{}; limited by the {what}: contracted by {d:.4} until it is T",
@@ -598,6 +608,31 @@ fn limit_by_joints(
         reason,
         ..plan
     })
+}
+
+/// The shortest track (3d) of a vertex that a partial contraction `plan` moves, when it is
+/// shorter than T: the step would sweep a strip narrower than T along that vertex's path,
+/// an arris below T (docs/ALGORITHM.md, "Surface buildability"). None when no vertex moves
+/// by less than T (or the plan does not keep the vertices, or cannot be simulated).
+fn short_track(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plan: &Plan,
+) -> Option<f64> {
+    let after = simulate(c, frame, params, plan).ok()?;
+    if after.vertices.len() != c.vertices.len() {
+        return None;
+    }
+    let size = crate::tolerance::size_of([c.s.abs(), 1.0]);
+    let still = crate::tolerance::weld_tolerance(size);
+    c.vertices
+        .iter()
+        .zip(&after.vertices)
+        .map(|(&v, &w)| (frame.point(after.s, w) - frame.point(c.s, v)).length())
+        .filter(|&l| l > still)
+        .fold(None, |m: Option<f64>, l| Some(m.map_or(l, |m| m.min(l))))
+        .filter(|&l| crate::tolerance::is_short(l, params.t))
 }
 
 /// Partial overlapping (§7.3, `overlap`): no contraction may carry the face's joint points

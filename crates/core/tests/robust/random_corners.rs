@@ -87,8 +87,13 @@ const DEFAULT_CASES: usize = 2_000;
 /// 519 (and 609 caps above 2 %) since a face stopped short of its neighbour's stop on the
 /// seam stops at least T short of it (docs/ALGORITHM.md, "Seam stops"): the same 1,421
 /// solve and validate.
-const MAX_SHORT_ARRIS: usize = 519;
-const MAX_CAP_ABOVE_2PCT: usize = 609;
+/// 463 (and 610 caps above 2 %) since a contraction limited by an OFP is not taken where
+/// it would move a vertex by less than T (`select::short_track`: the strip it sweeps is an
+/// arris below T; docs/ALGORITHM.md, "Surface buildability"): the same 1,421 solve; one
+/// more cap closes more than 2 % (the face stays where the OFP left it, as the corpus's
+/// param-roof-T0.05-a20 shows: 2.22 % → 2.26 %, no arris below T).
+const MAX_SHORT_ARRIS: usize = 463;
+const MAX_CAP_ABOVE_2PCT: usize = 610;
 const MAX_INTERNAL: usize = 0;
 /// A single solve slower than this is reported as a (near-)hang.
 const SLOW_CASE: Duration = Duration::from_secs(10);
