@@ -328,6 +328,7 @@ pub fn candidates(
             limit_by_overlap(c, frame, params, floor, p, &mut kept, &mut skipped);
         }
     }
+    let kept = without_short_tracks(c, frame, params, kept, &mut skipped);
     let mut stalled_kept = Vec::new();
     if kept.is_empty() {
         let mut limited = Vec::new();
@@ -633,6 +634,45 @@ fn short_track(
         .filter(|&l| l > still)
         .fold(None, |m: Option<f64>, l| Some(m.map_or(l, |m| m.min(l))))
         .filter(|&l| crate::tolerance::is_short(l, params.t))
+}
+
+/// The limited partial steps `without_short_tracks` reads: those that stop a contraction
+/// short of its full length at a limit of their own. The OFP limit reads its own plan,
+/// before partial overlapping may limit it further (read after, a plan limited twice
+/// leaves the face far short: param-roof-T0.05-a20's cap grew to 38 %). Partial
+/// overlapping's limit is not read: read too, one corner of a real Rotterdam house was
+/// refused (docs/ALGORITHM.md, "A limited step within a track of T"; not traced).
+const TRACKED: &[Procedure] = &[
+    Procedure::JointLimited,
+    Procedure::OverflowLimited,
+    Procedure::SeamStopLimited,
+];
+
+/// The plans without the limited steps (`TRACKED`) that would move a vertex by less than T
+/// (`short_track`), each named in `skipped`: the face is at that limit, as §8.2 has a
+/// potential at T.
+fn without_short_tracks(
+    c: &FeatureCollection,
+    frame: &FaceFrame,
+    params: &Params,
+    plans: Vec<Plan>,
+    skipped: &mut Vec<Skipped>,
+) -> Vec<Plan> {
+    plans
+        .into_iter()
+        .filter(|p| {
+            if !TRACKED.contains(&p.procedure) {
+                return true;
+            }
+            match short_track(c, frame, params, p) {
+                Some(track) => {
+                    skipped.push((p.score, format!("face {} feature {}: limited within a track of T (a vertex would move {track:.4}, an arris below T)", c.face, p.chosen[0])));
+                    false
+                }
+                None => true,
+            }
+        })
+        .collect()
 }
 
 /// Partial overlapping (§7.3, `overlap`): no contraction may carry the face's joint points

@@ -92,7 +92,10 @@ const DEFAULT_CASES: usize = 2_000;
 /// arris below T; docs/ALGORITHM.md, "Surface buildability"): the same 1,421 solve; one
 /// more cap closes more than 2 % (the face stays where the OFP left it, as the corpus's
 /// param-roof-T0.05-a20 shows: 2.22 % → 2.26 %, no arris below T).
-const MAX_SHORT_ARRIS: usize = 463;
+/// 458 (1,225 with a face corner below α, one more) since the other limited steps (the
+/// joints beyond zero, the overflow limit and seam stops) are read the same way
+/// (`select::without_short_tracks`).
+const MAX_SHORT_ARRIS: usize = 458;
 const MAX_CAP_ABOVE_2PCT: usize = 610;
 const MAX_INTERNAL: usize = 0;
 /// A single solve slower than this is reported as a (near-)hang.
