@@ -625,7 +625,7 @@ fn short_track(
     if after.vertices.len() != c.vertices.len() {
         return None;
     }
-    let size = crate::tolerance::size_of([c.s.abs(), 1.0]);
+    let size = crate::tolerance::size_of([c.s.abs(), crate::feature::analysis::scale(c)]);
     let still = crate::tolerance::weld_tolerance(size);
     c.vertices
         .iter()
