@@ -156,6 +156,15 @@ fn solve_prism(footprint: &[(f64, f64)], h: f64, name: &str) -> (BuildingSkeleto
     (b, s)
 }
 
+/// The edges the default gave the plain layer as a narrow part, in edge order.
+fn narrow_parts(s: &BuildingSolved) -> Vec<u32> {
+    s.assign
+        .iter()
+        .filter(|a| is_narrow_part(a))
+        .map(|a| a.edge)
+        .collect()
+}
+
 /// The edges whose two corners ask more of them than their length (need + reach each,
 /// measured on the corners' compositions): where one d per corner cannot serve.
 fn compound_edges(b: &BuildingSkeleton) -> Vec<u32> {
@@ -335,13 +344,7 @@ fn a_narrow_part_solves_where_its_face_holds_both_wall_corners_and_takes_the_pla
         })
         .collect();
     assert_eq!(vertical.len(), 4);
-    let plain: Vec<u32> = s
-        .assign
-        .iter()
-        .filter(|a| is_narrow_part(a))
-        .map(|a| a.edge)
-        .collect();
-    assert_eq!(plain, vertical, "{:?}", s.assign);
+    assert_eq!(narrow_parts(&s), vertical, "{:?}", s.assign);
     for &e in &vertical {
         let a = &s.assign[e as usize];
         assert_eq!(
@@ -402,12 +405,7 @@ fn a_part_as_wide_as_its_two_wall_corner_bands_is_narrow_by_their_corners_t() {
         3.0,
         "n061.obj",
     );
-    let narrowed: Vec<u32> = s
-        .assign
-        .iter()
-        .filter(|a| is_narrow_part(a))
-        .map(|a| a.edge)
-        .collect();
+    let narrowed = narrow_parts(&s);
     assert_eq!(narrowed.len(), 4, "{:?}", s.assign);
     for &e in &narrowed {
         let edge = &b.edges[e as usize];
