@@ -207,7 +207,7 @@ pub(super) fn plain_where_short(
         .into_iter()
         .filter(|&(e, _)| !held(assign, e))
         .collect();
-    let before: Vec<(u32, EdgeAssign)> = failing
+    let mut before: Vec<(u32, EdgeAssign)> = failing
         .iter()
         .map(|&(e, _)| (e, assign[e as usize].clone()))
         .collect();
@@ -236,7 +236,6 @@ pub(super) fn plain_where_short(
             (t >= t_min).then_some((e, t))
         })
         .collect();
-    let mut before = before;
     let thin = one_thickness_per_part(b, assign, &user, thin, &mut before);
     let joined: Vec<(u32, u32)> = thin
         .iter()
@@ -244,36 +243,10 @@ pub(super) fn plain_where_short(
         .collect();
     for (e, t, from) in thin {
         let a = &mut assign[e as usize];
-        if let Some(from) = from {
-            let was = if a.detail == Some(DetailSource::Library(format!("library:{PLAIN}"))) {
-                PLAIN.to_string()
-            } else {
-                "its detail".to_string()
-            };
-            let keep = a
-                .reason
-                .as_deref()
-                .and_then(|r| r.strip_prefix(NARROW_PART))
-                .map(|r| format!("; {r}"))
-                .unwrap_or_default();
-            a.detail = Some(DetailSource::Embedded(thin_layer(t)));
-            a.reason = Some(format!(
-                "{NARROW_PART}{was} thinned to {t:.2} m: the plain layer of one part is one thickness, that of edge {from} (docs/ALGORITHM.md §13){keep}"
-            ));
-            continue;
+        match from {
+            Some(from) => join_edge(a, t, from),
+            None => thin_edge(a, t, &why(e)),
         }
-        let was = a
-            .reason
-            .as_deref()
-            .and_then(|r| r.strip_prefix(NARROW_PART))
-            .and_then(|r| r.split(" → ").next())
-            .unwrap_or(PLAIN)
-            .to_string();
-        a.detail = Some(DetailSource::Embedded(thin_layer(t)));
-        a.reason = Some(format!(
-            "{NARROW_PART}{was} → {PLAIN} thinned to {t:.2} m: {}",
-            why(e)
-        ));
     }
     known.borrow_mut().clear();
     // A change after which neither corner of the edge can be planned is not made: they
@@ -297,6 +270,37 @@ pub(super) fn plain_where_short(
     for (e, a) in before.iter().filter(|(e, _)| unheld.contains(e)) {
         assign[*e as usize] = a.clone();
     }
+}
+
+/// Edge assignment `a` as the plain layer thinned to `t`, its reason naming the detail it
+/// replaces (the one the plain round named, else the plain layer) and `why`.
+fn thin_edge(a: &mut EdgeAssign, t: f64, why: &str) {
+    let was = a
+        .reason
+        .as_deref()
+        .and_then(|r| r.strip_prefix(NARROW_PART))
+        .and_then(|r| r.split(" → ").next())
+        .unwrap_or(PLAIN)
+        .to_string();
+    a.detail = Some(DetailSource::Embedded(thin_layer(t)));
+    a.reason = Some(format!(
+        "{NARROW_PART}{was} → {PLAIN} thinned to {t:.2} m: {why}"
+    ));
+}
+
+/// Edge assignment `a`, of the plain layer, thinned to `t` to be one thickness with the
+/// thinned edge `from` of its part; the narrow-part reason it had, if any, kept after.
+fn join_edge(a: &mut EdgeAssign, t: f64, from: u32) {
+    let keep = a
+        .reason
+        .as_deref()
+        .and_then(|r| r.strip_prefix(NARROW_PART))
+        .map(|r| format!("; {r}"))
+        .unwrap_or_default();
+    a.detail = Some(DetailSource::Embedded(thin_layer(t)));
+    a.reason = Some(format!(
+        "{NARROW_PART}{PLAIN} thinned to {t:.2} m: the plain layer of one part is one thickness, that of edge {from} (docs/ALGORITHM.md §13){keep}"
+    ));
 }
 
 #[cfg(test)]
