@@ -50,6 +50,30 @@ fn main() {
             ),
         )
     };
+    // The other failures' first triangles, by piece.
+    for f in &s.verdict.failures {
+        let firsts: Vec<u32> = match f {
+            // An edge (two vertices): the triangles that use it.
+            cornerfold::Failure::EdgeIncidence { first, .. } => (0..m.triangles.len() as u32)
+                .filter(|&t| {
+                    let tri = m.triangles[t as usize];
+                    tri.contains(&first[0]) && tri.contains(&first[1])
+                })
+                .collect(),
+            cornerfold::Failure::DuplicateTriangles { first, .. } => vec![*first],
+            _ => Vec::new(),
+        };
+        for t in firsts {
+            if (t as usize) < m.triangles.len() {
+                let tri = m.triangles[t as usize];
+                println!(
+                    "{f:?}: T{t} {} {:?}",
+                    piece(t).1,
+                    tri.map(|i| m.positions[i as usize] - b_origin)
+                );
+            }
+        }
+    }
     let mut by_role: BTreeMap<(String, String), usize> = BTreeMap::new();
     for pair in &s.report.self_intersection.pairs {
         let (a, b) = (piece(pair[0]), piece(pair[1]));
