@@ -123,6 +123,10 @@ const SETTLE: f64 = 0.98;
 pub(super) enum Limit {
     /// The corner's share of the edge (d + the pieces' reach beyond it stay within it).
     Share(f64),
+    /// A short edge split by need (docs/ALGORITHM.md, "The split by need"): the corner's
+    /// share and its least d there, below which its composition cuts a section, so d on
+    /// the edge is never taken back below it.
+    ByNeed { share: f64, least: f64 },
     /// An edge ending open, shorter than the corner asks: d is the corner's need there
     /// (its segment plane past the open end, docs/ALGORITHM.md "Corners past the open end").
     Pinned(f64),
@@ -222,13 +226,23 @@ fn settle<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
         };
         let mut settled = true;
         for i in (0..n).filter(|&i| Some(i) != held) {
-            if let Limit::Share(share) = c.limits[i] {
-                if d_i[i] + reach[i] > share + crate::tolerance::weld_tolerance(share.max(d)) {
-                    // The reach grows about as the edge's d does: take d back so that
-                    // d + reach would fill the share at the measured ratio.
-                    d_i[i] *= share / (d_i[i] + reach[i]) * SETTLE;
-                    settled = false;
+            let (share, least) = match c.limits[i] {
+                Limit::Share(share) => (share, 0.0),
+                Limit::ByNeed { share, least } => (share, least),
+                Limit::Pinned(_) | Limit::Free => continue,
+            };
+            if d_i[i] + reach[i] > share + crate::tolerance::weld_tolerance(share.max(d)) {
+                if d_i[i] <= least {
+                    let why = format!(
+                        "reaches past its share of edge {} at its least d there",
+                        c.edges[i]
+                    );
+                    return Err((d_i, why));
                 }
+                // The reach grows about as the edge's d does: take d back so that
+                // d + reach would fill the share at the measured ratio.
+                d_i[i] = (d_i[i] * share / (d_i[i] + reach[i]) * SETTLE).max(least);
+                settled = false;
             }
         }
         if settled {
@@ -246,7 +260,7 @@ fn settle<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(
 fn first_guess<F: Fn(&[f64], f64) -> Option<Vec<f64>>>(c: &Compound<'_, F>) -> Vec<f64> {
     (0..c.edges.len())
         .map(|i| match c.limits[i] {
-            Limit::Share(share) => c.most.min(SETTLE * share),
+            Limit::Share(share) | Limit::ByNeed { share, .. } => c.most.min(SETTLE * share),
             Limit::Pinned(need) => need,
             Limit::Free => c.most,
         })

@@ -420,44 +420,75 @@ fn corner_d(
         });
     }
     // The split by the asks (the edge shared by the asks at one d each, `corner_limits`).
-    // Where it does not fit, what each corner needs of the short edge at a per-edge d is
-    // measured (`compound::least_share`, the same figures from both corners) and the
-    // refusal says which limit of docs/ALGORITHM.md "Compound corners" it meets: no fit
-    // even on the whole edge (a face of the edge narrower than its edges' details, where
-    // the edge is shorter than their reach into it) or two least shares beyond its length. The split by those shares is not applied:
-    // measured, it left the re-entrant corner solutions crossing themselves or their
-    // neighbours' pieces (docs/ALGORITHM.md, "The split by need").
+    // Where either corner of a short edge does not fit at that split, what each needs of
+    // the edge at a per-edge d is measured (`compound::least_share`, the same figures from
+    // both corners); where the two least shares fit, the edge is split by need (each its
+    // least share and the rest by the asks: the same split point from both corners), else
+    // the refusal says which limit of docs/ALGORITHM.md "Compound corners" it meets: no
+    // fit even on the whole edge (a face of the edge narrower than its edges' details) or
+    // two least shares beyond its length.
     let t = config.params.t;
     let c = compound_of(p, &own, t);
     let by_asks = super::compound::per_edge_d(&c);
-    let Err(refused) = by_asks else {
-        return by_asks.map_err(|m| (crate::ErrorKind::NotImplemented, m));
-    };
-    let least: Vec<_> = own
-        .short
-        .iter()
-        .map(|s| super::compound::least_share(&c, s.index, s.length))
-        .collect();
+    let mut by_need = own.limits.clone();
+    let mut split_by_need = false;
     let mut why = Vec::new();
-    for (s, mine) in own.short.iter().zip(least) {
-        let theirs = prepare(b, config, assign, s.other, &format!("corner {}", s.other))
+    for s in &own.short {
+        let other = prepare(b, config, assign, s.other, &format!("corner {}", s.other))
             .ok()
             .and_then(|po| {
                 let lo = corner_limits(b, config, assign, s.other, &po).ok()?;
                 let j = po.edges.iter().position(|&x| x == s.edge)?;
-                let theirs = compound_of(&po, &lo, t);
-                let least = super::compound::least_share(&theirs, j, s.length);
-                Some(least)
-            })
-            .flatten();
-        why.extend(super::compound::least_shares_say(s, mine, theirs));
+                Some((po, lo, j))
+            });
+        let theirs_at_asks = other.as_ref().is_some_and(|(po, lo, _)| {
+            super::compound::per_edge_d(&compound_of(po, lo, t)).is_ok()
+        });
+        if by_asks.is_ok() && theirs_at_asks {
+            continue;
+        }
+        let mine = super::compound::least_share(&c, s.index, s.length);
+        let theirs = other.as_ref().and_then(|(po, lo, j)| {
+            super::compound::least_share(&compound_of(po, lo, t), *j, s.length)
+        });
+        match super::compound::least_shares_say(s, mine, theirs) {
+            Some(limit) => why.push(limit),
+            None => {
+                let (Some((least, m_mine)), Some((_, m_theirs)), Some((po, _, j))) =
+                    (mine, theirs, other.as_ref())
+                else {
+                    continue;
+                };
+                let q_mine = p.demand.need + p.demand.reach[s.index];
+                let q_theirs = po.demand.need + po.demand.reach[*j];
+                let rest = s.length - m_mine - m_theirs;
+                by_need[s.index] = super::compound::Limit::ByNeed {
+                    share: m_mine + rest * q_mine / (q_mine + q_theirs).max(f64::MIN_POSITIVE),
+                    least,
+                };
+                split_by_need = true;
+            }
+        }
     }
-    let refused = if why.is_empty() {
-        refused
+    let plan = if split_by_need {
+        let limits = CornerLimits {
+            d: own.d,
+            limits: by_need,
+            short: own.short.clone(),
+        };
+        let c = compound_of(p, &limits, t);
+        super::compound::per_edge_d(&c)
     } else {
-        format!("{refused}; {}", why.join("; "))
+        by_asks
     };
-    Err((crate::ErrorKind::NotImplemented, refused))
+    plan.map_err(|refused| {
+        let refused = if why.is_empty() {
+            refused
+        } else {
+            format!("{refused}; {}", why.join("; "))
+        };
+        (crate::ErrorKind::NotImplemented, refused)
+    })
 }
 
 /// The compound corner `per_edge_d` solves for corner `p` with limits `l`.

@@ -543,3 +543,30 @@ fn a_step_one_metre_deep_is_refused_by_the_least_shares_of_its_corners() {
     }
     assert!(named >= 2, "{:?}", s.corners);
 }
+
+#[test]
+fn a_step_where_the_asks_split_fails_is_split_by_need_and_closes() {
+    // 1.2 m deep: the step's parapet edge is shorter than its two corners ask (0.835 m
+    // and 0.814 m), and shared by those asks the inner corner's part of it is too little
+    // for its composition to keep every section whole. What each needs at a per-edge d
+    // (its least share) fits within the edge together, so the edge is split by need: each
+    // corner its least share and the rest by the asks (ALGORITHM.md §13, "The split by
+    // need"). Every corner solves and the building closes; each short edge's two d stay
+    // within it. (Shared by the asks alone, one corner of the step was refused.)
+    let (b, s) = solve_prism(&step_footprint(1.2), 3.0, "step1_2m.obj");
+    let short = compound_edges(&b);
+    assert_eq!(short.len(), 2, "{short:?}");
+    assert_whole(&s);
+    within_box(&s, [0.0, -1.2, 0.0], [8.0, 6.0, 3.0], rho());
+    for &e in &short {
+        let edge = &b.edges[e as usize];
+        let [Some(a), Some(o)] = edge.corners else {
+            unreachable!()
+        };
+        let (da, db) = (d_on(&b, a, e), d_on(&b, o, e));
+        assert!(
+            da > 0.0 && db > 0.0 && da + db <= edge.length,
+            "{da} + {db}"
+        );
+    }
+}

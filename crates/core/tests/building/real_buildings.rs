@@ -165,8 +165,10 @@ fn rotterdam_lod2_houses() {
     // the narrow parts' plain layer (house DE77E78F, whose step's wall is 0.23 m wide between
     // its two wall corners); 137 with the thinned layer on edges too short for their own
     // detail (§13): façade steps of 0.05–0.75 m in four houses; 139 once a narrow part
-    // counts each corner's T too (house CD98680D's 0.604 m wall between two 0.30 m bands).
-    assert!(f.solved >= 139, "corners solved {} < 139", f.solved);
+    // counts each corner's T too (house CD98680D's 0.604 m wall between two 0.30 m bands);
+    // 142 with short edges split by need where the asks' split does not fit (§13, "The
+    // split by need"): step edges of 0.75–1.37 m in three houses.
+    assert!(f.solved >= 142, "corners solved {} < 142", f.solved);
     // 373 before the open loops were read (ALGORITHM.md §13, "Open boundaries"); 260
     // once edges and faces with no corner, "T" ends, steps to the field, bends and turns
     // of a face's outline at the boundary are built — of which 38 were not: at a "T"
@@ -188,10 +190,10 @@ fn rotterdam_lod2_houses() {
     // narrow parts' plain layer; 137 with the two warped faces of house 23D8CA22 built
     // faceted as the model has them (ALGORITHM.md §13, "A warped face"); 108 with the
     // thinned layer on edges too short for their own detail (§13); 100 with the narrow
-    // part's T.
+    // part's T; 84 with the split by need.
     assert!(
-        f.unbuilt <= 100,
-        "edges and faces not built {} > 100",
+        f.unbuilt <= 84,
+        "edges and faces not built {} > 84",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -203,7 +205,8 @@ fn rotterdam_lod2_houses() {
     // 5 (house 23D8CA22 too) once a face interior within its face's own warp is built
     // faceted (two faces, 2.6·10⁻⁵ and 3.2·10⁻³ m off their planes, warped 2·10⁻⁴ and
     // 4·10⁻² m in the model).
-    assert!(f.built >= 5, "houses built {} < 5", f.built);
+    // 6 (house 87316D28 too) once its 1.37 m parapet step is split by need.
+    assert!(f.built >= 6, "houses built {} < 6", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
@@ -225,10 +228,13 @@ fn rotterdam_lod2_houses() {
         f.refused
     );
     // 1 once two faces of one missing wall are cut by one plane (house 14); 2 with house
-    // 8244B286's non-manifold vertex.
+    // 8244B286's non-manifold vertex; 3 with the split by need: house C9D4A5CF (not built
+    // before either) solves its last corner, and the wall face then built meets the cap of
+    // its corner 3, an inner wall corner whose cap closes 49 % of its area and crossed a
+    // neighbour's piece before too: an edge used thrice and a duplicate triangle.
     assert!(
-        f.torn <= 2,
-        "houses refused by more than self-intersection {} > 2",
+        f.torn <= 3,
+        "houses refused by more than self-intersection {} > 3",
         f.torn
     );
 }
