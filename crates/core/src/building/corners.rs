@@ -441,10 +441,13 @@ fn corner_d(
                 let j = po.edges.iter().position(|&x| x == s.edge)?;
                 Some((po, lo, j))
             });
-        let theirs_at_asks = other.as_ref().is_some_and(|(po, lo, _)| {
-            super::compound::per_edge_d(&compound_of(po, lo, t)).is_ok()
-        });
-        if by_asks.is_ok() && theirs_at_asks {
+        // The partner is composed at the asks' split only when this corner fits there
+        // (otherwise the edge is split by need whatever the partner does).
+        let both_at_asks = by_asks.is_ok()
+            && other.as_ref().is_some_and(|(po, lo, _)| {
+                super::compound::per_edge_d(&compound_of(po, lo, t)).is_ok()
+            });
+        if both_at_asks {
             continue;
         }
         let mine = super::compound::least_share(&c, s.index, s.length);
