@@ -445,7 +445,8 @@ fn step_corners(b: &BuildingSkeleton, short: &[u32]) -> Vec<u32> {
 }
 
 #[test]
-fn a_step_a_few_centimetres_deep_takes_thin_layers_and_with_the_designers_details_is_refused() {
+fn a_step_a_few_centimetres_deep_takes_thin_layers_and_closes_and_with_the_designers_details_is_refused(
+) {
     // The façade steps back by 5 cm. The step's own wall W is a strip 5 cm wide between two
     // parallel vertical corners, for the whole height of the wall; the outer corner's band
     // reaches w = 0.30 m into W (read from the library detail), the inner corner's offset
@@ -455,9 +456,10 @@ fn a_step_a_few_centimetres_deep_takes_thin_layers_and_with_the_designers_detail
     // and parapet edges are refused by name, as a face narrower than its edges' details;
     // every other corner solves. By default the step's edges take the plain layer thinned
     // to what 5 cm hold (ALGORITHM.md §13, "An edge too short for its own detail") and every
-    // corner solves; the floor and the roof then meet the layers' free ends at four heights
-    // (the thinned layer, the plinth, the wall corners, the parapet), a face interior with
-    // steps at each that is not built yet, and named.
+    // corner solves; the walls beside the step then meet the layers' free ends at four
+    // heights (the thinned layer, the plinth, the wall corner, the parapet) with a step at
+    // every corner, and are built as a field with a chain of bands stepping between those
+    // heights (ALGORITHM.md §13, "A chain through several heights"): the building closes.
     let depth = 0.05;
     let wall = library_detail("insulated-wall-corner").unwrap();
     let n = wall.contours[0].points.len();
@@ -467,15 +469,8 @@ fn a_step_a_few_centimetres_deep_takes_thin_layers_and_with_the_designers_detail
         .fold(0.0, f64::max);
     assert!(band > depth, "the band is {band} m");
     let (b, s) = solve_prism(&step_footprint(depth), 3.0, "step5cm.obj");
-    assert!(s.corners.iter().all(|c| c.solved), "{:?}", s.corners);
-    assert_eq!(s.messages.len(), 2, "{:?}", s.messages);
-    assert!(
-        s.messages.iter().all(|m| m.contains(
-            "some corner has a step between two others: a face interior with such steps is not implemented yet"
-        )),
-        "{:?}",
-        s.messages
-    );
+    assert_whole(&s);
+    within_box(&s, [0.0, -depth, 0.0], [8.0, 6.0, 3.0], rho());
     let s = solve_building(&b, &keeping_the_details(&b), "step5cm.obj").unwrap();
     let short = compound_edges(&b);
     assert_eq!(

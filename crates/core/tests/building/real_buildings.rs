@@ -190,10 +190,11 @@ fn rotterdam_lod2_houses() {
     // narrow parts' plain layer; 137 with the two warped faces of house 23D8CA22 built
     // faceted as the model has them (ALGORITHM.md §13, "A warped face"); 108 with the
     // thinned layer on edges too short for their own detail (§13); 100 with the narrow
-    // part's T; 84 with the split by need.
+    // part's T; 84 with the split by need; 80 with a face's chain of bands stepping
+    // between two heights, neither the field's (§13, "A chain through several heights").
     assert!(
-        f.unbuilt <= 84,
-        "edges and faces not built {} > 84",
+        f.unbuilt <= 80,
+        "edges and faces not built {} > 80",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

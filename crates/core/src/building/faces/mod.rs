@@ -6,6 +6,8 @@
 //! into its planar facets between the mitre points of its two curved edges
 //! (docs/ALGORITHM.md, "The building", step 6).
 
+mod band_steps;
+
 use super::boundary::End;
 use super::builder::{range, At, Builder, PieceRole, Ring, Run};
 use super::corners::SolvedCorner;
@@ -990,9 +992,16 @@ fn stepped(
             .sum();
         (touches == n, curved, both, (length * 1e3).round() as i64)
     };
-    let Some(main) = candidates.iter().copied().max_by_key(|&h| key(h)) else {
-        let list: Vec<String> = heights.iter().map(|h| format!("{h:.4} m")).collect();
-        return Err(format!("its edges' free ends lie at heights {} and at every one of them some corner has a step between two others: a face interior with such steps is not implemented yet", list.join(", ")));
+    // Where every height has some corner stepping between two others, the field takes the
+    // best of all heights by the same rule, and a chain steps between its bands at such a
+    // corner (`band_steps`; docs/ALGORITHM.md §13, "A chain through several heights").
+    let pool = if candidates.is_empty() {
+        &heights
+    } else {
+        &candidates
+    };
+    let Some(main) = pool.iter().copied().max_by_key(|&h| key(h)) else {
+        return Err("its edges' free ends lie at no height: not built".into());
     };
     // Whether a leg leaves its corner at the main height, and whether it arrives at the
     // next corner at it (a leg along the open boundary arrives by another edge).
@@ -1067,6 +1076,29 @@ fn stepped(
         }
         let end = &legs[(j + 1) % n].visit;
         let mut inner = band_inner_line(builder, b, fi, &chain, end)?;
+        if chain
+            .windows(2)
+            .any(|w| !same(w[0].visit.h_out, w[1].visit.h_out))
+        {
+            let (out_a, turns_a) = band_from_joint(builder, v, false, &mut inner);
+            let (in_b, turns_b) = band_from_joint(builder, end, true, &mut inner);
+            if turns_a + turns_b > 0 {
+                return Err("a band through several heights beside a reflex corner's joints: not built (not implemented yet)".into());
+            }
+            let field = band_steps::chain_through_heights(
+                builder,
+                &chain,
+                v,
+                end,
+                &inner,
+                (out_a, in_b),
+                main,
+                same,
+                &mut pieces,
+            )?;
+            main_ids.extend(field);
+            continue;
+        }
         // At a reflex corner whose step lies in one half of the face, the band's run
         // there bends at the virtual joint (the two halves' segment planes meet there) and
         // the step lies past the bend: a straight inner line to the step would cross the
