@@ -78,6 +78,9 @@ pub(super) struct Builder {
     pub(super) roles: Vec<PieceRole>,
     pub(super) corner_boundary: BTreeSet<(u32, u32)>,
     pub(super) tol: f64,
+    /// T, the shortest buildable length (`Params::t`): how far a face's band keeps clear of
+    /// the corners' runs it wraps (`faces::open_bands`).
+    pub(super) t: f64,
     /// Per (edge, face): the vertices an edge sweep made on its way between its corners
     /// (the mitre points of a curved edge, `sweep`) on the face's side of the section,
     /// from the edge's start corner to its end corner. The face interior runs through them.

@@ -340,6 +340,7 @@ pub fn stitch(
         roles: Vec::new(),
         corner_boundary: BTreeSet::new(),
         tol,
+        t: params.t,
         mitres: BTreeMap::new(),
         seams: BTreeMap::new(),
         open: BTreeMap::new(),

@@ -1002,3 +1002,64 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
         .roles
         .contains(&cornerfold::PieceRole::FaceInterior { face: floor }));
 }
+
+/// A terraced house with a gable roof (8 × 6 m, walls 3 m, ridge 5 m along x) whose front
+/// wall (y = 0) is its neighbour's: that wall is left out, so each gable's front vertical
+/// edge, the front eave and the floor's front edge are its open boundary.
+fn gable_house_without_its_front_wall() -> String {
+    let v = [
+        (0, 0, 0),
+        (8, 0, 0),
+        (8, 6, 0),
+        (0, 6, 0),
+        (0, 0, 3),
+        (8, 0, 3),
+        (8, 6, 3),
+        (0, 6, 3),
+        (0, 3, 5),
+        (8, 3, 5),
+    ];
+    let faces: [&[u32]; 6] = [
+        &[1, 4, 3, 2],
+        &[3, 4, 8, 7],
+        &[4, 1, 5, 9, 8],
+        &[2, 3, 7, 10, 6],
+        &[5, 6, 10, 9],
+        &[7, 8, 9, 10],
+    ];
+    let mut s = String::new();
+    for (x, y, z) in v {
+        s.push_str(&format!("v {x} {y} {z}\n"));
+    }
+    for f in faces {
+        let ids: Vec<String> = f.iter().map(|i| i.to_string()).collect();
+        s.push_str(&format!("f {}\n", ids.join(" ")));
+    }
+    s
+}
+
+#[test]
+fn a_gable_wall_takes_its_verges_round_the_ridge_to_the_open_boundary() {
+    // Each gable's field is at the wall corner's height (the one height at which no corner
+    // steps between two others); its verges (a layer at another height) run from the back
+    // eave corner's step round the ridge corner to the missing front wall, one band along
+    // two edges cut by the boundary's plane (ALGORITHM.md §13, "A band along several edges
+    // to the open boundary"): walked one way on one gable (from a step to the boundary),
+    // the other way on the other (from the boundary to a step). Every corner, edge and face
+    // is built, and the house is one disc with the front as its boundary.
+    let name = "terrace.obj";
+    let soup = read_obj(
+        gable_house_without_its_front_wall().as_bytes(),
+        name,
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!(
+        b.corners.len(),
+        6,
+        "two ridge corners, two back eave corners, two back ground corners"
+    );
+    let s = solved_with_defaults(&b, name);
+    one_disc(&s);
+}

@@ -191,10 +191,11 @@ fn rotterdam_lod2_houses() {
     // faceted as the model has them (ALGORITHM.md §13, "A warped face"); 108 with the
     // thinned layer on edges too short for their own detail (§13); 100 with the narrow
     // part's T; 84 with the split by need; 80 with a face's chain of bands stepping
-    // between two heights, neither the field's (§13, "A chain through several heights").
+    // between two heights, neither the field's (§13, "A chain through several heights");
+    // 79 with a band along several edges to the open boundary (§13).
     assert!(
-        f.unbuilt <= 80,
-        "edges and faces not built {} > 80",
+        f.unbuilt <= 79,
+        "edges and faces not built {} > 79",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

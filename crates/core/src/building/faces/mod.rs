@@ -7,6 +7,7 @@
 //! (docs/ALGORITHM.md, "The building", step 6).
 
 mod band_steps;
+mod open_bands;
 
 use super::boundary::End;
 use super::builder::{range, At, Builder, PieceRole, Ring, Run};
@@ -1022,7 +1023,24 @@ fn stepped(
     let mut main_ids = Vec::new();
     let mut curved = Vec::new();
     let mut pieces = Vec::new();
-    for (i, l) in legs.iter().enumerate() {
+    // A band along several edges that reaches the open boundary (`open_bands`) is built
+    // from its first leg: the walk then starts at a leg on the field (the loop is cyclic),
+    // so that leg comes before the open legs inside the band. The open legs whose way to
+    // the boundary a band has built already:
+    let mut departed = std::collections::BTreeSet::new();
+    let band_arrives =
+        |i: usize| legs[i].open.is_some() && !arrives(i) && !on_main(&legs[(i + 1) % n]);
+    let band_departs =
+        |i: usize| legs[i].open.is_some() && !on_main(&legs[i]) && !arrives((i + n - 1) % n);
+    let first = if (0..n).any(|i| band_arrives(i) || band_departs(i)) {
+        (0..n)
+            .find(|&i| on_main(&legs[i]) && legs[i].open.is_none())
+            .unwrap_or(0)
+    } else {
+        0
+    };
+    for i in (0..n).map(|k| (first + k) % n) {
+        let l = &legs[i];
         let v = &l.visit;
         let came_main = arrives((i + n - 1) % n);
         match (came_main, on_main(l)) {
@@ -1032,7 +1050,7 @@ fn stepped(
             (false, true) => main_ids.extend(v.out.iter()),
             (false, false) => {}
         }
-        if l.open.is_some() {
+        if let Some(other) = l.open {
             let w = &legs[(i + 1) % n].visit;
             let at_boundary = open_leg(
                 builder,
@@ -1041,13 +1059,47 @@ fn stepped(
                 l,
                 w,
                 came_main,
-                on_main(l),
-                arrives(i),
+                (on_main(l), departed.contains(&i)),
+                (arrives(i), band_arrives(i)),
                 same,
                 main,
                 &mut pieces,
             )?;
             main_ids.extend(at_boundary);
+            if band_arrives(i) {
+                // From the boundary along `other` to the next corner and on.
+                let mut edges = vec![other];
+                let mut inside = Vec::new();
+                let mut k = (i + 1) % n;
+                let end = loop {
+                    inside.push(&legs[k].visit);
+                    edges.push(legs[k].edge);
+                    if legs[k].open.is_some() {
+                        departed.insert(k);
+                        break departure_end(builder, b, fi, &legs[k])?;
+                    }
+                    let next = (k + 1) % n;
+                    if on_main(&legs[next]) {
+                        break open_bands::BandEnd::Step(&legs[next].visit);
+                    }
+                    k = next;
+                    if k == i {
+                        return Err("no edge at the main height: not built".into());
+                    }
+                };
+                let start = arrival_end(builder, b, fi, l, other)?;
+                let h = w.h_in;
+                main_ids.extend(open_bands::band_along(
+                    builder,
+                    b,
+                    fi,
+                    (&edges, &inside),
+                    (start, end),
+                    (h, main),
+                    same,
+                    &mut pieces,
+                )?);
+            }
             continue;
         }
         if on_main(l) {
@@ -1071,8 +1123,23 @@ fn stepped(
             }
         }
         let chain: Vec<&Leg> = (0..=(j + n - i) % n).map(|k| &legs[(i + k) % n]).collect();
-        if chain.iter().any(|l| l.open.is_some()) {
-            return Err("a band of one height along several edges up to the open boundary: not built (not implemented yet)".into());
+        if let Some(p) = chain.iter().position(|l| l.open.is_some()) {
+            // From this corner's step round the corners to the boundary.
+            let edges: Vec<u32> = chain[..=p].iter().map(|l| l.edge).collect();
+            let inside: Vec<&Visit> = chain[1..=p].iter().map(|l| &l.visit).collect();
+            departed.insert((i + p) % n);
+            let end = departure_end(builder, b, fi, chain[p])?;
+            main_ids.extend(open_bands::band_along(
+                builder,
+                b,
+                fi,
+                (&edges, &inside),
+                (open_bands::BandEnd::Step(v), end),
+                (v.h_out, main),
+                same,
+                &mut pieces,
+            )?);
+            continue;
         }
         let end = &legs[(j + 1) % n].visit;
         let mut inner = band_inner_line(builder, b, fi, &chain, end)?;
@@ -1215,8 +1282,8 @@ fn open_leg(
     l: &Leg,
     w: &Visit,
     came_main: bool,
-    leaves_main: bool,
-    arrives_main: bool,
+    (leaves_main, departed): (bool, bool),
+    (arrives_main, band_arrives): (bool, bool),
     same: &dyn Fn(f64, f64) -> bool,
     main: f64,
     pieces: &mut Vec<Vec<u32>>,
@@ -1271,42 +1338,19 @@ fn open_leg(
     let plane = plane_at(builder, end)?;
     let tee = |builder: &Builder, end: End| builder.tee_points.contains_key(&(end, fi));
     let pos = |builder: &Builder, id: u32| builder.mesh.positions[id as usize];
-    // The point where the line through `q` along the edge from `corner` to its open end
-    // meets the boundary's plane.
     let cut = |builder: &mut Builder,
                edge: u32,
                corner: u32,
                q: u32,
                lift: glam::DVec3,
-               plane: (glam::DVec3, glam::DVec3)|
-     -> Result<(u32, u32), String> {
-        let e = &b.edges[edge as usize];
-        let end = super::builder::open_end(e).ok_or("no open end")?;
-        // Along the direction the edge's section was carried to the plane (the corner's
-        // own edge direction): the chord from the corner's top to the open end differs
-        // from it by the fit's residual, and a band cut along the chord would part from
-        // the section it runs beside (its step strip twisted by 10⁻⁵ m over 10 m).
-        let u =
-            builder.open_dirs.get(&edge).copied().unwrap_or_else(|| {
-                (end - b.corners[corner as usize].skeleton.top).normalize_or_zero()
-            });
-        let (p0, n) = plane;
-        let along = u.dot(n);
-        if along.abs() <= crate::tolerance::EPS_LEN {
-            return Err(format!(
-                "edge {edge} runs in the open boundary's plane: not built"
-            ));
-        }
-        let q = pos(builder, q);
-        let x = q + u * ((p0 - q).dot(n) / along);
-        let id = builder.mesh.positions.len() as u32;
-        builder.mesh.positions.push(x);
-        builder.mesh.positions.push(x + lift);
-        Ok((id, id + 1))
+               plane: (glam::DVec3, glam::DVec3)| {
+        cut_at_boundary(builder, b, edge, corner, q, lift, plane)
     };
     let mut field = Vec::new();
     if leaves_main {
         field.push(p_e);
+    } else if departed {
+        // Its band along several edges, built from the band's first corner.
     } else {
         if !came_main || v.step.len() < 2 {
             return Err(format!("corner {}: a band along several edges up to the open boundary: not built (not implemented yet)", v.corner));
@@ -1333,6 +1377,8 @@ fn open_leg(
     field.extend(middle);
     if arrives_main {
         field.push(p_other);
+    } else if band_arrives {
+        // Its band along several edges, built next by the walk (`stepped`).
     } else {
         let Some(other) = other else {
             return Err("the face's other edge at the open boundary is unknown: not built".into());
@@ -1371,6 +1417,114 @@ fn open_leg(
         field.push(ym);
     }
     Ok(field)
+}
+
+/// The open end of a band at an open leg's way out (`l`: its corner, its edge to the
+/// boundary), where no "T" stands and the edge is straight.
+fn departure_end<'a>(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    l: &'a Leg,
+) -> Result<open_bands::BandEnd<'a>, String> {
+    let end = open_end_of(builder, b, fi, l.edge)?;
+    let section_end = *l
+        .mitres
+        .first()
+        .ok_or("a leg along the open boundary without its two ends: not built")?;
+    Ok(open_bands::BandEnd::Boundary {
+        edge: l.edge,
+        corner: l.visit.corner,
+        section_end,
+        plane: end,
+    })
+}
+
+/// The open end of a band at an open leg's way back (`l`, arriving by edge `other` at the
+/// next corner).
+fn arrival_end<'a>(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    l: &'a Leg,
+    other: u32,
+) -> Result<open_bands::BandEnd<'a>, String> {
+    let plane = open_end_of(builder, b, fi, other)?;
+    let section_end = *l
+        .mitres
+        .last()
+        .ok_or("a leg along the open boundary without its two ends: not built")?;
+    let corner = b.edges[other as usize]
+        .corners
+        .iter()
+        .flatten()
+        .copied()
+        .next()
+        .ok_or("an edge ending open with no corner: not built")?;
+    Ok(open_bands::BandEnd::Boundary {
+        edge: other,
+        corner,
+        section_end,
+        plane,
+    })
+}
+
+/// The open boundary's plane at edge `edge`'s open end, where a band along several edges
+/// may end: not at a "T" (a band stopping at the cut while the field goes on past it is
+/// built for one edge only, `band_at_tee`).
+fn open_end_of(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    edge: u32,
+) -> Result<(glam::DVec3, glam::DVec3), String> {
+    let e = &b.edges[edge as usize];
+    let end: End = (edge, super::boundary::open_index(e).ok_or("no open end")?);
+    if builder.tee_points.contains_key(&(end, fi)) {
+        return Err(format!("edge {edge}: a band along several edges ending at a \"T\" of the open boundary: not built (not implemented yet)"));
+    }
+    builder
+        .open
+        .get(&end)
+        .cloned()
+        .unwrap_or_else(|| Err("no open boundary".into()))
+}
+
+/// Where the line through point `q` along edge `edge` from `corner` to its open end meets
+/// the open boundary's plane `(p0, n)`: two new vertices, there and `lift` from there (the
+/// band's inner line's cut and its copy at the field's height).
+pub(super) fn cut_at_boundary(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    edge: u32,
+    corner: u32,
+    q: u32,
+    lift: glam::DVec3,
+    (p0, n): (glam::DVec3, glam::DVec3),
+) -> Result<(u32, u32), String> {
+    let e = &b.edges[edge as usize];
+    let end = super::builder::open_end(e).ok_or("no open end")?;
+    // Along the direction the edge's section was carried to the plane (the corner's own
+    // edge direction): the chord from the corner's top to the open end differs from it by
+    // the fit's residual, and a band cut along the chord would part from the section it
+    // runs beside (its step strip twisted by 10⁻⁵ m over 10 m).
+    let u = builder
+        .open_dirs
+        .get(&edge)
+        .copied()
+        .unwrap_or_else(|| (end - b.corners[corner as usize].skeleton.top).normalize_or_zero());
+    let along = u.dot(n);
+    if along.abs() <= crate::tolerance::EPS_LEN {
+        return Err(format!(
+            "edge {edge} runs in the open boundary's plane: not built"
+        ));
+    }
+    let q = builder.mesh.positions[q as usize];
+    let x = q + u * ((p0 - q).dot(n) / along);
+    let id = builder.mesh.positions.len() as u32;
+    builder.mesh.positions.push(x);
+    builder.mesh.positions.push(x + lift);
+    Ok((id, id + 1))
 }
 
 /// A band (an edge's layer at another height than the field) ending at a "T": its layer
