@@ -6,7 +6,8 @@
 //! corner's own configuration is written there as `corner<i>.json`, to be replayed with
 //! `cornerfold solve` or the `internal_probe` example. `PROBE_XYZ=1` adds each crossing
 //! triangle's vertices (in the building's local frame).
-//! `cargo run -p cornerfold --example building_probe -- FILE.city.json OBJECT_ID [DIR]`.
+//! `cargo run -p cornerfold --example building_probe -- FILE.city.json OBJECT_ID [DIR]`
+//! (or `MODEL.obj -` for an OBJ model).
 //! A diagnostic, not a test.
 
 use std::collections::BTreeMap;
@@ -23,13 +24,19 @@ fn main() {
         std::process::exit(2);
     };
     let bytes = std::fs::read(path).expect("read the file");
-    let model = read_cityjson(&bytes, path, &ReadOptions::default()).expect("read CityJSON");
-    let object = model
-        .objects
-        .iter()
-        .find(|o| &o.id == id)
-        .expect("the object is in the file");
-    let b = object_skeleton(object, &ExtractOptions::default()).expect("skeleton");
+    // An OBJ model (OBJECT_ID ignored) or a city object of a CityJSON file.
+    let b = if path.ends_with(".obj") {
+        let soup = cornerfold::read_obj(&bytes, path, cornerfold::Unit::M).expect("read OBJ");
+        cornerfold::extract(&soup, &ExtractOptions::default()).expect("skeleton")
+    } else {
+        let model = read_cityjson(&bytes, path, &ReadOptions::default()).expect("read CityJSON");
+        let object = model
+            .objects
+            .iter()
+            .find(|o| &o.id == id)
+            .expect("the object is in the file");
+        object_skeleton(object, &ExtractOptions::default()).expect("skeleton")
+    };
     let config = BuildingConfig::new(ModelRef {
         model: path.clone(),
         scale: None,

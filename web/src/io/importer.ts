@@ -146,12 +146,17 @@ async function importModel(name: string, text: string, { store, api }: ImportDep
     for (const w of model.warnings?.slice(0, 3) ?? [])
       store.report({ level: "warning", source: name, text: `line ${w.line}: ${w.message}` });
     const n = skeleton.corners?.length ?? 0;
+    // A model with no corner whose edges all end at its open boundary (a row's middle
+    // house) is still built: its edges swept between the boundary's planes.
+    const edgesOnly = n === 0 && (skeleton.edges?.length ?? 0) > 0;
     store.report({
-      level: n ? "info" : "warning",
+      level: n || edgesOnly ? "info" : "warning",
       source: name,
       text: n
         ? `${n} corners found: click a marker or pick one in the list to solve it`
-        : "no corners found in this model",
+        : edgesOnly
+          ? `no corner, ${skeleton.edges.length} edges ending at the open boundary: built in the building view`
+          : "no corners found in this model",
     });
   } catch (e) {
     store.clearMessages(name);

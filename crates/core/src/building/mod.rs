@@ -89,7 +89,7 @@ pub fn solve_building(
     config: &BuildingConfig,
     file: &str,
 ) -> Result<BuildingSolved, BuildingError> {
-    if b.corners.is_empty() {
+    if b.corners.is_empty() && !b.open_without_corners() {
         return Err(BuildingError::NoCorners { file: file.into() });
     }
     let (local, origin) = local_frame(b);

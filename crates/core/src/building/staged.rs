@@ -30,7 +30,7 @@ pub fn plan(
     config: &BuildingConfig,
     file: &str,
 ) -> Result<BuildingPlan, BuildingError> {
-    if b.corners.is_empty() {
+    if b.corners.is_empty() && !b.open_without_corners() {
         return Err(BuildingError::NoCorners { file: file.into() });
     }
     let (local, origin) = super::local_frame(b);

@@ -1007,6 +1007,12 @@ fn a_face_with_steps_is_built_along_a_curved_edge_ending_open_at_its_fields_heig
 /// wall (y = 0) is its neighbour's: that wall is left out, so each gable's front vertical
 /// edge, the front eave and the floor's front edge are its open boundary.
 fn gable_house_without_its_front_wall() -> String {
+    gable_house_without(&[2])
+}
+
+/// The gable house of `gable_house_without_its_front_wall` without the faces `left_out`
+/// (0 floor, 1 back wall, 2 front wall, 3 and 4 the gables, 5 and 6 the roof slopes).
+fn gable_house_without(left_out: &[usize]) -> String {
     let v = [
         (0, 0, 0),
         (8, 0, 0),
@@ -1019,9 +1025,10 @@ fn gable_house_without_its_front_wall() -> String {
         (0, 3, 5),
         (8, 3, 5),
     ];
-    let faces: [&[u32]; 6] = [
+    let faces: [&[u32]; 7] = [
         &[1, 4, 3, 2],
         &[3, 4, 8, 7],
+        &[1, 2, 6, 5],
         &[4, 1, 5, 9, 8],
         &[2, 3, 7, 10, 6],
         &[5, 6, 10, 9],
@@ -1031,7 +1038,10 @@ fn gable_house_without_its_front_wall() -> String {
     for (x, y, z) in v {
         s.push_str(&format!("v {x} {y} {z}\n"));
     }
-    for f in faces {
+    for (k, f) in faces.iter().enumerate() {
+        if left_out.contains(&k) {
+            continue;
+        }
         let ids: Vec<String> = f.iter().map(|i| i.to_string()).collect();
         s.push_str(&format!("f {}\n", ids.join(" ")));
     }
@@ -1062,4 +1072,49 @@ fn a_gable_wall_takes_its_verges_round_the_ridge_to_the_open_boundary() {
     );
     let s = solved_with_defaults(&b, name);
     one_disc(&s);
+}
+
+#[test]
+fn the_middle_house_of_a_row_has_no_corner_and_is_built_between_its_open_boundaries() {
+    // Both gables are the neighbours' party walls and left out: the floor, the front and
+    // back walls and the two roof slopes meet along five edges (two plinths, two eaves,
+    // the ridge) that all run from the open boundary to the open boundary, and no point
+    // joins three of them. That is still a building (ALGORITHM.md §13, "A building with no
+    // corner"): each edge is swept between the boundary's planes at its two ends and each
+    // face built between them. The ridge's capping rises 4 cm normal to the roof from its
+    // free end before it turns; the roof's field stands higher, and its step now stands on
+    // the capping's top instead of doubling that segment's strip (ALGORITHM.md §13, "Open
+    // boundaries"). One tube: one part, χ = 0, the two gable openings its boundary.
+    let name = "row-middle.obj";
+    let soup = read_obj(gable_house_without(&[3, 4]).as_bytes(), name, Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert_eq!((b.corners.len(), b.edges.len()), (0, 5));
+    assert!(b.open_without_corners());
+    let s = solve_building(&b, &config(name), name).unwrap();
+    assert!(s.messages.is_empty(), "{:?}", s.messages);
+    verdict_is(&s, (1, 0, 2));
+}
+
+#[test]
+fn a_box_without_two_opposite_walls_or_three_walls_has_no_corner_and_is_built() {
+    // 10 × 8 × 6 m. Without two opposite walls its floor and roof meet the two walls left
+    // along four edges, each from the open boundary to the open boundary: a tube (χ = 0,
+    // two loops). Without three walls, one wall between the floor and the roof: a U, one
+    // disc (ALGORITHM.md §13, "A building with no corner").
+    let v = "v 0 0 0\nv 10 0 0\nv 10 8 0\nv 0 8 0\nv 0 0 6\nv 10 0 6\nv 10 8 6\nv 0 8 6\n";
+    let floor_roof = "f 1 4 3 2\nf 5 6 7 8\n";
+    let walls = ["f 1 2 6 5\n", "f 2 3 7 6\n", "f 3 4 8 7\n", "f 4 1 5 8\n"];
+    for (kept, chi_loops) in [(vec![1, 3], (0, 2)), (vec![3], (1, 1))] {
+        let mut obj = format!("{v}{floor_roof}");
+        for k in &kept {
+            obj.push_str(walls[*k]);
+        }
+        let name = format!("box-walls-{kept:?}.obj");
+        let soup = read_obj(obj.as_bytes(), &name, Unit::M).unwrap();
+        let b = extract(&soup, &ExtractOptions::default()).unwrap();
+        assert!(b.corners.is_empty() && b.open_without_corners(), "{name}");
+        let s = solve_building(&b, &config(&name), &name).unwrap();
+        assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
+        verdict_is(&s, (1, chi_loops.0, chi_loops.1));
+    }
 }

@@ -534,7 +534,7 @@ fn step_to_field(
     ids: &mut [u32],
     h: f64,
     field: f64,
-) -> Result<Option<[u32; 4]>, String> {
+) -> Result<Vec<[u32; 4]>, String> {
     let far = (end.0, 1 - end.1);
     let (sa, sb) = (ids[at], ids[at + 1]);
     let t = (builder.mesh.positions[sb as usize] - builder.mesh.positions[sa as usize])
@@ -567,47 +567,67 @@ fn step_to_field(
     // strip and the step would be one surface twice, so the strip goes and the field's
     // loop takes the section's points before the end.
     let inner = |end: End| builder.free_inner.get(&(end, fi)).copied();
+    let mut from = (sa, sb);
     if let (Some(ia), Some(ib)) = (inner(end), inner(far)) {
         let weld = 10.0 * builder.tol;
         let pos = |v: u32| builder.mesh.positions[v as usize];
         let near = |x: u32, y: u32| crate::tolerance::same_point(pos(x), pos(y), weld);
-        if near(la, ia) && near(lb, ib) {
-            builder
-                .mesh
-                .positions
-                .truncate(builder.mesh.positions.len() - 2);
-            let quad = [ia, sa, sb, ib];
-            let strip = |t: &[u32; 3], p: u32| {
-                builder.roles[p as usize] == PieceRole::EdgeSweep { edge: end.0 }
-                    && t.iter().all(|v| quad.contains(v))
-            };
-            let keep: Vec<bool> = builder
-                .mesh
-                .triangles
-                .iter()
-                .zip(&builder.mesh.triangle_piece)
-                .map(|(t, &p)| !strip(t, p))
-                .collect();
-            let mut k = keep.iter();
-            builder
-                .mesh
-                .triangles
-                .retain(|_| *k.next().unwrap_or(&true));
-            let mut k = keep.iter();
-            builder
-                .mesh
-                .triangle_piece
-                .retain(|_| *k.next().unwrap_or(&true));
-            ids[at] = ia;
-            ids[at + 1] = ib;
-            return Ok(None);
+        // Where that segment runs normal to the face but stops short of the field (a
+        // ridge's capping rising 4 cm from the roof before it turns), the step stands on
+        // its top: the segment's own strip and the step's part below its top would be one
+        // surface twice, so the strip goes and the step runs from its top.
+        let (up, rise) = (lift.normalize_or_zero(), lift.length());
+        let on_step = |s: u32, i: u32| {
+            let d = pos(i) - pos(s);
+            let height = d.dot(up);
+            height > weld && height < rise - weld && d.cross(up).length() <= weld
+        };
+        let reaches = near(la, ia) && near(lb, ib);
+        if reaches || (on_step(sa, ia) && on_step(sb, ib)) {
+            drop_strip(builder, end.0, [ia, sa, sb, ib]);
+            if reaches {
+                builder
+                    .mesh
+                    .positions
+                    .truncate(builder.mesh.positions.len() - 2);
+                ids[at] = ia;
+                ids[at + 1] = ib;
+                return Ok(Vec::new());
+            }
+            from = (ia, ib);
         }
     }
     ids[at] = la;
     ids[at + 1] = lb;
     builder.field_steps.insert((end, fi), (la, field));
     builder.field_steps.insert((far, fi), (lb, field));
-    Ok(Some([sa, sb, lb, la]))
+    Ok(vec![[from.0, from.1, lb, la]])
+}
+
+/// Take away edge `edge`'s sweep strip between the section points `quad` (its last
+/// segment's, which a step to the field replaces).
+fn drop_strip(builder: &mut Builder, edge: u32, quad: [u32; 4]) {
+    let strip = |t: &[u32; 3], p: u32| {
+        builder.roles[p as usize] == PieceRole::EdgeSweep { edge }
+            && t.iter().all(|v| quad.contains(v))
+    };
+    let keep: Vec<bool> = builder
+        .mesh
+        .triangles
+        .iter()
+        .zip(&builder.mesh.triangle_piece)
+        .map(|(t, &p)| !strip(t, p))
+        .collect();
+    let mut k = keep.iter();
+    builder
+        .mesh
+        .triangles
+        .retain(|_| *k.next().unwrap_or(&true));
+    let mut k = keep.iter();
+    builder
+        .mesh
+        .triangle_piece
+        .retain(|_| *k.next().unwrap_or(&true));
 }
 
 /// A slid section's point that lies in another piece's plane (within `tol`) and inside
@@ -1315,8 +1335,8 @@ fn open_leg(
             .copied()
             .ok_or(format!("its edge {} was not swept: not built", crossed.0))?;
         if !same(h, main) {
-            let strip = step_to_field(builder, b, fi, (crossed, at - 1), &mut middle, h, main)?;
-            pieces.extend(strip.map(|s| s.to_vec()));
+            let strips = step_to_field(builder, b, fi, (crossed, at - 1), &mut middle, h, main)?;
+            pieces.extend(strips.into_iter().map(|s| s.to_vec()));
         }
     }
     bends_to_field(builder, b, fi, &middle, main);

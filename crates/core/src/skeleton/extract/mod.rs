@@ -217,6 +217,14 @@ pub fn local_origin(lo: DVec3, hi: DVec3) -> DVec3 {
 }
 
 impl BuildingSkeleton {
+    /// A building with no corner that is still one to build: its sharp edges all end at
+    /// its open boundary (the middle house of a row, its party walls left out), swept
+    /// between the boundary's planes with its faces between them (docs/ALGORITHM.md §13,
+    /// "A building with no corner").
+    pub fn open_without_corners(&self) -> bool {
+        self.corners.is_empty() && !self.edges.is_empty() && !self.open_loops.is_empty()
+    }
+
     /// The skeleton moved by `by`: corner points, edge ends and pivots, face planes
     /// (directions unchanged). `by = 0` gives the skeleton itself, bit for bit.
     pub fn translated(&self, by: DVec3) -> BuildingSkeleton {
@@ -388,7 +396,11 @@ pub fn extract(
     );
     let fan = corners::VertexFan::new(&mesh);
     let raw = corners::find_corners(&mesh, &nb, &graph, &chain_list, &fan);
-    if raw.is_empty() {
+    // A model with no corner whose sharp edges all end at its open boundary (the middle
+    // house of a row, its two party walls left out) is still a building: its edges are
+    // swept between the boundary's planes and its faces built between them
+    // (docs/ALGORITHM.md §13, "Open boundaries", "A building with no corner").
+    if raw.is_empty() && !open_edges_only(&mesh, &chain_list) {
         let sharp = nb.edges.iter().filter(|e| e.sharp).count();
         return Err(SkeletonError::NoCorner(format!(
             "no corner: a corner is a point where three or more sharp edges meet (faces turning by more than {}°); \
@@ -398,6 +410,40 @@ pub fn extract(
         )));
     }
     Ok(assemble(&mesh, &nb, &chain_list, raw, tolerance, size, options).translated(origin))
+}
+
+/// Whether a model with no corner is still a building (`BuildingSkeleton::
+/// open_without_corners`): it has sharp edges, and every one runs from the open boundary to
+/// the open boundary on its own (no two end at one vertex: a point where two sharp edges
+/// meet is no corner, and nothing joins them there).
+fn open_edges_only(mesh: &weld::Welded, chain_list: &[chains::Chain]) -> bool {
+    if chain_list.is_empty() {
+        return false;
+    }
+    // The vertices of mesh edges used by one triangle.
+    let mut uses: std::collections::BTreeMap<(u32, u32), u32> = std::collections::BTreeMap::new();
+    for t in &mesh.triangles {
+        for k in 0..3 {
+            let (a, b) = (t[k], t[(k + 1) % 3]);
+            *uses.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    let on_boundary: std::collections::BTreeSet<u32> = uses
+        .iter()
+        .filter(|(_, &n)| n == 1)
+        .flat_map(|(&(a, b), _)| [a, b])
+        .collect();
+    let mut ends = std::collections::BTreeSet::new();
+    chain_list.iter().all(|c| {
+        let (Some(&a), Some(&b)) = (c.vertices.first(), c.vertices.last()) else {
+            return false;
+        };
+        a != b
+            && on_boundary.contains(&a)
+            && on_boundary.contains(&b)
+            && ends.insert(a)
+            && ends.insert(b)
+    })
 }
 
 fn assemble(
