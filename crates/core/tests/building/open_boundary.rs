@@ -35,8 +35,25 @@ fn model_without(name: &str, group: &str) -> String {
             out.push('\n');
         }
     }
-    assert_eq!(out.matches("\nf ").count(), 5);
+    assert_eq!(
+        out.matches("\nf ").count() + 1,
+        text.matches("\nf ").count(),
+        "{name} without {group}: one face left out"
+    );
     out
+}
+
+/// The `o` groups of a sample model (public/models/NAME.obj).
+fn groups_of(name: &str) -> Vec<String> {
+    let path = format!(
+        "{}/../../public/models/{name}.obj",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    std::fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .filter_map(|l| l.strip_prefix("o ").map(str::to_string))
+        .collect()
 }
 
 fn config(name: &str) -> BuildingConfig {
@@ -1116,5 +1133,32 @@ fn a_box_without_two_opposite_walls_or_three_walls_has_no_corner_and_is_built() 
         let s = solve_building(&b, &config(&name), &name).unwrap();
         assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
         verdict_is(&s, (1, chi_loops.0, chi_loops.1));
+    }
+}
+
+#[test]
+fn the_box_and_the_l_without_any_one_face_are_built_up_to_the_open_boundary() {
+    // Every face of the two sample models in turn left out (a wall shared with a
+    // neighbour, the roof or the floor of a part): a missing floor is closed as a repair,
+    // any other gives an open boundary, and in each case every corner, edge and face is
+    // built and the validator is content (a closed box, or one disc with the missing face
+    // as its boundary). The hipped house and the pentagon are not yet (ALGORITHM.md §13,
+    // "Known: a hipped roof at a party wall").
+    for name in ["box", "l-shape"] {
+        for group in groups_of(name) {
+            let file = format!("{name}-without-{group}.obj");
+            let soup = read_obj(model_without(name, &group).as_bytes(), &file, Unit::M).unwrap();
+            let b = extract(&soup, &ExtractOptions::default()).unwrap();
+            let s = solved_with_defaults(&b, &file);
+            let v = &s.verdict;
+            assert!(v.failures.is_empty(), "{file}: {:?}", v.failures);
+            let closed = b.repair.grounds_closed == 1;
+            let expected = if closed { (1, 2, 0) } else { (1, 1, 1) };
+            assert_eq!(
+                (v.components, v.euler_characteristic, v.boundary_loops),
+                expected,
+                "{file}: {v:?}"
+            );
+        }
     }
 }
