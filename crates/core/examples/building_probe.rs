@@ -10,12 +10,11 @@
 //! (or `MODEL.obj -` for an OBJ model).
 //! A diagnostic, not a test.
 
+mod common;
+
 use std::collections::BTreeMap;
 
-use cornerfold::{
-    building_corner_config, object_skeleton, plan_building, read_cityjson, solve_building,
-    BuildingConfig, ExtractOptions, ModelRef, ReadOptions,
-};
+use cornerfold::{building_corner_config, plan_building, solve_building, BuildingConfig, ModelRef};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -23,20 +22,7 @@ fn main() {
         eprintln!("usage: building_probe FILE.city.json OBJECT_ID [DIR]");
         std::process::exit(2);
     };
-    let bytes = std::fs::read(path).expect("read the file");
-    // An OBJ model (OBJECT_ID ignored) or a city object of a CityJSON file.
-    let b = if path.ends_with(".obj") {
-        let soup = cornerfold::read_obj(&bytes, path, cornerfold::Unit::M).expect("read OBJ");
-        cornerfold::extract(&soup, &ExtractOptions::default()).expect("skeleton")
-    } else {
-        let model = read_cityjson(&bytes, path, &ReadOptions::default()).expect("read CityJSON");
-        let object = model
-            .objects
-            .iter()
-            .find(|o| &o.id == id)
-            .expect("the object is in the file");
-        object_skeleton(object, &ExtractOptions::default()).expect("skeleton")
-    };
+    let b = common::skeleton(path, id);
     let config = BuildingConfig::new(ModelRef {
         model: path.clone(),
         scale: None,

@@ -254,6 +254,21 @@ fn d_on(b: &BuildingSkeleton, ci: u32, e: u32) -> f64 {
     cfg.params.d.unwrap() * x.scales[k]
 }
 
+/// Each corner of each short edge takes its own d on it, and together they stay within it.
+fn shared_within(b: &BuildingSkeleton, short: &[u32]) {
+    for &e in short {
+        let edge = &b.edges[e as usize];
+        let [Some(a), Some(o)] = edge.corners else {
+            unreachable!()
+        };
+        let (da, db) = (d_on(b, a, e), d_on(b, o, e));
+        assert!(
+            da > 0.0 && db > 0.0 && da + db <= edge.length,
+            "edge {e}: {da} + {db}"
+        );
+    }
+}
+
 #[test]
 fn a_facade_step_is_solved_by_a_per_edge_d_and_closes() {
     // Rotterdam's commonest compound: the façade steps back by 1.5 m at x = 4 (an inner
@@ -289,16 +304,9 @@ fn a_facade_step_is_solved_by_a_per_edge_d_and_closes() {
                 .any(|r| matches!(r, FaceReading::Event { depth } if (depth - 0.75).abs() < 1e-9)),
             "{readings:?}"
         );
-        // each corner takes its own d on the short edge; together they stay within it
-        let [Some(a), Some(o)] = edge.corners else {
-            unreachable!()
-        };
-        let (da, db) = (d_on(&b, a, e), d_on(&b, o, e));
-        assert!(
-            da > 0.0 && db > 0.0 && da + db <= edge.length,
-            "{da} + {db}"
-        );
     }
+    // each corner takes its own d on the short edge; together they stay within it
+    shared_within(&b, &short);
     assert_whole(&s);
     within_box(&s, [0.0, -1.5, 0.0], [8.0, 6.0, 3.0], rho());
 }
@@ -553,15 +561,5 @@ fn a_step_where_the_asks_split_fails_is_split_by_need_and_closes() {
     assert_eq!(short.len(), 2, "{short:?}");
     assert_whole(&s);
     within_box(&s, [0.0, -1.2, 0.0], [8.0, 6.0, 3.0], rho());
-    for &e in &short {
-        let edge = &b.edges[e as usize];
-        let [Some(a), Some(o)] = edge.corners else {
-            unreachable!()
-        };
-        let (da, db) = (d_on(&b, a, e), d_on(&b, o, e));
-        assert!(
-            da > 0.0 && db > 0.0 && da + db <= edge.length,
-            "{da} + {db}"
-        );
-    }
+    shared_within(&b, &short);
 }
