@@ -1162,3 +1162,66 @@ fn the_box_and_the_l_without_any_one_face_are_built_up_to_the_open_boundary() {
         }
     }
 }
+
+/// A lower block (6 × 4 × 3 m) with a taller part 2 m wide at its left end (up to 5 m),
+/// its right end wall left out (a party wall): the front and back walls are L-shaped, with
+/// a reflex corner where the lower roof meets the taller part.
+fn block_with_a_taller_end_and_no_end_wall() -> String {
+    let v = [
+        (0.0, 0.0, 0.0),
+        (6.0, 0.0, 0.0),
+        (6.0, 4.0, 0.0),
+        (0.0, 4.0, 0.0),
+        (0.0, 0.0, 3.0),
+        (2.0, 0.0, 3.0),
+        (6.0, 0.0, 3.0),
+        (6.0, 4.0, 3.0),
+        (2.0, 4.0, 3.0),
+        (0.0, 4.0, 3.0),
+        (0.0, 0.0, 5.0),
+        (2.0, 0.0, 5.0),
+        (2.0, 4.0, 5.0),
+        (0.0, 4.0, 5.0),
+    ];
+    let faces: [&[u32]; 7] = [
+        &[4, 3, 2, 1],
+        &[1, 2, 7, 6, 12, 11],
+        &[3, 4, 14, 13, 9, 8],
+        &[4, 1, 11, 14],
+        &[7, 8, 9, 6],
+        &[6, 9, 13, 12],
+        &[11, 12, 13, 14],
+    ];
+    let mut s = String::new();
+    for (x, y, z) in v {
+        s.push_str(&format!("v {x} {y} {z}\n"));
+    }
+    for f in faces {
+        let ids: Vec<String> = f.iter().map(|i| i.to_string()).collect();
+        s.push_str(&format!("f {}\n", ids.join(" ")));
+    }
+    s
+}
+
+#[test]
+fn a_band_from_a_step_past_a_reflex_corners_joints_runs_to_the_open_boundary() {
+    // The front and back walls' reflex corner (where the lower roof meets the taller
+    // part) splits the wall in three parts; the lower roof's parapet leaves its layer on
+    // the wall at another height than the field, and the join's step between them lies
+    // past the parts' joints. Its band runs from there to the open boundary: the band
+    // begins at the joint farthest from the step and the run from the step to it is the
+    // top of the step strips, as in a chain between two steps (ALGORITHM.md §13, "A face
+    // between several heights", "A reflex face with a step"). Before, the band's inner
+    // line ran straight from the step and the wall's interior crossed the corner's parts
+    // (44 crossing pairs). Every corner, edge and face built; one disc.
+    let name = "taller-end.obj";
+    let soup = read_obj(
+        block_with_a_taller_end_and_no_end_wall().as_bytes(),
+        name,
+        Unit::M,
+    )
+    .unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    let s = solved_with_defaults(&b, name);
+    one_disc(&s);
+}

@@ -1377,14 +1377,22 @@ fn open_leg(
         }
         let (a_main, a_band) = (v.step[0], v.step[v.step.len() - 1]);
         let lift = pos(builder, a_main) - pos(builder, a_band);
-        let (xh, xm) = cut(builder, l.edge, v.corner, a_band, lift, plane)?;
-        let mut band = v.out.clone();
+        // At a reflex corner whose step lies past its virtual joints, the band begins at
+        // the joint farthest from the step, and the run from the step to it is the top of
+        // the step strips (as in a chain, `band_from_joint`).
+        let mut turns = Vec::new();
+        let (run, count) = band_from_joint(builder, v, false, &mut turns);
+        let through = turns.last().map_or(a_band, |&(q, _)| q);
+        let (xh, xm) = cut(builder, l.edge, v.corner, through, lift, plane)?;
+        let mut band = run;
         band.extend([p_e, xh]);
         pieces.push(band);
-        let mut strip = v.step.clone();
-        strip.extend([xh, xm]);
-        pieces.push(strip);
+        pieces.extend(strips_along(&v.step, &turns, &[xh, xm]));
+        field.extend(turns.iter().map(|&(_, copy)| copy));
         field.push(xm);
+        if count > 0 && tee(builder, end) {
+            return Err(format!("corner {}: a band from a step past its reflex joints to a \"T\" of the open boundary: not built (not implemented yet)", v.corner));
+        }
         if tee(builder, end) {
             let (pe_main, x_main, band_tee) = band_at_tee(builder, b, end, p_e, lift)?;
             if middle.first() == Some(&band_tee) {
@@ -1409,22 +1417,25 @@ fn open_leg(
         let arrival = end_of(other)?;
         let (c_band, c_main) = (w.step[0], w.step[w.step.len() - 1]);
         let lift = pos(builder, c_main) - pos(builder, c_band);
+        let mut turns = Vec::new();
+        let (run, count) = band_from_joint(builder, w, true, &mut turns);
+        let through = turns.first().map_or(c_band, |&(q, _)| q);
         let (yh, ym) = cut(
             builder,
             other,
             w.corner,
-            c_band,
+            through,
             lift,
             plane_at(builder, arrival)?,
         )?;
         let mut band = vec![p_other];
-        band.extend(w.inp.iter());
+        band.extend(run.iter());
         band.push(yh);
         pieces.push(band);
-        let mut strip = vec![yh];
-        strip.extend(w.step.iter());
-        strip.push(ym);
-        pieces.push(strip);
+        pieces.extend(strips_along(&[ym, yh], &turns, &w.step));
+        if count > 0 && tee(builder, arrival) {
+            return Err(format!("corner {}: a band from a \"T\" of the open boundary to a step past its reflex joints: not built (not implemented yet)", w.corner));
+        }
         if tee(builder, arrival) {
             // Arriving, the tee point at the band's height is the way's last point.
             let (po_main, x_main, band_tee) = band_at_tee(builder, b, arrival, p_other, lift)?;
@@ -1435,8 +1446,27 @@ fn open_leg(
             field.extend([x_main, po_main]);
         }
         field.push(ym);
+        field.extend(turns.iter().map(|&(_, copy)| copy));
     }
     Ok(field)
+}
+
+/// The step strips along a band's inner line from the column `first` (from the field up to
+/// the band) through the points `turns` (each at the band's height and its copy at the
+/// field's) to the column `last` (from the band down to the field): one planar strip per
+/// segment, each between two segments normal to the face.
+fn strips_along(first: &[u32], turns: &[(u32, u32)], last: &[u32]) -> Vec<Vec<u32>> {
+    let mut strips = Vec::with_capacity(turns.len() + 1);
+    let mut prev = first.to_vec();
+    for &(at_band, at_field) in turns {
+        let mut strip = prev;
+        strip.extend([at_band, at_field]);
+        strips.push(strip);
+        prev = vec![at_field, at_band];
+    }
+    prev.extend(last.iter());
+    strips.push(prev);
+    strips
 }
 
 /// The open end of a band at an open leg's way out (`l`: its corner, its edge to the
