@@ -1051,14 +1051,22 @@ fn gable_house_without(left_out: &[usize]) -> String {
         &[5, 6, 10, 9],
         &[7, 8, 9, 10],
     ];
+    let kept: Vec<&[u32]> = faces
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| !left_out.contains(k))
+        .map(|(_, f)| *f)
+        .collect();
+    obj_text(&v.map(|(x, y, z)| [x as f64, y as f64, z as f64]), &kept)
+}
+
+/// An OBJ model of the vertices and the faces (1-based vertex indices) as given.
+fn obj_text(vertices: &[[f64; 3]], faces: &[&[u32]]) -> String {
     let mut s = String::new();
-    for (x, y, z) in v {
+    for [x, y, z] in vertices {
         s.push_str(&format!("v {x} {y} {z}\n"));
     }
-    for (k, f) in faces.iter().enumerate() {
-        if left_out.contains(&k) {
-            continue;
-        }
+    for f in faces {
         let ids: Vec<String> = f.iter().map(|i| i.to_string()).collect();
         s.push_str(&format!("f {}\n", ids.join(" ")));
     }
@@ -1192,15 +1200,7 @@ fn block_with_a_taller_end_and_no_end_wall() -> String {
         &[6, 9, 13, 12],
         &[11, 12, 13, 14],
     ];
-    let mut s = String::new();
-    for (x, y, z) in v {
-        s.push_str(&format!("v {x} {y} {z}\n"));
-    }
-    for f in faces {
-        let ids: Vec<String> = f.iter().map(|i| i.to_string()).collect();
-        s.push_str(&format!("f {}\n", ids.join(" ")));
-    }
-    s
+    obj_text(&v.map(|(x, y, z)| [x, y, z]), &faces)
 }
 
 #[test]
