@@ -1201,22 +1201,12 @@ fn stepped(
             band.extend(l.visit.inp.iter());
         }
         band.extend(in_b);
-        let mut strips = Vec::new();
-        let mut prev: Vec<u32> = v.step.clone();
-        for &(xh, xm) in &inner {
-            let mut strip = prev.clone();
-            strip.extend([xh, xm]);
-            strips.push(strip);
-            prev = vec![xm, xh];
-        }
+        let strips = strips_along(&v.step, &inner, &end.step);
         // The band's inner line back from B's step to A's, through the new vertices; of
         // the points it follows along a run bent at a reflex corner's joints, only the
         // farthest joint bounds the band (the rest lie on the run, under the strips).
         let line = &inner[turns_a.saturating_sub(1)..inner.len() - turns_b.saturating_sub(1)];
         band.extend(line.iter().rev().map(|&(xh, _)| xh));
-        let mut last = prev;
-        last.extend(end.step.iter());
-        strips.push(last);
         main_ids.extend(inner.iter().map(|&(_, xm)| xm));
         pieces.push(band);
         pieces.extend(strips);
@@ -1455,7 +1445,7 @@ fn open_leg(
 /// the band) through the points `turns` (each at the band's height and its copy at the
 /// field's) to the column `last` (from the band down to the field): one planar strip per
 /// segment, each between two segments normal to the face.
-fn strips_along(first: &[u32], turns: &[(u32, u32)], last: &[u32]) -> Vec<Vec<u32>> {
+pub(super) fn strips_along(first: &[u32], turns: &[(u32, u32)], last: &[u32]) -> Vec<Vec<u32>> {
     let mut strips = Vec::with_capacity(turns.len() + 1);
     let mut prev = first.to_vec();
     for &(at_band, at_field) in turns {

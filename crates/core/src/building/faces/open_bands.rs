@@ -9,7 +9,7 @@
 //! inner line is cut by the boundary's plane along the edge as the single edge's band is
 //! (`cut_at_boundary`), and so is its strip.
 
-use super::{cut_at_boundary, Visit};
+use super::{cut_at_boundary, strips_along, Visit};
 use crate::building::builder::Builder;
 use crate::skeleton::extract::BuildingSkeleton;
 use glam::{DVec2, DVec3};
@@ -198,25 +198,17 @@ pub(super) fn band_along(
     pieces.push(band);
     // The step strips: each between two sides normal to the face, from the field up to
     // the band at the start of a segment of the inner line and back down at its end.
-    let mut sides: Vec<(Vec<u32>, Vec<u32>)> = Vec::new();
-    match (&start, start_cut) {
-        (BandEnd::Step(a), _) => sides.push((a.step.clone(), Vec::new())),
-        (_, Some((yh, ym))) => sides.push((vec![ym, yh], Vec::new())),
-        _ => {}
-    }
-    for &(xh, xm) in &inner {
-        sides.push((vec![xm, xh], vec![xh, xm]));
-    }
-    match (&end, end_cut) {
-        (BandEnd::Step(z), _) => sides.push((Vec::new(), z.step.clone())),
-        (_, Some((xh, xm))) => sides.push((Vec::new(), vec![xh, xm])),
-        _ => {}
-    }
-    for pair in sides.windows(2) {
-        let mut strip = pair[0].0.clone();
-        strip.extend(pair[1].1.iter());
-        pieces.push(strip);
-    }
+    let first = match (&start, start_cut) {
+        (BandEnd::Step(a), _) => a.step.clone(),
+        (_, Some((yh, ym))) => vec![ym, yh],
+        _ => Vec::new(),
+    };
+    let last = match (&end, end_cut) {
+        (BandEnd::Step(z), _) => z.step.clone(),
+        (_, Some((xh, xm))) => vec![xh, xm],
+        _ => Vec::new(),
+    };
+    pieces.extend(strips_along(&first, &inner, &last));
     let mut field = Vec::new();
     if let Some((_, ym)) = start_cut {
         field.push(ym);
