@@ -563,13 +563,10 @@ pub fn stitch(
                 // Its cut points are put on the going side's edges they lie on (the seam
                 // between the edge's detail and the going face's layer).
                 super::clip::split_made(&mut builder.mesh, before, 10.0 * tol);
-                // The stopping face's plane, its normal into the model.
-                let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
-                let end = if k == 0 {
-                    b.edges[ei as usize].start
-                } else {
-                    b.edges[ei as usize].end
-                };
+                // The stopping face's plane, its normal into the model, through the
+                // edge's end as the face's plane has it (`sweep::stop_plane`, as the tee
+                // point was put on it).
+                let (n_stop, end) = super::sweep::stop_plane(b, (ei, k), stops);
                 // Two faces of one missing wall are one plane to the input's precision.
                 let (end, n_stop) =
                     super::clip::one_wall(&mut stop_planes, (end, n_stop), b.tolerance);

@@ -585,16 +585,32 @@ pub(super) fn tee_corner(
     (point, cut): (DVec3, DVec3),
     through: DVec3,
 ) -> Result<DVec3, String> {
-    let e = &b.edges[end.0 as usize];
-    let at = if end.1 == 0 { e.start } else { e.end };
     let n_on = b.faces[goes_on as usize].normal.normalize_or_zero();
-    let n_stop = b.faces[stops as usize].normal.normalize_or_zero();
+    let (n_stop, at) = stop_plane(b, end, stops);
     let (d1, d2, d3) = (n_on.dot(through), n_stop.dot(at), cut.dot(point));
     let det = n_on.dot(n_stop.cross(cut));
     if det.abs() <= crate::tolerance::EPS_ANGLE {
         return Err("at its open end one face stops and the other goes on, and their planes and the cut's meet in no point: not swept".into());
     }
     Ok((n_stop.cross(cut) * d1 + cut.cross(n_on) * d2 + n_on.cross(n_stop) * d3) / det)
+}
+
+/// The stopping face's plane at a "T" end: its unit normal and the edge's end as that
+/// plane has it (moved onto the face's plane along its normal). The open end is the
+/// model's vertex, within the face's unevenness of its plane, not on it; the tee point
+/// and the wedge cut of the stitch both read the face's plane itself, so that the
+/// field's corner there lies on the plane that cuts beside it (read through the vertex,
+/// the two disagreed by 1.5·10⁻⁵ m on a Rotterdam party wall, and the cut left slivers).
+pub(super) fn stop_plane(b: &BuildingSkeleton, end: End, stops: u32) -> (DVec3, DVec3) {
+    let e = &b.edges[end.0 as usize];
+    let at = if end.1 == 0 { e.start } else { e.end };
+    let face = &b.faces[stops as usize];
+    let len = face.normal.length();
+    if len <= crate::tolerance::NEAR_ZERO || !face.planar {
+        return (face.normal.normalize_or_zero(), at);
+    }
+    let n = face.normal / len;
+    (n, at - n * (n.dot(at) - face.offset / len))
 }
 
 /// At a "T" end (`OpenBoundary::tees`: one face of the edge stops, the other goes on

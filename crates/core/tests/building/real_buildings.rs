@@ -208,7 +208,9 @@ fn rotterdam_lod2_houses() {
     // faceted (two faces, 2.6·10⁻⁵ and 3.2·10⁻³ m off their planes, warped 2·10⁻⁴ and
     // 4·10⁻² m in the model).
     // 6 (house 87316D28 too) once its 1.37 m parapet step is split by need.
-    assert!(f.built >= 6, "houses built {} < 6", f.built);
+    // 7 (house CD98680D too) once faces of one plane to the input's precision share it
+    // and a "T" end's tee point and wedge read the stopping face's own plane.
+    assert!(f.built >= 7, "houses built {} < 7", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
@@ -223,20 +225,22 @@ fn rotterdam_lod2_houses() {
     // layer (not traced). 6 with the thinned layer: two houses not built before either
     // (C9D4A5CF, DE77E78F: corners and faces unsolved beside their façade steps) now solve
     // those corners and show three crossing pairs each; house 8244B286 adds a non-manifold
-    // vertex (not traced). No house built before is refused.
+    // vertex (not traced). No house built before is refused. 5 with house CD98680D built
+    // (faces of one plane share it; the tee point on the stopping face's plane).
     assert!(
-        f.refused <= 6,
-        "houses refused by the validator {} > 6",
+        f.refused <= 5,
+        "houses refused by the validator {} > 5",
         f.refused
     );
     // 1 once two faces of one missing wall are cut by one plane (house 14); 2 with house
     // 8244B286's non-manifold vertex; 3 with the split by need: house C9D4A5CF (not built
     // before either) solves its last corner, and the wall face then built meets the cap of
     // its corner 3, an inner wall corner whose cap closes 49 % of its area and crossed a
-    // neighbour's piece before too: an edge used thrice and a duplicate triangle.
+    // neighbour's piece before too: an edge used thrice and a duplicate triangle. 2 with
+    // house CD98680D built.
     assert!(
-        f.torn <= 3,
-        "houses refused by more than self-intersection {} > 3",
+        f.torn <= 2,
+        "houses refused by more than self-intersection {} > 2",
         f.torn
     );
 }

@@ -185,3 +185,95 @@ fn a_kink_beyond_ten_weld_tolerances_stays_in_the_edge() {
         b.edges[ei].pieces
     );
 }
+
+/// A U-shaped block 10 × 8 × 4 m whose two arms' front walls lie on y = 0, the right arm's
+/// front moved to y = `at_7` at x = 7 and `at_10` at x = 10 (noise when a few 10⁻⁴ m, a
+/// façade step when centimetres): two faces of the model that the recess between the arms
+/// keeps apart.
+fn u_block(at_7: f64, at_10: f64) -> BuildingSkeleton {
+    let plan = [
+        (0.0, 0.0),
+        (3.0, 0.0),
+        (3.0, 4.0),
+        (7.0, 4.0),
+        (7.0, at_7),
+        (10.0, at_10),
+        (10.0, 8.0),
+        (0.0, 8.0),
+    ];
+    let mut obj = String::new();
+    for z in [0.0, 4.0] {
+        for (x, y) in plan {
+            obj += &format!("v {x} {y} {z}\n");
+        }
+    }
+    // Walls (counter-clockwise plan, outward), ground and roof as the three rectangles
+    // of the U (the back one fanned from its far corner through the recess's vertices).
+    for i in 0..8 {
+        let j = (i + 1) % 8;
+        obj += &format!("f {} {} {} {}\n", i + 1, j + 1, j + 9, i + 9);
+    }
+    for (base, flip) in [(0, true), (8, false)] {
+        for t in [
+            [0, 1, 2],
+            [0, 2, 7],
+            [4, 5, 6],
+            [4, 6, 3],
+            [7, 2, 3],
+            [7, 3, 6],
+        ] {
+            let [a, b, c] = t.map(|k| k + base + 1);
+            obj += &if flip {
+                format!("f {a} {c} {b}\n")
+            } else {
+                format!("f {a} {b} {c}\n")
+            };
+        }
+    }
+    extract(
+        &read_obj(obj.as_bytes(), "u-block.obj", Unit::M).unwrap(),
+        &ExtractOptions::default(),
+    )
+    .unwrap()
+}
+
+/// The planes of the two arms' front walls (normal −y, near y = 0).
+fn arm_fronts(b: &BuildingSkeleton) -> Vec<(DVec3, f64)> {
+    let fronts: Vec<(DVec3, f64)> = b
+        .faces
+        .iter()
+        .filter(|f| f.normal.y < -0.99 && f.offset.abs() < 0.5)
+        .map(|f| (f.normal, f.offset))
+        .collect();
+    assert_eq!(fronts.len(), 2, "{:?}", b.faces);
+    fronts
+}
+
+/// Two faces of the model a few 10⁻⁴ m and 10⁻⁴ rad apart — the arms' fronts measured
+/// separately, as two strips of one Rotterdam party wall were — lie in one plane to the
+/// input's precision (the weld tolerance): they are one plane of the idealised building,
+/// fitted over both (docs/ALGORITHM.md §11, "Faces of one plane").
+#[test]
+fn two_faces_of_one_plane_to_the_inputs_precision_share_it() {
+    let b = u_block(4e-4, 7e-4);
+    assert!(7e-4 < b.tolerance, "{}", b.tolerance);
+    let [(na, da), (nb, db)] = arm_fronts(&b)[..] else {
+        unreachable!()
+    };
+    assert!(na.distance(nb) <= 1e-12, "{na} {nb}");
+    assert!((da - db).abs() <= 1e-12 * b.size, "{da} {db}");
+    // The shared plane passes between the two walls as measured.
+    assert!(da.abs() < 7e-4 && na.y < -0.999_999, "{na} {da}");
+}
+
+/// A façade step of 2 cm (far above the weld tolerance) is the model's: the two fronts
+/// keep their own planes.
+#[test]
+fn two_parallel_faces_a_step_apart_keep_their_planes() {
+    let b = u_block(0.02, 0.02);
+    assert!(0.02 > 10.0 * b.tolerance, "{}", b.tolerance);
+    let [(_, da), (_, db)] = arm_fronts(&b)[..] else {
+        unreachable!()
+    };
+    assert!((da - db).abs() > 0.019, "{da} {db}");
+}

@@ -567,6 +567,7 @@ fn assemble(
         &corners,
         &faces,
         options.snap_angle_deg.to_radians(),
+        tolerance,
     );
     let residuals = planes::plane_residuals(mesh, nb, &faces, &fitted);
     let mut corners = corners;

@@ -58,6 +58,13 @@ impl Moments {
         self.s += p * w;
         self.ss += super::pca::outer(p, p) * w;
     }
+    fn plus(self, o: Moments) -> Moments {
+        Moments {
+            w: self.w + o.w,
+            s: self.s + o.s,
+            ss: self.ss + o.ss,
+        }
+    }
     fn scaled(self, k: f64) -> Moments {
         Moments {
             w: self.w * k,
@@ -108,6 +115,7 @@ pub fn idealised_planes(
     corners: &[BuildingCorner],
     faces: &[BuildingFace],
     snap_angle: f64,
+    tolerance: f64,
 ) -> Vec<(DVec3, f64)> {
     let snaps: Vec<Snap> = faces
         .iter()
@@ -131,6 +139,29 @@ pub fn idealised_planes(
             }
         })
         .collect();
+    // Faces of one plane (`coplanar`) fit it together, and keep it together below.
+    let group = coplanar(
+        mesh, nb, faces, &data, &planes, &snaps, snap_angle, tolerance,
+    );
+    let mut one_plane: Vec<Vec<usize>> = vec![Vec::new(); faces.len()];
+    for (f, &g) in group.iter().enumerate() {
+        one_plane[g].push(f);
+    }
+    let joint = |per_face: &[Moments], f: usize| {
+        one_plane[f]
+            .iter()
+            .fold(Moments::default(), |m, &g| m.plus(per_face[g]))
+    };
+    for f in 0..faces.len() {
+        if one_plane[f].len() < 2 || !faces[f].planar {
+            continue;
+        }
+        if let Some(pl) = joint(&data, f).plane(planes[f].0, snaps[f]) {
+            for &g in &one_plane[f] {
+                planes[g] = pl;
+            }
+        }
+    }
     // Corners whose faces are all known and planar, with their (deduplicated) faces.
     let members: Vec<(usize, Vec<usize>)> = corners
         .iter()
@@ -168,9 +199,11 @@ pub fn idealised_planes(
                 }
             }
             for (f, face) in faces.iter().enumerate() {
-                if face.planar {
-                    if let Some(pl) = fit[f].plane(planes[f].0, snaps[f]) {
-                        planes[f] = pl;
+                if face.planar && group[f] == f {
+                    if let Some(pl) = joint(&fit, f).plane(planes[f].0, snaps[f]) {
+                        for &g in &one_plane[f] {
+                            planes[g] = pl;
+                        }
                     }
                 }
             }
@@ -183,6 +216,121 @@ pub fn idealised_planes(
         mu *= 100.0;
     }
     planes
+}
+
+/// Which planar faces lie in one plane of the input, as a representative face per face
+/// (the lowest of its group; itself when alone). Two faces of the model that the sharp
+/// edges keep apart can still be one plane of the building: the strips of one wall left
+/// standing beside a neighbour's lower roofs, or a façade interrupted by a balcony's
+/// recess. Fitted alone, each takes its own plane from its own few triangles — two strips
+/// of one Rotterdam party wall came out 3.4·10⁻⁴ rad and 4.5·10⁻⁴ m apart — and everything
+/// cut by one and built on the other (the open boundary's planes of one missing wall, a
+/// field corner on one strip and the cut by the other) disagrees by that much, far above
+/// the builder's rounding. They are one plane when the input cannot tell them apart: their
+/// normals within the snap angle (as level and plumb are read), and the plane fitted to
+/// both (area-weighted, snapped as each is) within the weld tolerance of both faces' own
+/// centroids, and of every vertex of theirs beyond what each face's own unevenness already
+/// is. A plane apart by more than the weld tolerance is the model's (a façade step of a
+/// few centimetres keeps its two planes): the weld already reads points that close as one.
+#[allow(clippy::too_many_arguments)]
+fn coplanar(
+    mesh: &Welded,
+    nb: &Neighbours,
+    faces: &[BuildingFace],
+    data: &[Moments],
+    planes: &[(DVec3, f64)],
+    snaps: &[Snap],
+    snap_angle: f64,
+    tolerance: f64,
+) -> Vec<usize> {
+    let n = faces.len();
+    let mut group: Vec<usize> = (0..n).collect();
+    let planar: Vec<usize> = (0..n)
+        .filter(|&f| faces[f].planar && data[f].w > 0.0)
+        .collect();
+    if planar.len() < 2 {
+        return group;
+    }
+    let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); n];
+    for (t, &reg) in nb.region_of.iter().enumerate() {
+        vertices[reg as usize].extend(mesh.triangles[t]);
+    }
+    for v in &mut vertices {
+        v.sort_unstable();
+        v.dedup();
+    }
+    let residual = |f: usize, (nn, d): (DVec3, f64)| {
+        vertices[f]
+            .iter()
+            .map(|&v| (nn.dot(mesh.positions[v as usize]) - d).abs())
+            .fold(0.0, f64::max)
+    };
+    let own: Vec<f64> = (0..n)
+        .map(|f| {
+            if faces[f].planar {
+                residual(f, planes[f])
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let centroid = |f: usize| data[f].s / data[f].w;
+    let cos = snap_angle.dcos();
+    let find = |group: &[usize], mut f: usize| {
+        while group[f] != f {
+            f = group[f];
+        }
+        f
+    };
+    for (k, &a) in planar.iter().enumerate() {
+        for &b in &planar[k + 1..] {
+            let ((na, da), (nb_, db)) = (planes[a], planes[b]);
+            if snaps[a] != snaps[b] || na.dot(nb_) < cos {
+                continue;
+            }
+            if (na.dot(centroid(b)) - da).abs() > tolerance
+                || (nb_.dot(centroid(a)) - db).abs() > tolerance
+            {
+                continue;
+            }
+            let Some(pl) = data[a].plus(data[b]).plane(na, snaps[a]) else {
+                continue;
+            };
+            let near = |f: usize| {
+                (pl.0.dot(centroid(f)) - pl.1).abs() <= tolerance
+                    && residual(f, pl) <= own[f] + tolerance
+            };
+            if near(a) && near(b) {
+                let (ra, rb) = (find(&group, a), find(&group, b));
+                group[ra.max(rb)] = ra.min(rb);
+            }
+        }
+    }
+    let group: Vec<usize> = (0..n).map(|f| find(&group, f)).collect();
+    // Joined pair by pair, a group is one plane only if its joint plane is near every
+    // member; otherwise its faces stay apart.
+    let mut out: Vec<usize> = (0..n).collect();
+    for r in 0..n {
+        let members: Vec<usize> = (0..n).filter(|&f| group[f] == r).collect();
+        if members.len() < 2 {
+            continue;
+        }
+        let m = members
+            .iter()
+            .fold(Moments::default(), |m, &f| m.plus(data[f]));
+        let Some(pl) = m.plane(planes[r].0, snaps[r]) else {
+            continue;
+        };
+        if members.iter().all(|&f| {
+            (pl.0.dot(centroid(f)) - pl.1).abs() <= tolerance
+                && residual(f, pl) <= own[f] + tolerance
+        }) {
+            for &f in &members {
+                out[f] = r;
+            }
+        }
+    }
+    out
 }
 
 /// Per face, how far its own vertices lie from its fitted plane (0 for a curved face):
