@@ -368,15 +368,23 @@ impl Builder {
 /// interior stands at its details' field height above the face), when every one lies
 /// within the model's own warp of that face (and ten tolerances): the piece follows the
 /// model, not a defect of ours. None for a face the model has flat to the tolerance.
+/// The interior stands at its field height H off the face, and where the model's face
+/// bends (a façade turning at a curved edge's vertex) a point at H along the bend's mitre
+/// lies H·(sec β − 1) farther out than the bend itself, β the turn of the face from its
+/// mean plane there — at most the extraction's planar angle (a tenth of the default sharp
+/// angle) for a face read as planar; so the warp allows that much besides.
 fn within_warp(w: Warp, tol: f64, pts: &[DVec3]) -> Option<f64> {
-    let (lo, hi) = pts
-        .iter()
-        .map(|p| w.normal.dot(*p) - w.offset)
+    let heights = pts.iter().map(|p| w.normal.dot(*p) - w.offset);
+    let (lo, hi) = heights
+        .clone()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), h| {
             (lo.min(h), hi.max(h))
         });
     let off = (hi - lo) * 0.5;
-    (w.unevenness > 10.0 * tol && off <= w.unevenness + 10.0 * tol).then_some(off)
+    let lift = heights.fold(0.0, |m: f64, h| m.max(h.abs()));
+    let planar = (0.1 * crate::skeleton::extract::DEFAULT_SHARP_ANGLE_DEG).to_radians();
+    let bend = lift * (1.0 / crate::geom::DetMath::dcos(planar) - 1.0);
+    (w.unevenness > 10.0 * tol && off <= w.unevenness + 10.0 * tol + bend).then_some(off)
 }
 
 /// Every side (k, k+1) of a polygon of `m` points is a side of one of the triangles.

@@ -266,7 +266,8 @@ fn open_sweep(
     // A curved edge (§9.1 Fig. 9.5): the section carried from the corner through each
     // vertex's mitre plane, piece by piece, as between two corners (`edge_sweep`), then
     // along its last piece to the boundary's plane.
-    let (starts, dir, mid) = carry_through_mitres(builder, e, ca, starts, dir, m)?;
+    let (starts, dir, mid) =
+        carry_through_mitres(builder, e, e.corners[0] == Some(ca), starts, dir, m)?;
     builder.open_dirs.insert(ei, dir);
     let along = dir.dot(normal);
     if along.abs() <= crate::tolerance::EPS_LEN {
@@ -375,11 +376,6 @@ pub(super) fn free_section(
     params: &crate::config::Params,
 ) -> Result<FreeSection, String> {
     let e = &b.edges[ei as usize];
-    if e.pieces.len() > 1 {
-        return Err(
-            "a curved edge with no corner at either end: not swept (not implemented yet)".into(),
-        );
-    }
     let a = assign.ok_or("no assignment for the edge: not swept")?;
     let source = a.detail.as_ref().ok_or_else(|| {
         format!(
@@ -397,19 +393,45 @@ pub(super) fn free_section(
         (face.normal / len, face.offset / len)
     };
     let ((na, oa), (nb, ob)) = (plane(face_a), plane(face_b));
-    let mut t = na.cross(nb).normalize_or_zero();
-    if t == DVec3::ZERO {
-        return Err("its two faces are parallel: not swept".into());
-    }
-    if t.dot(e.end - e.start) < 0.0 {
-        t = -t;
-    }
-    // The point of the planes' line nearest to the edge's middle.
-    let mid = 0.5 * (e.start + e.end);
-    let c = na.dot(nb);
-    let (ra, rb) = (oa - na.dot(mid), ob - nb.dot(mid));
-    let den = 1.0 - c * c;
-    let origin = mid + na * ((ra - c * rb) / den) + nb * ((rb - c * ra) / den);
+    let (t, na, nb, origin) = if let [first, _, ..] = &e.pieces[..] {
+        // A curved edge (§9.1 Fig. 9.5): the section is placed square to its first piece,
+        // on that piece's line, in the frame of its faces' normals taken square to it
+        // (a curved edge lies on a curved or warped face, whose fitted plane the piece
+        // need not lie in); `free_sweep` carries it through the mitres.
+        let t = if first.axis.dot(e.end - e.start) < 0.0 {
+            -first.axis
+        } else {
+            first.axis
+        };
+        let square = |n: DVec3| (n - t * n.dot(t)).normalize_or_zero();
+        let (na, nb) = (square(na), square(nb));
+        if na == DVec3::ZERO
+            || nb == DVec3::ZERO
+            || na.cross(nb).length() <= crate::tolerance::EPS_ANGLE
+        {
+            return Err("its faces do not meet across its first piece: not swept".into());
+        }
+        (t, na, nb, first.pivot)
+    } else {
+        let mut t = na.cross(nb).normalize_or_zero();
+        if t == DVec3::ZERO {
+            return Err("its two faces are parallel: not swept".into());
+        }
+        if t.dot(e.end - e.start) < 0.0 {
+            t = -t;
+        }
+        // The point of the planes' line nearest to the edge's middle.
+        let mid = 0.5 * (e.start + e.end);
+        let c = na.dot(nb);
+        let (ra, rb) = (oa - na.dot(mid), ob - nb.dot(mid));
+        let den = 1.0 - c * c;
+        (
+            t,
+            na,
+            nb,
+            mid + na * ((ra - c * rb) / den) + nb * ((rb - c * ra) / den),
+        )
+    };
     // Into each face from the edge: away from the other face's outside at a convex edge,
     // towards it at a re-entrant one.
     let into = |n: DVec3, other: DVec3| {
@@ -498,12 +520,21 @@ pub(super) fn free_sweep(
         .flat_map(|p| starts.iter().map(move |q| p.distance(*q)))
         .fold(0.0, f64::max);
     let tol = builder.tol;
+    let m = proper.len();
+    // A curved edge: the section carried from its first piece through every mitre plane
+    // (as between two corners), the cut at end 1 along the last piece.
+    let (last, last_dir, mid) = carry_through_mitres(builder, e, true, starts.clone(), t, m)?;
     let mut sections = Vec::new();
     for (end, at) in [(0u8, e.start), (1u8, e.end)] {
         let (point, normal) =
             builder.open.get(&(ei, end)).cloned().unwrap_or_else(|| {
                 Err("its open end lies on no open boundary: not swept".into())
             })?;
+        let (starts, t) = if end == 0 {
+            (&starts, t)
+        } else {
+            (&last, last_dir)
+        };
         let along = t.dot(normal);
         if along.abs() <= crate::tolerance::EPS_LEN {
             return Err("the edge runs in the open boundary's plane: not swept".into());
@@ -526,21 +557,39 @@ pub(super) fn free_sweep(
         }
         sections.push(cut);
     }
-    if sections[0]
-        .iter()
-        .zip(&sections[1])
-        .any(|(p, q)| (*q - *p).dot(t) <= tol)
-    {
-        return Err(
-            "the open boundary's planes at its two ends cross inside its section: not swept".into(),
-        );
+    // Each cut lies before the next section along its piece (the first mitre's, or the
+    // other cut's on a straight edge).
+    let pos = |v: u32| builder.mesh.positions[v as usize];
+    let after_first: Vec<DVec3> = match mid.first() {
+        Some(s) => s.ids.iter().map(|&v| pos(v)).collect(),
+        None => sections[1].clone(),
+    };
+    let before_last: Vec<DVec3> = match mid.last() {
+        Some(s) => s.ids.iter().map(|&v| pos(v)).collect(),
+        None => sections[0].clone(),
+    };
+    let crosses = |a: &[DVec3], b: &[DVec3], dir: DVec3| {
+        a.iter().zip(b).any(|(p, q)| (*q - *p).dot(dir) <= tol)
+    };
+    if crosses(&sections[0], &after_first, t) || crosses(&before_last, &sections[1], last_dir) {
+        return Err(if mid.is_empty() {
+            "the open boundary's planes at its two ends cross inside its section: not swept".into()
+        } else {
+            "the open boundary's plane at an end crosses the section at the edge's vertex next to it: not swept".into()
+        });
     }
-    let m = proper.len();
     let start = builder.mesh.positions.len() as u32;
     for s in &sections {
         builder.mesh.positions.extend(s.iter().copied());
     }
     let (first, second) = (start, start + m as u32);
+    if !mid.is_empty() {
+        for (unit, face) in [(0, face_a), (m - 1, face_b)] {
+            builder
+                .mitres
+                .insert((ei, face), mid.iter().map(|s| s.ids[unit]).collect());
+        }
+    }
     for (end, base) in [(0u8, first), (1u8, second)] {
         builder.open_ends.insert(((ei, end), face_a), base);
         builder
@@ -557,21 +606,23 @@ pub(super) fn free_sweep(
     builder.free_heights.insert((ei, face_b), heights[1]);
     tee_point(builder, b, (ei, 0))?;
     tee_point(builder, b, (ei, 1))?;
-    for j in 0..m - 1 {
-        let ids = vec![
-            first + j as u32,
-            first + j as u32 + 1,
-            second + j as u32 + 1,
-            second + j as u32,
-        ];
-        let d = proper[j + 1] - proper[j];
-        let outside = u1 * d.y - na * d.x;
-        let pts: Vec<DVec3> = ids
-            .iter()
-            .map(|&v| builder.mesh.positions[v as usize])
-            .collect();
-        let reverse = super::builder::newell(&pts).dot(outside) < 0.0;
-        builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
+    // The sections from end 0 to end 1 (the mitres' between), one strip per detail
+    // segment and piece; each joins a section and its translate along one piece.
+    let mut chain: Vec<Vec<u32>> = vec![(first..first + m as u32).collect()];
+    chain.extend(mid.into_iter().map(|s| s.ids));
+    chain.push((second..second + m as u32).collect());
+    for pair in chain.windows(2) {
+        for j in 0..m - 1 {
+            let ids = vec![pair[0][j], pair[0][j + 1], pair[1][j + 1], pair[1][j]];
+            let d = proper[j + 1] - proper[j];
+            let outside = u1 * d.y - na * d.x;
+            let pts: Vec<DVec3> = ids
+                .iter()
+                .map(|&v| builder.mesh.positions[v as usize])
+                .collect();
+            let reverse = super::builder::newell(&pts).dot(outside) < 0.0;
+            builder.polygon_as(ids, PieceRole::EdgeSweep { edge: ei }, reverse)?;
+        }
     }
     Ok(())
 }
@@ -685,7 +736,7 @@ pub(super) fn section_end(
 fn carry_through_mitres(
     builder: &mut Builder,
     e: &BuildingEdge,
-    corner: u32,
+    from_start: bool,
     starts: Vec<DVec3>,
     dir: DVec3,
     m: usize,
@@ -694,7 +745,6 @@ fn carry_through_mitres(
     if n < 2 {
         return Ok((starts, dir, Vec::new()));
     }
-    let from_start = e.corners[0] == Some(corner);
     // The vertices between consecutive pieces, in the edge's own order.
     let mut vertices: Vec<DVec3> = (1..n)
         .map(|k| {

@@ -1145,6 +1145,35 @@ fn a_box_without_two_opposite_walls_or_three_walls_has_no_corner_and_is_built() 
 }
 
 #[test]
+fn a_row_house_with_a_bent_front_sweeps_its_curved_edges_between_the_open_boundaries() {
+    // The box of the test above without its two end walls (the neighbours'), its front
+    // wall bent outward by `bow` halfway along (a façade turning 2·atan(bow/5) there):
+    // the front's plinth and eave are curved edges of two pieces with no corner at either
+    // end. Each is swept from one boundary through the mitre at its bend to the other
+    // (ALGORITHM.md §13, "A curved edge with no corner"), the floor and roof take its
+    // mitre points, and the front steps from its plinth and eave to its field along both
+    // pieces. 0.2 m: the front stays one planar face of the model, warped (its triangles
+    // within a tenth of the sharp angle of its mean normal). Every edge and face is built,
+    // and the house is a tube (one part, χ = 0, two loops).
+    let bow = 0.2;
+    let v = format!(
+        "v 0 0 0\nv 10 0 0\nv 10 8 0\nv 0 8 0\nv 0 0 6\nv 10 0 6\nv 10 8 6\nv 0 8 6\n\
+         v 5 {y} 0\nv 5 {y} 6\n",
+        y = -bow
+    );
+    let faces = "f 1 9 2 3 4\nf 5 8 7 6 10\nf 1 5 10 9\nf 9 10 6 2\nf 3 7 8 4\n";
+    let name = "row-bent-front.obj";
+    let soup = read_obj(format!("{v}{faces}").as_bytes(), name, Unit::M).unwrap();
+    let b = extract(&soup, &ExtractOptions::default()).unwrap();
+    assert!(b.corners.is_empty() && b.open_without_corners(), "{name}");
+    let curved = b.edges.iter().filter(|e| e.pieces.len() == 2).count();
+    assert_eq!(curved, 2, "the front's plinth and eave: {:?}", b.edges);
+    let s = solve_building(&b, &config(name), name).unwrap();
+    assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
+    verdict_is(&s, (1, 0, 2));
+}
+
+#[test]
 fn the_box_and_the_l_without_any_one_face_are_built_up_to_the_open_boundary() {
     // Every face of the two sample models in turn left out (a wall shared with a
     // neighbour, the roof or the floor of a part): a missing floor is closed as a repair,

@@ -192,10 +192,11 @@ fn rotterdam_lod2_houses() {
     // thinned layer on edges too short for their own detail (§13); 100 with the narrow
     // part's T; 84 with the split by need; 80 with a face's chain of bands stepping
     // between two heights, neither the field's (§13, "A chain through several heights");
-    // 79 with a band along several edges to the open boundary (§13).
+    // 79 with a band along several edges to the open boundary (§13). 75 with the curved
+    // edges with no corner swept (§13, "A curved edge with no corner").
     assert!(
-        f.unbuilt <= 79,
-        "edges and faces not built {} > 79",
+        f.unbuilt <= 75,
+        "edges and faces not built {} > 75",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -226,10 +227,14 @@ fn rotterdam_lod2_houses() {
     // (C9D4A5CF, DE77E78F: corners and faces unsolved beside their façade steps) now solve
     // those corners and show three crossing pairs each; house 8244B286 adds a non-manifold
     // vertex (not traced). No house built before is refused. 5 with house CD98680D built
-    // (faces of one plane share it; the tee point on the stopping face's plane).
+    // (faces of one plane share it; the tee point on the stopping face's plane). 6 with the
+    // curved edges with no corner swept: house 64A9018E (not built before or after: five
+    // corners unsolved) shows three crossing pairs where its lower roof's newly swept
+    // eave, ending open 6 mm from its all-re-entrant corner 3, meets that corner's
+    // pieces (ALGORITHM.md §13, "A curved edge with no corner").
     assert!(
-        f.refused <= 5,
-        "houses refused by the validator {} > 5",
+        f.refused <= 6,
+        "houses refused by the validator {} > 6",
         f.refused
     );
     // 1 once two faces of one missing wall are cut by one plane (house 14); 2 with house

@@ -404,8 +404,16 @@ fn along_boundary(
         if e.corners[far as usize].is_some() {
             return Ok((points, next, free));
         }
-        // An edge with no corner: along it to its other end, on along the boundary.
+        // An edge with no corner: along it to its other end (through its mitre points
+        // when it is curved, kept from end 0 to end 1), on along the boundary.
         free.push((next, points.len() - 1));
+        if let Some(mitres) = builder.mitres.get(&(next.0, fi)) {
+            if next.1 == 0 {
+                points.extend(mitres.iter());
+            } else {
+                points.extend(mitres.iter().rev());
+            }
+        }
         end = (next.0, far);
         points.push(point(end)?);
         points.extend(tee(end));
@@ -536,6 +544,9 @@ fn step_to_field(
     field: f64,
 ) -> Result<Vec<[u32; 4]>, String> {
     let far = (end.0, 1 - end.1);
+    if let Some(k) = builder.mitres.get(&(end.0, fi)).map(Vec::len) {
+        return curved_step_to_field(builder, b, fi, (end, at), ids, (h, field), k);
+    }
     let (sa, sb) = (ids[at], ids[at + 1]);
     let t = (builder.mesh.positions[sb as usize] - builder.mesh.positions[sa as usize])
         .normalize_or_zero();
@@ -602,6 +613,86 @@ fn step_to_field(
     builder.field_steps.insert((end, fi), (la, field));
     builder.field_steps.insert((far, fi), (lb, field));
     Ok(vec![[from.0, from.1, lb, la]])
+}
+
+/// `step_to_field` along a curved edge with no corner (`sweep::free_sweep`), whose `k`
+/// mitre points lie on the loop between its two ends: every point of the way lifted along
+/// the face's normal to the field, the two ends' copies slid along their own pieces onto
+/// their boundary planes, one strip per piece (each joins two points a translation along
+/// the piece apart and their copies one lift apart: planar). Where the detail's own last
+/// segment is the step (`step_to_field`'s dropped strip) the curved edge is not built yet.
+fn curved_step_to_field(
+    builder: &mut Builder,
+    b: &BuildingSkeleton,
+    fi: u32,
+    (end, at): Crossed,
+    ids: &mut [u32],
+    (h, field): (f64, f64),
+    k: usize,
+) -> Result<Vec<[u32; 4]>, String> {
+    let far = (end.0, 1 - end.1);
+    let way: Vec<u32> = ids
+        .get(at..at + k + 2)
+        .ok_or("the curved edge's way is not on the loop")?
+        .to_vec();
+    let pos = |builder: &Builder, v: u32| builder.mesh.positions[v as usize];
+    let lift = b.faces[fi as usize].normal.normalize_or_zero() * (field - h);
+    let weld = 10.0 * builder.tol;
+    if let (Some(ia), Some(ib)) = (
+        builder.free_inner.get(&(end, fi)).copied(),
+        builder.free_inner.get(&(far, fi)).copied(),
+    ) {
+        let up = lift.normalize_or_zero();
+        let normal_to_face = |s: u32, i: u32| {
+            let d = pos(builder, i) - pos(builder, s);
+            d.dot(up) > weld && d.cross(up).length() <= weld
+        };
+        if normal_to_face(way[0], ia) || normal_to_face(way[k + 1], ib) {
+            return Err(format!(
+                "edge {}: a curved edge with no corner whose detail's last segment is the step to the face's field: not built (not implemented yet)",
+                end.0
+            ));
+        }
+    }
+    let copy_at_end = |builder: &mut Builder, v: u32, next: u32, at_end: End| {
+        let (point, normal) = builder
+            .open
+            .get(&at_end)
+            .cloned()
+            .unwrap_or_else(|| Err("no open boundary".into()))?;
+        let t = (pos(builder, next) - pos(builder, v)).normalize_or_zero();
+        let along = t.dot(normal);
+        if along.abs() <= crate::tolerance::EPS_LEN {
+            return Err(format!(
+                "edge {}: its step to the field runs in the open boundary's plane: not built",
+                at_end.0
+            ));
+        }
+        let q = pos(builder, v) + lift;
+        let id = builder.mesh.positions.len() as u32;
+        builder
+            .mesh
+            .positions
+            .push(q + t * ((point - q).dot(normal) / along));
+        Ok::<u32, String>(id)
+    };
+    let mut copies = Vec::with_capacity(k + 2);
+    copies.push(copy_at_end(builder, way[0], way[1], end)?);
+    for &v in &way[1..=k] {
+        let id = builder.mesh.positions.len() as u32;
+        let q = pos(builder, v) + lift;
+        builder.mesh.positions.push(q);
+        copies.push(id);
+    }
+    copies.push(copy_at_end(builder, way[k + 1], way[k], far)?);
+    ids[at..at + k + 2].copy_from_slice(&copies);
+    builder.field_steps.insert((end, fi), (copies[0], field));
+    builder
+        .field_steps
+        .insert((far, fi), (copies[k + 1], field));
+    Ok((0..=k)
+        .map(|j| [way[j], way[j + 1], copies[j + 1], copies[j]])
+        .collect())
 }
 
 /// Take away edge `edge`'s sweep strip between the section points `quad` (its last
