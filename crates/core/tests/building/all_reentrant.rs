@@ -332,5 +332,7 @@ fn rotterdams_all_reentrant_corners_solve() {
         }
     }
     assert_eq!(all, 11);
-    assert_eq!(slivers, 1);
+    // The one sliver refused so was a cap 0.26 mm high, within the weld tolerance: the
+    // repair takes it away now (its apex a T-junction), with its two corners.
+    assert_eq!(slivers, 0);
 }

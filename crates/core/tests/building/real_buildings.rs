@@ -147,7 +147,10 @@ fn the_hague_lod2_parts() {
 #[test]
 fn rotterdam_lod2_houses() {
     let f = measure("rotterdam.city.json");
-    assert_eq!((f.objects, f.corners), (16, 153));
+    // 151 corners: a cap 0.26 mm high on 64A9018E's ground, within the weld tolerance,
+    // goes in the repair (its apex a T-junction), and with it the sliver "face" whose two
+    // spurious corners were refused as bad input (153 before).
+    assert_eq!((f.objects, f.corners), (16, 151));
     // Reached (target: ≥ 14 of 16 built, ≥ 98 % of the corners of both files solved).
     // (Through the reader; written to OBJ first, one house solves two corners fewer.)
     // 88: one corner of 89 solved past its open end has a sliver face (edges 3.4° apart) and a
@@ -193,10 +196,11 @@ fn rotterdam_lod2_houses() {
     // part's T; 84 with the split by need; 80 with a face's chain of bands stepping
     // between two heights, neither the field's (§13, "A chain through several heights");
     // 79 with a band along several edges to the open boundary (§13). 75 with the curved
-    // edges with no corner swept (§13, "A curved edge with no corner").
+    // edges with no corner swept (§13, "A curved edge with no corner"). 64 once a cap
+    // within the weld tolerance is a T-junction of the repair (64A9018E's ground).
     assert!(
-        f.unbuilt <= 75,
-        "edges and faces not built {} > 75",
+        f.unbuilt <= 64,
+        "edges and faces not built {} > 64",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

@@ -134,8 +134,13 @@ pub fn repair(positions: &[DVec3], triangles: &[[u32; 3]], polygon_of: &[u32], t
         .collect();
     stats.vertices_welded = count.iter().map(|&c| c as usize - 1).sum();
 
-    // 2. Degenerate (a repeated vertex, or no height above its longest edge) and duplicate
-    //    (the same three vertices, in either winding) triangles go; the first one stays.
+    // 2. Degenerate (a repeated vertex, or no height above its longest edge to the weld's
+    //    precision) and duplicate (the same three vertices, in either winding) triangles
+    //    go; the first one stays. A triangle whose apex lies within the weld tolerance of
+    //    its longest edge is a cap of the input's precision: its apex is a T-junction on
+    //    that edge (step 3 splits the triangle across it there), not a face of the model —
+    //    left, a 17.8 m cap 0.26 mm high on a Rotterdam ground made a "face" of its own
+    //    and two spurious corners refused as slivers.
     let mut tris: Vec<([u32; 3], u32)> = Vec::with_capacity(triangles.len());
     for (k, t) in triangles.iter().enumerate() {
         let t = t.map(|v| new_id[find(&mut parent, v) as usize]);
@@ -343,11 +348,12 @@ fn close_cracks(
     unions
 }
 
+/// No height above its longest edge beyond the weld tolerance (module doc, step 2).
 fn too_thin(p: &[DVec3], t: [u32; 3], tol: f64) -> bool {
     let [a, b, c] = t.map(|i| p[i as usize]);
     let longest = (b - a).length().max((c - b).length()).max((a - c).length());
     let twice_area = (b - a).cross(c - a).length();
-    twice_area <= crate::tolerance::SUB_TOLERANCE * tol * longest
+    twice_area <= tol * longest
 }
 
 /// Open edges (used by one triangle) sorted: (min, max, triangle, position in triangle).
@@ -521,6 +527,41 @@ mod tests {
         assert_eq!(w.stats.vertices_welded, 2);
         assert_eq!(w.stats.duplicate_triangles, 1);
         assert_eq!(w.triangles.len(), 2);
+    }
+
+    #[test]
+    fn a_cap_within_the_weld_tolerance_goes_and_its_apex_splits_the_edge_across() {
+        // A ground square (0..10)² and a wall on its front edge whose foot has a vertex m
+        // 0.2 mm in front of the square's edge; the soup closes the gap with a cap A m B
+        // 10 m long and 0.2 mm high (tol 1 mm): the cap goes, the square's edge is split
+        // at m, and the ground and the wall share the foot A m B.
+        let p = [
+            DVec3::ZERO,
+            DVec3::new(10.0, 0.0, 0.0),
+            DVec3::new(10.0, 10.0, 0.0),
+            DVec3::new(0.0, 10.0, 0.0),
+            DVec3::new(5.0, -2e-4, 0.0),
+            DVec3::new(0.0, 0.0, 3.0),
+            DVec3::new(10.0, 0.0, 3.0),
+        ];
+        let t = [
+            [0, 2, 1],
+            [0, 3, 2],
+            [0, 1, 4],
+            [0, 4, 5],
+            [4, 1, 6],
+            [4, 6, 5],
+        ];
+        let w = repair(&p, &t, &[0, 0, 1, 2, 2, 2], 1e-3);
+        assert_eq!(w.stats.degenerate_triangles, 1);
+        assert_eq!(w.stats.t_junctions, 1);
+        assert_eq!(w.triangles.len(), 6);
+        let m = 4;
+        let foot: Vec<_> = open_edges(&w.triangles)
+            .into_iter()
+            .filter(|e| e.0 == m || e.1 == m)
+            .collect();
+        assert!(foot.is_empty(), "{foot:?}");
     }
 
     #[test]
