@@ -197,10 +197,12 @@ fn rotterdam_lod2_houses() {
     // between two heights, neither the field's (§13, "A chain through several heights");
     // 79 with a band along several edges to the open boundary (§13). 75 with the curved
     // edges with no corner swept (§13, "A curved edge with no corner"). 64 once a cap
-    // within the weld tolerance is a T-junction of the repair (64A9018E's ground).
+    // within the weld tolerance is a T-junction of the repair (64A9018E's ground). 61 once
+    // a corner beside a curved face lies on its planar faces (71B60053's ground, roof and
+    // a wall beside its bent wall).
     assert!(
-        f.unbuilt <= 64,
-        "edges and faces not built {} > 64",
+        f.unbuilt <= 61,
+        "edges and faces not built {} > 61",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

@@ -277,3 +277,43 @@ fn two_parallel_faces_a_step_apart_keep_their_planes() {
     };
     assert!((da - db).abs() > 0.019, "{da} {db}");
 }
+
+/// A corner with a curved face (the hall's vault) has no point of planes, but its planar
+/// faces (the gables, the walls, the floor) are planes of the building all the same: on the
+/// noisy and cracked halls its top lies on each of them and each edge beside one lies in
+/// it, so the sweeps along the vault's springings run in the walls' planes
+/// (docs/ALGORITHM.md §11, "A corner beside a curved face").
+#[test]
+fn a_corner_beside_a_curved_face_lies_on_its_planar_faces() {
+    for name in ["hall-noise", "hall-cracks"] {
+        let b = model(name);
+        let eps = 1e-9 * b.size;
+        let mut beside = 0;
+        for (ci, c) in b.corners.iter().enumerate() {
+            let faces: Vec<u32> = c.faces.iter().map(|f| f.unwrap()).collect();
+            if faces.iter().all(|&f| b.faces[f as usize].planar) {
+                continue;
+            }
+            beside += 1;
+            assert!(c.from_face_planes, "{name}: corner {ci} not idealised");
+            let n = c.skeleton.edges.len();
+            for (i, &f) in faces.iter().enumerate() {
+                if !b.faces[f as usize].planar {
+                    continue;
+                }
+                assert!(
+                    off_plane(&b, f, c.skeleton.top) <= eps,
+                    "{name}: corner {ci} off face {f}'s plane by {}",
+                    off_plane(&b, f, c.skeleton.top)
+                );
+                for e in [c.skeleton.edges[i], c.skeleton.edges[(i + 1) % n]] {
+                    assert!(
+                        b.faces[f as usize].normal.dot(e).abs() <= 1e-12,
+                        "{name}: corner {ci}'s edge not in face {f}"
+                    );
+                }
+            }
+        }
+        assert!(beside >= 4, "{name}: {beside} corners beside the vault");
+    }
+}

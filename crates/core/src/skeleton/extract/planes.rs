@@ -434,6 +434,79 @@ fn corner_from_planes(
         .then_some((top, dirs))
 }
 
+/// A corner with a curved face among its faces (a vault, a bent wall) and planar ones:
+/// no point of planes stands for it, but its planar faces still are planes of the building,
+/// and the sweeps of its edges run in them. Its top moves onto its planar faces' planes
+/// (the nearest such point to the measured one: onto one plane, onto two planes' line, or
+/// where three or more meet), no farther than `reach`; an edge between two planar faces
+/// takes their planes' line, an edge beside one planar face the measured direction laid
+/// into that plane (the nearest direction in it), an edge between two curved faces stays.
+/// Kept measured, the fitted pyramid's edge along a bent wall's foot rose 1.1·10⁻³ rad from
+/// the level ground, and the section carried along it drifted 7.6 mm off the ground's
+/// plane over the wall's 7 m piece: the ground's loop was refused as not planar (Rotterdam
+/// 71B60053). `None` when every face is planar (`corner_from_planes` decides) or none is.
+fn corner_beside_curved(
+    c: &BuildingCorner,
+    faces: &[BuildingFace],
+    fitted: &[(DVec3, f64)],
+    reach: f64,
+) -> Option<(DVec3, Vec<DVec3>)> {
+    let n = c.skeleton.edges.len();
+    if c.faces.len() != n || n < 3 {
+        return None;
+    }
+    let plane_of = |f: Option<u32>| {
+        let f = f? as usize;
+        let face = faces.get(f)?;
+        (face.planar && fitted[f].0 != DVec3::ZERO).then_some(fitted[f])
+    };
+    let planes: Vec<Option<(DVec3, f64)>> = c.faces.iter().map(|&f| plane_of(f)).collect();
+    let known: Vec<(DVec3, f64)> = planes.iter().flatten().copied().collect();
+    if known.is_empty() || known.len() == n {
+        return None;
+    }
+    let mut dirs = Vec::with_capacity(n);
+    for i in 0..n {
+        let e = c.skeleton.edges[i];
+        let d = match (planes[(i + n - 1) % n], planes[i]) {
+            (Some((a, _)), Some((b, _))) => {
+                let line = a.cross(b);
+                if line.length() < MIN_SINE {
+                    return None;
+                }
+                line.normalize()
+            }
+            (Some((a, _)), None) | (None, Some((a, _))) => (e - a * a.dot(e)).normalize_or_zero(),
+            (None, None) => e,
+        };
+        if d == DVec3::ZERO {
+            return None;
+        }
+        dirs.push(if d.dot(e) >= 0.0 { d } else { -d });
+    }
+    // The point nearest the measured top on every planar face's plane: the top moved by
+    // Σ λ_k n_k with the λ solving (n_j·n_k) λ = d_j − n_j·top (least squares for more
+    // than three planes, which `meet` then gives).
+    let top = c.skeleton.top;
+    let moved = match known[..] {
+        [(a, d)] => top - a * (a.dot(top) - d),
+        [(a, da), (b, db)] => {
+            let g = DMat3::from_cols(
+                DVec3::new(a.dot(a), a.dot(b), 0.0),
+                DVec3::new(a.dot(b), b.dot(b), 0.0),
+                DVec3::Z,
+            );
+            if g.determinant().abs() < MIN_SINE * MIN_SINE {
+                return None;
+            }
+            let l = g.inverse() * DVec3::new(da - a.dot(top), db - b.dot(top), 0.0);
+            top + a * l.x + b * l.y
+        }
+        _ => meet(known.iter().copied())?,
+    };
+    (moved.is_finite() && moved.distance(top) <= reach).then_some((moved, dirs))
+}
+
 /// The model's scales `idealise` works to.
 #[derive(Debug, Clone, Copy)]
 pub struct Limits {
@@ -465,7 +538,10 @@ pub fn idealise(
     } = limits;
     let ideal: Vec<Option<(DVec3, Vec<DVec3>)>> = corners
         .iter()
-        .map(|c| corner_from_planes(c, faces, fitted, residuals, 10.0 * tolerance))
+        .map(|c| {
+            corner_from_planes(c, faces, fitted, residuals, 10.0 * tolerance)
+                .or_else(|| corner_beside_curved(c, faces, fitted, 10.0 * tolerance))
+        })
         .collect();
     let exact = EXACT_RELATIVE * size;
     let deviates = corners.iter().zip(&ideal).any(|(c, i)| match i {
