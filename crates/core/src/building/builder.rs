@@ -97,6 +97,9 @@ pub(super) struct Builder {
     /// Per (edge, face) of an edge with no corner (`sweep::free_sweep`): the height of its
     /// detail's free end in the face, above the face's plane.
     pub(super) free_heights: BTreeMap<(u32, u32), f64>,
+    /// Per face, the planes its interior is cut by at its corners' open ends
+    /// (`stitch::past_planes`): a piece wholly past one is not built.
+    pub(super) past: BTreeMap<u32, Vec<(DVec3, DVec3)>>,
     /// Per (open end, face) of an edge with no corner: its section's point next to the one
     /// in `open_ends` (the section's last point but one on that face's side).
     pub(super) free_inner: BTreeMap<(End, u32), u32>,
@@ -185,6 +188,21 @@ impl Builder {
             .iter()
             .map(|&v| self.mesh.positions[v as usize])
             .collect();
+        // Wholly past a plane the cut at an open end takes it away by (`stitch::past_planes`):
+        // nothing of it stays, so it is not built (its loop may cross itself out there).
+        if let PieceRole::FaceInterior { face } = role {
+            let gone = |&(point, inward): &(DVec3, DVec3)| {
+                pts.iter()
+                    .all(|p| (*p - point).dot(inward) <= 10.0 * self.tol)
+            };
+            if self
+                .past
+                .get(&face)
+                .is_some_and(|planes| planes.iter().any(gone))
+            {
+                return Ok(());
+            }
+        }
         let normal = newell(&pts);
         if normal.length() <= self.tol * self.tol {
             let extent = pts

@@ -346,6 +346,7 @@ pub fn stitch(
         open: BTreeMap::new(),
         open_ends: BTreeMap::new(),
         free_heights: BTreeMap::new(),
+        past: BTreeMap::new(),
         tee_points: BTreeMap::new(),
         free_inner: BTreeMap::new(),
         field_steps: BTreeMap::new(),
@@ -467,6 +468,7 @@ pub fn stitch(
             messages.push(format!("edge {ei} ({}): {m}", e.ends_label()));
         }
     }
+    builder.past = past_planes(&builder, b, corners, &planes, tol);
     for fi in 0..b.faces.len() {
         if let Err(m) =
             super::faces::face_interior(&mut builder, b, corners, &rings, fi as u32, &at)
@@ -494,23 +496,7 @@ pub fn stitch(
             };
             let top = b.corners[c.corner as usize].skeleton.top;
             let side = (top - *point).dot(*normal);
-            // Only a corner whose own pieces reach past the plane is cut: elsewhere its
-            // faces may rightly go on past that end's plane (a "T": the side wall's layer
-            // round a party wall that stops higher up).
-            let reaches_past = builder
-                .mesh
-                .triangles
-                .iter()
-                .zip(&builder.mesh.triangle_piece)
-                .filter(|(_, &p)| {
-                    builder.roles[p as usize] == PieceRole::Corner { corner: c.corner }
-                })
-                .flat_map(|(t, _)| t.iter())
-                .any(|&v| {
-                    (builder.mesh.positions[v as usize] - *point).dot(*normal) * side.signum()
-                        < -10.0 * tol
-                });
-            if !reaches_past {
+            if !reaches_past(&builder, c.corner, (*point, *normal * side.signum()), tol) {
                 continue;
             }
             if crate::tolerance::same_point(top, top - *normal * side, tol) {
@@ -606,4 +592,60 @@ pub fn stitch(
         messages,
         faceted: builder.faceted,
     }
+}
+
+/// Whether corner `corner`'s own pieces reach past the plane (`point`, `inward` normal to
+/// the model's side) by more than ten tolerances. Only such a corner is cut at its open end
+/// (docs/ALGORITHM.md, "Corners past the open end"): elsewhere its faces may rightly go on
+/// past that end's plane (a "T": the side wall's layer round a party wall that stops
+/// higher up).
+fn reaches_past(builder: &Builder, corner: u32, (point, inward): (DVec3, DVec3), tol: f64) -> bool {
+    builder
+        .mesh
+        .triangles
+        .iter()
+        .zip(&builder.mesh.triangle_piece)
+        .filter(|(_, &p)| builder.roles[p as usize] == PieceRole::Corner { corner })
+        .flat_map(|(t, _)| t.iter())
+        .any(|&v| (builder.mesh.positions[v as usize] - point).dot(inward) < -10.0 * tol)
+}
+
+/// Per face, the planes (point, normal to the model's side) by which the cut at its
+/// corners' open ends will take away whatever of its interior lies past them: the plane of
+/// an open end whose corner reaches past it, for every face of that corner — at a "T" only
+/// for the stopping face, the others losing only the wedge past both planes. A face
+/// interior wholly past one of them (a party wall's strip 2 cm high whose edges' details
+/// reach 13 cm down it: its loop runs from the boundary down to the details' ends and
+/// crosses itself) is the cut's before it is built (`Builder::polygon_as`).
+fn past_planes(
+    builder: &Builder,
+    b: &BuildingSkeleton,
+    corners: &[SolvedCorner],
+    planes: &BTreeMap<End, Result<(DVec3, DVec3), String>>,
+    tol: f64,
+) -> BTreeMap<u32, Vec<(DVec3, DVec3)>> {
+    let mut out: BTreeMap<u32, Vec<(DVec3, DVec3)>> = BTreeMap::new();
+    for c in corners {
+        for &ei in &c.edges {
+            let Some(k) = open_index(&b.edges[ei as usize]) else {
+                continue;
+            };
+            let Some(Ok((point, normal))) = planes.get(&(ei, k)) else {
+                continue;
+            };
+            let top = b.corners[c.corner as usize].skeleton.top;
+            let inward = *normal * (top - *point).dot(*normal).signum();
+            if !reaches_past(builder, c.corner, (*point, inward), tol) {
+                continue;
+            }
+            let faces: Vec<u32> = match builder.boundary.tees.get(&(ei, k)) {
+                Some(&(stops, _)) => vec![stops],
+                None => c.faces.iter().flatten().copied().collect(),
+            };
+            for f in faces {
+                out.entry(f).or_default().push((*point, inward));
+            }
+        }
+    }
+    out
 }

@@ -649,6 +649,47 @@ fn a_corner_reaching_past_a_stop_is_cut_at_the_stop_on_its_stopping_side_only() 
 }
 
 #[test]
+fn a_party_wall_strip_lower_than_its_edges_details_is_all_cut_away() {
+    // The box without its back wall (y = 8, a neighbour's) whose party wall at x = 0 stands
+    // only 2 or 5 cm above the other neighbour's roof line: that strip has one corner, at
+    // the front, and its roof edge ends open at the back. The parapet and wall corner reach
+    // farther down the strip than it is high, so its interior at their field height lies
+    // wholly past the stop, where the corner's cut takes everything away; its loop, from
+    // the boundary down to the details' ends and back, crossed itself and the face was
+    // named (ALGORITHM.md §13, "A face wholly past the cut"). Now it is the cut's: every
+    // edge and face built, one disc, nothing where the missing walls were.
+    for strip in [0.02, 0.05] {
+        let stop = 6.0 - strip;
+        let obj = box_with_a_high_party_wall()
+            .replace(
+                "v 0 0 4\nv 0 8 4\n",
+                &format!("v 0 0 {stop}\nv 0 8 {stop}\n"),
+            )
+            .replace("f 2 1 10 8 7\n", "");
+        let name = format!("strip-{strip}.obj");
+        let soup = read_obj(obj.as_bytes(), &name, Unit::M).unwrap();
+        let b = extract(&soup, &ExtractOptions::default()).unwrap();
+        let s = solve_building(&b, &config(&name), &name).unwrap();
+        assert!(
+            s.corners.iter().all(|c| c.solved),
+            "{name}: {:?}",
+            s.corners
+        );
+        assert!(s.messages.is_empty(), "{name}: {:?}", s.messages);
+        one_disc(&s);
+        let used: std::collections::BTreeSet<u32> =
+            s.mesh.triangles.iter().flatten().copied().collect();
+        for &k in &used {
+            let p = s.mesh.positions[k as usize];
+            assert!(
+                (p.z >= stop - 1e-9 || p.x >= -1e-9) && p.y <= 8.0 + 1e-9,
+                "{name}: a vertex past the open boundary: {p}"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_band_ending_where_its_face_goes_on_is_joined_to_the_field_in_the_cut() {
     // The box whose party wall stands above z = 4, the uniform layer (0.2 m) on every edge
     // but the two vertical ones at x = 0, which take the plinth (0.12 m): in each side wall

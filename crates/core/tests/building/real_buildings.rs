@@ -199,10 +199,11 @@ fn rotterdam_lod2_houses() {
     // edges with no corner swept (§13, "A curved edge with no corner"). 64 once a cap
     // within the weld tolerance is a T-junction of the repair (64A9018E's ground). 61 once
     // a corner beside a curved face lies on its planar faces (71B60053's ground, roof and
-    // a wall beside its bent wall).
+    // a wall beside its bent wall). 58 once a face interior wholly past the cut at an
+    // open end is the cut's (§13, "A face wholly past the cut").
     assert!(
-        f.unbuilt <= 61,
-        "edges and faces not built {} > 61",
+        f.unbuilt <= 58,
+        "edges and faces not built {} > 58",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2
@@ -217,7 +218,9 @@ fn rotterdam_lod2_houses() {
     // 6 (house 87316D28 too) once its 1.37 m parapet step is split by need.
     // 7 (house CD98680D too) once faces of one plane to the input's precision share it
     // and a "T" end's tee point and wedge read the stopping face's own plane.
-    assert!(f.built >= 7, "houses built {} < 7", f.built);
+    // 8 (house 8D716FDE too) once a face interior wholly past the cut at an open end is
+    // the cut's, and its curved edge with no corner is swept.
+    assert!(f.built >= 8, "houses built {} < 8", f.built);
     // 6 houses refused by edges used thrice, slivers, misoriented edges or non-manifold
     // vertices at the open boundary's cuts besides self-intersection; 2 once a cut point
     // within the weld's distance of another is that vertex and a wedge cut crosses every
