@@ -306,12 +306,14 @@ fn coplanar(
             }
         }
     }
-    let group: Vec<usize> = (0..n).map(|f| find(&group, f)).collect();
+    let mut groups: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for f in 0..n {
+        groups[find(&group, f)].push(f);
+    }
     // Joined pair by pair, a group is one plane only if its joint plane is near every
     // member; otherwise its faces stay apart.
     let mut out: Vec<usize> = (0..n).collect();
-    for r in 0..n {
-        let members: Vec<usize> = (0..n).filter(|&f| group[f] == r).collect();
+    for (r, members) in groups.iter().enumerate() {
         if members.len() < 2 {
             continue;
         }
@@ -325,7 +327,7 @@ fn coplanar(
             (pl.0.dot(centroid(f)) - pl.1).abs() <= tolerance
                 && residual(f, pl) <= own[f] + tolerance
         }) {
-            for &f in &members {
+            for &f in members {
                 out[f] = r;
             }
         }
