@@ -248,12 +248,36 @@ fn coplanar(
     let planar: Vec<usize> = (0..n)
         .filter(|&f| faces[f].planar && data[f].w > 0.0)
         .collect();
-    if planar.len() < 2 {
+    let centroid = |f: usize| data[f].s / data[f].w;
+    let cos = snap_angle.dcos();
+    // The pairs the cheap tests leave (the same snap, normals within the snap angle, each
+    // centroid within the tolerance of the other's plane); most models have none.
+    let mut pairs = Vec::new();
+    for (k, &a) in planar.iter().enumerate() {
+        for &b in &planar[k + 1..] {
+            let ((na, da), (nb_, db)) = (planes[a], planes[b]);
+            if snaps[a] == snaps[b]
+                && na.dot(nb_) >= cos
+                && (na.dot(centroid(b)) - da).abs() <= tolerance
+                && (nb_.dot(centroid(a)) - db).abs() <= tolerance
+            {
+                pairs.push((a, b));
+            }
+        }
+    }
+    if pairs.is_empty() {
         return group;
+    }
+    let mut wanted = vec![false; n];
+    for &(a, b) in &pairs {
+        wanted[a] = true;
+        wanted[b] = true;
     }
     let mut vertices: Vec<Vec<u32>> = vec![Vec::new(); n];
     for (t, &reg) in nb.region_of.iter().enumerate() {
-        vertices[reg as usize].extend(mesh.triangles[t]);
+        if wanted[reg as usize] {
+            vertices[reg as usize].extend(mesh.triangles[t]);
+        }
     }
     for v in &mut vertices {
         v.sort_unstable();
@@ -267,43 +291,30 @@ fn coplanar(
     };
     let own: Vec<f64> = (0..n)
         .map(|f| {
-            if faces[f].planar {
+            if wanted[f] {
                 residual(f, planes[f])
             } else {
                 0.0
             }
         })
         .collect();
-    let centroid = |f: usize| data[f].s / data[f].w;
-    let cos = snap_angle.dcos();
     let find = |group: &[usize], mut f: usize| {
         while group[f] != f {
             f = group[f];
         }
         f
     };
-    for (k, &a) in planar.iter().enumerate() {
-        for &b in &planar[k + 1..] {
-            let ((na, da), (nb_, db)) = (planes[a], planes[b]);
-            if snaps[a] != snaps[b] || na.dot(nb_) < cos {
-                continue;
-            }
-            if (na.dot(centroid(b)) - da).abs() > tolerance
-                || (nb_.dot(centroid(a)) - db).abs() > tolerance
-            {
-                continue;
-            }
-            let Some(pl) = data[a].plus(data[b]).plane(na, snaps[a]) else {
-                continue;
-            };
-            let near = |f: usize| {
-                (pl.0.dot(centroid(f)) - pl.1).abs() <= tolerance
-                    && residual(f, pl) <= own[f] + tolerance
-            };
-            if near(a) && near(b) {
-                let (ra, rb) = (find(&group, a), find(&group, b));
-                group[ra.max(rb)] = ra.min(rb);
-            }
+    for (a, b) in pairs {
+        let Some(pl) = data[a].plus(data[b]).plane(planes[a].0, snaps[a]) else {
+            continue;
+        };
+        let near = |f: usize| {
+            (pl.0.dot(centroid(f)) - pl.1).abs() <= tolerance
+                && residual(f, pl) <= own[f] + tolerance
+        };
+        if near(a) && near(b) {
+            let (ra, rb) = (find(&group, a), find(&group, b));
+            group[ra.max(rb)] = ra.min(rb);
         }
     }
     let mut groups: Vec<Vec<usize>> = vec![Vec::new(); n];
