@@ -200,10 +200,12 @@ fn rotterdam_lod2_houses() {
     // within the weld tolerance is a T-junction of the repair (64A9018E's ground). 61 once
     // a corner beside a curved face lies on its planar faces (71B60053's ground, roof and
     // a wall beside its bent wall). 58 once a face interior wholly past the cut at an
-    // open end is the cut's (§13, "A face wholly past the cut").
+    // open end is the cut's (§13, "A face wholly past the cut"). 55 once both corners of a
+    // straight edge beside a curved face read that face as its facet along the edge
+    // (71B60053's three strips beside its bent wall).
     assert!(
-        f.unbuilt <= 58,
-        "edges and faces not built {} > 58",
+        f.unbuilt <= 55,
+        "edges and faces not built {} > 55",
         f.unbuilt
     );
     // Strictly built (every corner, edge and face, the validator content): 0 before; 2

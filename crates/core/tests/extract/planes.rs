@@ -317,3 +317,39 @@ fn a_corner_beside_a_curved_face_lies_on_its_planar_faces() {
         assert!(beside >= 4, "{name}: {beside} corners beside the vault");
     }
 }
+
+/// A straight edge between a planar face and a curved one (the hall's wall foot, where the
+/// vault-and-walls face meets the floor) is one line for both its corners: each reads the
+/// curved face as its facet along that edge (the plane of its triangles with a side on
+/// it), so on the noisy and cracked halls the two corners' directions along the edge are
+/// opposite to rounding (each read the face from its own fitted directions before, 10⁻⁴
+/// rad apart) and the edge's strip between their sections is planar
+/// (docs/ALGORITHM.md §11, "A corner beside a curved face").
+#[test]
+fn both_corners_of_a_straight_edge_beside_a_curved_face_see_one_line() {
+    for name in ["hall-noise", "hall-cracks"] {
+        let b = model(name);
+        let mut checked = 0;
+        for (ei, e) in b.edges.iter().enumerate() {
+            let [Some(a), Some(z)] = e.corners else {
+                continue;
+            };
+            let planar = e.faces.map(|f| b.faces[f as usize].planar);
+            if e.pieces.len() != 1 || planar[0] == planar[1] {
+                continue;
+            }
+            let dir = |c: u32| {
+                let c = &b.corners[c as usize];
+                let k = c.edges.iter().position(|&x| x == ei as u32).unwrap();
+                c.skeleton.edges[k]
+            };
+            let (da, dz) = (dir(a), dir(z));
+            assert!(
+                (da + dz).length() <= 1e-12,
+                "{name}: edge {ei}: {da} and {dz} are not one line"
+            );
+            checked += 1;
+        }
+        assert_eq!(checked, 2, "{name}: the two wall feet");
+    }
+}

@@ -573,11 +573,21 @@ fn assemble(
     let mut corners = corners;
     let mut edges: Vec<BuildingEdge> = edges.into_iter().map(|e| e.0).collect();
     let mut open_loops = open::open_loops(mesh, &nb.region_of);
+    let facets = planes::facets_along(
+        mesh,
+        nb,
+        &edges,
+        &faces,
+        DEFAULT_COLLINEAR_FACTOR * tolerance,
+        options.sharp_angle_deg.to_radians() * 0.1,
+        options.snap_angle_deg.to_radians(),
+    );
     planes::idealise(
         &mut corners,
         &mut edges,
         &mut faces,
         &fitted,
+        &facets,
         &residuals,
         planes::Limits {
             tolerance,

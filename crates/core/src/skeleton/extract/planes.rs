@@ -462,20 +462,36 @@ fn corner_beside_curved(
     c: &BuildingCorner,
     faces: &[BuildingFace],
     fitted: &[(DVec3, f64)],
+    facets: &Facets,
     reach: f64,
 ) -> Option<(DVec3, Vec<DVec3>)> {
     let n = c.skeleton.edges.len();
-    if c.faces.len() != n || n < 3 {
+    if c.faces.len() != n || n < 3 || c.edges.len() != n {
         return None;
     }
-    let plane_of = |f: Option<u32>| {
+    let planar = |f: Option<u32>| {
         let f = f? as usize;
         let face = faces.get(f)?;
         (face.planar && fitted[f].0 != DVec3::ZERO).then_some(fitted[f])
     };
-    let planes: Vec<Option<(DVec3, f64)>> = c.faces.iter().map(|&f| plane_of(f)).collect();
+    if c.faces.iter().all(|&f| planar(f).is_some()) {
+        return None;
+    }
+    // Face i lies between edges i and i + 1; a curved one is read as its facet along
+    // either of them where it has one (`facets_along`).
+    let plane_of = |i: usize| {
+        let f = c.faces[i];
+        planar(f).or_else(|| {
+            let f = f?;
+            facets
+                .get(&(f, c.edges[i]))
+                .or_else(|| facets.get(&(f, c.edges[(i + 1) % n])))
+                .copied()
+        })
+    };
+    let planes: Vec<Option<(DVec3, f64)>> = (0..n).map(plane_of).collect();
     let known: Vec<(DVec3, f64)> = planes.iter().flatten().copied().collect();
-    if known.is_empty() || known.len() == n {
+    if known.is_empty() {
         return None;
     }
     let mut dirs = Vec::with_capacity(n);
@@ -520,6 +536,77 @@ fn corner_beside_curved(
     (moved.is_finite() && moved.distance(top) <= reach).then_some((moved, dirs))
 }
 
+/// Per (curved face, straight edge of it beside a planar face): the plane of the curved
+/// face's triangles along that edge (`facets_along`).
+pub type Facets = std::collections::BTreeMap<(u32, u32), (DVec3, f64)>;
+
+/// The facet a curved face has along each straight edge it shares with a planar face: the
+/// area-weighted plane of its triangles with a side on the edge (two vertices within the
+/// extraction's collinearity of the edge's line), when they all lie within `planar_angle`
+/// of it (kept level or plumb within the snap angle, as the faces' planes are). A vault's
+/// springing or a bent wall's straight end is a line of the building's
+/// planes, but the curved face has no plane: each corner at the edge's ends read the face
+/// from its own fitted directions, the two corners saw it at angles up to 10⁻⁴ rad apart
+/// (the noisy hall, Rotterdam 71B60053), and the edge's strip between their sections was
+/// up to 10⁻⁴ m off planar. Read as this one facet, both corners see the same face along the
+/// edge (`corner_beside_curved`).
+pub fn facets_along(
+    mesh: &Welded,
+    nb: &Neighbours,
+    edges: &[BuildingEdge],
+    faces: &[BuildingFace],
+    collinear: f64,
+    planar_angle: f64,
+    snap_angle: f64,
+) -> Facets {
+    let mut out = Facets::new();
+    for (ei, e) in edges.iter().enumerate() {
+        let [piece] = &e.pieces[..] else {
+            continue;
+        };
+        let [fa, fb] = e.faces.map(|f| faces.get(f as usize).map(|x| x.planar));
+        let curved = match (fa, fb) {
+            (Some(true), Some(false)) => e.faces[1],
+            (Some(false), Some(true)) => e.faces[0],
+            _ => continue,
+        };
+        let half = 0.5 * piece.length + collinear;
+        let on_edge = |p: DVec3| {
+            let r = p - piece.pivot;
+            let along = r.dot(piece.axis);
+            along.abs() <= half && (r - piece.axis * along).length() <= collinear
+        };
+        let mut m = Moments::default();
+        let mut normals = Vec::new();
+        for (t, &reg) in nb.region_of.iter().enumerate() {
+            if reg != curved {
+                continue;
+            }
+            let pts = mesh.triangles[t].map(|v| mesh.positions[v as usize]);
+            if pts.iter().filter(|&&p| on_edge(p)).count() < 2 {
+                continue;
+            }
+            for p in pts {
+                m.add(p, nb.areas[t] / 3.0);
+            }
+            normals.push(nb.normals[t]);
+        }
+        // Oriented as its own triangles face (the curved face's mean normal may lie
+        // square to the facet: a vault's side wall).
+        let towards = normals.iter().copied().sum::<DVec3>();
+        // Level or plumb when within the snap angle of it, as a planar face's plane is.
+        let snap = snap_of(towards.normalize_or_zero(), snap_angle);
+        let Some((n, d)) = m.plane(towards, snap) else {
+            continue;
+        };
+        let cos = planar_angle.dcos();
+        if !normals.is_empty() && normals.iter().all(|t| t.dot(n) >= cos) {
+            out.insert((curved, ei as u32), (n, d));
+        }
+    }
+    out
+}
+
 /// The model's scales `idealise` works to.
 #[derive(Debug, Clone, Copy)]
 pub struct Limits {
@@ -535,11 +622,13 @@ pub struct Limits {
 /// Make corners, straight edges and planar faces agree with the idealised planes
 /// (module doc); a model that already agrees keeps its measured geometry. Returns the
 /// number of corners changed.
+#[allow(clippy::too_many_arguments)]
 pub fn idealise(
     corners: &mut [BuildingCorner],
     edges: &mut [BuildingEdge],
     faces: &mut [BuildingFace],
     fitted: &[(DVec3, f64)],
+    facets: &Facets,
     residuals: &[f64],
     limits: Limits,
     open_loops: &mut [OpenLoop],
@@ -553,7 +642,7 @@ pub fn idealise(
         .iter()
         .map(|c| {
             corner_from_planes(c, faces, fitted, residuals, 10.0 * tolerance)
-                .or_else(|| corner_beside_curved(c, faces, fitted, 10.0 * tolerance))
+                .or_else(|| corner_beside_curved(c, faces, fitted, facets, 10.0 * tolerance))
         })
         .collect();
     let exact = EXACT_RELATIVE * size;
@@ -607,6 +696,26 @@ pub fn idealise(
         let (Some(fa), Some(fb)) = (fa, fb) else {
             continue;
         };
+        if fa.planar != fb.planar {
+            // A curved edge of a planar face (a gable's arc under a vault, a bent wall's
+            // foot on the ground) lies in that face's plane: its pieces are laid into it
+            // (axis and pivot), so its section, carried through the mitres, turns about
+            // the plane's normal only and arrives at the far corner as that corner's own
+            // section; left as fitted, the noisy hall's arcs twisted it by 10⁻⁴ m.
+            let p = if fa.planar { fa } else { fb };
+            let len = p.normal.length();
+            if e.pieces.len() > 1 && len > MIN_SINE {
+                let (n, d) = (p.normal / len, p.offset / len);
+                for piece in &mut e.pieces {
+                    let axis = (piece.axis - n * n.dot(piece.axis)).normalize_or_zero();
+                    if axis != DVec3::ZERO {
+                        piece.axis = axis;
+                    }
+                    piece.pivot -= n * (n.dot(piece.pivot) - d);
+                }
+            }
+            continue;
+        }
         if !fa.planar || !fb.planar {
             continue;
         }
