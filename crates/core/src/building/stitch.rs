@@ -486,99 +486,90 @@ pub fn stitch(
     let mut clipped = 0;
     let mut made = BTreeMap::new();
     let mut stop_planes: Vec<(DVec3, DVec3)> = Vec::new();
-    for c in corners {
-        for &ei in &c.edges {
-            let Some(k) = open_index(&b.edges[ei as usize]) else {
-                continue;
-            };
-            let Some(Ok((point, normal))) = planes.get(&(ei, k)) else {
-                continue;
-            };
-            let top = b.corners[c.corner as usize].skeleton.top;
-            let side = (top - *point).dot(*normal);
-            if !reaches_past(&builder, c.corner, (*point, *normal * side.signum()), tol) {
-                continue;
-            }
-            if crate::tolerance::same_point(top, top - *normal * side, tol) {
-                messages.push(format!(
-                    "edge {ei}: corner {} lies on the open boundary's plane: not cut",
-                    c.corner
-                ));
-                continue;
-            }
-            let inward = *normal * side.signum();
-            let near = |p: u32| {
-                builder
-                    .roles
-                    .get(p as usize)
-                    .is_some_and(|&r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r))
-            };
-            // At a "T" the face that goes on does so past the plane: the corner's pieces
-            // on the stopping face's side (its layer, the edge's own detail and sweep) are
-            // cut by the plane; the rest (the going face's layer, the other edges' details
-            // on it) only where they lie past the plane *and* past the stopping face's
-            // plane, where the missing wall was (docs/ALGORITHM.md, "A corner past a T").
-            if let Some(&(stops, goes_on)) = builder.boundary.tees.get(&(ei, k)) {
-                // A corner's piece is on the stopping side when it lies in the stopping
-                // face's layer, or belongs to the edge's own detail and not to the going
-                // face's layer (the corner solution names each piece's face and edge).
-                let of_stop: Vec<bool> = builder
-                    .roles
-                    .iter()
-                    .zip(&builder.mesh.pieces)
-                    .map(|(&r, mp)| match r {
-                        PieceRole::Corner { corner } => {
-                            corner == c.corner
-                                && (mp.face == Some(stops)
-                                    || (mp.owner_edge == Some(ei) && mp.face != Some(goes_on)))
-                        }
-                        PieceRole::EdgeSweep { edge } => edge == ei,
-                        PieceRole::FaceInterior { face } => face == stops,
-                    })
-                    .collect();
-                let stop_side = |p: u32| near(p) && of_stop[p as usize];
-                let before = builder.mesh.positions.len() as u32;
-                clipped += super::clip::clip(
-                    &mut builder.mesh,
-                    &stop_side,
-                    *point,
-                    inward,
-                    10.0 * tol,
-                    &mut made,
-                );
-                // Its cut points are put on the going side's edges they lie on (the seam
-                // between the edge's detail and the going face's layer).
-                super::clip::split_made(&mut builder.mesh, before, 10.0 * tol);
-                // The stopping face's plane, its normal into the model, through the
-                // edge's end as the face's plane has it (`sweep::stop_plane`, as the tee
-                // point was put on it).
-                let (n_stop, end) = super::sweep::stop_plane(b, (ei, k), stops);
-                // Two faces of one missing wall are one plane to the input's precision.
-                let (end, n_stop) =
-                    super::clip::one_wall(&mut stop_planes, (end, n_stop), b.tolerance);
-                let going_side = |p: u32| near(p) && !of_stop[p as usize];
-                clipped += super::clip::clip_wedge(
-                    &mut builder.mesh,
-                    &going_side,
-                    (*point, inward),
-                    (end, -n_stop),
-                    10.0 * tol,
-                    &mut made,
-                )
-                .len();
-                continue;
-            }
+    for (c, (ei, k), (point, normal), top) in open_ends(b, corners, &planes) {
+        let (point, normal) = (&point, &normal);
+        let side = (top - *point).dot(*normal);
+        if !reaches_past(&builder, c.corner, (*point, *normal * side.signum()), tol) {
+            continue;
+        }
+        if crate::tolerance::same_point(top, top - *normal * side, tol) {
+            messages.push(format!(
+                "edge {ei}: corner {} lies on the open boundary's plane: not cut",
+                c.corner
+            ));
+            continue;
+        }
+        let inward = *normal * side.signum();
+        let near = |p: u32| {
+            builder
+                .roles
+                .get(p as usize)
+                .is_some_and(|&r| super::clip::near_corner(c.corner, &c.edges, &c.faces, r))
+        };
+        // At a "T" the face that goes on does so past the plane: the corner's pieces
+        // on the stopping face's side (its layer, the edge's own detail and sweep) are
+        // cut by the plane; the rest (the going face's layer, the other edges' details
+        // on it) only where they lie past the plane *and* past the stopping face's
+        // plane, where the missing wall was (docs/ALGORITHM.md, "A corner past a T").
+        if let Some(&(stops, goes_on)) = builder.boundary.tees.get(&(ei, k)) {
+            // A corner's piece is on the stopping side when it lies in the stopping
+            // face's layer, or belongs to the edge's own detail and not to the going
+            // face's layer (the corner solution names each piece's face and edge).
+            let of_stop: Vec<bool> = builder
+                .roles
+                .iter()
+                .zip(&builder.mesh.pieces)
+                .map(|(&r, mp)| match r {
+                    PieceRole::Corner { corner } => {
+                        corner == c.corner
+                            && (mp.face == Some(stops)
+                                || (mp.owner_edge == Some(ei) && mp.face != Some(goes_on)))
+                    }
+                    PieceRole::EdgeSweep { edge } => edge == ei,
+                    PieceRole::FaceInterior { face } => face == stops,
+                })
+                .collect();
+            let stop_side = |p: u32| near(p) && of_stop[p as usize];
+            let before = builder.mesh.positions.len() as u32;
             clipped += super::clip::clip(
                 &mut builder.mesh,
-                &near,
+                &stop_side,
                 *point,
                 inward,
-                // Closer than the weld's distance a vertex is on the plane (one point with
-                // its cut for the building's weld), so no cut leaves a sliver by it.
                 10.0 * tol,
                 &mut made,
             );
+            // Its cut points are put on the going side's edges they lie on (the seam
+            // between the edge's detail and the going face's layer).
+            super::clip::split_made(&mut builder.mesh, before, 10.0 * tol);
+            // The stopping face's plane, its normal into the model, through the
+            // edge's end as the face's plane has it (`sweep::stop_plane`, as the tee
+            // point was put on it).
+            let (n_stop, end) = super::sweep::stop_plane(b, (ei, k), stops);
+            // Two faces of one missing wall are one plane to the input's precision.
+            let (end, n_stop) = super::clip::one_wall(&mut stop_planes, (end, n_stop), b.tolerance);
+            let going_side = |p: u32| near(p) && !of_stop[p as usize];
+            clipped += super::clip::clip_wedge(
+                &mut builder.mesh,
+                &going_side,
+                (*point, inward),
+                (end, -n_stop),
+                10.0 * tol,
+                &mut made,
+            )
+            .len();
+            continue;
         }
+        clipped += super::clip::clip(
+            &mut builder.mesh,
+            &near,
+            *point,
+            inward,
+            // Closer than the weld's distance a vertex is on the plane (one point with
+            // its cut for the building's weld), so no cut leaves a sliver by it.
+            10.0 * tol,
+            &mut made,
+        );
     }
     let _ = clipped;
     // The cut leaves the vertices past the plane unused, and so does a face that was not
@@ -625,27 +616,41 @@ fn past_planes(
     tol: f64,
 ) -> BTreeMap<u32, Vec<(DVec3, DVec3)>> {
     let mut out: BTreeMap<u32, Vec<(DVec3, DVec3)>> = BTreeMap::new();
-    for c in corners {
-        for &ei in &c.edges {
-            let Some(k) = open_index(&b.edges[ei as usize]) else {
-                continue;
-            };
-            let Some(Ok((point, normal))) = planes.get(&(ei, k)) else {
-                continue;
-            };
-            let top = b.corners[c.corner as usize].skeleton.top;
-            let inward = *normal * (top - *point).dot(*normal).signum();
-            if !reaches_past(builder, c.corner, (*point, inward), tol) {
-                continue;
-            }
-            let faces: Vec<u32> = match builder.boundary.tees.get(&(ei, k)) {
-                Some(&(stops, _)) => vec![stops],
-                None => c.faces.iter().flatten().copied().collect(),
-            };
-            for f in faces {
-                out.entry(f).or_default().push((*point, inward));
-            }
+    for (c, end, (point, normal), top) in open_ends(b, corners, planes) {
+        let inward = normal * (top - point).dot(normal).signum();
+        if !reaches_past(builder, c.corner, (point, inward), tol) {
+            continue;
+        }
+        let faces: Vec<u32> = match builder.boundary.tees.get(&end) {
+            Some(&(stops, _)) => vec![stops],
+            None => c.faces.iter().flatten().copied().collect(),
+        };
+        for f in faces {
+            out.entry(f).or_default().push((point, inward));
         }
     }
     out
+}
+
+/// Every corner's edges that end open, with that end's plane (point, normal) and the
+/// corner's top: where the cut at the open boundary may apply.
+fn open_ends<'a>(
+    b: &'a BuildingSkeleton,
+    corners: &'a [SolvedCorner],
+    planes: &'a BTreeMap<End, Result<(DVec3, DVec3), String>>,
+) -> impl Iterator<Item = (&'a SolvedCorner, End, (DVec3, DVec3), DVec3)> + 'a {
+    corners.iter().flat_map(move |c| {
+        c.edges.iter().filter_map(move |&ei| {
+            let k = open_index(&b.edges[ei as usize])?;
+            let Some(Ok(plane)) = planes.get(&(ei, k)) else {
+                return None;
+            };
+            Some((
+                c,
+                (ei, k),
+                *plane,
+                b.corners[c.corner as usize].skeleton.top,
+            ))
+        })
+    })
 }

@@ -27,6 +27,24 @@ fn off_plane(b: &BuildingSkeleton, f: u32, p: DVec3) -> f64 {
     (face.normal.dot(p) - face.offset).abs()
 }
 
+/// Corner `ci`'s top lies on face `f`'s plane (to 10⁻⁹ × the model's size), and so do its
+/// two edges beside it (face i lies between e_i and e_{i+1}).
+fn on_face(b: &BuildingSkeleton, name: &str, ci: usize, i: usize, f: u32) {
+    let c = &b.corners[ci];
+    let off = off_plane(b, f, c.skeleton.top);
+    assert!(
+        off <= 1e-9 * b.size,
+        "{name}: corner {ci} off face {f}'s plane by {off}"
+    );
+    let n = c.skeleton.edges.len();
+    for e in [c.skeleton.edges[i], c.skeleton.edges[(i + 1) % n]] {
+        assert!(
+            b.faces[f as usize].normal.dot(e).abs() <= 1e-12,
+            "{name}: corner {ci}'s edge not in face {f}"
+        );
+    }
+}
+
 #[test]
 fn noisy_and_cracked_corners_lie_on_their_faces_shared_planes() {
     for base in ["box", "l-shape", "pentagon", "hipped"] {
@@ -36,21 +54,8 @@ fn noisy_and_cracked_corners_lie_on_their_faces_shared_planes() {
             let eps = 1e-9 * b.size;
             for (ci, c) in b.corners.iter().enumerate() {
                 assert!(c.from_face_planes, "{name}: corner {ci} not idealised");
-                let n = c.skeleton.edges.len();
                 for (i, f) in c.faces.iter().enumerate() {
-                    let f = f.unwrap();
-                    assert!(
-                        off_plane(&b, f, c.skeleton.top) <= eps,
-                        "{name}: corner {ci} off face {f}'s plane by {}",
-                        off_plane(&b, f, c.skeleton.top)
-                    );
-                    // face i lies between e_i and e_{i+1}: both directions in its plane
-                    for e in [c.skeleton.edges[i], c.skeleton.edges[(i + 1) % n]] {
-                        assert!(
-                            b.faces[f as usize].normal.dot(e).abs() <= 1e-12,
-                            "{name}: corner {ci} edge not in face {f}"
-                        );
-                    }
+                    on_face(&b, &name, ci, i, f.unwrap());
                 }
             }
             for (ei, e) in b.edges.iter().enumerate() {
@@ -287,7 +292,6 @@ fn two_parallel_faces_a_step_apart_keep_their_planes() {
 fn a_corner_beside_a_curved_face_lies_on_its_planar_faces() {
     for name in ["hall-noise", "hall-cracks"] {
         let b = model(name);
-        let eps = 1e-9 * b.size;
         let mut beside = 0;
         for (ci, c) in b.corners.iter().enumerate() {
             let faces: Vec<u32> = c.faces.iter().map(|f| f.unwrap()).collect();
@@ -296,21 +300,9 @@ fn a_corner_beside_a_curved_face_lies_on_its_planar_faces() {
             }
             beside += 1;
             assert!(c.from_face_planes, "{name}: corner {ci} not idealised");
-            let n = c.skeleton.edges.len();
             for (i, &f) in faces.iter().enumerate() {
-                if !b.faces[f as usize].planar {
-                    continue;
-                }
-                assert!(
-                    off_plane(&b, f, c.skeleton.top) <= eps,
-                    "{name}: corner {ci} off face {f}'s plane by {}",
-                    off_plane(&b, f, c.skeleton.top)
-                );
-                for e in [c.skeleton.edges[i], c.skeleton.edges[(i + 1) % n]] {
-                    assert!(
-                        b.faces[f as usize].normal.dot(e).abs() <= 1e-12,
-                        "{name}: corner {ci}'s edge not in face {f}"
-                    );
+                if b.faces[f as usize].planar {
+                    on_face(&b, name, ci, i, f);
                 }
             }
         }
