@@ -105,6 +105,7 @@ pub fn solve_building(
 pub(crate) fn assignment(local: &BuildingSkeleton, config: &BuildingConfig) -> Vec<EdgeAssign> {
     let mut assign = corners::effective_assignment(config, &default_assignment(local));
     short_edge::plain_where_short(local, config, &mut assign);
+    short_edge::plain_beside_short(local, config, &mut assign);
     assign
 }
 

@@ -39,7 +39,12 @@ pub fn is_narrow_part(a: &EdgeAssign) -> bool {
 /// reaches into its axis-1 face and into the other: the largest coordinate of its proper
 /// points (the contour without its two free ends) along each axis, 0 when it stays
 /// outside. `None` when the detail is not the library's or has no instance at θ.
-fn reach(source: &DetailSource, theta_deg: f64, t: f64, alpha_deg: f64) -> Option<[f64; 2]> {
+pub(super) fn reach(
+    source: &DetailSource,
+    theta_deg: f64,
+    t: f64,
+    alpha_deg: f64,
+) -> Option<[f64; 2]> {
     let DetailSource::Library(name) = source else {
         return None;
     };
@@ -57,7 +62,7 @@ fn reach(source: &DetailSource, theta_deg: f64, t: f64, alpha_deg: f64) -> Optio
 
 /// The other edge of face `f` at corner `c` beside edge `e`, and the sine of the angle
 /// between them there (from the corner's skeleton directions).
-fn neighbour_in(b: &BuildingSkeleton, c: u32, e: u32, f: u32) -> Option<(u32, f64)> {
+pub(super) fn neighbour_in(b: &BuildingSkeleton, c: u32, e: u32, f: u32) -> Option<(u32, f64)> {
     let corner = b.corners.get(c as usize)?;
     let n = corner.edges.len();
     let i = corner.edges.iter().position(|&x| x == e)?;

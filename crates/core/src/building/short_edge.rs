@@ -9,6 +9,7 @@ use super::config::EdgeAssign;
 use super::narrow::{NARROW_PART, PLAIN};
 use crate::config::DetailSource;
 use crate::detail::library_detail;
+use crate::geom::DetMath;
 use crate::skeleton::extract::BuildingSkeleton;
 
 /// The plain layer of thickness `t` as a detail document: the library's `uniform-layer`
@@ -269,6 +270,147 @@ pub(super) fn plain_where_short(
     );
     for (e, a) in before.iter().filter(|(e, _)| unheld.contains(e)) {
         assign[*e as usize] = a.clone();
+    }
+}
+
+/// The bands beside a short edge (docs/ALGORITHM.md §13, "Bands beside a short edge"): an
+/// edge e between two corners, each of whose corners needs of e what its neighbours' bands
+/// in a face of e take (w / sin λ) and what e's own detail reaches beyond d — a façade step
+/// 0.5–1 m deep, whose two vertical corners' bands (the insulated wall corner's 0.30 m, the
+/// inner corner's 0.18 m) stand in the step's wall under the parapet's corners — may hold
+/// neither corner at any per-edge d (their least shares exceed the edge) though each band
+/// fits the wall alone. Where a corner of such an edge cannot be planned, the default gives
+/// those neighbours the plain layer, as across a narrow part (`narrow`); a change after
+/// which a corner of the edge still cannot be planned is taken back (the neighbours keep
+/// their details and the corners their refusal). Edges the user assigned or overrode are
+/// never changed, and a neighbour another held edge needs stays changed.
+pub(super) fn plain_beside_short(
+    b: &BuildingSkeleton,
+    config: &super::config::BuildingConfig,
+    assign: &mut [EdgeAssign],
+) {
+    let params = &config.params;
+    let user: std::collections::BTreeSet<u32> = config
+        .assign
+        .iter()
+        .chain(config.overrides.iter())
+        .map(|a| a.edge)
+        .collect();
+    let plain = DetailSource::Library(format!("library:{PLAIN}"));
+    let min_sin = params.alpha_deg.to_radians().dsin();
+    // Per short edge, the neighbours with a band in one of its faces, and the room the
+    // edge would need for its two corners beside them.
+    let mut short: Vec<(u32, Vec<u32>)> = Vec::new();
+    for (ei, e) in b.edges.iter().enumerate() {
+        let ([Some(ca), Some(cb)], true) = (e.corners, e.pieces.len() <= 1) else {
+            continue;
+        };
+        let Some(DetailSource::Library(name)) = assign.get(ei).and_then(|a| a.detail.as_ref())
+        else {
+            continue;
+        };
+        let Ok(own) = library_detail(name) else {
+            continue;
+        };
+        let theta = e.dihedral_deg.to_radians();
+        let (Some(ra), Some(rb)) = (
+            own_reach(b, &own, theta, ca, ei as u32),
+            own_reach(b, &own, theta, cb, ei as u32),
+        ) else {
+            continue;
+        };
+        let mut bands = Vec::new();
+        let mut need = ra + rb + 2.0 * params.t;
+        for &f in &e.faces {
+            let mut beside = 0.0f64;
+            for c in [ca, cb] {
+                let Some((n, sin)) = super::narrow::neighbour_in(b, c, ei as u32, f) else {
+                    continue;
+                };
+                let Some(a) = assign.get(n as usize) else {
+                    continue;
+                };
+                let Some(source @ DetailSource::Library(name)) = a.detail.as_ref() else {
+                    continue;
+                };
+                if sin < min_sin
+                    || user.contains(&n)
+                    || name.trim_start_matches("library:") == PLAIN
+                {
+                    continue;
+                }
+                let Some(r) = super::narrow::reach(
+                    source,
+                    b.edges[n as usize].dihedral_deg,
+                    params.t,
+                    params.alpha_deg,
+                ) else {
+                    continue;
+                };
+                let w = if a.axis1_face == f { r[0] } else { r[1] };
+                if w > 0.0 {
+                    beside += w / sin;
+                    bands.push(n);
+                }
+            }
+            need = need.max(ra + rb + 2.0 * params.t + beside);
+        }
+        if !bands.is_empty() && e.length < need {
+            bands.sort_unstable();
+            bands.dedup();
+            short.push((ei as u32, bands));
+        }
+    }
+    if short.is_empty() {
+        return;
+    }
+    let known = std::cell::RefCell::new(std::collections::BTreeMap::<u32, bool>::new());
+    let held = |assign: &[EdgeAssign], e: u32| {
+        b.edges[e as usize].corners.iter().flatten().all(|&c| {
+            *known
+                .borrow_mut()
+                .entry(c)
+                .or_insert_with(|| super::corners::corner_config(b, config, assign, c, "").is_ok())
+        })
+    };
+    let failing: Vec<(u32, Vec<u32>)> = short
+        .into_iter()
+        .filter(|(e, _)| !held(assign, *e))
+        .collect();
+    if failing.is_empty() {
+        return;
+    }
+    let mut before: std::collections::BTreeMap<u32, EdgeAssign> = Default::default();
+    for (e, bands) in &failing {
+        for &n in bands {
+            let a = &mut assign[n as usize];
+            let Some(DetailSource::Library(name)) = a.detail.clone() else {
+                continue;
+            };
+            if before.contains_key(&n) {
+                continue; // beside two short edges (the step's plinth and parapet)
+            }
+            before.insert(n, a.clone());
+            let was = name.trim_start_matches("library:").to_string();
+            a.detail = Some(plain.clone());
+            a.reason = Some(format!(
+                "{NARROW_PART}{was} → {PLAIN}: edge {e} ({:.3} m) cannot hold its two corners beside this edge's band and its own detail's reach at any per-edge d (docs/ALGORITHM.md §13, \"Bands beside a short edge\")",
+                b.edges[*e as usize].length
+            ));
+        }
+    }
+    known.borrow_mut().clear();
+    // Kept where the change holds the edge's corners; a neighbour no held edge needs goes
+    // back.
+    let needed: std::collections::BTreeSet<u32> = failing
+        .iter()
+        .filter(|(e, _)| held(assign, *e))
+        .flat_map(|(_, bands)| bands.iter().copied())
+        .collect();
+    for (n, a) in before {
+        if !needed.contains(&n) {
+            assign[n as usize] = a;
+        }
     }
 }
 

@@ -519,15 +519,17 @@ fn least_shares(m: &str) -> Option<(f64, f64, f64)> {
 }
 
 #[test]
-fn a_step_one_metre_deep_is_refused_by_the_least_shares_of_its_corners() {
+fn a_step_one_metre_deep_with_its_details_kept_is_refused_by_the_least_shares_of_its_corners() {
     // 1 m deep the step's wall holds both vertical corners' sections (0.30 + 0.18 m), but
     // the corners of the step's edges do not fit with the edge shared by their asks. What
     // each needs of the edge at a per-edge d (the least d at which its composition keeps
     // every section whole, and its pieces' reach beyond it) is measured and named: at the
     // top, the parapet corners' least shares together exceed the metre. Each figure is a
     // share of the edge (0 < m ≤ |e|, the bisection runs up to the whole edge) and the two
-    // corners of an edge name the same pair.
-    let (b, s) = solve_prism(&step_footprint(1.0), 3.0, "step1m.obj");
+    // corners of an edge name the same pair. (With the details the default assigns, the
+    // step's verticals take the plain layer instead: the next test.)
+    let (b, _) = solve_prism(&step_footprint(1.0), 3.0, "step1m.obj");
+    let s = solve_building(&b, &keeping_the_details(&b), "step1m.obj").unwrap();
     let short = compound_edges(&b);
     assert_eq!(short.len(), 2);
     let mut named = 0;
@@ -545,6 +547,43 @@ fn a_step_one_metre_deep_is_refused_by_the_least_shares_of_its_corners() {
         named += 1;
     }
     assert!(named >= 2, "{:?}", s.corners);
+}
+
+#[test]
+fn a_step_half_a_metre_to_a_metre_deep_gives_its_verticals_the_plain_layer_and_closes() {
+    // 0.5, 0.7 and 1 m deep: the step's wall holds each vertical corner's band alone, but
+    // the corners of the step's parapet (or plinth) edge need of it what the two bands take
+    // beside them and what the parapet reaches beyond d, and their least shares exceed the
+    // edge (the test above). By default the two verticals beside that edge take the plain
+    // layer, each named (ALGORITHM.md §13, "Bands beside a short edge"), and every corner
+    // solves: the building closes (9, 11 and 10 of 12 corners before).
+    for depth in [0.5, 0.7, 1.0] {
+        let name = format!("step{depth}.obj");
+        let (b, s) = solve_prism(&step_footprint(depth), 3.0, &name);
+        assert_whole(&s);
+        within_box(&s, [0.0, -depth, 0.0], [8.0, 6.0, 3.0], rho());
+        let verticals: Vec<u32> = narrow_parts(&s)
+            .into_iter()
+            .filter(|&e| {
+                let edge = &b.edges[e as usize];
+                (edge.end - edge.start).normalize().z.abs() > 0.99
+            })
+            .collect();
+        assert_eq!(verticals.len(), 2, "{name}: {:?}", s.assign);
+        for e in verticals {
+            let edge = &b.edges[e as usize];
+            assert!(
+                (edge.start.x - 4.0).abs() < 1e-9,
+                "{name}: edge {e} is not at the step"
+            );
+            let why = s.assign[e as usize].reason.as_deref().unwrap();
+            assert!(
+                why.contains("wall-corner → uniform-layer")
+                    && why.contains("Bands beside a short edge"),
+                "{name}: {why}"
+            );
+        }
+    }
 }
 
 #[test]
