@@ -273,8 +273,8 @@ pub(super) fn plain_where_short(
     }
 }
 
-/// The bands beside a short edge (docs/ALGORITHM.md §13, "Bands beside a short edge"): an
-/// edge e between two corners, each of whose corners needs of e what its neighbours' bands
+/// The bands beside a short edge (docs/ALGORITHM.md §13, "Bands beside a short edge"): a
+/// step's edge e between two corners, each of whose corners needs of e what its neighbours' bands
 /// in a face of e take (w / sin λ) and what e's own detail reaches beyond d — a façade step
 /// 0.5–1 m deep, whose two vertical corners' bands (the insulated wall corner's 0.30 m, the
 /// inner corner's 0.18 m) stand in the step's wall under the parapet's corners — may hold
@@ -319,9 +319,27 @@ pub(super) fn plain_beside_short(
         ) else {
             continue;
         };
+        // Only a step (one corner convex, one re-entrant in a face of e): there the two
+        // corners' joint lines are parallel and their pieces never meet across that face
+        // (ALGORITHM.md §13, "What the method says of the two classes left"), and the bands
+        // are those in e's other face, the step's own wall, where both corners turn the
+        // same way. Where both faces are such (a narrow tooth's end) the two corners'
+        // pieces meet across the part, and their refusal stands.
+        use super::compound::FaceReading;
+        let class = super::compound::classify(b, ei as u32, ca, cb);
+        if !class
+            .faces
+            .iter()
+            .any(|(_, r)| matches!(r, FaceReading::Step))
+        {
+            continue;
+        }
         let mut bands = Vec::new();
         let mut need = ra + rb + 2.0 * params.t;
-        for &f in &e.faces {
+        for &(f, reading) in &class.faces {
+            if !matches!(reading, FaceReading::Event { .. }) {
+                continue;
+            }
             let mut beside = 0.0f64;
             for c in [ca, cb] {
                 let Some((n, sin)) = super::narrow::neighbour_in(b, c, ei as u32, f) else {
