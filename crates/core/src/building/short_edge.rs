@@ -171,12 +171,7 @@ pub(super) fn plain_where_short(
     assign: &mut [EdgeAssign],
 ) {
     let t_min = config.params.t;
-    let user: std::collections::BTreeSet<u32> = config
-        .assign
-        .iter()
-        .chain(config.overrides.iter())
-        .map(|a| a.edge)
-        .collect();
+    let user = user_edges(config);
     let candidates = too_long_at_one_d(b, assign, &user, t_min);
     if candidates.is_empty() {
         return;
@@ -290,12 +285,7 @@ pub(super) fn plain_beside_short(
     assign: &mut [EdgeAssign],
 ) {
     let params = &config.params;
-    let user: std::collections::BTreeSet<u32> = config
-        .assign
-        .iter()
-        .chain(config.overrides.iter())
-        .map(|a| a.edge)
-        .collect();
+    let user = user_edges(config);
     let plain = DetailSource::Library(format!("library:{PLAIN}"));
     let min_sin = params.alpha_deg.to_radians().dsin();
     // Per short edge, the neighbours with a band in one of its faces, and the room the
@@ -430,6 +420,16 @@ pub(super) fn plain_beside_short(
             assign[n as usize] = a;
         }
     }
+}
+
+/// The edges the user assigned or overrode: the default never changes them.
+fn user_edges(config: &super::config::BuildingConfig) -> std::collections::BTreeSet<u32> {
+    config
+        .assign
+        .iter()
+        .chain(config.overrides.iter())
+        .map(|a| a.edge)
+        .collect()
 }
 
 /// Edge assignment `a` as the plain layer thinned to `t`, its reason naming the detail it

@@ -49,7 +49,7 @@ struct Leg {
 
 /// An edge with no corner crossed on a face's way along the open boundary: the end it is
 /// reached at, and the position of its section's point there in the way's points (its
-/// other end's point follows).
+/// other end's point follows, after its mitre points when it is curved).
 type Crossed = (End, usize);
 
 fn walk(
